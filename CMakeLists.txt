@@ -1,0 +1,35 @@
+cmake_minimum_required(VERSION 3.25)
+# C as well as CXX: VTK's exported targets need MPI::MPI_C (see docs/PLATFORM notes in README).
+project(Mien VERSION 0.1.0 DESCRIPTION "Facial expression authoring with simulated muscles"
+        LANGUAGES C CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(MIEN_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(MIEN_BUILD_BENCHMARKS "Build mien_bench (Google Benchmark)" ON)
+
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+include(MienWarnings)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.11 REQUIRED)
+find_package(TBB REQUIRED)
+find_package(CLI11 CONFIG REQUIRED)
+
+add_subdirectory(core)
+add_subdirectory(plugins)
+add_subdirectory(app)
+
+if(MIEN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(MIEN_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# The application layer: the `mien` program. For now its command-line subcommands; the Qt
+# workstation joins it later (it will become `mien` with no subcommand).
+add_executable(mien
+  cli/main.cpp
+  cli/ExportCommand.cpp
+  cli/InfoCommand.cpp
+  cli/PoseOptions.cpp
+)
+target_link_libraries(mien PRIVATE mien::model CLI11::CLI11)
+mien_set_warnings(mien)
+install(TARGETS mien RUNTIME DESTINATION bin)

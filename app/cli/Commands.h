@@ -1,0 +1,17 @@
+#pragma once
+// Subcommands of the `mien` program. Each registers itself on the app and returns the function
+// that runs it after parsing (exit code; errors reach the user through exceptions in main).
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+
+namespace mien::cli
+{
+
+using Runner = std::function<int()>;
+
+Runner addInfoCommand(CLI::App& app);
+Runner addExportCommand(CLI::App& app);
+
+} // namespace mien::cli

@@ -1,0 +1,512 @@
+#include "PoseEvaluator.h"
+
+#include <tbb/blocked_range.h>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <numeric>
+#include <cstdint>
+#include <utility>
+#include <numbers>
+#include <optional>
+#include <stdexcept>
+#include <string>
+
+namespace mien
+{
+namespace
+{
+
+float radians(float degrees)
+{
+  return degrees * std::numbers::pi_v<float> / 180.0f;
+}
+
+// Rotation about x by `xDegrees`, then about y by `yDegrees` (right-handed, world axes).
+Eigen::Matrix3f rotationXY(float xDegrees, float yDegrees)
+{
+  return (Eigen::AngleAxisf(radians(yDegrees), Eigen::Vector3f::UnitY()) *
+          Eigen::AngleAxisf(radians(xDegrees), Eigen::Vector3f::UnitX()))
+    .toRotationMatrix();
+}
+
+struct Fixed // indices of the fixed primitives after the muscles
+{
+  float jaw, leftEyelid, rightEyelid, leftEyeX, leftEyeY, rightEyeX, rightEyeY, headX, headY;
+};
+
+Fixed fixedValues(const Face& face, const PrimitiveValues& values)
+{
+  const size_t m = face.rig.muscles.size();
+  if (values.size() != m + 9)
+  {
+    throw std::invalid_argument("pose has " + std::to_string(values.size()) +
+                                " primitive values, the rig has " + std::to_string(m + 9));
+  }
+  return {values[m],     values[m + 1], values[m + 2], values[m + 3], values[m + 4],
+          values[m + 5], values[m + 6], values[m + 7], values[m + 8]};
+}
+
+// Rotates the tagged vertices about the hinge, each by angle × its weight; flags each vertex it
+// moves in `moved` when given. Returns the tag when it moved anything. Missing tags rotate
+// nothing.
+template <bool Parallel>
+const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
+                     Eigen::Matrix3Xf& positions, unsigned char* moved)
+{
+  const Tag* tag = face.tags.find(hinge.tag);
+  if (degrees == 0.0f || tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
+  {
+    return nullptr;
+  }
+  const Eigen::Vector3f axis = hinge.axis.normalized();
+  // A tag's vertices are distinct, so chunks of it may rotate in parallel. Runs of equal weight
+  // (the fully tagged core) share one matrix instead of a sine and cosine per vertex.
+  const auto rotateRange = [&](size_t begin, size_t end) {
+    float lastWeight = -1.0f;
+    Eigen::Matrix3f r = Eigen::Matrix3f::Identity();
+    for (size_t i = begin; i < end; ++i)
+    {
+      const float w = tag->weights[i];
+      if (w == 0.0f)
+      {
+        continue;
+      }
+      if (w != lastWeight)
+      {
+        r = Eigen::AngleAxisf(radians(degrees) * w, axis).toRotationMatrix();
+        lastWeight = w;
+      }
+      const int v = tag->vertices[i];
+      positions.col(v) = hinge.pivot + r * (positions.col(v) - hinge.pivot);
+      if (moved != nullptr)
+      {
+        moved[v] = 1;
+      }
+    }
+  };
+  if constexpr (Parallel)
+  {
+    tbb::parallel_for(tbb::blocked_range<size_t>(0, tag->vertices.size(), 2048),
+                      [&](const tbb::blocked_range<size_t>& range) { rotateRange(range.begin(), range.end()); });
+  }
+  else
+  {
+    rotateRange(0, tag->vertices.size());
+  }
+  return tag;
+}
+
+// p = pivot + r (p - pivot) over columns [begin, end), written out so that the compiler keeps the
+// matrix in registers and streams the columns (Eigen's per-column product does not).
+void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* src,
+                   float* dst, int begin, int end)
+{
+  const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
+  const float r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
+  const float r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
+  const float px = pivot.x(), py = pivot.y(), pz = pivot.z();
+  for (int v = begin; v < end; ++v)
+  {
+    const float x = src[3 * v] - px, y = src[3 * v + 1] - py, z = src[3 * v + 2] - pz;
+    dst[3 * v] = px + (r00 * x + r01 * y + r02 * z);
+    dst[3 * v + 1] = py + (r10 * x + r11 * y + r12 * z);
+    dst[3 * v + 2] = pz + (r20 * x + r21 * y + r22 * z);
+  }
+}
+
+void rotatePositions(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
+                     Eigen::Matrix3Xf& positions, int begin, int end)
+{
+  rotateColumns(r, pivot, positions.data(), positions.data(), begin, end);
+}
+
+void rigidRotate(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::Matrix3Xf& positions,
+                 Eigen::Matrix3Xf& normals, int begin, int end)
+{
+  rotatePositions(r, pivot, positions, begin, end);
+  rotateColumns(r, Eigen::Vector3f::Zero(), normals.data(), normals.data(), begin, end);
+}
+
+std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)
+{
+  if (f.headX == 0.0f && f.headY == 0.0f)
+  {
+    return std::nullopt;
+  }
+  return rotationXY(f.headX, f.headY);
+}
+
+void poseEye(const TriangleMesh& eye, const Eigen::Vector3f& centre, float xDegrees,
+             float yDegrees, Eigen::Matrix3Xf& positions, Eigen::Matrix3Xf& normals)
+{
+  positions = eye.restPositions();
+  normals = eye.restNormals();
+  if (xDegrees != 0.0f || yDegrees != 0.0f)
+  {
+    rigidRotate(rotationXY(xDegrees, yDegrees), centre, positions, normals, 0, eye.vertexCount());
+  }
+}
+
+// Eyes about their centres, then the head about the neck, rigidly. The skin's normals are left
+// to the caller when `skinNormalsRotated` (the fast path rotates them as it writes them).
+void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin,
+                     bool skinNormalsRotated)
+{
+  poseEye(face.leftEye, face.rig.leftEyeCentre, f.leftEyeX, f.leftEyeY, out.leftEyePositions,
+          out.leftEyeNormals);
+  poseEye(face.rightEye, face.rig.rightEyeCentre, f.rightEyeX, f.rightEyeY,
+          out.rightEyePositions, out.rightEyeNormals);
+  const std::optional<Eigen::Matrix3f> r = headRotation(f);
+  if (!r)
+  {
+    return;
+  }
+  const Eigen::Vector3f& pivot = face.rig.neckPivot;
+  rigidRotate(*r, pivot, out.leftEyePositions, out.leftEyeNormals, 0, face.leftEye.vertexCount());
+  rigidRotate(*r, pivot, out.rightEyePositions, out.rightEyeNormals, 0,
+              face.rightEye.vertexCount());
+  const int n = face.mesh.vertexCount();
+  const auto rotateSkin = [&](int begin, int end) {
+    if (skinNormalsRotated)
+    {
+      rotatePositions(*r, pivot, out.positions, begin, end);
+    }
+    else
+    {
+      rigidRotate(*r, pivot, out.positions, out.normals, begin, end);
+    }
+  };
+  if (!parallelSkin)
+  {
+    rotateSkin(0, n);
+    return;
+  }
+  tbb::parallel_for(tbb::blocked_range<int>(0, n, 8192),
+                    [&](const tbb::blocked_range<int>& range) { rotateSkin(range.begin(), range.end()); });
+}
+
+// dst = src (or rotation * src), split over the threads in large contiguous chunks.
+void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,
+                 const std::optional<Eigen::Matrix3f>& rotation = std::nullopt)
+{
+  const Eigen::Index n = src.cols();
+  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16384), [&](const tbb::blocked_range<Eigen::Index>& r) {
+    if (rotation)
+    {
+      rotateColumns(*rotation, Eigen::Vector3f::Zero(), src.data(), dst.data(), static_cast<int>(r.begin()),
+                    static_cast<int>(r.end()));
+    }
+    else
+    {
+      dst.middleCols(r.begin(), r.end() - r.begin()) = src.middleCols(r.begin(), r.end() - r.begin());
+    }
+  });
+}
+
+std::vector<MuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values)
+{
+  std::vector<MuscleKernel> kernels;
+  kernels.reserve(rig.muscles.size());
+  for (size_t i = 0; i < rig.muscles.size(); ++i)
+  {
+    const MuscleKernel kernel(rig.muscles[i], values[i]);
+    if (kernel.k != 0.0f) // zero contraction moves nothing
+    {
+      kernels.push_back(kernel);
+    }
+  }
+  return kernels;
+}
+
+// Interleaves the low 10 bits of x, y and z into a 30-bit Z-curve key.
+std::uint32_t mortonKey(std::uint32_t x, std::uint32_t y, std::uint32_t z)
+{
+  const auto spread = [](std::uint32_t v) {
+    v &= 0x3ffu;
+    v = (v | (v << 16)) & 0x030000ffu;
+    v = (v | (v << 8)) & 0x0300f00fu;
+    v = (v | (v << 4)) & 0x030c30c3u;
+    v = (v | (v << 2)) & 0x09249249u;
+    return v;
+  };
+  return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
+std::vector<int> mortonOrder(const Eigen::Matrix3Xf& points)
+{
+  const int n = static_cast<int>(points.cols());
+  std::vector<int> order(static_cast<size_t>(n));
+  if (n == 0)
+  {
+    return order;
+  }
+  const Eigen::Vector3f lo = points.rowwise().minCoeff();
+  const Eigen::Vector3f extent = (points.rowwise().maxCoeff() - lo).cwiseMax(1e-30f);
+  std::vector<std::pair<std::uint32_t, int>> keyed(static_cast<size_t>(n));
+  for (int v = 0; v < n; ++v)
+  {
+    const Eigen::Vector3f q = ((points.col(v) - lo).cwiseQuotient(extent) * 1023.0f).cwiseMax(0.0f).cwiseMin(1023.0f);
+    keyed[static_cast<size_t>(v)] = {mortonKey(static_cast<std::uint32_t>(q.x()), static_cast<std::uint32_t>(q.y()),
+                                               static_cast<std::uint32_t>(q.z())),
+                                     v};
+  }
+  std::sort(keyed.begin(), keyed.end());
+  for (int i = 0; i < n; ++i)
+  {
+    order[static_cast<size_t>(i)] = keyed[static_cast<size_t>(i)].second;
+  }
+  return order;
+}
+
+// Sum over blocks of the length of their bounding boxes' diagonals: small when blocks are compact.
+double blockSpread(const Eigen::Matrix3Xf& points, const std::vector<int>& order, int blockSize)
+{
+  double spread = 0;
+  for (size_t begin = 0; begin < order.size(); begin += static_cast<size_t>(blockSize))
+  {
+    Eigen::AlignedBox3f box;
+    for (size_t i = begin; i < std::min(order.size(), begin + static_cast<size_t>(blockSize)); ++i)
+    {
+      box.extend(points.col(order[i]));
+    }
+    spread += box.diagonal().norm();
+  }
+  return spread;
+}
+
+// The mesh's own vertex order when its blocks are about as compact as Morton order's (then every
+// pass walks memory in sequence), Morton order otherwise (blocks stay compact; memory access
+// goes through the index list).
+std::vector<int> chooseBlockOrder(const Eigen::Matrix3Xf& points)
+{
+  std::vector<int> identity(static_cast<size_t>(points.cols()));
+  std::iota(identity.begin(), identity.end(), 0);
+  std::vector<int> morton = mortonOrder(points);
+  const int size = PoseEvaluator::blockSize;
+  return blockSpread(points, identity, size) <= 1.5 * blockSpread(points, morton, size) ? identity : morton;
+}
+
+} // namespace
+
+int PoseEvaluator::blockEnd(int b) const
+{
+  return std::min(static_cast<int>(order_.size()), (b + 1) * blockSize);
+}
+
+PoseEvaluator::PoseEvaluator(const Face& face)
+  : face_(face)
+{
+  const TriangleMesh& mesh = face.mesh;
+  const int n = mesh.vertexCount();
+  blockCount_ = (n + blockSize - 1) / blockSize;
+  order_ = chooseBlockOrder(mesh.restPositions());
+  blockOf_.resize(static_cast<size_t>(n));
+  restBoxes_.resize(static_cast<size_t>(blockCount_));
+  for (int i = 0; i < n; ++i)
+  {
+    const int v = order_[static_cast<size_t>(i)];
+    blockOf_[static_cast<size_t>(v)] = i / blockSize;
+    restBoxes_[static_cast<size_t>(i / blockSize)].extend(mesh.restPositions().col(v));
+  }
+  // Block b's normals depend on the positions of every vertex sharing a triangle with it.
+  std::vector<std::vector<int>> deps(static_cast<size_t>(blockCount_));
+  const Eigen::Matrix3Xi& tris = mesh.triangles();
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    for (int a = 0; a < 3; ++a)
+    {
+      for (int b = 0; b < 3; ++b)
+      {
+        deps[static_cast<size_t>(blockOf_[static_cast<size_t>(tris(a, t))])].push_back(
+          blockOf_[static_cast<size_t>(tris(b, t))]);
+      }
+    }
+  }
+  depOffsets_.push_back(0);
+  for (auto& list : deps)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+    normalDeps_.insert(normalDeps_.end(), list.begin(), list.end());
+    depOffsets_.push_back(static_cast<int>(normalDeps_.size()));
+  }
+  blockMoved_.assign(static_cast<size_t>(blockCount_), 0);
+  ownedOffsets_.assign(static_cast<size_t>(blockCount_) + 1, 0);
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    ++ownedOffsets_[static_cast<size_t>(blockOf_[static_cast<size_t>(tris(0, t))]) + 1];
+  }
+  for (int b = 0; b < blockCount_; ++b)
+  {
+    ownedOffsets_[static_cast<size_t>(b) + 1] += ownedOffsets_[static_cast<size_t>(b)];
+  }
+  ownedTriangles_.resize(static_cast<size_t>(mesh.triangleCount()));
+  std::vector<int> fill(ownedOffsets_.begin(), ownedOffsets_.end() - 1);
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    ownedTriangles_[static_cast<size_t>(fill[static_cast<size_t>(blockOf_[static_cast<size_t>(tris(0, t))])]++)] = t;
+  }
+  ownedPosed_.assign(static_cast<size_t>(blockCount_), 0);
+  crosses_ = mesh.restTriangleCrosses();
+  triangleMoved_.assign(static_cast<size_t>(mesh.triangleCount()), 0);
+  vertexMoved_.assign(static_cast<size_t>(n), 0);
+}
+
+void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
+{
+  const Face& face = face_;
+  const Fixed fixed = fixedValues(face, values);
+  const TriangleMesh& mesh = face.mesh;
+  const int n = mesh.vertexCount();
+  const std::vector<MuscleKernel> kernels = activeKernels(face.rig, values);
+  out.positions.resize(3, n);
+  out.normals.resize(3, n);
+  // Contiguous copies of the rest state first (as fast as memcpy); the blocks then revisit only
+  // the vertices that something may move.
+  // The head's rotation is applied to the normals as they are written (it is the last step).
+  const std::optional<Eigen::Matrix3f> head = headRotation(fixed);
+  copyColumns(mesh.restPositions(), out.positions);
+  copyColumns(mesh.restNormals(), out.normals, head);
+  std::fill(vertexMoved_.begin(), vertexMoved_.end(), 0);
+
+  // 1. Muscles, in order, block by block.
+  tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 2), [&](const tbb::blocked_range<int>& range) {
+    for (int b = range.begin(); b != range.end(); ++b)
+    {
+      const int* begin = order_.data() + blockBegin(b);
+      const int* end = order_.data() + blockEnd(b);
+      Eigen::AlignedBox3f box = restBoxes_[static_cast<size_t>(b)];
+      bool blockMoved = false;
+      for (const MuscleKernel& kernel : kernels)
+      {
+        if (!kernel.mayReach(box))
+        {
+          continue;
+        }
+        bool any = false;
+        for (const int* v = begin; v != end; ++v)
+        {
+          if (kernel.displace(out.positions.col(*v).data()))
+          {
+            vertexMoved_[static_cast<size_t>(*v)] = 1;
+            any = true;
+          }
+        }
+        if (any) // later muscles test against where the vertices are now
+        {
+          blockMoved = true;
+          box.setEmpty();
+          for (const int* v = begin; v != end; ++v)
+          {
+            box.extend(out.positions.col(*v));
+          }
+        }
+      }
+      blockMoved_[static_cast<size_t>(b)] = blockMoved ? 1 : 0;
+    }
+  });
+
+  // 2. Jaw and eyelids, in the rig's order.
+  for (const auto& [hinge, degrees] : {std::pair{&face.rig.jaw, fixed.jaw},
+                                       std::pair{&face.rig.leftEyelid, fixed.leftEyelid},
+                                       std::pair{&face.rig.rightEyelid, fixed.rightEyelid}})
+  {
+    if (const Tag* tag = rotateTag<true>(face, *hinge, degrees, out.positions, vertexMoved_.data()))
+    {
+      for (size_t i = 0; i < tag->vertices.size(); ++i)
+      {
+        if (tag->weights[i] != 0.0f)
+        {
+          blockMoved_[static_cast<size_t>(blockOf_[static_cast<size_t>(tag->vertices[i])])] = 1;
+        }
+      }
+    }
+  }
+
+  // 3. Normals where something near moved; elsewhere the rest normals copied above are exact.
+  // First the cross products of triangles near a moved block (those with no moved corner keep
+  // the rest value, which is the same number), then the vertex sums, in the same order as
+  // TriangleMesh::vertexNormal so that the result matches it bit for bit.
+  const Eigen::Matrix3Xi& tris = mesh.triangles();
+  const auto nearMoved = [&](int b) {
+    const auto depsBegin = normalDeps_.begin() + depOffsets_[static_cast<size_t>(b)];
+    const auto depsEnd = normalDeps_.begin() + depOffsets_[static_cast<size_t>(b) + 1];
+    return std::any_of(depsBegin, depsEnd, [&](int d) { return blockMoved_[static_cast<size_t>(d)] != 0; });
+  };
+  tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 4), [&](const tbb::blocked_range<int>& range) {
+    for (int b = range.begin(); b != range.end(); ++b)
+    {
+      const bool posed = nearMoved(b);
+      if (!posed && !ownedPosed_[static_cast<size_t>(b)])
+      {
+        continue;
+      }
+      ownedPosed_[static_cast<size_t>(b)] = posed ? 1 : 0;
+      for (int i = ownedOffsets_[static_cast<size_t>(b)]; i < ownedOffsets_[static_cast<size_t>(b) + 1]; ++i)
+      {
+        const int t = ownedTriangles_[static_cast<size_t>(i)];
+        const bool cornerMoved = posed && (vertexMoved_[static_cast<size_t>(tris(0, t))] | vertexMoved_[static_cast<size_t>(tris(1, t))] |
+                                           vertexMoved_[static_cast<size_t>(tris(2, t))]);
+        crosses_.col(t) = cornerMoved ? mesh.triangleCross(out.positions, t) : Eigen::Vector3f(mesh.restTriangleCrosses().col(t));
+        triangleMoved_[static_cast<size_t>(t)] = cornerMoved ? 1 : 0;
+      }
+    }
+  });
+  const std::vector<int>& vtOffsets = mesh.vertexTriangleOffsets();
+  const std::vector<int>& vtTriangles = mesh.vertexTriangles();
+  tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 4), [&](const tbb::blocked_range<int>& range) {
+    for (int b = range.begin(); b != range.end(); ++b)
+    {
+      if (!nearMoved(b))
+      {
+        continue;
+      }
+      for (const int* v = order_.data() + blockBegin(b); v != order_.data() + blockEnd(b); ++v)
+      {
+        const int* first = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v)];
+        const int* last = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v) + 1];
+        if (std::none_of(first, last, [&](int t) { return triangleMoved_[static_cast<size_t>(t)] != 0; }))
+        {
+          continue; // nothing around it moved: the (rotated) rest normal written above is exact
+        }
+        Eigen::Vector3f sum = Eigen::Vector3f::Zero();
+        for (const int* t = first; t != last; ++t)
+        {
+          sum += crosses_.col(*t);
+        }
+        const Eigen::Vector3f normal = TriangleMesh::normalFromSum(sum, mesh.restNormals().col(*v));
+        out.normals.col(*v) = normal;
+        if (head)
+        {
+          rotateColumns(*head, Eigen::Vector3f::Zero(), out.normals.data(), out.normals.data(), *v, *v + 1);
+        }
+      }
+    }
+  });
+
+  // 4. Eyes about their centres, then the head about the neck, rigidly (normals rotate too).
+  poseEyesAndHead(face, fixed, out, true, true);
+}
+
+void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& values,
+                                      PosedFace& out)
+{
+  const Fixed fixed = fixedValues(face, values);
+  const TriangleMesh& mesh = face.mesh;
+  out.positions = mesh.restPositions();
+  for (const MuscleKernel& kernel : activeKernels(face.rig, values))
+  {
+    for (int v = 0; v < mesh.vertexCount(); ++v)
+    {
+      kernel.displace(out.positions.col(v).data());
+    }
+  }
+  rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions, nullptr);
+  rotateTag<false>(face, face.rig.leftEyelid, fixed.leftEyelid, out.positions, nullptr);
+  rotateTag<false>(face, face.rig.rightEyelid, fixed.rightEyelid, out.positions, nullptr);
+  mesh.computeVertexNormals(out.positions, out.normals);
+  poseEyesAndHead(face, fixed, out, false, false);
+}
+
+} // namespace mien

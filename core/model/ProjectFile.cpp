@@ -1,0 +1,549 @@
+#include "ProjectFile.h"
+
+#include "AtomicFile.h"
+#include "JsonReader.h"
+#include "JsonText.h"
+#include "Limits.h"
+#include "ObjFile.h"
+
+#include <set>
+
+namespace mien
+{
+namespace
+{
+
+using Json = nlohmann::ordered_json;
+
+// ---------------------------------------------------------------------------------------------
+// Writing
+
+Json vec3(const Eigen::Vector3f& v)
+{
+  return Json::array({jsonFloat(v.x()), jsonFloat(v.y()), jsonFloat(v.z())});
+}
+
+Json meshJson(const TriangleMesh& mesh)
+{
+  Json vertices = Json::array();
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    vertices.push_back(vec3(mesh.restPositions().col(v)));
+  }
+  Json triangles = Json::array();
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    const auto tri = mesh.triangles().col(t);
+    triangles.push_back(Json::array({tri[0], tri[1], tri[2]}));
+  }
+  return Json{{"vertices", std::move(vertices)}, {"triangles", std::move(triangles)}};
+}
+
+Json tagRotationJson(const TagRotation& r)
+{
+  return Json{{"pivot", vec3(r.pivot)}, {"axis", vec3(r.axis)}, {"tag", r.tag}};
+}
+
+Json muscleJson(const LinearMuscle& m)
+{
+  return Json{{"name", m.name},
+              {"side", sideName(m.side)},
+              {"mirror", m.mirror},
+              {"head", vec3(m.head)},
+              {"tail", vec3(m.tail)},
+              {"falloff_start", jsonFloat(m.falloffStart)},
+              {"falloff_end", jsonFloat(m.falloffEnd)},
+              {"zone_degrees", jsonFloat(m.zoneDegrees)},
+              {"scale", jsonFloat(m.scale)}};
+}
+
+Json expressionJson(const Expression& e)
+{
+  Json values = Json::object();
+  for (const auto& [name, value] : e.values)
+  {
+    values[name] = jsonFloat(value);
+  }
+  return Json{{"name", e.name},
+              {"description", e.description},
+              {"tags", e.tags},
+              {"values", std::move(values)}};
+}
+
+Json clipJson(const Clip& clip)
+{
+  Json curves = Json::object();
+  for (const auto& [name, curve] : clip.curves)
+  {
+    curves[name] = Json(toJson(curve));
+  }
+  return Json{{"name", clip.name}, {"fps", clip.fps}, {"curves", std::move(curves)}};
+}
+
+// ---------------------------------------------------------------------------------------------
+// Reading
+
+class ProjectReader
+{
+public:
+  ProjectReader(std::string sourceName, std::filesystem::path baseDir)
+    : json_(sourceName)
+    , source_(std::move(sourceName))
+    , baseDir_(std::move(baseDir))
+  {
+  }
+
+  LoadedProject read(const Json& root)
+  {
+    LoadedProject result;
+    Document& doc = result.document;
+    json_.object(root, "", {"format", "version", "mesh", "eyes", "tags", "rig", "expressions", "clips"});
+    const Json& format = json_.member(root, "", "format");
+    if (!format.is_string() || format.get<std::string>() != "mien")
+    {
+      json_.expected("/format", "\"mien\"", format);
+    }
+    const long long version = json_.integer(json_.member(root, "", "version"), "/version", 0, 1 << 30);
+    if (version != projectFormatVersion)
+    {
+      json_.fail("/version", "this program reads version " + std::to_string(projectFormatVersion) +
+                               " project files, not version " + std::to_string(version));
+    }
+    readSkin(json_.member(root, "", "mesh"), doc);
+    if (const Json* eyes = json_.optionalMember(root, "eyes"))
+    {
+      readEyes(*eyes, doc);
+    }
+    if (const Json* tags = json_.optionalMember(root, "tags"))
+    {
+      readTags(*tags, doc);
+    }
+    readRig(json_.member(root, "", "rig"), doc);
+    const PrimitiveSet primitives(doc.face.rig);
+    if (const Json* expressions = json_.optionalMember(root, "expressions"))
+    {
+      readExpressions(*expressions, primitives, result);
+    }
+    if (const Json* clips = json_.optionalMember(root, "clips"))
+    {
+      readClips(*clips, primitives, result);
+    }
+    return result;
+  }
+
+private:
+  TriangleMesh readMesh(const Json& value, const std::string& path)
+  {
+    json_.object(value, path, {"vertices", "triangles"});
+    const std::string vPath = childPath(path, "vertices");
+    const Json& vertices = json_.array(json_.member(value, path, "vertices"), vPath, limits::maxVertices);
+    Eigen::Matrix3Xf positions(3, static_cast<Eigen::Index>(vertices.size()));
+    for (size_t v = 0; v < vertices.size(); ++v)
+    {
+      positions.col(static_cast<Eigen::Index>(v)) = json_.vector3(vertices[v], childPath(vPath, v));
+    }
+    const std::string tPath = childPath(path, "triangles");
+    const Json& triangles = json_.array(json_.member(value, path, "triangles"), tPath, limits::maxTriangles);
+    Eigen::Matrix3Xi indices(3, static_cast<Eigen::Index>(triangles.size()));
+    const long long last = static_cast<long long>(vertices.size()) - 1;
+    for (size_t t = 0; t < triangles.size(); ++t)
+    {
+      const std::string p = childPath(tPath, t);
+      const Json& tri = triangles[t];
+      if (!tri.is_array() || tri.size() != 3)
+      {
+        json_.expected(p, "an array of 3 vertex indices", tri);
+      }
+      for (size_t c = 0; c < 3; ++c)
+      {
+        if (last < 0)
+        {
+          json_.fail(childPath(p, c), "refers to a vertex, but the mesh has no vertices");
+        }
+        indices(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(t)) =
+          static_cast<int>(json_.integer(tri[c], childPath(p, c), 0, last));
+      }
+      const auto col = indices.col(static_cast<Eigen::Index>(t));
+      if (col[0] == col[1] || col[1] == col[2] || col[0] == col[2])
+      {
+        json_.fail(p, "a triangle needs 3 different vertices");
+      }
+    }
+    return TriangleMesh(std::move(positions), std::move(indices));
+  }
+
+  void readSkin(const Json& value, Document& doc)
+  {
+    if (value.is_object() && value.contains("path"))
+    {
+      json_.object(value, "/mesh", {"path"});
+      doc.meshPath = json_.string(value["path"], "/mesh/path", limits::maxStringBytes);
+      const std::filesystem::path meshFile = baseDir_ / doc.meshPath;
+      try
+      {
+        doc.face.mesh = readObjMesh(meshFile);
+      }
+      catch (const std::exception& e)
+      {
+        json_.fail("/mesh/path", std::string("cannot read the mesh: ") + e.what());
+      }
+      return;
+    }
+    doc.face.mesh = readMesh(value, "/mesh");
+    if (doc.face.mesh.triangleCount() == 0)
+    {
+      json_.fail("/mesh/triangles", "expected at least one triangle");
+    }
+  }
+
+  void readEyes(const Json& value, Document& doc)
+  {
+    json_.object(value, "/eyes", {"left", "right"});
+    const auto readEye = [&](const char* side, TriangleMesh& mesh, Eigen::Vector3f& centre) {
+      const std::string path = childPath("/eyes", side);
+      const Json& eye = json_.member(value, "/eyes", side);
+      json_.object(eye, path, {"centre", "mesh"});
+      centre = json_.vector3(json_.member(eye, path, "centre"), childPath(path, "centre"));
+      if (const Json* m = json_.optionalMember(eye, "mesh"))
+      {
+        mesh = readMesh(*m, childPath(path, "mesh"));
+      }
+    };
+    readEye("left", doc.face.leftEye, doc.face.rig.leftEyeCentre);
+    readEye("right", doc.face.rightEye, doc.face.rig.rightEyeCentre);
+  }
+
+  void readTags(const Json& value, Document& doc)
+  {
+    const Json& tags = json_.array(value, "/tags", limits::maxTags);
+    const long long last = doc.face.mesh.vertexCount() - 1;
+    for (size_t i = 0; i < tags.size(); ++i)
+    {
+      const std::string path = childPath("/tags", i);
+      const Json& t = tags[i];
+      json_.object(t, path, {"name", "vertices", "weights"});
+      Tag tag;
+      tag.name = json_.name(json_.member(t, path, "name"), childPath(path, "name"));
+      if (doc.face.tags.find(tag.name) != nullptr)
+      {
+        json_.fail(childPath(path, "name"), "a second tag named \"" + tag.name + "\"");
+      }
+      const std::string vPath = childPath(path, "vertices");
+      const Json& vertices = json_.array(json_.member(t, path, "vertices"), vPath, limits::maxVertices);
+      const std::string wPath = childPath(path, "weights");
+      const Json& weights = json_.array(json_.member(t, path, "weights"), wPath, limits::maxVertices);
+      if (weights.size() != vertices.size())
+      {
+        json_.fail(wPath, "expected one weight per vertex (" + std::to_string(vertices.size()) +
+                            "), got " + std::to_string(weights.size()));
+      }
+      std::set<int> seen;
+      for (size_t k = 0; k < vertices.size(); ++k)
+      {
+        const int v = static_cast<int>(json_.integer(vertices[k], childPath(vPath, k), 0, last));
+        if (!seen.insert(v).second)
+        {
+          json_.fail(childPath(vPath, k), "vertex " + std::to_string(v) + " is listed twice");
+        }
+        tag.vertices.push_back(v);
+        tag.weights.push_back(json_.numberInRange(weights[k], childPath(wPath, k), 0.0f, 1.0f));
+      }
+      doc.face.tags.set(std::move(tag));
+    }
+  }
+
+  TagRotation readTagRotation(const Json& value, const std::string& path, const Document& doc)
+  {
+    json_.object(value, path, {"pivot", "axis", "tag"});
+    TagRotation r;
+    r.pivot = json_.vector3(json_.member(value, path, "pivot"), childPath(path, "pivot"));
+    r.axis = json_.vector3(json_.member(value, path, "axis"), childPath(path, "axis"));
+    if (r.axis.squaredNorm() == 0.0f)
+    {
+      json_.fail(childPath(path, "axis"), "expected a non-zero axis");
+    }
+    r.tag = json_.string(json_.member(value, path, "tag"), childPath(path, "tag"), 256);
+    if (!r.tag.empty() && doc.face.tags.find(r.tag) == nullptr)
+    {
+      json_.fail(childPath(path, "tag"), "no tag named \"" + r.tag + "\" (see /tags)");
+    }
+    return r;
+  }
+
+  LinearMuscle readMuscle(const Json& m, const std::string& path)
+  {
+    json_.object(m, path, {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end",
+                           "zone_degrees", "scale"});
+    LinearMuscle muscle;
+    muscle.name = json_.name(json_.member(m, path, "name"), childPath(path, "name"));
+    if (PrimitiveSet::isReservedName(muscle.name))
+    {
+      json_.fail(childPath(path, "name"), "\"" + muscle.name + "\" is the name of a built-in primitive");
+    }
+    const Json& side = json_.member(m, path, "side");
+    const std::string sideText = side.is_string() ? side.get<std::string>() : "";
+    if (sideText == "left")
+    {
+      muscle.side = Side::Left;
+    }
+    else if (sideText == "right")
+    {
+      muscle.side = Side::Right;
+    }
+    else if (sideText == "centre")
+    {
+      muscle.side = Side::Centre;
+    }
+    else
+    {
+      json_.expected(childPath(path, "side"), "one of \"left\", \"right\", \"centre\"", side);
+    }
+    muscle.mirror = json_.string(json_.member(m, path, "mirror"), childPath(path, "mirror"), 256);
+    muscle.head = json_.vector3(json_.member(m, path, "head"), childPath(path, "head"));
+    muscle.tail = json_.vector3(json_.member(m, path, "tail"), childPath(path, "tail"));
+    if (muscle.head == muscle.tail)
+    {
+      json_.fail(childPath(path, "tail"), "the tail must differ from the head");
+    }
+    muscle.falloffStart = json_.numberInRange(json_.member(m, path, "falloff_start"),
+                                              childPath(path, "falloff_start"), 0.0f, 1e30f);
+    muscle.falloffEnd = json_.floatNumber(json_.member(m, path, "falloff_end"), childPath(path, "falloff_end"));
+    if (!(muscle.falloffEnd > 0.0f) || muscle.falloffEnd < muscle.falloffStart)
+    {
+      json_.expected(childPath(path, "falloff_end"), "a number > 0 and >= falloff_start",
+                     json_.member(m, path, "falloff_end"));
+    }
+    const Json& zone = json_.member(m, path, "zone_degrees");
+    muscle.zoneDegrees = json_.floatNumber(zone, childPath(path, "zone_degrees"));
+    if (!(muscle.zoneDegrees > 0.0f && muscle.zoneDegrees < 90.0f))
+    {
+      json_.expected(childPath(path, "zone_degrees"), "an angle in (0, 90) degrees", zone);
+    }
+    muscle.scale = json_.floatNumber(json_.member(m, path, "scale"), childPath(path, "scale"));
+    return muscle;
+  }
+
+  void readRig(const Json& value, Document& doc)
+  {
+    json_.object(value, "/rig", {"muscles", "jaw", "eyelids", "neck_pivot"});
+    Rig& rig = doc.face.rig;
+    const Json& muscles = json_.array(json_.member(value, "/rig", "muscles"), "/rig/muscles", limits::maxMuscles);
+    for (size_t i = 0; i < muscles.size(); ++i)
+    {
+      const std::string path = childPath("/rig/muscles", i);
+      LinearMuscle muscle = readMuscle(muscles[i], path);
+      if (rig.findMuscle(muscle.name) >= 0)
+      {
+        json_.fail(childPath(path, "name"), "a second muscle named \"" + muscle.name + "\"");
+      }
+      rig.muscles.push_back(std::move(muscle));
+    }
+    for (size_t i = 0; i < rig.muscles.size(); ++i)
+    {
+      const LinearMuscle& m = rig.muscles[i];
+      if (!m.mirror.empty() && rig.findMuscle(m.mirror) < 0)
+      {
+        json_.fail(childPath(childPath("/rig/muscles", i), "mirror"), "no muscle named \"" + m.mirror + "\"");
+      }
+    }
+    rig.jaw = readTagRotation(json_.member(value, "/rig", "jaw"), "/rig/jaw", doc);
+    const Json& eyelids = json_.member(value, "/rig", "eyelids");
+    json_.object(eyelids, "/rig/eyelids", {"left", "right"});
+    rig.leftEyelid = readTagRotation(json_.member(eyelids, "/rig/eyelids", "left"), "/rig/eyelids/left", doc);
+    rig.rightEyelid = readTagRotation(json_.member(eyelids, "/rig/eyelids", "right"), "/rig/eyelids/right", doc);
+    rig.neckPivot = json_.vector3(json_.member(value, "/rig", "neck_pivot"), "/rig/neck_pivot");
+  }
+
+  void readExpressions(const Json& value, const PrimitiveSet& primitives, LoadedProject& result)
+  {
+    const Json& list = json_.array(value, "/expressions", limits::maxExpressions);
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const std::string path = childPath("/expressions", i);
+      const Json& e = list[i];
+      json_.object(e, path, {"name", "description", "tags", "values"});
+      Expression expression;
+      expression.name = json_.name(json_.member(e, path, "name"), childPath(path, "name"));
+      if (result.document.library.find(expression.name) != nullptr)
+      {
+        json_.fail(childPath(path, "name"), "a second expression named \"" + expression.name + "\"");
+      }
+      if (const Json* d = json_.optionalMember(e, "description"))
+      {
+        expression.description = json_.string(*d, childPath(path, "description"), limits::maxStringBytes);
+      }
+      if (const Json* t = json_.optionalMember(e, "tags"))
+      {
+        const Json& tags = json_.array(*t, childPath(path, "tags"), 256);
+        for (size_t k = 0; k < tags.size(); ++k)
+        {
+          expression.tags.push_back(json_.name(tags[k], childPath(childPath(path, "tags"), k)));
+        }
+      }
+      const std::string vPath = childPath(path, "values");
+      const Json& values = json_.member(e, path, "values");
+      if (!values.is_object())
+      {
+        json_.expected(vPath, "an object of primitive name -> value", values);
+      }
+      for (const auto& [name, v] : values.items())
+      {
+        expression.values[name] = json_.floatNumber(v, childPath(vPath, name));
+        if (!primitives.find(name))
+        {
+          result.warnings.push_back(source_ + ": " + childPath(vPath, name) +
+                                    ": the rig has no primitive of that name; the value is kept");
+        }
+      }
+      result.document.library.add(std::move(expression));
+    }
+  }
+
+  void readClips(const Json& value, const PrimitiveSet& primitives, LoadedProject& result)
+  {
+    const Json& list = json_.array(value, "/clips", limits::maxClips);
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const std::string path = childPath("/clips", i);
+      const Json& c = list[i];
+      json_.object(c, path, {"name", "fps", "curves"});
+      Clip clip;
+      clip.name = json_.name(json_.member(c, path, "name"), childPath(path, "name"));
+      if (result.document.findClip(clip.name) != nullptr)
+      {
+        json_.fail(childPath(path, "name"), "a second clip named \"" + clip.name + "\"");
+      }
+      const Json& fps = json_.member(c, path, "fps");
+      clip.fps = json_.number(fps, childPath(path, "fps"));
+      if (!(clip.fps > 0.0 && clip.fps <= 1000.0))
+      {
+        json_.expected(childPath(path, "fps"), "a frame rate in (0, 1000]", fps);
+      }
+      const std::string cPath = childPath(path, "curves");
+      const Json& curves = json_.member(c, path, "curves");
+      if (!curves.is_object())
+      {
+        json_.expected(cPath, "an object of primitive name -> curve", curves);
+      }
+      for (const auto& [name, curve] : curves.items())
+      {
+        const std::string curvePath = childPath(cPath, name);
+        try
+        {
+          clip.curves[name] = curveFromJson(nlohmann::json(curve), curvePath);
+        }
+        catch (const CurveError& e)
+        {
+          throw FileFormatError(source_ + ": " + e.what());
+        }
+        if (!primitives.find(name))
+        {
+          result.warnings.push_back(source_ + ": " + curvePath +
+                                    ": the rig has no primitive of that name; the curve is kept");
+        }
+      }
+      result.document.clips.push_back(std::move(clip));
+    }
+  }
+
+  JsonReader json_;
+  std::string source_;
+  std::filesystem::path baseDir_;
+};
+
+} // namespace
+
+std::string projectToText(const Document& doc)
+{
+  Json root;
+  root["format"] = "mien";
+  root["version"] = projectFormatVersion;
+  root["mesh"] = doc.meshPath.empty() ? meshJson(doc.face.mesh) : Json{{"path", doc.meshPath}};
+  const auto eyeJson = [](const TriangleMesh& mesh, const Eigen::Vector3f& centre) {
+    Json eye{{"centre", vec3(centre)}};
+    if (!mesh.empty())
+    {
+      eye["mesh"] = meshJson(mesh);
+    }
+    return eye;
+  };
+  root["eyes"] = Json{{"left", eyeJson(doc.face.leftEye, doc.face.rig.leftEyeCentre)},
+                      {"right", eyeJson(doc.face.rightEye, doc.face.rig.rightEyeCentre)}};
+  Json tags = Json::array();
+  for (const Tag& tag : doc.face.tags.tags())
+  {
+    Json weights = Json::array();
+    for (float w : tag.weights)
+    {
+      weights.push_back(jsonFloat(w));
+    }
+    tags.push_back(Json{{"name", tag.name}, {"vertices", tag.vertices}, {"weights", std::move(weights)}});
+  }
+  root["tags"] = std::move(tags);
+  const Rig& rig = doc.face.rig;
+  Json muscles = Json::array();
+  for (const LinearMuscle& m : rig.muscles)
+  {
+    muscles.push_back(muscleJson(m));
+  }
+  root["rig"] = Json{{"muscles", std::move(muscles)},
+                     {"jaw", tagRotationJson(rig.jaw)},
+                     {"eyelids", Json{{"left", tagRotationJson(rig.leftEyelid)},
+                                      {"right", tagRotationJson(rig.rightEyelid)}}},
+                     {"neck_pivot", vec3(rig.neckPivot)}};
+  Json expressions = Json::array();
+  for (const Expression& e : doc.library.expressions())
+  {
+    expressions.push_back(expressionJson(e));
+  }
+  root["expressions"] = std::move(expressions);
+  Json clips = Json::array();
+  for (const Clip& clip : doc.clips)
+  {
+    clips.push_back(clipJson(clip));
+  }
+  root["clips"] = std::move(clips);
+  return toJsonText(root);
+}
+
+LoadedProject parseProject(const std::string& text, const std::string& sourceName,
+                           const std::filesystem::path& baseDir)
+{
+  Json root;
+  try
+  {
+    root = Json::parse(text);
+  }
+  catch (const Json::parse_error& e)
+  {
+    // nlohmann's message already says "at line L, column C"; drop its "[json.exception...]" tag.
+    std::string message = e.what();
+    if (const size_t close = message.find("] "); close != std::string::npos)
+    {
+      message = message.substr(close + 2);
+    }
+    throw FileFormatError(sourceName + ": not valid JSON: " + message);
+  }
+  return ProjectReader(sourceName, baseDir).read(root);
+}
+
+LoadedProject loadProject(const std::filesystem::path& path)
+{
+  std::string text;
+  try
+  {
+    text = readFile(path, limits::maxFileBytes);
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw FileFormatError(e.what());
+  }
+  return parseProject(text, path.string(), path.parent_path());
+}
+
+void saveProject(const Document& document, const std::filesystem::path& path)
+{
+  writeFileAtomically(path, projectToText(document));
+}
+
+} // namespace mien

@@ -1,0 +1,34 @@
+#pragma once
+// The project file (.mien): one JSON document, {"format": "mien", "version": 1, ...}, holding
+// the mesh (embedded, or a path relative to the project), the eyes, tags, rig, expression
+// library and clips. Loading validates everything before anything is returned, so a bad file
+// never half-loads; errors name the file, the JSON pointer of the bad field and what was
+// expected. Saving is atomic, and save -> load -> save is byte-identical.
+
+#include "Document.h"
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace mien
+{
+
+inline constexpr int projectFormatVersion = 1;
+
+struct LoadedProject
+{
+  Document document;
+  std::vector<std::string> warnings; // e.g. expression values for primitives the rig lacks
+};
+
+// Throws FileFormatError (see JsonReader.h) for anything wrong with the file.
+LoadedProject loadProject(const std::filesystem::path& path);
+// `sourceName` prefixes error messages; a mesh path is resolved against `baseDir`.
+LoadedProject parseProject(const std::string& text, const std::string& sourceName,
+                           const std::filesystem::path& baseDir);
+
+std::string projectToText(const Document& document);
+void saveProject(const Document& document, const std::filesystem::path& path);
+
+} // namespace mien

@@ -1,0 +1,48 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# A stand-in face shared by the tests and the benchmark.
+add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h)
+add_library(mien::testsupport ALIAS mien_testsupport)
+target_include_directories(mien_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_link_libraries(mien_testsupport PUBLIC mien::model)
+mien_set_warnings(mien_testsupport)
+
+add_executable(mien_model_tests
+  ClipTest.cpp
+  CurveTest.cpp
+  ExpressionTest.cpp
+  MuscleTest.cpp
+  ObjFileTest.cpp
+  PoseEvaluatorTest.cpp
+  ProjectFileTest.cpp
+  RigTest.cpp
+)
+target_link_libraries(mien_model_tests PRIVATE mien::testsupport GTest::gtest_main)
+target_compile_definitions(mien_model_tests PRIVATE
+  MIEN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+mien_set_warnings(mien_model_tests)
+gtest_discover_tests(mien_model_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS model)
+
+add_executable(mien_cli_tests CliTest.cpp)
+target_link_libraries(mien_cli_tests PRIVATE mien::testsupport GTest::gtest_main)
+target_compile_definitions(mien_cli_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>")
+add_dependencies(mien_cli_tests mien)
+mien_set_warnings(mien_cli_tests)
+gtest_discover_tests(mien_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
+
+# The model must stay free of Qt and VTK (docs/ARCHITECTURE.md).
+add_test(NAME ModelIsolation
+         COMMAND ${CMAKE_COMMAND} -DMODEL_DIR=${PROJECT_SOURCE_DIR}/core/model
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/ModelIsolation.cmake)
+set_tests_properties(ModelIsolation PROPERTIES LABELS model)
+
+# The benchmark must keep working (and its JSON output parse) even though its figures are only
+# read by people: one tiny case, run briefly.
+if(MIEN_BUILD_BENCHMARKS)
+  add_test(NAME BenchSmoke
+           COMMAND mien_bench --benchmark_filter=BM_PoseEvaluate/vertices:1000/muscles:18
+                   --benchmark_min_time=0.01 --benchmark_format=json)
+  set_tests_properties(BenchSmoke PROPERTIES LABELS bench
+                       PASS_REGULAR_EXPRESSION "\"ns_per_vertex_muscle\": [0-9]")
+endif()

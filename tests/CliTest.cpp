@@ -1,0 +1,137 @@
+// The `mien` program as a user runs it: info and export, and their errors.
+
+#include "ObjFile.h"
+#include "PoseEvaluator.h"
+#include "ProjectFile.h"
+#include "SyntheticFace.h"
+
+#include <gtest/gtest.h>
+
+#include <array>
+#include <cstdio>
+#include <filesystem>
+#include <sys/wait.h>
+
+namespace mien
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+struct RunResult
+{
+  int exitCode;
+  std::string output; // stdout and stderr together
+};
+
+RunResult run(const std::string& arguments)
+{
+  const std::string command = std::string(MIEN_EXECUTABLE) + " " + arguments + " 2>&1";
+  FILE* pipe = ::popen(command.c_str(), "r");
+  std::string output;
+  std::array<char, 4096> buffer{};
+  size_t n = 0;
+  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
+  {
+    output.append(buffer.data(), n);
+  }
+  const int status = ::pclose(pipe);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+}
+
+class Cli : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    std::string pattern = (fs::temp_directory_path() / "mien-cli-XXXXXX").string();
+    dir_ = ::mkdtemp(pattern.data());
+    document_ = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
+    project_ = dir_ / "face.mien";
+    saveProject(document_, project_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path dir_;
+  fs::path project_;
+  Document document_;
+};
+
+TEST_F(Cli, InfoPrintsTheCounts)
+{
+  const RunResult r = run("info " + project_.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto has = [&](const std::string& line) { return r.output.find(line) != std::string::npos; };
+  EXPECT_TRUE(has("vertices     " + std::to_string(document_.face.mesh.vertexCount()) + "\n")) << r.output;
+  EXPECT_TRUE(has("triangles    " + std::to_string(document_.face.mesh.triangleCount()) + "\n"));
+  EXPECT_TRUE(has("muscles      18\n"));
+  EXPECT_TRUE(has("primitives   27\n"));
+  EXPECT_TRUE(has("expressions  3\n"));
+  EXPECT_TRUE(has("clips        1\n"));
+  EXPECT_TRUE(has("tags         3 (jaw "));
+}
+
+TEST_F(Cli, ExportWritesThePosedFaceExactlyInItsOwnVertexOrder)
+{
+  const fs::path out = dir_ / "smile.obj";
+  const RunResult r = run("export " + project_.string() + " --expression Smile --set jaw=8 --face-only -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const TriangleMesh exported = readObjMesh(out);
+
+  const PrimitiveSet set = document_.primitives();
+  PrimitiveValues values = toValues(*document_.library.find("Smile"), set);
+  values[static_cast<size_t>(*set.find("jaw"))] = 8.0f;
+  PosedFace posed;
+  PoseEvaluator(document_.face).evaluate(values, posed);
+  EXPECT_EQ(exported.restPositions(), posed.positions); // every float exactly
+  EXPECT_EQ(exported.triangles(), document_.face.mesh.triangles());
+}
+
+TEST_F(Cli, ExportEvaluatesAClipAtATimeAndAppendsTheEyes)
+{
+  const fs::path out = dir_ / "talk.obj";
+  const RunResult r = run("export " + project_.string() + " --clip Talk --time 0.25 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const TriangleMesh exported = readObjMesh(out);
+  const int skin = document_.face.mesh.vertexCount();
+  EXPECT_EQ(exported.vertexCount(), skin + document_.face.leftEye.vertexCount() + document_.face.rightEye.vertexCount());
+  const PrimitiveSet set = document_.primitives();
+  PosedFace posed;
+  PoseEvaluator(document_.face).evaluate(document_.clips[0].evaluate(0.25, set, set.defaults()), posed);
+  EXPECT_EQ(Eigen::Matrix3Xf(exported.restPositions().leftCols(skin)), posed.positions);
+}
+
+TEST_F(Cli, ErrorsGoToStderrWithANonZeroExit)
+{
+  const std::string out = (dir_ / "x.obj").string();
+  RunResult r = run("export " + project_.string() + " --expression Nope -o " + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("mien: no expression named \"Nope\" (the library has: Smile, Frown, Sneer left)"),
+            std::string::npos)
+    << r.output;
+  r = run("export " + project_.string() + " --set jaww=3 -o " + out);
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--set: no primitive named \"jaww\""), std::string::npos) << r.output;
+  r = run("export " + project_.string() + " --set jaw=wide -o " + out);
+  EXPECT_NE(r.output.find("--set jaw: expected a number, got \"wide\""), std::string::npos) << r.output;
+  r = run("info " + (dir_ / "missing.mien").string());
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("missing.mien: cannot open"), std::string::npos) << r.output;
+  r = run("export " + project_.string() + " --clip Talk -o " + out);
+  EXPECT_NE(r.exitCode, 0) << "--clip needs --time";
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST_F(Cli, HelpForEachCommand)
+{
+  for (const char* command : {"--help", "info --help", "export --help"})
+  {
+    const RunResult r = run(command);
+    EXPECT_EQ(r.exitCode, 0) << command;
+    EXPECT_NE(r.output.find("Usage"), std::string::npos) << command << ":\n" << r.output;
+  }
+}
+
+} // namespace
+} // namespace mien

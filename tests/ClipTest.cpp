@@ -1,0 +1,49 @@
+// Clips: curves by primitive name evaluated into a pose.
+
+#include "Clip.h"
+#include "SyntheticFace.h"
+
+#include <gtest/gtest.h>
+
+namespace mien
+{
+namespace
+{
+
+TEST(Clip, EvaluatesEachCurveIntoItsPrimitiveOverTheBase)
+{
+  const Face face = testing::makeSyntheticFace({.targetVertices = 200});
+  const PrimitiveSet set(face.rig);
+  Clip clip;
+  clip.name = "Open";
+  Curve jaw;
+  jaw.insertKey({0.0, 0.0, Interpolation::Linear, HandleType::Free, 0, 0});
+  jaw.insertKey({2.0, 20.0, Interpolation::Linear, HandleType::Free, 0, 0});
+  clip.curves["jaw"] = jaw;
+  Curve ghost;
+  ghost.insertKey({1.0, 1.0, Interpolation::Constant, HandleType::Free, 0, 0});
+  clip.curves["Ghost"] = ghost;
+
+  PrimitiveValues base = set.defaults();
+  const int smile = *set.find("Left_Zygomatic_Major");
+  base[static_cast<size_t>(smile)] = 0.6f;
+  std::vector<std::string> unknown;
+  const PrimitiveValues values = clip.evaluate(0.5, set, base, &unknown);
+  EXPECT_FLOAT_EQ(values[static_cast<size_t>(*set.find("jaw"))], 5.0f);
+  EXPECT_FLOAT_EQ(values[static_cast<size_t>(smile)], 0.6f); // not animated: the base value
+  EXPECT_EQ(unknown, std::vector<std::string>{"Ghost"});
+  EXPECT_DOUBLE_EQ(clip.startTime(), 0.0);
+  EXPECT_DOUBLE_EQ(clip.endTime(), 2.0);
+  // Constant extrapolation (the default) after the last key.
+  EXPECT_FLOAT_EQ(clip.evaluate(9.0, set, base)[static_cast<size_t>(*set.find("jaw"))], 20.0f);
+}
+
+TEST(Clip, EmptyClipHasZeroRange)
+{
+  const Clip clip;
+  EXPECT_DOUBLE_EQ(clip.startTime(), 0.0);
+  EXPECT_DOUBLE_EQ(clip.endTime(), 0.0);
+}
+
+} // namespace
+} // namespace mien

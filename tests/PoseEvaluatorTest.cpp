@@ -1,0 +1,178 @@
+// The fast evaluator against the plain reference loop: bit-for-bit equal, whatever the pose, the
+// vertex order or what was evaluated before.
+
+#include "PoseEvaluator.h"
+#include "SyntheticFace.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <random>
+
+namespace mien
+{
+namespace
+{
+
+bool bitwiseEqual(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b)
+{
+  return a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(float) * 3 * static_cast<size_t>(a.cols())) == 0;
+}
+
+void expectSameAsReference(const Face& face, PoseEvaluator& evaluator, const PrimitiveValues& values)
+{
+  PosedFace fast;
+  PosedFace reference;
+  evaluator.evaluate(values, fast);
+  PoseEvaluator::evaluateReference(face, values, reference);
+  EXPECT_TRUE(bitwiseEqual(fast.positions, reference.positions));
+  EXPECT_TRUE(bitwiseEqual(fast.normals, reference.normals));
+  EXPECT_TRUE(bitwiseEqual(fast.leftEyePositions, reference.leftEyePositions));
+  EXPECT_TRUE(bitwiseEqual(fast.rightEyeNormals, reference.rightEyeNormals));
+}
+
+PrimitiveValues randomPose(const PrimitiveSet& set, std::mt19937& rng)
+{
+  PrimitiveValues values = set.defaults();
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int i = 0; i < set.size(); ++i)
+  {
+    if (unit(rng) < 0.3f)
+    {
+      continue; // leave some at rest, so blocks switch between moved and unmoved
+    }
+    const PrimitiveInfo& p = set[i];
+    values[static_cast<size_t>(i)] = p.usualMin + (p.usualMax - p.usualMin) * unit(rng);
+  }
+  return values;
+}
+
+// The same face with its vertices in a random order: forces the Morton-order blocks.
+Face shuffled(const Face& face, unsigned seed)
+{
+  const int n = face.mesh.vertexCount();
+  std::vector<int> newIndex(static_cast<size_t>(n));
+  std::iota(newIndex.begin(), newIndex.end(), 0);
+  std::shuffle(newIndex.begin(), newIndex.end(), std::mt19937(seed));
+  Eigen::Matrix3Xf p(3, n);
+  for (int v = 0; v < n; ++v)
+  {
+    p.col(newIndex[static_cast<size_t>(v)]) = face.mesh.restPositions().col(v);
+  }
+  Eigen::Matrix3Xi t = face.mesh.triangles();
+  for (Eigen::Index i = 0; i < t.size(); ++i)
+  {
+    t.data()[i] = newIndex[static_cast<size_t>(t.data()[i])];
+  }
+  Face result = face;
+  result.mesh = TriangleMesh(std::move(p), std::move(t));
+  for (Tag& tag : result.tags.tags())
+  {
+    for (int& v : tag.vertices)
+    {
+      v = newIndex[static_cast<size_t>(v)];
+    }
+  }
+  return result;
+}
+
+class PoseEvaluatorMatchesReference : public ::testing::TestWithParam<std::tuple<int, bool>>
+{
+};
+
+TEST_P(PoseEvaluatorMatchesReference, OverARandomSequenceOfPoses)
+{
+  const auto [vertices, shuffle] = GetParam();
+  testing::SyntheticFaceOptions options;
+  options.targetVertices = vertices;
+  const Face original = testing::makeSyntheticFace(options);
+  const Face face = shuffle ? shuffled(original, 7) : original;
+  const PrimitiveSet set(face.rig);
+  PoseEvaluator evaluator(face);
+  std::mt19937 rng(1234);
+  for (int i = 0; i < 25; ++i)
+  {
+    SCOPED_TRACE(i);
+    expectSameAsReference(face, evaluator, randomPose(set, rng));
+  }
+  // Back to neutral after all that: exactly the rest state.
+  PosedFace posed;
+  evaluator.evaluate(set.defaults(), posed);
+  EXPECT_TRUE(bitwiseEqual(posed.positions, face.mesh.restPositions()));
+  EXPECT_TRUE(bitwiseEqual(posed.normals, face.mesh.restNormals()));
+}
+
+INSTANTIATE_TEST_SUITE_P(Sizes, PoseEvaluatorMatchesReference,
+                         ::testing::Values(std::tuple{600, false}, std::tuple{20000, false},
+                                           std::tuple{20000, true}));
+
+TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)
+{
+  const Face face = testing::makeSyntheticFace({.targetVertices = 8000});
+  const PrimitiveSet set(face.rig);
+  std::mt19937 rng(99);
+  const PrimitiveValues a = randomPose(set, rng);
+  const PrimitiveValues b = randomPose(set, rng);
+  PosedFace fresh;
+  PoseEvaluator(face).evaluate(a, fresh);
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  evaluator.evaluate(b, posed);
+  evaluator.evaluate(a, posed);
+  EXPECT_TRUE(bitwiseEqual(posed.positions, fresh.positions));
+  EXPECT_TRUE(bitwiseEqual(posed.normals, fresh.normals));
+}
+
+TEST(PoseEvaluator, NormalsAreUnitAndPointOutOfTheHead)
+{
+  const Face face = testing::makeSyntheticFace({.targetVertices = 3000});
+  const PrimitiveSet set(face.rig);
+  PrimitiveValues values = set.defaults();
+  for (int i = 0; i < set.firstNonMuscle(); ++i)
+  {
+    values[static_cast<size_t>(i)] = 0.8f;
+  }
+  PosedFace posed;
+  PoseEvaluator(face).evaluate(values, posed);
+  for (int v = 0; v < face.mesh.vertexCount(); ++v)
+  {
+    ASSERT_NEAR(posed.normals.col(v).norm(), 1.0f, 1e-5f);
+    // The synthetic head is an ellipsoid around the origin: outward means along the position.
+    ASSERT_GT(posed.normals.col(v).dot(posed.positions.col(v)), 0.0f) << "vertex " << v;
+  }
+}
+
+TEST(PoseEvaluator, MusclesMoveTheSkinTheyReachOnly)
+{
+  const Face face = testing::makeSyntheticFace({.targetVertices = 3000});
+  const PrimitiveSet set(face.rig);
+  PrimitiveValues values = set.defaults();
+  const int zygomatic = *set.find("Left_Zygomatic_Major");
+  values[static_cast<size_t>(zygomatic)] = 1.0f;
+  PosedFace posed;
+  PoseEvaluator(face).evaluate(values, posed);
+  const LinearMuscle& m = face.rig.muscles[static_cast<size_t>(zygomatic)];
+  int moved = 0;
+  for (int v = 0; v < face.mesh.vertexCount(); ++v)
+  {
+    const bool changed = posed.positions.col(v) != face.mesh.restPositions().col(v);
+    moved += changed ? 1 : 0;
+    if (changed)
+    {
+      ASSERT_LE((face.mesh.restPositions().col(v) - m.tail).norm(), m.falloffEnd * 1.0001f);
+    }
+  }
+  EXPECT_GT(moved, 5);
+}
+
+TEST(PoseEvaluator, RejectsAPoseOfTheWrongSize)
+{
+  const Face face = testing::makeSyntheticFace({.targetVertices = 500});
+  PosedFace posed;
+  EXPECT_THROW(PoseEvaluator(face).evaluate(PrimitiveValues(3, 0.0f), posed), std::invalid_argument);
+}
+
+} // namespace
+} // namespace mien

@@ -1,0 +1,257 @@
+// The project file: exact round trips, atomic saves and specific errors for bad files.
+
+#include "AtomicFile.h"
+#include "JsonReader.h"
+#include "ProjectFile.h"
+#include "SyntheticFace.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <functional>
+
+namespace mien
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+using Json = nlohmann::ordered_json;
+
+class TempDir
+{
+public:
+  TempDir()
+  {
+    std::string pattern = (fs::temp_directory_path() / "mien-test-XXXXXX").string();
+    path_ = ::mkdtemp(pattern.data());
+  }
+  ~TempDir() { fs::remove_all(path_); }
+  const fs::path& path() const { return path_; }
+
+private:
+  fs::path path_;
+};
+
+Document sampleDocument()
+{
+  return testing::makeSyntheticDocument({.targetVertices = 300, .musclePairs = 9, .eyeSegments = 8});
+}
+
+TEST(ProjectFile, SaveLoadSaveIsByteIdenticalAndLosesNothing)
+{
+  const Document doc = sampleDocument();
+  const std::string first = projectToText(doc);
+  const LoadedProject loaded = parseProject(first, "sample.mien", ".");
+  EXPECT_TRUE(loaded.warnings.empty());
+  EXPECT_EQ(loaded.document, doc);
+  EXPECT_EQ(projectToText(loaded.document), first);
+}
+
+TEST(ProjectFile, FloatsAreWrittenShortAndExact)
+{
+  Document doc = sampleDocument();
+  doc.face.rig.muscles[0].falloffStart = 0.1f;
+  const std::string text = projectToText(doc);
+  EXPECT_NE(text.find("\"falloff_start\": 0.1,"), std::string::npos);
+  EXPECT_EQ(text.find("0.10000000149"), std::string::npos);
+  EXPECT_EQ(text.rfind("{\n  \"format\": \"mien\",\n  \"version\": 1,", 0), 0u);
+}
+
+TEST(ProjectFile, SavesAtomicallyAndLeavesNoTemporaryFiles)
+{
+  TempDir dir;
+  const fs::path file = dir.path() / "face.mien";
+  const Document doc = sampleDocument();
+  saveProject(doc, file);
+  saveProject(doc, file); // over an existing file
+  EXPECT_EQ(loadProject(file).document, doc);
+  int entries = 0;
+  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir.path()))
+  {
+    ++entries;
+  }
+  EXPECT_EQ(entries, 1);
+  // A save that cannot happen throws and leaves the old file as it was.
+  const std::string before = readFile(file, 1u << 30);
+  EXPECT_THROW(saveProject(doc, dir.path() / "missing-folder" / "face.mien"), std::runtime_error);
+  EXPECT_EQ(readFile(file, 1u << 30), before);
+}
+
+TEST(ProjectFile, MeshMayLiveInAnObjBesideTheProject)
+{
+  TempDir dir;
+  std::ofstream(dir.path() / "skin.obj") << "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 2 3\nf 1 3 4\n";
+  Json j = Json::parse(projectToText(sampleDocument()));
+  j["mesh"] = Json{{"path", "skin.obj"}};
+  j["tags"] = Json::array({Json{{"name", "jaw"}, {"vertices", {3}}, {"weights", {1.0}}},
+                           Json{{"name", "left_eyelid"}, {"vertices", Json::array()}, {"weights", Json::array()}},
+                           Json{{"name", "right_eyelid"}, {"vertices", Json::array()}, {"weights", Json::array()}}});
+  const fs::path file = dir.path() / "face.mien";
+  std::ofstream(file) << j.dump();
+  const Document doc = loadProject(file).document;
+  EXPECT_EQ(doc.face.mesh.vertexCount(), 4);
+  EXPECT_EQ(doc.meshPath, "skin.obj");
+  const std::string text = projectToText(doc);
+  EXPECT_NE(text.find("\"mesh\": {\n    \"path\": \"skin.obj\"\n  }"), std::string::npos);
+}
+
+TEST(ProjectFile, UnknownPrimitivesInExpressionsAreKeptWithAWarning)
+{
+  Json j = Json::parse(projectToText(sampleDocument()));
+  j["expressions"][0]["values"]["Old_Muscle"] = 0.5;
+  const LoadedProject loaded = parseProject(j.dump(), "face.mien", ".");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_NE(loaded.warnings[0].find("/expressions/0/values/Old_Muscle"), std::string::npos);
+  EXPECT_FLOAT_EQ(loaded.document.library.expressions()[0].values.at("Old_Muscle"), 0.5f);
+}
+
+// Each malformed variant of a valid project gives its own, specific message.
+struct Malformation
+{
+  const char* name;
+  std::function<void(Json&)> mutate;
+  const char* message;
+};
+
+std::string errorFor(const std::string& text)
+{
+  try
+  {
+    parseProject(text, "bad.mien", ".");
+  }
+  catch (const FileFormatError& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
+{
+  const std::vector<Malformation> cases{
+    {"wrong format", [](Json& j) { j["format"] = "obj"; }, "bad.mien: /format: expected \"mien\", got \"obj\""},
+    {"future version", [](Json& j) { j["version"] = 2; },
+     "bad.mien: /version: this program reads version 1 project files, not version 2"},
+    {"no rig", [](Json& j) { j.erase("rig"); }, "bad.mien: /rig: missing"},
+    {"short vertex", [](Json& j) { j["mesh"]["vertices"][1] = Json::array({1, 2}); },
+     "bad.mien: /mesh/vertices/1: expected an array of 3 numbers [x, y, z], got an array of 2"},
+    {"string coordinate", [](Json& j) { j["mesh"]["vertices"][2][1] = "up"; },
+     "bad.mien: /mesh/vertices/2/1: expected a number, got \"up\""},
+    {"index out of range", [](Json& j) { j["mesh"]["triangles"][0][2] = 100000; },
+     "bad.mien: /mesh/triangles/0/2: expected an integer in [0, "},
+    {"degenerate triangle", [](Json& j) { j["mesh"]["triangles"][3] = Json::array({4, 4, 5}); },
+     "bad.mien: /mesh/triangles/3: a triangle needs 3 different vertices"},
+    {"zone too wide", [](Json& j) { j["rig"]["muscles"][0]["zone_degrees"] = 120; },
+     "bad.mien: /rig/muscles/0/zone_degrees: expected an angle in (0, 90) degrees, got 120"},
+    {"fall-off end before start", [](Json& j) { j["rig"]["muscles"][2]["falloff_end"] = 0.01; },
+     "bad.mien: /rig/muscles/2/falloff_end: expected a number > 0 and >= falloff_start, got 0.01"},
+    {"duplicate muscle", [](Json& j) { j["rig"]["muscles"][1]["name"] = j["rig"]["muscles"][0]["name"]; },
+     "bad.mien: /rig/muscles/1/name: a second muscle named \"Left_Zygomatic_Major\""},
+    {"reserved muscle name", [](Json& j) { j["rig"]["muscles"][0]["name"] = "jaw"; },
+     "bad.mien: /rig/muscles/0/name: \"jaw\" is the name of a built-in primitive"},
+    {"unknown mirror", [](Json& j) { j["rig"]["muscles"][0]["mirror"] = "Nobody"; },
+     "bad.mien: /rig/muscles/0/mirror: no muscle named \"Nobody\""},
+    {"bad side", [](Json& j) { j["rig"]["muscles"][0]["side"] = "up"; },
+     "bad.mien: /rig/muscles/0/side: expected one of \"left\", \"right\", \"centre\", got \"up\""},
+    {"misspelt field", [](Json& j) { j["rig"]["muscles"][0]["colour"] = "red"; },
+     "bad.mien: /rig/muscles/0/colour: unknown field (expected one of: name, side, mirror, head, tail, "},
+    {"tag weight above one", [](Json& j) { j["tags"][0]["weights"][0] = 1.5; },
+     "bad.mien: /tags/0/weights/0: expected a number in [0, 1], got 1.5"},
+    {"weights do not match", [](Json& j) { j["tags"][0]["weights"].erase(0); },
+     "bad.mien: /tags/0/weights: expected one weight per vertex"},
+    {"tag vertex twice", [](Json& j) { j["tags"][0]["vertices"][1] = j["tags"][0]["vertices"][0]; },
+     "bad.mien: /tags/0/vertices/1: vertex "},
+    {"jaw names a missing tag", [](Json& j) { j["rig"]["jaw"]["tag"] = "chin"; },
+     "bad.mien: /rig/jaw/tag: no tag named \"chin\" (see /tags)"},
+    {"zero hinge axis", [](Json& j) { j["rig"]["eyelids"]["left"]["axis"] = Json::array({0, 0, 0}); },
+     "bad.mien: /rig/eyelids/left/axis: expected a non-zero axis"},
+    {"expression value not a number", [](Json& j) { j["expressions"][0]["values"]["jaw"] = "wide"; },
+     "bad.mien: /expressions/0/values/jaw: expected a number, got \"wide\""},
+    {"duplicate expression", [](Json& j) { j["expressions"][1]["name"] = "Smile"; },
+     "bad.mien: /expressions/1/name: a second expression named \"Smile\""},
+    {"empty expression name", [](Json& j) { j["expressions"][0]["name"] = ""; },
+     "bad.mien: /expressions/0/name: expected a non-empty name"},
+    {"bad frame rate", [](Json& j) { j["clips"][0]["fps"] = 0; },
+     "bad.mien: /clips/0/fps: expected a frame rate in (0, 1000], got 0"},
+    {"bad interpolation", [](Json& j) { j["clips"][0]["curves"]["jaw"]["keys"][0]["interp"] = "cubic"; },
+     "bad.mien: /clips/0/curves/jaw/keys/0/interp: expected one of \"constant\", \"linear\", \"bezier\""},
+    {"huge coordinate", [](Json& j) { j["mesh"]["vertices"][0][0] = 1e300; },
+     "bad.mien: /mesh/vertices/0/0: expected a number of at most 1e30 in magnitude, got 1e+300"},
+  };
+  const std::string valid = projectToText(sampleDocument());
+  for (const Malformation& c : cases)
+  {
+    Json j = Json::parse(valid);
+    c.mutate(j);
+    const std::string error = errorFor(j.dump());
+    EXPECT_EQ(error.rfind(c.message, 0), 0u) << c.name << ":\n  got      " << error << "\n  expected " << c.message;
+  }
+}
+
+TEST(ProjectFile, TextThatIsNotJsonNamesTheLineAndColumn)
+{
+  EXPECT_EQ(errorFor("{\n  \"format\": \"mien\",\n  \"version\": 1,,\n}"),
+            "bad.mien: not valid JSON: parse error at line 3, column 16: syntax error while parsing "
+            "object key - unexpected ','; expected string literal");
+  EXPECT_EQ(errorFor("").rfind("bad.mien: not valid JSON: parse error at line 1, column 1", 0), 0u);
+  EXPECT_EQ(errorFor("{\"format\": \"mi\xff\xfe\"}").rfind("bad.mien: not valid JSON: ", 0), 0u);
+  EXPECT_EQ(errorFor("[1, 2]"), "bad.mien: /: expected an object, got an array of 2");
+}
+
+TEST(ProjectFile, FilesThatCannotBeReadSaySo)
+{
+  TempDir dir;
+  const auto messageFor = [](const fs::path& p) -> std::string {
+    try
+    {
+      loadProject(p);
+    }
+    catch (const FileFormatError& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  };
+  EXPECT_EQ(messageFor(dir.path()), dir.path().string() + ": is a directory, expected a file");
+  EXPECT_EQ(messageFor(dir.path() / "nope.mien").rfind((dir.path() / "nope.mien").string() + ": cannot open", 0), 0u);
+}
+
+TEST(ProjectFile, AFailedLoadLeavesTheOpenDocumentAsItWas)
+{
+  Document open = sampleDocument();
+  const Document before = open;
+  Json j = Json::parse(projectToText(open));
+  j["clips"][0]["fps"] = -1; // the last thing read: everything before it was fine
+  try
+  {
+    open = parseProject(j.dump(), "bad.mien", ".").document;
+    FAIL() << "the bad file loaded";
+  }
+  catch (const FileFormatError&)
+  {
+  }
+  EXPECT_EQ(open, before);
+}
+
+} // namespace
+} // namespace mien
+
+namespace mien
+{
+namespace
+{
+
+// The example the quick start opens must stay readable and in the current format exactly.
+TEST(ProjectFile, ShippedExampleLoadsAndIsInTheCurrentFormat)
+{
+  const std::filesystem::path example = std::filesystem::path(MIEN_RESOURCES) / "examples" / "ellipsoid-head.mien";
+  const LoadedProject loaded = loadProject(example);
+  EXPECT_TRUE(loaded.warnings.empty());
+  EXPECT_EQ(loaded.document.face.rig.muscles.size(), 18u);
+  EXPECT_EQ(projectToText(loaded.document), readFile(example, 1u << 30));
+}
+
+} // namespace
+} // namespace mien
