@@ -59,12 +59,11 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
   {
     return nullptr;
   }
-  const Eigen::Vector3f axis = hinge.axis.normalized();
-  // A tag's vertices are distinct, so chunks of it may rotate in parallel. Runs of equal weight
-  // (the fully tagged core) share one matrix instead of a sine and cosine per vertex.
+  const Eigen::Vector3f u = hinge.axis.normalized();
+  const float angle = radians(degrees);
+  // A tag's vertices are distinct, so chunks of it may rotate in parallel. Each vertex turns by
+  // its own angle (Rodrigues' formula: one sine and cosine, no matrix).
   const auto rotateRange = [&](size_t begin, size_t end) {
-    float lastWeight = -1.0f;
-    Eigen::Matrix3f r = Eigen::Matrix3f::Identity();
     for (size_t i = begin; i < end; ++i)
     {
       const float w = tag->weights[i];
@@ -72,13 +71,11 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
       {
         continue;
       }
-      if (w != lastWeight)
-      {
-        r = Eigen::AngleAxisf(radians(degrees) * w, axis).toRotationMatrix();
-        lastWeight = w;
-      }
       const int v = tag->vertices[i];
-      positions.col(v) = hinge.pivot + r * (positions.col(v) - hinge.pivot);
+      const float s = std::sin(angle * w);
+      const float c = std::cos(angle * w);
+      const Eigen::Vector3f p = positions.col(v) - hinge.pivot;
+      positions.col(v) = hinge.pivot + (c * p + s * u.cross(p) + ((1.0f - c) * u.dot(p)) * u);
       if (moved != nullptr)
       {
         moved[v] = 1;
@@ -97,16 +94,17 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
   return tag;
 }
 
-// p = pivot + r (p - pivot) over columns [begin, end), written out so that the compiler keeps the
-// matrix in registers and streams the columns (Eigen's per-column product does not).
-void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* src,
-                   float* dst, int begin, int end)
+// dst = pivot + r (src - pivot) over columns [begin, end). Written out on non-overlapping arrays
+// so that the compiler vectorises it (Eigen's per-column product does not, and a possibly
+// aliasing loop stays scalar).
+void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                   float* __restrict dst, int count)
 {
   const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
   const float r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
   const float r20 = r(2, 0), r21 = r(2, 1), r22 = r(2, 2);
   const float px = pivot.x(), py = pivot.y(), pz = pivot.z();
-  for (int v = begin; v < end; ++v)
+  for (int v = 0; v < count; ++v)
   {
     const float x = src[3 * v] - px, y = src[3 * v + 1] - py, z = src[3 * v + 2] - pz;
     dst[3 * v] = px + (r00 * x + r01 * y + r02 * z);
@@ -115,17 +113,32 @@ void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const
   }
 }
 
+// The same in place, through a small buffer so that source and destination never overlap.
+void rotateInPlace(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::Matrix3Xf& columns,
+                   int begin, int end)
+{
+  constexpr int chunk = 256;
+  float buffer[3 * chunk];
+  for (int first = begin; first < end; first += chunk)
+  {
+    const int count = std::min(chunk, end - first);
+    float* data = columns.col(first).data();
+    std::copy(data, data + 3 * count, buffer);
+    rotateColumns(r, pivot, buffer, data, count);
+  }
+}
+
 void rotatePositions(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
                      Eigen::Matrix3Xf& positions, int begin, int end)
 {
-  rotateColumns(r, pivot, positions.data(), positions.data(), begin, end);
+  rotateInPlace(r, pivot, positions, begin, end);
 }
 
 void rigidRotate(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::Matrix3Xf& positions,
                  Eigen::Matrix3Xf& normals, int begin, int end)
 {
-  rotatePositions(r, pivot, positions, begin, end);
-  rotateColumns(r, Eigen::Vector3f::Zero(), normals.data(), normals.data(), begin, end);
+  rotateInPlace(r, pivot, positions, begin, end);
+  rotateInPlace(r, Eigen::Vector3f::Zero(), normals, begin, end);
 }
 
 std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)
@@ -194,8 +207,8 @@ void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,
   tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16384), [&](const tbb::blocked_range<Eigen::Index>& r) {
     if (rotation)
     {
-      rotateColumns(*rotation, Eigen::Vector3f::Zero(), src.data(), dst.data(), static_cast<int>(r.begin()),
-                    static_cast<int>(r.end()));
+      rotateColumns(*rotation, Eigen::Vector3f::Zero(), src.col(r.begin()).data(), dst.col(r.begin()).data(),
+                    static_cast<int>(r.end() - r.begin()));
     }
     else
     {
@@ -448,7 +461,14 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
         const int t = ownedTriangles_[static_cast<size_t>(i)];
         const bool cornerMoved = posed && (vertexMoved_[static_cast<size_t>(tris(0, t))] | vertexMoved_[static_cast<size_t>(tris(1, t))] |
                                            vertexMoved_[static_cast<size_t>(tris(2, t))]);
-        crosses_.col(t) = cornerMoved ? mesh.triangleCross(out.positions, t) : Eigen::Vector3f(mesh.restTriangleCrosses().col(t));
+        if (cornerMoved)
+        {
+          crosses_.col(t) = mesh.triangleCross(out.positions, t);
+        }
+        else if (triangleMoved_[static_cast<size_t>(t)]) // moved last time: back to rest
+        {
+          crosses_.col(t) = mesh.restTriangleCrosses().col(t);
+        }
         triangleMoved_[static_cast<size_t>(t)] = cornerMoved ? 1 : 0;
       }
     }
@@ -476,10 +496,13 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
           sum += crosses_.col(*t);
         }
         const Eigen::Vector3f normal = TriangleMesh::normalFromSum(sum, mesh.restNormals().col(*v));
-        out.normals.col(*v) = normal;
         if (head)
         {
-          rotateColumns(*head, Eigen::Vector3f::Zero(), out.normals.data(), out.normals.data(), *v, *v + 1);
+          rotateColumns(*head, Eigen::Vector3f::Zero(), normal.data(), out.normals.col(*v).data(), 1);
+        }
+        else
+        {
+          out.normals.col(*v) = normal;
         }
       }
     }
