@@ -307,6 +307,11 @@ int PoseEvaluator::blockEnd(int b) const
   return std::min(static_cast<int>(order_.size()), (b + 1) * blockSize);
 }
 
+int PoseEvaluator::patchEnd(int p) const
+{
+  return std::min(static_cast<int>(order_.size()), (p + 1) * patchSize);
+}
+
 PoseEvaluator::PoseEvaluator(const Face& face)
   : face_(face)
 {
@@ -314,16 +319,17 @@ PoseEvaluator::PoseEvaluator(const Face& face)
   const int n = mesh.vertexCount();
   blockCount_ = (n + blockSize - 1) / blockSize;
   order_ = chooseBlockOrder(mesh.restPositions());
-  blockOf_.resize(static_cast<size_t>(n));
+  patchCount_ = (n + patchSize - 1) / patchSize;
+  patchOf_.resize(static_cast<size_t>(n));
   restBoxes_.resize(static_cast<size_t>(blockCount_));
   for (int i = 0; i < n; ++i)
   {
     const int v = order_[static_cast<size_t>(i)];
-    blockOf_[static_cast<size_t>(v)] = i / blockSize;
+    patchOf_[static_cast<size_t>(v)] = i / patchSize;
     restBoxes_[static_cast<size_t>(i / blockSize)].extend(mesh.restPositions().col(v));
   }
-  // Block b's normals depend on the positions of every vertex sharing a triangle with it.
-  std::vector<std::vector<int>> deps(static_cast<size_t>(blockCount_));
+  // Patch p's normals depend on the positions of every vertex sharing a triangle with it.
+  std::vector<std::vector<int>> deps(static_cast<size_t>(patchCount_));
   const Eigen::Matrix3Xi& tris = mesh.triangles();
   for (int t = 0; t < mesh.triangleCount(); ++t)
   {
@@ -331,8 +337,8 @@ PoseEvaluator::PoseEvaluator(const Face& face)
     {
       for (int b = 0; b < 3; ++b)
       {
-        deps[static_cast<size_t>(blockOf_[static_cast<size_t>(tris(a, t))])].push_back(
-          blockOf_[static_cast<size_t>(tris(b, t))]);
+        deps[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(a, t))])].push_back(
+          patchOf_[static_cast<size_t>(tris(b, t))]);
       }
     }
   }
@@ -344,23 +350,23 @@ PoseEvaluator::PoseEvaluator(const Face& face)
     normalDeps_.insert(normalDeps_.end(), list.begin(), list.end());
     depOffsets_.push_back(static_cast<int>(normalDeps_.size()));
   }
-  blockMoved_.assign(static_cast<size_t>(blockCount_), 0);
-  ownedOffsets_.assign(static_cast<size_t>(blockCount_) + 1, 0);
+  patchMoved_.assign(static_cast<size_t>(patchCount_), 0);
+  ownedOffsets_.assign(static_cast<size_t>(patchCount_) + 1, 0);
   for (int t = 0; t < mesh.triangleCount(); ++t)
   {
-    ++ownedOffsets_[static_cast<size_t>(blockOf_[static_cast<size_t>(tris(0, t))]) + 1];
+    ++ownedOffsets_[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(0, t))]) + 1];
   }
-  for (int b = 0; b < blockCount_; ++b)
+  for (int p = 0; p < patchCount_; ++p)
   {
-    ownedOffsets_[static_cast<size_t>(b) + 1] += ownedOffsets_[static_cast<size_t>(b)];
+    ownedOffsets_[static_cast<size_t>(p) + 1] += ownedOffsets_[static_cast<size_t>(p)];
   }
   ownedTriangles_.resize(static_cast<size_t>(mesh.triangleCount()));
   std::vector<int> fill(ownedOffsets_.begin(), ownedOffsets_.end() - 1);
   for (int t = 0; t < mesh.triangleCount(); ++t)
   {
-    ownedTriangles_[static_cast<size_t>(fill[static_cast<size_t>(blockOf_[static_cast<size_t>(tris(0, t))])]++)] = t;
+    ownedTriangles_[static_cast<size_t>(fill[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(0, t))])]++)] = t;
   }
-  ownedPosed_.assign(static_cast<size_t>(blockCount_), 0);
+  ownedPosed_.assign(static_cast<size_t>(patchCount_), 0);
   crosses_ = mesh.restTriangleCrosses();
   triangleMoved_.assign(static_cast<size_t>(mesh.triangleCount()), 0);
   vertexMoved_.assign(static_cast<size_t>(n), 0);
@@ -416,7 +422,13 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
           }
         }
       }
-      blockMoved_[static_cast<size_t>(b)] = blockMoved ? 1 : 0;
+      for (int p = blockBegin(b) / patchSize; p * patchSize < blockEnd(b); ++p)
+      {
+        const int* first = order_.data() + patchBegin(p);
+        const int* last = order_.data() + patchEnd(p);
+        patchMoved_[static_cast<size_t>(p)] =
+          blockMoved && std::any_of(first, last, [&](int v) { return vertexMoved_[static_cast<size_t>(v)] != 0; });
+      }
     }
   });
 
@@ -431,7 +443,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
       {
         if (tag->weights[i] != 0.0f)
         {
-          blockMoved_[static_cast<size_t>(blockOf_[static_cast<size_t>(tag->vertices[i])])] = 1;
+          patchMoved_[static_cast<size_t>(patchOf_[static_cast<size_t>(tag->vertices[i])])] = 1;
         }
       }
     }
@@ -445,9 +457,9 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   const auto nearMoved = [&](int b) {
     const auto depsBegin = normalDeps_.begin() + depOffsets_[static_cast<size_t>(b)];
     const auto depsEnd = normalDeps_.begin() + depOffsets_[static_cast<size_t>(b) + 1];
-    return std::any_of(depsBegin, depsEnd, [&](int d) { return blockMoved_[static_cast<size_t>(d)] != 0; });
+    return std::any_of(depsBegin, depsEnd, [&](int d) { return patchMoved_[static_cast<size_t>(d)] != 0; });
   };
-  tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 4), [&](const tbb::blocked_range<int>& range) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
     for (int b = range.begin(); b != range.end(); ++b)
     {
       const bool posed = nearMoved(b);
@@ -475,14 +487,14 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   });
   const std::vector<int>& vtOffsets = mesh.vertexTriangleOffsets();
   const std::vector<int>& vtTriangles = mesh.vertexTriangles();
-  tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 4), [&](const tbb::blocked_range<int>& range) {
+  tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
     for (int b = range.begin(); b != range.end(); ++b)
     {
       if (!nearMoved(b))
       {
         continue;
       }
-      for (const int* v = order_.data() + blockBegin(b); v != order_.data() + blockEnd(b); ++v)
+      for (const int* v = order_.data() + patchBegin(b); v != order_.data() + patchEnd(b); ++v)
       {
         const int* first = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v)];
         const int* last = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v) + 1];

@@ -24,7 +24,8 @@ namespace mien
 class PoseEvaluator
 {
 public:
-  static constexpr int blockSize = 256;
+  static constexpr int blockSize = 256; // vertices a muscle is culled against together
+  static constexpr int patchSize = 64;  // vertices whose normals are refreshed together
 
   // Precomputes the blocks of `face.mesh`; `face` must outlive the evaluator and its mesh must
   // not change (build a new evaluator for a new mesh). Rig, tags and eyes are read afresh on
@@ -41,23 +42,26 @@ public:
 private:
   int blockBegin(int b) const { return b * blockSize; }
   int blockEnd(int b) const;
+  int patchBegin(int p) const { return p * patchSize; }
+  int patchEnd(int p) const;
 
   const Face& face_;
   int blockCount_ = 0;
   std::vector<int> order_;   // vertex indices in Morton order; block b is a run of it
-  std::vector<int> blockOf_; // per vertex, its block
+  int patchCount_ = 0;
+  std::vector<int> patchOf_; // per vertex, its patch
   std::vector<Eigen::AlignedBox3f> restBoxes_;
-  // Blocks whose vertices share a triangle with block b: normalDeps_[depOffsets_[b]..[b+1]).
-  // If none of them moved, block b keeps its rest normals.
+  // Patches whose vertices share a triangle with patch p: normalDeps_[depOffsets_[p]..[p+1]).
+  // If none of them moved, patch p keeps its rest normals.
   std::vector<int> depOffsets_;
   std::vector<int> normalDeps_;
-  // What moved in this evaluation: per block (to skip whole blocks) and per vertex (so that
+  // What moved in this evaluation: per patch (to skip whole patches) and per vertex (so that
   // only triangles with a moved corner and vertices next to one get new normals).
-  std::vector<unsigned char> blockMoved_;
+  std::vector<unsigned char> patchMoved_;
   std::vector<unsigned char> vertexMoved_;
-  // Triangle cross products of the current pose. Each triangle belongs to the block of its first
-  // corner (ownedTriangles_[ownedOffsets_[b]..[b+1])); a block's triangles are recomputed when a
-  // block near it moved, and put back to rest once, when nothing near it moves any more.
+  // Triangle cross products of the current pose. Each triangle belongs to the patch of its first
+  // corner (ownedTriangles_[ownedOffsets_[p]..[p+1])); a patch's triangles are recomputed when a
+  // patch near it moved, and put back to rest once, when nothing near it moves any more.
   std::vector<int> ownedOffsets_;
   std::vector<int> ownedTriangles_;
   std::vector<unsigned char> ownedPosed_;
