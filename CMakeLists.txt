@@ -21,6 +21,11 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Always a list of components: a bare find_package(VTK) looks for Debian's Qt5 module.
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingUI FiltersSources
+  FiltersCore FiltersGeneral FiltersHybrid InteractionStyle IOImage ImagingCore RenderingFreeType
+  RenderingAnnotation)
 
 add_subdirectory(core)
 add_subdirectory(plugins)

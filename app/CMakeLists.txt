@@ -5,7 +5,8 @@ add_executable(mien
   cli/ExportCommand.cpp
   cli/InfoCommand.cpp
   cli/PoseOptions.cpp
+  cli/RenderCommand.cpp
 )
-target_link_libraries(mien PRIVATE mien::model CLI11::CLI11)
+target_link_libraries(mien PRIVATE mien::model mien::render CLI11::CLI11)
 mien_set_warnings(mien)
 install(TARGETS mien RUNTIME DESTINATION bin)

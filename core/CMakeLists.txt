@@ -1,3 +1,4 @@
-# Libraries below the application. The model comes first; the renderer (core/render, VTK) will sit
-# beside it and depend on it, never the other way round.
+# Libraries below the application: the model, and the renderer beside it (which depends on the
+# model, never the other way round).
 add_subdirectory(model)
+add_subdirectory(render)

@@ -46,3 +46,20 @@ if(MIEN_BUILD_BENCHMARKS)
   set_tests_properties(BenchSmoke PROPERTIES LABELS bench
                        PASS_REGULAR_EXPRESSION "\"ns_per_vertex_muscle\": [0-9]")
 endif()
+
+# Screenshot regression tests: one line each (cmake/MienRenderTest.cmake). They need an X server;
+# `scripts/quickstart test` runs the suite under xvfb-run when there is no DISPLAY.
+add_executable(mien_compare_images render/CompareImages.cpp)
+target_link_libraries(mien_compare_images PRIVATE ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS mien_compare_images MODULES ${VTK_LIBRARIES})
+mien_set_warnings(mien_compare_images)
+
+include(MienRenderTest)
+mien_add_render_test(neutral_smooth --display smooth)
+mien_add_render_test(neutral_flat --display flat)
+mien_add_render_test(neutral_wireframe --display wireframe)
+mien_add_render_test(neutral_points --display points)
+mien_add_render_test(neutral_comic --display comic --camera three-quarter)
+mien_add_render_test(overlays --show muscles,tags,normals --camera three-quarter)
+mien_add_render_test(smile_three_quarter --expression Smile --camera three-quarter)
+mien_add_render_test(head_turned_side --set head_y=25 --set jaw=15 --camera left)

@@ -135,3 +135,32 @@ TEST_F(Cli, HelpForEachCommand)
 
 } // namespace
 } // namespace mien
+
+namespace mien
+{
+namespace
+{
+
+// Bad render options are refused before any window is opened (so this needs no X server).
+TEST_F(Cli, RenderRefusesBadOptionsClearly)
+{
+  const std::string base = "render " + project_.string() + " -o " + (dir_ / "x.png").string();
+  RunResult r = run(base + " --display cartoon");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--display expects smooth, flat, wireframe, points or comic, got \"cartoon\""),
+            std::string::npos)
+    << r.output;
+  r = run(base + " --camera behind");
+  EXPECT_NE(r.output.find("--camera expects front, left, right, three-quarter or top, got \"behind\""),
+            std::string::npos)
+    << r.output;
+  r = run(base + " --size 10x10");
+  EXPECT_NE(r.output.find("--size expects WIDTHxHEIGHT between 16 and 8192, got \"10x10\""), std::string::npos)
+    << r.output;
+  r = run(base + " --show muscles,wrinkles");
+  EXPECT_NE(r.output.find("got \"wrinkles\""), std::string::npos) << r.output;
+  EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
+}
+
+} // namespace
+} // namespace mien

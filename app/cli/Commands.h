@@ -13,5 +13,6 @@ using Runner = std::function<int()>;
 
 Runner addInfoCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
+Runner addRenderCommand(CLI::App& app);
 
 } // namespace mien::cli

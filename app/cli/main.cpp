@@ -11,7 +11,8 @@ int main(int argc, char** argv)
   app.set_version_flag("--version", "mien 0.1.0");
   app.require_subcommand(1);
   std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),
-                                         mien::cli::addExportCommand(app)};
+                                         mien::cli::addExportCommand(app),
+                                         mien::cli::addRenderCommand(app)};
   try
   {
     app.parse(argc, argv);

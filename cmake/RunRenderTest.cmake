@@ -1,0 +1,27 @@
+# Runs one screenshot test; see MienRenderTest.cmake.
+string(REPLACE "|" ";" arguments "${ARGS}")
+file(MAKE_DIRECTORY "${OUT_DIR}")
+set(actual "${OUT_DIR}/${NAME}.png")
+set(difference "${OUT_DIR}/${NAME}.diff.png")
+file(REMOVE "${actual}" "${difference}")
+execute_process(COMMAND "${MIEN}" render ${arguments} --size 400x400 -o "${actual}"
+                RESULT_VARIABLE result ERROR_VARIABLE errors)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "mien render failed (${result}):\n${errors}")
+endif()
+if(DEFINED ENV{MIEN_UPDATE_BASELINES} AND "$ENV{MIEN_UPDATE_BASELINES}")
+  file(COPY_FILE "${actual}" "${BASELINE}")
+  message(STATUS "baseline refreshed: ${BASELINE}")
+  return()
+endif()
+if(NOT EXISTS "${BASELINE}")
+  message(FATAL_ERROR "no baseline ${BASELINE}\n  the actual image is ${actual}\n"
+                      "  look at it, then run with MIEN_UPDATE_BASELINES=1 to adopt it")
+endif()
+execute_process(COMMAND "${COMPARE}" "${BASELINE}" "${actual}" "${THRESHOLD}" "${difference}"
+                RESULT_VARIABLE result OUTPUT_VARIABLE report ERROR_VARIABLE errors)
+message(STATUS "${report}")
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "image differs from ${BASELINE}: ${report}${errors}\n  actual: ${actual}\n"
+                      "  difference: ${difference}")
+endif()

@@ -1,0 +1,13 @@
+# mien::render — the VTK scene of a face (skin, eyes, muscle/normal/tag glyphs, display modes,
+# camera presets) and offscreen rendering. VTK, no Qt. Depends on mien::model.
+add_library(mien_render STATIC
+  Camera.cpp
+  DisplaySettings.cpp
+  FaceScene.cpp
+  OffscreenRenderer.cpp
+)
+add_library(mien::render ALIAS mien_render)
+target_include_directories(mien_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mien_render PUBLIC mien::model ${VTK_LIBRARIES})
+vtk_module_autoinit(TARGETS mien_render MODULES ${VTK_LIBRARIES})
+mien_set_warnings(mien_render)

@@ -1,0 +1,37 @@
+#pragma once
+// What the scene shows: the book's display switches (HEAD's edges, polygons, vertices, normals,
+// comic, muscles, tags, face, left eye, right eye) as one value the views share.
+
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace mien::render
+{
+
+enum class DisplayMode
+{
+  Smooth,    // smooth shading
+  Flat,      // flat triangles
+  Wireframe, // edges
+  Points,    // vertices
+  Comic,     // cel shading in flat bands with a dark silhouette
+};
+
+struct DisplaySettings
+{
+  DisplayMode mode = DisplayMode::Smooth;
+  bool showMuscles = false; // a glyph from tail to head per muscle, coloured by contraction
+  bool showNormals = false; // a short line along each vertex normal
+  bool showTags = false;    // a dot per tagged vertex, coloured by group and sized by weight
+  bool showFace = true;
+  bool showLeftEye = true;
+  bool showRightEye = true;
+
+  bool operator==(const DisplaySettings&) const = default;
+};
+
+std::optional<DisplayMode> displayModeFromName(std::string_view name);
+const char* displayModeName(DisplayMode mode);
+
+} // namespace mien::render

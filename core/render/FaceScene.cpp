@@ -1,0 +1,428 @@
+#include "FaceScene.h"
+
+#include <vtkActor.h>
+#include <vtkArrowSource.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGlyph3DMapper.h>
+#include <vtkLineSource.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkPolyDataSilhouette.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkSphereSource.h>
+#include <vtkUnsignedCharArray.h>
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+namespace mien::render
+{
+namespace
+{
+
+template <typename T>
+using Ptr = vtkSmartPointer<T>;
+
+constexpr std::array<double, 3> skinColour{0.87, 0.69, 0.58};
+
+vtkFloatArray* floatArray(const char* name, int components, vtkIdType tuples)
+{
+  vtkFloatArray* a = vtkFloatArray::New();
+  a->SetName(name);
+  a->SetNumberOfComponents(components);
+  a->SetNumberOfTuples(tuples);
+  return a;
+}
+
+void copyColumns(const Eigen::Matrix3Xf& source, vtkFloatArray* target)
+{
+  // Matrix3Xf is column-major: x y z of each vertex in a row, exactly vtkFloatArray's layout.
+  std::memcpy(target->GetPointer(0), source.data(), sizeof(float) * 3 * static_cast<size_t>(source.cols()));
+  target->Modified();
+}
+
+// A polydata over the mesh's triangles with float points and normals the pose overwrites.
+struct MeshData
+{
+  Ptr<vtkPolyData> polyData = Ptr<vtkPolyData>::New();
+  Ptr<vtkFloatArray> points;
+  Ptr<vtkFloatArray> normals;
+
+  explicit MeshData(const TriangleMesh& mesh)
+  {
+    const vtkIdType n = mesh.vertexCount();
+    points.TakeReference(floatArray("Points", 3, n));
+    normals.TakeReference(floatArray("Normals", 3, n));
+    copyColumns(mesh.restPositions(), points);
+    copyColumns(mesh.restNormals(), normals);
+    auto vtkPointsObject = Ptr<vtkPoints>::New();
+    vtkPointsObject->SetData(points);
+    polyData->SetPoints(vtkPointsObject);
+    polyData->GetPointData()->SetNormals(normals);
+    auto cells = Ptr<vtkCellArray>::New();
+    cells->AllocateExact(mesh.triangleCount(), 3 * mesh.triangleCount());
+    for (int t = 0; t < mesh.triangleCount(); ++t)
+    {
+      const vtkIdType ids[3] = {mesh.triangles()(0, t), mesh.triangles()(1, t), mesh.triangles()(2, t)};
+      cells->InsertNextCell(3, ids);
+    }
+    polyData->SetPolys(cells);
+  }
+
+  void update(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xf& normalValues)
+  {
+    copyColumns(positions, points);
+    copyColumns(normalValues, normals);
+    polyData->GetPoints()->Modified();
+    polyData->Modified();
+  }
+};
+
+// Sclera, iris and pupil told apart by the angle from the eye's forward (+z) axis at rest.
+Ptr<vtkUnsignedCharArray> eyeColours(const TriangleMesh& eye, const Eigen::Vector3f& centre)
+{
+  auto colours = Ptr<vtkUnsignedCharArray>::New();
+  colours->SetName("Colors");
+  colours->SetNumberOfComponents(3);
+  colours->SetNumberOfTuples(eye.vertexCount());
+  for (int v = 0; v < eye.vertexCount(); ++v)
+  {
+    const Eigen::Vector3f d = (eye.restPositions().col(v) - centre).normalized();
+    const float c = d.z();
+    const std::array<unsigned char, 3> rgb = c > 0.97f   ? std::array<unsigned char, 3>{15, 12, 10}
+                                             : c > 0.86f ? std::array<unsigned char, 3>{74, 104, 138}
+                                                         : std::array<unsigned char, 3>{236, 232, 226};
+    colours->SetTypedTuple(v, rgb.data());
+  }
+  return colours;
+}
+
+} // namespace
+
+struct FaceScene::Impl
+{
+  const Face& face;
+  DisplaySettings display;
+  MeshData skin;
+  MeshData leftEye;
+  MeshData rightEye;
+  Ptr<vtkActor> skinActor = Ptr<vtkActor>::New();
+  Ptr<vtkActor> leftEyeActor = Ptr<vtkActor>::New();
+  Ptr<vtkActor> rightEyeActor = Ptr<vtkActor>::New();
+  Ptr<vtkPolyDataMapper> skinMapper = Ptr<vtkPolyDataMapper>::New();
+  Ptr<vtkFloatArray> comicLight = Ptr<vtkFloatArray>::New();
+  Ptr<vtkLookupTable> comicBands = Ptr<vtkLookupTable>::New();
+  Ptr<vtkPolyDataSilhouette> silhouette = Ptr<vtkPolyDataSilhouette>::New();
+  Ptr<vtkActor> silhouetteActor = Ptr<vtkActor>::New();
+
+  Ptr<vtkPolyData> muscles = Ptr<vtkPolyData>::New();
+  Ptr<vtkActor> muscleActor = Ptr<vtkActor>::New();
+  Ptr<vtkActor> normalActor = Ptr<vtkActor>::New();
+  Ptr<vtkPolyData> tags = Ptr<vtkPolyData>::New();
+  Ptr<vtkActor> tagActor = Ptr<vtkActor>::New();
+  double size = 1; // the face's bounding-box diagonal: glyphs scale with it
+
+  explicit Impl(const Face& f)
+    : face(f)
+    , skin(f.mesh)
+    , leftEye(f.leftEye)
+    , rightEye(f.rightEye)
+  {
+    double bounds[6];
+    skin.polyData->GetBounds(bounds);
+    size = std::max(1e-6, std::sqrt((bounds[1] - bounds[0]) * (bounds[1] - bounds[0]) +
+                                    (bounds[3] - bounds[2]) * (bounds[3] - bounds[2]) +
+                                    (bounds[5] - bounds[4]) * (bounds[5] - bounds[4])));
+    buildSkin();
+    buildEye(leftEye, leftEyeActor, face.leftEye, face.rig.leftEyeCentre);
+    buildEye(rightEye, rightEyeActor, face.rightEye, face.rig.rightEyeCentre);
+    buildMuscles();
+    buildNormals();
+    buildTags();
+  }
+
+  void buildSkin()
+  {
+    skinMapper->SetInputData(skin.polyData);
+    skinMapper->ScalarVisibilityOff();
+    skinActor->SetMapper(skinMapper);
+    vtkProperty* p = skinActor->GetProperty();
+    p->SetColor(skinColour[0], skinColour[1], skinColour[2]);
+    p->SetSpecular(0.18);
+    p->SetSpecularPower(18);
+    p->SetDiffuse(0.85);
+    p->SetAmbient(0.08);
+
+    // Cel shading: the light's intensity per vertex, interpolated per pixel and only then mapped
+    // through three flat colours (a texture lookup), so band edges are crisp curves.
+    comicLight->SetName("ComicLight");
+    comicLight->SetNumberOfComponents(1);
+    comicLight->SetNumberOfTuples(face.mesh.vertexCount());
+    comicBands->SetNumberOfTableValues(3);
+    const std::array<double, 3> shade{0.55, 0.8, 1.0};
+    for (int i = 0; i < 3; ++i)
+    {
+      comicBands->SetTableValue(i, skinColour[0] * shade[static_cast<size_t>(i)], skinColour[1] * shade[static_cast<size_t>(i)],
+                                skinColour[2] * shade[static_cast<size_t>(i)], 1.0);
+    }
+    comicBands->SetTableRange(0.0, 1.0);
+    silhouette->SetInputData(skin.polyData);
+    silhouette->SetEnableFeatureAngle(1);
+    silhouette->SetFeatureAngle(75);
+    silhouette->BorderEdgesOn();
+    auto silhouetteMapper = Ptr<vtkPolyDataMapper>::New();
+    silhouetteMapper->SetInputConnection(silhouette->GetOutputPort());
+    silhouetteMapper->ScalarVisibilityOff();
+    silhouetteActor->SetMapper(silhouetteMapper);
+    silhouetteActor->GetProperty()->SetColor(0.08, 0.05, 0.05);
+    silhouetteActor->GetProperty()->SetLineWidth(2.5);
+    silhouetteActor->GetProperty()->LightingOff();
+  }
+
+  void buildEye(MeshData& data, vtkActor* actor, const TriangleMesh& mesh, const Eigen::Vector3f& centre)
+  {
+    data.polyData->GetPointData()->SetScalars(eyeColours(mesh, centre));
+    auto mapper = Ptr<vtkPolyDataMapper>::New();
+    mapper->SetInputData(data.polyData);
+    mapper->SetColorModeToDirectScalars();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetSpecular(0.6);
+    actor->GetProperty()->SetSpecularPower(60);
+  }
+
+  void buildMuscles()
+  {
+    const vtkIdType m = static_cast<vtkIdType>(face.rig.muscles.size());
+    auto points = Ptr<vtkPoints>::New();
+    points->SetNumberOfPoints(m);
+    Ptr<vtkFloatArray> direction;
+    direction.TakeReference(floatArray("direction", 3, m));
+    Ptr<vtkFloatArray> contraction;
+    contraction.TakeReference(floatArray("contraction", 1, m));
+    for (vtkIdType i = 0; i < m; ++i)
+    {
+      const LinearMuscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
+      points->SetPoint(i, muscle.tail.x(), muscle.tail.y(), muscle.tail.z());
+      const Eigen::Vector3f d = muscle.head - muscle.tail;
+      direction->SetTuple3(i, d.x(), d.y(), d.z());
+      contraction->SetValue(i, 0.0f);
+    }
+    muscles->SetPoints(points);
+    muscles->GetPointData()->AddArray(direction);
+    muscles->GetPointData()->SetScalars(contraction);
+    auto arrow = Ptr<vtkArrowSource>::New();
+    arrow->SetTipLength(0.22);
+    arrow->SetTipRadius(0.07);
+    arrow->SetShaftRadius(0.025);
+    arrow->SetTipResolution(16);
+    arrow->SetShaftResolution(12);
+    auto mapper = Ptr<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(muscles);
+    mapper->SetSourceConnection(arrow->GetOutputPort());
+    mapper->SetOrientationArray("direction");
+    mapper->SetOrientationModeToDirection();
+    mapper->SetScaleArray("direction");
+    mapper->SetScaleModeToScaleByMagnitude();
+    mapper->SetScalarModeToUsePointData();
+    mapper->SetScalarRange(0.0, 2.0);
+    auto lut = Ptr<vtkLookupTable>::New();
+    lut->SetHueRange(0.6, 0.0); // blue at rest to red at full contraction
+    lut->SetSaturationRange(0.8, 0.9);
+    lut->SetValueRange(0.9, 0.95);
+    lut->Build();
+    mapper->SetLookupTable(lut);
+    muscleActor->SetMapper(mapper);
+    muscleActor->GetProperty()->SetAmbient(0.3);
+  }
+
+  void buildNormals()
+  {
+    auto line = Ptr<vtkLineSource>::New();
+    line->SetPoint1(0, 0, 0);
+    line->SetPoint2(1, 0, 0);
+    auto mapper = Ptr<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(skin.polyData);
+    mapper->SetSourceConnection(line->GetOutputPort());
+    mapper->SetOrientationArray("Normals");
+    mapper->SetOrientationModeToDirection();
+    mapper->ScalingOn();
+    mapper->SetScaleModeToNoDataScaling();
+    mapper->SetScaleFactor(0.025 * size);
+    mapper->ScalarVisibilityOff();
+    normalActor->SetMapper(mapper);
+    normalActor->GetProperty()->SetColor(0.25, 0.55, 0.95);
+    normalActor->GetProperty()->LightingOff();
+  }
+
+  void buildTags()
+  {
+    auto points = Ptr<vtkPoints>::New();
+    Ptr<vtkFloatArray> weight;
+    weight.TakeReference(floatArray("weight", 1, 0));
+    Ptr<vtkFloatArray> group;
+    group.TakeReference(floatArray("group", 1, 0));
+    const auto& all = face.tags.tags();
+    for (size_t g = 0; g < all.size(); ++g)
+    {
+      for (size_t i = 0; i < all[g].vertices.size(); ++i)
+      {
+        const auto p = face.mesh.restPositions().col(all[g].vertices[i]);
+        points->InsertNextPoint(p.x(), p.y(), p.z());
+        weight->InsertNextValue(0.3f + 0.7f * all[g].weights[i]);
+        group->InsertNextValue(static_cast<float>(g));
+      }
+    }
+    tags->SetPoints(points);
+    tags->GetPointData()->AddArray(weight);
+    tags->GetPointData()->SetScalars(group);
+    auto sphere = Ptr<vtkSphereSource>::New();
+    sphere->SetThetaResolution(8);
+    sphere->SetPhiResolution(6);
+    auto mapper = Ptr<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(tags);
+    mapper->SetSourceConnection(sphere->GetOutputPort());
+    mapper->SetScaleArray("weight");
+    mapper->SetScaleModeToScaleByMagnitude();
+    mapper->SetScaleFactor(0.012 * size);
+    mapper->SetScalarModeToUsePointData();
+    auto lut = Ptr<vtkLookupTable>::New();
+    const int groups = std::max<int>(1, static_cast<int>(all.size()));
+    lut->SetNumberOfTableValues(groups);
+    const std::array<std::array<double, 3>, 6> palette{{{0.95, 0.6, 0.1}, {0.2, 0.75, 0.3}, {0.3, 0.5, 0.95},
+                                                         {0.85, 0.25, 0.7}, {0.9, 0.85, 0.2}, {0.4, 0.85, 0.9}}};
+    for (int g = 0; g < groups; ++g)
+    {
+      const auto& c = palette[static_cast<size_t>(g) % palette.size()];
+      lut->SetTableValue(g, c[0], c[1], c[2], 1.0);
+    }
+    lut->SetTableRange(0, groups - 1);
+    mapper->SetLookupTable(lut);
+    mapper->SetScalarRange(0, groups - 1);
+    tagActor->SetMapper(mapper);
+  }
+
+  void updateTags(const PosedFace& posed)
+  {
+    vtkPoints* points = tags->GetPoints();
+    vtkIdType k = 0;
+    for (const Tag& tag : face.tags.tags())
+    {
+      for (const int v : tag.vertices)
+      {
+        points->SetPoint(k++, posed.positions(0, v), posed.positions(1, v), posed.positions(2, v));
+      }
+    }
+    points->Modified();
+    tags->Modified();
+  }
+
+  // The key light's intensity at each vertex, for the comic bands.
+  void updateComicBands(const Eigen::Matrix3Xf& normals)
+  {
+    const Eigen::Vector3f light = Eigen::Vector3f(-0.35f, 0.55f, 0.75f).normalized();
+    for (int v = 0; v < normals.cols(); ++v)
+    {
+      comicLight->SetValue(v, std::clamp(normals.col(v).dot(light), 0.0f, 1.0f));
+    }
+    comicLight->Modified();
+  }
+
+  void applyDisplay()
+  {
+    vtkProperty* p = skinActor->GetProperty();
+    const DisplayMode mode = display.mode;
+    p->SetRepresentation(mode == DisplayMode::Wireframe ? VTK_WIREFRAME
+                         : mode == DisplayMode::Points  ? VTK_POINTS
+                                                        : VTK_SURFACE);
+    p->SetInterpolation(mode == DisplayMode::Flat ? VTK_FLAT : VTK_GOURAUD);
+    p->SetPointSize(3);
+    p->SetLineWidth(1);
+    const bool comic = mode == DisplayMode::Comic;
+    p->SetLighting(!comic);
+    if (comic)
+    {
+      updateComicBands(Eigen::Map<const Eigen::Matrix3Xf>(skin.normals->GetPointer(0), 3, face.mesh.vertexCount()));
+      skin.polyData->GetPointData()->SetScalars(comicLight);
+      skinMapper->SetLookupTable(comicBands);
+      skinMapper->SetColorModeToMapScalars();
+      skinMapper->UseLookupTableScalarRangeOn();
+      skinMapper->InterpolateScalarsBeforeMappingOn();
+      skinMapper->ScalarVisibilityOn();
+    }
+    else
+    {
+      skin.polyData->GetPointData()->SetScalars(nullptr);
+      skinMapper->ScalarVisibilityOff();
+    }
+    skinActor->SetVisibility(display.showFace);
+    silhouetteActor->SetVisibility(display.showFace && comic);
+    leftEyeActor->SetVisibility(display.showLeftEye && !face.leftEye.empty());
+    rightEyeActor->SetVisibility(display.showRightEye && !face.rightEye.empty());
+    muscleActor->SetVisibility(display.showMuscles && !face.rig.muscles.empty());
+    normalActor->SetVisibility(display.showNormals);
+    tagActor->SetVisibility(display.showTags && tags->GetNumberOfPoints() > 0);
+  }
+};
+
+FaceScene::FaceScene(const Face& face)
+  : impl_(std::make_unique<Impl>(face))
+{
+  impl_->applyDisplay();
+}
+
+FaceScene::~FaceScene() = default;
+
+void FaceScene::addTo(vtkRenderer* renderer)
+{
+  for (vtkActor* actor : {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
+                          impl_->silhouetteActor.Get(), impl_->muscleActor.Get(), impl_->normalActor.Get(),
+                          impl_->tagActor.Get()})
+  {
+    renderer->AddActor(actor);
+  }
+  impl_->silhouette->SetCamera(renderer->GetActiveCamera());
+}
+
+void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
+{
+  impl_->skin.update(posed.positions, posed.normals);
+  if (!impl_->face.leftEye.empty())
+  {
+    impl_->leftEye.update(posed.leftEyePositions, posed.leftEyeNormals);
+  }
+  if (!impl_->face.rightEye.empty())
+  {
+    impl_->rightEye.update(posed.rightEyePositions, posed.rightEyeNormals);
+  }
+  auto* contraction = vtkFloatArray::SafeDownCast(impl_->muscles->GetPointData()->GetScalars());
+  for (vtkIdType i = 0; i < contraction->GetNumberOfTuples() && i < static_cast<vtkIdType>(values.size()); ++i)
+  {
+    contraction->SetValue(i, values[static_cast<size_t>(i)]);
+  }
+  contraction->Modified();
+  impl_->updateTags(posed);
+  if (impl_->display.mode == DisplayMode::Comic)
+  {
+    impl_->updateComicBands(posed.normals);
+  }
+}
+
+void FaceScene::setDisplay(const DisplaySettings& display)
+{
+  impl_->display = display;
+  impl_->applyDisplay();
+}
+
+const DisplaySettings& FaceScene::display() const
+{
+  return impl_->display;
+}
+
+} // namespace mien::render

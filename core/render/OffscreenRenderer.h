@@ -1,0 +1,37 @@
+#pragma once
+// One offscreen render window, reused for every image of a batch (creating the OpenGL context
+// is the slow part). Needs an X server (run under xvfb-run where there is none): Debian's VTK
+// has neither OSMesa nor EGL.
+
+#include <filesystem>
+#include <memory>
+
+class vtkRenderer;
+
+namespace mien::render
+{
+
+class OffscreenRenderer
+{
+public:
+  OffscreenRenderer(int width, int height);
+  ~OffscreenRenderer();
+  OffscreenRenderer(const OffscreenRenderer&) = delete;
+  OffscreenRenderer& operator=(const OffscreenRenderer&) = delete;
+
+  // The scene's renderer: a soft background gradient and a three-point light kit.
+  vtkRenderer* renderer();
+  void render();
+  // Renders and writes the frame as an RGB PNG (atomically). Throws std::runtime_error naming
+  // the file when it cannot be written.
+  void writePng(const std::filesystem::path& path);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Sets up a renderer the way every Mien view looks: background gradient and lights.
+void setUpLook(vtkRenderer* renderer);
+
+} // namespace mien::render
