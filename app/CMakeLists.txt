@@ -2,11 +2,12 @@
 # workstation joins it later (it will become `mien` with no subcommand).
 add_executable(mien
   cli/main.cpp
+  cli/DocumentLoader.cpp
   cli/ExportCommand.cpp
   cli/InfoCommand.cpp
   cli/PoseOptions.cpp
   cli/RenderCommand.cpp
 )
-target_link_libraries(mien PRIVATE mien::model mien::render CLI11::CLI11)
+target_link_libraries(mien PRIVATE mien::model mien::render mien::plugin_waters CLI11::CLI11)
 mien_set_warnings(mien)
 install(TARGETS mien RUNTIME DESTINATION bin)

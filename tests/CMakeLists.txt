@@ -17,10 +17,14 @@ add_executable(mien_model_tests
   PoseEvaluatorTest.cpp
   ProjectFileTest.cpp
   RigTest.cpp
+  WatersFaceTest.cpp
 )
-target_link_libraries(mien_model_tests PRIVATE mien::testsupport GTest::gtest_main)
+target_link_libraries(mien_model_tests PRIVATE mien::testsupport mien::plugin_waters GTest::gtest_main)
 target_compile_definitions(mien_model_tests PRIVATE
-  MIEN_RESOURCES="${PROJECT_SOURCE_DIR}/resources")
+  MIEN_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  # Data other people made, beside the checkout on the development machines only: tests that
+  # read it skip (with a message) where it is absent.
+  MIEN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 mien_set_warnings(mien_model_tests)
 gtest_discover_tests(mien_model_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS model)
 

@@ -4,7 +4,7 @@
 #include "ObjFile.h"
 #include "PoseEvaluator.h"
 #include "PoseOptions.h"
-#include "ProjectFile.h"
+#include "DocumentLoader.h"
 
 #include <iostream>
 #include <memory>
@@ -26,7 +26,7 @@ struct ExportOptions
 
 int runExport(const ExportOptions& options)
 {
-  const LoadedProject loaded = loadProject(options.file);
+  const LoadedProject loaded = loadDocument(options.file);
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -66,7 +66,7 @@ Runner addExportCommand(CLI::App& app)
   CLI::App* command = app.add_subcommand(
     "export", "Write the posed mesh as OBJ: the face first, in its own vertex order and units, "
               "then the eyeballs");
-  command->add_option("FILE", options->file, "A Mien project (.mien)")->required();
+  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder")->required();
   command->add_option("-o,--output", options->output, "Output file (.obj)")->required();
   command->add_flag("--face-only", options->faceOnly, "Leave the eyeballs out");
   command->add_flag("--normals", options->normals, "Also write vertex normals (vn)");

@@ -1,6 +1,6 @@
 #include "Commands.h"
 
-#include "ProjectFile.h"
+#include "DocumentLoader.h"
 
 #include <iostream>
 #include <memory>
@@ -28,7 +28,7 @@ void printPrimitives(const PrimitiveSet& set)
 
 int runInfo(const InfoOptions& options)
 {
-  const LoadedProject loaded = loadProject(options.file);
+  const LoadedProject loaded = loadDocument(options.file);
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -66,7 +66,7 @@ Runner addInfoCommand(CLI::App& app)
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = app.add_subcommand("info", "Print what a project holds (counts of vertices, "
                                                  "triangles, muscles, tags, primitives, ...)");
-  command->add_option("FILE", options->file, "A Mien project (.mien)")->required();
+  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder")->required();
   command->add_flag("--primitives,-p", options->primitives, "Also list every primitive");
   return [command, options]() { return command->parsed() ? runInfo(*options) : -1; };
 }

@@ -5,7 +5,7 @@
 #include "OffscreenRenderer.h"
 #include "PoseEvaluator.h"
 #include "PoseOptions.h"
-#include "ProjectFile.h"
+#include "DocumentLoader.h"
 
 #include <iostream>
 #include <memory>
@@ -84,7 +84,7 @@ int runRender(const RenderOptions& options)
     throw std::runtime_error("--camera expects front, left, right, three-quarter or top, got \"" +
                              options.camera + "\"");
   }
-  const LoadedProject loaded = loadProject(options.file);
+  const LoadedProject loaded = loadDocument(options.file);
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -111,7 +111,7 @@ Runner addRenderCommand(CLI::App& app)
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = app.add_subcommand("render", "Render the posed face offscreen to a PNG (needs an X server: "
                                                    "use xvfb-run where there is none)");
-  command->add_option("FILE", options->file, "A Mien project (.mien)")->required();
+  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder")->required();
   command->add_option("-o,--output", options->output, "Output image (.png)")->required();
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();

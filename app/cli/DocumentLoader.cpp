@@ -1,0 +1,19 @@
+#include "DocumentLoader.h"
+
+#include "WatersFace.h"
+
+namespace mien::cli
+{
+
+LoadedProject loadDocument(const std::filesystem::path& path)
+{
+  if (waters::looksLikeWatersData(path))
+  {
+    LoadedProject loaded;
+    loaded.document = waters::readWatersFace(path, loaded.warnings);
+    return loaded;
+  }
+  return loadProject(path);
+}
+
+} // namespace mien::cli

@@ -1,0 +1,14 @@
+#pragma once
+// Opens whatever the user names: a Mien project, or a data set one of the readers knows (for now
+// Waters' face data). The plugin registry (issue 7) will take this over.
+
+#include "ProjectFile.h"
+
+#include <filesystem>
+
+namespace mien::cli
+{
+
+LoadedProject loadDocument(const std::filesystem::path& path);
+
+} // namespace mien::cli

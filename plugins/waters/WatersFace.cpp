@@ -1,0 +1,297 @@
+#include "WatersFace.h"
+
+#include "AtomicFile.h"
+#include "JsonReader.h" // FileFormatError
+#include "Limits.h"
+
+#include <algorithm>
+#include <array>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <map>
+
+namespace mien::waters
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+// Whitespace-separated tokens with their line numbers, as Waters' scanf-based readers see them.
+class Tokens
+{
+public:
+  explicit Tokens(const fs::path& file)
+    : name_(file.string())
+  {
+    try
+    {
+      text_ = readFile(file, 64u << 20);
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw FileFormatError(e.what());
+    }
+  }
+
+  std::string word(const char* what)
+  {
+    skipSpace();
+    if (pos_ >= text_.size())
+    {
+      line_ = lastTokenLine_; // the end of the file is reported where its last token is
+      fail(std::string("expected ") + what + ", got the end of the file");
+    }
+    lastTokenLine_ = line_;
+    const size_t begin = pos_;
+    while (pos_ < text_.size() && !std::isspace(static_cast<unsigned char>(text_[pos_])))
+    {
+      ++pos_;
+    }
+    return text_.substr(begin, pos_ - begin);
+  }
+
+  long long integer(const char* what, long long min, long long max)
+  {
+    const std::string w = word(what);
+    long long value = 0;
+    const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+    if (ec != std::errc() || ptr != w.data() + w.size() || value < min || value > max)
+    {
+      fail(std::string("expected ") + what + " (an integer in [" + std::to_string(min) + ", " +
+           std::to_string(max) + "]), got \"" + w + "\"");
+    }
+    return value;
+  }
+
+  float number(const char* what)
+  {
+    const std::string w = word(what);
+    double value = 0;
+    const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
+    if (ec != std::errc() || ptr != w.data() + w.size() || !std::isfinite(value) || std::fabs(value) > 1e30)
+    {
+      fail(std::string("expected ") + what + " (a finite number), got \"" + w + "\"");
+    }
+    return static_cast<float>(value);
+  }
+
+  [[noreturn]] void fail(const std::string& message) const
+  {
+    throw FileFormatError(name_ + ":" + std::to_string(line_) + ": " + message);
+  }
+
+private:
+  void skipSpace()
+  {
+    while (pos_ < text_.size() && std::isspace(static_cast<unsigned char>(text_[pos_])))
+    {
+      line_ += text_[pos_] == '\n' ? 1 : 0;
+      ++pos_;
+    }
+  }
+
+  std::string name_;
+  std::string text_;
+  size_t pos_ = 0;
+  int line_ = 1;
+  int lastTokenLine_ = 1;
+};
+
+fs::path folderOf(const fs::path& path)
+{
+  return fs::is_directory(path) ? path : path.parent_path();
+}
+
+} // namespace
+
+bool looksLikeWatersData(const fs::path& path)
+{
+  std::error_code ec;
+  if (fs::is_directory(path, ec))
+  {
+    return fs::is_regular_file(path / "faceline.dat", ec);
+  }
+  const std::string name = path.filename().string();
+  return (name == "faceline.dat" || name == "index.dat" || name == "muscle.dat" ||
+          name == "expression-macros.dat") &&
+         fs::is_regular_file(path.parent_path() / "faceline.dat", ec);
+}
+
+Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings)
+{
+  const fs::path folder = folderOf(path);
+  Document doc;
+
+  // Half-face vertices, then their mirrors; a vertex on x = 0 is its own mirror.
+  Tokens faceline(folder / "faceline.dat");
+  const int half = static_cast<int>(faceline.integer("the vertex count", 3, 1'000'000));
+  std::vector<Eigen::Vector3f> points(static_cast<size_t>(half));
+  for (auto& p : points)
+  {
+    p.x() = faceline.number("x");
+    p.y() = faceline.number("y");
+    p.z() = faceline.number("z");
+  }
+  std::vector<int> mirror(static_cast<size_t>(half));
+  for (int k = 0; k < half; ++k)
+  {
+    const Eigen::Vector3f& p = points[static_cast<size_t>(k)];
+    if (p.x() == 0.0f)
+    {
+      mirror[static_cast<size_t>(k)] = k;
+    }
+    else
+    {
+      mirror[static_cast<size_t>(k)] = static_cast<int>(points.size());
+      points.emplace_back(-p.x(), p.y(), p.z());
+    }
+  }
+
+  // Polygons. Stored clockwise seen from the front; each triangle's mirror (p1', p0', p2')
+  // follows it. We store them counter-clockwise (outward normals by the right-hand rule).
+  Tokens index(folder / "index.dat");
+  const int records = static_cast<int>(index.integer("the polygon count", 1, 10'000'000));
+  std::vector<int> triangles;
+  const auto addTriangle = [&](int a, int b, int c) {
+    triangles.insert(triangles.end(), {c, b, a});
+    const int ma = mirror[static_cast<size_t>(a)], mb = mirror[static_cast<size_t>(b)], mc = mirror[static_cast<size_t>(c)];
+    triangles.insert(triangles.end(), {mc, ma, mb});
+  };
+  for (int r = 0; r < records; ++r)
+  {
+    const long long first = index.integer("a node number or 1000", 1, 1000);
+    int node[4];
+    int count = 4;
+    if (first == 1000)
+    {
+      count = 3;
+      for (int i = 0; i < 3; ++i)
+      {
+        node[i] = static_cast<int>(index.integer("a node number", 1, half)) - 1;
+      }
+    }
+    else
+    {
+      if (first > half)
+      {
+        index.fail("node " + std::to_string(first) + " is out of range (faceline.dat has " + std::to_string(half) + ")");
+      }
+      node[0] = static_cast<int>(first) - 1;
+      for (int i = 1; i < 4; ++i)
+      {
+        node[i] = static_cast<int>(index.integer("a node number", 1, half)) - 1;
+      }
+    }
+    addTriangle(node[0], node[1], node[2]);
+    if (count == 4)
+    {
+      addTriangle(node[0], node[2], node[3]);
+    }
+  }
+  Eigen::Matrix3Xf rest(3, static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    rest.col(static_cast<Eigen::Index>(i)) = points[i];
+  }
+  // A half triangle that lies on the midline mirrors onto itself; keep one copy of each.
+  std::vector<int> unique;
+  std::map<std::array<int, 3>, bool> seen;
+  for (size_t t = 0; t < triangles.size(); t += 3)
+  {
+    std::array<int, 3> key{triangles[t], triangles[t + 1], triangles[t + 2]};
+    if (key[0] == key[1] || key[1] == key[2] || key[0] == key[2])
+    {
+      continue; // degenerate after welding the midline
+    }
+    std::array<int, 3> sorted = key;
+    std::sort(sorted.begin(), sorted.end());
+    if (seen.emplace(sorted, true).second)
+    {
+      unique.insert(unique.end(), key.begin(), key.end());
+    }
+  }
+  doc.face.mesh = TriangleMesh(std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
+
+  // Muscles, in file order (expressions refer to them by position).
+  Tokens muscles(folder / "muscle.dat");
+  const int muscleCount = static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(limits::maxMuscles)));
+  for (int m = 0; m < muscleCount; ++m)
+  {
+    LinearMuscle muscle;
+    muscle.name = muscles.word("a muscle name");
+    for (int c = 0; c < 3; ++c)
+    {
+      muscle.head[c] = muscles.number("a head coordinate");
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      muscle.tail[c] = muscles.number("a tail coordinate");
+    }
+    muscle.falloffStart = muscles.number("the fall-off start");
+    muscle.falloffEnd = muscles.number("the fall-off end");
+    muscle.zoneDegrees = muscles.number("the zone angle");
+    muscles.number("the (unused) clamp value");
+    if (!(muscle.zoneDegrees > 0 && muscle.zoneDegrees < 90) || muscle.falloffEnd < muscle.falloffStart)
+    {
+      muscles.fail("muscle " + muscle.name + ": expected a zone in (0, 90) and fall-off start <= end");
+    }
+    if (doc.face.rig.findMuscle(muscle.name) >= 0)
+    {
+      muscles.fail("a second muscle named \"" + muscle.name + "\"");
+    }
+    // Waters' "Left_" muscles lie at x < 0 (the viewer's left); names are kept as they are.
+    const bool left = muscle.name.rfind("Left_", 0) == 0;
+    const bool right = muscle.name.rfind("Right_", 0) == 0;
+    muscle.side = left ? Side::Left : right ? Side::Right : Side::Centre;
+    doc.face.rig.muscles.push_back(std::move(muscle));
+  }
+  for (LinearMuscle& m : doc.face.rig.muscles)
+  {
+    const std::string partner = m.side == Side::Left    ? "Right_" + m.name.substr(5)
+                                : m.side == Side::Right ? "Left_" + m.name.substr(6)
+                                                        : std::string();
+    if (!partner.empty() && doc.face.rig.findMuscle(partner) >= 0)
+    {
+      m.mirror = partner;
+    }
+  }
+
+  // Expressions: a name, then one (ignored name, value) pair per muscle, by position.
+  const fs::path macros = folder / "expression-macros.dat";
+  std::error_code ec;
+  if (fs::is_regular_file(macros, ec))
+  {
+    Tokens expressions(macros);
+    const int count = static_cast<int>(expressions.integer("the expression count", 0, 100'000));
+    for (int e = 0; e < count; ++e)
+    {
+      Expression expression;
+      expression.name = expressions.word("an expression name");
+      expression.description = "from Waters' expression-macros.dat";
+      for (const LinearMuscle& m : doc.face.rig.muscles)
+      {
+        expressions.word("a muscle name");
+        expression.values[m.name] = expressions.number("a contraction");
+      }
+      if (doc.library.find(expression.name) != nullptr)
+      {
+        expressions.fail("a second expression named \"" + expression.name + "\"");
+      }
+      doc.library.add(std::move(expression));
+    }
+  }
+
+  doc.face.rig.jaw.tag.clear();
+  doc.face.rig.leftEyelid.tag.clear();
+  doc.face.rig.rightEyelid.tag.clear();
+  const Eigen::Vector3f lo = doc.face.mesh.restPositions().rowwise().minCoeff();
+  const Eigen::Vector3f hi = doc.face.mesh.restPositions().rowwise().maxCoeff();
+  doc.face.rig.neckPivot = Eigen::Vector3f(0, lo.y(), 0.5f * (lo.z() + hi.z()));
+  warnings.push_back(folder.string() + ": Waters' data has no jaw or eyelid tags and no eyeballs: "
+                                       "the jaw and eyelid primitives move nothing");
+  return doc;
+}
+
+} // namespace mien::waters
