@@ -67,3 +67,10 @@ mien_add_render_test(neutral_comic --display comic --camera three-quarter)
 mien_add_render_test(overlays --show muscles,tags,normals --camera three-quarter)
 mien_add_render_test(smile_three_quarter --expression Smile --camera three-quarter)
 mien_add_render_test(head_turned_side --set head_y=25 --set jaw=15 --camera left)
+mien_add_render_test(sheet --sheet)
+
+# A PNG sequence of a clip: one file per frame, FIRST to LAST inclusive, in a fresh folder.
+add_test(NAME render.frames
+         COMMAND sh -c "rm -rf frames && \"$<TARGET_FILE:mien>\" render \"${PROJECT_SOURCE_DIR}/resources/examples/ellipsoid-head.mien\" --clip Talk --frames 3:8 --size 64x64 -q -o frames && test -f frames/frame_0003.png && test -f frames/frame_0008.png && test ! -e frames/frame_0009.png && test ! -e frames/frame_0002.png && test $(ls frames | wc -l) -eq 6"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(render.frames PROPERTIES LABELS render)

@@ -7,18 +7,37 @@
 namespace mien::cli
 {
 
-void PoseOptions::addTo(CLI::App& command)
+void PoseOptions::addTo(CLI::App& command, bool clipNeedsTime)
 {
   command.add_option("--expression,-e", expression, "Pose the face with this library expression");
   command.add_option("--set,-s", assignments, "Set a primitive: PRIMITIVE=VALUE (repeatable)")
     ->type_name("PRIMITIVE=VALUE");
   auto* clipOption = command.add_option("--clip", clip, "Evaluate this clip (with --time)");
   auto* timeOption = command.add_option("--time,-t", time, "Time in seconds within --clip");
-  clipOption->needs(timeOption);
+  if (clipNeedsTime)
+  {
+    clipOption->needs(timeOption);
+  }
   timeOption->needs(clipOption);
 }
 
-PrimitiveValues PoseOptions::resolve(const Document& document) const
+const Clip& PoseOptions::findClip(const Document& document) const
+{
+  const Clip* c = clip ? document.findClip(*clip) : nullptr;
+  if (c == nullptr)
+  {
+    std::string names;
+    for (const Clip& x : document.clips)
+    {
+      names += (names.empty() ? "" : ", ") + x.name;
+    }
+    throw std::runtime_error("no clip named \"" + clip.value_or("") + "\" (the project has: " +
+                             (names.empty() ? "none" : names) + ")");
+  }
+  return *c;
+}
+
+PrimitiveValues PoseOptions::resolve(const Document& document, std::optional<double> atTime) const
 {
   const PrimitiveSet primitives = document.primitives();
   PrimitiveValues values = primitives.defaults();
@@ -39,12 +58,12 @@ PrimitiveValues PoseOptions::resolve(const Document& document) const
   }
   if (clip)
   {
-    const Clip* c = document.findClip(*clip);
-    if (c == nullptr)
+    const std::optional<double> t = atTime ? atTime : time;
+    if (!t)
     {
-      throw std::runtime_error("no clip named \"" + *clip + "\"");
+      throw std::runtime_error("--clip needs --time (or --frames with render)");
     }
-    values = c->evaluate(*time, primitives, values);
+    values = findClip(document).evaluate(*t, primitives, values);
   }
   for (const std::string& assignment : assignments)
   {

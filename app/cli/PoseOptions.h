@@ -19,10 +19,14 @@ struct PoseOptions
   std::optional<std::string> clip;
   std::optional<double> time;
 
-  void addTo(CLI::App& command);
-  // Defaults, then the expression, then the clip at the time, then each --set in order.
-  // Throws std::runtime_error with a message for the user on unknown names or bad values.
-  PrimitiveValues resolve(const Document& document) const;
+  // `clipNeedsTime`: --clip and --time go together (false where the command walks the clip's
+  // frames itself).
+  void addTo(CLI::App& command, bool clipNeedsTime = true);
+  // Defaults, then the expression, then the clip at the time (`time` when given, else --time),
+  // then each --set in order. Throws std::runtime_error with a message for the user on unknown
+  // names or bad values.
+  PrimitiveValues resolve(const Document& document, std::optional<double> atTime = std::nullopt) const;
+  const Clip& findClip(const Document& document) const;
 };
 
 } // namespace mien::cli

@@ -7,7 +7,15 @@
 #include "PoseOptions.h"
 #include "DocumentLoader.h"
 
+#include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <cmath>
+#include <cstdio>
 #include <iostream>
+#include <unistd.h>
 #include <memory>
 #include <sstream>
 
@@ -23,9 +31,43 @@ struct RenderOptions
   std::string display = "smooth";
   std::vector<std::string> show;
   std::string camera = "front";
-  std::string size = "800x800";
+  std::string size;
+  bool sheet = false;
+  std::string frames; // "a:b"
+  std::optional<double> fps;
+  bool quiet = false;
   PoseOptions pose;
 };
+
+std::pair<int, int> parseFrames(const std::string& text)
+{
+  int a = 0;
+  int b = 0;
+  char colon = 0;
+  std::istringstream in(text);
+  if (!(in >> a >> colon >> b) || colon != ':' || !in.eof() || a < 0 || b < a || b - a > 1'000'000)
+  {
+    throw std::runtime_error("--frames expects FIRST:LAST with 0 <= FIRST <= LAST, got \"" + text + "\"");
+  }
+  return {a, b};
+}
+
+// A one-line progress bar on a terminal; nothing when stderr is not one (logs stay clean).
+void showProgress(int done, int total, bool quiet)
+{
+  if (quiet || !::isatty(2))
+  {
+    return;
+  }
+  constexpr int width = 30;
+  const int filled = total == 0 ? width : done * width / total;
+  std::fprintf(stderr, "\rrendering [%s%s] %d/%d", std::string(static_cast<size_t>(filled), '#').c_str(),
+               std::string(static_cast<size_t>(width - filled), '.').c_str(), done, total);
+  if (done == total)
+  {
+    std::fputc('\n', stderr);
+  }
+}
 
 std::pair<int, int> parseSize(const std::string& text)
 {
@@ -73,10 +115,92 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
   return display;
 }
 
+// One labelled tile per expression of the library, in library order: the quickest review.
+void renderSheet(const Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
+                 render::CameraPreset camera)
+{
+  const int count = doc.library.size();
+  if (count == 0)
+  {
+    throw std::runtime_error("--sheet: the library has no expressions");
+  }
+  const auto [tileWidth, tileHeight] = parseSize(options.size.empty() ? "280x320" : options.size);
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  const int rows = (count + columns - 1) / columns;
+  render::OffscreenRenderer renderer(columns * tileWidth, rows * tileHeight);
+  const std::vector<vtkRenderer*> tiles = renderer.tile(columns, rows);
+  const PrimitiveSet primitives = doc.primitives();
+  PoseEvaluator evaluator(doc.face);
+  std::vector<std::unique_ptr<render::FaceScene>> scenes;
+  PosedFace posed;
+  for (int i = 0; i < count; ++i)
+  {
+    const Expression& expression = doc.library.expressions()[static_cast<size_t>(i)];
+    const PrimitiveValues values = toValues(expression, primitives);
+    evaluator.evaluate(values, posed);
+    auto scene = std::make_unique<render::FaceScene>(doc.face);
+    scene->setDisplay(display);
+    scene->setPose(posed, values);
+    scene->addTo(tiles[static_cast<size_t>(i)]);
+    render::applyCameraPreset(tiles[static_cast<size_t>(i)], camera);
+    auto label = vtkSmartPointer<vtkTextActor>::New();
+    label->SetInput(expression.name.c_str());
+    label->GetTextProperty()->SetFontSize(std::max(12, tileHeight / 16));
+    label->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
+    label->GetTextProperty()->SetJustificationToCentered();
+    label->SetPosition(tileWidth / 2.0, 8);
+    tiles[static_cast<size_t>(i)]->AddActor2D(label);
+    scenes.push_back(std::move(scene));
+    showProgress(i + 1, count, options.quiet);
+  }
+  renderer.writePng(options.output);
+}
+
+// The frames FIRST..LAST of the clip at the frame rate, as DIR/frame_NNNN.png, in one window.
+void renderFrames(const Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
+                  render::CameraPreset camera)
+{
+  const Clip& clip = options.pose.findClip(doc);
+  const auto [first, last] = parseFrames(options.frames);
+  const double fps = options.fps.value_or(clip.fps);
+  if (!(fps > 0 && fps <= 1000))
+  {
+    throw std::runtime_error("--fps expects a frame rate in (0, 1000]");
+  }
+  const std::filesystem::path dir(options.output);
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (!std::filesystem::is_directory(dir))
+  {
+    throw std::runtime_error(dir.string() + ": cannot create the output folder");
+  }
+  const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
+  render::OffscreenRenderer renderer(width, height);
+  render::FaceScene scene(doc.face);
+  scene.setDisplay(display);
+  scene.addTo(renderer.renderer());
+  PoseEvaluator evaluator(doc.face);
+  PosedFace posed;
+  for (int frame = first; frame <= last; ++frame)
+  {
+    const PrimitiveValues values = options.pose.resolve(doc, frame / fps);
+    evaluator.evaluate(values, posed);
+    scene.setPose(posed, values);
+    if (frame == first)
+    {
+      render::applyCameraPreset(renderer.renderer(), camera); // one framing for the whole clip
+    }
+    char name[32];
+    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+    renderer.writePng(dir / name);
+    showProgress(frame - first + 1, last - first + 1, options.quiet);
+  }
+}
+
 int runRender(const RenderOptions& options)
 {
   // Everything the user typed is checked before the (slow) window is created.
-  const auto [width, height] = parseSize(options.size);
+  const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
   const render::DisplaySettings display = parseDisplay(options);
   const auto camera = render::cameraPresetFromName(options.camera);
   if (!camera)
@@ -90,6 +214,16 @@ int runRender(const RenderOptions& options)
     std::cerr << "warning: " << warning << '\n';
   }
   const Document& doc = loaded.document;
+  if (options.sheet)
+  {
+    renderSheet(doc, options, display, *camera);
+    return 0;
+  }
+  if (!options.frames.empty())
+  {
+    renderFrames(doc, options, display, *camera);
+    return 0;
+  }
   const PrimitiveValues values = options.pose.resolve(doc);
   PosedFace posed;
   PoseEvaluator(doc.face).evaluate(values, posed);
@@ -119,8 +253,14 @@ Runner addRenderCommand(CLI::App& app)
     ->delimiter(',');
   command->add_option("--camera,-c", options->camera, "front, left, right, three-quarter or top")
     ->capture_default_str();
-  command->add_option("--size", options->size, "Image size WIDTHxHEIGHT")->capture_default_str();
-  options->pose.addTo(*command);
+  command->add_option("--size", options->size,
+                      "Image size WIDTHxHEIGHT (800x800; with --sheet the size of one tile, 280x320)");
+  command->add_flag("--sheet", options->sheet, "A contact sheet: one labelled tile per library expression");
+  command->add_option("--frames", options->frames,
+                      "With --clip: render frames FIRST:LAST as PNGs into the folder given by -o");
+  command->add_option("--fps", options->fps, "Frame rate for --frames (default: the clip's)");
+  command->add_flag("--quiet,-q", options->quiet, "No progress bar");
+  options->pose.addTo(*command, false);
   return [command, options]() { return command->parsed() ? runRender(*options) : -1; };
 }
 

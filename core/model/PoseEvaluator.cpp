@@ -64,6 +64,9 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
   // A tag's vertices are distinct, so chunks of it may rotate in parallel. Each vertex turns by
   // its own angle (Rodrigues' formula: one sine and cosine, no matrix).
   const auto rotateRange = [&](size_t begin, size_t end) {
+    float lastWeight = 0.0f;
+    float s = 0.0f;
+    float c = 1.0f;
     for (size_t i = begin; i < end; ++i)
     {
       const float w = tag->weights[i];
@@ -72,8 +75,12 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
         continue;
       }
       const int v = tag->vertices[i];
-      const float s = std::sin(angle * w);
-      const float c = std::cos(angle * w);
+      if (w != lastWeight) // runs of equal weight (the fully tagged core) share one sine and cosine
+      {
+        s = std::sin(angle * w);
+        c = std::cos(angle * w);
+        lastWeight = w;
+      }
       const Eigen::Vector3f p = positions.col(v) - hinge.pivot;
       positions.col(v) = hinge.pivot + (c * p + s * u.cross(p) + ((1.0f - c) * u.dot(p)) * u);
       if (moved != nullptr)
@@ -432,21 +439,26 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
     }
   });
 
-  // 2. Jaw and eyelids, in the rig's order.
+  // 2. Jaw and eyelids, in the rig's order; then the patches they touched are flagged from the
+  // vertex flags (a pass over patches rather than over the tags, so it runs in parallel).
+  bool tagsMoved = false;
   for (const auto& [hinge, degrees] : {std::pair{&face.rig.jaw, fixed.jaw},
                                        std::pair{&face.rig.leftEyelid, fixed.leftEyelid},
                                        std::pair{&face.rig.rightEyelid, fixed.rightEyelid}})
   {
-    if (const Tag* tag = rotateTag<true>(face, *hinge, degrees, out.positions, vertexMoved_.data()))
-    {
-      for (size_t i = 0; i < tag->vertices.size(); ++i)
+    tagsMoved |= rotateTag<true>(face, *hinge, degrees, out.positions, vertexMoved_.data()) != nullptr;
+  }
+  if (tagsMoved)
+  {
+    tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 64), [&](const tbb::blocked_range<int>& range) {
+      for (int p = range.begin(); p != range.end(); ++p)
       {
-        if (tag->weights[i] != 0.0f)
-        {
-          patchMoved_[static_cast<size_t>(patchOf_[static_cast<size_t>(tag->vertices[i])])] = 1;
-        }
+        const int* first = order_.data() + patchBegin(p);
+        const int* last = order_.data() + patchEnd(p);
+        patchMoved_[static_cast<size_t>(p)] =
+          patchMoved_[static_cast<size_t>(p)] || std::any_of(first, last, [&](int v) { return vertexMoved_[static_cast<size_t>(v)] != 0; });
       }
-    }
+    });
   }
 
   // 3. Normals where something near moved; elsewhere the rest normals copied above are exact.

@@ -34,6 +34,7 @@ struct OffscreenRenderer::Impl
 {
   vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
+  std::vector<vtkSmartPointer<vtkRenderer>> tiles;
 };
 
 OffscreenRenderer::OffscreenRenderer(int width, int height)
@@ -51,6 +52,29 @@ OffscreenRenderer::~OffscreenRenderer() = default;
 vtkRenderer* OffscreenRenderer::renderer()
 {
   return impl_->renderer;
+}
+
+std::vector<vtkRenderer*> OffscreenRenderer::tile(int columns, int rows)
+{
+  std::vector<vtkRenderer*> result;
+  for (int row = 0; row < rows; ++row)
+  {
+    for (int column = 0; column < columns; ++column)
+    {
+      vtkSmartPointer<vtkRenderer> r = result.empty() ? impl_->renderer : vtkSmartPointer<vtkRenderer>::New();
+      if (r != impl_->renderer)
+      {
+        setUpLook(r);
+        impl_->window->AddRenderer(r);
+        impl_->tiles.push_back(r);
+      }
+      const double x0 = static_cast<double>(column) / columns;
+      const double y1 = 1.0 - static_cast<double>(row) / rows;
+      r->SetViewport(x0, y1 - 1.0 / rows, x0 + 1.0 / columns, y1);
+      result.push_back(r);
+    }
+  }
+  return result;
 }
 
 void OffscreenRenderer::render()

@@ -5,6 +5,7 @@
 
 #include <filesystem>
 #include <memory>
+#include <vector>
 
 class vtkRenderer;
 
@@ -21,6 +22,9 @@ public:
 
   // The scene's renderer: a soft background gradient and a three-point light kit.
   vtkRenderer* renderer();
+  // Splits the window into `columns` x `rows` tiles, each with its own renderer set up like
+  // renderer() (which becomes the first). Returned in reading order: left to right, top down.
+  std::vector<vtkRenderer*> tile(int columns, int rows);
   void render();
   // Renders and writes the frame as an RGB PNG (atomically). Throws std::runtime_error naming
   // the file when it cannot be written.
