@@ -1,6 +1,6 @@
 # mien_add_render_test(NAME [mien render arguments...])
-# One line per screenshot test (as F3D does): renders the example (or FILE given in the
-# arguments) at 400x400 with multisampling off, compares it with tests/baselines/NAME.png and,
+# One line per screenshot test (as F3D does): renders the default face (or the FILE given in
+# the arguments) at 400x400 with multisampling off, compares it with tests/baselines/NAME.png and,
 # on failure or a missing baseline, leaves the actual and difference images in
 # <build>/tests/render/ and says where. MIEN_UPDATE_BASELINES=1 in the environment turns a run
 # into a refresh of the baselines (look at them before committing).
@@ -8,9 +8,6 @@ set(MIEN_RENDER_THRESHOLD 0.05 CACHE STRING "vtkImageDifference thresholded erro
 
 function(mien_add_render_test name)
   set(arguments ${ARGN})
-  if(NOT arguments MATCHES "\\.mien")
-    list(PREPEND arguments "${PROJECT_SOURCE_DIR}/resources/examples/ellipsoid-head.mien")
-  endif()
   string(REPLACE ";" "|" joined "${arguments}")
   add_test(NAME render.${name}
            COMMAND ${CMAKE_COMMAND}

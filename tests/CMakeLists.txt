@@ -12,6 +12,7 @@ add_executable(mien_model_tests
   ClipTest.cpp
   CurveTest.cpp
   ExpressionTest.cpp
+  HeadGeneratorTest.cpp
   MuscleTest.cpp
   ObjFileTest.cpp
   PoseEvaluatorTest.cpp
@@ -64,10 +65,18 @@ mien_add_render_test(neutral_flat --display flat)
 mien_add_render_test(neutral_wireframe --display wireframe)
 mien_add_render_test(neutral_points --display points)
 mien_add_render_test(neutral_comic --display comic --camera three-quarter)
-mien_add_render_test(overlays --show muscles,tags,normals --camera three-quarter)
-mien_add_render_test(smile_three_quarter --expression Smile --camera three-quarter)
-mien_add_render_test(head_turned_side --set head_y=25 --set jaw=15 --camera left)
+mien_add_render_test(neutral_three_quarter --camera three-quarter)
+mien_add_render_test(neutral_left --camera left)
+mien_add_render_test(muscles_and_tags --show muscles,tags --camera three-quarter)
+mien_add_render_test(normals --show normals --display wireframe)
+foreach(expression Happiness Sadness Anger Fear Surprise Disgust)
+  mien_add_render_test(expression_${expression} --expression ${expression})
+endforeach()
+mien_add_render_test(blink --expression Blink --camera three-quarter)
+mien_add_render_test(jaw_open --expression "Jaw open" --camera three-quarter)
+mien_add_render_test(head_turned --set head_y=25 --set head_x=-10 --camera front)
 mien_add_render_test(sheet --sheet)
+mien_add_render_test(example_project "${PROJECT_SOURCE_DIR}/resources/examples/ellipsoid-head.mien" --show muscles,tags)
 
 # A PNG sequence of a clip: one file per frame, FIRST to LAST inclusive, in a fresh folder.
 add_test(NAME render.frames

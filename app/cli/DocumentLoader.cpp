@@ -1,5 +1,6 @@
 #include "DocumentLoader.h"
 
+#include "DefaultFace.h"
 #include "WatersFace.h"
 
 namespace mien::cli
@@ -7,6 +8,10 @@ namespace mien::cli
 
 LoadedProject loadDocument(const std::filesystem::path& path)
 {
+  if (path.empty())
+  {
+    return {defaultDocument(), {}};
+  }
   if (waters::looksLikeWatersData(path))
   {
     LoadedProject loaded;

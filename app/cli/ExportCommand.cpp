@@ -66,7 +66,7 @@ Runner addExportCommand(CLI::App& app)
   CLI::App* command = app.add_subcommand(
     "export", "Write the posed mesh as OBJ: the face first, in its own vertex order and units, "
               "then the eyeballs");
-  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder")->required();
+  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
   command->add_option("-o,--output", options->output, "Output file (.obj)")->required();
   command->add_flag("--face-only", options->faceOnly, "Leave the eyeballs out");
   command->add_flag("--normals", options->normals, "Also write vertex normals (vn)");

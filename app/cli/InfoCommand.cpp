@@ -36,7 +36,7 @@ int runInfo(const InfoOptions& options)
   const Document& doc = loaded.document;
   const Face& face = doc.face;
   const PrimitiveSet primitives = doc.primitives();
-  std::cout << options.file << '\n';
+  std::cout << (options.file.empty() ? std::string("default face") : options.file) << '\n';
   std::cout << "  vertices     " << face.mesh.vertexCount() << '\n';
   std::cout << "  triangles    " << face.mesh.triangleCount() << '\n';
   std::cout << "  eyes         left " << face.leftEye.vertexCount() << " vertices, right "
@@ -66,7 +66,7 @@ Runner addInfoCommand(CLI::App& app)
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = app.add_subcommand("info", "Print what a project holds (counts of vertices, "
                                                  "triangles, muscles, tags, primitives, ...)");
-  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder")->required();
+  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
   command->add_flag("--primitives,-p", options->primitives, "Also list every primitive");
   return [command, options]() { return command->parsed() ? runInfo(*options) : -1; };
 }

@@ -245,7 +245,7 @@ Runner addRenderCommand(CLI::App& app)
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = app.add_subcommand("render", "Render the posed face offscreen to a PNG (needs an X server: "
                                                    "use xvfb-run where there is none)");
-  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder")->required();
+  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
   command->add_option("-o,--output", options->output, "Output image (.png)")->required();
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();

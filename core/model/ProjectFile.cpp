@@ -93,6 +93,26 @@ public:
   {
   }
 
+  ExpressionLibrary readLibrary(const Json& root, const PrimitiveSet& primitives, std::vector<std::string>& warnings)
+  {
+    json_.object(root, "", {"format", "version", "expressions"});
+    const Json& format = json_.member(root, "", "format");
+    if (!format.is_string() || format.get<std::string>() != "mien-library")
+    {
+      json_.expected("/format", "\"mien-library\"", format);
+    }
+    const long long version = json_.integer(json_.member(root, "", "version"), "/version", 0, 1 << 30);
+    if (version != projectFormatVersion)
+    {
+      json_.fail("/version", "this program reads version " + std::to_string(projectFormatVersion) +
+                               " libraries, not version " + std::to_string(version));
+    }
+    LoadedProject result;
+    readExpressions(json_.member(root, "", "expressions"), primitives, result);
+    warnings.insert(warnings.end(), result.warnings.begin(), result.warnings.end());
+    return std::move(result.document.library);
+  }
+
   LoadedProject read(const Json& root)
   {
     LoadedProject result;
@@ -506,13 +526,13 @@ std::string projectToText(const Document& doc)
   return toJsonText(root);
 }
 
-LoadedProject parseProject(const std::string& text, const std::string& sourceName,
-                           const std::filesystem::path& baseDir)
+namespace
 {
-  Json root;
+Json parseJson(const std::string& text, const std::string& sourceName)
+{
   try
   {
-    root = Json::parse(text);
+    return Json::parse(text);
   }
   catch (const Json::parse_error& e)
   {
@@ -524,7 +544,33 @@ LoadedProject parseProject(const std::string& text, const std::string& sourceNam
     }
     throw FileFormatError(sourceName + ": not valid JSON: " + message);
   }
-  return ProjectReader(sourceName, baseDir).read(root);
+}
+} // namespace
+
+LoadedProject parseProject(const std::string& text, const std::string& sourceName,
+                           const std::filesystem::path& baseDir)
+{
+  return ProjectReader(sourceName, baseDir).read(parseJson(text, sourceName));
+}
+
+ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName,
+                               const PrimitiveSet& primitives, std::vector<std::string>& warnings)
+{
+  return ProjectReader(sourceName, ".").readLibrary(parseJson(text, sourceName), primitives, warnings);
+}
+
+std::string libraryToText(const ExpressionLibrary& library)
+{
+  Json root;
+  root["format"] = "mien-library";
+  root["version"] = projectFormatVersion;
+  Json expressions = Json::array();
+  for (const Expression& e : library.expressions())
+  {
+    expressions.push_back(expressionJson(e));
+  }
+  root["expressions"] = std::move(expressions);
+  return toJsonText(root);
 }
 
 LoadedProject loadProject(const std::filesystem::path& path)

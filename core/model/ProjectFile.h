@@ -29,6 +29,13 @@ LoadedProject parseProject(const std::string& text, const std::string& sourceNam
                            const std::filesystem::path& baseDir);
 
 std::string projectToText(const Document& document);
+
+// An expression library on its own ({"format": "mien-library", "version": 1, "expressions": [...]}),
+// for import/export and for the default face's library. Values for primitives `primitives` lacks
+// are kept and reported in `warnings`.
+ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName,
+                               const PrimitiveSet& primitives, std::vector<std::string>& warnings);
+std::string libraryToText(const ExpressionLibrary& library);
 void saveProject(const Document& document, const std::filesystem::path& path);
 
 } // namespace mien

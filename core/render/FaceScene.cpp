@@ -159,6 +159,13 @@ struct FaceScene::Impl
     p->SetSpecularPower(18);
     p->SetDiffuse(0.85);
     p->SetAmbient(0.08);
+    // The inside of the head, seen through an open mouth, reads as the mouth's dark interior.
+    auto inside = Ptr<vtkProperty>::New();
+    inside->SetColor(0.22, 0.06, 0.07);
+    inside->SetDiffuse(0.4);
+    inside->SetAmbient(0.2);
+    inside->SetSpecular(0.0);
+    skinActor->SetBackfaceProperty(inside);
 
     // Cel shading: the light's intensity per vertex, interpolated per pixel and only then mapped
     // through three flat colours (a texture lookup), so band edges are crisp curves.
@@ -242,6 +249,20 @@ struct FaceScene::Impl
     muscleActor->GetProperty()->SetAmbient(0.3);
   }
 
+  // Normals are drawn about two edges long, so they stay readable on any mesh density.
+  double meanEdgeLength() const
+  {
+    const TriangleMesh& mesh = face.mesh;
+    double sum = 0;
+    const int step = std::max(1, mesh.triangleCount() / 2000);
+    int count = 0;
+    for (int t = 0; t < mesh.triangleCount(); t += step, ++count)
+    {
+      sum += (mesh.restPositions().col(mesh.triangles()(0, t)) - mesh.restPositions().col(mesh.triangles()(1, t))).norm();
+    }
+    return count == 0 ? 0.01 * size : sum / count;
+  }
+
   void buildNormals()
   {
     auto line = Ptr<vtkLineSource>::New();
@@ -254,7 +275,7 @@ struct FaceScene::Impl
     mapper->SetOrientationModeToDirection();
     mapper->ScalingOn();
     mapper->SetScaleModeToNoDataScaling();
-    mapper->SetScaleFactor(0.025 * size);
+    mapper->SetScaleFactor(2.0 * meanEdgeLength());
     mapper->ScalarVisibilityOff();
     normalActor->SetMapper(mapper);
     normalActor->GetProperty()->SetColor(0.25, 0.55, 0.95);
