@@ -6,6 +6,7 @@
 //   build/bench/mien_bench --benchmark_filter=100000/18
 //   build/bench/mien_bench --benchmark_format=json
 
+#include "HeadGenerator.h"
 #include "PoseEvaluator.h"
 #include "SyntheticFace.h"
 
@@ -120,7 +121,27 @@ void sizes(benchmark::internal::Benchmark* b)
 
 } // namespace
 
+// The default face itself at about 20k, 200k and 1M vertices, with its 18 muscles.
+void BM_DefaultFaceEvaluate(benchmark::State& state)
+{
+  static std::map<int, std::unique_ptr<Face>> cache;
+  auto& slot = cache[static_cast<int>(state.range(0))];
+  if (!slot)
+  {
+    slot = std::make_unique<Face>(generateHead({.triangles = 2 * static_cast<int>(state.range(0))}));
+  }
+  const Face& face = *slot;
+  const PrimitiveValues values = activePose(face);
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  measure(state, face, [&] {
+    evaluator.evaluate(values, posed);
+    benchmark::DoNotOptimize(posed.positions.data());
+  });
+}
+
 BENCHMARK(BM_PoseEvaluate)->Apply(sizes);
+BENCHMARK(BM_DefaultFaceEvaluate)->ArgName("vertices")->Arg(20000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMicrosecond)->UseRealTime();
 BENCHMARK(BM_PoseReference)->Apply(sizes);
 BENCHMARK(BM_CopyFloor)->Apply(sizes);
 BENCHMARK_MAIN();

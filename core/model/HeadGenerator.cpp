@@ -473,8 +473,27 @@ Face generateHead(const HeadParameters& parameters)
   ys[static_cast<size_t>(mouthRow)] = h.mouthY_;
 
   std::vector<Eigen::Vector3f> points;
-  const auto grid = [&](int r, int c) { return 1 + r * columns + ((c % columns) + columns) % columns; };
-  points.emplace_back(0.0f, 114.0f, 0.0f);
+  // Grid vertices are numbered tile by tile (16 x 16 cells), so that neighbours on the surface
+  // are mostly neighbours in memory: the pose evaluator then streams through its blocks.
+  constexpr int tile = 16;
+  std::vector<int> gridIndex(static_cast<size_t>(rows * columns));
+  int next = 1;
+  for (int tr = 0; tr < rows; tr += tile)
+  {
+    for (int tc = 0; tc < columns; tc += tile)
+    {
+      for (int r = tr; r < std::min(rows, tr + tile); ++r)
+      {
+        for (int c = tc; c < std::min(columns, tc + tile); ++c)
+        {
+          gridIndex[static_cast<size_t>(r * columns + c)] = next++;
+        }
+      }
+    }
+  }
+  const auto grid = [&](int r, int c) { return gridIndex[static_cast<size_t>(r * columns + ((c % columns) + columns) % columns)]; };
+  points.resize(static_cast<size_t>(1 + rows * columns));
+  points[0] = Eigen::Vector3f(0.0f, 114.0f, 0.0f);
   for (int r = 0; r < rows; ++r)
   {
     for (int c = 0; c < columns; ++c)
@@ -482,7 +501,7 @@ Face generateHead(const HeadParameters& parameters)
       // Denser at the front: theta = 2π (u - a sin(2πu) / 2π), u in [-1/2, 1/2).
       const float u = static_cast<float>(c) / static_cast<float>(columns) - (c * 2 >= columns ? 1.0f : 0.0f);
       const float theta = 2 * pi * u - 0.55f * std::sin(2 * pi * u);
-      points.push_back(h.surface(ys[static_cast<size_t>(r)], theta));
+      points[static_cast<size_t>(grid(r, c))] = h.surface(ys[static_cast<size_t>(r)], theta);
     }
   }
   points.emplace_back(0.0f, sections.back().y - 4.0f, -8.0f);
