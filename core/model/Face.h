@@ -16,6 +16,9 @@ struct Face
   TriangleMesh rightEye;
   TagSet tags;
   Rig rig;
+  // Per-vertex colour of the skin (RGB in 0..1, one column per vertex), or empty for the
+  // renderer's plain skin colour.
+  Eigen::Matrix3Xf skinColours;
 
   bool operator==(const Face&) const = default;
 };

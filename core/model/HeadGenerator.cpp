@@ -332,6 +332,48 @@ TriangleMesh eyeball(const Eigen::Vector3f& centre, float radius, int segments)
   return TriangleMesh(std::move(p), Eigen::Map<Eigen::Matrix3Xi>(t.data(), 3, static_cast<Eigen::Index>(t.size() / 3)));
 }
 
+Eigen::Vector3f mix(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float t)
+{
+  return a + (b - a) * std::clamp(t, 0.0f, 1.0f);
+}
+
+// Colour so the face does not look like grey plastic: skin, redder lips, darker brows, a touch
+// of colour in the cheeks, short dark hair.
+void colourSkin(const HeadBuilder& h, Face& face)
+{
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  const float k = h.p_.size;
+  const Eigen::Vector3f skin(0.87f, 0.69f, 0.58f);
+  const Eigen::Vector3f lips(0.72f, 0.40f, 0.39f);
+  const Eigen::Vector3f cheeks(0.90f, 0.60f, 0.53f);
+  const Eigen::Vector3f brows(0.30f, 0.21f, 0.16f);
+  const Eigen::Vector3f hair(0.22f, 0.16f, 0.12f);
+  face.skinColours.resize(3, rest.cols());
+  for (Eigen::Index v = 0; v < rest.cols(); ++v)
+  {
+    const Eigen::Vector3f u = rest.col(v) / k;
+    const float ax = std::fabs(u.x());
+    Eigen::Vector3f c = skin;
+    if (u.z() > 0)
+    {
+      const float lipFade = smoothstep(h.mouthHalfWidth_ + 3.0f, h.mouthHalfWidth_ - 6.0f, ax);
+      const float lip = lipFade * std::max(gauss(ax, 60.0f, u.y() - (h.mouthY_ + 3.5f), 3.2f),
+                                           gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
+      c = mix(c, cheeks, 0.45f * gauss(ax - 44.0f, 14.0f, u.y() + 28.0f, 12.0f));
+      c = mix(c, lips, 1.3f * lip);
+      const float browY = 15.0f + 4.0f * gauss(ax - 26.0f, 14.0f, 0.0f, 1.0f);
+      const float brow = smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) *
+                         smoothstep(10.0f, 16.0f, ax);
+      c = mix(c, brows, 0.85f * brow);
+    }
+    // Hair: above a hairline that is high at the forehead and drops towards the nape.
+    const float theta = std::atan2(u.x(), u.z());
+    const float hairline = 62.0f - 90.0f * (1.0f - std::cos(theta)) / 2.0f - 20.0f * std::pow(std::fabs(std::sin(theta)), 3.0f);
+    c = mix(c, hair, smoothstep(hairline - 6.0f, hairline + 5.0f, u.y()));
+    face.skinColours.col(v) = c;
+  }
+}
+
 struct MuscleSpot
 {
   const char* name;
@@ -404,6 +446,7 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
     (side > 0 ? face.leftEye : face.rightEye) = eyeball(centre, h.eyeRadius_ * k, 32);
   }
   face.rig.neckPivot = Eigen::Vector3f(0, -150.0f, -10.0f) * k;
+  colourSkin(h, face);
 
   for (const MuscleSpot& spot : muscleSpots)
   {

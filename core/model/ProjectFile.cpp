@@ -152,9 +152,16 @@ public:
   }
 
 private:
-  TriangleMesh readMesh(const Json& value, const std::string& path)
+  TriangleMesh readMesh(const Json& value, const std::string& path, bool colours = false)
   {
-    json_.object(value, path, {"vertices", "triangles"});
+    if (colours)
+    {
+      json_.object(value, path, {"vertices", "triangles", "colours"});
+    }
+    else
+    {
+      json_.object(value, path, {"vertices", "triangles"});
+    }
     const std::string vPath = childPath(path, "vertices");
     const Json& vertices = json_.array(json_.member(value, path, "vertices"), vPath, limits::maxVertices);
     Eigen::Matrix3Xf positions(3, static_cast<Eigen::Index>(vertices.size()));
@@ -194,9 +201,37 @@ private:
 
   void readSkin(const Json& value, Document& doc)
   {
+    readSkinGeometry(value, doc);
+    if (const Json* colours = value.is_object() ? json_.optionalMember(value, "colours") : nullptr)
+    {
+      const Json& list = json_.array(*colours, "/mesh/colours", limits::maxVertices);
+      if (static_cast<int>(list.size()) != doc.face.mesh.vertexCount())
+      {
+        json_.fail("/mesh/colours", "expected one colour per vertex (" + std::to_string(doc.face.mesh.vertexCount()) +
+                                      "), got " + std::to_string(list.size()));
+      }
+      doc.face.skinColours.resize(3, static_cast<Eigen::Index>(list.size()));
+      for (size_t v = 0; v < list.size(); ++v)
+      {
+        const std::string path = childPath("/mesh/colours", v);
+        if (!list[v].is_array() || list[v].size() != 3)
+        {
+          json_.expected(path, "an array of 3 numbers [r, g, b] in [0, 1]", list[v]);
+        }
+        for (size_t c = 0; c < 3; ++c)
+        {
+          doc.face.skinColours(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(v)) =
+            json_.numberInRange(list[v][c], childPath(path, c), 0.0f, 1.0f);
+        }
+      }
+    }
+  }
+
+  void readSkinGeometry(const Json& value, Document& doc)
+  {
     if (value.is_object() && value.contains("path"))
     {
-      json_.object(value, "/mesh", {"path"});
+      json_.object(value, "/mesh", {"path", "colours"});
       doc.meshPath = json_.string(value["path"], "/mesh/path", limits::maxStringBytes);
       const std::filesystem::path meshFile = baseDir_ / doc.meshPath;
       try
@@ -209,7 +244,7 @@ private:
       }
       return;
     }
-    doc.face.mesh = readMesh(value, "/mesh");
+    doc.face.mesh = readMesh(value, "/mesh", true);
     if (doc.face.mesh.triangleCount() == 0)
     {
       json_.fail("/mesh/triangles", "expected at least one triangle");
@@ -479,6 +514,15 @@ std::string projectToText(const Document& doc)
   root["format"] = "mien";
   root["version"] = projectFormatVersion;
   root["mesh"] = doc.meshPath.empty() ? meshJson(doc.face.mesh) : Json{{"path", doc.meshPath}};
+  if (doc.face.skinColours.cols() > 0)
+  {
+    Json colours = Json::array();
+    for (Eigen::Index v = 0; v < doc.face.skinColours.cols(); ++v)
+    {
+      colours.push_back(vec3(doc.face.skinColours.col(v)));
+    }
+    root["mesh"]["colours"] = std::move(colours);
+  }
   const auto eyeJson = [](const TriangleMesh& mesh, const Eigen::Vector3f& centre) {
     Json eye{{"centre", vec3(centre)}};
     if (!mesh.empty())

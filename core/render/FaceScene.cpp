@@ -19,6 +19,7 @@
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
+#include <cmath>
 #include <array>
 #include <cstring>
 
@@ -114,9 +115,11 @@ struct FaceScene::Impl
   MeshData leftEye;
   MeshData rightEye;
   Ptr<vtkActor> skinActor = Ptr<vtkActor>::New();
+  Ptr<vtkActor> insideActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> leftEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> rightEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkPolyDataMapper> skinMapper = Ptr<vtkPolyDataMapper>::New();
+  Ptr<vtkUnsignedCharArray> skinColours; // null when the face has none
   Ptr<vtkFloatArray> comicLight = Ptr<vtkFloatArray>::New();
   Ptr<vtkLookupTable> comicBands = Ptr<vtkLookupTable>::New();
   Ptr<vtkPolyDataSilhouette> silhouette = Ptr<vtkPolyDataSilhouette>::New();
@@ -159,16 +162,36 @@ struct FaceScene::Impl
     p->SetSpecularPower(18);
     p->SetDiffuse(0.85);
     p->SetAmbient(0.08);
-    // The inside of the head, seen through an open mouth, reads as the mouth's dark interior.
-    auto inside = Ptr<vtkProperty>::New();
-    inside->SetColor(0.22, 0.06, 0.07);
-    inside->SetDiffuse(0.4);
-    inside->SetAmbient(0.2);
+    // The inside of the head, seen through an open mouth, reads as the mouth's dark interior: a
+    // second actor on the same data draws only back faces, in a dark red, without the colours.
+    auto insideMapper = Ptr<vtkPolyDataMapper>::New();
+    insideMapper->SetInputData(skin.polyData);
+    insideMapper->ScalarVisibilityOff();
+    insideActor->SetMapper(insideMapper);
+    vtkProperty* inside = insideActor->GetProperty();
+    inside->SetColor(0.20, 0.05, 0.06);
+    inside->SetDiffuse(0.5);
+    inside->SetAmbient(0.3);
     inside->SetSpecular(0.0);
-    skinActor->SetBackfaceProperty(inside);
+    inside->FrontfaceCullingOn();
 
     // Cel shading: the light's intensity per vertex, interpolated per pixel and only then mapped
     // through three flat colours (a texture lookup), so band edges are crisp curves.
+    if (face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0)
+    {
+      skinColours = Ptr<vtkUnsignedCharArray>::New();
+      skinColours->SetName("Colors");
+      skinColours->SetNumberOfComponents(3);
+      skinColours->SetNumberOfTuples(face.mesh.vertexCount());
+      for (int v = 0; v < face.mesh.vertexCount(); ++v)
+      {
+        const auto c = face.skinColours.col(v);
+        const unsigned char rgb[3] = {static_cast<unsigned char>(std::lround(255 * std::clamp(c.x(), 0.0f, 1.0f))),
+                                      static_cast<unsigned char>(std::lround(255 * std::clamp(c.y(), 0.0f, 1.0f))),
+                                      static_cast<unsigned char>(std::lround(255 * std::clamp(c.z(), 0.0f, 1.0f)))};
+        skinColours->SetTypedTuple(v, rgb);
+      }
+    }
     comicLight->SetName("ComicLight");
     comicLight->SetNumberOfComponents(1);
     comicLight->SetNumberOfTuples(face.mesh.vertexCount());
@@ -377,12 +400,22 @@ struct FaceScene::Impl
       skinMapper->InterpolateScalarsBeforeMappingOn();
       skinMapper->ScalarVisibilityOn();
     }
+    else if (skinColours)
+    {
+      skin.polyData->GetPointData()->SetScalars(skinColours);
+      skinMapper->SetColorModeToDirectScalars();
+      skinMapper->InterpolateScalarsBeforeMappingOff();
+      skinMapper->ScalarVisibilityOn();
+    }
     else
     {
       skin.polyData->GetPointData()->SetScalars(nullptr);
       skinMapper->ScalarVisibilityOff();
     }
+    const bool surface = mode != DisplayMode::Wireframe && mode != DisplayMode::Points;
+    p->SetBackfaceCulling(surface);
     skinActor->SetVisibility(display.showFace);
+    insideActor->SetVisibility(display.showFace && surface);
     silhouetteActor->SetVisibility(display.showFace && comic);
     leftEyeActor->SetVisibility(display.showLeftEye && !face.leftEye.empty());
     rightEyeActor->SetVisibility(display.showRightEye && !face.rightEye.empty());
@@ -402,7 +435,7 @@ FaceScene::~FaceScene() = default;
 
 void FaceScene::addTo(vtkRenderer* renderer)
 {
-  for (vtkActor* actor : {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
+  for (vtkActor* actor : {impl_->skinActor.Get(), impl_->insideActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
                           impl_->silhouetteActor.Get(), impl_->muscleActor.Get(), impl_->normalActor.Get(),
                           impl_->tagActor.Get()})
   {
