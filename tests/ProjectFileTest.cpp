@@ -1,6 +1,7 @@
 // The project file: exact round trips, atomic saves and specific errors for bad files.
 
 #include "AtomicFile.h"
+#include "DefaultFace.h"
 #include "JsonReader.h"
 #include "ProjectFile.h"
 #include "SyntheticFace.h"
@@ -251,6 +252,42 @@ TEST(ProjectFile, ShippedExampleLoadsAndIsInTheCurrentFormat)
   EXPECT_TRUE(loaded.warnings.empty());
   EXPECT_EQ(loaded.document.face.rig.muscles.size(), 18u);
   EXPECT_EQ(projectToText(loaded.document), readFile(example, 1u << 30));
+}
+
+} // namespace
+} // namespace mien
+
+namespace mien
+{
+namespace
+{
+
+TEST(ProjectFile, SkinColoursRoundTripAndAreValidated)
+{
+  Document doc = testing::makeSyntheticDocument({.targetVertices = 200, .musclePairs = 9, .eyeSegments = 8});
+  doc.face.skinColours = Eigen::Matrix3Xf::Constant(3, doc.face.mesh.vertexCount(), 0.5f);
+  doc.face.skinColours(0, 3) = 0.9f;
+  const std::string text = projectToText(doc);
+  const LoadedProject loaded = parseProject(text, "c.mien", ".");
+  EXPECT_EQ(loaded.document.face.skinColours, doc.face.skinColours);
+  EXPECT_EQ(projectToText(loaded.document), text);
+
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  j["mesh"]["colours"][2][1] = 1.5;
+  EXPECT_EQ(errorFor(j.dump()), "bad.mien: /mesh/colours/2/1: expected a number in [0, 1], got 1.5");
+  j["mesh"]["colours"].erase(0);
+  EXPECT_EQ(errorFor(j.dump()).rfind("bad.mien: /mesh/colours: expected one colour per vertex", 0), 0u);
+}
+
+// The default face survives a save and a load exactly (so a user can start from it).
+TEST(ProjectFile, DefaultFaceRoundTrips)
+{
+  const Document doc = defaultDocument({.triangles = 4000});
+  const std::string text = projectToText(doc);
+  const LoadedProject loaded = parseProject(text, "default.mien", ".");
+  EXPECT_TRUE(loaded.warnings.empty());
+  EXPECT_EQ(loaded.document, doc);
+  EXPECT_EQ(projectToText(loaded.document), text);
 }
 
 } // namespace
