@@ -36,6 +36,7 @@ struct RenderOptions
   std::string frames; // "a:b"
   std::optional<double> fps;
   bool quiet = false;
+  int subdivide = 0;
   PoseOptions pose;
 };
 
@@ -92,6 +93,11 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
                              options.display + "\"");
   }
   display.mode = *mode;
+  if (options.subdivide < 0 || options.subdivide > 2)
+  {
+    throw std::runtime_error("--subdivide expects 0, 1 or 2, got " + std::to_string(options.subdivide));
+  }
+  display.subdivision = options.subdivide;
   for (const std::string& item : options.show)
   {
     if (item == "muscles")
@@ -260,6 +266,8 @@ Runner addRenderCommand(CLI::App& app)
                       "With --clip: render frames FIRST:LAST as PNGs into the folder given by -o");
   command->add_option("--fps", options->fps, "Frame rate for --frames (default: the clip's)");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar");
+  command->add_option("--subdivide", options->subdivide,
+                      "Smooth display: show the posed skin Loop-subdivided 1 or 2 times");
   options->pose.addTo(*command, false);
   return [command, options]() { return command->parsed() ? runRender(*options) : -1; };
 }

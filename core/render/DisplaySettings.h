@@ -27,6 +27,7 @@ struct DisplaySettings
   bool showFace = true;
   bool showLeftEye = true;
   bool showRightEye = true;
+  int subdivision = 0; // smooth display (the book's "patch"): Loop subdivision levels, 0 to 2
 
   bool operator==(const DisplaySettings&) const = default;
 };

@@ -7,6 +7,7 @@
 #include <vtkGlyph3DMapper.h>
 #include <vtkLineSource.h>
 #include <vtkLookupTable.h>
+#include <vtkLoopSubdivisionFilter.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -119,6 +120,8 @@ struct FaceScene::Impl
   Ptr<vtkActor> leftEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> rightEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkPolyDataMapper> skinMapper = Ptr<vtkPolyDataMapper>::New();
+  // Smooth display: re-executes whenever the posed points change, like the rest of the pipeline.
+  Ptr<vtkLoopSubdivisionFilter> subdivision = Ptr<vtkLoopSubdivisionFilter>::New();
   Ptr<vtkUnsignedCharArray> skinColours; // null when the face has none
   Ptr<vtkFloatArray> comicLight = Ptr<vtkFloatArray>::New();
   Ptr<vtkLookupTable> comicBands = Ptr<vtkLookupTable>::New();
@@ -156,6 +159,7 @@ struct FaceScene::Impl
     skinMapper->SetInputData(skin.polyData);
     skinMapper->ScalarVisibilityOff();
     skinActor->SetMapper(skinMapper);
+    subdivision->SetInputData(skin.polyData);
     vtkProperty* p = skinActor->GetProperty();
     p->SetColor(skinColour[0], skinColour[1], skinColour[2]);
     p->SetSpecular(0.18);
@@ -414,6 +418,16 @@ struct FaceScene::Impl
     }
     const bool surface = mode != DisplayMode::Wireframe && mode != DisplayMode::Points;
     p->SetBackfaceCulling(surface);
+    const int levels = std::clamp(display.subdivision, 0, 2);
+    if (levels > 0)
+    {
+      subdivision->SetNumberOfSubdivisions(levels);
+      skinMapper->SetInputConnection(subdivision->GetOutputPort());
+    }
+    else
+    {
+      skinMapper->SetInputData(skin.polyData);
+    }
     skinActor->SetVisibility(display.showFace);
     insideActor->SetVisibility(display.showFace && surface);
     silhouetteActor->SetVisibility(display.showFace && comic);
