@@ -84,3 +84,8 @@ add_test(NAME render.frames
          COMMAND sh -c "rm -rf frames && \"$<TARGET_FILE:mien>\" render \"${PROJECT_SOURCE_DIR}/resources/examples/ellipsoid-head.mien\" --clip Talk --frames 3:8 --size 64x64 -q -o frames && test -f frames/frame_0003.png && test -f frames/frame_0008.png && test ! -e frames/frame_0009.png && test ! -e frames/frame_0002.png && test $(ls frames | wc -l) -eq 6"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.frames PROPERTIES LABELS render)
+
+add_executable(mien_render_tests render/PickTest.cpp)
+target_link_libraries(mien_render_tests PRIVATE mien::render GTest::gtest_main)
+mien_set_warnings(mien_render_tests)
+gtest_discover_tests(mien_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)

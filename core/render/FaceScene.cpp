@@ -2,6 +2,8 @@
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
+#include <vtkCellPicker.h>
+#include <vtkIdList.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3DMapper.h>
@@ -23,6 +25,7 @@
 #include <cmath>
 #include <array>
 #include <cstring>
+#include <limits>
 
 namespace mien::render
 {
@@ -491,6 +494,88 @@ void FaceScene::setDisplay(const DisplaySettings& display)
 const DisplaySettings& FaceScene::display() const
 {
   return impl_->display;
+}
+
+Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePixels) const
+{
+  Pick result;
+  const Face& face = impl_->face;
+  if (impl_->display.showMuscles)
+  {
+    double best = handlePixels * handlePixels;
+    for (size_t m = 0; m < face.rig.muscles.size(); ++m)
+    {
+      const LinearMuscle& muscle = face.rig.muscles[m];
+      for (const auto& [point, kind] : {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
+      {
+        renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
+        renderer->WorldToDisplay();
+        const double* d = renderer->GetDisplayPoint();
+        const double distance = (d[0] - x) * (d[0] - x) + (d[1] - y) * (d[1] - y);
+        if (distance < best)
+        {
+          best = distance;
+          result = {kind, static_cast<int>(m), -1};
+        }
+      }
+    }
+    if (result.kind != Pick::Kind::None)
+    {
+      return result;
+    }
+  }
+  auto picker = vtkSmartPointer<vtkCellPicker>::New();
+  picker->SetTolerance(0.0005);
+  picker->PickFromListOn();
+  picker->AddPickList(impl_->skinActor);
+  if (!impl_->display.showFace || picker->Pick(x, y, 0.0, renderer) == 0 || picker->GetCellId() < 0)
+  {
+    return result;
+  }
+  // The picked triangle's corner nearest the hit point (on the unsubdivided skin).
+  double hit[3];
+  picker->GetPickPosition(hit);
+  const Eigen::Vector3f at(static_cast<float>(hit[0]), static_cast<float>(hit[1]), static_cast<float>(hit[2]));
+  const vtkIdType cell = picker->GetCellId();
+  const bool subdivided = impl_->display.subdivision > 0;
+  vtkPolyData* skin = impl_->skin.polyData;
+  float best = std::numeric_limits<float>::max();
+  const auto consider = [&](vtkIdType v) {
+    double p[3];
+    skin->GetPoint(v, p);
+    const float d = (Eigen::Vector3f(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])) - at).norm();
+    if (d < best)
+    {
+      best = d;
+      result.index = static_cast<int>(v);
+    }
+  };
+  if (!subdivided && cell < skin->GetNumberOfCells())
+  {
+    auto ids = vtkSmartPointer<vtkIdList>::New();
+    skin->GetCellPoints(cell, ids);
+    for (vtkIdType i = 0; i < ids->GetNumberOfIds(); ++i)
+    {
+      consider(ids->GetId(i));
+    }
+  }
+  else
+  {
+    for (vtkIdType v = 0; v < skin->GetNumberOfPoints(); ++v)
+    {
+      consider(v);
+    }
+  }
+  result.kind = Pick::Kind::Vertex;
+  const auto& tags = face.tags.tags();
+  for (size_t t = 0; t < tags.size() && result.tag < 0; ++t)
+  {
+    if (std::find(tags[t].vertices.begin(), tags[t].vertices.end(), result.index) != tags[t].vertices.end())
+    {
+      result.tag = static_cast<int>(t);
+    }
+  }
+  return result;
 }
 
 } // namespace mien::render

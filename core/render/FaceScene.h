@@ -15,6 +15,21 @@ class vtkRenderer;
 namespace mien::render
 {
 
+// What lies under a point of the view.
+struct Pick
+{
+  enum class Kind
+  {
+    None,
+    Vertex,     // a skin vertex (`index`); `tag` is the first tag holding it, or -1
+    MuscleHead, // a muscle's head handle (`index` is the muscle)
+    MuscleTail,
+  };
+  Kind kind = Kind::None;
+  int index = -1;
+  int tag = -1;
+};
+
 class FaceScene
 {
 public:
@@ -29,6 +44,11 @@ public:
   void setPose(const PosedFace& posed, const PrimitiveValues& values);
   void setDisplay(const DisplaySettings& display);
   const DisplaySettings& display() const;
+
+  // Picking for the workstation, at display coordinates (pixels, origin bottom left) of
+  // `renderer`, which must hold this scene and have been rendered. Muscle handles (when muscles
+  // are shown) win within `handlePixels`; otherwise the skin vertex nearest the hit point.
+  Pick pick(vtkRenderer* renderer, double x, double y, double handlePixels = 8.0) const;
 
 private:
   struct Impl;

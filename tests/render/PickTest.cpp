@@ -1,0 +1,80 @@
+// Picking on a real render of the default face (needs an X server, like every VTK render).
+
+#include "Camera.h"
+#include "DefaultFace.h"
+#include "FaceScene.h"
+#include "OffscreenRenderer.h"
+#include "PoseEvaluator.h"
+
+#include <vtkRenderer.h>
+
+#include <gtest/gtest.h>
+
+namespace mien::render
+{
+namespace
+{
+
+class Picking : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    document_ = defaultDocument({.triangles = 8000});
+    scene_ = std::make_unique<FaceScene>(document_.face);
+    PosedFace posed;
+    const PrimitiveValues values = document_.primitives().defaults();
+    PoseEvaluator(document_.face).evaluate(values, posed);
+    scene_->setPose(posed, values);
+    scene_->addTo(renderer_.renderer());
+    applyCameraPreset(renderer_.renderer(), CameraPreset::Front);
+    renderer_.render();
+  }
+  Eigen::Vector2d project(const Eigen::Vector3f& p)
+  {
+    vtkRenderer* r = renderer_.renderer();
+    r->SetWorldPoint(p.x(), p.y(), p.z(), 1.0);
+    r->WorldToDisplay();
+    return {r->GetDisplayPoint()[0], r->GetDisplayPoint()[1]};
+  }
+
+  Document document_;
+  OffscreenRenderer renderer_{400, 400};
+  std::unique_ptr<FaceScene> scene_;
+};
+
+TEST_F(Picking, FindsTheSkinVertexUnderThePoint)
+{
+  // The nose tip: the skin vertex furthest forward.
+  Eigen::Index tip = 0;
+  document_.face.mesh.restPositions().row(2).maxCoeff(&tip);
+  const Eigen::Vector2d at = project(document_.face.mesh.restPositions().col(tip));
+  const Pick pick = scene_->pick(renderer_.renderer(), at.x(), at.y());
+  ASSERT_EQ(pick.kind, Pick::Kind::Vertex);
+  EXPECT_LT((document_.face.mesh.restPositions().col(pick.index) - document_.face.mesh.restPositions().col(tip)).norm(), 4.0f);
+  EXPECT_EQ(scene_->pick(renderer_.renderer(), 2, 2).kind, Pick::Kind::None); // the background corner
+}
+
+TEST_F(Picking, FindsTagsAndMuscleHandles)
+{
+  // A vertex of the jaw tag with full weight (the chin) reports the tag.
+  const Tag* jaw = document_.face.tags.find("jaw");
+  ASSERT_NE(jaw, nullptr);
+  const auto full = std::find(jaw->weights.begin(), jaw->weights.end(), 1.0f) - jaw->weights.begin();
+  const Eigen::Vector2d chin = project(document_.face.mesh.restPositions().col(jaw->vertices[static_cast<size_t>(full)]));
+  const Pick onChin = scene_->pick(renderer_.renderer(), chin.x(), chin.y());
+  ASSERT_EQ(onChin.kind, Pick::Kind::Vertex);
+  EXPECT_EQ(document_.face.tags.tags()[static_cast<size_t>(onChin.tag)].name, "jaw");
+
+  DisplaySettings display;
+  display.showMuscles = true;
+  scene_->setDisplay(display);
+  renderer_.render();
+  const Eigen::Vector2d head = project(document_.face.rig.muscles[0].head);
+  const Pick onHead = scene_->pick(renderer_.renderer(), head.x() + 2, head.y() - 1);
+  EXPECT_EQ(onHead.kind, Pick::Kind::MuscleHead);
+  EXPECT_EQ(onHead.index, 0);
+}
+
+} // namespace
+} // namespace mien::render
