@@ -83,10 +83,11 @@ struct MeshData
 
   void update(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xf& normalValues)
   {
+    // Only the arrays are marked modified (not the polydata): mappers then refresh the vertex
+    // buffers and keep the index buffers, which a whole-dataset change would rebuild too.
     copyColumns(positions, points);
     copyColumns(normalValues, normals);
     polyData->GetPoints()->Modified();
-    polyData->Modified();
   }
 };
 
@@ -137,6 +138,8 @@ struct FaceScene::Impl
   Ptr<vtkPolyData> tags = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> tagActor = Ptr<vtkActor>::New();
   double size = 1; // the face's bounding-box diagonal: glyphs scale with it
+  bool mouthOpen = false; // the inside is only drawn (and uploaded) when it can be seen
+  bool tagsStale = false;
 
   explicit Impl(const Face& f)
     : face(f)
@@ -359,15 +362,17 @@ struct FaceScene::Impl
     tagActor->SetMapper(mapper);
   }
 
-  void updateTags(const PosedFace& posed)
+  // The tag dots follow the posed skin (read back from the skin's own point array).
+  void updateTags()
   {
     vtkPoints* points = tags->GetPoints();
+    const float* posed = skin.points->GetPointer(0);
     vtkIdType k = 0;
     for (const Tag& tag : face.tags.tags())
     {
       for (const int v : tag.vertices)
       {
-        points->SetPoint(k++, posed.positions(0, v), posed.positions(1, v), posed.positions(2, v));
+        points->SetPoint(k++, posed[3 * v], posed[3 * v + 1], posed[3 * v + 2]);
       }
     }
     points->Modified();
@@ -432,7 +437,7 @@ struct FaceScene::Impl
       skinMapper->SetInputData(skin.polyData);
     }
     skinActor->SetVisibility(display.showFace);
-    insideActor->SetVisibility(display.showFace && surface);
+    insideActor->SetVisibility(display.showFace && surface && mouthOpen);
     silhouetteActor->SetVisibility(display.showFace && comic);
     leftEyeActor->SetVisibility(display.showLeftEye && !face.leftEye.empty());
     rightEyeActor->SetVisibility(display.showRightEye && !face.rightEye.empty());
@@ -478,7 +483,23 @@ void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
     contraction->SetValue(i, values[static_cast<size_t>(i)]);
   }
   contraction->Modified();
-  impl_->updateTags(posed);
+  if (impl_->display.showTags)
+  {
+    impl_->updateTags();
+    impl_->tagsStale = false;
+  }
+  else
+  {
+    impl_->tagsStale = true; // brought up to date when they are shown
+  }
+  // The inside of the head shows only through the open mouth.
+  const size_t jaw = impl_->face.rig.muscles.size();
+  const bool open = jaw < values.size() && std::fabs(values[jaw]) > 0.25f;
+  if (open != impl_->mouthOpen)
+  {
+    impl_->mouthOpen = open;
+    impl_->applyDisplay();
+  }
   if (impl_->display.mode == DisplayMode::Comic)
   {
     impl_->updateComicBands(posed.normals);
@@ -488,6 +509,11 @@ void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
 void FaceScene::setDisplay(const DisplaySettings& display)
 {
   impl_->display = display;
+  if (display.showTags && impl_->tagsStale)
+  {
+    impl_->updateTags();
+    impl_->tagsStale = false;
+  }
   impl_->applyDisplay();
 }
 
