@@ -21,6 +21,21 @@ void writeFloat(std::ostream& out, float value)
   out.write(buffer, result.ptr - buffer);
 }
 
+// One line per column: `prefix` then x y z.
+void writeColumns(std::ostream& out, const char* prefix, const Eigen::Matrix3Xf& columns)
+{
+  for (Eigen::Index v = 0; v < columns.cols(); ++v)
+  {
+    out << prefix;
+    writeFloat(out, columns(0, v));
+    out << ' ';
+    writeFloat(out, columns(1, v));
+    out << ' ';
+    writeFloat(out, columns(2, v));
+    out << '\n';
+  }
+}
+
 std::string_view nextToken(std::string_view& rest)
 {
   const size_t begin = rest.find_first_not_of(" \t\r");
@@ -46,29 +61,10 @@ void writeObj(std::ostream& out, const std::vector<ObjObject>& objects)
   {
     out << "o " << object.name << '\n';
     const Eigen::Matrix3Xf& p = *object.positions;
-    for (Eigen::Index v = 0; v < p.cols(); ++v)
-    {
-      out << "v ";
-      writeFloat(out, p(0, v));
-      out << ' ';
-      writeFloat(out, p(1, v));
-      out << ' ';
-      writeFloat(out, p(2, v));
-      out << '\n';
-    }
+    writeColumns(out, "v ", p);
     if (object.normals != nullptr)
     {
-      const Eigen::Matrix3Xf& n = *object.normals;
-      for (Eigen::Index v = 0; v < n.cols(); ++v)
-      {
-        out << "vn ";
-        writeFloat(out, n(0, v));
-        out << ' ';
-        writeFloat(out, n(1, v));
-        out << ' ';
-        writeFloat(out, n(2, v));
-        out << '\n';
-      }
+      writeColumns(out, "vn ", *object.normals);
     }
     const Eigen::Matrix3Xi& t = *object.triangles;
     for (Eigen::Index f = 0; f < t.cols(); ++f)
