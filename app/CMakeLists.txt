@@ -5,9 +5,10 @@ add_executable(mien
   cli/DocumentLoader.cpp
   cli/ExportCommand.cpp
   cli/InfoCommand.cpp
+  cli/PluginsCommand.cpp
   cli/PoseOptions.cpp
   cli/RenderCommand.cpp
 )
-target_link_libraries(mien PRIVATE mien::model mien::render mien::plugin_waters CLI11::CLI11)
+target_link_libraries(mien PRIVATE mien::model mien::render mien::plugins_builtin CLI11::CLI11)
 mien_set_warnings(mien)
 install(TARGETS mien RUNTIME DESTINATION bin)

@@ -2,3 +2,4 @@
 # model, never the other way round).
 add_subdirectory(model)
 add_subdirectory(render)
+add_subdirectory(plugin)

@@ -1,7 +1,21 @@
-# Importer and exporter plugins. The plugin interfaces (issue 7) are to come; for now the
-# readers here are plain libraries the application calls through its document loader.
+# Importer and exporter plugins, against the interfaces in core/plugin.
 add_library(mien_plugin_waters STATIC waters/WatersFace.cpp)
 add_library(mien::plugin_waters ALIAS mien_plugin_waters)
 target_include_directories(mien_plugin_waters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/waters)
 target_link_libraries(mien_plugin_waters PUBLIC mien::model)
+set_target_properties(mien_plugin_waters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 mien_set_warnings(mien_plugin_waters)
+
+# The built-in plugins, linked statically into the program.
+add_library(mien_plugins_builtin STATIC builtins/Builtins.cpp)
+add_library(mien::plugins_builtin ALIAS mien_plugins_builtin)
+target_include_directories(mien_plugins_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/builtins)
+target_link_libraries(mien_plugins_builtin PUBLIC mien::plugin mien::plugin_waters)
+mien_set_warnings(mien_plugins_builtin)
+
+# Waters' reader also as a module loaded at run time (the tests load it from the build tree).
+add_library(mien_waters_module MODULE waters/WatersPlugin.cpp waters/WatersFace.cpp)
+target_include_directories(mien_waters_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/waters)
+target_link_libraries(mien_waters_module PRIVATE mien::plugin)
+set_target_properties(mien_waters_module PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
+mien_set_warnings(mien_waters_module)

@@ -89,3 +89,21 @@ add_executable(mien_render_tests render/PickTest.cpp)
 target_link_libraries(mien_render_tests PRIVATE mien::render GTest::gtest_main)
 mien_set_warnings(mien_render_tests)
 gtest_discover_tests(mien_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# Plugins: a real one loaded at run time, and broken ones the loader must refuse.
+foreach(kind 1 2 3)
+  add_library(mien_broken_plugin_${kind} MODULE plugins/BrokenPlugins.cpp)
+  target_compile_definitions(mien_broken_plugin_${kind} PRIVATE MIEN_BROKEN_KIND=${kind})
+  target_link_libraries(mien_broken_plugin_${kind} PRIVATE mien::plugin)
+  set_target_properties(mien_broken_plugin_${kind} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
+endforeach()
+add_executable(mien_plugin_tests PluginTest.cpp)
+target_link_libraries(mien_plugin_tests PRIVATE mien::plugins_builtin GTest::gtest_main)
+target_compile_definitions(mien_plugin_tests PRIVATE
+  MIEN_WATERS_MODULE="$<TARGET_FILE:mien_waters_module>"
+  MIEN_BROKEN_VERSION="$<TARGET_FILE:mien_broken_plugin_1>"
+  MIEN_BROKEN_SYMBOL="$<TARGET_FILE:mien_broken_plugin_2>"
+  MIEN_BROKEN_THROWS="$<TARGET_FILE:mien_broken_plugin_3>")
+add_dependencies(mien_plugin_tests mien_waters_module mien_broken_plugin_1 mien_broken_plugin_2 mien_broken_plugin_3)
+mien_set_warnings(mien_plugin_tests)
+gtest_discover_tests(mien_plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugins)

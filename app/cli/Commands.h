@@ -14,5 +14,6 @@ using Runner = std::function<int()>;
 Runner addInfoCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
+Runner addPluginsCommand(CLI::App& app);
 
 } // namespace mien::cli

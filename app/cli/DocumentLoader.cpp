@@ -1,24 +1,37 @@
 #include "DocumentLoader.h"
 
+#include "Builtins.h"
 #include "DefaultFace.h"
-#include "WatersFace.h"
+
+#include <unistd.h>
 
 namespace mien::cli
 {
 
-LoadedProject loadDocument(const std::filesystem::path& path)
+plugin::Registry& registry()
+{
+  // The install's plugin folder sits beside the program: <prefix>/bin/mien -> <prefix>/lib/mien/plugins.
+  static const std::unique_ptr<plugin::Registry> instance = [] {
+    std::error_code ec;
+    const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return plugin::makeRegistry(ec ? std::filesystem::path() : exe.parent_path().parent_path() / "lib" / "mien" / "plugins");
+  }();
+  return *instance;
+}
+
+LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer)
 {
   if (path.empty())
   {
     return {defaultDocument(), {}};
   }
-  if (waters::looksLikeWatersData(path))
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
   {
-    LoadedProject loaded;
-    loaded.document = waters::readWatersFace(path, loaded.warnings);
-    return loaded;
+    throw std::runtime_error(path.string() + ": cannot open: no such file or directory");
   }
-  return loadProject(path);
+  plugin::ImportResult result = registry().importerFor(path, importer).read(path);
+  return {std::move(result.document), std::move(result.warnings)};
 }
 
 } // namespace mien::cli

@@ -3,6 +3,7 @@
 // Waters' face data); with no name, the built-in default face. The plugin registry (issue 7)
 // will take this over.
 
+#include "Plugin.h"
 #include "ProjectFile.h"
 
 #include <filesystem>
@@ -10,7 +11,10 @@
 namespace mien::cli
 {
 
-// An empty path means the default face.
-LoadedProject loadDocument(const std::filesystem::path& path);
+// The program's plugin registry: built-ins, then MIEN_PLUGIN_PATH, then the install's folder.
+plugin::Registry& registry();
+
+// An empty path means the default face; `importer` forces an importer by name.
+LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {});
 
 } // namespace mien::cli

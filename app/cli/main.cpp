@@ -12,7 +12,8 @@ int main(int argc, char** argv)
   app.require_subcommand(1);
   std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),
                                          mien::cli::addExportCommand(app),
-                                         mien::cli::addRenderCommand(app)};
+                                         mien::cli::addRenderCommand(app),
+                                         mien::cli::addPluginsCommand(app)};
   try
   {
     app.parse(argc, argv);

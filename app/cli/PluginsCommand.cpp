@@ -1,0 +1,58 @@
+#include "Commands.h"
+
+#include "DocumentLoader.h"
+
+#include <iostream>
+
+namespace mien::cli
+{
+namespace
+{
+
+std::string joined(const std::vector<std::string>& items)
+{
+  std::string text;
+  for (const std::string& item : items)
+  {
+    text += (text.empty() ? "" : ", ") + item;
+  }
+  return text.empty() ? "-" : text;
+}
+
+int runPlugins()
+{
+  const plugin::Registry& r = registry();
+  for (const plugin::PluginRecord& p : r.plugins())
+  {
+    std::cout << p.name << ' ' << p.version << "  (" << p.origin << ")\n";
+    std::cout << "  importers: " << joined(p.importers) << '\n';
+    std::cout << "  exporters: " << joined(p.exporters) << '\n';
+  }
+  std::cout << "\nformats read:\n";
+  for (const auto& importer : r.importers())
+  {
+    std::cout << "  " << importer->name() << ": " << joined(importer->extensions()) << '\n';
+  }
+  std::cout << "formats written:\n";
+  for (const auto& exporter : r.exporters())
+  {
+    std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
+  }
+  for (const std::string& problem : r.problems())
+  {
+    std::cerr << "warning: plugin skipped: " << problem << '\n';
+  }
+  return 0;
+}
+
+} // namespace
+
+Runner addPluginsCommand(CLI::App& app)
+{
+  CLI::App* command = app.add_subcommand(
+    "plugins", "List the loaded importer and exporter plugins, their formats and where they came from "
+               "(built-in, MIEN_PLUGIN_PATH, or the install's lib/mien/plugins)");
+  return [command]() { return command->parsed() ? runPlugins() : -1; };
+}
+
+} // namespace mien::cli

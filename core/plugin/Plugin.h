@@ -1,0 +1,121 @@
+#pragma once
+// The plugin interfaces: importers bring faces and rigs in, exporters take documents out. No Qt,
+// no VTK. A plugin is a shared library exporting two C symbols:
+//   int  mien_plugin_interface_version();               // must return interfaceVersion
+//   void mien_plugin_register(mien::plugin::Registry&); // adds its importers and exporters
+// Built-in plugins register the same way, linked statically (plugins/builtins).
+
+#include "Document.h"
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace mien::plugin
+{
+
+inline constexpr int interfaceVersion = 1;
+
+// An option declared as data, so the GUI and the command line can build their controls.
+struct OptionSpec
+{
+  std::string name;
+  std::string type; // "bool", "int", "float", "string"
+  std::string defaultValue;
+  std::string help;
+};
+
+enum Provides : unsigned
+{
+  providesMesh = 1,
+  providesTags = 2,
+  providesMuscles = 4,
+  providesExpressions = 8,
+  providesClips = 16,
+};
+
+struct ImportResult
+{
+  Document document;
+  std::vector<std::string> warnings;
+};
+
+class Importer
+{
+public:
+  virtual ~Importer() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> extensions() const = 0; // with the dot: ".mien"
+  virtual unsigned provides() const = 0;
+  // 0: cannot read it; otherwise how sure the importer is (best wins), up to 100.
+  virtual int score(const std::filesystem::path& path) const = 0;
+  // Throws (FileFormatError, std::runtime_error) with a message naming the file.
+  virtual ImportResult read(const std::filesystem::path& path) const = 0;
+  virtual std::vector<OptionSpec> options() const { return {}; }
+};
+
+class Exporter
+{
+public:
+  virtual ~Exporter() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> extensions() const = 0;
+  // Writes the document in the given pose. Throws std::runtime_error naming the file.
+  virtual void write(const Document& document, const PosedFace& posed, const std::filesystem::path& path) const = 0;
+  virtual std::vector<OptionSpec> options() const { return {}; }
+};
+
+struct PluginRecord
+{
+  std::string name;
+  std::string version;
+  std::string origin; // "built-in" or the library's path
+  std::vector<std::string> importers;
+  std::vector<std::string> exporters;
+};
+
+class Registry
+{
+public:
+  // Called by a plugin's register function.
+  void beginPlugin(std::string name, std::string version);
+  void addImporter(std::unique_ptr<Importer> importer);
+  void addExporter(std::unique_ptr<Exporter> exporter);
+
+  // Loads every shared library in the folders (nonexistent folders are skipped). A library
+  // that fails to load, is built for another interface version or throws while registering
+  // is reported in problems() and skipped; nothing it added stays.
+  void loadFrom(const std::vector<std::filesystem::path>& folders);
+  // One library; returns false (and records why) when it is refused.
+  bool load(const std::filesystem::path& library);
+
+  // The importer with the best score for the file, or the one named `forced`. Throws
+  // std::runtime_error when none can read it.
+  const Importer& importerFor(const std::filesystem::path& path, const std::string& forced = {}) const;
+  const Exporter& exporterFor(const std::filesystem::path& path, const std::string& forced = {}) const;
+
+  const std::vector<PluginRecord>& plugins() const { return plugins_; }
+  const std::vector<std::string>& problems() const { return problems_; }
+  const std::vector<std::unique_ptr<Importer>>& importers() const { return importers_; }
+  const std::vector<std::unique_ptr<Exporter>>& exporters() const { return exporters_; }
+
+  ~Registry();
+
+private:
+  std::string origin_ = "built-in";
+  std::vector<PluginRecord> plugins_;
+  std::vector<std::string> problems_;
+  std::vector<std::unique_ptr<Importer>> importers_;
+  std::vector<std::unique_ptr<Exporter>> exporters_;
+  std::vector<void*> libraries_; // kept open for as long as their objects live
+};
+
+// The folders listed in MIEN_PLUGIN_PATH (':'-separated), then `installFolder` when given.
+std::vector<std::filesystem::path> pluginFolders(const std::filesystem::path& installFolder = {});
+
+// Score of a file by its extension: longer matches win (".rig.json" beats ".json"), as in
+// 3D Slicer's readers.
+int extensionScore(const std::filesystem::path& path, const std::vector<std::string>& extensions);
+
+} // namespace mien::plugin

@@ -1,0 +1,120 @@
+#include "Builtins.h"
+
+#include "AtomicFile.h"
+#include "ObjFile.h"
+#include "ProjectFile.h"
+#include "WatersFace.h"
+
+#include <sstream>
+
+namespace mien::plugin
+{
+namespace
+{
+
+class ProjectImporter final : public Importer
+{
+public:
+  std::string name() const override { return "mien-project"; }
+  std::vector<std::string> extensions() const override { return {".mien"}; }
+  unsigned provides() const override
+  {
+    return providesMesh | providesTags | providesMuscles | providesExpressions | providesClips;
+  }
+  int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 95 : 0; }
+  ImportResult read(const std::filesystem::path& path) const override
+  {
+    LoadedProject loaded = loadProject(path);
+    return {std::move(loaded.document), std::move(loaded.warnings)};
+  }
+};
+
+class WatersImporter final : public Importer
+{
+public:
+  std::string name() const override { return "waters-face"; }
+  std::vector<std::string> extensions() const override { return {".dat"}; }
+  unsigned provides() const override { return providesMesh | providesMuscles | providesExpressions; }
+  int score(const std::filesystem::path& path) const override { return waters::looksLikeWatersData(path) ? 90 : 0; }
+  ImportResult read(const std::filesystem::path& path) const override
+  {
+    ImportResult result;
+    result.document = waters::readWatersFace(path, result.warnings);
+    return result;
+  }
+};
+
+// A mesh alone: the face gets no rig (no muscles, tags or eyes) and the warning says so.
+class ObjImporter final : public Importer
+{
+public:
+  std::string name() const override { return "obj-mesh"; }
+  std::vector<std::string> extensions() const override { return {".obj"}; }
+  unsigned provides() const override { return providesMesh; }
+  int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 50 : 0; }
+  ImportResult read(const std::filesystem::path& path) const override
+  {
+    ImportResult result;
+    result.document.face.mesh = readObjMesh(path);
+    result.document.face.rig.jaw.tag.clear();
+    result.document.face.rig.leftEyelid.tag.clear();
+    result.document.face.rig.rightEyelid.tag.clear();
+    result.warnings.push_back(path.string() + ": a mesh only: no muscles, tags or eyes yet");
+    return result;
+  }
+};
+
+class ObjExporter final : public Exporter
+{
+public:
+  std::string name() const override { return "obj-mesh"; }
+  std::vector<std::string> extensions() const override { return {".obj"}; }
+  void write(const Document& doc, const PosedFace& posed, const std::filesystem::path& path) const override
+  {
+    std::vector<ObjObject> objects{{"face", &posed.positions, nullptr, &doc.face.mesh.triangles()}};
+    if (!doc.face.leftEye.empty())
+    {
+      objects.push_back({"left_eye", &posed.leftEyePositions, nullptr, &doc.face.leftEye.triangles()});
+    }
+    if (!doc.face.rightEye.empty())
+    {
+      objects.push_back({"right_eye", &posed.rightEyePositions, nullptr, &doc.face.rightEye.triangles()});
+    }
+    std::ostringstream text;
+    writeObj(text, objects);
+    writeFileAtomically(path, text.str());
+  }
+};
+
+class ProjectExporter final : public Exporter
+{
+public:
+  std::string name() const override { return "mien-project"; }
+  std::vector<std::string> extensions() const override { return {".mien"}; }
+  void write(const Document& doc, const PosedFace&, const std::filesystem::path& path) const override
+  {
+    saveProject(doc, path);
+  }
+};
+
+} // namespace
+
+void registerBuiltins(Registry& registry)
+{
+  registry.beginPlugin("mien-builtins", "0.1.0");
+  registry.addImporter(std::make_unique<ProjectImporter>());
+  registry.addImporter(std::make_unique<WatersImporter>());
+  registry.addImporter(std::make_unique<ObjImporter>());
+  registry.addExporter(std::make_unique<ObjExporter>());
+  registry.addExporter(std::make_unique<ProjectExporter>());
+}
+
+std::unique_ptr<Registry> makeRegistry(const std::filesystem::path& installFolder)
+{
+  auto registry = std::make_unique<Registry>();
+  registerBuiltins(*registry);
+  registry->loadFrom(pluginFolders(installFolder));
+  return registry;
+}
+
+} // namespace mien::plugin

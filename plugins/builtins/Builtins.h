@@ -1,0 +1,14 @@
+#pragma once
+// The plugins that come with Mien, linked statically: Mien projects, Waters' face data and OBJ
+// meshes in; OBJ meshes and Mien projects out.
+
+#include "Plugin.h"
+
+namespace mien::plugin
+{
+
+void registerBuiltins(Registry& registry);
+// The registry a program uses: the built-ins, then the plugins in pluginFolders(installFolder).
+std::unique_ptr<Registry> makeRegistry(const std::filesystem::path& installFolder = {});
+
+} // namespace mien::plugin
