@@ -1,5 +1,7 @@
 #include "HeadGenerator.h"
 
+#include "GridNumbering.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -516,24 +518,8 @@ Face generateHead(const HeadParameters& parameters)
   ys[static_cast<size_t>(mouthRow)] = h.mouthY_;
 
   std::vector<Eigen::Vector3f> points;
-  // Grid vertices are numbered tile by tile (16 x 16 cells), so that neighbours on the surface
-  // are mostly neighbours in memory: the pose evaluator then streams through its blocks.
-  constexpr int tile = 16;
-  std::vector<int> gridIndex(static_cast<size_t>(rows * columns));
-  int next = 1;
-  for (int tr = 0; tr < rows; tr += tile)
-  {
-    for (int tc = 0; tc < columns; tc += tile)
-    {
-      for (int r = tr; r < std::min(rows, tr + tile); ++r)
-      {
-        for (int c = tc; c < std::min(columns, tc + tile); ++c)
-        {
-          gridIndex[static_cast<size_t>(r * columns + c)] = next++;
-        }
-      }
-    }
-  }
+  // Grid vertices are numbered tile by tile, so that the pose evaluator streams through them.
+  const std::vector<int> gridIndex = tiledGridNumbering(rows, columns, 16, 1);
   const auto grid = [&](int r, int c) { return gridIndex[static_cast<size_t>(r * columns + ((c % columns) + columns) % columns)]; };
   points.resize(static_cast<size_t>(1 + rows * columns));
   points[0] = Eigen::Vector3f(0.0f, 114.0f, 0.0f);

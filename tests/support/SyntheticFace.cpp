@@ -1,5 +1,7 @@
 #include "SyntheticFace.h"
 
+#include "GridNumbering.h"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -70,25 +72,9 @@ float smoothstep(float edge0, float edge1, float x)
 TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
                            int segments)
 {
-  // Vertices are numbered tile by tile (16 x 16 grid cells), as a mesh optimised for locality
-  // would be: neighbours on the surface are mostly neighbours in memory.
-  constexpr int tile = 16;
+  // Vertices are numbered tile by tile, as a mesh optimised for locality would be.
   const int n = 2 + rings * segments;
-  std::vector<int> index(static_cast<size_t>(rings * segments));
-  int next = 1;
-  for (int tr = 0; tr < rings; tr += tile)
-  {
-    for (int ts = 0; ts < segments; ts += tile)
-    {
-      for (int r = tr; r < std::min(rings, tr + tile); ++r)
-      {
-        for (int s = ts; s < std::min(segments, ts + tile); ++s)
-        {
-          index[static_cast<size_t>(r * segments + s)] = next++;
-        }
-      }
-    }
-  }
+  const std::vector<int> index = tiledGridNumbering(rings, segments, 16, 1);
   const auto ring = [&](int r, int s) { return index[static_cast<size_t>(r * segments + (s % segments))]; };
   Eigen::Matrix3Xf p(3, n);
   p.col(0) = centre + Eigen::Vector3f(0, radii.y(), 0);
