@@ -72,9 +72,11 @@ float smoothstep(float edge0, float edge1, float x)
 TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
                            int segments)
 {
-  // Vertices are numbered tile by tile, as a mesh optimised for locality would be.
+  // Vertices are numbered tile by tile, as a mesh optimised for locality would be; triangles
+  // follow the same tiles.
+  constexpr int tile = 16;
   const int n = 2 + rings * segments;
-  const std::vector<int> index = tiledGridNumbering(rings, segments, 16, 1);
+  const std::vector<int> index = tiledGridNumbering(rings, segments, tile, 1);
   const auto ring = [&](int r, int s) { return index[static_cast<size_t>(r * segments + (s % segments))]; };
   Eigen::Matrix3Xf p(3, n);
   p.col(0) = centre + Eigen::Vector3f(0, radii.y(), 0);
