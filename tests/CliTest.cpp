@@ -164,3 +164,32 @@ TEST_F(Cli, RenderRefusesBadOptionsClearly)
 
 } // namespace
 } // namespace mien
+
+namespace mien
+{
+namespace
+{
+
+// Files go to the importer that scores best, or the one named with --importer.
+TEST_F(Cli, ImportersAreChosenByScoreOrByName)
+{
+  const std::filesystem::path obj = dir_ / "quad.obj";
+  std::FILE* f = std::fopen(obj.c_str(), "w");
+  std::fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", f);
+  std::fclose(f);
+  RunResult r = run("info " + obj.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("vertices     4\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("a mesh only: no muscles, tags or eyes yet"), std::string::npos) << r.output;
+  r = run("info " + obj.string() + " --importer mien-project");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("quad.obj: not valid JSON"), std::string::npos) << r.output;
+  r = run("info " + obj.string() + " --importer nope");
+  EXPECT_NE(r.output.find("no importer named \"nope\""), std::string::npos) << r.output;
+  r = run("plugins");
+  EXPECT_EQ(r.exitCode, 0);
+  EXPECT_NE(r.output.find("mien-builtins 0.1.0  (built-in)"), std::string::npos) << r.output;
+}
+
+} // namespace
+} // namespace mien

@@ -18,6 +18,7 @@ namespace
 struct ExportOptions
 {
   std::string file;
+  std::string importer; // forced by name; empty: the best-scoring one
   std::string output;
   bool faceOnly = false;
   bool normals = false;
@@ -26,7 +27,7 @@ struct ExportOptions
 
 int runExport(const ExportOptions& options)
 {
-  const LoadedProject loaded = loadDocument(options.file);
+  const LoadedProject loaded = loadDocument(options.file, options.importer);
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -67,6 +68,7 @@ Runner addExportCommand(CLI::App& app)
     "export", "Write the posed mesh as OBJ: the face first, in its own vertex order and units, "
               "then the eyeballs");
   command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
+  command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
   command->add_option("-o,--output", options->output, "Output file (.obj)")->required();
   command->add_flag("--face-only", options->faceOnly, "Leave the eyeballs out");
   command->add_flag("--normals", options->normals, "Also write vertex normals (vn)");

@@ -13,6 +13,7 @@ namespace
 struct InfoOptions
 {
   std::string file;
+  std::string importer; // forced by name; empty: the best-scoring one
   bool primitives = false;
 };
 
@@ -28,7 +29,7 @@ void printPrimitives(const PrimitiveSet& set)
 
 int runInfo(const InfoOptions& options)
 {
-  const LoadedProject loaded = loadDocument(options.file);
+  const LoadedProject loaded = loadDocument(options.file, options.importer);
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -67,6 +68,7 @@ Runner addInfoCommand(CLI::App& app)
   CLI::App* command = app.add_subcommand("info", "Print what a project holds (counts of vertices, "
                                                  "triangles, muscles, tags, primitives, ...)");
   command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
+  command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
   command->add_flag("--primitives,-p", options->primitives, "Also list every primitive");
   return [command, options]() { return command->parsed() ? runInfo(*options) : -1; };
 }

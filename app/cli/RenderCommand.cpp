@@ -27,6 +27,7 @@ namespace
 struct RenderOptions
 {
   std::string file;
+  std::string importer; // forced by name; empty: the best-scoring one
   std::string output;
   std::string display = "smooth";
   std::vector<std::string> show;
@@ -214,7 +215,7 @@ int runRender(const RenderOptions& options)
     throw std::runtime_error("--camera expects front, left, right, three-quarter or top, got \"" +
                              options.camera + "\"");
   }
-  const LoadedProject loaded = loadDocument(options.file);
+  const LoadedProject loaded = loadDocument(options.file, options.importer);
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -252,6 +253,7 @@ Runner addRenderCommand(CLI::App& app)
   CLI::App* command = app.add_subcommand("render", "Render the posed face offscreen to a PNG (needs an X server: "
                                                    "use xvfb-run where there is none)");
   command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
+  command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
   command->add_option("-o,--output", options->output, "Output image (.png)")->required();
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();
