@@ -26,7 +26,7 @@ find_package(CLI11 CONFIG REQUIRED)
 # Always a list of components: a bare find_package(VTK) looks for Debian's Qt5 module.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingUI FiltersSources
-  FiltersCore FiltersGeneral FiltersHybrid FiltersModeling InteractionStyle IOImage ImagingCore RenderingFreeType
+  FiltersCore FiltersGeneral FiltersHybrid FiltersModeling InteractionStyle IOImage IOOggTheora ImagingCore RenderingFreeType
   RenderingAnnotation)
 
 add_subdirectory(core)

@@ -107,3 +107,9 @@ target_compile_definitions(mien_plugin_tests PRIVATE
 add_dependencies(mien_plugin_tests mien_waters_module mien_broken_plugin_1 mien_broken_plugin_2 mien_broken_plugin_3)
 mien_set_warnings(mien_plugin_tests)
 gtest_discover_tests(mien_plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugins)
+
+# A clip as an Ogg Theora video, through VTK's movie writer.
+add_test(NAME render.video
+         COMMAND sh -c "rm -f clip.ogv && \"$<TARGET_FILE:mien>\" render --clip Talk --frames 0:9 --size 64x64 -q --video clip.ogv && test -s clip.ogv && head -c 4 clip.ogv | grep -q OggS"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(render.video PROPERTIES LABELS render)

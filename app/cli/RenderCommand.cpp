@@ -38,6 +38,7 @@ struct RenderOptions
   std::optional<double> fps;
   bool quiet = false;
   int subdivide = 0;
+  std::string video; // .ogv, with --clip and --frames
   PoseOptions pose;
 };
 
@@ -175,11 +176,15 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     throw std::runtime_error("--fps expects a frame rate in (0, 1000]");
   }
   const std::filesystem::path dir(options.output);
+  const bool pngs = !options.output.empty();
   std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (!std::filesystem::is_directory(dir))
+  if (pngs)
   {
-    throw std::runtime_error(dir.string() + ": cannot create the output folder");
+    std::filesystem::create_directories(dir, ec);
+    if (!std::filesystem::is_directory(dir))
+    {
+      throw std::runtime_error(dir.string() + ": cannot create the output folder");
+    }
   }
   const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
   render::OffscreenRenderer renderer(width, height);
@@ -196,12 +201,24 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     if (frame == first)
     {
       render::applyCameraPreset(renderer.renderer(), camera); // one framing for the whole clip
+      if (!options.video.empty())
+      {
+        renderer.beginVideo(options.video, fps);
+      }
     }
-    char name[32];
-    std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-    renderer.writePng(dir / name);
+    if (pngs)
+    {
+      char name[32];
+      std::snprintf(name, sizeof name, "frame_%04d.png", frame);
+      renderer.writePng(dir / name);
+    }
+    if (!options.video.empty())
+    {
+      renderer.addVideoFrame();
+    }
     showProgress(frame - first + 1, last - first + 1, options.quiet);
   }
+  renderer.endVideo();
 }
 
 int runRender(const RenderOptions& options)
@@ -221,6 +238,14 @@ int runRender(const RenderOptions& options)
     std::cerr << "warning: " << warning << '\n';
   }
   const Document& doc = loaded.document;
+  if (options.output.empty() && (options.frames.empty() || options.video.empty()))
+  {
+    throw std::runtime_error("render needs -o OUT.png (or, with --frames, -o DIR and/or --video OUT.ogv)");
+  }
+  if (!options.video.empty() && options.frames.empty())
+  {
+    throw std::runtime_error("--video needs --clip and --frames");
+  }
   if (options.sheet)
   {
     renderSheet(doc, options, display, *camera);
@@ -254,7 +279,7 @@ Runner addRenderCommand(CLI::App& app)
                                                    "use xvfb-run where there is none)");
   command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
   command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
-  command->add_option("-o,--output", options->output, "Output image (.png)")->required();
+  command->add_option("-o,--output", options->output, "Output image (.png), or folder with --frames");
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();
   command->add_option("--show", options->show, "Overlays: muscles, normals, tags; no-face, no-eyes, ...")
@@ -267,6 +292,7 @@ Runner addRenderCommand(CLI::App& app)
   command->add_option("--frames", options->frames,
                       "With --clip: render frames FIRST:LAST as PNGs into the folder given by -o");
   command->add_option("--fps", options->fps, "Frame rate for --frames (default: the clip's)");
+  command->add_option("--video", options->video, "With --clip and --frames: also write an Ogg Theora video (.ogv)");
   command->add_flag("--quiet,-q", options->quiet, "No progress bar");
   command->add_option("--subdivide", options->subdivide,
                       "Smooth display: show the posed skin Loop-subdivided 1 or 2 times");

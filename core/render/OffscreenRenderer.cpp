@@ -2,6 +2,7 @@
 
 #include <vtkImageData.h>
 #include <vtkLightKit.h>
+#include <vtkOggTheoraWriter.h>
 #include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -35,6 +36,8 @@ struct OffscreenRenderer::Impl
   vtkSmartPointer<vtkRenderWindow> window = vtkSmartPointer<vtkRenderWindow>::New();
   vtkSmartPointer<vtkRenderer> renderer = vtkSmartPointer<vtkRenderer>::New();
   std::vector<vtkSmartPointer<vtkRenderer>> tiles;
+  vtkSmartPointer<vtkWindowToImageFilter> videoGrab;
+  vtkSmartPointer<vtkOggTheoraWriter> video;
 };
 
 OffscreenRenderer::OffscreenRenderer(int width, int height)
@@ -108,6 +111,48 @@ void OffscreenRenderer::writePng(const std::filesystem::path& path)
   {
     std::filesystem::remove(temporary, ec);
     throw std::runtime_error(path.string() + ": cannot write the image: " + ec.message());
+  }
+}
+
+} // namespace mien::render
+
+namespace mien::render
+{
+
+void OffscreenRenderer::beginVideo(const std::filesystem::path& path, double fps)
+{
+  render();
+  impl_->videoGrab = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  impl_->videoGrab->SetInput(impl_->window);
+  impl_->videoGrab->SetInputBufferTypeToRGB();
+  impl_->videoGrab->ReadFrontBufferOff();
+  impl_->video = vtkSmartPointer<vtkOggTheoraWriter>::New();
+  impl_->video->SetInputConnection(impl_->videoGrab->GetOutputPort());
+  impl_->video->SetFileName(path.c_str());
+  impl_->video->SetRate(static_cast<int>(fps + 0.5));
+  impl_->video->SetQuality(2);
+  impl_->video->Start();
+  if (impl_->video->GetError() != 0)
+  {
+    impl_->video = nullptr;
+    throw std::runtime_error(path.string() + ": cannot start the video");
+  }
+}
+
+void OffscreenRenderer::addVideoFrame()
+{
+  render();
+  impl_->videoGrab->Modified();
+  impl_->video->Write();
+}
+
+void OffscreenRenderer::endVideo()
+{
+  if (impl_->video)
+  {
+    impl_->video->End();
+    impl_->video = nullptr;
+    impl_->videoGrab = nullptr;
   }
 }
 

@@ -30,6 +30,12 @@ public:
   // the file when it cannot be written.
   void writePng(const std::filesystem::path& path);
 
+  // A video of frames rendered in this window: begin, then one addFrame() per frame (after the
+  // scene changed), then end. Ogg Theora (.ogv) through VTK's movie writer.
+  void beginVideo(const std::filesystem::path& path, double fps);
+  void addVideoFrame();
+  void endVideo();
+
 private:
   struct Impl;
   std::unique_ptr<Impl> impl_;
