@@ -70,9 +70,9 @@ void measure(benchmark::State& state, const Face& face, Step step)
   state.counters["ns_per_vertex_muscle"] = ns / (static_cast<double>(state.iterations()) * v * m);
 }
 
-void BM_PoseEvaluate(benchmark::State& state)
+// The fast evaluator on `face`, every primitive active.
+void measureEvaluation(benchmark::State& state, const Face& face)
 {
-  const Face& face = faceFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   const PrimitiveValues values = activePose(face);
   PoseEvaluator evaluator(face);
   PosedFace posed;
@@ -80,6 +80,11 @@ void BM_PoseEvaluate(benchmark::State& state)
     evaluator.evaluate(values, posed);
     benchmark::DoNotOptimize(posed.positions.data());
   });
+}
+
+void BM_PoseEvaluate(benchmark::State& state)
+{
+  measureEvaluation(state, faceFor(static_cast<int>(state.range(0)), static_cast<int>(state.range(1))));
 }
 
 void BM_PoseReference(benchmark::State& state)
@@ -130,14 +135,7 @@ void BM_DefaultFaceEvaluate(benchmark::State& state)
   {
     slot = std::make_unique<Face>(generateHead({.triangles = 2 * static_cast<int>(state.range(0))}));
   }
-  const Face& face = *slot;
-  const PrimitiveValues values = activePose(face);
-  PoseEvaluator evaluator(face);
-  PosedFace posed;
-  measure(state, face, [&] {
-    evaluator.evaluate(values, posed);
-    benchmark::DoNotOptimize(posed.positions.data());
-  });
+  measureEvaluation(state, *slot);
 }
 
 BENCHMARK(BM_PoseEvaluate)->Apply(sizes);

@@ -1,5 +1,7 @@
 #include "AtomicFile.h"
 
+#include "FileFormatError.h"
+
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -96,6 +98,22 @@ std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes)
     throw std::runtime_error(path.string() + ": read error");
   }
   return bytes;
+}
+
+std::string readInputFile(const std::filesystem::path& path, std::uintmax_t maxBytes)
+{
+  try
+  {
+    return readFile(path, maxBytes);
+  }
+  catch (const FileFormatError&)
+  {
+    throw;
+  }
+  catch (const std::runtime_error& e)
+  {
+    throw FileFormatError(e.what());
+  }
 }
 
 } // namespace mien

@@ -223,8 +223,7 @@ EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const
   fit.wrapLower = h.eyeRadius_ + 1.0f * h.p_.eyeSize;
   fit.wrapX = h.eyeHalfWidth_ + 3.0f * h.p_.eyeSize;
   const float rimTop = h.skinZ(h.eyeX_, h.eyeUp_);
-  fit.centreZ = rimTop - fit.wrapUpper * std::sqrt(1.0f - (h.eyeUp_ / fit.wrapUpper) * (h.eyeUp_ / fit.wrapUpper) -
-                                                 0.0f);
+  fit.centreZ = rimTop - fit.wrapUpper * std::sqrt(1.0f - (h.eyeUp_ / fit.wrapUpper) * (h.eyeUp_ / fit.wrapUpper));
   std::vector<char> onCut(points.size(), 0);
   std::vector<char> onKept(points.size(), 0);
   for (int v : cut)
@@ -408,7 +407,6 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
   }
   // Jaw: everything below the mouth line in the lower face, fading out at the mouth corners, along
   // the jaw towards the ears, and under the chin towards the throat.
-  const float mouthY = h.mouthY_ * k;
   face.tags.set(weightedTag(tagnames::jaw, rest, [&](int v, const Eigen::Vector3f& q) {
     const Eigen::Vector3f u = q / k;
     const bool seam = std::fabs(u.y() - h.mouthY_) < 1e-3f;
@@ -424,7 +422,6 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
     const float throat = smoothstep(-170.0f, h.chinY_ - 2.0f, u.y());
     return lateral * front * throat;
   }));
-  (void)mouthY;
   face.rig.jaw = {Eigen::Vector3f(0, -38.0f, 10.0f) * k, Eigen::Vector3f::UnitX(), tagnames::jaw};
 
   // Upper lids: the skin just above each opening, fading into the brow and towards the corners.

@@ -3,6 +3,8 @@
 // value it reads, so an error says exactly where and what was expected:
 //   "face.mien: /rig/muscles/3/zone_degrees: expected a number in (0, 90), got 120"
 
+#include "FileFormatError.h"
+
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
 
@@ -12,12 +14,6 @@
 
 namespace mien
 {
-
-class FileFormatError : public std::runtime_error
-{
-public:
-  using std::runtime_error::runtime_error;
-};
 
 class JsonReader
 {

@@ -1,7 +1,6 @@
 #include "ObjFile.h"
 
-#include "AtomicFile.h"
-#include "JsonReader.h" // FileFormatError
+#include "FileFormatError.h"
 #include "Limits.h"
 
 #include <charconv>
@@ -178,16 +177,7 @@ TriangleMesh parseObjMesh(const std::string& text, const std::string& sourceName
 
 TriangleMesh readObjMesh(const std::filesystem::path& path)
 {
-  std::string text;
-  try
-  {
-    text = readFile(path, limits::maxFileBytes);
-  }
-  catch (const std::runtime_error& e)
-  {
-    throw FileFormatError(e.what());
-  }
-  return parseObjMesh(text, path.string());
+  return parseObjMesh(readInputFile(path, limits::maxFileBytes), path.string());
 }
 
 } // namespace mien

@@ -7,8 +7,8 @@
 // vertices before the next block (blocks in parallel), and skips a muscle for a block whose
 // bounding box lies beyond the muscle's reach. Blocks are runs of 256 vertices in Morton
 // (Z-curve) order of the rest shape, so they are compact whatever order the file's vertices
-// come in; the vertex order itself is never changed. Normals are recomputed only for
-// blocks near a moved vertex; elsewhere the rest normals are exact. The result is bit-for-bit
+// come in; the vertex order itself is never changed. Normals are recomputed only in
+// 64-vertex patches near a moved vertex; elsewhere the rest normals are exact. The result is bit-for-bit
 // the one of the plain loop in evaluateReference(), which tests check.
 
 #include "Face.h"

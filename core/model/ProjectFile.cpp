@@ -619,16 +619,7 @@ std::string libraryToText(const ExpressionLibrary& library)
 
 LoadedProject loadProject(const std::filesystem::path& path)
 {
-  std::string text;
-  try
-  {
-    text = readFile(path, limits::maxFileBytes);
-  }
-  catch (const std::runtime_error& e)
-  {
-    throw FileFormatError(e.what());
-  }
-  return parseProject(text, path.string(), path.parent_path());
+  return parseProject(readInputFile(path, limits::maxFileBytes), path.string(), path.parent_path());
 }
 
 void saveProject(const Document& document, const std::filesystem::path& path)

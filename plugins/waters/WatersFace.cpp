@@ -1,7 +1,6 @@
 #include "WatersFace.h"
 
-#include "AtomicFile.h"
-#include "JsonReader.h" // FileFormatError
+#include "FileFormatError.h"
 #include "Limits.h"
 
 #include <algorithm>
@@ -24,15 +23,8 @@ class Tokens
 public:
   explicit Tokens(const fs::path& file)
     : name_(file.string())
+    , text_(readInputFile(file, 64u << 20))
   {
-    try
-    {
-      text_ = readFile(file, 64u << 20);
-    }
-    catch (const std::runtime_error& e)
-    {
-      throw FileFormatError(e.what());
-    }
   }
 
   std::string word(const char* what)
