@@ -1,14 +1,27 @@
-# The application layer: the `mien` program. For now its command-line subcommands; the Qt
-# workstation joins it later (it will become `mien` with no subcommand).
-add_executable(mien
-  cli/main.cpp
-  cli/DocumentLoader.cpp
+# The application layer: the `mien` program. With a subcommand (info, export, render, plugins)
+# it is the command line; without one it opens the Qt workstation.
+find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
+
+# What the command line and the workstation share: opening documents through the plugins.
+add_library(mien_app_common STATIC common/DocumentLoader.cpp)
+target_include_directories(mien_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_link_libraries(mien_app_common PUBLIC mien::model mien::plugins_builtin)
+mien_set_warnings(mien_app_common)
+
+add_library(mien_cli STATIC
   cli/ExportCommand.cpp
   cli/InfoCommand.cpp
   cli/PluginsCommand.cpp
   cli/PoseOptions.cpp
   cli/RenderCommand.cpp
 )
-target_link_libraries(mien PRIVATE mien::model mien::render mien::plugins_builtin CLI11::CLI11)
+target_include_directories(mien_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_link_libraries(mien_cli PUBLIC mien_app_common mien::render CLI11::CLI11)
+mien_set_warnings(mien_cli)
+
+add_subdirectory(gui)
+
+add_executable(mien main.cpp)
+target_link_libraries(mien PRIVATE mien_cli mien::gui)
 mien_set_warnings(mien)
 install(TARGETS mien RUNTIME DESTINATION bin)

@@ -12,6 +12,9 @@
 
 namespace mien::cli
 {
+
+using app::loadDocument;
+using app::registry;
 namespace
 {
 

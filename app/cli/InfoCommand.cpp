@@ -7,6 +7,9 @@
 
 namespace mien::cli
 {
+
+using app::loadDocument;
+using app::registry;
 namespace
 {
 

@@ -6,6 +6,9 @@
 
 namespace mien::cli
 {
+
+using app::loadDocument;
+using app::registry;
 namespace
 {
 

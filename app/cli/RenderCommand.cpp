@@ -21,6 +21,9 @@
 
 namespace mien::cli
 {
+
+using app::loadDocument;
+using app::registry;
 namespace
 {
 

@@ -17,7 +17,9 @@ add_library(mien_model STATIC
   PoseEvaluator.cpp
   Primitive.cpp
   ProjectFile.cpp
+  RandomExpression.cpp
   Rig.cpp
+  RigEdits.cpp
   Tag.cpp
   TriangleMesh.cpp
 )

@@ -4,6 +4,7 @@ add_library(mien_render STATIC
   Camera.cpp
   DisplaySettings.cpp
   FaceScene.cpp
+  MuscleHighlight.cpp
   OffscreenRenderer.cpp
 )
 add_library(mien::render ALIAS mien_render)

@@ -1,5 +1,7 @@
 #include "FaceScene.h"
 
+#include "MuscleHighlight.h"
+
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCellPicker.h>
@@ -137,6 +139,9 @@ struct FaceScene::Impl
   Ptr<vtkActor> normalActor = Ptr<vtkActor>::New();
   Ptr<vtkPolyData> tags = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> tagActor = Ptr<vtkActor>::New();
+  Ptr<vtkGlyph3DMapper> tagMapper = Ptr<vtkGlyph3DMapper>::New();
+  MuscleHighlight highlight;
+  int selectedMuscle = -1;
   double size = 1; // the face's bounding-box diagonal: glyphs scale with it
   bool mouthOpen = false; // the inside is only drawn (and uploaded) when it can be seen
   bool tagsStale = false;
@@ -237,7 +242,9 @@ struct FaceScene::Impl
     actor->GetProperty()->SetSpecularPower(60);
   }
 
-  void buildMuscles()
+  // The muscle glyphs' points and arrays, from the rig as it is now (muscles may have been
+  // added, removed or moved since the scene was built).
+  void updateMuscleData()
   {
     const vtkIdType m = static_cast<vtkIdType>(face.rig.muscles.size());
     auto points = Ptr<vtkPoints>::New();
@@ -257,6 +264,12 @@ struct FaceScene::Impl
     muscles->SetPoints(points);
     muscles->GetPointData()->AddArray(direction);
     muscles->GetPointData()->SetScalars(contraction);
+    muscles->Modified();
+  }
+
+  void buildMuscles()
+  {
+    updateMuscleData();
     auto arrow = Ptr<vtkArrowSource>::New();
     arrow->SetTipLength(0.22);
     arrow->SetTipRadius(0.07);
@@ -317,6 +330,22 @@ struct FaceScene::Impl
 
   void buildTags()
   {
+    auto sphere = Ptr<vtkSphereSource>::New();
+    sphere->SetThetaResolution(8);
+    sphere->SetPhiResolution(6);
+    tagMapper->SetInputData(tags);
+    tagMapper->SetSourceConnection(sphere->GetOutputPort());
+    tagMapper->SetScaleArray("weight");
+    tagMapper->SetScaleModeToScaleByMagnitude();
+    tagMapper->SetScaleFactor(0.012 * size);
+    tagMapper->SetScalarModeToUsePointData();
+    tagActor->SetMapper(tagMapper);
+    updateTagData();
+  }
+
+  // Tag dots from the tag set as it is now (the workstation paints tags).
+  void updateTagData()
+  {
     auto points = Ptr<vtkPoints>::New();
     Ptr<vtkFloatArray> weight;
     weight.TakeReference(floatArray("weight", 1, 0));
@@ -336,16 +365,7 @@ struct FaceScene::Impl
     tags->SetPoints(points);
     tags->GetPointData()->AddArray(weight);
     tags->GetPointData()->SetScalars(group);
-    auto sphere = Ptr<vtkSphereSource>::New();
-    sphere->SetThetaResolution(8);
-    sphere->SetPhiResolution(6);
-    auto mapper = Ptr<vtkGlyph3DMapper>::New();
-    mapper->SetInputData(tags);
-    mapper->SetSourceConnection(sphere->GetOutputPort());
-    mapper->SetScaleArray("weight");
-    mapper->SetScaleModeToScaleByMagnitude();
-    mapper->SetScaleFactor(0.012 * size);
-    mapper->SetScalarModeToUsePointData();
+    tags->Modified();
     auto lut = Ptr<vtkLookupTable>::New();
     const int groups = std::max<int>(1, static_cast<int>(all.size()));
     lut->SetNumberOfTableValues(groups);
@@ -357,9 +377,8 @@ struct FaceScene::Impl
       lut->SetTableValue(g, c[0], c[1], c[2], 1.0);
     }
     lut->SetTableRange(0, groups - 1);
-    mapper->SetLookupTable(lut);
-    mapper->SetScalarRange(0, groups - 1);
-    tagActor->SetMapper(mapper);
+    tagMapper->SetLookupTable(lut);
+    tagMapper->SetScalarRange(0, groups - 1);
   }
 
   // The tag dots follow the posed skin (read back from the skin's own point array).
@@ -464,6 +483,45 @@ void FaceScene::addTo(vtkRenderer* renderer)
     renderer->AddActor(actor);
   }
   impl_->silhouette->SetCamera(renderer->GetActiveCamera());
+  impl_->highlight.addTo(renderer);
+}
+
+void FaceScene::rigChanged()
+{
+  impl_->updateMuscleData();
+  impl_->applyDisplay();
+  setSelectedMuscle(impl_->selectedMuscle);
+}
+
+void FaceScene::tagsChanged()
+{
+  impl_->updateTagData();
+  impl_->updateTags();
+  impl_->tagsStale = false;
+  impl_->applyDisplay();
+}
+
+void FaceScene::setSelectedMuscle(int muscle)
+{
+  impl_->selectedMuscle = muscle;
+  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()))
+  {
+    impl_->highlight.show(impl_->face.rig.muscles[static_cast<size_t>(muscle)], 0.012 * impl_->size);
+  }
+  else
+  {
+    impl_->highlight.hide();
+  }
+}
+
+int FaceScene::selectedMuscle() const
+{
+  return impl_->selectedMuscle;
+}
+
+double FaceScene::size() const
+{
+  return impl_->size;
 }
 
 void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
@@ -526,11 +584,17 @@ Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePix
 {
   Pick result;
   const Face& face = impl_->face;
-  if (impl_->display.showMuscles)
+  // Handles of every muscle when they are shown, else of the selected one (its handles are drawn).
+  const int selected = impl_->selectedMuscle;
+  if (impl_->display.showMuscles || selected >= 0)
   {
     double best = handlePixels * handlePixels;
     for (size_t m = 0; m < face.rig.muscles.size(); ++m)
     {
+      if (!impl_->display.showMuscles && static_cast<int>(m) != selected)
+      {
+        continue;
+      }
       const LinearMuscle& muscle = face.rig.muscles[m];
       for (const auto& [point, kind] : {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
       {
@@ -562,6 +626,7 @@ Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePix
   double hit[3];
   picker->GetPickPosition(hit);
   const Eigen::Vector3f at(static_cast<float>(hit[0]), static_cast<float>(hit[1]), static_cast<float>(hit[2]));
+  result.position = at;
   const vtkIdType cell = picker->GetCellId();
   const bool subdivided = impl_->display.subdivision > 0;
   vtkPolyData* skin = impl_->skin.polyData;
@@ -593,6 +658,17 @@ Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePix
     }
   }
   result.kind = Pick::Kind::Vertex;
+  // Where on the rest shape the hit lies (muscle heads live there): the same barycentric point of
+  // the rest triangle, or the nearest vertex's rest position on a subdivided skin.
+  result.restPosition = face.mesh.restPositions().col(result.index);
+  if (!subdivided && cell < face.mesh.triangleCount())
+  {
+    const double* pc = picker->GetPCoords();
+    const auto tri = face.mesh.triangles().col(cell);
+    const auto& rest = face.mesh.restPositions();
+    result.restPosition = (1.0f - static_cast<float>(pc[0] + pc[1])) * rest.col(tri(0)) +
+                          static_cast<float>(pc[0]) * rest.col(tri(1)) + static_cast<float>(pc[1]) * rest.col(tri(2));
+  }
   const auto& tags = face.tags.tags();
   for (size_t t = 0; t < tags.size() && result.tag < 0; ++t)
   {

@@ -28,6 +28,8 @@ struct Pick
   Kind kind = Kind::None;
   int index = -1;
   int tag = -1;
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();     // the hit point on the posed skin (Vertex only)
+  Eigen::Vector3f restPosition = Eigen::Vector3f::Zero(); // the same point of the rest shape
 };
 
 class FaceScene
@@ -43,6 +45,15 @@ public:
   // The evaluated pose (and the primitive values, for the muscle glyphs' colours).
   void setPose(const PosedFace& posed, const PrimitiveValues& values);
   void setDisplay(const DisplaySettings& display);
+
+  // The rig's muscles or the tag set changed (edited in the workstation): glyphs follow.
+  void rigChanged();
+  void tagsChanged();
+  // The muscle editor's selection: its zone, fall-off rings and handles are drawn; -1 for none.
+  void setSelectedMuscle(int muscle);
+  int selectedMuscle() const;
+  // The face's bounding-box diagonal (glyphs and handles scale with it).
+  double size() const;
   const DisplaySettings& display() const;
 
   // Picking for the workstation, at display coordinates (pixels, origin bottom left) of

@@ -85,6 +85,29 @@ void OffscreenRenderer::render()
   impl_->window->Render();
 }
 
+RgbImage OffscreenRenderer::grab()
+{
+  render();
+  auto filter = vtkSmartPointer<vtkWindowToImageFilter>::New();
+  filter->SetInput(impl_->window);
+  filter->SetInputBufferTypeToRGB();
+  filter->ReadFrontBufferOff();
+  filter->ShouldRerenderOff();
+  filter->Update();
+  vtkImageData* image = filter->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  RgbImage result{dims[0], dims[1], {}};
+  result.pixels.resize(static_cast<size_t>(dims[0]) * static_cast<size_t>(dims[1]) * 3);
+  const auto* source = static_cast<const unsigned char*>(image->GetScalarPointer());
+  const size_t row = static_cast<size_t>(dims[0]) * 3;
+  for (int y = 0; y < dims[1]; ++y) // VTK's rows run bottom up
+  {
+    std::memcpy(result.pixels.data() + row * static_cast<size_t>(y), source + row * static_cast<size_t>(dims[1] - 1 - y), row);
+  }
+  return result;
+}
+
 void OffscreenRenderer::writePng(const std::filesystem::path& path)
 {
   render();

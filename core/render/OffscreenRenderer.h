@@ -12,6 +12,14 @@ class vtkRenderer;
 namespace mien::render
 {
 
+// 8-bit RGB pixels, top row first.
+struct RgbImage
+{
+  int width = 0;
+  int height = 0;
+  std::vector<unsigned char> pixels;
+};
+
 class OffscreenRenderer
 {
 public:
@@ -29,6 +37,8 @@ public:
   // Renders and writes the frame as an RGB PNG (atomically). Throws std::runtime_error naming
   // the file when it cannot be written.
   void writePng(const std::filesystem::path& path);
+  // Renders and returns the frame (for thumbnails drawn by the application).
+  RgbImage grab();
 
   // A video of frames rendered in this window: begin, then one addFrame() per frame (after the
   // scene changed), then end. Ogg Theora (.ogv) through VTK's movie writer.

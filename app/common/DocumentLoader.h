@@ -1,14 +1,14 @@
 #pragma once
 // Opens whatever the user names: a Mien project, or a data set one of the readers knows (for now
-// Waters' face data); with no name, the built-in default face. The plugin registry (issue 7)
-// will take this over.
+// Waters' face data, an OBJ mesh); with no name, the built-in default face. The plugin registry (issue 7)
+// chooses the reader. Shared by the command line and the workstation.
 
 #include "Plugin.h"
 #include "ProjectFile.h"
 
 #include <filesystem>
 
-namespace mien::cli
+namespace mien::app
 {
 
 // The program's plugin registry: built-ins, then MIEN_PLUGIN_PATH, then the install's folder.
@@ -17,4 +17,4 @@ plugin::Registry& registry();
 // An empty path means the default face; `importer` forces an importer by name.
 LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {});
 
-} // namespace mien::cli
+} // namespace mien::app

@@ -5,7 +5,7 @@
 
 #include <unistd.h>
 
-namespace mien::cli
+namespace mien::app
 {
 
 plugin::Registry& registry()
@@ -34,4 +34,4 @@ LoadedProject loadDocument(const std::filesystem::path& path, const std::string&
   return {std::move(result.document), std::move(result.warnings)};
 }
 
-} // namespace mien::cli
+} // namespace mien::app

@@ -1,0 +1,24 @@
+# mien::gui — the Qt6 workstation: main window, VTK viewport (hosted in a QOpenGLWidget, see
+# ViewportWidget.h), the docks, modes and the one undo stack. Depends on the model, the
+# renderer and the plugins; nothing below depends on it.
+add_library(mien_gui STATIC
+  DisplayPanel.cpp
+  ExpressionComposer.cpp
+  ExpressionLibraryPanel.cpp
+  FaceViewport.cpp
+  LogPanel.cpp
+  MainWindow.cpp
+  MainWindowFiles.cpp
+  MuscleEditor.cpp
+  Playback.cpp
+  Session.cpp
+  ThumbnailRenderer.cpp
+  ViewportWidget.cpp
+  Workstation.cpp
+)
+add_library(mien::gui ALIAS mien_gui)
+set_target_properties(mien_gui PROPERTIES AUTOMOC ON)
+target_include_directories(mien_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mien_gui PUBLIC mien_app_common mien::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+                      CLI11::CLI11)
+mien_set_warnings(mien_gui)

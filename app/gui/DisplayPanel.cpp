@@ -1,0 +1,105 @@
+#include "DisplayPanel.h"
+
+#include <QButtonGroup>
+#include <QCheckBox>
+#include <QFormLayout>
+#include <QGroupBox>
+#include <QRadioButton>
+#include <QSpinBox>
+#include <QVBoxLayout>
+
+namespace mien::gui
+{
+
+DisplayPanel::DisplayPanel(QWidget* parent)
+  : QWidget(parent)
+{
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* modeBox = new QGroupBox(tr("Surface"));
+  auto* modeLayout = new QVBoxLayout(modeBox);
+  modes_ = new QButtonGroup(this);
+  const std::pair<render::DisplayMode, QString> modes[] = {
+    {render::DisplayMode::Smooth, tr("Smooth shading")}, {render::DisplayMode::Flat, tr("Flat triangles")},
+    {render::DisplayMode::Wireframe, tr("Wireframe (edges)")}, {render::DisplayMode::Points, tr("Vertices (points)")},
+    {render::DisplayMode::Comic, tr("Comic (cel shading)")}};
+  for (const auto& [mode, label] : modes)
+  {
+    auto* b = new QRadioButton(label);
+    modes_->addButton(b, static_cast<int>(mode));
+    modeLayout->addWidget(b);
+  }
+  layout->addWidget(modeBox);
+  auto* showBox = new QGroupBox(tr("Show"));
+  auto* showLayout = new QVBoxLayout(showBox);
+  muscles_ = new QCheckBox(tr("Muscle vectors"));
+  normals_ = new QCheckBox(tr("Normals"));
+  tags_ = new QCheckBox(tr("Tag points"));
+  face_ = new QCheckBox(tr("Face"));
+  leftEye_ = new QCheckBox(tr("Left eye"));
+  rightEye_ = new QCheckBox(tr("Right eye"));
+  for (QCheckBox* c : {muscles_, normals_, tags_, face_, leftEye_, rightEye_})
+  {
+    showLayout->addWidget(c);
+    connect(c, &QCheckBox::toggled, this, [this] {
+      if (!updating_)
+      {
+        emit displayEdited(read());
+      }
+    });
+  }
+  layout->addWidget(showBox);
+  auto* form = new QFormLayout;
+  subdivision_ = new QSpinBox;
+  subdivision_->setRange(0, 2);
+  subdivision_->setToolTip(tr("Smooth display: Loop subdivision levels of the posed mesh"));
+  form->addRow(tr("Subdivision"), subdivision_);
+  layout->addLayout(form);
+  layout->addStretch();
+  connect(modes_, &QButtonGroup::idToggled, this, [this](int, bool on) {
+    if (on && !updating_)
+    {
+      emit displayEdited(read());
+    }
+  });
+  connect(subdivision_, &QSpinBox::valueChanged, this, [this] {
+    if (!updating_)
+    {
+      emit displayEdited(read());
+    }
+  });
+  setDisplay({});
+}
+
+void DisplayPanel::setDisplay(const render::DisplaySettings& d)
+{
+  updating_ = true;
+  if (QAbstractButton* b = modes_->button(static_cast<int>(d.mode)))
+  {
+    b->setChecked(true);
+  }
+  muscles_->setChecked(d.showMuscles);
+  normals_->setChecked(d.showNormals);
+  tags_->setChecked(d.showTags);
+  face_->setChecked(d.showFace);
+  leftEye_->setChecked(d.showLeftEye);
+  rightEye_->setChecked(d.showRightEye);
+  subdivision_->setValue(d.subdivision);
+  updating_ = false;
+}
+
+render::DisplaySettings DisplayPanel::read() const
+{
+  render::DisplaySettings d;
+  d.mode = static_cast<render::DisplayMode>(std::max(0, modes_->checkedId()));
+  d.showMuscles = muscles_->isChecked();
+  d.showNormals = normals_->isChecked();
+  d.showTags = tags_->isChecked();
+  d.showFace = face_->isChecked();
+  d.showLeftEye = leftEye_->isChecked();
+  d.showRightEye = rightEye_->isChecked();
+  d.subdivision = subdivision_->value();
+  return d;
+}
+
+} // namespace mien::gui

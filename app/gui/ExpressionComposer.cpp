@@ -1,0 +1,290 @@
+#include "ExpressionComposer.h"
+
+#include "Session.h"
+
+#include <QDoubleSpinBox>
+#include <QGridLayout>
+#include <QGroupBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QScrollArea>
+#include <QSlider>
+#include <QToolButton>
+#include <QVBoxLayout>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mien::gui
+{
+
+namespace
+{
+
+// "Left_Zygomatic_Major" -> "Zygomatic Major"; "left_eye_x" -> "eye x".
+QString rowLabel(const PrimitiveInfo& info, bool paired)
+{
+  std::string name = info.name;
+  if (paired)
+  {
+    for (const char* prefix : {"Left_", "left_", "Left ", "left ", "L_", "l_"})
+    {
+      if (name.rfind(prefix, 0) == 0)
+      {
+        name = name.substr(std::string(prefix).size());
+        break;
+      }
+    }
+  }
+  std::replace(name.begin(), name.end(), '_', ' ');
+  return QString::fromStdString(name);
+}
+
+const std::vector<std::string> groupOrder{"brow", "eyes", "cheeks", "mouth", "jaw", "eyelids", "gaze", "head"};
+
+} // namespace
+
+ExpressionComposer::ExpressionComposer(QWidget* parent)
+  : QWidget(parent)
+{
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(4, 4, 4, 4);
+  auto* top = new QHBoxLayout;
+  auto* resetAll = new QPushButton(tr("Reset all"));
+  resetAll->setToolTip(tr("Every primitive back to its default"));
+  connect(resetAll, &QPushButton::clicked, this, [this] {
+    PrimitiveEdit edit;
+    for (const PrimitiveInfo& info : primitives_.all())
+    {
+      edit.emplace_back(info.name, info.defaultValue);
+    }
+    if (!edit.empty() && editable_)
+    {
+      emit valuesEdited(edit, 0);
+    }
+  });
+  top->addWidget(new QLabel(tr("Left | Right, linked pairs move together")));
+  top->addStretch();
+  top->addWidget(resetAll);
+  layout->addLayout(top);
+  auto* scroll = new QScrollArea;
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  content_ = new QWidget;
+  groups_ = new QVBoxLayout(content_);
+  groups_->setContentsMargins(0, 0, 0, 0);
+  scroll->setWidget(content_);
+  layout->addWidget(scroll);
+}
+
+float ExpressionComposer::valueOf(const Row& row, int position) const
+{
+  const PrimitiveInfo& info = primitives_[row.index];
+  return info.usualMin + (info.usualMax - info.usualMin) * static_cast<float>(position) / sliderSteps;
+}
+
+int ExpressionComposer::positionOf(const Row& row, float value) const
+{
+  const PrimitiveInfo& info = primitives_[row.index];
+  const float span = info.usualMax - info.usualMin;
+  if (span <= 0)
+  {
+    return 0;
+  }
+  return static_cast<int>(std::lround(std::clamp((value - info.usualMin) / span, 0.0f, 1.0f) * sliderSteps));
+}
+
+QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
+{
+  const PrimitiveInfo& info = primitives_[index];
+  Row& row = rows_[static_cast<size_t>(index)];
+  row.index = index;
+  row.link = link;
+  auto* box = new QWidget;
+  auto* h = new QHBoxLayout(box);
+  h->setContentsMargins(0, 0, 0, 0);
+  h->setSpacing(2);
+  row.slider = new QSlider(Qt::Horizontal);
+  row.slider->setRange(0, sliderSteps);
+  row.slider->setObjectName(QString::fromStdString("slider:" + info.name));
+  row.slider->setToolTip(QString::fromStdString(info.name + " (" + info.unit + ")"));
+  row.slider->setMinimumWidth(70);
+  row.field = new QDoubleSpinBox;
+  row.field->setObjectName(QString::fromStdString("field:" + info.name));
+  row.field->setDecimals(info.unit == "degrees" ? 1 : 3);
+  row.field->setSingleStep(info.unit == "degrees" ? 1.0 : 0.05);
+  row.field->setRange(-1e4, 1e4); // never clamped to the usual range
+  row.field->setKeyboardTracking(false);
+  row.field->setMaximumWidth(72);
+  auto* reset = new QToolButton;
+  reset->setText(QStringLiteral("↺"));
+  reset->setToolTip(tr("Reset %1").arg(QString::fromStdString(info.name)));
+  reset->setAutoRaise(true);
+  h->addWidget(row.slider, 1);
+  h->addWidget(row.field);
+  h->addWidget(reset);
+
+  connect(row.slider, &QSlider::sliderPressed, this, [this] { sweepId_ = Session::newMergeId(); });
+  connect(row.slider, &QSlider::sliderReleased, this, [this] { sweepId_ = 0; });
+  connect(row.slider, &QSlider::valueChanged, this, [this, index](int position) {
+    if (!updating_)
+    {
+      edited(index, valueOf(rows_[static_cast<size_t>(index)], position),
+             rows_[static_cast<size_t>(index)].slider->isSliderDown() ? sweepId_ : 0);
+    }
+  });
+  connect(row.field, &QDoubleSpinBox::valueChanged, this, [this, index](double value) {
+    if (!updating_)
+    {
+      edited(index, static_cast<float>(value), 0);
+    }
+  });
+  connect(reset, &QToolButton::clicked, this, [this, index] {
+    edited(index, primitives_[index].defaultValue, 0);
+  });
+  return box;
+}
+
+void ExpressionComposer::setPrimitives(const PrimitiveSet& primitives)
+{
+  primitives_ = primitives;
+  rows_.assign(static_cast<size_t>(primitives.size()), Row{});
+  while (QLayoutItem* item = groups_->takeAt(0))
+  {
+    delete item->widget();
+    delete item;
+  }
+  // Groups in the usual order, then any other group names the rig uses.
+  std::vector<std::string> order = groupOrder;
+  for (const PrimitiveInfo& info : primitives.all())
+  {
+    if (std::find(order.begin(), order.end(), info.group) == order.end())
+    {
+      order.push_back(info.group);
+    }
+  }
+  for (const std::string& group : order)
+  {
+    QGroupBox* box = nullptr;
+    QGridLayout* grid = nullptr;
+    int line = 0;
+    for (int i = 0; i < primitives.size(); ++i)
+    {
+      const PrimitiveInfo& info = primitives[i];
+      if (info.group != group || rows_[static_cast<size_t>(i)].index >= 0)
+      {
+        continue;
+      }
+      if (box == nullptr)
+      {
+        QString title = QString::fromStdString(group);
+        title[0] = title[0].toUpper();
+        box = new QGroupBox(title);
+        grid = new QGridLayout(box);
+        grid->setContentsMargins(6, 4, 6, 4);
+        grid->setHorizontalSpacing(4);
+        grid->setVerticalSpacing(2);
+        grid->setColumnStretch(1, 1);
+        grid->setColumnStretch(3, 1);
+      }
+      const auto mirror = primitives.find(info.mirror);
+      const bool paired = mirror && *mirror != i && rows_[static_cast<size_t>(*mirror)].index < 0;
+      auto* label = new QLabel(rowLabel(info, paired));
+      label->setMinimumWidth(90);
+      grid->addWidget(label, line, 0);
+      if (paired)
+      {
+        auto* link = new QToolButton;
+        link->setCheckable(true);
+        link->setChecked(true);
+        link->setText(QStringLiteral("⇔"));
+        link->setToolTip(tr("Link: move left and right together"));
+        link->setAutoRaise(true);
+        link->setObjectName(QString::fromStdString("link:" + info.name));
+        grid->addWidget(makeControl(i, link), line, 1);
+        grid->addWidget(link, line, 2);
+        grid->addWidget(makeControl(*mirror, link), line, 3);
+        rows_[static_cast<size_t>(i)].partner = *mirror;
+        rows_[static_cast<size_t>(*mirror)].partner = i;
+      }
+      else
+      {
+        grid->addWidget(makeControl(i, nullptr), line, 1, 1, 3);
+      }
+      ++line;
+    }
+    if (box != nullptr)
+    {
+      groups_->addWidget(box);
+    }
+  }
+  groups_->addStretch();
+  setValues(primitives.defaults());
+  setEditable(editable_);
+}
+
+void ExpressionComposer::setValues(const PrimitiveValues& values)
+{
+  updating_ = true;
+  for (Row& row : rows_)
+  {
+    if (row.index < 0 || row.index >= static_cast<int>(values.size()))
+    {
+      continue;
+    }
+    const float value = values[static_cast<size_t>(row.index)];
+    if (!row.slider->isSliderDown())
+    {
+      row.slider->setValue(positionOf(row, value));
+    }
+    if (!row.field->hasFocus() || std::fabs(row.field->value() - value) > 1e-6)
+    {
+      row.field->setValue(value);
+    }
+  }
+  updating_ = false;
+}
+
+void ExpressionComposer::setEditable(bool editable)
+{
+  editable_ = editable;
+  for (Row& row : rows_)
+  {
+    if (row.slider != nullptr)
+    {
+      row.slider->setEnabled(editable);
+      row.field->setEnabled(editable);
+    }
+  }
+}
+
+void ExpressionComposer::edited(int index, float value, int mergeId)
+{
+  if (!editable_)
+  {
+    return;
+  }
+  PrimitiveEdit edit{{primitives_[index].name, value}};
+  const Row& row = rows_[static_cast<size_t>(index)];
+  if (row.partner >= 0 && row.link != nullptr && row.link->isChecked())
+  {
+    const PrimitiveInfo& info = primitives_[index];
+    edit.emplace_back(primitives_[row.partner].name, info.mirrorSign * value);
+  }
+  emit valuesEdited(edit, mergeId);
+}
+
+QSlider* ExpressionComposer::slider(const std::string& primitive) const
+{
+  const auto i = primitives_.find(primitive);
+  return i ? rows_[static_cast<size_t>(*i)].slider : nullptr;
+}
+
+QDoubleSpinBox* ExpressionComposer::field(const std::string& primitive) const
+{
+  const auto i = primitives_.find(primitive);
+  return i ? rows_[static_cast<size_t>(*i)].field : nullptr;
+}
+
+} // namespace mien::gui

@@ -1,0 +1,115 @@
+#pragma once
+// The workstation's 3D view: the face scene in a ViewportWidget, the pose evaluator that feeds
+// it, and the viewport's edit tools. It shows whatever pose it is given and reports gestures
+// (a handle dragged, a brush stroke) as signals; the main window turns those into edits.
+
+#include "ViewportWidget.h"
+
+#include "Camera.h"
+#include "DisplaySettings.h"
+#include "Face.h"
+#include "FaceScene.h"
+#include "PoseEvaluator.h"
+
+#include <QElapsedTimer>
+
+#include <memory>
+#include <vector>
+
+namespace mien::gui
+{
+
+class FaceViewport : public ViewportWidget
+{
+  Q_OBJECT
+
+public:
+  enum class Tool
+  {
+    Camera,   // every drag moves the camera
+    Muscles,  // drag a muscle's head (snapped to the skin) or tail (in the view plane)
+    TagBrush, // paint the active tag's weights (Ctrl erases); Shift-drag selects a box
+  };
+
+  explicit FaceViewport(QWidget* parent = nullptr);
+  ~FaceViewport() override;
+
+  // A new face (the document was replaced): scene and evaluator are rebuilt. `face` must stay
+  // alive and its mesh unchanged until the next setFace.
+  void setFace(const Face* face);
+  // Evaluates the pose and shows it (drawn at the next paint).
+  void showPose(const PrimitiveValues& values);
+  void rigChanged(const PrimitiveValues& values);
+  void tagsChanged(const PrimitiveValues& values);
+
+  void setDisplay(const render::DisplaySettings& display);
+  render::DisplaySettings display() const;
+  void setCameraPreset(render::CameraPreset preset);
+  void setSelectedMuscle(int muscle);
+
+  void setTool(Tool tool) { tool_ = tool; }
+  Tool tool() const { return tool_; }
+  // Brush radius as a fraction of the face's size, strength 0..1.
+  void setBrush(double radius, double strength);
+
+  render::Pick pickAt(const QPointF& widgetPosition) const;
+  // Where a rest-space point appears in the widget (for tests and overlays).
+  QPointF project(const Eigen::Vector3f& world) const;
+
+  const PosedFace& posed() const { return posed_; }
+  const render::FaceScene* scene() const { return scene_.get(); }
+  // Time from the last showPose() to the end of the frame that showed it, in ms.
+  double lastResponseMilliseconds() const { return responseMs_; }
+  double lastEvaluationMilliseconds() const { return evaluationMs_; }
+
+signals:
+  // The user dragged a handle: the muscle's head (snapped to the rest skin) or tail, to `position`.
+  // One drag shares one merge id.
+  void muscleHandleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
+  void muscleClicked(int muscle);
+  // A brush dab: per vertex, how strongly it is painted (0..1, falling off from the centre);
+  // `erase` when Ctrl is held. One stroke shares one merge id.
+  void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase,
+                   int mergeId);
+
+protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+
+private:
+  void dab(const QPointF& at, bool erase);
+  void boxSelect(const QRectF& box, bool erase);
+  Eigen::Vector3f onViewPlane(const QPointF& at, const Eigen::Vector3f& through) const;
+
+  const Face* face_ = nullptr;
+  std::unique_ptr<render::FaceScene> scene_;
+  std::unique_ptr<PoseEvaluator> evaluator_;
+  PosedFace posed_;
+  render::DisplaySettings display_;
+  Tool tool_ = Tool::Camera;
+  double brushRadius_ = 0.06;
+  double brushStrength_ = 0.5;
+
+  // The gesture in progress.
+  enum class Drag
+  {
+    None,
+    Camera,
+    Head,
+    Tail,
+    Brush,
+    Box,
+  };
+  Drag drag_ = Drag::None;
+  int dragMuscle_ = -1;
+  int mergeId_ = 0;
+  QPointF boxStart_;
+
+  QElapsedTimer sincePose_;
+  bool poseWaiting_ = false;
+  double responseMs_ = 0;
+  double evaluationMs_ = 0;
+};
+
+} // namespace mien::gui

@@ -1,0 +1,610 @@
+#include "MainWindow.h"
+
+#include "AnimationPanel.h"
+#include "DefaultFace.h"
+#include "DisplayPanel.h"
+#include "ExpressionComposer.h"
+#include "ExpressionLibraryPanel.h"
+#include "FaceViewport.h"
+#include "LogPanel.h"
+#include "MuscleEditor.h"
+#include "Playback.h"
+
+#include <QAction>
+#include <QActionGroup>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QDockWidget>
+#include <QLabel>
+#include <QMenuBar>
+#include <QSettings>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QToolBar>
+
+namespace mien::gui
+{
+
+namespace
+{
+
+QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
+                  Qt::DockWidgetArea area)
+{
+  auto* d = new QDockWidget(title, window);
+  d->setObjectName(name); // saveState() keys the layout by object name
+  d->setWidget(content);
+  d->setFeatures(QDockWidget::DockWidgetMovable | QDockWidget::DockWidgetFloatable | QDockWidget::DockWidgetClosable);
+  window->addDockWidget(area, d);
+  return d;
+}
+
+} // namespace
+
+MainWindow::MainWindow(QWidget* parent)
+  : QMainWindow(parent)
+  , random_(1)
+{
+  setObjectName("MainWindow");
+  setAcceptDrops(true);
+  setDockOptions(QMainWindow::AnimatedDocks | QMainWindow::AllowTabbedDocks | QMainWindow::AllowNestedDocks);
+  playback_ = new Playback(this);
+  viewport_ = new FaceViewport;
+  viewport_->setObjectName("viewport");
+  setCentralWidget(viewport_);
+  createDocks();
+  createActions();
+  createMenus();
+  createToolBars();
+  connectSession();
+  status_ = new QLabel;
+  statusBar()->addPermanentWidget(status_);
+  randomTimer_.setInterval(3000);
+  connect(&randomTimer_, &QTimer::timeout, this, &MainWindow::proposeRandom);
+  connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
+
+  session_.replaceDocument(defaultDocument(), {});
+  restoreSettings();
+  message(tr("Default face: %1 vertices, %2 muscles, %3 expressions")
+            .arg(session_.face().mesh.vertexCount())
+            .arg(session_.face().rig.muscles.size())
+            .arg(session_.document().library.size()));
+}
+
+MainWindow::~MainWindow() = default;
+
+void MainWindow::createDocks()
+{
+  muscles_ = new MuscleEditor(session_);
+  composer_ = new ExpressionComposer;
+  library_ = new ExpressionLibraryPanel(session_);
+  animation_ = new AnimationPanel(session_, *playback_, [this] { return shownValues(); });
+  displayPanel_ = new DisplayPanel;
+  log_ = new LogPanel;
+
+  QDockWidget* muscleDock = dock(this, tr("Muscle editor"), "muscleDock", muscles_, Qt::LeftDockWidgetArea);
+  QDockWidget* composerDock = dock(this, tr("Expression composer"), "composerDock", composer_, Qt::RightDockWidgetArea);
+  QDockWidget* libraryDock = dock(this, tr("Expression library"), "libraryDock", library_, Qt::RightDockWidgetArea);
+  QDockWidget* curveDock = dock(this, tr("Curve editor"), "curveDock", animation_, Qt::BottomDockWidgetArea);
+  QDockWidget* displayDock = dock(this, tr("Display"), "displayDock", displayPanel_, Qt::LeftDockWidgetArea);
+  QDockWidget* logDock = dock(this, tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
+  splitDockWidget(composerDock, libraryDock, Qt::Horizontal);
+  tabifyDockWidget(muscleDock, displayDock);
+  muscleDock->raise();
+  tabifyDockWidget(curveDock, logDock);
+  curveDock->raise();
+  docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock};
+
+  connect(composer_, &ExpressionComposer::valuesEdited, this, &MainWindow::valuesEdited);
+  connect(library_, &ExpressionLibraryPanel::applyRequested, this, &MainWindow::applyExpression);
+  connect(library_, &ExpressionLibraryPanel::message, this, &MainWindow::message);
+  connect(muscles_, &MuscleEditor::message, this, &MainWindow::message);
+  connect(animation_, &AnimationPanel::message, this, &MainWindow::message);
+  connect(muscles_, &MuscleEditor::selectedMuscleChanged, viewport_, &FaceViewport::setSelectedMuscle);
+  connect(muscles_, &MuscleEditor::toolRequested, viewport_, &FaceViewport::setTool);
+  connect(muscles_, &MuscleEditor::brushChanged, viewport_, &FaceViewport::setBrush);
+  connect(viewport_, &FaceViewport::muscleHandleDragged, muscles_, &MuscleEditor::handleDragged);
+  connect(viewport_, &FaceViewport::muscleClicked, muscles_, &MuscleEditor::selectMuscle);
+  connect(viewport_, &FaceViewport::brushStroke, muscles_, &MuscleEditor::brushStroke);
+  connect(displayPanel_, &DisplayPanel::displayEdited, this, &MainWindow::setDisplay);
+  connect(animation_, &AnimationPanel::clipChosen, this, [this] {
+    if (mode_ == Mode::Animation)
+    {
+      refreshPose();
+    }
+  });
+  connect(playback_, &Playback::timeChanged, this, [this] {
+    if (mode_ == Mode::Animation)
+    {
+      refreshPose();
+    }
+  });
+  connect(playback_, &Playback::playingChanged, this, [this](bool playing) {
+    playAction_->setChecked(playing);
+    if (playing && mode_ != Mode::Animation)
+    {
+      setMode(Mode::Animation); // playing means the clip drives the face
+    }
+  });
+}
+
+void MainWindow::createActions()
+{
+  modeGroup_ = new QActionGroup(this);
+  const std::pair<Mode, QString> modes[] = {{Mode::Adjust, tr("&Adjust")}, {Mode::Animation, tr("A&nimation")},
+                                             {Mode::Random, tr("&Random")}};
+  int n = 1;
+  for (const auto& [mode, text] : modes)
+  {
+    QAction* a = modeGroup_->addAction(text);
+    a->setCheckable(true);
+    a->setData(static_cast<int>(mode));
+    a->setShortcut(QKeySequence(QString("F%1").arg(n++)));
+    a->setObjectName(QString("mode:%1").arg(static_cast<int>(mode)));
+    connect(a, &QAction::triggered, this, [this, mode = mode] { setMode(mode); });
+  }
+  modeGroup_->actions().front()->setChecked(true);
+
+  displayGroup_ = new QActionGroup(this);
+  const std::pair<render::DisplayMode, QString> displays[] = {
+    {render::DisplayMode::Smooth, tr("&Smooth")}, {render::DisplayMode::Flat, tr("&Flat")},
+    {render::DisplayMode::Wireframe, tr("&Wireframe")}, {render::DisplayMode::Points, tr("&Points")},
+    {render::DisplayMode::Comic, tr("&Comic")}};
+  n = 1;
+  for (const auto& [mode, text] : displays)
+  {
+    QAction* a = displayGroup_->addAction(text);
+    a->setCheckable(true);
+    a->setData(static_cast<int>(mode));
+    a->setShortcut(QKeySequence(QString("Alt+%1").arg(n++)));
+    a->setObjectName(QString("display:%1").arg(render::displayModeName(mode)));
+    connect(a, &QAction::triggered, this, [this, mode = mode] {
+      render::DisplaySettings d = viewport_->display();
+      d.mode = mode;
+      setDisplay(d);
+    });
+  }
+  const auto toggle = [this](const QString& text, const QString& key, bool render::DisplaySettings::*field) {
+    auto* a = new QAction(text, this);
+    a->setCheckable(true);
+    a->setShortcut(QKeySequence(key));
+    connect(a, &QAction::toggled, this, [this, field](bool on) {
+      render::DisplaySettings d = viewport_->display();
+      if (d.*field != on)
+      {
+        d.*field = on;
+        setDisplay(d);
+      }
+    });
+    return a;
+  };
+  showMuscles_ = toggle(tr("Muscle &vectors"), "Alt+M", &render::DisplaySettings::showMuscles);
+  showNormals_ = toggle(tr("&Normals"), "Alt+N", &render::DisplaySettings::showNormals);
+  showTags_ = toggle(tr("&Tag points"), "Alt+T", &render::DisplaySettings::showTags);
+
+  playAction_ = new QAction(tr("&Play"), this);
+  playAction_->setCheckable(true);
+  playAction_->setShortcut(QKeySequence(Qt::Key_Space));
+  playAction_->setShortcutContext(Qt::WidgetWithChildrenShortcut); // the viewport's, not a text field's
+  connect(playAction_, &QAction::triggered, playback_, &Playback::setPlaying);
+  viewport_->addAction(playAction_);
+  loopAction_ = new QAction(tr("&Loop"), this);
+  loopAction_->setCheckable(true);
+  loopAction_->setChecked(playback_->looping());
+  connect(loopAction_, &QAction::toggled, playback_, &Playback::setLooping);
+
+  nextRandom_ = new QAction(tr("&Next proposal"), this);
+  nextRandom_->setShortcut(QKeySequence("Ctrl+J"));
+  connect(nextRandom_, &QAction::triggered, this, &MainWindow::proposeRandom);
+  keepRandom_ = new QAction(tr("&Keep in library"), this);
+  keepRandom_->setShortcut(QKeySequence("Ctrl+K"));
+  connect(keepRandom_, &QAction::triggered, this, &MainWindow::keepRandom);
+  useRandom_ = new QAction(tr("&Use as pose"), this);
+  connect(useRandom_, &QAction::triggered, this, [this] {
+    session_.setPoseValues(toValues(proposal_, session_.primitives()), tr("Use random proposal"));
+    setMode(Mode::Adjust);
+  });
+}
+
+void MainWindow::createMenus()
+{
+  QMenu* file = menuBar()->addMenu(tr("&File"));
+  file->addAction(tr("&New"), QKeySequence::New, this, [this] {
+    if (maybeSave())
+    {
+      newDocument();
+    }
+  });
+  file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
+  recentMenu_ = file->addMenu(tr("Open &Recent"));
+  file->addSeparator();
+  file->addAction(tr("&Save"), QKeySequence::Save, this, &MainWindow::save);
+  file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
+  file->addSeparator();
+  importMenu_ = file->addMenu(tr("&Import"));
+  file->addAction(tr("&Export…"), QKeySequence("Ctrl+E"), this, &MainWindow::exportDialog);
+  file->addAction(tr("Render &image…"), QKeySequence("Ctrl+R"), this, &MainWindow::renderImageDialog);
+  file->addSeparator();
+  file->addAction(tr("&Quit"), QKeySequence::Quit, this, &QWidget::close);
+
+  QMenu* edit = menuBar()->addMenu(tr("&Edit"));
+  QAction* undo = session_.undoStack()->createUndoAction(this, tr("&Undo"));
+  undo->setShortcut(QKeySequence::Undo);
+  QAction* redo = session_.undoStack()->createRedoAction(this, tr("&Redo"));
+  redo->setShortcut(QKeySequence::Redo);
+  edit->addAction(undo);
+  edit->addAction(redo);
+
+  viewMenu_ = menuBar()->addMenu(tr("&View"));
+  for (QAction* a : displayGroup_->actions())
+  {
+    viewMenu_->addAction(a);
+  }
+  viewMenu_->addSeparator();
+  viewMenu_->addAction(showMuscles_);
+  viewMenu_->addAction(showNormals_);
+  viewMenu_->addAction(showTags_);
+  viewMenu_->addSeparator();
+  QMenu* camera = viewMenu_->addMenu(tr("&Camera"));
+  const std::pair<render::CameraPreset, QString> presets[] = {
+    {render::CameraPreset::Front, tr("&Front")}, {render::CameraPreset::Left, tr("&Left")},
+    {render::CameraPreset::Right, tr("&Right")}, {render::CameraPreset::ThreeQuarter, tr("&Three-quarter")},
+    {render::CameraPreset::Top, tr("T&op")}};
+  int n = 1;
+  for (const auto& [preset, text] : presets)
+  {
+    QAction* a = camera->addAction(text, this, [this, preset = preset] { viewport_->setCameraPreset(preset); });
+    a->setShortcut(QKeySequence(QString("Ctrl+%1").arg(n++)));
+    a->setObjectName(QString("camera:%1").arg(static_cast<int>(preset)));
+  }
+  viewMenu_->addSeparator();
+  QMenu* panels = viewMenu_->addMenu(tr("&Docks"));
+  for (QDockWidget* d : docks_)
+  {
+    panels->addAction(d->toggleViewAction());
+  }
+
+  QMenu* modeMenu = menuBar()->addMenu(tr("&Mode"));
+  for (QAction* a : modeGroup_->actions())
+  {
+    modeMenu->addAction(a);
+  }
+  modeMenu->addSeparator();
+  modeMenu->addAction(playAction_);
+  modeMenu->addAction(loopAction_);
+  modeMenu->addSeparator();
+  modeMenu->addAction(nextRandom_);
+  modeMenu->addAction(keepRandom_);
+  modeMenu->addAction(useRandom_);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  help->addAction(tr("&About Mien"), this, &MainWindow::about);
+  help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
+  rebuildRecentMenu();
+}
+
+void MainWindow::createToolBars()
+{
+  QToolBar* modes = addToolBar(tr("Mode"));
+  modes->setObjectName("modeToolBar");
+  for (QAction* a : modeGroup_->actions())
+  {
+    modes->addAction(a);
+  }
+  modes->addSeparator();
+  modes->addAction(playAction_);
+  modes->addAction(loopAction_);
+  modes->addSeparator();
+  modes->addAction(nextRandom_);
+  modes->addAction(keepRandom_);
+  modes->addAction(useRandom_);
+  modes->addWidget(new QLabel(tr(" every ")));
+  randomInterval_ = new QSpinBox;
+  randomInterval_->setRange(1, 60);
+  randomInterval_->setValue(3);
+  randomInterval_->setSuffix(tr(" s"));
+  randomInterval_->setToolTip(tr("How often random mode proposes a new expression"));
+  connect(randomInterval_, &QSpinBox::valueChanged, this, [this](int s) { randomTimer_.setInterval(s * 1000); });
+  modes->addWidget(randomInterval_);
+  modes->addWidget(new QLabel(tr(" seed ")));
+  randomSeed_ = new QSpinBox;
+  randomSeed_->setRange(0, 999999);
+  randomSeed_->setValue(1);
+  connect(randomSeed_, &QSpinBox::valueChanged, this, [this](int seed) {
+    random_.reseed(static_cast<std::uint64_t>(seed));
+    if (mode_ == Mode::Random)
+    {
+      proposeRandom();
+    }
+  });
+  modes->addWidget(randomSeed_);
+
+  QToolBar* display = addToolBar(tr("Display"));
+  display->setObjectName("displayToolBar");
+  for (QAction* a : displayGroup_->actions())
+  {
+    display->addAction(a);
+  }
+  display->addSeparator();
+  display->addAction(showMuscles_);
+  display->addAction(showNormals_);
+  display->addAction(showTags_);
+
+  QToolBar* camera = addToolBar(tr("Camera"));
+  camera->setObjectName("cameraToolBar");
+  const std::pair<render::CameraPreset, QString> presets[] = {
+    {render::CameraPreset::Front, tr("Front")}, {render::CameraPreset::Left, tr("Left")},
+    {render::CameraPreset::Right, tr("Right")}, {render::CameraPreset::ThreeQuarter, tr("¾")},
+    {render::CameraPreset::Top, tr("Top")}};
+  for (const auto& [preset, text] : presets)
+  {
+    camera->addAction(text, this, [this, preset = preset] { viewport_->setCameraPreset(preset); });
+  }
+  const bool random = mode_ == Mode::Random;
+  nextRandom_->setEnabled(random);
+  keepRandom_->setEnabled(random);
+  useRandom_->setEnabled(random);
+}
+
+void MainWindow::connectSession()
+{
+  connect(&session_, &Session::documentReplaced, this, [this] {
+    playback_->pause();
+    viewport_->setFace(&session_.face());
+    composer_->setPrimitives(session_.primitives());
+    refreshPose();
+    refreshTitle();
+  });
+  connect(&session_, &Session::rigChanged, this, [this] {
+    composer_->setPrimitives(session_.primitives());
+    viewport_->rigChanged(shownValues());
+    refreshPose();
+  });
+  connect(&session_, &Session::tagsChanged, this, [this] { viewport_->tagsChanged(shownValues()); });
+  connect(&session_, &Session::poseChanged, this, &MainWindow::refreshPose);
+  connect(&session_, &Session::clipsChanged, this, [this] {
+    if (mode_ == Mode::Animation)
+    {
+      refreshPose();
+    }
+  });
+  connect(&session_, &Session::fileChanged, this, &MainWindow::refreshTitle);
+  connect(session_.undoStack(), &QUndoStack::indexChanged, this, [this] {
+    if (session_.isModified() && !autosaveTimer_.isActive() && autosaveTimer_.interval() > 0)
+    {
+      autosaveTimer_.start();
+    }
+  });
+}
+
+PrimitiveValues MainWindow::shownValues() const
+{
+  const PrimitiveSet primitives = session_.primitives();
+  switch (mode_)
+  {
+    case Mode::Animation:
+      if (const Clip* clip = animation_->clip())
+      {
+        return clip->evaluate(playback_->time(), primitives, session_.poseValues());
+      }
+      return session_.poseValues();
+    case Mode::Random:
+      return toValues(proposal_, primitives);
+    case Mode::Adjust:
+    default:
+      return session_.poseValues();
+  }
+}
+
+void MainWindow::refreshPose()
+{
+  const PrimitiveValues values = shownValues();
+  viewport_->showPose(values);
+  composer_->setValues(values);
+  muscles_->setPose(values);
+}
+
+void MainWindow::valuesEdited(const std::vector<std::pair<std::string, float>>& values, int mergeId)
+{
+  if (mode_ == Mode::Animation)
+  {
+    animation_->keyValues(values, mergeId); // auto-key at the playhead
+    return;
+  }
+  if (mode_ == Mode::Random)
+  {
+    return; // the composer is read-only there
+  }
+  Expression pose = session_.pose();
+  const PrimitiveSet primitives = session_.primitives();
+  for (const auto& [name, value] : values)
+  {
+    const auto i = primitives.find(name);
+    if (i && value == primitives[*i].defaultValue)
+    {
+      pose.values.erase(name);
+    }
+    else
+    {
+      pose.values[name] = value;
+    }
+  }
+  if (pose == session_.pose())
+  {
+    return;
+  }
+  const QString what = values.size() == 1 ? QString::fromStdString(values.front().first)
+                                          : tr("%1 and %2").arg(QString::fromStdString(values[0].first),
+                                                                QString::fromStdString(values[1].first));
+  session_.edit(values.size() > 2 ? tr("Reset pose") : tr("Set %1").arg(what), DocumentParts{.pose = std::move(pose)}, mergeId);
+}
+
+void MainWindow::applyExpression(const QString& name, float intensity)
+{
+  const Expression* e = session_.document().library.find(name.toStdString());
+  if (e == nullptr)
+  {
+    message(tr("No expression \"%1\"").arg(name), true);
+    return;
+  }
+  const PrimitiveSet primitives = session_.primitives();
+  // Intensity scales the expression's action (its difference from the default pose).
+  const PrimitiveValues target = toValues(intensity == 1.0f ? *e : blend(e->name, {{e, intensity}}), primitives);
+  if (mode_ == Mode::Animation)
+  {
+    std::vector<std::pair<std::string, float>> keys;
+    for (int i = 0; i < primitives.size(); ++i)
+    {
+      keys.emplace_back(primitives[i].name, target[static_cast<size_t>(i)]);
+    }
+    animation_->keyValues(keys, 0);
+    message(tr("Keyed %1 at %2 s").arg(name).arg(playback_->time()));
+    return;
+  }
+  session_.setPoseValues(target, tr("Apply %1").arg(name));
+  if (mode_ == Mode::Random)
+  {
+    setMode(Mode::Adjust);
+  }
+}
+
+void MainWindow::setMode(Mode mode)
+{
+  if (mode_ == Mode::Animation && mode != Mode::Animation)
+  {
+    playback_->pause();
+  }
+  mode_ = mode;
+  for (QAction* a : modeGroup_->actions())
+  {
+    a->setChecked(a->data().toInt() == static_cast<int>(mode));
+  }
+  const bool random = mode == Mode::Random;
+  nextRandom_->setEnabled(random);
+  keepRandom_->setEnabled(random);
+  useRandom_->setEnabled(random);
+  composer_->setEditable(!random);
+  if (random)
+  {
+    proposeRandom();
+    randomTimer_.start();
+  }
+  else
+  {
+    randomTimer_.stop();
+  }
+  refreshPose();
+  const QString names[] = {tr("Adjust"), tr("Animation"), tr("Random")};
+  status_->setText(tr("Mode: %1").arg(names[static_cast<int>(mode)]));
+}
+
+void MainWindow::proposeRandom()
+{
+  proposal_ = random_.next(session_.document().library, session_.primitives());
+  if (mode_ == Mode::Random)
+  {
+    refreshPose();
+  }
+}
+
+void MainWindow::keepRandom()
+{
+  if (proposal_.values.empty())
+  {
+    return;
+  }
+  ExpressionLibrary library = session_.document().library;
+  Expression kept = proposal_;
+  for (int n = 2; library.find(kept.name) != nullptr; ++n)
+  {
+    kept.name = proposal_.name + " (" + std::to_string(n) + ")";
+  }
+  kept.tags = {"random"};
+  const QString name = QString::fromStdString(kept.name);
+  library.add(std::move(kept));
+  session_.setLibrary(std::move(library), tr("Keep %1").arg(name));
+  message(tr("Kept %1 in the library").arg(name));
+}
+
+void MainWindow::setDisplay(const render::DisplaySettings& display)
+{
+  viewport_->setDisplay(display);
+  displayPanel_->setDisplay(display);
+  for (QAction* a : displayGroup_->actions())
+  {
+    a->setChecked(a->data().toInt() == static_cast<int>(display.mode));
+  }
+  const QSignalBlocker b1(showMuscles_), b2(showNormals_), b3(showTags_);
+  showMuscles_->setChecked(display.showMuscles);
+  showNormals_->setChecked(display.showNormals);
+  showTags_->setChecked(display.showTags);
+}
+
+void MainWindow::refreshTitle()
+{
+  const std::filesystem::path& path = session_.filePath();
+  const QString name = path.empty() ? tr("Default face") : QString::fromStdString(path.filename().string());
+  setWindowTitle(QString("%1[*] — Mien").arg(name));
+  setWindowModified(session_.isModified());
+}
+
+void MainWindow::message(const QString& text, bool warning)
+{
+  log_->append(text, warning);
+  statusBar()->showMessage(text, warning ? 8000 : 4000);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event)
+{
+  if (!maybeSave())
+  {
+    event->ignore();
+    return;
+  }
+  playback_->pause();
+  saveSettings();
+  // A clean exit leaves nothing to recover.
+  QFile::remove(QString::fromStdString(recoveryPath().string()));
+  event->accept();
+}
+
+void MainWindow::restoreSettings()
+{
+  QSettings settings;
+  if (!restoreGeometry(settings.value("window/geometry").toByteArray()))
+  {
+    resize(1600, 1000);
+  }
+  restoreState(settings.value("window/state").toByteArray());
+  render::DisplaySettings d;
+  d.mode = render::displayModeFromName(settings.value("display/mode", "smooth").toString().toStdString())
+             .value_or(render::DisplayMode::Smooth);
+  d.showMuscles = settings.value("display/muscles", false).toBool();
+  d.showNormals = settings.value("display/normals", false).toBool();
+  d.showTags = settings.value("display/tags", false).toBool();
+  d.showFace = settings.value("display/face", true).toBool();
+  d.showLeftEye = settings.value("display/leftEye", true).toBool();
+  d.showRightEye = settings.value("display/rightEye", true).toBool();
+  d.subdivision = std::clamp(settings.value("display/subdivision", 0).toInt(), 0, 2);
+  setDisplay(d);
+  autosaveTimer_.setInterval(std::max(0, settings.value("autosave/seconds", 60).toInt()) * 1000);
+  autosaveTimer_.setSingleShot(true);
+}
+
+void MainWindow::saveSettings()
+{
+  QSettings settings;
+  settings.setValue("window/geometry", saveGeometry());
+  settings.setValue("window/state", saveState());
+  const render::DisplaySettings d = viewport_->display();
+  settings.setValue("display/mode", render::displayModeName(d.mode));
+  settings.setValue("display/muscles", d.showMuscles);
+  settings.setValue("display/normals", d.showNormals);
+  settings.setValue("display/tags", d.showTags);
+  settings.setValue("display/face", d.showFace);
+  settings.setValue("display/leftEye", d.showLeftEye);
+  settings.setValue("display/rightEye", d.showRightEye);
+  settings.setValue("display/subdivision", d.subdivision);
+}
+
+} // namespace mien::gui

@@ -1,0 +1,150 @@
+#pragma once
+// The workstation's main window: the face viewport in the middle; docks for the muscle editor,
+// the expression composer and library, the curve editor with its timeline, the display switches
+// and the log; menus and toolbars; the book's three modes (adjust, animation, random). It owns
+// the session (document + undo stack) and routes every gesture of a dock into one edit of it.
+
+#include "RandomExpression.h"
+#include "Session.h"
+
+#include <QMainWindow>
+#include <QTimer>
+
+#include <filesystem>
+
+class QAction;
+class QActionGroup;
+class QDockWidget;
+class QLabel;
+class QMenu;
+class QSpinBox;
+
+namespace mien::gui
+{
+
+class AnimationPanel;
+class DisplayPanel;
+class ExpressionComposer;
+class ExpressionLibraryPanel;
+class FaceViewport;
+class LogPanel;
+class MuscleEditor;
+class Playback;
+
+enum class Mode
+{
+  Adjust,    // primitives and expressions are edited directly
+  Animation, // the clip drives the face
+  Random,    // a seeded generator proposes expressions
+};
+
+class MainWindow : public QMainWindow
+{
+  Q_OBJECT
+
+public:
+  explicit MainWindow(QWidget* parent = nullptr);
+  ~MainWindow() override;
+
+  Session& session() { return session_; }
+  FaceViewport* viewport() const { return viewport_; }
+  ExpressionComposer* composer() const { return composer_; }
+  ExpressionLibraryPanel* library() const { return library_; }
+  MuscleEditor* muscleEditor() const { return muscles_; }
+  AnimationPanel* animation() const { return animation_; }
+  LogPanel* log() const { return log_; }
+  Playback* playback() const { return playback_; }
+
+  // Opens a project or anything an importer reads; on failure shows why and keeps the document.
+  bool openFile(const std::filesystem::path& path, const std::string& importer = {});
+  bool saveTo(const std::filesystem::path& path);
+  void newDocument();
+
+  Mode mode() const { return mode_; }
+  void setMode(Mode mode);
+  // The values on screen: the pose (adjust), the clip at the playhead (animation), the
+  // proposal (random).
+  PrimitiveValues shownValues() const;
+  // Applies a library expression the way the mode says (the pose, or keys at the playhead).
+  void applyExpression(const QString& name, float intensity = 1.0f);
+  void proposeRandom();
+  void keepRandom();
+
+  // Where autosave writes the unsaved document; removed on a clean exit.
+  static std::filesystem::path recoveryPath();
+  // After a crash the recovery file is still there: asks whether to open it.
+  void offerRecovery();
+  // Opens the recovery file as an unsaved document (saving goes to the original file).
+  bool recover();
+
+  // The unsaved-changes question on close is skipped (tests, --screenshot).
+  void setAskBeforeDiscarding(bool ask) { askBeforeDiscarding_ = ask; }
+
+protected:
+  void closeEvent(QCloseEvent* event) override;
+  void dragEnterEvent(QDragEnterEvent* event) override;
+  void dropEvent(QDropEvent* event) override;
+
+private:
+  void createDocks();
+  void createActions();
+  void createMenus();
+  void createToolBars();
+  void connectSession();
+  void restoreSettings();
+  void saveSettings();
+
+  void refreshPose();
+  void refreshTitle();
+  void valuesEdited(const std::vector<std::pair<std::string, float>>& values, int mergeId);
+  void setDisplay(const render::DisplaySettings& display);
+  bool maybeSave();
+  bool save();
+  bool saveAs();
+  void openDialog();
+  void importDialog(const std::string& importer);
+  void exportDialog();
+  void renderImageDialog();
+  void addRecent(const QString& path);
+  void rebuildRecentMenu();
+  void about();
+  void autosave();
+  void message(const QString& text, bool warning = false);
+
+  Session session_;
+  FaceViewport* viewport_ = nullptr;
+  ExpressionComposer* composer_ = nullptr;
+  ExpressionLibraryPanel* library_ = nullptr;
+  MuscleEditor* muscles_ = nullptr;
+  AnimationPanel* animation_ = nullptr;
+  DisplayPanel* displayPanel_ = nullptr;
+  LogPanel* log_ = nullptr;
+  Playback* playback_ = nullptr;
+  QLabel* status_ = nullptr;
+  std::vector<QDockWidget*> docks_;
+
+  Mode mode_ = Mode::Adjust;
+  QActionGroup* modeGroup_ = nullptr;
+  QActionGroup* displayGroup_ = nullptr;
+  QAction* showMuscles_ = nullptr;
+  QAction* showNormals_ = nullptr;
+  QAction* showTags_ = nullptr;
+  QAction* playAction_ = nullptr;
+  QAction* loopAction_ = nullptr;
+  QAction* nextRandom_ = nullptr;
+  QAction* keepRandom_ = nullptr;
+  QAction* useRandom_ = nullptr;
+  QSpinBox* randomInterval_ = nullptr;
+  QSpinBox* randomSeed_ = nullptr;
+  QMenu* recentMenu_ = nullptr;
+  QMenu* importMenu_ = nullptr;
+  QMenu* viewMenu_ = nullptr;
+
+  RandomExpressionGenerator random_;
+  Expression proposal_;
+  QTimer randomTimer_;
+  QTimer autosaveTimer_;
+  bool askBeforeDiscarding_ = true;
+};
+
+} // namespace mien::gui

@@ -1,0 +1,385 @@
+// The main window's file handling: open, save, import, export, render, recent files, drag and
+// drop, and autosave with recovery after a crash.
+
+#include "MainWindow.h"
+
+#include "AtomicFile.h"
+#include "DefaultFace.h"
+#include "DocumentLoader.h"
+#include "FaceViewport.h"
+#include "ProjectFile.h"
+
+#include <QApplication>
+#include <QDateTime>
+#include <QDir>
+#include <QDragEnterEvent>
+#include <QDropEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QSettings>
+#include <QStandardPaths>
+
+#include <Eigen/Core>
+#include <nlohmann/json.hpp>
+#include <tbb/version.h>
+#include <vtkVersion.h>
+
+namespace mien::gui
+{
+
+namespace
+{
+
+QString importFilter()
+{
+  QStringList patterns;
+  QStringList each;
+  for (const auto& importer : app::registry().importers())
+  {
+    QStringList own;
+    for (const std::string& ext : importer->extensions())
+    {
+      own << "*" + QString::fromStdString(ext);
+    }
+    patterns << own;
+    each << QString("%1 (%2)").arg(QString::fromStdString(importer->name()), own.join(' '));
+  }
+  patterns.removeDuplicates();
+  return QObject::tr("Everything Mien reads (%1);;%2;;All files (*)").arg(patterns.join(' '), each.join(";;"));
+}
+
+} // namespace
+
+bool MainWindow::openFile(const std::filesystem::path& path, const std::string& importer)
+{
+  try
+  {
+    LoadedProject loaded = app::loadDocument(path, importer);
+    for (const std::string& w : loaded.warnings)
+    {
+      message(QString::fromStdString(w), true);
+    }
+    // Only a project file is saved back to where it came from; anything imported saves as new.
+    const bool project = path.extension() == ".mien";
+    session_.replaceDocument(std::move(loaded.document), project ? path : std::filesystem::path());
+    addRecent(QString::fromStdString(path.string()));
+    message(tr("Opened %1").arg(QString::fromStdString(path.string())));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    message(QString::fromStdString(e.what()), true);
+    if (isVisible())
+    {
+      QMessageBox::critical(this, tr("Cannot open"), QString::fromStdString(e.what()));
+    }
+    return false;
+  }
+}
+
+void MainWindow::newDocument()
+{
+  session_.replaceDocument(defaultDocument(), {});
+  message(tr("New document on the default face"));
+}
+
+bool MainWindow::saveTo(const std::filesystem::path& path)
+{
+  try
+  {
+    session_.saveAs(path);
+    addRecent(QString::fromStdString(path.string()));
+    message(tr("Saved %1").arg(QString::fromStdString(path.string())));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    message(QString::fromStdString(e.what()), true);
+    if (isVisible())
+    {
+      QMessageBox::critical(this, tr("Cannot save"), QString::fromStdString(e.what()));
+    }
+    return false;
+  }
+}
+
+bool MainWindow::save()
+{
+  if (session_.filePath().empty())
+  {
+    return saveAs();
+  }
+  return saveTo(session_.filePath());
+}
+
+bool MainWindow::saveAs()
+{
+  QString path = QFileDialog::getSaveFileName(this, tr("Save project"),
+                                              session_.filePath().empty() ? "face.mien" : QString::fromStdString(session_.filePath().string()),
+                                              tr("Mien projects (*.mien)"));
+  if (path.isEmpty())
+  {
+    return false;
+  }
+  if (!path.endsWith(".mien"))
+  {
+    path += ".mien";
+  }
+  return saveTo(path.toStdString());
+}
+
+bool MainWindow::maybeSave()
+{
+  if (!session_.isModified() || !askBeforeDiscarding_)
+  {
+    return true;
+  }
+  const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
+                                           tr("The document has unsaved changes. Save them?"),
+                                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save)
+  {
+    return save();
+  }
+  return answer == QMessageBox::Discard;
+}
+
+void MainWindow::openDialog()
+{
+  if (!maybeSave())
+  {
+    return;
+  }
+  const QString path = QFileDialog::getOpenFileName(this, tr("Open"), {}, importFilter());
+  if (!path.isEmpty())
+  {
+    openFile(path.toStdString());
+  }
+}
+
+void MainWindow::importDialog(const std::string& importer)
+{
+  if (!maybeSave())
+  {
+    return;
+  }
+  const QString path = QFileDialog::getOpenFileName(this, tr("Import with %1").arg(QString::fromStdString(importer)), {},
+                                                    importFilter());
+  if (!path.isEmpty())
+  {
+    openFile(path.toStdString(), importer);
+  }
+}
+
+void MainWindow::exportDialog()
+{
+  QStringList filters;
+  for (const auto& exporter : app::registry().exporters())
+  {
+    QStringList own;
+    for (const std::string& ext : exporter->extensions())
+    {
+      own << "*" + QString::fromStdString(ext);
+    }
+    filters << QString("%1 (%2)").arg(QString::fromStdString(exporter->name()), own.join(' '));
+  }
+  QString chosen;
+  const QString path = QFileDialog::getSaveFileName(this, tr("Export the posed face"), {}, filters.join(";;"), &chosen);
+  if (path.isEmpty())
+  {
+    return;
+  }
+  try
+  {
+    const std::string forced = chosen.section(' ', 0, 0).toStdString();
+    const auto& exporter = app::registry().exporterFor(path.toStdString(), forced);
+    exporter.write(session_.document(), viewport_->posed(), path.toStdString());
+    message(tr("Exported %1 with %2").arg(path, QString::fromStdString(exporter.name())));
+  }
+  catch (const std::exception& e)
+  {
+    message(QString::fromStdString(e.what()), true);
+    QMessageBox::critical(this, tr("Cannot export"), QString::fromStdString(e.what()));
+  }
+}
+
+void MainWindow::renderImageDialog()
+{
+  const QString path = QFileDialog::getSaveFileName(this, tr("Render image"), "render.png", tr("PNG images (*.png)"));
+  if (path.isEmpty())
+  {
+    return;
+  }
+  // What the viewport shows, at its size; written beside and renamed like every save.
+  const QImage image = viewport_->grabFramebuffer();
+  const QString temporary = path + ".writing.png";
+  if (!image.save(temporary, "PNG") || !QFile::rename(temporary, path))
+  {
+    QFile::remove(temporary);
+    if (QFile::exists(path) && image.save(temporary, "PNG"))
+    {
+      QFile::remove(path);
+      QFile::rename(temporary, path);
+    }
+  }
+  if (QFileInfo(path).exists())
+  {
+    message(tr("Rendered %1 (%2×%3)").arg(path).arg(image.width()).arg(image.height()));
+  }
+  else
+  {
+    message(tr("Cannot write %1").arg(path), true);
+  }
+}
+
+void MainWindow::addRecent(const QString& path)
+{
+  QSettings settings;
+  QStringList recent = settings.value("recentFiles").toStringList();
+  const QString absolute = QFileInfo(path).absoluteFilePath();
+  recent.removeAll(absolute);
+  recent.prepend(absolute);
+  while (recent.size() > 10)
+  {
+    recent.removeLast();
+  }
+  settings.setValue("recentFiles", recent);
+  rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu()
+{
+  recentMenu_->clear();
+  const QStringList recent = QSettings().value("recentFiles").toStringList();
+  for (const QString& path : recent)
+  {
+    recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
+      if (maybeSave())
+      {
+        openFile(path.toStdString());
+      }
+    })->setToolTip(path);
+  }
+  recentMenu_->setEnabled(!recent.isEmpty());
+  importMenu_->clear();
+  for (const auto& importer : app::registry().importers())
+  {
+    const std::string name = importer->name();
+    importMenu_->addAction(tr("%1…").arg(QString::fromStdString(name)), this, [this, name] { importDialog(name); });
+  }
+}
+
+void MainWindow::about()
+{
+  QString plugins;
+  for (const auto& p : app::registry().plugins())
+  {
+    plugins += QString("<li>%1 %2 (%3)</li>").arg(QString::fromStdString(p.name), QString::fromStdString(p.version),
+                                                  QString::fromStdString(p.origin));
+  }
+  QMessageBox::about(this, tr("About Mien"),
+                     tr("<h3>Mien 0.1.0</h3><p>Facial expressions with simulated muscles (Waters' linear muscle "
+                        "model).</p><p>Qt %1, VTK %2, Eigen %3.%4.%5, nlohmann-json %6.%7.%8, oneTBB %9</p>"
+                        "<p>Plugins:</p><ul>%10</ul>")
+                       .arg(qVersion(), vtkVersion::GetVTKVersion())
+                       .arg(EIGEN_WORLD_VERSION)
+                       .arg(EIGEN_MAJOR_VERSION)
+                       .arg(EIGEN_MINOR_VERSION)
+                       .arg(NLOHMANN_JSON_VERSION_MAJOR)
+                       .arg(NLOHMANN_JSON_VERSION_MINOR)
+                       .arg(NLOHMANN_JSON_VERSION_PATCH)
+                       .arg(TBB_VERSION_STRING)
+                       .arg(plugins));
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* event)
+{
+  if (event->mimeData()->hasUrls() && event->mimeData()->urls().front().isLocalFile())
+  {
+    event->acceptProposedAction();
+  }
+}
+
+void MainWindow::dropEvent(QDropEvent* event)
+{
+  const QString path = event->mimeData()->urls().front().toLocalFile();
+  event->acceptProposedAction();
+  if (maybeSave())
+  {
+    openFile(path.toStdString());
+  }
+}
+
+std::filesystem::path MainWindow::recoveryPath()
+{
+  const QString dir = QStandardPaths::writableLocation(QStandardPaths::AppDataLocation);
+  return std::filesystem::path(dir.toStdString()) / "recovery.mien";
+}
+
+void MainWindow::autosave()
+{
+  if (!session_.isModified())
+  {
+    return;
+  }
+  try
+  {
+    const std::filesystem::path path = recoveryPath();
+    std::filesystem::create_directories(path.parent_path());
+    writeFileAtomically(path, projectToText(session_.document()));
+    QSettings settings;
+    settings.setValue("recovery/origin", QString::fromStdString(session_.filePath().string()));
+    settings.setValue("recovery/time", QDateTime::currentDateTime());
+  }
+  catch (const std::exception& e)
+  {
+    message(tr("Autosave failed: %1").arg(e.what()), true);
+  }
+}
+
+bool MainWindow::recover()
+{
+  const std::filesystem::path path = recoveryPath();
+  try
+  {
+    LoadedProject loaded = loadProject(path);
+    const QString origin = QSettings().value("recovery/origin").toString();
+    session_.replaceDocument(std::move(loaded.document), origin.toStdString());
+    session_.markModified();
+    message(tr("Recovered the unsaved document%1").arg(origin.isEmpty() ? QString() : tr(" of %1").arg(origin)));
+    return true;
+  }
+  catch (const std::exception& e)
+  {
+    message(tr("Cannot recover: %1").arg(e.what()), true);
+    return false;
+  }
+}
+
+void MainWindow::offerRecovery()
+{
+  const std::filesystem::path path = recoveryPath();
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec))
+  {
+    return;
+  }
+  const QDateTime when = QSettings().value("recovery/time").toDateTime();
+  const auto answer = QMessageBox::question(
+    this, tr("Recover unsaved work?"),
+    tr("Mien did not close properly. Open the document autosaved at %1?").arg(when.toString(Qt::TextDate)),
+    QMessageBox::Open | QMessageBox::Discard, QMessageBox::Open);
+  if (answer == QMessageBox::Open)
+  {
+    recover();
+  }
+  else
+  {
+    std::filesystem::remove(path, ec);
+  }
+}
+
+} // namespace mien::gui

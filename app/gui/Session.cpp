@@ -1,0 +1,255 @@
+#include "Session.h"
+
+#include "ProjectFile.h"
+
+#include <QUndoCommand>
+
+#include <atomic>
+#include <stdexcept>
+
+namespace mien::gui
+{
+
+namespace
+{
+
+enum PartBit : unsigned
+{
+  RigBit = 1,
+  TagsBit = 2,
+  LibraryBit = 4,
+  ClipsBit = 8,
+  PoseBit = 16,
+};
+
+// Replaces whole parts of the document; keeps the values from before for undo.
+class DocumentEdit : public QUndoCommand
+{
+public:
+  DocumentEdit(Session& session, const QString& text, DocumentParts after, int mergeId)
+    : QUndoCommand(text)
+    , session_(session)
+    , before_(session.capture(after.mask()))
+    , after_(std::move(after))
+    , mergeId_(mergeId)
+  {
+  }
+
+  void undo() override { session_.apply(before_); }
+  void redo() override { session_.apply(after_); }
+  int id() const override { return mergeId_ == 0 ? -1 : 1; }
+
+  bool mergeWith(const QUndoCommand* other) override
+  {
+    const auto* next = dynamic_cast<const DocumentEdit*>(other);
+    if (next == nullptr || next->mergeId_ != mergeId_ || next->after_.mask() != after_.mask())
+    {
+      return false;
+    }
+    after_ = next->after_;
+    return true;
+  }
+
+private:
+  Session& session_;
+  DocumentParts before_;
+  DocumentParts after_;
+  int mergeId_;
+};
+
+} // namespace
+
+unsigned DocumentParts::mask() const
+{
+  return (rig ? RigBit : 0u) | (tags ? TagsBit : 0u) | (library ? LibraryBit : 0u) |
+         (clips ? ClipsBit : 0u) | (pose ? PoseBit : 0u);
+}
+
+Session::Session(QObject* parent)
+  : QObject(parent)
+{
+  connect(&undo_, &QUndoStack::cleanChanged, this, &Session::fileChanged);
+}
+
+Session::~Session()
+{
+  // The commands refer to this session: drop them before its members go.
+  undo_.clear();
+}
+
+PrimitiveValues Session::poseValues() const
+{
+  return toValues(pose_, primitives());
+}
+
+void Session::replaceDocument(Document document, std::filesystem::path path)
+{
+  undo_.clear();
+  document_ = std::move(document);
+  pose_ = Expression{};
+  path_ = std::move(path);
+  undo_.setClean();
+  emit documentReplaced();
+  emit fileChanged();
+}
+
+void Session::saveAs(const std::filesystem::path& path)
+{
+  saveProject(document_, path);
+  path_ = path;
+  undo_.setClean();
+  emit fileChanged();
+}
+
+int Session::newMergeId()
+{
+  static std::atomic<int> next{1};
+  return next++;
+}
+
+void Session::edit(const QString& action, DocumentParts after, int mergeId)
+{
+  if (after.mask() == 0)
+  {
+    return;
+  }
+  undo_.push(new DocumentEdit(*this, action, std::move(after), mergeId));
+}
+
+DocumentParts Session::capture(unsigned mask) const
+{
+  DocumentParts parts;
+  if (mask & RigBit)
+  {
+    parts.rig = document_.face.rig;
+  }
+  if (mask & TagsBit)
+  {
+    parts.tags = document_.face.tags;
+  }
+  if (mask & LibraryBit)
+  {
+    parts.library = document_.library;
+  }
+  if (mask & ClipsBit)
+  {
+    parts.clips = document_.clips;
+  }
+  if (mask & PoseBit)
+  {
+    parts.pose = pose_;
+  }
+  return parts;
+}
+
+void Session::apply(const DocumentParts& parts)
+{
+  if (parts.rig)
+  {
+    document_.face.rig = *parts.rig;
+  }
+  if (parts.tags)
+  {
+    document_.face.tags = *parts.tags;
+  }
+  if (parts.library)
+  {
+    document_.library = *parts.library;
+  }
+  if (parts.clips)
+  {
+    document_.clips = *parts.clips;
+  }
+  if (parts.pose)
+  {
+    pose_ = *parts.pose;
+  }
+  // Signals after all parts are in, so listeners see a consistent document.
+  if (parts.rig)
+  {
+    emit rigChanged();
+  }
+  if (parts.tags)
+  {
+    emit tagsChanged();
+  }
+  if (parts.library)
+  {
+    emit libraryChanged();
+  }
+  if (parts.clips)
+  {
+    emit clipsChanged();
+  }
+  if (parts.pose || parts.rig || parts.tags)
+  {
+    emit poseChanged(); // the posed face depends on all three
+  }
+}
+
+void Session::setPrimitive(const std::string& name, float value, int mergeId)
+{
+  Expression pose = pose_;
+  const PrimitiveSet set = primitives();
+  const auto index = set.find(name);
+  if (index && value == set[*index].defaultValue)
+  {
+    pose.values.erase(name);
+  }
+  else
+  {
+    pose.values[name] = value;
+  }
+  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts{.pose = std::move(pose)},
+       mergeId);
+}
+
+void Session::setPoseValues(const PrimitiveValues& values, const QString& action, int mergeId)
+{
+  Expression pose = fromValues({}, values, primitives());
+  edit(action, DocumentParts{.pose = std::move(pose)}, mergeId);
+}
+
+void Session::setMuscle(int index, const LinearMuscle& muscle, const QString& action, int mergeId)
+{
+  Rig rig = document_.face.rig;
+  if (index < 0 || index >= static_cast<int>(rig.muscles.size()))
+  {
+    throw std::out_of_range("no muscle " + std::to_string(index));
+  }
+  rig.muscles[static_cast<size_t>(index)] = muscle;
+  edit(action, DocumentParts{.rig = std::move(rig)}, mergeId);
+}
+
+void Session::setRig(Rig rig, const QString& action, int mergeId)
+{
+  edit(action, DocumentParts{.rig = std::move(rig)}, mergeId);
+}
+
+void Session::setTags(TagSet tags, const QString& action, int mergeId)
+{
+  edit(action, DocumentParts{.tags = std::move(tags)}, mergeId);
+}
+
+void Session::setLibrary(ExpressionLibrary library, const QString& action)
+{
+  edit(action, DocumentParts{.library = std::move(library)});
+}
+
+void Session::setClip(int index, Clip clip, const QString& action, int mergeId)
+{
+  std::vector<Clip> clips = document_.clips;
+  if (index < 0 || index >= static_cast<int>(clips.size()))
+  {
+    throw std::out_of_range("no clip " + std::to_string(index));
+  }
+  clips[static_cast<size_t>(index)] = std::move(clip);
+  edit(action, DocumentParts{.clips = std::move(clips)}, mergeId);
+}
+
+void Session::setClips(std::vector<Clip> clips, const QString& action)
+{
+  edit(action, DocumentParts{.clips = std::move(clips)});
+}
+
+} // namespace mien::gui

@@ -1,0 +1,36 @@
+#pragma once
+// What the muscle editor shows for the selected muscle: the cone of its zone of influence out
+// to the fall-off end, the rings where the fall-off starts and ends (the cone meets the spheres
+// of those radii about the tail), and the head and tail handles the user drags.
+
+#include "LinearMuscle.h"
+
+#include <vtkSmartPointer.h>
+
+#include <memory>
+
+class vtkActor;
+class vtkRenderer;
+
+namespace mien::render
+{
+
+class MuscleHighlight
+{
+public:
+  MuscleHighlight();
+  ~MuscleHighlight();
+  MuscleHighlight(const MuscleHighlight&) = delete;
+  MuscleHighlight& operator=(const MuscleHighlight&) = delete;
+
+  void addTo(vtkRenderer* renderer);
+  // `handleRadius` sizes the handle spheres (a fraction of the face's size).
+  void show(const LinearMuscle& muscle, double handleRadius);
+  void hide();
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+} // namespace mien::render
