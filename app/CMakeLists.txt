@@ -1,5 +1,10 @@
 # The application layer: the `mien` program. For now its command-line subcommands; the Qt
 # workstation joins it later (it will become `mien` with no subcommand).
+find_package(Qt6 REQUIRED COMPONENTS Widgets)
+
+# The workstation's widget libraries (Qt Widgets + the model, no VTK).
+add_subdirectory(gui/curves)
+
 add_executable(mien
   cli/main.cpp
   cli/DocumentLoader.cpp

@@ -113,3 +113,14 @@ add_test(NAME render.video
          COMMAND sh -c "rm -f clip.ogv && \"$<TARGET_FILE:mien>\" render --clip Talk --frames 0:9 --size 64x64 -q --video clip.ogv && test -s clip.ogv && head -c 4 clip.ogv | grep -q OggS"
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.video PROPERTIES LABELS render)
+
+# The curve editor's widgets, with synthesised input. They need an X server (xcb), like the
+# renders: `scripts/quickstart test` provides Xvfb.
+find_package(Qt6 REQUIRED COMPONENTS Widgets Test)
+add_executable(mien_gui_curves_tests gui/CurveViewTest.cpp)
+target_link_libraries(mien_gui_curves_tests PRIVATE mien::gui_curves Qt6::Test GTest::gtest)
+target_compile_definitions(mien_gui_curves_tests PRIVATE
+  MIEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+mien_set_warnings(mien_gui_curves_tests)
+# Listing the tests (at build time) creates no QApplication, so the build needs no display.
+gtest_discover_tests(mien_gui_curves_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)

@@ -1,0 +1,194 @@
+#pragma once
+// A graph editor for one clip, in the manner of Blender's Graph Editor and Natron's curve
+// editor: time runs right, value up; every visible curve is drawn from Curve::evaluate (so what
+// is shown is exactly what plays), extrapolation dashed and dimmer, keys as points and the
+// Bezier handles of selected keys as lines with knobs.
+//
+// The view never changes its clip: every edit is emitted as the whole clip after it
+// (clipEdited) and the application records it for undo and calls setClip back. Likewise the
+// playhead only moves through setPlayhead (the view asks with playheadRequested).
+//
+// Mouse: click a key to select it (Shift toggles); drag empty space for a box selection (Shift
+// adds); drag selected keys to move them (Shift keeps the dominant axis only; times snap to
+// frames while snapping is on); drag a handle knob to change that slope; click or drag in the
+// time ruler at the top to ask for the playhead. Wheel zooms about the cursor (Ctrl: value axis
+// only, Shift: time axis only); middle drag or Alt+drag pans.
+// Keys: Delete, Ctrl+C, Ctrl+V (at the playhead), A (select all), F (frame selected, or all
+// when nothing is selected), Home (frame all).
+
+#include "ClipEdits.h"
+
+#include "Clip.h"
+
+#include <QColor>
+#include <QPointF>
+#include <QRectF>
+#include <QString>
+#include <QStringList>
+#include <QWidget>
+
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+class QPainter;
+
+namespace mien::gui
+{
+
+class CurveView : public QWidget
+{
+  Q_OBJECT
+  Q_PROPERTY(bool snapping READ snapping WRITE setSnapping NOTIFY snappingChanged)
+
+public:
+  explicit CurveView(QWidget* parent = nullptr);
+
+  // Keeps the selected keys that still exist in the new clip. The first clip with keys frames
+  // the view.
+  void setClip(const mien::Clip& clip);
+  const mien::Clip& currentClip() const { return clip_; }
+
+  void setPlayhead(double seconds);
+  double playhead() const { return playhead_; }
+
+  void setCurveVisible(const std::string& primitive, bool visible);
+  bool isCurveVisible(const std::string& primitive) const;
+  // A colour of the application's choice; an invalid QColor returns to the automatic one.
+  void setCurveColour(const std::string& primitive, const QColor& colour);
+  QColor curveColour(const std::string& primitive) const;
+
+  // The curves "insert key" and the extrapolation commands act on (the panel's list selection).
+  // When empty, those commands use the curves of the selected keys, else every visible curve.
+  void setActiveCurves(const std::vector<std::string>& primitives);
+  std::vector<std::string> targetCurves() const;
+
+  bool snapping() const { return snapping_; }
+
+  // Sorted by curve name, then index.
+  std::vector<KeyRef> selectedKeys() const;
+  void setSelectedKeys(const std::vector<KeyRef>& keys);
+
+  // The visible range, in seconds and curve values.
+  QRectF visibleRange() const;
+  void setVisibleRange(double t0, double t1, double v0, double v1);
+  // (time, value) <-> widget pixels.
+  QPointF viewToScreen(QPointF timeValue) const;
+  QPointF screenToView(QPointF pixel) const;
+  // The graph below the time ruler, in widget pixels.
+  QRectF plotRect() const;
+  static constexpr int rulerHeight = 22;
+
+  // Where a key's handle knobs are drawn (and can be grabbed): a third of the adjacent segment
+  // along its slope. Empty when the handle is not shown (key not selected, segment not Bezier).
+  std::optional<QPointF> handlePosition(const KeyRef& key, TangentSide side) const;
+
+  QSize sizeHint() const override { return {640, 320}; }
+  QSize minimumSizeHint() const override { return {200, 120}; }
+
+public slots:
+  void frameAll();
+  void frameSelected(); // frames everything when nothing is selected
+  void setSnapping(bool on);
+  void selectAll();
+  void clearSelection();
+
+  // A key on `primitive` at the playhead with `value` (the curve is created when absent).
+  void insertKeyAtPlayhead(const QString& primitive, double value);
+  // A key at the playhead on each target curve (see setActiveCurves), at its current value.
+  void insertKeysOnTargetCurves();
+  void deleteSelectedKeys();
+  void copySelectedKeys();
+  void pasteKeys(); // at the playhead, onto the curves they were copied from
+  void setSelectedInterpolation(mien::Interpolation mode);
+  void setSelectedHandleType(mien::HandleType type);
+  // On the target curves.
+  void setTargetExtrapolation(mien::Extrapolation pre, mien::Extrapolation post);
+
+signals:
+  // Every edit. All the steps of one mouse drag carry the same nonzero mergeId (a new one per
+  // drag, unique in the process); single edits carry 0.
+  void clipEdited(const mien::Clip& after, const QString& actionName, int mergeId);
+  void playheadRequested(double seconds);
+  void selectionChanged();
+  void snappingChanged(bool on);
+
+protected:
+  void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseMoveEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+  void wheelEvent(QWheelEvent* event) override;
+  void keyPressEvent(QKeyEvent* event) override;
+
+private:
+  enum class DragMode
+  {
+    None,
+    Pending,    // pressed, not yet moved far enough to be a drag
+    MoveKeys,
+    MoveHandle,
+    BoxSelect,
+    Pan,
+    Playhead
+  };
+  struct Hit
+  {
+    enum class Kind
+    {
+      Nothing,
+      Key,
+      Handle
+    } kind = Kind::Nothing;
+    KeyRef key;
+    TangentSide side = TangentSide::Out;
+  };
+
+  Hit hitTest(QPointF pixel) const;
+  void frame(const std::vector<KeyRef>& keys);
+  void setSelection(std::set<KeyRef> selection);
+  void emitEdit(const Clip& after, const QString& action, int mergeId);
+  double timeAtRuler(double x) const;
+  void dragKeys(QPointF pixel, bool constrain);
+  void dragHandle(QPointF pixel);
+
+  void drawGrid(QPainter& p) const;
+  void drawCurve(QPainter& p, const std::string& primitive, const Curve& curve) const;
+  void drawKeys(QPainter& p, const std::string& primitive, const Curve& curve) const;
+  void drawRuler(QPainter& p) const;
+
+  Clip clip_;
+  std::set<KeyRef> selection_;
+  std::set<std::string> hidden_;
+  std::map<std::string, QColor> colours_;
+  std::vector<std::string> active_;
+  std::vector<CopiedKey> clipboard_;
+  double playhead_ = 0;
+  bool snapping_ = true;
+  bool framed_ = false; // framed once a clip with keys arrived
+  double t0_ = -0.1, t1_ = 2.1, v0_ = -0.1, v1_ = 1.1;
+
+  // The drag in progress. Every step is computed from dragClip_, the clip as it was when the
+  // drag began, so the keys follow the mouse exactly.
+  DragMode drag_ = DragMode::None;
+  DragMode pendingAs_ = DragMode::None;
+  QPointF pressPixel_;
+  QPointF lastPixel_;
+  Hit pressHit_;
+  Clip dragClip_;
+  std::vector<KeyRef> dragKeys_;
+  std::optional<Clip> lastEmitted_;
+  int dragMergeId_ = 0;
+  bool toggleOnRelease_ = false;
+  bool selectOnlyOnRelease_ = false;
+  std::set<KeyRef> selectionBeforeBox_;
+  bool boxAdds_ = false;
+};
+
+// A new nonzero id for one drag; ids are never reused in a process, so two views (or two drags)
+// never merge into each other's undo step.
+int nextMergeId();
+
+} // namespace mien::gui
