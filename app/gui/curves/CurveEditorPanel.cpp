@@ -10,6 +10,7 @@
 #include <QHeaderView>
 #include <QLabel>
 #include <QPainter>
+#include <QPalette>
 #include <QPixmap>
 #include <QSignalBlocker>
 #include <QSplitter>
@@ -44,39 +45,58 @@ constexpr int primitiveRole = Qt::UserRole;
 CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   : QWidget(parent), view_(new CurveView(this)), timeline_(new TimelineWidget(this)),
     transport_(new TransportBar(this)), list_(new QTreeWidget(this)),
-    toolBar_(new QToolBar(this)), pre_(new QComboBox(this)), post_(new QComboBox(this))
+    toolBar_(new QToolBar(this)), typeBar_(new QToolBar(this)), pre_(new QComboBox(this)), post_(new QComboBox(this))
 {
-  toolBar_->setIconSize(QSize(16, 16));
-  toolBar_->setToolButtonStyle(Qt::ToolButtonTextOnly);
-  auto add = [this](const QString& text, const QString& tip, auto slot) {
-    QAction* action = toolBar_->addAction(text);
+  // Two rows: what acts on keys and the view, then what sets the keys' and curves' types. One
+  // row would not fit beside a viewport.
+  for (QToolBar* bar : {toolBar_, typeBar_})
+  {
+    bar->setIconSize(QSize(16, 16));
+    bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
+  }
+  auto add = [this](QToolBar* bar, const QString& text, const QString& tip, auto slot) {
+    QAction* action = bar->addAction(text);
     action->setToolTip(tip);
     connect(action, &QAction::triggered, this, slot);
     return action;
   };
-  add(tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
-  add(tr("Frame selected"), tr("Show the selected keys (F)"), [this] { view_->frameSelected(); });
-  toolBar_->addSeparator();
-  add(tr("Insert key"), tr("Key the selected curves at the playhead"), [this] { insertKeys(); });
-  add(tr("Key pose"), tr("Key every primitive at the playhead"), [this] { emit keyPoseRequested(); });
-  add(tr("Delete"), tr("Delete the selected keys (Delete)"), [this] { view_->deleteSelectedKeys(); });
-  toolBar_->addSeparator();
-  add(tr("Constant"), tr("Selected keys: hold the value"),
+  QToolBar* bar = toolBar_;
+  add(bar, tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
+  add(bar, tr("Frame selected"), tr("Show the selected keys (F)"),
+      [this] { view_->frameSelected(); });
+  bar->addSeparator();
+  add(bar, tr("Insert key"), tr("Key the selected curves at the playhead"), [this] { insertKeys(); });
+  add(bar, tr("Key pose"), tr("Key every primitive at the playhead"),
+      [this] { emit keyPoseRequested(); });
+  add(bar, tr("Delete"), tr("Delete the selected keys (Delete)"),
+      [this] { view_->deleteSelectedKeys(); });
+  bar->addSeparator();
+  QAction* snap = bar->addAction(tr("Snap to frames"));
+  snap->setCheckable(true);
+  snap->setChecked(view_->snapping());
+  snap->setToolTip(tr("Moved keys and the playhead land on whole frames"));
+  connect(snap, &QAction::toggled, view_, &CurveView::setSnapping);
+  connect(view_, &CurveView::snappingChanged, snap, &QAction::setChecked);
+
+  bar = typeBar_;
+  bar->addWidget(new QLabel(tr(" Interpolation "), this));
+  add(bar, tr("Constant"), tr("Selected keys: hold the value"),
       [this] { view_->setSelectedInterpolation(Interpolation::Constant); });
-  add(tr("Linear"), tr("Selected keys: straight line to the next key"),
+  add(bar, tr("Linear"), tr("Selected keys: straight line to the next key"),
       [this] { view_->setSelectedInterpolation(Interpolation::Linear); });
-  add(tr("Bezier"), tr("Selected keys: smooth curve with handles"),
+  add(bar, tr("Bezier"), tr("Selected keys: smooth curve with handles"),
       [this] { view_->setSelectedInterpolation(Interpolation::Bezier); });
-  toolBar_->addSeparator();
-  add(tr("Free"), tr("Selected keys: independent handles"),
+  bar->addSeparator();
+  bar->addWidget(new QLabel(tr(" Handles "), this));
+  add(bar, tr("Free"), tr("Selected keys: independent handles"),
       [this] { view_->setSelectedHandleType(HandleType::Free); });
-  add(tr("Aligned"), tr("Selected keys: both handles on one line"),
+  add(bar, tr("Aligned"), tr("Selected keys: both handles on one line"),
       [this] { view_->setSelectedHandleType(HandleType::Aligned); });
-  add(tr("Auto"), tr("Selected keys: smooth automatic handles"),
+  add(bar, tr("Auto"), tr("Selected keys: smooth automatic handles"),
       [this] { view_->setSelectedHandleType(HandleType::Auto); });
-  add(tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
+  add(bar, tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
       [this] { view_->setSelectedHandleType(HandleType::AutoClamped); });
-  toolBar_->addSeparator();
+  bar->addSeparator();
   for (QComboBox* box : {pre_, post_})
   {
     box->addItem(tr("Constant"), static_cast<int>(Extrapolation::Constant));
@@ -86,17 +106,10 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   }
   pre_->setToolTip(tr("Before the first key (selected curves)"));
   post_->setToolTip(tr("After the last key (selected curves)"));
-  toolBar_->addWidget(new QLabel(tr(" Before "), this));
-  toolBar_->addWidget(pre_);
-  toolBar_->addWidget(new QLabel(tr(" After "), this));
-  toolBar_->addWidget(post_);
-  toolBar_->addSeparator();
-  QAction* snap = toolBar_->addAction(tr("Snap"));
-  snap->setCheckable(true);
-  snap->setChecked(view_->snapping());
-  snap->setToolTip(tr("Snap moved keys to frames"));
-  connect(snap, &QAction::toggled, view_, &CurveView::setSnapping);
-  connect(view_, &CurveView::snappingChanged, snap, &QAction::setChecked);
+  bar->addWidget(new QLabel(tr(" Before "), this));
+  bar->addWidget(pre_);
+  bar->addWidget(new QLabel(tr(" After "), this));
+  bar->addWidget(post_);
 
   list_->setHeaderHidden(true);
   list_->setRootIsDecorated(false);
@@ -123,6 +136,7 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   layout->setContentsMargins(0, 0, 0, 0);
   layout->setSpacing(0);
   layout->addWidget(toolBar_);
+  layout->addWidget(typeBar_);
   layout->addWidget(splitter, 1);
   layout->addWidget(timeline_);
   layout->addWidget(transport_);
@@ -135,7 +149,30 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   connect(transport_, &TransportBar::playToggled, this, &CurveEditorPanel::playToggled);
   connect(transport_, &TransportBar::loopToggled, this, &CurveEditorPanel::loopToggled);
   connect(transport_, &TransportBar::fpsEdited, this, &CurveEditorPanel::fpsEdited);
-  connect(transport_, &TransportBar::lengthEdited, timeline_, &TimelineWidget::setLength);
+  connect(transport_, &TransportBar::lengthEdited, this, [this](double seconds) {
+    timeline_->setLength(seconds);
+    transport_->setLength(timeline_->shownEnd()); // never shows less than the clip
+  });
+
+  // A dark theme like Blender's, for the panel only: the graph is dark and the list beside it
+  // should not glare. The application may still restyle everything.
+  QPalette dark = palette();
+  dark.setColor(QPalette::Window, QColor(0x30, 0x30, 0x30));
+  dark.setColor(QPalette::WindowText, QColor(0xd8, 0xd8, 0xd8));
+  dark.setColor(QPalette::Base, QColor(0x26, 0x26, 0x26));
+  dark.setColor(QPalette::AlternateBase, QColor(0x2c, 0x2c, 0x2c));
+  dark.setColor(QPalette::Text, QColor(0xd8, 0xd8, 0xd8));
+  dark.setColor(QPalette::Button, QColor(0x3c, 0x3c, 0x3c));
+  dark.setColor(QPalette::ButtonText, QColor(0xe0, 0xe0, 0xe0));
+  dark.setColor(QPalette::Highlight, QColor(0x4c, 0x72, 0xb0));
+  dark.setColor(QPalette::HighlightedText, Qt::white);
+  dark.setColor(QPalette::ToolTipBase, QColor(0x20, 0x20, 0x20));
+  dark.setColor(QPalette::ToolTipText, QColor(0xe0, 0xe0, 0xe0));
+  dark.setColor(QPalette::Disabled, QPalette::Text, QColor(0x80, 0x80, 0x80));
+  dark.setColor(QPalette::Disabled, QPalette::ButtonText, QColor(0x80, 0x80, 0x80));
+  dark.setColor(QPalette::Disabled, QPalette::WindowText, QColor(0x80, 0x80, 0x80));
+  setPalette(dark);
+  setAutoFillBackground(true);
 }
 
 void CurveEditorPanel::setClip(const Clip& clip)
@@ -143,6 +180,7 @@ void CurveEditorPanel::setClip(const Clip& clip)
   view_->setClip(clip);
   timeline_->setClip(clip);
   transport_->setFps(clip.fps);
+  transport_->setLength(timeline_->shownEnd());
   rebuildList();
   showTargetExtrapolation();
 }

@@ -89,6 +89,12 @@ void CurveView::setClip(const Clip& clip)
   }
   const bool otherClip = clip.name != clip_.name;
   clip_ = clip;
+  std::vector<std::string> names;
+  for (const auto& [primitive, curve] : clip_.curves)
+  {
+    names.push_back(primitive);
+  }
+  automatic_ = automaticCurveColours(names);
   std::set<KeyRef> kept;
   for (const KeyRef& ref : selection_)
   {
@@ -164,8 +170,12 @@ void CurveView::setCurveColour(const std::string& primitive, const QColor& colou
 
 QColor CurveView::curveColour(const std::string& primitive) const
 {
-  const auto it = colours_.find(primitive);
-  return it != colours_.end() ? it->second : automaticCurveColour(primitive);
+  if (const auto it = colours_.find(primitive); it != colours_.end())
+  {
+    return it->second;
+  }
+  const auto it = automatic_.find(primitive);
+  return it != automatic_.end() ? it->second : automaticCurveColour(primitive);
 }
 
 void CurveView::setActiveCurves(const std::vector<std::string>& primitives)

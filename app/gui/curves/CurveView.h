@@ -56,7 +56,8 @@ public:
 
   void setCurveVisible(const std::string& primitive, bool visible);
   bool isCurveVisible(const std::string& primitive) const;
-  // A colour of the application's choice; an invalid QColor returns to the automatic one.
+  // A colour of the application's choice; an invalid QColor returns to the automatic one
+  // (distinct for the clip's curves, see CurveColours.h).
   void setCurveColour(const std::string& primitive, const QColor& colour);
   QColor curveColour(const std::string& primitive) const;
 
@@ -162,7 +163,8 @@ private:
   Clip clip_;
   std::set<KeyRef> selection_;
   std::set<std::string> hidden_;
-  std::map<std::string, QColor> colours_;
+  std::map<std::string, QColor> colours_;     // the application's choices
+  std::map<std::string, QColor> automatic_;   // distinct colours for the clip's curves
   std::vector<std::string> active_;
   std::vector<CopiedKey> clipboard_;
   double playhead_ = 0;

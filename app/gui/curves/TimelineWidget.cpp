@@ -99,7 +99,7 @@ void TimelineWidget::paintEvent(QPaintEvent*)
       p.drawLine(QPointF(x, bottom - 4), QPointF(x, bottom));
     }
   }
-  const double labelStep = std::max(1.0, niceStep(44 / pxPerFrame));
+  const double labelStep = std::max(1.0, niceStep(60 / pxPerFrame));
   for (double f : ticksBetween(0, end * fps, labelStep))
   {
     const double x = timeToX(f / fps);
