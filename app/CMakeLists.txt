@@ -19,6 +19,8 @@ target_include_directories(mien_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
 target_link_libraries(mien_cli PUBLIC mien_app_common mien::render CLI11::CLI11)
 mien_set_warnings(mien_cli)
 
+# The workstation: its curve editor widgets (Qt Widgets + the model, no VTK), then the rest.
+add_subdirectory(gui/curves)
 add_subdirectory(gui)
 
 add_executable(mien main.cpp)
