@@ -124,3 +124,13 @@ target_compile_definitions(mien_gui_curves_tests PRIVATE
 mien_set_warnings(mien_gui_curves_tests)
 # Listing the tests (at build time) creates no QApplication, so the build needs no display.
 gtest_discover_tests(mien_gui_curves_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
+
+# The workstation, driven by synthesised input under Xvfb (GuiTestMain.cpp makes the QApplication).
+add_executable(mien_gui_tests
+  gui/GuiTestMain.cpp
+  gui/ViewportTest.cpp
+)
+target_include_directories(mien_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
+target_link_libraries(mien_gui_tests PRIVATE mien::gui Qt6::Test GTest::gtest)
+mien_set_warnings(mien_gui_tests)
+gtest_discover_tests(mien_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)

@@ -170,7 +170,7 @@ void AnimationPanel::keyValues(const std::vector<std::pair<std::string, float>>&
   }
   const QString what = values.size() == 1 ? QString::fromStdString(values.front().first) : tr("%1 primitives").arg(values.size());
   // A slider sweep in animation mode moves one key: one undo step.
-  session_.edit(tr("Key %1 at %2 s").arg(what).arg(t, 0, 'f', 2), DocumentParts{.clips = std::move(clips)}, mergeId);
+  session_.edit(tr("Key %1 at %2 s").arg(what).arg(t, 0, 'f', 2), DocumentParts::ofClips(std::move(clips)), mergeId);
 }
 
 void AnimationPanel::keyPose()

@@ -2,6 +2,7 @@
 # ViewportWidget.h), the docks, modes and the one undo stack. Depends on the model, the
 # renderer and the plugins; nothing below depends on it.
 add_library(mien_gui STATIC
+  AnimationPanel.cpp
   DisplayPanel.cpp
   ExpressionComposer.cpp
   ExpressionLibraryPanel.cpp
@@ -19,6 +20,6 @@ add_library(mien_gui STATIC
 add_library(mien::gui ALIAS mien_gui)
 set_target_properties(mien_gui PROPERTIES AUTOMOC ON)
 target_include_directories(mien_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_gui PUBLIC mien_app_common mien::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+target_link_libraries(mien_gui PUBLIC mien::gui_curves mien_app_common mien::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
                       CLI11::CLI11)
 mien_set_warnings(mien_gui)

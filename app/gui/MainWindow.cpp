@@ -15,6 +15,7 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QFile>
 #include <QLabel>
 #include <QMenuBar>
 #include <QSettings>
@@ -94,6 +95,9 @@ void MainWindow::createDocks()
   tabifyDockWidget(curveDock, logDock);
   curveDock->raise();
   docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock};
+  // The face gets the most room; the docks their natural widths (the saved layout wins later).
+  resizeDocks({muscleDock, composerDock, libraryDock}, {330, 440, 230}, Qt::Horizontal);
+  resizeDocks({curveDock}, {300}, Qt::Vertical);
 
   connect(composer_, &ExpressionComposer::valuesEdited, this, &MainWindow::valuesEdited);
   connect(library_, &ExpressionLibraryPanel::applyRequested, this, &MainWindow::applyExpression);
@@ -436,7 +440,7 @@ void MainWindow::valuesEdited(const std::vector<std::pair<std::string, float>>& 
   const QString what = values.size() == 1 ? QString::fromStdString(values.front().first)
                                           : tr("%1 and %2").arg(QString::fromStdString(values[0].first),
                                                                 QString::fromStdString(values[1].first));
-  session_.edit(values.size() > 2 ? tr("Reset pose") : tr("Set %1").arg(what), DocumentParts{.pose = std::move(pose)}, mergeId);
+  session_.edit(values.size() > 2 ? tr("Reset pose") : tr("Set %1").arg(what), DocumentParts::ofPose(std::move(pose)), mergeId);
 }
 
 void MainWindow::applyExpression(const QString& name, float intensity)

@@ -4,6 +4,7 @@
 // and the log; menus and toolbars; the book's three modes (adjust, animation, random). It owns
 // the session (document + undo stack) and routes every gesture of a dock into one edit of it.
 
+#include "DisplaySettings.h"
 #include "RandomExpression.h"
 #include "Session.h"
 

@@ -57,7 +57,7 @@ Eigen::Vector3f valueOf(const std::array<QDoubleSpinBox*, 3>& boxes)
   return {static_cast<float>(boxes[0]->value()), static_cast<float>(boxes[1]->value()), static_cast<float>(boxes[2]->value())};
 }
 
-void show(std::array<QDoubleSpinBox*, 3>& boxes, const Eigen::Vector3f& v)
+void showVector(std::array<QDoubleSpinBox*, 3>& boxes, const Eigen::Vector3f& v)
 {
   for (int i = 0; i < 3; ++i)
   {
@@ -385,8 +385,8 @@ void MuscleEditor::showProperties()
   const LinearMuscle& muscle = session_.face().rig.muscles[static_cast<size_t>(m)];
   name_->setText(QString::fromStdString(muscle.name));
   side_->setCurrentIndex(static_cast<int>(muscle.side));
-  show(head_, muscle.head);
-  show(tail_, muscle.tail);
+  showVector(head_, muscle.head);
+  showVector(tail_, muscle.tail);
   zone_->setValue(muscle.zoneDegrees);
   falloffStart_->setValue(muscle.falloffStart);
   falloffEnd_->setValue(muscle.falloffEnd);
@@ -612,7 +612,7 @@ void MuscleEditor::mirrorMuscle()
     emit message(tr("Mirror: a centre muscle is its own mirror; set its side first"), true);
     return;
   }
-  const int partner = mirrorMuscle(rig, m);
+  const int partner = mien::mirrorMuscle(rig, m);
   const QString name = QString::fromStdString(rig.muscles[static_cast<size_t>(partner)].name);
   session_.setRig(std::move(rig), tr("Mirror muscle to %1").arg(name));
 }
@@ -625,7 +625,7 @@ void MuscleEditor::showPivots()
                                     rig.leftEyeCentre, rig.rightEyeCentre, rig.neckPivot};
   for (size_t i = 0; i < pivots_.size(); ++i)
   {
-    show(pivots_[i], values[i]);
+    showVector(pivots_[i], values[i]);
   }
   updating_ = false;
 }

@@ -200,14 +200,14 @@ void Session::setPrimitive(const std::string& name, float value, int mergeId)
   {
     pose.values[name] = value;
   }
-  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts{.pose = std::move(pose)},
+  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts::ofPose(std::move(pose)),
        mergeId);
 }
 
 void Session::setPoseValues(const PrimitiveValues& values, const QString& action, int mergeId)
 {
   Expression pose = fromValues({}, values, primitives());
-  edit(action, DocumentParts{.pose = std::move(pose)}, mergeId);
+  edit(action, DocumentParts::ofPose(std::move(pose)), mergeId);
 }
 
 void Session::setMuscle(int index, const LinearMuscle& muscle, const QString& action, int mergeId)
@@ -218,22 +218,22 @@ void Session::setMuscle(int index, const LinearMuscle& muscle, const QString& ac
     throw std::out_of_range("no muscle " + std::to_string(index));
   }
   rig.muscles[static_cast<size_t>(index)] = muscle;
-  edit(action, DocumentParts{.rig = std::move(rig)}, mergeId);
+  edit(action, DocumentParts::ofRig(std::move(rig)), mergeId);
 }
 
 void Session::setRig(Rig rig, const QString& action, int mergeId)
 {
-  edit(action, DocumentParts{.rig = std::move(rig)}, mergeId);
+  edit(action, DocumentParts::ofRig(std::move(rig)), mergeId);
 }
 
 void Session::setTags(TagSet tags, const QString& action, int mergeId)
 {
-  edit(action, DocumentParts{.tags = std::move(tags)}, mergeId);
+  edit(action, DocumentParts::ofTags(std::move(tags)), mergeId);
 }
 
 void Session::setLibrary(ExpressionLibrary library, const QString& action)
 {
-  edit(action, DocumentParts{.library = std::move(library)});
+  edit(action, DocumentParts::ofLibrary(std::move(library)));
 }
 
 void Session::setClip(int index, Clip clip, const QString& action, int mergeId)
@@ -244,12 +244,12 @@ void Session::setClip(int index, Clip clip, const QString& action, int mergeId)
     throw std::out_of_range("no clip " + std::to_string(index));
   }
   clips[static_cast<size_t>(index)] = std::move(clip);
-  edit(action, DocumentParts{.clips = std::move(clips)}, mergeId);
+  edit(action, DocumentParts::ofClips(std::move(clips)), mergeId);
 }
 
 void Session::setClips(std::vector<Clip> clips, const QString& action)
 {
-  edit(action, DocumentParts{.clips = std::move(clips)});
+  edit(action, DocumentParts::ofClips(std::move(clips)));
 }
 
 } // namespace mien::gui

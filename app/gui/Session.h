@@ -32,6 +32,13 @@ struct DocumentParts
   std::optional<Expression> pose; // the current primitive values, by name
 
   unsigned mask() const;
+
+  // One part each (designated initialisers would warn about the parts left out).
+  static DocumentParts ofRig(Rig value) { DocumentParts p; p.rig = std::move(value); return p; }
+  static DocumentParts ofTags(TagSet value) { DocumentParts p; p.tags = std::move(value); return p; }
+  static DocumentParts ofLibrary(ExpressionLibrary value) { DocumentParts p; p.library = std::move(value); return p; }
+  static DocumentParts ofClips(std::vector<Clip> value) { DocumentParts p; p.clips = std::move(value); return p; }
+  static DocumentParts ofPose(Expression value) { DocumentParts p; p.pose = std::move(value); return p; }
 };
 
 class Session : public QObject

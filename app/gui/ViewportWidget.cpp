@@ -56,12 +56,22 @@ ViewportWidget::ViewportWidget(QWidget* parent)
   window_->AddRenderer(renderer_);
   window_->SetReadyForRendering(false); // until initializeGL
   window_->SetMultiSamples(0);
+  // Frame() copies the render framebuffer into the display framebuffer (which paintGL blits)
+  // only when swapping buffers is on.
+  window_->SwapBuffersOn();
 
   // VTK asks to make its context current and whether it is: both mean the widget's context.
   auto makeCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
   makeCurrent->SetClientData(this);
   makeCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<ViewportWidget*>(self)->makeCurrent();
+    // Only when it is not current already: QOpenGLWidget::makeCurrent() also rebinds the widget's
+    // FBO, which in the middle of VTK's render puts VTK's cached framebuffer binding out of step
+    // (VTK then attached its buffers to the widget's FBO and nothing showed).
+    auto* widget = static_cast<ViewportWidget*>(self);
+    if (QOpenGLContext::currentContext() != widget->context())
+    {
+      widget->makeCurrent();
+    }
   });
   window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, makeCurrent);
   auto isCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
@@ -89,6 +99,8 @@ ViewportWidget::ViewportWidget(QWidget* parent)
 
 ViewportWidget::~ViewportWidget()
 {
+  // QOpenGLWidget's destructor destroys the context after this object is gone: no callback then.
+  disconnect(contextWatch_);
   makeCurrent();
   releaseGraphics();
   doneCurrent();
@@ -122,17 +134,20 @@ void ViewportWidget::initializeGL()
 {
   // The context is destroyed before the widget when the widget moves to another top level
   // window (a floating dock) or when the program quits: VTK's resources go with it.
-  connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
+  disconnect(contextWatch_);
+  contextWatch_ = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
     makeCurrent();
     releaseGraphics();
-  }, Qt::UniqueConnection);
+  });
   window_->SetOwnContext(false);
   window_->SetFrameBlitModeToNoBlit();
   window_->SetUseOffScreenBuffers(false);
   window_->SetReadyForRendering(true);
+  // Size only once VTK knows the context: framebuffers sized before that are never usable
+  // (every blit failed with GL_INVALID_FRAMEBUFFER_OPERATION until the next resize).
+  window_->InitializeFromCurrentContext();
   const QSize device = size() * devicePixelRatioF();
   window_->SetSize(device.width(), device.height());
-  window_->InitializeFromCurrentContext();
   interactor_->SetSize(device.width(), device.height());
 }
 

@@ -60,6 +60,7 @@ private:
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
+  QMetaObject::Connection contextWatch_; // the context's end releases VTK's resources
   int framesDrawn_ = 0;
   double lastFrameMs_ = 0;
 };

@@ -1,0 +1,26 @@
+// main() for the workstation's GoogleTest suites: the surface format VTK needs, settings kept
+// out of the user's own (QStandardPaths test mode), then a QApplication around the tests.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QStandardPaths>
+#include <QSurfaceFormat>
+
+int main(int argc, char** argv)
+{
+  ::testing::InitGoogleTest(&argc, argv);
+  QSurfaceFormat format;
+  format.setRenderableType(QSurfaceFormat::OpenGL);
+  format.setVersion(3, 2);
+  format.setProfile(QSurfaceFormat::CoreProfile);
+  format.setAlphaBufferSize(8);
+  format.setDepthBufferSize(24);
+  format.setSamples(0);
+  QSurfaceFormat::setDefaultFormat(format);
+  QStandardPaths::setTestModeEnabled(true);
+  QApplication::setOrganizationName("MienTests");
+  QApplication::setApplicationName("MienTests");
+  QApplication application(argc, argv);
+  return RUN_ALL_TESTS();
+}
