@@ -129,8 +129,16 @@ gtest_discover_tests(mien_gui_curves_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(mien_gui_tests
   gui/GuiTestMain.cpp
   gui/ViewportTest.cpp
+  gui/WorkstationTest.cpp
 )
 target_include_directories(mien_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(mien_gui_tests PRIVATE mien::gui Qt6::Test GTest::gtest)
 mien_set_warnings(mien_gui_tests)
 gtest_discover_tests(mien_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
+
+# `mien --screenshot`: the whole window, first frame and thumbnails drawn, written as a PNG of the
+# asked size (checked in the PNG header: width and height are bytes 16..23).
+add_test(NAME gui.screenshot
+         COMMAND sh -c "rm -f window.png && HOME=\"$PWD/home\" \"$<TARGET_FILE:mien>\" --screenshot window.png --size 1200x800 --expression Happiness --clip Talk --time 0.4 && od -An -tx1 -j16 -N8 window.png | tr -d ' \\n' | grep -qx 000004b000000320"
+         WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(gui.screenshot PROPERTIES LABELS gui)

@@ -109,14 +109,14 @@ QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
   row.slider->setRange(0, sliderSteps);
   row.slider->setObjectName(QString::fromStdString("slider:" + info.name));
   row.slider->setToolTip(QString::fromStdString(info.name + " (" + info.unit + ")"));
-  row.slider->setMinimumWidth(70);
+  row.slider->setMinimumWidth(50);
   row.field = new QDoubleSpinBox;
   row.field->setObjectName(QString::fromStdString("field:" + info.name));
   row.field->setDecimals(info.unit == "degrees" ? 1 : 3);
   row.field->setSingleStep(info.unit == "degrees" ? 1.0 : 0.05);
   row.field->setRange(-1e4, 1e4); // never clamped to the usual range
   row.field->setKeyboardTracking(false);
-  row.field->setMaximumWidth(72);
+  row.field->setMaximumWidth(64);
   auto* reset = new QToolButton;
   reset->setText(QStringLiteral("↺"));
   reset->setToolTip(tr("Reset %1").arg(QString::fromStdString(info.name)));
@@ -191,7 +191,8 @@ void ExpressionComposer::setPrimitives(const PrimitiveSet& primitives)
       const auto mirror = primitives.find(info.mirror);
       const bool paired = mirror && *mirror != i && rows_[static_cast<size_t>(*mirror)].index < 0;
       auto* label = new QLabel(rowLabel(info, paired));
-      label->setMinimumWidth(90);
+      label->setMinimumWidth(60);
+      label->setToolTip(QString::fromStdString(info.name));
       grid->addWidget(label, line, 0);
       if (paired)
       {

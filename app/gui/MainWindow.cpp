@@ -18,6 +18,7 @@
 #include <QFile>
 #include <QLabel>
 #include <QMenuBar>
+#include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -87,17 +88,26 @@ void MainWindow::createDocks()
   QDockWidget* composerDock = dock(this, tr("Expression composer"), "composerDock", composer_, Qt::RightDockWidgetArea);
   QDockWidget* libraryDock = dock(this, tr("Expression library"), "libraryDock", library_, Qt::RightDockWidgetArea);
   QDockWidget* curveDock = dock(this, tr("Curve editor"), "curveDock", animation_, Qt::BottomDockWidgetArea);
-  QDockWidget* displayDock = dock(this, tr("Display"), "displayDock", displayPanel_, Qt::LeftDockWidgetArea);
+  auto* displayScroll = new QScrollArea; // tabbed with the muscle editor: must not make it taller
+  displayScroll->setWidgetResizable(true);
+  displayScroll->setFrameShape(QFrame::NoFrame);
+  displayScroll->setWidget(displayPanel_);
+  QDockWidget* displayDock = dock(this, tr("Display"), "displayDock", displayScroll, Qt::LeftDockWidgetArea);
   QDockWidget* logDock = dock(this, tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
-  splitDockWidget(composerDock, libraryDock, Qt::Horizontal);
+  // The side columns run the full height; the curve editor sits under the face only, as in
+  // Blender's default layout.
+  setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
+  setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
+  splitDockWidget(composerDock, libraryDock, Qt::Vertical);
   tabifyDockWidget(muscleDock, displayDock);
   muscleDock->raise();
   tabifyDockWidget(curveDock, logDock);
   curveDock->raise();
   docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock};
   // The face gets the most room; the docks their natural widths (the saved layout wins later).
-  resizeDocks({muscleDock, composerDock, libraryDock}, {330, 440, 230}, Qt::Horizontal);
-  resizeDocks({curveDock}, {300}, Qt::Vertical);
+  resizeDocks({muscleDock, composerDock}, {330, 470}, Qt::Horizontal);
+  resizeDocks({composerDock, libraryDock}, {620, 380}, Qt::Vertical);
+  resizeDocks({curveDock}, {320}, Qt::Vertical);
 
   connect(composer_, &ExpressionComposer::valuesEdited, this, &MainWindow::valuesEdited);
   connect(library_, &ExpressionLibraryPanel::applyRequested, this, &MainWindow::applyExpression);

@@ -78,8 +78,9 @@ public:
   // Opens the recovery file as an unsaved document (saving goes to the original file).
   bool recover();
 
-  // The unsaved-changes question on close is skipped (tests, --screenshot).
-  void setAskBeforeDiscarding(bool ask) { askBeforeDiscarding_ = ask; }
+  // Without a person in front of it (tests, --screenshot) the window asks nothing: no question
+  // about unsaved changes, errors go to the log only.
+  void setInteractive(bool interactive) { interactive_ = interactive; }
 
 protected:
   void closeEvent(QCloseEvent* event) override;
@@ -145,7 +146,7 @@ private:
   Expression proposal_;
   QTimer randomTimer_;
   QTimer autosaveTimer_;
-  bool askBeforeDiscarding_ = true;
+  bool interactive_ = true;
 };
 
 } // namespace mien::gui

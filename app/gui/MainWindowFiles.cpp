@@ -72,7 +72,7 @@ bool MainWindow::openFile(const std::filesystem::path& path, const std::string& 
   catch (const std::exception& e)
   {
     message(QString::fromStdString(e.what()), true);
-    if (isVisible())
+    if (interactive_)
     {
       QMessageBox::critical(this, tr("Cannot open"), QString::fromStdString(e.what()));
     }
@@ -98,7 +98,7 @@ bool MainWindow::saveTo(const std::filesystem::path& path)
   catch (const std::exception& e)
   {
     message(QString::fromStdString(e.what()), true);
-    if (isVisible())
+    if (interactive_)
     {
       QMessageBox::critical(this, tr("Cannot save"), QString::fromStdString(e.what()));
     }
@@ -133,7 +133,7 @@ bool MainWindow::saveAs()
 
 bool MainWindow::maybeSave()
 {
-  if (!session_.isModified() || !askBeforeDiscarding_)
+  if (!session_.isModified() || !interactive_)
   {
     return true;
   }
@@ -202,7 +202,10 @@ void MainWindow::exportDialog()
   catch (const std::exception& e)
   {
     message(QString::fromStdString(e.what()), true);
-    QMessageBox::critical(this, tr("Cannot export"), QString::fromStdString(e.what()));
+    if (interactive_)
+    {
+      QMessageBox::critical(this, tr("Cannot export"), QString::fromStdString(e.what()));
+    }
   }
 }
 

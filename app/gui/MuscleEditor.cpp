@@ -15,6 +15,7 @@
 #include <QLabel>
 #include <QLineEdit>
 #include <QPushButton>
+#include <QScrollArea>
 #include <QTabWidget>
 #include <QTableWidget>
 #include <QToolBar>
@@ -122,17 +123,29 @@ MuscleEditor::MuscleEditor(Session& session, QWidget* parent)
   table_->setObjectName("muscleTable");
   table_->setHorizontalHeaderLabels({tr("Muscle"), tr("Side"), tr("Kind"), tr("Contraction")});
   table_->horizontalHeader()->setSectionResizeMode(0, QHeaderView::Stretch);
+  for (int column = 1; column < 4; ++column)
+  {
+    table_->horizontalHeader()->setSectionResizeMode(column, QHeaderView::ResizeToContents);
+  }
   table_->verticalHeader()->setVisible(false);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
   table_->setSelectionMode(QAbstractItemView::SingleSelection);
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
-  table_->setMinimumHeight(140);
+  table_->setMinimumHeight(90);
   layout->addWidget(table_, 2);
 
   auto* tabs = new QTabWidget;
-  tabs->addTab(makePropertyPanel(), tr("Muscle"));
-  tabs->addTab(makeTagPanel(), tr("Tags"));
-  tabs->addTab(makePivotPanel(), tr("Pivots"));
+  // Each page scrolls, so the dock fits small screens.
+  const auto scrolled = [](QWidget* page) {
+    auto* area = new QScrollArea;
+    area->setWidgetResizable(true);
+    area->setFrameShape(QFrame::NoFrame);
+    area->setWidget(page);
+    return area;
+  };
+  tabs->addTab(scrolled(makePropertyPanel()), tr("Muscle"));
+  tabs->addTab(scrolled(makeTagPanel()), tr("Tags"));
+  tabs->addTab(scrolled(makePivotPanel()), tr("Pivots"));
   layout->addWidget(tabs, 3);
 
   connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {

@@ -88,7 +88,7 @@ int runWorkstation(int argc, char** argv)
   const bool capturing = !screenshot.empty();
   if (capturing)
   {
-    window.setAskBeforeDiscarding(false);
+    window.setInteractive(false);
     window.resize(width, height);
   }
   if (!file.empty() && !window.openFile(file, importer))

@@ -10,6 +10,11 @@
 int main(int argc, char** argv)
 {
   ::testing::InitGoogleTest(&argc, argv);
+  // Listing the tests happens at build time, where there may be no display: no QApplication.
+  if (::testing::GTEST_FLAG(list_tests))
+  {
+    return RUN_ALL_TESTS();
+  }
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   format.setVersion(3, 2);

@@ -1,0 +1,328 @@
+// The workstation end to end, driven by synthesised input under Xvfb: a slider moves the face,
+// undo restores it exactly, a muscle handle follows the mouse, keys edited in the curve view
+// change the clip, the timeline plays, modes switch without losing edits, and a saved project
+// reopens equal.
+
+#include "AnimationPanel.h"
+#include "CurveEditorPanel.h"
+#include "CurveView.h"
+#include "ExpressionComposer.h"
+#include "ExpressionLibraryPanel.h"
+#include "FaceViewport.h"
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "LogPanel.h"
+#include "MuscleEditor.h"
+#include "Playback.h"
+#include "ProjectFile.h"
+
+#include <gtest/gtest.h>
+
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QListWidget>
+#include <QMouseEvent>
+#include <QSlider>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTest>
+
+namespace
+{
+
+using mien::gui::MainWindow;
+using mien::gui::Mode;
+
+void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+               Qt::KeyboardModifiers modifiers = Qt::NoModifier)
+{
+  QMouseEvent event(type, pos, w->mapToGlobal(pos), button, buttons, modifiers);
+  QApplication::sendEvent(w, &event);
+}
+
+// A window shown at a fixed size with its first frame drawn.
+class Workstation : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    window = std::make_unique<MainWindow>();
+    window->setInteractive(false);
+    window->resize(1400, 900);
+    window->show();
+    ASSERT_TRUE(mien::testing::waitForFrames(*window->viewport(), 1));
+  }
+  void TearDown() override
+  {
+    window->close();
+    window.reset();
+  }
+  mien::gui::Session& session() { return window->session(); }
+  std::unique_ptr<MainWindow> window;
+};
+
+TEST_F(Workstation, OpensOnTheDefaultFaceAndDrawsIt)
+{
+  EXPECT_GT(session().face().mesh.vertexCount(), 10000);
+  EXPECT_EQ(session().face().rig.muscles.size(), 18u);
+  const QImage frame = window->viewport()->grabFramebuffer();
+  // The middle of the view is mostly lit skin (warm), not the grey-blue background.
+  int skin = 0;
+  int total = 0;
+  for (int y = frame.height() / 3; y < 2 * frame.height() / 3; y += 4)
+  {
+    for (int x = frame.width() / 3; x < 2 * frame.width() / 3; x += 4, ++total)
+    {
+      const QColor c = frame.pixelColor(x, y);
+      skin += c.red() > c.blue() + 30 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(skin, total / 2) << skin << " of " << total << " pixels are skin";
+  EXPECT_FALSE(window->isWindowModified());
+}
+
+TEST_F(Workstation, ASliderMovesTheFaceAndUndoRestoresItExactly)
+{
+  const Eigen::Matrix3Xf rest = window->viewport()->posed().positions;
+  QSlider* slider = window->composer()->slider("Left_Zygomatic_Major");
+  ASSERT_NE(slider, nullptr);
+  // A sweep: press, several moves, release (the way a user drags).
+  slider->setSliderDown(true);
+  for (int v = 100; v <= 600; v += 100)
+  {
+    slider->setValue(v);
+  }
+  slider->setSliderDown(false);
+  const Eigen::Matrix3Xf smiling = window->viewport()->posed().positions;
+  EXPECT_GT((smiling - rest).cwiseAbs().maxCoeff(), 1e-3f) << "the zygomatic pulls the mouth corner";
+  // Linked pair: the right side moved too, mirrored.
+  EXPECT_FLOAT_EQ(session().pose().values.at("Right_Zygomatic_Major"), session().pose().values.at("Left_Zygomatic_Major"));
+  EXPECT_EQ(session().undoStack()->count(), 1) << "one sweep is one undo step";
+  EXPECT_TRUE(window->isWindowModified());
+
+  session().undoStack()->undo();
+  EXPECT_TRUE(session().pose().values.empty());
+  EXPECT_EQ(window->viewport()->posed().positions, rest) << "undo restores every point exactly";
+  EXPECT_EQ(slider->value(), slider->minimum());
+  session().undoStack()->redo();
+  EXPECT_EQ(window->viewport()->posed().positions, smiling);
+}
+
+TEST_F(Workstation, DraggingAMuscleHeadMovesItAndIsOneUndoStep)
+{
+  mien::gui::FaceViewport* viewport = window->viewport();
+  window->muscleEditor()->selectMuscle(0);
+  viewport->setTool(mien::gui::FaceViewport::Tool::Muscles);
+  mien::testing::settle(100);
+  const mien::LinearMuscle before = session().face().rig.muscles[0];
+  const mien::LinearMuscle partnerBefore = session().face().rig.muscles[1];
+  const QPointF head = viewport->project(before.head);
+  ASSERT_TRUE(viewport->rect().contains(head.toPoint()));
+  sendMouse(viewport, QEvent::MouseButtonPress, head, Qt::LeftButton, Qt::LeftButton);
+  for (int step = 1; step <= 5; ++step)
+  {
+    sendMouse(viewport, QEvent::MouseMove, head + QPointF(0, -4.0 * step), Qt::NoButton, Qt::LeftButton);
+  }
+  sendMouse(viewport, QEvent::MouseButtonRelease, head + QPointF(0, -20), Qt::LeftButton, Qt::NoButton);
+  const mien::LinearMuscle after = session().face().rig.muscles[0];
+  EXPECT_GT(after.head.y(), before.head.y() + 1e-3f) << "dragged up the screen";
+  EXPECT_EQ(after.tail, before.tail);
+  // Symmetric editing (on by default) moved the partner to the mirrored place.
+  const mien::LinearMuscle partner = session().face().rig.muscles[1];
+  EXPECT_NE(partner.head, partnerBefore.head);
+  EXPECT_FLOAT_EQ(partner.head.x(), -after.head.x());
+  EXPECT_FLOAT_EQ(partner.head.y(), after.head.y());
+  EXPECT_EQ(session().undoStack()->count(), 1);
+  EXPECT_TRUE(session().undoStack()->undoText().startsWith("Move"));
+  session().undoStack()->undo();
+  EXPECT_EQ(session().face().rig.muscles[0], before);
+  EXPECT_EQ(session().face().rig.muscles[1], partnerBefore);
+}
+
+TEST_F(Workstation, KeysMovedInTheCurveViewChangeTheClip)
+{
+  mien::gui::AnimationPanel* animation = window->animation();
+  animation->setClipIndex(0);
+  const mien::Clip before = *animation->clip();
+  mien::gui::CurveView* view = animation->curves()->curveView();
+  view->frameAll();
+  mien::testing::settle(50);
+  // The jaw curve's second key, dragged up.
+  const auto& jaw = before.curves.at("jaw");
+  ASSERT_GE(jaw.size(), 2u);
+  const mien::Key key = jaw.keys()[1];
+  const QPointF at = view->viewToScreen(QPointF(key.time, key.value));
+  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -10), Qt::NoButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -30), Qt::NoButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -30), Qt::LeftButton, Qt::NoButton);
+  const mien::Clip& after = *animation->clip();
+  EXPECT_GT(after.curves.at("jaw").keys()[1].value, key.value);
+  EXPECT_DOUBLE_EQ(after.curves.at("jaw").keys()[1].time, key.time) << "a vertical drag keeps the time";
+  EXPECT_EQ(session().undoStack()->count(), 1) << "one drag, one undo step";
+  session().undoStack()->undo();
+  EXPECT_EQ(*animation->clip(), before);
+}
+
+TEST_F(Workstation, AnimationModeAutoKeysAndThePlayheadDrivesTheFace)
+{
+  window->setMode(Mode::Animation);
+  window->animation()->newClip();
+  const int clip = window->animation()->clipIndex();
+  window->playback()->seek(0.0);
+  window->composer()->field("jaw")->setValue(4.0);
+  window->playback()->seek(1.0);
+  window->composer()->field("jaw")->setValue(20.0);
+  const mien::Clip& keyed = session().document().clips[static_cast<size_t>(clip)];
+  ASSERT_EQ(keyed.curves.count("jaw"), 1u);
+  EXPECT_EQ(keyed.curves.at("jaw").size(), 2u);
+  EXPECT_TRUE(session().pose().values.empty()) << "animation edits key the clip, not the pose";
+
+  window->playback()->seek(0.5);
+  const float halfway = window->shownValues()[static_cast<size_t>(*session().primitives().find("jaw"))];
+  EXPECT_GT(halfway, 5.0f);
+  EXPECT_LT(halfway, 19.0f);
+  EXPECT_NEAR(window->composer()->field("jaw")->value(), halfway, 1e-3);
+}
+
+TEST_F(Workstation, PlaybackAdvancesFrameByFrameAndLoops)
+{
+  window->setMode(Mode::Animation);
+  window->animation()->setClipIndex(0);
+  mien::gui::Playback* playback = window->playback();
+  playback->seek(0.0);
+  const double fps = playback->fps();
+  std::vector<Eigen::Matrix3Xf> frames;
+  for (int i = 0; i < 10; ++i)
+  {
+    playback->step();
+    frames.push_back(window->viewport()->posed().positions);
+  }
+  EXPECT_NEAR(playback->time(), 10.0 / fps, 1e-9);
+  EXPECT_NE(frames.front(), frames.back()) << "the Talk clip moves the jaw";
+  playback->setLooping(true);
+  playback->seek(playback->end());
+  playback->step();
+  EXPECT_DOUBLE_EQ(playback->time(), playback->start()) << "looping wraps to the start";
+  // Real-time play for a moment: the clock runs by the wall clock and the face is redrawn.
+  playback->seek(0.0);
+  const int drawn = window->viewport()->framesDrawn();
+  playback->play();
+  EXPECT_TRUE(playback->playing());
+  mien::testing::settle(400);
+  const double played = playback->time();
+  playback->pause();
+  EXPECT_FALSE(playback->playing());
+  EXPECT_GT(played, 0.1);
+  EXPECT_LT(played, 0.6);
+  EXPECT_GT(window->viewport()->framesDrawn(), drawn);
+}
+
+TEST_F(Workstation, SwitchingModesNeverLosesEdits)
+{
+  session().setPrimitive("jaw", 12.0f);
+  const mien::Expression pose = session().pose();
+  window->setMode(Mode::Random);
+  window->proposeRandom();
+  const mien::PrimitiveValues proposal = window->shownValues();
+  EXPECT_NE(proposal, session().poseValues()) << "random mode shows its proposal";
+  const int libraryBefore = session().document().library.size();
+  window->keepRandom();
+  EXPECT_EQ(session().document().library.size(), libraryBefore + 1);
+  window->setMode(Mode::Animation);
+  window->setMode(Mode::Adjust);
+  EXPECT_EQ(session().pose(), pose);
+  EXPECT_EQ(window->shownValues(), session().poseValues());
+}
+
+TEST_F(Workstation, LibraryApplyAndNewFromCurrent)
+{
+  window->applyExpression("Happiness");
+  const mien::Expression* happiness = session().document().library.find("Happiness");
+  ASSERT_NE(happiness, nullptr);
+  EXPECT_EQ(session().poseValues(), mien::toValues(*happiness, session().primitives()));
+  window->library()->newFromCurrent("My smile");
+  const mien::Expression* mine = session().document().library.find("My smile");
+  ASSERT_NE(mine, nullptr);
+  EXPECT_EQ(mien::toValues(*mine, session().primitives()), session().poseValues());
+  window->library()->select("My smile");
+  window->library()->renameSelected("Happiness"); // taken: refused, nothing changes
+  EXPECT_NE(session().document().library.find("My smile"), nullptr);
+  session().undoStack()->undo(); // the new expression
+  EXPECT_EQ(session().document().library.find("My smile"), nullptr);
+}
+
+TEST_F(Workstation, SaveReopenCompare)
+{
+  QTemporaryDir dir;
+  session().setPrimitive("jaw", 7.5f);
+  window->muscleEditor()->selectMuscle(2);
+  window->muscleEditor()->renameMuscle("Left_Depressor");
+  const std::filesystem::path path = dir.filePath("face.mien").toStdString();
+  ASSERT_TRUE(window->saveTo(path));
+  EXPECT_FALSE(window->isWindowModified());
+  const mien::Document saved = session().document();
+  EXPECT_TRUE(window->openFile(path));
+  EXPECT_EQ(session().document(), saved);
+  EXPECT_EQ(session().face().rig.muscles[2].name, "Left_Depressor");
+  EXPECT_EQ(session().undoStack()->count(), 0) << "a reopened document starts a fresh history";
+}
+
+TEST_F(Workstation, ABadFileIsReportedAndTheDocumentStays)
+{
+  QTemporaryDir dir;
+  const QString path = dir.filePath("broken.mien");
+  QFile file(path);
+  ASSERT_TRUE(file.open(QIODevice::WriteOnly));
+  file.write("{\"format\": \"mien\", \"version\": 1, \"mesh\": 5}");
+  file.close();
+  session().setPrimitive("jaw", 3.0f);
+  const mien::Document before = session().document();
+  EXPECT_FALSE(window->openFile(path.toStdString()));
+  EXPECT_EQ(session().document(), before);
+  EXPECT_FLOAT_EQ(session().pose().values.at("jaw"), 3.0f);
+  EXPECT_GE(window->log()->warningCount(), 1);
+  EXPECT_TRUE(window->log()->toPlainText().contains("broken.mien"));
+}
+
+TEST_F(Workstation, RenamingAMuscleRenamesItsReferencesInOneStep)
+{
+  window->applyExpression("Happiness");
+  const int steps = session().undoStack()->count();
+  window->muscleEditor()->selectMuscle(0);
+  window->muscleEditor()->renameMuscle("Left_Smile");
+  EXPECT_EQ(session().undoStack()->count(), steps + 1);
+  EXPECT_EQ(session().face().rig.muscles[1].mirror, "Left_Smile");
+  EXPECT_EQ(session().pose().values.count("Left_Zygomatic_Major"), 0u);
+  EXPECT_GT(session().pose().values.at("Left_Smile"), 0.0f);
+  EXPECT_GT(session().document().library.find("Happiness")->values.at("Left_Smile"), 0.0f);
+  session().undoStack()->undo();
+  EXPECT_EQ(session().face().rig.muscles[0].name, "Left_Zygomatic_Major");
+  EXPECT_GT(session().document().library.find("Happiness")->values.at("Left_Zygomatic_Major"), 0.0f);
+}
+
+TEST_F(Workstation, PaintingATagChangesItsWeights)
+{
+  mien::gui::FaceViewport* viewport = window->viewport();
+  viewport->setTool(mien::gui::FaceViewport::Tool::TagBrush);
+  const mien::TagSet before = session().face().tags;
+  // Paint a new tag at the middle of the face.
+  window->findChild<QComboBox*>("activeTag")->setCurrentText("cheek");
+  const QPointF centre(viewport->width() / 2.0, viewport->height() / 2.0);
+  sendMouse(viewport, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(viewport, QEvent::MouseMove, centre + QPointF(10, 0), Qt::NoButton, Qt::LeftButton);
+  sendMouse(viewport, QEvent::MouseButtonRelease, centre + QPointF(10, 0), Qt::LeftButton, Qt::NoButton);
+  const mien::Tag* cheek = session().face().tags.find("cheek");
+  ASSERT_NE(cheek, nullptr);
+  EXPECT_GT(cheek->vertices.size(), 5u);
+  for (const float w : cheek->weights)
+  {
+    EXPECT_GT(w, 0.0f);
+    EXPECT_LE(w, 1.0f);
+  }
+  EXPECT_EQ(session().undoStack()->count(), 1) << "one stroke, one undo step";
+  session().undoStack()->undo();
+  EXPECT_EQ(session().face().tags, before);
+}
+
+} // namespace
