@@ -15,6 +15,7 @@
 #include <QTest>
 #include <QToolButton>
 #include <QTreeWidget>
+#include <QWheelEvent>
 
 #include <gtest/gtest.h>
 
@@ -370,6 +371,12 @@ TEST_F(CurveViewTest, KeyboardSelectAllAndFrame)
   view.setFocus();
   QTest::keyClick(&view, Qt::Key_A);
   EXPECT_EQ(view.selectedKeys().size(), 4u);
+  QTest::keyClick(&view, Qt::Key_A, Qt::AltModifier);
+  EXPECT_TRUE(view.selectedKeys().empty());
+  view.setSelectedKeys({{"brow", 1}});
+  QTest::keyClick(&view, Qt::Key_F); // frames the one key (1.5, 0.2)
+  EXPECT_TRUE(view.visibleRange().contains(QPointF(1.5, 0.2)));
+  EXPECT_LE(view.visibleRange().width(), 1.2);
   view.setVisibleRange(10, 11, 10, 11);
   QTest::keyClick(&view, Qt::Key_Home);
   const QRectF r = view.visibleRange();
@@ -377,6 +384,41 @@ TEST_F(CurveViewTest, KeyboardSelectAllAndFrame)
   EXPECT_GT(r.right(), 1.5);
   EXPECT_LT(r.top(), 0.0);   // top() is the smallest value
   EXPECT_GT(r.bottom(), 1.0);
+}
+
+TEST_F(CurveViewTest, WheelZoomsAboutTheCursorAndCtrlZoomsValuesOnly)
+{
+  const QPointF cursor = view.viewToScreen({0.5, 0.25});
+  auto wheel = [&](int delta, Qt::KeyboardModifiers mods) {
+    QWheelEvent event(cursor, view.mapToGlobal(cursor), QPoint(), QPoint(0, delta), Qt::NoButton,
+                      mods, Qt::NoScrollPhase, false);
+    QApplication::sendEvent(&view, &event);
+  };
+  wheel(120, Qt::NoModifier); // in
+  QRectF r = view.visibleRange();
+  EXPECT_LT(r.width(), 2.0);
+  EXPECT_LT(r.height(), 1.0);
+  const QPointF under = view.screenToView(cursor); // the point under the cursor stays put
+  EXPECT_NEAR(under.x(), 0.5, 1e-12);
+  EXPECT_NEAR(under.y(), 0.25, 1e-12);
+  const double width = r.width();
+  wheel(-120, Qt::ControlModifier); // out, values only
+  r = view.visibleRange();
+  EXPECT_NEAR(r.width(), width, 1e-12);
+  EXPECT_GT(r.height(), 0.9);
+}
+
+TEST_F(CurveViewTest, MiddleDragPansWithoutEditing)
+{
+  const QPointF from(400, 200), to(441.1, 240);
+  send(&view, QEvent::MouseButtonPress, from, Qt::MiddleButton, Qt::MiddleButton, Qt::NoModifier);
+  send(&view, QEvent::MouseMove, to, Qt::NoButton, Qt::MiddleButton, Qt::NoModifier);
+  send(&view, QEvent::MouseButtonRelease, to, Qt::MiddleButton, Qt::NoButton, Qt::NoModifier);
+  const QRectF r = view.visibleRange();
+  EXPECT_NEAR(r.left(), -0.1, 1e-9); // content follows the mouse: 0.1 s right, 0.1 down
+  EXPECT_NEAR(r.top(), 0.1, 1e-9);
+  EXPECT_NEAR(r.width(), 2.0, 1e-9);
+  EXPECT_TRUE(edits.empty());
 }
 
 TEST_F(CurveViewTest, ClickInTheRulerRequestsThePlayhead)
