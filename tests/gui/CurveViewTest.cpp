@@ -226,6 +226,28 @@ TEST_F(CurveViewTest, OneDragIsOneMergeIdAndEachDragGetsItsOwn)
   EXPECT_EQ(edits.front().mergeId, 0); // a single edit merges with nothing
 }
 
+TEST_F(CurveViewTest, EscapeCancelsADragWithinItsUndoStep)
+{
+  const Clip original = view.currentClip();
+  const QPointF from = at("jaw", 1);
+  send(&view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
+  send(&view, QEvent::MouseMove, from + QPointF(80, 50), Qt::NoButton, Qt::LeftButton,
+       Qt::NoModifier);
+  ASSERT_EQ(edits.size(), 1u);
+  EXPECT_FALSE(edits.back().clip == original);
+  QTest::keyClick(&view, Qt::Key_Escape);
+  ASSERT_EQ(edits.size(), 2u);
+  EXPECT_TRUE(edits.back().clip == original);
+  EXPECT_EQ(edits.back().mergeId, edits.front().mergeId);
+  // Further moves of the same press do nothing.
+  send(&view, QEvent::MouseMove, from + QPointF(120, 50), Qt::NoButton, Qt::LeftButton,
+       Qt::NoModifier);
+  send(&view, QEvent::MouseButtonRelease, from + QPointF(120, 50), Qt::LeftButton, Qt::NoButton,
+       Qt::NoModifier);
+  EXPECT_EQ(edits.size(), 2u);
+  EXPECT_EQ(view.selectedKeys(), (std::vector<KeyRef>{{"jaw", 1}}));
+}
+
 TEST_F(CurveViewTest, BoxSelectionSelectsTheKeysInside)
 {
   // From empty space above-left of jaw's first key to below brow's first key: jaw 0 (0, 0)

@@ -774,7 +774,20 @@ void CurveView::wheelEvent(QWheelEvent* event)
 
 void CurveView::keyPressEvent(QKeyEvent* event)
 {
-  if (event->matches(QKeySequence::Copy))
+  if (event->key() == Qt::Key_Escape &&
+      (drag_ == DragMode::MoveKeys || drag_ == DragMode::MoveHandle))
+  {
+    // Cancel: the clip as it was, under the drag's mergeId, so the undo step nets to nothing.
+    if (lastEmitted_ && !(*lastEmitted_ == dragClip_))
+    {
+      emitEdit(dragClip_, drag_ == DragMode::MoveKeys ? tr("Move keys") : tr("Move handle"),
+               dragMergeId_);
+    }
+    setSelection({dragKeys_.begin(), dragKeys_.end()});
+    drag_ = DragMode::None;
+    update();
+  }
+  else if (event->matches(QKeySequence::Copy))
   {
     copySelectedKeys();
   }

@@ -10,7 +10,7 @@
 //
 // Mouse: click a key to select it (Shift toggles); drag empty space for a box selection (Shift
 // adds); drag selected keys to move them (Shift keeps the dominant axis only; times snap to
-// frames while snapping is on); drag a handle knob to change that slope; click or drag in the
+// frames while snapping is on; Escape cancels); drag a handle knob to change that slope; click or drag in the
 // time ruler at the top to ask for the playhead. Wheel zooms about the cursor (Ctrl: value axis
 // only, Shift: time axis only); middle drag or Alt+drag pans.
 // Keys: Delete, Ctrl+C, Ctrl+V (at the playhead), A (select all), F (frame selected, or all
