@@ -17,6 +17,7 @@ add_executable(mien_model_tests
   ObjFileTest.cpp
   PoseEvaluatorTest.cpp
   ProjectFileTest.cpp
+  RigEditsTest.cpp
   RigTest.cpp
   WatersFaceTest.cpp
 )

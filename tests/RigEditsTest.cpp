@@ -1,0 +1,120 @@
+// Rig edits the workstation makes (mirror, follow partner, rename everywhere, tag painting) and
+// the random-mode generator.
+
+#include "DefaultFace.h"
+#include "RandomExpression.h"
+#include "RigEdits.h"
+
+#include <gtest/gtest.h>
+
+namespace
+{
+
+using namespace mien;
+
+TEST(RigEdits, MirroredNamesSwapSides)
+{
+  EXPECT_EQ(mirroredMuscleName("Left_Zygomatic_Major", Side::Left), "Right_Zygomatic_Major");
+  EXPECT_EQ(mirroredMuscleName("right_brow", Side::Right), "left_brow");
+  EXPECT_EQ(mirroredMuscleName("Buccinator", Side::Left), "Right_Buccinator");
+}
+
+TEST(RigEdits, MirrorCreatesThePartnerOnceThenUpdatesIt)
+{
+  Rig rig;
+  LinearMuscle m;
+  m.name = "Left_Test";
+  m.side = Side::Left;
+  m.head = {0.3f, 0.1f, 0.9f};
+  m.tail = {0.5f, 0.4f, 0.2f};
+  m.zoneDegrees = 33;
+  rig.muscles.push_back(m);
+  const int partner = mirrorMuscle(rig, 0);
+  ASSERT_EQ(partner, 1);
+  ASSERT_EQ(rig.muscles.size(), 2u);
+  EXPECT_EQ(rig.muscles[1].name, "Right_Test");
+  EXPECT_EQ(rig.muscles[1].side, Side::Right);
+  EXPECT_EQ(rig.muscles[1].head, Eigen::Vector3f(-0.3f, 0.1f, 0.9f));
+  EXPECT_EQ(rig.muscles[1].tail, Eigen::Vector3f(-0.5f, 0.4f, 0.2f));
+  EXPECT_EQ(rig.muscles[0].mirror, "Right_Test");
+  EXPECT_EQ(rig.muscles[1].mirror, "Left_Test");
+  rig.muscles[0].head.y() = 0.2f;
+  EXPECT_EQ(mirrorMuscle(rig, 0), 1);
+  EXPECT_EQ(rig.muscles.size(), 2u) << "the second mirror updates, it does not add";
+  EXPECT_FLOAT_EQ(rig.muscles[1].head.y(), 0.2f);
+  rig.muscles[0].tail.z() = 0.0f;
+  rig.muscles[0].falloffEnd = 0.7f;
+  followPartner(rig, 0);
+  EXPECT_FLOAT_EQ(rig.muscles[1].tail.z(), 0.0f);
+  EXPECT_FLOAT_EQ(rig.muscles[1].falloffEnd, 0.7f);
+}
+
+TEST(RigEdits, RenameReachesExpressionsCurvesAndPose)
+{
+  ExpressionLibrary library;
+  library.add(Expression{"Smile", {}, {}, {{"A", 1.0f}, {"B", 0.5f}}});
+  std::vector<Clip> clips{Clip{"Talk", 30.0, {{"A", Curve{}}}}};
+  Expression pose{"", {}, {}, {{"A", 0.25f}}};
+  renameReferences("A", "C", library, clips, pose);
+  EXPECT_EQ(library.find("Smile")->values.count("A"), 0u);
+  EXPECT_FLOAT_EQ(library.find("Smile")->values.at("C"), 1.0f);
+  EXPECT_EQ(clips[0].curves.count("C"), 1u);
+  EXPECT_FLOAT_EQ(pose.values.at("C"), 0.25f);
+  // A name already used somewhere is refused and nothing changes.
+  const ExpressionLibrary before = library;
+  EXPECT_THROW(renameReferences("C", "B", library, clips, pose), std::invalid_argument);
+  EXPECT_EQ(library, before);
+  EXPECT_EQ(clips[0].curves.count("C"), 1u);
+}
+
+TEST(RigEdits, PaintingRaisesAndErasingLowersWeights)
+{
+  TagSet tags;
+  paintTag(tags, "cheek", {1, 2, 3}, {1.0f, 0.5f, 0.0f}, false);
+  const Tag* cheek = tags.find("cheek");
+  ASSERT_NE(cheek, nullptr);
+  EXPECT_EQ(cheek->vertices, (std::vector<int>{1, 2}));
+  EXPECT_FLOAT_EQ(cheek->weights[1], 0.5f);
+  paintTag(tags, "cheek", {2}, {0.5f}, false);
+  EXPECT_FLOAT_EQ(tags.find("cheek")->weights[1], 0.75f) << "rises towards 1 by the strength";
+  paintTag(tags, "cheek", {1}, {1.0f}, true);
+  EXPECT_EQ(tags.find("cheek")->vertices, (std::vector<int>{2})) << "erased to 0 leaves the tag";
+  // Smoothing pulls a lone weight towards its untagged neighbours.
+  std::vector<std::vector<int>> neighbours(4);
+  neighbours[2] = {1, 3};
+  smoothTag(tags, "cheek", neighbours);
+  EXPECT_NEAR(tags.find("cheek")->weights[0], 0.25f, 1e-6);
+}
+
+TEST(RandomExpression, SeededPlausibleAndInRange)
+{
+  const Document document = defaultDocument();
+  const PrimitiveSet primitives = document.primitives();
+  RandomExpressionGenerator a(7);
+  RandomExpressionGenerator b(7);
+  RandomExpressionGenerator c(8);
+  bool differs = false;
+  for (int i = 0; i < 50; ++i)
+  {
+    const Expression ea = a.next(document.library, primitives);
+    const Expression eb = b.next(document.library, primitives);
+    const Expression ec = c.next(document.library, primitives);
+    EXPECT_EQ(ea, eb) << "the same seed gives the same sequence";
+    differs = differs || !(ea.values == ec.values);
+    const PrimitiveValues v = toValues(ea, primitives);
+    int active = 0;
+    for (int p = 0; p < primitives.size(); ++p)
+    {
+      const PrimitiveInfo& info = primitives[p];
+      EXPECT_GE(v[static_cast<size_t>(p)], std::min(info.usualMin, info.usualMax) - 1e-5f) << info.name;
+      EXPECT_LE(v[static_cast<size_t>(p)], std::max(info.usualMin, info.usualMax) + 1e-5f) << info.name;
+      active += p < primitives.firstNonMuscle() && v[static_cast<size_t>(p)] > 0.05f ? 1 : 0;
+    }
+    // Plausible: the eyes look the same way.
+    EXPECT_FLOAT_EQ(v[static_cast<size_t>(*primitives.find("left_eye_x"))], v[static_cast<size_t>(*primitives.find("right_eye_x"))]);
+    EXPECT_LE(active, 14) << "a face is never every muscle at once";
+  }
+  EXPECT_TRUE(differs);
+}
+
+} // namespace
