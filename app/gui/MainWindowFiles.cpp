@@ -91,6 +91,8 @@ bool MainWindow::saveTo(const std::filesystem::path& path)
   try
   {
     session_.saveAs(path);
+    std::error_code ec;
+    std::filesystem::remove(recoveryPath(), ec); // saved: nothing left to recover
     addRecent(QString::fromStdString(path.string()));
     message(tr("Saved %1").arg(QString::fromStdString(path.string())));
     return true;
