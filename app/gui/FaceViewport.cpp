@@ -50,6 +50,7 @@ void FaceViewport::setFace(const Face* face)
   scene_ = std::make_unique<render::FaceScene>(*face_);
   scene_->addTo(renderer());
   scene_->setDisplay(display_);
+  scene_->setPivotHandlesVisible(tool_ == Tool::Muscles);
   showPose(PrimitiveSet(face_->rig).defaults());
   render::applyCameraPreset(renderer(), render::CameraPreset::Front);
 }
@@ -112,6 +113,16 @@ void FaceViewport::setSelectedMuscle(int muscle)
   if (scene_)
   {
     scene_->setSelectedMuscle(muscle);
+    update();
+  }
+}
+
+void FaceViewport::setTool(Tool tool)
+{
+  tool_ = tool;
+  if (scene_)
+  {
+    scene_->setPivotHandlesVisible(tool == Tool::Muscles); // pivots are placed like handles
     update();
   }
 }
@@ -218,6 +229,13 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
   if (left && tool_ == Tool::Muscles)
   {
     const render::Pick hit = pickAt(event->position());
+    if (hit.kind == render::Pick::Kind::Pivot)
+    {
+      drag_ = Drag::Pivot;
+      dragMuscle_ = hit.index;
+      mergeId_ = Session::newMergeId();
+      return;
+    }
     if (hit.kind == render::Pick::Kind::MuscleHead || hit.kind == render::Pick::Kind::MuscleTail)
     {
       drag_ = hit.kind == render::Pick::Kind::MuscleHead ? Drag::Head : Drag::Tail;
@@ -268,6 +286,12 @@ void FaceViewport::mouseMoveEvent(QMouseEvent* event)
     {
       const Eigen::Vector3f tail = face_->rig.muscles[static_cast<size_t>(dragMuscle_)].tail;
       emit muscleHandleDragged(dragMuscle_, false, onViewPlane(event->position(), tail), mergeId_);
+      return;
+    }
+    case Drag::Pivot:
+    {
+      const Eigen::Vector3f at = render::FaceScene::pivotPoint(face_->rig, dragMuscle_);
+      emit pivotDragged(dragMuscle_, onViewPlane(event->position(), at), mergeId_);
       return;
     }
     case Drag::Brush:

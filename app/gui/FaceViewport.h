@@ -47,7 +47,7 @@ public:
   void setCameraPreset(render::CameraPreset preset);
   void setSelectedMuscle(int muscle);
 
-  void setTool(Tool tool) { tool_ = tool; }
+  void setTool(Tool tool);
   Tool tool() const { return tool_; }
   // Brush radius as a fraction of the face's size, strength 0..1.
   void setBrush(double radius, double strength);
@@ -67,6 +67,8 @@ signals:
   // One drag shares one merge id.
   void muscleHandleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
   void muscleClicked(int muscle);
+  // A rig pivot handle (see render::FaceScene::pivotPoint) dragged in the view plane.
+  void pivotDragged(int pivot, const Eigen::Vector3f& position, int mergeId);
   // A brush dab: per vertex, how strongly it is painted (0..1, falling off from the centre);
   // `erase` when Ctrl is held. One stroke shares one merge id.
   void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase,
@@ -98,6 +100,7 @@ private:
     Camera,
     Head,
     Tail,
+    Pivot,
     Brush,
     Box,
   };

@@ -95,7 +95,8 @@ MuscleEditor::MuscleEditor(Session& session, QWidget* parent)
     return b;
   };
   toolButton(tr("Camera"), tr("Drags move the camera"), FaceViewport::Tool::Camera)->setChecked(true);
-  toolButton(tr("Handles"), tr("Drag a muscle's head (on the skin) or tail in the view"), FaceViewport::Tool::Muscles);
+  toolButton(tr("Handles"), tr("Drag a muscle's head (on the skin) or tail, or a pivot (green cubes: jaw hinge, lids, neck), in the view"),
+             FaceViewport::Tool::Muscles);
   toolButton(tr("Paint tag"), tr("Paint the tag's weights (Ctrl erases, Shift-drag selects a box)"), FaceViewport::Tool::TagBrush);
   tools->addStretch();
   symmetric_ = new QCheckBox(tr("Symmetric"));
@@ -461,6 +462,19 @@ void MuscleEditor::handleDragged(int muscle, bool head, const Eigen::Vector3f& p
   {
     selectMuscle(muscle);
   }
+}
+
+void MuscleEditor::pivotDragged(int pivot, const Eigen::Vector3f& position, int mergeId)
+{
+  Rig rig = session_.face().rig;
+  render::FaceScene::setPivotPoint(rig, pivot, position);
+  // Symmetric editing keeps the lid pivots mirrored across x = 0.
+  if (symmetric() && (pivot == 1 || pivot == 2))
+  {
+    render::FaceScene::setPivotPoint(rig, pivot == 1 ? 2 : 1, {-position.x(), position.y(), position.z()});
+  }
+  const char* names[] = {"jaw hinge", "left lid pivot", "right lid pivot", "neck pivot"};
+  session_.setRig(std::move(rig), tr("Move %1").arg(names[std::clamp(pivot, 0, 3)]), mergeId);
 }
 
 void MuscleEditor::brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId)

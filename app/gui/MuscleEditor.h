@@ -48,6 +48,7 @@ public:
 public slots:
   // From the viewport's gestures.
   void handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
+  void pivotDragged(int pivot, const Eigen::Vector3f& position, int mergeId);
   void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId);
   // Shows the contraction column for the pose on screen.
   void setPose(const PrimitiveValues& values);

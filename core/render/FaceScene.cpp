@@ -5,6 +5,7 @@
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
 #include <vtkCellPicker.h>
+#include <vtkCubeSource.h>
 #include <vtkIdList.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -142,6 +143,9 @@ struct FaceScene::Impl
   Ptr<vtkGlyph3DMapper> tagMapper = Ptr<vtkGlyph3DMapper>::New();
   MuscleHighlight highlight;
   int selectedMuscle = -1;
+  Ptr<vtkPolyData> pivots = Ptr<vtkPolyData>::New();
+  Ptr<vtkActor> pivotActor = Ptr<vtkActor>::New();
+  bool pivotsShown = false;
   double size = 1; // the face's bounding-box diagonal: glyphs scale with it
   bool mouthOpen = false; // the inside is only drawn (and uploaded) when it can be seen
   bool tagsStale = false;
@@ -163,6 +167,35 @@ struct FaceScene::Impl
     buildMuscles();
     buildNormals();
     buildTags();
+    buildPivots();
+  }
+
+  void buildPivots()
+  {
+    updatePivotData();
+    auto cube = Ptr<vtkCubeSource>::New(); // cubes, to tell pivots from the round muscle handles
+    auto mapper = Ptr<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(pivots);
+    mapper->SetSourceConnection(cube->GetOutputPort());
+    mapper->SetScaleFactor(0.02 * size);
+    mapper->ScalarVisibilityOff();
+    pivotActor->SetMapper(mapper);
+    pivotActor->GetProperty()->SetColor(0.3, 0.9, 0.6);
+    pivotActor->GetProperty()->SetAmbient(0.4);
+    pivotActor->PickableOff();
+    pivotActor->SetVisibility(false);
+  }
+
+  void updatePivotData()
+  {
+    auto points = Ptr<vtkPoints>::New();
+    for (int i = 0; i < FaceScene::pivotCount; ++i)
+    {
+      const Eigen::Vector3f p = FaceScene::pivotPoint(face.rig, i);
+      points->InsertNextPoint(p.x(), p.y(), p.z());
+    }
+    pivots->SetPoints(points);
+    pivots->Modified();
   }
 
   void buildSkin()
@@ -484,10 +517,40 @@ void FaceScene::addTo(vtkRenderer* renderer)
   }
   impl_->silhouette->SetCamera(renderer->GetActiveCamera());
   impl_->highlight.addTo(renderer);
+  renderer->AddActor(impl_->pivotActor);
+}
+
+Eigen::Vector3f FaceScene::pivotPoint(const Rig& rig, int pivot)
+{
+  switch (pivot)
+  {
+    case 0: return rig.jaw.pivot;
+    case 1: return rig.leftEyelid.pivot;
+    case 2: return rig.rightEyelid.pivot;
+    default: return rig.neckPivot;
+  }
+}
+
+void FaceScene::setPivotPoint(Rig& rig, int pivot, const Eigen::Vector3f& p)
+{
+  switch (pivot)
+  {
+    case 0: rig.jaw.pivot = p; break;
+    case 1: rig.leftEyelid.pivot = p; break;
+    case 2: rig.rightEyelid.pivot = p; break;
+    default: rig.neckPivot = p; break;
+  }
+}
+
+void FaceScene::setPivotHandlesVisible(bool visible)
+{
+  impl_->pivotsShown = visible;
+  impl_->pivotActor->SetVisibility(visible);
 }
 
 void FaceScene::rigChanged()
 {
+  impl_->updatePivotData();
   impl_->updateMuscleData();
   impl_->applyDisplay();
   setSelectedMuscle(impl_->selectedMuscle);
@@ -584,6 +647,27 @@ Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePix
 {
   Pick result;
   const Face& face = impl_->face;
+  if (impl_->pivotsShown)
+  {
+    double best = handlePixels * handlePixels;
+    for (int i = 0; i < pivotCount; ++i)
+    {
+      const Eigen::Vector3f point = pivotPoint(face.rig, i);
+      renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
+      renderer->WorldToDisplay();
+      const double* d = renderer->GetDisplayPoint();
+      const double distance = (d[0] - x) * (d[0] - x) + (d[1] - y) * (d[1] - y);
+      if (distance < best)
+      {
+        best = distance;
+        result = {Pick::Kind::Pivot, i, -1};
+      }
+    }
+    if (result.kind != Pick::Kind::None)
+    {
+      return result;
+    }
+  }
   // Handles of every muscle when they are shown, else of the selected one (its handles are drawn).
   const int selected = impl_->selectedMuscle;
   if (impl_->display.showMuscles || selected >= 0)

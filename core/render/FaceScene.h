@@ -24,6 +24,7 @@ struct Pick
     Vertex,     // a skin vertex (`index`); `tag` is the first tag holding it, or -1
     MuscleHead, // a muscle's head handle (`index` is the muscle)
     MuscleTail,
+    Pivot, // a rig pivot handle (`index`: see FaceScene::pivotPoint)
   };
   Kind kind = Kind::None;
   int index = -1;
@@ -52,6 +53,13 @@ public:
   // The muscle editor's selection: its zone, fall-off rings and handles are drawn; -1 for none.
   void setSelectedMuscle(int muscle);
   int selectedMuscle() const;
+  // Handles for the rig's pivots, for placing them: 0 jaw hinge, 1 left lid, 2 right lid,
+  // 3 neck. Shown (and pickable) on demand. (Eye centres belong to the eyeball meshes: they move
+  // with them, not alone.)
+  void setPivotHandlesVisible(bool visible);
+  static constexpr int pivotCount = 4;
+  static Eigen::Vector3f pivotPoint(const Rig& rig, int pivot);
+  static void setPivotPoint(Rig& rig, int pivot, const Eigen::Vector3f& position);
   // The face's bounding-box diagonal (glyphs and handles scale with it).
   double size() const;
   const DisplaySettings& display() const;

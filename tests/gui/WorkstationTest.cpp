@@ -326,3 +326,27 @@ TEST_F(Workstation, PaintingATagChangesItsWeights)
 }
 
 } // namespace
+
+namespace
+{
+
+TEST_F(Workstation, DraggingTheJawHingeMovesItInTheViewPlane)
+{
+  mien::gui::FaceViewport* viewport = window->viewport();
+  viewport->setTool(mien::gui::FaceViewport::Tool::Muscles);
+  mien::testing::settle(100);
+  const mien::Rig before = session().face().rig;
+  const QPointF hinge = viewport->project(before.jaw.pivot);
+  ASSERT_TRUE(viewport->rect().contains(hinge.toPoint()));
+  sendMouse(viewport, QEvent::MouseButtonPress, hinge, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(viewport, QEvent::MouseMove, hinge + QPointF(0, 10), Qt::NoButton, Qt::LeftButton);
+  sendMouse(viewport, QEvent::MouseMove, hinge + QPointF(0, 20), Qt::NoButton, Qt::LeftButton);
+  sendMouse(viewport, QEvent::MouseButtonRelease, hinge + QPointF(0, 20), Qt::LeftButton, Qt::NoButton);
+  const mien::Rig& after = session().face().rig;
+  EXPECT_LT(after.jaw.pivot.y(), before.jaw.pivot.y()) << "dragged down the screen (front view)";
+  EXPECT_NEAR(after.jaw.pivot.z(), before.jaw.pivot.z(), 1e-4f) << "in the view plane";
+  EXPECT_EQ(after.muscles, before.muscles);
+  EXPECT_EQ(session().undoStack()->count(), 1);
+}
+
+} // namespace
