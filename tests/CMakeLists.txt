@@ -136,6 +136,7 @@ add_executable(mien_gui_tests
 )
 target_include_directories(mien_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(mien_gui_tests PRIVATE mien::gui Qt6::Test GTest::gtest)
+target_compile_definitions(mien_gui_tests PRIVATE MIEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
 mien_set_warnings(mien_gui_tests)
 gtest_discover_tests(mien_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
 

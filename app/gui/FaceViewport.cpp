@@ -31,6 +31,7 @@ FaceViewport::~FaceViewport()
   // The scene's actors hold GL resources: release them with the context current.
   makeCurrent();
   renderer()->RemoveAllViewProps();
+  overlay()->RemoveAllViewProps();
   scene_.reset();
   doneCurrent();
 }
@@ -38,6 +39,7 @@ FaceViewport::~FaceViewport()
 void FaceViewport::setFace(const Face* face)
 {
   renderer()->RemoveAllViewProps();
+  overlay()->RemoveAllViewProps();
   scene_.reset();
   evaluator_.reset();
   face_ = face;
@@ -48,7 +50,7 @@ void FaceViewport::setFace(const Face* face)
   }
   evaluator_ = std::make_unique<PoseEvaluator>(*face_);
   scene_ = std::make_unique<render::FaceScene>(*face_);
-  scene_->addTo(renderer());
+  scene_->addTo(renderer(), overlay());
   scene_->setDisplay(display_);
   scene_->setPivotHandlesVisible(tool_ == Tool::Muscles);
   showPose(PrimitiveSet(face_->rig).defaults());

@@ -46,6 +46,7 @@ ViewportWidget::ViewportWidget(QWidget* parent)
   , window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New())
   , interactor_(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New())
   , renderer_(vtkSmartPointer<vtkRenderer>::New())
+  , overlay_(vtkSmartPointer<vtkRenderer>::New())
 {
   setFormat(vtkSurfaceFormat());
   setFocusPolicy(Qt::StrongFocus);
@@ -54,6 +55,12 @@ ViewportWidget::ViewportWidget(QWidget* parent)
 
   render::setUpLook(renderer_);
   window_->AddRenderer(renderer_);
+  // Layer 1 keeps the colour of layer 0 and clears only depth: its props draw over the scene.
+  window_->SetNumberOfLayers(2);
+  overlay_->SetLayer(1);
+  overlay_->SetActiveCamera(renderer_->GetActiveCamera());
+  overlay_->InteractiveOff();
+  window_->AddRenderer(overlay_);
   window_->SetReadyForRendering(false); // until initializeGL
   window_->SetMultiSamples(0);
   // Frame() copies the render framebuffer into the display framebuffer (which paintGL blits)
@@ -109,6 +116,11 @@ ViewportWidget::~ViewportWidget()
 vtkRenderer* ViewportWidget::renderer() const
 {
   return renderer_;
+}
+
+vtkRenderer* ViewportWidget::overlay() const
+{
+  return overlay_;
 }
 
 vtkGenericOpenGLRenderWindow* ViewportWidget::renderWindow() const

@@ -28,6 +28,8 @@ public:
   ~ViewportWidget() override;
 
   vtkRenderer* renderer() const;
+  // Drawn over renderer() with its camera (editing handles that must show through the skin).
+  vtkRenderer* overlay() const;
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   vtkGenericRenderWindowInteractor* interactor() const;
 
@@ -60,6 +62,7 @@ private:
   vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
+  vtkSmartPointer<vtkRenderer> overlay_;
   QMetaObject::Connection contextWatch_; // the context's end releases VTK's resources
   int framesDrawn_ = 0;
   double lastFrameMs_ = 0;

@@ -507,7 +507,7 @@ FaceScene::FaceScene(const Face& face)
 
 FaceScene::~FaceScene() = default;
 
-void FaceScene::addTo(vtkRenderer* renderer)
+void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
 {
   for (vtkActor* actor : {impl_->skinActor.Get(), impl_->insideActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
                           impl_->silhouetteActor.Get(), impl_->muscleActor.Get(), impl_->normalActor.Get(),
@@ -516,8 +516,9 @@ void FaceScene::addTo(vtkRenderer* renderer)
     renderer->AddActor(actor);
   }
   impl_->silhouette->SetCamera(renderer->GetActiveCamera());
-  impl_->highlight.addTo(renderer);
-  renderer->AddActor(impl_->pivotActor);
+  vtkRenderer* handles = overlay != nullptr ? overlay : renderer;
+  impl_->highlight.addTo(handles);
+  handles->AddActor(impl_->pivotActor);
 }
 
 Eigen::Vector3f FaceScene::pivotPoint(const Rig& rig, int pivot)

@@ -42,7 +42,10 @@ public:
   FaceScene(const FaceScene&) = delete;
   FaceScene& operator=(const FaceScene&) = delete;
 
-  void addTo(vtkRenderer* renderer);
+  // The skin, eyes and glyphs go into `renderer`; the editing handles (the selected muscle's
+  // cone and handles, the pivots) into `overlay` when given — a renderer on a higher layer with
+  // the same camera, so they stay visible inside the head — else into `renderer` too.
+  void addTo(vtkRenderer* renderer, vtkRenderer* overlay = nullptr);
   // The evaluated pose (and the primitive values, for the muscle glyphs' colours).
   void setPose(const PosedFace& posed, const PrimitiveValues& values);
   void setDisplay(const DisplaySettings& display);

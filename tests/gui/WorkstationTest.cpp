@@ -125,6 +125,8 @@ TEST_F(Workstation, DraggingAMuscleHeadMovesItAndIsOneUndoStep)
   }
   sendMouse(viewport, QEvent::MouseButtonRelease, head + QPointF(0, -20), Qt::LeftButton, Qt::NoButton);
   const mien::LinearMuscle after = session().face().rig.muscles[0];
+  // Left to look at: the selected muscle's zone, fall-off rings and handles, and the pivots.
+  viewport->grabFramebuffer().save(MIEN_TEST_OUTPUT_DIR "/muscle-handles.png");
   EXPECT_GT(after.head.y(), before.head.y() + 1e-3f) << "dragged up the screen";
   EXPECT_EQ(after.tail, before.tail);
   // Symmetric editing (on by default) moved the partner to the mirrored place.
