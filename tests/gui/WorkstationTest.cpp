@@ -20,6 +20,7 @@
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
+#include <QElapsedTimer>
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QSlider>
@@ -209,14 +210,18 @@ TEST_F(Workstation, PlaybackAdvancesFrameByFrameAndLoops)
   // Real-time play for a moment: the clock runs by the wall clock and the face is redrawn.
   playback->seek(0.0);
   const int drawn = window->viewport()->framesDrawn();
+  QElapsedTimer wall;
+  wall.start();
   playback->play();
   EXPECT_TRUE(playback->playing());
   mien::testing::settle(400);
   const double played = playback->time();
+  const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
   playback->pause();
   EXPECT_FALSE(playback->playing());
+  // The clock follows the wall clock (to a frame), however slowly frames are drawn.
   EXPECT_GT(played, 0.1);
-  EXPECT_LT(played, 0.6);
+  EXPECT_LE(played, std::min(elapsed, playback->end()) + 1.0 / fps + 1e-9);
   EXPECT_GT(window->viewport()->framesDrawn(), drawn);
 }
 
