@@ -15,6 +15,7 @@ endif()
 
 option(MIEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIEN_BUILD_BENCHMARKS "Build mien_bench (Google Benchmark)" ON)
+option(MIEN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; preset \"fuzz\")" OFF)
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MienWarnings)
@@ -29,6 +30,14 @@ find_package(VTK REQUIRED COMPONENTS
   FiltersCore FiltersGeneral FiltersHybrid FiltersModeling InteractionStyle IOImage IOOggTheora ImagingCore RenderingFreeType
   RenderingAnnotation)
 
+if(MIEN_BUILD_FUZZERS)
+  # Everything the fuzz targets link is instrumented for coverage and checked by ASan and UBSan
+  # (a UBSan report stops the run like a crash); the targets add -fsanitize=fuzzer (fuzz/).
+  add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined
+                      -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
 add_subdirectory(core)
 add_subdirectory(plugins)
 add_subdirectory(app)
@@ -39,4 +48,7 @@ if(MIEN_BUILD_TESTS)
 endif()
 if(MIEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+if(MIEN_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()

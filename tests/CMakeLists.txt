@@ -9,10 +9,13 @@ target_link_libraries(mien_testsupport PUBLIC mien::model)
 mien_set_warnings(mien_testsupport)
 
 add_executable(mien_model_tests
+  AtomicSaveTest.cpp
+  BadInputTest.cpp
   ClipTest.cpp
   CurveTest.cpp
   ExpressionTest.cpp
   HeadGeneratorTest.cpp
+  LimitsTest.cpp
   MuscleTest.cpp
   ObjFileTest.cpp
   PoseEvaluatorTest.cpp
@@ -23,6 +26,7 @@ add_executable(mien_model_tests
 target_link_libraries(mien_model_tests PRIVATE mien::testsupport mien::plugin_waters GTest::gtest_main)
 target_compile_definitions(mien_model_tests PRIVATE
   MIEN_RESOURCES="${PROJECT_SOURCE_DIR}/resources"
+  MIEN_TEST_DATA="${CMAKE_CURRENT_SOURCE_DIR}/data"
   # Data other people made, beside the checkout on the development machines only: tests that
   # read it skip (with a message) where it is absent.
   MIEN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")

@@ -73,11 +73,22 @@ TEST(ProjectFile, SavesAtomicallyAndLeavesNoTemporaryFiles)
   {
     ++entries;
   }
-  EXPECT_EQ(entries, 1);
+  EXPECT_EQ(entries, 2); // the file and its .bak (the previous version)
   // A save that cannot happen throws and leaves the old file as it was.
   const std::string before = readFile(file, 1u << 30);
   EXPECT_THROW(saveProject(doc, dir.path() / "missing-folder" / "face.mien"), std::runtime_error);
   EXPECT_EQ(readFile(file, 1u << 30), before);
+}
+
+// Coordinates beyond int's range once made the writer convert a float to int (undefined; found
+// by fuzzing): they must save and load back exactly.
+TEST(ProjectFile, LargeCoordinatesRoundTrip)
+{
+  Document doc = sampleDocument();
+  doc.face.mesh = TriangleMesh(doc.face.mesh.restPositions() * 3e10f, doc.face.mesh.triangles());
+  doc.face.rig.muscles[0].head.x() = -1.2222e10f;
+  const std::string text = projectToText(doc);
+  EXPECT_EQ(parseProject(text, "big.mien", ".").document, doc);
 }
 
 TEST(ProjectFile, MeshMayLiveInAnObjBesideTheProject)

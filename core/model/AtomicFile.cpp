@@ -5,33 +5,128 @@
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
+#include <cstdlib>
 #include <fcntl.h>
+#include <limits>
+#include <signal.h>
 #include <sys/stat.h>
-#include <fstream>
 #include <stdexcept>
 #include <unistd.h>
 
 namespace mien
 {
 
-void writeFileAtomically(const std::filesystem::path& target, std::string_view contents)
+namespace
 {
-  const std::filesystem::path dir = target.has_parent_path() ? target.parent_path() : ".";
+
+namespace fs = std::filesystem;
+
+fs::path folderOf(const fs::path& target)
+{
+  return target.has_parent_path() ? target.parent_path() : fs::path(".");
+}
+
+// Temporary files of a save to `target` by process P are named ".<name>.saving-P-...", so that a
+// later save can tell an interrupted save's leftovers (P is gone) from a save in progress.
+std::string temporaryPrefix(const fs::path& target)
+{
   // Built with append: GCC 12 warns falsely (-Wrestrict, bug 105329) on "." + string + "...".
-  std::string name(".");
-  name.append(target.filename().string()).append(".saving-XXXXXX");
-  std::string pattern = (dir / name).string();
+  std::string prefix(".");
+  prefix.append(target.filename().string()).append(".saving-");
+  return prefix;
+}
+
+// Renames are durable only once the folder itself is flushed.
+void syncFolder(const fs::path& folder)
+{
+  const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+  if (fd >= 0)
+  {
+    ::fsync(fd);
+    ::close(fd);
+  }
+}
+
+[[noreturn]] void failSave(const fs::path& target, const std::string& what, int error)
+{
+  throw std::runtime_error(target.string() + ": " + what + ": " + std::strerror(error));
+}
+
+// <target>.bak becomes the file now at `target`: a hard link made under a temporary name, then
+// renamed over the old .bak, so .bak is always some complete version.
+void keepPrevious(const fs::path& target)
+{
+  const fs::path folder = folderOf(target);
+  const fs::path link = folder / (temporaryPrefix(target) + std::to_string(::getpid()) + "-backup");
+  ::unlink(link.c_str());
+  if (::link(target.c_str(), link.c_str()) != 0)
+  {
+    if (errno == ENOENT)
+    {
+      return; // nothing to keep: the first save
+    }
+    // No hard links here (FAT, some network file systems): an atomic copy instead.
+    writeFileAtomically(backupPath(target), readFile(target, std::numeric_limits<std::uintmax_t>::max()));
+    return;
+  }
+  if (::rename(link.c_str(), backupPath(target).c_str()) != 0)
+  {
+    const int error = errno;
+    ::unlink(link.c_str());
+    failSave(target, "cannot keep the previous version as " + backupPath(target).filename().string(), error);
+  }
+}
+
+} // namespace
+
+fs::path backupPath(const fs::path& target)
+{
+  fs::path bak = target;
+  bak += ".bak";
+  return bak;
+}
+
+std::vector<fs::path> strayTemporaryFiles(const fs::path& target)
+{
+  std::vector<fs::path> stray;
+  const std::string prefix = temporaryPrefix(target);
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(folderOf(target), ec))
+  {
+    const std::string name = entry.path().filename().string();
+    if (name.rfind(prefix, 0) != 0)
+    {
+      continue;
+    }
+    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
+    // kill(pid, 0) fails with ESRCH when no such process exists (pid 0 or less: not ours).
+    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+    {
+      stray.push_back(entry.path());
+    }
+  }
+  return stray;
+}
+
+void writeFileAtomically(const fs::path& target, std::string_view contents, const AtomicWriteOptions& options)
+{
+  for (const fs::path& stray : strayTemporaryFiles(target))
+  {
+    std::error_code ignored;
+    fs::remove(stray, ignored);
+  }
+  std::string pattern =
+    (folderOf(target) / (temporaryPrefix(target) + std::to_string(::getpid()) + "-XXXXXX")).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0)
   {
-    throw std::runtime_error(target.string() + ": cannot create a temporary file beside it: " +
-                             std::strerror(errno));
+    failSave(target, "cannot create a temporary file beside it", errno);
   }
   const auto failWith = [&](const char* what) {
     const int error = errno;
     ::close(fd);
     ::unlink(pattern.c_str());
-    throw std::runtime_error(target.string() + ": " + what + ": " + std::strerror(error));
+    failSave(target, what, error);
   };
   size_t written = 0;
   while (written < contents.size())
@@ -59,14 +154,31 @@ void writeFileAtomically(const std::filesystem::path& target, std::string_view c
   {
     const int error = errno;
     ::unlink(pattern.c_str());
-    throw std::runtime_error(target.string() + ": cannot close: " + std::strerror(error));
+    failSave(target, "cannot close", error);
+  }
+  try
+  {
+    if (options.verify)
+    {
+      options.verify(readFile(pattern, std::numeric_limits<std::uintmax_t>::max()));
+    }
+    if (options.keepBackup)
+    {
+      keepPrevious(target);
+    }
+  }
+  catch (const std::exception& e)
+  {
+    ::unlink(pattern.c_str());
+    throw std::runtime_error(target.string() + ": not saved: " + e.what());
   }
   if (::rename(pattern.c_str(), target.c_str()) != 0)
   {
     const int error = errno;
     ::unlink(pattern.c_str());
-    throw std::runtime_error(target.string() + ": cannot replace: " + std::strerror(error));
+    failSave(target, "cannot replace", error);
   }
+  syncFolder(folderOf(target));
 }
 
 std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes)
@@ -76,27 +188,58 @@ std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes)
   {
     throw std::runtime_error(path.string() + ": is a directory, expected a file");
   }
-  std::ifstream in(path, std::ios::binary);
-  if (!in)
+  // O_NONBLOCK: opening a FIFO would otherwise wait for a writer (it has no effect on reading a
+  // regular file, and anything else is refused below).
+  const int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC | O_NONBLOCK);
+  if (fd < 0)
   {
     throw std::runtime_error(path.string() + ": cannot open: " + std::strerror(errno));
   }
-  const auto size = std::filesystem::file_size(path, ec);
-  if (!ec && size > maxBytes)
+  const auto failWith = [&](const std::string& what) {
+    ::close(fd);
+    throw std::runtime_error(path.string() + ": " + what);
+  };
+  // Only regular files: a FIFO would block and /dev/zero would never end (a project's mesh
+  // path can name anything).
+  struct stat info{};
+  if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
   {
-    throw std::runtime_error(path.string() + ": too large (" + std::to_string(size) +
-                             " bytes; the limit is " + std::to_string(maxBytes) + ")");
+    failWith("not a regular file");
   }
+  const auto tooLarge = [&](std::uintmax_t size) {
+    failWith("too large (" + std::to_string(size) + " bytes; the limit is " + std::to_string(maxBytes) + ")");
+  };
+  if (static_cast<std::uintmax_t>(info.st_size) > maxBytes)
+  {
+    tooLarge(static_cast<std::uintmax_t>(info.st_size));
+  }
+  // Read until the end rather than trusting st_size (files under /proc report 0), but never
+  // more than maxBytes.
   std::string bytes;
-  if (!ec)
+  bytes.reserve(static_cast<size_t>(info.st_size));
+  char buffer[65536];
+  for (;;)
   {
-    bytes.reserve(static_cast<size_t>(size));
+    const ssize_t n = ::read(fd, buffer, sizeof buffer);
+    if (n < 0)
+    {
+      if (errno == EINTR)
+      {
+        continue;
+      }
+      failWith(std::string("read error: ") + std::strerror(errno));
+    }
+    if (n == 0)
+    {
+      break;
+    }
+    if (bytes.size() + static_cast<size_t>(n) > maxBytes)
+    {
+      tooLarge(bytes.size() + static_cast<size_t>(n));
+    }
+    bytes.append(buffer, static_cast<size_t>(n));
   }
-  bytes.assign(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-  if (in.bad())
-  {
-    throw std::runtime_error(path.string() + ": read error");
-  }
+  ::close(fd);
   return bytes;
 }
 

@@ -1,6 +1,7 @@
 #include "Clip.h"
 
 #include <algorithm>
+#include <limits>
 
 namespace mien
 {
@@ -45,7 +46,11 @@ PrimitiveValues Clip::evaluate(double time, const PrimitiveSet& primitives, Prim
     {
       if (!curve.empty())
       {
-        base[static_cast<size_t>(*index)] = static_cast<float>(curve.evaluate(time));
+        // A finite double beyond float's range does not convert (undefined behaviour); a
+        // curve can reach one by extrapolating far enough, so it saturates instead.
+        constexpr double largest = std::numeric_limits<float>::max();
+        base[static_cast<size_t>(*index)] =
+          static_cast<float>(std::clamp(curve.evaluate(time), -largest, largest));
       }
     }
     else if (unknown != nullptr)

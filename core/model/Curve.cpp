@@ -439,6 +439,13 @@ double readNumber(const json& object, const char* field, const std::string& path
   {
     fail(path + "/" + field, "expected a finite number (got " + shortDump(*it) + ")");
   }
+  // Keys are at least timeTolerance apart, so with times, values and slopes within this bound
+  // every derived slope stays finite (|slope| <= 2e30 / 1e-9): a loaded curve saves as numbers
+  // (JSON has no infinity) and loads back.
+  if (std::fabs(it->get<double>()) > Curve::maxMagnitude)
+  {
+    fail(path + "/" + field, "expected a number of at most 1e30 in magnitude (got " + shortDump(*it) + ")");
+  }
   return it->get<double>();
 }
 

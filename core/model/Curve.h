@@ -88,6 +88,8 @@ public:
   static constexpr double timeTolerance = 1e-9;
   // curveFromJson refuses curves with more keys than this.
   static constexpr std::size_t maxKeys = 1'000'000;
+  // curveFromJson refuses times, values and slopes larger than this in magnitude.
+  static constexpr double maxMagnitude = 1e30;
 
   // Keys are kept sorted by time, at least timeTolerance apart. Inserting within timeTolerance of
   // existing keys replaces them (the new key's time is used). Returns the new key's index.
@@ -148,7 +150,7 @@ nlohmann::json toJson(const Curve& curve);
 // sorted). Throws CurveError whose message is "<where><pointer below it>: <problem>", e.g.
 // "/clips/0/curves/jaw/keys/3/t: expected a finite number" ("<root>" stands for an empty path;
 // field names are escaped as in JSON pointers, "/" -> "~1"). Errors: not an object / array,
-// non-finite or non-numeric numbers, unknown enum strings (the message lists the valid ones),
+// non-finite or non-numeric numbers, numbers beyond maxMagnitude, unknown enum strings (the message lists the valid ones),
 // unknown or missing fields, two keys within Curve::timeTolerance (naming both indices), and more
 // than Curve::maxKeys keys. Auto/AutoClamped/Aligned slopes are recomputed as after any edit.
 Curve curveFromJson(const nlohmann::json& j, const std::string& where);

@@ -1,5 +1,8 @@
 #include "JsonReader.h"
 
+#include "JsonText.h"
+#include "Limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
@@ -7,6 +10,67 @@
 
 namespace mien
 {
+
+namespace
+{
+struct TooDeep
+{
+};
+} // namespace
+
+nlohmann::ordered_json parseJsonText(const std::string& text, const std::string& sourceName)
+{
+  using Json = nlohmann::ordered_json;
+  // Called as each value starts; `depth` counts the enclosing containers.
+  const Json::parser_callback_t limitDepth = [](int depth, Json::parse_event_t event, Json&) {
+    if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) &&
+        depth >= static_cast<int>(limits::maxJsonDepth))
+    {
+      throw TooDeep{};
+    }
+    return true;
+  };
+  try
+  {
+    return Json::parse(text, limitDepth);
+  }
+  catch (const TooDeep&)
+  {
+    throw FileFormatError(sourceName + ": not valid JSON: nested deeper than " +
+                          std::to_string(limits::maxJsonDepth) + " levels");
+  }
+  catch (const Json::exception& e)
+  {
+    // parse_error, and out_of_range for a number beyond double's range ("1e999"). nlohmann's
+    // message already says "at line L, column C"; drop its "[json.exception...]" tag.
+    std::string message = e.what();
+    if (const size_t close = message.find("] "); close != std::string::npos)
+    {
+      message = message.substr(close + 2);
+    }
+    // The message quotes what was last read, which may be the bad bytes themselves: shown as
+    // \xNN, the message stays valid UTF-8 (printable anywhere, storable in JSON).
+    if (!isValidUtf8(message))
+    {
+      std::string escaped;
+      for (const char c : message)
+      {
+        const auto byte = static_cast<unsigned char>(c);
+        if (byte < 0x80)
+        {
+          escaped += c;
+        }
+        else
+        {
+          static constexpr char hex[] = "0123456789ABCDEF";
+          escaped += {'\\', 'x', hex[byte >> 4], hex[byte & 15]};
+        }
+      }
+      message = std::move(escaped);
+    }
+    throw FileFormatError(sourceName + ": not valid JSON: " + message);
+  }
+}
 
 void JsonReader::fail(const std::string& path, const std::string& message) const
 {
@@ -47,8 +111,10 @@ void JsonReader::object(const Json& value, const std::string& path,
   {
     expected(path, "an object", value);
   }
-  for (const auto& [key, item] : value.items())
+  for (const auto& item : value.items())
   {
+    // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
+    const std::string& key = item.key();
     const bool known = std::any_of(allowed.begin(), allowed.end(),
                                    [&](const char* a) { return key == a; });
     if (!known)
@@ -169,7 +235,7 @@ std::string JsonReader::string(const Json& value, const std::string& path,
 
 std::string JsonReader::name(const Json& value, const std::string& path) const
 {
-  std::string s = string(value, path, 256);
+  std::string s = string(value, path, limits::maxNameBytes);
   if (s.empty())
   {
     fail(path, "expected a non-empty name");

@@ -15,6 +15,12 @@
 namespace mien
 {
 
+// Parses JSON text; any failure (bad syntax, bad UTF-8, a number beyond double's range such as
+// 1e999, nesting deeper than limits::maxJsonDepth) is a FileFormatError naming `sourceName`.
+// The depth limit matters because copying and printing nlohmann values recurse: a file of a
+// million '[' would otherwise overflow the stack.
+nlohmann::ordered_json parseJsonText(const std::string& text, const std::string& sourceName);
+
 class JsonReader
 {
 public:

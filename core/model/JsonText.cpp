@@ -10,7 +10,9 @@ namespace mien
 
 nlohmann::ordered_json jsonFloat(float value)
 {
-  if (value == static_cast<float>(static_cast<int>(value)) && value > -1e9f && value < 1e9f)
+  // The range test comes first: converting a float beyond int's range to int is undefined
+  // (found by fuzzing, with a coordinate of 7.8e10).
+  if (value > -1e9f && value < 1e9f && value == static_cast<float>(static_cast<int>(value)))
   {
     // -0 keeps its sign (as "-0.0") so that it survives a round trip.
     return std::signbit(value) && value == 0.0f ? nlohmann::ordered_json(-0.0)
@@ -100,6 +102,61 @@ std::string toJsonText(const nlohmann::ordered_json& value)
   std::ostringstream out;
   writeJson(out, value);
   return out.str();
+}
+
+bool isValidUtf8(std::string_view text)
+{
+  size_t i = 0;
+  while (i < text.size())
+  {
+    const auto byte = [&](size_t k) { return static_cast<unsigned char>(text[k]); };
+    const unsigned char c = byte(i);
+    size_t length = 0;
+    char32_t code = 0;
+    if (c < 0x80)
+    {
+      ++i;
+      continue;
+    }
+    if ((c & 0xE0) == 0xC0)
+    {
+      length = 2;
+      code = c & 0x1F;
+    }
+    else if ((c & 0xF0) == 0xE0)
+    {
+      length = 3;
+      code = c & 0x0F;
+    }
+    else if ((c & 0xF8) == 0xF0)
+    {
+      length = 4;
+      code = c & 0x07;
+    }
+    else
+    {
+      return false;
+    }
+    if (i + length > text.size())
+    {
+      return false;
+    }
+    for (size_t k = 1; k < length; ++k)
+    {
+      if ((byte(i + k) & 0xC0) != 0x80)
+      {
+        return false;
+      }
+      code = (code << 6) | (byte(i + k) & 0x3F);
+    }
+    static constexpr char32_t smallest[] = {0, 0, 0x80, 0x800, 0x10000};
+    if (code < smallest[length] || code > 0x10FFFF || (code >= 0xD800 && code <= 0xDFFF))
+    {
+      return false;
+    }
+    i += length;
+  }
+  return true;
 }
 
 } // namespace mien

@@ -8,6 +8,7 @@
 
 #include <iosfwd>
 #include <string>
+#include <string_view>
 
 namespace mien
 {
@@ -17,5 +18,10 @@ nlohmann::ordered_json jsonFloat(float value);
 
 void writeJson(std::ostream& out, const nlohmann::ordered_json& value);
 std::string toJsonText(const nlohmann::ordered_json& value);
+
+// Whether `text` is well-formed UTF-8 (no overlong forms, surrogates or code points beyond
+// U+10FFFF). nlohmann's dump() throws on anything else, so text from a non-JSON reader is
+// checked before it can reach a saved project.
+bool isValidUtf8(std::string_view text);
 
 } // namespace mien

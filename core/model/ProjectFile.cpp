@@ -317,7 +317,7 @@ private:
     {
       json_.fail(childPath(path, "axis"), "expected a non-zero axis");
     }
-    r.tag = json_.string(json_.member(value, path, "tag"), childPath(path, "tag"), 256);
+    r.tag = json_.string(json_.member(value, path, "tag"), childPath(path, "tag"), limits::maxNameBytes);
     if (!r.tag.empty() && doc.face.tags.find(r.tag) == nullptr)
     {
       json_.fail(childPath(path, "tag"), "no tag named \"" + r.tag + "\" (see /tags)");
@@ -353,7 +353,7 @@ private:
     {
       json_.expected(childPath(path, "side"), "one of \"left\", \"right\", \"centre\"", side);
     }
-    muscle.mirror = json_.string(json_.member(m, path, "mirror"), childPath(path, "mirror"), 256);
+    muscle.mirror = json_.string(json_.member(m, path, "mirror"), childPath(path, "mirror"), limits::maxNameBytes);
     muscle.head = json_.vector3(json_.member(m, path, "head"), childPath(path, "head"));
     muscle.tail = json_.vector3(json_.member(m, path, "tail"), childPath(path, "tail"));
     if (muscle.head == muscle.tail)
@@ -570,37 +570,17 @@ std::string projectToText(const Document& doc)
   return toJsonText(root);
 }
 
-namespace
-{
-Json parseJson(const std::string& text, const std::string& sourceName)
-{
-  try
-  {
-    return Json::parse(text);
-  }
-  catch (const Json::parse_error& e)
-  {
-    // nlohmann's message already says "at line L, column C"; drop its "[json.exception...]" tag.
-    std::string message = e.what();
-    if (const size_t close = message.find("] "); close != std::string::npos)
-    {
-      message = message.substr(close + 2);
-    }
-    throw FileFormatError(sourceName + ": not valid JSON: " + message);
-  }
-}
-} // namespace
 
 LoadedProject parseProject(const std::string& text, const std::string& sourceName,
                            const std::filesystem::path& baseDir)
 {
-  return ProjectReader(sourceName, baseDir).read(parseJson(text, sourceName));
+  return ProjectReader(sourceName, baseDir).read(parseJsonText(text, sourceName));
 }
 
 ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName,
                                const PrimitiveSet& primitives, std::vector<std::string>& warnings)
 {
-  return ProjectReader(sourceName, ".").readLibrary(parseJson(text, sourceName), primitives, warnings);
+  return ProjectReader(sourceName, ".").readLibrary(parseJsonText(text, sourceName), primitives, warnings);
 }
 
 std::string libraryToText(const ExpressionLibrary& library)
@@ -624,7 +604,18 @@ LoadedProject loadProject(const std::filesystem::path& path)
 
 void saveProject(const Document& document, const std::filesystem::path& path)
 {
-  writeFileAtomically(path, projectToText(document));
+  const std::string text = projectToText(document);
+  AtomicWriteOptions options;
+  options.keepBackup = true;
+  // What is on disk must be what we wrote and must load: only then does it replace the file.
+  options.verify = [&](const std::string& written) {
+    if (written != text)
+    {
+      throw std::runtime_error("the file read back differs from what was written");
+    }
+    parseProject(written, path.string(), path.parent_path());
+  };
+  writeFileAtomically(path, text, options);
 }
 
 } // namespace mien

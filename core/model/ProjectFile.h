@@ -3,7 +3,8 @@
 // the mesh (embedded, or a path relative to the project), the eyes, tags, rig, expression
 // library and clips. Loading validates everything before anything is returned, so a bad file
 // never half-loads; errors name the file, the JSON pointer of the bad field and what was
-// expected. Saving is atomic, and save -> load -> save is byte-identical.
+// expected. Saving is atomic and keeps the previous file as .bak; save -> load -> save is
+// byte-identical.
 
 #include "Document.h"
 
@@ -36,6 +37,9 @@ std::string projectToText(const Document& document);
 ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName,
                                const PrimitiveSet& primitives, std::vector<std::string>& warnings);
 std::string libraryToText(const ExpressionLibrary& library);
+// Atomic (AtomicFile.h): the new file is written beside, read back and loaded, and only then
+// renamed over `path`; the file it replaces stays as `<path>.bak` (the previous version, kept).
+// Throws std::runtime_error naming the file; `path` is then unchanged.
 void saveProject(const Document& document, const std::filesystem::path& path);
 
 } // namespace mien

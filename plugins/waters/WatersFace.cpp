@@ -1,6 +1,7 @@
 #include "WatersFace.h"
 
 #include "FileFormatError.h"
+#include "JsonText.h"
 #include "Limits.h"
 
 #include <algorithm>
@@ -21,9 +22,9 @@ namespace fs = std::filesystem;
 class Tokens
 {
 public:
-  explicit Tokens(const fs::path& file)
+  Tokens(const fs::path& file, std::string_view text)
     : name_(file.string())
-    , text_(readInputFile(file, 64u << 20))
+    , text_(text)
   {
   }
 
@@ -41,7 +42,24 @@ public:
     {
       ++pos_;
     }
-    return text_.substr(begin, pos_ - begin);
+    return std::string(text_.substr(begin, pos_ - begin));
+  }
+
+  // A muscle or expression name: it must survive saving as a project (JSON text is UTF-8, and
+  // the project reader takes names of at most limits::maxNameBytes that are no primitive's).
+  std::string name(const char* what)
+  {
+    std::string w = word(what);
+    if (w.size() > limits::maxNameBytes)
+    {
+      fail(std::string("expected ") + what + " of at most " + std::to_string(limits::maxNameBytes) +
+           " bytes, got " + std::to_string(w.size()));
+    }
+    if (!isValidUtf8(w))
+    {
+      fail(std::string("expected ") + what + " in UTF-8, got bytes that are not");
+    }
+    return w;
   }
 
   long long integer(const char* what, long long min, long long max)
@@ -85,7 +103,7 @@ private:
   }
 
   std::string name_;
-  std::string text_;
+  std::string_view text_;
   size_t pos_ = 0;
   int line_ = 1;
   int lastTokenLine_ = 1;
@@ -114,10 +132,26 @@ bool looksLikeWatersData(const fs::path& path)
 Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings)
 {
   const fs::path folder = folderOf(path);
+  constexpr std::uintmax_t maxBytes = 64u << 20; // the real files are a few kB
+  WatersTexts texts;
+  texts.faceline = readInputFile(folder / "faceline.dat", maxBytes);
+  texts.index = readInputFile(folder / "index.dat", maxBytes);
+  texts.muscle = readInputFile(folder / "muscle.dat", maxBytes);
+  const fs::path macros = folder / "expression-macros.dat";
+  std::error_code ec;
+  if (fs::is_regular_file(macros, ec))
+  {
+    texts.macros = readInputFile(macros, maxBytes);
+  }
+  return parseWatersFace(texts, folder, warnings);
+}
+
+Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::vector<std::string>& warnings)
+{
   Document doc;
 
   // Half-face vertices, then their mirrors; a vertex on x = 0 is its own mirror.
-  Tokens faceline(folder / "faceline.dat");
+  Tokens faceline(folder / "faceline.dat", texts.faceline);
   const int half = static_cast<int>(faceline.integer("the vertex count", 3, 1'000'000));
   std::vector<Eigen::Vector3f> points(static_cast<size_t>(half));
   for (auto& p : points)
@@ -143,8 +177,9 @@ Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings
 
   // Polygons. Stored clockwise seen from the front; each triangle's mirror (p1', p0', p2')
   // follows it. We store them counter-clockwise (outward normals by the right-hand rule).
-  Tokens index(folder / "index.dat");
-  const int records = static_cast<int>(index.integer("the polygon count", 1, 10'000'000));
+  Tokens index(folder / "index.dat", texts.index);
+  // Each record gives up to two triangles and their two mirrors.
+  const int records = static_cast<int>(index.integer("the polygon count", 1, static_cast<long long>(limits::maxTriangles / 4)));
   std::vector<int> triangles;
   const auto addTriangle = [&](int a, int b, int c) {
     triangles.insert(triangles.end(), {c, b, a});
@@ -204,15 +239,19 @@ Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings
       unique.insert(unique.end(), key.begin(), key.end());
     }
   }
+  if (unique.empty())
+  {
+    index.fail("no triangles: every polygon is degenerate once the midline is welded");
+  }
   doc.face.mesh = TriangleMesh(std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
 
   // Muscles, in file order (expressions refer to them by position).
-  Tokens muscles(folder / "muscle.dat");
+  Tokens muscles(folder / "muscle.dat", texts.muscle);
   const int muscleCount = static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(limits::maxMuscles)));
   for (int m = 0; m < muscleCount; ++m)
   {
     LinearMuscle muscle;
-    muscle.name = muscles.word("a muscle name");
+    muscle.name = muscles.name("a muscle name");
     for (int c = 0; c < 3; ++c)
     {
       muscle.head[c] = muscles.number("a head coordinate");
@@ -228,6 +267,15 @@ Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings
     if (!(muscle.zoneDegrees > 0 && muscle.zoneDegrees < 90) || muscle.falloffEnd < muscle.falloffStart)
     {
       muscles.fail("muscle " + muscle.name + ": expected a zone in (0, 90) and fall-off start <= end");
+    }
+    // The project reader's rules too, so that what is read here can be saved and loaded back.
+    if (muscle.head == muscle.tail || muscle.falloffStart < 0 || !(muscle.falloffEnd > 0))
+    {
+      muscles.fail("muscle " + muscle.name + ": expected a head different from the tail and fall-off distances >= 0 and > 0");
+    }
+    if (PrimitiveSet::isReservedName(muscle.name))
+    {
+      muscles.fail("\"" + muscle.name + "\" is the name of a built-in primitive");
     }
     if (doc.face.rig.findMuscle(muscle.name) >= 0)
     {
@@ -251,16 +299,14 @@ Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings
   }
 
   // Expressions: a name, then one (ignored name, value) pair per muscle, by position.
-  const fs::path macros = folder / "expression-macros.dat";
-  std::error_code ec;
-  if (fs::is_regular_file(macros, ec))
+  if (texts.macros)
   {
-    Tokens expressions(macros);
+    Tokens expressions(folder / "expression-macros.dat", *texts.macros);
     const int count = static_cast<int>(expressions.integer("the expression count", 0, 100'000));
     for (int e = 0; e < count; ++e)
     {
       Expression expression;
-      expression.name = expressions.word("an expression name");
+      expression.name = expressions.name("an expression name");
       expression.description = "from Waters' expression-macros.dat";
       for (const LinearMuscle& m : doc.face.rig.muscles)
       {

@@ -10,6 +10,7 @@
 #include "Document.h"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,5 +24,17 @@ bool looksLikeWatersData(const std::filesystem::path& path);
 // those of the files. Throws FileFormatError naming the file, the line and what was expected.
 // Warnings say what the data lacks (jaw and eyelid tags, eyeballs).
 Document readWatersFace(const std::filesystem::path& path, std::vector<std::string>& warnings);
+
+// The same from memory (readWatersFace reads the files, then calls this; the fuzzers call it
+// directly). Messages name `folder` / "faceline.dat" and so on.
+struct WatersTexts
+{
+  std::string faceline;
+  std::string index;
+  std::string muscle;
+  std::optional<std::string> macros; // expression-macros.dat, when there is one
+};
+Document parseWatersFace(const WatersTexts& texts, const std::filesystem::path& folder,
+                         std::vector<std::string>& warnings);
 
 } // namespace mien::waters
