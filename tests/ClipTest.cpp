@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <limits>
+
 namespace mien
 {
 namespace
@@ -43,6 +45,21 @@ TEST(Clip, EmptyClipHasZeroRange)
   const Clip clip;
   EXPECT_DOUBLE_EQ(clip.startTime(), 0.0);
   EXPECT_DOUBLE_EQ(clip.endTime(), 0.0);
+}
+
+// Far enough out, a curve extrapolates past float's range; the primitive's value saturates
+// rather than converting out of range (undefined behaviour).
+TEST(Clip, ValuesBeyondFloatRangeSaturate)
+{
+  Curve curve;
+  curve.insertKey({.time = 0, .value = 0, .interpolation = Interpolation::Linear});
+  curve.insertKey({.time = 1, .value = 1e30, .interpolation = Interpolation::Linear});
+  curve.setPostExtrapolation(Extrapolation::Linear);
+  Clip clip;
+  clip.curves["jaw"] = curve;
+  const PrimitiveSet primitives{Rig{}};
+  const size_t jaw = static_cast<size_t>(*primitives.find("jaw"));
+  EXPECT_EQ(clip.evaluate(1e20, primitives, primitives.defaults())[jaw], std::numeric_limits<float>::max());
 }
 
 } // namespace

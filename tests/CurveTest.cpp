@@ -600,6 +600,11 @@ TEST(Curve, JsonRejectsBadNumbers)
               "/c/keys/0/in: expected a finite number");
   expectError({{"keys", {{{"t", 0}, {"v", 0}, {"out", nullptr}}}}},
               "/c/keys/0/out: expected a finite number");
+  // Within 1e30 every derived slope stays finite, so the curve saves (JSON has no infinity):
+  // values of +-1e300 one second apart once gave an infinite slope, saved as null.
+  expectError({{"keys", {{{"t", 0}, {"v", 1e300}}, {{"t", 1}, {"v", -1e300}}}}},
+              "/c/keys/0/v: expected a number of at most 1e30 in magnitude");
+  expectError({{"keys", {{{"t", -2e30}, {"v", 0}}}}}, "/c/keys/0/t: expected a number of at most 1e30 in magnitude");
   expectError({{"keys", {{{"v", 0}}}}}, "/c/keys/0: missing field \"t\"");
   expectError({{"keys", {{{"t", 0}}}}}, "/c/keys/0: missing field \"v\"");
 }

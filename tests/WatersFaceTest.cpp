@@ -131,5 +131,20 @@ TEST_F(BadWatersData, EachMistakeNamesTheFileAndLine)
   EXPECT_EQ(error().rfind("muscle.dat: cannot open", 0), 0u) << error();
 }
 
+// What the reader accepts must save as a project that loads back (the fuzz targets found these):
+// names in UTF-8 that are no primitive's, muscles with a length, and at least one triangle.
+TEST_F(BadWatersData, WhatCouldNotBeSavedAsAProjectIsRefused)
+{
+  write("muscle.dat", "1\nLeft_Test\xff\n-1 0 1\n-1 1 0\n0.1 2 40 1\n");
+  EXPECT_EQ(error(), "muscle.dat:2: expected a muscle name in UTF-8, got bytes that are not");
+  write("muscle.dat", "1\njaw\n-1 0 1\n-1 1 0\n0.1 2 40 1\n");
+  EXPECT_EQ(error(), "muscle.dat:5: \"jaw\" is the name of a built-in primitive");
+  write("muscle.dat", "1\nLeft_Test\n-1 0 1\n-1 0 1\n0.1 2 40 1\n");
+  EXPECT_EQ(error(), "muscle.dat:5: muscle Left_Test: expected a head different from the tail and fall-off distances >= 0 and > 0");
+  write("muscle.dat", "1\nLeft_Test\n-1 0 1\n-1 1 0\n0.1 2 40 1\n");
+  write("index.dat", "1\n1000 1 4 1\n");
+  EXPECT_EQ(error(), "index.dat:2: no triangles: every polygon is degenerate once the midline is welded");
+}
+
 } // namespace
 } // namespace mien
