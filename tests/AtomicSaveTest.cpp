@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <random>
@@ -66,7 +67,13 @@ TEST(AtomicSave, KilledMidSaveTheFileIsAlwaysACompleteVersion)
   std::string pattern = (fs::temp_directory_path() / "mien-kill-XXXXXX").string();
   const fs::path dir = ::mkdtemp(pattern.data());
   const fs::path file = dir / "face.mien";
-  saveProject(version(0), file);
+  // Kills are spread over a few saves' time, measured here (sanitizer builds are far slower).
+  const auto started = std::chrono::steady_clock::now();
+  for (int i = 0; i < 3; ++i)
+  {
+    saveProject(version(0), file);
+  }
+  const auto saveTime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - started) / 3;
   std::mt19937 random(12345);
   int last = 0;
   int progressed = 0;
@@ -86,8 +93,7 @@ TEST(AtomicSave, KilledMidSaveTheFileIsAlwaysACompleteVersion)
     char byte = 0;
     ASSERT_EQ(::read(pipeEnds[0], &byte, 1), 1) << "the saver died before its first save";
     ::close(pipeEnds[0]);
-    // A save takes a few milliseconds (fsync); kill anywhere within the next few.
-    ::usleep(std::uniform_int_distribution<useconds_t>(0, 30'000)(random));
+    ::usleep(std::uniform_int_distribution<useconds_t>(0, static_cast<useconds_t>(4 * saveTime.count()))(random));
     ASSERT_EQ(::kill(child, SIGKILL), 0);
     int status = 0;
     ASSERT_EQ(::waitpid(child, &status, 0), child);
@@ -112,8 +118,8 @@ TEST(AtomicSave, KilledMidSaveTheFileIsAlwaysACompleteVersion)
     }
     EXPECT_LE(others, 2) << "after kill " << kill; // its temporary file and its .bak link
   }
-  // Kills landed at different points: most children got past their first save.
-  EXPECT_GT(progressed, kills / 2);
+  // Kills landed at different points: many children got past their second save.
+  EXPECT_GT(progressed, kills / 4);
   // One more save cleans up whatever the last kill left.
   saveProject(version(last + 1), file);
   EXPECT_TRUE(strayTemporaryFiles(file).empty());

@@ -92,6 +92,9 @@ set_tests_properties(render.frames PROPERTIES LABELS render)
 add_executable(mien_render_tests render/PickTest.cpp)
 target_link_libraries(mien_render_tests PRIVATE mien::render GTest::gtest_main)
 mien_set_warnings(mien_render_tests)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  target_sources(mien_render_tests PRIVATE sanitizers/KeepMesaLoaded.cpp) # see that file
+endif()
 gtest_discover_tests(mien_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
 
 # Plugins: a real one loaded at run time, and broken ones the loader must refuse.
