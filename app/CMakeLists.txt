@@ -26,4 +26,8 @@ add_subdirectory(gui)
 add_executable(mien main.cpp)
 target_link_libraries(mien PRIVATE mien_cli mien::gui)
 mien_set_warnings(mien)
+# Sanitizer builds (preset "asan"): keep Mesa loaded so its leaks can be suppressed by name.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  target_sources(mien PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizers/KeepMesaLoaded.cpp)
+endif()
 install(TARGETS mien RUNTIME DESTINATION bin)
