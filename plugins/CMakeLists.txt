@@ -6,11 +6,26 @@ target_link_libraries(mien_plugin_waters PUBLIC mien::model)
 set_target_properties(mien_plugin_waters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 mien_set_warnings(mien_plugin_waters)
 
+# Mesh importers: PLY, OFF and STL through OpenMesh (validated by our own readers first), and
+# everything else through Assimp.
+find_package(OpenMesh REQUIRED)
+find_package(assimp REQUIRED)
+add_library(mien_plugin_meshes STATIC
+  meshes/AssimpImporter.cpp
+  meshes/OffValidation.cpp
+  meshes/OpenMeshImporters.cpp
+  meshes/PlyValidation.cpp
+  meshes/StlValidation.cpp)
+add_library(mien::plugin_meshes ALIAS mien_plugin_meshes)
+target_include_directories(mien_plugin_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/meshes)
+target_link_libraries(mien_plugin_meshes PUBLIC mien::plugin PRIVATE OpenMeshCore assimp::assimp)
+mien_set_warnings(mien_plugin_meshes)
+
 # The built-in plugins, linked statically into the program.
 add_library(mien_plugins_builtin STATIC builtins/Builtins.cpp)
 add_library(mien::plugins_builtin ALIAS mien_plugins_builtin)
 target_include_directories(mien_plugins_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/builtins)
-target_link_libraries(mien_plugins_builtin PUBLIC mien::plugin mien::plugin_waters)
+target_link_libraries(mien_plugins_builtin PUBLIC mien::plugin mien::plugin_waters mien::plugin_meshes)
 mien_set_warnings(mien_plugins_builtin)
 
 # Waters' reader also as a module loaded at run time (the tests load it from the build tree).

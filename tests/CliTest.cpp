@@ -69,6 +69,7 @@ TEST_F(Cli, InfoPrintsTheCounts)
   EXPECT_TRUE(has("primitives   27\n"));
   EXPECT_TRUE(has("expressions  3\n"));
   EXPECT_TRUE(has("clips        1\n"));
+  EXPECT_TRUE(has("morph targets 0\n"));
   EXPECT_TRUE(has("tags         3 (jaw "));
 }
 

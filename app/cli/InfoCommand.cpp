@@ -56,6 +56,7 @@ int runInfo(const InfoOptions& options)
   std::cout << "  primitives   " << primitives.size() << '\n';
   std::cout << "  expressions  " << doc.library.size() << '\n';
   std::cout << "  clips        " << doc.clips.size() << '\n';
+  std::cout << "  morph targets " << face.morphTargets.size() << '\n';
   if (options.primitives)
   {
     printPrimitives(primitives);

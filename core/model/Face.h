@@ -6,8 +6,25 @@
 #include "Tag.h"
 #include "TriangleMesh.h"
 
+#include <string>
+#include <vector>
+
 namespace mien
 {
+
+// A shape key brought in with an imported mesh (glTF morph targets, FBX blend shapes): one
+// displacement per skin vertex. Kept so a user can compare it with muscle expressions; the
+// pose evaluation does not read it.
+struct MorphTarget
+{
+  std::string name;
+  Eigen::Matrix3Xf deltas; // 3 x vertexCount
+
+  bool operator==(const MorphTarget& other) const
+  {
+    return name == other.name && deltas.cols() == other.deltas.cols() && deltas == other.deltas;
+  }
+};
 
 struct Face
 {
@@ -19,6 +36,7 @@ struct Face
   // Per-vertex colour of the skin (RGB in 0..1, one column per vertex), or empty for the
   // renderer's plain skin colour.
   Eigen::Matrix3Xf skinColours;
+  std::vector<MorphTarget> morphTargets;
 
   bool operator==(const Face&) const = default;
 };

@@ -13,6 +13,7 @@ inline constexpr std::size_t maxMuscles = 4096;
 inline constexpr std::size_t maxTags = 256;
 inline constexpr std::size_t maxExpressions = 100'000;
 inline constexpr std::size_t maxClips = 10'000;
+inline constexpr std::size_t maxMorphTargets = 4096;
 inline constexpr std::size_t maxStringBytes = 4096;
 inline constexpr std::uintmax_t maxFileBytes = 2'000'000'000;
 } // namespace mien::limits

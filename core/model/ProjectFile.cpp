@@ -80,6 +80,22 @@ Json clipJson(const Clip& clip)
   return Json{{"name", clip.name}, {"fps", clip.fps}, {"curves", std::move(curves)}};
 }
 
+// Optional, written only when the face has morph targets, so other projects stay as they were.
+Json morphTargetsJson(const std::vector<MorphTarget>& targets)
+{
+  Json list = Json::array();
+  for (const MorphTarget& target : targets)
+  {
+    Json deltas = Json::array();
+    for (Eigen::Index i = 0; i < target.deltas.size(); ++i)
+    {
+      deltas.push_back(jsonFloat(target.deltas.data()[i]));
+    }
+    list.push_back(Json{{"name", target.name}, {"deltas", std::move(deltas)}});
+  }
+  return list;
+}
+
 // ---------------------------------------------------------------------------------------------
 // Reading
 
@@ -117,7 +133,7 @@ public:
   {
     LoadedProject result;
     Document& doc = result.document;
-    json_.object(root, "", {"format", "version", "mesh", "eyes", "tags", "rig", "expressions", "clips"});
+    json_.object(root, "", {"format", "version", "mesh", "eyes", "tags", "rig", "expressions", "clips", "morph_targets"});
     const Json& format = json_.member(root, "", "format");
     if (!format.is_string() || format.get<std::string>() != "mien")
     {
@@ -130,6 +146,10 @@ public:
                                " project files, not version " + std::to_string(version));
     }
     readSkin(json_.member(root, "", "mesh"), doc);
+    if (const Json* targets = json_.optionalMember(root, "morph_targets"))
+    {
+      readMorphTargets(*targets, doc);
+    }
     if (const Json* eyes = json_.optionalMember(root, "eyes"))
     {
       readEyes(*eyes, doc);
@@ -152,6 +172,34 @@ public:
   }
 
 private:
+  // "morph_targets": [{"name": ..., "deltas": [x0, y0, z0, x1, ...]}], one delta per skin vertex.
+  void readMorphTargets(const Json& value, Document& doc)
+  {
+    const std::string path = "/morph_targets";
+    const Json& list = json_.array(value, path, limits::maxMorphTargets);
+    const size_t expected = 3 * static_cast<size_t>(doc.face.mesh.vertexCount());
+    for (size_t t = 0; t < list.size(); ++t)
+    {
+      const std::string tPath = childPath(path, t);
+      json_.object(list[t], tPath, {"name", "deltas"});
+      MorphTarget target;
+      target.name = json_.name(json_.member(list[t], tPath, "name"), childPath(tPath, "name"));
+      const std::string dPath = childPath(tPath, "deltas");
+      const Json& deltas = json_.array(json_.member(list[t], tPath, "deltas"), dPath, 3 * limits::maxVertices);
+      if (deltas.size() != expected)
+      {
+        json_.fail(dPath, "expected 3 numbers per skin vertex (" + std::to_string(expected) + "), got " +
+                            std::to_string(deltas.size()));
+      }
+      target.deltas.resize(3, static_cast<Eigen::Index>(expected / 3));
+      for (size_t i = 0; i < deltas.size(); ++i)
+      {
+        target.deltas.data()[i] = json_.floatNumber(deltas[i], childPath(dPath, i));
+      }
+      doc.face.morphTargets.push_back(std::move(target));
+    }
+  }
+
   TriangleMesh readMesh(const Json& value, const std::string& path, bool colours = false)
   {
     if (colours)
@@ -567,6 +615,10 @@ std::string projectToText(const Document& doc)
     clips.push_back(clipJson(clip));
   }
   root["clips"] = std::move(clips);
+  if (!doc.face.morphTargets.empty())
+  {
+    root["morph_targets"] = morphTargetsJson(doc.face.morphTargets);
+  }
   return toJsonText(root);
 }
 

@@ -1,6 +1,7 @@
 #include "Builtins.h"
 
 #include "AtomicFile.h"
+#include "MeshImporters.h"
 #include "ObjFile.h"
 #include "ProjectFile.h"
 #include "WatersFace.h"
@@ -44,7 +45,8 @@ public:
   }
 };
 
-// A mesh alone: the face gets no rig (no muscles, tags or eyes) and the warning says so.
+// A mesh alone: the face gets no rig (no muscles, tags or eyes) and the warning says so. Our own
+// reader, not OpenMesh's (which abort()s on malformed OBJ) nor Assimp's.
 class ObjImporter final : public Importer
 {
 public:
@@ -105,6 +107,10 @@ void registerBuiltins(Registry& registry)
   registry.addImporter(std::make_unique<ProjectImporter>());
   registry.addImporter(std::make_unique<WatersImporter>());
   registry.addImporter(std::make_unique<ObjImporter>());
+  registry.addImporter(makePlyImporter());
+  registry.addImporter(makeOffImporter());
+  registry.addImporter(makeStlImporter());
+  registry.addImporter(makeAssimpImporter());
   registry.addExporter(std::make_unique<ObjExporter>());
   registry.addExporter(std::make_unique<ProjectExporter>());
 }

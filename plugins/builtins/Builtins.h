@@ -1,6 +1,7 @@
 #pragma once
-// The plugins that come with Mien, linked statically: Mien projects, Waters' face data and OBJ
-// meshes in; OBJ meshes and Mien projects out.
+// The plugins that come with Mien, linked statically: Mien projects, Waters' face data, OBJ, PLY,
+// OFF and STL meshes and whatever Assimp reads (glTF, FBX, DAE, ...) in; OBJ meshes and Mien
+// projects out.
 
 #include "Plugin.h"
 

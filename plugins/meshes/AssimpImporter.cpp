@@ -1,0 +1,288 @@
+// Everything else Assimp reads: glTF/GLB, FBX, DAE, 3DS, ... into one face mesh, morph targets
+// included.
+//
+// All meshes of the scene are taken, each instance transformed by its node's accumulated
+// transform, and concatenated in node order: a face often comes split into several meshes (skin,
+// scalp, ears per material), and taking only the largest would silently drop parts the user
+// sees in other tools. Morph targets are matched across meshes by name; a mesh without a
+// target of that name contributes zero deltas to it.
+//
+// Post-processing: triangulate and join identical vertices (and validate the data structure);
+// no normal generation or anything else that could move positions. Lines and points are
+// skipped with a warning.
+
+#include "MeshImporters.h"
+
+#include "FileFormatError.h"
+#include "Limits.h"
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace mien::plugin
+{
+namespace
+{
+
+// The formats our specific importers read: Assimp does not claim them (it can still be forced
+// by name with --importer assimp).
+const std::set<std::string> ownFormats = {".obj", ".ply", ".stl", ".off", ".mien", ".dat"};
+
+struct Builder
+{
+  std::string name;
+  std::vector<float> positions;
+  std::vector<int> triangles;
+  std::vector<float> colours;
+  bool allColoured = true;
+  // Target name -> (vertex offset, deltas) pieces, in order of first appearance.
+  std::vector<std::string> targetOrder;
+  std::map<std::string, std::vector<std::pair<size_t, std::vector<float>>>> targets;
+  size_t skippedPrimitives = 0;
+  size_t degenerate = 0;
+  size_t clampedColours = 0;
+
+  void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform)
+  {
+    const size_t base = positions.size() / 3;
+    if (base + mesh.mNumVertices > limits::maxVertices)
+    {
+      throw FileFormatError(name + ": too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
+    }
+    aiMatrix3x3 linear(transform);
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+    {
+      const aiVector3D p = transform * mesh.mVertices[v];
+      for (const float c : {p.x, p.y, p.z})
+      {
+        if (!std::isfinite(c) || std::fabs(c) > 1e30f)
+        {
+          throw FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" vertex " + std::to_string(v) +
+                                ": a coordinate is not a finite number");
+        }
+        positions.push_back(c);
+      }
+    }
+    if (mesh.HasVertexColors(0))
+    {
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+      {
+        const aiColor4D& c = mesh.mColors[0][v];
+        for (const float value : {c.r, c.g, c.b})
+        {
+          const float clamped = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
+          clampedColours += clamped != value;
+          colours.push_back(clamped);
+        }
+      }
+    }
+    else
+    {
+      allColoured = false;
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f)
+    {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3)
+      {
+        ++skippedPrimitives;
+        continue;
+      }
+      const unsigned a = face.mIndices[0], b = face.mIndices[1], c = face.mIndices[2];
+      if (a >= mesh.mNumVertices || b >= mesh.mNumVertices || c >= mesh.mNumVertices)
+      {
+        throw FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" face " + std::to_string(f) +
+                              ": vertex index out of range (0.." + std::to_string(mesh.mNumVertices - 1) + ")");
+      }
+      if (a == b || b == c || a == c)
+      {
+        ++degenerate;
+        continue;
+      }
+      for (const unsigned i : {a, b, c})
+      {
+        triangles.push_back(static_cast<int>(base + i));
+      }
+    }
+    if (triangles.size() / 3 > limits::maxTriangles)
+    {
+      throw FileFormatError(name + ": too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+    }
+    for (unsigned k = 0; k < mesh.mNumAnimMeshes; ++k)
+    {
+      const aiAnimMesh& anim = *mesh.mAnimMeshes[k];
+      if (anim.mVertices == nullptr || anim.mNumVertices != mesh.mNumVertices)
+      {
+        continue; // a target that does not move positions (normals or colours only)
+      }
+      std::string targetName = anim.mName.length > 0 ? anim.mName.C_Str() : "target " + std::to_string(k);
+      std::vector<float> deltas;
+      deltas.reserve(3 * mesh.mNumVertices);
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+      {
+        // Assimp gives a target's positions absolute (base + delta); a delta is a direction, so
+        // only the transform's linear part applies to it.
+        const aiVector3D d = linear * (anim.mVertices[v] - mesh.mVertices[v]);
+        for (const float c : {d.x, d.y, d.z})
+        {
+          if (!std::isfinite(c))
+          {
+            throw FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
+                                  ": a delta is not a finite number");
+          }
+          deltas.push_back(c);
+        }
+      }
+      if (!targets.count(targetName))
+      {
+        targetOrder.push_back(targetName);
+      }
+      targets[targetName].emplace_back(base, std::move(deltas));
+    }
+  }
+
+  void addNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, int depth)
+  {
+    if (depth > 256)
+    {
+      throw FileFormatError(name + ": the scene's node hierarchy is deeper than 256");
+    }
+    const aiMatrix4x4 transform = parent * node.mTransformation;
+    for (unsigned m = 0; m < node.mNumMeshes; ++m)
+    {
+      if (node.mMeshes[m] < scene.mNumMeshes)
+      {
+        addMesh(*scene.mMeshes[node.mMeshes[m]], transform);
+      }
+    }
+    for (unsigned c = 0; c < node.mNumChildren; ++c)
+    {
+      addNode(scene, *node.mChildren[c], transform, depth + 1);
+    }
+  }
+};
+
+class AssimpImporter final : public Importer
+{
+public:
+  std::string name() const override { return "assimp"; }
+  std::vector<std::string> extensions() const override
+  {
+    std::string list;
+    Assimp::Importer().GetExtensionList(list); // "*.3ds;*.fbx;..."
+    std::vector<std::string> result;
+    size_t start = 0;
+    while (start < list.size())
+    {
+      size_t end = list.find(';', start);
+      if (end == std::string::npos)
+      {
+        end = list.size();
+      }
+      std::string extension = list.substr(start, end - start);
+      if (extension.rfind("*", 0) == 0)
+      {
+        extension.erase(0, 1);
+      }
+      if (!extension.empty() && !ownFormats.count(extension))
+      {
+        result.push_back(extension);
+      }
+      start = end + 1;
+    }
+    return result;
+  }
+  unsigned provides() const override { return providesMesh; }
+  // Below the specific importers (PLY/OFF/STL 60, OBJ 50), which it does not claim anyway.
+  int score(const std::filesystem::path& path) const override
+  {
+    return extensionScore(path, extensions()) > 0 ? 40 : 0;
+  }
+
+  ImportResult read(const std::filesystem::path& path) const override
+  {
+    const std::string name = path.string();
+    std::error_code error;
+    if (!std::filesystem::is_regular_file(path, error))
+    {
+      throw FileFormatError(name + ": cannot read: not a file");
+    }
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(
+      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+    if (scene == nullptr)
+    {
+      throw FileFormatError(name + ": " + importer.GetErrorString());
+    }
+    if (scene->mRootNode == nullptr)
+    {
+      throw FileFormatError(name + ": the scene has no nodes");
+    }
+    Builder builder;
+    builder.name = name;
+    builder.addNode(*scene, *scene->mRootNode, aiMatrix4x4(), 0);
+    if (builder.triangles.empty())
+    {
+      throw FileFormatError(name + ": no faces: the scene has no triangles");
+    }
+    const Eigen::Index n = static_cast<Eigen::Index>(builder.positions.size() / 3);
+    ImportResult result;
+    result.document = meshOnlyDocument(TriangleMesh(
+      Eigen::Map<const Eigen::Matrix3Xf>(builder.positions.data(), 3, n),
+      Eigen::Map<const Eigen::Matrix3Xi>(builder.triangles.data(), 3,
+                                         static_cast<Eigen::Index>(builder.triangles.size() / 3))));
+    if (builder.allColoured && !builder.colours.empty())
+    {
+      result.document.face.skinColours = Eigen::Map<const Eigen::Matrix3Xf>(builder.colours.data(), 3, n);
+    }
+    else if (!builder.colours.empty())
+    {
+      result.warnings.push_back(name + ": only some meshes have vertex colours; colours are left out");
+    }
+    for (const std::string& targetName : builder.targetOrder)
+    {
+      MorphTarget target{targetName, Eigen::Matrix3Xf::Zero(3, n)};
+      for (const auto& [base, deltas] : builder.targets[targetName])
+      {
+        target.deltas.middleCols(static_cast<Eigen::Index>(base), static_cast<Eigen::Index>(deltas.size() / 3)) =
+          Eigen::Map<const Eigen::Matrix3Xf>(deltas.data(), 3, static_cast<Eigen::Index>(deltas.size() / 3));
+      }
+      result.document.face.morphTargets.push_back(std::move(target));
+    }
+    if (builder.skippedPrimitives > 0)
+    {
+      result.warnings.push_back(name + ": " + std::to_string(builder.skippedPrimitives) +
+                                " lines and points skipped (a face mesh takes triangles only)");
+    }
+    if (builder.degenerate > 0)
+    {
+      result.warnings.push_back(name + ": " + std::to_string(builder.degenerate) + " degenerate triangles dropped");
+    }
+    if (builder.clampedColours > 0)
+    {
+      result.warnings.push_back(name + ": " + std::to_string(builder.clampedColours) +
+                                " colour values outside 0..1 clamped");
+    }
+    if (scene->mNumMeshes > 1)
+    {
+      result.warnings.push_back(name + ": " + std::to_string(scene->mNumMeshes) + " meshes joined into one face mesh");
+    }
+    result.warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");
+    return result;
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Importer> makeAssimpImporter()
+{
+  return std::make_unique<AssimpImporter>();
+}
+
+} // namespace mien::plugin

@@ -1,0 +1,151 @@
+// OFF and COFF (ASCII) checked in full before OpenMesh reads them: one vertex or face per line,
+// `#` comments. COFF colours are integers 0..255 or decimals 0..1 (an optional alpha is ignored).
+
+#include "Limits.h"
+#include "TextScanner.h"
+#include "ValidatedMesh.h"
+
+namespace mien::meshes
+{
+
+bool looksLikeOff(const std::string& head)
+{
+  const size_t start = head.find_first_not_of(" \t\r\n");
+  if (start == std::string::npos)
+  {
+    return false;
+  }
+  const std::string_view h = std::string_view(head).substr(start);
+  for (const std::string_view keyword : {"OFF", "COFF"})
+  {
+    if (h.substr(0, keyword.size()) == keyword &&
+        (h.size() == keyword.size() || std::string_view(" \t\r\n").find(h[keyword.size()]) != std::string_view::npos))
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
+{
+  if (bytes.empty())
+  {
+    throw FileFormatError(name + ": empty file: expected \"OFF\"");
+  }
+  for (const char c : bytes)
+  {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t')
+    {
+      throw FileFormatError(name + ": unreadable bytes: not a text OFF file");
+    }
+  }
+  TextScanner s(bytes, name);
+  if (!s.nextLine())
+  {
+    throw FileFormatError(name + ": empty file: expected \"OFF\"");
+  }
+  const std::string_view keyword = s.token();
+  if (keyword != "OFF" && keyword != "COFF")
+  {
+    s.fail("not an OFF file: expected \"OFF\" or \"COFF\", got \"" + std::string(keyword.substr(0, 20)) + "\"");
+  }
+  const bool colours = keyword == "COFF";
+  if (s.atLineEnd() && !s.nextLine())
+  {
+    s.fail("the file ends before the vertex and face counts");
+  }
+  const long long vertexCount = s.integer("the vertex count", 1, static_cast<long long>(limits::maxVertices));
+  const long long faceCount = s.integer("the face count", 0, static_cast<long long>(limits::maxTriangles));
+  if (!s.atLineEnd())
+  {
+    s.integer("the edge count", 0, 1LL << 40);
+  }
+  if (faceCount == 0)
+  {
+    s.fail("no faces: the header declares 0 faces");
+  }
+  if (static_cast<unsigned long long>(vertexCount + faceCount) > bytes.size() / 2)
+  {
+    s.fail("the header declares " + std::to_string(vertexCount) + " vertices and " + std::to_string(faceCount) +
+           " faces, more than a file of " + std::to_string(bytes.size()) + " bytes can hold");
+  }
+  ValidatedMesh mesh;
+  mesh.positions.reserve(3 * static_cast<size_t>(vertexCount));
+  for (long long v = 0; v < vertexCount; ++v)
+  {
+    const std::string where = "vertex " + std::to_string(v);
+    if (!s.nextLine())
+    {
+      s.fail("the file ends early: " + std::to_string(vertexCount) + " vertices declared, " + std::to_string(v) + " found");
+    }
+    for (const char* axis : {"x", "y", "z"})
+    {
+      mesh.positions.push_back(s.finiteFloat(where + " " + axis));
+    }
+    if (colours)
+    {
+      float rgb[3];
+      bool anyDecimal = false;
+      for (int c = 0; c < 3; ++c)
+      {
+        rgb[c] = s.finiteFloat(where + " colour");
+      }
+      // Whole numbers above 1 are bytes 0..255; otherwise the colour is already 0..1.
+      for (const float c : rgb)
+      {
+        anyDecimal = anyDecimal || c != static_cast<float>(static_cast<long long>(c));
+      }
+      const bool bytesScale = !anyDecimal && (rgb[0] > 1 || rgb[1] > 1 || rgb[2] > 1);
+      for (float c : rgb)
+      {
+        const float unit = bytesScale ? c / 255.0f : c;
+        if (!(unit >= 0.0f && unit <= 1.0f))
+        {
+          s.fail(where + ": colour out of range (0..255 or 0..1)");
+        }
+        mesh.colours.push_back(unit);
+      }
+      if (!s.atLineEnd())
+      {
+        s.finiteFloat(where + " alpha");
+      }
+    }
+    if (!s.atLineEnd())
+    {
+      s.fail(where + ": more values than expected on the line");
+    }
+  }
+  std::vector<int> polygon;
+  for (long long f = 0; f < faceCount; ++f)
+  {
+    const std::string where = "face " + std::to_string(f);
+    if (!s.nextLine())
+    {
+      s.fail("the file ends early: " + std::to_string(faceCount) + " faces declared, " + std::to_string(f) + " found");
+    }
+    const long long n = s.integer(where + " vertex count", 3, 1000);
+    polygon.clear();
+    for (long long k = 0; k < n; ++k)
+    {
+      polygon.push_back(static_cast<int>(s.integer(where + ": vertex index", 0, vertexCount - 1)));
+    }
+    // The rest of the line may be a face colour; it must be numbers.
+    while (!s.atLineEnd())
+    {
+      s.finiteFloat(where + " colour");
+    }
+    addPolygon(mesh.polygonOffsets, mesh.indices, polygon, [&](const std::string& m) { s.fail(where + ": " + m); });
+    if (mesh.indices.size() > 3 * limits::maxTriangles)
+    {
+      s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+    }
+  }
+  if (s.nextLine())
+  {
+    s.fail("data after the last face the header declares");
+  }
+  return mesh;
+}
+
+} // namespace mien::meshes

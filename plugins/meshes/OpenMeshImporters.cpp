@@ -1,0 +1,234 @@
+// PLY, OFF and STL through OpenMesh. Every file is first read in full by our validator
+// (ValidatedMesh.h), because Debian's OpenMesh abort()s on some malformed input; only a file
+// that passes reaches OpenMesh, and OpenMesh reads exactly the validated bytes (a private copy,
+// so the file cannot change in between; OFF comments blanked, which OpenMesh cannot skip). OpenMesh's vertices must then agree with ours, value
+// for value. The triangles are the validated polygons fan-triangulated from each polygon's first
+// vertex in file order: OpenMesh's half-edge mesh drops non-manifold faces and may start a
+// face's vertex cycle elsewhere, and a face mesh must keep every face as written.
+
+#include "MeshImporters.h"
+
+#include "FileFormatError.h"
+#include "Limits.h"
+#include "ValidatedMesh.h"
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
+
+#include <atomic>
+#include <fstream>
+#include <unistd.h>
+
+namespace mien::plugin
+{
+
+Document meshOnlyDocument(TriangleMesh mesh)
+{
+  Document document;
+  document.face.mesh = std::move(mesh);
+  document.face.rig.jaw.tag.clear();
+  document.face.rig.leftEyelid.tag.clear();
+  document.face.rig.rightEyelid.tag.clear();
+  return document;
+}
+
+namespace
+{
+
+using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<>;
+using Validator = meshes::ValidatedMesh (*)(const std::string&, const std::string&);
+using Sniffer = bool (*)(const std::string& head, unsigned long long size);
+// What OpenMesh is given of the validated bytes (null: the bytes unchanged).
+using Preparer = std::string (*)(const std::string& bytes);
+
+// OpenMesh's OFF reader takes a `#` comment line for the counts and then reads nothing (found
+// by trying): it gets the file with comments blanked to spaces, line breaks where they were.
+std::string blankComments(const std::string& bytes)
+{
+  std::string text = bytes;
+  bool comment = false;
+  for (char& c : text)
+  {
+    comment = c == '#' || (comment && c != '\n');
+    if (comment)
+    {
+      c = ' ';
+    }
+  }
+  return text;
+}
+
+// The validated bytes, in a private temporary file named with the format's extension (OpenMesh
+// picks its reader by extension), removed again when done.
+class PrivateCopy
+{
+public:
+  PrivateCopy(const std::string& bytes, const std::string& extension)
+  {
+    static std::atomic<unsigned> counter{0};
+    path_ = std::filesystem::temp_directory_path() /
+            ("mien-import-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + extension);
+    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
+    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    if (!out.flush())
+    {
+      throw std::runtime_error(path_.string() + ": cannot write a temporary copy for OpenMesh");
+    }
+  }
+  ~PrivateCopy()
+  {
+    std::error_code ignored;
+    std::filesystem::remove(path_, ignored);
+  }
+  PrivateCopy(const PrivateCopy&) = delete;
+  PrivateCopy& operator=(const PrivateCopy&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+
+private:
+  std::filesystem::path path_;
+};
+
+ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate,
+                                 Preparer prepare)
+{
+  const std::string name = path.string();
+  const std::string bytes = readInputFile(path, limits::maxFileBytes);
+  meshes::ValidatedMesh checked = validate(bytes, name);
+
+  OpenMeshPoly om;
+  {
+    const PrivateCopy copy(prepare != nullptr ? prepare(bytes) : bytes, extension);
+    OpenMesh::IO::Options options;
+    if (!OpenMesh::IO::read_mesh(om, copy.path().string(), options))
+    {
+      throw FileFormatError(name + ": OpenMesh could not read the file");
+    }
+  }
+  const size_t n = checked.vertexCount();
+  if (om.n_vertices() != n)
+  {
+    throw FileFormatError(name + ": OpenMesh read " + std::to_string(om.n_vertices()) + " vertices, the file has " +
+                          std::to_string(n));
+  }
+  Eigen::Matrix3Xf positions(3, static_cast<Eigen::Index>(n));
+  for (const auto vh : om.vertices())
+  {
+    const auto& p = om.point(vh);
+    const size_t v = static_cast<size_t>(vh.idx());
+    for (int c = 0; c < 3; ++c)
+    {
+      if (p[c] != checked.positions[3 * v + static_cast<size_t>(c)])
+      {
+        throw FileFormatError(name + ": element vertex " + std::to_string(v) +
+                              ": OpenMesh read a different coordinate than the file holds");
+      }
+      positions(c, static_cast<Eigen::Index>(v)) = p[c];
+    }
+  }
+  ImportResult result;
+  if (om.n_faces() != checked.polygonCount())
+  {
+    result.warnings.push_back(name + ": " + std::to_string(checked.polygonCount() - om.n_faces()) +
+                              " faces are non-manifold (OpenMesh could not add them); they are kept");
+  }
+  std::vector<int> triangles;
+  for (size_t p = 0; p < checked.polygonCount(); ++p)
+  {
+    const int begin = checked.polygonOffsets[p];
+    const int end = checked.polygonOffsets[p + 1];
+    for (int i = begin + 1; i + 1 < end; ++i)
+    {
+      triangles.insert(triangles.end(), {checked.indices[static_cast<size_t>(begin)],
+                                         checked.indices[static_cast<size_t>(i)],
+                                         checked.indices[static_cast<size_t>(i + 1)]});
+    }
+  }
+  Eigen::Matrix3Xi tri =
+    Eigen::Map<const Eigen::Matrix3Xi>(triangles.data(), 3, static_cast<Eigen::Index>(triangles.size() / 3));
+  result.document = meshOnlyDocument(TriangleMesh(std::move(positions), std::move(tri)));
+  if (!checked.colours.empty())
+  {
+    result.document.face.skinColours =
+      Eigen::Map<const Eigen::Matrix3Xf>(checked.colours.data(), 3, static_cast<Eigen::Index>(n));
+  }
+  result.warnings.insert(result.warnings.end(), checked.warnings.begin(), checked.warnings.end());
+  result.warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");
+  return result;
+}
+
+std::string fileHead(const std::filesystem::path& path, unsigned long long& size)
+{
+  std::error_code error;
+  size = std::filesystem::file_size(path, error);
+  if (error)
+  {
+    return {};
+  }
+  std::ifstream in(path, std::ios::binary);
+  std::string head(84, '\0');
+  in.read(head.data(), static_cast<std::streamsize>(head.size()));
+  head.resize(static_cast<size_t>(in.gcount()));
+  return head;
+}
+
+class OpenMeshImporter final : public Importer
+{
+public:
+  OpenMeshImporter(std::string name, std::string extension, Validator validate, Sniffer sniff,
+                   Preparer prepare = nullptr)
+    : name_(std::move(name))
+    , extension_(std::move(extension))
+    , validate_(validate)
+    , sniff_(sniff)
+    , prepare_(prepare)
+  {
+  }
+  std::string name() const override { return name_; }
+  std::vector<std::string> extensions() const override { return {extension_}; }
+  unsigned provides() const override { return providesMesh; }
+  // By extension, and only for files that start like the format.
+  int score(const std::filesystem::path& path) const override
+  {
+    if (extensionScore(path, extensions()) == 0)
+    {
+      return 0;
+    }
+    unsigned long long size = 0;
+    const std::string head = fileHead(path, size);
+    return sniff_(head, size) ? 60 : 0;
+  }
+  ImportResult read(const std::filesystem::path& path) const override
+  {
+    return readThroughOpenMesh(path, extension_, validate_, prepare_);
+  }
+
+private:
+  std::string name_;
+  std::string extension_;
+  Validator validate_;
+  Sniffer sniff_;
+  Preparer prepare_;
+};
+
+} // namespace
+
+std::unique_ptr<Importer> makePlyImporter()
+{
+  return std::make_unique<OpenMeshImporter>(
+    "ply-mesh", ".ply", &meshes::validatePly,
+    [](const std::string& head, unsigned long long) { return meshes::looksLikePly(head); });
+}
+
+std::unique_ptr<Importer> makeOffImporter()
+{
+  return std::make_unique<OpenMeshImporter>(
+    "off-mesh", ".off", &meshes::validateOff,
+    [](const std::string& head, unsigned long long) { return meshes::looksLikeOff(head); }, &blankComments);
+}
+
+std::unique_ptr<Importer> makeStlImporter()
+{
+  return std::make_unique<OpenMeshImporter>("stl-mesh", ".stl", &meshes::validateStl, &meshes::looksLikeStl);
+}
+
+} // namespace mien::plugin

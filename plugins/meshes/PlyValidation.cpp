@@ -1,0 +1,480 @@
+// PLY (ASCII, binary little- and big-endian) checked in full before OpenMesh reads it.
+
+#include "Limits.h"
+#include "TextScanner.h"
+#include "ValidatedMesh.h"
+
+#include <bit>
+#include <cstring>
+
+namespace mien::meshes
+{
+namespace
+{
+
+enum class Type { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+
+bool parseType(std::string_view t, Type& type)
+{
+  static const std::pair<const char*, Type> names[] = {
+    {"char", Type::int8},     {"int8", Type::int8},       {"uchar", Type::uint8},   {"uint8", Type::uint8},
+    {"short", Type::int16},   {"int16", Type::int16},     {"ushort", Type::uint16}, {"uint16", Type::uint16},
+    {"int", Type::int32},     {"int32", Type::int32},     {"uint", Type::uint32},   {"uint32", Type::uint32},
+    {"float", Type::float32}, {"float32", Type::float32}, {"double", Type::float64}, {"float64", Type::float64}};
+  for (const auto& [name, value] : names)
+  {
+    if (t == name)
+    {
+      type = value;
+      return true;
+    }
+  }
+  return false;
+}
+
+size_t typeSize(Type t)
+{
+  switch (t)
+  {
+  case Type::int8:
+  case Type::uint8: return 1;
+  case Type::int16:
+  case Type::uint16: return 2;
+  case Type::int32:
+  case Type::uint32:
+  case Type::float32: return 4;
+  case Type::float64: return 8;
+  }
+  return 0;
+}
+
+bool isInteger(Type t) { return t != Type::float32 && t != Type::float64; }
+
+struct Property
+{
+  std::string name;
+  Type type = Type::float32;
+  bool list = false;
+  Type countType = Type::uint8;
+};
+
+struct Element
+{
+  std::string name;
+  unsigned long long count = 0;
+  std::vector<Property> properties;
+};
+
+enum class Format { ascii, little, big };
+
+// Values of one element's properties, read from ASCII tokens or binary bytes.
+class ValueSource
+{
+public:
+  ValueSource(const std::string& bytes, size_t offset, Format format, const std::string& name, size_t line)
+    : bytes_(bytes)
+    , offset_(offset)
+    , format_(format)
+    , text_(std::string_view(bytes).substr(offset), name, line + 1)
+    , name_(name)
+  {
+  }
+
+  void beginElement(const std::string& element, unsigned long long index)
+  {
+    where_ = "element " + element + " " + std::to_string(index);
+    if (format_ == Format::ascii && !text_.nextLine(false))
+    {
+      fail("the file ends early (the header promised more elements)");
+    }
+  }
+  void endElement()
+  {
+    if (format_ == Format::ascii && !text_.atLineEnd())
+    {
+      fail("more values on the line than the header's properties");
+    }
+  }
+
+  double value(Type type, const std::string& what)
+  {
+    if (format_ == Format::ascii)
+    {
+      if (isInteger(type))
+      {
+        const std::string_view t = text_.token();
+        long long v = 0;
+        const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+        if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
+        {
+          fail("expected an integer for " + what + ", got \"" + std::string(t) + "\"");
+        }
+        return static_cast<double>(v);
+      }
+      const std::string_view t = text_.token();
+      double v = 0;
+      const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
+      if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
+      {
+        fail("expected a number for " + what + ", got \"" + std::string(t) + "\"");
+      }
+      if (type == Type::float32)
+      {
+        float f = 0;
+        std::from_chars(t.data(), t.data() + t.size(), f); // the float OpenMesh reads, rounded once
+        return f;
+      }
+      return v;
+    }
+    const size_t size = typeSize(type);
+    if (offset_ + size > bytes_.size())
+    {
+      fail("the file ends early: truncated at byte " + std::to_string(bytes_.size()));
+    }
+    unsigned char raw[8];
+    std::memcpy(raw, bytes_.data() + offset_, size);
+    offset_ += size;
+    const bool swap = (format_ == Format::big) != (std::endian::native == std::endian::big);
+    if (swap)
+    {
+      for (size_t i = 0; i < size / 2; ++i)
+      {
+        std::swap(raw[i], raw[size - 1 - i]);
+      }
+    }
+    switch (type)
+    {
+    case Type::int8: { int8_t v; std::memcpy(&v, raw, 1); return v; }
+    case Type::uint8: { uint8_t v; std::memcpy(&v, raw, 1); return v; }
+    case Type::int16: { int16_t v; std::memcpy(&v, raw, 2); return v; }
+    case Type::uint16: { uint16_t v; std::memcpy(&v, raw, 2); return v; }
+    case Type::int32: { int32_t v; std::memcpy(&v, raw, 4); return v; }
+    case Type::uint32: { uint32_t v; std::memcpy(&v, raw, 4); return v; }
+    case Type::float32: { float v; std::memcpy(&v, raw, 4); return v; }
+    case Type::float64: { double v; std::memcpy(&v, raw, 8); return v; }
+    }
+    return 0;
+  }
+
+  void finish()
+  {
+    if (format_ == Format::ascii)
+    {
+      if (text_.nextLine(false))
+      {
+        where_.clear();
+        text_.fail("data after the last element the header declares");
+      }
+    }
+    else if (offset_ != bytes_.size())
+    {
+      throw FileFormatError(name_ + ": " + std::to_string(bytes_.size() - offset_) +
+                            " bytes after the last element the header declares");
+    }
+  }
+
+  [[noreturn]] void fail(const std::string& message) const
+  {
+    if (format_ == Format::ascii)
+    {
+      text_.fail(where_ + ": " + message);
+    }
+    throw FileFormatError(name_ + ": " + where_ + ": " + message);
+  }
+
+private:
+  const std::string& bytes_;
+  size_t offset_;
+  Format format_;
+  TextScanner text_;
+  std::string name_;
+  std::string where_;
+};
+
+} // namespace
+
+bool looksLikePly(const std::string& head)
+{
+  return head.rfind("ply\n", 0) == 0 || head.rfind("ply\r\n", 0) == 0;
+}
+
+ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
+{
+  if (bytes.empty())
+  {
+    throw FileFormatError(name + ": empty file: expected a PLY header");
+  }
+  if (!looksLikePly(bytes))
+  {
+    throw FileFormatError(name + ": not a PLY file: it does not start with \"ply\"");
+  }
+  const size_t headerEnd = bytes.find("end_header");
+  if (headerEnd == std::string::npos || headerEnd > 1'000'000)
+  {
+    throw FileFormatError(name + ": no \"end_header\": the PLY header is incomplete");
+  }
+  size_t dataStart = bytes.find('\n', headerEnd);
+  if (dataStart == std::string::npos)
+  {
+    throw FileFormatError(name + ": no line break after \"end_header\"");
+  }
+  ++dataStart;
+  const std::string header = bytes.substr(0, dataStart);
+  for (const char c : header)
+  {
+    if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t') ||
+        static_cast<unsigned char>(c) > 0x7e)
+    {
+      throw FileFormatError(name + ": unreadable bytes in the PLY header");
+    }
+  }
+  TextScanner h(header, name);
+  h.nextLine(false); // "ply"
+  Format format = Format::ascii;
+  bool haveFormat = false;
+  std::vector<Element> elements;
+  size_t headerLines = 1;
+  while (h.nextLine(false))
+  {
+    headerLines = h.line();
+    const std::string_view keyword = h.token();
+    if (keyword == "format")
+    {
+      const std::string_view f = h.token();
+      if (f == "ascii") format = Format::ascii;
+      else if (f == "binary_little_endian") format = Format::little;
+      else if (f == "binary_big_endian") format = Format::big;
+      else h.fail("unknown PLY format \"" + std::string(f) + "\"");
+      if (h.token() != "1.0")
+      {
+        h.fail("expected PLY version 1.0");
+      }
+      haveFormat = true;
+    }
+    else if (keyword == "comment" || keyword == "obj_info")
+    {
+    }
+    else if (keyword == "element")
+    {
+      Element e;
+      e.name = std::string(h.token());
+      if (e.name != "vertex" && e.name != "face")
+      {
+        h.fail("element \"" + e.name + "\": only vertex and face elements are supported");
+      }
+      for (const Element& other : elements)
+      {
+        if (other.name == e.name)
+        {
+          h.fail("element \"" + e.name + "\" declared twice");
+        }
+      }
+      const long long max = static_cast<long long>(e.name == "vertex" ? limits::maxVertices : limits::maxTriangles);
+      e.count = static_cast<unsigned long long>(h.integer("the " + e.name + " count", 0, max));
+      elements.push_back(std::move(e));
+    }
+    else if (keyword == "property")
+    {
+      if (elements.empty())
+      {
+        h.fail("a property before any element");
+      }
+      Property p;
+      std::string_view t = h.token();
+      if (t == "list")
+      {
+        p.list = true;
+        if (!parseType(h.token(), p.countType) || !isInteger(p.countType))
+        {
+          h.fail("a list's count needs an integer type");
+        }
+        t = h.token();
+      }
+      if (!parseType(t, p.type))
+      {
+        h.fail("unknown property type \"" + std::string(t) + "\"");
+      }
+      p.name = std::string(h.token());
+      if (p.name.empty())
+      {
+        h.fail("a property needs a name");
+      }
+      elements.back().properties.push_back(std::move(p));
+    }
+    else if (keyword == "end_header")
+    {
+      break;
+    }
+    else
+    {
+      h.fail("unknown header line \"" + std::string(keyword) + "\"");
+    }
+  }
+  if (!haveFormat)
+  {
+    throw FileFormatError(name + ": the PLY header has no format line");
+  }
+  const Element* vertex = nullptr;
+  const Element* face = nullptr;
+  for (const Element& e : elements)
+  {
+    (e.name == "vertex" ? vertex : face) = &e;
+  }
+  if (vertex == nullptr || vertex->count == 0)
+  {
+    throw FileFormatError(name + ": no vertices: the header declares no vertex element");
+  }
+  if (face == nullptr || face->count == 0)
+  {
+    throw FileFormatError(name + ": no faces: the header declares no face element (or 0 faces)");
+  }
+  if (&elements.front() != vertex)
+  {
+    throw FileFormatError(name + ": the vertex element must come before the face element");
+  }
+  // Which vertex properties are which.
+  int xyz[3] = {-1, -1, -1};
+  int rgb[3] = {-1, -1, -1};
+  static const char* axisNames[3] = {"x", "y", "z"};
+  static const char* colourNames[3] = {"red", "green", "blue"};
+  size_t vertexBytes = 0;
+  for (size_t i = 0; i < vertex->properties.size(); ++i)
+  {
+    const Property& p = vertex->properties[i];
+    if (p.list)
+    {
+      throw FileFormatError(name + ": vertex property \"" + p.name + "\": list properties on vertices are not supported");
+    }
+    vertexBytes += typeSize(p.type);
+    for (int c = 0; c < 3; ++c)
+    {
+      if (p.name == axisNames[c]) xyz[c] = static_cast<int>(i);
+      if (p.name == colourNames[c]) rgb[c] = static_cast<int>(i);
+    }
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    if (xyz[c] < 0)
+    {
+      throw FileFormatError(name + ": the vertex element has no \"" + axisNames[c] + "\" property");
+    }
+  }
+  const bool colours = rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0;
+  int listIndex = -1;
+  size_t faceMinBytes = 0;
+  for (size_t i = 0; i < face->properties.size(); ++i)
+  {
+    const Property& p = face->properties[i];
+    if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index"))
+    {
+      if (!isInteger(p.type))
+      {
+        throw FileFormatError(name + ": face property \"" + p.name + "\" needs an integer type");
+      }
+      listIndex = static_cast<int>(i);
+    }
+    else if (p.list)
+    {
+      throw FileFormatError(name + ": face property \"" + p.name + "\": only the vertex index list may be a list");
+    }
+    faceMinBytes += p.list ? typeSize(p.countType) + 3 * typeSize(p.type) : typeSize(p.type);
+  }
+  if (listIndex < 0)
+  {
+    throw FileFormatError(name + ": the face element has no \"vertex_indices\" list property");
+  }
+  if (format != Format::ascii)
+  {
+    const unsigned long long need = vertex->count * vertexBytes + face->count * faceMinBytes;
+    const unsigned long long have = bytes.size() - dataStart;
+    if (need > have)
+    {
+      throw FileFormatError(name + ": truncated: the header declares " + std::to_string(vertex->count) +
+                            " vertices and " + std::to_string(face->count) + " faces, needing at least " +
+                            std::to_string(need) + " bytes of data, but the file has " + std::to_string(have));
+    }
+  }
+
+  ValidatedMesh mesh;
+  mesh.positions.reserve(3 * vertex->count);
+  ValueSource source(bytes, dataStart, format, name, headerLines);
+  for (unsigned long long v = 0; v < vertex->count; ++v)
+  {
+    source.beginElement("vertex", v);
+    float position[3] = {0, 0, 0};
+    float colour[3] = {0, 0, 0};
+    for (size_t i = 0; i < vertex->properties.size(); ++i)
+    {
+      const Property& p = vertex->properties[i];
+      const double value = source.value(p.type, "property " + p.name);
+      for (int c = 0; c < 3; ++c)
+      {
+        if (static_cast<int>(i) == xyz[c])
+        {
+          if (!std::isfinite(value) || std::fabs(value) > 1e30)
+          {
+            source.fail("coordinate " + p.name + " is not a finite number");
+          }
+          position[c] = static_cast<float>(value);
+        }
+        if (colours && static_cast<int>(i) == rgb[c])
+        {
+          const double unit = isInteger(p.type) ? value / 255.0 : value;
+          if (!(unit >= 0.0 && unit <= 1.0))
+          {
+            source.fail("colour " + p.name + " out of range (" +
+                        std::string(isInteger(p.type) ? "0..255" : "0..1") + ")");
+          }
+          colour[c] = static_cast<float>(unit);
+        }
+      }
+    }
+    source.endElement();
+    mesh.positions.insert(mesh.positions.end(), position, position + 3);
+    if (colours)
+    {
+      mesh.colours.insert(mesh.colours.end(), colour, colour + 3);
+    }
+  }
+  const long long last = static_cast<long long>(vertex->count) - 1;
+  std::vector<int> polygon;
+  for (unsigned long long f = 0; f < face->count; ++f)
+  {
+    source.beginElement("face", f);
+    for (size_t i = 0; i < face->properties.size(); ++i)
+    {
+      const Property& p = face->properties[i];
+      if (static_cast<int>(i) != listIndex)
+      {
+        source.value(p.type, "property " + p.name);
+        continue;
+      }
+      const double count = source.value(p.countType, "the vertex count");
+      if (count < 3 || count > 1000)
+      {
+        source.fail("a face needs 3 to 1000 vertices, got " + std::to_string(static_cast<long long>(count)));
+      }
+      polygon.clear();
+      for (int k = 0; k < static_cast<int>(count); ++k)
+      {
+        const double index = source.value(p.type, "a vertex index");
+        if (index < 0 || index > static_cast<double>(last))
+        {
+          source.fail("vertex index " + std::to_string(static_cast<long long>(index)) + " out of range (0.." +
+                      std::to_string(last) + ")");
+        }
+        polygon.push_back(static_cast<int>(index));
+      }
+    }
+    source.endElement();
+    addPolygon(mesh.polygonOffsets, mesh.indices, polygon, [&](const std::string& m) { source.fail(m); });
+    if (mesh.indices.size() > 3 * limits::maxTriangles)
+    {
+      source.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+    }
+  }
+  source.finish();
+  return mesh;
+}
+
+} // namespace mien::meshes

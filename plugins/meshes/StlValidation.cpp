@@ -1,0 +1,245 @@
+// STL, binary (84-byte header, then 50 bytes a triangle) and ASCII ("solid" ... "endsolid"),
+// checked in full before OpenMesh reads it. Equal positions are merged into shared vertices in
+// order of first occurrence, comparing values (so -0 and 0 are one), like OpenMesh's reader.
+
+#include "Limits.h"
+#include "TextScanner.h"
+#include "ValidatedMesh.h"
+
+#include <array>
+#include <cstring>
+#include <map>
+
+namespace mien::meshes
+{
+namespace
+{
+
+class Merger
+{
+public:
+  explicit Merger(ValidatedMesh& mesh)
+    : mesh_(mesh)
+  {
+  }
+  // Returns whether the triangle was kept (not degenerate after merging).
+  bool add(const std::array<float, 9>& corners)
+  {
+    std::vector<int> tri;
+    for (int c = 0; c < 3; ++c)
+    {
+      const std::array<float, 3> p{corners[3 * c], corners[3 * c + 1], corners[3 * c + 2]};
+      ++corners_;
+      const auto [it, added] = index_.try_emplace(p, static_cast<int>(index_.size()));
+      if (added)
+      {
+        mesh_.positions.insert(mesh_.positions.end(), p.begin(), p.end());
+      }
+      tri.push_back(it->second);
+    }
+    if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
+    {
+      ++degenerate_;
+      return false;
+    }
+    addPolygon(mesh_.polygonOffsets, mesh_.indices, tri, [](const std::string&) {});
+    return true;
+  }
+  void finish(const std::string& name)
+  {
+    mesh_.warnings.push_back(name + ": STL has no shared vertices: " + std::to_string(corners_) +
+                             " triangle corners merged into " + std::to_string(mesh_.vertexCount()) +
+                             " vertices at exactly equal positions");
+    if (degenerate_ > 0)
+    {
+      mesh_.warnings.push_back(name + ": " + std::to_string(degenerate_) +
+                               " degenerate triangles (two equal corners) dropped");
+    }
+    if (mesh_.indices.empty())
+    {
+      throw FileFormatError(name + ": no faces: every triangle is degenerate");
+    }
+  }
+
+private:
+  ValidatedMesh& mesh_;
+  std::map<std::array<float, 3>, int> index_;
+  size_t corners_ = 0;
+  size_t degenerate_ = 0;
+};
+
+bool binarySizeMatches(const std::string& bytes)
+{
+  if (bytes.size() < 84)
+  {
+    return false;
+  }
+  uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4); // little-endian; this program runs on x86-64/arm64
+  return bytes.size() == 84 + 50ULL * count;
+}
+
+ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
+{
+  uint32_t count = 0;
+  std::memcpy(&count, bytes.data() + 80, 4);
+  if (count == 0)
+  {
+    throw FileFormatError(name + ": no faces: the binary STL header declares 0 triangles");
+  }
+  if (count > limits::maxTriangles)
+  {
+    throw FileFormatError(name + ": too many triangles (" + std::to_string(count) + ", the limit is " +
+                          std::to_string(limits::maxTriangles) + ")");
+  }
+  ValidatedMesh mesh;
+  Merger merger(mesh);
+  for (uint32_t t = 0; t < count; ++t)
+  {
+    std::array<float, 9> corners;
+    std::memcpy(corners.data(), bytes.data() + 84 + 50ULL * t + 12, sizeof corners);
+    for (const float c : corners)
+    {
+      if (!std::isfinite(c) || std::fabs(c) > 1e30f)
+      {
+        throw FileFormatError(name + ": triangle " + std::to_string(t) + ": a coordinate is not a finite number");
+      }
+    }
+    merger.add(corners);
+  }
+  merger.finish(name);
+  return mesh;
+}
+
+ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
+{
+  for (const char c : bytes)
+  {
+    if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t')
+    {
+      throw FileFormatError(name + ": unreadable bytes: neither a binary STL (its size does not match the "
+                                   "triangle count at byte 80) nor a text one");
+    }
+  }
+  TextScanner s(bytes, name);
+  const auto expect = [&](std::string_view word) {
+    if (!s.nextLine(false))
+    {
+      s.fail("the file ends early: expected \"" + std::string(word) + "\"");
+    }
+    const std::string_view got = s.token();
+    if (got != word)
+    {
+      s.fail("expected \"" + std::string(word) + "\", got \"" + std::string(got.substr(0, 40)) + "\"");
+    }
+  };
+  expect("solid");
+  ValidatedMesh mesh;
+  Merger merger(mesh);
+  size_t triangle = 0;
+  while (true)
+  {
+    if (!s.nextLine(false))
+    {
+      s.fail("the file ends early: expected \"facet\" or \"endsolid\"");
+    }
+    const std::string_view word = s.token();
+    if (word == "endsolid")
+    {
+      break;
+    }
+    if (word != "facet")
+    {
+      s.fail("expected \"facet\" or \"endsolid\", got \"" + std::string(word.substr(0, 40)) + "\"");
+    }
+    if (s.token() != "normal")
+    {
+      s.fail("expected \"facet normal nx ny nz\"");
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      s.finiteFloat("the facet normal");
+    }
+    expect("outer");
+    if (s.token() != "loop")
+    {
+      s.fail("expected \"outer loop\"");
+    }
+    std::array<float, 9> corners;
+    for (int v = 0; v < 3; ++v)
+    {
+      expect("vertex");
+      for (int c = 0; c < 3; ++c)
+      {
+        corners[static_cast<size_t>(3 * v + c)] =
+          s.finiteFloat("triangle " + std::to_string(triangle) + " vertex coordinate");
+      }
+      if (!s.atLineEnd())
+      {
+        s.fail("more than 3 coordinates after \"vertex\"");
+      }
+    }
+    expect("endloop");
+    expect("endfacet");
+    merger.add(corners);
+    if (++triangle > limits::maxTriangles)
+    {
+      s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+    }
+  }
+  if (s.nextLine(false))
+  {
+    s.fail("data after \"endsolid\"");
+  }
+  if (triangle == 0)
+  {
+    throw FileFormatError(name + ": no faces: the STL has no facets");
+  }
+  merger.finish(name);
+  return mesh;
+}
+
+} // namespace
+
+bool looksLikeStl(const std::string& head, unsigned long long fileSize)
+{
+  if (head.rfind("solid", 0) == 0)
+  {
+    return true;
+  }
+  if (head.size() < 84 || fileSize < 84)
+  {
+    return false;
+  }
+  uint32_t count = 0;
+  std::memcpy(&count, head.data() + 80, 4);
+  return fileSize == 84 + 50ULL * count;
+}
+
+ValidatedMesh validateStl(const std::string& bytes, const std::string& name)
+{
+  if (bytes.empty())
+  {
+    throw FileFormatError(name + ": empty file: expected an STL");
+  }
+  if (binarySizeMatches(bytes))
+  {
+    return readBinary(bytes, name); // even when its 80-byte header starts with "solid"
+  }
+  if (bytes.rfind("solid", 0) == 0)
+  {
+    return readAscii(bytes, name);
+  }
+  if (bytes.size() >= 84)
+  {
+    uint32_t count = 0;
+    std::memcpy(&count, bytes.data() + 80, 4);
+    throw FileFormatError(name + ": not an STL file: a binary STL declaring " + std::to_string(count) +
+                          " triangles must be " + std::to_string(84 + 50ULL * count) + " bytes, this one is " +
+                          std::to_string(bytes.size()) + ", and it does not start with \"solid\"");
+  }
+  throw FileFormatError(name + ": not an STL file: too short for a binary STL (" + std::to_string(bytes.size()) +
+                        " bytes) and it does not start with \"solid\"");
+}
+
+} // namespace mien::meshes

@@ -1,0 +1,37 @@
+#pragma once
+// Our own strict reading of PLY, OFF and STL files, done before OpenMesh sees them: Debian's
+// OpenMesh is built with assertions and abort()s on some malformed input, so a file reaches it
+// only once every header, count, index and number in it has been checked here. Each function
+// throws FileFormatError naming the file and the line (text) or element (binary) at fault.
+
+#include <string>
+#include <vector>
+
+namespace mien::meshes
+{
+
+struct ValidatedMesh
+{
+  std::vector<float> positions;     // x y z per vertex, in file order
+  std::vector<int> polygonOffsets;  // polygon p is indices[offsets[p] .. offsets[p + 1])
+  std::vector<int> indices;
+  std::vector<float> colours;       // r g b in 0..1 per vertex, or empty
+  std::vector<std::string> warnings;
+
+  size_t vertexCount() const { return positions.size() / 3; }
+  size_t polygonCount() const { return polygonOffsets.empty() ? 0 : polygonOffsets.size() - 1; }
+};
+
+// `bytes` is the whole file; `name` prefixes the messages.
+ValidatedMesh validatePly(const std::string& bytes, const std::string& name);
+ValidatedMesh validateOff(const std::string& bytes, const std::string& name);
+// STL has no shared vertices: exactly equal positions are merged (first occurrence order), as
+// OpenMesh's STL reader does, and a warning says so; triangles left degenerate are dropped.
+ValidatedMesh validateStl(const std::string& bytes, const std::string& name);
+
+// Whether the bytes start like the format (for the importers' scores).
+bool looksLikePly(const std::string& head);
+bool looksLikeOff(const std::string& head);
+bool looksLikeStl(const std::string& head, unsigned long long fileSize);
+
+} // namespace mien::meshes

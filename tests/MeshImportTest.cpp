@@ -1,0 +1,445 @@
+// The mesh importers: PLY (ASCII, binary), OFF, STL (ASCII, binary) through OpenMesh after our
+// own validation, and glTF through Assimp with a morph target. Good files keep vertex order and
+// coordinates exactly; bad ones get an error naming the file and the line or element.
+
+#include "Builtins.h"
+#include "FileFormatError.h"
+#include "MeshImporters.h"
+#include "ProjectFile.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cstring>
+#include <limits>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace mien::plugin
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+class MeshImport : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir_ = fs::temp_directory_path() / ("mien-meshes-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    registerBuiltins(registry_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& bytes)
+  {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+  ImportResult import(const fs::path& path) { return registry_.importerFor(path).read(path); }
+  // The message of the FileFormatError that reading `path` with `importer` throws.
+  std::string errorOf(const fs::path& path, const std::string& importer)
+  {
+    try
+    {
+      registry_.importerFor(path, importer).read(path);
+    }
+    catch (const FileFormatError& e)
+    {
+      return e.what();
+    }
+    catch (const std::exception& e)
+    {
+      return std::string("not a FileFormatError: ") + e.what();
+    }
+    return "no error";
+  }
+
+  fs::path dir_;
+  Registry registry_;
+};
+
+// Five vertices with awkward coordinates, a quad (fan: 0 1 2, 0 2 3) and a triangle.
+const float corners[5][3] = {{0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f}, {1.25f, 1.0f, 0.0f},
+                             {-0.0f, 123456.78f, 2.0f}, {3.0f, 3.0f, 3.0f}};
+const unsigned char rgb[5][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {10, 20, 30}, {128, 128, 128}};
+
+std::string floatText(float f)
+{
+  char buffer[32];
+  const auto end = std::to_chars(buffer, buffer + sizeof buffer, f).ptr;
+  return std::string(buffer, end);
+}
+
+void expectTheFiveCorners(const ImportResult& r, bool colours)
+{
+  const TriangleMesh& mesh = r.document.face.mesh;
+  ASSERT_EQ(mesh.vertexCount(), 5);
+  for (int v = 0; v < 5; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(mesh.restPositions()(c, v), corners[v][c]) << "vertex " << v;
+    }
+  }
+  Eigen::Matrix3Xi expected(3, 3);
+  expected << 0, 0, 1, //
+    1, 2, 4,           //
+    2, 3, 2;
+  EXPECT_EQ(mesh.triangles(), expected);
+  if (colours)
+  {
+    ASSERT_EQ(r.document.face.skinColours.cols(), 5);
+    EXPECT_EQ(r.document.face.skinColours(0, 0), 1.0f);
+    EXPECT_EQ(r.document.face.skinColours(1, 3), static_cast<float>(20 / 255.0));
+    EXPECT_EQ(r.document.face.skinColours(2, 4), static_cast<float>(128 / 255.0));
+  }
+  // A mesh only.
+  EXPECT_TRUE(r.document.face.rig.muscles.empty());
+  EXPECT_TRUE(r.document.face.tags.tags().empty());
+  EXPECT_TRUE(r.document.face.rig.jaw.tag.empty());
+}
+
+std::string plyHeader(const std::string& format, int faces = 2)
+{
+  return "ply\nformat " + format + " 1.0\ncomment made by a test\nelement vertex 5\nproperty float x\n"
+         "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+std::string asciiPly(const std::string& faceLines = "4 0 1 2 3\n3 1 4 2\n")
+{
+  std::string text = plyHeader("ascii");
+  for (int v = 0; v < 5; ++v)
+  {
+    text += floatText(corners[v][0]) + " " + floatText(corners[v][1]) + " " + floatText(corners[v][2]);
+    for (int c = 0; c < 3; ++c)
+    {
+      text += " " + std::to_string(rgb[v][c]);
+    }
+    text += "\n";
+  }
+  return text + faceLines;
+}
+
+template <typename T>
+void put(std::string& out, T value, bool bigEndian)
+{
+  char raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  if (bigEndian)
+  {
+    std::reverse(raw, raw + sizeof(T));
+  }
+  out.append(raw, sizeof(T));
+}
+
+std::string binaryPly(bool bigEndian)
+{
+  std::string out = plyHeader(bigEndian ? "binary_big_endian" : "binary_little_endian");
+  for (int v = 0; v < 5; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      put(out, corners[v][c], bigEndian);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      out.push_back(static_cast<char>(rgb[v][c]));
+    }
+  }
+  for (const std::vector<int>& face : {std::vector<int>{0, 1, 2, 3}, std::vector<int>{1, 4, 2}})
+  {
+    out.push_back(static_cast<char>(face.size()));
+    for (int i : face)
+    {
+      put(out, static_cast<int32_t>(i), bigEndian);
+    }
+  }
+  return out;
+}
+
+TEST_F(MeshImport, AsciiPlyKeepsOrderCoordinatesAndColoursAndFansTheQuad)
+{
+  const fs::path path = write("face.ply", asciiPly());
+  EXPECT_EQ(registry_.importerFor(path).name(), "ply-mesh");
+  EXPECT_EQ(registry_.importerFor(path).provides(), unsigned(providesMesh));
+  expectTheFiveCorners(import(path), true);
+}
+
+TEST_F(MeshImport, BinaryPlyBothEndiannessesReadTheSame)
+{
+  expectTheFiveCorners(import(write("little.ply", binaryPly(false))), true);
+  expectTheFiveCorners(import(write("big.ply", binaryPly(true))), true);
+}
+
+TEST_F(MeshImport, ColouredOffKeepsOrderCoordinatesAndColours)
+{
+  std::string text = "COFF\n# a comment\n5 2 0\n";
+  for (int v = 0; v < 5; ++v)
+  {
+    text += floatText(corners[v][0]) + " " + floatText(corners[v][1]) + " " + floatText(corners[v][2]) + " " +
+            std::to_string(rgb[v][0]) + " " + std::to_string(rgb[v][1]) + " " + std::to_string(rgb[v][2]) + " 255\n";
+  }
+  text += "4 0 1 2 3\n3 1 4 2\n";
+  const fs::path path = write("face.off", text);
+  EXPECT_EQ(registry_.importerFor(path).name(), "off-mesh");
+  expectTheFiveCorners(import(path), true);
+}
+
+// Two triangles sharing the edge (1, 2): STL repeats the corners, the import shares them.
+const float stlTriangles[2][3][3] = {{{0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f}, {1.25f, 1.0f, 0.0f}},
+                                     {{1e-7f, 1.0f, -0.3f}, {3.0f, 3.0f, 3.0f}, {1.25f, 1.0f, 0.0f}}};
+
+void expectTheStlMesh(const ImportResult& r)
+{
+  const TriangleMesh& mesh = r.document.face.mesh;
+  ASSERT_EQ(mesh.vertexCount(), 4); // merged, in order of first occurrence
+  const float expected[4][3] = {{0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f}, {1.25f, 1.0f, 0.0f}, {3.0f, 3.0f, 3.0f}};
+  for (int v = 0; v < 4; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      EXPECT_EQ(mesh.restPositions()(c, v), expected[v][c]);
+    }
+  }
+  Eigen::Matrix3Xi triangles(3, 2);
+  triangles << 0, 1, //
+    1, 3,            //
+    2, 2;
+  EXPECT_EQ(mesh.triangles(), triangles);
+  bool warned = false;
+  for (const std::string& w : r.warnings)
+  {
+    warned = warned || w.find("6 triangle corners merged into 4 vertices") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
+}
+
+TEST_F(MeshImport, AsciiStlMergesEqualCornersInFirstOccurrenceOrder)
+{
+  std::string text = "solid test\n";
+  for (const auto& tri : stlTriangles)
+  {
+    text += "  facet normal 0 0 1\n    outer loop\n";
+    for (const auto& p : tri)
+    {
+      text += "      vertex " + floatText(p[0]) + " " + floatText(p[1]) + " " + floatText(p[2]) + "\n";
+    }
+    text += "    endloop\n  endfacet\n";
+  }
+  text += "endsolid test\n";
+  const fs::path path = write("face.stl", text);
+  EXPECT_EQ(registry_.importerFor(path).name(), "stl-mesh");
+  expectTheStlMesh(import(path));
+}
+
+std::string binaryStl(uint32_t declared, size_t triangles)
+{
+  std::string out(80, ' ');
+  out.replace(0, 5, "Mien "); // not "solid"
+  put(out, declared, false);
+  for (size_t t = 0; t < triangles; ++t)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      put(out, 0.0f, false);
+    }
+    for (const auto& p : stlTriangles[t % 2])
+    {
+      for (float f : p)
+      {
+        put(out, f, false);
+      }
+    }
+    put(out, uint16_t{0}, false);
+  }
+  return out;
+}
+
+TEST_F(MeshImport, BinaryStlMergesEqualCornersInFirstOccurrenceOrder)
+{
+  const fs::path path = write("face.stl", binaryStl(2, 2));
+  EXPECT_EQ(registry_.importerFor(path).name(), "stl-mesh");
+  expectTheStlMesh(import(path));
+}
+
+TEST_F(MeshImport, BadFilesGetTheSpecificError)
+{
+  const std::string d = dir_.string() + "/";
+  // Line 20 is the second face line (13 header lines, 5 vertex lines).
+  EXPECT_EQ(errorOf(write("range.ply", asciiPly("4 0 1 2 3\n3 1 99 2\n")), "ply-mesh"),
+            d + "range.ply:20: element face 1: vertex index 99 out of range (0..4)");
+  std::string nan = asciiPly();
+  nan.replace(nan.find("0.1 "), 4, "nan ");
+  EXPECT_EQ(errorOf(write("nan.ply", nan), "ply-mesh"),
+            d + "nan.ply:14: element vertex 0: coordinate x is not a finite number");
+  std::string noFaces = plyHeader("ascii", 0);
+  for (int v = 0; v < 5; ++v)
+  {
+    noFaces += "0 0 0 0 0 0\n";
+  }
+  EXPECT_EQ(errorOf(write("nofaces.ply", noFaces), "ply-mesh"),
+            d + "nofaces.ply: no faces: the header declares no face element (or 0 faces)");
+  const std::string binary = binaryPly(false);
+  EXPECT_EQ(errorOf(write("truncated.ply", binary.substr(0, binary.size() - 30)), "ply-mesh"),
+            d + "truncated.ply: truncated: the header declares 5 vertices and 2 faces, needing at least 101 bytes "
+                "of data, but the file has 75");
+  // Truncated past the minimum (a quad's extra index missing): the element is named.
+  EXPECT_EQ(errorOf(write("cut.ply", binary.substr(0, binary.size() - 2)), "ply-mesh"),
+            d + "cut.ply: element face 1: the file ends early: truncated at byte " +
+              std::to_string(binary.size() - 2));
+  const std::string png("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
+  const fs::path fake = write("picture.ply", png);
+  EXPECT_EQ(registry_.importerFor(fake, "ply-mesh").score(fake), 0);
+  EXPECT_EQ(errorOf(fake, "ply-mesh"), d + "picture.ply: not a PLY file: it does not start with \"ply\"");
+  EXPECT_EQ(errorOf(write("empty.ply", ""), "ply-mesh"), d + "empty.ply: empty file: expected a PLY header");
+  EXPECT_EQ(errorOf(write("empty.off", ""), "off-mesh"), d + "empty.off: empty file: expected \"OFF\"");
+  EXPECT_EQ(errorOf(write("empty.stl", ""), "stl-mesh"), d + "empty.stl: empty file: expected an STL");
+  EXPECT_EQ(errorOf(write("range.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 3\n"), "off-mesh"),
+            d + "range.off:6: face 0: vertex index 3 out of range (0..2)");
+  EXPECT_EQ(errorOf(write("nan.off", "OFF\n3 1 0\n0 0 0\n1 nan 0\n0 1 0\n3 0 1 2\n"), "off-mesh"),
+            d + "nan.off:4: vertex 1 y is not a finite number (\"nan\")");
+  EXPECT_EQ(errorOf(write("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "off-mesh"),
+            d + "nofaces.off:2: no faces: the header declares 0 faces");
+  EXPECT_EQ(errorOf(write("short.stl", binaryStl(3, 2)), "stl-mesh"),
+            d + "short.stl: not an STL file: a binary STL declaring 3 triangles must be 234 bytes, this one is 184, "
+                "and it does not start with \"solid\"");
+  std::string nanStl = binaryStl(2, 2);
+  const float bad = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(nanStl.data() + 84 + 50 + 12 + 4, &bad, 4);
+  EXPECT_EQ(errorOf(write("nan.stl", nanStl), "stl-mesh"),
+            d + "nan.stl: triangle 1: a coordinate is not a finite number");
+  // A PNG named .stl, .off: not the format, scored 0.
+  EXPECT_EQ(registry_.importerFor(write("picture.stl", png), "stl-mesh").score(dir_ / "picture.stl"), 0);
+  EXPECT_EQ(registry_.importerFor(write("picture.off", png), "off-mesh").score(dir_ / "picture.off"), 0);
+  EXPECT_EQ(errorOf(dir_ / "picture.off", "off-mesh"), d + "picture.off: unreadable bytes: not a text OFF file");
+}
+
+TEST_F(MeshImport, TheRegistryListsTheNewImportersAndKeepsOurObjReader)
+{
+  std::vector<std::string> names;
+  for (const auto& importer : registry_.importers())
+  {
+    names.push_back(importer->name());
+  }
+  for (const char* name : {"ply-mesh", "off-mesh", "stl-mesh", "assimp", "obj-mesh"})
+  {
+    EXPECT_NE(std::find(names.begin(), names.end(), name), names.end()) << name;
+  }
+  EXPECT_EQ(registry_.importerFor("face.obj").name(), "obj-mesh");
+  EXPECT_EQ(registry_.importerFor("face.gltf").name(), "assimp");
+  EXPECT_EQ(registry_.importerFor("face.glb").name(), "assimp");
+  EXPECT_EQ(registry_.importerFor("face.fbx").name(), "assimp");
+  const Importer& assimp = registry_.importerFor("x", "assimp");
+  EXPECT_EQ(assimp.score("face.obj"), 0);
+  EXPECT_EQ(assimp.score("face.ply"), 0);
+}
+
+std::string base64(const std::string& bytes)
+{
+  static const char* table = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  std::string out;
+  for (size_t i = 0; i < bytes.size(); i += 3)
+  {
+    uint32_t n = static_cast<unsigned char>(bytes[i]) << 16;
+    if (i + 1 < bytes.size()) n |= static_cast<unsigned char>(bytes[i + 1]) << 8;
+    if (i + 2 < bytes.size()) n |= static_cast<unsigned char>(bytes[i + 2]);
+    out += table[(n >> 18) & 63];
+    out += table[(n >> 12) & 63];
+    out += i + 1 < bytes.size() ? table[(n >> 6) & 63] : '=';
+    out += i + 2 < bytes.size() ? table[n & 63] : '=';
+  }
+  return out;
+}
+
+// A triangle in a node translated by (1, 0, 0), with one morph target "smile".
+std::string gltfWithAMorphTarget()
+{
+  const float base[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  const float delta[9] = {0, 0, 0.5f, 0, 0, 0, 0.25f, 0, 0};
+  std::string buffer;
+  for (float f : base) put(buffer, f, false);
+  for (float f : delta) put(buffer, f, false);
+  for (uint16_t i : {0, 1, 2}) put(buffer, i, false);
+  buffer += std::string(2, '\0');
+  return R"({"asset": {"version": "2.0"},
+  "scene": 0, "scenes": [{"nodes": [0]}],
+  "nodes": [{"mesh": 0, "translation": [1, 0, 0]}],
+  "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 2, "targets": [{"POSITION": 1}]}],
+              "weights": [0], "extras": {"targetNames": ["smile"]}}],
+  "buffers": [{"byteLength": 80, "uri": "data:application/octet-stream;base64,)" + base64(buffer) + R"("}],
+  "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36, "target": 34962},
+                  {"buffer": 0, "byteOffset": 36, "byteLength": 36, "target": 34962},
+                  {"buffer": 0, "byteOffset": 72, "byteLength": 6, "target": 34963}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [0.25, 0, 0.5]},
+                {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+}
+
+TEST_F(MeshImport, GltfMorphTargetImportsAndSurvivesTheProjectFile)
+{
+  const fs::path path = write("face.gltf", gltfWithAMorphTarget());
+  ASSERT_EQ(registry_.importerFor(path).name(), "assimp");
+  const ImportResult r = import(path);
+  const Face& face = r.document.face;
+  ASSERT_EQ(face.mesh.vertexCount(), 3);
+  ASSERT_EQ(face.mesh.triangleCount(), 1);
+  // The node's translation applies to positions, not to deltas.
+  Eigen::Matrix3Xf positions(3, 3);
+  positions << 1, 2, 1, //
+    0, 0, 1,            //
+    0, 0, 0;
+  EXPECT_EQ(face.mesh.restPositions(), positions);
+  ASSERT_EQ(face.morphTargets.size(), 1u);
+  EXPECT_EQ(face.morphTargets[0].name, "smile");
+  Eigen::Matrix3Xf deltas(3, 3);
+  deltas << 0, 0, 0.25f, //
+    0, 0, 0,             //
+    0.5f, 0, 0;
+  EXPECT_EQ(face.morphTargets[0].deltas, deltas);
+  EXPECT_TRUE(face.rig.muscles.empty());
+
+  const fs::path project = dir_ / "face.mien";
+  saveProject(r.document, project);
+  const LoadedProject loaded = loadProject(project);
+  EXPECT_EQ(loaded.document.face, r.document.face);
+  EXPECT_EQ(projectToText(loaded.document), projectToText(r.document)); // byte-identical round trip
+  EXPECT_NE(projectToText(r.document).find("\"morph_targets\""), std::string::npos);
+}
+
+TEST_F(MeshImport, BadMorphTargetsInAProjectNameTheirJsonPointer)
+{
+  Document doc = import(write("face.gltf", gltfWithAMorphTarget())).document;
+  std::string text = projectToText(doc);
+  try
+  {
+    doc.face.morphTargets[0].deltas.resize(3, 2);
+    doc.face.morphTargets[0].deltas.setZero();
+    parseProject(projectToText(doc), "bad.mien", ".");
+    FAIL() << "accepted deltas for 2 of 3 vertices";
+  }
+  catch (const FileFormatError& e)
+  {
+    EXPECT_STREQ(e.what(), "bad.mien: /morph_targets/0/deltas: expected 3 numbers per skin vertex (9), got 6");
+  }
+  text.replace(text.find("\"smile\""), 7, "\"\"");
+  EXPECT_THROW(parseProject(text, "bad.mien", "."), FileFormatError);
+}
+
+TEST_F(MeshImport, AssimpErrorsNameTheFile)
+{
+  const fs::path path = write("broken.gltf", "{\"asset\": {\"version\": \"2.0\"}, \"meshes\": [{]");
+  const std::string message = errorOf(path, "assimp");
+  EXPECT_EQ(message.rfind(path.string() + ": ", 0), 0u) << message;
+  EXPECT_EQ(message.find("not a FileFormatError"), std::string::npos) << message;
+}
+
+} // namespace
+} // namespace mien::plugin
