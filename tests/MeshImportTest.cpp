@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <random>
+
 #include <algorithm>
 #include <charconv>
 #include <cstring>
@@ -340,6 +342,65 @@ TEST_F(MeshImport, TheRegistryListsTheNewImportersAndKeepsOurObjReader)
   const Importer& assimp = registry_.importerFor("x", "assimp");
   EXPECT_EQ(assimp.score("face.obj"), 0);
   EXPECT_EQ(assimp.score("face.ply"), 0);
+}
+
+// OpenMesh abort()s on some malformed input, so no corruption of a good file may get through to
+// it unchecked: each mutated file either imports as a valid mesh or gets a FileFormatError
+// naming the file (a crash ends the test program, which fails the test).
+TEST_F(MeshImport, CorruptedFilesNeverCrashAndAlwaysNameTheFile)
+{
+  std::string asciiStl = "solid t\n";
+  for (const auto& tri : stlTriangles)
+  {
+    asciiStl += "facet normal 0 0 1\nouter loop\n";
+    for (const auto& p : tri)
+    {
+      asciiStl += "vertex " + floatText(p[0]) + " " + floatText(p[1]) + " " + floatText(p[2]) + "\n";
+    }
+    asciiStl += "endloop\nendfacet\n";
+  }
+  asciiStl += "endsolid t\n";
+  const std::pair<std::string, std::string> goods[] = {
+    {"a.ply", asciiPly()}, {"b.ply", binaryPly(false)}, {"c.off", "COFF\n5 2 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n1 1 0 0 0 1\n0 1 0 1 1 1\n2 2 2 0 0 0\n4 0 1 2 3\n3 1 4 2\n"},
+    {"d.stl", asciiStl}, {"e.stl", binaryStl(2, 2)}};
+  std::mt19937 rng(7);
+  const std::string alphabet = "0123456789 \n-.#eE+naif\xff\x00";
+  int imported = 0, refused = 0;
+  for (const auto& [name, good] : goods)
+  {
+    const fs::path path = dir_ / name;
+    const std::string importer = name.substr(2) == "ply" ? "ply-mesh" : name.substr(2) == "off" ? "off-mesh" : "stl-mesh";
+    for (int round = 0; round < 150; ++round)
+    {
+      std::string bad = good;
+      const int edits = 1 + static_cast<int>(rng() % 3);
+      for (int e = 0; e < edits && !bad.empty(); ++e)
+      {
+        const size_t at = rng() % bad.size();
+        switch (rng() % 4)
+        {
+        case 0: bad[at] = alphabet[rng() % alphabet.size()]; break;
+        case 1: bad.erase(at, 1 + rng() % 8); break;
+        case 2: bad.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+        default: bad.resize(at); break;
+        }
+      }
+      write(name, bad);
+      try
+      {
+        const ImportResult r = registry_.importerFor(path, importer).read(path);
+        EXPECT_GT(r.document.face.mesh.triangleCount(), 0);
+        ++imported;
+      }
+      catch (const FileFormatError& e)
+      {
+        EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":", 0), 0u) << e.what();
+        ++refused;
+      }
+    }
+  }
+  EXPECT_GT(refused, 300); // most corruptions are caught ...
+  EXPECT_GT(imported, 0);  // ... and some (a changed digit) are still good files
 }
 
 std::string base64(const std::string& bytes)

@@ -172,11 +172,10 @@ class AssimpImporter final : public Importer
 {
 public:
   std::string name() const override { return "assimp"; }
-  std::vector<std::string> extensions() const override
+  AssimpImporter()
   {
     std::string list;
     Assimp::Importer().GetExtensionList(list); // "*.3ds;*.fbx;..."
-    std::vector<std::string> result;
     size_t start = 0;
     while (start < list.size())
     {
@@ -192,12 +191,12 @@ public:
       }
       if (!extension.empty() && !ownFormats.count(extension))
       {
-        result.push_back(extension);
+        extensions_.push_back(extension);
       }
       start = end + 1;
     }
-    return result;
   }
+  std::vector<std::string> extensions() const override { return extensions_; }
   unsigned provides() const override { return providesMesh; }
   // Below the specific importers (PLY/OFF/STL 60, OBJ 50), which it does not claim anyway.
   int score(const std::filesystem::path& path) const override
@@ -276,6 +275,9 @@ public:
     result.warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");
     return result;
   }
+
+private:
+  std::vector<std::string> extensions_;
 };
 
 } // namespace
