@@ -190,6 +190,34 @@ TEST_F(Cli, ImportersAreChosenByScoreOrByName)
   r = run("plugins");
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_NE(r.output.find("mien-builtins 0.1.0  (built-in)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("ply-mesh, off-mesh, stl-mesh, assimp"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("  assimp: .3d, .3ds,"), std::string::npos) << r.output;
+}
+
+// A PLY mesh through the command line, and a project's morph targets counted by `info`.
+TEST_F(Cli, InfoReadsPlyAndCountsMorphTargets)
+{
+  const std::filesystem::path ply = dir_ / "quad.ply";
+  std::FILE* f = std::fopen(ply.c_str(), "w");
+  std::fputs("ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\nproperty float z\n"
+             "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n"
+             "4 0 1 2 3\n",
+             f);
+  std::fclose(f);
+  RunResult r = run("info " + ply.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("triangles    2\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("morph targets 0\n"), std::string::npos) << r.output;
+
+  Document withTargets = document_;
+  const Eigen::Index n = withTargets.face.mesh.vertexCount();
+  withTargets.face.morphTargets = {{"smile", Eigen::Matrix3Xf::Constant(3, n, 0.5f)},
+                                   {"frown", Eigen::Matrix3Xf::Zero(3, n)}};
+  const fs::path project = dir_ / "targets.mien";
+  saveProject(withTargets, project);
+  r = run("info " + project.string());
+  EXPECT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("morph targets 2\n"), std::string::npos) << r.output;
 }
 
 } // namespace
