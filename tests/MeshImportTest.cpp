@@ -420,8 +420,7 @@ std::string base64(const std::string& bytes)
   return out;
 }
 
-// A triangle in a node translated by (1, 0, 0), with one morph target "smile".
-std::string gltfWithAMorphTarget()
+std::string gltfBuffer()
 {
   const float base[9] = {0, 0, 0, 1, 0, 0, 0, 1, 0};
   const float delta[9] = {0, 0, 0.5f, 0, 0, 0, 0.25f, 0, 0};
@@ -430,18 +429,67 @@ std::string gltfWithAMorphTarget()
   for (float f : delta) put(buffer, f, false);
   for (uint16_t i : {0, 1, 2}) put(buffer, i, false);
   buffer += std::string(2, '\0');
+  return buffer;
+}
+
+// A triangle with one morph target "smile", in a node with `transform` (a glTF node member);
+// the buffer embedded as a data URI, or (`bufferUri` empty) the GLB's binary chunk.
+std::string gltfJson(const std::string& transform, const std::string& bufferUri)
+{
   return R"({"asset": {"version": "2.0"},
   "scene": 0, "scenes": [{"nodes": [0]}],
-  "nodes": [{"mesh": 0, "translation": [1, 0, 0]}],
+  "nodes": [{"mesh": 0, )" + transform + R"(}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 2, "targets": [{"POSITION": 1}]}],
               "weights": [0], "extras": {"targetNames": ["smile"]}}],
-  "buffers": [{"byteLength": 80, "uri": "data:application/octet-stream;base64,)" + base64(buffer) + R"("}],
+  "buffers": [{"byteLength": 80)" + (bufferUri.empty() ? std::string() : ", \"uri\": \"" + bufferUri + "\"") + R"(}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36, "target": 34962},
                   {"buffer": 0, "byteOffset": 36, "byteLength": 36, "target": 34962},
                   {"buffer": 0, "byteOffset": 72, "byteLength": 6, "target": 34963}],
   "accessors": [{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
                 {"bufferView": 1, "componentType": 5126, "count": 3, "type": "VEC3", "min": [0, 0, 0], "max": [0.25, 0, 0.5]},
                 {"bufferView": 2, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+}
+
+// Translated by (1, 0, 0): positions move, deltas do not.
+std::string gltfWithAMorphTarget()
+{
+  return gltfJson(R"("translation": [1, 0, 0])", "data:application/octet-stream;base64," + base64(gltfBuffer()));
+}
+
+// The binary container: 12-byte header, a JSON chunk padded with spaces, a BIN chunk.
+std::string glbWithAMorphTarget(const std::string& transform)
+{
+  std::string json = gltfJson(transform, "");
+  json.resize((json.size() + 3) / 4 * 4, ' ');
+  const std::string bin = gltfBuffer();
+  std::string out = "glTF";
+  put(out, uint32_t{2}, false);
+  put(out, static_cast<uint32_t>(12 + 8 + json.size() + 8 + bin.size()), false);
+  put(out, static_cast<uint32_t>(json.size()), false);
+  out += "JSON" + json;
+  put(out, static_cast<uint32_t>(bin.size()), false);
+  out += std::string("BIN\0", 4) + bin;
+  return out;
+}
+
+// Scaled by 2: positions and deltas both double (a delta is a direction, the linear part applies).
+TEST_F(MeshImport, GlbMorphTargetDeltasFollowTheNodeScale)
+{
+  const fs::path path = write("face.glb", glbWithAMorphTarget(R"("scale": [2, 2, 2])"));
+  ASSERT_EQ(registry_.importerFor(path).name(), "assimp");
+  const Face face = import(path).document.face;
+  Eigen::Matrix3Xf positions(3, 3);
+  positions << 0, 2, 0, //
+    0, 0, 2,            //
+    0, 0, 0;
+  EXPECT_EQ(face.mesh.restPositions(), positions);
+  ASSERT_EQ(face.morphTargets.size(), 1u);
+  EXPECT_EQ(face.morphTargets[0].name, "smile");
+  Eigen::Matrix3Xf deltas(3, 3);
+  deltas << 0, 0, 0.5f, //
+    0, 0, 0,            //
+    1.0f, 0, 0;
+  EXPECT_EQ(face.morphTargets[0].deltas, deltas);
 }
 
 TEST_F(MeshImport, GltfMorphTargetImportsAndSurvivesTheProjectFile)

@@ -53,6 +53,7 @@ bool isInteger(Type t) { return t != Type::float32 && t != Type::float64; }
 struct Property
 {
   std::string name;
+  std::string label; // "property NAME", for messages
   Type type = Type::float32;
   bool list = false;
   Type countType = Type::uint8;
@@ -80,9 +81,10 @@ public:
   {
   }
 
-  void beginElement(const std::string& element, unsigned long long index)
+  void beginElement(const char* element, unsigned long long index)
   {
-    where_ = "element " + element + " " + std::to_string(index);
+    element_ = element;
+    index_ = index;
     if (format_ == Format::ascii && !text_.nextLine(false))
     {
       fail("the file ends early (the header promised more elements)");
@@ -96,7 +98,7 @@ public:
     }
   }
 
-  double value(Type type, const std::string& what)
+  double value(Type type, std::string_view what)
   {
     if (format_ == Format::ascii)
     {
@@ -107,7 +109,7 @@ public:
         const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
         if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
         {
-          fail("expected an integer for " + what + ", got \"" + std::string(t) + "\"");
+          fail("expected an integer for " + std::string(what) + ", got \"" + std::string(t) + "\"");
         }
         return static_cast<double>(v);
       }
@@ -116,7 +118,7 @@ public:
       const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
       if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
       {
-        fail("expected a number for " + what + ", got \"" + std::string(t) + "\"");
+        fail("expected a number for " + std::string(what) + ", got \"" + std::string(t) + "\"");
       }
       if (type == Type::float32)
       {
@@ -162,7 +164,6 @@ public:
     {
       if (text_.nextLine(false))
       {
-        where_.clear();
         text_.fail("data after the last element the header declares");
       }
     }
@@ -175,11 +176,12 @@ public:
 
   [[noreturn]] void fail(const std::string& message) const
   {
+    const std::string where = "element " + std::string(element_) + " " + std::to_string(index_);
     if (format_ == Format::ascii)
     {
-      text_.fail(where_ + ": " + message);
+      text_.fail(where + ": " + message);
     }
-    throw FileFormatError(name_ + ": " + where_ + ": " + message);
+    throw FileFormatError(name_ + ": " + where + ": " + message);
   }
 
 private:
@@ -188,7 +190,8 @@ private:
   Format format_;
   TextScanner text_;
   std::string name_;
-  std::string where_;
+  const char* element_ = "";
+  unsigned long long index_ = 0;
 };
 
 } // namespace
@@ -295,6 +298,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
         h.fail("unknown property type \"" + std::string(t) + "\"");
       }
       p.name = std::string(h.token());
+      p.label = "property " + p.name;
       if (p.name.empty())
       {
         h.fail("a property needs a name");
@@ -406,7 +410,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     for (size_t i = 0; i < vertex->properties.size(); ++i)
     {
       const Property& p = vertex->properties[i];
-      const double value = source.value(p.type, "property " + p.name);
+      const double value = source.value(p.type, p.label);
       for (int c = 0; c < 3; ++c)
       {
         if (static_cast<int>(i) == xyz[c])
@@ -446,7 +450,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       const Property& p = face->properties[i];
       if (static_cast<int>(i) != listIndex)
       {
-        source.value(p.type, "property " + p.name);
+        source.value(p.type, p.label);
         continue;
       }
       const double count = source.value(p.countType, "the vertex count");
