@@ -310,6 +310,8 @@ TEST_F(MeshImport, BadFilesGetTheSpecificError)
             d + "nan.off:4: vertex 1 y is not a finite number (\"nan\")");
   EXPECT_EQ(errorOf(write("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "off-mesh"),
             d + "nofaces.off:2: no faces: the header declares 0 faces");
+  EXPECT_EQ(errorOf(write("twocounts.off", "OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "off-mesh"),
+            d + "twocounts.off:2: expected an integer for the edge count, got \"\"");
   EXPECT_EQ(errorOf(write("short.stl", binaryStl(3, 2)), "stl-mesh"),
             d + "short.stl: not an STL file: a binary STL declaring 3 triangles must be 234 bytes, this one is 184, "
                 "and it does not start with \"solid\"");
@@ -322,6 +324,25 @@ TEST_F(MeshImport, BadFilesGetTheSpecificError)
   EXPECT_EQ(registry_.importerFor(write("picture.stl", png), "stl-mesh").score(dir_ / "picture.stl"), 0);
   EXPECT_EQ(registry_.importerFor(write("picture.off", png), "off-mesh").score(dir_ / "picture.off"), 0);
   EXPECT_EQ(errorOf(dir_ / "picture.off", "off-mesh"), d + "picture.off: unreadable bytes: not a text OFF file");
+}
+
+// Three triangles on one edge: OpenMesh cannot attach the third (it copies its vertices), but
+// the face mesh keeps every face over the file's own vertices, and says so.
+TEST_F(MeshImport, NonManifoldFacesAreKeptOverTheFilesVertices)
+{
+  const fs::path path = write("fin.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
+                                         "property float z\nelement face 3\nproperty list uchar int vertex_indices\n"
+                                         "end_header\n0 0 0\n1 0 0\n0 1 0\n0 -1 0\n0 0 1\n3 0 1 2\n3 1 0 3\n3 0 1 4\n");
+  const ImportResult r = import(path);
+  EXPECT_EQ(r.document.face.mesh.vertexCount(), 5);
+  ASSERT_EQ(r.document.face.mesh.triangleCount(), 3);
+  EXPECT_EQ(r.document.face.mesh.triangles().col(2), Eigen::Vector3i(0, 1, 4));
+  bool warned = false;
+  for (const std::string& w : r.warnings)
+  {
+    warned = warned || w.find("non-manifold") != std::string::npos;
+  }
+  EXPECT_TRUE(warned);
 }
 
 TEST_F(MeshImport, TheRegistryListsTheNewImportersAndKeepsOurObjReader)

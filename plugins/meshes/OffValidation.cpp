@@ -57,9 +57,11 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
   }
   const long long vertexCount = s.integer("the vertex count", 1, static_cast<long long>(limits::maxVertices));
   const long long faceCount = s.integer("the face count", 0, static_cast<long long>(limits::maxTriangles));
+  // The edge count is required: OpenMesh reads three counts whatever the line holds.
+  s.integer("the edge count", 0, 1LL << 40);
   if (!s.atLineEnd())
   {
-    s.integer("the edge count", 0, 1LL << 40);
+    s.fail("expected 3 counts (vertices faces edges) on the line");
   }
   if (faceCount == 0)
   {

@@ -104,17 +104,18 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
       throw FileFormatError(name + ": OpenMesh could not read the file");
     }
   }
+  // OpenMesh adds copies of the vertices of a face it cannot attach (a non-manifold edge or
+  // vertex) after the file's own; the file's vertices come first, and must be the same.
   const size_t n = checked.vertexCount();
-  if (om.n_vertices() != n)
+  if (om.n_vertices() < n)
   {
     throw FileFormatError(name + ": OpenMesh read " + std::to_string(om.n_vertices()) + " vertices, the file has " +
                           std::to_string(n));
   }
   Eigen::Matrix3Xf positions(3, static_cast<Eigen::Index>(n));
-  for (const auto vh : om.vertices())
+  for (size_t v = 0; v < n; ++v)
   {
-    const auto& p = om.point(vh);
-    const size_t v = static_cast<size_t>(vh.idx());
+    const auto& p = om.point(OpenMesh::VertexHandle(static_cast<int>(v)));
     for (int c = 0; c < 3; ++c)
     {
       if (p[c] != checked.positions[3 * v + static_cast<size_t>(c)])
@@ -126,10 +127,11 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
     }
   }
   ImportResult result;
-  if (om.n_faces() != checked.polygonCount())
+  if (om.n_vertices() > n || om.n_faces() != checked.polygonCount())
   {
-    result.warnings.push_back(name + ": " + std::to_string(checked.polygonCount() - om.n_faces()) +
-                              " faces are non-manifold (OpenMesh could not add them); they are kept");
+    result.warnings.push_back(name + ": some faces are non-manifold (OpenMesh had to duplicate " +
+                              std::to_string(om.n_vertices() - n) +
+                              " vertices for them); the faces are kept as written, over the shared vertices");
   }
   std::vector<int> triangles;
   for (size_t p = 0; p < checked.polygonCount(); ++p)
