@@ -212,6 +212,10 @@ public:
     {
       throw FileFormatError(name + ": cannot read: not a file");
     }
+    if (std::filesystem::file_size(path, error) > limits::maxFileBytes)
+    {
+      throw FileFormatError(name + ": larger than " + std::to_string(limits::maxFileBytes) + " bytes");
+    }
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(
       name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
