@@ -5,6 +5,7 @@
 #include "ExpressionComposer.h"
 #include "FaceViewport.h"
 #include "MainWindow.h"
+#include "ViewportWidget.h"
 
 #include <benchmark/benchmark.h>
 
@@ -92,13 +93,7 @@ BENCHMARK(BM_RedrawOnly)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTim
 int main(int argc, char** argv)
 {
   benchmark::Initialize(&argc, argv);
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setAlphaBufferSize(8);
-  format.setDepthBufferSize(24);
-  QSurfaceFormat::setDefaultFormat(format);
+  QSurfaceFormat::setDefaultFormat(mien::gui::ViewportWidget::vtkSurfaceFormat());
   QStandardPaths::setTestModeEnabled(true); // the user's settings stay untouched
   QApplication application(argc, argv);
   mien::gui::MainWindow main;

@@ -18,13 +18,8 @@
 namespace mien::gui
 {
 
-namespace
+QSurfaceFormat ViewportWidget::vtkSurfaceFormat()
 {
-
-QSurfaceFormat vtkSurfaceFormat()
-{
-  // What VTK's OpenGL2 backend needs: a 3.2 core context with depth; no multisampling (VTK
-  // does its own anti-aliasing where asked).
   QSurfaceFormat format;
   format.setRenderableType(QSurfaceFormat::OpenGL);
   format.setVersion(3, 2);
@@ -38,8 +33,6 @@ QSurfaceFormat vtkSurfaceFormat()
   format.setSamples(0);
   return format;
 }
-
-} // namespace
 
 ViewportWidget::ViewportWidget(QWidget* parent)
   : QOpenGLWidget(parent)

@@ -6,6 +6,7 @@
 // become QWidget::update(), so Qt decides when a frame is drawn.
 
 #include <QOpenGLWidget>
+#include <QSurfaceFormat>
 
 #include <vtkSmartPointer.h>
 
@@ -26,6 +27,10 @@ class ViewportWidget : public QOpenGLWidget
 public:
   explicit ViewportWidget(QWidget* parent = nullptr);
   ~ViewportWidget() override;
+
+  // The OpenGL context VTK's OpenGL2 backend needs: 3.2 core, RGBA8, depth, no multisampling.
+  // Set it as the default (QSurfaceFormat::setDefaultFormat) before the QApplication exists.
+  static QSurfaceFormat vtkSurfaceFormat();
 
   vtkRenderer* renderer() const;
   // Drawn over renderer() with its camera (editing handles that must show through the skin).

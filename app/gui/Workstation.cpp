@@ -6,6 +6,7 @@
 #include "MainWindow.h"
 #include "MuscleEditor.h"
 #include "Playback.h"
+#include "ViewportWidget.h"
 
 #include <CLI/CLI.hpp>
 
@@ -17,27 +18,6 @@
 
 namespace mien::gui
 {
-
-namespace
-{
-
-void setDefaultSurfaceFormat()
-{
-  // Before the QApplication: the context VTK's OpenGL2 backend needs (PLATFORM.md).
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setRedBufferSize(8);
-  format.setGreenBufferSize(8);
-  format.setBlueBufferSize(8);
-  format.setAlphaBufferSize(8);
-  format.setDepthBufferSize(24);
-  format.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(format);
-}
-
-} // namespace
 
 int runWorkstation(int argc, char** argv)
 {
@@ -79,7 +59,8 @@ int runWorkstation(int argc, char** argv)
     return 2;
   }
 
-  setDefaultSurfaceFormat();
+  // Before the QApplication: the context VTK needs (PLATFORM.md).
+  QSurfaceFormat::setDefaultFormat(ViewportWidget::vtkSurfaceFormat());
   QApplication::setOrganizationName("Mien");
   QApplication::setApplicationName("Mien");
   QApplication::setApplicationVersion("0.1.0");

@@ -1,6 +1,8 @@
 // main() for the workstation's GoogleTest suites: the surface format VTK needs, settings kept
 // out of the user's own (QStandardPaths test mode), then a QApplication around the tests.
 
+#include "ViewportWidget.h"
+
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -15,14 +17,7 @@ int main(int argc, char** argv)
   {
     return RUN_ALL_TESTS();
   }
-  QSurfaceFormat format;
-  format.setRenderableType(QSurfaceFormat::OpenGL);
-  format.setVersion(3, 2);
-  format.setProfile(QSurfaceFormat::CoreProfile);
-  format.setAlphaBufferSize(8);
-  format.setDepthBufferSize(24);
-  format.setSamples(0);
-  QSurfaceFormat::setDefaultFormat(format);
+  QSurfaceFormat::setDefaultFormat(mien::gui::ViewportWidget::vtkSurfaceFormat());
   QStandardPaths::setTestModeEnabled(true);
   QApplication::setOrganizationName("MienTests");
   QApplication::setApplicationName("MienTests");
