@@ -357,3 +357,43 @@ TEST_F(Workstation, DraggingTheJawHingeMovesItInTheViewPlane)
 }
 
 } // namespace
+
+namespace
+{
+
+TEST_F(Workstation, KeysAddedInTheCurveViewLandInTheClipAsOneStep)
+{
+  mien::gui::AnimationPanel* animation = window->animation();
+  animation->setClipIndex(0);
+  const mien::Clip before = *animation->clip();
+  const size_t jawKeys = before.curves.at("jaw").size();
+  window->playback()->seek(0.9); // between the Talk clip's keys
+  mien::gui::CurveView* view = animation->curves()->curveView();
+  view->insertKeyAtPlayhead("jaw", 7.0);
+  const mien::Curve& jaw = animation->clip()->curves.at("jaw");
+  ASSERT_EQ(jaw.size(), jawKeys + 1);
+  bool found = false;
+  for (const mien::Key& k : jaw.keys())
+  {
+    found = found || (std::fabs(k.time - 0.9) < 1e-9 && k.value == 7.0);
+  }
+  EXPECT_TRUE(found) << "a key at the playhead with the given value";
+  EXPECT_EQ(session().undoStack()->count(), 1);
+  // Key the whole pose: every animated primitive gets a key at the playhead.
+  window->playback()->seek(0.5);
+  animation->keyPose();
+  for (const auto& [name, curve] : animation->clip()->curves)
+  {
+    bool atPlayhead = false;
+    for (const mien::Key& k : curve.keys())
+    {
+      atPlayhead = atPlayhead || std::fabs(k.time - 0.5) < 1e-9;
+    }
+    EXPECT_TRUE(atPlayhead) << name;
+  }
+  session().undoStack()->undo();
+  session().undoStack()->undo();
+  EXPECT_EQ(*animation->clip(), before);
+}
+
+} // namespace
