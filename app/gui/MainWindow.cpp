@@ -430,20 +430,7 @@ void MainWindow::valuesEdited(const std::vector<std::pair<std::string, float>>& 
   {
     return; // the composer is read-only there
   }
-  Expression pose = session_.pose();
-  const PrimitiveSet primitives = session_.primitives();
-  for (const auto& [name, value] : values)
-  {
-    const auto i = primitives.find(name);
-    if (i && value == primitives[*i].defaultValue)
-    {
-      pose.values.erase(name);
-    }
-    else
-    {
-      pose.values[name] = value;
-    }
-  }
+  Expression pose = session_.poseWith(values);
   if (pose == session_.pose())
   {
     return;

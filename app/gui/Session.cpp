@@ -187,20 +187,28 @@ void Session::apply(const DocumentParts& parts)
   }
 }
 
-void Session::setPrimitive(const std::string& name, float value, int mergeId)
+Expression Session::poseWith(const std::vector<std::pair<std::string, float>>& values) const
 {
   Expression pose = pose_;
   const PrimitiveSet set = primitives();
-  const auto index = set.find(name);
-  if (index && value == set[*index].defaultValue)
+  for (const auto& [name, value] : values)
   {
-    pose.values.erase(name);
+    const auto index = set.find(name);
+    if (index && value == set[*index].defaultValue)
+    {
+      pose.values.erase(name);
+    }
+    else
+    {
+      pose.values[name] = value;
+    }
   }
-  else
-  {
-    pose.values[name] = value;
-  }
-  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts::ofPose(std::move(pose)),
+  return pose;
+}
+
+void Session::setPrimitive(const std::string& name, float value, int mergeId)
+{
+  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts::ofPose(poseWith({{name, value}})),
        mergeId);
 }
 

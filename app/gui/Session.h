@@ -17,6 +17,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace mien::gui
@@ -57,6 +58,9 @@ public:
   // The pose being edited in adjust mode (primitive name -> value; absent = default).
   const Expression& pose() const { return pose_; }
   PrimitiveValues poseValues() const;
+  // The pose with these primitives set; a value equal to the primitive's default is dropped,
+  // so a pose names only what differs from rest.
+  Expression poseWith(const std::vector<std::pair<std::string, float>>& values) const;
 
   const std::filesystem::path& filePath() const { return path_; }
   bool isModified() const { return !undo_.isClean(); }
