@@ -10,7 +10,9 @@ mien_set_warnings(mien_app_common)
 
 add_library(mien_cli STATIC
   cli/ExportCommand.cpp
+  cli/ImportCheckCommand.cpp
   cli/InfoCommand.cpp
+  cli/InputOptions.cpp
   cli/PluginsCommand.cpp
   cli/PoseOptions.cpp
   cli/RenderCommand.cpp

@@ -1,4 +1,4 @@
-// `mien`: with a subcommand (info, export, render, plugins) the command line; otherwise the
+// `mien`: with a subcommand (info, export, render, plugins, import-check) the command line; otherwise the
 // workstation (`mien [FILE]`). Errors go to stderr with a non-zero exit code.
 
 #include "Commands.h"
@@ -13,7 +13,7 @@ namespace
 
 bool isSubcommand(const char* word)
 {
-  for (const char* name : {"info", "export", "render", "plugins"})
+  for (const char* name : {"info", "export", "render", "plugins", "import-check"})
   {
     if (std::strcmp(word, name) == 0)
     {
@@ -29,7 +29,8 @@ int runCommandLine(int argc, char** argv)
   app.set_version_flag("--version", "mien 0.1.0");
   app.require_subcommand(1);
   std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app), mien::cli::addExportCommand(app),
-                                         mien::cli::addRenderCommand(app), mien::cli::addPluginsCommand(app)};
+                                         mien::cli::addRenderCommand(app), mien::cli::addPluginsCommand(app),
+                                         mien::cli::addImportCheckCommand(app)};
   try
   {
     app.parse(argc, argv);

@@ -44,13 +44,13 @@ protected:
     std::ofstream(path, std::ios::binary) << bytes;
     return path;
   }
-  ImportResult import(const fs::path& path) { return registry_.importerFor(path).read(path); }
+  ImportResult import(const fs::path& path) { return readWith(registry_.importerFor(path), path); }
   // The message of the FileFormatError that reading `path` with `importer` throws.
   std::string errorOf(const fs::path& path, const std::string& importer)
   {
     try
     {
-      registry_.importerFor(path, importer).read(path);
+      readWith(registry_.importerFor(path, importer), path);
     }
     catch (const FileFormatError& e)
     {
@@ -409,7 +409,7 @@ TEST_F(MeshImport, CorruptedFilesNeverCrashAndAlwaysNameTheFile)
       write(name, bad);
       try
       {
-        const ImportResult r = registry_.importerFor(path, importer).read(path);
+        const ImportResult r = readWith(registry_.importerFor(path, importer), path);
         EXPECT_GT(r.document.face.mesh.triangleCount(), 0);
         ++imported;
       }

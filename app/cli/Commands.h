@@ -15,5 +15,6 @@ Runner addInfoCommand(CLI::App& app);
 Runner addExportCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addPluginsCommand(CLI::App& app);
+Runner addImportCheckCommand(CLI::App& app);
 
 } // namespace mien::cli

@@ -1,28 +1,25 @@
 #include "Commands.h"
 
-#include "AtomicFile.h"
-#include "ObjFile.h"
+#include "DocumentLoader.h"
+#include "InputOptions.h"
 #include "PoseEvaluator.h"
 #include "PoseOptions.h"
-#include "DocumentLoader.h"
 
 #include <iostream>
 #include <memory>
-#include <sstream>
 
 namespace mien::cli
 {
 
-using app::loadDocument;
-using app::registry;
 namespace
 {
 
 struct ExportOptions
 {
-  std::string file;
-  std::string importer; // forced by name; empty: the best-scoring one
+  InputOptions input;
   std::string output;
+  std::string format; // an exporter's name; empty: chosen by the output's extension
+  std::vector<std::string> writeOptions; // NAME=VALUE
   bool faceOnly = false;
   bool normals = false;
   PoseOptions pose;
@@ -30,35 +27,24 @@ struct ExportOptions
 
 int runExport(const ExportOptions& options)
 {
-  const LoadedProject loaded = loadDocument(options.file, options.importer);
-  for (const std::string& warning : loaded.warnings)
+  // Resolve the exporter and its options before reading, so a typo costs no import time.
+  const plugin::Exporter& exporter = app::registry().exporterFor(options.output, options.format);
+  plugin::OptionText text = optionText(options.writeOptions);
+  if (options.normals)
   {
-    std::cerr << "warning: " << warning << '\n';
+    text["normals"] = "true";
   }
-  const Document& doc = loaded.document;
-  const PrimitiveValues values = options.pose.resolve(doc);
-  PosedFace posed;
-  PoseEvaluator(doc.face).evaluate(values, posed);
+  if (options.faceOnly)
+  {
+    text["eyes"] = "false";
+  }
+  const plugin::Options checked = plugin::Options::resolve(exporter.options(), text, exporter.name());
 
-  const Face& face = doc.face;
-  std::vector<ObjObject> objects{
-    {"face", &posed.positions, options.normals ? &posed.normals : nullptr, &face.mesh.triangles()}};
-  if (!options.faceOnly)
-  {
-    if (!face.leftEye.empty())
-    {
-      objects.push_back({"left_eye", &posed.leftEyePositions,
-                         options.normals ? &posed.leftEyeNormals : nullptr, &face.leftEye.triangles()});
-    }
-    if (!face.rightEye.empty())
-    {
-      objects.push_back({"right_eye", &posed.rightEyePositions,
-                         options.normals ? &posed.rightEyeNormals : nullptr, &face.rightEye.triangles()});
-    }
-  }
-  std::ostringstream text;
-  writeObj(text, objects);
-  writeFileAtomically(options.output, text.str());
+  const LoadedProject loaded = options.input.load();
+  const Document& doc = loaded.document;
+  PosedFace posed;
+  PoseEvaluator(doc.face).evaluate(options.pose.resolve(doc), posed);
+  exporter.write(doc, posed, options.output, checked);
   return 0;
 }
 
@@ -68,13 +54,17 @@ Runner addExportCommand(CLI::App& app)
 {
   auto options = std::make_shared<ExportOptions>();
   CLI::App* command = app.add_subcommand(
-    "export", "Write the posed mesh as OBJ: the face first, in its own vertex order and units, "
-              "then the eyeballs");
-  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
-  command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
-  command->add_option("-o,--output", options->output, "Output file (.obj)")->required();
-  command->add_flag("--face-only", options->faceOnly, "Leave the eyeballs out");
-  command->add_flag("--normals", options->normals, "Also write vertex normals (vn)");
+    "export", "Write the document through an exporter chosen by the output's extension: the posed mesh "
+              "(.obj, .ply: the face first, in its own vertex order and units, then the eyeballs), the "
+              "project (.mien), or glTF (.gltf, .glb) with the expressions as morph targets and the clips "
+              "as animations. `mien plugins` lists the exporters and their options");
+  options->input.addTo(*command);
+  command->add_option("-o,--output", options->output, "Output file")->required();
+  command->add_option("--format", options->format, "Write with this exporter, whatever the extension");
+  command->add_option("--write-option", options->writeOptions,
+                      "NAME=VALUE: an option of the exporter (`mien plugins` lists them); repeatable");
+  command->add_flag("--face-only", options->faceOnly, "Leave the eyeballs out (the exporter's eyes=false)");
+  command->add_flag("--normals", options->normals, "Also write vertex normals (the exporter's normals=true)");
   options->pose.addTo(*command);
   return [command, options]() { return command->parsed() ? runExport(*options) : -1; };
 }

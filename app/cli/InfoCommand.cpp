@@ -1,6 +1,6 @@
 #include "Commands.h"
 
-#include "DocumentLoader.h"
+#include "InputOptions.h"
 
 #include <iostream>
 #include <memory>
@@ -8,15 +8,12 @@
 namespace mien::cli
 {
 
-using app::loadDocument;
-using app::registry;
 namespace
 {
 
 struct InfoOptions
 {
-  std::string file;
-  std::string importer; // forced by name; empty: the best-scoring one
+  InputOptions input;
   bool primitives = false;
 };
 
@@ -32,15 +29,11 @@ void printPrimitives(const PrimitiveSet& set)
 
 int runInfo(const InfoOptions& options)
 {
-  const LoadedProject loaded = loadDocument(options.file, options.importer);
-  for (const std::string& warning : loaded.warnings)
-  {
-    std::cerr << "warning: " << warning << '\n';
-  }
+  const LoadedProject loaded = options.input.load();
   const Document& doc = loaded.document;
   const Face& face = doc.face;
   const PrimitiveSet primitives = doc.primitives();
-  std::cout << (options.file.empty() ? std::string("default face") : options.file) << '\n';
+  std::cout << (options.input.file.empty() ? std::string("default face") : options.input.file) << '\n';
   std::cout << "  vertices     " << face.mesh.vertexCount() << '\n';
   std::cout << "  triangles    " << face.mesh.triangleCount() << '\n';
   std::cout << "  eyes         left " << face.leftEye.vertexCount() << " vertices, right "
@@ -71,8 +64,7 @@ Runner addInfoCommand(CLI::App& app)
   auto options = std::make_shared<InfoOptions>();
   CLI::App* command = app.add_subcommand("info", "Print what a project holds (counts of vertices, "
                                                  "triangles, muscles, tags, primitives, ...)");
-  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
-  command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
+  options->input.addTo(*command);
   command->add_flag("--primitives,-p", options->primitives, "Also list every primitive");
   return [command, options]() { return command->parsed() ? runInfo(*options) : -1; };
 }

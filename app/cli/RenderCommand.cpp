@@ -6,6 +6,7 @@
 #include "PoseEvaluator.h"
 #include "PoseOptions.h"
 #include "DocumentLoader.h"
+#include "InputOptions.h"
 
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -22,15 +23,13 @@
 namespace mien::cli
 {
 
-using app::loadDocument;
 using app::registry;
 namespace
 {
 
 struct RenderOptions
 {
-  std::string file;
-  std::string importer; // forced by name; empty: the best-scoring one
+  InputOptions input;
   std::string output;
   std::string display = "smooth";
   std::vector<std::string> show;
@@ -235,11 +234,7 @@ int runRender(const RenderOptions& options)
     throw std::runtime_error("--camera expects front, left, right, three-quarter or top, got \"" +
                              options.camera + "\"");
   }
-  const LoadedProject loaded = loadDocument(options.file, options.importer);
-  for (const std::string& warning : loaded.warnings)
-  {
-    std::cerr << "warning: " << warning << '\n';
-  }
+  const LoadedProject loaded = options.input.load();
   const Document& doc = loaded.document;
   if (options.output.empty() && (options.frames.empty() || options.video.empty()))
   {
@@ -280,8 +275,7 @@ Runner addRenderCommand(CLI::App& app)
   auto options = std::make_shared<RenderOptions>();
   CLI::App* command = app.add_subcommand("render", "Render the posed face offscreen to a PNG (needs an X server: "
                                                    "use xvfb-run where there is none)");
-  command->add_option("FILE", options->file, "A Mien project (.mien) or a Waters face data folder (default: the built-in face)");
-  command->add_option("--importer", options->importer, "Read FILE with this importer (`mien plugins` lists them)");
+  options->input.addTo(*command);
   command->add_option("-o,--output", options->output, "Output image (.png), or folder with --frames");
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();

@@ -19,7 +19,8 @@ plugin::Registry& registry()
   return *instance;
 }
 
-LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer)
+LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer,
+                           const plugin::OptionText& options)
 {
   if (path.empty())
   {
@@ -30,7 +31,7 @@ LoadedProject loadDocument(const std::filesystem::path& path, const std::string&
   {
     throw std::runtime_error(path.string() + ": cannot open: no such file or directory");
   }
-  plugin::ImportResult result = registry().importerFor(path, importer).read(path);
+  plugin::ImportResult result = plugin::readWith(registry().importerFor(path, importer), path, options);
   return {std::move(result.document), std::move(result.warnings)};
 }
 

@@ -14,7 +14,9 @@ namespace mien::app
 // The program's plugin registry: built-ins, then MIEN_PLUGIN_PATH, then the install's folder.
 plugin::Registry& registry();
 
-// An empty path means the default face; `importer` forces an importer by name.
-LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {});
+// An empty path means the default face; `importer` forces an importer by name; `options` are the
+// importer's options as the user typed them (checked against its declaration).
+LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {},
+                           const plugin::OptionText& options = {});
 
 } // namespace mien::app

@@ -198,7 +198,7 @@ void MainWindow::exportDialog()
   {
     const std::string forced = chosen.section(' ', 0, 0).toStdString();
     const auto& exporter = app::registry().exporterFor(path.toStdString(), forced);
-    exporter.write(session_.document(), viewport_->posed(), path.toStdString());
+    plugin::writeWith(exporter, session_.document(), viewport_->posed(), path.toStdString());
     message(tr("Exported %1 with %2").arg(path, QString::fromStdString(exporter.name())));
   }
   catch (const std::exception& e)

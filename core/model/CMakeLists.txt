@@ -9,6 +9,7 @@ add_library(mien_model STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/DefaultLibrary.cpp
   Document.cpp
   Expression.cpp
+  Face.cpp
   HeadGenerator.cpp
   JsonReader.cpp
   JsonText.cpp

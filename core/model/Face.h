@@ -6,6 +6,8 @@
 #include "Tag.h"
 #include "TriangleMesh.h"
 
+#include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -26,6 +28,18 @@ struct MorphTarget
   }
 };
 
+// A named group of skin triangles: an OBJ material group, a glTF primitive, one of ICT-FaceKit's
+// face / teeth / eyeball / lash parts. The renderer colours and hides parts one by one; the pose
+// evaluation ignores them (muscles move vertices, whichever part they are in).
+struct MeshPart
+{
+  std::string name;
+  std::vector<int> triangles; // indices into the skin's triangles, ascending
+  std::optional<Eigen::Vector3f> colour; // the material's diffuse colour (RGB in 0..1), if it has one
+
+  bool operator==(const MeshPart&) const = default;
+};
+
 struct Face
 {
   TriangleMesh mesh;
@@ -37,8 +51,17 @@ struct Face
   // renderer's plain skin colour.
   Eigen::Matrix3Xf skinColours;
   std::vector<MorphTarget> morphTargets;
+  // Texture coordinates of the skin (u, v per vertex, one column per vertex), or empty. A vertex
+  // carries one UV: where a source file gives a vertex several (a seam), the importer keeps the
+  // first and says so in its warnings, because the mesh's vertex order is the user's.
+  Eigen::Matrix2Xf uvs;
+  // The base-colour image (PNG or JPEG) that the UVs map onto, or empty. Absolute, or relative to
+  // the project file's folder.
+  std::filesystem::path baseColourTexture;
+  // Empty: the skin is one part.
+  std::vector<MeshPart> parts;
 
-  bool operator==(const Face&) const = default;
+  bool operator==(const Face& other) const;
 };
 
 // The posed state: current positions and normals of the skin and the eyeballs.

@@ -14,6 +14,7 @@ inline constexpr std::size_t maxTags = 256;
 inline constexpr std::size_t maxExpressions = 100'000;
 inline constexpr std::size_t maxClips = 10'000;
 inline constexpr std::size_t maxMorphTargets = 4096;
+inline constexpr std::size_t maxMeshParts = 4096;
 inline constexpr std::size_t maxStringBytes = 4096;
 inline constexpr std::size_t maxNameBytes = 256; // muscle, tag, expression and clip names
 inline constexpr std::size_t maxJsonDepth = 64;   // nesting of JSON arrays and objects

@@ -3,10 +3,13 @@
 // project refers to. A strict reader of our own (v and f lines), because Debian's OpenMesh
 // aborts on malformed OBJ input; the importer plugins handle the full format.
 
+#include "Face.h"
 #include "TriangleMesh.h"
 
 #include <filesystem>
 #include <iosfwd>
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -24,6 +27,35 @@ struct ObjObject
 // Writes the objects in order, vertices first-to-last as given (no reordering, recentring or
 // rescaling), each coordinate with the fewest digits that read back as the same float.
 void writeObj(std::ostream& out, const std::vector<ObjObject>& objects);
+
+// What an OBJ file holds beyond the mesh.
+struct ObjContents
+{
+  TriangleMesh mesh;
+  Eigen::Matrix2Xf uvs;       // one per vertex (see Face::uvs), or empty when no face names one
+  Eigen::Matrix3Xf colours;   // from `v x y z r g b`, when every vertex has one; else empty
+  std::vector<MeshPart> parts; // one per `usemtl` material, in order of first use; empty without
+  std::vector<std::string> materialLibraries; // `mtllib` names, as written
+  std::filesystem::path texture; // the first used material's map_Kd (readObj only)
+  std::vector<std::string> warnings;
+};
+
+// Reads v (with optional r g b), vt, f (polygons fan-triangulated; v, v/vt, v/vt/vn, v//vn and
+// negative indices), usemtl and mtllib; other statements are ignored. Throws FileFormatError
+// naming the file and line.
+ObjContents parseObj(const std::string& text, const std::string& sourceName);
+
+// A material as far as we show it: the diffuse colour and image.
+struct ObjMaterial
+{
+  std::optional<Eigen::Vector3f> diffuse;
+  std::string diffuseMap; // as written in the file (readObj resolves it beside the .mtl)
+};
+std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::string& sourceName);
+
+// parseObj on the file, then its material libraries (beside it): parts get their Kd colour, the
+// texture is the first map_Kd. A missing .mtl or image is a warning, not an error.
+ObjContents readObj(const std::filesystem::path& path);
 
 // Reads `v` and `f` lines (polygons fan-triangulated; `v/vt/vn` and negative indices accepted);
 // other statements are ignored. Throws FileFormatError naming the file and line.

@@ -6,6 +6,7 @@
 #include "Limits.h"
 #include "ObjFile.h"
 
+#include <algorithm>
 #include <set>
 
 namespace mien
@@ -204,7 +205,7 @@ private:
   {
     if (colours)
     {
-      json_.object(value, path, {"vertices", "triangles", "colours"});
+      json_.object(value, path, {"vertices", "triangles", "colours", "uvs", "texture", "parts"});
     }
     else
     {
@@ -250,6 +251,10 @@ private:
   void readSkin(const Json& value, Document& doc)
   {
     readSkinGeometry(value, doc);
+    if (value.is_object())
+    {
+      readSkinSurface(value, doc);
+    }
     if (const Json* colours = value.is_object() ? json_.optionalMember(value, "colours") : nullptr)
     {
       const Json& list = json_.array(*colours, "/mesh/colours", limits::maxVertices);
@@ -275,11 +280,99 @@ private:
     }
   }
 
+  // "uvs": [[u, v], ...] one per vertex; "texture": the base-colour image; "parts": named groups of
+  // triangles [{"name", "triangles": [...], "colour": [r, g, b]}], no triangle in two parts.
+  void readSkinSurface(const Json& value, Document& doc)
+  {
+    const int vertexCount = doc.face.mesh.vertexCount();
+    if (const Json* uvs = json_.optionalMember(value, "uvs"))
+    {
+      const Json& list = json_.array(*uvs, "/mesh/uvs", limits::maxVertices);
+      if (static_cast<int>(list.size()) != vertexCount)
+      {
+        json_.fail("/mesh/uvs", "expected one [u, v] per vertex (" + std::to_string(vertexCount) + "), got " +
+                                  std::to_string(list.size()));
+      }
+      doc.face.uvs.resize(2, vertexCount);
+      for (size_t v = 0; v < list.size(); ++v)
+      {
+        const std::string path = childPath("/mesh/uvs", v);
+        if (!list[v].is_array() || list[v].size() != 2)
+        {
+          json_.expected(path, "an array of 2 numbers [u, v]", list[v]);
+        }
+        for (size_t c = 0; c < 2; ++c)
+        {
+          doc.face.uvs(static_cast<Eigen::Index>(c), static_cast<Eigen::Index>(v)) =
+            json_.floatNumber(list[v][c], childPath(path, c));
+        }
+      }
+    }
+    if (const Json* texture = json_.optionalMember(value, "texture"))
+    {
+      const std::string name = json_.string(*texture, "/mesh/texture", limits::maxStringBytes);
+      if (name.empty())
+      {
+        json_.fail("/mesh/texture", "expected the path of a PNG or JPEG image, got an empty string");
+      }
+      const std::filesystem::path file(name);
+      doc.face.baseColourTexture = file.is_absolute() ? file : baseDir_ / file;
+    }
+    if (const Json* parts = json_.optionalMember(value, "parts"))
+    {
+      const Json& list = json_.array(*parts, "/mesh/parts", limits::maxMeshParts);
+      const long long lastTriangle = doc.face.mesh.triangleCount() - 1;
+      std::vector<char> used(static_cast<size_t>(doc.face.mesh.triangleCount()), 0);
+      for (size_t p = 0; p < list.size(); ++p)
+      {
+        const std::string pPath = childPath("/mesh/parts", p);
+        json_.object(list[p], pPath, {"name", "triangles", "colour"});
+        MeshPart part;
+        part.name = json_.name(json_.member(list[p], pPath, "name"), childPath(pPath, "name"));
+        for (const MeshPart& earlier : doc.face.parts)
+        {
+          if (earlier.name == part.name)
+          {
+            json_.fail(childPath(pPath, "name"), "a part named \"" + part.name + "\" comes earlier");
+          }
+        }
+        const std::string tPath = childPath(pPath, "triangles");
+        const Json& triangles = json_.array(json_.member(list[p], pPath, "triangles"), tPath, limits::maxTriangles);
+        for (size_t i = 0; i < triangles.size(); ++i)
+        {
+          const int t = static_cast<int>(json_.integer(triangles[i], childPath(tPath, i), 0, lastTriangle));
+          if (used[static_cast<size_t>(t)] != 0)
+          {
+            json_.fail(childPath(tPath, i), "triangle " + std::to_string(t) + " is already in a part");
+          }
+          used[static_cast<size_t>(t)] = 1;
+          part.triangles.push_back(t);
+        }
+        std::sort(part.triangles.begin(), part.triangles.end());
+        if (const Json* colour = json_.optionalMember(list[p], "colour"))
+        {
+          const std::string cPath = childPath(pPath, "colour");
+          if (!colour->is_array() || colour->size() != 3)
+          {
+            json_.expected(cPath, "an array of 3 numbers [r, g, b] in [0, 1]", *colour);
+          }
+          Eigen::Vector3f rgb;
+          for (size_t c = 0; c < 3; ++c)
+          {
+            rgb[static_cast<Eigen::Index>(c)] = json_.numberInRange((*colour)[c], childPath(cPath, c), 0.0f, 1.0f);
+          }
+          part.colour = rgb;
+        }
+        doc.face.parts.push_back(std::move(part));
+      }
+    }
+  }
+
   void readSkinGeometry(const Json& value, Document& doc)
   {
     if (value.is_object() && value.contains("path"))
     {
-      json_.object(value, "/mesh", {"path", "colours"});
+      json_.object(value, "/mesh", {"path", "colours", "uvs", "texture", "parts"});
       doc.meshPath = json_.string(value["path"], "/mesh/path", limits::maxStringBytes);
       const std::filesystem::path meshFile = baseDir_ / doc.meshPath;
       try
@@ -570,6 +663,33 @@ std::string projectToText(const Document& doc)
       colours.push_back(vec3(doc.face.skinColours.col(v)));
     }
     root["mesh"]["colours"] = std::move(colours);
+  }
+  if (doc.face.uvs.cols() > 0)
+  {
+    Json uvs = Json::array();
+    for (Eigen::Index v = 0; v < doc.face.uvs.cols(); ++v)
+    {
+      uvs.push_back(Json::array({jsonFloat(doc.face.uvs(0, v)), jsonFloat(doc.face.uvs(1, v))}));
+    }
+    root["mesh"]["uvs"] = std::move(uvs);
+  }
+  if (!doc.face.baseColourTexture.empty())
+  {
+    root["mesh"]["texture"] = doc.face.baseColourTexture.generic_string();
+  }
+  if (!doc.face.parts.empty())
+  {
+    Json parts = Json::array();
+    for (const MeshPart& part : doc.face.parts)
+    {
+      Json item{{"name", part.name}, {"triangles", part.triangles}};
+      if (part.colour)
+      {
+        item["colour"] = vec3(*part.colour);
+      }
+      parts.push_back(std::move(item));
+    }
+    root["mesh"]["parts"] = std::move(parts);
   }
   const auto eyeJson = [](const TriangleMesh& mesh, const Eigen::Vector3f& centre) {
     Json eye{{"centre", vec3(centre)}};

@@ -55,7 +55,9 @@ public:
 
   bool operator==(const TriangleMesh& other) const
   {
-    return rest_ == other.rest_ && triangles_ == other.triangles_;
+    // Eigen's == needs equal sizes.
+    return rest_.cols() == other.rest_.cols() && triangles_.cols() == other.triangles_.cols() &&
+           rest_ == other.rest_ && triangles_ == other.triangles_;
   }
 
 private:

@@ -1,6 +1,6 @@
 # mien::plugin — the importer/exporter interfaces and the registry that loads plugins at run
 # time (dlopen). Model types only: no Qt, no VTK.
-add_library(mien_plugin STATIC Registry.cpp)
+add_library(mien_plugin STATIC Options.cpp Registry.cpp)
 add_library(mien::plugin ALIAS mien_plugin)
 target_include_directories(mien_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin PUBLIC mien::model ${CMAKE_DL_LIBS})

@@ -6,6 +6,7 @@
 // Built-in plugins register the same way, linked statically (plugins/builtins).
 
 #include "Document.h"
+#include "Options.h"
 
 #include <filesystem>
 #include <memory>
@@ -15,16 +16,8 @@
 namespace mien::plugin
 {
 
-inline constexpr int interfaceVersion = 1;
-
-// An option declared as data, so the GUI and the command line can build their controls.
-struct OptionSpec
-{
-  std::string name;
-  std::string type; // "bool", "int", "float", "string"
-  std::string defaultValue;
-  std::string help;
-};
+// 2: read() and write() take their checked options; exporters say what they write.
+inline constexpr int interfaceVersion = 2;
 
 enum Provides : unsigned
 {
@@ -51,7 +44,8 @@ public:
   // 0: cannot read it; otherwise how sure the importer is (best wins), up to 100.
   virtual int score(const std::filesystem::path& path) const = 0;
   // Throws (FileFormatError, std::runtime_error) with a message naming the file.
-  virtual ImportResult read(const std::filesystem::path& path) const = 0;
+  // `options` holds a value for every option this importer declares.
+  virtual ImportResult read(const std::filesystem::path& path, const Options& options) const = 0;
   virtual std::vector<OptionSpec> options() const { return {}; }
 };
 
@@ -61,8 +55,11 @@ public:
   virtual ~Exporter() = default;
   virtual std::string name() const = 0;
   virtual std::vector<std::string> extensions() const = 0;
-  // Writes the document in the given pose. Throws std::runtime_error naming the file.
-  virtual void write(const Document& document, const PosedFace& posed, const std::filesystem::path& path) const = 0;
+  // What the file carries beyond the posed mesh (Provides flags: expressions, clips, ...).
+  virtual unsigned provides() const { return providesMesh; }
+  // Writes the document in the given pose, atomically. Throws std::runtime_error naming the file.
+  virtual void write(const Document& document, const PosedFace& posed, const std::filesystem::path& path,
+                     const Options& options) const = 0;
   virtual std::vector<OptionSpec> options() const { return {}; }
 };
 
@@ -110,6 +107,11 @@ private:
   std::vector<std::unique_ptr<Exporter>> exporters_;
   std::vector<void*> libraries_; // kept open for as long as their objects live
 };
+
+// Checks the user's option text against the plugin's declaration, then reads or writes.
+ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options = {});
+void writeWith(const Exporter& exporter, const Document& document, const PosedFace& posed,
+               const std::filesystem::path& path, const OptionText& options = {});
 
 // The folders listed in MIEN_PLUGIN_PATH (':'-separated), then `installFolder` when given.
 std::vector<std::filesystem::path> pluginFolders(const std::filesystem::path& installFolder = {});

@@ -191,6 +191,17 @@ const Exporter& Registry::exporterFor(const std::filesystem::path& path, const s
                 [&](const Exporter& e) { return extensionScore(path, e.extensions()); });
 }
 
+ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options)
+{
+  return importer.read(path, Options::resolve(importer.options(), options, importer.name()));
+}
+
+void writeWith(const Exporter& exporter, const Document& document, const PosedFace& posed,
+               const std::filesystem::path& path, const OptionText& options)
+{
+  exporter.write(document, posed, path, Options::resolve(exporter.options(), options, exporter.name()));
+}
+
 std::vector<std::filesystem::path> pluginFolders(const std::filesystem::path& installFolder)
 {
   std::vector<std::filesystem::path> folders;

@@ -23,7 +23,7 @@ public:
     return providesMesh | providesTags | providesMuscles | providesExpressions | providesClips;
   }
   int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 95 : 0; }
-  ImportResult read(const std::filesystem::path& path) const override
+  ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     LoadedProject loaded = loadProject(path);
     return {std::move(loaded.document), std::move(loaded.warnings)};
@@ -37,7 +37,7 @@ public:
   std::vector<std::string> extensions() const override { return {".dat"}; }
   unsigned provides() const override { return providesMesh | providesMuscles | providesExpressions; }
   int score(const std::filesystem::path& path) const override { return waters::looksLikeWatersData(path) ? 90 : 0; }
-  ImportResult read(const std::filesystem::path& path) const override
+  ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     ImportResult result;
     result.document = waters::readWatersFace(path, result.warnings);
@@ -54,10 +54,17 @@ public:
   std::vector<std::string> extensions() const override { return {".obj"}; }
   unsigned provides() const override { return providesMesh; }
   int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 50 : 0; }
-  ImportResult read(const std::filesystem::path& path) const override
+  ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
+    ObjContents obj = readObj(path);
     ImportResult result;
-    result.document.face.mesh = readObjMesh(path);
+    result.warnings = std::move(obj.warnings);
+    Face& face = result.document.face;
+    face.mesh = std::move(obj.mesh);
+    face.uvs = std::move(obj.uvs);
+    face.skinColours = std::move(obj.colours);
+    face.parts = std::move(obj.parts);
+    face.baseColourTexture = std::move(obj.texture);
     result.document.face.rig.jaw.tag.clear();
     result.document.face.rig.leftEyelid.tag.clear();
     result.document.face.rig.rightEyelid.tag.clear();
@@ -71,16 +78,26 @@ class ObjExporter final : public Exporter
 public:
   std::string name() const override { return "obj-mesh"; }
   std::vector<std::string> extensions() const override { return {".obj"}; }
-  void write(const Document& doc, const PosedFace& posed, const std::filesystem::path& path) const override
+  std::vector<OptionSpec> options() const override
   {
-    std::vector<ObjObject> objects{{"face", &posed.positions, nullptr, &doc.face.mesh.triangles()}};
-    if (!doc.face.leftEye.empty())
+    return {{"normals", "bool", "false", "Also write the posed vertex normals (vn)"},
+            {"eyes", "bool", "true", "Write the eyeballs after the face, as objects of their own"}};
+  }
+  void write(const Document& doc, const PosedFace& posed, const std::filesystem::path& path,
+             const Options& options) const override
+  {
+    const bool normals = options.flag("normals");
+    std::vector<ObjObject> objects{
+      {"face", &posed.positions, normals ? &posed.normals : nullptr, &doc.face.mesh.triangles()}};
+    if (options.flag("eyes") && !doc.face.leftEye.empty())
     {
-      objects.push_back({"left_eye", &posed.leftEyePositions, nullptr, &doc.face.leftEye.triangles()});
+      objects.push_back({"left_eye", &posed.leftEyePositions, normals ? &posed.leftEyeNormals : nullptr,
+                         &doc.face.leftEye.triangles()});
     }
-    if (!doc.face.rightEye.empty())
+    if (options.flag("eyes") && !doc.face.rightEye.empty())
     {
-      objects.push_back({"right_eye", &posed.rightEyePositions, nullptr, &doc.face.rightEye.triangles()});
+      objects.push_back({"right_eye", &posed.rightEyePositions, normals ? &posed.rightEyeNormals : nullptr,
+                         &doc.face.rightEye.triangles()});
     }
     std::ostringstream text;
     writeObj(text, objects);
@@ -93,7 +110,11 @@ class ProjectExporter final : public Exporter
 public:
   std::string name() const override { return "mien-project"; }
   std::vector<std::string> extensions() const override { return {".mien"}; }
-  void write(const Document& doc, const PosedFace&, const std::filesystem::path& path) const override
+  unsigned provides() const override
+  {
+    return providesMesh | providesTags | providesMuscles | providesExpressions | providesClips;
+  }
+  void write(const Document& doc, const PosedFace&, const std::filesystem::path& path, const Options&) const override
   {
     saveProject(doc, path);
   }

@@ -7,6 +7,9 @@
 // sees in other tools. Morph targets are matched across meshes by name; a mesh without a
 // target of that name contributes zero deltas to it.
 //
+// Each material becomes a part (named after it, coloured by its base or diffuse colour); the
+// first base-colour texture found in a file beside the scene becomes the face's texture.
+//
 // Post-processing: triangulate and join identical vertices (and validate the data structure);
 // no normal generation or anything else that could move positions. Lines and points are
 // skipped with a warning.
@@ -41,6 +44,10 @@ struct Builder
   std::vector<int> triangles;
   std::vector<float> colours;
   bool allColoured = true;
+  std::vector<float> uvs;
+  bool allMapped = true;
+  // Material index -> the triangles made from meshes using it.
+  std::map<unsigned, std::vector<int>> trianglesByMaterial;
   // Target name -> (vertex offset, deltas) pieces, in order of first appearance.
   std::vector<std::string> targetOrder;
   std::map<std::string, std::vector<std::pair<size_t, std::vector<float>>>> targets;
@@ -86,6 +93,20 @@ struct Builder
     {
       allColoured = false;
     }
+    if (mesh.HasTextureCoords(0))
+    {
+      for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+      {
+        const aiVector3D& uv = mesh.mTextureCoords[0][v];
+        uvs.push_back(std::isfinite(uv.x) ? uv.x : 0.0f);
+        uvs.push_back(std::isfinite(uv.y) ? uv.y : 0.0f);
+      }
+    }
+    else
+    {
+      allMapped = false;
+    }
+    std::vector<int>& materialTriangles = trianglesByMaterial[mesh.mMaterialIndex];
     for (unsigned f = 0; f < mesh.mNumFaces; ++f)
     {
       const aiFace& face = mesh.mFaces[f];
@@ -105,6 +126,7 @@ struct Builder
         ++degenerate;
         continue;
       }
+      materialTriangles.push_back(static_cast<int>(triangles.size() / 3));
       for (const unsigned i : {a, b, c})
       {
         triangles.push_back(static_cast<int>(base + i));
@@ -168,6 +190,40 @@ struct Builder
   }
 };
 
+// A material's name, colour and base-colour image (resolved beside the scene file; embedded
+// images are reported, not decoded).
+MeshPart partOf(const aiMaterial& material, unsigned index)
+{
+  MeshPart part;
+  aiString name;
+  part.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0 ? std::string(name.C_Str())
+                                                                                    : "material " + std::to_string(index);
+  aiColor4D colour;
+  if (material.Get(AI_MATKEY_BASE_COLOR, colour) == AI_SUCCESS ||
+      material.Get(AI_MATKEY_COLOR_DIFFUSE, colour) == AI_SUCCESS)
+  {
+    if (std::isfinite(colour.r) && std::isfinite(colour.g) && std::isfinite(colour.b))
+    {
+      part.colour = Eigen::Vector3f(std::clamp(colour.r, 0.0f, 1.0f), std::clamp(colour.g, 0.0f, 1.0f),
+                                    std::clamp(colour.b, 0.0f, 1.0f));
+    }
+  }
+  return part;
+}
+
+std::string textureOf(const aiMaterial& material)
+{
+  aiString file;
+  for (const aiTextureType type : {aiTextureType_BASE_COLOR, aiTextureType_DIFFUSE})
+  {
+    if (material.GetTextureCount(type) > 0 && material.GetTexture(type, 0, &file) == AI_SUCCESS && file.length > 0)
+    {
+      return file.C_Str();
+    }
+  }
+  return {};
+}
+
 class AssimpImporter final : public Importer
 {
 public:
@@ -204,7 +260,7 @@ public:
     return extensionScore(path, extensions()) > 0 ? 40 : 0;
   }
 
-  ImportResult read(const std::filesystem::path& path) const override
+  ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     const std::string name = path.string();
     std::error_code error;
@@ -247,6 +303,64 @@ public:
     else if (!builder.colours.empty())
     {
       result.warnings.push_back(name + ": only some meshes have vertex colours; colours are left out");
+    }
+    Face& face = result.document.face;
+    if (builder.allMapped && !builder.uvs.empty())
+    {
+      face.uvs = Eigen::Map<const Eigen::Matrix2Xf>(builder.uvs.data(), 2, n);
+    }
+    else if (!builder.uvs.empty())
+    {
+      result.warnings.push_back(name + ": only some meshes have texture coordinates; they are left out");
+    }
+    if (builder.trianglesByMaterial.size() > 1 || (scene->mNumMaterials > 0 && builder.trianglesByMaterial.size() == 1))
+    {
+      for (auto& [index, triangles] : builder.trianglesByMaterial)
+      {
+        if (triangles.empty())
+        {
+          continue;
+        }
+        MeshPart part = index < scene->mNumMaterials ? partOf(*scene->mMaterials[index], index)
+                                                      : MeshPart{"material " + std::to_string(index), {}, {}};
+        for (const MeshPart& earlier : face.parts)
+        {
+          if (earlier.name == part.name)
+          {
+            part.name += " (" + std::to_string(index) + ")";
+          }
+        }
+        part.triangles = std::move(triangles);
+        std::sort(part.triangles.begin(), part.triangles.end());
+        face.parts.push_back(std::move(part));
+        const std::string texture = index < scene->mNumMaterials ? textureOf(*scene->mMaterials[index]) : "";
+        if (!texture.empty() && face.baseColourTexture.empty())
+        {
+          const std::filesystem::path file = path.parent_path() / texture;
+          std::error_code ec;
+          if (texture[0] == '*')
+          {
+            result.warnings.push_back(name + ": the base-colour image is embedded in the file; Mien shows only "
+                                             "images beside it, so the face shows its colours instead");
+          }
+          else if (!std::filesystem::is_regular_file(file, ec))
+          {
+            result.warnings.push_back(name + ": texture " + file.string() + " not found");
+          }
+          else if (face.uvs.cols() == 0)
+          {
+            result.warnings.push_back(name + ": texture " + file.string() + " ignored: no texture coordinates");
+          }
+          else
+          {
+            face.baseColourTexture = file;
+          }
+        }
+      }
+      if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty())
+      {
+        face.parts.clear(); // one plain part says nothing the whole skin does not
+      }
     }
     for (const std::string& targetName : builder.targetOrder)
     {

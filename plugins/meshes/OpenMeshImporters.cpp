@@ -199,7 +199,7 @@ public:
     const std::string head = fileHead(path, size);
     return sniff_(head, size) ? 60 : 0;
   }
-  ImportResult read(const std::filesystem::path& path) const override
+  ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     return readThroughOpenMesh(path, extension_, validate_, prepare_);
   }

@@ -16,7 +16,7 @@ public:
     return mien::plugin::providesMesh | mien::plugin::providesMuscles | mien::plugin::providesExpressions;
   }
   int score(const std::filesystem::path& path) const override { return mien::waters::looksLikeWatersData(path) ? 80 : 0; }
-  mien::plugin::ImportResult read(const std::filesystem::path& path) const override
+  mien::plugin::ImportResult read(const std::filesystem::path& path, const mien::plugin::Options&) const override
   {
     mien::plugin::ImportResult result;
     result.document = mien::waters::readWatersFace(path, result.warnings);

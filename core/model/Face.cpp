@@ -1,0 +1,25 @@
+#include "Face.h"
+
+namespace mien
+{
+
+namespace
+{
+
+// Eigen's == needs equal sizes; a face with colours and one without are simply different.
+template <typename Matrix>
+bool sameMatrix(const Matrix& a, const Matrix& b)
+{
+  return a.rows() == b.rows() && a.cols() == b.cols() && a == b;
+}
+
+} // namespace
+
+bool Face::operator==(const Face& other) const
+{
+  return mesh == other.mesh && leftEye == other.leftEye && rightEye == other.rightEye && tags == other.tags &&
+         rig == other.rig && sameMatrix(skinColours, other.skinColours) && morphTargets == other.morphTargets &&
+         sameMatrix(uvs, other.uvs) && baseColourTexture == other.baseColourTexture && parts == other.parts;
+}
+
+} // namespace mien
