@@ -9,6 +9,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -123,12 +125,13 @@ TEST(AtomicSave, KilledMidSaveTheFileIsAlwaysACompleteVersion)
   // One more save cleans up whatever the last kill left.
   saveProject(version(last + 1), file);
   EXPECT_TRUE(strayTemporaryFiles(file).empty());
-  int entries = 0;
-  for ([[maybe_unused]] const auto& entry : fs::directory_iterator(dir))
+  std::vector<std::string> entries;
+  for (const auto& entry : fs::directory_iterator(dir))
   {
-    ++entries;
+    entries.push_back(entry.path().filename().string());
   }
-  EXPECT_EQ(entries, 2); // face.mien and face.mien.bak
+  std::sort(entries.begin(), entries.end());
+  EXPECT_EQ(entries, (std::vector<std::string>{"face.mien", "face.mien.bak"}));
   fs::remove_all(dir);
 }
 

@@ -36,7 +36,7 @@ gtest_discover_tests(mien_model_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS mod
 
 add_executable(mien_cli_tests CliTest.cpp)
 target_link_libraries(mien_cli_tests PRIVATE mien::testsupport GTest::gtest_main)
-target_compile_definitions(mien_cli_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>")
+target_compile_definitions(mien_cli_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>" MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mien_cli_tests mien)
 mien_set_warnings(mien_cli_tests)
 gtest_discover_tests(mien_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
@@ -82,6 +82,8 @@ mien_add_render_test(blink --expression Blink --camera three-quarter)
 mien_add_render_test(jaw_open --expression "Jaw open" --camera three-quarter)
 mien_add_render_test(head_turned --set head_y=25 --set head_x=-10 --camera front)
 mien_add_render_test(sheet --sheet)
+mien_add_render_test(textured_tile "${PROJECT_SOURCE_DIR}/tests/data/textured/tile.obj")
+mien_add_render_test(tile_part_hidden "${PROJECT_SOURCE_DIR}/tests/data/textured/tile.obj" --hide-part checker)
 mien_add_render_test(example_project "${PROJECT_SOURCE_DIR}/resources/examples/ellipsoid-head.mien" --show muscles,tags)
 
 # A PNG sequence of a clip: one file per frame, FIRST to LAST inclusive, in a fresh folder.
@@ -97,6 +99,17 @@ if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
   target_sources(mien_render_tests PRIVATE sanitizers/KeepMesaLoaded.cpp) # see that file
 endif()
 gtest_discover_tests(mien_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
+# Imported meshes rendered: parts, textures (and the shared data sets, when present).
+add_executable(mien_import_render_tests render/ImportedMeshRenderTest.cpp)
+target_link_libraries(mien_import_render_tests PRIVATE mien::render mien::plugins_builtin GTest::gtest_main)
+target_compile_definitions(mien_import_render_tests PRIVATE
+  MIEN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data" MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+mien_set_warnings(mien_import_render_tests)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  target_sources(mien_import_render_tests PRIVATE sanitizers/KeepMesaLoaded.cpp)
+endif()
+gtest_discover_tests(mien_import_render_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
 
 # Plugins: a real one loaded at run time, and broken ones the loader must refuse.
 foreach(kind 1 2 3)

@@ -1,5 +1,6 @@
 // The `mien` program as a user runs it: info and export, and their errors.
 
+#include "FileFormatError.h"
 #include "ObjFile.h"
 #include "PoseEvaluator.h"
 #include "ProjectFile.h"
@@ -218,6 +219,64 @@ TEST_F(Cli, InfoReadsPlyAndCountsMorphTargets)
   r = run("info " + project.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("morph targets 2\n"), std::string::npos) << r.output;
+}
+
+} // namespace
+} // namespace mien
+
+namespace mien
+{
+namespace
+{
+
+TEST_F(Cli, ImportCheckSaysWhichImporterReadsTheFileAndWhatCameIn)
+{
+  const std::string tile = std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj";
+  const RunResult r = run("import-check " + tile);
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto has = [&](const std::string& text) { return r.output.find(text) != std::string::npos; };
+  EXPECT_TRUE(has("  scores: obj-mesh=50\n")) << r.output;
+  EXPECT_TRUE(has("  importer: obj-mesh (best score)\n"));
+  EXPECT_TRUE(has("  read: 81 vertices, 128 triangles, 2 parts, UVs, texture ")) << r.output;
+  EXPECT_TRUE(has("  part paint: 64 triangles, colour 0.2 0.35 0.8\n"));
+  EXPECT_TRUE(has("  warnings: 1\n"));
+
+  const RunResult missing = run("import-check " + (dir_ / "nothing.obj").string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.output.find("nothing.obj: cannot open: no such file or directory"), std::string::npos) << missing.output;
+}
+
+TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
+{
+  const fs::path out = dir_ / "posed.obj";
+  RunResult r = run("export " + project_.string() + " --write-option normals=true --write-option eyes=false -o " +
+                    out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const ObjContents back = parseObj(readInputFile(out, 1 << 28), out.string());
+  EXPECT_EQ(back.mesh.vertexCount(), document_.face.mesh.vertexCount()); // no eyes
+  r = run("export " + project_.string() + " --write-option normals=maybe -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("mien: obj-mesh: option 'normals': 'maybe' is not true or false"), std::string::npos) << r.output;
+  r = run("export " + project_.string() + " --write-option colour=red -o " + out.string());
+  EXPECT_NE(r.output.find("mien: obj-mesh: no option 'colour' (its options: normals, eyes)"), std::string::npos) << r.output;
+  r = run("export " + project_.string() + " --write-option normals -o " + out.string());
+  EXPECT_NE(r.output.find("option 'normals': expected NAME=VALUE"), std::string::npos) << r.output;
+  r = run("export " + project_.string() + " -o " + (dir_ / "posed.xyz").string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("posed.xyz"), std::string::npos) << r.output;
+  // The project exporter writes the whole document, which loads back as it was.
+  r = run("export " + project_.string() + " -o " + (dir_ / "copy.mien").string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(loadProject(dir_ / "copy.mien").document, document_);
+}
+
+TEST_F(Cli, PluginsListEachFormatsOptions)
+{
+  const RunResult r = run("plugins");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("      --write-option normals=false  (bool) Also write the posed vertex normals (vn)\n"),
+            std::string::npos)
+    << r.output;
 }
 
 } // namespace

@@ -52,10 +52,69 @@ TEST(ObjFile, ReadsPolygonsTexturedIndicesAndNegativeIndices)
   EXPECT_EQ(mesh.triangles().col(2), Eigen::Vector3i(0, 2, 3));
 }
 
+TEST(ObjFile, KeepsUvsPerVertexColoursAndMaterialPartsWithVertexOrderUnchanged)
+{
+  const ObjContents obj = parseObj("mtllib m.mtl\n"
+                                   "v 0 0 0 1 0 0\nv 1 0 0 0 1 0\nv 1 1 0 0 0 1\nv 0 1 0 1 1 1\n"
+                                   "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nvt 0.5 0.5\n"
+                                   "f 1/1 2/2 3/3\nusemtl skin\nf 1/1 3/3 4/4\nusemtl lips\nf 4/5 3/3 2/2\n"
+                                   "usemtl skin\nf 2/2 4/4 1/1\n",
+                                   "quad.obj");
+  ASSERT_EQ(obj.mesh.vertexCount(), 4);
+  EXPECT_EQ(obj.mesh.restPositions().col(2), Eigen::Vector3f(1, 1, 0));
+  ASSERT_EQ(obj.uvs.cols(), 4);
+  EXPECT_EQ(obj.uvs.col(3), Eigen::Vector2f(0, 1)); // the first UV given to vertex 4 is kept ...
+  ASSERT_EQ(obj.warnings.size(), 1u);                // ... and the seam is reported
+  EXPECT_EQ(obj.warnings[0], "quad.obj: 1 vertices have more than one texture coordinate (UV seams); each keeps "
+                             "its first, so the texture may smear along the seams");
+  ASSERT_EQ(obj.colours.cols(), 4);
+  EXPECT_EQ(obj.colours.col(1), Eigen::Vector3f(0, 1, 0));
+  EXPECT_EQ(obj.materialLibraries, std::vector<std::string>{"m.mtl"});
+  // Triangles before the first usemtl form a part of their own; a material used twice is one part.
+  ASSERT_EQ(obj.parts.size(), 3u);
+  EXPECT_EQ(obj.parts[0].name, "default");
+  EXPECT_EQ(obj.parts[0].triangles, std::vector<int>{0});
+  EXPECT_EQ(obj.parts[1].name, "skin");
+  EXPECT_EQ(obj.parts[1].triangles, (std::vector<int>{1, 3}));
+  EXPECT_EQ(obj.parts[2].name, "lips");
+  EXPECT_EQ(obj.parts[2].triangles, std::vector<int>{2});
+}
+
+TEST(ObjFile, MaterialLibrariesGiveColoursAndTextures)
+{
+  const auto materials = parseMtl("# comment\nnewmtl skin\nKd 0.8 0.6 0.5\nmap_Kd -s 1 1 1 skin diffuse.png\n"
+                                  "newmtl plain\nKa 0 0 0\n",
+                                  "m.mtl");
+  ASSERT_EQ(materials.size(), 2u);
+  EXPECT_EQ(*materials.at("skin").diffuse, Eigen::Vector3f(0.8f, 0.6f, 0.5f));
+  EXPECT_EQ(materials.at("skin").diffuseMap, "diffuse.png");
+  EXPECT_FALSE(materials.at("plain").diffuse.has_value());
+  const auto mtlError = [](const std::string& text) {
+    try
+    {
+      parseMtl(text, "m.mtl");
+    }
+    catch (const FileFormatError& e)
+    {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_EQ(mtlError("Kd 1 1 1\n"), "m.mtl:1: 'Kd' before any 'newmtl'");
+  EXPECT_EQ(mtlError("newmtl a\nKd 1 2 1\n"), "m.mtl:2: expected 3 numbers in [0, 1] after 'Kd', got \"2\"");
+  EXPECT_EQ(mtlError("newmtl a\nmap_Kd\n"), "m.mtl:2: expected an image file name after 'map_Kd'");
+  EXPECT_EQ(mtlError("newmtl\n"), "m.mtl:1: expected a material name of 1 to 256 bytes after 'newmtl'");
+}
+
 TEST(ObjFile, ErrorsNameTheFileLineAndWhatWasExpected)
 {
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0\n"), "face.obj:2: expected 3 finite numbers after 'v', got \"\"");
   EXPECT_EQ(errorOf("v 0 0 nan\n"), "face.obj:1: expected 3 finite numbers after 'v', got \"nan\"");
+  EXPECT_EQ(errorOf("v 0 0 0 1\n"), "face.obj:1: expected x y z, or x y z r g b, after 'v', got 4 numbers");
+  EXPECT_EQ(errorOf("v 0 0 0\nvt 0\n"), "face.obj:2: expected 2 finite numbers after 'vt', got \"\"");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n"),
+            "face.obj:5: texture coordinate index 2 is out of range (1 so far)");
+  EXPECT_EQ(errorOf("v 0 0 0\nusemtl\n"), "face.obj:2: expected a material name of 1 to 256 bytes after 'usemtl'");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),
             "face.obj:4: vertex index 4 is out of range (3 vertices so far)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2\n"), "face.obj:3: a face needs at least 3 vertices, got 2");

@@ -290,6 +290,46 @@ TEST(ProjectFile, SkinColoursRoundTripAndAreValidated)
   EXPECT_EQ(errorFor(j.dump()).rfind("bad.mien: /mesh/colours: expected one colour per vertex", 0), 0u);
 }
 
+TEST(ProjectFile, UvsTextureAndPartsRoundTripAndAreValidated)
+{
+  Document doc = testing::makeSyntheticDocument({.targetVertices = 200, .musclePairs = 9, .eyeSegments = 8});
+  const int n = doc.face.mesh.vertexCount();
+  doc.face.uvs = Eigen::Matrix2Xf::Zero(2, n);
+  doc.face.uvs(0, 1) = 0.25f;
+  doc.face.uvs(1, 2) = 1.0f / 3.0f;
+  doc.face.baseColourTexture = "/textures/skin.png";
+  doc.face.parts = {{"skin", {0, 1, 2}, Eigen::Vector3f(0.9f, 0.7f, 0.6f)}, {"lips", {3, 4}, std::nullopt}};
+  const std::string text = projectToText(doc);
+  const LoadedProject loaded = parseProject(text, "p.mien", ".");
+  EXPECT_EQ(loaded.document.face, doc.face);
+  EXPECT_EQ(projectToText(loaded.document), text);
+  // A relative texture is found beside the project.
+  nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
+  j["mesh"]["texture"] = "maps/skin.png";
+  EXPECT_EQ(parseProject(j.dump(), "p.mien", "/projects/a").document.face.baseColourTexture,
+            std::filesystem::path("/projects/a/maps/skin.png"));
+
+  const auto broken = [&](const std::function<void(nlohmann::ordered_json&)>& edit) {
+    nlohmann::ordered_json b = nlohmann::ordered_json::parse(text);
+    edit(b);
+    return errorFor(b.dump());
+  };
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["uvs"][1] = {0.5}; }),
+            "bad.mien: /mesh/uvs/1: expected an array of 2 numbers [u, v], got an array of 1");
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["uvs"].erase(0); }).rfind("bad.mien: /mesh/uvs: expected one [u, v] per vertex", 0), 0u);
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["texture"] = ""; }),
+            "bad.mien: /mesh/texture: expected the path of a PNG or JPEG image, got an empty string");
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][1]["triangles"][0] = 2; }),
+            "bad.mien: /mesh/parts/1/triangles/0: triangle 2 is already in a part");
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][1]["name"] = "skin"; }),
+            "bad.mien: /mesh/parts/1/name: a part named \"skin\" comes earlier");
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][0]["triangles"][0] = 1 << 30; })
+              .rfind("bad.mien: /mesh/parts/0/triangles/0: expected an integer in [0, ", 0),
+            0u);
+  EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][0]["colour"] = {1, 2, 0}; }),
+            "bad.mien: /mesh/parts/0/colour/1: expected a number in [0, 1], got 2");
+}
+
 // The default face survives a save and a load exactly (so a user can start from it).
 TEST(ProjectFile, DefaultFaceRoundTrips)
 {

@@ -52,6 +52,15 @@ int runImportCheck(const ImportCheckOptions& options)
             << face.rig.muscles.size() << " muscles, " << face.tags.tags().size() << " tags, "
             << loaded.document.library.size() << " expressions, " << loaded.document.clips.size() << " clips, "
             << face.morphTargets.size() << " morph targets\n";
+  for (const MeshPart& part : face.parts)
+  {
+    std::cout << "  part " << part.name << ": " << part.triangles.size() << " triangles";
+    if (part.colour)
+    {
+      std::cout << ", colour " << (*part.colour)[0] << ' ' << (*part.colour)[1] << ' ' << (*part.colour)[2];
+    }
+    std::cout << '\n';
+  }
   std::cout << "  warnings: " << loaded.warnings.size() << '\n';
   for (const std::string& warning : loaded.warnings)
   {

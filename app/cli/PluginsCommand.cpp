@@ -22,6 +22,15 @@ std::string joined(const std::vector<std::string>& items)
   return text.empty() ? "-" : text;
 }
 
+void printOptions(const std::vector<plugin::OptionSpec>& options, const char* flag)
+{
+  for (const plugin::OptionSpec& o : options)
+  {
+    std::cout << "      " << flag << ' ' << o.name << '=' << (o.defaultValue.empty() ? "\"\"" : o.defaultValue) << "  ("
+              << o.type << ") " << o.help << '\n';
+  }
+}
+
 int runPlugins()
 {
   const plugin::Registry& r = registry();
@@ -35,11 +44,13 @@ int runPlugins()
   for (const auto& importer : r.importers())
   {
     std::cout << "  " << importer->name() << ": " << joined(importer->extensions()) << '\n';
+    printOptions(importer->options(), "--read-option");
   }
   std::cout << "formats written:\n";
   for (const auto& exporter : r.exporters())
   {
     std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
+    printOptions(exporter->options(), "--write-option");
   }
   for (const std::string& problem : r.problems())
   {

@@ -13,6 +13,7 @@
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <iostream>
@@ -33,6 +34,7 @@ struct RenderOptions
   std::string output;
   std::string display = "smooth";
   std::vector<std::string> show;
+  std::vector<std::string> hiddenParts;
   std::string camera = "front";
   std::string size;
   bool sheet = false;
@@ -118,11 +120,40 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
       display.showLeftEye = false;
     else if (item == "no-right-eye")
       display.showRightEye = false;
+    else if (item == "no-texture")
+      display.showTexture = false;
     else
-      throw std::runtime_error("--show expects muscles, normals, tags, no-face, no-eyes, no-left-eye or "
-                               "no-right-eye, got \"" + item + "\"");
+      throw std::runtime_error("--show expects muscles, normals, tags, no-face, no-eyes, no-left-eye, "
+                               "no-right-eye or no-texture, got \"" + item + "\"");
   }
+  display.hiddenParts = options.hiddenParts;
   return display;
+}
+
+void checkPartNames(const Face& face, const std::vector<std::string>& names)
+{
+  for (const std::string& name : names)
+  {
+    if (std::none_of(face.parts.begin(), face.parts.end(), [&](const MeshPart& p) { return p.name == name; }))
+    {
+      std::string known;
+      for (const MeshPart& part : face.parts)
+      {
+        known += (known.empty() ? "" : ", ") + part.name;
+      }
+      throw std::runtime_error("--hide-part: the face has no part \"" + name + "\" (" +
+                               (known.empty() ? "it has no parts" : "its parts: " + known) + ")");
+    }
+  }
+}
+
+// Whatever the scene could not show (a missing texture) reaches the user once.
+void reportSceneWarnings(const render::FaceScene& scene)
+{
+  for (const std::string& warning : scene.warnings())
+  {
+    std::cerr << "warning: " << warning << '\n';
+  }
 }
 
 // One labelled tile per expression of the library, in library order: the quickest review.
@@ -191,6 +222,7 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
   const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
   render::OffscreenRenderer renderer(width, height);
   render::FaceScene scene(doc.face);
+  reportSceneWarnings(scene);
   scene.setDisplay(display);
   scene.addTo(renderer.renderer());
   PoseEvaluator evaluator(doc.face);
@@ -236,6 +268,7 @@ int runRender(const RenderOptions& options)
   }
   const LoadedProject loaded = options.input.load();
   const Document& doc = loaded.document;
+  checkPartNames(doc.face, display.hiddenParts);
   if (options.output.empty() && (options.frames.empty() || options.video.empty()))
   {
     throw std::runtime_error("render needs -o OUT.png (or, with --frames, -o DIR and/or --video OUT.ogv)");
@@ -260,6 +293,7 @@ int runRender(const RenderOptions& options)
 
   render::OffscreenRenderer renderer(width, height);
   render::FaceScene scene(doc.face);
+  reportSceneWarnings(scene);
   scene.setDisplay(display);
   scene.setPose(posed, values);
   scene.addTo(renderer.renderer());
@@ -279,7 +313,11 @@ Runner addRenderCommand(CLI::App& app)
   command->add_option("-o,--output", options->output, "Output image (.png), or folder with --frames");
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();
-  command->add_option("--show", options->show, "Overlays: muscles, normals, tags; no-face, no-eyes, ...")
+  command->add_option("--hide-part", options->hiddenParts,
+                      "Leave this part of the skin out (an OBJ material, a glTF primitive; `mien import-check` "
+                      "lists them); repeatable")
+    ->delimiter(',');
+  command->add_option("--show", options->show, "Overlays: muscles, normals, tags; no-face, no-eyes, no-texture, ...")
     ->delimiter(',');
   command->add_option("--camera,-c", options->camera, "front, left, right, three-quarter or top")
     ->capture_default_str();

@@ -55,7 +55,8 @@ struct Face
   // carries one UV: where a source file gives a vertex several (a seam), the importer keeps the
   // first and says so in its warnings, because the mesh's vertex order is the user's.
   Eigen::Matrix2Xf uvs;
-  // The base-colour image (PNG or JPEG) that the UVs map onto, or empty. Absolute, or relative to
+  // The base-colour image (PNG or JPEG) that the UVs map onto, or empty: one image for the whole
+  // skin (faces have one skin texture; the parts' colours tint it). Absolute, or relative to
   // the project file's folder.
   std::filesystem::path baseColourTexture;
   // Empty: the skin is one part.

@@ -6,6 +6,7 @@ add_library(mien_render STATIC
   FaceScene.cpp
   MuscleHighlight.cpp
   OffscreenRenderer.cpp
+  SkinSurface.cpp
 )
 add_library(mien::render ALIAS mien_render)
 target_include_directories(mien_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mien::render
 {
@@ -28,6 +29,8 @@ struct DisplaySettings
   bool showLeftEye = true;
   bool showRightEye = true;
   int subdivision = 0; // smooth display (the book's "patch"): Loop subdivision levels, 0 to 2
+  bool showTexture = true; // the base-colour texture, when the face has one (else its colours)
+  std::vector<std::string> hiddenParts; // names of the skin's parts (Face::parts) not drawn
 
   bool operator==(const DisplaySettings&) const = default;
 };

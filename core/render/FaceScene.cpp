@@ -1,9 +1,11 @@
 #include "FaceScene.h"
 
 #include "MuscleHighlight.h"
+#include "SkinSurface.h"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
+#include <vtkCellData.h>
 #include <vtkCellPicker.h>
 #include <vtkCubeSource.h>
 #include <vtkIdList.h>
@@ -22,6 +24,7 @@
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
+#include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
 #include <algorithm>
@@ -130,6 +133,12 @@ struct FaceScene::Impl
   // Smooth display: re-executes whenever the posed points change, like the rest of the pipeline.
   Ptr<vtkLoopSubdivisionFilter> subdivision = Ptr<vtkLoopSubdivisionFilter>::New();
   Ptr<vtkUnsignedCharArray> skinColours; // null when the face has none
+  Ptr<vtkTexture> texture;                // the base-colour image; null without one
+  Ptr<vtkUnsignedCharArray> partColours;  // per triangle; null when no part has a colour
+  Ptr<vtkUnsignedCharArray> cellColours;  // partColours of the cells drawn
+  std::vector<int> cellTriangle;          // cell -> skin triangle; empty: the same index
+  std::vector<std::string> hiddenParts;   // as last applied
+  std::vector<std::string> warnings;
   Ptr<vtkFloatArray> comicLight = Ptr<vtkFloatArray>::New();
   Ptr<vtkLookupTable> comicBands = Ptr<vtkLookupTable>::New();
   Ptr<vtkPolyDataSilhouette> silhouette = Ptr<vtkPolyDataSilhouette>::New();
@@ -240,6 +249,21 @@ struct FaceScene::Impl
         skinColours->SetTypedTuple(v, rgb);
       }
     }
+    if (auto uvs = textureCoordinates(face))
+    {
+      skin.polyData->GetPointData()->SetTCoords(uvs);
+      if (!face.baseColourTexture.empty())
+      {
+        std::string error;
+        texture = loadTexture(face.baseColourTexture, error);
+        if (!texture)
+        {
+          warnings.push_back(error);
+        }
+      }
+    }
+    partColours = render::partColours(face, skinColour);
+    cellColours = partColours;
     comicLight->SetName("ComicLight");
     comicLight->SetNumberOfComponents(1);
     comicLight->SetNumberOfTuples(face.mesh.vertexCount());
@@ -442,8 +466,35 @@ struct FaceScene::Impl
     comicLight->Modified();
   }
 
+  // Draws the cells of the shown parts only; their colours follow.
+  void applyHiddenParts()
+  {
+    if (display.hiddenParts == hiddenParts)
+    {
+      return;
+    }
+    hiddenParts = display.hiddenParts;
+    skin.polyData->SetPolys(visibleCells(face, hiddenParts, cellTriangle));
+    if (partColours)
+    {
+      cellColours = Ptr<vtkUnsignedCharArray>::New();
+      cellColours->SetName("PartColours");
+      cellColours->SetNumberOfComponents(3);
+      cellColours->SetNumberOfTuples(static_cast<vtkIdType>(cellTriangle.size()));
+      for (size_t c = 0; c < cellTriangle.size(); ++c)
+      {
+        cellColours->SetTypedTuple(static_cast<vtkIdType>(c), partColours->GetPointer(3 * cellTriangle[c]));
+      }
+    }
+    if (hiddenParts.empty())
+    {
+      cellTriangle.clear();
+    }
+  }
+
   void applyDisplay()
   {
+    applyHiddenParts();
     vtkProperty* p = skinActor->GetProperty();
     const DisplayMode mode = display.mode;
     p->SetRepresentation(mode == DisplayMode::Wireframe ? VTK_WIREFRAME
@@ -464,11 +515,34 @@ struct FaceScene::Impl
       skinMapper->InterpolateScalarsBeforeMappingOn();
       skinMapper->ScalarVisibilityOn();
     }
-    else if (skinColours)
+    const bool textured = !comic && texture && display.showTexture;
+    skinActor->SetTexture(textured ? texture.Get() : nullptr);
+    // A texture shows its own colours: the material is white under it.
+    p->SetColor(textured ? 1.0 : skinColour[0], textured ? 1.0 : skinColour[1], textured ? 1.0 : skinColour[2]);
+    skin.polyData->GetCellData()->SetScalars(nullptr);
+    if (comic)
+    {
+      skinMapper->SetScalarModeToUsePointData();
+    }
+    else if (textured && !cellColours)
+    {
+      skin.polyData->GetPointData()->SetScalars(nullptr);
+      skinMapper->ScalarVisibilityOff();
+    }
+    else if (skinColours && !textured)
     {
       skin.polyData->GetPointData()->SetScalars(skinColours);
+      skinMapper->SetScalarModeToUsePointData();
       skinMapper->SetColorModeToDirectScalars();
       skinMapper->InterpolateScalarsBeforeMappingOff();
+      skinMapper->ScalarVisibilityOn();
+    }
+    else if (cellColours)
+    {
+      skin.polyData->GetPointData()->SetScalars(nullptr);
+      skin.polyData->GetCellData()->SetScalars(cellColours);
+      skinMapper->SetScalarModeToUseCellData();
+      skinMapper->SetColorModeToDirectScalars();
       skinMapper->ScalarVisibilityOn();
     }
     else
@@ -639,6 +713,11 @@ void FaceScene::setDisplay(const DisplaySettings& display)
   impl_->applyDisplay();
 }
 
+const std::vector<std::string>& FaceScene::warnings() const
+{
+  return impl_->warnings;
+}
+
 const DisplaySettings& FaceScene::display() const
 {
   return impl_->display;
@@ -746,10 +825,14 @@ Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePix
   // Where on the rest shape the hit lies (muscle heads live there): the same barycentric point of
   // the rest triangle, or the nearest vertex's rest position on a subdivided skin.
   result.restPosition = face.mesh.restPositions().col(result.index);
-  if (!subdivided && cell < face.mesh.triangleCount())
+  const vtkIdType triangle =
+    impl_->cellTriangle.empty() || cell >= static_cast<vtkIdType>(impl_->cellTriangle.size())
+      ? cell
+      : impl_->cellTriangle[static_cast<size_t>(cell)];
+  if (!subdivided && triangle < face.mesh.triangleCount())
   {
     const double* pc = picker->GetPCoords();
-    const auto tri = face.mesh.triangles().col(cell);
+    const auto tri = face.mesh.triangles().col(triangle);
     const auto& rest = face.mesh.restPositions();
     result.restPosition = (1.0f - static_cast<float>(pc[0] + pc[1])) * rest.col(tri(0)) +
                           static_cast<float>(pc[0]) * rest.col(tri(1)) + static_cast<float>(pc[1]) * rest.col(tri(2));

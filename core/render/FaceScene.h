@@ -66,6 +66,8 @@ public:
   // The face's bounding-box diagonal (glyphs and handles scale with it).
   double size() const;
   const DisplaySettings& display() const;
+  // What the scene could not show as the face asks (a texture that is missing or unreadable).
+  const std::vector<std::string>& warnings() const;
 
   // Picking for the workstation, at display coordinates (pixels, origin bottom left) of
   // `renderer`, which must hold this scene and have been rendered. Muscle handles (when muscles

@@ -1,0 +1,39 @@
+#pragma once
+// What covers the skin besides its shape: the base-colour texture on its UVs, the parts'
+// material colours, and which parts are shown. Kept apart from FaceScene, which only wires these
+// into its pipeline.
+
+#include "Face.h"
+
+#include <vtkSmartPointer.h>
+
+#include <array>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+class vtkCellArray;
+class vtkFloatArray;
+class vtkTexture;
+class vtkUnsignedCharArray;
+
+namespace mien::render
+{
+
+// The face's UVs as VTK texture coordinates, or null when it has none.
+vtkSmartPointer<vtkFloatArray> textureCoordinates(const Face& face);
+
+// The base-colour image (PNG, JPEG, or any format VTK's image reader factory knows), or null with
+// `error` saying why (no such file, unreadable).
+vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::string& error);
+
+// One colour per skin triangle, from its part's material colour (`fallback` where the part has
+// none or the triangle is in no part); null when no part has a colour.
+vtkSmartPointer<vtkUnsignedCharArray> partColours(const Face& face, const std::array<double, 3>& fallback);
+
+// The skin's triangles except those of the hidden parts; `cellTriangle[c]` is the triangle drawn
+// as cell c (cells follow triangle order). Names that are no part are ignored.
+vtkSmartPointer<vtkCellArray> visibleCells(const Face& face, const std::vector<std::string>& hiddenParts,
+                                           std::vector<int>& cellTriangle);
+
+} // namespace mien::render
