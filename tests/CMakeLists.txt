@@ -149,6 +149,7 @@ gtest_discover_tests(mien_gui_curves_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # The workstation, driven by synthesised input under Xvfb (GuiTestMain.cpp makes the QApplication).
 add_executable(mien_gui_tests
   gui/GuiTestMain.cpp
+  gui/ImportedPartsTest.cpp
   gui/RecoveryTest.cpp
   gui/UndoIntegrityTest.cpp
   gui/ViewportTest.cpp
@@ -156,7 +157,8 @@ add_executable(mien_gui_tests
 )
 target_include_directories(mien_gui_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/gui)
 target_link_libraries(mien_gui_tests PRIVATE mien::gui Qt6::Test GTest::gtest)
-target_compile_definitions(mien_gui_tests PRIVATE MIEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}")
+target_compile_definitions(mien_gui_tests PRIVATE MIEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
+  MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mien_set_warnings(mien_gui_tests)
 gtest_discover_tests(mien_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
 

@@ -4,6 +4,7 @@
 add_library(mien_gui STATIC
   AnimationPanel.cpp
   DisplayPanel.cpp
+  PluginOptionsDialog.cpp
   ExpressionComposer.cpp
   ExpressionLibraryPanel.cpp
   FaceViewport.cpp

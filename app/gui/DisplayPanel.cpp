@@ -4,6 +4,7 @@
 #include <QCheckBox>
 #include <QFormLayout>
 #include <QGroupBox>
+#include <QListWidget>
 #include <QRadioButton>
 #include <QSpinBox>
 #include <QVBoxLayout>
@@ -38,7 +39,10 @@ DisplayPanel::DisplayPanel(QWidget* parent)
   face_ = new QCheckBox(tr("Face"));
   leftEye_ = new QCheckBox(tr("Left eye"));
   rightEye_ = new QCheckBox(tr("Right eye"));
-  for (QCheckBox* c : {muscles_, normals_, tags_, face_, leftEye_, rightEye_})
+  texture_ = new QCheckBox(tr("Texture"));
+  texture_->setToolTip(tr("The face's base-colour image on its UVs (off: its colours)"));
+  texture_->setEnabled(false);
+  for (QCheckBox* c : {muscles_, normals_, tags_, face_, leftEye_, rightEye_, texture_})
   {
     showLayout->addWidget(c);
     connect(c, &QCheckBox::toggled, this, [this] {
@@ -49,6 +53,20 @@ DisplayPanel::DisplayPanel(QWidget* parent)
     });
   }
   layout->addWidget(showBox);
+  partsBox_ = new QGroupBox(tr("Parts"));
+  partsBox_->setToolTip(tr("The mesh's material groups: untick to hide one"));
+  auto* partsLayout = new QVBoxLayout(partsBox_);
+  parts_ = new QListWidget;
+  parts_->setObjectName("displayParts");
+  partsLayout->addWidget(parts_);
+  partsBox_->setVisible(false);
+  layout->addWidget(partsBox_);
+  connect(parts_, &QListWidget::itemChanged, this, [this] {
+    if (!updating_)
+    {
+      emit displayEdited(read());
+    }
+  });
   auto* form = new QFormLayout;
   subdivision_ = new QSpinBox;
   subdivision_->setRange(0, 2);
@@ -85,7 +103,39 @@ void DisplayPanel::setDisplay(const render::DisplaySettings& d)
   leftEye_->setChecked(d.showLeftEye);
   rightEye_->setChecked(d.showRightEye);
   subdivision_->setValue(d.subdivision);
+  texture_->setChecked(d.showTexture);
+  for (int i = 0; i < parts_->count(); ++i)
+  {
+    QListWidgetItem* item = parts_->item(i);
+    const bool hidden = std::find(d.hiddenParts.begin(), d.hiddenParts.end(), item->text().toStdString()) !=
+                        d.hiddenParts.end();
+    item->setCheckState(hidden ? Qt::Unchecked : Qt::Checked);
+  }
   updating_ = false;
+}
+
+void DisplayPanel::setParts(const std::vector<MeshPart>& parts)
+{
+  updating_ = true;
+  parts_->clear();
+  for (const MeshPart& part : parts)
+  {
+    auto* item = new QListWidgetItem(QString::fromStdString(part.name), parts_);
+    item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
+    item->setCheckState(Qt::Checked);
+    item->setToolTip(tr("%n triangles", nullptr, static_cast<int>(part.triangles.size())));
+    if (part.colour)
+    {
+      item->setData(Qt::DecorationRole, QColor::fromRgbF((*part.colour)[0], (*part.colour)[1], (*part.colour)[2]));
+    }
+  }
+  partsBox_->setVisible(!parts.empty());
+  updating_ = false;
+}
+
+void DisplayPanel::setHasTexture(bool hasTexture)
+{
+  texture_->setEnabled(hasTexture);
 }
 
 render::DisplaySettings DisplayPanel::read() const
@@ -99,6 +149,14 @@ render::DisplaySettings DisplayPanel::read() const
   d.showLeftEye = leftEye_->isChecked();
   d.showRightEye = rightEye_->isChecked();
   d.subdivision = subdivision_->value();
+  d.showTexture = texture_->isChecked();
+  for (int i = 0; i < parts_->count(); ++i)
+  {
+    if (parts_->item(i)->checkState() != Qt::Checked)
+    {
+      d.hiddenParts.push_back(parts_->item(i)->text().toStdString());
+    }
+  }
   return d;
 }
 

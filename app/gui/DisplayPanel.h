@@ -3,11 +3,14 @@
 // View menu's actions (both edit the same settings through the main window).
 
 #include "DisplaySettings.h"
+#include "Face.h"
 
 #include <QWidget>
 
 class QButtonGroup;
 class QCheckBox;
+class QGroupBox;
+class QListWidget;
 class QSpinBox;
 
 namespace mien::gui
@@ -20,6 +23,10 @@ class DisplayPanel : public QWidget
 public:
   explicit DisplayPanel(QWidget* parent = nullptr);
   void setDisplay(const render::DisplaySettings& display); // shows without emitting
+  // The face's parts (material groups), each a check box; none: the list is hidden.
+  void setParts(const std::vector<MeshPart>& parts);
+  // The face has a base-colour texture: its switch is enabled.
+  void setHasTexture(bool hasTexture);
 
 signals:
   void displayEdited(const mien::render::DisplaySettings& display);
@@ -34,7 +41,10 @@ private:
   QCheckBox* face_ = nullptr;
   QCheckBox* leftEye_ = nullptr;
   QCheckBox* rightEye_ = nullptr;
+  QCheckBox* texture_ = nullptr;
   QSpinBox* subdivision_ = nullptr;
+  QGroupBox* partsBox_ = nullptr;
+  QListWidget* parts_ = nullptr;
   bool updating_ = false;
 };
 

@@ -365,7 +365,20 @@ void MainWindow::connectSession()
 {
   connect(&session_, &Session::documentReplaced, this, [this] {
     playback_->pause();
+    // A new face has its own parts: hide none of them, and say what its scene could not show.
+    render::DisplaySettings display = viewport_->display();
+    display.hiddenParts.clear();
+    displayPanel_->setParts(session_.face().parts);
+    displayPanel_->setHasTexture(!session_.face().baseColourTexture.empty());
+    setDisplay(display);
     viewport_->setFace(&session_.face());
+    if (viewport_->scene() != nullptr)
+    {
+      for (const std::string& warning : viewport_->scene()->warnings())
+      {
+        message(QString::fromStdString(warning), true);
+      }
+    }
     composer_->setPrimitives(session_.primitives());
     refreshPose();
     refreshTitle();

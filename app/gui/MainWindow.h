@@ -12,6 +12,7 @@
 #include <QTimer>
 
 #include <filesystem>
+#include <map>
 
 class QAction;
 class QActionGroup;
@@ -57,7 +58,9 @@ public:
   Playback* playback() const { return playback_; }
 
   // Opens a project or anything an importer reads; on failure shows why and keeps the document.
-  bool openFile(const std::filesystem::path& path, const std::string& importer = {});
+  // `options`: the importer's options as text (checked against its declaration).
+  bool openFile(const std::filesystem::path& path, const std::string& importer = {},
+                const std::map<std::string, std::string>& options = {});
   bool saveTo(const std::filesystem::path& path);
   void newDocument();
 

@@ -7,6 +7,7 @@
 #include "DefaultFace.h"
 #include "DocumentLoader.h"
 #include "FaceViewport.h"
+#include "PluginOptionsDialog.h"
 #include "ProjectFile.h"
 
 #include <QApplication>
@@ -53,11 +54,12 @@ QString importFilter()
 
 } // namespace
 
-bool MainWindow::openFile(const std::filesystem::path& path, const std::string& importer)
+bool MainWindow::openFile(const std::filesystem::path& path, const std::string& importer,
+                          const std::map<std::string, std::string>& options)
 {
   try
   {
-    LoadedProject loaded = app::loadDocument(path, importer);
+    LoadedProject loaded = app::loadDocument(path, importer, options);
     for (const std::string& w : loaded.warnings)
     {
       message(QString::fromStdString(w), true);
@@ -170,9 +172,22 @@ void MainWindow::importDialog(const std::string& importer)
   }
   const QString path = QFileDialog::getOpenFileName(this, tr("Import with %1").arg(QString::fromStdString(importer)), {},
                                                     importFilter());
-  if (!path.isEmpty())
+  if (path.isEmpty())
   {
-    openFile(path.toStdString(), importer);
+    return;
+  }
+  std::optional<plugin::OptionText> options = plugin::OptionText{};
+  for (const auto& candidate : app::registry().importers())
+  {
+    if (candidate->name() == importer)
+    {
+      options = PluginOptionsDialog::ask(this, tr("Options of %1").arg(QString::fromStdString(importer)),
+                                         candidate->options());
+    }
+  }
+  if (options)
+  {
+    openFile(path.toStdString(), importer, *options);
   }
 }
 
@@ -198,7 +213,13 @@ void MainWindow::exportDialog()
   {
     const std::string forced = chosen.section(' ', 0, 0).toStdString();
     const auto& exporter = app::registry().exporterFor(path.toStdString(), forced);
-    plugin::writeWith(exporter, session_.document(), viewport_->posed(), path.toStdString());
+    const std::optional<plugin::OptionText> options = PluginOptionsDialog::ask(
+      this, tr("Options of %1").arg(QString::fromStdString(exporter.name())), exporter.options());
+    if (!options)
+    {
+      return;
+    }
+    plugin::writeWith(exporter, session_.document(), viewport_->posed(), path.toStdString(), *options);
     message(tr("Exported %1 with %2").arg(path, QString::fromStdString(exporter.name())));
   }
   catch (const std::exception& e)

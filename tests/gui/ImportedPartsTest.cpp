@@ -1,0 +1,123 @@
+// An imported mesh's parts and texture in the workstation: the Display dock lists the parts,
+// unticking one hides it in the viewport, the texture can be switched off; and the options
+// dialog built from a plugin's declared options gives text the plugin interface accepts.
+
+#include "FaceViewport.h"
+#include "GuiTestSupport.h"
+#include "MainWindow.h"
+#include "PluginOptionsDialog.h"
+
+#include <gtest/gtest.h>
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QSpinBox>
+
+namespace
+{
+
+using mien::gui::MainWindow;
+
+// Strongly red pixels: the tile's checker cells (the default face has none this red).
+int redPixels(const QImage& frame)
+{
+  int n = 0;
+  for (int y = 0; y < frame.height(); y += 2)
+  {
+    for (int x = 0; x < frame.width(); x += 2)
+    {
+      const QColor c = frame.pixelColor(x, y);
+      n += c.red() > 120 && c.green() < 60 && c.blue() < 60;
+    }
+  }
+  return n;
+}
+
+TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
+{
+  MainWindow window;
+  window.setInteractive(false);
+  window.resize(1200, 800);
+  window.show();
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  auto* parts = window.findChild<QListWidget*>("displayParts");
+  ASSERT_NE(parts, nullptr);
+  EXPECT_FALSE(parts->isVisibleTo(&window)); // the default face is one part
+
+  ASSERT_TRUE(window.openFile(std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj"));
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 2));
+  ASSERT_EQ(parts->count(), 2);
+  EXPECT_EQ(parts->item(0)->text(), "checker");
+  EXPECT_TRUE(parts->isVisibleTo(&window));
+  const int textured = redPixels(window.viewport()->grabFramebuffer());
+  EXPECT_GT(textured, 500);
+
+  // Unticking "checker" hides the textured half: the red cells go.
+  parts->item(0)->setCheckState(Qt::Unchecked);
+  EXPECT_EQ(window.viewport()->display().hiddenParts, std::vector<std::string>{"checker"});
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  EXPECT_LT(redPixels(window.viewport()->grabFramebuffer()), textured / 20);
+  parts->item(0)->setCheckState(Qt::Checked);
+  EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
+
+  // The texture switch: off shows the parts' plain colours.
+  QCheckBox* texture = nullptr;
+  for (QCheckBox* box : window.findChildren<QCheckBox*>())
+  {
+    if (box->text() == "Texture")
+    {
+      texture = box;
+    }
+  }
+  ASSERT_NE(texture, nullptr);
+  EXPECT_TRUE(texture->isEnabled());
+  texture->setChecked(false);
+  EXPECT_FALSE(window.viewport()->display().showTexture);
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  EXPECT_LT(redPixels(window.viewport()->grabFramebuffer()), textured / 20);
+
+  // A new face forgets the old one's hidden parts.
+  parts->item(1)->setCheckState(Qt::Unchecked);
+  window.newDocument();
+  EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
+  EXPECT_EQ(parts->count(), 0);
+  window.close();
+}
+
+TEST(ImportedParts, TheOptionsDialogIsBuiltFromTheDeclarationAndGivesCheckedText)
+{
+  const std::vector<mien::plugin::OptionSpec> specs = {
+    {"normals", "bool", "false", "Write normals"},
+    {"levels", "int", "2", "How many"},
+    {"fps", "float", "30", "Frames per second"},
+    {"mode", "string", "frames", "Which"},
+  };
+  mien::gui::PluginOptionsDialog dialog("Options", specs);
+  auto* normals = dialog.findChild<QCheckBox*>("option_normals");
+  auto* levels = dialog.findChild<QSpinBox*>("option_levels");
+  auto* fps = dialog.findChild<QDoubleSpinBox*>("option_fps");
+  auto* mode = dialog.findChild<QLineEdit*>("option_mode");
+  ASSERT_TRUE(normals && levels && fps && mode);
+  // The defaults show first.
+  EXPECT_FALSE(normals->isChecked());
+  EXPECT_EQ(levels->value(), 2);
+  EXPECT_DOUBLE_EQ(fps->value(), 30.0);
+  EXPECT_EQ(mode->text(), "frames");
+  EXPECT_EQ(normals->toolTip(), "Write normals");
+  normals->setChecked(true);
+  levels->setValue(5);
+  fps->setValue(24.5);
+  mode->setText("none");
+  const mien::plugin::OptionText text = dialog.values();
+  const mien::plugin::Options options = mien::plugin::Options::resolve(specs, text, "test");
+  EXPECT_TRUE(options.flag("normals"));
+  EXPECT_EQ(options.integer("levels"), 5);
+  EXPECT_DOUBLE_EQ(options.number("fps"), 24.5);
+  EXPECT_EQ(options.text("mode"), "none");
+  // No options: no dialog, empty text.
+  EXPECT_EQ(mien::gui::PluginOptionsDialog::ask(nullptr, "None", {}), mien::plugin::OptionText{});
+}
+
+} // namespace
