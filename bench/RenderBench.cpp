@@ -4,8 +4,14 @@
 //   BM_StaticFrame          VTK rendering the same unchanged mesh: the floor
 //   BM_PoseUploadAndFrame   new pose's arrays copied into VTK (setPose) + frame
 //   BM_PoseUpload           setPose alone (what a pose change adds to a frame)
+// Batch rates (frames or tiles per second, the `rate` counter), default face at 20k vertices:
+//   BM_SequenceFloor        the static mesh rendered frame after frame (`png`: and written)
+//   BM_PngSequence          `mien render --clip --frames`: pose, upload, render, PNG per frame
+//   BM_SheetFloor           the sheet's tiled window of static scenes rendered and written
+//   BM_ContactSheet         `mien render --sheet`: scenes built, posed, rendered, written
 // Pose evaluation itself is measured by mien_bench.
 
+#include "BatchRender.h"
 #include "Camera.h"
 #include "DefaultFace.h"
 #include "FaceScene.h"
@@ -14,6 +20,10 @@
 
 #include <benchmark/benchmark.h>
 
+#include <vtkRenderer.h>
+
+#include <cmath>
+#include <filesystem>
 #include <map>
 #include <memory>
 
@@ -95,6 +105,83 @@ void BM_PoseUpload(benchmark::State& state)
   }
 }
 
+const std::filesystem::path& scratch()
+{
+  static const std::filesystem::path file = std::filesystem::temp_directory_path() / "mien-bench-frame.png";
+  return file;
+}
+
+void BM_SequenceFloor(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  render::FrameSequence sequence(doc.face, 800, 800, {}, render::CameraPreset::Front);
+  sequence.showPose(doc.primitives().defaults());
+  for (auto _ : state)
+  {
+    if (state.range(0) != 0)
+    {
+      sequence.window().writePng(scratch()); // renders, then encodes and writes
+    }
+    else
+    {
+      sequence.window().render();
+    }
+  }
+  state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_PngSequence(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  const Clip& clip = doc.clips.front();
+  render::FrameSequence sequence(doc.face, 800, 800, {}, render::CameraPreset::Front);
+  const PrimitiveSet primitives = doc.primitives();
+  int frame = 0;
+  for (auto _ : state)
+  {
+    const double span = std::max(1e-3, clip.endTime() - clip.startTime());
+    const double t = clip.startTime() + std::fmod(frame++ / clip.fps, span);
+    sequence.showPose(clip.evaluate(t, primitives, primitives.defaults()));
+    sequence.window().writePng(scratch());
+  }
+  state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
+void BM_SheetFloor(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  const int count = doc.library.size();
+  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
+  const int rows = (count + columns - 1) / columns;
+  for (auto _ : state)
+  {
+    // What the sheet costs without posing: the window, one static scene per tile, one frame.
+    render::OffscreenRenderer window(columns * 280, rows * 320);
+    const std::vector<vtkRenderer*> tiles = window.tile(columns, rows);
+    std::vector<std::unique_ptr<render::FaceScene>> scenes;
+    for (int i = 0; i < count; ++i)
+    {
+      scenes.push_back(std::make_unique<render::FaceScene>(doc.face));
+      scenes.back()->addTo(tiles[static_cast<size_t>(i)]);
+      render::applyCameraPreset(tiles[static_cast<size_t>(i)], render::CameraPreset::Front);
+    }
+    window.writePng(scratch());
+  }
+  state.counters["rate"] =
+    benchmark::Counter(static_cast<double>(state.iterations() * count), benchmark::Counter::kIsRate);
+}
+
+void BM_ContactSheet(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  for (auto _ : state)
+  {
+    render::renderContactSheet(doc, {}, {}, render::CameraPreset::Front, scratch());
+  }
+  state.counters["rate"] =
+    benchmark::Counter(static_cast<double>(state.iterations() * doc.library.size()), benchmark::Counter::kIsRate);
+}
+
 void sizes(benchmark::internal::Benchmark* b)
 {
   b->ArgName("vertices")->Arg(20000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -106,4 +193,8 @@ BENCHMARK(BM_FirstFrame)->Apply(sizes)->Iterations(3);
 BENCHMARK(BM_StaticFrame)->Apply(sizes);
 BENCHMARK(BM_PoseUploadAndFrame)->Apply(sizes);
 BENCHMARK(BM_PoseUpload)->Apply(sizes);
+BENCHMARK(BM_SequenceFloor)->ArgName("png")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_PngSequence)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_SheetFloor)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_ContactSheet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK_MAIN();

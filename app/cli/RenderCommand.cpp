@@ -1,5 +1,6 @@
 #include "Commands.h"
 
+#include "BatchRender.h"
 #include "Camera.h"
 #include "FaceScene.h"
 #include "OffscreenRenderer.h"
@@ -10,8 +11,6 @@
 
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
-#include <vtkTextActor.h>
-#include <vtkTextProperty.h>
 
 #include <algorithm>
 #include <cmath>
@@ -160,41 +159,14 @@ void reportSceneWarnings(const render::FaceScene& scene)
 void renderSheet(const Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
                  render::CameraPreset camera)
 {
-  const int count = doc.library.size();
-  if (count == 0)
-  {
-    throw std::runtime_error("--sheet: the library has no expressions");
-  }
   const auto [tileWidth, tileHeight] = parseSize(options.size.empty() ? "280x320" : options.size);
-  const int columns = static_cast<int>(std::ceil(std::sqrt(static_cast<double>(count))));
-  const int rows = (count + columns - 1) / columns;
-  render::OffscreenRenderer renderer(columns * tileWidth, rows * tileHeight);
-  const std::vector<vtkRenderer*> tiles = renderer.tile(columns, rows);
-  const PrimitiveSet primitives = doc.primitives();
-  PoseEvaluator evaluator(doc.face);
-  std::vector<std::unique_ptr<render::FaceScene>> scenes;
-  PosedFace posed;
-  for (int i = 0; i < count; ++i)
+  std::vector<std::string> warnings;
+  render::renderContactSheet(doc, {tileWidth, tileHeight}, display, camera, options.output,
+                             [&](int done, int total) { showProgress(done, total, options.quiet); }, &warnings);
+  for (const std::string& warning : warnings)
   {
-    const Expression& expression = doc.library.expressions()[static_cast<size_t>(i)];
-    const PrimitiveValues values = toValues(expression, primitives);
-    evaluator.evaluate(values, posed);
-    auto scene = std::make_unique<render::FaceScene>(doc.face);
-    scene->setDisplay(display);
-    scene->setPose(posed, values);
-    scene->addTo(tiles[static_cast<size_t>(i)]);
-    render::applyCameraPreset(tiles[static_cast<size_t>(i)], camera);
-    auto label = vtkSmartPointer<vtkTextActor>::New();
-    label->SetInput(expression.name.c_str());
-    label->GetTextProperty()->SetFontSize(std::max(12, tileHeight / 16));
-    label->GetTextProperty()->SetColor(0.95, 0.95, 0.95);
-    label->GetTextProperty()->SetJustificationToCentered();
-    label->SetPosition(tileWidth / 2.0, 8);
-    tiles[static_cast<size_t>(i)]->AddActor2D(label);
-    scenes.push_back(std::move(scene));
-    showProgress(i + 1, count, options.quiet);
+    std::cerr << "warning: " << warning << '\n';
   }
-  renderer.writePng(options.output);
 }
 
 // The frames FIRST..LAST of the clip at the frame rate, as DIR/frame_NNNN.png, in one window.
@@ -220,25 +192,15 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     }
   }
   const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
-  render::OffscreenRenderer renderer(width, height);
-  render::FaceScene scene(doc.face);
-  reportSceneWarnings(scene);
-  scene.setDisplay(display);
-  scene.addTo(renderer.renderer());
-  PoseEvaluator evaluator(doc.face);
-  PosedFace posed;
+  render::FrameSequence sequence(doc.face, width, height, display, camera);
+  reportSceneWarnings(sequence.scene());
+  render::OffscreenRenderer& renderer = sequence.window();
   for (int frame = first; frame <= last; ++frame)
   {
-    const PrimitiveValues values = options.pose.resolve(doc, frame / fps);
-    evaluator.evaluate(values, posed);
-    scene.setPose(posed, values);
-    if (frame == first)
+    sequence.showPose(options.pose.resolve(doc, frame / fps));
+    if (frame == first && !options.video.empty())
     {
-      render::applyCameraPreset(renderer.renderer(), camera); // one framing for the whole clip
-      if (!options.video.empty())
-      {
-        renderer.beginVideo(options.video, fps);
-      }
+      renderer.beginVideo(options.video, fps);
     }
     if (pngs)
     {

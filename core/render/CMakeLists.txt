@@ -1,6 +1,7 @@
 # mien::render — the VTK scene of a face (skin, eyes, muscle/normal/tag glyphs, display modes,
 # camera presets) and offscreen rendering. VTK, no Qt. Depends on mien::model.
 add_library(mien_render STATIC
+  BatchRender.cpp
   Camera.cpp
   DisplaySettings.cpp
   FaceScene.cpp

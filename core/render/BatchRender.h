@@ -1,0 +1,57 @@
+#pragma once
+// The batch renders of the command line, in the library so the benchmark measures exactly what a
+// user runs: the contact sheet of a library (one labelled tile per expression, one window) and a
+// sequence of posed frames in one window and one scene (only the pose changes between frames).
+
+#include "Camera.h"
+#include "DisplaySettings.h"
+#include "Document.h"
+#include "FaceScene.h"
+#include "OffscreenRenderer.h"
+#include "PoseEvaluator.h"
+
+#include <filesystem>
+#include <functional>
+
+namespace mien::render
+{
+
+// Called after each tile or frame: (done, total).
+using Progress = std::function<void(int, int)>;
+
+struct SheetLayout
+{
+  int tileWidth = 280;
+  int tileHeight = 320;
+};
+
+// Renders the library's contact sheet and writes it as a PNG. Throws std::runtime_error when the
+// library is empty or the file cannot be written. The scene's warnings (a missing texture) are
+// added to `warnings` once.
+void renderContactSheet(const Document& doc, const SheetLayout& layout, const DisplaySettings& display,
+                        CameraPreset camera, const std::filesystem::path& output, const Progress& progress = {},
+                        std::vector<std::string>* warnings = nullptr);
+
+// One window and one scene for many poses of a face.
+class FrameSequence
+{
+public:
+  // `face` must outlive the sequence.
+  FrameSequence(const Face& face, int width, int height, const DisplaySettings& display, CameraPreset camera);
+  // Evaluates and shows the pose; the camera is framed on the first one and kept after, so the
+  // frames of a clip line up.
+  void showPose(const PrimitiveValues& values);
+  OffscreenRenderer& window() { return window_; }
+  const FaceScene& scene() const { return scene_; }
+
+private:
+  const Face& face_;
+  OffscreenRenderer window_;
+  FaceScene scene_;
+  PoseEvaluator evaluator_;
+  PosedFace posed_;
+  CameraPreset camera_;
+  bool framed_ = false;
+};
+
+} // namespace mien::render
