@@ -7,13 +7,14 @@ set_target_properties(mien_plugin_waters PROPERTIES POSITION_INDEPENDENT_CODE ON
 mien_set_warnings(mien_plugin_waters)
 
 # Mesh importers: PLY, OFF and STL through OpenMesh (validated by our own readers first), and
-# everything else through Assimp.
+# everything else through Assimp; the PLY exporter (our own writer).
 find_package(OpenMesh REQUIRED)
 find_package(assimp REQUIRED)
 add_library(mien_plugin_meshes STATIC
   meshes/AssimpImporter.cpp
   meshes/OffValidation.cpp
   meshes/OpenMeshImporters.cpp
+  meshes/PlyExporter.cpp
   meshes/PlyValidation.cpp
   meshes/StlValidation.cpp)
 add_library(mien::plugin_meshes ALIAS mien_plugin_meshes)

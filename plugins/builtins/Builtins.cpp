@@ -1,6 +1,7 @@
 #include "Builtins.h"
 
 #include "AtomicFile.h"
+#include "MeshExporters.h"
 #include "MeshImporters.h"
 #include "ObjFile.h"
 #include "ProjectFile.h"
@@ -133,6 +134,7 @@ void registerBuiltins(Registry& registry)
   registry.addImporter(makeStlImporter());
   registry.addImporter(makeAssimpImporter());
   registry.addExporter(std::make_unique<ObjExporter>());
+  registry.addExporter(makePlyExporter());
   registry.addExporter(std::make_unique<ProjectExporter>());
 }
 

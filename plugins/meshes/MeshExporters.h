@@ -1,0 +1,11 @@
+#pragma once
+// Built-in exporters for mesh files: the posed face (and eyeballs) as PLY.
+
+#include "Plugin.h"
+
+namespace mien::plugin
+{
+
+std::unique_ptr<Exporter> makePlyExporter();
+
+} // namespace mien::plugin

@@ -1,0 +1,215 @@
+// The posed face as PLY: binary little-endian by default (exact and compact), ASCII on request
+// with each coordinate in the fewest digits that read back as the same float. Vertices in the
+// face's own order, then the eyeballs'; written by our own code, not OpenMesh's, so the order and
+// the bits are ours to promise.
+
+#include "MeshExporters.h"
+
+#include "AtomicFile.h"
+
+#include <algorithm>
+#include <bit>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+namespace mien::plugin
+{
+namespace
+{
+
+// One mesh's share of the file: positions (and normals) and triangles over its own vertices.
+struct PlyPiece
+{
+  const Eigen::Matrix3Xf* positions;
+  const Eigen::Matrix3Xf* normals;
+  const Eigen::Matrix3Xi* triangles;
+  const Eigen::Matrix3Xf* colours; // null: white (eyeballs carry no skin colour)
+};
+
+class PlyWriter
+{
+public:
+  explicit PlyWriter(bool ascii)
+    : ascii_(ascii)
+  {
+  }
+
+  void number(float value)
+  {
+    if (ascii_)
+    {
+      char buffer[32];
+      const auto end = std::to_chars(buffer, buffer + sizeof buffer, value).ptr;
+      separate();
+      out_.append(buffer, end);
+    }
+    else
+    {
+      binary(value);
+    }
+  }
+  void byte(unsigned char value)
+  {
+    if (ascii_)
+    {
+      separate();
+      out_ += std::to_string(value);
+    }
+    else
+    {
+      out_.push_back(static_cast<char>(value));
+    }
+  }
+  void index(std::int32_t value)
+  {
+    if (ascii_)
+    {
+      separate();
+      out_ += std::to_string(value);
+    }
+    else
+    {
+      binary(value);
+    }
+  }
+  void endElement()
+  {
+    if (ascii_)
+    {
+      out_ += '\n';
+      lineStart_ = true;
+    }
+  }
+  std::string& text() { return out_; }
+
+private:
+  void separate()
+  {
+    if (!lineStart_)
+    {
+      out_ += ' ';
+    }
+    lineStart_ = false;
+  }
+  template <typename T>
+  void binary(T value)
+  {
+    char raw[sizeof(T)];
+    std::memcpy(raw, &value, sizeof(T));
+    if constexpr (std::endian::native == std::endian::big)
+    {
+      std::reverse(raw, raw + sizeof(T));
+    }
+    out_.append(raw, sizeof(T));
+  }
+
+  bool ascii_;
+  bool lineStart_ = true;
+  std::string out_;
+};
+
+unsigned char colourByte(float c)
+{
+  return static_cast<unsigned char>(std::lround(std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f) * 255.0f));
+}
+
+class PlyExporter final : public Exporter
+{
+public:
+  std::string name() const override { return "ply-mesh"; }
+  std::vector<std::string> extensions() const override { return {".ply"}; }
+  std::vector<OptionSpec> options() const override
+  {
+    return {{"ascii", "bool", "false", "Write ASCII instead of binary little-endian"},
+            {"normals", "bool", "false", "Also write the posed vertex normals (nx ny nz)"},
+            {"eyes", "bool", "true", "Append the eyeballs' vertices and faces after the face's"}};
+  }
+
+  void write(const Document& doc, const PosedFace& posed, const std::filesystem::path& path,
+             const Options& options) const override
+  {
+    const Face& face = doc.face;
+    const bool normals = options.flag("normals");
+    const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
+    std::vector<PlyPiece> pieces{{&posed.positions, &posed.normals, &face.mesh.triangles(), colours ? &face.skinColours : nullptr}};
+    if (options.flag("eyes"))
+    {
+      if (!face.leftEye.empty())
+      {
+        pieces.push_back({&posed.leftEyePositions, &posed.leftEyeNormals, &face.leftEye.triangles(), nullptr});
+      }
+      if (!face.rightEye.empty())
+      {
+        pieces.push_back({&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr});
+      }
+    }
+    Eigen::Index vertices = 0;
+    Eigen::Index triangles = 0;
+    for (const PlyPiece& piece : pieces)
+    {
+      vertices += piece.positions->cols();
+      triangles += piece.triangles->cols();
+    }
+
+    PlyWriter out(options.flag("ascii"));
+    std::string& text = out.text();
+    text = std::string("ply\nformat ") + (options.flag("ascii") ? "ascii" : "binary_little_endian") +
+           " 1.0\ncomment written by Mien\nelement vertex " + std::to_string(vertices) +
+           "\nproperty float x\nproperty float y\nproperty float z\n";
+    if (normals)
+    {
+      text += "property float nx\nproperty float ny\nproperty float nz\n";
+    }
+    if (colours)
+    {
+      text += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    }
+    text += "element face " + std::to_string(triangles) + "\nproperty list uchar int vertex_indices\nend_header\n";
+
+    for (const PlyPiece& piece : pieces)
+    {
+      for (Eigen::Index v = 0; v < piece.positions->cols(); ++v)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          out.number((*piece.positions)(c, v));
+        }
+        for (int c = 0; normals && c < 3; ++c)
+        {
+          out.number((*piece.normals)(c, v));
+        }
+        for (int c = 0; colours && c < 3; ++c)
+        {
+          out.byte(piece.colours != nullptr ? colourByte((*piece.colours)(c, v)) : 255);
+        }
+        out.endElement();
+      }
+    }
+    std::int32_t base = 0;
+    for (const PlyPiece& piece : pieces)
+    {
+      for (Eigen::Index t = 0; t < piece.triangles->cols(); ++t)
+      {
+        out.byte(3);
+        for (int c = 0; c < 3; ++c)
+        {
+          out.index(base + (*piece.triangles)(c, t));
+        }
+        out.endElement();
+      }
+      base += static_cast<std::int32_t>(piece.positions->cols());
+    }
+    writeFileAtomically(path, text);
+  }
+};
+
+} // namespace
+
+std::unique_ptr<Exporter> makePlyExporter()
+{
+  return std::make_unique<PlyExporter>();
+}
+
+} // namespace mien::plugin
