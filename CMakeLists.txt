@@ -24,6 +24,8 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.11 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
+# Debian ships tinygltf compiled; its target is TinyGLTF::TinyGLTF (not the README's TinyGLTF).
+find_package(TinyGLTF REQUIRED)
 # Always a list of components: a bare find_package(VTK) looks for Debian's Qt5 module.
 find_package(VTK REQUIRED COMPONENTS
   CommonCore CommonDataModel RenderingCore RenderingOpenGL2 RenderingUI FiltersSources

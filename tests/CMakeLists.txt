@@ -105,8 +105,11 @@ foreach(kind 1 2 3)
   target_link_libraries(mien_broken_plugin_${kind} PRIVATE mien::plugin)
   set_target_properties(mien_broken_plugin_${kind} PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
 endforeach()
-add_executable(mien_plugin_tests MeshImportTest.cpp PlyExportTest.cpp PluginTest.cpp)
-target_link_libraries(mien_plugin_tests PRIVATE mien::plugins_builtin GTest::gtest_main)
+# The exporters' files are read back through Assimp (found in plugins/, but imported targets are
+# visible only below the folder that finds them).
+find_package(assimp REQUIRED)
+add_executable(mien_plugin_tests GltfExportTest.cpp MeshImportTest.cpp PlyExportTest.cpp PluginTest.cpp)
+target_link_libraries(mien_plugin_tests PRIVATE mien::plugins_builtin mien::testsupport assimp::assimp GTest::gtest_main)
 target_compile_definitions(mien_plugin_tests PRIVATE
   MIEN_WATERS_MODULE="$<TARGET_FILE:mien_waters_module>"
   MIEN_BROKEN_VERSION="$<TARGET_FILE:mien_broken_plugin_1>"

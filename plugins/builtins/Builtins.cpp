@@ -1,6 +1,7 @@
 #include "Builtins.h"
 
 #include "AtomicFile.h"
+#include "GltfExporter.h"
 #include "MeshExporters.h"
 #include "MeshImporters.h"
 #include "ObjFile.h"
@@ -135,6 +136,7 @@ void registerBuiltins(Registry& registry)
   registry.addImporter(makeAssimpImporter());
   registry.addExporter(std::make_unique<ObjExporter>());
   registry.addExporter(makePlyExporter());
+  registry.addExporter(makeGltfExporter());
   registry.addExporter(std::make_unique<ProjectExporter>());
 }
 

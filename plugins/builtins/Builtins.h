@@ -1,7 +1,7 @@
 #pragma once
 // The plugins that come with Mien, linked statically: Mien projects, Waters' face data, OBJ, PLY,
-// OFF and STL meshes and whatever Assimp reads (glTF, FBX, DAE, ...) in; OBJ meshes and Mien
-// projects out.
+// OFF and STL meshes and whatever Assimp reads (glTF, FBX, DAE, ...) in; OBJ and PLY meshes,
+// glTF/GLB (expressions as morph targets, clips as animations) and Mien projects out.
 
 #include "Plugin.h"
 
