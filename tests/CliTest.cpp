@@ -124,6 +124,42 @@ TEST_F(Cli, ErrorsGoToStderrWithANonZeroExit)
   EXPECT_FALSE(fs::exists(out));
 }
 
+// glTF and PLY through the command line; a bad exporter option is refused with what it takes.
+TEST_F(Cli, ExportWritesGlbAndPlyAndRefusesABadClipTargets)
+{
+  const fs::path glb = dir_ / "out.glb";
+  RunResult r = run("export -o " + glb.string() + " --write-option clip_targets=bogus");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("mien: gltf: option 'clip_targets': 'bogus' is not one of: frames (every sampled frame a "
+                          "morph target), none (no animations)\n"),
+            std::string::npos)
+    << r.output;
+  EXPECT_FALSE(fs::exists(glb));
+
+  r = run("export " + project_.string() + " -o " + glb.string() + " --write-option fps=10");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto head = [](const fs::path& path, size_t n) {
+    std::string bytes(n, '\0');
+    std::FILE* f = std::fopen(path.c_str(), "rb");
+    bytes.resize(f != nullptr ? std::fread(bytes.data(), 1, n, f) : 0);
+    if (f != nullptr)
+    {
+      std::fclose(f);
+    }
+    return bytes;
+  };
+  EXPECT_EQ(head(glb, 4), "glTF");
+
+  const fs::path ply = dir_ / "out.ply";
+  r = run("export " + project_.string() + " --expression Smile --face-only --write-option ascii=true -o " + ply.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(head(ply, 64).rfind("ply\nformat ascii 1.0\n", 0), 0u);
+
+  r = run("plugins");
+  EXPECT_NE(r.output.find("  gltf: .gltf, .glb\n      eyes=true  (bool) "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("      clip_targets=frames  (string) How clips become animations"), std::string::npos);
+}
+
 TEST_F(Cli, HelpForEachCommand)
 {
   for (const char* command : {"--help", "info --help", "export --help"})

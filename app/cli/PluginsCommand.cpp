@@ -22,6 +22,16 @@ std::string joined(const std::vector<std::string>& items)
   return text.empty() ? "-" : text;
 }
 
+// Each option a plugin declares, as --read-option / --write-option take it.
+void printOptions(const std::vector<plugin::OptionSpec>& options)
+{
+  for (const plugin::OptionSpec& option : options)
+  {
+    std::cout << "      " << option.name << '=' << option.defaultValue << "  (" << option.type << ") "
+              << option.help << '\n';
+  }
+}
+
 int runPlugins()
 {
   const plugin::Registry& r = registry();
@@ -35,11 +45,13 @@ int runPlugins()
   for (const auto& importer : r.importers())
   {
     std::cout << "  " << importer->name() << ": " << joined(importer->extensions()) << '\n';
+    printOptions(importer->options());
   }
   std::cout << "formats written:\n";
   for (const auto& exporter : r.exporters())
   {
     std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
+    printOptions(exporter->options());
   }
   for (const std::string& problem : r.problems())
   {
@@ -53,8 +65,8 @@ int runPlugins()
 Runner addPluginsCommand(CLI::App& app)
 {
   CLI::App* command = app.add_subcommand(
-    "plugins", "List the loaded importer and exporter plugins, their formats and where they came from "
-               "(built-in, MIEN_PLUGIN_PATH, or the install's lib/mien/plugins)");
+    "plugins", "List the loaded importer and exporter plugins, their formats, their options (with "
+               "defaults) and where they came from (built-in, MIEN_PLUGIN_PATH, or the install's lib/mien/plugins)");
   return [command]() { return command->parsed() ? runPlugins() : -1; };
 }
 
