@@ -148,6 +148,11 @@ TEST_P(GltfRoundTrip, ExpressionsAndClipFramesAreMorphTargetsAndClipsAnimateThei
   ASSERT_NE(leftEye, nullptr);
   EXPECT_EQ(leftEye->mNumVertices, static_cast<unsigned>(doc.face.leftEye.vertexCount()));
   EXPECT_EQ(leftEye->mNumAnimMeshes, names.size());
+  ASSERT_EQ(doc.face.skinColours.cols(), doc.face.mesh.vertexCount());
+  EXPECT_TRUE(skin->HasVertexColors(0));
+  ASSERT_TRUE(leftEye->HasVertexColors(0)) << "white, so that joining the meshes keeps the skin's colours";
+  const aiColor4D eyeColour = leftEye->mColors[0][0]; // Assimp 5.2 leaves alpha 0 for RGB colours
+  EXPECT_EQ(Eigen::Vector3f(eyeColour.r, eyeColour.g, eyeColour.b), Eigen::Vector3f::Ones());
   ASSERT_NE(meshNamed(*scene, "right_eye"), nullptr);
 
   // One animation per clip; Talk's key at frame 6 (200 ms) weighs its frame's target 1, others 0.

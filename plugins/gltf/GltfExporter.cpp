@@ -150,11 +150,17 @@ int addSkin(GltfBuilder& builder, const Face& face, int texture)
   return static_cast<int>(model.meshes.size() - 1);
 }
 
-int addEye(GltfBuilder& builder, const TriangleMesh& eye, const std::string& name, int material)
+// `withColours`: a COLOR_0 of white, when the skin has colours, so that a reader joining the meshes
+// (Mien's Assimp importer does) keeps the skin's colours instead of dropping them for all.
+int addEye(GltfBuilder& builder, const TriangleMesh& eye, const std::string& name, int material, bool withColours)
 {
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = builder.addVec3(eye.restPositions(), true);
   primitive.attributes["NORMAL"] = builder.addVec3(eye.restNormals(), false);
+  if (withColours)
+  {
+    primitive.attributes["COLOR_0"] = builder.addVec3(Eigen::Matrix3Xf::Ones(3, eye.vertexCount()), false);
+  }
   primitive.indices = builder.addIndices(eye.triangles(), nullptr, eye.vertexCount());
   primitive.material = material;
   primitive.mode = TINYGLTF_MODE_TRIANGLES;
@@ -308,16 +314,17 @@ public:
     std::vector<std::string> nodeNames{"face"};
     if (eyes && (!face.leftEye.empty() || !face.rightEye.empty()))
     {
-      const int white = addMaterial(model, "eye", eyeWhite, -1);
+      const int eyeMaterial = addMaterial(model, "eye", eyeWhite, -1);
+      const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
       if (!face.leftEye.empty())
       {
-        meshes.push_back({addEye(builder, face.leftEye, "left_eye", white), &face.leftEye,
+        meshes.push_back({addEye(builder, face.leftEye, "left_eye", eyeMaterial, colours), &face.leftEye,
                           &PosedFace::leftEyePositions, &PosedFace::leftEyeNormals});
         nodeNames.emplace_back("left_eye");
       }
       if (!face.rightEye.empty())
       {
-        meshes.push_back({addEye(builder, face.rightEye, "right_eye", white), &face.rightEye,
+        meshes.push_back({addEye(builder, face.rightEye, "right_eye", eyeMaterial, colours), &face.rightEye,
                           &PosedFace::rightEyePositions, &PosedFace::rightEyeNormals});
         nodeNames.emplace_back("right_eye");
       }
