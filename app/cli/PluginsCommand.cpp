@@ -64,8 +64,8 @@ int runPlugins()
 Runner addPluginsCommand(CLI::App& app)
 {
   CLI::App* command = app.add_subcommand(
-    "plugins", "List the loaded importer and exporter plugins, their formats and where they came from "
-               "(built-in, MIEN_PLUGIN_PATH, or the install's lib/mien/plugins)");
+    "plugins", "List the loaded importer and exporter plugins, their formats, their options (with "
+               "defaults) and where they came from (built-in, MIEN_PLUGIN_PATH, or the install's lib/mien/plugins)");
   return [command]() { return command->parsed() ? runPlugins() : -1; };
 }
 
