@@ -121,6 +121,9 @@ void OffscreenRenderer::writePng(const std::filesystem::path& path)
   const std::filesystem::path temporary = dir / ("." + path.filename().string() + ".writing.png");
   auto writer = vtkSmartPointer<vtkPNGWriter>::New();
   writer->SetInputConnection(grab->GetOutputPort());
+  // zlib level 1: a batch of frames is bound by the encoding at VTK's default (5), which costs
+  // more than the render; level 1 files are ~15% larger and encode several times faster.
+  writer->SetCompressionLevel(1);
   writer->SetFileName(temporary.c_str());
   writer->Write();
   std::error_code ec;
