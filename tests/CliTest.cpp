@@ -306,6 +306,33 @@ TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
   EXPECT_EQ(loadProject(dir_ / "copy.mien").document, document_);
 }
 
+TEST_F(Cli, MorphTargetsOfAnImportedFaceShowOverItsPose)
+{
+  // The default face's library as morph targets in a GLB, then one of them exported posed.
+  const fs::path glb = dir_ / "face.glb";
+  RunResult r = run("export -o " + glb.string() + " --write-option clip_targets=none");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const fs::path morphed = dir_ / "morphed.obj";
+  r = run("export " + glb.string() + " --morph Happiness=1 -o " + morphed.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const fs::path muscles = dir_ / "muscles.obj";
+  r = run("export --expression Happiness --face-only -o " + muscles.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const TriangleMesh a = readObjMesh(morphed);
+  const TriangleMesh b = readObjMesh(muscles);
+  ASSERT_GE(a.vertexCount(), b.vertexCount());
+  EXPECT_LT((a.restPositions().leftCols(b.vertexCount()) - b.restPositions()).cwiseAbs().maxCoeff(), 1e-4f);
+
+  r = run("export " + glb.string() + " --morph Glee -o " + morphed.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("mien: --morph: no morph target \"Glee\" (the face has: Neutral, Happiness,"),
+            std::string::npos)
+    << r.output;
+  r = run("export " + glb.string() + " --morph Happiness=lots -o " + morphed.string());
+  EXPECT_NE(r.output.find("--morph expects NAME or NAME=WEIGHT, got \"Happiness=lots\""), std::string::npos)
+    << r.output;
+}
+
 TEST_F(Cli, PluginsListEachFormatsOptions)
 {
   const RunResult r = run("plugins");

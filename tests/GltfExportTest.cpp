@@ -5,6 +5,7 @@
 #include "Builtins.h"
 #include "DefaultFace.h"
 #include "MorphPlan.h"
+#include "MorphTargets.h"
 #include "PoseEvaluator.h"
 #include "SyntheticFace.h"
 
@@ -398,6 +399,57 @@ TEST(GltfMorphPlan, FramesCoverTheClipOnTheFrameGrid)
   EXPECT_EQ(gltf::clipFrames(clip, 10).last, 3);
   EXPECT_EQ(gltf::clipFrames(Clip{}, 30).count(), 1) << "an empty clip is one frame, the rest pose";
   EXPECT_THROW(gltf::parseClipTargets("Frames", "gltf"), std::invalid_argument);
+}
+
+} // namespace
+} // namespace mien::plugin
+
+namespace mien::plugin
+{
+namespace
+{
+
+// The round trip a user makes to compare blend shapes with muscles: export the library as morph
+// targets, import the glTF back (Assimp importer), add a target over the rest shape: the skin is
+// where the muscles put it.
+TEST(GltfMorphRoundTrip, AnImportedTargetOverTheRestShapeIsTheMusclePose)
+{
+  const Document doc = defaultDocument({.triangles = 4000});
+  const fs::path dir = testFolder();
+  const fs::path file = dir / "face.glb";
+  const std::unique_ptr<Registry> registry = makeRegistry();
+  PosedFace rest;
+  PoseEvaluator(doc.face).evaluate(doc.primitives().defaults(), rest);
+  writeWith(registry->exporterFor(file), doc, rest, file, {{"clip_targets", "none"}});
+  const ImportResult back = readWith(registry->importerFor(file), file);
+  const Face& imported = back.document.face;
+  ASSERT_EQ(imported.morphTargets.size(), static_cast<size_t>(doc.library.size()));
+
+  PosedFace happy;
+  PoseEvaluator(doc.face).evaluate(toValues(*doc.library.find("Happiness"), doc.primitives()), happy);
+  PosedFace shown{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
+  addMorphTargets(imported, {{"Happiness", 1.0f}}, shown);
+  // The skin comes first in the imported mesh (the eyeballs follow it).
+  const Eigen::Index skin = doc.face.mesh.vertexCount();
+  ASSERT_GE(shown.positions.cols(), skin);
+  EXPECT_LT((shown.positions.leftCols(skin) - happy.positions).cwiseAbs().maxCoeff(), 1e-4f);
+  // Half the weight moves half as far.
+  PosedFace half{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
+  addMorphTargets(imported, {{"Happiness", 0.5f}}, half);
+  const Eigen::Matrix3Xf expected = 0.5f * (happy.positions + doc.face.mesh.restPositions());
+  EXPECT_LT((half.positions.leftCols(skin) - expected).cwiseAbs().maxCoeff(), 1e-4f);
+  // Unknown names are refused, naming what the face has.
+  try
+  {
+    addMorphTargets(imported, {{"Glee", 1.0f}}, shown);
+    ADD_FAILURE() << "no error";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_EQ(std::string(e.what()).rfind("no morph target \"Glee\" (the face has: Neutral, Happiness,", 0), 0u)
+      << e.what();
+  }
+  fs::remove_all(dir);
 }
 
 } // namespace

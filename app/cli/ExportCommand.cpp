@@ -43,7 +43,7 @@ int runExport(const ExportOptions& options)
   const LoadedProject loaded = options.input.load();
   const Document& doc = loaded.document;
   PosedFace posed;
-  PoseEvaluator(doc.face).evaluate(options.pose.resolve(doc), posed);
+  options.pose.evaluate(doc, options.pose.resolve(doc), posed);
   exporter.write(doc, posed, options.output, checked);
   return 0;
 }

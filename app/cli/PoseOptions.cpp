@@ -1,5 +1,8 @@
 #include "PoseOptions.h"
 
+#include "MorphTargets.h"
+#include "PoseEvaluator.h"
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -19,6 +22,36 @@ void PoseOptions::addTo(CLI::App& command, bool clipNeedsTime)
     clipOption->needs(timeOption);
   }
   timeOption->needs(clipOption);
+  command.add_option("--morph", morphs,
+                     "Add an imported morph target over the pose: NAME or NAME=WEIGHT (repeatable; `mien "
+                     "info` counts them)")
+    ->type_name("NAME[=WEIGHT]");
+}
+
+MorphWeights PoseOptions::morphWeights(const Document& document) const
+{
+  try
+  {
+    MorphWeights weights;
+    for (const std::string& morph : morphs)
+    {
+      weights.push_back(parseMorphWeight(morph));
+    }
+    PosedFace probe{document.face.mesh.restPositions(), document.face.mesh.restNormals(), {}, {}, {}, {}};
+    addMorphTargets(document.face, weights, probe); // checks the names and weights
+    return weights;
+  }
+  catch (const std::invalid_argument& e)
+  {
+    throw std::runtime_error(std::string("--morph: ") + e.what());
+  }
+}
+
+void PoseOptions::evaluate(const Document& document, const PrimitiveValues& values, PosedFace& posed) const
+{
+  const MorphWeights weights = morphWeights(document);
+  PoseEvaluator(document.face).evaluate(values, posed);
+  addMorphTargets(document.face, weights, posed);
 }
 
 const Clip& PoseOptions::findClip(const Document& document) const

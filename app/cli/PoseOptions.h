@@ -2,6 +2,7 @@
 // The options every posing subcommand shares: --expression, --set, --clip/--time.
 
 #include "Document.h"
+#include "MorphTargets.h"
 
 #include <CLI/CLI.hpp>
 
@@ -18,6 +19,7 @@ struct PoseOptions
   std::vector<std::string> assignments; // "PRIMITIVE=VALUE"
   std::optional<std::string> clip;
   std::optional<double> time;
+  std::vector<std::string> morphs; // "NAME" or "NAME=WEIGHT": imported morph targets over the pose
 
   // `clipNeedsTime`: --clip and --time go together (false where the command walks the clip's
   // frames itself).
@@ -27,6 +29,9 @@ struct PoseOptions
   // names or bad values.
   PrimitiveValues resolve(const Document& document, std::optional<double> atTime = std::nullopt) const;
   const Clip& findClip(const Document& document) const;
+  // The pose evaluated, then the --morph targets added (std::runtime_error on unknown names).
+  void evaluate(const Document& document, const PrimitiveValues& values, PosedFace& posed) const;
+  MorphWeights morphWeights(const Document& document) const; // checked against the face's targets
 };
 
 } // namespace mien::cli

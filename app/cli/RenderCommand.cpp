@@ -192,12 +192,13 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     }
   }
   const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
+  const MorphWeights morphs = options.pose.morphWeights(doc);
   render::FrameSequence sequence(doc.face, width, height, display, camera);
   reportSceneWarnings(sequence.scene());
   render::OffscreenRenderer& renderer = sequence.window();
   for (int frame = first; frame <= last; ++frame)
   {
-    sequence.showPose(options.pose.resolve(doc, frame / fps));
+    sequence.showPose(options.pose.resolve(doc, frame / fps), morphs);
     if (frame == first && !options.video.empty())
     {
       renderer.beginVideo(options.video, fps);
@@ -239,6 +240,10 @@ int runRender(const RenderOptions& options)
   {
     throw std::runtime_error("--video needs --clip and --frames");
   }
+  if (options.sheet && !options.pose.morphs.empty())
+  {
+    throw std::runtime_error("--morph does not apply to --sheet (each tile is a library expression)");
+  }
   if (options.sheet)
   {
     renderSheet(doc, options, display, *camera);
@@ -251,7 +256,7 @@ int runRender(const RenderOptions& options)
   }
   const PrimitiveValues values = options.pose.resolve(doc);
   PosedFace posed;
-  PoseEvaluator(doc.face).evaluate(values, posed);
+  options.pose.evaluate(doc, values, posed);
 
   render::OffscreenRenderer renderer(width, height);
   render::FaceScene scene(doc.face);

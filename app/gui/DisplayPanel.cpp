@@ -2,6 +2,8 @@
 
 #include <QButtonGroup>
 #include <QCheckBox>
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QListWidget>
@@ -61,6 +63,22 @@ DisplayPanel::DisplayPanel(QWidget* parent)
   partsLayout->addWidget(parts_);
   partsBox_->setVisible(false);
   layout->addWidget(partsBox_);
+  morphBox_ = new QGroupBox(tr("Morph target"));
+  morphBox_->setToolTip(tr("An imported shape key shown over the pose, to compare it with the muscles' expressions"));
+  auto* morphLayout = new QFormLayout(morphBox_);
+  morph_ = new QComboBox;
+  morph_->setObjectName("morphTarget");
+  morphWeight_ = new QDoubleSpinBox;
+  morphWeight_->setObjectName("morphWeight");
+  morphWeight_->setRange(-2.0, 2.0);
+  morphWeight_->setSingleStep(0.1);
+  morphWeight_->setValue(1.0);
+  morphLayout->addRow(tr("Target"), morph_);
+  morphLayout->addRow(tr("Weight"), morphWeight_);
+  morphBox_->setVisible(false);
+  layout->addWidget(morphBox_);
+  connect(morph_, &QComboBox::currentIndexChanged, this, [this] { emitMorph(); });
+  connect(morphWeight_, &QDoubleSpinBox::valueChanged, this, [this] { emitMorph(); });
   connect(parts_, &QListWidget::itemChanged, this, [this] {
     if (!updating_)
     {
@@ -131,6 +149,33 @@ void DisplayPanel::setParts(const std::vector<MeshPart>& parts)
   }
   partsBox_->setVisible(!parts.empty());
   updating_ = false;
+}
+
+void DisplayPanel::setMorphTargets(const std::vector<MorphTarget>& targets)
+{
+  updating_ = true;
+  morph_->clear();
+  morph_->addItem(tr("(none)"));
+  for (const MorphTarget& target : targets)
+  {
+    morph_->addItem(QString::fromStdString(target.name));
+  }
+  morphBox_->setVisible(!targets.empty());
+  updating_ = false;
+}
+
+void DisplayPanel::emitMorph()
+{
+  if (updating_)
+  {
+    return;
+  }
+  MorphWeights weights;
+  if (morph_->currentIndex() > 0)
+  {
+    weights.emplace_back(morph_->currentText().toStdString(), static_cast<float>(morphWeight_->value()));
+  }
+  emit morphEdited(weights);
 }
 
 void DisplayPanel::setHasTexture(bool hasTexture)

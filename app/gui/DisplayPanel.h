@@ -4,11 +4,14 @@
 
 #include "DisplaySettings.h"
 #include "Face.h"
+#include "MorphTargets.h"
 
 #include <QWidget>
 
 class QButtonGroup;
 class QCheckBox;
+class QComboBox;
+class QDoubleSpinBox;
 class QGroupBox;
 class QListWidget;
 class QSpinBox;
@@ -27,9 +30,12 @@ public:
   void setParts(const std::vector<MeshPart>& parts);
   // The face has a base-colour texture: its switch is enabled.
   void setHasTexture(bool hasTexture);
+  // The face's imported morph targets: one can be shown over the pose at a weight.
+  void setMorphTargets(const std::vector<MorphTarget>& targets);
 
 signals:
   void displayEdited(const mien::render::DisplaySettings& display);
+  void morphEdited(const mien::MorphWeights& weights); // empty: none shown
 
 private:
   render::DisplaySettings read() const;
@@ -45,6 +51,10 @@ private:
   QSpinBox* subdivision_ = nullptr;
   QGroupBox* partsBox_ = nullptr;
   QListWidget* parts_ = nullptr;
+  QGroupBox* morphBox_ = nullptr;
+  QComboBox* morph_ = nullptr;
+  QDoubleSpinBox* morphWeight_ = nullptr;
+  void emitMorph();
   bool updating_ = false;
 };
 

@@ -42,6 +42,7 @@ void FaceViewport::setFace(const Face* face)
   overlay()->RemoveAllViewProps();
   scene_.reset();
   evaluator_.reset();
+  morphs_.clear();
   face_ = face;
   if (face_ == nullptr)
   {
@@ -65,6 +66,14 @@ void FaceViewport::showPose(const PrimitiveValues& values)
   }
   sincePose_.start();
   evaluator_->evaluate(values, posed_);
+  try
+  {
+    addMorphTargets(*face_, morphs_, posed_);
+  }
+  catch (const std::invalid_argument&)
+  {
+    morphs_.clear(); // a target the face no longer has: show the pose alone
+  }
   scene_->setPose(posed_, values);
   evaluationMs_ = static_cast<double>(sincePose_.nsecsElapsed()) / 1e6;
   poseWaiting_ = true;

@@ -9,6 +9,7 @@
 #include "DisplaySettings.h"
 #include "Face.h"
 #include "FaceScene.h"
+#include "MorphTargets.h"
 #include "PoseEvaluator.h"
 
 #include <QElapsedTimer>
@@ -39,6 +40,9 @@ public:
   void setFace(const Face* face);
   // Evaluates the pose and shows it (drawn at the next paint).
   void showPose(const PrimitiveValues& values);
+  // Imported morph targets shown over every pose (for comparing them with muscle expressions);
+  // takes effect at the next showPose. A new face clears them.
+  void setMorphWeights(MorphWeights weights) { morphs_ = std::move(weights); }
   void rigChanged(const PrimitiveValues& values);
   void tagsChanged(const PrimitiveValues& values);
 
@@ -88,6 +92,7 @@ private:
   std::unique_ptr<render::FaceScene> scene_;
   std::unique_ptr<PoseEvaluator> evaluator_;
   PosedFace posed_;
+  MorphWeights morphs_;
   render::DisplaySettings display_;
   Tool tool_ = Tool::Camera;
   double brushRadius_ = 0.06;

@@ -122,6 +122,10 @@ void MainWindow::createDocks()
   connect(viewport_, &FaceViewport::pivotDragged, muscles_, &MuscleEditor::pivotDragged);
   connect(viewport_, &FaceViewport::brushStroke, muscles_, &MuscleEditor::brushStroke);
   connect(displayPanel_, &DisplayPanel::displayEdited, this, &MainWindow::setDisplay);
+  connect(displayPanel_, &DisplayPanel::morphEdited, this, [this](const MorphWeights& weights) {
+    viewport_->setMorphWeights(weights);
+    refreshPose();
+  });
   connect(animation_, &AnimationPanel::clipChosen, this, [this] {
     if (mode_ == Mode::Animation)
     {
@@ -370,6 +374,7 @@ void MainWindow::connectSession()
     display.hiddenParts.clear();
     displayPanel_->setParts(session_.face().parts);
     displayPanel_->setHasTexture(!session_.face().baseColourTexture.empty());
+    displayPanel_->setMorphTargets(session_.face().morphTargets);
     setDisplay(display);
     viewport_->setFace(&session_.face());
     if (viewport_->scene() != nullptr)

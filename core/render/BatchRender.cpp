@@ -73,9 +73,10 @@ FrameSequence::FrameSequence(const Face& face, int width, int height, const Disp
   scene_.addTo(window_.renderer());
 }
 
-void FrameSequence::showPose(const PrimitiveValues& values)
+void FrameSequence::showPose(const PrimitiveValues& values, const MorphWeights& morphs)
 {
   evaluator_.evaluate(values, posed_);
+  addMorphTargets(face_, morphs, posed_);
   scene_.setPose(posed_, values);
   if (!framed_)
   {

@@ -7,6 +7,7 @@
 #include "DisplaySettings.h"
 #include "Document.h"
 #include "FaceScene.h"
+#include "MorphTargets.h"
 #include "OffscreenRenderer.h"
 #include "PoseEvaluator.h"
 
@@ -40,7 +41,8 @@ public:
   FrameSequence(const Face& face, int width, int height, const DisplaySettings& display, CameraPreset camera);
   // Evaluates and shows the pose; the camera is framed on the first one and kept after, so the
   // frames of a clip line up.
-  void showPose(const PrimitiveValues& values);
+  // `morphs`: imported morph targets added over the pose (see MorphTargets.h).
+  void showPose(const PrimitiveValues& values, const MorphWeights& morphs = {});
   OffscreenRenderer& window() { return window_; }
   const FaceScene& scene() const { return scene_; }
 

@@ -2,14 +2,19 @@
 // unticking one hides it in the viewport, the texture can be switched off; and the options
 // dialog built from a plugin's declared options gives text the plugin interface accepts.
 
+#include "DefaultFace.h"
+#include "DocumentLoader.h"
 #include "FaceViewport.h"
 #include "GuiTestSupport.h"
 #include "MainWindow.h"
 #include "PluginOptionsDialog.h"
+#include "PoseEvaluator.h"
 
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
+#include <QComboBox>
+#include <QTemporaryDir>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QListWidget>
@@ -83,6 +88,40 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   window.newDocument();
   EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
   EXPECT_EQ(parts->count(), 0);
+  window.close();
+}
+
+TEST(ImportedParts, AnImportedMorphTargetShowsOverThePoseAtItsWeight)
+{
+  // A face with morph targets: the default library exported as a GLB.
+  QTemporaryDir dir;
+  const std::filesystem::path glb = dir.filePath("face.glb").toStdString();
+  const mien::Document doc = mien::defaultDocument({.triangles = 4000});
+  mien::PosedFace rest;
+  mien::PoseEvaluator(doc.face).evaluate(doc.primitives().defaults(), rest);
+  const auto& registry = mien::app::registry();
+  mien::plugin::writeWith(registry.exporterFor(glb), doc, rest, glb, {{"clip_targets", "none"}});
+
+  MainWindow window;
+  window.setInteractive(false);
+  window.resize(1200, 800);
+  window.show();
+  ASSERT_TRUE(window.openFile(glb));
+  auto* target = window.findChild<QComboBox*>("morphTarget");
+  auto* weight = window.findChild<QDoubleSpinBox*>("morphWeight");
+  ASSERT_TRUE(target && weight);
+  ASSERT_EQ(target->count(), doc.library.size() + 1); // "(none)" first
+  const mien::Face& face = window.session().face();
+  const mien::MorphTarget& happy = face.morphTargets[1];
+  ASSERT_EQ(happy.name, "Happiness");
+  weight->setValue(0.5);
+  target->setCurrentText("Happiness");
+  const Eigen::Matrix3Xf expected = face.mesh.restPositions() + 0.5f * happy.deltas;
+  EXPECT_LT((window.viewport()->posed().positions - expected).cwiseAbs().maxCoeff(), 1e-5f);
+  // Nothing in the document changed: it is a view.
+  EXPECT_FALSE(window.session().isModified());
+  target->setCurrentIndex(0);
+  EXPECT_EQ(window.viewport()->posed().positions, face.mesh.restPositions());
   window.close();
 }
 
