@@ -3,6 +3,7 @@
 // whose every expression evaluates cleanly.
 
 #include "DefaultFace.h"
+#include "MeshChecks.h"
 #include "PoseEvaluator.h"
 
 #include <gtest/gtest.h>
@@ -298,6 +299,54 @@ TEST(HeadGenerator, EveryLibraryExpressionEvaluatesWithoutNaNOrFoldedSkin)
     }
     EXPECT_EQ(folded, 0);
     EXPECT_LE(cornerFolds, 4);
+  }
+}
+
+} // namespace
+} // namespace mien
+
+namespace mien
+{
+namespace
+{
+
+TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
+{
+  // Two triangles crossing like a plus sign, a third far away, a fourth sharing a vertex.
+  Eigen::Matrix3Xf p(3, 10);
+  p << 0, 2, 0, 1, 1, 1, 10, 11, 10, 2, //
+    0, 0, 2, 0.5f, 0.5f, -1, 10, 10, 11, 2, //
+    0, 0, 0, -1, 1, 0, 0, 0, 0, 1;
+  Eigen::Matrix3Xi t(3, 4);
+  t << 0, 3, 6, 0, //
+    1, 4, 7, 1, //
+    2, 5, 8, 9;
+  const auto found = selfIntersections(p, t);
+  ASSERT_EQ(found.size(), 1u);
+  EXPECT_EQ(found[0], std::make_pair(0, 1));
+}
+
+// The default head is free of self-intersections at rest and in every expression of its
+// library, on several parameter sets (Triangle against triangle, not only folds).
+// DISABLED until the eye corners are fixed (issue 3): at rest 4-16 pairs at the eye corners, Blink 101.
+TEST(HeadGenerator, DISABLED_NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
+{
+  for (const HeadParameters& parameters :
+       {HeadParameters{.triangles = 8000}, HeadParameters{.faceWidth = 1.1f, .jawWidth = 1.1f, .triangles = 8000},
+        HeadParameters{.noseLength = 1.2f, .lipFullness = 1.3f, .eyeSize = 1.1f, .triangles = 8000}})
+  {
+    const Document doc = defaultDocument(parameters);
+    const PrimitiveSet set = doc.primitives();
+    PoseEvaluator evaluator(doc.face);
+    PosedFace posed;
+    EXPECT_TRUE(selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles()).empty());
+    for (const Expression& e : doc.library.expressions())
+    {
+      evaluator.evaluate(toValues(e, set), posed);
+      const auto found = selfIntersections(posed.positions, doc.face.mesh.triangles());
+      EXPECT_TRUE(found.empty()) << e.name << ": " << found.size() << " pairs, first triangles " << found.front().first
+                                 << " and " << found.front().second;
+    }
   }
 }
 

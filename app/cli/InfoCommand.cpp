@@ -1,6 +1,8 @@
 #include "Commands.h"
 
 #include "InputOptions.h"
+#include "MeshChecks.h"
+#include "PoseEvaluator.h"
 
 #include <iostream>
 #include <memory>
@@ -15,6 +17,7 @@ struct InfoOptions
 {
   InputOptions input;
   bool primitives = false;
+  bool check = false;
 };
 
 void printPrimitives(const PrimitiveSet& set)
@@ -24,6 +27,37 @@ void printPrimitives(const PrimitiveSet& set)
   {
     std::printf("  %-32s %-8s %-12s  [%g, %g]\n", p.name.c_str(), p.group.c_str(), p.unit.c_str(),
                 static_cast<double>(p.usualMin), static_cast<double>(p.usualMax));
+  }
+}
+
+// At rest and in each library expression: how many triangle pairs pass through each other, and
+// where the first ones are (their centres), so a modeller can find them.
+void printSelfIntersections(const Document& doc)
+{
+  const PrimitiveSet set = doc.primitives();
+  PoseEvaluator evaluator(doc.face);
+  PosedFace posed;
+  const auto report = [&](const std::string& name, const Eigen::Matrix3Xf& positions) {
+    const auto pairs = selfIntersections(positions, doc.face.mesh.triangles(), 1000);
+    std::cout << "  " << name << ": " << pairs.size() << (pairs.size() >= 1000 ? "+" : "")
+              << " intersecting triangle pairs\n";
+    for (size_t i = 0; i < pairs.size() && i < 3; ++i)
+    {
+      const auto centre = [&](int t) {
+        const auto tri = doc.face.mesh.triangles().col(t);
+        return Eigen::Vector3f((positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f);
+      };
+      const Eigen::Vector3f a = centre(pairs[i].first);
+      std::printf("    triangles %d and %d near (%.2f, %.2f, %.2f)\n", pairs[i].first, pairs[i].second,
+                  static_cast<double>(a.x()), static_cast<double>(a.y()), static_cast<double>(a.z()));
+    }
+  };
+  std::cout << "\nself-intersections\n";
+  report("rest", doc.face.mesh.restPositions());
+  for (const Expression& e : doc.library.expressions())
+  {
+    evaluator.evaluate(toValues(e, set), posed);
+    report(e.name, posed.positions);
   }
 }
 
@@ -54,6 +88,10 @@ int runInfo(const InfoOptions& options)
   {
     printPrimitives(primitives);
   }
+  if (options.check)
+  {
+    printSelfIntersections(doc);
+  }
   return 0;
 }
 
@@ -66,6 +104,8 @@ Runner addInfoCommand(CLI::App& app)
                                                  "triangles, muscles, tags, primitives, ...)");
   options->input.addTo(*command);
   command->add_flag("--primitives,-p", options->primitives, "Also list every primitive");
+  command->add_flag("--check", options->check,
+                    "Also check the skin for self-intersections, at rest and in each library expression");
   return [command, options]() { return command->parsed() ? runInfo(*options) : -1; };
 }
 

@@ -14,6 +14,7 @@ add_library(mien_model STATIC
   JsonReader.cpp
   JsonText.cpp
   LinearMuscle.cpp
+  MeshChecks.cpp
   MorphTargets.cpp
   ObjFile.cpp
   PoseEvaluator.cpp
