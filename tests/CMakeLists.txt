@@ -163,6 +163,9 @@ target_link_libraries(mien_gui_tests PRIVATE mien::gui Qt6::Test GTest::gtest)
 target_compile_definitions(mien_gui_tests PRIVATE MIEN_TEST_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}"
   MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 mien_set_warnings(mien_gui_tests)
+if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
+  target_sources(mien_gui_tests PRIVATE sanitizers/KeepMesaLoaded.cpp) # see that file
+endif()
 gtest_discover_tests(mien_gui_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS gui)
 
 # `mien --screenshot`: the whole window, first frame and thumbnails drawn, written as a PNG of the

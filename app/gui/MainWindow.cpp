@@ -369,6 +369,8 @@ void MainWindow::connectSession()
 {
   connect(&session_, &Session::documentReplaced, this, [this] {
     playback_->pause();
+    // The scene goes first: the old one refers to the face the session has just replaced.
+    viewport_->setFace(&session_.face());
     // A new face has its own parts: hide none of them, and say what its scene could not show.
     render::DisplaySettings display = viewport_->display();
     display.hiddenParts.clear();
@@ -376,7 +378,6 @@ void MainWindow::connectSession()
     displayPanel_->setHasTexture(!session_.face().baseColourTexture.empty());
     displayPanel_->setMorphTargets(session_.face().morphTargets);
     setDisplay(display);
-    viewport_->setFace(&session_.face());
     if (viewport_->scene() != nullptr)
     {
       for (const std::string& warning : viewport_->scene()->warnings())

@@ -55,6 +55,10 @@ vtkFloatArray* floatArray(const char* name, int components, vtkIdType tuples)
 void copyColumns(const Eigen::Matrix3Xf& source, vtkFloatArray* target)
 {
   // Matrix3Xf is column-major: x y z of each vertex in a row, exactly vtkFloatArray's layout.
+  if (source.cols() == 0)
+  {
+    return; // an absent eyeball: nothing to copy (and memcpy may not be given null pointers)
+  }
   std::memcpy(target->GetPointer(0), source.data(), sizeof(float) * 3 * static_cast<size_t>(source.cols()));
   target->Modified();
 }
