@@ -345,6 +345,144 @@ TEST_F(MeshImport, NonManifoldFacesAreKeptOverTheFilesVertices)
   EXPECT_TRUE(warned);
 }
 
+// Found by fuzzing (fuzz/ply.cpp): OpenMesh reads the PLY header word by word, so a statement
+// with a word too many put it out of step, and with "element" as that word it never stopped
+// reading (it then expects a count and finds none). Each statement must now end its line.
+TEST_F(MeshImport, APlyHeaderStatementWithMoreWordsThanItTakesIsRefused)
+{
+  std::string text = asciiPly();
+  text.replace(text.find("property float z\n"), 17, "property float z element\n");
+  EXPECT_EQ(errorOf(write("words.ply", text), "ply-mesh"),
+            (dir_ / "words.ply").string() + ":7: \"element\" after the property statement");
+  text = asciiPly();
+  text.replace(text.find("format ascii 1.0\n"), 17, "format ascii 1.0 1.0\n");
+  EXPECT_EQ(errorOf(write("format.ply", text), "ply-mesh"),
+            (dir_ / "format.ply").string() + ":2: \"1.0\" after the format statement");
+}
+
+// Valid PLY files that OpenMesh's reader misread (found by fuzzing and by reading its source):
+// OpenMesh now reads a header written anew over the file's data, so each imports exactly.
+TEST_F(MeshImport, PlyHeadersOpenMeshMisreadImportAsWritten)
+{
+  const std::string binary = binaryPly(false);
+  const size_t end = binary.find("end_header\n");
+  std::vector<std::pair<std::string, std::string>> files;
+  // A comment just before end_header: OpenMesh started the binary data one byte late.
+  files.emplace_back("comment-last.ply", binary.substr(0, end) + "comment last words\n" + binary.substr(end));
+  // obj_info words are header keywords to OpenMesh.
+  files.emplace_back("obj-info.ply", binary.substr(0, end) + "obj_info element vertex 9\n" + binary.substr(end));
+  // A comment that holds the word end_header does not end the header.
+  files.emplace_back("comment-end.ply", binary.substr(0, end) + "comment no end_header here\n" + binary.substr(end));
+  // Spaces after end_header: OpenMesh started one byte early.
+  files.emplace_back("spaces.ply", binary.substr(0, end) + "end_header  \n" + binary.substr(end + 11));
+  // Colours of a type OpenMesh does not read as colours (it read no bytes for them).
+  std::string ushortColours = plyHeader("binary_little_endian");
+  for (const char* c : {"red", "green", "blue"})
+  {
+    const std::string from = std::string("property uchar ") + c + "\n";
+    ushortColours.replace(ushortColours.find(from), from.size(), std::string("property ushort ") + c + "\n");
+  }
+  for (int v = 0; v < 5; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      put(ushortColours, corners[v][c], false);
+    }
+    for (int c = 0; c < 3; ++c)
+    {
+      put(ushortColours, static_cast<uint16_t>(rgb[v][c]), false);
+    }
+  }
+  ushortColours += binary.substr(binary.size() - 30); // the two faces: 1 + 16 and 1 + 12 bytes
+  files.emplace_back("ushort-colours.ply", ushortColours);
+  for (const auto& [name, bytes] : files)
+  {
+    SCOPED_TRACE(name);
+    expectTheFiveCorners(import(write(name, bytes)), true);
+  }
+}
+
+// What OpenMesh cannot read at all is refused by name before it is asked.
+TEST_F(MeshImport, PlyLayoutsOpenMeshCannotReadAreRefusedByName)
+{
+  const std::string d = dir_.string() + "/";
+  // Valid files: OpenMesh read no bytes for the double (and everything after it from the wrong
+  // place), and took the flags for the vertex counts.
+  std::string text = plyHeader("binary_little_endian");
+  text.replace(text.find("property float x"), 16, "property double x");
+  for (int v = 0; v < 5; ++v)
+  {
+    put(text, static_cast<double>(corners[v][0]), false);
+    put(text, corners[v][1], false);
+    put(text, corners[v][2], false);
+    text.append(reinterpret_cast<const char*>(rgb[v]), 3);
+  }
+  const std::string binary = binaryPly(false);
+  text += binary.substr(binary.size() - 30); // the faces
+  EXPECT_EQ(errorOf(write("double.ply", text), "ply-mesh"),
+            d + "double.ply: vertex property \"x\" is double: binary coordinates must be float (OpenMesh, which "
+                "this importer reads through, reads no other type)");
+  text = asciiPly("7 4 0 1 2 3\n7 3 1 4 2\n");
+  text.replace(text.find("property list"), 0, "property uchar flags\n");
+  EXPECT_EQ(errorOf(write("first.ply", text), "ply-mesh"),
+            d + "first.ply: face property \"flags\" comes before \"vertex_indices\": the index list must come first "
+                "(OpenMesh, which this importer reads through, drops what comes before it)");
+  text = plyHeader("binary_big_endian");
+  text.replace(text.find("list uchar int"), 14, "list ushort int");
+  EXPECT_EQ(errorOf(write("short.ply", text + std::string(200, '\0')), "ply-mesh"),
+            d + "short.ply: face property \"vertex_indices\" (list ushort int): binary counts and indices must be 8- "
+                "or 32-bit integers (OpenMesh, which this importer reads through, reads no others)");
+  // A text value beyond its declared type (the index would overflow on the way to a message).
+  EXPECT_EQ(errorOf(write("range.ply", asciiPly("4 0 1 2 3\n3 1 9223372036854775807 2\n")), "ply-mesh"),
+            d + "range.ply:20: element face 1: expected an integer in int's range (-2147483648..2147483647) for a "
+                "vertex index, got 9223372036854775807");
+}
+
+// Valid OFF files that OpenMesh's reader misread (found by fuzzing, fuzz/off.cpp): counts on the
+// OFF line (it took the first vertex for the counts: -11 as 4294967285 vertices ran it out of
+// memory), a face colour (read as the next face's vertex count), an edge count beyond 32 bits
+// (all reading after it failed), a comment before the keyword. OpenMesh now reads the same
+// numbers laid out one statement a line, and each file imports exactly.
+TEST_F(MeshImport, OffLayoutsOpenMeshMisreadImportAsWritten)
+{
+  const std::string v = "-11 0 0\n1 0 0\n0 1 0\n1 1 0\n";
+  const std::pair<std::string, std::string> files[] = {
+    {"inline.off", "OFF 4 2 0\n" + v + "3 0 1 2\n3 1 3 2\n"},
+    {"face-colour.off", "OFF\n4 2 0\n" + v + "3 0 1 2 4000000000 0 0\n3 1 3 2 0.5 0.5 0.5 1\n"},
+    {"edges.off", "OFF\n4 2 34359738368\n" + v + "3 0 1 2\n3 1 3 2\n"},
+    {"comment-first.off", "# made by hand\nOFF\n4 2 0 # counts\n" + v + "3 0 1 2\n3 1 3 2\n"},
+  };
+  for (const auto& [name, text] : files)
+  {
+    SCOPED_TRACE(name);
+    const TriangleMesh mesh = import(write(name, text)).document.face.mesh;
+    ASSERT_EQ(mesh.vertexCount(), 4);
+    EXPECT_EQ(mesh.restPositions().col(0), Eigen::Vector3f(-11, 0, 0));
+    EXPECT_EQ(mesh.triangles().col(1), Eigen::Vector3i(1, 3, 2));
+  }
+}
+
+// Found by fuzzing (fuzz/stl.cpp): an ASCII STL vertex at 1.7e34 was imported, and the face then
+// saved as a project that did not load (a project keeps numbers of at most 1e30 in magnitude, as
+// the binary STL, PLY and OBJ readers already required). OFF had the same gap.
+TEST_F(MeshImport, TextCoordinatesBeyondAProjectsRangeAreRefused)
+{
+  std::string stl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1.6666667e+34 0\nvertex 0 1 0\n"
+                    "endloop\nendfacet\nendsolid t\n";
+  EXPECT_EQ(errorOf(write("huge.stl", stl), "stl-mesh"),
+            (dir_ / "huge.stl").string() + ":5: triangle 0 vertex coordinate is beyond 1e30 in magnitude (\"1.6666667e+34\")");
+  EXPECT_EQ(errorOf(write("huge.off", "OFF\n3 1 0\n0 0 0\n1 0 -2e30\n0 1 0\n3 0 1 2\n"), "off-mesh"),
+            (dir_ / "huge.off").string() + ":4: vertex 1 z is beyond 1e30 in magnitude (\"-2e30\")");
+}
+
+// Found by fuzzing: a COFF colour of 1e30 was converted to an integer (undefined behaviour) to
+// see whether it was whole.
+TEST_F(MeshImport, AHugeOffColourIsOutOfRangeNotUndefined)
+{
+  EXPECT_EQ(errorOf(write("colour.off", "COFF\n3 1 0\n0 0 0 255 0 1e30\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n"), "off-mesh"),
+            (dir_ / "colour.off").string() + ":3: vertex 0: colour out of range (0..255 or 0..1)");
+}
+
 TEST_F(MeshImport, TheRegistryListsTheNewImportersAndKeepsOurObjReader)
 {
   std::vector<std::string> names;
@@ -561,6 +699,80 @@ TEST_F(MeshImport, BadMorphTargetsInAProjectNameTheirJsonPointer)
   }
   text.replace(text.find("\"smile\""), 7, "\"\"");
   EXPECT_THROW(parseProject(text, "bad.mien", "."), FileFormatError);
+}
+
+// Three triangles over four vertices, one primitive (and material) each, the materials named
+// `names` (JSON string contents).
+std::string gltfWithMaterials(const std::vector<std::string>& names)
+{
+  std::string buffer;
+  for (float f : {0.0f, 0.0f, 0.0f, 1.0f, 0.0f, 0.0f, 1.0f, 1.0f, 0.0f, 0.0f, 1.0f, 0.0f}) put(buffer, f, false);
+  for (uint16_t i : {0, 1, 2, 0, 2, 3, 0, 1, 3}) put(buffer, i, false);
+  buffer += std::string(2, '\0');
+  std::string json = R"({"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": [0]}], "nodes": [{"mesh": 0}],
+  "meshes": [{"primitives": [)";
+  for (int p = 0; p < 3; ++p)
+  {
+    json += std::string(p > 0 ? ", " : "") + R"({"attributes": {"POSITION": 0}, "indices": )" + std::to_string(p + 1) +
+            R"(, "material": )" + std::to_string(p) + "}";
+  }
+  json += R"(]}], "materials": [)";
+  for (size_t m = 0; m < names.size(); ++m)
+  {
+    json += std::string(m > 0 ? ", " : "") + R"({"name": ")" + names[m] +
+            R"(", "pbrMetallicRoughness": {"baseColorFactor": [1, 0.5, 0, 1]}})";
+  }
+  return json + R"(], "buffers": [{"byteLength": 68, "uri": "data:application/octet-stream;base64,)" + base64(buffer) +
+         R"("}], "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 48}, {"buffer": 0, "byteOffset": 48, "byteLength": 18}],
+  "accessors": [{"bufferView": 0, "componentType": 5126, "count": 4, "type": "VEC3", "min": [0, 0, 0], "max": [1, 1, 0]},
+                {"bufferView": 1, "byteOffset": 0, "componentType": 5123, "count": 3, "type": "SCALAR"},
+                {"bufferView": 1, "byteOffset": 6, "componentType": 5123, "count": 3, "type": "SCALAR"},
+                {"bufferView": 1, "byteOffset": 12, "componentType": 5123, "count": 3, "type": "SCALAR"}]})";
+}
+
+// What Assimp imports must survive the project file (found by fuzzing, fuzz/assimp.cpp: a
+// material name that is not UTF-8 could not be saved). Names a project cannot keep (not UTF-8,
+// longer than 256 bytes) become "material N"; part names stay unique.
+TEST_F(MeshImport, AssimpNamesAProjectCannotKeepAreReplacedAndPartNamesStayUnique)
+{
+  const auto savesAndLoadsBack = [&](const ImportResult& r) {
+    EXPECT_EQ(parseProject(projectToText(r.document), "saved.mien", dir_).document.face, r.document.face);
+  };
+  const fs::path obj = write("bytes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\nusemtl lips\nf 1 3 2\n");
+  const ImportResult fromObj = readWith(registry_.importerFor(obj, "assimp"), obj);
+  ASSERT_EQ(fromObj.document.face.parts.size(), 2u);
+  EXPECT_EQ(fromObj.document.face.parts[0].name.rfind("material ", 0), 0u) << fromObj.document.face.parts[0].name;
+  EXPECT_EQ(fromObj.document.face.parts[1].name, "lips");
+  savesAndLoadsBack(fromObj);
+
+  const ImportResult named = import(write("names.gltf", gltfWithMaterials({std::string(300, 'n'), "b", "c"})));
+  ASSERT_EQ(named.document.face.parts.size(), 3u);
+  EXPECT_EQ(named.document.face.parts[0].name, "material 0");
+  EXPECT_NE(std::find(named.warnings.begin(), named.warnings.end(),
+                      (dir_ / "names.gltf").string() +
+                        ": 1 material or morph target names renamed (a name must be 1 to 256 bytes of UTF-8)"),
+            named.warnings.end());
+  savesAndLoadsBack(named);
+
+  // "x (2)" is taken when the third material, a second "x", would get it.
+  const ImportResult same = import(write("same.gltf", gltfWithMaterials({"x (2)", "x", "x"})));
+  ASSERT_EQ(same.document.face.parts.size(), 3u);
+  EXPECT_EQ(same.document.face.parts[0].name, "x (2)");
+  EXPECT_EQ(same.document.face.parts[1].name, "x");
+  EXPECT_EQ(same.document.face.parts[2].name, "x (3)");
+  savesAndLoadsBack(same);
+}
+
+// A project keeps numbers of at most 1e30 in magnitude: a morph target moving further is refused
+// as a position would be.
+TEST_F(MeshImport, AHugeMorphTargetDeltaIsRefused)
+{
+  std::string buffer = gltfBuffer();
+  const float huge = 3e38f;
+  std::memcpy(buffer.data() + 36 + 8, &huge, 4); // the target's vertex 0, z
+  const fs::path path = write("huge.gltf", gltfJson(R"("translation": [0, 0, 0])",
+                                                    "data:application/octet-stream;base64," + base64(buffer)));
+  EXPECT_EQ(errorOf(path, "assimp"), path.string() + ": morph target \"smile\" vertex 0: a delta is not a finite number");
 }
 
 TEST_F(MeshImport, AssimpErrorsNameTheFile)

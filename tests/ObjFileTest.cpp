@@ -1,7 +1,9 @@
-// OBJ: exact writing and the strict reader's errors.
+// OBJ: exact writing and the strict reader's errors; materials (usemtl, MTL) that must survive
+// a project file.
 
 #include "JsonReader.h"
 #include "ObjFile.h"
+#include "ProjectFile.h"
 #include "SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -63,6 +65,71 @@ TEST(ObjFile, ErrorsNameTheFileLineAndWhatWasExpected)
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2 1\n"), "face.obj:3: face repeats a vertex");
   EXPECT_EQ(errorOf("v 0 0 0\n"), "face.obj: no faces: expected at least one 'f' line");
   EXPECT_EQ(errorOf(""), "face.obj: no faces: expected at least one 'f' line");
+}
+
+std::string mtlErrorOf(const std::string& text)
+{
+  try
+  {
+    parseMtl(text, "face.mtl");
+  }
+  catch (const FileFormatError& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+// The face the obj-mesh importer makes of the contents, saved as a project and loaded back.
+Document savedAndLoaded(const ObjContents& obj)
+{
+  Document doc;
+  doc.face.mesh = obj.mesh;
+  doc.face.uvs = obj.uvs;
+  doc.face.skinColours = obj.colours;
+  doc.face.parts = obj.parts;
+  doc.face.rig.jaw.tag.clear();
+  doc.face.rig.leftEyelid.tag.clear();
+  doc.face.rig.rightEyelid.tag.clear();
+  return parseProject(projectToText(doc), "saved.mien", ".").document;
+}
+
+// Found by fuzzing (fuzz/obj.cpp): a material name that is not UTF-8 was read, and the face
+// then could not be saved (the JSON writer throws on such bytes).
+TEST(ObjFile, AMaterialNameMustBeUtf8)
+{
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\n"),
+            "face.obj:4: expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+  const ObjContents obj = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl peau \xc3\xa9t\xc3\xa9\nf 1 2 3\n", "face.obj");
+  ASSERT_EQ(obj.parts.size(), 1u);
+  EXPECT_EQ(obj.parts[0].name, "peau \xc3\xa9t\xc3\xa9");
+  EXPECT_EQ(savedAndLoaded(obj).face.parts, obj.parts);
+}
+
+// Found by fuzzing: faces before the first usemtl form the part "default"; a material the file
+// names "default" made a second part of that name, which a project refuses to load.
+TEST(ObjFile, AMaterialNamedDefaultIsThePartOfTheFacesBeforeTheFirstUsemtl)
+{
+  const ObjContents obj = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nusemtl skin\nf 2 4 3\n"
+                                   "usemtl default\nf 1 3 4\n",
+                                   "face.obj");
+  ASSERT_EQ(obj.parts.size(), 2u);
+  EXPECT_EQ(obj.parts[0].name, "skin");
+  EXPECT_EQ(obj.parts[0].triangles, std::vector<int>{1});
+  EXPECT_EQ(obj.parts[1].name, "default");
+  EXPECT_EQ(obj.parts[1].triangles, (std::vector<int>{0, 2}));
+  EXPECT_EQ(savedAndLoaded(obj).face.parts, obj.parts);
+}
+
+TEST(ObjFile, MtlNamesAndImageFilesMustBeUtf8)
+{
+  EXPECT_EQ(mtlErrorOf("newmtl sk\xffin\nKd 1 1 1\n"),
+            "face.mtl:1: expected a material name in UTF-8 after 'newmtl', got bytes that are not");
+  EXPECT_EQ(mtlErrorOf("newmtl skin\nmap_Kd -s 1 1 sk\xe9in.png\n"),
+            "face.mtl:2: expected an image file name in UTF-8 of at most 4096 bytes after 'map_Kd'");
+  const auto materials = parseMtl("newmtl skin\nKd 1 0.5 0\nmap_Kd -s 1 1 peau\xc3\xa9.png\n", "face.mtl");
+  ASSERT_EQ(materials.count("skin"), 1u);
+  EXPECT_EQ(materials.at("skin").diffuseMap, "peau\xc3\xa9.png");
 }
 
 } // namespace

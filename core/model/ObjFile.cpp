@@ -1,6 +1,7 @@
 #include "ObjFile.h"
 
 #include "FileFormatError.h"
+#include "JsonText.h"
 #include "Limits.h"
 
 #include <algorithm>
@@ -224,6 +225,11 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       {
         fail("expected a material name of 1 to 256 bytes after 'usemtl'");
       }
+      // The name becomes a part's, saved in the project (JSON text is UTF-8).
+      if (!isValidUtf8(name))
+      {
+        fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+      }
       currentPart = -1;
       for (size_t p = 0; p < result.parts.size(); ++p)
       {
@@ -403,8 +409,22 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
         unassigned.triangles.push_back(t);
       }
     }
-    if (!unassigned.triangles.empty())
+    // A material the file itself names "default" is the same part (two parts of one name could
+    // not be saved and loaded back).
+    const auto named = std::find_if(result.parts.begin(), result.parts.end(),
+                                    [](const MeshPart& part) { return part.name == "default"; });
+    if (!unassigned.triangles.empty() && named != result.parts.end())
     {
+      named->triangles.insert(named->triangles.end(), unassigned.triangles.begin(), unassigned.triangles.end());
+      std::sort(named->triangles.begin(), named->triangles.end());
+    }
+    else if (!unassigned.triangles.empty())
+    {
+      if (result.parts.size() >= limits::maxMeshParts)
+      {
+        throw FileFormatError(sourceName + ": too many materials (the limit is " +
+                              std::to_string(limits::maxMeshParts) + ", counting the faces before the first 'usemtl')");
+      }
       result.parts.insert(result.parts.begin(), std::move(unassigned));
     }
     std::erase_if(result.parts, [](const MeshPart& part) { return part.triangles.empty(); });
@@ -431,6 +451,10 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
       if (name.empty() || name.size() > 256)
       {
         fail("expected a material name of 1 to 256 bytes after 'newmtl'");
+      }
+      if (!isValidUtf8(name))
+      {
+        fail("expected a material name in UTF-8 after 'newmtl', got bytes that are not");
       }
       if (materials.size() >= limits::maxMeshParts)
       {
@@ -468,6 +492,12 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
         if (file.empty())
         {
           fail("expected an image file name after 'map_Kd'");
+        }
+        // The path is saved in the project (UTF-8 JSON text, at most maxStringBytes).
+        if (!isValidUtf8(file) || file.size() > limits::maxStringBytes)
+        {
+          fail("expected an image file name in UTF-8 of at most " + std::to_string(limits::maxStringBytes) +
+               " bytes after 'map_Kd'");
         }
         current->diffuseMap = std::string(file);
       }
@@ -515,7 +545,16 @@ ObjContents readObj(const std::filesystem::path& path)
   if (!contents.texture.empty())
   {
     std::error_code ec;
-    if (!std::filesystem::is_regular_file(contents.texture, ec))
+    const std::string texture = contents.texture.generic_string();
+    if (!isValidUtf8(texture) || texture.size() > limits::maxStringBytes)
+    {
+      // Beside an .mtl in a folder whose name is not UTF-8: a project could not keep the path.
+      contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() +
+                                  " (map_Kd) ignored: a project keeps only UTF-8 paths of at most " +
+                                  std::to_string(limits::maxStringBytes) + " bytes");
+      contents.texture.clear();
+    }
+    else if (!std::filesystem::is_regular_file(contents.texture, ec))
     {
       contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() +
                                   " (map_Kd) not found; the face shows its colours instead");

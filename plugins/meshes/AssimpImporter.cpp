@@ -17,6 +17,7 @@
 #include "MeshImporters.h"
 
 #include "FileFormatError.h"
+#include "JsonText.h"
 #include "Limits.h"
 
 #include <assimp/Importer.hpp>
@@ -37,6 +38,13 @@ namespace
 // by name with --importer assimp).
 const std::set<std::string> ownFormats = {".obj", ".ply", ".stl", ".off", ".mien", ".dat"};
 
+// Whether a name from the file can be a part's or morph target's: the project keeps names of 1
+// to maxNameBytes bytes of UTF-8 (JSON text); Assimp passes on whatever bytes the file holds.
+bool usableName(const std::string& name)
+{
+  return !name.empty() && name.size() <= limits::maxNameBytes && isValidUtf8(name);
+}
+
 struct Builder
 {
   std::string name;
@@ -54,6 +62,7 @@ struct Builder
   size_t skippedPrimitives = 0;
   size_t degenerate = 0;
   size_t clampedColours = 0;
+  size_t renamedTargets = 0;
 
   void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform)
   {
@@ -98,8 +107,9 @@ struct Builder
       for (unsigned v = 0; v < mesh.mNumVertices; ++v)
       {
         const aiVector3D& uv = mesh.mTextureCoords[0][v];
-        uvs.push_back(std::isfinite(uv.x) ? uv.x : 0.0f);
-        uvs.push_back(std::isfinite(uv.y) ? uv.y : 0.0f);
+        // A project keeps numbers of at most 1e30 in magnitude.
+        uvs.push_back(std::isfinite(uv.x) && std::fabs(uv.x) <= 1e30f ? uv.x : 0.0f);
+        uvs.push_back(std::isfinite(uv.y) && std::fabs(uv.y) <= 1e30f ? uv.y : 0.0f);
       }
     }
     else
@@ -143,7 +153,12 @@ struct Builder
       {
         continue; // a target that does not move positions (normals or colours only)
       }
-      std::string targetName = anim.mName.length > 0 ? anim.mName.C_Str() : "target " + std::to_string(k);
+      std::string targetName = anim.mName.C_Str();
+      if (!usableName(targetName))
+      {
+        renamedTargets += !targetName.empty();
+        targetName = "target " + std::to_string(k);
+      }
       std::vector<float> deltas;
       deltas.reserve(3 * mesh.mNumVertices);
       for (unsigned v = 0; v < mesh.mNumVertices; ++v)
@@ -153,7 +168,7 @@ struct Builder
         const aiVector3D d = linear * (anim.mVertices[v] - mesh.mVertices[v]);
         for (const float c : {d.x, d.y, d.z})
         {
-          if (!std::isfinite(c))
+          if (!std::isfinite(c) || std::fabs(c) > 1e30f)
           {
             throw FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
                                   ": a delta is not a finite number");
@@ -163,6 +178,11 @@ struct Builder
       }
       if (!targets.count(targetName))
       {
+        if (targetOrder.size() >= limits::maxMorphTargets)
+        {
+          throw FileFormatError(name + ": too many morph targets (the limit is " +
+                                std::to_string(limits::maxMorphTargets) + ")");
+        }
         targetOrder.push_back(targetName);
       }
       targets[targetName].emplace_back(base, std::move(deltas));
@@ -192,12 +212,17 @@ struct Builder
 
 // A material's name, colour and base-colour image (resolved beside the scene file; embedded
 // images are reported, not decoded).
-MeshPart partOf(const aiMaterial& material, unsigned index)
+// A name that is not usable (see usableName) is replaced by "material INDEX", and `renamed` set.
+MeshPart partOf(const aiMaterial& material, unsigned index, bool& renamed)
 {
   MeshPart part;
   aiString name;
-  part.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS && name.length > 0 ? std::string(name.C_Str())
-                                                                                    : "material " + std::to_string(index);
+  part.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? std::string(name.C_Str()) : std::string();
+  renamed = !part.name.empty() && !usableName(part.name);
+  if (!usableName(part.name))
+  {
+    part.name = "material " + std::to_string(index);
+  }
   aiColor4D colour;
   if (material.Get(AI_MATKEY_BASE_COLOR, colour) == AI_SUCCESS ||
       material.Get(AI_MATKEY_COLOR_DIFFUSE, colour) == AI_SUCCESS)
@@ -313,23 +338,31 @@ public:
     {
       result.warnings.push_back(name + ": only some meshes have texture coordinates; they are left out");
     }
+    size_t renamedParts = 0;
     if (builder.trianglesByMaterial.size() > 1 || (scene->mNumMaterials > 0 && builder.trianglesByMaterial.size() == 1))
     {
+      if (builder.trianglesByMaterial.size() > limits::maxMeshParts)
+      {
+        throw FileFormatError(name + ": too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+      }
+      std::set<std::string> partNames;
       for (auto& [index, triangles] : builder.trianglesByMaterial)
       {
         if (triangles.empty())
         {
           continue;
         }
-        MeshPart part = index < scene->mNumMaterials ? partOf(*scene->mMaterials[index], index)
+        bool renamed = false;
+        MeshPart part = index < scene->mNumMaterials ? partOf(*scene->mMaterials[index], index, renamed)
                                                       : MeshPart{"material " + std::to_string(index), {}, {}};
-        for (const MeshPart& earlier : face.parts)
+        renamedParts += renamed;
+        // Part names are unique (a project refuses two of one name): "skin", "skin (3)", ...
+        const std::string base = part.name.size() + 24 <= limits::maxNameBytes ? part.name : "material";
+        for (unsigned k = index; partNames.count(part.name) > 0; ++k)
         {
-          if (earlier.name == part.name)
-          {
-            part.name += " (" + std::to_string(index) + ")";
-          }
+          part.name = base + " (" + std::to_string(k) + ")";
         }
+        partNames.insert(part.name);
         part.triangles = std::move(triangles);
         std::sort(part.triangles.begin(), part.triangles.end());
         face.parts.push_back(std::move(part));
@@ -338,10 +371,16 @@ public:
         {
           const std::filesystem::path file = path.parent_path() / texture;
           std::error_code ec;
+          const std::string fileText = file.generic_string();
           if (texture[0] == '*')
           {
             result.warnings.push_back(name + ": the base-colour image is embedded in the file; Mien shows only "
                                              "images beside it, so the face shows its colours instead");
+          }
+          else if (!isValidUtf8(fileText) || fileText.size() > limits::maxStringBytes)
+          {
+            result.warnings.push_back(name + ": texture " + file.string() + " ignored: a project keeps only UTF-8 "
+                                      "paths of at most " + std::to_string(limits::maxStringBytes) + " bytes");
           }
           else if (!std::filesystem::is_regular_file(file, ec))
           {
@@ -371,6 +410,12 @@ public:
           Eigen::Map<const Eigen::Matrix3Xf>(deltas.data(), 3, static_cast<Eigen::Index>(deltas.size() / 3));
       }
       result.document.face.morphTargets.push_back(std::move(target));
+    }
+    if (renamedParts > 0 || builder.renamedTargets > 0)
+    {
+      result.warnings.push_back(name + ": " + std::to_string(renamedParts + builder.renamedTargets) +
+                                " material or morph target names renamed (a name must be 1 to " +
+                                std::to_string(limits::maxNameBytes) + " bytes of UTF-8)");
     }
     if (builder.skippedPrimitives > 0)
     {

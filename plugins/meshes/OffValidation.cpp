@@ -1,5 +1,8 @@
 // OFF and COFF (ASCII) checked in full before OpenMesh reads them: one vertex or face per line,
 // `#` comments. COFF colours are integers 0..255 or decimals 0..1 (an optional alpha is ignored).
+// OpenMesh reads the same coordinates and faces laid out as it expects (ValidatedMesh.h): the
+// keyword alone on the first line, the counts on the next, one vertex (x y z) or face (count and
+// indices) a line, the file's own number texts; no comments, colours or edge count.
 
 #include "Limits.h"
 #include "TextScanner.h"
@@ -10,7 +13,13 @@ namespace mien::meshes
 
 bool looksLikeOff(const std::string& head)
 {
-  const size_t start = head.find_first_not_of(" \t\r\n");
+  // After blank and `#` comment lines (the validator takes them, and OpenMesh never sees them).
+  size_t start = head.find_first_not_of(" \t\r\n");
+  while (start != std::string::npos && head[start] == '#')
+  {
+    const size_t end = head.find('\n', start);
+    start = end == std::string::npos ? end : head.find_first_not_of(" \t\r\n", end);
+  }
   if (start == std::string::npos)
   {
     return false;
@@ -74,6 +83,8 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
   }
   ValidatedMesh mesh;
   mesh.positions.reserve(3 * static_cast<size_t>(vertexCount));
+  std::string& om = mesh.forOpenMesh;
+  om = "OFF\n" + std::to_string(vertexCount) + " " + std::to_string(faceCount) + " 0\n";
   for (long long v = 0; v < vertexCount; ++v)
   {
     const std::string where = "vertex " + std::to_string(v);
@@ -83,7 +94,8 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
     }
     for (const char* axis : {"x", "y", "z"})
     {
-      mesh.positions.push_back(s.finiteFloat(where + " " + axis));
+      mesh.positions.push_back(s.coordinate(where + " " + axis));
+      om.append(s.lastToken()).push_back(*axis == 'z' ? '\n' : ' ');
     }
     if (colours)
     {
@@ -96,7 +108,9 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       // Whole numbers above 1 are bytes 0..255; otherwise the colour is already 0..1.
       for (const float c : rgb)
       {
-        anyDecimal = anyDecimal || c != static_cast<float>(static_cast<long long>(c));
+        // std::trunc, not a cast to an integer: converting a float beyond the integer's range
+        // is undefined (found by fuzzing, fuzz/off.cpp, with a colour of 1e30).
+        anyDecimal = anyDecimal || c != std::trunc(c);
       }
       const bool bytesScale = !anyDecimal && (rgb[0] > 1 || rgb[1] > 1 || rgb[2] > 1);
       for (float c : rgb)
@@ -127,11 +141,14 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       s.fail("the file ends early: " + std::to_string(faceCount) + " faces declared, " + std::to_string(f) + " found");
     }
     const long long n = s.integer(where + " vertex count", 3, 1000);
+    om.append(s.lastToken());
     polygon.clear();
     for (long long k = 0; k < n; ++k)
     {
       polygon.push_back(static_cast<int>(s.integer(where + ": vertex index", 0, vertexCount - 1)));
+      om.append(" ").append(s.lastToken());
     }
+    om.push_back('\n');
     // The rest of the line may be a face colour; it must be numbers.
     while (!s.atLineEnd())
     {

@@ -1,8 +1,8 @@
 // PLY, OFF and STL through OpenMesh. Every file is first read in full by our validator
 // (ValidatedMesh.h), because Debian's OpenMesh abort()s on some malformed input; only a file
-// that passes reaches OpenMesh, and OpenMesh reads exactly the validated bytes (a private copy,
-// so the file cannot change in between; OFF comments blanked, which OpenMesh cannot skip). OpenMesh's vertices must then agree with ours, value
-// for value. The triangles are the validated polygons fan-triangulated from each polygon's first
+// that passes reaches OpenMesh, and OpenMesh reads exactly the validated values (a private copy,
+// so the file cannot change in between; PLY and OFF laid out as OpenMesh's readers expect, see
+// ValidatedMesh.h). OpenMesh's vertices must then agree with ours, value for value. The triangles are the validated polygons fan-triangulated from each polygon's first
 // vertex in file order: OpenMesh's half-edge mesh drops non-manifold faces and may start a
 // face's vertex cycle elsewhere, and a face mesh must keep every face as written.
 
@@ -38,25 +38,6 @@ namespace
 using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<>;
 using Validator = meshes::ValidatedMesh (*)(const std::string&, const std::string&);
 using Sniffer = bool (*)(const std::string& head, unsigned long long size);
-// What OpenMesh is given of the validated bytes (null: the bytes unchanged).
-using Preparer = std::string (*)(const std::string& bytes);
-
-// OpenMesh's OFF reader takes a `#` comment line for the counts and then reads nothing (found
-// by trying): it gets the file with comments blanked to spaces, line breaks where they were.
-std::string blankComments(const std::string& bytes)
-{
-  std::string text = bytes;
-  bool comment = false;
-  for (char& c : text)
-  {
-    comment = c == '#' || (comment && c != '\n');
-    if (comment)
-    {
-      c = ' ';
-    }
-  }
-  return text;
-}
 
 // The validated bytes, in a private temporary file named with the format's extension (OpenMesh
 // picks its reader by extension), removed again when done.
@@ -88,8 +69,7 @@ private:
   std::filesystem::path path_;
 };
 
-ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate,
-                                 Preparer prepare)
+ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate)
 {
   const std::string name = path.string();
   const std::string bytes = readInputFile(path, limits::maxFileBytes);
@@ -97,7 +77,8 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
 
   OpenMeshPoly om;
   {
-    const PrivateCopy copy(prepare != nullptr ? prepare(bytes) : bytes, extension);
+    const PrivateCopy copy(checked.forOpenMesh.empty() ? bytes : checked.forOpenMesh, extension);
+    std::string().swap(checked.forOpenMesh);
     OpenMesh::IO::Options options;
     if (!OpenMesh::IO::read_mesh(om, copy.path().string(), options))
     {
@@ -176,13 +157,11 @@ std::string fileHead(const std::filesystem::path& path, unsigned long long& size
 class OpenMeshImporter final : public Importer
 {
 public:
-  OpenMeshImporter(std::string name, std::string extension, Validator validate, Sniffer sniff,
-                   Preparer prepare = nullptr)
+  OpenMeshImporter(std::string name, std::string extension, Validator validate, Sniffer sniff)
     : name_(std::move(name))
     , extension_(std::move(extension))
     , validate_(validate)
     , sniff_(sniff)
-    , prepare_(prepare)
   {
   }
   std::string name() const override { return name_; }
@@ -201,7 +180,7 @@ public:
   }
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
-    return readThroughOpenMesh(path, extension_, validate_, prepare_);
+    return readThroughOpenMesh(path, extension_, validate_);
   }
 
 private:
@@ -209,7 +188,6 @@ private:
   std::string extension_;
   Validator validate_;
   Sniffer sniff_;
-  Preparer prepare_;
 };
 
 } // namespace
@@ -225,7 +203,7 @@ std::unique_ptr<Importer> makeOffImporter()
 {
   return std::make_unique<OpenMeshImporter>(
     "off-mesh", ".off", &meshes::validateOff,
-    [](const std::string& head, unsigned long long) { return meshes::looksLikeOff(head); }, &blankComments);
+    [](const std::string& head, unsigned long long) { return meshes::looksLikeOff(head); });
 }
 
 std::unique_ptr<Importer> makeStlImporter()

@@ -4,6 +4,7 @@
 #include "TextScanner.h"
 #include "ValidatedMesh.h"
 
+#include <algorithm>
 #include <bit>
 #include <cstring>
 
@@ -49,6 +50,36 @@ size_t typeSize(Type t)
 }
 
 bool isInteger(Type t) { return t != Type::float32 && t != Type::float64; }
+
+std::pair<long long, long long> integerRange(Type t)
+{
+  switch (t)
+  {
+  case Type::int8: return {-128, 127};
+  case Type::uint8: return {0, 255};
+  case Type::int16: return {-32768, 32767};
+  case Type::uint16: return {0, 65535};
+  case Type::int32: return {-2147483648LL, 2147483647LL};
+  default: return {0, 4294967295LL};
+  }
+}
+
+// The type's name in messages and in the header written for OpenMesh.
+const char* typeName(Type t)
+{
+  switch (t)
+  {
+  case Type::int8: return "char";
+  case Type::uint8: return "uchar";
+  case Type::int16: return "short";
+  case Type::uint16: return "ushort";
+  case Type::int32: return "int";
+  case Type::uint32: return "uint";
+  case Type::float32: return "float";
+  case Type::float64: return "double";
+  }
+  return "";
+}
 
 struct Property
 {
@@ -110,6 +141,14 @@ public:
         if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
         {
           fail("expected an integer for " + std::string(what) + ", got \"" + std::string(t) + "\"");
+        }
+        // Within the declared type, as a binary file's would be: every value read is then exact
+        // as a double and converts back to an integer without overflow.
+        const auto [min, max] = integerRange(type);
+        if (v < min || v > max)
+        {
+          fail("expected an integer in " + std::string(typeName(type)) + "'s range (" + std::to_string(min) + ".." +
+               std::to_string(max) + ") for " + std::string(what) + ", got " + std::string(t));
         }
         return static_cast<double>(v);
       }
@@ -211,17 +250,29 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   {
     throw FileFormatError(name + ": not a PLY file: it does not start with \"ply\"");
   }
-  const size_t headerEnd = bytes.find("end_header");
-  if (headerEnd == std::string::npos || headerEnd > 1'000'000)
+  // The header ends with the first line that is "end_header" (not at the first occurrence of the
+  // word, which a comment may hold).
+  size_t dataStart = std::string::npos;
+  for (size_t pos = 0; pos < bytes.size() && pos <= 1'000'000 && dataStart == std::string::npos;)
+  {
+    const size_t end = bytes.find('\n', pos);
+    std::string_view line = std::string_view(bytes).substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    line.remove_prefix(std::min(line.size(), line.find_first_not_of(" \t\r\f\v")));
+    if (line.substr(0, 10) == "end_header" &&
+        (line.size() == 10 || std::string_view(" \t\r\f\v").find(line[10]) != std::string_view::npos))
+    {
+      if (end == std::string::npos)
+      {
+        throw FileFormatError(name + ": no line break after \"end_header\"");
+      }
+      dataStart = end + 1;
+    }
+    pos = end == std::string::npos ? bytes.size() : end + 1;
+  }
+  if (dataStart == std::string::npos)
   {
     throw FileFormatError(name + ": no \"end_header\": the PLY header is incomplete");
   }
-  size_t dataStart = bytes.find('\n', headerEnd);
-  if (dataStart == std::string::npos)
-  {
-    throw FileFormatError(name + ": no line break after \"end_header\"");
-  }
-  ++dataStart;
   const std::string header = bytes.substr(0, dataStart);
   for (const char c : header)
   {
@@ -237,6 +288,15 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   bool haveFormat = false;
   std::vector<Element> elements;
   size_t headerLines = 1;
+  // Each statement on a line of its own: OpenMesh reads the header word by word, and a statement
+  // with more words than it takes throws it out of step (it never stops reading, when the next
+  // word it expects as a number is not).
+  const auto endOfStatement = [&](const char* statement) {
+    if (!h.atLineEnd())
+    {
+      h.fail("\"" + std::string(h.token()) + "\" after the " + statement + " statement");
+    }
+  };
   while (h.nextLine(false))
   {
     headerLines = h.line();
@@ -252,6 +312,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       {
         h.fail("expected PLY version 1.0");
       }
+      endOfStatement("format");
       haveFormat = true;
     }
     else if (keyword == "comment" || keyword == "obj_info")
@@ -274,6 +335,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       }
       const long long max = static_cast<long long>(e.name == "vertex" ? limits::maxVertices : limits::maxTriangles);
       e.count = static_cast<unsigned long long>(h.integer("the " + e.name + " count", 0, max));
+      endOfStatement("element");
       elements.push_back(std::move(e));
     }
     else if (keyword == "property")
@@ -303,6 +365,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       {
         h.fail("a property needs a name");
       }
+      endOfStatement("property");
       elements.back().properties.push_back(std::move(p));
     }
     else if (keyword == "end_header")
@@ -363,13 +426,25 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       throw FileFormatError(name + ": the vertex element has no \"" + axisNames[c] + "\" property");
     }
   }
+  // OpenMesh reads binary coordinates as float and nothing else (of a double it reads no bytes,
+  // and every value after it from the wrong place).
+  const std::string om = " (OpenMesh, which this importer reads through, ";
+  for (int c = 0; c < 3; ++c)
+  {
+    const Property& p = vertex->properties[static_cast<size_t>(xyz[c])];
+    if (format != Format::ascii && p.type != Type::float32)
+    {
+      throw FileFormatError(name + ": vertex property \"" + p.name + "\" is " + typeName(p.type) +
+                            ": binary coordinates must be float" + om + "reads no other type)");
+    }
+  }
   const bool colours = rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0;
   int listIndex = -1;
   size_t faceMinBytes = 0;
   for (size_t i = 0; i < face->properties.size(); ++i)
   {
     const Property& p = face->properties[i];
-    if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index"))
+    if (p.list && (p.name == "vertex_indices" || p.name == "vertex_index") && listIndex < 0)
     {
       if (!isInteger(p.type))
       {
@@ -379,13 +454,27 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
     else if (p.list)
     {
-      throw FileFormatError(name + ": face property \"" + p.name + "\": only the vertex index list may be a list");
+      throw FileFormatError(name + ": face property \"" + p.name + "\": only the vertex index list (one) may be a list");
     }
     faceMinBytes += p.list ? typeSize(p.countType) + 3 * typeSize(p.type) : typeSize(p.type);
   }
   if (listIndex < 0)
   {
     throw FileFormatError(name + ": the face element has no \"vertex_indices\" list property");
+  }
+  // OpenMesh drops the face properties declared before the index list (and then reads their
+  // values as counts and indices), and reads binary counts and indices of 1 or 4 bytes only.
+  const Property& list = face->properties[static_cast<size_t>(listIndex)];
+  if (listIndex > 0)
+  {
+    throw FileFormatError(name + ": face property \"" + face->properties.front().name + "\" comes before \"" +
+                          list.name + "\": the index list must come first" + om + "drops what comes before it)");
+  }
+  if (format != Format::ascii && (typeSize(list.countType) == 2 || typeSize(list.type) == 2))
+  {
+    throw FileFormatError(name + ": face property \"" + list.name + "\" (list " + typeName(list.countType) + " " +
+                          typeName(list.type) + "): binary counts and indices must be 8- or 32-bit integers" + om +
+                          "reads no others)");
   }
   if (format != Format::ascii)
   {
@@ -478,6 +567,38 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
   }
   source.finish();
+
+  // What OpenMesh reads: the data as it is, under a header of one statement a line, the type
+  // names it knows, and every property but the coordinates and the index list renamed so that
+  // it skips them by size (it would otherwise read colours, normals and texture coordinates of
+  // any type as if they had the type it expects).
+  std::string& out = mesh.forOpenMesh;
+  out = std::string("ply\nformat ") +
+        (format == Format::ascii ? "ascii" : format == Format::little ? "binary_little_endian" : "binary_big_endian") +
+        " 1.0\n";
+  const auto listType = [&](Type t) { return format == Format::ascii || typeSize(t) == 4 ? "int" : "uchar"; };
+  for (const Element& e : elements)
+  {
+    out += "element " + e.name + " " + std::to_string(e.count) + "\n";
+    for (size_t i = 0; i < e.properties.size(); ++i)
+    {
+      const Property& p = e.properties[i];
+      if (&e == vertex && (static_cast<int>(i) == xyz[0] || static_cast<int>(i) == xyz[1] || static_cast<int>(i) == xyz[2]))
+      {
+        out += "property float " + p.name + "\n";
+      }
+      else if (&e == face && static_cast<int>(i) == listIndex)
+      {
+        out += std::string("property list ") + listType(p.countType) + " " + listType(p.type) + " vertex_indices\n";
+      }
+      else
+      {
+        out += std::string("property ") + typeName(p.type) + " p" + std::to_string(i) + "\n";
+      }
+    }
+  }
+  out += "end_header\n";
+  out.append(bytes, dataStart, std::string::npos);
   return mesh;
 }
 

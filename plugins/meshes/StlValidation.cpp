@@ -172,7 +172,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
       for (int c = 0; c < 3; ++c)
       {
         corners[static_cast<size_t>(3 * v + c)] =
-          s.finiteFloat("triangle " + std::to_string(triangle) + " vertex coordinate");
+          s.coordinate("triangle " + std::to_string(triangle) + " vertex coordinate");
       }
       if (!s.atLineEnd())
       {

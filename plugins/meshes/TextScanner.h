@@ -62,8 +62,11 @@ public:
     const size_t end = rest_.find_first_of(" \t\r\f\v");
     const std::string_view t = rest_.substr(0, end);
     rest_.remove_prefix(end == std::string_view::npos ? rest_.size() : end);
+    last_ = t;
     return t;
   }
+  // The token token() (or a number reader) returned last.
+  std::string_view lastToken() const { return last_; }
   bool atLineEnd() const { return rest_.find_first_not_of(" \t\r\f\v") == std::string_view::npos; }
 
   float finiteFloat(const std::string& what)
@@ -78,6 +81,19 @@ public:
     if (!std::isfinite(value))
     {
       fail(what + " is not a finite number (\"" + std::string(t) + "\")");
+    }
+    return value;
+  }
+
+  // A coordinate: finite, and at most 1e30 in magnitude, as a project keeps it (found by fuzzing,
+  // fuzz/stl.cpp: an ASCII STL vertex at 1.7e34 was imported and the face then saved as a
+  // project that did not load).
+  float coordinate(const std::string& what)
+  {
+    const float value = finiteFloat(what);
+    if (std::fabs(value) > 1e30f)
+    {
+      fail(what + " is beyond 1e30 in magnitude (\"" + std::string(last_) + "\")");
     }
     return value;
   }
@@ -113,6 +129,7 @@ private:
   size_t pos_ = 0;
   size_t line_;
   std::string_view rest_;
+  std::string_view last_;
 };
 
 // Appends polygon `poly` after checking its size and that it repeats no vertex; `fail` throws.

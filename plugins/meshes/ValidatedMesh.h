@@ -3,6 +3,14 @@
 // OpenMesh is built with assertions and abort()s on some malformed input, so a file reaches it
 // only once every header, count, index and number in it has been checked here. Each function
 // throws FileFormatError naming the file and the line (text) or element (binary) at fault.
+//
+// OpenMesh's PLY and OFF readers also lose their place in files that are valid (found by
+// fuzzing, fuzz/ply.cpp and fuzz/off.cpp): a header statement split differently across lines,
+// an obj_info line, OFF counts on the OFF line, a face colour, an edge count beyond 32 bits, and
+// then they read counts from coordinates, loop for billions of elements or never stop reading
+// the header. So OpenMesh reads not the file but `forOpenMesh`: the same values in the layout
+// its readers expect (a PLY header written anew over the file's own data; OFF re-laid out one
+// statement a line from the file's own number texts).
 
 #include <string>
 #include <vector>
@@ -17,6 +25,7 @@ struct ValidatedMesh
   std::vector<int> indices;
   std::vector<float> colours;       // r g b in 0..1 per vertex, or empty
   std::vector<std::string> warnings;
+  std::string forOpenMesh; // what OpenMesh reads in place of the file (empty: the file as it is)
 
   size_t vertexCount() const { return positions.size() / 3; }
   size_t polygonCount() const { return polygonOffsets.empty() ? 0 : polygonOffsets.size() - 1; }
