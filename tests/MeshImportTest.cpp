@@ -265,6 +265,25 @@ std::string binaryStl(uint32_t declared, size_t triangles)
   return out;
 }
 
+// OpenMesh's ASCII STL reader starts a facet at any line holding "outer" (here the solid's name)
+// and takes the three lines after it for vertices, blank or not: it reads the same coordinates
+// one statement a line, and the file imports as written.
+TEST_F(MeshImport, AsciiStlThatOpenMeshMisreadImportsAsWritten)
+{
+  std::string text = "solid outer_ear\n";
+  for (const auto& tri : stlTriangles)
+  {
+    text += "  facet normal 0 0 1\n    outer loop\n\n";
+    for (const auto& p : tri)
+    {
+      text += "      vertex " + floatText(p[0]) + " " + floatText(p[1]) + " " + floatText(p[2]) + "\n";
+    }
+    text += "    endloop\n  endfacet\n";
+  }
+  text += "endsolid outer_ear\n";
+  expectTheStlMesh(import(write("ear.stl", text)));
+}
+
 TEST_F(MeshImport, BinaryStlMergesEqualCornersInFirstOccurrenceOrder)
 {
   const fs::path path = write("face.stl", binaryStl(2, 2));
@@ -773,6 +792,54 @@ TEST_F(MeshImport, AHugeMorphTargetDeltaIsRefused)
   const fs::path path = write("huge.gltf", gltfJson(R"("translation": [0, 0, 0])",
                                                     "data:application/octet-stream;base64," + base64(buffer)));
   EXPECT_EQ(errorOf(path, "assimp"), path.string() + ": morph target \"smile\" vertex 0: a delta is not a finite number");
+}
+
+// Found by fuzzing (fuzz/assimp.cpp): Debian's Assimp 5.2.5 dereferences a null pointer reading
+// this DirectX file (a MeshMaterialList whose material is an unknown object), a crash no try can
+// catch. DirectX is refused before Assimp sees the file, by extension or by its "xof " signature.
+TEST_F(MeshImport, DirectXIsRefusedBeforeAssimpSeesIt)
+{
+  const std::string malformed =
+    "xof 0303txt 0032\n"
+    "Frame root {\n"
+    " FrameTransformMatrix { 1.0,0.0,0.0,0.0, 0.0,1.0,0.0,0.0, 0.0,0.0,1.0,0.0, 0.0,0.0,0.0,1.0;; }\n"
+    " Mesh tri {\n"
+    "  4;\n"
+    "  0.0;0.0;0.0;,\n"
+    "  1.0;0.0;0.0;,\n"
+    "  1.0;1.0;0.0;,\n"
+    "  0.0;1.0;0.0;;\n"
+    "  2;\n"
+    "  3;0,1,2;,\n"
+    "  4;0,1,2,3;;\n"
+    "  MeshMaterialList {\n"
+    "   1;\n"
+    "   2;\n"
+    "   0,\n"
+    "   0;;\n"
+    "   \"animations\"n {\n"
+    "    0.8;0.6;0.=;1.0;;\n"
+    "    10.0;\n"
+    "    0.0;0.0;0.0;;\n"
+    "    0.0;0.0;0.0;;\n"
+    "   }\n"
+    "  }\n"
+    "  MeshTextureCoords {\n"
+    "   4;\n"
+    "   0.0;0.0;,\n"
+    "   1.0;0.0;,\n"
+    "   1.0;1.0;,\n"
+    "   0.0;1.0;;\n"
+    "  }\n"
+    " }\n"
+    "}\n";
+  EXPECT_THROW(registry_.importerFor(write("face.x", malformed)), std::runtime_error);
+  for (const char* name : {"face.x", "face.X", "face.gltf", "face.bin"})
+  {
+    const fs::path path = write(name, malformed);
+    EXPECT_EQ(errorOf(path, "assimp"), path.string() + ": DirectX .x files are not read: Debian's Assimp 5.2.5 "
+                                                       "crashes on some malformed ones");
+  }
 }
 
 TEST_F(MeshImport, AssimpErrorsNameTheFile)

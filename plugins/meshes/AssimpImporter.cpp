@@ -25,9 +25,12 @@
 #include <assimp/scene.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
+#include <fstream>
 #include <map>
 #include <set>
+#include <string_view>
 
 namespace mien::plugin
 {
@@ -37,6 +40,25 @@ namespace
 // The formats our specific importers read: Assimp does not claim them (it can still be forced
 // by name with --importer assimp).
 const std::set<std::string> ownFormats = {".obj", ".ply", ".stl", ".off", ".mien", ".dat"};
+
+// DirectX .x: Debian's Assimp 5.2.5 dereferences a null pointer on some malformed files (found by
+// fuzzing, fuzz/assimp.cpp: a MeshMaterialList whose material is an unknown object), a crash no
+// try can catch. Not claimed, and refused before Assimp sees the file, by extension or by the
+// "xof " signature Assimp would recognise under any other name.
+bool isDirectX(const std::filesystem::path& path)
+{
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension == ".x")
+  {
+    return true;
+  }
+  std::ifstream in(path, std::ios::binary);
+  char head[4] = {};
+  in.read(head, sizeof head);
+  return in.gcount() == 4 && std::string_view(head, 4) == "xof ";
+}
 
 // Whether a name from the file can be a part's or morph target's: the project keeps names of 1
 // to maxNameBytes bytes of UTF-8 (JSON text); Assimp passes on whatever bytes the file holds.
@@ -210,9 +232,8 @@ struct Builder
   }
 };
 
-// A material's name, colour and base-colour image (resolved beside the scene file; embedded
-// images are reported, not decoded).
-// A name that is not usable (see usableName) is replaced by "material INDEX", and `renamed` set.
+// A material's name and colour (its base-colour image: textureOf). A name that is not usable
+// (usableName) becomes "material INDEX", and `renamed` is set.
 MeshPart partOf(const aiMaterial& material, unsigned index, bool& renamed)
 {
   MeshPart part;
@@ -270,7 +291,7 @@ public:
       {
         extension.erase(0, 1);
       }
-      if (!extension.empty() && !ownFormats.count(extension))
+      if (!extension.empty() && !ownFormats.count(extension) && extension != ".x")
       {
         extensions_.push_back(extension);
       }
@@ -296,6 +317,11 @@ public:
     if (std::filesystem::file_size(path, error) > limits::maxFileBytes)
     {
       throw FileFormatError(name + ": larger than " + std::to_string(limits::maxFileBytes) + " bytes");
+    }
+    if (isDirectX(path))
+    {
+      throw FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
+                                   "malformed ones");
     }
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(

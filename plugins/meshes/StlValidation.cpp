@@ -137,6 +137,11 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
   ValidatedMesh mesh;
   Merger merger(mesh);
   size_t triangle = 0;
+  // OpenMesh finds a facet by the word "outer" anywhere in a line (a solid named "outer_ear"
+  // starts one) and takes the three lines after it for the vertices, blank or not: it reads the
+  // same coordinates laid out as it expects, one statement a line (ValidatedMesh.h).
+  std::string& om = mesh.forOpenMesh;
+  om = "solid\n";
   while (true)
   {
     if (!s.nextLine(false))
@@ -166,14 +171,18 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
       s.fail("expected \"outer loop\"");
     }
     std::array<float, 9> corners;
+    om += "facet normal 0 0 0\nouter loop\n";
     for (int v = 0; v < 3; ++v)
     {
       expect("vertex");
+      om += "vertex";
       for (int c = 0; c < 3; ++c)
       {
         corners[static_cast<size_t>(3 * v + c)] =
           s.coordinate("triangle " + std::to_string(triangle) + " vertex coordinate");
+        om.append(" ").append(s.lastToken());
       }
+      om += "\n";
       if (!s.atLineEnd())
       {
         s.fail("more than 3 coordinates after \"vertex\"");
@@ -181,6 +190,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
     }
     expect("endloop");
     expect("endfacet");
+    om += "endloop\nendfacet\n";
     merger.add(corners);
     if (++triangle > limits::maxTriangles)
     {
@@ -195,6 +205,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
   {
     throw FileFormatError(name + ": no faces: the STL has no facets");
   }
+  om += "endsolid\n";
   merger.finish(name);
   return mesh;
 }

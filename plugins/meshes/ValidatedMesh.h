@@ -8,9 +8,10 @@
 // fuzzing, fuzz/ply.cpp and fuzz/off.cpp): a header statement split differently across lines,
 // an obj_info line, OFF counts on the OFF line, a face colour, an edge count beyond 32 bits, and
 // then they read counts from coordinates, loop for billions of elements or never stop reading
-// the header. So OpenMesh reads not the file but `forOpenMesh`: the same values in the layout
-// its readers expect (a PLY header written anew over the file's own data; OFF re-laid out one
-// statement a line from the file's own number texts).
+// the header; its ASCII STL reader starts a facet at any line holding "outer". So OpenMesh reads
+// not the file but `forOpenMesh`: the same values in the layout its readers expect (a PLY header
+// written anew over the file's own data; OFF and ASCII STL re-laid out one statement a line from
+// the file's own number texts; binary STL as it is).
 
 #include <string>
 #include <vector>
