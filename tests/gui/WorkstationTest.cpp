@@ -214,7 +214,12 @@ TEST_F(Workstation, PlaybackAdvancesFrameByFrameAndLoops)
   wall.start();
   playback->play();
   EXPECT_TRUE(playback->playing());
-  mien::testing::settle(400);
+  // Until the clock has run past 0.1 s (a loaded machine delivers the timer late; a clock that
+  // does not run fails after 5 s).
+  while (playback->time() <= 0.1 && wall.elapsed() < 5000)
+  {
+    mien::testing::settle(20);
+  }
   const double played = playback->time();
   const double elapsed = static_cast<double>(wall.elapsed()) / 1000.0;
   playback->pause();
