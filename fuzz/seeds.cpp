@@ -8,6 +8,7 @@
 #include "ObjFile.h"
 #include "ProjectFile.h"
 
+#include <algorithm>
 #include <charconv>
 #include <cstring>
 #include <filesystem>
@@ -32,7 +33,7 @@ void put(std::string& out, T value)
 }
 
 // The mesh in the formats the mesh importers read: ASCII and binary PLY (with colours), OFF and
-// binary STL.
+// binary STL (part of it).
 void writeMeshFormats(const mien::TriangleMesh& mesh, const auto& write)
 {
   const Eigen::Matrix3Xf& p = mesh.restPositions();
@@ -56,9 +57,13 @@ void writeMeshFormats(const mien::TriangleMesh& mesh, const auto& write)
     }
     binary += std::string("\xc8\x96") + static_cast<char>(v % 256);
   }
+  // STL: the first 64 triangles only. Every triangle costs a binary STL 50 bytes, and the fuzzer
+  // makes no inputs larger than its largest seed (with the whole skin, 23 kB, the target ran at
+  // under 100 executions a second).
+  const Eigen::Index stlTriangles = std::min<Eigen::Index>(t.cols(), 64);
   std::string stl(80, ' ');
   stl.replace(0, 15, "Mien default 1\n");
-  put(stl, static_cast<std::uint32_t>(t.cols()));
+  put(stl, static_cast<std::uint32_t>(stlTriangles));
   for (Eigen::Index f = 0; f < t.cols(); ++f)
   {
     const std::string face = "3 " + std::to_string(t(0, f)) + " " + std::to_string(t(1, f)) + " " +
@@ -69,6 +74,10 @@ void writeMeshFormats(const mien::TriangleMesh& mesh, const auto& write)
     for (int c = 0; c < 3; ++c)
     {
       put(binary, t(c, f));
+    }
+    if (f >= stlTriangles)
+    {
+      continue;
     }
     const Eigen::Vector3f n = mesh.triangleCross(p, static_cast<int>(f)).normalized();
     for (int c = 0; c < 3; ++c)
