@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 #include <vector>
@@ -15,6 +16,9 @@ namespace
 {
 
 constexpr float pi = std::numbers::pi_v<float>;
+// The upper lid's rotation (degrees) at which it lies on the lower lid all along the eye: the
+// expression library's Blink. Beyond it the rim passes into the lower lid.
+constexpr float lidClosedDegrees = 47.0f;
 
 float smoothstep(float edge0, float edge1, float x)
 {
@@ -215,6 +219,51 @@ float almondRadius(const HeadBuilder& h, float dx, float dy)
   return std::sqrt((dx / h.eyeHalfWidth_) * (dx / h.eyeHalfWidth_) + (dy / hh) * (dy / hh));
 }
 
+// The point of the almond (rim) nearest to (dx, dy): on its upper half-ellipse or its lower one.
+Eigen::Vector2f nearestOnAlmond(const HeadBuilder& h, float dx, float dy)
+{
+  Eigen::Vector2f best(h.eyeHalfWidth_, 0.0f);
+  float bestDistance = std::numeric_limits<float>::max();
+  for (const float hh : {h.eyeUp_, -h.eyeDown_})
+  {
+    // (a cos t, hh sin t), t in [0, pi]: coarse samples, then a local refinement.
+    const auto at = [&](float t) { return Eigen::Vector2f(h.eyeHalfWidth_ * std::cos(t), hh * std::sin(t)); };
+    const auto distance = [&](float t) { return (at(t) - Eigen::Vector2f(dx, dy)).squaredNorm(); };
+    constexpr int samples = 256;
+    float t0 = 0;
+    for (int i = 0; i <= samples; ++i)
+    {
+      const float t = pi * static_cast<float>(i) / samples;
+      if (distance(t) < distance(t0))
+      {
+        t0 = t;
+      }
+    }
+    float lo = std::max(0.0f, t0 - pi / samples);
+    float hi = std::min(pi, t0 + pi / samples);
+    for (int i = 0; i < 40; ++i)
+    {
+      const float m1 = lo + (hi - lo) / 3;
+      const float m2 = hi - (hi - lo) / 3;
+      if (distance(m1) < distance(m2))
+      {
+        hi = m2;
+      }
+      else
+      {
+        lo = m1;
+      }
+    }
+    const float t = 0.5f * (lo + hi);
+    if (distance(t) < bestDistance)
+    {
+      bestDistance = distance(t);
+      best = at(t);
+    }
+  }
+  return best;
+}
+
 EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const std::vector<int>& kept,
                const std::vector<int>& cut)
 {
@@ -247,18 +296,12 @@ EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const
     float q = almondRadius(h, dx, dy);
     if (onCut[v] && onKept[v] && q > 1e-3f)
     {
-      // Onto the rim: vertically where the rim runs across (so neighbours in a row stay apart),
-      // along the ray from the eye centre near the corners.
-      if (std::fabs(dx) < 0.97f * h.eyeHalfWidth_)
-      {
-        const float hh = dy > 0 ? h.eyeUp_ : h.eyeDown_;
-        dy = std::copysign(hh * std::sqrt(1.0f - (dx / h.eyeHalfWidth_) * (dx / h.eyeHalfWidth_)), dy);
-      }
-      else
-      {
-        dx /= q;
-        dy /= q;
-      }
+      // Onto the rim: to the nearest point of the almond, which moves rim vertices across the
+      // rim in the middle and towards the corner near it, continuously, so that the rim's
+      // vertices keep their order along it (a switch between projections made neighbours cross).
+      const Eigen::Vector2f rim = nearestOnAlmond(h, dx, dy);
+      dx = rim.x();
+      dy = rim.y();
       q = 1.0f;
       p.x() = side * (h.eyeX_ + dx);
       p.y() = dy;
@@ -274,6 +317,23 @@ EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const
     p.z() += w * (wrapped - p.z());
   }
   return fit;
+}
+
+// The angle (about x through the eye centre) from the upper rim down to the lower rim at dx
+// along the eye: what the upper lid turns through to close there. Zero at the corners.
+float closingAngle(const HeadBuilder& h, const EyeFit& fit, float dx)
+{
+  const float along = 1.0f - (dx / h.eyeHalfWidth_) * (dx / h.eyeHalfWidth_);
+  if (along <= 0)
+  {
+    return 0;
+  }
+  const auto angle = [&](float dy) {
+    const float b = wrapRadius(fit, dy);
+    const float dz = b * std::sqrt(std::max(0.0f, 1.0f - (dx / fit.wrapX) * (dx / fit.wrapX) - (dy / b) * (dy / b)));
+    return std::atan2(dy, dz);
+  };
+  return angle(h.eyeUp_ * std::sqrt(along)) - angle(-h.eyeDown_ * std::sqrt(along));
 }
 
 Tag weightedTag(const char* name, const Eigen::Matrix3Xf& rest, auto weightOf)
@@ -437,7 +497,11 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
       }
       const float dx = std::fabs(u.x()) - h.eyeX_;
       const float radius = almondRadius(h, dx, u.y());
-      return smoothstep(2.2f, 1.25f, radius) * smoothstep(h.eyeHalfWidth_ * 1.02f, h.eyeHalfWidth_ * 0.72f, std::fabs(dx));
+      // Along the eye the lid turns in proportion to the opening it closes there, so that the
+      // whole rim reaches the lower one together and none of it passes through the lower lid
+      // near the corners, where the opening narrows to nothing.
+      const float closing = std::clamp(closingAngle(h, eyes, dx) / (lidClosedDegrees * pi / 180.0f), 0.0f, 1.0f);
+      return smoothstep(2.2f, 1.25f, radius) * closing;
     }));
     TagRotation lid{centre, Eigen::Vector3f::UnitX(), tagName};
     (side > 0 ? face.rig.leftEyelid : face.rig.rightEyelid) = lid;
