@@ -328,7 +328,9 @@ TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
 
 // The default head is free of self-intersections at rest and in every expression of its
 // library, on several parameter sets (Triangle against triangle, not only folds).
-// DISABLED until the eye corners are fixed (issue 3): at rest 4-16 pairs at the eye corners, Blink 101.
+// DISABLED until the eye corners are fixed (issue 3): at rest 0 now, but at 8000 triangles Blink
+// still has 1-2 pairs (Wink 0-1) at a corner, where the last upper rim vertex closes below the
+// pinned corner vertex (the default 30000-triangle face has none).
 TEST(HeadGenerator, DISABLED_NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
 {
   for (const HeadParameters& parameters :
