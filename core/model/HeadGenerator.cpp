@@ -16,9 +16,6 @@ namespace
 {
 
 constexpr float pi = std::numbers::pi_v<float>;
-// The upper lid's rotation (degrees) at which it lies on the lower lid all along the eye: the
-// expression library's Blink. Beyond it the rim passes into the lower lid.
-constexpr float lidClosedDegrees = 47.0f;
 
 float smoothstep(float edge0, float edge1, float x)
 {
@@ -500,7 +497,10 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
       // Along the eye the lid turns in proportion to the opening it closes there, so that the
       // whole rim reaches the lower one together and none of it passes through the lower lid
       // near the corners, where the opening narrows to nothing.
-      const float closing = std::clamp(closingAngle(h, eyes, dx) / (lidClosedDegrees * pi / 180.0f), 0.0f, 1.0f);
+      // Weight 1 in the middle, so the eyelid primitive is the middle's rotation: the lid closes
+      // at 41.5 degrees, the library's Blink (the opening and the eyeball's wrap scale together,
+      // so that angle is the same for every parameter set).
+      const float closing = std::clamp(closingAngle(h, eyes, dx) / closingAngle(h, eyes, 0.0f), 0.0f, 1.0f);
       return smoothstep(2.2f, 1.25f, radius) * closing;
     }));
     TagRotation lid{centre, Eigen::Vector3f::UnitX(), tagName};
