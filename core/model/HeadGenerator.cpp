@@ -436,6 +436,8 @@ struct MuscleSpot
 {
   const char* name;
   float headX, headY, tailX, tailY, tailDepth, zone, startFraction;
+  float scale = 1.0f;
+  float reachBelowHead = 0; // mm past the head the fall-off ends; 0: a quarter of the length
 };
 
 // Waters' nine muscles of one side, placed on this head's landmarks (mm at size 1, x towards
@@ -443,9 +445,14 @@ struct MuscleSpot
 constexpr std::array<MuscleSpot, 9> muscleSpots{{
   {"Zygomatic_Major", 24, -70, 55, -22, 10, 45, 0.03f},
   {"Angular_Depressor", 24, -72, 34, -104, 22, 55, 0.08f},
-  {"Frontalis_Inner", 7, 14, 6, 48, 6, 35, 0.03f},
-  {"Frontalis_Major", 28, 16, 28, 52, 6, 50, 0.03f},
-  {"Frontalis_Outer", 42, 16, 47, 42, 6, 45, 0.03f},
+  // The frontalis rises from the scalp (the galea), above the hairline: a tail on the forehead
+  // gathered the skin around it into ridges. Its fall-off ends as far below the brow as when the
+  // tails were on the forehead, so it does not pull the upper lids off the eyeballs, and its
+  // scale keeps the brow's lift per unit of contraction (Waters' displacement grows with the
+  // distance from the tail and falls with R): the library's values lift the brows as tuned.
+  {"Frontalis_Inner", 7, 14, 6, 72, 6, 35, 0.03f, 0.92f, 9.0f},
+  {"Frontalis_Major", 28, 16, 28, 74, 6, 50, 0.03f, 0.97f, 9.5f},
+  {"Frontalis_Outer", 42, 16, 42, 66, 6, 45, 0.03f, 0.77f, 7.5f},
   {"Labii_Nasi", 17, -60, 22, -22, 8, 35, 0.03f},
   {"Inner_Labii_Nasi", 13, -44, 9, -8, 6, 35, 0.03f},
   {"Lateral_Corrugator", 16, 20, 2, 8, 6, 45, 0.15f},
@@ -525,9 +532,10 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
       m.head = Eigen::Vector3f(hx, spot.headY, h.skinZ(hx, spot.headY)) * k;
       m.tail = Eigen::Vector3f(tx, spot.tailY, h.skinZ(tx, spot.tailY) - spot.tailDepth) * k;
       const float length = (m.head - m.tail).norm();
-      m.falloffEnd = 1.25f * length;
+      m.falloffEnd = spot.reachBelowHead > 0 ? length + spot.reachBelowHead * k : 1.25f * length;
       m.falloffStart = spot.startFraction * length;
       m.zoneDegrees = spot.zone;
+      m.scale = spot.scale;
       face.rig.muscles.push_back(std::move(m));
     }
   }
