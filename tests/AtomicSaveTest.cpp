@@ -14,8 +14,10 @@
 #include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <signal.h>
+#include <sstream>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -164,8 +166,45 @@ TEST(AtomicSave, TheBackupIsThePreviousVersionAndAFailedSaveChangesNeither)
   const fs::path stray = dir / ".face.mien.saving-999999999-abcdef";
   std::ofstream(stray) << "half a proj";
   EXPECT_EQ(strayTemporaryFiles(file), std::vector<fs::path>{stray});
+  // So is one whose process id now belongs to another process, started at another time (the
+  // parent process, say, which runs but did not start at tick 1)...
+  const std::string parent = std::to_string(::getppid());
+  const fs::path reused = dir / (".face.mien.saving-" + parent + "-s1-abcdef");
+  std::ofstream(reused) << "half a proj";
+  // ... but not one of that running process at its real start time.
+  std::ifstream statFile("/proc/" + parent + "/stat");
+  const std::string stat((std::istreambuf_iterator<char>(statFile)), std::istreambuf_iterator<char>());
+  std::istringstream fields(stat.substr(stat.rfind(')') + 2));
+  std::string field;
+  for (int i = 3; i <= 22 && fields >> field; ++i)
+  {
+  }
+  const fs::path running = dir / (".face.mien.saving-" + parent + "-s" + field + "-abcdef");
+  std::ofstream(running) << "half a proj";
+  std::vector<fs::path> found = strayTemporaryFiles(file);
+  std::sort(found.begin(), found.end());
+  std::vector<fs::path> expected{reused, stray};
+  std::sort(expected.begin(), expected.end());
+  EXPECT_EQ(found, expected);
   saveProject(version(3), file);
   EXPECT_FALSE(fs::exists(stray));
+  EXPECT_FALSE(fs::exists(reused));
+  EXPECT_TRUE(fs::exists(running)) << "a save in progress lost its temporary file";
+  fs::remove(running);
+  // A save killed after keeping the .bak and before replacing the file leaves the two as links
+  // to one file; the next save's backup link must not stay behind (rename() of a link onto
+  // another link of the same file does nothing).
+  fs::remove(backupPath(file));
+  fs::create_hard_link(file, backupPath(file));
+  saveProject(version(4), file);
+  std::vector<std::string> entries;
+  for (const auto& entry : fs::directory_iterator(dir))
+  {
+    entries.push_back(entry.path().filename().string());
+  }
+  std::sort(entries.begin(), entries.end());
+  EXPECT_EQ(entries, (std::vector<std::string>{"face.mien", "face.mien.bak"}));
+  EXPECT_EQ(loadProject(backupPath(file)).document, version(3));
   fs::remove_all(dir);
 }
 

@@ -26,14 +26,77 @@ fs::path folderOf(const fs::path& target)
   return target.has_parent_path() ? target.parent_path() : fs::path(".");
 }
 
-// Temporary files of a save to `target` by process P are named ".<name>.saving-P-...", so that a
-// later save can tell an interrupted save's leftovers (P is gone) from a save in progress.
+// Temporary files of a save to `target` by process P, started at T, are named
+// ".<name>.saving-P-sT-...", so that a later save can tell an interrupted save's leftovers from a
+// save in progress: P is gone, or P is now another process (process ids are reused, within
+// seconds on a busy machine) whose start time is not T.
 std::string temporaryPrefix(const fs::path& target)
 {
   // Built with append: GCC 12 warns falsely (-Wrestrict, bug 105329) on "." + string + "...".
   std::string prefix(".");
   prefix.append(target.filename().string()).append(".saving-");
   return prefix;
+}
+
+// When process `pid` started (clock ticks since boot, /proc/<pid>/stat field 22); 0 where that
+// cannot be read (no such process, or no /proc).
+unsigned long long processStartTime(long pid)
+{
+  std::FILE* stat = std::fopen(("/proc/" + std::to_string(pid) + "/stat").c_str(), "r");
+  if (!stat)
+  {
+    return 0;
+  }
+  char line[1024] = {};
+  const size_t read = std::fread(line, 1, sizeof line - 1, stat);
+  std::fclose(stat);
+  line[read] = '\0';
+  // The command name (field 2) is in parentheses and may hold spaces: count from the last ')'.
+  const char* p = std::strrchr(line, ')');
+  if (!p)
+  {
+    return 0;
+  }
+  for (int field = 2; field < 22 && *p; ++p)
+  {
+    field += *p == ' ' ? 1 : 0;
+  }
+  return std::strtoull(p, nullptr, 10);
+}
+
+// This process's part of its temporary files' names: "P-sT-". Not cached: a forked child is
+// another process.
+std::string ownTag()
+{
+  return std::to_string(::getpid()) + "-s" + std::to_string(processStartTime(::getpid())) + "-";
+}
+
+// Whether the process that named a temporary file "P-sT-..." (or, as before start times were
+// kept, "P-...") is still running.
+bool ownerRuns(const char* tag)
+{
+  char* end = nullptr;
+  const long pid = std::strtol(tag, &end, 10);
+  if (pid <= 0)
+  {
+    return false; // not ours
+  }
+  if (pid == ::getpid())
+  {
+    return true;
+  }
+  // kill(pid, 0) fails with ESRCH when no such process exists.
+  if (::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+  {
+    return false;
+  }
+  if (end[0] == '-' && end[1] == 's' && end[2] >= '0' && end[2] <= '9')
+  {
+    const unsigned long long started = std::strtoull(end + 2, nullptr, 10);
+    const unsigned long long now = processStartTime(pid);
+    return now == 0 || started == 0 || now == started; // unknown: assume it runs
+  }
+  return true;
 }
 
 // Renames are durable only once the folder itself is flushed.
@@ -57,7 +120,7 @@ void syncFolder(const fs::path& folder)
 void keepPrevious(const fs::path& target)
 {
   const fs::path folder = folderOf(target);
-  const fs::path link = folder / (temporaryPrefix(target) + std::to_string(::getpid()) + "-backup");
+  const fs::path link = folder / (temporaryPrefix(target) + ownTag() + "backup");
   ::unlink(link.c_str());
   if (::link(target.c_str(), link.c_str()) != 0)
   {
@@ -75,6 +138,9 @@ void keepPrevious(const fs::path& target)
     ::unlink(link.c_str());
     failSave(target, "cannot keep the previous version as " + backupPath(target).filename().string(), error);
   }
+  // rename() does nothing when both names are already links to the same file (a save killed
+  // after keeping the .bak and before replacing the file leaves them so): the link stays behind.
+  ::unlink(link.c_str());
 }
 
 } // namespace
@@ -98,9 +164,8 @@ std::vector<fs::path> strayTemporaryFiles(const fs::path& target)
     {
       continue;
     }
-    const long pid = std::strtol(name.c_str() + prefix.size(), nullptr, 10);
-    // kill(pid, 0) fails with ESRCH when no such process exists (pid 0 or less: not ours).
-    if (pid > 0 && pid != ::getpid() && ::kill(static_cast<pid_t>(pid), 0) != 0 && errno == ESRCH)
+    const char* tag = name.c_str() + prefix.size();
+    if (std::strtol(tag, nullptr, 10) > 0 && !ownerRuns(tag))
     {
       stray.push_back(entry.path());
     }
@@ -116,7 +181,7 @@ void writeFileAtomically(const fs::path& target, std::string_view contents, cons
     fs::remove(stray, ignored);
   }
   std::string pattern =
-    (folderOf(target) / (temporaryPrefix(target) + std::to_string(::getpid()) + "-XXXXXX")).string();
+    (folderOf(target) / (temporaryPrefix(target) + ownTag() + "XXXXXX")).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0)
   {

@@ -7,6 +7,7 @@ add_library(mien_render STATIC
   FaceScene.cpp
   MuscleHighlight.cpp
   OffscreenRenderer.cpp
+  PoseMapper.cpp
   SkinSurface.cpp
 )
 add_library(mien::render ALIAS mien_render)

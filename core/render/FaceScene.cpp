@@ -1,6 +1,7 @@
 #include "FaceScene.h"
 
 #include "MuscleHighlight.h"
+#include "PoseMapper.h"
 #include "SkinSurface.h"
 
 #include <vtkActor.h>
@@ -133,7 +134,7 @@ struct FaceScene::Impl
   Ptr<vtkActor> insideActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> leftEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> rightEyeActor = Ptr<vtkActor>::New();
-  Ptr<vtkPolyDataMapper> skinMapper = Ptr<vtkPolyDataMapper>::New();
+  Ptr<vtkPolyDataMapper> skinMapper = Ptr<PoseMapper>::New();
   // Smooth display: re-executes whenever the posed points change, like the rest of the pipeline.
   Ptr<vtkLoopSubdivisionFilter> subdivision = Ptr<vtkLoopSubdivisionFilter>::New();
   Ptr<vtkUnsignedCharArray> skinColours; // null when the face has none
@@ -225,7 +226,7 @@ struct FaceScene::Impl
     p->SetAmbient(0.08);
     // The inside of the head, seen through an open mouth, reads as the mouth's dark interior: a
     // second actor on the same data draws only back faces, in a dark red, without the colours.
-    auto insideMapper = Ptr<vtkPolyDataMapper>::New();
+    auto insideMapper = Ptr<PoseMapper>::New();
     insideMapper->SetInputData(skin.polyData);
     insideMapper->ScalarVisibilityOff();
     insideActor->SetMapper(insideMapper);
@@ -295,7 +296,7 @@ struct FaceScene::Impl
   void buildEye(MeshData& data, vtkActor* actor, const TriangleMesh& mesh, const Eigen::Vector3f& centre)
   {
     data.polyData->GetPointData()->SetScalars(eyeColours(mesh, centre));
-    auto mapper = Ptr<vtkPolyDataMapper>::New();
+    auto mapper = Ptr<PoseMapper>::New();
     mapper->SetInputData(data.polyData);
     mapper->SetColorModeToDirectScalars();
     actor->SetMapper(mapper);
@@ -496,6 +497,13 @@ struct FaceScene::Impl
     }
   }
 
+  void applyInsideVisibility()
+  {
+    const DisplayMode mode = display.mode;
+    const bool surface = mode != DisplayMode::Wireframe && mode != DisplayMode::Points;
+    insideActor->SetVisibility(display.showFace && surface && mouthOpen);
+  }
+
   void applyDisplay()
   {
     applyHiddenParts();
@@ -567,7 +575,7 @@ struct FaceScene::Impl
       skinMapper->SetInputData(skin.polyData);
     }
     skinActor->SetVisibility(display.showFace);
-    insideActor->SetVisibility(display.showFace && surface && mouthOpen);
+    applyInsideVisibility();
     silhouetteActor->SetVisibility(display.showFace && comic);
     leftEyeActor->SetVisibility(display.showLeftEye && !face.leftEye.empty());
     rightEyeActor->SetVisibility(display.showRightEye && !face.rightEye.empty());
@@ -697,8 +705,10 @@ void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
   const bool open = jaw < values.size() && std::fabs(values[jaw]) > 0.25f;
   if (open != impl_->mouthOpen)
   {
+    // Only the inside's visibility: the whole display set-up would touch the skin's arrays and
+    // make its mappers rebuild their buffers on a frame where only the pose changed.
     impl_->mouthOpen = open;
-    impl_->applyDisplay();
+    impl_->applyInsideVisibility();
   }
   if (impl_->display.mode == DisplayMode::Comic)
   {

@@ -1,0 +1,62 @@
+#include "PoseMapper.h"
+
+#include <vtkActor.h>
+#include <vtkCellArray.h>
+#include <vtkDataArray.h>
+#include <vtkHardwareSelector.h>
+#include <vtkObjectFactory.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
+#include <vtkRenderer.h>
+
+#include <cstdint>
+
+namespace mien::render
+{
+
+vtkStandardNewMacro(PoseMapper);
+
+PoseMapper::Key PoseMapper::key(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) const
+{
+  const auto cellsTime = [](vtkCellArray* cells) -> vtkMTimeType {
+    return cells && cells->GetNumberOfCells() ? cells->GetMTime() : 0;
+  };
+  const auto address = [](const void* p) { return static_cast<vtkMTimeType>(reinterpret_cast<std::uintptr_t>(p)); };
+  vtkProperty* property = actor->GetProperty();
+  vtkDataArray* edgeFlags = poly->GetPointData()->GetAttribute(vtkDataSetAttributes::EDGEFLAG);
+  return {address(poly),
+          address(poly->GetPolys()),
+          cellsTime(poly->GetVerts()),
+          cellsTime(poly->GetLines()),
+          cellsTime(poly->GetPolys()),
+          cellsTime(poly->GetStrips()),
+          static_cast<vtkMTimeType>(property->GetRepresentation()),
+          edgeFlags ? edgeFlags->GetMTime() : 0,
+          static_cast<vtkMTimeType>(property->GetEdgeVisibility()),
+          static_cast<vtkMTimeType>(property->GetVertexVisibility()),
+          // A hardware selector picking points draws every primitive as points.
+          address(renderer->GetSelector()),
+          renderer->GetSelector() ? static_cast<vtkMTimeType>(renderer->GetSelector()->GetFieldAssociation()) : 0};
+}
+
+void PoseMapper::BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly)
+{
+  const Key now = key(renderer, actor, poly);
+  if (haveBuilt_ && now == built_)
+  {
+    return; // the index buffers on the card are still those of these cells
+  }
+  vtkOpenGLPolyDataMapper::BuildIBO(renderer, actor, poly);
+  built_ = now;
+  haveBuilt_ = true;
+  ++indexBufferBuilds_;
+}
+
+void PoseMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  haveBuilt_ = false; // the buffers go with the context
+  vtkOpenGLPolyDataMapper::ReleaseGraphicsResources(window);
+}
+
+} // namespace mien::render
