@@ -134,7 +134,7 @@ struct FaceScene::Impl
   Ptr<vtkActor> insideActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> leftEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> rightEyeActor = Ptr<vtkActor>::New();
-  Ptr<vtkPolyDataMapper> skinMapper = Ptr<PoseMapper>::New();
+  Ptr<PoseMapper> skinMapper = Ptr<PoseMapper>::New();
   // Smooth display: re-executes whenever the posed points change, like the rest of the pipeline.
   Ptr<vtkLoopSubdivisionFilter> subdivision = Ptr<vtkLoopSubdivisionFilter>::New();
   Ptr<vtkUnsignedCharArray> skinColours; // null when the face has none
@@ -216,6 +216,7 @@ struct FaceScene::Impl
   {
     skinMapper->SetInputData(skin.polyData);
     skinMapper->ScalarVisibilityOff();
+    skinMapper->fitShiftScaleTo(skin.polyData->GetBounds());
     skinActor->SetMapper(skinMapper);
     subdivision->SetInputData(skin.polyData);
     vtkProperty* p = skinActor->GetProperty();
@@ -229,6 +230,7 @@ struct FaceScene::Impl
     auto insideMapper = Ptr<PoseMapper>::New();
     insideMapper->SetInputData(skin.polyData);
     insideMapper->ScalarVisibilityOff();
+    insideMapper->fitShiftScaleTo(skin.polyData->GetBounds());
     insideActor->SetMapper(insideMapper);
     vtkProperty* inside = insideActor->GetProperty();
     inside->SetColor(0.20, 0.05, 0.06);
@@ -298,6 +300,7 @@ struct FaceScene::Impl
     data.polyData->GetPointData()->SetScalars(eyeColours(mesh, centre));
     auto mapper = Ptr<PoseMapper>::New();
     mapper->SetInputData(data.polyData);
+    mapper->fitShiftScaleTo(data.polyData->GetBounds());
     mapper->SetColorModeToDirectScalars();
     actor->SetMapper(mapper);
     actor->GetProperty()->SetSpecular(0.6);

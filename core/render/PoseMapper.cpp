@@ -5,6 +5,7 @@
 #include <vtkDataArray.h>
 #include <vtkHardwareSelector.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLVertexBufferObject.h>
 #include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
@@ -51,6 +52,22 @@ void PoseMapper::BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* p
   built_ = now;
   haveBuilt_ = true;
   ++indexBufferBuilds_;
+}
+
+void PoseMapper::fitShiftScaleTo(const double bounds[6])
+{
+  double size2 = 0;
+  double offset2 = 0;
+  for (int axis = 0; axis < 3; ++axis)
+  {
+    const double extent = bounds[2 * axis + 1] - bounds[2 * axis];
+    const double centre = 0.5 * (bounds[2 * axis + 1] + bounds[2 * axis]);
+    size2 += extent * extent;
+    offset2 += centre * centre;
+  }
+  // Far: the centre more than a thousand sizes away (floats keep about seven digits).
+  const bool far = size2 > 0 ? offset2 / size2 > 1.0e6 : offset2 > 1.0e6;
+  SetVBOShiftScaleMethod(far ? vtkOpenGLVertexBufferObject::AUTO_SHIFT_SCALE : vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
 }
 
 void PoseMapper::ReleaseGraphicsResources(vtkWindow* window)

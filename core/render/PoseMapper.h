@@ -23,6 +23,13 @@ public:
 
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
+  // Chooses how positions go to the card from the mesh's rest bounds (x0, x1, y0, y1, z0, z1).
+  // VTK's automatic shift and scale turns on for any mesh wider than about 32 units (every head
+  // in millimetres) and then packs the positions value by value on every pose, where a mesh
+  // near the origin could go as it is. It is needed only for a mesh far from the origin for its
+  // size, where float positions would lose precision: kept for those.
+  void fitShiftScaleTo(const double bounds[6]);
+
   // How many times the index buffers were built (for the tests).
   int indexBufferBuilds() const { return indexBufferBuilds_; }
 
