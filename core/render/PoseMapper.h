@@ -1,0 +1,49 @@
+#pragma once
+
+#include <vtkOpenGLPolyDataMapper.h>
+
+#include <array>
+
+namespace mien::render
+{
+
+// The skin's and the eyes' mapper: VTK's OpenGL poly-data mapper that keeps its index buffers
+// while only the points and normals move.
+//
+// Why: VTK 9.1's BuildIBO compares a state that still holds the input's modification time from
+// the vertex-buffer check before it, so every new pose rebuilt every index buffer (six million
+// indices a frame on a 1M-vertex face). This mapper asks for them to be rebuilt only when what
+// they are made of changes: the cell arrays, the representation, edge flags and edge and vertex
+// visibility, or the input itself.
+class PoseMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static PoseMapper* New();
+  vtkTypeMacro(PoseMapper, vtkOpenGLPolyDataMapper)
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+  // Chooses how positions go to the card from the mesh's rest bounds (x0, x1, y0, y1, z0, z1).
+  // VTK's automatic shift and scale turns on for any mesh wider than about 32 units (every head
+  // in millimetres) and then packs the positions value by value on every pose, where a mesh
+  // near the origin could go as it is. It is needed only for a mesh far from the origin for its
+  // size, where float positions would lose precision: kept for those.
+  void fitShiftScaleTo(const double bounds[6]);
+
+  // How many times the index buffers were built (for the tests).
+  int indexBufferBuilds() const { return indexBufferBuilds_; }
+
+protected:
+  PoseMapper() = default;
+  void BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) override;
+
+private:
+  using Key = std::array<vtkMTimeType, 12>;
+  Key key(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) const;
+
+  Key built_{};
+  bool haveBuilt_ = false;
+  int indexBufferBuilds_ = 0;
+};
+
+} // namespace mien::render
