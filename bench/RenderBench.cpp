@@ -58,7 +58,9 @@ struct Stage
     values = set.defaults();
     PoseEvaluator evaluator(doc.face);
     evaluator.evaluate(values, a);
-    evaluator.evaluate(toValues(*doc.library.find("Happiness"), set), b);
+    // Sadness keeps the mouth shut, as the neutral face does: both poses draw the same actors
+    // (an open mouth also draws the inside of the head), so the frames differ only by the pose.
+    evaluator.evaluate(toValues(*doc.library.find("Sadness"), set), b);
     scene.setPose(a, values);
     scene.addTo(renderer.renderer());
     render::applyCameraPreset(renderer.renderer(), render::CameraPreset::ThreeQuarter);

@@ -1,16 +1,20 @@
 #include "PoseMapper.h"
 
 #include <vtkActor.h>
+#include <vtkBoundingBox.h>
 #include <vtkCellArray.h>
 #include <vtkDataArray.h>
 #include <vtkHardwareSelector.h>
+#include <vtkMath.h>
 #include <vtkObjectFactory.h>
 #include <vtkOpenGLVertexBufferObject.h>
 #include <vtkPointData.h>
+#include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
 
+#include <algorithm>
 #include <cstdint>
 
 namespace mien::render
@@ -52,6 +56,58 @@ void PoseMapper::BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* p
   built_ = now;
   haveBuilt_ = true;
   ++indexBufferBuilds_;
+}
+
+void PoseMapper::ComputeBounds()
+{
+  vtkPolyData* input = GetInput();
+  vtkPoints* points = input ? input->GetPoints() : nullptr;
+  if (!points || input->GetNumberOfCells() == 0)
+  {
+    vtkMath::UninitializeBounds(Bounds);
+    return;
+  }
+  const vtkIdType n = points->GetNumberOfPoints();
+  vtkCellArray* arrays[4] = {input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips()};
+  const std::array<vtkMTimeType, 6> key{reinterpret_cast<std::uintptr_t>(input), static_cast<vtkMTimeType>(n),
+                                        arrays[0]->GetMTime(), arrays[1]->GetMTime(), arrays[2]->GetMTime(),
+                                        arrays[3]->GetMTime()};
+  if (key != usedKey_)
+  {
+    used_.assign(static_cast<size_t>(n), 0);
+    for (vtkCellArray* cells : arrays)
+    {
+      vtkIdType size = 0;
+      const vtkIdType* ids = nullptr;
+      for (vtkIdType c = 0; c < cells->GetNumberOfCells(); ++c)
+      {
+        cells->GetCellAtId(c, size, ids);
+        for (vtkIdType i = 0; i < size; ++i)
+        {
+          if (ids[i] >= 0 && ids[i] < n)
+          {
+            used_[static_cast<size_t>(ids[i])] = 1;
+          }
+        }
+      }
+    }
+    allUsed_ = std::all_of(used_.begin(), used_.end(), [](unsigned char u) { return u != 0; });
+    usedKey_ = key;
+  }
+  if (allUsed_)
+  {
+    points->GetBounds(Bounds); // one pass, cached by vtkPoints until the points change again
+    return;
+  }
+  vtkBoundingBox box;
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    if (used_[static_cast<size_t>(v)])
+    {
+      box.AddPoint(points->GetPoint(v));
+    }
+  }
+  box.GetBounds(Bounds);
 }
 
 void PoseMapper::fitShiftScaleTo(const double bounds[6])

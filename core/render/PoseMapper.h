@@ -3,6 +3,7 @@
 #include <vtkOpenGLPolyDataMapper.h>
 
 #include <array>
+#include <vector>
 
 namespace mien::render
 {
@@ -36,10 +37,16 @@ public:
 protected:
   PoseMapper() = default;
   void BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) override;
+  void ComputeBounds() override;
 
 private:
   using Key = std::array<vtkMTimeType, 12>;
   Key key(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) const;
+
+  // The points the input's cells use, for the cells as they were at usedKey_.
+  std::array<vtkMTimeType, 6> usedKey_{};
+  std::vector<unsigned char> used_;
+  bool allUsed_ = false;
 
   Key built_{};
   bool haveBuilt_ = false;

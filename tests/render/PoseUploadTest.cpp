@@ -11,11 +11,16 @@
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
 #include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSmartPointer.h>
 #include <vtkRenderer.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 
 namespace mien::render
 {
@@ -135,6 +140,47 @@ TEST_F(PoseUpload, WhatTheIndexBuffersAreMadeOfStillRebuildsThem)
   const std::vector<int> after = indexBufferBuilds(renderer.renderer());
   ASSERT_EQ(after.size(), before.size());
   EXPECT_GT(after.front(), before.front()) << "the skin's index buffer must follow the representation";
+}
+
+// The bounds (the renderer's clipping range comes from them) are those of the points the cells
+// use, as VTK's own, and follow the points as they move and the cells as they change.
+TEST(PoseMapperBounds, AreThoseOfThePointsTheCellsUseAndFollowThem)
+{
+  auto points = vtkSmartPointer<vtkPoints>::New();
+  points->InsertNextPoint(0, 0, 0);
+  points->InsertNextPoint(1, 0, 0);
+  points->InsertNextPoint(0, 2, 0);
+  points->InsertNextPoint(50, 50, 50); // used by no cell
+  auto cells = vtkSmartPointer<vtkCellArray>::New();
+  const vtkIdType triangle[3] = {0, 1, 2};
+  cells->InsertNextCell(3, triangle);
+  auto poly = vtkSmartPointer<vtkPolyData>::New();
+  poly->SetPoints(points);
+  poly->SetPolys(cells);
+  auto mapper = vtkSmartPointer<PoseMapper>::New();
+  mapper->SetInputData(poly);
+  const auto bounds = [&] {
+    std::array<double, 6> b{};
+    mapper->GetBounds(b.data());
+    return b;
+  };
+  EXPECT_EQ(bounds(), (std::array<double, 6>{0, 1, 0, 2, 0, 0}));
+  points->SetPoint(1, 3, -1, 4); // a pose moves a used point
+  points->Modified();
+  EXPECT_EQ(bounds(), (std::array<double, 6>{0, 3, -1, 2, 0, 4}));
+  double cellsBounds[6];
+  poly->GetCellsBounds(cellsBounds);
+  EXPECT_EQ(bounds(), (std::array<double, 6>{cellsBounds[0], cellsBounds[1], cellsBounds[2], cellsBounds[3],
+                                             cellsBounds[4], cellsBounds[5]}));
+  auto all = vtkSmartPointer<vtkCellArray>::New(); // new cells (a part shown) use the far point
+  const vtkIdType second[3] = {0, 2, 3};
+  all->InsertNextCell(3, triangle);
+  all->InsertNextCell(3, second);
+  poly->SetPolys(all);
+  EXPECT_EQ(bounds(), (std::array<double, 6>{0, 50, -1, 50, 0, 50}));
+  points->SetPoint(3, 60, 50, 50);
+  points->Modified();
+  EXPECT_EQ(bounds()[1], 60.0);
 }
 
 } // namespace
