@@ -66,9 +66,12 @@ inline void checkSavesAndLoadsBack(const Document& doc, const std::filesystem::p
   {
     propertyFailed("an imported document cannot be saved as a project", e.what());
   }
+  // An embedded image is kept only by saveProject, in a file beside the project (not here).
+  Document expected = doc;
+  expected.face.baseColourImage = {};
   try
   {
-    if (!(parseProject(saved, "saved.mien", baseDir).document == doc))
+    if (!(parseProject(saved, "saved.mien", baseDir).document == expected))
     {
       propertyFailed("an imported document saved as a project loads back different", saved);
     }

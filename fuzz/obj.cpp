@@ -42,13 +42,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   }
   // The face the obj-mesh importer (plugins/builtins) makes of it.
   Document doc;
-  doc.face.mesh = obj.mesh;
-  doc.face.uvs = obj.uvs;
-  doc.face.skinColours = obj.colours;
-  doc.face.parts = obj.parts;
-  doc.face.rig.jaw.tag.clear();
-  doc.face.rig.leftEyelid.tag.clear();
-  doc.face.rig.rightEyelid.tag.clear();
+  doc.face = meshOnlyFace(obj);
   fuzz::checkFace(doc.face, "fuzz.obj");
   fuzz::checkSavesAndLoadsBack(doc, ".");
   fuzz::outcome("accepted", std::to_string(mesh.vertexCount()) + " vertices, " + std::to_string(mesh.triangleCount()) +

@@ -121,13 +121,15 @@ endforeach()
 # The exporters' files are read back through Assimp (found in plugins/, but imported targets are
 # visible only below the folder that finds them).
 find_package(assimp REQUIRED)
-add_executable(mien_plugin_tests GltfExportTest.cpp MeshImportTest.cpp PlyExportTest.cpp PluginTest.cpp)
+add_executable(mien_plugin_tests GltfExportTest.cpp MeshImportTest.cpp PlyExportTest.cpp PluginTest.cpp
+  TextureImportTest.cpp)
 target_link_libraries(mien_plugin_tests PRIVATE mien::plugins_builtin mien::testsupport assimp::assimp GTest::gtest_main)
 target_compile_definitions(mien_plugin_tests PRIVATE
   MIEN_WATERS_MODULE="$<TARGET_FILE:mien_waters_module>"
   MIEN_BROKEN_VERSION="$<TARGET_FILE:mien_broken_plugin_1>"
   MIEN_BROKEN_SYMBOL="$<TARGET_FILE:mien_broken_plugin_2>"
-  MIEN_BROKEN_THROWS="$<TARGET_FILE:mien_broken_plugin_3>")
+  MIEN_BROKEN_THROWS="$<TARGET_FILE:mien_broken_plugin_3>"
+  MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mien_plugin_tests mien_waters_module mien_broken_plugin_1 mien_broken_plugin_2 mien_broken_plugin_3)
 mien_set_warnings(mien_plugin_tests)
 gtest_discover_tests(mien_plugin_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS plugins)

@@ -282,6 +282,19 @@ TEST_F(Cli, ImportCheckSaysWhichImporterReadsTheFileAndWhatCameIn)
   EXPECT_NE(missing.output.find("nothing.obj: cannot open: no such file or directory"), std::string::npos) << missing.output;
 }
 
+// A GLB of the tile, its image embedded: import-check shows that the image's bytes arrived.
+TEST_F(Cli, ImportCheckShowsAnEmbeddedTextureAndTheAnimations)
+{
+  const std::string tile = std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj";
+  const fs::path glb = dir_ / "tile.glb";
+  RunResult r = run("export " + tile + " -o " + glb.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  r = run("import-check " + glb.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find(", UVs, embedded texture (image/png, 164 bytes), "), std::string::npos) << r.output;
+  EXPECT_EQ(r.output.find("animation \""), std::string::npos) << "no clips, no animations";
+}
+
 TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
 {
   const fs::path out = dir_ / "posed.obj";

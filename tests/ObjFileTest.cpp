@@ -143,13 +143,7 @@ std::string mtlErrorOf(const std::string& text)
 Document savedAndLoaded(const ObjContents& obj)
 {
   Document doc;
-  doc.face.mesh = obj.mesh;
-  doc.face.uvs = obj.uvs;
-  doc.face.skinColours = obj.colours;
-  doc.face.parts = obj.parts;
-  doc.face.rig.jaw.tag.clear();
-  doc.face.rig.leftEyelid.tag.clear();
-  doc.face.rig.rightEyelid.tag.clear();
+  doc.face = meshOnlyFace(obj);
   return parseProject(projectToText(doc), "saved.mien", ".").document;
 }
 

@@ -49,6 +49,10 @@ int runImportCheck(const ImportCheckOptions& options)
             << face.parts.size() << " parts, " << (face.uvs.cols() > 0 ? "UVs, " : "")
             << (face.skinColours.cols() > 0 ? "vertex colours, " : "")
             << (face.baseColourTexture.empty() ? "" : "texture " + face.baseColourTexture.string() + ", ")
+            << (face.baseColourImage.empty()
+                  ? ""
+                  : std::string("embedded texture (") + imageMimeType(face.baseColourImage.format) + ", " +
+                      std::to_string(face.baseColourImage.bytes.size()) + " bytes), ")
             << face.rig.muscles.size() << " muscles, " << face.tags.tags().size() << " tags, "
             << loaded.document.library.size() << " expressions, " << loaded.document.clips.size() << " clips, "
             << face.morphTargets.size() << " morph targets\n";

@@ -375,7 +375,8 @@ void MainWindow::connectSession()
     render::DisplaySettings display = viewport_->display();
     display.hiddenParts.clear();
     displayPanel_->setParts(session_.face().parts);
-    displayPanel_->setHasTexture(!session_.face().baseColourTexture.empty());
+    displayPanel_->setHasTexture(!session_.face().baseColourTexture.empty() ||
+                                 !session_.face().baseColourImage.empty());
     displayPanel_->setMorphTargets(session_.face().morphTargets);
     setDisplay(display);
     if (viewport_->scene() != nullptr)

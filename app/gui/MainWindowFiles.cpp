@@ -355,7 +355,8 @@ void MainWindow::autosave()
   {
     const std::filesystem::path path = recoveryPath();
     std::filesystem::create_directories(path.parent_path());
-    writeFileAtomically(path, projectToText(session_.document()));
+    // As a save, without the .bak: an image embedded in an imported file is written beside it.
+    saveProject(session_.document(), path, /*keepBackup=*/false);
     QSettings settings;
     settings.setValue("recovery/origin", QString::fromStdString(session_.filePath().string()));
     settings.setValue("recovery/time", QDateTime::currentDateTime());

@@ -10,6 +10,7 @@ add_library(mien_model STATIC
   Document.cpp
   Expression.cpp
   Face.cpp
+  FaceImage.cpp
   HeadGenerator.cpp
   JsonReader.cpp
   JsonText.cpp

@@ -19,7 +19,18 @@ bool Face::operator==(const Face& other) const
 {
   return mesh == other.mesh && leftEye == other.leftEye && rightEye == other.rightEye && tags == other.tags &&
          rig == other.rig && sameMatrix(skinColours, other.skinColours) && morphTargets == other.morphTargets &&
-         sameMatrix(uvs, other.uvs) && baseColourTexture == other.baseColourTexture && parts == other.parts;
+         sameMatrix(uvs, other.uvs) && baseColourTexture == other.baseColourTexture &&
+         baseColourImage == other.baseColourImage && parts == other.parts;
+}
+
+Face meshOnlyFace(TriangleMesh mesh)
+{
+  Face face;
+  face.mesh = std::move(mesh);
+  face.rig.jaw.tag.clear();
+  face.rig.leftEyelid.tag.clear();
+  face.rig.rightEyelid.tag.clear();
+  return face;
 }
 
 } // namespace mien

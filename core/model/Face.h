@@ -2,6 +2,7 @@
 // A face: the skin mesh, the two eyeballs, the weighted tags and the rig that moves them.
 // Everything the pose evaluation reads; nothing here changes while a pose is evaluated.
 
+#include "FaceImage.h"
 #include "Rig.h"
 #include "Tag.h"
 #include "TriangleMesh.h"
@@ -59,11 +60,19 @@ struct Face
   // skin (faces have one skin texture; the parts' colours tint it). Absolute, or relative to
   // the project file's folder.
   std::filesystem::path baseColourTexture;
+  // The same image embedded in the imported file (a GLB, an FBX), as its compressed bytes; a face
+  // has one of the two at most (an importer sets one). Saving a project writes it beside the
+  // project and names it in `mesh.texture`, so a loaded project has a baseColourTexture instead.
+  EmbeddedImage baseColourImage;
   // Empty: the skin is one part.
   std::vector<MeshPart> parts;
 
   bool operator==(const Face& other) const;
 };
+
+// A face of the mesh alone, as the mesh importers bring it: no muscles, no eyes, and no tags for
+// the jaw and eyelids (a default Rig names them; an imported mesh has none).
+Face meshOnlyFace(TriangleMesh mesh);
 
 // The posed state: current positions and normals of the skin and the eyeballs.
 struct PosedFace

@@ -544,30 +544,23 @@ ObjContents readObj(const std::filesystem::path& path)
   }
   if (!contents.texture.empty())
   {
-    std::error_code ec;
-    const std::string texture = contents.texture.generic_string();
-    if (!isValidUtf8(texture) || texture.size() > limits::maxStringBytes)
+    if (const auto problem = textureFileProblem(contents.texture, contents.uvs.cols() > 0))
     {
-      // Beside an .mtl in a folder whose name is not UTF-8: a project could not keep the path.
-      contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() +
-                                  " (map_Kd) ignored: a project keeps only UTF-8 paths of at most " +
-                                  std::to_string(limits::maxStringBytes) + " bytes");
-      contents.texture.clear();
-    }
-    else if (!std::filesystem::is_regular_file(contents.texture, ec))
-    {
-      contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() +
-                                  " (map_Kd) not found; the face shows its colours instead");
-      contents.texture.clear();
-    }
-    else if (contents.uvs.cols() == 0)
-    {
-      contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() +
-                                  " (map_Kd) ignored: the mesh has no texture coordinates");
+      contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() + " (map_Kd) " + *problem);
       contents.texture.clear();
     }
   }
   return contents;
+}
+
+Face meshOnlyFace(ObjContents contents)
+{
+  Face face = meshOnlyFace(std::move(contents.mesh));
+  face.uvs = std::move(contents.uvs);
+  face.skinColours = std::move(contents.colours);
+  face.parts = std::move(contents.parts);
+  face.baseColourTexture = std::move(contents.texture);
+  return face;
 }
 
 TriangleMesh readObjMesh(const std::filesystem::path& path)

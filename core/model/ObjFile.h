@@ -57,6 +57,11 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
 // texture is the first map_Kd. A missing .mtl or image is a warning, not an error.
 ObjContents readObj(const std::filesystem::path& path);
 
+// The face the obj-mesh importer makes of the contents (meshOnlyFace with the UVs, colours, parts
+// and texture); the warnings stay with the contents. One function for the importer, the fuzz
+// target and the tests, so that what they check is what users get.
+Face meshOnlyFace(ObjContents contents);
+
 // Reads `v` and `f` lines (polygons fan-triangulated; `v/vt/vn` and negative indices accepted);
 // other statements are ignored. Throws FileFormatError naming the file and line.
 TriangleMesh readObjMesh(const std::filesystem::path& path);

@@ -649,7 +649,10 @@ private:
 
 } // namespace
 
-std::string projectToText(const Document& doc)
+namespace
+{
+
+std::string toText(const Document& doc, const std::filesystem::path* folder)
 {
   Json root;
   root["format"] = "mien";
@@ -675,7 +678,9 @@ std::string projectToText(const Document& doc)
   }
   if (!doc.face.baseColourTexture.empty())
   {
-    root["mesh"]["texture"] = doc.face.baseColourTexture.generic_string();
+    const std::filesystem::path texture =
+      folder != nullptr ? pathFromFolder(doc.face.baseColourTexture, *folder) : doc.face.baseColourTexture;
+    root["mesh"]["texture"] = texture.generic_string();
   }
   if (!doc.face.parts.empty())
   {
@@ -742,6 +747,17 @@ std::string projectToText(const Document& doc)
   return toJsonText(root);
 }
 
+} // namespace
+
+std::string projectToText(const Document& doc)
+{
+  return toText(doc, nullptr);
+}
+
+std::string projectToText(const Document& doc, const std::filesystem::path& folder)
+{
+  return toText(doc, &folder);
+}
 
 LoadedProject parseProject(const std::string& text, const std::string& sourceName,
                            const std::filesystem::path& baseDir)
@@ -774,11 +790,23 @@ LoadedProject loadProject(const std::filesystem::path& path)
   return parseProject(readInputFile(path, limits::maxFileBytes), path.string(), path.parent_path());
 }
 
-void saveProject(const Document& document, const std::filesystem::path& path)
+void saveProject(const Document& document, const std::filesystem::path& path, bool keepBackup)
 {
-  const std::string text = projectToText(document);
+  std::string text;
+  if (!document.face.baseColourImage.empty())
+  {
+    // The image first: the project written next names it, and must load with it there.
+    Document withFile = document;
+    withFile.face.baseColourTexture = writeImageBeside(path, document.face.baseColourImage);
+    withFile.face.baseColourImage = {};
+    text = projectToText(withFile, path.parent_path());
+  }
+  else
+  {
+    text = projectToText(document, path.parent_path());
+  }
   AtomicWriteOptions options;
-  options.keepBackup = true;
+  options.keepBackup = keepBackup;
   // What is on disk must be what we wrote and must load: only then does it replace the file.
   options.verify = [&](const std::string& written) {
     if (written != text)

@@ -29,7 +29,12 @@ LoadedProject loadProject(const std::filesystem::path& path);
 LoadedProject parseProject(const std::string& text, const std::string& sourceName,
                            const std::filesystem::path& baseDir);
 
+// The texture path as the face holds it. An embedded image (Face::baseColourImage) is left out:
+// only saveProject can keep it, in a file beside the project.
 std::string projectToText(const Document& document);
+// For a project in `folder`: a texture path in that folder or below is written relative to it
+// (as loading resolves it), any other absolute.
+std::string projectToText(const Document& document, const std::filesystem::path& folder);
 
 // An expression library on its own ({"format": "mien-library", "version": 1, "expressions": [...]}),
 // for import/export and for the default face's library. Values for primitives `primitives` lacks
@@ -39,7 +44,10 @@ ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourc
 std::string libraryToText(const ExpressionLibrary& library);
 // Atomic (AtomicFile.h): the new file is written beside, read back and loaded, and only then
 // renamed over `path`; the file it replaces stays as `<path>.bak` (the previous version, kept).
-// Throws std::runtime_error naming the file; `path` is then unchanged.
-void saveProject(const Document& document, const std::filesystem::path& path);
+// Throws std::runtime_error naming the file; `path` is then unchanged. An embedded base-colour
+// image is first written beside it (imagePathBeside: "<stem>.texture.png"), the same way, and
+// `mesh.texture` names that file; the loaded project then has the path, not the bytes.
+// `keepBackup` false: no .bak (the workstation's recovery file).
+void saveProject(const Document& document, const std::filesystem::path& path, bool keepBackup = true);
 
 } // namespace mien

@@ -11,6 +11,9 @@ add_library(mien_render STATIC
 )
 add_library(mien::render ALIAS mien_render)
 target_include_directories(mien_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_render PUBLIC mien::model ${VTK_LIBRARIES})
+# libpng decodes PNG textures itself (SkinSurface.cpp: VTK 9.1's PNG reader crashes on bad
+# files); Debian's libvtk9-dev depends on libpng-dev.
+find_package(PNG REQUIRED)
+target_link_libraries(mien_render PUBLIC mien::model ${VTK_LIBRARIES} PRIVATE PNG::PNG)
 vtk_module_autoinit(TARGETS mien_render MODULES ${VTK_LIBRARIES})
 mien_set_warnings(mien_render)

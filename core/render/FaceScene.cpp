@@ -256,14 +256,11 @@ struct FaceScene::Impl
     if (auto uvs = textureCoordinates(face))
     {
       skin.polyData->GetPointData()->SetTCoords(uvs);
-      if (!face.baseColourTexture.empty())
+      std::string error;
+      texture = loadTexture(face, error);
+      if (!texture && !error.empty())
       {
-        std::string error;
-        texture = loadTexture(face.baseColourTexture, error);
-        if (!texture)
-        {
-          warnings.push_back(error);
-        }
+        warnings.push_back(error);
       }
     }
     partColours = render::partColours(face, skinColour);

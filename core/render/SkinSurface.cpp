@@ -2,15 +2,23 @@
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
+#include <vtkExecutive.h>
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
 #include <vtkImageReader2Factory.h>
+#include <vtkJPEGReader.h>
 #include <vtkPointData.h>
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
+#include "AtomicFile.h"
+#include "Limits.h"
+
+#include <png.h>
+
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace mien::render
 {
@@ -29,6 +37,80 @@ vtkSmartPointer<vtkFloatArray> textureCoordinates(const Face& face)
   return uvs;
 }
 
+namespace
+{
+
+vtkSmartPointer<vtkTexture> textureOf(vtkImageData* image)
+{
+  auto texture = vtkSmartPointer<vtkTexture>::New();
+  texture->SetInputData(image);
+  texture->InterpolateOn();
+  texture->MipmapOn();
+  texture->RepeatOn();
+  return texture;
+}
+
+// What the reader read, as a texture, or null with `error` when it read nothing.
+vtkSmartPointer<vtkTexture> textureFrom(vtkImageReader2& reader, const std::string& source, std::string& error)
+{
+  // The pipeline's verdict: a reader that fails may still leave the dimensions of its header.
+  if (reader.GetExecutive()->Update() == 0)
+  {
+    error = source + ": the image could not be read";
+    return nullptr;
+  }
+  // A copy of its own: the reader (and the memory it may have read from) can go.
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->DeepCopy(reader.GetOutput());
+  int dims[3] = {0, 0, 0};
+  image->GetDimensions(dims);
+  if (dims[0] <= 0 || dims[1] <= 0 || image->GetPointData()->GetScalars() == nullptr)
+  {
+    error = source + ": the image could not be read";
+    return nullptr;
+  }
+  return textureOf(image);
+}
+
+// PNG through libpng's simplified API rather than vtkPNGReader: VTK 9.1's reader crashes on a
+// malformed PNG (after libpng reports the error it frees its structures twice), and an imported
+// file can hold any bytes. RGB, or RGBA when the image has alpha, as vtkPNGReader gives; rows
+// bottom first, as VTK lays images out.
+vtkSmartPointer<vtkTexture> decodePng(const std::string& bytes, const std::string& source, std::string& error)
+{
+  png_image png{};
+  png.version = PNG_IMAGE_VERSION;
+  if (png_image_begin_read_from_memory(&png, bytes.data(), bytes.size()) == 0)
+  {
+    error = source + ": not a readable PNG image (" + png.message + ")";
+    return nullptr;
+  }
+  const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  png.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
+  constexpr png_uint_32 maxSide = 16384; // what OpenGL implementations take as a texture
+  if (png.width > maxSide || png.height > maxSide)
+  {
+    png_image_free(&png);
+    error = source + ": the image is " + std::to_string(png.width) + " x " + std::to_string(png.height) +
+            " pixels, more than " + std::to_string(maxSide) + " on a side";
+    return nullptr;
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(static_cast<int>(png.width), static_cast<int>(png.height), 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, alpha ? 4 : 3);
+  const png_int_32 stride = static_cast<png_int_32>(PNG_IMAGE_ROW_STRIDE(png));
+  // A negative stride: the bottom row first in the buffer.
+  if (png_image_finish_read(&png, nullptr, image->GetScalarPointer(), -stride, nullptr) == 0)
+  {
+    error = source + ": not a readable PNG image (" + png.message + ")";
+    png_image_free(&png);
+    return nullptr;
+  }
+  return textureOf(image);
+}
+
+} // namespace
+
 vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::string& error)
 {
   std::error_code ec;
@@ -44,22 +126,57 @@ vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::
     error = file.string() + ": not an image VTK can read (PNG, JPEG, BMP, TIFF, ...)";
     return nullptr;
   }
-  reader->SetFileName(file.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
-  int dims[3] = {0, 0, 0};
-  image->GetDimensions(dims);
-  if (dims[0] <= 0 || dims[1] <= 0 || image->GetPointData()->GetScalars() == nullptr)
+  // A PNG file goes the safe way too (see decodePng).
+  std::string head(8, '\0');
+  if (std::FILE* in = std::fopen(file.c_str(), "rb"))
   {
-    error = file.string() + ": the image could not be read";
+    head.resize(std::fread(head.data(), 1, head.size(), in));
+    std::fclose(in);
+  }
+  if (imageFormatOf(head) == ImageFormat::png)
+  {
+    try
+    {
+      return decodePng(readFile(file, limits::maxFileBytes), file.string(), error);
+    }
+    catch (const std::exception& e)
+    {
+      error = e.what();
+      return nullptr;
+    }
+  }
+  reader->SetFileName(file.c_str());
+  return textureFrom(*reader, file.string(), error);
+}
+
+vtkSmartPointer<vtkTexture> loadTexture(const EmbeddedImage& image, const std::string& source, std::string& error)
+{
+  // By the bytes themselves, whatever the file claimed.
+  switch (imageFormatOf(image.bytes))
+  {
+  case ImageFormat::png: return decodePng(image.bytes, source, error);
+  case ImageFormat::jpeg: break;
+  case ImageFormat::none:
+    error = source + ": the embedded texture is neither PNG nor JPEG";
     return nullptr;
   }
-  auto texture = vtkSmartPointer<vtkTexture>::New();
-  texture->SetInputData(image);
-  texture->InterpolateOn();
-  texture->MipmapOn();
-  texture->RepeatOn();
-  return texture;
+  auto reader = vtkSmartPointer<vtkJPEGReader>::New();
+  reader->SetMemoryBuffer(image.bytes.data());
+  reader->SetMemoryBufferLength(static_cast<vtkIdType>(image.bytes.size()));
+  return textureFrom(*reader, source, error);
+}
+
+vtkSmartPointer<vtkTexture> loadTexture(const Face& face, std::string& error)
+{
+  if (!face.baseColourImage.empty())
+  {
+    return loadTexture(face.baseColourImage, "the embedded base-colour image", error);
+  }
+  if (!face.baseColourTexture.empty())
+  {
+    return loadTexture(face.baseColourTexture, error);
+  }
+  return nullptr;
 }
 
 vtkSmartPointer<vtkUnsignedCharArray> partColours(const Face& face, const std::array<double, 3>& fallback)

@@ -26,6 +26,12 @@ vtkSmartPointer<vtkFloatArray> textureCoordinates(const Face& face);
 // The base-colour image (PNG, JPEG, or any format VTK's image reader factory knows), or null with
 // `error` saying why (no such file, unreadable).
 vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::string& error);
+// The same from an image embedded in the imported file (PNG or JPEG bytes, decoded from memory);
+// `source` names it in the error.
+vtkSmartPointer<vtkTexture> loadTexture(const EmbeddedImage& image, const std::string& source, std::string& error);
+// The face's texture: its embedded image, else its image file; null without either (error empty)
+// or when it cannot be read (error says why).
+vtkSmartPointer<vtkTexture> loadTexture(const Face& face, std::string& error);
 
 // One colour per skin triangle, from its part's material colour (`fallback` where the part has
 // none or the triangle is in no part); null when no part has a colour.

@@ -61,15 +61,7 @@ public:
     ObjContents obj = readObj(path);
     ImportResult result;
     result.warnings = std::move(obj.warnings);
-    Face& face = result.document.face;
-    face.mesh = std::move(obj.mesh);
-    face.uvs = std::move(obj.uvs);
-    face.skinColours = std::move(obj.colours);
-    face.parts = std::move(obj.parts);
-    face.baseColourTexture = std::move(obj.texture);
-    result.document.face.rig.jaw.tag.clear();
-    result.document.face.rig.leftEyelid.tag.clear();
-    result.document.face.rig.rightEyelid.tag.clear();
+    result.document.face = meshOnlyFace(std::move(obj));
     result.warnings.push_back(path.string() + ": a mesh only: no muscles, tags or eyes yet");
     return result;
   }

@@ -40,33 +40,36 @@ int addMaterial(tinygltf::Model& model, const std::string& name, const Eigen::Ve
 // The base-colour image's bytes as they are. Embedded in both forms: in the .glb's binary chunk,
 // and in the .gltf's data URI buffer with everything else, so that a .gltf is one file too and no
 // relative path to the image can break when it is moved.
-int addTexture(GltfBuilder& builder, const std::filesystem::path& image, const std::filesystem::path& out)
+// The face's embedded image (as imported from a GLB or FBX) is embedded again as it is.
+int addTexture(GltfBuilder& builder, const Face& face, const std::filesystem::path& out)
 {
   std::string bytes;
-  try
+  std::string imageName = "skin";
+  if (!face.baseColourImage.empty())
   {
-    bytes = readFile(image, limits::maxFileBytes);
-  }
-  catch (const std::exception& e)
-  {
-    throw std::runtime_error(out.string() + ": cannot embed the base-colour texture (" + e.what() +
-                             "); the option texture=false leaves it out");
-  }
-  std::string mimeType;
-  if (bytes.rfind("\x89PNG\r\n\x1a\n", 0) == 0)
-  {
-    mimeType = "image/png";
-  }
-  else if (bytes.rfind("\xFF\xD8\xFF", 0) == 0)
-  {
-    mimeType = "image/jpeg";
+    bytes = face.baseColourImage.bytes;
   }
   else
   {
-    throw std::runtime_error(out.string() + ": the base-colour texture " + image.string() +
+    try
+    {
+      bytes = readFile(face.baseColourTexture, limits::maxFileBytes);
+    }
+    catch (const std::exception& e)
+    {
+      throw std::runtime_error(out.string() + ": cannot embed the base-colour texture (" + e.what() +
+                               "); the option texture=false leaves it out");
+    }
+    imageName = face.baseColourTexture.stem().string();
+  }
+  const std::string mimeType = imageMimeType(imageFormatOf(bytes));
+  if (mimeType.empty())
+  {
+    const std::string which = face.baseColourImage.empty() ? face.baseColourTexture.string() : "(embedded)";
+    throw std::runtime_error(out.string() + ": the base-colour texture " + which +
                              " is neither PNG nor JPEG, the two formats glTF takes");
   }
-  const int source = builder.addImage(bytes, mimeType, image.stem().string());
+  const int source = builder.addImage(bytes, mimeType, imageName);
   tinygltf::Texture texture;
   texture.source = source;
   texture.sampler = -1; // the default sampler: repeat, the viewer's filtering
@@ -305,9 +308,10 @@ public:
     GltfBuilder builder;
     builder.reserve(static_cast<std::size_t>(bytes) + 1'000'000);
     // An image without UVs maps onto nothing: left out.
-    const bool withTexture = options.flag("texture") && !face.baseColourTexture.empty() &&
+    const bool withTexture = options.flag("texture") &&
+                             (!face.baseColourTexture.empty() || !face.baseColourImage.empty()) &&
                              face.uvs.cols() == face.mesh.vertexCount();
-    const int texture = withTexture ? addTexture(builder, face.baseColourTexture, path) : -1;
+    const int texture = withTexture ? addTexture(builder, face, path) : -1;
 
     tinygltf::Model& model = builder.model();
     std::vector<MeshOut> meshes{{addSkin(builder, face, texture), &face.mesh, &PosedFace::positions, &PosedFace::normals}};

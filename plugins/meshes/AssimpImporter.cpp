@@ -8,7 +8,8 @@
 // target of that name contributes zero deltas to it.
 //
 // Each material becomes a part (named after it, coloured by its base or diffuse colour); the
-// first base-colour texture found in a file beside the scene becomes the face's texture.
+// first base-colour texture becomes the face's texture: a file beside the scene, or an image
+// embedded in it (kept as its PNG or JPEG bytes, Face::baseColourImage).
 //
 // Post-processing: triangulate and join identical vertices (and validate the data structure);
 // no normal generation or anything else that could move positions. Lines and points are
@@ -26,9 +27,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdio>
+#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <map>
+#include <optional>
 #include <set>
 #include <string_view>
 
@@ -270,6 +274,82 @@ std::string textureOf(const aiMaterial& material)
   return {};
 }
 
+// An embedded texture's compressed bytes (Assimp keeps PNG and JPEG as stored: mHeight 0, mWidth
+// bytes), or why it cannot be the face's image. Decoding is the renderer's (the model has no image
+// library); texels Assimp decoded itself (mHeight > 0, e.g. some FBX or MD2) are not taken.
+std::optional<std::string> embeddedImageOf(const aiTexture* texture, EmbeddedImage& image)
+{
+  if (texture == nullptr)
+  {
+    return "names an embedded image that the file does not hold";
+  }
+  if (texture->mHeight != 0)
+  {
+    return "is embedded as " + std::to_string(texture->mWidth) + " x " + std::to_string(texture->mHeight) +
+           " uncompressed texels, which Mien does not take (only PNG or JPEG files as stored)";
+  }
+  if (texture->pcData == nullptr || texture->mWidth == 0)
+  {
+    return "is embedded but empty";
+  }
+  std::string bytes(reinterpret_cast<const char*>(texture->pcData), texture->mWidth);
+  const ImageFormat format = imageFormatOf(bytes);
+  if (format == ImageFormat::none)
+  {
+    std::string hint;
+    for (const char c : std::string_view(texture->achFormatHint, strnlen(texture->achFormatHint, HINTMAXTEXTURELEN)))
+    {
+      hint += std::isalnum(static_cast<unsigned char>(c)) ? c : '?';
+    }
+    return "is embedded in a format other than PNG or JPEG" + (hint.empty() ? std::string() : " (\"" + hint + "\")");
+  }
+  image = {format, std::move(bytes)};
+  return std::nullopt;
+}
+
+// The scene's animations, which the face does not keep: a Mien clip animates primitives (muscle
+// contractions, jaw, lids, gaze), whose poses are no weighted sum of morph targets, so morph-weight
+// keys have no place in one (see docs/ARCHITECTURE.md). They are named in the warnings, so a user
+// knows what the file held; the targets themselves are kept and can be shown one by one.
+void reportAnimations(const aiScene& scene, const std::string& name, std::vector<std::string>& warnings)
+{
+  constexpr unsigned listed = 8;
+  for (unsigned a = 0; a < scene.mNumAnimations && a < listed; ++a)
+  {
+    const aiAnimation* animation = scene.mAnimations[a];
+    if (animation == nullptr)
+    {
+      continue;
+    }
+    std::string title = animation->mName.C_Str();
+    if (title.empty() || !isValidUtf8(title) || title.size() > limits::maxNameBytes)
+    {
+      title = "animation " + std::to_string(a);
+    }
+    size_t morphKeys = 0;
+    for (unsigned c = 0; c < animation->mNumMorphMeshChannels; ++c)
+    {
+      morphKeys += animation->mMorphMeshChannels[c] != nullptr ? animation->mMorphMeshChannels[c]->mNumKeys : 0;
+    }
+    const double ticks = animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0; // Assimp's default
+    char seconds[32];
+    std::snprintf(seconds, sizeof seconds, "%.3g", animation->mDuration / ticks);
+    std::string what = std::to_string(animation->mNumMorphMeshChannels) + " morph-weight channels (" +
+                       std::to_string(morphKeys) + " keys)";
+    if (animation->mNumChannels > 0)
+    {
+      what += ", " + std::to_string(animation->mNumChannels) + " node channels";
+    }
+    warnings.push_back(name + ": animation \"" + title + "\" (" + seconds + " s, " + what +
+                       ") not kept: Mien's clips animate muscle primitives, not morph-target weights" +
+                       (animation->mNumMorphMeshChannels > 0 ? " (its targets are kept: show one with --morph)" : ""));
+  }
+  if (scene.mNumAnimations > listed)
+  {
+    warnings.push_back(name + ": " + std::to_string(scene.mNumAnimations - listed) + " more animations not kept");
+  }
+}
+
 class AssimpImporter final : public Importer
 {
 public:
@@ -393,36 +473,42 @@ public:
         std::sort(part.triangles.begin(), part.triangles.end());
         face.parts.push_back(std::move(part));
         const std::string texture = index < scene->mNumMaterials ? textureOf(*scene->mMaterials[index]) : "";
-        if (!texture.empty() && face.baseColourTexture.empty())
+        if (!texture.empty() && face.baseColourTexture.empty() && face.baseColourImage.empty())
         {
-          const std::filesystem::path file = path.parent_path() / texture;
-          std::error_code ec;
-          const std::string fileText = file.generic_string();
-          if (texture[0] == '*')
+          // "*N" (glTF/GLB) or the name of a file the scene embeds (FBX): the bytes in the file win.
+          const aiTexture* embedded = scene->GetEmbeddedTexture(texture.c_str());
+          if (embedded != nullptr || texture[0] == '*')
           {
-            result.warnings.push_back(name + ": the base-colour image is embedded in the file; Mien shows only "
-                                             "images beside it, so the face shows its colours instead");
-          }
-          else if (!isValidUtf8(fileText) || fileText.size() > limits::maxStringBytes)
-          {
-            result.warnings.push_back(name + ": texture " + file.string() + " ignored: a project keeps only UTF-8 "
-                                      "paths of at most " + std::to_string(limits::maxStringBytes) + " bytes");
-          }
-          else if (!std::filesystem::is_regular_file(file, ec))
-          {
-            result.warnings.push_back(name + ": texture " + file.string() + " not found");
-          }
-          else if (face.uvs.cols() == 0)
-          {
-            result.warnings.push_back(name + ": texture " + file.string() + " ignored: no texture coordinates");
+            EmbeddedImage image;
+            if (const auto problem = embeddedImageOf(embedded, image))
+            {
+              result.warnings.push_back(name + ": the base-colour image " + *problem + "; the face shows its colours instead");
+            }
+            else if (face.uvs.cols() == 0)
+            {
+              result.warnings.push_back(name + ": the embedded base-colour image ignored: the mesh has no texture coordinates");
+            }
+            else
+            {
+              face.baseColourImage = std::move(image);
+            }
           }
           else
           {
-            face.baseColourTexture = file;
+            const std::filesystem::path file = path.parent_path() / texture;
+            if (const auto problem = textureFileProblem(file, face.uvs.cols() > 0))
+            {
+              result.warnings.push_back(name + ": texture " + file.string() + " " + *problem);
+            }
+            else
+            {
+              face.baseColourTexture = file;
+            }
           }
         }
       }
-      if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty())
+      if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty() &&
+          face.baseColourImage.empty())
       {
         face.parts.clear(); // one plain part says nothing the whole skin does not
       }
@@ -457,6 +543,7 @@ public:
       result.warnings.push_back(name + ": " + std::to_string(builder.clampedColours) +
                                 " colour values outside 0..1 clamped");
     }
+    reportAnimations(*scene, name, result.warnings);
     if (scene->mNumMeshes > 1)
     {
       result.warnings.push_back(name + ": " + std::to_string(scene->mNumMeshes) + " meshes joined into one face mesh");

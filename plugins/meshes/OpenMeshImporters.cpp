@@ -25,10 +25,7 @@ namespace mien::plugin
 Document meshOnlyDocument(TriangleMesh mesh)
 {
   Document document;
-  document.face.mesh = std::move(mesh);
-  document.face.rig.jaw.tag.clear();
-  document.face.rig.leftEyelid.tag.clear();
-  document.face.rig.rightEyelid.tag.clear();
+  document.face = meshOnlyFace(std::move(mesh));
   return document;
 }
 
@@ -133,6 +130,23 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
   {
     result.document.face.skinColours =
       Eigen::Map<const Eigen::Matrix3Xf>(checked.colours.data(), 3, static_cast<Eigen::Index>(n));
+  }
+  if (!checked.uvs.empty())
+  {
+    result.document.face.uvs = Eigen::Map<const Eigen::Matrix2Xf>(checked.uvs.data(), 2, static_cast<Eigen::Index>(n));
+  }
+  if (!checked.textureFile.empty())
+  {
+    // Relative to the PLY's folder, as OBJ's map_Kd is to the .mtl's.
+    const std::filesystem::path texture = path.parent_path() / checked.textureFile;
+    if (const auto problem = textureFileProblem(texture, !checked.uvs.empty()))
+    {
+      result.warnings.push_back(name + ": texture " + texture.string() + " (comment TextureFile) " + *problem);
+    }
+    else
+    {
+      result.document.face.baseColourTexture = texture;
+    }
   }
   result.warnings.insert(result.warnings.end(), checked.warnings.begin(), checked.warnings.end());
   result.warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");

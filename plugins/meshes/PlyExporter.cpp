@@ -6,6 +6,7 @@
 #include "MeshExporters.h"
 
 #include "AtomicFile.h"
+#include "FaceImage.h"
 
 #include <algorithm>
 #include <bit>
@@ -26,7 +27,22 @@ struct PlyPiece
   const Eigen::Matrix3Xf* normals;
   const Eigen::Matrix3Xi* triangles;
   const Eigen::Matrix3Xf* colours; // null: white (eyeballs carry no skin colour)
+  const Eigen::Matrix2Xf* uvs;      // null: (0, 0) (eyeballs carry no UVs)
 };
+
+// The `comment TextureFile NAME` line (MeshLab's convention, which our importer reads), naming the
+// face's image relative to the PLY's folder where it can; "" when the name cannot go in a PLY
+// header (printable ASCII only, one line: our importer refuses any other byte there).
+std::string textureComment(const std::filesystem::path& texture, const std::filesystem::path& out)
+{
+  const std::string name = pathFromFolder(texture, out.parent_path()).generic_string();
+  const bool printable = std::all_of(name.begin(), name.end(), [](char c) { return c >= 0x20 && c <= 0x7e; });
+  if (name.empty() || !printable || name.front() == ' ' || name.back() == ' ')
+  {
+    return {};
+  }
+  return "comment TextureFile " + name + "\n";
+}
 
 class PlyWriter
 {
@@ -133,16 +149,18 @@ public:
     const Face& face = doc.face;
     const bool normals = options.flag("normals");
     const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
-    std::vector<PlyPiece> pieces{{&posed.positions, &posed.normals, &face.mesh.triangles(), colours ? &face.skinColours : nullptr}};
+    const bool uvs = face.uvs.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
+    std::vector<PlyPiece> pieces{{&posed.positions, &posed.normals, &face.mesh.triangles(),
+                                  colours ? &face.skinColours : nullptr, uvs ? &face.uvs : nullptr}};
     if (options.flag("eyes"))
     {
       if (!face.leftEye.empty())
       {
-        pieces.push_back({&posed.leftEyePositions, &posed.leftEyeNormals, &face.leftEye.triangles(), nullptr});
+        pieces.push_back({&posed.leftEyePositions, &posed.leftEyeNormals, &face.leftEye.triangles(), nullptr, nullptr});
       }
       if (!face.rightEye.empty())
       {
-        pieces.push_back({&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr});
+        pieces.push_back({&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr, nullptr});
       }
     }
     Eigen::Index vertices = 0;
@@ -153,10 +171,22 @@ public:
       triangles += piece.triangles->cols();
     }
 
+    // The image goes with the UVs: a file by its name; an embedded one (from a GLB or FBX) written
+    // beside the PLY first, since a PLY cannot hold it.
+    std::string texture;
+    if (uvs && !face.baseColourImage.empty())
+    {
+      texture = textureComment(writeImageBeside(path, face.baseColourImage), path);
+    }
+    else if (uvs && !face.baseColourTexture.empty())
+    {
+      texture = textureComment(face.baseColourTexture, path);
+    }
+
     PlyWriter out(options.flag("ascii"));
     std::string& text = out.text();
     text = std::string("ply\nformat ") + (options.flag("ascii") ? "ascii" : "binary_little_endian") +
-           " 1.0\ncomment written by Mien\nelement vertex " + std::to_string(vertices) +
+           " 1.0\ncomment written by Mien\n" + texture + "element vertex " + std::to_string(vertices) +
            "\nproperty float x\nproperty float y\nproperty float z\n";
     if (normals)
     {
@@ -165,6 +195,10 @@ public:
     if (colours)
     {
       text += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+    }
+    if (uvs)
+    {
+      text += "property float s\nproperty float t\n"; // Blender's and OpenMesh's names
     }
     text += "element face " + std::to_string(triangles) + "\nproperty list uchar int vertex_indices\nend_header\n";
 
@@ -183,6 +217,10 @@ public:
         for (int c = 0; colours && c < 3; ++c)
         {
           out.byte(piece.colours != nullptr ? colourByte((*piece.colours)(c, v)) : 255);
+        }
+        for (int c = 0; uvs && c < 2; ++c)
+        {
+          out.number(piece.uvs != nullptr ? (*piece.uvs)(c, v) : 0.0f);
         }
         out.endElement();
       }

@@ -287,6 +287,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   Format format = Format::ascii;
   bool haveFormat = false;
   std::vector<Element> elements;
+  std::string textureFile;
   size_t headerLines = 1;
   // Each statement on a line of its own: OpenMesh reads the header word by word, and a statement
   // with more words than it takes throws it out of step (it never stops reading, when the next
@@ -317,6 +318,11 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
     else if (keyword == "comment" || keyword == "obj_info")
     {
+      // MeshLab names the texture in a comment; the first such comment counts.
+      if (keyword == "comment" && h.token() == "TextureFile" && textureFile.empty())
+      {
+        textureFile = std::string(h.restOfLine());
+      }
     }
     else if (keyword == "element")
     {
@@ -439,6 +445,27 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
   }
   const bool colours = rgb[0] >= 0 && rgb[1] >= 0 && rgb[2] >= 0;
+  // Texture coordinates under the names writers use (Blender and OpenMesh: s t; others: u v;
+  // MeshLab: texture_u texture_v); the first pair the vertex has in full.
+  int uv[2] = {-1, -1};
+  static const char* uvNames[][2] = {{"s", "t"}, {"u", "v"}, {"texture_u", "texture_v"}, {"texture_s", "texture_t"}};
+  for (const auto& names : uvNames)
+  {
+    int found[2] = {-1, -1};
+    for (size_t i = 0; i < vertex->properties.size(); ++i)
+    {
+      for (int c = 0; c < 2; ++c)
+      {
+        if (vertex->properties[i].name == names[c]) found[c] = static_cast<int>(i);
+      }
+    }
+    if (uv[0] < 0 && found[0] >= 0 && found[1] >= 0)
+    {
+      uv[0] = found[0];
+      uv[1] = found[1];
+    }
+  }
+  const bool uvs = uv[0] >= 0;
   int listIndex = -1;
   size_t faceMinBytes = 0;
   for (size_t i = 0; i < face->properties.size(); ++i)
@@ -489,6 +516,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   }
 
   ValidatedMesh mesh;
+  mesh.textureFile = std::move(textureFile);
   mesh.positions.reserve(3 * vertex->count);
   ValueSource source(bytes, dataStart, format, name, headerLines);
   for (unsigned long long v = 0; v < vertex->count; ++v)
@@ -496,10 +524,23 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     source.beginElement("vertex", v);
     float position[3] = {0, 0, 0};
     float colour[3] = {0, 0, 0};
+    float texture[2] = {0, 0};
     for (size_t i = 0; i < vertex->properties.size(); ++i)
     {
       const Property& p = vertex->properties[i];
       const double value = source.value(p.type, p.label);
+      for (int c = 0; uvs && c < 2; ++c)
+      {
+        if (static_cast<int>(i) == uv[c])
+        {
+          // Within a project's range of numbers, as coordinates are.
+          if (!std::isfinite(value) || std::fabs(value) > 1e30)
+          {
+            source.fail("texture coordinate " + p.name + " is not a finite number");
+          }
+          texture[c] = static_cast<float>(value);
+        }
+      }
       for (int c = 0; c < 3; ++c)
       {
         if (static_cast<int>(i) == xyz[c])
@@ -527,6 +568,10 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     if (colours)
     {
       mesh.colours.insert(mesh.colours.end(), colour, colour + 3);
+    }
+    if (uvs)
+    {
+      mesh.uvs.insert(mesh.uvs.end(), texture, texture + 2);
     }
   }
   const long long last = static_cast<long long>(vertex->count) - 1;

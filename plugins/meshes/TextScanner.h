@@ -65,6 +65,19 @@ public:
     last_ = t;
     return t;
   }
+  // What is left of the line, without the whitespace around it; the line is then used up.
+  std::string_view restOfLine()
+  {
+    std::string_view rest = rest_;
+    rest_ = {};
+    const size_t begin = rest.find_first_not_of(" \t\r\f\v");
+    if (begin == std::string_view::npos)
+    {
+      return {};
+    }
+    rest.remove_prefix(begin);
+    return rest.substr(0, rest.find_last_not_of(" \t\r\f\v") + 1);
+  }
   // The token token() (or a number reader) returned last.
   std::string_view lastToken() const { return last_; }
   bool atLineEnd() const { return rest_.find_first_not_of(" \t\r\f\v") == std::string_view::npos; }

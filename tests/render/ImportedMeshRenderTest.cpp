@@ -3,17 +3,27 @@
 // in their own colours and can be hidden. And our own textured tile: the map_Kd image is drawn.
 // The shared data is not shipped; those tests skip without it.
 
+#include "AtomicFile.h"
 #include "Builtins.h"
 #include "Camera.h"
 #include "FaceScene.h"
 #include "OffscreenRenderer.h"
 #include "PoseEvaluator.h"
 
+#include "SkinSurface.h"
+
+#include <vtkImageData.h>
+#include <vtkJPEGWriter.h>
+#include <vtkPNGReader.h>
 #include <vtkRenderer.h>
+#include <vtkTexture.h>
+#include <vtkUnsignedCharArray.h>
 
 #include <gtest/gtest.h>
 
+#include <cstring>
 #include <filesystem>
+#include <unistd.h>
 
 namespace mien::render
 {
@@ -26,10 +36,15 @@ const fs::path sharedData = fs::path(MIEN_SHARED_DATA);
 const fs::path ictHead = sharedData / "ict-facekit" / "generic_neutral_mesh.obj";
 const fs::path mediaPipeFace = sharedData / "mediapipe" / "canonical_face_model.obj";
 
-plugin::ImportResult import(const fs::path& file)
+const plugin::Registry& registry()
 {
   static const std::unique_ptr<plugin::Registry> registry = plugin::makeRegistry();
-  return plugin::readWith(registry->importerFor(file), file);
+  return *registry;
+}
+
+plugin::ImportResult import(const fs::path& file)
+{
+  return plugin::readWith(registry().importerFor(file), file);
 }
 
 struct Frame
@@ -178,6 +193,136 @@ TEST(ImportedMeshRender, TheMaterialsTextureIsDrawnOnItsUvsAndTintedByPartColour
   EXPECT_GT(blue(plain), 300u * 300u / 20);
   display.hiddenParts = {"paint"};
   EXPECT_LT(blue(renderFace(face, display)), blue(plain) / 20);
+}
+
+// The checker embedded in a GLB (our exporter's, from the tile) comes in through Assimp as PNG
+// bytes only, no file, and is decoded from memory for the render.
+TEST(ImportedMeshRender, AnImageEmbeddedInAGlbIsDrawn)
+{
+  const fs::path tile = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj";
+  const fs::path glb = fs::temp_directory_path() / ("mien-embedded-" + std::to_string(::getpid()) + ".glb");
+  {
+    const Document doc = import(tile).document;
+    PosedFace posed;
+    PoseEvaluator(doc.face).evaluate(PrimitiveSet(doc.face.rig).defaults(), posed);
+    plugin::writeWith(registry().exporterFor(glb), doc, posed, glb, {});
+  }
+  const plugin::ImportResult result = import(glb);
+  fs::remove(glb);
+  const Face& face = result.document.face;
+  ASSERT_FALSE(face.baseColourImage.empty());
+  ASSERT_TRUE(face.baseColourTexture.empty());
+  DisplaySettings display;
+  const auto red = [](const Frame& f) {
+    size_t n = 0;
+    for (size_t i = 0; i + 2 < f.image.pixels.size(); i += 3)
+    {
+      n += f.image.pixels[i] > 120 && f.image.pixels[i + 1] < 60 && f.image.pixels[i + 2] < 60;
+    }
+    return n;
+  };
+  EXPECT_GT(red(renderFace(face, display)), 300u * 300u / 20) << "the checker's red cells";
+  display.showTexture = false;
+  EXPECT_EQ(red(renderFace(face, display)), 0u);
+}
+
+vtkImageData* imageOf(vtkTexture* texture)
+{
+  return vtkImageData::SafeDownCast(texture->GetInputDataObject(0, 0));
+}
+
+// PNG bytes decode (through libpng) to what VTK's own reader makes of the file, pixel for pixel:
+// the same orientation and components.
+TEST(ImportedMeshRender, EmbeddedPngDecodesAsVtksReaderReadsTheFile)
+{
+  const fs::path png = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png";
+  std::string error;
+  const auto texture = loadTexture(EmbeddedImage{ImageFormat::png, readFile(png, 1 << 20)}, "checker", error);
+  ASSERT_TRUE(texture) << error;
+  auto reader = vtkSmartPointer<vtkPNGReader>::New();
+  reader->SetFileName(png.c_str());
+  reader->Update();
+  vtkImageData* expected = reader->GetOutput();
+  vtkImageData* actual = imageOf(texture);
+  ASSERT_NE(actual, nullptr);
+  int a[3], e[3];
+  actual->GetDimensions(a);
+  expected->GetDimensions(e);
+  ASSERT_EQ(std::vector<int>(a, a + 3), std::vector<int>(e, e + 3));
+  ASSERT_EQ(actual->GetNumberOfScalarComponents(), expected->GetNumberOfScalarComponents());
+  const size_t bytes = static_cast<size_t>(a[0] * a[1] * actual->GetNumberOfScalarComponents());
+  EXPECT_EQ(std::memcmp(actual->GetScalarPointer(), expected->GetScalarPointer(), bytes), 0);
+}
+
+// JPEG bytes (written here by VTK's JPEG writer: left half red, right half blue) decode from
+// memory the right way up.
+TEST(ImportedMeshRender, EmbeddedJpegDecodesFromMemory)
+{
+  auto source = vtkSmartPointer<vtkImageData>::New();
+  source->SetDimensions(16, 8, 1);
+  source->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  for (int y = 0; y < 8; ++y)
+  {
+    for (int x = 0; x < 16; ++x)
+    {
+      auto* p = static_cast<unsigned char*>(source->GetScalarPointer(x, y, 0));
+      p[0] = x < 8 ? 255 : 0;
+      p[1] = 0;
+      p[2] = x < 8 ? 0 : 255;
+    }
+  }
+  auto writer = vtkSmartPointer<vtkJPEGWriter>::New();
+  writer->SetInputData(source);
+  writer->WriteToMemoryOn();
+  writer->SetQuality(100);
+  writer->Write();
+  vtkUnsignedCharArray* result = writer->GetResult();
+  ASSERT_NE(result, nullptr);
+  const std::string bytes(reinterpret_cast<const char*>(result->GetPointer(0)), static_cast<size_t>(result->GetNumberOfTuples()));
+  ASSERT_EQ(imageFormatOf(bytes), ImageFormat::jpeg);
+  std::string error;
+  const auto texture = loadTexture(EmbeddedImage{ImageFormat::jpeg, bytes}, "halves", error);
+  ASSERT_TRUE(texture) << error;
+  vtkImageData* image = imageOf(texture);
+  int dims[3];
+  image->GetDimensions(dims);
+  EXPECT_EQ(dims[0], 16);
+  EXPECT_EQ(dims[1], 8);
+  const auto* left = static_cast<unsigned char*>(image->GetScalarPointer(2, 4, 0));
+  const auto* right = static_cast<unsigned char*>(image->GetScalarPointer(13, 4, 0));
+  EXPECT_GT(left[0], 200);
+  EXPECT_LT(left[2], 60);
+  EXPECT_GT(right[2], 200);
+  EXPECT_LT(right[0], 60);
+}
+
+// Bytes that are no image are a warning of the scene, not a crash.
+TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
+{
+  Face face = import(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj").document.face;
+  face.baseColourTexture.clear();
+  // Found by this test: VTK 9.1's PNG reader crashed here (libpng now decodes PNG).
+  face.baseColourImage = {ImageFormat::png, std::string("\x89PNG\r\n\x1a\n but the rest is not", 28)};
+  {
+    FaceScene scene(face);
+    ASSERT_EQ(scene.warnings().size(), 1u);
+    EXPECT_EQ(scene.warnings().front().rfind("the embedded base-colour image: not a readable PNG image (", 0), 0u)
+      << scene.warnings().front();
+  }
+  // A PNG cut short after its header.
+  const std::string checker = readFile(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png", 1 << 20);
+  face.baseColourImage = {ImageFormat::png, checker.substr(0, 60)};
+  {
+    FaceScene scene(face);
+    ASSERT_EQ(scene.warnings().size(), 1u);
+    EXPECT_EQ(scene.warnings().front().rfind("the embedded base-colour image: not a readable PNG image (", 0), 0u);
+  }
+  face.baseColourImage = {ImageFormat::jpeg, std::string("\xff\xd8\xff\xe0 and nothing of a JPEG", 27)};
+  {
+    FaceScene scene(face);
+    ASSERT_EQ(scene.warnings().size(), 1u);
+    EXPECT_EQ(scene.warnings().front(), "the embedded base-colour image: the image could not be read");
+  }
 }
 
 } // namespace

@@ -1,0 +1,302 @@
+// Textures coming in and going out: PLY texture coordinates (ASCII and binary, under each name
+// writers use) and MeshLab's `comment TextureFile`; images embedded in a GLB, kept as their bytes
+// through Assimp, saved beside a project, embedded again by the glTF exporter and written beside
+// a PLY; and the animations an imported file holds, which are reported.
+
+#include "AtomicFile.h"
+#include "Builtins.h"
+#include "FileFormatError.h"
+#include "PoseEvaluator.h"
+#include "ProjectFile.h"
+
+#include <nlohmann/json.hpp>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <bit>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
+namespace mien::plugin
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+const fs::path tileObj = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj";
+const fs::path checkerPng = tileObj.parent_path() / "checker.png";
+
+class TextureImport : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    dir_ = fs::temp_directory_path() / ("mien-textures-" + std::to_string(::getpid()) + "-" +
+                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    fs::create_directories(dir_);
+    registerBuiltins(registry_);
+  }
+  void TearDown() override { fs::remove_all(dir_); }
+
+  fs::path write(const std::string& name, const std::string& bytes)
+  {
+    const fs::path path = dir_ / name;
+    std::ofstream(path, std::ios::binary) << bytes;
+    return path;
+  }
+  ImportResult import(const fs::path& path) { return readWith(registry_.importerFor(path), path); }
+  void exportTo(const Document& doc, const fs::path& path, const OptionText& options = {})
+  {
+    PosedFace posed;
+    PoseEvaluator(doc.face).evaluate(PrimitiveSet(doc.face.rig).defaults(), posed);
+    writeWith(registry_.exporterFor(path), doc, posed, path, options);
+  }
+  // The textured tile (UVs, two parts, checker.png through map_Kd) as a GLB of our own exporter,
+  // whose image is then embedded in the file, read back through Assimp.
+  ImportResult tileThroughGlb(const std::string& name = "tile.glb")
+  {
+    exportTo(import(tileObj).document, dir_ / name);
+    return import(dir_ / name);
+  }
+  std::string errorOf(const fs::path& path)
+  {
+    try
+    {
+      import(path);
+    }
+    catch (const FileFormatError& e)
+    {
+      return e.what();
+    }
+    return "no error";
+  }
+  static bool anyWarning(const ImportResult& r, const std::string& part)
+  {
+    return std::any_of(r.warnings.begin(), r.warnings.end(),
+                       [&](const std::string& w) { return w.find(part) != std::string::npos; });
+  }
+
+  fs::path dir_;
+  Registry registry_;
+};
+
+// Three vertices with texture coordinates named `u`, `v` (`uvType` each); one triangle.
+std::string asciiPlyWithUvs(const std::string& u, const std::string& v, const std::string& uvType,
+                            const std::string& comments = "", const std::string& rows = "")
+{
+  return "ply\nformat ascii 1.0\n" + comments + "element vertex 3\nproperty float x\nproperty " + uvType + " " + u +
+         "\nproperty float y\nproperty float z\nproperty " + uvType + " " + v +
+         "\nelement face 1\nproperty list uchar int vertex_indices\nend_header\n" +
+         (rows.empty() ? "0 0.1 0 0 0.9\n1 0.3333333 0 0 0.5\n0 1e-7 1 0 1\n" : rows) + "3 0 1 2\n";
+}
+
+template <typename T>
+void put(std::string& out, T value, bool bigEndian)
+{
+  char raw[sizeof(T)];
+  std::memcpy(raw, &value, sizeof(T));
+  if (bigEndian != (std::endian::native == std::endian::big))
+  {
+    std::reverse(raw, raw + sizeof(T));
+  }
+  out.append(raw, sizeof(T));
+}
+
+void expectUvs(const ImportResult& r, float u1, float v2)
+{
+  const Eigen::Matrix2Xf& uvs = r.document.face.uvs;
+  ASSERT_EQ(uvs.cols(), 3);
+  EXPECT_EQ(uvs(0, 0), 0.1f);
+  EXPECT_EQ(uvs(1, 0), 0.9f);
+  EXPECT_EQ(uvs(0, 1), u1);
+  EXPECT_EQ(uvs(1, 1), 0.5f);
+  EXPECT_EQ(uvs(0, 2), 1e-7f);
+  EXPECT_EQ(uvs(1, 2), v2);
+  EXPECT_EQ(r.document.face.mesh.restPositions()(0, 1), 1.0f) << "coordinates still read as they are";
+}
+
+TEST_F(TextureImport, AsciiPlyTextureCoordinatesUnderEachNameWritersUse)
+{
+  for (const auto& [u, v] : {std::pair{"s", "t"}, std::pair{"u", "v"}, std::pair{"texture_u", "texture_v"},
+                             std::pair{"texture_s", "texture_t"}})
+  {
+    SCOPED_TRACE(u);
+    expectUvs(import(write("uv.ply", asciiPlyWithUvs(u, v, "float"))), 0.3333333f, 1.0f);
+  }
+  // A double is rounded to float once, as the coordinates are.
+  expectUvs(import(write("uv.ply", asciiPlyWithUvs("u", "v", "double"))), static_cast<float>(0.3333333), 1.0f);
+  // Half a pair is no pair: no UVs.
+  const std::string onlyU = asciiPlyWithUvs("u", "w", "float");
+  EXPECT_EQ(import(write("uv.ply", onlyU)).document.face.uvs.cols(), 0);
+}
+
+TEST_F(TextureImport, BinaryPlyTextureCoordinatesInBothByteOrders)
+{
+  for (const bool big : {false, true})
+  {
+    std::string out = std::string("ply\nformat ") + (big ? "binary_big_endian" : "binary_little_endian") +
+                      " 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                      "property double texture_u\nproperty float texture_v\n"
+                      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+    const float xyz[3][3] = {{0, 0, 0}, {1, 0, 0}, {0, 1, 0}};
+    const double us[3] = {0.1f, 0.25, 1e-7f};
+    const float vs[3] = {0.9f, 0.5f, 0.75f};
+    for (int k = 0; k < 3; ++k)
+    {
+      for (float c : xyz[k])
+      {
+        put(out, c, big);
+      }
+      put(out, us[k], big);
+      put(out, vs[k], big);
+    }
+    out.push_back(3);
+    for (int32_t i : {0, 1, 2})
+    {
+      put(out, i, big);
+    }
+    SCOPED_TRACE(big ? "big-endian" : "little-endian");
+    expectUvs(import(write("uv.ply", out)), 0.25f, 0.75f);
+  }
+}
+
+TEST_F(TextureImport, PlyTextureCoordinatesMustBeFinite)
+{
+  const fs::path ply = write("uv.ply", asciiPlyWithUvs("u", "v", "float", "", "0 0 0 0 0\n1 nan 0 0 0\n0 0 1 0 0\n"));
+  EXPECT_EQ(errorOf(ply), ply.string() + ":13: element vertex 1: texture coordinate u is not a finite number");
+}
+
+// MeshLab's convention: the image named in a comment, relative to the PLY's folder. A missing
+// image, or one with no UVs to map it, is a warning.
+TEST_F(TextureImport, PlyCommentTextureFileIsTheBaseColourTexture)
+{
+  fs::create_directories(dir_ / "maps");
+  fs::copy_file(checkerPng, dir_ / "maps" / "skin image.png");
+  const ImportResult r =
+    import(write("uv.ply", asciiPlyWithUvs("s", "t", "float", "comment made by hand\ncomment TextureFile maps/skin image.png \n")));
+  EXPECT_EQ(r.document.face.baseColourTexture, dir_ / "maps" / "skin image.png");
+
+  const ImportResult missing = import(write("uv.ply", asciiPlyWithUvs("s", "t", "float", "comment TextureFile gone.png\n")));
+  EXPECT_TRUE(missing.document.face.baseColourTexture.empty());
+  EXPECT_TRUE(anyWarning(missing, "uv.ply: texture " + (dir_ / "gone.png").string() +
+                                    " (comment TextureFile) not found; the face shows its colours instead"));
+
+  const ImportResult noUvs =
+    import(write("uv.ply", asciiPlyWithUvs("a", "b", "float", "comment TextureFile maps/skin image.png\n")));
+  EXPECT_TRUE(noUvs.document.face.baseColourTexture.empty());
+  EXPECT_TRUE(anyWarning(noUvs, "(comment TextureFile) ignored: the mesh has no texture coordinates"));
+}
+
+// The PLY exporter writes the UVs (s t) and names the image; the importer reads both back, the
+// UVs bit for bit, in ASCII and in binary.
+TEST_F(TextureImport, PlyUvsAndTextureRoundTripBitForBit)
+{
+  Document doc = import(tileObj).document;
+  doc.face.uvs(0, 3) = 0.1f + 1e-7f; // an awkward value or two
+  doc.face.uvs(1, 5) = 1.0f / 3.0f;
+  for (const char* ascii : {"false", "true"})
+  {
+    SCOPED_TRACE(ascii);
+    const fs::path ply = dir_ / "tile.ply";
+    exportTo(doc, ply, {{"ascii", ascii}});
+    const ImportResult back = import(ply);
+    ASSERT_EQ(back.document.face.uvs.cols(), doc.face.uvs.cols());
+    EXPECT_EQ(std::memcmp(back.document.face.uvs.data(), doc.face.uvs.data(), sizeof(float) * doc.face.uvs.size()), 0);
+    EXPECT_EQ(back.document.face.baseColourTexture, checkerPng);
+    EXPECT_NE(readFile(ply, 1 << 20).find("comment TextureFile " + checkerPng.string() + "\n"), std::string::npos)
+      << "outside the PLY's folder: absolute";
+  }
+}
+
+// A GLB's image stays its PNG bytes through Assimp, and draws nothing from a file.
+TEST_F(TextureImport, AnImageEmbeddedInAGlbArrivesAsItsBytes)
+{
+  const ImportResult r = tileThroughGlb();
+  const Face& face = r.document.face;
+  EXPECT_EQ(face.baseColourImage.format, ImageFormat::png);
+  EXPECT_EQ(face.baseColourImage.bytes, readFile(checkerPng, 1 << 20));
+  EXPECT_TRUE(face.baseColourTexture.empty());
+  EXPECT_FALSE(anyWarning(r, "embedded"));
+  // One primitive a part, so the 9 vertices the two parts share come back twice (Assimp joins the
+  // primitives' vertex lists); each keeps its UV.
+  EXPECT_EQ(face.mesh.vertexCount(), 81 + 9);
+  EXPECT_EQ(face.uvs.cols(), face.mesh.vertexCount());
+  EXPECT_EQ(face.parts.size(), 2u);
+}
+
+// Saved as a project, the image goes beside it (written atomically like the project) and the
+// project names it relative to its folder; the loaded project shows it from there, and saves
+// again byte for byte.
+TEST_F(TextureImport, AProjectSavesTheEmbeddedImageBesideItself)
+{
+  const ImportResult r = tileThroughGlb();
+  const fs::path project = dir_ / "tile.mien";
+  saveProject(r.document, project);
+  const fs::path image = dir_ / "tile.texture.png";
+  EXPECT_EQ(readFile(image, 1 << 20), r.document.face.baseColourImage.bytes);
+  const std::string text = readFile(project, 1 << 30);
+  EXPECT_EQ(nlohmann::json::parse(text)["mesh"]["texture"], "tile.texture.png");
+  EXPECT_TRUE(strayTemporaryFiles(image).empty());
+
+  const LoadedProject loaded = loadProject(project);
+  EXPECT_EQ(loaded.document.face.baseColourTexture, image);
+  EXPECT_TRUE(loaded.document.face.baseColourImage.empty());
+  saveProject(loaded.document, project);
+  EXPECT_EQ(readFile(project, 1 << 30), text);
+  // A texture file elsewhere stays absolute.
+  Document elsewhere = loaded.document;
+  elsewhere.face.baseColourTexture = checkerPng;
+  saveProject(elsewhere, project);
+  EXPECT_EQ(nlohmann::json::parse(readFile(project, 1 << 30))["mesh"]["texture"], checkerPng.generic_string());
+}
+
+// The glTF exporter embeds the imported bytes again; the PLY exporter writes them beside the PLY.
+TEST_F(TextureImport, ExportersTakeTheEmbeddedImageAlong)
+{
+  const ImportResult r = tileThroughGlb();
+  exportTo(r.document, dir_ / "again.glb");
+  const ImportResult again = import(dir_ / "again.glb");
+  EXPECT_EQ(again.document.face.baseColourImage, r.document.face.baseColourImage);
+
+  exportTo(r.document, dir_ / "tile.ply");
+  const ImportResult ply = import(dir_ / "tile.ply");
+  EXPECT_EQ(ply.document.face.baseColourTexture, dir_ / "tile.texture.png");
+  EXPECT_EQ(readFile(dir_ / "tile.texture.png", 1 << 20), r.document.face.baseColourImage.bytes);
+  EXPECT_NE(readFile(dir_ / "tile.ply", 1 << 20).find("comment TextureFile tile.texture.png\n"), std::string::npos);
+}
+
+// An image in a format glTF allows no other reader of ours to show (here BMP, in a data URI) is
+// a warning, and the face keeps its colours.
+TEST_F(TextureImport, AnEmbeddedImageThatIsNeitherPngNorJpegIsAWarning)
+{
+  exportTo(import(tileObj).document, dir_ / "tile.gltf");
+  nlohmann::json gltf = nlohmann::json::parse(readFile(dir_ / "tile.gltf", 1 << 30));
+  ASSERT_EQ(gltf["images"].size(), 1u);
+  gltf["images"][0] = {{"uri", "data:image/bmp;base64,Qk0eAAAAAAAAABoAAAAMAAAAAQABAAEAGAAAAP8A"}};
+  const fs::path edited = write("bmp.gltf", gltf.dump());
+  const ImportResult r = import(edited);
+  EXPECT_TRUE(r.document.face.baseColourImage.empty());
+  EXPECT_TRUE(anyWarning(r, "bmp.gltf: the base-colour image is embedded in a format other than PNG or JPEG"))
+    << (r.warnings.empty() ? "" : r.warnings.front());
+}
+
+// Animations of morph weights have no place in a Mien clip (which animates primitives): each is
+// named in the warnings with what it holds.
+TEST_F(TextureImport, AnimationsInTheFileAreReported)
+{
+  Document doc = import(tileObj).document;
+  doc.clips.push_back(Clip{"Wave", 30, {}});
+  exportTo(doc, dir_ / "waves.glb");
+  const ImportResult r = import(dir_ / "waves.glb");
+  EXPECT_TRUE(anyWarning(r, "waves.glb: animation \"Wave\" (0 s, ")) << ::testing::PrintToString(r.warnings);
+  EXPECT_TRUE(anyWarning(r, " morph-weight channels (")) << ::testing::PrintToString(r.warnings);
+  EXPECT_TRUE(anyWarning(r, ") not kept: Mien's clips animate muscle primitives, not morph-target weights"));
+  EXPECT_EQ(r.document.face.morphTargets.size(), 1u) << "the clip's one frame, as a target";
+}
+
+} // namespace
+} // namespace mien::plugin
