@@ -4,6 +4,7 @@
 
 #include "Builtins.h"
 #include "FileFormatError.h"
+#include "ImporterFixture.h"
 #include "MeshImporters.h"
 #include "ProjectFile.h"
 
@@ -26,45 +27,8 @@ namespace
 
 namespace fs = std::filesystem;
 
-class MeshImport : public ::testing::Test
+class MeshImport : public ImporterTest
 {
-protected:
-  void SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("mien-meshes-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    registerBuiltins(registry_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& bytes)
-  {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-  ImportResult import(const fs::path& path) { return readWith(registry_.importerFor(path), path); }
-  // The message of the FileFormatError that reading `path` with `importer` throws.
-  std::string errorOf(const fs::path& path, const std::string& importer)
-  {
-    try
-    {
-      readWith(registry_.importerFor(path, importer), path);
-    }
-    catch (const FileFormatError& e)
-    {
-      return e.what();
-    }
-    catch (const std::exception& e)
-    {
-      return std::string("not a FileFormatError: ") + e.what();
-    }
-    return "no error";
-  }
-
-  fs::path dir_;
-  Registry registry_;
 };
 
 // Five vertices with awkward coordinates, a quad (fan: 0 1 2, 0 2 3) and a triangle.

@@ -5,6 +5,7 @@
 
 #include "AtomicFile.h"
 #include "Builtins.h"
+#include "ImporterFixture.h"
 #include "FileFormatError.h"
 #include "PoseEvaluator.h"
 #include "ProjectFile.h"
@@ -30,25 +31,9 @@ namespace fs = std::filesystem;
 const fs::path tileObj = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj";
 const fs::path checkerPng = tileObj.parent_path() / "checker.png";
 
-class TextureImport : public ::testing::Test
+class TextureImport : public ImporterTest
 {
 protected:
-  void SetUp() override
-  {
-    dir_ = fs::temp_directory_path() / ("mien-textures-" + std::to_string(::getpid()) + "-" +
-                                        ::testing::UnitTest::GetInstance()->current_test_info()->name());
-    fs::create_directories(dir_);
-    registerBuiltins(registry_);
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
-  fs::path write(const std::string& name, const std::string& bytes)
-  {
-    const fs::path path = dir_ / name;
-    std::ofstream(path, std::ios::binary) << bytes;
-    return path;
-  }
-  ImportResult import(const fs::path& path) { return readWith(registry_.importerFor(path), path); }
   void exportTo(const Document& doc, const fs::path& path, const OptionText& options = {})
   {
     PosedFace posed;
@@ -62,26 +47,11 @@ protected:
     exportTo(import(tileObj).document, dir_ / name);
     return import(dir_ / name);
   }
-  std::string errorOf(const fs::path& path)
-  {
-    try
-    {
-      import(path);
-    }
-    catch (const FileFormatError& e)
-    {
-      return e.what();
-    }
-    return "no error";
-  }
   static bool anyWarning(const ImportResult& r, const std::string& part)
   {
     return std::any_of(r.warnings.begin(), r.warnings.end(),
                        [&](const std::string& w) { return w.find(part) != std::string::npos; });
   }
-
-  fs::path dir_;
-  Registry registry_;
 };
 
 // Three vertices with texture coordinates named `u`, `v` (`uvType` each); one triangle.
@@ -168,6 +138,54 @@ TEST_F(TextureImport, PlyTextureCoordinatesMustBeFinite)
 {
   const fs::path ply = write("uv.ply", asciiPlyWithUvs("u", "v", "float", "", "0 0 0 0 0\n1 nan 0 0 0\n0 0 1 0 0\n"));
   EXPECT_EQ(errorOf(ply), ply.string() + ":13: element vertex 1: texture coordinate u is not a finite number");
+}
+
+// MeshLab's per-corner texture coordinates (a face list `texcoord`, u v per corner) become one UV
+// per vertex, the first each vertex is given, with warnings for seams and vertices given none.
+TEST_F(TextureImport, PlyPerCornerTexcoordsKeepEachVertexsFirst)
+{
+  const std::string header = "element vertex 5\nproperty float x\nproperty float y\nproperty float z\n"
+                             "element face 2\nproperty list uchar int vertex_indices\n"
+                             "property list uchar float texcoord\nend_header\n";
+  // Vertex 2 is given (0.5, 0.5) and then (0.75, 0.5): a seam. Vertex 4 is in no face.
+  const ImportResult ascii = import(write("wedge.ply", "ply\nformat ascii 1.0\ncomment TextureFile x.png\n" + header +
+                                                        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 5 5\n"
+                                                        "3 0 1 2 6 0.1 0.2 0.3 0.4 0.5 0.5\n"
+                                                        "3 0 2 3 6 0.1 0.2 0.75 0.5 0.9 1\n"));
+  Eigen::Matrix2Xf expected(2, 5);
+  expected << 0.1f, 0.3f, 0.5f, 0.9f, 0.0f, //
+    0.2f, 0.4f, 0.5f, 1.0f, 0.0f;
+  EXPECT_EQ(ascii.document.face.uvs, expected);
+  EXPECT_TRUE(anyWarning(ascii, "wedge.ply: 1 vertices have more than one texture coordinate (UV seams)"));
+  EXPECT_TRUE(anyWarning(ascii, "wedge.ply: 1 vertices have no texture coordinate; they get (0, 0)"));
+
+  std::string binary = "ply\nformat binary_big_endian 1.0\n" + header;
+  for (const float c : {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 5, 5, 5})
+  {
+    put(binary, c, true);
+  }
+  for (const auto& [corners, uvs] : {std::pair{std::vector<int32_t>{0, 1, 2}, std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.5f}},
+                                     std::pair{std::vector<int32_t>{0, 2, 3}, std::vector<float>{0.1f, 0.2f, 0.75f, 0.5f, 0.9f, 1}}})
+  {
+    binary.push_back(3);
+    for (const int32_t i : corners)
+    {
+      put(binary, i, true);
+    }
+    binary.push_back(6);
+    for (const float uv : uvs)
+    {
+      put(binary, uv, true);
+    }
+  }
+  const ImportResult big = import(write("wedge.ply", binary));
+  EXPECT_EQ(big.document.face.uvs, expected);
+  EXPECT_EQ(big.document.face.mesh.restPositions()(2, 4), 5.0f);
+  EXPECT_EQ(big.document.face.mesh.triangleCount(), 2);
+
+  const fs::path short_ = write("wedge.ply", "ply\nformat ascii 1.0\n" + header +
+                                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 5 5\n3 0 1 2 4 0.1 0.2 0.3 0.4\n3 0 2 3 0\n");
+  EXPECT_EQ(errorOf(short_), short_.string() + ":16: element face 0: texcoord has 4 values, expected 2 per vertex (6)");
 }
 
 // MeshLab's convention: the image named in a comment, relative to the PLY's folder. A missing

@@ -467,6 +467,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   }
   const bool uvs = uv[0] >= 0;
   int listIndex = -1;
+  int texcoordIndex = -1;
   size_t faceMinBytes = 0;
   for (size_t i = 0; i < face->properties.size(); ++i)
   {
@@ -479,9 +480,14 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       }
       listIndex = static_cast<int>(i);
     }
+    else if (p.list && p.name == "texcoord" && texcoordIndex < 0 && !isInteger(p.type))
+    {
+      texcoordIndex = static_cast<int>(i); // MeshLab's per-corner ("wedge") texture coordinates
+    }
     else if (p.list)
     {
-      throw FileFormatError(name + ": face property \"" + p.name + "\": only the vertex index list (one) may be a list");
+      throw FileFormatError(name + ": face property \"" + p.name +
+                            "\": only the vertex index list and a float texcoord list may be lists");
     }
     faceMinBytes += p.list ? typeSize(p.countType) + 3 * typeSize(p.type) : typeSize(p.type);
   }
@@ -576,12 +582,57 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   }
   const long long last = static_cast<long long>(vertex->count) - 1;
   std::vector<int> polygon;
+  // Per-corner texture coordinates become per-vertex ones (the vertex order is the file's): each
+  // vertex keeps its first, as OBJ's reader does. Vertex UVs, where the file has both, win.
+  const bool wedges = texcoordIndex >= 0 && !uvs;
+  std::vector<float> wedgeUvs(wedges ? 2 * vertex->count : 0, 0.0f);
+  std::vector<char> wedgeSet(wedges ? vertex->count : 0, 0);
+  size_t seamVertices = 0;
   for (unsigned long long f = 0; f < face->count; ++f)
   {
     source.beginElement("face", f);
     for (size_t i = 0; i < face->properties.size(); ++i)
     {
       const Property& p = face->properties[i];
+      if (static_cast<int>(i) == texcoordIndex)
+      {
+        const double count = source.value(p.countType, "the texcoord count");
+        if (count != 2.0 * static_cast<double>(polygon.size()))
+        {
+          source.fail("texcoord has " + std::to_string(static_cast<long long>(count)) + " values, expected 2 per vertex (" +
+                      std::to_string(2 * polygon.size()) + ")");
+        }
+        for (size_t k = 0; k < polygon.size(); ++k)
+        {
+          float corner[2] = {0, 0};
+          for (int c = 0; c < 2; ++c)
+          {
+            const double value = source.value(p.type, "a texture coordinate");
+            if (!std::isfinite(value) || std::fabs(value) > 1e30)
+            {
+              source.fail("texture coordinate " + std::to_string(value) + " is not a finite number");
+            }
+            corner[c] = static_cast<float>(value);
+          }
+          if (!wedges)
+          {
+            continue;
+          }
+          const size_t v = static_cast<size_t>(polygon[k]);
+          if (!wedgeSet[v])
+          {
+            wedgeSet[v] = 1;
+            wedgeUvs[2 * v] = corner[0];
+            wedgeUvs[2 * v + 1] = corner[1];
+          }
+          else if (wedgeSet[v] == 1 && (wedgeUvs[2 * v] != corner[0] || wedgeUvs[2 * v + 1] != corner[1]))
+          {
+            wedgeSet[v] = 2; // counted once
+            ++seamVertices;
+          }
+        }
+        continue;
+      }
       if (static_cast<int>(i) != listIndex)
       {
         source.value(p.type, p.label);
@@ -612,12 +663,58 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
   }
   source.finish();
+  if (wedges)
+  {
+    mesh.uvs = std::move(wedgeUvs);
+    const size_t without = static_cast<size_t>(std::count(wedgeSet.begin(), wedgeSet.end(), 0));
+    if (seamVertices > 0)
+    {
+      mesh.warnings.push_back(name + ": " + std::to_string(seamVertices) +
+                              " vertices have more than one texture coordinate (UV seams); each keeps its "
+                              "first, so the texture may smear along the seams");
+    }
+    if (without > 0)
+    {
+      mesh.warnings.push_back(name + ": " + std::to_string(without) +
+                              " vertices have no texture coordinate; they get (0, 0)");
+    }
+  }
 
   // What OpenMesh reads: the data as it is, under a header of one statement a line, the type
   // names it knows, and every property but the coordinates and the index list renamed so that
   // it skips them by size (it would otherwise read colours, normals and texture coordinates of
   // any type as if they had the type it expects).
   std::string& out = mesh.forOpenMesh;
+  if (texcoordIndex >= 0)
+  {
+    // OpenMesh cannot skip a second face list: it gets the checked positions and polygons alone,
+    // as binary (exact floats), counts and indices as 32-bit integers.
+    out = "ply\nformat binary_little_endian 1.0\nelement vertex " + std::to_string(vertex->count) +
+          "\nproperty float x\nproperty float y\nproperty float z\nelement face " + std::to_string(face->count) +
+          "\nproperty list int int vertex_indices\nend_header\n";
+    const auto put = [&out](auto value) {
+      char raw[sizeof value];
+      std::memcpy(raw, &value, sizeof value);
+      if constexpr (std::endian::native == std::endian::big)
+      {
+        std::reverse(raw, raw + sizeof value);
+      }
+      out.append(raw, sizeof value);
+    };
+    for (const float c : mesh.positions)
+    {
+      put(c);
+    }
+    for (size_t f = 0; f + 1 < mesh.polygonOffsets.size(); ++f)
+    {
+      put(static_cast<int32_t>(mesh.polygonOffsets[f + 1] - mesh.polygonOffsets[f]));
+      for (int k = mesh.polygonOffsets[f]; k < mesh.polygonOffsets[f + 1]; ++k)
+      {
+        put(static_cast<int32_t>(mesh.indices[static_cast<size_t>(k)]));
+      }
+    }
+    return mesh;
+  }
   out = std::string("ply\nformat ") +
         (format == Format::ascii ? "ascii" : format == Format::little ? "binary_little_endian" : "binary_big_endian") +
         " 1.0\n";
