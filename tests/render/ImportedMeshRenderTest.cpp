@@ -23,6 +23,7 @@
 
 #include <cstring>
 #include <filesystem>
+#include <fstream>
 #include <unistd.h>
 
 namespace mien::render
@@ -317,6 +318,18 @@ TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
     ASSERT_EQ(scene.warnings().size(), 1u);
     EXPECT_EQ(scene.warnings().front().rfind("the embedded base-colour image: not a readable PNG image (", 0), 0u);
   }
+  // The same bytes as a texture file (an OBJ's map_Kd, a PLY's TextureFile).
+  const fs::path file = fs::temp_directory_path() / ("mien-cut-" + std::to_string(::getpid()) + ".png");
+  std::ofstream(file, std::ios::binary) << checker.substr(0, 60);
+  face.baseColourImage = {};
+  face.baseColourTexture = file;
+  {
+    FaceScene scene(face);
+    ASSERT_EQ(scene.warnings().size(), 1u);
+    EXPECT_EQ(scene.warnings().front().rfind(file.string() + ": not a readable PNG image (", 0), 0u);
+  }
+  fs::remove(file);
+  face.baseColourTexture.clear();
   face.baseColourImage = {ImageFormat::jpeg, std::string("\xff\xd8\xff\xe0 and nothing of a JPEG", 27)};
   {
     FaceScene scene(face);
