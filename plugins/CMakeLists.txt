@@ -12,6 +12,7 @@ find_package(OpenMesh REQUIRED)
 find_package(assimp REQUIRED)
 add_library(mien_plugin_meshes STATIC
   meshes/AssimpImporter.cpp
+  meshes/AssimpScene.cpp
   meshes/OffValidation.cpp
   meshes/OpenMeshImporters.cpp
   meshes/PlyExporter.cpp

@@ -3,6 +3,7 @@
 // through Assimp, saved beside a project, embedded again by the glTF exporter and written beside
 // a PLY; and the animations an imported file holds, which are reported.
 
+#include "AssimpScene.h"
 #include "AtomicFile.h"
 #include "Builtins.h"
 #include "ImporterFixture.h"
@@ -314,6 +315,45 @@ TEST_F(TextureImport, AnimationsInTheFileAreReported)
   EXPECT_TRUE(anyWarning(r, " morph-weight channels (")) << ::testing::PrintToString(r.warnings);
   EXPECT_TRUE(anyWarning(r, ") not kept: Mien's clips animate muscle primitives, not morph-target weights"));
   EXPECT_EQ(r.document.face.morphTargets.size(), 1u) << "the clip's one frame, as a target";
+}
+
+// An aiTexture holding `bytes` as Assimp keeps a compressed image (mHeight 0, mWidth bytes).
+void holdBytes(aiTexture& texture, const std::string& bytes, const char* hint)
+{
+  texture.mWidth = static_cast<unsigned>(bytes.size());
+  texture.mHeight = 0;
+  texture.pcData = new aiTexel[(bytes.size() + sizeof(aiTexel) - 1) / sizeof(aiTexel)]; // freed by ~aiTexture
+  std::memcpy(texture.pcData, bytes.data(), bytes.size());
+  std::strncpy(texture.achFormatHint, hint, HINTMAXTEXTURELEN - 1);
+}
+
+// Each kind of embedded texture Assimp can hand over: only PNG and JPEG bytes as stored are taken.
+TEST(AssimpScene, EmbeddedTexturesAreTakenAsStoredOrRefusedByName)
+{
+  EmbeddedImage image;
+  EXPECT_EQ(embeddedImageOf(nullptr, image).value_or(""), "names an embedded image that the file does not hold");
+  aiTexture texels; // what Assimp decoded itself: width x height aiTexels
+  texels.mWidth = 2;
+  texels.mHeight = 3;
+  texels.pcData = new aiTexel[6];
+  EXPECT_EQ(embeddedImageOf(&texels, image).value_or(""),
+            "is embedded as 2 x 3 uncompressed texels, which Mien does not take (only PNG or JPEG files as stored)");
+  aiTexture bmp;
+  holdBytes(bmp, "BM\x1e\x00\x00\x00", "bmp\x01");
+  EXPECT_EQ(embeddedImageOf(&bmp, image).value_or(""), "is embedded in a format other than PNG or JPEG (\"bmp?\")");
+  aiTexture empty;
+  EXPECT_EQ(embeddedImageOf(&empty, image).value_or(""), "is embedded but empty");
+  EXPECT_TRUE(image.empty());
+
+  const std::string png = readFile(checkerPng, 1 << 20);
+  aiTexture stored;
+  holdBytes(stored, png, "png");
+  EXPECT_FALSE(embeddedImageOf(&stored, image).has_value());
+  EXPECT_EQ(image, (EmbeddedImage{ImageFormat::png, png}));
+  aiTexture jpeg;
+  holdBytes(jpeg, "\xff\xd8\xff\xe0 rest", "");
+  EXPECT_FALSE(embeddedImageOf(&jpeg, image).has_value()) << "decoding is the renderer's: a warning there if bad";
+  EXPECT_EQ(image.format, ImageFormat::jpeg);
 }
 
 } // namespace

@@ -17,6 +17,7 @@
 
 #include "MeshImporters.h"
 
+#include "AssimpScene.h"
 #include "FileFormatError.h"
 #include "JsonText.h"
 #include "Limits.h"
@@ -27,12 +28,9 @@
 
 #include <algorithm>
 #include <cctype>
-#include <cstdio>
-#include <cstring>
 #include <cmath>
 #include <fstream>
 #include <map>
-#include <optional>
 #include <set>
 #include <string_view>
 
@@ -272,82 +270,6 @@ std::string textureOf(const aiMaterial& material)
     }
   }
   return {};
-}
-
-// An embedded texture's compressed bytes (Assimp keeps PNG and JPEG as stored: mHeight 0, mWidth
-// bytes), or why it cannot be the face's image. Decoding is the renderer's (the model has no image
-// library); texels Assimp decoded itself (mHeight > 0, e.g. some FBX or MD2) are not taken.
-std::optional<std::string> embeddedImageOf(const aiTexture* texture, EmbeddedImage& image)
-{
-  if (texture == nullptr)
-  {
-    return "names an embedded image that the file does not hold";
-  }
-  if (texture->mHeight != 0)
-  {
-    return "is embedded as " + std::to_string(texture->mWidth) + " x " + std::to_string(texture->mHeight) +
-           " uncompressed texels, which Mien does not take (only PNG or JPEG files as stored)";
-  }
-  if (texture->pcData == nullptr || texture->mWidth == 0)
-  {
-    return "is embedded but empty";
-  }
-  std::string bytes(reinterpret_cast<const char*>(texture->pcData), texture->mWidth);
-  const ImageFormat format = imageFormatOf(bytes);
-  if (format == ImageFormat::none)
-  {
-    std::string hint;
-    for (const char c : std::string_view(texture->achFormatHint, strnlen(texture->achFormatHint, HINTMAXTEXTURELEN)))
-    {
-      hint += std::isalnum(static_cast<unsigned char>(c)) ? c : '?';
-    }
-    return "is embedded in a format other than PNG or JPEG" + (hint.empty() ? std::string() : " (\"" + hint + "\")");
-  }
-  image = {format, std::move(bytes)};
-  return std::nullopt;
-}
-
-// The scene's animations, which the face does not keep: a Mien clip animates primitives (muscle
-// contractions, jaw, lids, gaze), whose poses are no weighted sum of morph targets, so morph-weight
-// keys have no place in one (see docs/ARCHITECTURE.md). They are named in the warnings, so a user
-// knows what the file held; the targets themselves are kept and can be shown one by one.
-void reportAnimations(const aiScene& scene, const std::string& name, std::vector<std::string>& warnings)
-{
-  constexpr unsigned listed = 8;
-  for (unsigned a = 0; a < scene.mNumAnimations && a < listed; ++a)
-  {
-    const aiAnimation* animation = scene.mAnimations[a];
-    if (animation == nullptr)
-    {
-      continue;
-    }
-    std::string title = animation->mName.C_Str();
-    if (title.empty() || !isValidUtf8(title) || title.size() > limits::maxNameBytes)
-    {
-      title = "animation " + std::to_string(a);
-    }
-    size_t morphKeys = 0;
-    for (unsigned c = 0; c < animation->mNumMorphMeshChannels; ++c)
-    {
-      morphKeys += animation->mMorphMeshChannels[c] != nullptr ? animation->mMorphMeshChannels[c]->mNumKeys : 0;
-    }
-    const double ticks = animation->mTicksPerSecond > 0 ? animation->mTicksPerSecond : 25.0; // Assimp's default
-    char seconds[32];
-    std::snprintf(seconds, sizeof seconds, "%.3g", animation->mDuration / ticks);
-    std::string what = std::to_string(animation->mNumMorphMeshChannels) + " morph-weight channels (" +
-                       std::to_string(morphKeys) + " keys)";
-    if (animation->mNumChannels > 0)
-    {
-      what += ", " + std::to_string(animation->mNumChannels) + " node channels";
-    }
-    warnings.push_back(name + ": animation \"" + title + "\" (" + seconds + " s, " + what +
-                       ") not kept: Mien's clips animate muscle primitives, not morph-target weights" +
-                       (animation->mNumMorphMeshChannels > 0 ? " (its targets are kept: show one with --morph)" : ""));
-  }
-  if (scene.mNumAnimations > listed)
-  {
-    warnings.push_back(name + ": " + std::to_string(scene.mNumAnimations - listed) + " more animations not kept");
-  }
 }
 
 class AssimpImporter final : public Importer
