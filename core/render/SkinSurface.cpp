@@ -87,7 +87,9 @@ vtkSmartPointer<vtkTexture> decodePng(const std::string& bytes, const std::strin
   }
   const bool alpha = (png.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.format = alpha ? PNG_FORMAT_RGBA : PNG_FORMAT_RGB;
-  constexpr png_uint_32 maxSide = 16384; // what OpenGL implementations take as a texture
+  // 8k a side is a large face texture; the bound keeps a lying header from costing more than
+  // 256 MB before the data proves it false.
+  constexpr png_uint_32 maxSide = 8192;
   if (png.width > maxSide || png.height > maxSide)
   {
     png_image_free(&png);
