@@ -8,7 +8,8 @@
 // target of that name contributes zero deltas to it.
 //
 // Each material becomes a part (named after it, coloured by its base or diffuse colour); the
-// first base-colour texture found in a file beside the scene becomes the face's texture.
+// first base-colour texture becomes the face's texture: a file beside the scene, or an image
+// embedded in it (kept as its PNG or JPEG bytes, Face::baseColourImage).
 //
 // Post-processing: triangulate and join identical vertices (and validate the data structure);
 // no normal generation or anything else that could move positions. Lines and points are
@@ -16,6 +17,7 @@
 
 #include "MeshImporters.h"
 
+#include "AssimpScene.h"
 #include "FileFormatError.h"
 #include "JsonText.h"
 #include "Limits.h"
@@ -393,36 +395,42 @@ public:
         std::sort(part.triangles.begin(), part.triangles.end());
         face.parts.push_back(std::move(part));
         const std::string texture = index < scene->mNumMaterials ? textureOf(*scene->mMaterials[index]) : "";
-        if (!texture.empty() && face.baseColourTexture.empty())
+        if (!texture.empty() && face.baseColourTexture.empty() && face.baseColourImage.empty())
         {
-          const std::filesystem::path file = path.parent_path() / texture;
-          std::error_code ec;
-          const std::string fileText = file.generic_string();
-          if (texture[0] == '*')
+          // "*N" (glTF/GLB) or the name of a file the scene embeds (FBX): the bytes in the file win.
+          const aiTexture* embedded = scene->GetEmbeddedTexture(texture.c_str());
+          if (embedded != nullptr || texture[0] == '*')
           {
-            result.warnings.push_back(name + ": the base-colour image is embedded in the file; Mien shows only "
-                                             "images beside it, so the face shows its colours instead");
-          }
-          else if (!isValidUtf8(fileText) || fileText.size() > limits::maxStringBytes)
-          {
-            result.warnings.push_back(name + ": texture " + file.string() + " ignored: a project keeps only UTF-8 "
-                                      "paths of at most " + std::to_string(limits::maxStringBytes) + " bytes");
-          }
-          else if (!std::filesystem::is_regular_file(file, ec))
-          {
-            result.warnings.push_back(name + ": texture " + file.string() + " not found");
-          }
-          else if (face.uvs.cols() == 0)
-          {
-            result.warnings.push_back(name + ": texture " + file.string() + " ignored: no texture coordinates");
+            EmbeddedImage image;
+            if (const auto problem = embeddedImageOf(embedded, image))
+            {
+              result.warnings.push_back(name + ": the base-colour image " + *problem + "; the face shows its colours instead");
+            }
+            else if (face.uvs.cols() == 0)
+            {
+              result.warnings.push_back(name + ": the embedded base-colour image ignored: the mesh has no texture coordinates");
+            }
+            else
+            {
+              face.baseColourImage = std::move(image);
+            }
           }
           else
           {
-            face.baseColourTexture = file;
+            const std::filesystem::path file = path.parent_path() / texture;
+            if (const auto problem = textureFileProblem(file, face.uvs.cols() > 0))
+            {
+              result.warnings.push_back(name + ": texture " + file.string() + " " + *problem);
+            }
+            else
+            {
+              face.baseColourTexture = file;
+            }
           }
         }
       }
-      if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty())
+      if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty() &&
+          face.baseColourImage.empty())
       {
         face.parts.clear(); // one plain part says nothing the whole skin does not
       }
@@ -457,6 +465,7 @@ public:
       result.warnings.push_back(name + ": " + std::to_string(builder.clampedColours) +
                                 " colour values outside 0..1 clamped");
     }
+    reportAnimations(*scene, name, result.warnings);
     if (scene->mNumMeshes > 1)
     {
       result.warnings.push_back(name + ": " + std::to_string(scene->mNumMeshes) + " meshes joined into one face mesh");
