@@ -92,7 +92,7 @@ add_test(NAME render.frames
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.frames PROPERTIES LABELS render)
 
-add_executable(mien_render_tests render/PickTest.cpp render/PoseUploadTest.cpp)
+add_executable(mien_render_tests render/PickTest.cpp render/PngWriterTest.cpp render/PoseUploadTest.cpp)
 target_link_libraries(mien_render_tests PRIVATE mien::render GTest::gtest_main)
 mien_set_warnings(mien_render_tests)
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")

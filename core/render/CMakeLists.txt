@@ -7,13 +7,14 @@ add_library(mien_render STATIC
   FaceScene.cpp
   MuscleHighlight.cpp
   OffscreenRenderer.cpp
+  PngWriter.cpp
   PoseMapper.cpp
   SkinSurface.cpp
 )
 add_library(mien::render ALIAS mien_render)
 target_include_directories(mien_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # libpng decodes PNG textures itself (SkinSurface.cpp: VTK 9.1's PNG reader crashes on bad
-# files); Debian's libvtk9-dev depends on libpng-dev.
+# files) and encodes rendered frames (PngWriter.cpp: several times faster than vtkPNGWriter).
 find_package(PNG REQUIRED)
 target_link_libraries(mien_render PUBLIC mien::model ${VTK_LIBRARIES} PRIVATE PNG::PNG)
 vtk_module_autoinit(TARGETS mien_render MODULES ${VTK_LIBRARIES})

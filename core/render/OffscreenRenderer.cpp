@@ -1,9 +1,10 @@
 #include "OffscreenRenderer.h"
 
+#include "PngWriter.h"
+
 #include <vtkImageData.h>
 #include <vtkLightKit.h>
 #include <vtkOggTheoraWriter.h>
-#include <vtkPNGWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -117,27 +118,10 @@ void OffscreenRenderer::writePng(const std::filesystem::path& path)
   grab->ReadFrontBufferOff();
   grab->ShouldRerenderOff();
   grab->Update();
-  const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
-  const std::filesystem::path temporary = dir / ("." + path.filename().string() + ".writing.png");
-  auto writer = vtkSmartPointer<vtkPNGWriter>::New();
-  writer->SetInputConnection(grab->GetOutputPort());
-  // zlib level 1: a batch of frames is bound by the encoding at VTK's default (5), which costs
-  // more than the render; level 1 files are ~15% larger and encode several times faster.
-  writer->SetCompressionLevel(1);
-  writer->SetFileName(temporary.c_str());
-  writer->Write();
-  std::error_code ec;
-  if (writer->GetErrorCode() != 0 || !std::filesystem::exists(temporary, ec))
-  {
-    std::filesystem::remove(temporary, ec);
-    throw std::runtime_error(path.string() + ": cannot write the image");
-  }
-  std::filesystem::rename(temporary, path, ec);
-  if (ec)
-  {
-    std::filesystem::remove(temporary, ec);
-    throw std::runtime_error(path.string() + ": cannot write the image: " + ec.message());
-  }
+  vtkImageData* image = grab->GetOutput();
+  int dims[3];
+  image->GetDimensions(dims);
+  writeRgbPng(path, static_cast<const unsigned char*>(image->GetScalarPointer()), dims[0], dims[1]);
 }
 
 } // namespace mien::render
