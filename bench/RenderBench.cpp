@@ -144,8 +144,9 @@ void BM_PngSequence(benchmark::State& state)
     const double span = std::max(1e-3, clip.endTime() - clip.startTime());
     const double t = clip.startTime() + std::fmod(frame++ / clip.fps, span);
     sequence.showPose(clip.evaluate(t, primitives, primitives.defaults()));
-    sequence.window().writePng(scratch());
+    sequence.writeFrame(scratch());
   }
+  sequence.finishWriting();
   state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 

@@ -207,7 +207,7 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     {
       char name[32];
       std::snprintf(name, sizeof name, "frame_%04d.png", frame);
-      renderer.writePng(dir / name);
+      sequence.writeFrame(dir / name);
     }
     if (!options.video.empty())
     {
@@ -215,6 +215,7 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     }
     showProgress(frame - first + 1, last - first + 1, options.quiet);
   }
+  sequence.finishWriting();
   renderer.endVideo();
 }
 

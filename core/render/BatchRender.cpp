@@ -85,4 +85,14 @@ void FrameSequence::showPose(const PrimitiveValues& values, const MorphWeights& 
   }
 }
 
+void FrameSequence::writeFrame(const std::filesystem::path& path)
+{
+  frames_.write(path, window_.grab());
+}
+
+void FrameSequence::finishWriting()
+{
+  frames_.finish();
+}
+
 } // namespace mien::render

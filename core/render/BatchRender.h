@@ -9,6 +9,7 @@
 #include "FaceScene.h"
 #include "MorphTargets.h"
 #include "OffscreenRenderer.h"
+#include "PngQueue.h"
 #include "PoseEvaluator.h"
 
 #include <filesystem>
@@ -44,6 +45,10 @@ public:
   // `morphs`: imported morph targets added over the pose (see MorphTargets.h).
   void showPose(const PrimitiveValues& values, const MorphWeights& morphs = {});
   OffscreenRenderer& window() { return window_; }
+  // Renders the pose shown and writes it as PNG while the next pose is prepared (PngQueue);
+  // finishWriting() waits for the last frame and reports its error.
+  void writeFrame(const std::filesystem::path& path);
+  void finishWriting();
   const FaceScene& scene() const { return scene_; }
 
 private:
@@ -52,6 +57,7 @@ private:
   FaceScene scene_;
   PoseEvaluator evaluator_;
   PosedFace posed_;
+  PngQueue frames_;
   CameraPreset camera_;
   bool framed_ = false;
 };

@@ -7,6 +7,7 @@ add_library(mien_render STATIC
   FaceScene.cpp
   MuscleHighlight.cpp
   OffscreenRenderer.cpp
+  PngQueue.cpp
   PngWriter.cpp
   PoseMapper.cpp
   SkinSurface.cpp

@@ -17,7 +17,7 @@ namespace
 
 // The libpng part, with no C++ object alive across its setjmp (libpng reports errors by
 // longjmp). Returns false on any error.
-bool encode(std::FILE* file, const unsigned char* bottomUpRows, int width, int height, png_bytep* rows)
+bool encode(std::FILE* file, const unsigned char* pixels, bool bottomUp, int width, int height, png_bytep* rows)
 {
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   if (!png)
@@ -39,7 +39,7 @@ bool encode(std::FILE* file, const unsigned char* bottomUpRows, int width, int h
   const size_t stride = static_cast<size_t>(width) * 3;
   for (int y = 0; y < height; ++y)
   {
-    rows[y] = const_cast<png_bytep>(bottomUpRows + stride * static_cast<size_t>(height - 1 - y));
+    rows[y] = const_cast<png_bytep>(pixels + stride * static_cast<size_t>(bottomUp ? height - 1 - y : y));
   }
   png_set_rows(png, info, rows);
   png_write_png(png, info, PNG_TRANSFORM_IDENTITY, nullptr);
@@ -47,11 +47,9 @@ bool encode(std::FILE* file, const unsigned char* bottomUpRows, int width, int h
   return true;
 }
 
-} // namespace
-
-void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height)
+void write(const std::filesystem::path& path, const unsigned char* pixels, bool bottomUp, int width, int height)
 {
-  if (width <= 0 || height <= 0 || !bottomUpRows)
+  if (width <= 0 || height <= 0 || !pixels)
   {
     throw std::runtime_error(path.string() + ": cannot write an empty image");
   }
@@ -64,7 +62,7 @@ void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomU
                              std::error_code(errno, std::generic_category()).message());
   }
   std::vector<png_bytep> rows(static_cast<size_t>(height));
-  const bool encoded = encode(file, bottomUpRows, width, height, rows.data());
+  const bool encoded = encode(file, pixels, bottomUp, width, height, rows.data());
   const bool closed = std::fclose(file) == 0;
   std::error_code ec;
   if (!encoded || !closed)
@@ -78,6 +76,18 @@ void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomU
     std::filesystem::remove(temporary, ec);
     throw std::runtime_error(path.string() + ": cannot write the image: " + ec.message());
   }
+}
+
+} // namespace
+
+void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height)
+{
+  write(path, bottomUpRows, true, width, height);
+}
+
+void writeTopDownRgbPng(const std::filesystem::path& path, const unsigned char* topDownRows, int width, int height)
+{
+  write(path, topDownRows, false, width, height);
 }
 
 } // namespace mien::render

@@ -14,4 +14,7 @@ namespace mien::render
 // matching encodes several times faster, in files of about the same size.
 void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height);
 
+// The same for rows top down (RgbImage's order).
+void writeTopDownRgbPng(const std::filesystem::path& path, const unsigned char* topDownRows, int width, int height);
+
 } // namespace mien::render
