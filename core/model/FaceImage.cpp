@@ -103,4 +103,19 @@ std::filesystem::path writeImageBeside(const std::filesystem::path& target, cons
   return file;
 }
 
+void addUvWarnings(std::vector<std::string>& warnings, const std::string& source, size_t seamVertices,
+                   size_t withoutUv)
+{
+  if (seamVertices > 0)
+  {
+    warnings.push_back(source + ": " + std::to_string(seamVertices) +
+                       " vertices have more than one texture coordinate (UV seams); each keeps its first, so "
+                       "the texture may smear along the seams");
+  }
+  if (withoutUv > 0)
+  {
+    warnings.push_back(source + ": " + std::to_string(withoutUv) + " vertices have no texture coordinate; they get (0, 0)");
+  }
+}
+
 } // namespace mien

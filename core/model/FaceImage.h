@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace mien
 {
@@ -35,6 +36,12 @@ const char* imageMimeType(ImageFormat format);
 // project must keep its path (UTF-8, at most limits::maxStringBytes bytes), it must exist, and
 // the mesh needs texture coordinates to map it. The reason reads after "texture FILE".
 std::optional<std::string> textureFileProblem(const std::filesystem::path& file, bool meshHasUvs);
+
+// The warnings of a reader that gave each vertex one UV from per-corner coordinates (OBJ's vt,
+// PLY's texcoord lists): `seamVertices` had more than one (each keeps its first), `withoutUv`
+// had none (they get 0, 0). Nothing for zero.
+void addUvWarnings(std::vector<std::string>& warnings, const std::string& source, size_t seamVertices,
+                   size_t withoutUv);
 
 // How a file written in `folder` names `file`: relative to the folder when it lies in it or below
 // (so the two can move together), else absolute.

@@ -1,5 +1,6 @@
 #include "ObjFile.h"
 
+#include "FaceImage.h"
 #include "FileFormatError.h"
 #include "JsonText.h"
 #include "Limits.h"
@@ -379,17 +380,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       }
     }
   }
-  if (seamVertices > 0)
-  {
-    result.warnings.push_back(sourceName + ": " + std::to_string(seamVertices) +
-                              " vertices have more than one texture coordinate (UV seams); each keeps its "
-                              "first, so the texture may smear along the seams");
-  }
-  if (withoutUv > 0)
-  {
-    result.warnings.push_back(sourceName + ": " + std::to_string(withoutUv) +
-                              " vertices have no texture coordinate; they get (0, 0)");
-  }
+  addUvWarnings(result.warnings, sourceName, seamVertices, withoutUv);
   if (!result.parts.empty())
   {
     // Triangles before the first usemtl form a part of their own.

@@ -1,5 +1,6 @@
 // PLY (ASCII, binary little- and big-endian) checked in full before OpenMesh reads it.
 
+#include "FaceImage.h"
 #include "Limits.h"
 #include "TextScanner.h"
 #include "ValidatedMesh.h"
@@ -667,17 +668,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   {
     mesh.uvs = std::move(wedgeUvs);
     const size_t without = static_cast<size_t>(std::count(wedgeSet.begin(), wedgeSet.end(), 0));
-    if (seamVertices > 0)
-    {
-      mesh.warnings.push_back(name + ": " + std::to_string(seamVertices) +
-                              " vertices have more than one texture coordinate (UV seams); each keeps its "
-                              "first, so the texture may smear along the seams");
-    }
-    if (without > 0)
-    {
-      mesh.warnings.push_back(name + ": " + std::to_string(without) +
-                              " vertices have no texture coordinate; they get (0, 0)");
-    }
+    addUvWarnings(mesh.warnings, name, seamVertices, without);
   }
 
   // What OpenMesh reads: the data as it is, under a header of one statement a line, the type
