@@ -86,16 +86,27 @@ void OffscreenRenderer::render()
   impl_->window->Render();
 }
 
-RgbImage OffscreenRenderer::grab()
+namespace
 {
-  render();
+
+// The window's back buffer as RGB, rows bottom up (VTK's order).
+vtkSmartPointer<vtkImageData> readPixels(vtkRenderWindow* window)
+{
   auto filter = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  filter->SetInput(impl_->window);
+  filter->SetInput(window);
   filter->SetInputBufferTypeToRGB();
   filter->ReadFrontBufferOff();
   filter->ShouldRerenderOff();
   filter->Update();
-  vtkImageData* image = filter->GetOutput();
+  return filter->GetOutput();
+}
+
+} // namespace
+
+RgbImage OffscreenRenderer::grab()
+{
+  render();
+  const vtkSmartPointer<vtkImageData> image = readPixels(impl_->window);
   int dims[3];
   image->GetDimensions(dims);
   RgbImage result{dims[0], dims[1], {}};
@@ -112,13 +123,7 @@ RgbImage OffscreenRenderer::grab()
 void OffscreenRenderer::writePng(const std::filesystem::path& path)
 {
   render();
-  auto grab = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  grab->SetInput(impl_->window);
-  grab->SetInputBufferTypeToRGB();
-  grab->ReadFrontBufferOff();
-  grab->ShouldRerenderOff();
-  grab->Update();
-  vtkImageData* image = grab->GetOutput();
+  const vtkSmartPointer<vtkImageData> image = readPixels(impl_->window);
   int dims[3];
   image->GetDimensions(dims);
   writeRgbPng(path, static_cast<const unsigned char*>(image->GetScalarPointer()), dims[0], dims[1]);

@@ -53,6 +53,9 @@ void write(const std::filesystem::path& path, const unsigned char* pixels, bool 
   {
     throw std::runtime_error(path.string() + ": cannot write an empty image");
   }
+  // Beside, then renamed, like writeFileAtomically (AtomicFile.h) but without its flush to disk
+  // and read-back: a frame of a batch can be rendered again, and a flush per frame would bind
+  // the batch to the disk.
   const std::filesystem::path dir = path.has_parent_path() ? path.parent_path() : ".";
   const std::filesystem::path temporary = dir / ("." + path.filename().string() + ".writing.png");
   std::FILE* file = std::fopen(temporary.c_str(), "wb");
