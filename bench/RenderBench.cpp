@@ -5,7 +5,9 @@
 //   BM_PoseUploadAndFrame   new pose's arrays copied into VTK (setPose) + frame
 //   BM_PoseUpload           setPose alone (what a pose change adds to a frame)
 // Batch rates (frames or tiles per second, the `rate` counter), default face at 20k vertices:
-//   BM_SequenceFloor        the static mesh rendered frame after frame (`png`: and written)
+//   BM_SequenceFloor        the static neutral mesh rendered frame after frame (`png`: and written)
+//   BM_ClipFloor            the PNG sequence's own frames, each drawn to completion as a static
+//                           mesh (posed and uploaded outside the timing): the sequence's floor
 //   BM_PngSequence          `mien render --clip --frames`: pose, upload, render, PNG per frame
 //   BM_SheetFloor           the sheet's tiled window of static scenes rendered and written
 //   BM_ContactSheet         `mien render --sheet`: scenes built, posed, rendered, written
@@ -22,6 +24,7 @@
 
 #include <vtkRenderer.h>
 
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <map>
@@ -132,6 +135,35 @@ void BM_SequenceFloor(benchmark::State& state)
   state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
+// The clip's time at `frame` (looping), as the sequence benchmark walks it.
+double clipTime(const Clip& clip, int frame)
+{
+  const double span = std::max(1e-3, clip.endTime() - clip.startTime());
+  return clip.startTime() + std::fmod(frame / clip.fps, span);
+}
+
+// The floor the PNG sequence is held to: the same frames (a frame with the mouth open draws the
+// inside of the head too, and costs about half as much again as a shut one), each rendered by
+// VTK as a static mesh. Each frame's pose is shown and drawn once outside the timing, so the
+// timed render uploads nothing; it is waited for, as the sequence's read-back waits.
+void BM_ClipFloor(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  const Clip& clip = doc.clips.front();
+  render::FrameSequence sequence(doc.face, 800, 800, {}, render::CameraPreset::Front);
+  const PrimitiveSet primitives = doc.primitives();
+  int frame = 0;
+  for (auto _ : state)
+  {
+    sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults()));
+    sequence.window().renderToCompletion();
+    const auto start = std::chrono::steady_clock::now();
+    sequence.window().renderToCompletion();
+    state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
+}
+
 void BM_PngSequence(benchmark::State& state)
 {
   const Document& doc = documentFor(20000);
@@ -141,9 +173,7 @@ void BM_PngSequence(benchmark::State& state)
   int frame = 0;
   for (auto _ : state)
   {
-    const double span = std::max(1e-3, clip.endTime() - clip.startTime());
-    const double t = clip.startTime() + std::fmod(frame++ / clip.fps, span);
-    sequence.showPose(clip.evaluate(t, primitives, primitives.defaults()));
+    sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults()));
     sequence.writeFrame(scratch());
   }
   sequence.finishWriting();
@@ -197,6 +227,7 @@ BENCHMARK(BM_StaticFrame)->Apply(sizes);
 BENCHMARK(BM_PoseUploadAndFrame)->Apply(sizes);
 BENCHMARK(BM_PoseUpload)->Apply(sizes);
 BENCHMARK(BM_SequenceFloor)->ArgName("png")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_ClipFloor)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK(BM_PngSequence)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SheetFloor)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(BM_ContactSheet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);

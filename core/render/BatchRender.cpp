@@ -87,7 +87,8 @@ void FrameSequence::showPose(const PrimitiveValues& values, const MorphWeights& 
 
 void FrameSequence::writeFrame(const std::filesystem::path& path)
 {
-  frames_.write(path, window_.grab());
+  window_.grab(frame_);
+  frame_ = frames_.write(path, std::move(frame_));
 }
 
 void FrameSequence::finishWriting()

@@ -58,6 +58,7 @@ private:
   PoseEvaluator evaluator_;
   PosedFace posed_;
   PngQueue frames_;
+  RgbImage frame_; // the next frame is read into this (PngQueue passes images round)
   CameraPreset camera_;
   bool framed_ = false;
 };

@@ -14,9 +14,11 @@ add_library(mien_render STATIC
 )
 add_library(mien::render ALIAS mien_render)
 target_include_directories(mien_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# libpng decodes PNG textures itself (SkinSurface.cpp: VTK 9.1's PNG reader crashes on bad
-# files) and encodes rendered frames (PngWriter.cpp: several times faster than vtkPNGWriter).
+# libpng decodes PNG textures (SkinSurface.cpp: VTK 9.1's PNG reader crashes on bad files);
+# libdeflate compresses rendered frames (PngWriter.cpp: several times faster than vtkPNGWriter).
 find_package(PNG REQUIRED)
-target_link_libraries(mien_render PUBLIC mien::model ${VTK_LIBRARIES} PRIVATE PNG::PNG)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(LIBDEFLATE REQUIRED IMPORTED_TARGET libdeflate)
+target_link_libraries(mien_render PUBLIC mien::model ${VTK_LIBRARIES} PRIVATE PNG::PNG PkgConfig::LIBDEFLATE)
 vtk_module_autoinit(TARGETS mien_render MODULES ${VTK_LIBRARIES})
 mien_set_warnings(mien_render)

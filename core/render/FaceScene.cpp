@@ -23,6 +23,7 @@
 #include <vtkPolyDataSilhouette.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkShaderProperty.h>
 #include <vtkSmartPointer.h>
 #include <vtkSphereSource.h>
 #include <vtkTexture.h>
@@ -131,7 +132,6 @@ struct FaceScene::Impl
   MeshData leftEye;
   MeshData rightEye;
   Ptr<vtkActor> skinActor = Ptr<vtkActor>::New();
-  Ptr<vtkActor> insideActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> leftEyeActor = Ptr<vtkActor>::New();
   Ptr<vtkActor> rightEyeActor = Ptr<vtkActor>::New();
   Ptr<PoseMapper> skinMapper = Ptr<PoseMapper>::New();
@@ -161,7 +161,7 @@ struct FaceScene::Impl
   Ptr<vtkActor> pivotActor = Ptr<vtkActor>::New();
   bool pivotsShown = false;
   double size = 1; // the face's bounding-box diagonal: glyphs scale with it
-  bool mouthOpen = false; // the inside is only drawn (and uploaded) when it can be seen
+  bool mouthOpen = false; // the inside is only drawn when it can be seen
   bool tagsStale = false;
 
   explicit Impl(const Face& f)
@@ -225,19 +225,16 @@ struct FaceScene::Impl
     p->SetSpecularPower(18);
     p->SetDiffuse(0.85);
     p->SetAmbient(0.08);
-    // The inside of the head, seen through an open mouth, reads as the mouth's dark interior: a
-    // second actor on the same data draws only back faces, in a dark red, without the colours.
-    auto insideMapper = Ptr<PoseMapper>::New();
-    insideMapper->SetInputData(skin.polyData);
-    insideMapper->ScalarVisibilityOff();
-    insideMapper->fitShiftScaleTo(skin.polyData->GetBounds());
-    insideActor->SetMapper(insideMapper);
-    vtkProperty* inside = insideActor->GetProperty();
-    inside->SetColor(0.20, 0.05, 0.06);
-    inside->SetDiffuse(0.5);
-    inside->SetAmbient(0.3);
-    inside->SetSpecular(0.0);
-    inside->FrontfaceCullingOn();
+    // The inside of the head, seen through an open mouth, reads as the mouth's dark interior: the
+    // skin's back faces are drawn in a dark red, after lighting and texture, in the skin's own
+    // pass (a second actor culling front faces uploaded and processed every vertex again).
+    // Back faces are culled while the mouth is shut (applyInsideVisibility): drawn, they cost
+    // half a frame again at 800x800, in llvmpipe's triangle set-up.
+    skinActor->GetShaderProperty()->AddFragmentShaderReplacement(
+      "//VTK::DepthPeeling::Impl", true,
+      "if (!gl_FrontFacing) { gl_FragData[0] = vec4(0.16, 0.04, 0.047, gl_FragData[0].a); }\n"
+      "//VTK::DepthPeeling::Impl",
+      false);
 
     // Cel shading: the light's intensity per vertex, interpolated per pixel and only then mapped
     // through three flat colours (a texture lookup), so band edges are crisp curves.
@@ -497,11 +494,13 @@ struct FaceScene::Impl
     }
   }
 
+  // Back faces (the inside) are drawn only in the surface modes, and only when the mouth is
+  // open; toggling the culling is a GL state change, not a new shader or buffer.
   void applyInsideVisibility()
   {
     const DisplayMode mode = display.mode;
     const bool surface = mode != DisplayMode::Wireframe && mode != DisplayMode::Points;
-    insideActor->SetVisibility(display.showFace && surface && mouthOpen);
+    skinActor->GetProperty()->SetBackfaceCulling(surface && !mouthOpen);
   }
 
   void applyDisplay()
@@ -562,8 +561,6 @@ struct FaceScene::Impl
       skin.polyData->GetPointData()->SetScalars(nullptr);
       skinMapper->ScalarVisibilityOff();
     }
-    const bool surface = mode != DisplayMode::Wireframe && mode != DisplayMode::Points;
-    p->SetBackfaceCulling(surface);
     const int levels = std::clamp(display.subdivision, 0, 2);
     if (levels > 0)
     {
@@ -595,7 +592,7 @@ FaceScene::~FaceScene() = default;
 
 void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
 {
-  for (vtkActor* actor : {impl_->skinActor.Get(), impl_->insideActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
+  for (vtkActor* actor : {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
                           impl_->silhouetteActor.Get(), impl_->muscleActor.Get(), impl_->normalActor.Get(),
                           impl_->tagActor.Get()})
   {

@@ -2,7 +2,6 @@
 
 #include "PngWriter.h"
 
-#include <vtkImageData.h>
 #include <vtkLightKit.h>
 #include <vtkOggTheoraWriter.h>
 #include <vtkRenderWindow.h>
@@ -11,6 +10,7 @@
 #include <vtkUnsignedCharArray.h>
 #include <vtkWindowToImageFilter.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstring>
 #include <stdexcept>
@@ -86,47 +86,64 @@ void OffscreenRenderer::render()
   impl_->window->Render();
 }
 
+void OffscreenRenderer::renderToCompletion()
+{
+  impl_->window->Render();
+  impl_->window->WaitForCompletion();
+}
+
 namespace
 {
 
-// The window's back buffer as RGB, rows bottom up (VTK's order).
-vtkSmartPointer<vtkImageData> readPixels(vtkRenderWindow* window)
+// The window's back buffer as RGB, rows bottom up, into `image` (resized, its memory reused).
+// vtkRenderWindow::GetPixelData reads into a vtkUnsignedCharArray, which is here made to point
+// at the image's own pixels, so nothing is allocated or copied on the way.
+void readPixels(vtkRenderWindow* window, RgbImage& image)
 {
-  auto filter = vtkSmartPointer<vtkWindowToImageFilter>::New();
-  filter->SetInput(window);
-  filter->SetInputBufferTypeToRGB();
-  filter->ReadFrontBufferOff();
-  filter->ShouldRerenderOff();
-  filter->Update();
-  return filter->GetOutput();
+  const int* size = window->GetSize();
+  image.width = size[0];
+  image.height = size[1];
+  image.rows = RowOrder::BottomUp;
+  const vtkIdType count = static_cast<vtkIdType>(size[0]) * size[1] * 3;
+  image.pixels.resize(static_cast<size_t>(count));
+  auto array = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  array->SetNumberOfComponents(3);
+  array->SetArray(image.pixels.data(), count, 1); // 1: the array does not own (or free) the memory
+  if (window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 0, array, 0) == VTK_ERROR ||
+      array->GetPointer(0) != image.pixels.data())
+  {
+    throw std::runtime_error("cannot read the rendered image back from OpenGL");
+  }
 }
 
 } // namespace
 
-RgbImage OffscreenRenderer::grab()
+void OffscreenRenderer::grab(RgbImage& image)
 {
   render();
-  const vtkSmartPointer<vtkImageData> image = readPixels(impl_->window);
-  int dims[3];
-  image->GetDimensions(dims);
-  RgbImage result{dims[0], dims[1], {}};
-  result.pixels.resize(static_cast<size_t>(dims[0]) * static_cast<size_t>(dims[1]) * 3);
-  const auto* source = static_cast<const unsigned char*>(image->GetScalarPointer());
-  const size_t row = static_cast<size_t>(dims[0]) * 3;
-  for (int y = 0; y < dims[1]; ++y) // VTK's rows run bottom up
+  readPixels(impl_->window, image);
+}
+
+RgbImage OffscreenRenderer::grab()
+{
+  RgbImage image;
+  grab(image);
+  const size_t row = static_cast<size_t>(image.width) * 3;
+  for (int top = 0, bottom = image.height - 1; top < bottom; ++top, --bottom)
   {
-    std::memcpy(result.pixels.data() + row * static_cast<size_t>(y), source + row * static_cast<size_t>(dims[1] - 1 - y), row);
+    std::swap_ranges(image.pixels.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(top)),
+                     image.pixels.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(top + 1)),
+                     image.pixels.begin() + static_cast<std::ptrdiff_t>(row * static_cast<size_t>(bottom)));
   }
-  return result;
+  image.rows = RowOrder::TopDown;
+  return image;
 }
 
 void OffscreenRenderer::writePng(const std::filesystem::path& path)
 {
-  render();
-  const vtkSmartPointer<vtkImageData> image = readPixels(impl_->window);
-  int dims[3];
-  image->GetDimensions(dims);
-  writeRgbPng(path, static_cast<const unsigned char*>(image->GetScalarPointer()), dims[0], dims[1]);
+  RgbImage image;
+  grab(image);
+  writeRgbPng(path, image.pixels.data(), image.width, image.height);
 }
 
 } // namespace mien::render

@@ -3,6 +3,8 @@
 // is the slow part). Needs an X server (run under xvfb-run where there is none): Debian's VTK
 // has neither OSMesa nor EGL.
 
+#include "PngWriter.h"
+
 #include <filesystem>
 #include <memory>
 #include <vector>
@@ -12,12 +14,13 @@ class vtkRenderer;
 namespace mien::render
 {
 
-// 8-bit RGB pixels, top row first.
+// 8-bit RGB pixels.
 struct RgbImage
 {
   int width = 0;
   int height = 0;
   std::vector<unsigned char> pixels;
+  RowOrder rows = RowOrder::TopDown;
 };
 
 class OffscreenRenderer
@@ -34,11 +37,17 @@ public:
   // renderer() (which becomes the first). Returned in reading order: left to right, top down.
   std::vector<vtkRenderer*> tile(int columns, int rows);
   void render();
+  // Renders and waits until the frame is drawn (OpenGL may still be drawing when render()
+  // returns; reading the pixels back waits the same way).
+  void renderToCompletion();
   // Renders and writes the frame as an RGB PNG (atomically). Throws std::runtime_error naming
   // the file when it cannot be written.
   void writePng(const std::filesystem::path& path);
-  // Renders and returns the frame (for thumbnails drawn by the application).
+  // Renders and returns the frame, top row first (for thumbnails drawn by the application).
   RgbImage grab();
+  // Renders and reads the frame into `image` as OpenGL holds it (bottom up), reusing its memory:
+  // a batch that passes the same images round allocates nothing per frame.
+  void grab(RgbImage& image);
 
   // A video of frames rendered in this window: begin, then one addFrame() per frame (after the
   // scene changed), then end. Ogg Theora (.ogv) through VTK's movie writer.

@@ -1,7 +1,5 @@
 #include "PngQueue.h"
 
-#include "PngWriter.h"
-
 #include <utility>
 
 namespace mien::render
@@ -15,20 +13,24 @@ PngQueue::~PngQueue()
   }
 }
 
-void PngQueue::write(const std::filesystem::path& path, RgbImage image)
+RgbImage PngQueue::collect()
 {
-  finish();
-  pending_ = std::async(std::launch::async, [path, image = std::move(image)] {
-    writeTopDownRgbPng(path, image.pixels.data(), image.width, image.height);
+  return pending_.valid() ? pending_.get() : RgbImage{}; // get() rethrows the worker's exception
+}
+
+RgbImage PngQueue::write(const std::filesystem::path& path, RgbImage image)
+{
+  RgbImage free = collect();
+  pending_ = std::async(std::launch::async, [this, path, image = std::move(image)]() mutable {
+    encoder_.write(path, image.pixels.data(), image.width, image.height, image.rows);
+    return std::move(image);
   });
+  return free;
 }
 
 void PngQueue::finish()
 {
-  if (pending_.valid())
-  {
-    pending_.get(); // rethrows the worker's exception
-  }
+  collect();
 }
 
 } // namespace mien::render

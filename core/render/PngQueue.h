@@ -1,6 +1,7 @@
 #pragma once
 
 #include "OffscreenRenderer.h"
+#include "PngWriter.h"
 
 #include <filesystem>
 #include <future>
@@ -9,9 +10,12 @@ namespace mien::render
 {
 
 // Writes a sequence's frames on a worker thread, so that encoding one frame overlaps rendering
-// the next (the encoding costs about half a render at 800x800). One frame in flight at a time:
-// write() first waits for the one before and reports its error, so a failed frame stops the
-// sequence at the next frame.
+// the next. One frame in flight at a time: write() first waits for the one before and reports
+// its error, so a failed frame stops the sequence at the next frame.
+//
+// The images go round: write() takes the frame to write and hands back the one written before
+// it, for the caller to read the next frame into, and the encoder keeps its buffers; so a
+// sequence allocates nothing per frame (fresh pages cost as much as encoding on this VM).
 class PngQueue
 {
 public:
@@ -20,12 +24,16 @@ public:
   PngQueue& operator=(const PngQueue&) = delete;
   ~PngQueue(); // waits for the frame in flight; its error is lost, so call finish()
 
-  void write(const std::filesystem::path& path, RgbImage image);
+  // Returns an image whose pixels are free to overwrite (empty at first).
+  RgbImage write(const std::filesystem::path& path, RgbImage image);
   // Waits for the frame in flight; throws its error (std::runtime_error naming the file).
   void finish();
 
 private:
-  std::future<void> pending_;
+  RgbImage collect();
+
+  PngEncoder encoder_; // used by the one worker in flight
+  std::future<RgbImage> pending_;
 };
 
 } // namespace mien::render

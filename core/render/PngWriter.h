@@ -1,20 +1,46 @@
 #pragma once
 
 #include <filesystem>
+#include <memory>
 
 namespace mien::render
 {
 
-// Writes an 8-bit RGB image, rows bottom up (as VTK holds them), to `path` as PNG, atomically
-// (a temporary file beside it, then a rename). Throws std::runtime_error naming the file.
-//
-// Through libpng directly rather than vtkPNGWriter: a batch of frames is bound by the encoding,
-// and VTK's writer leaves libpng to try all five row filters on every row. One filter (Sub, which
-// suits the gradient background and the smooth shading) with zlib level 1 and run-length
-// matching encodes several times faster, in files of about the same size.
-void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height);
+// Which way an image's rows run in memory: VTK (and OpenGL) hold them bottom up.
+enum class RowOrder
+{
+  TopDown,
+  BottomUp,
+};
 
-// The same for rows top down (RgbImage's order).
+// Encodes 8-bit RGB images as PNG and writes them atomically (a temporary file beside, then a
+// rename). Throws std::runtime_error naming the file.
+//
+// Our own encoder rather than vtkPNGWriter or libpng: a batch of frames is bound by the encoding,
+// VTK's writer leaves libpng to try all five row filters on every row, and both allocate their
+// compression state and buffers for every image (on this VM the fresh pages cost as much as the
+// compression). One filter (Sub, which suits the gradient background and the smooth shading)
+// and libdeflate's level 2, with the compressor and buffers kept from one image to the next,
+// encode an 800x800 frame in about 5 ms, in a file a fifth smaller than zlib's level 1 gives.
+//
+// One encoder is for one thread at a time.
+class PngEncoder
+{
+public:
+  PngEncoder();
+  ~PngEncoder();
+  PngEncoder(const PngEncoder&) = delete;
+  PngEncoder& operator=(const PngEncoder&) = delete;
+
+  void write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height, RowOrder rows);
+
+private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// One image through a fresh encoder.
+void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height);
 void writeTopDownRgbPng(const std::filesystem::path& path, const unsigned char* topDownRows, int width, int height);
 
 } // namespace mien::render
