@@ -494,8 +494,9 @@ struct FaceScene::Impl
     }
   }
 
-  // Back faces (the inside) are drawn only in the surface modes, and only when the mouth is
-  // open; toggling the culling is a GL state change, not a new shader or buffer.
+  // In the surface modes back faces (the inside) are drawn only while the mouth is open; in
+  // wireframe and points nothing is culled, and edges seen from behind (through the mouth) take
+  // the inside's colour. Toggling the culling is a GL state change, not a new shader or buffer.
   void applyInsideVisibility()
   {
     const DisplayMode mode = display.mode;
