@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <numeric>
 #include <cstdint>
 #include <utility>
@@ -11,6 +12,10 @@
 #include <optional>
 #include <stdexcept>
 #include <string>
+
+#if defined(__SSE2__)
+#include <immintrin.h> // NormalBatch::normalise: exact square roots four at a time
+#endif
 
 namespace mien
 {
@@ -223,6 +228,83 @@ void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,
     }
   });
 }
+
+// Vertex normal sums of one patch, normalised together (see the normals step of evaluate()).
+struct NormalBatch
+{
+  static constexpr int capacity = PoseEvaluator::patchSize;
+  static_assert(capacity % 4 == 0, "normalise() works four lanes at a time");
+  std::array<int, capacity> vertex{};
+  alignas(16) std::array<float, capacity> x{};
+  alignas(16) std::array<float, capacity> y{};
+  alignas(16) std::array<float, capacity> z{};
+  alignas(16) std::array<float, capacity> length{};
+  int count = 0;
+
+  void add(int v, const Eigen::Vector3f& sum)
+  {
+    const auto i = static_cast<size_t>(count++);
+    vertex[i] = v;
+    x[i] = sum.x();
+    y[i] = sum.y();
+    z[i] = sum.z();
+  }
+
+  // sum / |sum| (a zero sum leaves a length of 0, for the caller's fallback), then turned by
+  // `head` as rotateColumns turns a normal: the same operations in the same order, four lanes at
+  // a time. Written with SSE intrinsics: Eigen's vectorised square root of floats is an
+  // approximation refined by one Newton step (EIGEN_FAST_MATH), not the exact one.
+  void normalise(const std::optional<Eigen::Matrix3f>& head)
+  {
+    const Eigen::Matrix3f r = head ? *head : Eigen::Matrix3f::Identity();
+    for (int i = 0; i < count; i += 4) // the arrays' capacity is a multiple of 4
+    {
+      const auto at = static_cast<size_t>(i);
+#if defined(__SSE2__)
+      __m128 vx = _mm_load_ps(x.data() + at);
+      __m128 vy = _mm_load_ps(y.data() + at);
+      __m128 vz = _mm_load_ps(z.data() + at);
+      // Eigen's unrolled squaredNorm of a Vector3f: x² + (y² + z²).
+      const __m128 len = _mm_sqrt_ps(_mm_add_ps(_mm_mul_ps(vx, vx), _mm_add_ps(_mm_mul_ps(vy, vy), _mm_mul_ps(vz, vz))));
+      _mm_store_ps(length.data() + at, len);
+      vx = _mm_div_ps(vx, len);
+      vy = _mm_div_ps(vy, len);
+      vz = _mm_div_ps(vz, len);
+      if (head)
+      {
+        const auto row = [&](int k) {
+          const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(r(k, 0)), vx), _mm_mul_ps(_mm_set1_ps(r(k, 1)), vy)),
+                                        _mm_mul_ps(_mm_set1_ps(r(k, 2)), vz));
+          return _mm_add_ps(_mm_setzero_ps(), sum); // rotateColumns adds the (zero) pivot
+        };
+        const __m128 rx = row(0), ry = row(1), rz = row(2);
+        vx = rx;
+        vy = ry;
+        vz = rz;
+      }
+      _mm_store_ps(x.data() + at, vx);
+      _mm_store_ps(y.data() + at, vy);
+      _mm_store_ps(z.data() + at, vz);
+#else
+      for (size_t j = at; j < at + 4; ++j)
+      {
+        const Eigen::Vector3f sum(x[j], y[j], z[j]);
+        length[j] = sum.norm();
+        Eigen::Vector3f n = sum / length[j];
+        if (head)
+        {
+          Eigen::Vector3f turned;
+          rotateColumns(r, Eigen::Vector3f::Zero(), n.data(), turned.data(), 1);
+          n = turned;
+        }
+        x[j] = n.x();
+        y[j] = n.y();
+        z[j] = n.z();
+      }
+#endif
+    }
+  }
+};
 
 std::vector<MuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values)
 {
@@ -499,13 +581,18 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   });
   const std::vector<int>& vtOffsets = mesh.vertexTriangleOffsets();
   const std::vector<int>& vtTriangles = mesh.vertexTriangles();
+  // A patch's new normals are summed first and then normalised (and turned with the head)
+  // together, so the square roots and divisions run four to a register: IEEE square roots and
+  // quotients are exact in every lane, so the bits are those of TriangleMesh::normalFromSum.
   tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
+    NormalBatch batch;
     for (int b = range.begin(); b != range.end(); ++b)
     {
       if (!nearMoved(b))
       {
         continue;
       }
+      batch.count = 0;
       for (const int* v = order_.data() + patchBegin(b); v != order_.data() + patchEnd(b); ++v)
       {
         const int* first = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v)];
@@ -519,14 +606,24 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
         {
           sum += crosses_.col(*t);
         }
-        const Eigen::Vector3f normal = TriangleMesh::normalFromSum(sum, mesh.restNormals().col(*v));
-        if (head)
+        batch.add(*v, sum);
+      }
+      batch.normalise(head);
+      for (int i = 0; i < batch.count; ++i)
+      {
+        const int v = batch.vertex[static_cast<size_t>(i)];
+        if (batch.length[static_cast<size_t>(i)] > 0.0f)
         {
-          rotateColumns(*head, Eigen::Vector3f::Zero(), normal.data(), out.normals.col(*v).data(), 1);
+          out.normals.col(v) = Eigen::Vector3f(batch.x[static_cast<size_t>(i)], batch.y[static_cast<size_t>(i)],
+                                               batch.z[static_cast<size_t>(i)]);
+        }
+        else if (head) // no area around it: the rest normal, as normalFromSum falls back to it
+        {
+          rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), out.normals.col(v).data(), 1);
         }
         else
         {
-          out.normals.col(*v) = normal;
+          out.normals.col(v) = mesh.restNormals().col(v);
         }
       }
     }
