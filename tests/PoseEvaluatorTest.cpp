@@ -108,6 +108,32 @@ INSTANTIATE_TEST_SUITE_P(Sizes, PoseEvaluatorMatchesReference,
                          ::testing::Values(std::tuple{600, false}, std::tuple{20000, false},
                                            std::tuple{20000, true}));
 
+// Muscles of unusual shape take the vectorised kernel's side roads: no fall-off band (start at
+// or past the end), a tail on a vertex of the skin (d = 0 there), a muscle of no length, and
+// contractions far outside the usual range. Each must still match the plain loop bit for bit.
+TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
+{
+  Face face = testing::makeSyntheticFace({.targetVertices = 6000});
+  ASSERT_GE(face.rig.muscles.size(), 4u);
+  face.rig.muscles[0].falloffStart = face.rig.muscles[0].falloffEnd;     // no band
+  face.rig.muscles[1].falloffStart = 2.0f * face.rig.muscles[1].falloffEnd; // start past the end
+  face.rig.muscles[2].tail = face.mesh.restPositions().col(face.mesh.vertexCount() / 2); // on a vertex
+  face.rig.muscles[3].head = face.rig.muscles[3].tail; // no length: moves nothing
+  const PrimitiveSet set(face.rig);
+  PoseEvaluator evaluator(face);
+  std::mt19937 rng(5);
+  for (int i = 0; i < 10; ++i)
+  {
+    SCOPED_TRACE(i);
+    PrimitiveValues values = randomPose(set, rng);
+    for (size_t m = 0; m < face.rig.muscles.size(); ++m)
+    {
+      values[m] *= (i % 2 == 0) ? 4.0f : -3.0f;
+    }
+    expectSameAsReference(face, evaluator, values);
+  }
+}
+
 TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)
 {
   const Face face = testing::makeSyntheticFace({.targetVertices = 8000});
