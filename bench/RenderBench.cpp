@@ -142,23 +142,35 @@ double clipTime(const Clip& clip, int frame)
   return clip.startTime() + std::fmod(frame / clip.fps, span);
 }
 
+// The PNG sequence's set-up: one window and scene walking the first clip frame by frame. Shared
+// by the sequence and its floor, so that both draw exactly the same frames.
+struct ClipStage
+{
+  const Document& doc = documentFor(20000);
+  const Clip& clip = doc.clips.front();
+  const PrimitiveSet primitives = doc.primitives();
+  render::FrameSequence sequence{doc.face, 800, 800, {}, render::CameraPreset::Front};
+  int frame = 0;
+
+  void showNextFrame()
+  {
+    sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults()));
+  }
+};
+
 // The floor the PNG sequence is held to: the same frames (a frame with the mouth open draws the
 // inside of the head too, and costs about half as much again as a shut one), each rendered by
 // VTK as a static mesh. Each frame's pose is shown and drawn once outside the timing, so the
 // timed render uploads nothing; it is waited for, as the sequence's read-back waits.
 void BM_ClipFloor(benchmark::State& state)
 {
-  const Document& doc = documentFor(20000);
-  const Clip& clip = doc.clips.front();
-  render::FrameSequence sequence(doc.face, 800, 800, {}, render::CameraPreset::Front);
-  const PrimitiveSet primitives = doc.primitives();
-  int frame = 0;
+  ClipStage stage;
   for (auto _ : state)
   {
-    sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults()));
-    sequence.window().renderToCompletion();
+    stage.showNextFrame();
+    stage.sequence.window().renderToCompletion();
     const auto start = std::chrono::steady_clock::now();
-    sequence.window().renderToCompletion();
+    stage.sequence.window().renderToCompletion();
     state.SetIterationTime(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
   }
   state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
@@ -166,17 +178,13 @@ void BM_ClipFloor(benchmark::State& state)
 
 void BM_PngSequence(benchmark::State& state)
 {
-  const Document& doc = documentFor(20000);
-  const Clip& clip = doc.clips.front();
-  render::FrameSequence sequence(doc.face, 800, 800, {}, render::CameraPreset::Front);
-  const PrimitiveSet primitives = doc.primitives();
-  int frame = 0;
+  ClipStage stage;
   for (auto _ : state)
   {
-    sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults()));
-    sequence.writeFrame(scratch());
+    stage.showNextFrame();
+    stage.sequence.writeFrame(scratch());
   }
-  sequence.finishWriting();
+  stage.sequence.finishWriting();
   state.counters["rate"] = benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
