@@ -148,9 +148,4 @@ void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomU
   PngEncoder().write(path, bottomUpRows, width, height, RowOrder::BottomUp);
 }
 
-void writeTopDownRgbPng(const std::filesystem::path& path, const unsigned char* topDownRows, int width, int height)
-{
-  PngEncoder().write(path, topDownRows, width, height, RowOrder::TopDown);
-}
-
 } // namespace mien::render

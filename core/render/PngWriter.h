@@ -39,8 +39,7 @@ private:
   std::unique_ptr<Impl> impl_;
 };
 
-// One image through a fresh encoder.
+// One image, rows bottom up (as VTK holds them), through a fresh encoder.
 void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height);
-void writeTopDownRgbPng(const std::filesystem::path& path, const unsigned char* topDownRows, int width, int height);
 
 } // namespace mien::render
