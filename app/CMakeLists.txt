@@ -4,7 +4,7 @@ find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 
 # What the command line and the workstation share: opening documents through the plugins.
 add_library(mien_app_common STATIC common/DocumentLoader.cpp)
-target_include_directories(mien_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/common)
+target_include_directories(mien_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_app_common PUBLIC mien::model mien::plugins_builtin)
 mien_set_warnings(mien_app_common)
 
@@ -17,7 +17,7 @@ add_library(mien_cli STATIC
   cli/PoseOptions.cpp
   cli/RenderCommand.cpp
 )
-target_include_directories(mien_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/cli)
+target_include_directories(mien_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_cli PUBLIC mien_app_common mien::render CLI11::CLI11)
 mien_set_warnings(mien_cli)
 

@@ -1,8 +1,8 @@
 // `mien`: with a subcommand (info, export, render, plugins, import-check) the command line; otherwise the
 // workstation (`mien [FILE]`). Errors go to stderr with a non-zero exit code.
 
-#include "Commands.h"
-#include "Workstation.h"
+#include "cli/Commands.h"
+#include "gui/Workstation.h"
 
 #include <cstring>
 #include <iostream>

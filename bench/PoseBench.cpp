@@ -6,9 +6,9 @@
 //   build/bench/mien_bench --benchmark_filter=100000/18
 //   build/bench/mien_bench --benchmark_format=json
 
-#include "HeadGenerator.h"
-#include "PoseEvaluator.h"
-#include "SyntheticFace.h"
+#include "model/generator/HeadGenerator.h"
+#include "model/pose/PoseEvaluator.h"
+#include "support/SyntheticFace.h"
 
 #include <benchmark/benchmark.h>
 
@@ -20,6 +20,7 @@ namespace
 {
 
 using namespace mien;
+using namespace mien::model;
 
 // Faces are expensive to build at 1M vertices: build each once.
 const Face& faceFor(int vertices, int muscles)

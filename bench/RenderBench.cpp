@@ -13,12 +13,12 @@
 //   BM_ContactSheet         `mien render --sheet`: scenes built, posed, rendered, written
 // Pose evaluation itself is measured by mien_bench.
 
-#include "BatchRender.h"
-#include "Camera.h"
-#include "DefaultFace.h"
-#include "FaceScene.h"
-#include "OffscreenRenderer.h"
-#include "PoseEvaluator.h"
+#include "render/BatchRender.h"
+#include "render/Camera.h"
+#include "model/generator/DefaultFace.h"
+#include "render/FaceScene.h"
+#include "render/OffscreenRenderer.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <benchmark/benchmark.h>
 
@@ -34,6 +34,7 @@ namespace
 {
 
 using namespace mien;
+using namespace mien::model;
 
 const Document& documentFor(int vertices)
 {
@@ -57,7 +58,7 @@ struct Stage
   explicit Stage(const Document& doc)
     : scene(doc.face)
   {
-    const PrimitiveSet set = doc.primitives();
+    const PrimitiveSet set = doc.buildPrimitives();
     values = set.defaults();
     PoseEvaluator evaluator(doc.face);
     evaluator.evaluate(values, a);
@@ -120,7 +121,7 @@ void BM_SequenceFloor(benchmark::State& state)
 {
   const Document& doc = documentFor(20000);
   render::FrameSequence sequence(doc.face, 800, 800, {}, render::CameraPreset::Front);
-  sequence.showPose(doc.primitives().defaults());
+  sequence.showPose(doc.buildPrimitives().defaults());
   for (auto _ : state)
   {
     if (state.range(0) != 0)
@@ -148,7 +149,7 @@ struct ClipStage
 {
   const Document& doc = documentFor(20000);
   const Clip& clip = doc.clips.front();
-  const PrimitiveSet primitives = doc.primitives();
+  const PrimitiveSet primitives = doc.buildPrimitives();
   render::FrameSequence sequence{doc.face, 800, 800, {}, render::CameraPreset::Front};
   int frame = 0;
 

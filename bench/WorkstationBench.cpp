@@ -2,10 +2,10 @@
 // frame that shows it (edit -> undo command -> pose evaluation -> VTK arrays -> paint), against
 // the viewport's own frame time. Needs an X server: xvfb-run -a build/bench/mien_gui_bench.
 
-#include "ExpressionComposer.h"
-#include "FaceViewport.h"
-#include "MainWindow.h"
-#include "ViewportWidget.h"
+#include "gui/ExpressionComposer.h"
+#include "gui/FaceViewport.h"
+#include "gui/MainWindow.h"
+#include "gui/ViewportWidget.h"
 
 #include <benchmark/benchmark.h>
 

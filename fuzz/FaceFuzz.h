@@ -3,7 +3,7 @@
 // saves as a project that loads back to the same document.
 
 #include "FuzzSupport.h"
-#include "ProjectFile.h"
+#include "model/formats/ProjectFile.h"
 
 #include <string>
 #include <vector>
@@ -11,7 +11,7 @@
 namespace mien::fuzz
 {
 
-inline void checkFace(const Face& face, const std::string& what)
+inline void checkFace(const model::Face& face, const std::string& what)
 {
   const Eigen::Index n = face.mesh.vertexCount();
   if (n == 0 || face.mesh.triangleCount() == 0)
@@ -28,7 +28,7 @@ inline void checkFace(const Face& face, const std::string& what)
     propertyFailed("texture coordinates not one finite (u, v) per vertex", what);
   }
   std::vector<char> used(static_cast<size_t>(face.mesh.triangleCount()), 0);
-  for (const MeshPart& part : face.parts)
+  for (const model::MeshPart& part : face.parts)
   {
     if (part.name.empty() || part.triangles.empty())
     {
@@ -44,7 +44,7 @@ inline void checkFace(const Face& face, const std::string& what)
       }
     }
   }
-  for (const MorphTarget& target : face.morphTargets)
+  for (const model::MorphTarget& target : face.morphTargets)
   {
     if (target.name.empty() || target.deltas.cols() != n || !target.deltas.allFinite())
     {
@@ -55,28 +55,28 @@ inline void checkFace(const Face& face, const std::string& what)
 
 // What an importer accepted, saved as a project, must load back the same (baseDir: where a
 // relative texture path resolves, the input's folder).
-inline void checkSavesAndLoadsBack(const Document& doc, const std::filesystem::path& baseDir)
+inline void checkSavesAndLoadsBack(const model::Document& doc, const std::filesystem::path& baseDir)
 {
   std::string saved;
   try
   {
-    saved = projectToText(doc);
+    saved = model::projectToText(doc);
   }
   catch (const std::exception& e)
   {
     propertyFailed("an imported document cannot be saved as a project", e.what());
   }
   // An embedded image is kept only by saveProject, in a file beside the project (not here).
-  Document expected = doc;
+  model::Document expected = doc;
   expected.face.baseColourImage = {};
   try
   {
-    if (!(parseProject(saved, "saved.mien", baseDir).document == expected))
+    if (!(model::parseProject(saved, "saved.mien", baseDir).document == expected))
     {
       propertyFailed("an imported document saved as a project loads back different", saved);
     }
   }
-  catch (const FileFormatError& e)
+  catch (const model::FileFormatError& e)
   {
     propertyFailed("an imported document saved as a project does not load", e.what());
   }

@@ -8,7 +8,7 @@
 // under a fixed name in a private folder of the process. MIEN_FUZZ_VERBOSE=1 prints what became
 // of each input (to check seeds: `MIEN_FUZZ_VERBOSE=1 build-fuzz/fuzz/mien_fuzz_ply FILE...`).
 
-#include "FileFormatError.h"
+#include "model/base/FileFormatError.h"
 
 #include <cstdint>
 #include <cstdio>

@@ -5,7 +5,7 @@
 // back to the same document.
 
 #include "FaceFuzz.h"
-#include "MeshImporters.h"
+#include "meshes/MeshImporters.h"
 
 #include <string>
 
@@ -27,7 +27,7 @@ inline void importAndCheck(const plugin::Importer& importer, const std::uint8_t*
     refusalNamesTheFile(e, input.path());
     return;
   }
-  const Face& face = result.document.face;
+  const model::Face& face = result.document.face;
   checkFace(face, input.path().string());
   checkSavesAndLoadsBack(result.document, input.path().parent_path());
   outcome("accepted", std::to_string(face.mesh.vertexCount()) + " vertices, " +

@@ -3,8 +3,8 @@
 // saves as a project that loads back to the same document.
 
 #include "FuzzSupport.h"
-#include "ProjectFile.h"
-#include "WatersFace.h"
+#include "model/formats/ProjectFile.h"
+#include "waters/WatersFace.h"
 
 namespace mien::fuzz
 {
@@ -23,24 +23,24 @@ inline waters::WatersTexts smallWatersSet()
 inline void readWatersAndCheck(const waters::WatersTexts& texts)
 {
   std::vector<std::string> warnings;
-  Document doc;
+  model::Document doc;
   try
   {
     doc = waters::parseWatersFace(texts, "fuzz", warnings);
   }
-  catch (const FileFormatError&)
+  catch (const model::FileFormatError&)
   {
     return;
   }
-  const std::string saved = projectToText(doc);
+  const std::string saved = model::projectToText(doc);
   try
   {
-    if (!(parseProject(saved, "saved.mien", ".").document == doc))
+    if (!(model::parseProject(saved, "saved.mien", ".").document == doc))
     {
       propertyFailed("Waters' data saved as a project loads back different", saved);
     }
   }
-  catch (const FileFormatError& e)
+  catch (const model::FileFormatError& e)
   {
     propertyFailed("Waters' data saved as a project does not load", e.what());
   }

@@ -2,10 +2,10 @@
 // by parseJsonText, converted to nlohmann::json. A curve that loads must save (as the project
 // writer saves it) and load back unchanged, and evaluate anywhere without trouble.
 
-#include "Clip.h"
+#include "model/animation/Clip.h"
 #include "FuzzSupport.h"
-#include "JsonReader.h"
-#include "JsonText.h"
+#include "model/base/JsonReader.h"
+#include "model/base/JsonText.h"
 
 #include <cmath>
 #include <limits>
@@ -13,6 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
+using namespace mien::model;
   Curve curve;
   try
   {

@@ -3,9 +3,9 @@
 // limit) and read back the same when written out again as MTL.
 
 #include "FuzzSupport.h"
-#include "JsonText.h"
-#include "Limits.h"
-#include "ObjFile.h"
+#include "model/base/JsonText.h"
+#include "model/base/Limits.h"
+#include "model/formats/ObjFile.h"
 
 #include <charconv>
 
@@ -23,6 +23,7 @@ std::string floatText(float f)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
+using namespace mien::model;
   std::map<std::string, ObjMaterial> materials;
   try
   {

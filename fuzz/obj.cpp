@@ -4,13 +4,14 @@
 // makes it (FaceFuzz.h); and the mesh must write and read back bit for bit.
 
 #include "FaceFuzz.h"
-#include "ObjFile.h"
+#include "model/formats/ObjFile.h"
 
 #include <sstream>
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
+using namespace mien::model;
   ObjContents obj;
   try
   {

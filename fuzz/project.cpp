@@ -3,8 +3,8 @@
 // must pose without trouble.
 
 #include "FuzzSupport.h"
-#include "PoseEvaluator.h"
-#include "ProjectFile.h"
+#include "model/pose/PoseEvaluator.h"
+#include "model/formats/ProjectFile.h"
 
 #include <filesystem>
 
@@ -23,6 +23,7 @@ std::filesystem::path emptyFolder()
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
+using namespace mien::model;
   static const std::filesystem::path baseDir = emptyFolder();
   LoadedProject loaded;
   try
@@ -51,7 +52,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     fuzz::propertyFailed("a loaded project does not load back after saving", e.what());
   }
   // Every expression of the library, as the program would show it.
-  const PrimitiveSet primitives = loaded.document.primitives();
+  const PrimitiveSet primitives = loaded.document.buildPrimitives();
   PoseEvaluator evaluator(loaded.document.face);
   PosedFace posed;
   evaluator.evaluate(primitives.defaults(), posed);

@@ -3,10 +3,10 @@
 // follow the default face and the writers as those change. The mesh importers' seeds (PLY, OFF,
 // STL) are the default skin written here by hand, as Mien writes none of those formats.
 
-#include "DefaultFace.h"
-#include "JsonText.h"
-#include "ObjFile.h"
-#include "ProjectFile.h"
+#include "model/generator/DefaultFace.h"
+#include "model/base/JsonText.h"
+#include "model/formats/ObjFile.h"
+#include "model/formats/ProjectFile.h"
 
 #include <algorithm>
 #include <charconv>
@@ -34,7 +34,7 @@ void put(std::string& out, T value)
 
 // The mesh in the formats the mesh importers read: ASCII and binary PLY (with colours), OFF and
 // binary STL (part of it).
-void writeMeshFormats(const mien::TriangleMesh& mesh, const auto& write)
+void writeMeshFormats(const mien::model::TriangleMesh& mesh, const auto& write)
 {
   const Eigen::Matrix3Xf& p = mesh.restPositions();
   const Eigen::Matrix3Xi& t = mesh.triangles();
@@ -104,6 +104,7 @@ void writeMeshFormats(const mien::TriangleMesh& mesh, const auto& write)
 int main(int argc, char** argv)
 {
   using namespace mien;
+using namespace mien::model;
   namespace fs = std::filesystem;
   if (argc != 2)
   {

@@ -1,7 +1,7 @@
 # Importer and exporter plugins, against the interfaces in core/plugin.
 add_library(mien_plugin_waters STATIC waters/WatersFace.cpp)
 add_library(mien::plugin_waters ALIAS mien_plugin_waters)
-target_include_directories(mien_plugin_waters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/waters)
+target_include_directories(mien_plugin_waters PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_waters PUBLIC mien::model)
 set_target_properties(mien_plugin_waters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 mien_set_warnings(mien_plugin_waters)
@@ -19,27 +19,27 @@ add_library(mien_plugin_meshes STATIC
   meshes/PlyValidation.cpp
   meshes/StlValidation.cpp)
 add_library(mien::plugin_meshes ALIAS mien_plugin_meshes)
-target_include_directories(mien_plugin_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/meshes)
+target_include_directories(mien_plugin_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_meshes PUBLIC mien::plugin PRIVATE OpenMeshCore assimp::assimp)
 mien_set_warnings(mien_plugin_meshes)
 
 # glTF/GLB out through tinygltf: expressions as morph targets, clips as weight animations.
 add_library(mien_plugin_gltf STATIC gltf/GltfBuilder.cpp gltf/GltfExporter.cpp gltf/MorphPlan.cpp)
 add_library(mien::plugin_gltf ALIAS mien_plugin_gltf)
-target_include_directories(mien_plugin_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/gltf)
+target_include_directories(mien_plugin_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_gltf PUBLIC mien::plugin PRIVATE TinyGLTF::TinyGLTF)
 mien_set_warnings(mien_plugin_gltf)
 
 # The built-in plugins, linked statically into the program.
 add_library(mien_plugins_builtin STATIC builtins/Builtins.cpp)
 add_library(mien::plugins_builtin ALIAS mien_plugins_builtin)
-target_include_directories(mien_plugins_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/builtins)
+target_include_directories(mien_plugins_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugins_builtin PUBLIC mien::plugin mien::plugin_waters mien::plugin_meshes mien::plugin_gltf)
 mien_set_warnings(mien_plugins_builtin)
 
 # Waters' reader also as a module loaded at run time (the tests load it from the build tree).
 add_library(mien_waters_module MODULE waters/WatersPlugin.cpp waters/WatersFace.cpp)
-target_include_directories(mien_waters_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/waters)
+target_include_directories(mien_waters_module PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_waters_module PRIVATE mien::plugin)
 set_target_properties(mien_waters_module PROPERTIES PREFIX "" CXX_VISIBILITY_PRESET hidden)
 mien_set_warnings(mien_waters_module)

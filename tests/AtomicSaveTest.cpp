@@ -3,9 +3,9 @@
 // the version before it, and no more than the one temporary file of the save it was killed in
 // (the next save removes it).
 
-#include "AtomicFile.h"
-#include "ProjectFile.h"
-#include "SyntheticFace.h"
+#include "model/base/AtomicFile.h"
+#include "model/formats/ProjectFile.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
@@ -21,7 +21,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -209,4 +209,4 @@ TEST(AtomicSave, TheBackupIsThePreviousVersionAndAFailedSaveChangesNeither)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

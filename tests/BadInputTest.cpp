@@ -3,12 +3,12 @@
 // before the failed load stays exactly as it was. Plus the cases git cannot hold (a directory
 // where a file is expected, a FIFO), made at run time.
 
-#include "AtomicFile.h"
-#include "FileFormatError.h"
-#include "Limits.h"
-#include "ObjFile.h"
-#include "ProjectFile.h"
-#include "SyntheticFace.h"
+#include "model/base/AtomicFile.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/Limits.h"
+#include "model/formats/ObjFile.h"
+#include "model/formats/ProjectFile.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
@@ -17,7 +17,7 @@
 #include <fstream>
 #include <sys/stat.h>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -119,7 +119,7 @@ std::string loadInto(Document& open, const fs::path& path)
     {
       std::vector<std::string> warnings;
       open.library = parseLibrary(readInputFile(path, limits::maxFileBytes), path.string(),
-                                  open.primitives(), warnings);
+                                  open.buildPrimitives(), warnings);
     }
     else
     {
@@ -223,4 +223,4 @@ TEST_F(BadInputsMadeAtRunTime, NestingAMillionLevelsDeepIsRefusedWithoutRecursio
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

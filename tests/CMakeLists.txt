@@ -4,7 +4,7 @@ include(GoogleTest)
 # A stand-in face shared by the tests and the benchmark.
 add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h)
 add_library(mien::testsupport ALIAS mien_testsupport)
-target_include_directories(mien_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/support)
+target_include_directories(mien_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_testsupport PUBLIC mien::model)
 mien_set_warnings(mien_testsupport)
 
@@ -46,6 +46,9 @@ add_test(NAME ModelIsolation
          COMMAND ${CMAKE_COMMAND} -DMODEL_DIR=${PROJECT_SOURCE_DIR}/core/model
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/ModelIsolation.cmake)
 set_tests_properties(ModelIsolation PROPERTIES LABELS model)
+add_test(NAME LayerCheck
+         COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/LayerCheck.cmake)
+set_tests_properties(LayerCheck PROPERTIES LABELS model)
 
 # The benchmark must keep working (and its JSON output parse) even though its figures are only
 # read by people: one tiny case, run briefly.

@@ -1,10 +1,10 @@
 // The `mien` program as a user runs it: info and export, and their errors.
 
-#include "FileFormatError.h"
-#include "ObjFile.h"
-#include "PoseEvaluator.h"
-#include "ProjectFile.h"
-#include "SyntheticFace.h"
+#include "model/base/FileFormatError.h"
+#include "model/formats/ObjFile.h"
+#include "model/pose/PoseEvaluator.h"
+#include "model/formats/ProjectFile.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
@@ -50,13 +50,13 @@ protected:
     dir_ = ::mkdtemp(pattern.data());
     document_ = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
     project_ = dir_ / "face.mien";
-    saveProject(document_, project_);
+    model::saveProject(document_, project_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
   fs::path dir_;
   fs::path project_;
-  Document document_;
+  model::Document document_;
 };
 
 TEST_F(Cli, InfoPrintsTheCounts)
@@ -79,13 +79,13 @@ TEST_F(Cli, ExportWritesThePosedFaceExactlyInItsOwnVertexOrder)
   const fs::path out = dir_ / "smile.obj";
   const RunResult r = run("export " + project_.string() + " --expression Smile --set jaw=8 --face-only -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const TriangleMesh exported = readObjMesh(out);
+  const model::TriangleMesh exported = model::readObjMesh(out);
 
-  const PrimitiveSet set = document_.primitives();
-  PrimitiveValues values = toValues(*document_.library.find("Smile"), set);
+  const model::PrimitiveSet set = document_.buildPrimitives();
+  model::PrimitiveValues values = model::toValues(*document_.library.find("Smile"), set);
   values[static_cast<size_t>(*set.find("jaw"))] = 8.0f;
-  PosedFace posed;
-  PoseEvaluator(document_.face).evaluate(values, posed);
+  model::PosedFace posed;
+  model::PoseEvaluator(document_.face).evaluate(values, posed);
   EXPECT_EQ(exported.restPositions(), posed.positions); // every float exactly
   EXPECT_EQ(exported.triangles(), document_.face.mesh.triangles());
 }
@@ -95,12 +95,12 @@ TEST_F(Cli, ExportEvaluatesAClipAtATimeAndAppendsTheEyes)
   const fs::path out = dir_ / "talk.obj";
   const RunResult r = run("export " + project_.string() + " --clip Talk --time 0.25 -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const TriangleMesh exported = readObjMesh(out);
+  const model::TriangleMesh exported = model::readObjMesh(out);
   const int skin = document_.face.mesh.vertexCount();
   EXPECT_EQ(exported.vertexCount(), skin + document_.face.leftEye.vertexCount() + document_.face.rightEye.vertexCount());
-  const PrimitiveSet set = document_.primitives();
-  PosedFace posed;
-  PoseEvaluator(document_.face).evaluate(document_.clips[0].evaluate(0.25, set, set.defaults()), posed);
+  const model::PrimitiveSet set = document_.buildPrimitives();
+  model::PosedFace posed;
+  model::PoseEvaluator(document_.face).evaluate(document_.clips[0].evaluate(0.25, set, set.defaults()), posed);
   EXPECT_EQ(Eigen::Matrix3Xf(exported.restPositions().leftCols(skin)), posed.positions);
 }
 
@@ -246,12 +246,12 @@ TEST_F(Cli, InfoReadsPlyAndCountsMorphTargets)
   EXPECT_NE(r.output.find("triangles    2\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("morph targets 0\n"), std::string::npos) << r.output;
 
-  Document withTargets = document_;
+  model::Document withTargets = document_;
   const Eigen::Index n = withTargets.face.mesh.vertexCount();
   withTargets.face.morphTargets = {{"smile", Eigen::Matrix3Xf::Constant(3, n, 0.5f)},
                                    {"frown", Eigen::Matrix3Xf::Zero(3, n)}};
   const fs::path project = dir_ / "targets.mien";
-  saveProject(withTargets, project);
+  model::saveProject(withTargets, project);
   r = run("info " + project.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("morph targets 2\n"), std::string::npos) << r.output;
@@ -301,7 +301,7 @@ TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
   RunResult r = run("export " + project_.string() + " --write-option normals=true --write-option eyes=false -o " +
                     out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const ObjContents back = parseObj(readInputFile(out, 1 << 28), out.string());
+  const model::ObjContents back = model::parseObj(model::readInputFile(out, 1 << 28), out.string());
   EXPECT_EQ(back.mesh.vertexCount(), document_.face.mesh.vertexCount()); // no eyes
   r = run("export " + project_.string() + " --write-option normals=maybe -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
@@ -316,7 +316,7 @@ TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
   // The project exporter writes the whole document, which loads back as it was.
   r = run("export " + project_.string() + " -o " + (dir_ / "copy.mien").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  EXPECT_EQ(loadProject(dir_ / "copy.mien").document, document_);
+  EXPECT_EQ(model::loadProject(dir_ / "copy.mien").document, document_);
 }
 
 TEST_F(Cli, MorphTargetsOfAnImportedFaceShowOverItsPose)
@@ -331,8 +331,8 @@ TEST_F(Cli, MorphTargetsOfAnImportedFaceShowOverItsPose)
   const fs::path muscles = dir_ / "muscles.obj";
   r = run("export --expression Happiness --face-only -o " + muscles.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  const TriangleMesh a = readObjMesh(morphed);
-  const TriangleMesh b = readObjMesh(muscles);
+  const model::TriangleMesh a = model::readObjMesh(morphed);
+  const model::TriangleMesh b = model::readObjMesh(muscles);
   ASSERT_GE(a.vertexCount(), b.vertexCount());
   EXPECT_LT((a.restPositions().leftCols(b.vertexCount()) - b.restPositions()).cwiseAbs().maxCoeff(), 1e-4f);
 

@@ -1,13 +1,13 @@
 // Clips: curves by primitive name evaluated into a pose.
 
-#include "Clip.h"
-#include "SyntheticFace.h"
+#include "model/animation/Clip.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -63,4 +63,4 @@ TEST(Clip, ValuesBeyondFloatRangeSaturate)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

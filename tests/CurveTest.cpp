@@ -1,6 +1,6 @@
 // Tests for the keyframe-curve model. Expected values are worked out by hand in the comments.
 
-#include "Curve.h"
+#include "model/animation/Curve.h"
 
 #include <gtest/gtest.h>
 
@@ -10,14 +10,14 @@
 
 #include <nlohmann/json.hpp>
 
-using mien::Curve;
-using mien::CurveError;
-using mien::curveFromJson;
-using mien::Extrapolation;
-using mien::HandleType;
-using mien::Interpolation;
-using mien::Key;
-using mien::toJson;
+using mien::model::Curve;
+using mien::model::CurveError;
+using mien::model::curveFromJson;
+using mien::model::Extrapolation;
+using mien::model::HandleType;
+using mien::model::Interpolation;
+using mien::model::Key;
+using mien::model::toJson;
 using nlohmann::json;
 
 namespace

@@ -1,11 +1,11 @@
 // Compound expressions and the library: values by name, blend, mirror, and library edits.
 
-#include "Expression.h"
-#include "SyntheticFace.h"
+#include "model/animation/Expression.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -101,4 +101,4 @@ TEST(ExpressionLibrary, EditsKeepNamesUniqueAndFailWithoutChangingAnything)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

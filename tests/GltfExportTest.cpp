@@ -2,12 +2,12 @@
 // glTF with): the rest skin, the expressions and every clip frame as morph targets holding the
 // evaluated poses, the clips as weight animations, textures, parts and the failures.
 
-#include "Builtins.h"
-#include "DefaultFace.h"
-#include "MorphPlan.h"
-#include "MorphTargets.h"
-#include "PoseEvaluator.h"
-#include "SyntheticFace.h"
+#include "builtins/Builtins.h"
+#include "model/generator/DefaultFace.h"
+#include "gltf/MorphPlan.h"
+#include "model/pose/MorphTargets.h"
+#include "model/pose/PoseEvaluator.h"
+#include "support/SyntheticFace.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -36,9 +36,9 @@ fs::path testFolder()
   return dir;
 }
 
-const Document& defaultDoc()
+const model::Document& defaultDoc()
 {
-  static const Document doc = defaultDocument();
+  static const model::Document doc = model::defaultDocument();
   return doc;
 }
 
@@ -68,10 +68,10 @@ float largestDeltaError(const aiMesh& mesh, const aiAnimMesh& target, const Eige
   return worst;
 }
 
-Eigen::Matrix3Xf poseDelta(const Face& face, const PrimitiveValues& values)
+Eigen::Matrix3Xf poseDelta(const model::Face& face, const model::PrimitiveValues& values)
 {
-  PosedFace posed;
-  PoseEvaluator(face).evaluate(values, posed);
+  model::PosedFace posed;
+  model::PoseEvaluator(face).evaluate(values, posed);
   return posed.positions - face.mesh.restPositions();
 }
 
@@ -85,12 +85,12 @@ protected:
   }
   void TearDown() override { fs::remove_all(dir_); }
 
-  const aiScene* exportAndRead(const Document& doc, const OptionText& options = {})
+  const aiScene* exportAndRead(const model::Document& doc, const OptionText& options = {})
   {
     path_ = dir_ / (std::string("face") + GetParam());
     const Exporter& exporter = registry_.exporterFor(path_);
     EXPECT_EQ(exporter.name(), "gltf");
-    writeWith(exporter, doc, PosedFace{}, path_, options);
+    writeWith(exporter, doc, model::PosedFace{}, path_, options);
     const aiScene* scene = importer_.ReadFile(path_.string(), aiProcess_ValidateDataStructure);
     EXPECT_NE(scene, nullptr) << importer_.GetErrorString();
     return scene;
@@ -104,7 +104,7 @@ protected:
 
 TEST_P(GltfRoundTrip, ExpressionsAndClipFramesAreMorphTargetsAndClipsAnimateTheirWeights)
 {
-  const Document& doc = defaultDoc();
+  const model::Document& doc = defaultDoc();
   const aiScene* scene = exportAndRead(doc);
   ASSERT_NE(scene, nullptr);
   const aiMesh* skin = meshNamed(*scene, "face");
@@ -114,11 +114,11 @@ TEST_P(GltfRoundTrip, ExpressionsAndClipFramesAreMorphTargetsAndClipsAnimateThei
 
   // Targets: the expressions in library order, then every frame of every clip.
   std::vector<std::string> names;
-  for (const Expression& e : doc.library.expressions())
+  for (const model::Expression& e : doc.library.expressions())
   {
     names.push_back(e.name);
   }
-  for (const Clip& clip : doc.clips)
+  for (const model::Clip& clip : doc.clips)
   {
     const gltf::FrameRange frames = gltf::clipFrames(clip, clip.fps);
     for (long long f = frames.first; f <= frames.last; ++f)
@@ -134,10 +134,10 @@ TEST_P(GltfRoundTrip, ExpressionsAndClipFramesAreMorphTargetsAndClipsAnimateThei
   }
 
   // An expression's target holds its evaluated pose; a frame's target the clip's pose then.
-  const PrimitiveSet primitives = doc.primitives();
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
   const int happiness = doc.library.indexOf("Happiness");
   ASSERT_GE(happiness, 0);
-  const Eigen::Matrix3Xf happy = poseDelta(doc.face, toValues(doc.library.expressions()[happiness], primitives));
+  const Eigen::Matrix3Xf happy = poseDelta(doc.face, model::toValues(doc.library.expressions()[happiness], primitives));
   ASSERT_GT(happy.cwiseAbs().maxCoeff(), 0.01f) << "the expression moves the face";
   EXPECT_LE(largestDeltaError(*skin, *skin->mAnimMeshes[happiness], happy), 1e-5f);
   const int talk6 = doc.library.size() + 6;
@@ -194,7 +194,7 @@ TEST_P(GltfRoundTrip, ExpressionsAndClipFramesAreMorphTargetsAndClipsAnimateThei
 
 TEST_P(GltfRoundTrip, OptionsLeaveOutClipsExpressionsAndEyes)
 {
-  const Document& doc = defaultDoc();
+  const model::Document& doc = defaultDoc();
   const aiScene* scene = exportAndRead(doc, {{"clip_targets", "none"}, {"eyes", "false"}});
   ASSERT_NE(scene, nullptr);
   EXPECT_EQ(scene->mNumAnimations, 0u);
@@ -204,7 +204,7 @@ TEST_P(GltfRoundTrip, OptionsLeaveOutClipsExpressionsAndEyes)
   EXPECT_EQ(skin->mNumAnimMeshes, static_cast<unsigned>(doc.library.size()));
 
   Assimp::Importer again;
-  writeWith(registry_.exporterFor(path_), doc, PosedFace{}, path_, {{"clip_targets", "none"}, {"expressions", "false"}});
+  writeWith(registry_.exporterFor(path_), doc, model::PosedFace{}, path_, {{"clip_targets", "none"}, {"expressions", "false"}});
   scene = again.ReadFile(path_.string(), aiProcess_ValidateDataStructure);
   ASSERT_NE(scene, nullptr) << again.GetErrorString();
   EXPECT_EQ(meshNamed(*scene, "face")->mNumAnimMeshes, 0u);
@@ -222,8 +222,8 @@ const unsigned char onePixelPng[] = {
 // part and one for the rest, each with its material; the image embedded in the file.
 TEST_P(GltfRoundTrip, PartsColoursUvsAndTheTextureComeThrough)
 {
-  Document doc = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
-  Face& face = doc.face;
+  model::Document doc = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
+  model::Face& face = doc.face;
   const Eigen::Index n = face.mesh.vertexCount();
   face.uvs.resize(2, n);
   face.skinColours.resize(3, n);
@@ -233,8 +233,8 @@ TEST_P(GltfRoundTrip, PartsColoursUvsAndTheTextureComeThrough)
     face.skinColours.col(v) = Eigen::Vector3f(0.2f, 0.4f, 0.6f);
   }
   const int third = face.mesh.triangleCount() / 3;
-  MeshPart lips{"lips", {}, Eigen::Vector3f(0.8f, 0.1f, 0.1f)};
-  MeshPart brow{"brow", {}, std::nullopt};
+  model::MeshPart lips{"lips", {}, Eigen::Vector3f(0.8f, 0.1f, 0.1f)};
+  model::MeshPart brow{"brow", {}, std::nullopt};
   for (int t = 0; t < third; ++t)
   {
     lips.triangles.push_back(t);
@@ -301,11 +301,11 @@ protected:
   void TearDown() override { fs::remove_all(dir_); }
 
   // The message of what writing `path` with `options` throws.
-  std::string errorOf(const fs::path& path, const OptionText& options, const Document& doc = defaultDoc())
+  std::string errorOf(const fs::path& path, const OptionText& options, const model::Document& doc = defaultDoc())
   {
     try
     {
-      writeWith(registry_.exporterFor(path), doc, PosedFace{}, path, options);
+      writeWith(registry_.exporterFor(path), doc, model::PosedFace{}, path, options);
     }
     catch (const std::exception& e)
     {
@@ -326,9 +326,9 @@ TEST_F(GltfExport, ChosenByExtensionBinaryForGlb)
   const Exporter& gltf = registry_.exporterFor("face.glb");
   EXPECT_EQ(gltf.provides(), static_cast<unsigned>(providesMesh | providesExpressions | providesClips));
 
-  Document small = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
-  writeWith(gltf, small, PosedFace{}, dir_ / "a.glb");
-  writeWith(gltf, small, PosedFace{}, dir_ / "a.gltf");
+  model::Document small = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
+  writeWith(gltf, small, model::PosedFace{}, dir_ / "a.glb");
+  writeWith(gltf, small, model::PosedFace{}, dir_ / "a.gltf");
   std::ifstream glb(dir_ / "a.glb", std::ios::binary);
   std::string magic(4, '\0');
   glb.read(magic.data(), 4);
@@ -354,7 +354,7 @@ TEST_F(GltfExport, BadOptionValuesAreRefusedNamingTheOptionAndTheAllowedValues)
   const fs::path path = dir_ / "face.glb";
   try
   {
-    writeWith(registry_.exporterFor(path), defaultDoc(), PosedFace{}, path, {{"clip_targets", "bogus"}});
+    writeWith(registry_.exporterFor(path), defaultDoc(), model::PosedFace{}, path, {{"clip_targets", "bogus"}});
     FAIL() << "accepted clip_targets=bogus";
   }
   catch (const std::invalid_argument& e)
@@ -371,8 +371,8 @@ TEST_F(GltfExport, BadOptionValuesAreRefusedNamingTheOptionAndTheAllowedValues)
 // Frames beyond the target limit are refused before anything is evaluated, saying what to change.
 TEST_F(GltfExport, TooManyFrameTargetsAreRefusedWithWhatToChange)
 {
-  Document doc = defaultDoc();
-  Curve jaw;
+  model::Document doc = defaultDoc();
+  model::Curve jaw;
   jaw.insertKey({0.0, 0});
   jaw.insertKey({200.0, 10}); // 6001 frames at 30 fps
   doc.clips.push_back({"Long", 30, {{"jaw", jaw}}});
@@ -387,8 +387,8 @@ TEST_F(GltfExport, TooManyFrameTargetsAreRefusedWithWhatToChange)
 
 TEST(GltfMorphPlan, FramesCoverTheClipOnTheFrameGrid)
 {
-  Clip clip{"c", 30, {}};
-  Curve curve;
+  model::Clip clip{"c", 30, {}};
+  model::Curve curve;
   curve.insertKey({0.1, 0});
   curve.insertKey({0.25, 1});
   clip.curves["jaw"] = curve;
@@ -397,7 +397,7 @@ TEST(GltfMorphPlan, FramesCoverTheClipOnTheFrameGrid)
   EXPECT_EQ(frames.last, 8);  // 0.25 s is frame 7.5: covered up to frame 8
   EXPECT_EQ(gltf::clipFrames(clip, 10).first, 1);
   EXPECT_EQ(gltf::clipFrames(clip, 10).last, 3);
-  EXPECT_EQ(gltf::clipFrames(Clip{}, 30).count(), 1) << "an empty clip is one frame, the rest pose";
+  EXPECT_EQ(gltf::clipFrames(model::Clip{}, 30).count(), 1) << "an empty clip is one frame, the rest pose";
   EXPECT_THROW(gltf::parseClipTargets("Frames", "gltf"), std::invalid_argument);
 }
 
@@ -414,34 +414,34 @@ namespace
 // where the muscles put it.
 TEST(GltfMorphRoundTrip, AnImportedTargetOverTheRestShapeIsTheMusclePose)
 {
-  const Document doc = defaultDocument({.triangles = 4000});
+  const model::Document doc = model::defaultDocument({.triangles = 4000});
   const fs::path dir = testFolder();
   const fs::path file = dir / "face.glb";
   const std::unique_ptr<Registry> registry = makeRegistry();
-  PosedFace rest;
-  PoseEvaluator(doc.face).evaluate(doc.primitives().defaults(), rest);
+  model::PosedFace rest;
+  model::PoseEvaluator(doc.face).evaluate(doc.buildPrimitives().defaults(), rest);
   writeWith(registry->exporterFor(file), doc, rest, file, {{"clip_targets", "none"}});
   const ImportResult back = readWith(registry->importerFor(file), file);
-  const Face& imported = back.document.face;
+  const model::Face& imported = back.document.face;
   ASSERT_EQ(imported.morphTargets.size(), static_cast<size_t>(doc.library.size()));
 
-  PosedFace happy;
-  PoseEvaluator(doc.face).evaluate(toValues(*doc.library.find("Happiness"), doc.primitives()), happy);
-  PosedFace shown{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
-  addMorphTargets(imported, {{"Happiness", 1.0f}}, shown);
+  model::PosedFace happy;
+  model::PoseEvaluator(doc.face).evaluate(model::toValues(*doc.library.find("Happiness"), doc.buildPrimitives()), happy);
+  model::PosedFace shown{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
+  model::addMorphTargets(imported, {{"Happiness", 1.0f}}, shown);
   // The skin comes first in the imported mesh (the eyeballs follow it).
   const Eigen::Index skin = doc.face.mesh.vertexCount();
   ASSERT_GE(shown.positions.cols(), skin);
   EXPECT_LT((shown.positions.leftCols(skin) - happy.positions).cwiseAbs().maxCoeff(), 1e-4f);
   // Half the weight moves half as far.
-  PosedFace half{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
-  addMorphTargets(imported, {{"Happiness", 0.5f}}, half);
+  model::PosedFace half{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
+  model::addMorphTargets(imported, {{"Happiness", 0.5f}}, half);
   const Eigen::Matrix3Xf expected = 0.5f * (happy.positions + doc.face.mesh.restPositions());
   EXPECT_LT((half.positions.leftCols(skin) - expected).cwiseAbs().maxCoeff(), 1e-4f);
   // Unknown names are refused, naming what the face has.
   try
   {
-    addMorphTargets(imported, {{"Glee", 1.0f}}, shown);
+    model::addMorphTargets(imported, {{"Glee", 1.0f}}, shown);
     ADD_FAILURE() << "no error";
   }
   catch (const std::invalid_argument& e)

@@ -2,9 +2,9 @@
 // lids that cover the eyes, a mouth that is closed at rest and opens with the jaw, and a library
 // whose every expression evaluates cleanly.
 
-#include "DefaultFace.h"
-#include "MeshChecks.h"
-#include "PoseEvaluator.h"
+#include "model/generator/DefaultFace.h"
+#include "model/mesh/MeshChecks.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <map>
 #include <set>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -210,7 +210,7 @@ int visibleEyeVertices(const Face& face, const PosedFace& posed)
 TEST(HeadGenerator, ClosedLidsCoverTheEyeballs)
 {
   const Document doc = defaultDocument({.triangles = 12000});
-  const PrimitiveSet set = doc.primitives();
+  const PrimitiveSet set = doc.buildPrimitives();
   PosedFace open;
   PoseEvaluator(doc.face).evaluate(set.defaults(), open);
   EXPECT_GT(visibleEyeVertices(doc.face, open), 20) << "at rest the eye should show";
@@ -242,7 +242,7 @@ TEST(HeadGenerator, MouthIsClosedAtRestAndOpensWithTheJaw)
   const Document doc = defaultDocument({.triangles = 8000});
   const auto pairs = seamPairs(doc.face.mesh);
   ASSERT_GE(pairs.size(), 5u);
-  const PrimitiveSet set = doc.primitives();
+  const PrimitiveSet set = doc.buildPrimitives();
   PosedFace posed;
   PoseEvaluator evaluator(doc.face);
   evaluator.evaluate(toValues(*doc.library.find("Neutral"), set), posed);
@@ -264,7 +264,7 @@ TEST(HeadGenerator, MouthIsClosedAtRestAndOpensWithTheJaw)
 TEST(HeadGenerator, EveryLibraryExpressionEvaluatesWithoutNaNOrFoldedSkin)
 {
   const Document doc = defaultDocument({.triangles = 8000});
-  const PrimitiveSet set = doc.primitives();
+  const PrimitiveSet set = doc.buildPrimitives();
   ASSERT_GE(doc.library.size(), 14);
   for (const char* name : {"Neutral", "Happiness", "Sadness", "Anger", "Fear", "Surprise", "Disgust", "Blink",
                            "Wink (left)", "Jaw open", "Smile with open mouth", "Contempt", "Look left", "Look up"})
@@ -304,9 +304,9 @@ TEST(HeadGenerator, EveryLibraryExpressionEvaluatesWithoutNaNOrFoldedSkin)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -339,7 +339,7 @@ TEST(HeadGenerator, NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
         HeadParameters{.noseLength = 1.2f, .lipFullness = 1.3f, .eyeSize = 1.1f}, HeadParameters{.triangles = 200000}})
   {
     const Document doc = defaultDocument(parameters);
-    const PrimitiveSet set = doc.primitives();
+    const PrimitiveSet set = doc.buildPrimitives();
     PoseEvaluator evaluator(doc.face);
     PosedFace posed;
     EXPECT_TRUE(selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles()).empty());
@@ -354,4 +354,4 @@ TEST(HeadGenerator, NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

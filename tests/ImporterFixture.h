@@ -2,8 +2,8 @@
 // What the importer tests share: a private folder per test (removed after it), the built-in
 // plugins, writing a file there and importing one the way the program does (by score).
 
-#include "Builtins.h"
-#include "FileFormatError.h"
+#include "builtins/Builtins.h"
+#include "model/base/FileFormatError.h"
 
 #include <gtest/gtest.h>
 
@@ -42,7 +42,7 @@ protected:
     {
       readWith(registry_.importerFor(path, importer), path);
     }
-    catch (const FileFormatError& e)
+    catch (const model::FileFormatError& e)
     {
       return e.what();
     }

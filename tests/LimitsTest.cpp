@@ -1,14 +1,14 @@
 // Every reader refuses input beyond the limits in core/model/Limits.h (and Curve::maxKeys) with
 // a message naming the limit, before allocating for it.
 
-#include "AtomicFile.h"
-#include "Curve.h"
-#include "JsonReader.h"
-#include "Limits.h"
-#include "ObjFile.h"
-#include "ProjectFile.h"
-#include "SyntheticFace.h"
-#include "WatersFace.h"
+#include "model/base/AtomicFile.h"
+#include "model/animation/Curve.h"
+#include "model/base/JsonReader.h"
+#include "model/base/Limits.h"
+#include "model/formats/ObjFile.h"
+#include "model/formats/ProjectFile.h"
+#include "support/SyntheticFace.h"
+#include "waters/WatersFace.h"
 
 #include <gtest/gtest.h>
 
@@ -16,7 +16,7 @@
 #include <filesystem>
 #include <unistd.h>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -213,4 +213,4 @@ TEST(Limits, WatersCountsAndNames)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

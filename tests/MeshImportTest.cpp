@@ -2,11 +2,11 @@
 // own validation, and glTF through Assimp with a morph target. Good files keep vertex order and
 // coordinates exactly; bad ones get an error naming the file and the line or element.
 
-#include "Builtins.h"
-#include "FileFormatError.h"
+#include "builtins/Builtins.h"
+#include "model/base/FileFormatError.h"
 #include "ImporterFixture.h"
-#include "MeshImporters.h"
-#include "ProjectFile.h"
+#include "meshes/MeshImporters.h"
+#include "model/formats/ProjectFile.h"
 
 #include <gtest/gtest.h>
 
@@ -45,7 +45,7 @@ std::string floatText(float f)
 
 void expectTheFiveCorners(const ImportResult& r, bool colours)
 {
-  const TriangleMesh& mesh = r.document.face.mesh;
+  const model::TriangleMesh& mesh = r.document.face.mesh;
   ASSERT_EQ(mesh.vertexCount(), 5);
   for (int v = 0; v < 5; ++v)
   {
@@ -165,7 +165,7 @@ const float stlTriangles[2][3][3] = {{{0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f},
 
 void expectTheStlMesh(const ImportResult& r)
 {
-  const TriangleMesh& mesh = r.document.face.mesh;
+  const model::TriangleMesh& mesh = r.document.face.mesh;
   ASSERT_EQ(mesh.vertexCount(), 4); // merged, in order of first occurrence
   const float expected[4][3] = {{0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f}, {1.25f, 1.0f, 0.0f}, {3.0f, 3.0f, 3.0f}};
   for (int v = 0; v < 4; ++v)
@@ -438,7 +438,7 @@ TEST_F(MeshImport, OffLayoutsOpenMeshMisreadImportAsWritten)
   for (const auto& [name, text] : files)
   {
     SCOPED_TRACE(name);
-    const TriangleMesh mesh = import(write(name, text)).document.face.mesh;
+    const model::TriangleMesh mesh = import(write(name, text)).document.face.mesh;
     ASSERT_EQ(mesh.vertexCount(), 4);
     EXPECT_EQ(mesh.restPositions().col(0), Eigen::Vector3f(-11, 0, 0));
     EXPECT_EQ(mesh.triangles().col(1), Eigen::Vector3i(1, 3, 2));
@@ -534,7 +534,7 @@ TEST_F(MeshImport, CorruptedFilesNeverCrashAndAlwaysNameTheFile)
         EXPECT_GT(r.document.face.mesh.triangleCount(), 0);
         ++imported;
       }
-      catch (const FileFormatError& e)
+      catch (const model::FileFormatError& e)
       {
         EXPECT_EQ(std::string(e.what()).rfind(path.string() + ":", 0), 0u) << e.what();
         ++refused;
@@ -619,7 +619,7 @@ TEST_F(MeshImport, GlbMorphTargetDeltasFollowTheNodeScale)
 {
   const fs::path path = write("face.glb", glbWithAMorphTarget(R"("scale": [2, 2, 2])"));
   ASSERT_EQ(registry_.importerFor(path).name(), "assimp");
-  const Face face = import(path).document.face;
+  const model::Face face = import(path).document.face;
   Eigen::Matrix3Xf positions(3, 3);
   positions << 0, 2, 0, //
     0, 0, 2,            //
@@ -639,7 +639,7 @@ TEST_F(MeshImport, GltfMorphTargetImportsAndSurvivesTheProjectFile)
   const fs::path path = write("face.gltf", gltfWithAMorphTarget());
   ASSERT_EQ(registry_.importerFor(path).name(), "assimp");
   const ImportResult r = import(path);
-  const Face& face = r.document.face;
+  const model::Face& face = r.document.face;
   ASSERT_EQ(face.mesh.vertexCount(), 3);
   ASSERT_EQ(face.mesh.triangleCount(), 1);
   // The node's translation applies to positions, not to deltas.
@@ -658,30 +658,30 @@ TEST_F(MeshImport, GltfMorphTargetImportsAndSurvivesTheProjectFile)
   EXPECT_TRUE(face.rig.muscles.empty());
 
   const fs::path project = dir_ / "face.mien";
-  saveProject(r.document, project);
-  const LoadedProject loaded = loadProject(project);
+  model::saveProject(r.document, project);
+  const model::LoadedProject loaded = model::loadProject(project);
   EXPECT_EQ(loaded.document.face, r.document.face);
-  EXPECT_EQ(projectToText(loaded.document), projectToText(r.document)); // byte-identical round trip
-  EXPECT_NE(projectToText(r.document).find("\"morph_targets\""), std::string::npos);
+  EXPECT_EQ(model::projectToText(loaded.document), model::projectToText(r.document)); // byte-identical round trip
+  EXPECT_NE(model::projectToText(r.document).find("\"morph_targets\""), std::string::npos);
 }
 
 TEST_F(MeshImport, BadMorphTargetsInAProjectNameTheirJsonPointer)
 {
-  Document doc = import(write("face.gltf", gltfWithAMorphTarget())).document;
-  std::string text = projectToText(doc);
+  model::Document doc = import(write("face.gltf", gltfWithAMorphTarget())).document;
+  std::string text = model::projectToText(doc);
   try
   {
     doc.face.morphTargets[0].deltas.resize(3, 2);
     doc.face.morphTargets[0].deltas.setZero();
-    parseProject(projectToText(doc), "bad.mien", ".");
+    model::parseProject(model::projectToText(doc), "bad.mien", ".");
     FAIL() << "accepted deltas for 2 of 3 vertices";
   }
-  catch (const FileFormatError& e)
+  catch (const model::FileFormatError& e)
   {
     EXPECT_STREQ(e.what(), "bad.mien: /morph_targets/0/deltas: expected 3 numbers per skin vertex (9), got 6");
   }
   text.replace(text.find("\"smile\""), 7, "\"\"");
-  EXPECT_THROW(parseProject(text, "bad.mien", "."), FileFormatError);
+  EXPECT_THROW(model::parseProject(text, "bad.mien", "."), model::FileFormatError);
 }
 
 // Three triangles over four vertices, one primitive (and material) each, the materials named
@@ -719,7 +719,7 @@ std::string gltfWithMaterials(const std::vector<std::string>& names)
 TEST_F(MeshImport, AssimpNamesAProjectCannotKeepAreReplacedAndPartNamesStayUnique)
 {
   const auto savesAndLoadsBack = [&](const ImportResult& r) {
-    EXPECT_EQ(parseProject(projectToText(r.document), "saved.mien", dir_).document.face, r.document.face);
+    EXPECT_EQ(model::parseProject(model::projectToText(r.document), "saved.mien", dir_).document.face, r.document.face);
   };
   const fs::path obj = write("bytes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\nusemtl lips\nf 1 3 2\n");
   const ImportResult fromObj = readWith(registry_.importerFor(obj, "assimp"), obj);

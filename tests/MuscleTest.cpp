@@ -1,14 +1,14 @@
 // Waters' linear muscle against values worked out by hand.
 
-#include "PoseEvaluator.h"
-#include "TestMeshes.h"
+#include "model/pose/PoseEvaluator.h"
+#include "support/TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <numbers>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -131,4 +131,4 @@ TEST(Muscle, MusclesActInSequenceNotAdditively)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

@@ -1,16 +1,16 @@
 // OBJ: exact writing and the strict reader's errors; materials (usemtl, MTL) that must survive
 // a project file.
 
-#include "JsonReader.h"
-#include "ObjFile.h"
-#include "ProjectFile.h"
-#include "SyntheticFace.h"
+#include "model/base/JsonReader.h"
+#include "model/formats/ObjFile.h"
+#include "model/formats/ProjectFile.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
 #include <sstream>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -186,4 +186,4 @@ TEST(ObjFile, MtlNamesAndImageFilesMustBeUtf8)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

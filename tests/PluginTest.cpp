@@ -1,7 +1,7 @@
 // The plugin registry: built-ins ranked by score, a real plugin loaded at run time, and broken
 // plugins reported and skipped without harm.
 
-#include "Builtins.h"
+#include "builtins/Builtins.h"
 
 #include <gtest/gtest.h>
 

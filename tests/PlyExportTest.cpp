@@ -1,9 +1,9 @@
 // The PLY exporter, read back through the project's own PLY importer: positions bit for bit,
 // triangles equal, in the face's vertex order with the eyeballs after it.
 
-#include "Builtins.h"
-#include "DefaultFace.h"
-#include "PoseEvaluator.h"
+#include "builtins/Builtins.h"
+#include "model/generator/DefaultFace.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <gtest/gtest.h>
 
@@ -28,8 +28,8 @@ protected:
                                         ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
     registerBuiltins(registry_);
-    const PrimitiveSet primitives = doc_.primitives();
-    PoseEvaluator(doc_.face).evaluate(toValues(*doc_.library.find("Happiness"), primitives), posed_);
+    const model::PrimitiveSet primitives = doc_.buildPrimitives();
+    model::PoseEvaluator(doc_.face).evaluate(model::toValues(*doc_.library.find("Happiness"), primitives), posed_);
   }
   void TearDown() override { fs::remove_all(dir_); }
 
@@ -45,22 +45,22 @@ protected:
     return readWith(importer, path);
   }
 
-  static Document& shared()
+  static model::Document& shared()
   {
-    static Document doc = defaultDocument();
+    static model::Document doc = model::defaultDocument();
     return doc;
   }
 
   fs::path dir_;
   Registry registry_;
-  Document doc_ = shared();
-  PosedFace posed_;
+  model::Document doc_ = shared();
+  model::PosedFace posed_;
 };
 
 // The face's then the eyes' posed positions, and their triangles over the joined vertices.
-void expectFaceThenEyes(const ImportResult& r, const Face& face, const PosedFace& posed)
+void expectFaceThenEyes(const ImportResult& r, const model::Face& face, const model::PosedFace& posed)
 {
-  const TriangleMesh& mesh = r.document.face.mesh;
+  const model::TriangleMesh& mesh = r.document.face.mesh;
   const Eigen::Index skin = face.mesh.vertexCount();
   const Eigen::Index left = face.leftEye.vertexCount();
   const Eigen::Index right = face.rightEye.vertexCount();
@@ -117,7 +117,7 @@ TEST_F(PlyExport, SkinColoursAsBytesAndTheFaceAlone)
   for (const char* ascii : {"false", "true"})
   {
     const ImportResult r = roundTrip("coloured.ply", {{"eyes", "false"}, {"ascii", ascii}});
-    const Face& back = r.document.face;
+    const model::Face& back = r.document.face;
     ASSERT_EQ(back.mesh.vertexCount(), n) << "eyes=false leaves the eyeballs out";
     EXPECT_EQ(back.mesh.restPositions(), posed_.positions);
     EXPECT_EQ(back.mesh.triangles(), doc_.face.mesh.triangles());

@@ -1,8 +1,8 @@
 // The fast evaluator against the plain reference loop: bit-for-bit equal, whatever the pose, the
 // vertex order or what was evaluated before.
 
-#include "PoseEvaluator.h"
-#include "SyntheticFace.h"
+#include "model/pose/PoseEvaluator.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
@@ -11,7 +11,7 @@
 #include <numeric>
 #include <random>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -156,7 +156,7 @@ TEST(PoseEvaluator, NormalsAreUnitAndPointOutOfTheHead)
   const Face face = testing::makeSyntheticFace({.targetVertices = 3000});
   const PrimitiveSet set(face.rig);
   PrimitiveValues values = set.defaults();
-  for (int i = 0; i < set.firstNonMuscle(); ++i)
+  for (int i = 0; i < set.layout().muscleCount(); ++i)
   {
     values[static_cast<size_t>(i)] = 0.8f;
   }
@@ -201,4 +201,4 @@ TEST(PoseEvaluator, RejectsAPoseOfTheWrongSize)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

@@ -1,10 +1,10 @@
 // The project file: exact round trips, atomic saves and specific errors for bad files.
 
-#include "AtomicFile.h"
-#include "DefaultFace.h"
-#include "JsonReader.h"
-#include "ProjectFile.h"
-#include "SyntheticFace.h"
+#include "model/base/AtomicFile.h"
+#include "model/generator/DefaultFace.h"
+#include "model/base/JsonReader.h"
+#include "model/formats/ProjectFile.h"
+#include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 
@@ -12,7 +12,7 @@
 #include <fstream>
 #include <functional>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -48,6 +48,51 @@ TEST(ProjectFile, SaveLoadSaveIsByteIdenticalAndLosesNothing)
   EXPECT_TRUE(loaded.warnings.empty());
   EXPECT_EQ(loaded.document, doc);
   EXPECT_EQ(projectToText(loaded.document), first);
+}
+
+std::string errorFor(const std::string& text);
+
+// The working pose is kept (by name, defaults left out) and survives save -> load -> save
+// byte for byte; a file without one (every file written before it was kept) loads at rest and
+// saves without one.
+TEST(ProjectFile, TheWorkingPoseIsKeptByNameWithoutDefaults)
+{
+  Document doc = sampleDocument();
+  const std::string atRest = projectToText(doc);
+  EXPECT_EQ(atRest.find("\"pose\""), std::string::npos) << "a face at rest writes no pose";
+  EXPECT_TRUE(parseProject(atRest, "rest.mien", ".").document.pose.values.empty());
+
+  const PrimitiveSet primitives = doc.buildPrimitives();
+  doc.pose.values = {{primitives[0].name, 1.25f}, {primnames::jaw, 12.5f}, {primnames::headY, -3.0f}};
+  const std::string first = projectToText(doc);
+  const Json j = Json::parse(first);
+  ASSERT_TRUE(j.contains("pose"));
+  EXPECT_EQ(j["pose"].size(), 3u);
+  EXPECT_EQ(j["pose"][primnames::jaw], 12.5);
+  const LoadedProject loaded = parseProject(first, "posed.mien", ".");
+  EXPECT_TRUE(loaded.warnings.empty());
+  EXPECT_EQ(loaded.document.pose, doc.pose);
+  EXPECT_EQ(loaded.document, doc);
+  EXPECT_EQ(projectToText(loaded.document), first);
+
+  // A value equal to its primitive's default is not written.
+  Document withDefault = doc;
+  withDefault.pose.values[primnames::leftEyeX] = primitives[*primitives.find(primnames::leftEyeX)].defaultValue;
+  EXPECT_EQ(projectToText(withDefault), first);
+}
+
+TEST(ProjectFile, ABadPoseIsRefusedByNameAndAnUnknownPrimitiveKeptWithAWarning)
+{
+  Json j = Json::parse(projectToText(sampleDocument()));
+  j["pose"] = Json{{"jaw", "open"}};
+  EXPECT_EQ(errorFor(j.dump()), "bad.mien: /pose/jaw: expected a number, got \"open\"");
+  j["pose"] = Json::array({1, 2});
+  EXPECT_EQ(errorFor(j.dump()), "bad.mien: /pose: expected an object of primitive name -> value, got an array of 2");
+  j["pose"] = Json{{"Old_Muscle", 0.5}};
+  const LoadedProject loaded = parseProject(j.dump(), "face.mien", ".");
+  ASSERT_EQ(loaded.warnings.size(), 1u);
+  EXPECT_NE(loaded.warnings[0].find("/pose/Old_Muscle"), std::string::npos);
+  EXPECT_FLOAT_EQ(loaded.document.pose.values.at("Old_Muscle"), 0.5f);
 }
 
 TEST(ProjectFile, FloatsAreWrittenShortAndExact)
@@ -248,9 +293,9 @@ TEST(ProjectFile, AFailedLoadLeavesTheOpenDocumentAsItWas)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -266,9 +311,9 @@ TEST(ProjectFile, ShippedExampleLoadsAndIsInTheCurrentFormat)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -342,4 +387,4 @@ TEST(ProjectFile, DefaultFaceRoundTrips)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

@@ -1,9 +1,9 @@
 // Rig edits the workstation makes (mirror, follow partner, rename everywhere, tag painting) and
 // the random-mode generator.
 
-#include "DefaultFace.h"
-#include "RandomExpression.h"
-#include "RigEdits.h"
+#include "model/generator/DefaultFace.h"
+#include "model/animation/RandomExpression.h"
+#include "model/document/RigEdits.h"
 
 #include <gtest/gtest.h>
 
@@ -11,6 +11,7 @@ namespace
 {
 
 using namespace mien;
+using namespace mien::model;
 
 TEST(RigEdits, MirroredNamesSwapSides)
 {
@@ -89,7 +90,7 @@ TEST(RigEdits, PaintingRaisesAndErasingLowersWeights)
 TEST(RandomExpression, SeededPlausibleAndInRange)
 {
   const Document document = defaultDocument();
-  const PrimitiveSet primitives = document.primitives();
+  const PrimitiveSet primitives = document.buildPrimitives();
   RandomExpressionGenerator a(7);
   RandomExpressionGenerator b(7);
   RandomExpressionGenerator c(8);
@@ -108,7 +109,7 @@ TEST(RandomExpression, SeededPlausibleAndInRange)
       const PrimitiveInfo& info = primitives[p];
       EXPECT_GE(v[static_cast<size_t>(p)], std::min(info.usualMin, info.usualMax) - 1e-5f) << info.name;
       EXPECT_LE(v[static_cast<size_t>(p)], std::max(info.usualMin, info.usualMax) + 1e-5f) << info.name;
-      active += p < primitives.firstNonMuscle() && v[static_cast<size_t>(p)] > 0.05f ? 1 : 0;
+      active += p < primitives.layout().muscleCount() && v[static_cast<size_t>(p)] > 0.05f ? 1 : 0;
     }
     // Plausible: the eyes look the same way.
     EXPECT_FLOAT_EQ(v[static_cast<size_t>(*primitives.find("left_eye_x"))], v[static_cast<size_t>(*primitives.find("right_eye_x"))]);

@@ -1,13 +1,13 @@
 // Jaw and eyelid tags, eye and head rotations, against values worked out by hand.
 
-#include "PoseEvaluator.h"
-#include "TestMeshes.h"
+#include "model/pose/PoseEvaluator.h"
+#include "support/TestMeshes.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -135,4 +135,4 @@ TEST(Rig, MissingTagOrZeroAngleMovesNothing)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

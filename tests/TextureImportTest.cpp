@@ -3,13 +3,13 @@
 // through Assimp, saved beside a project, embedded again by the glTF exporter and written beside
 // a PLY; and the animations an imported file holds, which are reported.
 
-#include "AssimpScene.h"
-#include "AtomicFile.h"
-#include "Builtins.h"
+#include "meshes/AssimpScene.h"
+#include "model/base/AtomicFile.h"
+#include "builtins/Builtins.h"
 #include "ImporterFixture.h"
-#include "FileFormatError.h"
-#include "PoseEvaluator.h"
-#include "ProjectFile.h"
+#include "model/base/FileFormatError.h"
+#include "model/pose/PoseEvaluator.h"
+#include "model/formats/ProjectFile.h"
 
 #include <nlohmann/json.hpp>
 
@@ -35,10 +35,10 @@ const fs::path checkerPng = tileObj.parent_path() / "checker.png";
 class TextureImport : public ImporterTest
 {
 protected:
-  void exportTo(const Document& doc, const fs::path& path, const OptionText& options = {})
+  void exportTo(const model::Document& doc, const fs::path& path, const OptionText& options = {})
   {
-    PosedFace posed;
-    PoseEvaluator(doc.face).evaluate(PrimitiveSet(doc.face.rig).defaults(), posed);
+    model::PosedFace posed;
+    model::PoseEvaluator(doc.face).evaluate(model::PrimitiveSet(doc.face.rig).defaults(), posed);
     writeWith(registry_.exporterFor(path), doc, posed, path, options);
   }
   // The textured tile (UVs, two parts, checker.png through map_Kd) as a GLB of our own exporter,
@@ -214,7 +214,7 @@ TEST_F(TextureImport, PlyCommentTextureFileIsTheBaseColourTexture)
 // UVs bit for bit, in ASCII and in binary.
 TEST_F(TextureImport, PlyUvsAndTextureRoundTripBitForBit)
 {
-  Document doc = import(tileObj).document;
+  model::Document doc = import(tileObj).document;
   doc.face.uvs(0, 3) = 0.1f + 1e-7f; // an awkward value or two
   doc.face.uvs(1, 5) = 1.0f / 3.0f;
   for (const char* ascii : {"false", "true"})
@@ -226,7 +226,7 @@ TEST_F(TextureImport, PlyUvsAndTextureRoundTripBitForBit)
     ASSERT_EQ(back.document.face.uvs.cols(), doc.face.uvs.cols());
     EXPECT_EQ(std::memcmp(back.document.face.uvs.data(), doc.face.uvs.data(), sizeof(float) * doc.face.uvs.size()), 0);
     EXPECT_EQ(back.document.face.baseColourTexture, checkerPng);
-    EXPECT_NE(readFile(ply, 1 << 20).find("comment TextureFile " + checkerPng.string() + "\n"), std::string::npos)
+    EXPECT_NE(model::readFile(ply, 1 << 20).find("comment TextureFile " + checkerPng.string() + "\n"), std::string::npos)
       << "outside the PLY's folder: absolute";
   }
 }
@@ -235,9 +235,9 @@ TEST_F(TextureImport, PlyUvsAndTextureRoundTripBitForBit)
 TEST_F(TextureImport, AnImageEmbeddedInAGlbArrivesAsItsBytes)
 {
   const ImportResult r = tileThroughGlb();
-  const Face& face = r.document.face;
-  EXPECT_EQ(face.baseColourImage.format, ImageFormat::png);
-  EXPECT_EQ(face.baseColourImage.bytes, readFile(checkerPng, 1 << 20));
+  const model::Face& face = r.document.face;
+  EXPECT_EQ(face.baseColourImage.format, model::ImageFormat::png);
+  EXPECT_EQ(face.baseColourImage.bytes, model::readFile(checkerPng, 1 << 20));
   EXPECT_TRUE(face.baseColourTexture.empty());
   EXPECT_FALSE(anyWarning(r, "embedded"));
   // One primitive a part, so the 9 vertices the two parts share come back twice (Assimp joins the
@@ -254,23 +254,23 @@ TEST_F(TextureImport, AProjectSavesTheEmbeddedImageBesideItself)
 {
   const ImportResult r = tileThroughGlb();
   const fs::path project = dir_ / "tile.mien";
-  saveProject(r.document, project);
+  model::saveProject(r.document, project);
   const fs::path image = dir_ / "tile.texture.png";
-  EXPECT_EQ(readFile(image, 1 << 20), r.document.face.baseColourImage.bytes);
-  const std::string text = readFile(project, 1 << 30);
+  EXPECT_EQ(model::readFile(image, 1 << 20), r.document.face.baseColourImage.bytes);
+  const std::string text = model::readFile(project, 1 << 30);
   EXPECT_EQ(nlohmann::json::parse(text)["mesh"]["texture"], "tile.texture.png");
-  EXPECT_TRUE(strayTemporaryFiles(image).empty());
+  EXPECT_TRUE(model::strayTemporaryFiles(image).empty());
 
-  const LoadedProject loaded = loadProject(project);
+  const model::LoadedProject loaded = model::loadProject(project);
   EXPECT_EQ(loaded.document.face.baseColourTexture, image);
   EXPECT_TRUE(loaded.document.face.baseColourImage.empty());
-  saveProject(loaded.document, project);
-  EXPECT_EQ(readFile(project, 1 << 30), text);
+  model::saveProject(loaded.document, project);
+  EXPECT_EQ(model::readFile(project, 1 << 30), text);
   // A texture file elsewhere stays absolute.
-  Document elsewhere = loaded.document;
+  model::Document elsewhere = loaded.document;
   elsewhere.face.baseColourTexture = checkerPng;
-  saveProject(elsewhere, project);
-  EXPECT_EQ(nlohmann::json::parse(readFile(project, 1 << 30))["mesh"]["texture"], checkerPng.generic_string());
+  model::saveProject(elsewhere, project);
+  EXPECT_EQ(nlohmann::json::parse(model::readFile(project, 1 << 30))["mesh"]["texture"], checkerPng.generic_string());
 }
 
 // The glTF exporter embeds the imported bytes again; the PLY exporter writes them beside the PLY.
@@ -284,8 +284,8 @@ TEST_F(TextureImport, ExportersTakeTheEmbeddedImageAlong)
   exportTo(r.document, dir_ / "tile.ply");
   const ImportResult ply = import(dir_ / "tile.ply");
   EXPECT_EQ(ply.document.face.baseColourTexture, dir_ / "tile.texture.png");
-  EXPECT_EQ(readFile(dir_ / "tile.texture.png", 1 << 20), r.document.face.baseColourImage.bytes);
-  EXPECT_NE(readFile(dir_ / "tile.ply", 1 << 20).find("comment TextureFile tile.texture.png\n"), std::string::npos);
+  EXPECT_EQ(model::readFile(dir_ / "tile.texture.png", 1 << 20), r.document.face.baseColourImage.bytes);
+  EXPECT_NE(model::readFile(dir_ / "tile.ply", 1 << 20).find("comment TextureFile tile.texture.png\n"), std::string::npos);
 }
 
 // An image in a format glTF allows no other reader of ours to show (here BMP, in a data URI) is
@@ -293,7 +293,7 @@ TEST_F(TextureImport, ExportersTakeTheEmbeddedImageAlong)
 TEST_F(TextureImport, AnEmbeddedImageThatIsNeitherPngNorJpegIsAWarning)
 {
   exportTo(import(tileObj).document, dir_ / "tile.gltf");
-  nlohmann::json gltf = nlohmann::json::parse(readFile(dir_ / "tile.gltf", 1 << 30));
+  nlohmann::json gltf = nlohmann::json::parse(model::readFile(dir_ / "tile.gltf", 1 << 30));
   ASSERT_EQ(gltf["images"].size(), 1u);
   gltf["images"][0] = {{"uri", "data:image/bmp;base64,Qk0eAAAAAAAAABoAAAAMAAAAAQABAAEAGAAAAP8A"}};
   const fs::path edited = write("bmp.gltf", gltf.dump());
@@ -307,8 +307,8 @@ TEST_F(TextureImport, AnEmbeddedImageThatIsNeitherPngNorJpegIsAWarning)
 // named in the warnings with what it holds.
 TEST_F(TextureImport, AnimationsInTheFileAreReported)
 {
-  Document doc = import(tileObj).document;
-  doc.clips.push_back(Clip{"Wave", 30, {}});
+  model::Document doc = import(tileObj).document;
+  doc.clips.push_back(model::Clip{"Wave", 30, {}});
   exportTo(doc, dir_ / "waves.glb");
   const ImportResult r = import(dir_ / "waves.glb");
   EXPECT_TRUE(anyWarning(r, "waves.glb: animation \"Wave\" (0 s, ")) << ::testing::PrintToString(r.warnings);
@@ -330,7 +330,7 @@ void holdBytes(aiTexture& texture, const std::string& bytes, const char* hint)
 // Each kind of embedded texture Assimp can hand over: only PNG and JPEG bytes as stored are taken.
 TEST(AssimpScene, EmbeddedTexturesAreTakenAsStoredOrRefusedByName)
 {
-  EmbeddedImage image;
+  model::EmbeddedImage image;
   EXPECT_EQ(embeddedImageOf(nullptr, image).value_or(""), "names an embedded image that the file does not hold");
   aiTexture texels; // what Assimp decoded itself: width x height aiTexels
   texels.mWidth = 2;
@@ -345,15 +345,15 @@ TEST(AssimpScene, EmbeddedTexturesAreTakenAsStoredOrRefusedByName)
   EXPECT_EQ(embeddedImageOf(&empty, image).value_or(""), "is embedded but empty");
   EXPECT_TRUE(image.empty());
 
-  const std::string png = readFile(checkerPng, 1 << 20);
+  const std::string png = model::readFile(checkerPng, 1 << 20);
   aiTexture stored;
   holdBytes(stored, png, "png");
   EXPECT_FALSE(embeddedImageOf(&stored, image).has_value());
-  EXPECT_EQ(image, (EmbeddedImage{ImageFormat::png, png}));
+  EXPECT_EQ(image, (model::EmbeddedImage{model::ImageFormat::png, png}));
   aiTexture jpeg;
   holdBytes(jpeg, "\xff\xd8\xff\xe0 rest", "");
   EXPECT_FALSE(embeddedImageOf(&jpeg, image).has_value()) << "decoding is the renderer's: a warning there if bad";
-  EXPECT_EQ(image.format, ImageFormat::jpeg);
+  EXPECT_EQ(image.format, model::ImageFormat::jpeg);
 }
 
 } // namespace

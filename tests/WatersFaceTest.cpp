@@ -1,15 +1,15 @@
 // Waters' face data: the real data set when it is there (skipped otherwise), and bad files.
 
-#include "JsonReader.h"
-#include "PoseEvaluator.h"
-#include "WatersFace.h"
+#include "model/base/JsonReader.h"
+#include "model/pose/PoseEvaluator.h"
+#include "waters/WatersFace.h"
 
 #include <gtest/gtest.h>
 
 #include <filesystem>
 #include <fstream>
 
-namespace mien
+namespace mien::model
 {
 namespace
 {
@@ -47,7 +47,7 @@ TEST(WatersFace, ReadsTheWholeRigWithCoordinatesAsInTheFiles)
   EXPECT_FLOAT_EQ(zygomatic.falloffEnd, 4.8f);
   EXPECT_FLOAT_EQ(zygomatic.zoneDegrees, 45.0f);
   EXPECT_EQ(zygomatic.mirror, "Right_Zygomatic_Major");
-  EXPECT_EQ(doc.primitives().size(), 27);
+  EXPECT_EQ(doc.buildPrimitives().size(), 27);
   ASSERT_EQ(doc.library.size(), 6);
   EXPECT_EQ(doc.library.expressions()[0].name, "Happiness");
   EXPECT_FLOAT_EQ(doc.library.expressions()[0].values.at("Left_Zygomatic_Major"), 1.1f);
@@ -65,7 +65,7 @@ TEST(WatersFace, NormalsPointOutOfTheFaceAndHappinessLiftsTheMouthCorners)
   doc.face.mesh.restPositions().row(2).maxCoeff(&tip);
   EXPECT_GT(doc.face.mesh.restNormals()(2, tip), 0.8f);
 
-  const PrimitiveSet set = doc.primitives();
+  const PrimitiveSet set = doc.buildPrimitives();
   PosedFace posed;
   PoseEvaluator(doc.face).evaluate(toValues(*doc.library.find("Happiness"), set), posed);
   // The vertex nearest the zygomatic's insertion (the left mouth corner) moves up and out.
@@ -147,4 +147,4 @@ TEST_F(BadWatersData, WhatCouldNotBeSavedAsAProjectIsRefused)
 }
 
 } // namespace
-} // namespace mien
+} // namespace mien::model

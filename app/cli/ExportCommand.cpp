@@ -1,9 +1,9 @@
-#include "Commands.h"
+#include "cli/Commands.h"
 
-#include "DocumentLoader.h"
-#include "InputOptions.h"
-#include "PoseEvaluator.h"
-#include "PoseOptions.h"
+#include "common/DocumentLoader.h"
+#include "cli/InputOptions.h"
+#include "model/pose/PoseEvaluator.h"
+#include "cli/PoseOptions.h"
 
 #include <iostream>
 #include <memory>
@@ -40,9 +40,9 @@ int runExport(const ExportOptions& options)
   }
   const plugin::Options checked = plugin::Options::resolve(exporter.options(), text, exporter.name());
 
-  const LoadedProject loaded = options.input.load();
-  const Document& doc = loaded.document;
-  PosedFace posed;
+  const model::LoadedProject loaded = options.input.load();
+  const model::Document& doc = loaded.document;
+  model::PosedFace posed;
   options.pose.evaluate(doc, options.pose.resolve(doc), posed);
   exporter.write(doc, posed, options.output, checked);
   return 0;

@@ -1,7 +1,7 @@
-#include "Commands.h"
+#include "cli/Commands.h"
 
-#include "DocumentLoader.h"
-#include "InputOptions.h"
+#include "common/DocumentLoader.h"
+#include "cli/InputOptions.h"
 
 #include <algorithm>
 #include <iostream>
@@ -42,21 +42,21 @@ int runImportCheck(const ImportCheckOptions& options)
   const plugin::Importer& chosen = registry.importerFor(options.input.file, options.input.importer);
   std::cout << "  importer: " << chosen.name() << (options.input.importer.empty() ? " (best score)" : " (forced)")
             << '\n';
-  const LoadedProject loaded = app::loadDocument(options.input.file, options.input.importer,
+  const model::LoadedProject loaded = app::loadDocument(options.input.file, options.input.importer,
                                                  optionText(options.input.importerOptions));
-  const Face& face = loaded.document.face;
+  const model::Face& face = loaded.document.face;
   std::cout << "  read: " << face.mesh.vertexCount() << " vertices, " << face.mesh.triangleCount() << " triangles, "
             << face.parts.size() << " parts, " << (face.uvs.cols() > 0 ? "UVs, " : "")
             << (face.skinColours.cols() > 0 ? "vertex colours, " : "")
             << (face.baseColourTexture.empty() ? "" : "texture " + face.baseColourTexture.string() + ", ")
             << (face.baseColourImage.empty()
                   ? ""
-                  : std::string("embedded texture (") + imageMimeType(face.baseColourImage.format) + ", " +
+                  : std::string("embedded texture (") + model::imageMimeType(face.baseColourImage.format) + ", " +
                       std::to_string(face.baseColourImage.bytes.size()) + " bytes), ")
             << face.rig.muscles.size() << " muscles, " << face.tags.tags().size() << " tags, "
             << loaded.document.library.size() << " expressions, " << loaded.document.clips.size() << " clips, "
             << face.morphTargets.size() << " morph targets\n";
-  for (const MeshPart& part : face.parts)
+  for (const model::MeshPart& part : face.parts)
   {
     std::cout << "  part " << part.name << ": " << part.triangles.size() << " triangles";
     if (part.colour)

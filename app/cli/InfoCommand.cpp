@@ -1,8 +1,8 @@
-#include "Commands.h"
+#include "cli/Commands.h"
 
-#include "InputOptions.h"
-#include "MeshChecks.h"
-#include "PoseEvaluator.h"
+#include "cli/InputOptions.h"
+#include "model/mesh/MeshChecks.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <iostream>
 #include <memory>
@@ -20,10 +20,10 @@ struct InfoOptions
   bool check = false;
 };
 
-void printPrimitives(const PrimitiveSet& set)
+void printPrimitives(const model::PrimitiveSet& set)
 {
   std::cout << "\n" << "primitive                          group    unit          usual range\n";
-  for (const PrimitiveInfo& p : set.all())
+  for (const model::PrimitiveInfo& p : set.all())
   {
     std::printf("  %-32s %-8s %-12s  [%g, %g]\n", p.name.c_str(), p.group.c_str(), p.unit.c_str(),
                 static_cast<double>(p.usualMin), static_cast<double>(p.usualMax));
@@ -32,13 +32,13 @@ void printPrimitives(const PrimitiveSet& set)
 
 // At rest and in each library expression: how many triangle pairs pass through each other, and
 // where the first ones are (their centres), so a modeller can find them.
-void printSelfIntersections(const Document& doc)
+void printSelfIntersections(const model::Document& doc)
 {
-  const PrimitiveSet set = doc.primitives();
-  PoseEvaluator evaluator(doc.face);
-  PosedFace posed;
+  const model::PrimitiveSet set = doc.buildPrimitives();
+  model::PoseEvaluator evaluator(doc.face);
+  model::PosedFace posed;
   const auto report = [&](const std::string& name, const Eigen::Matrix3Xf& positions) {
-    const auto pairs = selfIntersections(positions, doc.face.mesh.triangles(), 1000);
+    const auto pairs = model::selfIntersections(positions, doc.face.mesh.triangles(), 1000);
     std::cout << "  " << name << ": " << pairs.size() << (pairs.size() >= 1000 ? "+" : "")
               << " intersecting triangle pairs\n";
     for (size_t i = 0; i < pairs.size() && i < 3; ++i)
@@ -54,19 +54,19 @@ void printSelfIntersections(const Document& doc)
   };
   std::cout << "\nself-intersections\n";
   report("rest", doc.face.mesh.restPositions());
-  for (const Expression& e : doc.library.expressions())
+  for (const model::Expression& e : doc.library.expressions())
   {
-    evaluator.evaluate(toValues(e, set), posed);
+    evaluator.evaluate(model::toValues(e, set), posed);
     report(e.name, posed.positions);
   }
 }
 
 int runInfo(const InfoOptions& options)
 {
-  const LoadedProject loaded = options.input.load();
-  const Document& doc = loaded.document;
-  const Face& face = doc.face;
-  const PrimitiveSet primitives = doc.primitives();
+  const model::LoadedProject loaded = options.input.load();
+  const model::Document& doc = loaded.document;
+  const model::Face& face = doc.face;
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
   std::cout << (options.input.file.empty() ? std::string("default face") : options.input.file) << '\n';
   std::cout << "  vertices     " << face.mesh.vertexCount() << '\n';
   std::cout << "  triangles    " << face.mesh.triangleCount() << '\n';
@@ -74,7 +74,7 @@ int runInfo(const InfoOptions& options)
             << face.rightEye.vertexCount() << " vertices\n";
   std::cout << "  muscles      " << face.rig.muscles.size() << '\n';
   std::cout << "  tags         " << face.tags.tags().size();
-  for (const Tag& tag : face.tags.tags())
+  for (const model::Tag& tag : face.tags.tags())
   {
     std::cout << (tag.name == face.tags.tags().front().name ? " (" : ", ") << tag.name << ' '
               << tag.vertices.size();

@@ -1,6 +1,6 @@
-#include "InputOptions.h"
+#include "cli/InputOptions.h"
 
-#include "DocumentLoader.h"
+#include "common/DocumentLoader.h"
 
 #include <iostream>
 
@@ -17,9 +17,9 @@ void InputOptions::addTo(CLI::App& command)
                      "NAME=VALUE: an option of the importer (`mien plugins` lists them); repeatable");
 }
 
-LoadedProject InputOptions::load() const
+model::LoadedProject InputOptions::load() const
 {
-  LoadedProject loaded = app::loadDocument(file, importer, optionText(importerOptions));
+  model::LoadedProject loaded = app::loadDocument(file, importer, optionText(importerOptions));
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';

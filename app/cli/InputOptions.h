@@ -2,7 +2,7 @@
 // The input every reading subcommand shares: FILE (any importable file, or nothing for the
 // built-in face), --importer to force a reader and --read-option NAME=VALUE for its options.
 
-#include "ProjectFile.h"
+#include "model/formats/ProjectFile.h"
 
 #include <CLI/CLI.hpp>
 
@@ -20,7 +20,7 @@ struct InputOptions
 
   void addTo(CLI::App& command);
   // Reads the file, printing the importer's warnings to stderr.
-  LoadedProject load() const;
+  model::LoadedProject load() const;
 };
 
 // "NAME=VALUE" items as the plugin interface takes them; throws std::invalid_argument.

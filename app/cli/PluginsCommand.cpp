@@ -1,6 +1,6 @@
-#include "Commands.h"
+#include "cli/Commands.h"
 
-#include "DocumentLoader.h"
+#include "common/DocumentLoader.h"
 
 #include <iostream>
 

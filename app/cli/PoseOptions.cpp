@@ -1,7 +1,7 @@
-#include "PoseOptions.h"
+#include "cli/PoseOptions.h"
 
-#include "MorphTargets.h"
-#include "PoseEvaluator.h"
+#include "model/pose/MorphTargets.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <charconv>
 #include <cmath>
@@ -28,17 +28,17 @@ void PoseOptions::addTo(CLI::App& command, bool clipNeedsTime)
     ->type_name("NAME[=WEIGHT]");
 }
 
-MorphWeights PoseOptions::morphWeights(const Document& document) const
+model::MorphWeights PoseOptions::morphWeights(const model::Document& document) const
 {
   try
   {
-    MorphWeights weights;
+    model::MorphWeights weights;
     for (const std::string& morph : morphs)
     {
-      weights.push_back(parseMorphWeight(morph));
+      weights.push_back(model::parseMorphWeight(morph));
     }
-    PosedFace probe{document.face.mesh.restPositions(), document.face.mesh.restNormals(), {}, {}, {}, {}};
-    addMorphTargets(document.face, weights, probe); // checks the names and weights
+    model::PosedFace probe{document.face.mesh.restPositions(), document.face.mesh.restNormals(), {}, {}, {}, {}};
+    model::addMorphTargets(document.face, weights, probe); // checks the names and weights
     return weights;
   }
   catch (const std::invalid_argument& e)
@@ -47,20 +47,20 @@ MorphWeights PoseOptions::morphWeights(const Document& document) const
   }
 }
 
-void PoseOptions::evaluate(const Document& document, const PrimitiveValues& values, PosedFace& posed) const
+void PoseOptions::evaluate(const model::Document& document, const model::PrimitiveValues& values, model::PosedFace& posed) const
 {
-  const MorphWeights weights = morphWeights(document);
-  PoseEvaluator(document.face).evaluate(values, posed);
-  addMorphTargets(document.face, weights, posed);
+  const model::MorphWeights weights = morphWeights(document);
+  model::PoseEvaluator(document.face).evaluate(values, posed);
+  model::addMorphTargets(document.face, weights, posed);
 }
 
-const Clip& PoseOptions::findClip(const Document& document) const
+const model::Clip& PoseOptions::findClip(const model::Document& document) const
 {
-  const Clip* c = clip ? document.findClip(*clip) : nullptr;
+  const model::Clip* c = clip ? document.findClip(*clip) : nullptr;
   if (c == nullptr)
   {
     std::string names;
-    for (const Clip& x : document.clips)
+    for (const model::Clip& x : document.clips)
     {
       names += (names.empty() ? "" : ", ") + x.name;
     }
@@ -70,24 +70,25 @@ const Clip& PoseOptions::findClip(const Document& document) const
   return *c;
 }
 
-PrimitiveValues PoseOptions::resolve(const Document& document, std::optional<double> atTime) const
+model::PrimitiveValues PoseOptions::resolve(const model::Document& document, std::optional<double> atTime) const
 {
-  const PrimitiveSet primitives = document.primitives();
-  PrimitiveValues values = primitives.defaults();
+  const model::PrimitiveSet primitives = document.buildPrimitives();
+  // The project's working pose (as the workstation left it), unless an expression is asked for.
+  model::PrimitiveValues values = model::toValues(document.pose, primitives);
   if (expression)
   {
-    const Expression* e = document.library.find(*expression);
+    const model::Expression* e = document.library.find(*expression);
     if (e == nullptr)
     {
       std::string names;
-      for (const Expression& x : document.library.expressions())
+      for (const model::Expression& x : document.library.expressions())
       {
         names += (names.empty() ? "" : ", ") + x.name;
       }
       throw std::runtime_error("no expression named \"" + *expression + "\" (the library has: " +
                                (names.empty() ? "none" : names) + ")");
     }
-    values = toValues(*e, primitives);
+    values = model::toValues(*e, primitives);
   }
   if (clip)
   {

@@ -1,13 +1,13 @@
-#include "Commands.h"
+#include "cli/Commands.h"
 
-#include "BatchRender.h"
-#include "Camera.h"
-#include "FaceScene.h"
-#include "OffscreenRenderer.h"
-#include "PoseEvaluator.h"
-#include "PoseOptions.h"
-#include "DocumentLoader.h"
-#include "InputOptions.h"
+#include "render/BatchRender.h"
+#include "render/Camera.h"
+#include "render/FaceScene.h"
+#include "render/OffscreenRenderer.h"
+#include "model/pose/PoseEvaluator.h"
+#include "cli/PoseOptions.h"
+#include "common/DocumentLoader.h"
+#include "cli/InputOptions.h"
 
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -129,14 +129,14 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
   return display;
 }
 
-void checkPartNames(const Face& face, const std::vector<std::string>& names)
+void checkPartNames(const model::Face& face, const std::vector<std::string>& names)
 {
   for (const std::string& name : names)
   {
-    if (std::none_of(face.parts.begin(), face.parts.end(), [&](const MeshPart& p) { return p.name == name; }))
+    if (std::none_of(face.parts.begin(), face.parts.end(), [&](const model::MeshPart& p) { return p.name == name; }))
     {
       std::string known;
-      for (const MeshPart& part : face.parts)
+      for (const model::MeshPart& part : face.parts)
       {
         known += (known.empty() ? "" : ", ") + part.name;
       }
@@ -156,7 +156,7 @@ void reportSceneWarnings(const render::FaceScene& scene)
 }
 
 // One labelled tile per expression of the library, in library order: the quickest review.
-void renderSheet(const Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
+void renderSheet(const model::Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
                  render::CameraPreset camera)
 {
   const auto [tileWidth, tileHeight] = parseSize(options.size.empty() ? "280x320" : options.size);
@@ -170,10 +170,10 @@ void renderSheet(const Document& doc, const RenderOptions& options, const render
 }
 
 // The frames FIRST..LAST of the clip at the frame rate, as DIR/frame_NNNN.png, in one window.
-void renderFrames(const Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
+void renderFrames(const model::Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
                   render::CameraPreset camera)
 {
-  const Clip& clip = options.pose.findClip(doc);
+  const model::Clip& clip = options.pose.findClip(doc);
   const auto [first, last] = parseFrames(options.frames);
   const double fps = options.fps.value_or(clip.fps);
   if (!(fps > 0 && fps <= 1000))
@@ -192,7 +192,7 @@ void renderFrames(const Document& doc, const RenderOptions& options, const rende
     }
   }
   const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
-  const MorphWeights morphs = options.pose.morphWeights(doc);
+  const model::MorphWeights morphs = options.pose.morphWeights(doc);
   render::FrameSequence sequence(doc.face, width, height, display, camera);
   reportSceneWarnings(sequence.scene());
   render::OffscreenRenderer& renderer = sequence.window();
@@ -230,8 +230,8 @@ int runRender(const RenderOptions& options)
     throw std::runtime_error("--camera expects front, left, right, three-quarter or top, got \"" +
                              options.camera + "\"");
   }
-  const LoadedProject loaded = options.input.load();
-  const Document& doc = loaded.document;
+  const model::LoadedProject loaded = options.input.load();
+  const model::Document& doc = loaded.document;
   checkPartNames(doc.face, display.hiddenParts);
   if (options.output.empty() && (options.frames.empty() || options.video.empty()))
   {
@@ -255,8 +255,8 @@ int runRender(const RenderOptions& options)
     renderFrames(doc, options, display, *camera);
     return 0;
   }
-  const PrimitiveValues values = options.pose.resolve(doc);
-  PosedFace posed;
+  const model::PrimitiveValues values = options.pose.resolve(doc);
+  model::PosedFace posed;
   options.pose.evaluate(doc, values, posed);
 
   render::OffscreenRenderer renderer(width, height);

@@ -1,7 +1,7 @@
-#include "DocumentLoader.h"
+#include "common/DocumentLoader.h"
 
-#include "Builtins.h"
-#include "DefaultFace.h"
+#include "builtins/Builtins.h"
+#include "model/generator/DefaultFace.h"
 
 #include <unistd.h>
 
@@ -19,12 +19,12 @@ plugin::Registry& registry()
   return *instance;
 }
 
-LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer,
+model::LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer,
                            const plugin::OptionText& options)
 {
   if (path.empty())
   {
-    return {defaultDocument(), {}};
+    return {model::defaultDocument(), {}};
   }
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))

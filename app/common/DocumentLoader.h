@@ -3,8 +3,8 @@
 // Waters' face data, an OBJ mesh); with no name, the built-in default face. The plugin registry (issue 7)
 // chooses the reader. Shared by the command line and the workstation.
 
-#include "Plugin.h"
-#include "ProjectFile.h"
+#include "plugin/Plugin.h"
+#include "model/formats/ProjectFile.h"
 
 #include <filesystem>
 
@@ -16,7 +16,7 @@ plugin::Registry& registry();
 
 // An empty path means the default face; `importer` forces an importer by name; `options` are the
 // importer's options as the user typed them (checked against its declaration).
-LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {},
+model::LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {},
                            const plugin::OptionText& options = {});
 
 } // namespace mien::app

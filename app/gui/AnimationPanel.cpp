@@ -1,8 +1,8 @@
-#include "AnimationPanel.h"
+#include "gui/AnimationPanel.h"
 
-#include "CurveEditorPanel.h"
-#include "Playback.h"
-#include "Session.h"
+#include "gui/curves/CurveEditorPanel.h"
+#include "gui/Playback.h"
+#include "gui/Session.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -16,7 +16,7 @@
 namespace mien::gui
 {
 
-AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::function<PrimitiveValues()> pose,
+AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::function<model::PrimitiveValues()> pose,
                                QWidget* parent)
   : QWidget(parent)
   , session_(session)
@@ -42,7 +42,7 @@ AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::functi
   button(tr("Duplicate"), tr("Copy this clip"), [this] { duplicateClip(); });
   button(tr("Rename"), tr("Rename this clip"), [this] {
     bool ok = false;
-    const Clip* c = clip();
+    const model::Clip* c = clip();
     const QString name = QInputDialog::getText(this, tr("Rename clip"), tr("New name:"), QLineEdit::Normal,
                                                c ? QString::fromStdString(c->name) : QString(), &ok);
     if (ok)
@@ -62,7 +62,7 @@ AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::functi
       setClipIndex(index);
     }
   });
-  connect(curves_, &CurveEditorPanel::clipEdited, this, [this](const Clip& after, const QString& action, int mergeId) {
+  connect(curves_, &CurveEditorPanel::clipEdited, this, [this](const model::Clip& after, const QString& action, int mergeId) {
     if (clip_ >= 0)
     {
       session_.setClip(clip_, after, action, mergeId);
@@ -73,9 +73,9 @@ AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::functi
   connect(curves_, &CurveEditorPanel::playToggled, &playback_, &Playback::setPlaying);
   connect(curves_, &CurveEditorPanel::loopToggled, &playback_, &Playback::setLooping);
   connect(curves_, &CurveEditorPanel::fpsEdited, this, [this](double fps) {
-    if (const Clip* c = clip(); c != nullptr && c->fps != fps)
+    if (const model::Clip* c = clip(); c != nullptr && c->fps != fps)
     {
-      Clip changed = *c;
+      model::Clip changed = *c;
       changed.fps = fps;
       session_.setClip(clip_, std::move(changed), tr("Set clip frame rate"));
     }
@@ -93,7 +93,7 @@ AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::functi
   });
 }
 
-const Clip* AnimationPanel::clip() const
+const model::Clip* AnimationPanel::clip() const
 {
   const auto& clips = session_.document().clips;
   return clip_ >= 0 && clip_ < static_cast<int>(clips.size()) ? &clips[static_cast<size_t>(clip_)] : nullptr;
@@ -121,7 +121,7 @@ void AnimationPanel::rebuildChooser()
     clip_ = 0;
   }
   chooser_->clear();
-  for (const Clip& c : clips)
+  for (const model::Clip& c : clips)
   {
     chooser_->addItem(QString::fromStdString(c.name));
   }
@@ -131,9 +131,9 @@ void AnimationPanel::rebuildChooser()
 
 void AnimationPanel::showClip()
 {
-  const Clip* c = clip();
+  const model::Clip* c = clip();
   curves_->setEnabled(c != nullptr);
-  curves_->setClip(c ? *c : Clip{});
+  curves_->setClip(c ? *c : model::Clip{});
   playback_.setFps(c ? c->fps : 30.0);
   playback_.setRange(0.0, curves_->playbackEnd());
   curves_->setPlayhead(playback_.time());
@@ -142,17 +142,17 @@ void AnimationPanel::showClip()
 
 void AnimationPanel::keyValues(const std::vector<std::pair<std::string, float>>& values, int mergeId)
 {
-  std::vector<Clip> clips = session_.document().clips;
+  std::vector<model::Clip> clips = session_.document().clips;
   if (clip_ < 0)
   {
-    clips.push_back(Clip{"Clip 1", 30.0, {}});
+    clips.push_back(model::Clip{"Clip 1", 30.0, {}});
     clip_ = static_cast<int>(clips.size()) - 1;
   }
-  Clip& target = clips[static_cast<size_t>(clip_)];
+  model::Clip& target = clips[static_cast<size_t>(clip_)];
   const double t = playback_.time();
   for (const auto& [name, value] : values)
   {
-    Curve& curve = target.curves[name];
+    model::Curve& curve = target.curves[name];
     bool moved = false;
     for (size_t k = 0; k < curve.size(); ++k)
     {
@@ -165,7 +165,7 @@ void AnimationPanel::keyValues(const std::vector<std::pair<std::string, float>>&
     }
     if (!moved)
     {
-      curve.insertKey(Key{t, value});
+      curve.insertKey(model::Key{t, value});
     }
   }
   const QString what = values.size() == 1 ? QString::fromStdString(values.front().first) : tr("%1 primitives").arg(values.size());
@@ -175,13 +175,13 @@ void AnimationPanel::keyValues(const std::vector<std::pair<std::string, float>>&
 
 void AnimationPanel::keyPose()
 {
-  const PrimitiveSet primitives = session_.primitives();
-  const PrimitiveValues values = pose_();
-  const Clip* c = clip();
+  const model::PrimitiveSet primitives = session_.primitives();
+  const model::PrimitiveValues values = pose_();
+  const model::Clip* c = clip();
   std::vector<std::pair<std::string, float>> keys;
   for (int i = 0; i < primitives.size(); ++i)
   {
-    const PrimitiveInfo& info = primitives[i];
+    const model::PrimitiveInfo& info = primitives[i];
     const bool animated = c != nullptr && c->curves.count(info.name) != 0;
     if (animated || values[static_cast<size_t>(i)] != info.defaultValue)
     {
@@ -198,26 +198,26 @@ void AnimationPanel::keyPose()
 
 void AnimationPanel::newClip()
 {
-  std::vector<Clip> clips = session_.document().clips;
+  std::vector<model::Clip> clips = session_.document().clips;
   std::string name = "Clip " + std::to_string(clips.size() + 1);
   for (int n = static_cast<int>(clips.size()) + 2; session_.document().findClip(name) != nullptr; ++n)
   {
     name = "Clip " + std::to_string(n);
   }
-  clips.push_back(Clip{name, 30.0, {}});
+  clips.push_back(model::Clip{name, 30.0, {}});
   clip_ = static_cast<int>(clips.size()) - 1;
   session_.setClips(std::move(clips), tr("New clip %1").arg(QString::fromStdString(name)));
 }
 
 void AnimationPanel::duplicateClip()
 {
-  const Clip* c = clip();
+  const model::Clip* c = clip();
   if (c == nullptr)
   {
     return;
   }
-  std::vector<Clip> clips = session_.document().clips;
-  Clip copy = *c;
+  std::vector<model::Clip> clips = session_.document().clips;
+  model::Clip copy = *c;
   copy.name = c->name + " copy";
   for (int n = 2; session_.document().findClip(copy.name) != nullptr; ++n)
   {
@@ -231,7 +231,7 @@ void AnimationPanel::duplicateClip()
 
 void AnimationPanel::renameClip(const QString& name)
 {
-  const Clip* c = clip();
+  const model::Clip* c = clip();
   const std::string to = name.trimmed().toStdString();
   if (c == nullptr || to == c->name)
   {
@@ -242,20 +242,20 @@ void AnimationPanel::renameClip(const QString& name)
     emit message(tr("Rename clip: \"%1\" is empty or taken").arg(name), true);
     return;
   }
-  std::vector<Clip> clips = session_.document().clips;
+  std::vector<model::Clip> clips = session_.document().clips;
   clips[static_cast<size_t>(clip_)].name = to;
   session_.setClips(std::move(clips), tr("Rename clip to %1").arg(name.trimmed()));
 }
 
 void AnimationPanel::deleteClip()
 {
-  const Clip* c = clip();
+  const model::Clip* c = clip();
   if (c == nullptr)
   {
     return;
   }
   const QString name = QString::fromStdString(c->name);
-  std::vector<Clip> clips = session_.document().clips;
+  std::vector<model::Clip> clips = session_.document().clips;
   clips.erase(clips.begin() + clip_);
   clip_ = std::min(clip_, static_cast<int>(clips.size()) - 1);
   session_.setClips(std::move(clips), tr("Delete clip %1").arg(name));

@@ -3,8 +3,8 @@
 // the graph view, and the timeline with the transport. The graph view emits edited clips; this
 // panel turns them into undoable edits of the session and drives the shared Playback clock.
 
-#include "Clip.h"
-#include "Primitive.h"
+#include "model/animation/Clip.h"
+#include "model/rig/Primitive.h"
 
 #include <QWidget>
 
@@ -25,11 +25,11 @@ class AnimationPanel : public QWidget
 
 public:
   // `pose` gives the values on screen, for "key the whole pose".
-  AnimationPanel(Session& session, Playback& playback, std::function<PrimitiveValues()> pose,
+  AnimationPanel(Session& session, Playback& playback, std::function<model::PrimitiveValues()> pose,
                  QWidget* parent = nullptr);
 
   int clipIndex() const { return clip_; }
-  const Clip* clip() const;
+  const model::Clip* clip() const;
   void setClipIndex(int index);
   CurveEditorPanel* curves() const { return curves_; }
 
@@ -54,7 +54,7 @@ private:
 
   Session& session_;
   Playback& playback_;
-  std::function<PrimitiveValues()> pose_;
+  std::function<model::PrimitiveValues()> pose_;
   QComboBox* chooser_ = nullptr;
   CurveEditorPanel* curves_ = nullptr;
   int clip_ = -1;

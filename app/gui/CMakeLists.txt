@@ -20,7 +20,7 @@ add_library(mien_gui STATIC
 )
 add_library(mien::gui ALIAS mien_gui)
 set_target_properties(mien_gui PROPERTIES AUTOMOC ON)
-target_include_directories(mien_gui PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mien_gui PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(mien_gui PUBLIC mien::gui_curves mien_app_common mien::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
                       CLI11::CLI11)
 mien_set_warnings(mien_gui)

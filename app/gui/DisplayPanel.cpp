@@ -1,4 +1,4 @@
-#include "DisplayPanel.h"
+#include "gui/DisplayPanel.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -132,11 +132,11 @@ void DisplayPanel::setDisplay(const render::DisplaySettings& d)
   updating_ = false;
 }
 
-void DisplayPanel::setParts(const std::vector<MeshPart>& parts)
+void DisplayPanel::setParts(const std::vector<model::MeshPart>& parts)
 {
   updating_ = true;
   parts_->clear();
-  for (const MeshPart& part : parts)
+  for (const model::MeshPart& part : parts)
   {
     auto* item = new QListWidgetItem(QString::fromStdString(part.name), parts_);
     item->setFlags(Qt::ItemIsEnabled | Qt::ItemIsUserCheckable);
@@ -151,12 +151,12 @@ void DisplayPanel::setParts(const std::vector<MeshPart>& parts)
   updating_ = false;
 }
 
-void DisplayPanel::setMorphTargets(const std::vector<MorphTarget>& targets)
+void DisplayPanel::setMorphTargets(const std::vector<model::MorphTarget>& targets)
 {
   updating_ = true;
   morph_->clear();
   morph_->addItem(tr("(none)"));
-  for (const MorphTarget& target : targets)
+  for (const model::MorphTarget& target : targets)
   {
     morph_->addItem(QString::fromStdString(target.name));
   }
@@ -170,7 +170,7 @@ void DisplayPanel::emitMorph()
   {
     return;
   }
-  MorphWeights weights;
+  model::MorphWeights weights;
   if (morph_->currentIndex() > 0)
   {
     weights.emplace_back(morph_->currentText().toStdString(), static_cast<float>(morphWeight_->value()));

@@ -2,9 +2,9 @@
 // The Display dock: every switch of the renderer's DisplaySettings, in one place. It mirrors the
 // View menu's actions (both edit the same settings through the main window).
 
-#include "DisplaySettings.h"
-#include "Face.h"
-#include "MorphTargets.h"
+#include "render/DisplaySettings.h"
+#include "model/rig/Face.h"
+#include "model/pose/MorphTargets.h"
 
 #include <QWidget>
 
@@ -27,15 +27,15 @@ public:
   explicit DisplayPanel(QWidget* parent = nullptr);
   void setDisplay(const render::DisplaySettings& display); // shows without emitting
   // The face's parts (material groups), each a check box; none: the list is hidden.
-  void setParts(const std::vector<MeshPart>& parts);
+  void setParts(const std::vector<model::MeshPart>& parts);
   // The face has a base-colour texture: its switch is enabled.
   void setHasTexture(bool hasTexture);
   // The face's imported morph targets: one can be shown over the pose at a weight.
-  void setMorphTargets(const std::vector<MorphTarget>& targets);
+  void setMorphTargets(const std::vector<model::MorphTarget>& targets);
 
 signals:
   void displayEdited(const mien::render::DisplaySettings& display);
-  void morphEdited(const mien::MorphWeights& weights); // empty: none shown
+  void morphEdited(const mien::model::MorphWeights& weights); // empty: none shown
 
 private:
   render::DisplaySettings read() const;

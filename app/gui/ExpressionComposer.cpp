@@ -1,6 +1,7 @@
-#include "ExpressionComposer.h"
+#include "gui/ExpressionComposer.h"
 
-#include "Session.h"
+#include "gui/Session.h"
+#include "gui/MergeId.h"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -23,7 +24,7 @@ namespace
 {
 
 // "Left_Zygomatic_Major" -> "Zygomatic Major"; "left_eye_x" -> "eye x".
-QString rowLabel(const PrimitiveInfo& info, bool paired)
+QString rowLabel(const model::PrimitiveInfo& info, bool paired)
 {
   std::string name = info.name;
   if (paired)
@@ -55,7 +56,7 @@ ExpressionComposer::ExpressionComposer(QWidget* parent)
   resetAll->setToolTip(tr("Every primitive back to its default"));
   connect(resetAll, &QPushButton::clicked, this, [this] {
     PrimitiveEdit edit;
-    for (const PrimitiveInfo& info : primitives_.all())
+    for (const model::PrimitiveInfo& info : primitives_.all())
     {
       edit.emplace_back(info.name, info.defaultValue);
     }
@@ -80,13 +81,13 @@ ExpressionComposer::ExpressionComposer(QWidget* parent)
 
 float ExpressionComposer::valueOf(const Row& row, int position) const
 {
-  const PrimitiveInfo& info = primitives_[row.index];
+  const model::PrimitiveInfo& info = primitives_[row.index];
   return info.usualMin + (info.usualMax - info.usualMin) * static_cast<float>(position) / sliderSteps;
 }
 
 int ExpressionComposer::positionOf(const Row& row, float value) const
 {
-  const PrimitiveInfo& info = primitives_[row.index];
+  const model::PrimitiveInfo& info = primitives_[row.index];
   const float span = info.usualMax - info.usualMin;
   if (span <= 0)
   {
@@ -97,7 +98,7 @@ int ExpressionComposer::positionOf(const Row& row, float value) const
 
 QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
 {
-  const PrimitiveInfo& info = primitives_[index];
+  const model::PrimitiveInfo& info = primitives_[index];
   Row& row = rows_[static_cast<size_t>(index)];
   row.index = index;
   row.link = link;
@@ -125,7 +126,7 @@ QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
   h->addWidget(row.field);
   h->addWidget(reset);
 
-  connect(row.slider, &QSlider::sliderPressed, this, [this] { sweepId_ = Session::newMergeId(); });
+  connect(row.slider, &QSlider::sliderPressed, this, [this] { sweepId_ = newMergeId(); });
   connect(row.slider, &QSlider::sliderReleased, this, [this] { sweepId_ = 0; });
   connect(row.slider, &QSlider::valueChanged, this, [this, index](int position) {
     if (!updating_)
@@ -146,7 +147,7 @@ QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
   return box;
 }
 
-void ExpressionComposer::setPrimitives(const PrimitiveSet& primitives)
+void ExpressionComposer::setPrimitives(const model::PrimitiveSet& primitives)
 {
   primitives_ = primitives;
   rows_.assign(static_cast<size_t>(primitives.size()), Row{});
@@ -157,7 +158,7 @@ void ExpressionComposer::setPrimitives(const PrimitiveSet& primitives)
   }
   // Groups in the usual order, then any other group names the rig uses.
   std::vector<std::string> order = groupOrder;
-  for (const PrimitiveInfo& info : primitives.all())
+  for (const model::PrimitiveInfo& info : primitives.all())
   {
     if (std::find(order.begin(), order.end(), info.group) == order.end())
     {
@@ -171,7 +172,7 @@ void ExpressionComposer::setPrimitives(const PrimitiveSet& primitives)
     int line = 0;
     for (int i = 0; i < primitives.size(); ++i)
     {
-      const PrimitiveInfo& info = primitives[i];
+      const model::PrimitiveInfo& info = primitives[i];
       if (info.group != group || rows_[static_cast<size_t>(i)].index >= 0)
       {
         continue;
@@ -225,7 +226,7 @@ void ExpressionComposer::setPrimitives(const PrimitiveSet& primitives)
   setEditable(editable_);
 }
 
-void ExpressionComposer::setValues(const PrimitiveValues& values)
+void ExpressionComposer::setValues(const model::PrimitiveValues& values)
 {
   updating_ = true;
   for (Row& row : rows_)
@@ -270,7 +271,7 @@ void ExpressionComposer::edited(int index, float value, int mergeId)
   const Row& row = rows_[static_cast<size_t>(index)];
   if (row.partner >= 0 && row.link != nullptr && row.link->isChecked())
   {
-    const PrimitiveInfo& info = primitives_[index];
+    const model::PrimitiveInfo& info = primitives_[index];
     edit.emplace_back(primitives_[row.partner].name, info.mirrorSign * value);
   }
   emit valuesEdited(edit, mergeId);

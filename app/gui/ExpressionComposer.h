@@ -5,7 +5,7 @@
 // It shows values it is given and reports edits; the main window decides what an edit means in
 // the current mode (the pose in adjust mode, a key at the playhead in animation mode).
 
-#include "Primitive.h"
+#include "model/rig/Primitive.h"
 
 #include <QWidget>
 
@@ -32,9 +32,9 @@ public:
   explicit ExpressionComposer(QWidget* parent = nullptr);
 
   // Rebuilds the rows for a rig's primitives.
-  void setPrimitives(const PrimitiveSet& primitives);
+  void setPrimitives(const model::PrimitiveSet& primitives);
   // Shows values (indexed as the PrimitiveSet) without emitting edits.
-  void setValues(const PrimitiveValues& values);
+  void setValues(const model::PrimitiveValues& values);
   void setEditable(bool editable);
 
   QSlider* slider(const std::string& primitive) const;
@@ -61,7 +61,7 @@ private:
   float valueOf(const Row& row, int sliderPosition) const;
   int positionOf(const Row& row, float value) const;
 
-  PrimitiveSet primitives_;
+  model::PrimitiveSet primitives_;
   std::vector<Row> rows_; // by primitive index
   QVBoxLayout* groups_ = nullptr;
   QWidget* content_ = nullptr;

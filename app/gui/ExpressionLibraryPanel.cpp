@@ -1,11 +1,11 @@
-#include "ExpressionLibraryPanel.h"
+#include "gui/ExpressionLibraryPanel.h"
 
-#include "AtomicFile.h"
-#include "FileFormatError.h"
-#include "Limits.h"
-#include "ProjectFile.h"
-#include "Session.h"
-#include "ThumbnailRenderer.h"
+#include "model/base/AtomicFile.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/Limits.h"
+#include "model/formats/ProjectFile.h"
+#include "gui/Session.h"
+#include "gui/ThumbnailRenderer.h"
 
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -30,7 +30,7 @@ namespace mien::gui
 namespace
 {
 
-std::string contentKey(const Expression& e)
+std::string contentKey(const model::Expression& e)
 {
   std::ostringstream key;
   for (const auto& [name, value] : e.values)
@@ -126,13 +126,26 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
   connect(list_, &QListWidget::itemDoubleClicked, this,
           [this](QListWidgetItem* item) { emit applyRequested(item->text(), intensity()); });
   connect(&session_, &Session::libraryChanged, this, &ExpressionLibraryPanel::rebuild);
-  connect(&session_, &Session::rigChanged, this, [this] {
-    iconCache_.clear(); // the same values look different on another rig
-    rebuild();
+  // The same values look different on another rig, but a handle drag changes the rig many times
+  // a second: the thumbnails are redrawn once the rig has kept still for a moment (the old ones
+  // stay until then), and the list itself is left alone.
+  rigSettled_.setSingleShot(true);
+  rigSettled_.setInterval(300);
+  connect(&rigSettled_, &QTimer::timeout, this, [this] {
+    iconCache_.clear();
+    refreshThumbnails();
   });
+  const auto rigMoved = [this] {
+    thumbnailFaceStale_ = true;
+    rigSettled_.start();
+  };
+  connect(&session_, &Session::rigChanged, this, rigMoved);
+  connect(&session_, &Session::tagsChanged, this, rigMoved); // a painted jaw tag opens the mouth differently
   connect(&session_, &Session::documentReplaced, this, [this] {
+    rigSettled_.stop();
     iconCache_.clear();
     thumbnails_->setFace(nullptr);
+    thumbnailFaceStale_ = true;
     rebuild();
   });
   rebuild();
@@ -163,7 +176,11 @@ void ExpressionLibraryPanel::showEvent(QShowEvent* event)
 
 bool ExpressionLibraryPanel::thumbnailsPending() const
 {
-  for (const Expression& e : session_.document().library.expressions())
+  if (rigSettled_.isActive())
+  {
+    return true;
+  }
+  for (const model::Expression& e : session_.document().library.expressions())
   {
     if (iconCache_.count(contentKey(e)) == 0)
     {
@@ -189,7 +206,7 @@ void ExpressionLibraryPanel::rebuild()
 {
   const QString current = selectedName();
   list_->clear();
-  for (const Expression& e : session_.document().library.expressions())
+  for (const model::Expression& e : session_.document().library.expressions())
   {
     auto* item = new QListWidgetItem(QString::fromStdString(e.name), list_);
     QString tip = QString::fromStdString(e.description);
@@ -227,7 +244,7 @@ void ExpressionLibraryPanel::refreshThumbnails()
     const auto& expressions = session_.document().library.expressions();
     for (int i = 0; i < list_->count() && i < static_cast<int>(expressions.size()); ++i)
     {
-      const Expression& e = expressions[static_cast<size_t>(i)];
+      const model::Expression& e = expressions[static_cast<size_t>(i)];
       const std::string key = contentKey(e);
       if (iconCache_.count(key) != 0)
       {
@@ -237,8 +254,12 @@ void ExpressionLibraryPanel::refreshThumbnails()
       {
         return; // drawn when shown
       }
-      thumbnails_->setFace(&session_.face());
-      const QImage image = thumbnails_->render(toValues(e, session_.primitives()));
+      if (thumbnailFaceStale_) // the renderer's scene is built once per face or rig, not per icon
+      {
+        thumbnails_->setFace(&session_.face());
+        thumbnailFaceStale_ = false;
+      }
+      const QImage image = thumbnails_->render(model::toValues(e, session_.primitives()));
       iconCache_[key] = QIcon(QPixmap::fromImage(image));
       list_->item(i)->setIcon(iconCache_[key]);
       refreshThumbnails();
@@ -252,7 +273,7 @@ void ExpressionLibraryPanel::filter(const QString& text)
   const auto& expressions = session_.document().library.expressions();
   for (int i = 0; i < list_->count() && i < static_cast<int>(expressions.size()); ++i)
   {
-    const Expression& e = expressions[static_cast<size_t>(i)];
+    const model::Expression& e = expressions[static_cast<size_t>(i)];
     bool match = text.isEmpty() || QString::fromStdString(e.name).contains(text, Qt::CaseInsensitive) ||
                  QString::fromStdString(e.description).contains(text, Qt::CaseInsensitive);
     for (const auto& tag : e.tags)
@@ -265,10 +286,10 @@ void ExpressionLibraryPanel::filter(const QString& text)
 
 void ExpressionLibraryPanel::newFromCurrent(const QString& name)
 {
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   try
   {
-    library.add(fromValues(name.trimmed().toStdString(), session_.poseValues(), session_.primitives()));
+    library.add(model::fromValues(name.trimmed().toStdString(), session_.poseValues(), session_.primitives()));
   }
   catch (const std::exception& e)
   {
@@ -282,16 +303,16 @@ void ExpressionLibraryPanel::newFromCurrent(const QString& name)
 void ExpressionLibraryPanel::updateSelected()
 {
   const QString name = selectedName();
-  const Expression* old = session_.document().library.find(name.toStdString());
+  const model::Expression* old = session_.document().library.find(name.toStdString());
   if (old == nullptr)
   {
     emit message(tr("Update: select an expression first"), true);
     return;
   }
-  Expression updated = fromValues(old->name, session_.poseValues(), session_.primitives());
+  model::Expression updated = model::fromValues(old->name, session_.poseValues(), session_.primitives());
   updated.description = old->description;
   updated.tags = old->tags;
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   library.replace(old->name, std::move(updated));
   session_.setLibrary(std::move(library), tr("Update expression %1").arg(name));
 }
@@ -299,7 +320,7 @@ void ExpressionLibraryPanel::updateSelected()
 void ExpressionLibraryPanel::renameSelected(const QString& name)
 {
   const QString from = selectedName();
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   try
   {
     library.rename(from.toStdString(), name.trimmed().toStdString());
@@ -316,7 +337,7 @@ void ExpressionLibraryPanel::renameSelected(const QString& name)
 void ExpressionLibraryPanel::duplicateSelected()
 {
   const QString from = selectedName();
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   try
   {
     const std::string copy = library.duplicate(from.toStdString());
@@ -344,7 +365,7 @@ void ExpressionLibraryPanel::deleteSelected()
   {
     return;
   }
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   for (const QString& name : names)
   {
     library.remove(name.toStdString());
@@ -356,29 +377,29 @@ void ExpressionLibraryPanel::deleteSelected()
 void ExpressionLibraryPanel::mirrorSelected()
 {
   const QString from = selectedName();
-  const Expression* e = session_.document().library.find(from.toStdString());
+  const model::Expression* e = session_.document().library.find(from.toStdString());
   if (e == nullptr)
   {
     emit message(tr("Mirror: select an expression first"), true);
     return;
   }
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   std::string name = e->name + " mirrored";
   for (int n = 2; library.find(name) != nullptr; ++n)
   {
     name = e->name + " mirrored " + std::to_string(n);
   }
-  library.add(mirrored(*e, session_.primitives(), name));
+  library.add(model::mirrored(*e, session_.primitives(), name));
   session_.setLibrary(std::move(library), tr("Mirror expression %1").arg(from));
   select(QString::fromStdString(name));
 }
 
 void ExpressionLibraryPanel::blendSelected(const std::map<std::string, float>& weights, const QString& name)
 {
-  std::vector<std::pair<const Expression*, float>> parts;
+  std::vector<std::pair<const model::Expression*, float>> parts;
   for (const auto& [part, weight] : weights)
   {
-    if (const Expression* e = session_.document().library.find(part))
+    if (const model::Expression* e = session_.document().library.find(part))
     {
       parts.emplace_back(e, weight);
     }
@@ -388,10 +409,10 @@ void ExpressionLibraryPanel::blendSelected(const std::map<std::string, float>& w
     emit message(tr("Blend: select the expressions to mix"), true);
     return;
   }
-  ExpressionLibrary library = session_.document().library;
+  model::ExpressionLibrary library = session_.document().library;
   try
   {
-    library.add(blend(name.trimmed().toStdString(), parts));
+    library.add(model::blend(name.trimmed().toStdString(), parts));
   }
   catch (const std::exception& e)
   {
@@ -445,14 +466,14 @@ bool ExpressionLibraryPanel::importLibrary(const QString& path)
 {
   try
   {
-    const std::string text = readInputFile(path.toStdString(), limits::maxFileBytes);
+    const std::string text = model::readInputFile(path.toStdString(), model::limits::maxFileBytes);
     std::vector<std::string> warnings;
-    const ExpressionLibrary incoming = parseLibrary(text, path.toStdString(), session_.primitives(), warnings);
-    ExpressionLibrary library = session_.document().library;
+    const model::ExpressionLibrary incoming = model::parseLibrary(text, path.toStdString(), session_.primitives(), warnings);
+    model::ExpressionLibrary library = session_.document().library;
     int added = 0;
-    for (const Expression& e : incoming.expressions())
+    for (const model::Expression& e : incoming.expressions())
     {
-      Expression copy = e;
+      model::Expression copy = e;
       for (int n = 2; library.find(copy.name) != nullptr; ++n)
       {
         copy.name = e.name + " (" + std::to_string(n) + ")";
@@ -479,7 +500,7 @@ bool ExpressionLibraryPanel::exportLibrary(const QString& path)
 {
   try
   {
-    writeFileAtomically(path.toStdString(), libraryToText(session_.document().library));
+    model::writeFileAtomically(path.toStdString(), model::libraryToText(session_.document().library));
     emit message(tr("Wrote the library to %1").arg(path), false);
     return true;
   }

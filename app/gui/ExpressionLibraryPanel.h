@@ -4,6 +4,7 @@
 // export a library file). Every change is one undoable edit through the session; applying an
 // expression (double-click) is left to the main window, which knows the mode.
 
+#include <QTimer>
 #include <QWidget>
 
 #include <map>
@@ -68,6 +69,8 @@ private:
   std::unique_ptr<ThumbnailRenderer> thumbnails_;
   std::map<std::string, QIcon> iconCache_; // by expression content (name excluded)
   bool thumbnailsQueued_ = false;
+  bool thumbnailFaceStale_ = true; // the thumbnail renderer's scene is of an older face or rig
+  QTimer rigSettled_;
 };
 
 } // namespace mien::gui

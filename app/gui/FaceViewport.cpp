@@ -1,6 +1,7 @@
-#include "FaceViewport.h"
+#include "gui/FaceViewport.h"
 
-#include "Session.h"
+#include "gui/Session.h"
+#include "gui/MergeId.h"
 
 #include <QMouseEvent>
 #include <QRubberBand>
@@ -36,7 +37,7 @@ FaceViewport::~FaceViewport()
   doneCurrent();
 }
 
-void FaceViewport::setFace(const Face* face)
+void FaceViewport::setFace(const model::Face* face)
 {
   renderer()->RemoveAllViewProps();
   overlay()->RemoveAllViewProps();
@@ -49,26 +50,27 @@ void FaceViewport::setFace(const Face* face)
     update();
     return;
   }
-  evaluator_ = std::make_unique<PoseEvaluator>(*face_);
+  evaluator_ = std::make_unique<model::PoseEvaluator>(*face_);
   scene_ = std::make_unique<render::FaceScene>(*face_);
   scene_->addTo(renderer(), overlay());
   scene_->setDisplay(display_);
   scene_->setPivotHandlesVisible(tool_ == Tool::Muscles);
-  showPose(PrimitiveSet(face_->rig).defaults());
+  showPose(model::PrimitiveSet(face_->rig).defaults());
   render::applyCameraPreset(renderer(), render::CameraPreset::Front);
 }
 
-void FaceViewport::showPose(const PrimitiveValues& values)
+void FaceViewport::showPose(const model::PrimitiveValues& values)
 {
   if (!scene_)
   {
     return;
   }
   sincePose_.start();
+  ++posesShown_;
   evaluator_->evaluate(values, posed_);
   try
   {
-    addMorphTargets(*face_, morphs_, posed_);
+    model::addMorphTargets(*face_, morphs_, posed_);
   }
   catch (const std::invalid_argument&)
   {
@@ -80,21 +82,21 @@ void FaceViewport::showPose(const PrimitiveValues& values)
   update();
 }
 
-void FaceViewport::rigChanged(const PrimitiveValues& values)
+void FaceViewport::rigChanged()
 {
   if (scene_)
   {
     scene_->rigChanged();
-    showPose(values);
+    update();
   }
 }
 
-void FaceViewport::tagsChanged(const PrimitiveValues& values)
+void FaceViewport::tagsChanged()
 {
   if (scene_)
   {
-    showPose(values);
     scene_->tagsChanged();
+    update();
   }
 }
 
@@ -230,7 +232,7 @@ void FaceViewport::boxSelect(const QRectF& box, bool erase)
   }
   if (!vertices.empty())
   {
-    emit brushStroke(vertices, std::vector<float>(vertices.size(), 1.0f), erase, Session::newMergeId());
+    emit brushStroke(vertices, std::vector<float>(vertices.size(), 1.0f), erase, newMergeId());
   }
 }
 
@@ -243,15 +245,15 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
     if (hit.kind == render::Pick::Kind::Pivot)
     {
       drag_ = Drag::Pivot;
-      dragMuscle_ = hit.index;
-      mergeId_ = Session::newMergeId();
+      dragPivot_ = hit.pivot;
+      mergeId_ = newMergeId();
       return;
     }
     if (hit.kind == render::Pick::Kind::MuscleHead || hit.kind == render::Pick::Kind::MuscleTail)
     {
       drag_ = hit.kind == render::Pick::Kind::MuscleHead ? Drag::Head : Drag::Tail;
       dragMuscle_ = hit.index;
-      mergeId_ = Session::newMergeId();
+      mergeId_ = newMergeId();
       emit muscleClicked(hit.index);
       return;
     }
@@ -272,7 +274,7 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
       return;
     }
     drag_ = Drag::Brush;
-    mergeId_ = Session::newMergeId();
+    mergeId_ = newMergeId();
     dab(event->position(), event->modifiers() & Qt::ControlModifier);
     return;
   }
@@ -301,8 +303,8 @@ void FaceViewport::mouseMoveEvent(QMouseEvent* event)
     }
     case Drag::Pivot:
     {
-      const Eigen::Vector3f at = render::FaceScene::pivotPoint(face_->rig, dragMuscle_);
-      emit pivotDragged(dragMuscle_, onViewPlane(event->position(), at), mergeId_);
+      const Eigen::Vector3f at = face_->rig.pivot(dragPivot_);
+      emit pivotDragged(dragPivot_, onViewPlane(event->position(), at), mergeId_);
       return;
     }
     case Drag::Brush:

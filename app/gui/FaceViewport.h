@@ -3,14 +3,14 @@
 // it, and the viewport's edit tools. It shows whatever pose it is given and reports gestures
 // (a handle dragged, a brush stroke) as signals; the main window turns those into edits.
 
-#include "ViewportWidget.h"
+#include "gui/ViewportWidget.h"
 
-#include "Camera.h"
-#include "DisplaySettings.h"
-#include "Face.h"
-#include "FaceScene.h"
-#include "MorphTargets.h"
-#include "PoseEvaluator.h"
+#include "render/Camera.h"
+#include "render/DisplaySettings.h"
+#include "model/rig/Face.h"
+#include "render/FaceScene.h"
+#include "model/pose/MorphTargets.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <QElapsedTimer>
 
@@ -37,14 +37,15 @@ public:
 
   // A new face (the document was replaced): scene and evaluator are rebuilt. `face` must stay
   // alive and its mesh unchanged until the next setFace.
-  void setFace(const Face* face);
+  void setFace(const model::Face* face);
   // Evaluates the pose and shows it (drawn at the next paint).
-  void showPose(const PrimitiveValues& values);
+  void showPose(const model::PrimitiveValues& values);
   // Imported morph targets shown over every pose (for comparing them with muscle expressions);
   // takes effect at the next showPose. A new face clears them.
-  void setMorphWeights(MorphWeights weights) { morphs_ = std::move(weights); }
-  void rigChanged(const PrimitiveValues& values);
-  void tagsChanged(const PrimitiveValues& values);
+  void setMorphWeights(model::MorphWeights weights) { morphs_ = std::move(weights); }
+  // The rig or the tags changed: the glyphs follow. The pose comes by showPose, once per edit.
+  void rigChanged();
+  void tagsChanged();
 
   void setDisplay(const render::DisplaySettings& display);
   render::DisplaySettings display() const;
@@ -60,19 +61,21 @@ public:
   // Where a rest-space point appears in the widget (for tests and overlays).
   QPointF project(const Eigen::Vector3f& world) const;
 
-  const PosedFace& posed() const { return posed_; }
+  const model::PosedFace& posed() const { return posed_; }
   const render::FaceScene* scene() const { return scene_.get(); }
   // Time from the last showPose() to the end of the frame that showed it, in ms.
   double lastResponseMilliseconds() const { return responseMs_; }
   double lastEvaluationMilliseconds() const { return evaluationMs_; }
+  // How many poses have been evaluated and shown (one edit should make one).
+  int posesShown() const { return posesShown_; }
 
 signals:
   // The user dragged a handle: the muscle's head (snapped to the rest skin) or tail, to `position`.
   // One drag shares one merge id.
   void muscleHandleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
   void muscleClicked(int muscle);
-  // A rig pivot handle (see render::FaceScene::pivotPoint) dragged in the view plane.
-  void pivotDragged(int pivot, const Eigen::Vector3f& position, int mergeId);
+  // A rig pivot handle (see render::FaceScene::pivotHandles) dragged in the view plane.
+  void pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId);
   // A brush dab: per vertex, how strongly it is painted (0..1, falling off from the centre);
   // `erase` when Ctrl is held. One stroke shares one merge id.
   void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase,
@@ -88,11 +91,11 @@ private:
   void boxSelect(const QRectF& box, bool erase);
   Eigen::Vector3f onViewPlane(const QPointF& at, const Eigen::Vector3f& through) const;
 
-  const Face* face_ = nullptr;
+  const model::Face* face_ = nullptr;
   std::unique_ptr<render::FaceScene> scene_;
-  std::unique_ptr<PoseEvaluator> evaluator_;
-  PosedFace posed_;
-  MorphWeights morphs_;
+  std::unique_ptr<model::PoseEvaluator> evaluator_;
+  model::PosedFace posed_;
+  model::MorphWeights morphs_;
   render::DisplaySettings display_;
   Tool tool_ = Tool::Camera;
   double brushRadius_ = 0.06;
@@ -111,6 +114,7 @@ private:
   };
   Drag drag_ = Drag::None;
   int dragMuscle_ = -1;
+  model::Pivot dragPivot_ = model::Pivot::JawHinge;
   int mergeId_ = 0;
   QPointF boxStart_;
 
@@ -118,6 +122,7 @@ private:
   bool poseWaiting_ = false;
   double responseMs_ = 0;
   double evaluationMs_ = 0;
+  int posesShown_ = 0;
 };
 
 } // namespace mien::gui

@@ -1,4 +1,4 @@
-#include "LogPanel.h"
+#include "gui/LogPanel.h"
 
 #include <QTime>
 

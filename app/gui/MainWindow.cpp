@@ -1,14 +1,14 @@
-#include "MainWindow.h"
+#include "gui/MainWindow.h"
 
-#include "AnimationPanel.h"
-#include "DefaultFace.h"
-#include "DisplayPanel.h"
-#include "ExpressionComposer.h"
-#include "ExpressionLibraryPanel.h"
-#include "FaceViewport.h"
-#include "LogPanel.h"
-#include "MuscleEditor.h"
-#include "Playback.h"
+#include "gui/AnimationPanel.h"
+#include "model/generator/DefaultFace.h"
+#include "gui/DisplayPanel.h"
+#include "gui/ExpressionComposer.h"
+#include "gui/ExpressionLibraryPanel.h"
+#include "gui/FaceViewport.h"
+#include "gui/LogPanel.h"
+#include "gui/MuscleEditor.h"
+#include "gui/Playback.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -65,7 +65,7 @@ MainWindow::MainWindow(QWidget* parent)
   connect(&randomTimer_, &QTimer::timeout, this, &MainWindow::proposeRandom);
   connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
 
-  session_.replaceDocument(defaultDocument(), {});
+  session_.replaceDocument(model::defaultDocument(), {});
   restoreSettings();
   message(tr("Default face: %1 vertices, %2 muscles, %3 expressions")
             .arg(session_.face().mesh.vertexCount())
@@ -122,7 +122,7 @@ void MainWindow::createDocks()
   connect(viewport_, &FaceViewport::pivotDragged, muscles_, &MuscleEditor::pivotDragged);
   connect(viewport_, &FaceViewport::brushStroke, muscles_, &MuscleEditor::brushStroke);
   connect(displayPanel_, &DisplayPanel::displayEdited, this, &MainWindow::setDisplay);
-  connect(displayPanel_, &DisplayPanel::morphEdited, this, [this](const MorphWeights& weights) {
+  connect(displayPanel_, &DisplayPanel::morphEdited, this, [this](const model::MorphWeights& weights) {
     viewport_->setMorphWeights(weights);
     refreshPose();
   });
@@ -220,7 +220,7 @@ void MainWindow::createActions()
   connect(keepRandom_, &QAction::triggered, this, &MainWindow::keepRandom);
   useRandom_ = new QAction(tr("&Use as pose"), this);
   connect(useRandom_, &QAction::triggered, this, [this] {
-    session_.setPoseValues(toValues(proposal_, session_.primitives()), tr("Use random proposal"));
+    session_.setPoseValues(model::toValues(proposal_, session_.primitives()), tr("Use random proposal"));
     setMode(Mode::Adjust);
   });
 }
@@ -390,16 +390,18 @@ void MainWindow::connectSession()
     refreshPose();
     refreshTitle();
   });
-  connect(&session_, &Session::rigChanged, this, [this] {
-    composer_->setPrimitives(session_.primitives());
-    viewport_->rigChanged(shownValues());
-    refreshPose();
-  });
-  connect(&session_, &Session::tagsChanged, this, [this] { viewport_->tagsChanged(shownValues()); });
-  connect(&session_, &Session::poseChanged, this, &MainWindow::refreshPose);
-  connect(&session_, &Session::clipsChanged, this, [this] {
-    if (mode_ == Mode::Animation)
+  // One edit, one evaluation: the signals of an edit only mark the pose stale, and the pose is
+  // evaluated once when the whole edit is in (Session::edited). The composer's sliders are
+  // rebuilt only when the set of primitives changes, not when a handle moves.
+  connect(&session_, &Session::primitivesChanged, this, [this] { composer_->setPrimitives(session_.primitives()); });
+  connect(&session_, &Session::rigChanged, this, [this] { viewport_->rigChanged(); });
+  connect(&session_, &Session::tagsChanged, this, [this] { viewport_->tagsChanged(); });
+  connect(&session_, &Session::poseChanged, this, [this] { poseStale_ = true; });
+  connect(&session_, &Session::clipsChanged, this, [this] { poseStale_ = poseStale_ || mode_ == Mode::Animation; });
+  connect(&session_, &Session::edited, this, [this] {
+    if (poseStale_)
     {
+      poseStale_ = false;
       refreshPose();
     }
   });
@@ -412,19 +414,19 @@ void MainWindow::connectSession()
   });
 }
 
-PrimitiveValues MainWindow::shownValues() const
+model::PrimitiveValues MainWindow::shownValues() const
 {
-  const PrimitiveSet primitives = session_.primitives();
+  const model::PrimitiveSet primitives = session_.primitives();
   switch (mode_)
   {
     case Mode::Animation:
-      if (const Clip* clip = animation_->clip())
+      if (const model::Clip* clip = animation_->clip())
       {
         return clip->evaluate(playback_->time(), primitives, session_.poseValues());
       }
       return session_.poseValues();
     case Mode::Random:
-      return toValues(proposal_, primitives);
+      return model::toValues(proposal_, primitives);
     case Mode::Adjust:
     default:
       return session_.poseValues();
@@ -433,7 +435,7 @@ PrimitiveValues MainWindow::shownValues() const
 
 void MainWindow::refreshPose()
 {
-  const PrimitiveValues values = shownValues();
+  const model::PrimitiveValues values = shownValues();
   viewport_->showPose(values);
   composer_->setValues(values);
   muscles_->setPose(values);
@@ -450,7 +452,7 @@ void MainWindow::valuesEdited(const std::vector<std::pair<std::string, float>>& 
   {
     return; // the composer is read-only there
   }
-  Expression pose = session_.poseWith(values);
+  model::Expression pose = session_.poseWith(values);
   if (pose == session_.pose())
   {
     return;
@@ -463,15 +465,15 @@ void MainWindow::valuesEdited(const std::vector<std::pair<std::string, float>>& 
 
 void MainWindow::applyExpression(const QString& name, float intensity)
 {
-  const Expression* e = session_.document().library.find(name.toStdString());
+  const model::Expression* e = session_.document().library.find(name.toStdString());
   if (e == nullptr)
   {
     message(tr("No expression \"%1\"").arg(name), true);
     return;
   }
-  const PrimitiveSet primitives = session_.primitives();
+  const model::PrimitiveSet primitives = session_.primitives();
   // Intensity scales the expression's action (its difference from the default pose).
-  const PrimitiveValues target = toValues(intensity == 1.0f ? *e : blend(e->name, {{e, intensity}}), primitives);
+  const model::PrimitiveValues target = model::toValues(intensity == 1.0f ? *e : model::blend(e->name, {{e, intensity}}), primitives);
   if (mode_ == Mode::Animation)
   {
     std::vector<std::pair<std::string, float>> keys;
@@ -535,8 +537,8 @@ void MainWindow::keepRandom()
   {
     return;
   }
-  ExpressionLibrary library = session_.document().library;
-  Expression kept = proposal_;
+  model::ExpressionLibrary library = session_.document().library;
+  model::Expression kept = proposal_;
   for (int n = 2; library.find(kept.name) != nullptr; ++n)
   {
     kept.name = proposal_.name + " (" + std::to_string(n) + ")";

@@ -4,9 +4,9 @@
 // and the log; menus and toolbars; the book's three modes (adjust, animation, random). It owns
 // the session (document + undo stack) and routes every gesture of a dock into one edit of it.
 
-#include "DisplaySettings.h"
-#include "RandomExpression.h"
-#include "Session.h"
+#include "render/DisplaySettings.h"
+#include "model/animation/RandomExpression.h"
+#include "gui/Session.h"
 
 #include <QMainWindow>
 #include <QTimer>
@@ -68,7 +68,7 @@ public:
   void setMode(Mode mode);
   // The values on screen: the pose (adjust), the clip at the playhead (animation), the
   // proposal (random).
-  PrimitiveValues shownValues() const;
+  model::PrimitiveValues shownValues() const;
   // Applies a library expression the way the mode says (the pose, or keys at the playhead).
   void applyExpression(const QString& name, float intensity = 1.0f);
   void proposeRandom();
@@ -129,6 +129,7 @@ private:
   std::vector<QDockWidget*> docks_;
 
   Mode mode_ = Mode::Adjust;
+  bool poseStale_ = false; // an edit changed what the shown pose depends on (see connectSession)
   QActionGroup* modeGroup_ = nullptr;
   QActionGroup* displayGroup_ = nullptr;
   QAction* showMuscles_ = nullptr;
@@ -145,8 +146,8 @@ private:
   QMenu* importMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 
-  RandomExpressionGenerator random_;
-  Expression proposal_;
+  model::RandomExpressionGenerator random_;
+  model::Expression proposal_;
   QTimer randomTimer_;
   QTimer autosaveTimer_;
   bool interactive_ = true;

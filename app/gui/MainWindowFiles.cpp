@@ -1,14 +1,14 @@
 // The main window's file handling: open, save, import, export, render, recent files, drag and
 // drop, and autosave with recovery after a crash.
 
-#include "MainWindow.h"
+#include "gui/MainWindow.h"
 
-#include "AtomicFile.h"
-#include "DefaultFace.h"
-#include "DocumentLoader.h"
-#include "FaceViewport.h"
-#include "PluginOptionsDialog.h"
-#include "ProjectFile.h"
+#include "model/base/AtomicFile.h"
+#include "model/generator/DefaultFace.h"
+#include "common/DocumentLoader.h"
+#include "gui/FaceViewport.h"
+#include "gui/PluginOptionsDialog.h"
+#include "model/formats/ProjectFile.h"
 
 #include <QApplication>
 #include <QDateTime>
@@ -59,7 +59,7 @@ bool MainWindow::openFile(const std::filesystem::path& path, const std::string& 
 {
   try
   {
-    LoadedProject loaded = app::loadDocument(path, importer, options);
+    model::LoadedProject loaded = app::loadDocument(path, importer, options);
     for (const std::string& w : loaded.warnings)
     {
       message(QString::fromStdString(w), true);
@@ -84,7 +84,7 @@ bool MainWindow::openFile(const std::filesystem::path& path, const std::string& 
 
 void MainWindow::newDocument()
 {
-  session_.replaceDocument(defaultDocument(), {});
+  session_.replaceDocument(model::defaultDocument(), {});
   message(tr("New document on the default face"));
 }
 
@@ -356,7 +356,7 @@ void MainWindow::autosave()
     const std::filesystem::path path = recoveryPath();
     std::filesystem::create_directories(path.parent_path());
     // As a save, without the .bak: an image embedded in an imported file is written beside it.
-    saveProject(session_.document(), path, /*keepBackup=*/false);
+    model::saveProject(session_.document(), path, /*keepBackup=*/false);
     QSettings settings;
     settings.setValue("recovery/origin", QString::fromStdString(session_.filePath().string()));
     settings.setValue("recovery/time", QDateTime::currentDateTime());
@@ -372,7 +372,7 @@ bool MainWindow::recover()
   const std::filesystem::path path = recoveryPath();
   try
   {
-    LoadedProject loaded = loadProject(path);
+    model::LoadedProject loaded = model::loadProject(path);
     const QString origin = QSettings().value("recovery/origin").toString();
     session_.replaceDocument(std::move(loaded.document), origin.toStdString());
     session_.markModified();

@@ -1,7 +1,8 @@
-#include "MuscleEditor.h"
+#include "gui/MuscleEditor.h"
 
-#include "RigEdits.h"
-#include "Session.h"
+#include "model/document/RigEdits.h"
+#include "gui/Session.h"
+#include "gui/MergeId.h"
 
 #include <QButtonGroup>
 #include <QCheckBox>
@@ -167,19 +168,20 @@ MuscleEditor::MuscleEditor(Session& session, QWidget* parent)
       renameMuscle(name);
     }
   });
+  // refreshList reuses the rows' items: a moved handle only resets texts, no widget is rebuilt.
   connect(&session_, &Session::rigChanged, this, [this] {
-    rebuildList();
+    refreshList();
     showPivots();
   });
   connect(&session_, &Session::tagsChanged, this, &MuscleEditor::refreshTagList);
   connect(&session_, &Session::documentReplaced, this, [this] {
     pose_ = session_.poseValues();
-    rebuildList();
+    refreshList();
     showPivots();
     refreshTagList();
     selectMuscle(-1);
   });
-  rebuildList();
+  refreshList();
   showPivots();
   refreshTagList();
 }
@@ -256,7 +258,7 @@ QWidget* MuscleEditor::makeTagPanel()
   connect(radius_, &QDoubleSpinBox::valueChanged, this, brush);
   connect(strength_, &QDoubleSpinBox::valueChanged, this, brush);
   connect(smooth, &QPushButton::clicked, this, [this] {
-    const Face& face = session_.face();
+    const model::Face& face = session_.face();
     std::vector<std::vector<int>> neighbours(static_cast<size_t>(face.mesh.vertexCount()));
     const auto& tris = face.mesh.triangles();
     for (int t = 0; t < tris.cols(); ++t)
@@ -274,13 +276,13 @@ QWidget* MuscleEditor::makeTagPanel()
         }
       }
     }
-    TagSet tags = face.tags;
-    smoothTag(tags, activeTag().toStdString(), neighbours, 2);
+    model::TagSet tags = face.tags;
+    model::smoothTag(tags, activeTag().toStdString(), neighbours, 2);
     session_.setTags(std::move(tags), tr("Smooth tag %1").arg(activeTag()));
   });
   connect(clear, &QPushButton::clicked, this, [this] {
-    TagSet tags = session_.face().tags;
-    if (Tag* tag = tags.find(activeTag().toStdString()))
+    model::TagSet tags = session_.face().tags;
+    if (model::Tag* tag = tags.find(activeTag().toStdString()))
     {
       tag->vertices.clear();
       tag->weights.clear();
@@ -295,11 +297,12 @@ QWidget* MuscleEditor::makePivotPanel()
   auto* panel = new QWidget;
   auto* form = new QFormLayout(panel);
   form->setContentsMargins(4, 4, 4, 4);
-  const QStringList labels{tr("Jaw hinge"), tr("Jaw axis"), tr("Left lid pivot"), tr("Right lid pivot"),
-                           tr("Left eye centre"), tr("Right eye centre"), tr("Neck pivot")};
-  for (size_t i = 0; i < pivots_.size(); ++i)
+  for (const model::Pivot pivot : model::allPivots)
   {
-    form->addRow(labels[static_cast<int>(i)], vectorRow(pivots_[i]));
+    QString label = QString::fromUtf8(model::pivotName(pivot));
+    label[0] = label[0].toUpper();
+    const size_t i = static_cast<size_t>(pivot);
+    form->addRow(label, vectorRow(pivots_[i]));
     for (auto* box : pivots_[i])
     {
       connect(box, &QDoubleSpinBox::valueChanged, this, [this] { pivotEdited(); });
@@ -308,15 +311,15 @@ QWidget* MuscleEditor::makePivotPanel()
   return panel;
 }
 
-void MuscleEditor::rebuildList()
+void MuscleEditor::refreshList()
 {
   updating_ = true;
   const int selected = selectedMuscle();
-  const Rig& rig = session_.face().rig;
+  const model::Rig& rig = session_.face().rig;
   table_->setRowCount(static_cast<int>(rig.muscles.size()));
   for (size_t i = 0; i < rig.muscles.size(); ++i)
   {
-    const LinearMuscle& m = rig.muscles[i];
+    const model::LinearMuscle& m = rig.muscles[i];
     const int row = static_cast<int>(i);
     const auto set = [&](int column, const QString& text) {
       QTableWidgetItem* item = table_->item(row, column);
@@ -328,7 +331,7 @@ void MuscleEditor::rebuildList()
       item->setText(text);
     };
     set(0, QString::fromStdString(m.name));
-    set(1, sideName(m.side));
+    set(1, model::sideName(m.side));
     set(2, tr("linear"));
     set(3, i < pose_.size() ? QString::number(pose_[i], 'f', 2) : QString("0.00"));
   }
@@ -340,7 +343,7 @@ void MuscleEditor::rebuildList()
   showProperties();
 }
 
-void MuscleEditor::setPose(const PrimitiveValues& values)
+void MuscleEditor::setPose(const model::PrimitiveValues& values)
 {
   pose_ = values;
   const int n = std::min<int>(table_->rowCount(), static_cast<int>(values.size()));
@@ -396,7 +399,7 @@ void MuscleEditor::showProperties()
     return;
   }
   updating_ = true;
-  const LinearMuscle& muscle = session_.face().rig.muscles[static_cast<size_t>(m)];
+  const model::LinearMuscle& muscle = session_.face().rig.muscles[static_cast<size_t>(m)];
   name_->setText(QString::fromStdString(muscle.name));
   side_->setCurrentIndex(static_cast<int>(muscle.side));
   showVector(head_, muscle.head);
@@ -415,9 +418,9 @@ void MuscleEditor::propertyEdited()
   {
     return;
   }
-  Rig rig = session_.face().rig;
-  LinearMuscle& muscle = rig.muscles[static_cast<size_t>(m)];
-  muscle.side = static_cast<Side>(side_->currentIndex());
+  model::Rig rig = session_.face().rig;
+  model::LinearMuscle& muscle = rig.muscles[static_cast<size_t>(m)];
+  muscle.side = static_cast<model::Side>(side_->currentIndex());
   muscle.head = valueOf(head_);
   muscle.tail = valueOf(tail_);
   muscle.zoneDegrees = static_cast<float>(zone_->value());
@@ -430,14 +433,14 @@ void MuscleEditor::propertyEdited()
   }
   if (symmetric())
   {
-    followPartner(rig, m);
+    model::followPartner(rig, m);
   }
   // Repeated steps of the same field while it keeps focus are one undo step.
   QWidget* field = focusWidget();
   static QWidget* lastField = nullptr;
   if (field != lastField || fieldMergeId_ == 0)
   {
-    fieldMergeId_ = Session::newMergeId();
+    fieldMergeId_ = newMergeId();
     lastField = field;
   }
   session_.setRig(std::move(rig), tr("Edit muscle %1").arg(QString::fromStdString(muscle.name)), fieldMergeId_);
@@ -445,16 +448,16 @@ void MuscleEditor::propertyEdited()
 
 void MuscleEditor::handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId)
 {
-  Rig rig = session_.face().rig;
+  model::Rig rig = session_.face().rig;
   if (muscle < 0 || muscle >= static_cast<int>(rig.muscles.size()))
   {
     return;
   }
-  LinearMuscle& m = rig.muscles[static_cast<size_t>(muscle)];
+  model::LinearMuscle& m = rig.muscles[static_cast<size_t>(muscle)];
   (head ? m.head : m.tail) = position;
   if (symmetric())
   {
-    followPartner(rig, muscle);
+    model::followPartner(rig, muscle);
   }
   const QString what = head ? tr("head") : tr("tail");
   session_.setRig(std::move(rig), tr("Move %1 %2").arg(QString::fromStdString(m.name), what), mergeId);
@@ -464,17 +467,16 @@ void MuscleEditor::handleDragged(int muscle, bool head, const Eigen::Vector3f& p
   }
 }
 
-void MuscleEditor::pivotDragged(int pivot, const Eigen::Vector3f& position, int mergeId)
+void MuscleEditor::pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId)
 {
-  Rig rig = session_.face().rig;
-  render::FaceScene::setPivotPoint(rig, pivot, position);
-  // Symmetric editing keeps the lid pivots mirrored across x = 0.
-  if (symmetric() && (pivot == 1 || pivot == 2))
+  model::Rig rig = session_.face().rig;
+  rig.pivot(pivot) = position;
+  // Symmetric editing keeps the left and right pivots mirrored across x = 0.
+  if (const model::Pivot partner = model::mirroredPivot(pivot); symmetric() && partner != pivot)
   {
-    render::FaceScene::setPivotPoint(rig, pivot == 1 ? 2 : 1, {-position.x(), position.y(), position.z()});
+    rig.pivot(partner) = {-position.x(), position.y(), position.z()};
   }
-  const char* names[] = {"jaw hinge", "left lid pivot", "right lid pivot", "neck pivot"};
-  session_.setRig(std::move(rig), tr("Move %1").arg(names[std::clamp(pivot, 0, 3)]), mergeId);
+  session_.setRig(std::move(rig), tr("Move %1").arg(QString::fromUtf8(model::pivotName(pivot))), mergeId);
 }
 
 void MuscleEditor::brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId)
@@ -485,15 +487,15 @@ void MuscleEditor::brushStroke(const std::vector<int>& vertices, const std::vect
     emit message(tr("Paint: name a tag first"), true);
     return;
   }
-  TagSet tags = session_.face().tags;
-  paintTag(tags, tag.toStdString(), vertices, strength, erase);
+  model::TagSet tags = session_.face().tags;
+  model::paintTag(tags, tag.toStdString(), vertices, strength, erase);
   session_.setTags(std::move(tags), erase ? tr("Erase tag %1").arg(tag) : tr("Paint tag %1").arg(tag), mergeId);
   refreshTagList();
 }
 
 void MuscleEditor::addMuscle()
 {
-  Rig rig = session_.face().rig;
+  model::Rig rig = session_.face().rig;
   const auto& rest = session_.face().mesh.restPositions();
   // At the front of the face, pulling back and up a little: a starting point to drag from.
   Eigen::Vector3f front = Eigen::Vector3f::Zero();
@@ -505,12 +507,12 @@ void MuscleEditor::addMuscle()
     size = (hi - lo).norm();
     front = {0.5f * (lo.x() + hi.x()), 0.5f * (lo.y() + hi.y()), hi.z()};
   }
-  LinearMuscle m;
+  model::LinearMuscle m;
   int n = static_cast<int>(rig.muscles.size()) + 1;
   do
   {
     m.name = "Muscle_" + std::to_string(n++);
-  } while (rig.findMuscle(m.name) >= 0 || PrimitiveSet::isReservedName(m.name));
+  } while (rig.findMuscle(m.name) >= 0 || model::PrimitiveSet::isReservedName(m.name));
   m.head = front;
   m.tail = front + Eigen::Vector3f(0, 0.08f * size, -0.12f * size);
   m.falloffStart = 0.05f * size;
@@ -528,8 +530,8 @@ void MuscleEditor::duplicateMuscle()
   {
     return;
   }
-  Rig rig = session_.face().rig;
-  LinearMuscle copy = rig.muscles[static_cast<size_t>(m)];
+  model::Rig rig = session_.face().rig;
+  model::LinearMuscle copy = rig.muscles[static_cast<size_t>(m)];
   const std::string base = copy.name + "_copy";
   copy.name = base;
   for (int n = 2; rig.findMuscle(copy.name) >= 0; ++n)
@@ -549,10 +551,10 @@ void MuscleEditor::deleteMuscle()
   {
     return;
   }
-  Rig rig = session_.face().rig;
+  model::Rig rig = session_.face().rig;
   const std::string name = rig.muscles[static_cast<size_t>(m)].name;
   rig.muscles.erase(rig.muscles.begin() + m);
-  for (LinearMuscle& other : rig.muscles)
+  for (model::LinearMuscle& other : rig.muscles)
   {
     if (other.mirror == name)
     {
@@ -568,7 +570,7 @@ void MuscleEditor::deleteMuscle()
 void MuscleEditor::moveMuscle(int by)
 {
   const int m = selectedMuscle();
-  Rig rig = session_.face().rig;
+  model::Rig rig = session_.face().rig;
   const int to = m + by;
   if (m < 0 || to < 0 || to >= static_cast<int>(rig.muscles.size()))
   {
@@ -587,13 +589,13 @@ void MuscleEditor::renameMuscle(const QString& newName)
     return;
   }
   const std::string to = newName.trimmed().toStdString();
-  Rig rig = session_.face().rig;
+  model::Rig rig = session_.face().rig;
   const std::string from = rig.muscles[static_cast<size_t>(m)].name;
   if (to == from)
   {
     return;
   }
-  if (to.empty() || rig.findMuscle(to) >= 0 || PrimitiveSet::isReservedName(to))
+  if (to.empty() || rig.findMuscle(to) >= 0 || model::PrimitiveSet::isReservedName(to))
   {
     emit message(tr("Rename: \"%1\" is empty, taken or reserved").arg(newName), true);
     showProperties();
@@ -605,7 +607,7 @@ void MuscleEditor::renameMuscle(const QString& newName)
   parts.pose = session_.pose();
   try
   {
-    renameReferences(from, to, *parts.library, *parts.clips, *parts.pose);
+    model::renameReferences(from, to, *parts.library, *parts.clips, *parts.pose);
   }
   catch (const std::exception& e)
   {
@@ -614,7 +616,7 @@ void MuscleEditor::renameMuscle(const QString& newName)
     return;
   }
   rig.muscles[static_cast<size_t>(m)].name = to;
-  for (LinearMuscle& other : rig.muscles)
+  for (model::LinearMuscle& other : rig.muscles)
   {
     if (other.mirror == from)
     {
@@ -633,13 +635,13 @@ void MuscleEditor::mirrorMuscle()
   {
     return;
   }
-  Rig rig = session_.face().rig;
-  if (rig.muscles[static_cast<size_t>(m)].side == Side::Centre)
+  model::Rig rig = session_.face().rig;
+  if (rig.muscles[static_cast<size_t>(m)].side == model::Side::Centre)
   {
     emit message(tr("Mirror: a centre muscle is its own mirror; set its side first"), true);
     return;
   }
-  const int partner = mien::mirrorMuscle(rig, m);
+  const int partner = mien::model::mirrorMuscle(rig, m);
   const QString name = QString::fromStdString(rig.muscles[static_cast<size_t>(partner)].name);
   session_.setRig(std::move(rig), tr("Mirror muscle to %1").arg(name));
 }
@@ -647,12 +649,10 @@ void MuscleEditor::mirrorMuscle()
 void MuscleEditor::showPivots()
 {
   updating_ = true;
-  const Rig& rig = session_.face().rig;
-  const Eigen::Vector3f values[] = {rig.jaw.pivot, rig.jaw.axis, rig.leftEyelid.pivot, rig.rightEyelid.pivot,
-                                    rig.leftEyeCentre, rig.rightEyeCentre, rig.neckPivot};
-  for (size_t i = 0; i < pivots_.size(); ++i)
+  const model::Rig& rig = session_.face().rig;
+  for (const model::Pivot pivot : model::allPivots)
   {
-    showVector(pivots_[i], values[i]);
+    showVector(pivots_[static_cast<size_t>(pivot)], rig.pivot(pivot));
   }
   updating_ = false;
 }
@@ -663,14 +663,11 @@ void MuscleEditor::pivotEdited()
   {
     return;
   }
-  Rig rig = session_.face().rig;
-  rig.jaw.pivot = valueOf(pivots_[0]);
-  rig.jaw.axis = valueOf(pivots_[1]);
-  rig.leftEyelid.pivot = valueOf(pivots_[2]);
-  rig.rightEyelid.pivot = valueOf(pivots_[3]);
-  rig.leftEyeCentre = valueOf(pivots_[4]);
-  rig.rightEyeCentre = valueOf(pivots_[5]);
-  rig.neckPivot = valueOf(pivots_[6]);
+  model::Rig rig = session_.face().rig;
+  for (const model::Pivot pivot : model::allPivots)
+  {
+    rig.pivot(pivot) = valueOf(pivots_[static_cast<size_t>(pivot)]);
+  }
   if (rig != session_.face().rig)
   {
     session_.setRig(std::move(rig), tr("Move pivots"));
@@ -681,11 +678,11 @@ void MuscleEditor::refreshTagList()
 {
   const QString current = activeTag();
   QStringList names;
-  for (const Tag& t : session_.face().tags.tags())
+  for (const model::Tag& t : session_.face().tags.tags())
   {
     names << QString::fromStdString(t.name);
   }
-  for (const char* known : {tagnames::jaw, tagnames::leftEyelid, tagnames::rightEyelid})
+  for (const char* known : {model::tagnames::jaw, model::tagnames::leftEyelid, model::tagnames::rightEyelid})
   {
     if (!names.contains(known))
     {

@@ -5,7 +5,7 @@
 // in the viewport and the pivots of the jaw, eyelids, eyes and neck. Every change is one undo
 // step through the session; a handle drag or a spin-box sweep is merged into one.
 
-#include "FaceViewport.h"
+#include "gui/FaceViewport.h"
 
 #include <Eigen/Core>
 #include <QWidget>
@@ -48,10 +48,10 @@ public:
 public slots:
   // From the viewport's gestures.
   void handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
-  void pivotDragged(int pivot, const Eigen::Vector3f& position, int mergeId);
+  void pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId);
   void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId);
   // Shows the contraction column for the pose on screen.
-  void setPose(const PrimitiveValues& values);
+  void setPose(const model::PrimitiveValues& values);
 
 signals:
   void selectedMuscleChanged(int muscle);
@@ -63,7 +63,7 @@ private:
   QWidget* makePropertyPanel();
   QWidget* makeTagPanel();
   QWidget* makePivotPanel();
-  void rebuildList();
+  void refreshList();
   void showProperties();
   void propertyEdited(); // the panel's fields into the selected muscle
   void pivotEdited();
@@ -84,9 +84,9 @@ private:
   QComboBox* tag_ = nullptr;
   QDoubleSpinBox* radius_ = nullptr;
   QDoubleSpinBox* strength_ = nullptr;
-  // Pivots: jaw pivot, jaw axis, left lid, right lid, left eye, right eye, neck.
-  std::array<std::array<QDoubleSpinBox*, 3>, 7> pivots_{};
-  PrimitiveValues pose_;
+  // The pivots' fields, in model::allPivots' order.
+  std::array<std::array<QDoubleSpinBox*, 3>, model::allPivots.size()> pivots_{};
+  model::PrimitiveValues pose_;
   bool updating_ = false;
   int fieldMergeId_ = 0;
 };

@@ -1,4 +1,4 @@
-#include "Playback.h"
+#include "gui/Playback.h"
 
 #include <algorithm>
 #include <cmath>

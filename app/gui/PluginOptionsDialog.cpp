@@ -1,4 +1,4 @@
-#include "PluginOptionsDialog.h"
+#include "gui/PluginOptionsDialog.h"
 
 #include <QCheckBox>
 #include <QDialogButtonBox>

@@ -3,7 +3,7 @@
 // (plugin::OptionSpec): a check box for a bool, spin boxes for numbers, a line for text. The
 // values come back as text, checked by the plugin interface like the command line's.
 
-#include "Options.h"
+#include "plugin/Options.h"
 
 #include <QDialog>
 

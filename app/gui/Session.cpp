@@ -1,6 +1,6 @@
-#include "Session.h"
+#include "gui/Session.h"
 
-#include "ProjectFile.h"
+#include "model/formats/ProjectFile.h"
 
 #include <QUndoCommand>
 
@@ -77,16 +77,16 @@ Session::~Session()
   undo_.clear();
 }
 
-PrimitiveValues Session::poseValues() const
+model::PrimitiveValues Session::poseValues() const
 {
-  return toValues(pose_, primitives());
+  return model::toValues(document_.pose, primitives());
 }
 
-void Session::replaceDocument(Document document, std::filesystem::path path)
+void Session::replaceDocument(model::Document document, std::filesystem::path path)
 {
   undo_.clear();
   document_ = std::move(document);
-  pose_ = Expression{};
+  primitives_ = document_.buildPrimitives();
   path_ = std::move(path);
   undo_.setClean();
   emit documentReplaced();
@@ -95,16 +95,10 @@ void Session::replaceDocument(Document document, std::filesystem::path path)
 
 void Session::saveAs(const std::filesystem::path& path)
 {
-  saveProject(document_, path);
+  model::saveProject(document_, path);
   path_ = path;
   undo_.setClean();
   emit fileChanged();
-}
-
-int Session::newMergeId()
-{
-  static std::atomic<int> next{1};
-  return next++;
 }
 
 void Session::edit(const QString& action, DocumentParts after, int mergeId)
@@ -137,16 +131,23 @@ DocumentParts Session::capture(unsigned mask) const
   }
   if (mask & PoseBit)
   {
-    parts.pose = pose_;
+    parts.pose = document_.pose;
   }
   return parts;
 }
 
 void Session::apply(const DocumentParts& parts)
 {
+  bool structural = false;
   if (parts.rig)
   {
     document_.face.rig = *parts.rig;
+    model::PrimitiveSet primitives(document_.face.rig);
+    structural = !(primitives == primitives_);
+    if (structural)
+    {
+      primitives_ = std::move(primitives);
+    }
   }
   if (parts.tags)
   {
@@ -162,9 +163,13 @@ void Session::apply(const DocumentParts& parts)
   }
   if (parts.pose)
   {
-    pose_ = *parts.pose;
+    document_.pose = *parts.pose;
   }
   // Signals after all parts are in, so listeners see a consistent document.
+  if (structural)
+  {
+    emit primitivesChanged();
+  }
   if (parts.rig)
   {
     emit rigChanged();
@@ -185,12 +190,13 @@ void Session::apply(const DocumentParts& parts)
   {
     emit poseChanged(); // the posed face depends on all three
   }
+  emit edited();
 }
 
-Expression Session::poseWith(const std::vector<std::pair<std::string, float>>& values) const
+model::Expression Session::poseWith(const std::vector<std::pair<std::string, float>>& values) const
 {
-  Expression pose = pose_;
-  const PrimitiveSet set = primitives();
+  model::Expression pose = document_.pose;
+  const model::PrimitiveSet set = primitives();
   for (const auto& [name, value] : values)
   {
     const auto index = set.find(name);
@@ -212,15 +218,15 @@ void Session::setPrimitive(const std::string& name, float value, int mergeId)
        mergeId);
 }
 
-void Session::setPoseValues(const PrimitiveValues& values, const QString& action, int mergeId)
+void Session::setPoseValues(const model::PrimitiveValues& values, const QString& action, int mergeId)
 {
-  Expression pose = fromValues({}, values, primitives());
+  model::Expression pose = model::fromValues({}, values, primitives());
   edit(action, DocumentParts::ofPose(std::move(pose)), mergeId);
 }
 
-void Session::setMuscle(int index, const LinearMuscle& muscle, const QString& action, int mergeId)
+void Session::setMuscle(int index, const model::LinearMuscle& muscle, const QString& action, int mergeId)
 {
-  Rig rig = document_.face.rig;
+  model::Rig rig = document_.face.rig;
   if (index < 0 || index >= static_cast<int>(rig.muscles.size()))
   {
     throw std::out_of_range("no muscle " + std::to_string(index));
@@ -229,24 +235,24 @@ void Session::setMuscle(int index, const LinearMuscle& muscle, const QString& ac
   edit(action, DocumentParts::ofRig(std::move(rig)), mergeId);
 }
 
-void Session::setRig(Rig rig, const QString& action, int mergeId)
+void Session::setRig(model::Rig rig, const QString& action, int mergeId)
 {
   edit(action, DocumentParts::ofRig(std::move(rig)), mergeId);
 }
 
-void Session::setTags(TagSet tags, const QString& action, int mergeId)
+void Session::setTags(model::TagSet tags, const QString& action, int mergeId)
 {
   edit(action, DocumentParts::ofTags(std::move(tags)), mergeId);
 }
 
-void Session::setLibrary(ExpressionLibrary library, const QString& action)
+void Session::setLibrary(model::ExpressionLibrary library, const QString& action)
 {
   edit(action, DocumentParts::ofLibrary(std::move(library)));
 }
 
-void Session::setClip(int index, Clip clip, const QString& action, int mergeId)
+void Session::setClip(int index, model::Clip clip, const QString& action, int mergeId)
 {
-  std::vector<Clip> clips = document_.clips;
+  std::vector<model::Clip> clips = document_.clips;
   if (index < 0 || index >= static_cast<int>(clips.size()))
   {
     throw std::out_of_range("no clip " + std::to_string(index));
@@ -255,7 +261,7 @@ void Session::setClip(int index, Clip clip, const QString& action, int mergeId)
   edit(action, DocumentParts::ofClips(std::move(clips)), mergeId);
 }
 
-void Session::setClips(std::vector<Clip> clips, const QString& action)
+void Session::setClips(std::vector<model::Clip> clips, const QString& action)
 {
   edit(action, DocumentParts::ofClips(std::move(clips)));
 }

@@ -7,9 +7,9 @@
 // restore them exactly, whatever the edit was; and edits with the same nonzero merge id (one
 // slider sweep, one handle drag) merge into one undo step. The model knows nothing of undo.
 
-#include "Document.h"
-#include "Expression.h"
-#include "Primitive.h"
+#include "model/document/Document.h"
+#include "model/animation/Expression.h"
+#include "model/rig/Primitive.h"
 
 #include <QObject>
 #include <QString>
@@ -26,20 +26,20 @@ namespace mien::gui
 // Parts of a document an edit replaces; absent parts are left alone.
 struct DocumentParts
 {
-  std::optional<Rig> rig;
-  std::optional<TagSet> tags;
-  std::optional<ExpressionLibrary> library;
-  std::optional<std::vector<Clip>> clips;
-  std::optional<Expression> pose; // the current primitive values, by name
+  std::optional<model::Rig> rig;
+  std::optional<model::TagSet> tags;
+  std::optional<model::ExpressionLibrary> library;
+  std::optional<std::vector<model::Clip>> clips;
+  std::optional<model::Expression> pose; // the current primitive values, by name
 
   unsigned mask() const;
 
   // One part each (designated initialisers would warn about the parts left out).
-  static DocumentParts ofRig(Rig value) { DocumentParts p; p.rig = std::move(value); return p; }
-  static DocumentParts ofTags(TagSet value) { DocumentParts p; p.tags = std::move(value); return p; }
-  static DocumentParts ofLibrary(ExpressionLibrary value) { DocumentParts p; p.library = std::move(value); return p; }
-  static DocumentParts ofClips(std::vector<Clip> value) { DocumentParts p; p.clips = std::move(value); return p; }
-  static DocumentParts ofPose(Expression value) { DocumentParts p; p.pose = std::move(value); return p; }
+  static DocumentParts ofRig(model::Rig value) { DocumentParts p; p.rig = std::move(value); return p; }
+  static DocumentParts ofTags(model::TagSet value) { DocumentParts p; p.tags = std::move(value); return p; }
+  static DocumentParts ofLibrary(model::ExpressionLibrary value) { DocumentParts p; p.library = std::move(value); return p; }
+  static DocumentParts ofClips(std::vector<model::Clip> value) { DocumentParts p; p.clips = std::move(value); return p; }
+  static DocumentParts ofPose(model::Expression value) { DocumentParts p; p.pose = std::move(value); return p; }
 };
 
 class Session : public QObject
@@ -50,23 +50,25 @@ public:
   explicit Session(QObject* parent = nullptr);
   ~Session() override;
 
-  const Document& document() const { return document_; }
-  const Face& face() const { return document_.face; }
-  PrimitiveSet primitives() const { return document_.primitives(); }
+  const model::Document& document() const { return document_; }
+  const model::Face& face() const { return document_.face; }
+  // The rig's primitives, kept: rebuilt only when the rig's set of primitives changes.
+  const model::PrimitiveSet& primitives() const { return primitives_; }
   QUndoStack* undoStack() { return &undo_; }
 
-  // The pose being edited in adjust mode (primitive name -> value; absent = default).
-  const Expression& pose() const { return pose_; }
-  PrimitiveValues poseValues() const;
+  // The pose being edited in adjust mode (primitive name -> value; absent = default): the
+  // document's working pose, saved with it.
+  const model::Expression& pose() const { return document_.pose; }
+  model::PrimitiveValues poseValues() const;
   // The pose with these primitives set; a value equal to the primitive's default is dropped,
   // so a pose names only what differs from rest.
-  Expression poseWith(const std::vector<std::pair<std::string, float>>& values) const;
+  model::Expression poseWith(const std::vector<std::pair<std::string, float>>& values) const;
 
   const std::filesystem::path& filePath() const { return path_; }
   bool isModified() const { return !undo_.isClean(); }
 
   // A new document (open, new): the undo history starts afresh.
-  void replaceDocument(Document document, std::filesystem::path path);
+  void replaceDocument(model::Document document, std::filesystem::path path);
   // Writes the project atomically and marks the document saved. Throws on failure (nothing
   // changes then).
   void saveAs(const std::filesystem::path& path);
@@ -74,38 +76,40 @@ public:
   // Marks the document as changed since it was saved (a recovered document).
   void markModified() { undo_.resetClean(); }
 
-  // One undoable edit. `mergeId` != 0 merges with the previous edit of the same id and parts.
+  // One undoable edit. `mergeId` != 0 (from newMergeId(), gui/MergeId.h) merges with the
+  // previous edit of the same id and parts.
   void edit(const QString& action, DocumentParts after, int mergeId = 0);
 
   // Conveniences over edit().
   void setPrimitive(const std::string& name, float value, int mergeId = 0);
-  void setPoseValues(const PrimitiveValues& values, const QString& action, int mergeId = 0);
-  void setMuscle(int index, const LinearMuscle& muscle, const QString& action, int mergeId = 0);
-  void setRig(Rig rig, const QString& action, int mergeId = 0);
-  void setTags(TagSet tags, const QString& action, int mergeId = 0);
-  void setLibrary(ExpressionLibrary library, const QString& action);
-  void setClip(int index, Clip clip, const QString& action, int mergeId = 0);
-  void setClips(std::vector<Clip> clips, const QString& action);
-
-  // A fresh merge id for one gesture (a drag, a slider sweep).
-  static int newMergeId();
+  void setPoseValues(const model::PrimitiveValues& values, const QString& action, int mergeId = 0);
+  void setMuscle(int index, const model::LinearMuscle& muscle, const QString& action, int mergeId = 0);
+  void setRig(model::Rig rig, const QString& action, int mergeId = 0);
+  void setTags(model::TagSet tags, const QString& action, int mergeId = 0);
+  void setLibrary(model::ExpressionLibrary library, const QString& action);
+  void setClip(int index, model::Clip clip, const QString& action, int mergeId = 0);
+  void setClips(std::vector<model::Clip> clips, const QString& action);
 
   // Applies parts without undo: for the undo commands only.
   void apply(const DocumentParts& parts);
   DocumentParts capture(unsigned mask) const;
 
 signals:
-  void documentReplaced(); // a new face: views rebuild
-  void rigChanged();
+  // After an edit or an undo step, in this order; each says what changed, so that a view does
+  // only the work that change needs (a handle drag must not rebuild the composer's sliders).
+  void documentReplaced();   // a new face: views rebuild
+  void primitivesChanged();  // the set of primitives (a muscle added, removed, renamed, reordered)
+  void rigChanged();         // the rig's geometry (and any change of primitivesChanged)
   void tagsChanged();
   void libraryChanged();
   void clipsChanged();
-  void poseChanged();
-  void fileChanged(); // path or saved state
+  void poseChanged();        // the current pose, or what it acts on (rig, tags)
+  void edited();             // last: every part of one edit or undo step is in
+  void fileChanged();        // path or saved state
 
 private:
-  Document document_;
-  Expression pose_;
+  model::Document document_;
+  model::PrimitiveSet primitives_; // of document_.face.rig
   std::filesystem::path path_;
   QUndoStack undo_;
 };

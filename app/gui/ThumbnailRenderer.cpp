@@ -1,9 +1,9 @@
-#include "ThumbnailRenderer.h"
+#include "gui/ThumbnailRenderer.h"
 
-#include "Camera.h"
-#include "FaceScene.h"
-#include "OffscreenRenderer.h"
-#include "PoseEvaluator.h"
+#include "render/Camera.h"
+#include "render/FaceScene.h"
+#include "render/OffscreenRenderer.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <QOpenGLContext>
 
@@ -20,8 +20,8 @@ struct ThumbnailRenderer::Impl
   int size;
   std::unique_ptr<render::OffscreenRenderer> window;
   std::unique_ptr<render::FaceScene> scene;
-  std::unique_ptr<PoseEvaluator> evaluator;
-  PosedFace posed;
+  std::unique_ptr<model::PoseEvaluator> evaluator;
+  model::PosedFace posed;
 };
 
 ThumbnailRenderer::ThumbnailRenderer(int size)
@@ -32,7 +32,7 @@ ThumbnailRenderer::ThumbnailRenderer(int size)
 
 ThumbnailRenderer::~ThumbnailRenderer() = default;
 
-void ThumbnailRenderer::setFace(const Face* face)
+void ThumbnailRenderer::setFace(const model::Face* face)
 {
   impl_->scene.reset();
   impl_->evaluator.reset();
@@ -42,16 +42,16 @@ void ThumbnailRenderer::setFace(const Face* face)
     return;
   }
   impl_->window = std::make_unique<render::OffscreenRenderer>(impl_->size, impl_->size);
-  impl_->evaluator = std::make_unique<PoseEvaluator>(*face);
+  impl_->evaluator = std::make_unique<model::PoseEvaluator>(*face);
   impl_->scene = std::make_unique<render::FaceScene>(*face);
   impl_->scene->addTo(impl_->window->renderer());
-  impl_->evaluator->evaluate(PrimitiveSet(face->rig).defaults(), impl_->posed);
-  impl_->scene->setPose(impl_->posed, PrimitiveSet(face->rig).defaults());
+  impl_->evaluator->evaluate(model::PrimitiveSet(face->rig).defaults(), impl_->posed);
+  impl_->scene->setPose(impl_->posed, model::PrimitiveSet(face->rig).defaults());
   render::applyCameraPreset(impl_->window->renderer(), render::CameraPreset::Front);
   impl_->window->renderer()->GetActiveCamera()->Zoom(1.25); // the face, not the neck
 }
 
-QImage ThumbnailRenderer::render(const PrimitiveValues& values)
+QImage ThumbnailRenderer::render(const model::PrimitiveValues& values)
 {
   if (!impl_->scene)
   {

@@ -2,8 +2,8 @@
 // Small offscreen renders of the face in a pose: the expression library's thumbnails. One
 // offscreen window for all of them (creating a GL context is the slow part).
 
-#include "Face.h"
-#include "Primitive.h"
+#include "model/rig/Face.h"
+#include "model/rig/Primitive.h"
 
 #include <QImage>
 
@@ -19,8 +19,8 @@ public:
   ~ThumbnailRenderer();
 
   // The face to draw; must stay alive until the next setFace. Null drops it.
-  void setFace(const Face* face);
-  QImage render(const PrimitiveValues& values);
+  void setFace(const model::Face* face);
+  QImage render(const model::PrimitiveValues& values);
 
 private:
   struct Impl;

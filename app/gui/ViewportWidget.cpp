@@ -1,6 +1,6 @@
-#include "ViewportWidget.h"
+#include "gui/ViewportWidget.h"
 
-#include "OffscreenRenderer.h" // setUpLook: the same look as the headless renders
+#include "render/OffscreenRenderer.h" // setUpLook: the same look as the headless renders
 
 #include <QElapsedTimer>
 #include <QMouseEvent>

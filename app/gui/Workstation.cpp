@@ -1,12 +1,12 @@
-#include "Workstation.h"
+#include "gui/Workstation.h"
 
-#include "AnimationPanel.h"
-#include "ExpressionLibraryPanel.h"
-#include "FaceViewport.h"
-#include "MainWindow.h"
-#include "MuscleEditor.h"
-#include "Playback.h"
-#include "ViewportWidget.h"
+#include "gui/AnimationPanel.h"
+#include "gui/ExpressionLibraryPanel.h"
+#include "gui/FaceViewport.h"
+#include "gui/MainWindow.h"
+#include "gui/MuscleEditor.h"
+#include "gui/Playback.h"
+#include "gui/ViewportWidget.h"
 
 #include <CLI/CLI.hpp>
 

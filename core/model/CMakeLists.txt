@@ -1,31 +1,35 @@
 # mien::model — the face, Waters' muscles, tags, primitives, expressions, clips and the project
 # file. Depends on Eigen, nlohmann-json and TBB (threads for the pose evaluation) only: no Qt,
 # no VTK (tests/ModelIsolation checks this).
+#
+# Folders, bottom first; a file includes only from its own folder or those before it
+# (tests/LayerCheck.cmake checks this, docs/ARCHITECTURE.md says why each file is where it is):
+#   base → mesh → rig → animation → pose → document → formats → generator
 add_library(mien_model STATIC
-  AtomicFile.cpp
-  Clip.cpp
-  Curve.cpp
-  DefaultFace.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/DefaultLibrary.cpp
-  Document.cpp
-  Expression.cpp
-  Face.cpp
-  FaceImage.cpp
-  HeadGenerator.cpp
-  JsonReader.cpp
-  JsonText.cpp
-  LinearMuscle.cpp
-  MeshChecks.cpp
-  MorphTargets.cpp
-  ObjFile.cpp
-  PoseEvaluator.cpp
-  Primitive.cpp
-  ProjectFile.cpp
-  RandomExpression.cpp
-  Rig.cpp
-  RigEdits.cpp
-  Tag.cpp
-  TriangleMesh.cpp
+  base/AtomicFile.cpp
+  base/JsonReader.cpp
+  base/JsonText.cpp
+  mesh/FaceImage.cpp
+  mesh/MeshChecks.cpp
+  mesh/TriangleMesh.cpp
+  rig/Face.cpp
+  rig/LinearMuscle.cpp
+  rig/Primitive.cpp
+  rig/Rig.cpp
+  rig/Tag.cpp
+  animation/Clip.cpp
+  animation/Curve.cpp
+  animation/Expression.cpp
+  animation/RandomExpression.cpp
+  pose/MorphTargets.cpp
+  pose/PoseEvaluator.cpp
+  document/Document.cpp
+  document/RigEdits.cpp
+  formats/ObjFile.cpp
+  formats/ProjectFile.cpp
+  generator/DefaultFace.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
+  generator/HeadGenerator.cpp
 )
 add_library(mien::model ALIAS mien_model)
 
@@ -33,7 +37,8 @@ add_library(mien::model ALIAS mien_model)
 set(library_json "${PROJECT_SOURCE_DIR}/resources/library/default-expressions.json")
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${library_json}")
 file(READ "${library_json}" MIEN_DEFAULT_LIBRARY_JSON)
-configure_file(DefaultLibrary.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/DefaultLibrary.cpp @ONLY)
-target_include_directories(mien_model PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+configure_file(generator/DefaultLibrary.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp @ONLY)
+# Includes name their layer and folder: #include "model/rig/Rig.h".
+target_include_directories(mien_model PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(mien_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)
 mien_set_warnings(mien_model)

@@ -2,6 +2,6 @@
 # time (dlopen). Model types only: no Qt, no VTK.
 add_library(mien_plugin STATIC Options.cpp Registry.cpp)
 add_library(mien::plugin ALIAS mien_plugin)
-target_include_directories(mien_plugin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mien_plugin PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(mien_plugin PUBLIC mien::model ${CMAKE_DL_LIBS})
 mien_set_warnings(mien_plugin)

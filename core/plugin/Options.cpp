@@ -1,4 +1,4 @@
-#include "Options.h"
+#include "plugin/Options.h"
 
 #include <charconv>
 #include <cmath>

@@ -5,8 +5,8 @@
 //   void mien_plugin_register(mien::plugin::Registry&); // adds its importers and exporters
 // Built-in plugins register the same way, linked statically (plugins/builtins).
 
-#include "Document.h"
-#include "Options.h"
+#include "model/document/Document.h"
+#include "plugin/Options.h"
 
 #include <filesystem>
 #include <memory>
@@ -30,7 +30,7 @@ enum Provides : unsigned
 
 struct ImportResult
 {
-  Document document;
+  model::Document document;
   std::vector<std::string> warnings;
 };
 
@@ -58,7 +58,7 @@ public:
   // What the file carries beyond the posed mesh (Provides flags: expressions, clips, ...).
   virtual unsigned provides() const { return providesMesh; }
   // Writes the document in the given pose, atomically. Throws std::runtime_error naming the file.
-  virtual void write(const Document& document, const PosedFace& posed, const std::filesystem::path& path,
+  virtual void write(const model::Document& document, const model::PosedFace& posed, const std::filesystem::path& path,
                      const Options& options) const = 0;
   virtual std::vector<OptionSpec> options() const { return {}; }
 };
@@ -110,7 +110,7 @@ private:
 
 // Checks the user's option text against the plugin's declaration, then reads or writes.
 ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options = {});
-void writeWith(const Exporter& exporter, const Document& document, const PosedFace& posed,
+void writeWith(const Exporter& exporter, const model::Document& document, const model::PosedFace& posed,
                const std::filesystem::path& path, const OptionText& options = {});
 
 // The folders listed in MIEN_PLUGIN_PATH (':'-separated), then `installFolder` when given.

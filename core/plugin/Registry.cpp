@@ -1,4 +1,4 @@
-#include "Plugin.h"
+#include "plugin/Plugin.h"
 
 #include <algorithm>
 #include <cctype>
@@ -196,7 +196,7 @@ ImportResult readWith(const Importer& importer, const std::filesystem::path& pat
   return importer.read(path, Options::resolve(importer.options(), options, importer.name()));
 }
 
-void writeWith(const Exporter& exporter, const Document& document, const PosedFace& posed,
+void writeWith(const Exporter& exporter, const model::Document& document, const model::PosedFace& posed,
                const std::filesystem::path& path, const OptionText& options)
 {
   exporter.write(document, posed, path, Options::resolve(exporter.options(), options, exporter.name()));

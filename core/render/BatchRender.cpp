@@ -1,4 +1,4 @@
-#include "BatchRender.h"
+#include "render/BatchRender.h"
 
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -13,7 +13,7 @@
 namespace mien::render
 {
 
-void renderContactSheet(const Document& doc, const SheetLayout& layout, const DisplaySettings& display,
+void renderContactSheet(const model::Document& doc, const SheetLayout& layout, const DisplaySettings& display,
                         CameraPreset camera, const std::filesystem::path& output, const Progress& progress,
                         std::vector<std::string>* warnings)
 {
@@ -26,14 +26,14 @@ void renderContactSheet(const Document& doc, const SheetLayout& layout, const Di
   const int rows = (count + columns - 1) / columns;
   OffscreenRenderer renderer(columns * layout.tileWidth, rows * layout.tileHeight);
   const std::vector<vtkRenderer*> tiles = renderer.tile(columns, rows);
-  const PrimitiveSet primitives = doc.primitives();
-  PoseEvaluator evaluator(doc.face);
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
+  model::PoseEvaluator evaluator(doc.face);
   std::vector<std::unique_ptr<FaceScene>> scenes;
-  PosedFace posed;
+  model::PosedFace posed;
   for (int i = 0; i < count; ++i)
   {
-    const Expression& expression = doc.library.expressions()[static_cast<size_t>(i)];
-    const PrimitiveValues values = toValues(expression, primitives);
+    const model::Expression& expression = doc.library.expressions()[static_cast<size_t>(i)];
+    const model::PrimitiveValues values = model::toValues(expression, primitives);
     evaluator.evaluate(values, posed);
     auto scene = std::make_unique<FaceScene>(doc.face);
     if (i == 0 && warnings != nullptr)
@@ -61,7 +61,7 @@ void renderContactSheet(const Document& doc, const SheetLayout& layout, const Di
   renderer.writePng(output);
 }
 
-FrameSequence::FrameSequence(const Face& face, int width, int height, const DisplaySettings& display,
+FrameSequence::FrameSequence(const model::Face& face, int width, int height, const DisplaySettings& display,
                              CameraPreset camera)
   : face_(face)
   , window_(width, height)
@@ -73,10 +73,10 @@ FrameSequence::FrameSequence(const Face& face, int width, int height, const Disp
   scene_.addTo(window_.renderer());
 }
 
-void FrameSequence::showPose(const PrimitiveValues& values, const MorphWeights& morphs)
+void FrameSequence::showPose(const model::PrimitiveValues& values, const model::MorphWeights& morphs)
 {
   evaluator_.evaluate(values, posed_);
-  addMorphTargets(face_, morphs, posed_);
+  model::addMorphTargets(face_, morphs, posed_);
   scene_.setPose(posed_, values);
   if (!framed_)
   {

@@ -3,14 +3,14 @@
 // user runs: the contact sheet of a library (one labelled tile per expression, one window) and a
 // sequence of posed frames in one window and one scene (only the pose changes between frames).
 
-#include "Camera.h"
-#include "DisplaySettings.h"
-#include "Document.h"
-#include "FaceScene.h"
-#include "MorphTargets.h"
-#include "OffscreenRenderer.h"
-#include "PngQueue.h"
-#include "PoseEvaluator.h"
+#include "render/Camera.h"
+#include "render/DisplaySettings.h"
+#include "model/document/Document.h"
+#include "render/FaceScene.h"
+#include "model/pose/MorphTargets.h"
+#include "render/OffscreenRenderer.h"
+#include "render/PngQueue.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <filesystem>
 #include <functional>
@@ -30,7 +30,7 @@ struct SheetLayout
 // Renders the library's contact sheet and writes it as a PNG. Throws std::runtime_error when the
 // library is empty or the file cannot be written. The scene's warnings (a missing texture) are
 // added to `warnings` once.
-void renderContactSheet(const Document& doc, const SheetLayout& layout, const DisplaySettings& display,
+void renderContactSheet(const model::Document& doc, const SheetLayout& layout, const DisplaySettings& display,
                         CameraPreset camera, const std::filesystem::path& output, const Progress& progress = {},
                         std::vector<std::string>* warnings = nullptr);
 
@@ -39,11 +39,11 @@ class FrameSequence
 {
 public:
   // `face` must outlive the sequence.
-  FrameSequence(const Face& face, int width, int height, const DisplaySettings& display, CameraPreset camera);
+  FrameSequence(const model::Face& face, int width, int height, const DisplaySettings& display, CameraPreset camera);
   // Evaluates and shows the pose; the camera is framed on the first one and kept after, so the
   // frames of a clip line up.
   // `morphs`: imported morph targets added over the pose (see MorphTargets.h).
-  void showPose(const PrimitiveValues& values, const MorphWeights& morphs = {});
+  void showPose(const model::PrimitiveValues& values, const model::MorphWeights& morphs = {});
   OffscreenRenderer& window() { return window_; }
   // Renders the pose shown and writes it as PNG while the next pose is prepared (PngQueue);
   // finishWriting() waits for the last frame and reports its error.
@@ -52,11 +52,11 @@ public:
   const FaceScene& scene() const { return scene_; }
 
 private:
-  const Face& face_;
+  const model::Face& face_;
   OffscreenRenderer window_;
   FaceScene scene_;
-  PoseEvaluator evaluator_;
-  PosedFace posed_;
+  model::PoseEvaluator evaluator_;
+  model::PosedFace posed_;
   PngQueue frames_;
   RgbImage frame_; // the next frame is read into this (PngQueue passes images round)
   CameraPreset camera_;

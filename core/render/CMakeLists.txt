@@ -13,7 +13,7 @@ add_library(mien_render STATIC
   SkinSurface.cpp
 )
 add_library(mien::render ALIAS mien_render)
-target_include_directories(mien_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mien_render PUBLIC ${PROJECT_SOURCE_DIR}/core)
 # libpng decodes PNG textures (SkinSurface.cpp: VTK 9.1's PNG reader crashes on bad files);
 # libdeflate compresses rendered frames (PngWriter.cpp: several times faster than vtkPNGWriter).
 find_package(PNG REQUIRED)

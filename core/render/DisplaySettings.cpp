@@ -1,4 +1,4 @@
-#include "DisplaySettings.h"
+#include "render/DisplaySettings.h"
 
 #include <array>
 #include <utility>

@@ -1,8 +1,8 @@
-#include "FaceScene.h"
+#include "render/FaceScene.h"
 
-#include "MuscleHighlight.h"
-#include "PoseMapper.h"
-#include "SkinSurface.h"
+#include "render/MuscleHighlight.h"
+#include "render/PoseMapper.h"
+#include "render/SkinSurface.h"
 
 #include <vtkActor.h>
 #include <vtkArrowSource.h>
@@ -72,7 +72,7 @@ struct MeshData
   Ptr<vtkFloatArray> points;
   Ptr<vtkFloatArray> normals;
 
-  explicit MeshData(const TriangleMesh& mesh)
+  explicit MeshData(const model::TriangleMesh& mesh)
   {
     const vtkIdType n = mesh.vertexCount();
     points.TakeReference(floatArray("Points", 3, n));
@@ -104,7 +104,7 @@ struct MeshData
 };
 
 // Sclera, iris and pupil told apart by the angle from the eye's forward (+z) axis at rest.
-Ptr<vtkUnsignedCharArray> eyeColours(const TriangleMesh& eye, const Eigen::Vector3f& centre)
+Ptr<vtkUnsignedCharArray> eyeColours(const model::TriangleMesh& eye, const Eigen::Vector3f& centre)
 {
   auto colours = Ptr<vtkUnsignedCharArray>::New();
   colours->SetName("Colors");
@@ -126,7 +126,7 @@ Ptr<vtkUnsignedCharArray> eyeColours(const TriangleMesh& eye, const Eigen::Vecto
 
 struct FaceScene::Impl
 {
-  const Face& face;
+  const model::Face& face;
   DisplaySettings display;
   MeshData skin;
   MeshData leftEye;
@@ -164,7 +164,7 @@ struct FaceScene::Impl
   bool mouthOpen = false; // the inside is only drawn when it can be seen
   bool tagsStale = false;
 
-  explicit Impl(const Face& f)
+  explicit Impl(const model::Face& f)
     : face(f)
     , skin(f.mesh)
     , leftEye(f.leftEye)
@@ -203,9 +203,9 @@ struct FaceScene::Impl
   void updatePivotData()
   {
     auto points = Ptr<vtkPoints>::New();
-    for (int i = 0; i < FaceScene::pivotCount; ++i)
+    for (size_t i = 0; i < FaceScene::pivotHandles.size(); ++i)
     {
-      const Eigen::Vector3f p = FaceScene::pivotPoint(face.rig, i);
+      const Eigen::Vector3f& p = face.rig.pivot(FaceScene::pivotHandles[i]);
       points->InsertNextPoint(p.x(), p.y(), p.z());
     }
     pivots->SetPoints(points);
@@ -289,7 +289,7 @@ struct FaceScene::Impl
     silhouetteActor->GetProperty()->LightingOff();
   }
 
-  void buildEye(MeshData& data, vtkActor* actor, const TriangleMesh& mesh, const Eigen::Vector3f& centre)
+  void buildEye(MeshData& data, vtkActor* actor, const model::TriangleMesh& mesh, const Eigen::Vector3f& centre)
   {
     data.polyData->GetPointData()->SetScalars(eyeColours(mesh, centre));
     auto mapper = Ptr<PoseMapper>::New();
@@ -314,7 +314,7 @@ struct FaceScene::Impl
     contraction.TakeReference(floatArray("contraction", 1, m));
     for (vtkIdType i = 0; i < m; ++i)
     {
-      const LinearMuscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
+      const model::LinearMuscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
       points->SetPoint(i, muscle.tail.x(), muscle.tail.y(), muscle.tail.z());
       const Eigen::Vector3f d = muscle.head - muscle.tail;
       direction->SetTuple3(i, d.x(), d.y(), d.z());
@@ -357,7 +357,7 @@ struct FaceScene::Impl
   // Normals are drawn about two edges long, so they stay readable on any mesh density.
   double meanEdgeLength() const
   {
-    const TriangleMesh& mesh = face.mesh;
+    const model::TriangleMesh& mesh = face.mesh;
     double sum = 0;
     const int step = std::max(1, mesh.triangleCount() / 2000);
     int count = 0;
@@ -446,7 +446,7 @@ struct FaceScene::Impl
     vtkPoints* points = tags->GetPoints();
     const float* posed = skin.points->GetPointer(0);
     vtkIdType k = 0;
-    for (const Tag& tag : face.tags.tags())
+    for (const model::Tag& tag : face.tags.tags())
     {
       for (const int v : tag.vertices)
       {
@@ -583,7 +583,7 @@ struct FaceScene::Impl
   }
 };
 
-FaceScene::FaceScene(const Face& face)
+FaceScene::FaceScene(const model::Face& face)
   : impl_(std::make_unique<Impl>(face))
 {
   impl_->applyDisplay();
@@ -603,28 +603,6 @@ void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
   vtkRenderer* handles = overlay != nullptr ? overlay : renderer;
   impl_->highlight.addTo(handles);
   handles->AddActor(impl_->pivotActor);
-}
-
-Eigen::Vector3f FaceScene::pivotPoint(const Rig& rig, int pivot)
-{
-  switch (pivot)
-  {
-    case 0: return rig.jaw.pivot;
-    case 1: return rig.leftEyelid.pivot;
-    case 2: return rig.rightEyelid.pivot;
-    default: return rig.neckPivot;
-  }
-}
-
-void FaceScene::setPivotPoint(Rig& rig, int pivot, const Eigen::Vector3f& p)
-{
-  switch (pivot)
-  {
-    case 0: rig.jaw.pivot = p; break;
-    case 1: rig.leftEyelid.pivot = p; break;
-    case 2: rig.rightEyelid.pivot = p; break;
-    default: rig.neckPivot = p; break;
-  }
 }
 
 void FaceScene::setPivotHandlesVisible(bool visible)
@@ -672,7 +650,7 @@ double FaceScene::size() const
   return impl_->size;
 }
 
-void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
+void FaceScene::setPose(const model::PosedFace& posed, const model::PrimitiveValues& values)
 {
   impl_->skin.update(posed.positions, posed.normals);
   if (!impl_->face.leftEye.empty())
@@ -683,10 +661,12 @@ void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
   {
     impl_->rightEye.update(posed.rightEyePositions, posed.rightEyeNormals);
   }
+  const model::PrimitiveLayout layout(impl_->face.rig);
+  const bool complete = values.size() == static_cast<size_t>(layout.size());
   auto* contraction = vtkFloatArray::SafeDownCast(impl_->muscles->GetPointData()->GetScalars());
-  for (vtkIdType i = 0; i < contraction->GetNumberOfTuples() && i < static_cast<vtkIdType>(values.size()); ++i)
+  for (vtkIdType i = 0; complete && i < contraction->GetNumberOfTuples() && i < layout.muscleCount(); ++i)
   {
-    contraction->SetValue(i, values[static_cast<size_t>(i)]);
+    contraction->SetValue(i, values[static_cast<size_t>(layout.ofMuscle(static_cast<int>(i)))]);
   }
   contraction->Modified();
   if (impl_->display.showTags)
@@ -699,8 +679,7 @@ void FaceScene::setPose(const PosedFace& posed, const PrimitiveValues& values)
     impl_->tagsStale = true; // brought up to date when they are shown
   }
   // The inside of the head shows only through the open mouth.
-  const size_t jaw = impl_->face.rig.muscles.size();
-  const bool open = jaw < values.size() && std::fabs(values[jaw]) > 0.25f;
+  const bool open = complete && std::fabs(values[static_cast<size_t>(layout.of(model::PrimitiveKind::Jaw))]) > 0.25f;
   if (open != impl_->mouthOpen)
   {
     // Only the inside's visibility: the whole display set-up would touch the skin's arrays and
@@ -735,24 +714,35 @@ const DisplaySettings& FaceScene::display() const
   return impl_->display;
 }
 
+namespace
+{
+
+// The squared distance in pixels from (x, y) to where a world point shows in `renderer`.
+double squaredDisplayDistance(vtkRenderer* renderer, const Eigen::Vector3f& point, double x, double y)
+{
+  renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
+  renderer->WorldToDisplay();
+  const double* d = renderer->GetDisplayPoint();
+  return (d[0] - x) * (d[0] - x) + (d[1] - y) * (d[1] - y);
+}
+
+} // namespace
+
 Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePixels) const
 {
   Pick result;
-  const Face& face = impl_->face;
+  const model::Face& face = impl_->face;
   if (impl_->pivotsShown)
   {
     double best = handlePixels * handlePixels;
-    for (int i = 0; i < pivotCount; ++i)
+    for (const model::Pivot pivot : pivotHandles)
     {
-      const Eigen::Vector3f point = pivotPoint(face.rig, i);
-      renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
-      renderer->WorldToDisplay();
-      const double* d = renderer->GetDisplayPoint();
-      const double distance = (d[0] - x) * (d[0] - x) + (d[1] - y) * (d[1] - y);
+      const double distance = squaredDisplayDistance(renderer, face.rig.pivot(pivot), x, y);
       if (distance < best)
       {
         best = distance;
-        result = {Pick::Kind::Pivot, i, -1};
+        result = {Pick::Kind::Pivot, -1, -1};
+        result.pivot = pivot;
       }
     }
     if (result.kind != Pick::Kind::None)
@@ -771,13 +761,10 @@ Pick FaceScene::pick(vtkRenderer* renderer, double x, double y, double handlePix
       {
         continue;
       }
-      const LinearMuscle& muscle = face.rig.muscles[m];
+      const model::LinearMuscle& muscle = face.rig.muscles[m];
       for (const auto& [point, kind] : {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
       {
-        renderer->SetWorldPoint(point.x(), point.y(), point.z(), 1.0);
-        renderer->WorldToDisplay();
-        const double* d = renderer->GetDisplayPoint();
-        const double distance = (d[0] - x) * (d[0] - x) + (d[1] - y) * (d[1] - y);
+        const double distance = squaredDisplayDistance(renderer, point, x, y);
         if (distance < best)
         {
           best = distance;

@@ -4,10 +4,11 @@
 // place (no new polydata, no pipeline rebuild), and display changes only flip actor state.
 // Glyphs go through vtkGlyph3DMapper: one actor per kind, not one per item.
 
-#include "DisplaySettings.h"
-#include "Face.h"
-#include "Primitive.h"
+#include "render/DisplaySettings.h"
+#include "model/rig/Face.h"
+#include "model/rig/Primitive.h"
 
+#include <array>
 #include <memory>
 
 class vtkRenderer;
@@ -24,11 +25,12 @@ struct Pick
     Vertex,     // a skin vertex (`index`); `tag` is the first tag holding it, or -1
     MuscleHead, // a muscle's head handle (`index` is the muscle)
     MuscleTail,
-    Pivot, // a rig pivot handle (`index`: see FaceScene::pivotPoint)
+    Pivot, // a rig pivot handle (`pivot`)
   };
   Kind kind = Kind::None;
   int index = -1;
   int tag = -1;
+  model::Pivot pivot = model::Pivot::JawHinge; // Pivot only
   Eigen::Vector3f position = Eigen::Vector3f::Zero();     // the hit point on the posed skin (Vertex only)
   Eigen::Vector3f restPosition = Eigen::Vector3f::Zero(); // the same point of the rest shape
 };
@@ -37,7 +39,7 @@ class FaceScene
 {
 public:
   // `face` must outlive the scene.
-  explicit FaceScene(const Face& face);
+  explicit FaceScene(const model::Face& face);
   ~FaceScene();
   FaceScene(const FaceScene&) = delete;
   FaceScene& operator=(const FaceScene&) = delete;
@@ -47,7 +49,7 @@ public:
   // the same camera, so they stay visible inside the head — else into `renderer` too.
   void addTo(vtkRenderer* renderer, vtkRenderer* overlay = nullptr);
   // The evaluated pose (and the primitive values, for the muscle glyphs' colours).
-  void setPose(const PosedFace& posed, const PrimitiveValues& values);
+  void setPose(const model::PosedFace& posed, const model::PrimitiveValues& values);
   void setDisplay(const DisplaySettings& display);
 
   // The rig's muscles or the tag set changed (edited in the workstation): glyphs follow.
@@ -56,13 +58,12 @@ public:
   // The muscle editor's selection: its zone, fall-off rings and handles are drawn; -1 for none.
   void setSelectedMuscle(int muscle);
   int selectedMuscle() const;
-  // Handles for the rig's pivots, for placing them: 0 jaw hinge, 1 left lid, 2 right lid,
-  // 3 neck. Shown (and pickable) on demand. (Eye centres belong to the eyeball meshes: they move
-  // with them, not alone.)
+  // Handles for the rig's pivots that are placed by dragging: the jaw hinge, the lids and the
+  // neck. Shown (and pickable) on demand. (Eye centres belong to the eyeball meshes: they move
+  // with them, not alone; the jaw's axis is a direction, set in the muscle editor.)
   void setPivotHandlesVisible(bool visible);
-  static constexpr int pivotCount = 4;
-  static Eigen::Vector3f pivotPoint(const Rig& rig, int pivot);
-  static void setPivotPoint(Rig& rig, int pivot, const Eigen::Vector3f& position);
+  static constexpr std::array<model::Pivot, 4> pivotHandles{model::Pivot::JawHinge, model::Pivot::LeftEyelid,
+                                                            model::Pivot::RightEyelid, model::Pivot::Neck};
   // The face's bounding-box diagonal (glyphs and handles scale with it).
   double size() const;
   const DisplaySettings& display() const;

@@ -1,4 +1,4 @@
-#include "MuscleHighlight.h"
+#include "render/MuscleHighlight.h"
 
 #include <vtkActor.h>
 #include <vtkConeSource.h>
@@ -102,7 +102,7 @@ void MuscleHighlight::addTo(vtkRenderer* renderer)
   }
 }
 
-void MuscleHighlight::show(const LinearMuscle& muscle, double handleRadius)
+void MuscleHighlight::show(const model::LinearMuscle& muscle, double handleRadius)
 {
   const Eigen::Vector3d tail = muscle.tail.cast<double>();
   const Eigen::Vector3d head = muscle.head.cast<double>();

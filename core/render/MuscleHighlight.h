@@ -3,7 +3,7 @@
 // to the fall-off end, the rings where the fall-off starts and ends (the cone meets the spheres
 // of those radii about the tail), and the head and tail handles the user drags.
 
-#include "LinearMuscle.h"
+#include "model/rig/LinearMuscle.h"
 
 #include <vtkSmartPointer.h>
 
@@ -25,7 +25,7 @@ public:
 
   void addTo(vtkRenderer* renderer);
   // `handleRadius` sizes the handle spheres (a fraction of the face's size).
-  void show(const LinearMuscle& muscle, double handleRadius);
+  void show(const model::LinearMuscle& muscle, double handleRadius);
   void hide();
 
 private:

@@ -1,6 +1,6 @@
-#include "OffscreenRenderer.h"
+#include "render/OffscreenRenderer.h"
 
-#include "PngWriter.h"
+#include "render/PngWriter.h"
 
 #include <vtkLightKit.h>
 #include <vtkOggTheoraWriter.h>

@@ -3,7 +3,7 @@
 // is the slow part). Needs an X server (run under xvfb-run where there is none): Debian's VTK
 // has neither OSMesa nor EGL.
 
-#include "PngWriter.h"
+#include "render/PngWriter.h"
 
 #include <filesystem>
 #include <memory>

@@ -1,4 +1,4 @@
-#include "PngQueue.h"
+#include "render/PngQueue.h"
 
 #include <utility>
 

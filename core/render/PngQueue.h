@@ -1,7 +1,7 @@
 #pragma once
 
-#include "OffscreenRenderer.h"
-#include "PngWriter.h"
+#include "render/OffscreenRenderer.h"
+#include "render/PngWriter.h"
 
 #include <filesystem>
 #include <future>

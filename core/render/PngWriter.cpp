@@ -1,4 +1,4 @@
-#include "PngWriter.h"
+#include "render/PngWriter.h"
 
 #include <libdeflate.h>
 

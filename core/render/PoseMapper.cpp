@@ -1,4 +1,4 @@
-#include "PoseMapper.h"
+#include "render/PoseMapper.h"
 
 #include <vtkActor.h>
 #include <vtkBoundingBox.h>

@@ -1,4 +1,4 @@
-#include "SkinSurface.h"
+#include "render/SkinSurface.h"
 
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -11,8 +11,8 @@
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
 
-#include "AtomicFile.h"
-#include "Limits.h"
+#include "model/base/AtomicFile.h"
+#include "model/base/Limits.h"
 
 #include <png.h>
 
@@ -23,7 +23,7 @@
 namespace mien::render
 {
 
-vtkSmartPointer<vtkFloatArray> textureCoordinates(const Face& face)
+vtkSmartPointer<vtkFloatArray> textureCoordinates(const model::Face& face)
 {
   if (face.uvs.cols() == 0 || face.uvs.cols() != face.mesh.vertexCount())
   {
@@ -135,11 +135,11 @@ vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::
     head.resize(std::fread(head.data(), 1, head.size(), in));
     std::fclose(in);
   }
-  if (imageFormatOf(head) == ImageFormat::png)
+  if (model::imageFormatOf(head) == model::ImageFormat::png)
   {
     try
     {
-      return decodePng(readFile(file, limits::maxFileBytes), file.string(), error);
+      return decodePng(model::readFile(file, model::limits::maxFileBytes), file.string(), error);
     }
     catch (const std::exception& e)
     {
@@ -151,14 +151,14 @@ vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::
   return textureFrom(*reader, file.string(), error);
 }
 
-vtkSmartPointer<vtkTexture> loadTexture(const EmbeddedImage& image, const std::string& source, std::string& error)
+vtkSmartPointer<vtkTexture> loadTexture(const model::EmbeddedImage& image, const std::string& source, std::string& error)
 {
   // By the bytes themselves, whatever the file claimed.
-  switch (imageFormatOf(image.bytes))
+  switch (model::imageFormatOf(image.bytes))
   {
-  case ImageFormat::png: return decodePng(image.bytes, source, error);
-  case ImageFormat::jpeg: break;
-  case ImageFormat::none:
+  case model::ImageFormat::png: return decodePng(image.bytes, source, error);
+  case model::ImageFormat::jpeg: break;
+  case model::ImageFormat::none:
     error = source + ": the embedded texture is neither PNG nor JPEG";
     return nullptr;
   }
@@ -168,7 +168,7 @@ vtkSmartPointer<vtkTexture> loadTexture(const EmbeddedImage& image, const std::s
   return textureFrom(*reader, source, error);
 }
 
-vtkSmartPointer<vtkTexture> loadTexture(const Face& face, std::string& error)
+vtkSmartPointer<vtkTexture> loadTexture(const model::Face& face, std::string& error)
 {
   if (!face.baseColourImage.empty())
   {
@@ -181,10 +181,10 @@ vtkSmartPointer<vtkTexture> loadTexture(const Face& face, std::string& error)
   return nullptr;
 }
 
-vtkSmartPointer<vtkUnsignedCharArray> partColours(const Face& face, const std::array<double, 3>& fallback)
+vtkSmartPointer<vtkUnsignedCharArray> partColours(const model::Face& face, const std::array<double, 3>& fallback)
 {
   const bool anyColour =
-    std::any_of(face.parts.begin(), face.parts.end(), [](const MeshPart& p) { return p.colour.has_value(); });
+    std::any_of(face.parts.begin(), face.parts.end(), [](const model::MeshPart& p) { return p.colour.has_value(); });
   if (!anyColour)
   {
     return nullptr;
@@ -199,7 +199,7 @@ vtkSmartPointer<vtkUnsignedCharArray> partColours(const Face& face, const std::a
   {
     colours->SetTypedTuple(t, plain);
   }
-  for (const MeshPart& part : face.parts)
+  for (const model::MeshPart& part : face.parts)
   {
     if (!part.colour)
     {
@@ -217,11 +217,11 @@ vtkSmartPointer<vtkUnsignedCharArray> partColours(const Face& face, const std::a
   return colours;
 }
 
-vtkSmartPointer<vtkCellArray> visibleCells(const Face& face, const std::vector<std::string>& hiddenParts,
+vtkSmartPointer<vtkCellArray> visibleCells(const model::Face& face, const std::vector<std::string>& hiddenParts,
                                            std::vector<int>& cellTriangle)
 {
   std::vector<char> hidden(static_cast<size_t>(face.mesh.triangleCount()), 0);
-  for (const MeshPart& part : face.parts)
+  for (const model::MeshPart& part : face.parts)
   {
     if (std::find(hiddenParts.begin(), hiddenParts.end(), part.name) == hiddenParts.end())
     {

@@ -1,12 +1,12 @@
-#include "Builtins.h"
+#include "builtins/Builtins.h"
 
-#include "AtomicFile.h"
-#include "GltfExporter.h"
-#include "MeshExporters.h"
-#include "MeshImporters.h"
-#include "ObjFile.h"
-#include "ProjectFile.h"
-#include "WatersFace.h"
+#include "model/base/AtomicFile.h"
+#include "gltf/GltfExporter.h"
+#include "meshes/MeshExporters.h"
+#include "meshes/MeshImporters.h"
+#include "model/formats/ObjFile.h"
+#include "model/formats/ProjectFile.h"
+#include "waters/WatersFace.h"
 
 #include <sstream>
 
@@ -27,7 +27,7 @@ public:
   int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 95 : 0; }
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
-    LoadedProject loaded = loadProject(path);
+    model::LoadedProject loaded = model::loadProject(path);
     return {std::move(loaded.document), std::move(loaded.warnings)};
   }
 };
@@ -58,10 +58,10 @@ public:
   int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 50 : 0; }
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
-    ObjContents obj = readObj(path);
+    model::ObjContents obj = model::readObj(path);
     ImportResult result;
     result.warnings = std::move(obj.warnings);
-    result.document.face = meshOnlyFace(std::move(obj));
+    result.document.face = model::meshOnlyFace(std::move(obj));
     result.warnings.push_back(path.string() + ": a mesh only: no muscles, tags or eyes yet");
     return result;
   }
@@ -77,11 +77,11 @@ public:
     return {{"normals", "bool", "false", "Also write the posed vertex normals (vn)"},
             {"eyes", "bool", "true", "Write the eyeballs after the face, as objects of their own"}};
   }
-  void write(const Document& doc, const PosedFace& posed, const std::filesystem::path& path,
+  void write(const model::Document& doc, const model::PosedFace& posed, const std::filesystem::path& path,
              const Options& options) const override
   {
     const bool normals = options.flag("normals");
-    std::vector<ObjObject> objects{
+    std::vector<model::ObjObject> objects{
       {"face", &posed.positions, normals ? &posed.normals : nullptr, &doc.face.mesh.triangles()}};
     if (options.flag("eyes") && !doc.face.leftEye.empty())
     {
@@ -94,8 +94,8 @@ public:
                          &doc.face.rightEye.triangles()});
     }
     std::ostringstream text;
-    writeObj(text, objects);
-    writeFileAtomically(path, text.str());
+    model::writeObj(text, objects);
+    model::writeFileAtomically(path, text.str());
   }
 };
 
@@ -108,9 +108,9 @@ public:
   {
     return providesMesh | providesTags | providesMuscles | providesExpressions | providesClips;
   }
-  void write(const Document& doc, const PosedFace&, const std::filesystem::path& path, const Options&) const override
+  void write(const model::Document& doc, const model::PosedFace&, const std::filesystem::path& path, const Options&) const override
   {
-    saveProject(doc, path);
+    model::saveProject(doc, path);
   }
 };
 

@@ -3,7 +3,7 @@
 // OFF and STL meshes and whatever Assimp reads (glTF, FBX, DAE, ...) in; OBJ and PLY meshes,
 // glTF/GLB (expressions as morph targets, clips as animations) and Mien projects out.
 
-#include "Plugin.h"
+#include "plugin/Plugin.h"
 
 namespace mien::plugin
 {

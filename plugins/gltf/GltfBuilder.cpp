@@ -1,4 +1,4 @@
-#include "GltfBuilder.h"
+#include "gltf/GltfBuilder.h"
 
 #include <algorithm>
 #include <cstdint>

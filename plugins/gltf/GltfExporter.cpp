@@ -1,10 +1,10 @@
-#include "GltfExporter.h"
+#include "gltf/GltfExporter.h"
 
-#include "AtomicFile.h"
-#include "GltfBuilder.h"
-#include "Limits.h"
-#include "MorphPlan.h"
-#include "PoseEvaluator.h"
+#include "model/base/AtomicFile.h"
+#include "gltf/GltfBuilder.h"
+#include "model/base/Limits.h"
+#include "gltf/MorphPlan.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <algorithm>
 #include <cctype>
@@ -41,7 +41,7 @@ int addMaterial(tinygltf::Model& model, const std::string& name, const Eigen::Ve
 // and in the .gltf's data URI buffer with everything else, so that a .gltf is one file too and no
 // relative path to the image can break when it is moved.
 // The face's embedded image (as imported from a GLB or FBX) is embedded again as it is.
-int addTexture(GltfBuilder& builder, const Face& face, const std::filesystem::path& out)
+int addTexture(GltfBuilder& builder, const model::Face& face, const std::filesystem::path& out)
 {
   std::string bytes;
   std::string imageName = "skin";
@@ -53,7 +53,7 @@ int addTexture(GltfBuilder& builder, const Face& face, const std::filesystem::pa
   {
     try
     {
-      bytes = readFile(face.baseColourTexture, limits::maxFileBytes);
+      bytes = model::readFile(face.baseColourTexture, model::limits::maxFileBytes);
     }
     catch (const std::exception& e)
     {
@@ -62,7 +62,7 @@ int addTexture(GltfBuilder& builder, const Face& face, const std::filesystem::pa
     }
     imageName = face.baseColourTexture.stem().string();
   }
-  const std::string mimeType = imageMimeType(imageFormatOf(bytes));
+  const std::string mimeType = model::imageMimeType(model::imageFormatOf(bytes));
   if (mimeType.empty())
   {
     const std::string which = face.baseColourImage.empty() ? face.baseColourTexture.string() : "(embedded)";
@@ -81,14 +81,14 @@ int addTexture(GltfBuilder& builder, const Face& face, const std::filesystem::pa
 struct MeshOut
 {
   int mesh = -1;
-  const TriangleMesh* source = nullptr;
-  const Eigen::Matrix3Xf PosedFace::*positions = nullptr;
-  const Eigen::Matrix3Xf PosedFace::*normals = nullptr;
+  const model::TriangleMesh* source = nullptr;
+  const Eigen::Matrix3Xf model::PosedFace::*positions = nullptr;
+  const Eigen::Matrix3Xf model::PosedFace::*normals = nullptr;
 };
 
 // The skin at rest, one primitive per part (all sharing the vertex attributes), and a primitive
 // for triangles no part holds, so none is ever lost.
-int addSkin(GltfBuilder& builder, const Face& face, int texture)
+int addSkin(GltfBuilder& builder, const model::Face& face, int texture)
 {
   tinygltf::Model& model = builder.model();
   const int n = face.mesh.vertexCount();
@@ -128,7 +128,7 @@ int addSkin(GltfBuilder& builder, const Face& face, int texture)
   else
   {
     std::vector<char> inPart(static_cast<std::size_t>(face.mesh.triangleCount()), 0);
-    for (const MeshPart& part : face.parts)
+    for (const model::MeshPart& part : face.parts)
     {
       for (const int t : part.triangles)
       {
@@ -155,7 +155,7 @@ int addSkin(GltfBuilder& builder, const Face& face, int texture)
 
 // `withColours`: a COLOR_0 of white, when the skin has colours, so that a reader joining the meshes
 // (Mien's Assimp importer does) keeps the skin's colours instead of dropping them for all.
-int addEye(GltfBuilder& builder, const TriangleMesh& eye, const std::string& name, int material, bool withColours)
+int addEye(GltfBuilder& builder, const model::TriangleMesh& eye, const std::string& name, int material, bool withColours)
 {
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = builder.addVec3(eye.restPositions(), true);
@@ -176,11 +176,11 @@ int addEye(GltfBuilder& builder, const TriangleMesh& eye, const std::string& nam
 
 // Every planned pose, evaluated once, becomes one target of every mesh: the eyes get the same
 // targets as the skin, so that gaze and head turns move them too, under the same weights.
-void addTargets(GltfBuilder& builder, const Face& face, const MorphPlan& plan, const std::vector<MeshOut>& meshes)
+void addTargets(GltfBuilder& builder, const model::Face& face, const MorphPlan& plan, const std::vector<MeshOut>& meshes)
 {
   tinygltf::Model& model = builder.model();
-  PoseEvaluator evaluator(face);
-  PosedFace posed;
+  model::PoseEvaluator evaluator(face);
+  model::PosedFace posed;
   tinygltf::Value::Array names;
   for (const gltf::PlannedTarget& target : plan.targets)
   {
@@ -262,7 +262,7 @@ public:
             {"texture", "bool", "true", "Embed the face's base-colour image in the file"}};
   }
 
-  void write(const Document& doc, const PosedFace&, const std::filesystem::path& path,
+  void write(const model::Document& doc, const model::PosedFace&, const std::filesystem::path& path,
              const Options& options) const override
   {
     // Options first: a bad value costs no evaluation.
@@ -280,11 +280,11 @@ public:
     std::transform(extension.begin(), extension.end(), extension.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
     const bool binary = extension == ".glb";
-    const Face& face = doc.face;
+    const model::Face& face = doc.face;
     MorphPlan plan;
     try
     {
-      plan = gltf::planMorphTargets(doc, options.flag("expressions"), clipTargets, fps, limits::maxMorphTargets);
+      plan = gltf::planMorphTargets(doc, options.flag("expressions"), clipTargets, fps, model::limits::maxMorphTargets);
     }
     catch (const std::length_error& e)
     {
@@ -296,12 +296,12 @@ public:
     // Positions and normals of the rest shape and of every target, 12 bytes each.
     const double bytes = 24.0 * static_cast<double>(vertices) * static_cast<double>(plan.targets.size() + 1);
     const double fileBytes = binary ? bytes : bytes * 4.0 / 3.0; // .gltf: base64 in the JSON
-    if (fileBytes > static_cast<double>(limits::maxFileBytes))
+    if (fileBytes > static_cast<double>(model::limits::maxFileBytes))
     {
       throw std::runtime_error(path.string() + ": the file would be about " + std::to_string(std::lround(fileBytes / 1e6)) +
                                " MB with " + std::to_string(plan.targets.size()) +
                                " morph targets, beyond what Mien reads back (" +
-                               std::to_string(limits::maxFileBytes / 1'000'000) +
+                               std::to_string(model::limits::maxFileBytes / 1'000'000) +
                                " MB); lower fps, set clip_targets=none or expressions=false");
     }
 
@@ -314,7 +314,7 @@ public:
     const int texture = withTexture ? addTexture(builder, face, path) : -1;
 
     tinygltf::Model& model = builder.model();
-    std::vector<MeshOut> meshes{{addSkin(builder, face, texture), &face.mesh, &PosedFace::positions, &PosedFace::normals}};
+    std::vector<MeshOut> meshes{{addSkin(builder, face, texture), &face.mesh, &model::PosedFace::positions, &model::PosedFace::normals}};
     std::vector<std::string> nodeNames{"face"};
     if (eyes && (!face.leftEye.empty() || !face.rightEye.empty()))
     {
@@ -323,13 +323,13 @@ public:
       if (!face.leftEye.empty())
       {
         meshes.push_back({addEye(builder, face.leftEye, "left_eye", eyeMaterial, colours), &face.leftEye,
-                          &PosedFace::leftEyePositions, &PosedFace::leftEyeNormals});
+                          &model::PosedFace::leftEyePositions, &model::PosedFace::leftEyeNormals});
         nodeNames.emplace_back("left_eye");
       }
       if (!face.rightEye.empty())
       {
         meshes.push_back({addEye(builder, face.rightEye, "right_eye", eyeMaterial, colours), &face.rightEye,
-                          &PosedFace::rightEyePositions, &PosedFace::rightEyeNormals});
+                          &model::PosedFace::rightEyePositions, &model::PosedFace::rightEyeNormals});
         nodeNames.emplace_back("right_eye");
       }
     }
@@ -358,7 +358,7 @@ public:
     {
       throw std::runtime_error(path.string() + ": tinygltf could not serialise the scene");
     }
-    writeFileAtomically(path, out.str());
+    model::writeFileAtomically(path, out.str());
   }
 };
 

@@ -3,7 +3,7 @@
 // colours, parts and base-colour image, the eyeballs, every library expression as a morph
 // target, and every clip as an animation of morph weights (see MorphPlan.h for the mapping).
 
-#include "Plugin.h"
+#include "plugin/Plugin.h"
 
 namespace mien::plugin
 {

@@ -1,4 +1,4 @@
-#include "MorphPlan.h"
+#include "gltf/MorphPlan.h"
 
 #include <algorithm>
 #include <cmath>
@@ -21,7 +21,7 @@ ClipTargets parseClipTargets(const std::string& text, const std::string& owner)
                               "' is not one of: frames (every sampled frame a morph target), none (no animations)");
 }
 
-FrameRange clipFrames(const Clip& clip, double fps)
+FrameRange clipFrames(const model::Clip& clip, double fps)
 {
   // A key set on a frame (keys snap to frames) must land on that frame, not one beside it.
   constexpr double slack = 1e-6;
@@ -33,16 +33,16 @@ FrameRange clipFrames(const Clip& clip, double fps)
   return {static_cast<long long>(first), static_cast<long long>(last)};
 }
 
-MorphPlan planMorphTargets(const Document& doc, bool expressions, ClipTargets clipTargets, double fps,
+MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTargets clipTargets, double fps,
                            std::size_t maxTargets)
 {
-  const PrimitiveSet primitives = doc.primitives();
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
   MorphPlan plan;
   if (expressions)
   {
-    for (const Expression& expression : doc.library.expressions())
+    for (const model::Expression& expression : doc.library.expressions())
     {
-      plan.targets.push_back({expression.name, toValues(expression, primitives)});
+      plan.targets.push_back({expression.name, model::toValues(expression, primitives)});
     }
   }
   plan.expressionCount = static_cast<int>(plan.targets.size());
@@ -52,7 +52,7 @@ MorphPlan planMorphTargets(const Document& doc, bool expressions, ClipTargets cl
   }
   // Counted before anything is evaluated, so a refusal costs nothing.
   std::size_t total = plan.targets.size();
-  for (const Clip& clip : doc.clips)
+  for (const model::Clip& clip : doc.clips)
   {
     total += static_cast<std::size_t>(clipFrames(clip, fps > 0 ? fps : clip.fps).count());
   }
@@ -63,7 +63,7 @@ MorphPlan planMorphTargets(const Document& doc, bool expressions, ClipTargets cl
                             " clip frames) are more than " + std::to_string(maxTargets) +
                             "; lower the option fps, or set clip_targets=none");
   }
-  for (const Clip& clip : doc.clips)
+  for (const model::Clip& clip : doc.clips)
   {
     const double rate = fps > 0 ? fps : clip.fps;
     const FrameRange frames = clipFrames(clip, rate);

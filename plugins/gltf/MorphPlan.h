@@ -6,7 +6,7 @@
 // and keys that target's weight to 1 at the frame's time and 0 at every other frame: playback is
 // the evaluated pose at each frame and a linear blend of two neighbouring frames between them.
 
-#include "Document.h"
+#include "model/document/Document.h"
 
 #include <cstddef>
 #include <string>
@@ -28,7 +28,7 @@ ClipTargets parseClipTargets(const std::string& text, const std::string& owner);
 struct PlannedTarget
 {
   std::string name;
-  PrimitiveValues values; // the pose the target holds, as PoseEvaluator takes it
+  model::PrimitiveValues values; // the pose the target holds, as PoseEvaluator takes it
 };
 
 // One clip's animation: its k-th key (at times[k], seconds) shows target firstTarget + k.
@@ -56,11 +56,11 @@ struct FrameRange
   long long last = 0;
   long long count() const { return last - first + 1; }
 };
-FrameRange clipFrames(const Clip& clip, double fps);
+FrameRange clipFrames(const model::Clip& clip, double fps);
 
 // `fps` 0: each clip's own frame rate. Throws std::length_error (saying what to change) when there
 // would be more than `maxTargets` targets.
-MorphPlan planMorphTargets(const Document& doc, bool expressions, ClipTargets clipTargets, double fps,
+MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTargets clipTargets, double fps,
                            std::size_t maxTargets);
 
 } // namespace mien::gltf

@@ -15,12 +15,12 @@
 // no normal generation or anything else that could move positions. Lines and points are
 // skipped with a warning.
 
-#include "MeshImporters.h"
+#include "meshes/MeshImporters.h"
 
-#include "AssimpScene.h"
-#include "FileFormatError.h"
-#include "JsonText.h"
-#include "Limits.h"
+#include "meshes/AssimpScene.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/JsonText.h"
+#include "model/base/Limits.h"
 
 #include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
@@ -66,7 +66,7 @@ bool isDirectX(const std::filesystem::path& path)
 // to maxNameBytes bytes of UTF-8 (JSON text); Assimp passes on whatever bytes the file holds.
 bool usableName(const std::string& name)
 {
-  return !name.empty() && name.size() <= limits::maxNameBytes && isValidUtf8(name);
+  return !name.empty() && name.size() <= model::limits::maxNameBytes && model::isValidUtf8(name);
 }
 
 struct Builder
@@ -91,9 +91,9 @@ struct Builder
   void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform)
   {
     const size_t base = positions.size() / 3;
-    if (base + mesh.mNumVertices > limits::maxVertices)
+    if (base + mesh.mNumVertices > model::limits::maxVertices)
     {
-      throw FileFormatError(name + ": too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
+      throw model::FileFormatError(name + ": too many vertices (the limit is " + std::to_string(model::limits::maxVertices) + ")");
     }
     aiMatrix3x3 linear(transform);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v)
@@ -103,7 +103,7 @@ struct Builder
       {
         if (!std::isfinite(c) || std::fabs(c) > 1e30f)
         {
-          throw FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" vertex " + std::to_string(v) +
+          throw model::FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" vertex " + std::to_string(v) +
                                 ": a coordinate is not a finite number");
         }
         positions.push_back(c);
@@ -152,7 +152,7 @@ struct Builder
       const unsigned a = face.mIndices[0], b = face.mIndices[1], c = face.mIndices[2];
       if (a >= mesh.mNumVertices || b >= mesh.mNumVertices || c >= mesh.mNumVertices)
       {
-        throw FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" face " + std::to_string(f) +
+        throw model::FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" face " + std::to_string(f) +
                               ": vertex index out of range (0.." + std::to_string(mesh.mNumVertices - 1) + ")");
       }
       if (a == b || b == c || a == c)
@@ -166,9 +166,9 @@ struct Builder
         triangles.push_back(static_cast<int>(base + i));
       }
     }
-    if (triangles.size() / 3 > limits::maxTriangles)
+    if (triangles.size() / 3 > model::limits::maxTriangles)
     {
-      throw FileFormatError(name + ": too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+      throw model::FileFormatError(name + ": too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
     }
     for (unsigned k = 0; k < mesh.mNumAnimMeshes; ++k)
     {
@@ -194,7 +194,7 @@ struct Builder
         {
           if (!std::isfinite(c) || std::fabs(c) > 1e30f)
           {
-            throw FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
+            throw model::FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
                                   ": a delta is not a finite number");
           }
           deltas.push_back(c);
@@ -202,10 +202,10 @@ struct Builder
       }
       if (!targets.count(targetName))
       {
-        if (targetOrder.size() >= limits::maxMorphTargets)
+        if (targetOrder.size() >= model::limits::maxMorphTargets)
         {
-          throw FileFormatError(name + ": too many morph targets (the limit is " +
-                                std::to_string(limits::maxMorphTargets) + ")");
+          throw model::FileFormatError(name + ": too many morph targets (the limit is " +
+                                std::to_string(model::limits::maxMorphTargets) + ")");
         }
         targetOrder.push_back(targetName);
       }
@@ -217,7 +217,7 @@ struct Builder
   {
     if (depth > 256)
     {
-      throw FileFormatError(name + ": the scene's node hierarchy is deeper than 256");
+      throw model::FileFormatError(name + ": the scene's node hierarchy is deeper than 256");
     }
     const aiMatrix4x4 transform = parent * node.mTransformation;
     for (unsigned m = 0; m < node.mNumMeshes; ++m)
@@ -236,9 +236,9 @@ struct Builder
 
 // A material's name and colour (its base-colour image: textureOf). A name that is not usable
 // (usableName) becomes "material INDEX", and `renamed` is set.
-MeshPart partOf(const aiMaterial& material, unsigned index, bool& renamed)
+model::MeshPart partOf(const aiMaterial& material, unsigned index, bool& renamed)
 {
-  MeshPart part;
+  model::MeshPart part;
   aiString name;
   part.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? std::string(name.C_Str()) : std::string();
   renamed = !part.name.empty() && !usableName(part.name);
@@ -314,15 +314,15 @@ public:
     std::error_code error;
     if (!std::filesystem::is_regular_file(path, error))
     {
-      throw FileFormatError(name + ": cannot read: not a file");
+      throw model::FileFormatError(name + ": cannot read: not a file");
     }
-    if (std::filesystem::file_size(path, error) > limits::maxFileBytes)
+    if (std::filesystem::file_size(path, error) > model::limits::maxFileBytes)
     {
-      throw FileFormatError(name + ": larger than " + std::to_string(limits::maxFileBytes) + " bytes");
+      throw model::FileFormatError(name + ": larger than " + std::to_string(model::limits::maxFileBytes) + " bytes");
     }
     if (isDirectX(path))
     {
-      throw FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
+      throw model::FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
                                    "malformed ones");
     }
     Assimp::Importer importer;
@@ -330,22 +330,22 @@ public:
       name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
     if (scene == nullptr)
     {
-      throw FileFormatError(name + ": " + importer.GetErrorString());
+      throw model::FileFormatError(name + ": " + importer.GetErrorString());
     }
     if (scene->mRootNode == nullptr)
     {
-      throw FileFormatError(name + ": the scene has no nodes");
+      throw model::FileFormatError(name + ": the scene has no nodes");
     }
     Builder builder;
     builder.name = name;
     builder.addNode(*scene, *scene->mRootNode, aiMatrix4x4(), 0);
     if (builder.triangles.empty())
     {
-      throw FileFormatError(name + ": no faces: the scene has no triangles");
+      throw model::FileFormatError(name + ": no faces: the scene has no triangles");
     }
     const Eigen::Index n = static_cast<Eigen::Index>(builder.positions.size() / 3);
     ImportResult result;
-    result.document = meshOnlyDocument(TriangleMesh(
+    result.document = meshOnlyDocument(model::TriangleMesh(
       Eigen::Map<const Eigen::Matrix3Xf>(builder.positions.data(), 3, n),
       Eigen::Map<const Eigen::Matrix3Xi>(builder.triangles.data(), 3,
                                          static_cast<Eigen::Index>(builder.triangles.size() / 3))));
@@ -357,7 +357,7 @@ public:
     {
       result.warnings.push_back(name + ": only some meshes have vertex colours; colours are left out");
     }
-    Face& face = result.document.face;
+    model::Face& face = result.document.face;
     if (builder.allMapped && !builder.uvs.empty())
     {
       face.uvs = Eigen::Map<const Eigen::Matrix2Xf>(builder.uvs.data(), 2, n);
@@ -369,9 +369,9 @@ public:
     size_t renamedParts = 0;
     if (builder.trianglesByMaterial.size() > 1 || (scene->mNumMaterials > 0 && builder.trianglesByMaterial.size() == 1))
     {
-      if (builder.trianglesByMaterial.size() > limits::maxMeshParts)
+      if (builder.trianglesByMaterial.size() > model::limits::maxMeshParts)
       {
-        throw FileFormatError(name + ": too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+        throw model::FileFormatError(name + ": too many materials (the limit is " + std::to_string(model::limits::maxMeshParts) + ")");
       }
       std::set<std::string> partNames;
       for (auto& [index, triangles] : builder.trianglesByMaterial)
@@ -381,11 +381,11 @@ public:
           continue;
         }
         bool renamed = false;
-        MeshPart part = index < scene->mNumMaterials ? partOf(*scene->mMaterials[index], index, renamed)
-                                                      : MeshPart{"material " + std::to_string(index), {}, {}};
+        model::MeshPart part = index < scene->mNumMaterials ? partOf(*scene->mMaterials[index], index, renamed)
+                                                      : model::MeshPart{"material " + std::to_string(index), {}, {}};
         renamedParts += renamed;
         // Part names are unique (a project refuses two of one name): "skin", "skin (3)", ...
-        const std::string base = part.name.size() + 24 <= limits::maxNameBytes ? part.name : "material";
+        const std::string base = part.name.size() + 24 <= model::limits::maxNameBytes ? part.name : "material";
         for (unsigned k = index; partNames.count(part.name) > 0; ++k)
         {
           part.name = base + " (" + std::to_string(k) + ")";
@@ -401,7 +401,7 @@ public:
           const aiTexture* embedded = scene->GetEmbeddedTexture(texture.c_str());
           if (embedded != nullptr || texture[0] == '*')
           {
-            EmbeddedImage image;
+            model::EmbeddedImage image;
             if (const auto problem = embeddedImageOf(embedded, image))
             {
               result.warnings.push_back(name + ": the base-colour image " + *problem + "; the face shows its colours instead");
@@ -418,7 +418,7 @@ public:
           else
           {
             const std::filesystem::path file = path.parent_path() / texture;
-            if (const auto problem = textureFileProblem(file, face.uvs.cols() > 0))
+            if (const auto problem = model::textureFileProblem(file, face.uvs.cols() > 0))
             {
               result.warnings.push_back(name + ": texture " + file.string() + " " + *problem);
             }
@@ -437,7 +437,7 @@ public:
     }
     for (const std::string& targetName : builder.targetOrder)
     {
-      MorphTarget target{targetName, Eigen::Matrix3Xf::Zero(3, n)};
+      model::MorphTarget target{targetName, Eigen::Matrix3Xf::Zero(3, n)};
       for (const auto& [base, deltas] : builder.targets[targetName])
       {
         target.deltas.middleCols(static_cast<Eigen::Index>(base), static_cast<Eigen::Index>(deltas.size() / 3)) =
@@ -449,7 +449,7 @@ public:
     {
       result.warnings.push_back(name + ": " + std::to_string(renamedParts + builder.renamedTargets) +
                                 " material or morph target names renamed (a name must be 1 to " +
-                                std::to_string(limits::maxNameBytes) + " bytes of UTF-8)");
+                                std::to_string(model::limits::maxNameBytes) + " bytes of UTF-8)");
     }
     if (builder.skippedPrimitives > 0)
     {

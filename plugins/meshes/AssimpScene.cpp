@@ -1,9 +1,9 @@
 // See AssimpScene.h.
 
-#include "AssimpScene.h"
+#include "meshes/AssimpScene.h"
 
-#include "JsonText.h"
-#include "Limits.h"
+#include "model/base/JsonText.h"
+#include "model/base/Limits.h"
 
 #include <cctype>
 #include <cstdio>
@@ -13,7 +13,7 @@
 namespace mien::plugin
 {
 
-std::optional<std::string> embeddedImageOf(const aiTexture* texture, EmbeddedImage& image)
+std::optional<std::string> embeddedImageOf(const aiTexture* texture, model::EmbeddedImage& image)
 {
   if (texture == nullptr)
   {
@@ -29,8 +29,8 @@ std::optional<std::string> embeddedImageOf(const aiTexture* texture, EmbeddedIma
     return "is embedded but empty";
   }
   std::string bytes(reinterpret_cast<const char*>(texture->pcData), texture->mWidth);
-  const ImageFormat format = imageFormatOf(bytes);
-  if (format == ImageFormat::none)
+  const model::ImageFormat format = model::imageFormatOf(bytes);
+  if (format == model::ImageFormat::none)
   {
     std::string hint;
     for (const char c : std::string_view(texture->achFormatHint, strnlen(texture->achFormatHint, HINTMAXTEXTURELEN)))
@@ -58,7 +58,7 @@ void reportAnimations(const aiScene& scene, const std::string& name, std::vector
       continue;
     }
     std::string title = animation->mName.C_Str();
-    if (title.empty() || !isValidUtf8(title) || title.size() > limits::maxNameBytes)
+    if (title.empty() || !model::isValidUtf8(title) || title.size() > model::limits::maxNameBytes)
     {
       title = "animation " + std::to_string(a);
     }

@@ -1,7 +1,7 @@
 #pragma once
 // Built-in exporters for mesh files: the posed face (and eyeballs) as PLY.
 
-#include "Plugin.h"
+#include "plugin/Plugin.h"
 
 namespace mien::plugin
 {

@@ -3,7 +3,7 @@
 // our own reader first, see ValidatedMesh.h), and everything else Assimp reads (glTF/GLB, FBX,
 // DAE, 3DS, ...), morph targets included. Each gives a mesh only: no muscles, tags or eyes.
 
-#include "Plugin.h"
+#include "plugin/Plugin.h"
 
 namespace mien::plugin
 {
@@ -15,6 +15,6 @@ std::unique_ptr<Importer> makeAssimpImporter();
 
 // A document holding only `mesh` (and its colours): the rig's jaw and eyelid tags cleared, as
 // for OBJ meshes, so nothing refers to tags the face lacks.
-Document meshOnlyDocument(TriangleMesh mesh);
+model::Document meshOnlyDocument(model::TriangleMesh mesh);
 
 } // namespace mien::plugin

@@ -4,9 +4,9 @@
 // keyword alone on the first line, the counts on the next, one vertex (x y z) or face (count and
 // indices) a line, the file's own number texts; no comments, colours or edge count.
 
-#include "Limits.h"
-#include "TextScanner.h"
-#include "ValidatedMesh.h"
+#include "model/base/Limits.h"
+#include "meshes/TextScanner.h"
+#include "meshes/ValidatedMesh.h"
 
 namespace mien::meshes
 {
@@ -40,19 +40,19 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
 {
   if (bytes.empty())
   {
-    throw FileFormatError(name + ": empty file: expected \"OFF\"");
+    throw model::FileFormatError(name + ": empty file: expected \"OFF\"");
   }
   for (const char c : bytes)
   {
     if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t')
     {
-      throw FileFormatError(name + ": unreadable bytes: not a text OFF file");
+      throw model::FileFormatError(name + ": unreadable bytes: not a text OFF file");
     }
   }
   TextScanner s(bytes, name);
   if (!s.nextLine())
   {
-    throw FileFormatError(name + ": empty file: expected \"OFF\"");
+    throw model::FileFormatError(name + ": empty file: expected \"OFF\"");
   }
   const std::string_view keyword = s.token();
   if (keyword != "OFF" && keyword != "COFF")
@@ -64,8 +64,8 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
   {
     s.fail("the file ends before the vertex and face counts");
   }
-  const long long vertexCount = s.integer("the vertex count", 1, static_cast<long long>(limits::maxVertices));
-  const long long faceCount = s.integer("the face count", 0, static_cast<long long>(limits::maxTriangles));
+  const long long vertexCount = s.integer("the vertex count", 1, static_cast<long long>(model::limits::maxVertices));
+  const long long faceCount = s.integer("the face count", 0, static_cast<long long>(model::limits::maxTriangles));
   // The edge count is required: OpenMesh reads three counts whatever the line holds.
   s.integer("the edge count", 0, 1LL << 40);
   if (!s.atLineEnd())
@@ -155,9 +155,9 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       s.finiteFloat(where + " colour");
     }
     addPolygon(mesh.polygonOffsets, mesh.indices, polygon, [&](const std::string& m) { s.fail(where + ": " + m); });
-    if (mesh.indices.size() > 3 * limits::maxTriangles)
+    if (mesh.indices.size() > 3 * model::limits::maxTriangles)
     {
-      s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+      s.fail("too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
     }
   }
   if (s.nextLine())

@@ -6,11 +6,11 @@
 // vertex in file order: OpenMesh's half-edge mesh drops non-manifold faces and may start a
 // face's vertex cycle elsewhere, and a face mesh must keep every face as written.
 
-#include "MeshImporters.h"
+#include "meshes/MeshImporters.h"
 
-#include "FileFormatError.h"
-#include "Limits.h"
-#include "ValidatedMesh.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/Limits.h"
+#include "meshes/ValidatedMesh.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -22,10 +22,10 @@
 namespace mien::plugin
 {
 
-Document meshOnlyDocument(TriangleMesh mesh)
+model::Document meshOnlyDocument(model::TriangleMesh mesh)
 {
-  Document document;
-  document.face = meshOnlyFace(std::move(mesh));
+  model::Document document;
+  document.face = model::meshOnlyFace(std::move(mesh));
   return document;
 }
 
@@ -69,7 +69,7 @@ private:
 ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate)
 {
   const std::string name = path.string();
-  const std::string bytes = readInputFile(path, limits::maxFileBytes);
+  const std::string bytes = model::readInputFile(path, model::limits::maxFileBytes);
   meshes::ValidatedMesh checked = validate(bytes, name);
 
   OpenMeshPoly om;
@@ -79,7 +79,7 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
     OpenMesh::IO::Options options;
     if (!OpenMesh::IO::read_mesh(om, copy.path().string(), options))
     {
-      throw FileFormatError(name + ": OpenMesh could not read the file");
+      throw model::FileFormatError(name + ": OpenMesh could not read the file");
     }
   }
   // OpenMesh adds copies of the vertices of a face it cannot attach (a non-manifold edge or
@@ -87,7 +87,7 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
   const size_t n = checked.vertexCount();
   if (om.n_vertices() < n)
   {
-    throw FileFormatError(name + ": OpenMesh read " + std::to_string(om.n_vertices()) + " vertices, the file has " +
+    throw model::FileFormatError(name + ": OpenMesh read " + std::to_string(om.n_vertices()) + " vertices, the file has " +
                           std::to_string(n));
   }
   Eigen::Matrix3Xf positions(3, static_cast<Eigen::Index>(n));
@@ -98,7 +98,7 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
     {
       if (p[c] != checked.positions[3 * v + static_cast<size_t>(c)])
       {
-        throw FileFormatError(name + ": element vertex " + std::to_string(v) +
+        throw model::FileFormatError(name + ": element vertex " + std::to_string(v) +
                               ": OpenMesh read a different coordinate than the file holds");
       }
       positions(c, static_cast<Eigen::Index>(v)) = p[c];
@@ -125,7 +125,7 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
   }
   Eigen::Matrix3Xi tri =
     Eigen::Map<const Eigen::Matrix3Xi>(triangles.data(), 3, static_cast<Eigen::Index>(triangles.size() / 3));
-  result.document = meshOnlyDocument(TriangleMesh(std::move(positions), std::move(tri)));
+  result.document = meshOnlyDocument(model::TriangleMesh(std::move(positions), std::move(tri)));
   if (!checked.colours.empty())
   {
     result.document.face.skinColours =
@@ -139,7 +139,7 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
   {
     // Relative to the PLY's folder, as OBJ's map_Kd is to the .mtl's.
     const std::filesystem::path texture = path.parent_path() / checked.textureFile;
-    if (const auto problem = textureFileProblem(texture, !checked.uvs.empty()))
+    if (const auto problem = model::textureFileProblem(texture, !checked.uvs.empty()))
     {
       result.warnings.push_back(name + ": texture " + texture.string() + " (comment TextureFile) " + *problem);
     }

@@ -3,10 +3,10 @@
 // face's own order, then the eyeballs'; written by our own code, not OpenMesh's, so the order and
 // the bits are ours to promise.
 
-#include "MeshExporters.h"
+#include "meshes/MeshExporters.h"
 
-#include "AtomicFile.h"
-#include "FaceImage.h"
+#include "model/base/AtomicFile.h"
+#include "model/mesh/FaceImage.h"
 
 #include <algorithm>
 #include <bit>
@@ -35,7 +35,7 @@ struct PlyPiece
 // header (printable ASCII only, one line: our importer refuses any other byte there).
 std::string textureComment(const std::filesystem::path& texture, const std::filesystem::path& out)
 {
-  const std::string name = pathFromFolder(texture, out.parent_path()).generic_string();
+  const std::string name = model::pathFromFolder(texture, out.parent_path()).generic_string();
   const bool printable = std::all_of(name.begin(), name.end(), [](char c) { return c >= 0x20 && c <= 0x7e; });
   if (name.empty() || !printable || name.front() == ' ' || name.back() == ' ')
   {
@@ -143,10 +143,10 @@ public:
             {"eyes", "bool", "true", "Append the eyeballs' vertices and faces after the face's"}};
   }
 
-  void write(const Document& doc, const PosedFace& posed, const std::filesystem::path& path,
+  void write(const model::Document& doc, const model::PosedFace& posed, const std::filesystem::path& path,
              const Options& options) const override
   {
-    const Face& face = doc.face;
+    const model::Face& face = doc.face;
     const bool normals = options.flag("normals");
     const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
     const bool uvs = face.uvs.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
@@ -176,7 +176,7 @@ public:
     std::string texture;
     if (uvs && !face.baseColourImage.empty())
     {
-      texture = textureComment(writeImageBeside(path, face.baseColourImage), path);
+      texture = textureComment(model::writeImageBeside(path, face.baseColourImage), path);
     }
     else if (uvs && !face.baseColourTexture.empty())
     {
@@ -239,7 +239,7 @@ public:
       }
       base += static_cast<std::int32_t>(piece.positions->cols());
     }
-    writeFileAtomically(path, text);
+    model::writeFileAtomically(path, text);
   }
 };
 

@@ -1,9 +1,9 @@
 // PLY (ASCII, binary little- and big-endian) checked in full before OpenMesh reads it.
 
-#include "FaceImage.h"
-#include "Limits.h"
-#include "TextScanner.h"
-#include "ValidatedMesh.h"
+#include "model/mesh/FaceImage.h"
+#include "model/base/Limits.h"
+#include "meshes/TextScanner.h"
+#include "meshes/ValidatedMesh.h"
 
 #include <algorithm>
 #include <bit>
@@ -209,7 +209,7 @@ public:
     }
     else if (offset_ != bytes_.size())
     {
-      throw FileFormatError(name_ + ": " + std::to_string(bytes_.size() - offset_) +
+      throw model::FileFormatError(name_ + ": " + std::to_string(bytes_.size() - offset_) +
                             " bytes after the last element the header declares");
     }
   }
@@ -221,7 +221,7 @@ public:
     {
       text_.fail(where + ": " + message);
     }
-    throw FileFormatError(name_ + ": " + where + ": " + message);
+    throw model::FileFormatError(name_ + ": " + where + ": " + message);
   }
 
 private:
@@ -245,11 +245,11 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
 {
   if (bytes.empty())
   {
-    throw FileFormatError(name + ": empty file: expected a PLY header");
+    throw model::FileFormatError(name + ": empty file: expected a PLY header");
   }
   if (!looksLikePly(bytes))
   {
-    throw FileFormatError(name + ": not a PLY file: it does not start with \"ply\"");
+    throw model::FileFormatError(name + ": not a PLY file: it does not start with \"ply\"");
   }
   // The header ends with the first line that is "end_header" (not at the first occurrence of the
   // word, which a comment may hold).
@@ -264,7 +264,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     {
       if (end == std::string::npos)
       {
-        throw FileFormatError(name + ": no line break after \"end_header\"");
+        throw model::FileFormatError(name + ": no line break after \"end_header\"");
       }
       dataStart = end + 1;
     }
@@ -272,7 +272,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   }
   if (dataStart == std::string::npos)
   {
-    throw FileFormatError(name + ": no \"end_header\": the PLY header is incomplete");
+    throw model::FileFormatError(name + ": no \"end_header\": the PLY header is incomplete");
   }
   const std::string header = bytes.substr(0, dataStart);
   for (const char c : header)
@@ -280,7 +280,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     if ((static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t') ||
         static_cast<unsigned char>(c) > 0x7e)
     {
-      throw FileFormatError(name + ": unreadable bytes in the PLY header");
+      throw model::FileFormatError(name + ": unreadable bytes in the PLY header");
     }
   }
   TextScanner h(header, name);
@@ -340,7 +340,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
           h.fail("element \"" + e.name + "\" declared twice");
         }
       }
-      const long long max = static_cast<long long>(e.name == "vertex" ? limits::maxVertices : limits::maxTriangles);
+      const long long max = static_cast<long long>(e.name == "vertex" ? model::limits::maxVertices : model::limits::maxTriangles);
       e.count = static_cast<unsigned long long>(h.integer("the " + e.name + " count", 0, max));
       endOfStatement("element");
       elements.push_back(std::move(e));
@@ -386,7 +386,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   }
   if (!haveFormat)
   {
-    throw FileFormatError(name + ": the PLY header has no format line");
+    throw model::FileFormatError(name + ": the PLY header has no format line");
   }
   const Element* vertex = nullptr;
   const Element* face = nullptr;
@@ -396,15 +396,15 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   }
   if (vertex == nullptr || vertex->count == 0)
   {
-    throw FileFormatError(name + ": no vertices: the header declares no vertex element");
+    throw model::FileFormatError(name + ": no vertices: the header declares no vertex element");
   }
   if (face == nullptr || face->count == 0)
   {
-    throw FileFormatError(name + ": no faces: the header declares no face element (or 0 faces)");
+    throw model::FileFormatError(name + ": no faces: the header declares no face element (or 0 faces)");
   }
   if (&elements.front() != vertex)
   {
-    throw FileFormatError(name + ": the vertex element must come before the face element");
+    throw model::FileFormatError(name + ": the vertex element must come before the face element");
   }
   // Which vertex properties are which.
   int xyz[3] = {-1, -1, -1};
@@ -417,7 +417,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     const Property& p = vertex->properties[i];
     if (p.list)
     {
-      throw FileFormatError(name + ": vertex property \"" + p.name + "\": list properties on vertices are not supported");
+      throw model::FileFormatError(name + ": vertex property \"" + p.name + "\": list properties on vertices are not supported");
     }
     vertexBytes += typeSize(p.type);
     for (int c = 0; c < 3; ++c)
@@ -430,7 +430,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   {
     if (xyz[c] < 0)
     {
-      throw FileFormatError(name + ": the vertex element has no \"" + axisNames[c] + "\" property");
+      throw model::FileFormatError(name + ": the vertex element has no \"" + axisNames[c] + "\" property");
     }
   }
   // OpenMesh reads binary coordinates as float and nothing else (of a double it reads no bytes,
@@ -441,7 +441,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     const Property& p = vertex->properties[static_cast<size_t>(xyz[c])];
     if (format != Format::ascii && p.type != Type::float32)
     {
-      throw FileFormatError(name + ": vertex property \"" + p.name + "\" is " + typeName(p.type) +
+      throw model::FileFormatError(name + ": vertex property \"" + p.name + "\" is " + typeName(p.type) +
                             ": binary coordinates must be float" + om + "reads no other type)");
     }
   }
@@ -477,7 +477,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     {
       if (!isInteger(p.type))
       {
-        throw FileFormatError(name + ": face property \"" + p.name + "\" needs an integer type");
+        throw model::FileFormatError(name + ": face property \"" + p.name + "\" needs an integer type");
       }
       listIndex = static_cast<int>(i);
     }
@@ -487,26 +487,26 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
     else if (p.list)
     {
-      throw FileFormatError(name + ": face property \"" + p.name +
+      throw model::FileFormatError(name + ": face property \"" + p.name +
                             "\": only the vertex index list and a float texcoord list may be lists");
     }
     faceMinBytes += p.list ? typeSize(p.countType) + 3 * typeSize(p.type) : typeSize(p.type);
   }
   if (listIndex < 0)
   {
-    throw FileFormatError(name + ": the face element has no \"vertex_indices\" list property");
+    throw model::FileFormatError(name + ": the face element has no \"vertex_indices\" list property");
   }
   // OpenMesh drops the face properties declared before the index list (and then reads their
   // values as counts and indices), and reads binary counts and indices of 1 or 4 bytes only.
   const Property& list = face->properties[static_cast<size_t>(listIndex)];
   if (listIndex > 0)
   {
-    throw FileFormatError(name + ": face property \"" + face->properties.front().name + "\" comes before \"" +
+    throw model::FileFormatError(name + ": face property \"" + face->properties.front().name + "\" comes before \"" +
                           list.name + "\": the index list must come first" + om + "drops what comes before it)");
   }
   if (format != Format::ascii && (typeSize(list.countType) == 2 || typeSize(list.type) == 2))
   {
-    throw FileFormatError(name + ": face property \"" + list.name + "\" (list " + typeName(list.countType) + " " +
+    throw model::FileFormatError(name + ": face property \"" + list.name + "\" (list " + typeName(list.countType) + " " +
                           typeName(list.type) + "): binary counts and indices must be 8- or 32-bit integers" + om +
                           "reads no others)");
   }
@@ -516,7 +516,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     const unsigned long long have = bytes.size() - dataStart;
     if (need > have)
     {
-      throw FileFormatError(name + ": truncated: the header declares " + std::to_string(vertex->count) +
+      throw model::FileFormatError(name + ": truncated: the header declares " + std::to_string(vertex->count) +
                             " vertices and " + std::to_string(face->count) + " faces, needing at least " +
                             std::to_string(need) + " bytes of data, but the file has " + std::to_string(have));
     }
@@ -658,9 +658,9 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
     }
     source.endElement();
     addPolygon(mesh.polygonOffsets, mesh.indices, polygon, [&](const std::string& m) { source.fail(m); });
-    if (mesh.indices.size() > 3 * limits::maxTriangles)
+    if (mesh.indices.size() > 3 * model::limits::maxTriangles)
     {
-      source.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+      source.fail("too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
     }
   }
   source.finish();
@@ -668,7 +668,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   {
     mesh.uvs = std::move(wedgeUvs);
     const size_t without = static_cast<size_t>(std::count(wedgeSet.begin(), wedgeSet.end(), 0));
-    addUvWarnings(mesh.warnings, name, seamVertices, without);
+    model::addUvWarnings(mesh.warnings, name, seamVertices, without);
   }
 
   // What OpenMesh reads: the data as it is, under a header of one statement a line, the type

@@ -2,9 +2,9 @@
 // checked in full before OpenMesh reads it. Equal positions are merged into shared vertices in
 // order of first occurrence, comparing values (so -0 and 0 are one), like OpenMesh's reader.
 
-#include "Limits.h"
-#include "TextScanner.h"
-#include "ValidatedMesh.h"
+#include "model/base/Limits.h"
+#include "meshes/TextScanner.h"
+#include "meshes/ValidatedMesh.h"
 
 #include <array>
 #include <cstring>
@@ -57,7 +57,7 @@ public:
     }
     if (mesh_.indices.empty())
     {
-      throw FileFormatError(name + ": no faces: every triangle is degenerate");
+      throw model::FileFormatError(name + ": no faces: every triangle is degenerate");
     }
   }
 
@@ -85,12 +85,12 @@ ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
   std::memcpy(&count, bytes.data() + 80, 4);
   if (count == 0)
   {
-    throw FileFormatError(name + ": no faces: the binary STL header declares 0 triangles");
+    throw model::FileFormatError(name + ": no faces: the binary STL header declares 0 triangles");
   }
-  if (count > limits::maxTriangles)
+  if (count > model::limits::maxTriangles)
   {
-    throw FileFormatError(name + ": too many triangles (" + std::to_string(count) + ", the limit is " +
-                          std::to_string(limits::maxTriangles) + ")");
+    throw model::FileFormatError(name + ": too many triangles (" + std::to_string(count) + ", the limit is " +
+                          std::to_string(model::limits::maxTriangles) + ")");
   }
   ValidatedMesh mesh;
   Merger merger(mesh);
@@ -102,7 +102,7 @@ ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
     {
       if (!std::isfinite(c) || std::fabs(c) > 1e30f)
       {
-        throw FileFormatError(name + ": triangle " + std::to_string(t) + ": a coordinate is not a finite number");
+        throw model::FileFormatError(name + ": triangle " + std::to_string(t) + ": a coordinate is not a finite number");
       }
     }
     merger.add(corners);
@@ -117,7 +117,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
   {
     if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t')
     {
-      throw FileFormatError(name + ": unreadable bytes: neither a binary STL (its size does not match the "
+      throw model::FileFormatError(name + ": unreadable bytes: neither a binary STL (its size does not match the "
                                    "triangle count at byte 80) nor a text one");
     }
   }
@@ -192,9 +192,9 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
     expect("endfacet");
     om += "endloop\nendfacet\n";
     merger.add(corners);
-    if (++triangle > limits::maxTriangles)
+    if (++triangle > model::limits::maxTriangles)
     {
-      s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+      s.fail("too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
     }
   }
   if (s.nextLine(false))
@@ -203,7 +203,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
   }
   if (triangle == 0)
   {
-    throw FileFormatError(name + ": no faces: the STL has no facets");
+    throw model::FileFormatError(name + ": no faces: the STL has no facets");
   }
   om += "endsolid\n";
   merger.finish(name);
@@ -231,7 +231,7 @@ ValidatedMesh validateStl(const std::string& bytes, const std::string& name)
 {
   if (bytes.empty())
   {
-    throw FileFormatError(name + ": empty file: expected an STL");
+    throw model::FileFormatError(name + ": empty file: expected an STL");
   }
   if (binarySizeMatches(bytes))
   {
@@ -245,11 +245,11 @@ ValidatedMesh validateStl(const std::string& bytes, const std::string& name)
   {
     uint32_t count = 0;
     std::memcpy(&count, bytes.data() + 80, 4);
-    throw FileFormatError(name + ": not an STL file: a binary STL declaring " + std::to_string(count) +
+    throw model::FileFormatError(name + ": not an STL file: a binary STL declaring " + std::to_string(count) +
                           " triangles must be " + std::to_string(84 + 50ULL * count) + " bytes, this one is " +
                           std::to_string(bytes.size()) + ", and it does not start with \"solid\"");
   }
-  throw FileFormatError(name + ": not an STL file: too short for a binary STL (" + std::to_string(bytes.size()) +
+  throw model::FileFormatError(name + ": not an STL file: too short for a binary STL (" + std::to_string(bytes.size()) +
                         " bytes) and it does not start with \"solid\"");
 }
 

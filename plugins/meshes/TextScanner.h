@@ -2,7 +2,7 @@
 // Line-by-line tokens of a text mesh file, for the validators: numbers parsed exactly
 // (std::from_chars) and every error prefixed with the file name and line number.
 
-#include "FileFormatError.h"
+#include "model/base/FileFormatError.h"
 
 #include <charconv>
 #include <cmath>
@@ -130,7 +130,7 @@ public:
 
   [[noreturn]] void fail(const std::string& message) const
   {
-    throw FileFormatError(name_ + ":" + std::to_string(line_) + ": " + message);
+    throw model::FileFormatError(name_ + ":" + std::to_string(line_) + ": " + message);
   }
 
   size_t line() const { return line_; }

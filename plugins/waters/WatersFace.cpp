@@ -1,8 +1,8 @@
-#include "WatersFace.h"
+#include "waters/WatersFace.h"
 
-#include "FileFormatError.h"
-#include "JsonText.h"
-#include "Limits.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/JsonText.h"
+#include "model/base/Limits.h"
 
 #include <algorithm>
 #include <array>
@@ -50,12 +50,12 @@ public:
   std::string name(const char* what)
   {
     std::string w = word(what);
-    if (w.size() > limits::maxNameBytes)
+    if (w.size() > model::limits::maxNameBytes)
     {
-      fail(std::string("expected ") + what + " of at most " + std::to_string(limits::maxNameBytes) +
+      fail(std::string("expected ") + what + " of at most " + std::to_string(model::limits::maxNameBytes) +
            " bytes, got " + std::to_string(w.size()));
     }
-    if (!isValidUtf8(w))
+    if (!model::isValidUtf8(w))
     {
       fail(std::string("expected ") + what + " in UTF-8, got bytes that are not");
     }
@@ -89,7 +89,7 @@ public:
 
   [[noreturn]] void fail(const std::string& message) const
   {
-    throw FileFormatError(name_ + ":" + std::to_string(line_) + ": " + message);
+    throw model::FileFormatError(name_ + ":" + std::to_string(line_) + ": " + message);
   }
 
 private:
@@ -129,26 +129,26 @@ bool looksLikeWatersData(const fs::path& path)
          fs::is_regular_file(path.parent_path() / "faceline.dat", ec);
 }
 
-Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings)
+model::Document readWatersFace(const fs::path& path, std::vector<std::string>& warnings)
 {
   const fs::path folder = folderOf(path);
   constexpr std::uintmax_t maxBytes = 64u << 20; // the real files are a few kB
   WatersTexts texts;
-  texts.faceline = readInputFile(folder / "faceline.dat", maxBytes);
-  texts.index = readInputFile(folder / "index.dat", maxBytes);
-  texts.muscle = readInputFile(folder / "muscle.dat", maxBytes);
+  texts.faceline = model::readInputFile(folder / "faceline.dat", maxBytes);
+  texts.index = model::readInputFile(folder / "index.dat", maxBytes);
+  texts.muscle = model::readInputFile(folder / "muscle.dat", maxBytes);
   const fs::path macros = folder / "expression-macros.dat";
   std::error_code ec;
   if (fs::is_regular_file(macros, ec))
   {
-    texts.macros = readInputFile(macros, maxBytes);
+    texts.macros = model::readInputFile(macros, maxBytes);
   }
   return parseWatersFace(texts, folder, warnings);
 }
 
-Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::vector<std::string>& warnings)
+model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::vector<std::string>& warnings)
 {
-  Document doc;
+  model::Document doc;
 
   // Half-face vertices, then their mirrors; a vertex on x = 0 is its own mirror.
   Tokens faceline(folder / "faceline.dat", texts.faceline);
@@ -179,7 +179,7 @@ Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::
   // follows it. We store them counter-clockwise (outward normals by the right-hand rule).
   Tokens index(folder / "index.dat", texts.index);
   // Each record gives up to two triangles and their two mirrors.
-  const int records = static_cast<int>(index.integer("the polygon count", 1, static_cast<long long>(limits::maxTriangles / 4)));
+  const int records = static_cast<int>(index.integer("the polygon count", 1, static_cast<long long>(model::limits::maxTriangles / 4)));
   std::vector<int> triangles;
   const auto addTriangle = [&](int a, int b, int c) {
     triangles.insert(triangles.end(), {c, b, a});
@@ -243,14 +243,14 @@ Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::
   {
     index.fail("no triangles: every polygon is degenerate once the midline is welded");
   }
-  doc.face.mesh = TriangleMesh(std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
+  doc.face.mesh = model::TriangleMesh(std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
 
   // Muscles, in file order (expressions refer to them by position).
   Tokens muscles(folder / "muscle.dat", texts.muscle);
-  const int muscleCount = static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(limits::maxMuscles)));
+  const int muscleCount = static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(model::limits::maxMuscles)));
   for (int m = 0; m < muscleCount; ++m)
   {
-    LinearMuscle muscle;
+    model::LinearMuscle muscle;
     muscle.name = muscles.name("a muscle name");
     for (int c = 0; c < 3; ++c)
     {
@@ -273,7 +273,7 @@ Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::
     {
       muscles.fail("muscle " + muscle.name + ": expected a head different from the tail and fall-off distances >= 0 and > 0");
     }
-    if (PrimitiveSet::isReservedName(muscle.name))
+    if (model::PrimitiveSet::isReservedName(muscle.name))
     {
       muscles.fail("\"" + muscle.name + "\" is the name of a built-in primitive");
     }
@@ -284,13 +284,13 @@ Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::
     // Waters' "Left_" muscles lie at x < 0 (the viewer's left); names are kept as they are.
     const bool left = muscle.name.rfind("Left_", 0) == 0;
     const bool right = muscle.name.rfind("Right_", 0) == 0;
-    muscle.side = left ? Side::Left : right ? Side::Right : Side::Centre;
+    muscle.side = left ? model::Side::Left : right ? model::Side::Right : model::Side::Centre;
     doc.face.rig.muscles.push_back(std::move(muscle));
   }
-  for (LinearMuscle& m : doc.face.rig.muscles)
+  for (model::LinearMuscle& m : doc.face.rig.muscles)
   {
-    const std::string partner = m.side == Side::Left    ? "Right_" + m.name.substr(5)
-                                : m.side == Side::Right ? "Left_" + m.name.substr(6)
+    const std::string partner = m.side == model::Side::Left    ? "Right_" + m.name.substr(5)
+                                : m.side == model::Side::Right ? "Left_" + m.name.substr(6)
                                                         : std::string();
     if (!partner.empty() && doc.face.rig.findMuscle(partner) >= 0)
     {
@@ -305,10 +305,10 @@ Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::
     const int count = static_cast<int>(expressions.integer("the expression count", 0, 100'000));
     for (int e = 0; e < count; ++e)
     {
-      Expression expression;
+      model::Expression expression;
       expression.name = expressions.name("an expression name");
       expression.description = "from Waters' expression-macros.dat";
-      for (const LinearMuscle& m : doc.face.rig.muscles)
+      for (const model::LinearMuscle& m : doc.face.rig.muscles)
       {
         expressions.word("a muscle name");
         expression.values[m.name] = expressions.number("a contraction");

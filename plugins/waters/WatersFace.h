@@ -7,7 +7,7 @@
 // This reader becomes an importer plugin when the plugin interfaces land (issue 7); the
 // application reaches it through its document loader until then.
 
-#include "Document.h"
+#include "model/document/Document.h"
 
 #include <filesystem>
 #include <optional>
@@ -23,7 +23,7 @@ bool looksLikeWatersData(const std::filesystem::path& path);
 // Reads the data set in `path` (the folder, or any one of its files). Coordinates are exactly
 // those of the files. Throws FileFormatError naming the file, the line and what was expected.
 // Warnings say what the data lacks (jaw and eyelid tags, eyeballs).
-Document readWatersFace(const std::filesystem::path& path, std::vector<std::string>& warnings);
+model::Document readWatersFace(const std::filesystem::path& path, std::vector<std::string>& warnings);
 
 // The same from memory (readWatersFace reads the files, then calls this; the fuzzers call it
 // directly). Messages name `folder` / "faceline.dat" and so on.
@@ -34,7 +34,7 @@ struct WatersTexts
   std::string muscle;
   std::optional<std::string> macros; // expression-macros.dat, when there is one
 };
-Document parseWatersFace(const WatersTexts& texts, const std::filesystem::path& folder,
+model::Document parseWatersFace(const WatersTexts& texts, const std::filesystem::path& folder,
                          std::vector<std::string>& warnings);
 
 } // namespace mien::waters

@@ -1,8 +1,8 @@
 // Waters' reader as a separately loaded plugin module: the same importer the built-ins have,
 // under another name, so that the tests exercise the run-time loading path for real.
 
-#include "Plugin.h"
-#include "WatersFace.h"
+#include "plugin/Plugin.h"
+#include "waters/WatersFace.h"
 
 namespace
 {

@@ -2,10 +2,10 @@
 // (xcb) display. The fixture plays the application: it records every clipEdited and calls
 // setClip back, as the undo stack will.
 
-#include "CurveEditorPanel.h"
-#include "CurveView.h"
-#include "TimelineWidget.h"
-#include "TransportBar.h"
+#include "gui/curves/CurveEditorPanel.h"
+#include "gui/curves/CurveView.h"
+#include "gui/curves/TimelineWidget.h"
+#include "gui/curves/TransportBar.h"
 
 #include <QApplication>
 #include <QCheckBox>
@@ -21,12 +21,12 @@
 
 #include <cmath>
 
-using mien::Clip;
-using mien::Curve;
-using mien::Extrapolation;
-using mien::HandleType;
-using mien::Interpolation;
-using mien::Key;
+using mien::model::Clip;
+using mien::model::Curve;
+using mien::model::Extrapolation;
+using mien::model::HandleType;
+using mien::model::Interpolation;
+using mien::model::Key;
 using mien::gui::CurveView;
 using mien::gui::KeyRef;
 using mien::gui::TangentSide;

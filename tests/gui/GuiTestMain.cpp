@@ -1,7 +1,7 @@
 // main() for the workstation's GoogleTest suites: the surface format VTK needs, settings kept
 // out of the user's own (QStandardPaths test mode), then a QApplication around the tests.
 
-#include "ViewportWidget.h"
+#include "gui/ViewportWidget.h"
 
 #include <gtest/gtest.h>
 

@@ -2,7 +2,7 @@
 // What the workstation's tests share: waiting for the viewport to draw, and a QApplication
 // main (GUI tests run under Xvfb with the xcb platform: QOpenGLWidget crashes offscreen).
 
-#include "ViewportWidget.h"
+#include "gui/ViewportWidget.h"
 
 #include <QApplication>
 #include <QElapsedTimer>

@@ -2,13 +2,13 @@
 // unticking one hides it in the viewport, the texture can be switched off; and the options
 // dialog built from a plugin's declared options gives text the plugin interface accepts.
 
-#include "DefaultFace.h"
-#include "DocumentLoader.h"
-#include "FaceViewport.h"
+#include "model/generator/DefaultFace.h"
+#include "common/DocumentLoader.h"
+#include "gui/FaceViewport.h"
 #include "GuiTestSupport.h"
-#include "MainWindow.h"
-#include "PluginOptionsDialog.h"
-#include "PoseEvaluator.h"
+#include "gui/MainWindow.h"
+#include "gui/PluginOptionsDialog.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <gtest/gtest.h>
 
@@ -96,9 +96,9 @@ TEST(ImportedParts, AnImportedMorphTargetShowsOverThePoseAtItsWeight)
   // A face with morph targets: the default library exported as a GLB.
   QTemporaryDir dir;
   const std::filesystem::path glb = dir.filePath("face.glb").toStdString();
-  const mien::Document doc = mien::defaultDocument({.triangles = 4000});
-  mien::PosedFace rest;
-  mien::PoseEvaluator(doc.face).evaluate(doc.primitives().defaults(), rest);
+  const mien::model::Document doc = mien::model::defaultDocument({.triangles = 4000});
+  mien::model::PosedFace rest;
+  mien::model::PoseEvaluator(doc.face).evaluate(doc.buildPrimitives().defaults(), rest);
   const auto& registry = mien::app::registry();
   mien::plugin::writeWith(registry.exporterFor(glb), doc, rest, glb, {{"clip_targets", "none"}});
 
@@ -111,8 +111,8 @@ TEST(ImportedParts, AnImportedMorphTargetShowsOverThePoseAtItsWeight)
   auto* weight = window.findChild<QDoubleSpinBox*>("morphWeight");
   ASSERT_TRUE(target && weight);
   ASSERT_EQ(target->count(), doc.library.size() + 1); // "(none)" first
-  const mien::Face& face = window.session().face();
-  const mien::MorphTarget& happy = face.morphTargets[1];
+  const mien::model::Face& face = window.session().face();
+  const mien::model::MorphTarget& happy = face.morphTargets[1];
   ASSERT_EQ(happy.name, "Happiness");
   weight->setValue(0.5);
   target->setCurrentText("Happiness");

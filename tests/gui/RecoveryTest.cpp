@@ -2,16 +2,18 @@
 // autosave; the next start finds the recovery file and recovers exactly what was autosaved.
 // The killed workstation is this test program itself, run again with only the child test.
 
-#include "ExpressionLibraryPanel.h"
+#include "gui/ExpressionComposer.h"
+#include "gui/ExpressionLibraryPanel.h"
 #include "GuiTestSupport.h"
-#include "MainWindow.h"
-#include "ProjectFile.h"
+#include "gui/MainWindow.h"
+#include "model/formats/ProjectFile.h"
 
 #include <gtest/gtest.h>
 
 #include <QCoreApplication>
 #include <QProcess>
 #include <QSettings>
+#include <QSlider>
 
 #include <filesystem>
 
@@ -41,6 +43,11 @@ TEST(DISABLED_RecoveryChild, EditsThenWaitsToBeKilled)
   window.show();
   window.session().setPrimitive("jaw", 9.0f);
   window.library()->newFromCurrent("Before the crash");
+  // A slider edit after the last library change: the working pose itself must survive.
+  QSlider* slider = window.composer()->slider("Left_Zygomatic_Major");
+  slider->setSliderDown(true);
+  slider->setValue(slider->maximum() / 2);
+  slider->setSliderDown(false);
   mien::testing::settle(60000); // killed long before this ends
 }
 
@@ -67,8 +74,12 @@ TEST(Recovery, AfterTheWorkstationIsKilledItsAutosaveIsRecovered)
   ASSERT_TRUE(std::filesystem::exists(recovery)) << "a crash leaves the recovery file";
 
   // The recovery file is a complete project.
-  const mien::LoadedProject saved = mien::loadProject(recovery);
+  const mien::model::LoadedProject saved = mien::model::loadProject(recovery);
   ASSERT_NE(saved.document.library.find("Before the crash"), nullptr);
+  // ... with the working pose as the sliders left it.
+  EXPECT_EQ(saved.document.pose.values.at("jaw"), 9.0f);
+  ASSERT_EQ(saved.document.pose.values.count("Left_Zygomatic_Major"), 1u) << "the slider edit was autosaved";
+  EXPECT_GT(saved.document.pose.values.at("Left_Zygomatic_Major"), 0.5f);
 
   MainWindow window;
   window.setInteractive(false);
@@ -76,6 +87,8 @@ TEST(Recovery, AfterTheWorkstationIsKilledItsAutosaveIsRecovered)
   EXPECT_EQ(window.session().document(), saved.document);
   EXPECT_NE(window.session().document().library.find("Before the crash"), nullptr);
   EXPECT_TRUE(window.session().isModified()) << "recovered work is unsaved until saved";
+  EXPECT_EQ(window.session().pose(), saved.document.pose) << "the recovered pose is the one being edited";
+  EXPECT_GT(window.composer()->slider("Left_Zygomatic_Major")->value(), 0) << "and the sliders show it";
   std::filesystem::remove(recovery);
 }
 

@@ -2,7 +2,7 @@
 // garbage framebuffer), and it follows resizes.
 
 #include "GuiTestSupport.h"
-#include "ViewportWidget.h"
+#include "gui/ViewportWidget.h"
 
 #include <gtest/gtest.h>
 

@@ -3,18 +3,19 @@
 // change the clip, the timeline plays, modes switch without losing edits, and a saved project
 // reopens equal.
 
-#include "AnimationPanel.h"
-#include "CurveEditorPanel.h"
-#include "CurveView.h"
-#include "ExpressionComposer.h"
-#include "ExpressionLibraryPanel.h"
-#include "FaceViewport.h"
+#include "gui/AnimationPanel.h"
+#include "gui/curves/CurveEditorPanel.h"
+#include "gui/curves/CurveView.h"
+#include "gui/ExpressionComposer.h"
+#include "gui/ExpressionLibraryPanel.h"
+#include "gui/FaceViewport.h"
 #include "GuiTestSupport.h"
-#include "MainWindow.h"
-#include "LogPanel.h"
-#include "MuscleEditor.h"
-#include "Playback.h"
-#include "ProjectFile.h"
+#include "gui/MainWindow.h"
+#include "gui/LogPanel.h"
+#include "gui/MergeId.h"
+#include "gui/MuscleEditor.h"
+#include "gui/Playback.h"
+#include "model/formats/ProjectFile.h"
 
 #include <gtest/gtest.h>
 
@@ -23,6 +24,7 @@
 #include <QElapsedTimer>
 #include <QListWidget>
 #include <QMouseEvent>
+#include <QPointer>
 #include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -115,8 +117,8 @@ TEST_F(Workstation, DraggingAMuscleHeadMovesItAndIsOneUndoStep)
   window->muscleEditor()->selectMuscle(0);
   viewport->setTool(mien::gui::FaceViewport::Tool::Muscles);
   mien::testing::settle(100);
-  const mien::LinearMuscle before = session().face().rig.muscles[0];
-  const mien::LinearMuscle partnerBefore = session().face().rig.muscles[1];
+  const mien::model::LinearMuscle before = session().face().rig.muscles[0];
+  const mien::model::LinearMuscle partnerBefore = session().face().rig.muscles[1];
   const QPointF head = viewport->project(before.head);
   ASSERT_TRUE(viewport->rect().contains(head.toPoint()));
   sendMouse(viewport, QEvent::MouseButtonPress, head, Qt::LeftButton, Qt::LeftButton);
@@ -125,13 +127,13 @@ TEST_F(Workstation, DraggingAMuscleHeadMovesItAndIsOneUndoStep)
     sendMouse(viewport, QEvent::MouseMove, head + QPointF(0, -4.0 * step), Qt::NoButton, Qt::LeftButton);
   }
   sendMouse(viewport, QEvent::MouseButtonRelease, head + QPointF(0, -20), Qt::LeftButton, Qt::NoButton);
-  const mien::LinearMuscle after = session().face().rig.muscles[0];
+  const mien::model::LinearMuscle after = session().face().rig.muscles[0];
   // Left to look at: the selected muscle's zone, fall-off rings and handles, and the pivots.
   viewport->grabFramebuffer().save(MIEN_TEST_OUTPUT_DIR "/muscle-handles.png");
   EXPECT_GT(after.head.y(), before.head.y() + 1e-3f) << "dragged up the screen";
   EXPECT_EQ(after.tail, before.tail);
   // Symmetric editing (on by default) moved the partner to the mirrored place.
-  const mien::LinearMuscle partner = session().face().rig.muscles[1];
+  const mien::model::LinearMuscle partner = session().face().rig.muscles[1];
   EXPECT_NE(partner.head, partnerBefore.head);
   EXPECT_FLOAT_EQ(partner.head.x(), -after.head.x());
   EXPECT_FLOAT_EQ(partner.head.y(), after.head.y());
@@ -146,20 +148,20 @@ TEST_F(Workstation, KeysMovedInTheCurveViewChangeTheClip)
 {
   mien::gui::AnimationPanel* animation = window->animation();
   animation->setClipIndex(0);
-  const mien::Clip before = *animation->clip();
+  const mien::model::Clip before = *animation->clip();
   mien::gui::CurveView* view = animation->curves()->curveView();
   view->frameAll();
   mien::testing::settle(50);
   // The jaw curve's second key, dragged up.
   const auto& jaw = before.curves.at("jaw");
   ASSERT_GE(jaw.size(), 2u);
-  const mien::Key key = jaw.keys()[1];
+  const mien::model::Key key = jaw.keys()[1];
   const QPointF at = view->viewToScreen(QPointF(key.time, key.value));
   sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
   sendMouse(view, QEvent::MouseMove, at + QPointF(0, -10), Qt::NoButton, Qt::LeftButton);
   sendMouse(view, QEvent::MouseMove, at + QPointF(0, -30), Qt::NoButton, Qt::LeftButton);
   sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -30), Qt::LeftButton, Qt::NoButton);
-  const mien::Clip& after = *animation->clip();
+  const mien::model::Clip& after = *animation->clip();
   EXPECT_GT(after.curves.at("jaw").keys()[1].value, key.value);
   EXPECT_DOUBLE_EQ(after.curves.at("jaw").keys()[1].time, key.time) << "a vertical drag keeps the time";
   EXPECT_EQ(session().undoStack()->count(), 1) << "one drag, one undo step";
@@ -176,7 +178,7 @@ TEST_F(Workstation, AnimationModeAutoKeysAndThePlayheadDrivesTheFace)
   window->composer()->field("jaw")->setValue(4.0);
   window->playback()->seek(1.0);
   window->composer()->field("jaw")->setValue(20.0);
-  const mien::Clip& keyed = session().document().clips[static_cast<size_t>(clip)];
+  const mien::model::Clip& keyed = session().document().clips[static_cast<size_t>(clip)];
   ASSERT_EQ(keyed.curves.count("jaw"), 1u);
   EXPECT_EQ(keyed.curves.at("jaw").size(), 2u);
   EXPECT_TRUE(session().pose().values.empty()) << "animation edits key the clip, not the pose";
@@ -233,10 +235,10 @@ TEST_F(Workstation, PlaybackAdvancesFrameByFrameAndLoops)
 TEST_F(Workstation, SwitchingModesNeverLosesEdits)
 {
   session().setPrimitive("jaw", 12.0f);
-  const mien::Expression pose = session().pose();
+  const mien::model::Expression pose = session().pose();
   window->setMode(Mode::Random);
   window->proposeRandom();
-  const mien::PrimitiveValues proposal = window->shownValues();
+  const mien::model::PrimitiveValues proposal = window->shownValues();
   EXPECT_NE(proposal, session().poseValues()) << "random mode shows its proposal";
   const int libraryBefore = session().document().library.size();
   window->keepRandom();
@@ -250,13 +252,13 @@ TEST_F(Workstation, SwitchingModesNeverLosesEdits)
 TEST_F(Workstation, LibraryApplyAndNewFromCurrent)
 {
   window->applyExpression("Happiness");
-  const mien::Expression* happiness = session().document().library.find("Happiness");
+  const mien::model::Expression* happiness = session().document().library.find("Happiness");
   ASSERT_NE(happiness, nullptr);
-  EXPECT_EQ(session().poseValues(), mien::toValues(*happiness, session().primitives()));
+  EXPECT_EQ(session().poseValues(), mien::model::toValues(*happiness, session().primitives()));
   window->library()->newFromCurrent("My smile");
-  const mien::Expression* mine = session().document().library.find("My smile");
+  const mien::model::Expression* mine = session().document().library.find("My smile");
   ASSERT_NE(mine, nullptr);
-  EXPECT_EQ(mien::toValues(*mine, session().primitives()), session().poseValues());
+  EXPECT_EQ(mien::model::toValues(*mine, session().primitives()), session().poseValues());
   window->library()->select("My smile");
   window->library()->renameSelected("Happiness"); // taken: refused, nothing changes
   EXPECT_NE(session().document().library.find("My smile"), nullptr);
@@ -273,7 +275,7 @@ TEST_F(Workstation, SaveReopenCompare)
   const std::filesystem::path path = dir.filePath("face.mien").toStdString();
   ASSERT_TRUE(window->saveTo(path));
   EXPECT_FALSE(window->isWindowModified());
-  const mien::Document saved = session().document();
+  const mien::model::Document saved = session().document();
   EXPECT_TRUE(window->openFile(path));
   EXPECT_EQ(session().document(), saved);
   EXPECT_EQ(session().face().rig.muscles[2].name, "Left_Depressor");
@@ -289,7 +291,7 @@ TEST_F(Workstation, ABadFileIsReportedAndTheDocumentStays)
   file.write("{\"format\": \"mien\", \"version\": 1, \"mesh\": 5}");
   file.close();
   session().setPrimitive("jaw", 3.0f);
-  const mien::Document before = session().document();
+  const mien::model::Document before = session().document();
   EXPECT_FALSE(window->openFile(path.toStdString()));
   EXPECT_EQ(session().document(), before);
   EXPECT_FLOAT_EQ(session().pose().values.at("jaw"), 3.0f);
@@ -317,14 +319,14 @@ TEST_F(Workstation, PaintingATagChangesItsWeights)
 {
   mien::gui::FaceViewport* viewport = window->viewport();
   viewport->setTool(mien::gui::FaceViewport::Tool::TagBrush);
-  const mien::TagSet before = session().face().tags;
+  const mien::model::TagSet before = session().face().tags;
   // Paint a new tag at the middle of the face.
   window->findChild<QComboBox*>("activeTag")->setCurrentText("cheek");
   const QPointF centre(viewport->width() / 2.0, viewport->height() / 2.0);
   sendMouse(viewport, QEvent::MouseButtonPress, centre, Qt::LeftButton, Qt::LeftButton);
   sendMouse(viewport, QEvent::MouseMove, centre + QPointF(10, 0), Qt::NoButton, Qt::LeftButton);
   sendMouse(viewport, QEvent::MouseButtonRelease, centre + QPointF(10, 0), Qt::LeftButton, Qt::NoButton);
-  const mien::Tag* cheek = session().face().tags.find("cheek");
+  const mien::model::Tag* cheek = session().face().tags.find("cheek");
   ASSERT_NE(cheek, nullptr);
   EXPECT_GT(cheek->vertices.size(), 5u);
   for (const float w : cheek->weights)
@@ -347,14 +349,14 @@ TEST_F(Workstation, DraggingTheJawHingeMovesItInTheViewPlane)
   mien::gui::FaceViewport* viewport = window->viewport();
   viewport->setTool(mien::gui::FaceViewport::Tool::Muscles);
   mien::testing::settle(100);
-  const mien::Rig before = session().face().rig;
+  const mien::model::Rig before = session().face().rig;
   const QPointF hinge = viewport->project(before.jaw.pivot);
   ASSERT_TRUE(viewport->rect().contains(hinge.toPoint()));
   sendMouse(viewport, QEvent::MouseButtonPress, hinge, Qt::LeftButton, Qt::LeftButton);
   sendMouse(viewport, QEvent::MouseMove, hinge + QPointF(0, 10), Qt::NoButton, Qt::LeftButton);
   sendMouse(viewport, QEvent::MouseMove, hinge + QPointF(0, 20), Qt::NoButton, Qt::LeftButton);
   sendMouse(viewport, QEvent::MouseButtonRelease, hinge + QPointF(0, 20), Qt::LeftButton, Qt::NoButton);
-  const mien::Rig& after = session().face().rig;
+  const mien::model::Rig& after = session().face().rig;
   EXPECT_LT(after.jaw.pivot.y(), before.jaw.pivot.y()) << "dragged down the screen (front view)";
   EXPECT_NEAR(after.jaw.pivot.z(), before.jaw.pivot.z(), 1e-4f) << "in the view plane";
   EXPECT_EQ(after.muscles, before.muscles);
@@ -370,15 +372,15 @@ TEST_F(Workstation, KeysAddedInTheCurveViewLandInTheClipAsOneStep)
 {
   mien::gui::AnimationPanel* animation = window->animation();
   animation->setClipIndex(0);
-  const mien::Clip before = *animation->clip();
+  const mien::model::Clip before = *animation->clip();
   const size_t jawKeys = before.curves.at("jaw").size();
   window->playback()->seek(0.9); // between the Talk clip's keys
   mien::gui::CurveView* view = animation->curves()->curveView();
   view->insertKeyAtPlayhead("jaw", 7.0);
-  const mien::Curve& jaw = animation->clip()->curves.at("jaw");
+  const mien::model::Curve& jaw = animation->clip()->curves.at("jaw");
   ASSERT_EQ(jaw.size(), jawKeys + 1);
   bool found = false;
-  for (const mien::Key& k : jaw.keys())
+  for (const mien::model::Key& k : jaw.keys())
   {
     found = found || (std::fabs(k.time - 0.9) < 1e-9 && k.value == 7.0);
   }
@@ -390,7 +392,7 @@ TEST_F(Workstation, KeysAddedInTheCurveViewLandInTheClipAsOneStep)
   for (const auto& [name, curve] : animation->clip()->curves)
   {
     bool atPlayhead = false;
-    for (const mien::Key& k : curve.keys())
+    for (const mien::model::Key& k : curve.keys())
     {
       atPlayhead = atPlayhead || std::fabs(k.time - 0.5) < 1e-9;
     }
@@ -401,4 +403,66 @@ TEST_F(Workstation, KeysAddedInTheCurveViewLandInTheClipAsOneStep)
   EXPECT_EQ(*animation->clip(), before);
 }
 
+// Two gestures in two docks are two undo steps: the curve view's drags and the composer's sweeps
+// take their merge ids from one generator (they once had a counter each, both starting at 1, and
+// the first sweep after the first key drag merged into it).
+TEST_F(Workstation, ACurveDragThenASliderSweepInAnimationModeAreTwoUndoSteps)
+{
+  window->setMode(Mode::Animation);
+  mien::gui::AnimationPanel* animation = window->animation();
+  animation->setClipIndex(0);
+  const mien::model::Clip before = *animation->clip();
+  mien::gui::CurveView* view = animation->curves()->curveView();
+  view->frameAll();
+  mien::testing::settle(50);
+  const mien::model::Key key = before.curves.at("jaw").keys()[1];
+  const QPointF at = view->viewToScreen(QPointF(key.time, key.value));
+  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -20), Qt::NoButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -20), Qt::LeftButton, Qt::NoButton);
+  const mien::model::Clip dragged = *animation->clip();
+  ASSERT_NE(dragged, before);
+  ASSERT_EQ(session().undoStack()->count(), 1);
+
+  QSlider* slider = window->composer()->slider("Left_Zygomatic_Major");
+  slider->setSliderDown(true); // as a press does: a new sweep
+  for (int v = 100; v <= 400; v += 100)
+  {
+    slider->setValue(v);
+  }
+  slider->setSliderDown(false);
+  ASSERT_NE(*animation->clip(), dragged) << "the sweep keyed the clip";
+  EXPECT_EQ(session().undoStack()->count(), 2) << "a key drag and a slider sweep are two undo steps";
+  session().undoStack()->undo();
+  EXPECT_EQ(*animation->clip(), dragged) << "the first undo takes back the sweep only";
+  session().undoStack()->undo();
+  EXPECT_EQ(*animation->clip(), before);
+}
+
+// One edit, one evaluation: a step of a handle drag moves the rig, and the face is posed once
+// for it; the composer's sliders and the muscle list stay as they are. Adding a muscle (a new
+// primitive) rebuilds them.
+TEST_F(Workstation, AHandleDragStepPosesTheFaceOnceAndRebuildsNoSlider)
+{
+  mien::gui::FaceViewport* viewport = window->viewport();
+  const QPointer<QSlider> slider = window->composer()->slider("Left_Zygomatic_Major");
+  ASSERT_FALSE(slider.isNull());
+  const int shown = viewport->posesShown();
+  const mien::model::LinearMuscle muscle = session().face().rig.muscles[0];
+  const int drag = mien::gui::newMergeId();
+  window->muscleEditor()->handleDragged(0, true, muscle.head + Eigen::Vector3f(0, 1e-3f, 0), drag);
+  EXPECT_EQ(viewport->posesShown(), shown + 1) << "one pose evaluated for one drag step";
+  window->muscleEditor()->handleDragged(0, true, muscle.head + Eigen::Vector3f(0, 2e-3f, 0), drag);
+  EXPECT_EQ(viewport->posesShown(), shown + 2);
+  EXPECT_FALSE(slider.isNull()) << "a moved handle rebuilds no slider";
+  EXPECT_EQ(session().undoStack()->count(), 1);
+
+  window->muscleEditor()->addMuscle();
+  EXPECT_EQ(viewport->posesShown(), shown + 3);
+  const std::string added = session().face().rig.muscles.back().name;
+  EXPECT_NE(window->composer()->slider(added), nullptr) << "a new muscle gets its slider";
+  EXPECT_TRUE(slider.isNull()) << "the sliders were rebuilt for the new set of primitives";
+}
+
 } // namespace
+

@@ -1,6 +1,6 @@
 // Deliberately broken plugins, one per MIEN_BROKEN_KIND, for the loader's tests.
 
-#include "Plugin.h"
+#include "plugin/Plugin.h"
 
 #include <stdexcept>
 

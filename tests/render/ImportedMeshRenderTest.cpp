@@ -3,14 +3,14 @@
 // in their own colours and can be hidden. And our own textured tile: the map_Kd image is drawn.
 // The shared data is not shipped; those tests skip without it.
 
-#include "AtomicFile.h"
-#include "Builtins.h"
-#include "Camera.h"
-#include "FaceScene.h"
-#include "OffscreenRenderer.h"
-#include "PoseEvaluator.h"
+#include "model/base/AtomicFile.h"
+#include "builtins/Builtins.h"
+#include "render/Camera.h"
+#include "render/FaceScene.h"
+#include "render/OffscreenRenderer.h"
+#include "model/pose/PoseEvaluator.h"
 
-#include "SkinSurface.h"
+#include "render/SkinSurface.h"
 
 #include <vtkImageData.h>
 #include <vtkJPEGWriter.h>
@@ -82,15 +82,15 @@ OffscreenRenderer& window()
   return renderer;
 }
 
-Frame renderFace(const Face& face, const DisplaySettings& display, CameraPreset camera = CameraPreset::Front)
+Frame renderFace(const model::Face& face, const DisplaySettings& display, CameraPreset camera = CameraPreset::Front)
 {
   OffscreenRenderer& renderer = window();
   renderer.renderer()->RemoveAllViewProps();
   FaceScene scene(face);
   scene.setDisplay(display);
-  PosedFace posed;
-  const PrimitiveValues values = PrimitiveSet(face.rig).defaults();
-  PoseEvaluator(face).evaluate(values, posed);
+  model::PosedFace posed;
+  const model::PrimitiveValues values = model::PrimitiveSet(face.rig).defaults();
+  model::PoseEvaluator(face).evaluate(values, posed);
   scene.setPose(posed, values);
   scene.addTo(renderer.renderer());
   applyCameraPreset(renderer.renderer(), camera);
@@ -105,12 +105,12 @@ TEST(ImportedMeshRender, IctHeadShowsItsPartsAndHidesThemOnDemand)
     GTEST_SKIP() << "ICT-FaceKit's head is not at " << ictHead << " (it is not shipped)";
   }
   const plugin::ImportResult result = import(ictHead);
-  const Face& face = result.document.face;
+  const model::Face& face = result.document.face;
   ASSERT_EQ(face.mesh.vertexCount(), 26719);
   ASSERT_EQ(face.parts.size(), 12u);
   EXPECT_EQ(face.uvs.cols(), 26719);
   const auto part = [&](const std::string& name) {
-    return std::find_if(face.parts.begin(), face.parts.end(), [&](const MeshPart& p) { return p.name == name; });
+    return std::find_if(face.parts.begin(), face.parts.end(), [&](const model::MeshPart& p) { return p.name == name; });
   };
   ASSERT_NE(part("M_Face"), face.parts.end());
   ASSERT_NE(part("M_EyeLashes"), face.parts.end());
@@ -152,7 +152,7 @@ TEST(ImportedMeshRender, MediaPipeFaceRendersAsOneSkin)
     GTEST_SKIP() << "MediaPipe's canonical face is not at " << mediaPipeFace << " (it is not shipped)";
   }
   const plugin::ImportResult result = import(mediaPipeFace);
-  const Face& face = result.document.face;
+  const model::Face& face = result.document.face;
   ASSERT_EQ(face.mesh.vertexCount(), 468);
   EXPECT_EQ(face.uvs.cols(), 468);
   EXPECT_TRUE(face.parts.empty());
@@ -164,7 +164,7 @@ TEST(ImportedMeshRender, TheMaterialsTextureIsDrawnOnItsUvsAndTintedByPartColour
 {
   const fs::path tile = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj";
   const plugin::ImportResult result = import(tile);
-  const Face& face = result.document.face;
+  const model::Face& face = result.document.face;
   ASSERT_EQ(face.baseColourTexture, tile.parent_path() / "checker.png");
   ASSERT_EQ(face.parts.size(), 2u);
   DisplaySettings display;
@@ -203,14 +203,14 @@ TEST(ImportedMeshRender, AnImageEmbeddedInAGlbIsDrawn)
   const fs::path tile = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj";
   const fs::path glb = fs::temp_directory_path() / ("mien-embedded-" + std::to_string(::getpid()) + ".glb");
   {
-    const Document doc = import(tile).document;
-    PosedFace posed;
-    PoseEvaluator(doc.face).evaluate(PrimitiveSet(doc.face.rig).defaults(), posed);
+    const model::Document doc = import(tile).document;
+    model::PosedFace posed;
+    model::PoseEvaluator(doc.face).evaluate(model::PrimitiveSet(doc.face.rig).defaults(), posed);
     plugin::writeWith(registry().exporterFor(glb), doc, posed, glb, {});
   }
   const plugin::ImportResult result = import(glb);
   fs::remove(glb);
-  const Face& face = result.document.face;
+  const model::Face& face = result.document.face;
   ASSERT_FALSE(face.baseColourImage.empty());
   ASSERT_TRUE(face.baseColourTexture.empty());
   DisplaySettings display;
@@ -238,7 +238,7 @@ TEST(ImportedMeshRender, EmbeddedPngDecodesAsVtksReaderReadsTheFile)
 {
   const fs::path png = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png";
   std::string error;
-  const auto texture = loadTexture(EmbeddedImage{ImageFormat::png, readFile(png, 1 << 20)}, "checker", error);
+  const auto texture = loadTexture(model::EmbeddedImage{model::ImageFormat::png, model::readFile(png, 1 << 20)}, "checker", error);
   ASSERT_TRUE(texture) << error;
   auto reader = vtkSmartPointer<vtkPNGReader>::New();
   reader->SetFileName(png.c_str());
@@ -280,9 +280,9 @@ TEST(ImportedMeshRender, EmbeddedJpegDecodesFromMemory)
   vtkUnsignedCharArray* result = writer->GetResult();
   ASSERT_NE(result, nullptr);
   const std::string bytes(reinterpret_cast<const char*>(result->GetPointer(0)), static_cast<size_t>(result->GetNumberOfTuples()));
-  ASSERT_EQ(imageFormatOf(bytes), ImageFormat::jpeg);
+  ASSERT_EQ(model::imageFormatOf(bytes), model::ImageFormat::jpeg);
   std::string error;
-  const auto texture = loadTexture(EmbeddedImage{ImageFormat::jpeg, bytes}, "halves", error);
+  const auto texture = loadTexture(model::EmbeddedImage{model::ImageFormat::jpeg, bytes}, "halves", error);
   ASSERT_TRUE(texture) << error;
   vtkImageData* image = imageOf(texture);
   int dims[3];
@@ -300,10 +300,10 @@ TEST(ImportedMeshRender, EmbeddedJpegDecodesFromMemory)
 // Bytes that are no image are a warning of the scene, not a crash.
 TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
 {
-  Face face = import(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj").document.face;
+  model::Face face = import(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "tile.obj").document.face;
   face.baseColourTexture.clear();
   // Found by this test: VTK 9.1's PNG reader crashed here (libpng now decodes PNG).
-  face.baseColourImage = {ImageFormat::png, std::string("\x89PNG\r\n\x1a\n but the rest is not", 28)};
+  face.baseColourImage = {model::ImageFormat::png, std::string("\x89PNG\r\n\x1a\n but the rest is not", 28)};
   {
     FaceScene scene(face);
     ASSERT_EQ(scene.warnings().size(), 1u);
@@ -311,8 +311,8 @@ TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
       << scene.warnings().front();
   }
   // A PNG cut short after its header.
-  const std::string checker = readFile(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png", 1 << 20);
-  face.baseColourImage = {ImageFormat::png, checker.substr(0, 60)};
+  const std::string checker = model::readFile(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png", 1 << 20);
+  face.baseColourImage = {model::ImageFormat::png, checker.substr(0, 60)};
   {
     FaceScene scene(face);
     ASSERT_EQ(scene.warnings().size(), 1u);
@@ -330,7 +330,7 @@ TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
   }
   fs::remove(file);
   face.baseColourTexture.clear();
-  face.baseColourImage = {ImageFormat::jpeg, std::string("\xff\xd8\xff\xe0 and nothing of a JPEG", 27)};
+  face.baseColourImage = {model::ImageFormat::jpeg, std::string("\xff\xd8\xff\xe0 and nothing of a JPEG", 27)};
   {
     FaceScene scene(face);
     ASSERT_EQ(scene.warnings().size(), 1u);

@@ -1,10 +1,10 @@
 // Picking on a real render of the default face (needs an X server, like every VTK render).
 
-#include "Camera.h"
-#include "DefaultFace.h"
-#include "FaceScene.h"
-#include "OffscreenRenderer.h"
-#include "PoseEvaluator.h"
+#include "render/Camera.h"
+#include "model/generator/DefaultFace.h"
+#include "render/FaceScene.h"
+#include "render/OffscreenRenderer.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <vtkRenderer.h>
 
@@ -20,11 +20,11 @@ class Picking : public ::testing::Test
 protected:
   void SetUp() override
   {
-    document_ = defaultDocument({.triangles = 8000});
+    document_ = model::defaultDocument({.triangles = 8000});
     scene_ = std::make_unique<FaceScene>(document_.face);
-    PosedFace posed;
-    const PrimitiveValues values = document_.primitives().defaults();
-    PoseEvaluator(document_.face).evaluate(values, posed);
+    model::PosedFace posed;
+    const model::PrimitiveValues values = document_.buildPrimitives().defaults();
+    model::PoseEvaluator(document_.face).evaluate(values, posed);
     scene_->setPose(posed, values);
     scene_->addTo(renderer_.renderer());
     applyCameraPreset(renderer_.renderer(), CameraPreset::Front);
@@ -38,7 +38,7 @@ protected:
     return {r->GetDisplayPoint()[0], r->GetDisplayPoint()[1]};
   }
 
-  Document document_;
+  model::Document document_;
   OffscreenRenderer renderer_{400, 400};
   std::unique_ptr<FaceScene> scene_;
 };
@@ -58,7 +58,7 @@ TEST_F(Picking, FindsTheSkinVertexUnderThePoint)
 TEST_F(Picking, FindsTagsAndMuscleHandles)
 {
   // A vertex of the jaw tag with full weight (the chin) reports the tag.
-  const Tag* jaw = document_.face.tags.find("jaw");
+  const model::Tag* jaw = document_.face.tags.find("jaw");
   ASSERT_NE(jaw, nullptr);
   const auto full = std::find(jaw->weights.begin(), jaw->weights.end(), 1.0f) - jaw->weights.begin();
   const Eigen::Vector2d chin = project(document_.face.mesh.restPositions().col(jaw->vertices[static_cast<size_t>(full)]));

@@ -1,8 +1,8 @@
 // Rendered frames are written by our own libpng writer: the image reads back as written (rows the
 // right way up), and a file that cannot be written is an error naming it, with nothing left.
 
-#include "PngQueue.h"
-#include "PngWriter.h"
+#include "render/PngQueue.h"
+#include "render/PngWriter.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>

@@ -1,12 +1,12 @@
 // A new pose reaches the card as new vertex buffers only: the index buffers stay (VTK 9.1 rebuilt
 // them on every pose, see PoseMapper.h), and what is drawn is still exactly the posed face.
 
-#include "Camera.h"
-#include "DefaultFace.h"
-#include "FaceScene.h"
-#include "OffscreenRenderer.h"
-#include "PoseEvaluator.h"
-#include "PoseMapper.h"
+#include "render/Camera.h"
+#include "model/generator/DefaultFace.h"
+#include "render/FaceScene.h"
+#include "render/OffscreenRenderer.h"
+#include "model/pose/PoseEvaluator.h"
+#include "render/PoseMapper.h"
 
 #include <vtkActor.h>
 #include <vtkActorCollection.h>
@@ -62,20 +62,20 @@ class PoseUpload : public ::testing::Test
 protected:
   void SetUp() override
   {
-    document_ = defaultDocument({.triangles = 8000});
-    set_ = document_.primitives();
-    evaluator_ = std::make_unique<PoseEvaluator>(document_.face);
+    document_ = model::defaultDocument({.triangles = 8000});
+    set_ = document_.buildPrimitives();
+    evaluator_ = std::make_unique<model::PoseEvaluator>(document_.face);
   }
 
-  PosedFace posed(const char* expression)
+  model::PosedFace posed(const char* expression)
   {
-    PosedFace out;
+    model::PosedFace out;
     evaluator_->evaluate(values(expression), out);
     return out;
   }
-  PrimitiveValues values(const char* expression) const
+  model::PrimitiveValues values(const char* expression) const
   {
-    return expression ? toValues(*document_.library.find(expression), set_) : set_.defaults();
+    return expression ? model::toValues(*document_.library.find(expression), set_) : set_.defaults();
   }
 
   // A scene shown in `renderer` at the neutral pose, rendered once.
@@ -89,9 +89,9 @@ protected:
     return scene;
   }
 
-  Document document_;
-  PrimitiveSet set_;
-  std::unique_ptr<PoseEvaluator> evaluator_;
+  model::Document document_;
+  model::PrimitiveSet set_;
+  std::unique_ptr<model::PoseEvaluator> evaluator_;
 };
 
 TEST_F(PoseUpload, NewPosesKeepTheIndexBuffersAndDrawThePose)

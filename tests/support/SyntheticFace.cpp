@@ -1,6 +1,6 @@
-#include "SyntheticFace.h"
+#include "support/SyntheticFace.h"
 
-#include "GridNumbering.h"
+#include "model/generator/GridNumbering.h"
 
 #include <algorithm>
 #include <cmath>
@@ -45,9 +45,9 @@ constexpr MuscleSpec watersLayout[] = {
   {"Secondary_Frontalis", 20, 20, 22, 34, 0.2f, 3.6f, 35},
 };
 
-Tag weightedTag(const Eigen::Matrix3Xf& rest, const char* name, auto weightOf)
+model::Tag weightedTag(const Eigen::Matrix3Xf& rest, const char* name, auto weightOf)
 {
-  Tag tag;
+  model::Tag tag;
   tag.name = name;
   for (int v = 0; v < rest.cols(); ++v)
   {
@@ -69,14 +69,14 @@ float smoothstep(float edge0, float edge1, float x)
 
 } // namespace
 
-TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
+model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
                            int segments)
 {
   // Vertices are numbered tile by tile, as a mesh optimised for locality would be; triangles
   // follow the same tiles.
   constexpr int tile = 16;
   const int n = 2 + rings * segments;
-  const std::vector<int> index = tiledGridNumbering(rings, segments, tile, 1);
+  const std::vector<int> index = model::tiledGridNumbering(rings, segments, tile, 1);
   const auto ring = [&](int r, int s) { return index[static_cast<size_t>(r * segments + (s % segments))]; };
   Eigen::Matrix3Xf p(3, n);
   p.col(0) = centre + Eigen::Vector3f(0, radii.y(), 0);
@@ -116,12 +116,12 @@ TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f&
     idx.insert(idx.end(), {n - 1, ring(rings - 1, s + 1), ring(rings - 1, s)});
   }
   Eigen::Matrix3Xi t = Eigen::Map<Eigen::Matrix3Xi>(idx.data(), 3, static_cast<Eigen::Index>(idx.size() / 3));
-  return TriangleMesh(std::move(p), std::move(t));
+  return model::TriangleMesh(std::move(p), std::move(t));
 }
 
-Face makeSyntheticFace(const SyntheticFaceOptions& options)
+model::Face makeSyntheticFace(const SyntheticFaceOptions& options)
 {
-  Face face;
+  model::Face face;
   // rings * segments ~ target, with segments ~ 2 * rings.
   const int rings = std::max(3, static_cast<int>(std::sqrt(options.targetVertices / 2.0)));
   const int segments = std::max(6, options.targetVertices / rings);
@@ -132,18 +132,18 @@ Face makeSyntheticFace(const SyntheticFaceOptions& options)
     // Beyond Waters' nine, extra pairs are spread deterministically over the face.
     const MuscleSpec& base = watersLayout[pair % 9];
     const float shift = static_cast<float>(pair / 9) * 5.0f;
-    for (const Side side : {Side::Left, Side::Right})
+    for (const model::Side side : {model::Side::Left, model::Side::Right})
     {
-      const float sign = side == Side::Left ? 1.0f : -1.0f;
-      LinearMuscle m;
+      const float sign = side == model::Side::Left ? 1.0f : -1.0f;
+      model::LinearMuscle m;
       // Built with append: GCC 12 warns falsely (-Wrestrict, bug 105329) on chained "+".
       std::string stem(base.name);
       if (pair >= 9)
       {
         stem.append("_").append(std::to_string(pair / 9));
       }
-      m.name = std::string(side == Side::Left ? "Left_" : "Right_").append(stem);
-      m.mirror = std::string(side == Side::Left ? "Right_" : "Left_").append(stem);
+      m.name = std::string(side == model::Side::Left ? "Left_" : "Right_").append(stem);
+      m.mirror = std::string(side == model::Side::Left ? "Right_" : "Left_").append(stem);
       m.side = side;
       m.head = surface(sign * (base.headLon + shift), base.headLat - shift);
       m.tail = surface(sign * (base.tailLon + shift), base.tailLat - shift, 0.92f);
@@ -155,10 +155,10 @@ Face makeSyntheticFace(const SyntheticFaceOptions& options)
   }
 
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
-  face.tags.set(weightedTag(rest, tagnames::jaw, [](const Eigen::Vector3f& p) {
+  face.tags.set(weightedTag(rest, model::tagnames::jaw, [](const Eigen::Vector3f& p) {
     return p.z() > 0.0f ? smoothstep(-3.0f, -5.0f, p.y()) * smoothstep(0.0f, 3.0f, p.z()) : 0.0f;
   }));
-  face.rig.jaw = {Eigen::Vector3f(0, -1.0f, -2.0f), Eigen::Vector3f::UnitX(), tagnames::jaw};
+  face.rig.jaw = {Eigen::Vector3f(0, -1.0f, -2.0f), Eigen::Vector3f::UnitX(), model::tagnames::jaw};
 
   const Eigen::Vector3f leftEye = surface(18, 8, 0.82f);
   const Eigen::Vector3f rightEye(-leftEye.x(), leftEye.y(), leftEye.z());
@@ -170,10 +170,10 @@ Face makeSyntheticFace(const SyntheticFaceOptions& options)
       return p.y() > eye.y() && p.z() > eye.z() ? smoothstep(2.6f, 1.6f, d) : 0.0f;
     };
   };
-  face.tags.set(weightedTag(rest, tagnames::leftEyelid, lidWeight(leftEye)));
-  face.tags.set(weightedTag(rest, tagnames::rightEyelid, lidWeight(rightEye)));
-  face.rig.leftEyelid = {leftEye, Eigen::Vector3f::UnitX(), tagnames::leftEyelid};
-  face.rig.rightEyelid = {rightEye, Eigen::Vector3f::UnitX(), tagnames::rightEyelid};
+  face.tags.set(weightedTag(rest, model::tagnames::leftEyelid, lidWeight(leftEye)));
+  face.tags.set(weightedTag(rest, model::tagnames::rightEyelid, lidWeight(rightEye)));
+  face.rig.leftEyelid = {leftEye, Eigen::Vector3f::UnitX(), model::tagnames::leftEyelid};
+  face.rig.rightEyelid = {rightEye, Eigen::Vector3f::UnitX(), model::tagnames::rightEyelid};
 
   const int e = options.eyeSegments;
   face.leftEye = makeEllipsoid(leftEye, Eigen::Vector3f::Constant(1.2f), e / 2, e);
@@ -182,34 +182,34 @@ Face makeSyntheticFace(const SyntheticFaceOptions& options)
   return face;
 }
 
-Document makeSyntheticDocument(const SyntheticFaceOptions& options)
+model::Document makeSyntheticDocument(const SyntheticFaceOptions& options)
 {
-  Document doc;
+  model::Document doc;
   doc.face = makeSyntheticFace(options);
-  Expression smile;
+  model::Expression smile;
   smile.name = "Smile";
   smile.description = "Both zygomatic majors";
   smile.tags = {"positive"};
   smile.values = {{"Left_Zygomatic_Major", 1.1f}, {"Right_Zygomatic_Major", 1.0f}, {"jaw", 3.0f}};
   doc.library.add(smile);
-  Expression frown;
+  model::Expression frown;
   frown.name = "Frown";
   frown.values = {{"Left_Angular_Depressor", 0.7f}, {"Right_Angular_Depressor", 0.6f},
                   {"Left_Lateral_Corigator", 1.4f}, {"Right_Lateral_Corigator", 1.3f}};
   doc.library.add(frown);
-  Expression sneer;
+  model::Expression sneer;
   sneer.name = "Sneer left";
   sneer.values = {{"Left_Labi_Nasi", 1.5f}, {"head_y", 10.0f}, {"left_eye_y", -5.0f}};
   doc.library.add(sneer);
 
-  Clip talk;
+  model::Clip talk;
   talk.name = "Talk";
   talk.fps = 24;
-  Curve jaw;
-  jaw.insertKey({0.0, 0.0, Interpolation::Bezier, HandleType::AutoClamped, 0, 0});
-  jaw.insertKey({0.25, 12.0, Interpolation::Bezier, HandleType::AutoClamped, 0, 0});
-  jaw.insertKey({0.5, 2.0, Interpolation::Linear, HandleType::AutoClamped, 0, 0});
-  jaw.insertKey({1.0, 0.0, Interpolation::Constant, HandleType::AutoClamped, 0, 0});
+  model::Curve jaw;
+  jaw.insertKey({0.0, 0.0, model::Interpolation::Bezier, model::HandleType::AutoClamped, 0, 0});
+  jaw.insertKey({0.25, 12.0, model::Interpolation::Bezier, model::HandleType::AutoClamped, 0, 0});
+  jaw.insertKey({0.5, 2.0, model::Interpolation::Linear, model::HandleType::AutoClamped, 0, 0});
+  jaw.insertKey({1.0, 0.0, model::Interpolation::Constant, model::HandleType::AutoClamped, 0, 0});
   talk.curves["jaw"] = jaw;
   doc.clips.push_back(talk);
   return doc;

@@ -3,7 +3,7 @@
 // symmetric layout of linear muscles on its front, weighted jaw and eyelid tags and two
 // eyeballs. Deterministic. Not the program's default face (that one is generated in core/).
 
-#include "Document.h"
+#include "model/document/Document.h"
 
 namespace mien::testing
 {
@@ -15,12 +15,12 @@ struct SyntheticFaceOptions
   int eyeSegments = 12;
 };
 
-Face makeSyntheticFace(const SyntheticFaceOptions& options = {});
+model::Face makeSyntheticFace(const SyntheticFaceOptions& options = {});
 // The face plus a small library (Smile, Frown, a one-sided sneer) and one clip ("Talk").
-Document makeSyntheticDocument(const SyntheticFaceOptions& options = {});
+model::Document makeSyntheticDocument(const SyntheticFaceOptions& options = {});
 
 // A UV sphere (poles + rings), outward-facing triangles.
-TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
+model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
                            int segments);
 
 } // namespace mien::testing

@@ -1,7 +1,7 @@
 #pragma once
 // Tiny hand-made meshes for tests whose expected values are worked out by hand.
 
-#include "Face.h"
+#include "model/rig/Face.h"
 
 #include <vector>
 
@@ -10,7 +10,7 @@ namespace mien::testing
 
 // A mesh holding exactly these points first, in this order (padded with far-away points to make
 // whole triangles): lets a test place vertices where it wants them.
-inline TriangleMesh meshFromPoints(std::vector<Eigen::Vector3f> points)
+inline model::TriangleMesh meshFromPoints(std::vector<Eigen::Vector3f> points)
 {
   const size_t original = points.size();
   while (points.size() % 3 != 0 || points.size() < 3)
@@ -28,7 +28,7 @@ inline TriangleMesh meshFromPoints(std::vector<Eigen::Vector3f> points)
     t.col(i) = Eigen::Vector3i(static_cast<int>(3 * i), static_cast<int>(3 * i + 1), static_cast<int>(3 * i + 2));
   }
   (void)original;
-  return TriangleMesh(std::move(p), std::move(t));
+  return model::TriangleMesh(std::move(p), std::move(t));
 }
 
 } // namespace mien::testing

@@ -20,6 +20,6 @@ add_library(mien_gui_curves STATIC
 )
 add_library(mien::gui_curves ALIAS mien_gui_curves)
 set_target_properties(mien_gui_curves PROPERTIES AUTOMOC ON)
-target_include_directories(mien_gui_curves PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(mien_gui_curves PUBLIC ${PROJECT_SOURCE_DIR}/app)
 target_link_libraries(mien_gui_curves PUBLIC Qt6::Widgets mien::model)
 mien_set_warnings(mien_gui_curves)

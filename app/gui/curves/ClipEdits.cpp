@@ -1,4 +1,4 @@
-#include "ClipEdits.h"
+#include "gui/curves/ClipEdits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -12,7 +12,7 @@ namespace
 
 // The references grouped by curve, each group's indices in descending order so that removing
 // them one after another never shifts an index still to be removed.
-std::map<std::string, std::vector<std::size_t>> byCurveDescending(const Clip& clip,
+std::map<std::string, std::vector<std::size_t>> byCurveDescending(const model::Clip& clip,
                                                                   const std::vector<KeyRef>& keys)
 {
   std::map<std::string, std::vector<std::size_t>> groups;
@@ -32,11 +32,11 @@ std::map<std::string, std::vector<std::size_t>> byCurveDescending(const Clip& cl
 }
 
 // Index of the key at `time` (keys are unique by time), after an insertion.
-std::size_t indexAt(const Curve& curve, double time)
+std::size_t indexAt(const model::Curve& curve, double time)
 {
   const auto& keys = curve.keys();
-  const auto it = std::lower_bound(keys.begin(), keys.end(), time - Curve::timeTolerance,
-                                   [](const Key& k, double t) { return k.time < t; });
+  const auto it = std::lower_bound(keys.begin(), keys.end(), time - model::Curve::timeTolerance,
+                                   [](const model::Key& k, double t) { return k.time < t; });
   return static_cast<std::size_t>(it - keys.begin());
 }
 
@@ -47,14 +47,14 @@ void sortUnique(std::vector<KeyRef>* refs)
 }
 
 template <typename Change>
-Clip changeKeys(const Clip& clip, const std::vector<KeyRef>& keys, Change change)
+model::Clip changeKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, Change change)
 {
-  Clip result = clip;
+  model::Clip result = clip;
   for (const KeyRef& ref : keys)
   {
-    if (const Key* old = findKey(result, ref))
+    if (const model::Key* old = findKey(result, ref))
     {
-      Key k = *old;
+      model::Key k = *old;
       change(k);
       result.curves[ref.primitive].setKey(ref.index, k); // same time: the index stays
     }
@@ -64,7 +64,7 @@ Clip changeKeys(const Clip& clip, const std::vector<KeyRef>& keys, Change change
 
 } // namespace
 
-const Key* findKey(const Clip& clip, const KeyRef& ref)
+const model::Key* findKey(const model::Clip& clip, const KeyRef& ref)
 {
   const auto it = clip.curves.find(ref.primitive);
   if (it == clip.curves.end() || ref.index >= it->second.size())
@@ -79,24 +79,24 @@ double snapToFrame(double time, double fps)
   return fps > 0 ? std::round(time * fps) / fps : time;
 }
 
-Clip moveKeys(const Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv,
+model::Clip moveKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv,
               double snapFps, std::vector<KeyRef>* moved)
 {
-  Clip result = clip;
+  model::Clip result = clip;
   std::vector<KeyRef> refs;
   for (const auto& [primitive, indices] : byCurveDescending(clip, keys))
   {
-    Curve& curve = result.curves[primitive];
+    model::Curve& curve = result.curves[primitive];
     // Take all moving keys out first, so a moving key never replaces another moving key's old
     // position, then put them back at their new places.
-    std::vector<Key> taken;
+    std::vector<model::Key> taken;
     for (std::size_t index : indices)
     {
       taken.push_back(curve.keys()[index]);
       curve.removeKey(index);
     }
     std::vector<double> times;
-    for (Key k : taken)
+    for (model::Key k : taken)
     {
       k.time = snapToFrame(k.time + dt, snapFps);
       k.value += dv;
@@ -116,9 +116,9 @@ Clip moveKeys(const Clip& clip, const std::vector<KeyRef>& keys, double dt, doub
   return result;
 }
 
-Clip removeKeys(const Clip& clip, const std::vector<KeyRef>& keys)
+model::Clip removeKeys(const model::Clip& clip, const std::vector<KeyRef>& keys)
 {
-  Clip result = clip;
+  model::Clip result = clip;
   for (const auto& [primitive, indices] : byCurveDescending(clip, keys))
   {
     for (std::size_t index : indices)
@@ -129,47 +129,47 @@ Clip removeKeys(const Clip& clip, const std::vector<KeyRef>& keys)
   return result;
 }
 
-Clip setInterpolation(const Clip& clip, const std::vector<KeyRef>& keys, Interpolation mode)
+model::Clip setInterpolation(const model::Clip& clip, const std::vector<KeyRef>& keys, model::Interpolation mode)
 {
-  return changeKeys(clip, keys, [mode](Key& k) { k.interpolation = mode; });
+  return changeKeys(clip, keys, [mode](model::Key& k) { k.interpolation = mode; });
 }
 
-Clip setHandleType(const Clip& clip, const std::vector<KeyRef>& keys, HandleType type)
+model::Clip setHandleType(const model::Clip& clip, const std::vector<KeyRef>& keys, model::HandleType type)
 {
-  return changeKeys(clip, keys, [type](Key& k) { k.handle = type; });
+  return changeKeys(clip, keys, [type](model::Key& k) { k.handle = type; });
 }
 
-Clip setTangent(const Clip& clip, const KeyRef& key, TangentSide side, double slope)
+model::Clip setTangent(const model::Clip& clip, const KeyRef& key, TangentSide side, double slope)
 {
-  return changeKeys(clip, {key}, [side, slope](Key& k) {
-    if (k.handle == HandleType::Aligned)
+  return changeKeys(clip, {key}, [side, slope](model::Key& k) {
+    if (k.handle == model::HandleType::Aligned)
     {
       // The curve makes inSlope follow outSlope, so both are set.
       k.inSlope = slope;
       k.outSlope = slope;
       return;
     }
-    k.handle = HandleType::Free;
+    k.handle = model::HandleType::Free;
     (side == TangentSide::In ? k.inSlope : k.outSlope) = slope;
   });
 }
 
-Clip insertKeys(const Clip& clip, const std::vector<std::string>& primitives, double time,
+model::Clip insertKeys(const model::Clip& clip, const std::vector<std::string>& primitives, double time,
                 std::vector<KeyRef>* inserted)
 {
-  Clip result = clip;
+  model::Clip result = clip;
   std::vector<KeyRef> refs;
   for (const std::string& primitive : primitives)
   {
-    Curve& curve = result.curves[primitive];
-    Key k;
+    model::Curve& curve = result.curves[primitive];
+    model::Key k;
     k.time = time;
     k.value = curve.evaluate(time);
     // Reuse the neighbouring key's interpolation so a linear or stepped curve stays so.
     if (!curve.empty())
     {
       const std::size_t next = indexAt(curve, time);
-      const Key& neighbour = curve.keys()[next > 0 ? next - 1 : 0];
+      const model::Key& neighbour = curve.keys()[next > 0 ? next - 1 : 0];
       k.interpolation = neighbour.interpolation;
     }
     refs.push_back({primitive, curve.insertKey(k)});
@@ -182,12 +182,12 @@ Clip insertKeys(const Clip& clip, const std::vector<std::string>& primitives, do
   return result;
 }
 
-std::vector<CopiedKey> copyKeys(const Clip& clip, const std::vector<KeyRef>& keys)
+std::vector<CopiedKey> copyKeys(const model::Clip& clip, const std::vector<KeyRef>& keys)
 {
   std::vector<CopiedKey> copied;
   for (const KeyRef& ref : keys)
   {
-    if (const Key* k = findKey(clip, ref))
+    if (const model::Key* k = findKey(clip, ref))
     {
       copied.push_back({ref.primitive, *k});
     }
@@ -207,14 +207,14 @@ std::vector<CopiedKey> copyKeys(const Clip& clip, const std::vector<KeyRef>& key
   return copied;
 }
 
-Clip pasteKeys(const Clip& clip, const std::vector<CopiedKey>& keys, double time,
+model::Clip pasteKeys(const model::Clip& clip, const std::vector<CopiedKey>& keys, double time,
                std::vector<KeyRef>* pasted)
 {
-  Clip result = clip;
+  model::Clip result = clip;
   std::vector<std::pair<std::string, double>> placed;
   for (const CopiedKey& c : keys)
   {
-    Key k = c.key;
+    model::Key k = c.key;
     k.time += time;
     result.curves[c.primitive].insertKey(k);
     placed.emplace_back(c.primitive, k.time);
@@ -233,10 +233,10 @@ Clip pasteKeys(const Clip& clip, const std::vector<CopiedKey>& keys, double time
   return result;
 }
 
-Clip setExtrapolation(const Clip& clip, const std::vector<std::string>& primitives,
-                      Extrapolation pre, Extrapolation post)
+model::Clip setExtrapolation(const model::Clip& clip, const std::vector<std::string>& primitives,
+                      model::Extrapolation pre, model::Extrapolation post)
 {
-  Clip result = clip;
+  model::Clip result = clip;
   for (const std::string& primitive : primitives)
   {
     const auto it = result.curves.find(primitive);

@@ -3,7 +3,7 @@
 // of the widgets means every edit is computed from an unchanged input clip (a drag always starts
 // again from the clip it began on, so rounding never accumulates) and can be tested without Qt.
 
-#include "Clip.h"
+#include "model/animation/Clip.h"
 
 #include <compare>
 #include <cstddef>
@@ -26,7 +26,7 @@ struct KeyRef
 struct CopiedKey
 {
   std::string primitive;
-  Key key;
+  model::Key key;
 };
 
 enum class TangentSide
@@ -36,7 +36,7 @@ enum class TangentSide
 };
 
 // The key `ref` points to, or nullptr when the clip has no such key.
-const Key* findKey(const Clip& clip, const KeyRef& ref);
+const model::Key* findKey(const model::Clip& clip, const KeyRef& ref);
 
 // Times are rounded to the nearest frame when fps > 0.
 double snapToFrame(double time, double fps);
@@ -44,33 +44,33 @@ double snapToFrame(double time, double fps);
 // Moves `keys` by (dt, dv), snapping each moved key's time to frames when snapFps > 0. A moved
 // key landing on another key's time replaces it (as Curve::insertKey does). The moved keys' new
 // references go to `moved` (sorted; fewer when two moved keys met).
-Clip moveKeys(const Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv,
+model::Clip moveKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv,
               double snapFps, std::vector<KeyRef>* moved = nullptr);
 
-Clip removeKeys(const Clip& clip, const std::vector<KeyRef>& keys);
+model::Clip removeKeys(const model::Clip& clip, const std::vector<KeyRef>& keys);
 
-Clip setInterpolation(const Clip& clip, const std::vector<KeyRef>& keys, Interpolation mode);
+model::Clip setInterpolation(const model::Clip& clip, const std::vector<KeyRef>& keys, model::Interpolation mode);
 
 // Keeps the current slopes, so switching an Auto key to Free leaves the curve as it was.
-Clip setHandleType(const Clip& clip, const std::vector<KeyRef>& keys, HandleType type);
+model::Clip setHandleType(const model::Clip& clip, const std::vector<KeyRef>& keys, model::HandleType type);
 
 // Sets one slope of a key. An Aligned key keeps both slopes equal; any other handle type becomes
 // Free, because the user has taken the handle out of the automatic rule.
-Clip setTangent(const Clip& clip, const KeyRef& key, TangentSide side, double slope);
+model::Clip setTangent(const model::Clip& clip, const KeyRef& key, TangentSide side, double slope);
 
 // A key on each named curve at `time` with the curve's current value there (so the curve's shape
 // is kept); curves that do not exist yet are created. New references go to `inserted`.
-Clip insertKeys(const Clip& clip, const std::vector<std::string>& primitives, double time,
+model::Clip insertKeys(const model::Clip& clip, const std::vector<std::string>& primitives, double time,
                 std::vector<KeyRef>* inserted = nullptr);
 
 // The keys with times relative to the earliest one.
-std::vector<CopiedKey> copyKeys(const Clip& clip, const std::vector<KeyRef>& keys);
+std::vector<CopiedKey> copyKeys(const model::Clip& clip, const std::vector<KeyRef>& keys);
 
 // Pastes copied keys with the earliest at `time`, onto the curves they came from.
-Clip pasteKeys(const Clip& clip, const std::vector<CopiedKey>& keys, double time,
+model::Clip pasteKeys(const model::Clip& clip, const std::vector<CopiedKey>& keys, double time,
                std::vector<KeyRef>* pasted = nullptr);
 
-Clip setExtrapolation(const Clip& clip, const std::vector<std::string>& primitives,
-                      Extrapolation pre, Extrapolation post);
+model::Clip setExtrapolation(const model::Clip& clip, const std::vector<std::string>& primitives,
+                      model::Extrapolation pre, model::Extrapolation post);
 
 } // namespace mien::gui

@@ -1,4 +1,4 @@
-#include "CurveColours.h"
+#include "gui/curves/CurveColours.h"
 
 #include <algorithm>
 #include <array>

@@ -1,8 +1,8 @@
-#include "CurveEditorPanel.h"
+#include "gui/curves/CurveEditorPanel.h"
 
-#include "CurveView.h"
-#include "TimelineWidget.h"
-#include "TransportBar.h"
+#include "gui/curves/CurveView.h"
+#include "gui/curves/TimelineWidget.h"
+#include "gui/curves/TransportBar.h"
 
 #include <QAction>
 #include <QColorDialog>
@@ -81,27 +81,27 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   bar = typeBar_;
   bar->addWidget(new QLabel(tr(" Interpolation "), this));
   add(bar, tr("Constant"), tr("Selected keys: hold the value"),
-      [this] { view_->setSelectedInterpolation(Interpolation::Constant); });
+      [this] { view_->setSelectedInterpolation(model::Interpolation::Constant); });
   add(bar, tr("Linear"), tr("Selected keys: straight line to the next key"),
-      [this] { view_->setSelectedInterpolation(Interpolation::Linear); });
+      [this] { view_->setSelectedInterpolation(model::Interpolation::Linear); });
   add(bar, tr("Bezier"), tr("Selected keys: smooth curve with handles"),
-      [this] { view_->setSelectedInterpolation(Interpolation::Bezier); });
+      [this] { view_->setSelectedInterpolation(model::Interpolation::Bezier); });
   bar->addSeparator();
   bar->addWidget(new QLabel(tr(" Handles "), this));
   add(bar, tr("Free"), tr("Selected keys: independent handles"),
-      [this] { view_->setSelectedHandleType(HandleType::Free); });
+      [this] { view_->setSelectedHandleType(model::HandleType::Free); });
   add(bar, tr("Aligned"), tr("Selected keys: both handles on one line"),
-      [this] { view_->setSelectedHandleType(HandleType::Aligned); });
+      [this] { view_->setSelectedHandleType(model::HandleType::Aligned); });
   add(bar, tr("Auto"), tr("Selected keys: smooth automatic handles"),
-      [this] { view_->setSelectedHandleType(HandleType::Auto); });
+      [this] { view_->setSelectedHandleType(model::HandleType::Auto); });
   add(bar, tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
-      [this] { view_->setSelectedHandleType(HandleType::AutoClamped); });
+      [this] { view_->setSelectedHandleType(model::HandleType::AutoClamped); });
   bar->addSeparator();
   for (QComboBox* box : {pre_, post_})
   {
-    box->addItem(tr("Constant"), static_cast<int>(Extrapolation::Constant));
-    box->addItem(tr("Linear"), static_cast<int>(Extrapolation::Linear));
-    box->addItem(tr("Cycle"), static_cast<int>(Extrapolation::Cycle));
+    box->addItem(tr("Constant"), static_cast<int>(model::Extrapolation::Constant));
+    box->addItem(tr("Linear"), static_cast<int>(model::Extrapolation::Linear));
+    box->addItem(tr("Cycle"), static_cast<int>(model::Extrapolation::Cycle));
     connect(box, &QComboBox::activated, this, [this] { extrapolationChosen(); });
   }
   pre_->setToolTip(tr("Before the first key (selected curves)"));
@@ -175,7 +175,7 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   setAutoFillBackground(true);
 }
 
-void CurveEditorPanel::setClip(const Clip& clip)
+void CurveEditorPanel::setClip(const model::Clip& clip)
 {
   view_->setClip(clip);
   timeline_->setClip(clip);
@@ -185,7 +185,7 @@ void CurveEditorPanel::setClip(const Clip& clip)
   showTargetExtrapolation();
 }
 
-const Clip& CurveEditorPanel::currentClip() const { return view_->currentClip(); }
+const model::Clip& CurveEditorPanel::currentClip() const { return view_->currentClip(); }
 
 double CurveEditorPanel::playbackEnd() const { return timeline_->shownEnd(); }
 
@@ -287,8 +287,8 @@ void CurveEditorPanel::showTargetExtrapolation()
 
 void CurveEditorPanel::extrapolationChosen()
 {
-  view_->setTargetExtrapolation(static_cast<Extrapolation>(pre_->currentData().toInt()),
-                                static_cast<Extrapolation>(post_->currentData().toInt()));
+  view_->setTargetExtrapolation(static_cast<model::Extrapolation>(pre_->currentData().toInt()),
+                                static_cast<model::Extrapolation>(post_->currentData().toInt()));
 }
 
 } // namespace mien::gui

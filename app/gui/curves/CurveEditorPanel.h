@@ -4,7 +4,7 @@
 // the clip: it forwards clipEdited and the other requests, and the application calls setClip,
 // setPlayhead, setPlaying and setLooping back.
 
-#include "Clip.h"
+#include "model/animation/Clip.h"
 
 #include <QString>
 #include <QWidget>
@@ -28,8 +28,8 @@ class CurveEditorPanel : public QWidget
 public:
   explicit CurveEditorPanel(QWidget* parent = nullptr);
 
-  void setClip(const mien::Clip& clip);
-  const mien::Clip& currentClip() const;
+  void setClip(const mien::model::Clip& clip);
+  const mien::model::Clip& currentClip() const;
 
   CurveView* curveView() const { return view_; }
   TimelineWidget* timeline() const { return timeline_; }
@@ -51,7 +51,7 @@ public slots:
   void insertKeys();
 
 signals:
-  void clipEdited(const mien::Clip& after, const QString& actionName, int mergeId);
+  void clipEdited(const mien::model::Clip& after, const QString& actionName, int mergeId);
   void playheadRequested(double seconds);
   void keyPoseRequested();
   void playToggled(bool play);

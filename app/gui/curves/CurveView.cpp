@@ -1,7 +1,8 @@
-#include "CurveView.h"
+#include "gui/curves/CurveView.h"
 
-#include "CurveColours.h"
-#include "GridTicks.h"
+#include "gui/curves/CurveColours.h"
+#include "gui/curves/GridTicks.h"
+#include "gui/MergeId.h"
 
 #include <QKeyEvent>
 #include <QMouseEvent>
@@ -39,14 +40,14 @@ constexpr double dragThreshold = 3;   // pixels before a press becomes a drag
 constexpr double maxSlope = 1e6;      // keeps a handle dragged onto its key finite
 
 // Blender's colour coding of handle types, so the type is visible at a glance.
-QColor handleColour(HandleType type)
+QColor handleColour(model::HandleType type)
 {
   switch (type)
   {
-  case HandleType::Free: return {0xd0, 0xd0, 0xd0};
-  case HandleType::Aligned: return {0xf0, 0x8c, 0xd2};
-  case HandleType::Auto: return {0xf0, 0xd2, 0x50};
-  case HandleType::AutoClamped: return {0xf0, 0x8c, 0x5a};
+  case model::HandleType::Free: return {0xd0, 0xd0, 0xd0};
+  case model::HandleType::Aligned: return {0xf0, 0x8c, 0xd2};
+  case model::HandleType::Auto: return {0xf0, 0xd2, 0x50};
+  case model::HandleType::AutoClamped: return {0xf0, 0x8c, 0x5a};
   }
   return Qt::white;
 }
@@ -60,12 +61,6 @@ QPointF clampPixel(QPointF p)
 
 } // namespace
 
-int nextMergeId()
-{
-  static std::atomic<int> next{1};
-  return next++;
-}
-
 CurveView::CurveView(QWidget* parent) : QWidget(parent)
 {
   setFocusPolicy(Qt::StrongFocus);
@@ -76,7 +71,7 @@ CurveView::CurveView(QWidget* parent) : QWidget(parent)
 // ---------------------------------------------------------------------------------------------
 // State
 
-void CurveView::setClip(const Clip& clip)
+void CurveView::setClip(const model::Clip& clip)
 {
   // A clip from elsewhere (an undo during the drag, say) ends the drag: its steps were computed
   // from a clip that is no longer the current one.
@@ -344,7 +339,7 @@ void CurveView::frame(const std::vector<KeyRef>& keys)
   std::set<std::string> curves;
   for (const KeyRef& ref : keys)
   {
-    if (const Key* k = findKey(clip_, ref))
+    if (const model::Key* k = findKey(clip_, ref))
     {
       include(k->time, k->value);
       curves.insert(ref.primitive);
@@ -359,7 +354,7 @@ void CurveView::frame(const std::vector<KeyRef>& keys)
   const double t0 = tMin, t1 = tMax;
   for (const std::string& primitive : curves)
   {
-    const Curve& curve = clip_.curves.at(primitive);
+    const model::Curve& curve = clip_.curves.at(primitive);
     for (int i = 0; i <= 200 && t1 > t0; ++i)
     {
       const double t = t0 + (t1 - t0) * i / 200.0;
@@ -392,18 +387,18 @@ std::optional<QPointF> CurveView::handlePosition(const KeyRef& ref, TangentSide 
   {
     return std::nullopt;
   }
-  const Key* k = findKey(clip_, ref);
+  const model::Key* k = findKey(clip_, ref);
   if (k == nullptr)
   {
     return std::nullopt;
   }
   const auto& keys = clip_.curves.at(ref.primitive).keys();
-  const Key* prev = ref.index > 0 ? &keys[ref.index - 1] : nullptr;
-  const Key* next = ref.index + 1 < keys.size() ? &keys[ref.index + 1] : nullptr;
+  const model::Key* prev = ref.index > 0 ? &keys[ref.index - 1] : nullptr;
+  const model::Key* next = ref.index + 1 < keys.size() ? &keys[ref.index + 1] : nullptr;
   // A handle is shown where it shapes a Bezier segment; an end key shows its outer handle too
   // (it sets the linear extrapolation's slope), as long as its inner segment is Bezier.
-  const bool outBezier = k->interpolation == Interpolation::Bezier;
-  const bool inBezier = prev ? prev->interpolation == Interpolation::Bezier : outBezier;
+  const bool outBezier = k->interpolation == model::Interpolation::Bezier;
+  const bool inBezier = prev ? prev->interpolation == model::Interpolation::Bezier : outBezier;
   if ((side == TangentSide::Out && !outBezier) || (side == TangentSide::In && !inBezier))
   {
     return std::nullopt;
@@ -457,7 +452,7 @@ CurveView::Hit CurveView::hitTest(QPointF pixel) const
     }
     for (std::size_t i = 0; i < curve.size(); ++i)
     {
-      const Key& k = curve.keys()[i];
+      const model::Key& k = curve.keys()[i];
       const double d = distance({k.time, k.value});
       if (d <= bestDistance)
       {
@@ -472,7 +467,7 @@ CurveView::Hit CurveView::hitTest(QPointF pixel) const
 // ---------------------------------------------------------------------------------------------
 // Edits
 
-void CurveView::emitEdit(const Clip& after, const QString& action, int mergeId)
+void CurveView::emitEdit(const model::Clip& after, const QString& action, int mergeId)
 {
   lastEmitted_ = after;
   emit clipEdited(after, action, mergeId);
@@ -482,7 +477,7 @@ void CurveView::insertKeyAtPlayhead(const QString& primitive, double value)
 {
   const std::string name = primitive.toStdString();
   std::vector<KeyRef> inserted;
-  Clip after = insertKeys(clip_, {name}, playhead_, &inserted);
+  model::Clip after = insertKeys(clip_, {name}, playhead_, &inserted);
   after = moveKeys(after, inserted, 0, value - findKey(after, inserted.front())->value, 0);
   setSelection({inserted.begin(), inserted.end()});
   emitEdit(after, tr("Insert key"), 0);
@@ -496,7 +491,7 @@ void CurveView::insertKeysOnTargetCurves()
     return;
   }
   std::vector<KeyRef> inserted;
-  const Clip after = insertKeys(clip_, targets, playhead_, &inserted);
+  const model::Clip after = insertKeys(clip_, targets, playhead_, &inserted);
   setSelection({inserted.begin(), inserted.end()});
   emitEdit(after, targets.size() == 1 ? tr("Insert key") : tr("Insert keys"), 0);
 }
@@ -508,7 +503,7 @@ void CurveView::deleteSelectedKeys()
     return;
   }
   const QString action = selection_.size() == 1 ? tr("Delete key") : tr("Delete keys");
-  const Clip after = removeKeys(clip_, selectedKeys());
+  const model::Clip after = removeKeys(clip_, selectedKeys());
   setSelection({});
   emitEdit(after, action, 0);
 }
@@ -528,12 +523,12 @@ void CurveView::pasteKeys()
     return;
   }
   std::vector<KeyRef> pasted;
-  const Clip after = mien::gui::pasteKeys(clip_, clipboard_, playhead_, &pasted);
+  const model::Clip after = mien::gui::pasteKeys(clip_, clipboard_, playhead_, &pasted);
   setSelection({pasted.begin(), pasted.end()});
   emitEdit(after, tr("Paste keys"), 0);
 }
 
-void CurveView::setSelectedInterpolation(Interpolation mode)
+void CurveView::setSelectedInterpolation(model::Interpolation mode)
 {
   if (!selection_.empty())
   {
@@ -541,7 +536,7 @@ void CurveView::setSelectedInterpolation(Interpolation mode)
   }
 }
 
-void CurveView::setSelectedHandleType(HandleType type)
+void CurveView::setSelectedHandleType(model::HandleType type)
 {
   if (!selection_.empty())
   {
@@ -549,10 +544,10 @@ void CurveView::setSelectedHandleType(HandleType type)
   }
 }
 
-void CurveView::setTargetExtrapolation(Extrapolation pre, Extrapolation post)
+void CurveView::setTargetExtrapolation(model::Extrapolation pre, model::Extrapolation post)
 {
   const std::vector<std::string> targets = targetCurves();
-  const Clip after = setExtrapolation(clip_, targets, pre, post);
+  const model::Clip after = setExtrapolation(clip_, targets, pre, post);
   if (!(after == clip_))
   {
     emitEdit(after, tr("Set extrapolation"), 0);
@@ -635,7 +630,7 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
     drag_ = pendingAs_;
     dragClip_ = clip_;
     dragKeys_ = selectedKeys();
-    dragMergeId_ = nextMergeId();
+    dragMergeId_ = newMergeId();
     lastEmitted_.reset();
     selectionBeforeBox_ = boxAdds_ ? selection_ : std::set<KeyRef>{};
   }
@@ -691,7 +686,7 @@ void CurveView::dragKeys(QPointF pixel, bool constrain)
   const double dt = d.x() / r.width() * (t1_ - t0_);
   const double dv = -d.y() / r.height() * (v1_ - v0_);
   std::vector<KeyRef> moved;
-  const Clip after = moveKeys(dragClip_, dragKeys_, dt, dv, snapping_ ? clip_.fps : 0, &moved);
+  const model::Clip after = moveKeys(dragClip_, dragKeys_, dt, dv, snapping_ ? clip_.fps : 0, &moved);
   if (lastEmitted_ && *lastEmitted_ == after)
   {
     return; // a step within one frame that snapping swallowed
@@ -702,7 +697,7 @@ void CurveView::dragKeys(QPointF pixel, bool constrain)
 
 void CurveView::dragHandle(QPointF pixel)
 {
-  const Key* k = findKey(dragClip_, pressHit_.key);
+  const model::Key* k = findKey(dragClip_, pressHit_.key);
   if (k == nullptr)
   {
     return;
@@ -713,7 +708,7 @@ void CurveView::dragHandle(QPointF pixel)
   const double slope = pressHit_.side == TangentSide::Out
                          ? (tv.y() - k->value) / std::max(tv.x() - k->time, minDt)
                          : (k->value - tv.y()) / std::max(k->time - tv.x(), minDt);
-  const Clip after =
+  const model::Clip after =
     setTangent(dragClip_, pressHit_.key, pressHit_.side, std::clamp(slope, -maxSlope, maxSlope));
   if (lastEmitted_ && *lastEmitted_ == after)
   {
@@ -928,7 +923,7 @@ void CurveView::drawGrid(QPainter& p) const
   }
 }
 
-void CurveView::drawCurve(QPainter& p, const std::string& primitive, const Curve& curve) const
+void CurveView::drawCurve(QPainter& p, const std::string& primitive, const model::Curve& curve) const
 {
   const QRectF plot = plotRect();
   const double start = curve.startTime(), end = curve.endTime();
@@ -943,7 +938,7 @@ void CurveView::drawCurve(QPainter& p, const std::string& primitive, const Curve
   }
   const double hair = (t1_ - t0_) * 1e-6;
   auto addKeyTimes = [&](double offset) {
-    for (const Key& k : curve.keys())
+    for (const model::Key& k : curve.keys())
     {
       const double t = k.time + offset;
       if (t >= t0_ - hair && t <= t1_ + hair)
@@ -954,8 +949,8 @@ void CurveView::drawCurve(QPainter& p, const std::string& primitive, const Curve
     }
   };
   addKeyTimes(0);
-  const bool cycles = (curve.preExtrapolation() == Extrapolation::Cycle ||
-                       curve.postExtrapolation() == Extrapolation::Cycle) &&
+  const bool cycles = (curve.preExtrapolation() == model::Extrapolation::Cycle ||
+                       curve.postExtrapolation() == model::Extrapolation::Cycle) &&
                       period > 0 && (t1_ - t0_) / period < 200;
   if (cycles)
   {
@@ -1016,7 +1011,7 @@ void CurveView::drawCurve(QPainter& p, const std::string& primitive, const Curve
   p.drawPath(inside);
 }
 
-void CurveView::drawKeys(QPainter& p, const std::string& primitive, const Curve& curve) const
+void CurveView::drawKeys(QPainter& p, const std::string& primitive, const model::Curve& curve) const
 {
   // Handles under the keys.
   for (std::size_t i = 0; i < curve.size(); ++i)
@@ -1026,7 +1021,7 @@ void CurveView::drawKeys(QPainter& p, const std::string& primitive, const Curve&
     {
       continue;
     }
-    const Key& k = curve.keys()[i];
+    const model::Key& k = curve.keys()[i];
     const QPointF keyPixel = viewToScreen({k.time, k.value});
     const QColor colour = handleColour(k.handle);
     for (TangentSide side : {TangentSide::In, TangentSide::Out})
@@ -1044,13 +1039,13 @@ void CurveView::drawKeys(QPainter& p, const std::string& primitive, const Curve&
   }
   for (std::size_t i = 0; i < curve.size(); ++i)
   {
-    const Key& k = curve.keys()[i];
+    const model::Key& k = curve.keys()[i];
     const QPointF pixel = viewToScreen({k.time, k.value});
     const bool selected = selection_.count({primitive, i}) != 0;
     p.setPen(QPen(selected ? QColor(0xff, 0xf0, 0xd8) : keyOutlineColour, 1.2));
     p.setBrush(selected ? selectedKeyColour : keyColour);
     // Diamonds for keys whose segment is stepped, circles otherwise (as in Natron's editor).
-    if (k.interpolation == Interpolation::Constant)
+    if (k.interpolation == model::Interpolation::Constant)
     {
       const double r = selected ? 5 : 4.5;
       const QPointF pts[4] = {pixel + QPointF(0, -r), pixel + QPointF(r, 0),

@@ -16,9 +16,9 @@
 // Keys: Delete, Ctrl+C, Ctrl+V (at the playhead), A (select all), F (frame selected, or all
 // when nothing is selected), Home (frame all).
 
-#include "ClipEdits.h"
+#include "gui/curves/ClipEdits.h"
 
-#include "Clip.h"
+#include "model/animation/Clip.h"
 
 #include <QColor>
 #include <QPointF>
@@ -48,8 +48,8 @@ public:
 
   // Keeps the selected keys that still exist in the new clip. The first clip with keys frames
   // the view.
-  void setClip(const mien::Clip& clip);
-  const mien::Clip& currentClip() const { return clip_; }
+  void setClip(const mien::model::Clip& clip);
+  const mien::model::Clip& currentClip() const { return clip_; }
 
   void setPlayhead(double seconds);
   double playhead() const { return playhead_; }
@@ -103,15 +103,15 @@ public slots:
   void deleteSelectedKeys();
   void copySelectedKeys();
   void pasteKeys(); // at the playhead, onto the curves they were copied from
-  void setSelectedInterpolation(mien::Interpolation mode);
-  void setSelectedHandleType(mien::HandleType type);
+  void setSelectedInterpolation(mien::model::Interpolation mode);
+  void setSelectedHandleType(mien::model::HandleType type);
   // On the target curves.
-  void setTargetExtrapolation(mien::Extrapolation pre, mien::Extrapolation post);
+  void setTargetExtrapolation(mien::model::Extrapolation pre, mien::model::Extrapolation post);
 
 signals:
   // Every edit. All the steps of one mouse drag carry the same nonzero mergeId (a new one per
   // drag, unique in the process); single edits carry 0.
-  void clipEdited(const mien::Clip& after, const QString& actionName, int mergeId);
+  void clipEdited(const mien::model::Clip& after, const QString& actionName, int mergeId);
   void playheadRequested(double seconds);
   void selectionChanged();
   void snappingChanged(bool on);
@@ -150,17 +150,17 @@ private:
   Hit hitTest(QPointF pixel) const;
   void frame(const std::vector<KeyRef>& keys);
   void setSelection(std::set<KeyRef> selection);
-  void emitEdit(const Clip& after, const QString& action, int mergeId);
+  void emitEdit(const model::Clip& after, const QString& action, int mergeId);
   double timeAtRuler(double x) const;
   void dragKeys(QPointF pixel, bool constrain);
   void dragHandle(QPointF pixel);
 
   void drawGrid(QPainter& p) const;
-  void drawCurve(QPainter& p, const std::string& primitive, const Curve& curve) const;
-  void drawKeys(QPainter& p, const std::string& primitive, const Curve& curve) const;
+  void drawCurve(QPainter& p, const std::string& primitive, const model::Curve& curve) const;
+  void drawKeys(QPainter& p, const std::string& primitive, const model::Curve& curve) const;
   void drawRuler(QPainter& p) const;
 
-  Clip clip_;
+  model::Clip clip_;
   std::set<KeyRef> selection_;
   std::set<std::string> hidden_;
   std::map<std::string, QColor> colours_;     // the application's choices
@@ -179,18 +179,14 @@ private:
   QPointF pressPixel_;
   QPointF lastPixel_;
   Hit pressHit_;
-  Clip dragClip_;
+  model::Clip dragClip_;
   std::vector<KeyRef> dragKeys_;
-  std::optional<Clip> lastEmitted_;
+  std::optional<model::Clip> lastEmitted_;
   int dragMergeId_ = 0;
   bool toggleOnRelease_ = false;
   bool selectOnlyOnRelease_ = false;
   std::set<KeyRef> selectionBeforeBox_;
   bool boxAdds_ = false;
 };
-
-// A new nonzero id for one drag; ids are never reused in a process, so two views (or two drags)
-// never merge into each other's undo step.
-int nextMergeId();
 
 } // namespace mien::gui

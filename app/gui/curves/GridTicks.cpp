@@ -1,4 +1,4 @@
-#include "GridTicks.h"
+#include "gui/curves/GridTicks.h"
 
 #include <algorithm>
 #include <cmath>

@@ -1,7 +1,7 @@
-#include "TimelineWidget.h"
+#include "gui/curves/TimelineWidget.h"
 
-#include "ClipEdits.h"
-#include "GridTicks.h"
+#include "gui/curves/ClipEdits.h"
+#include "gui/curves/GridTicks.h"
 
 #include <QMouseEvent>
 #include <QPainter>
@@ -19,7 +19,7 @@ TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent)
   setAttribute(Qt::WA_OpaquePaintEvent);
 }
 
-void TimelineWidget::setClip(const Clip& clip)
+void TimelineWidget::setClip(const model::Clip& clip)
 {
   clip_ = clip;
   update();
@@ -113,7 +113,7 @@ void TimelineWidget::paintEvent(QPaintEvent*)
   std::set<long long> frames;
   for (const auto& [primitive, curve] : clip_.curves)
   {
-    for (const Key& k : curve.keys())
+    for (const model::Key& k : curve.keys())
     {
       frames.insert(std::llround(k.time * fps * 16)); // sixteenth-frame resolution
     }

@@ -3,7 +3,7 @@
 // curve, and the playhead. Clicking or dragging asks for the playhead (snapped to frames); the
 // application moves it with setTime, as it does while playing.
 
-#include "Clip.h"
+#include "model/animation/Clip.h"
 
 #include <QWidget>
 
@@ -17,7 +17,7 @@ class TimelineWidget : public QWidget
 public:
   explicit TimelineWidget(QWidget* parent = nullptr);
 
-  void setClip(const mien::Clip& clip);
+  void setClip(const mien::model::Clip& clip);
   // Shown span is 0 .. max(length, the clip's last key, 1 s).
   void setLength(double seconds);
   double shownEnd() const;
@@ -44,7 +44,7 @@ protected:
 private:
   double requestedTime(double x) const;
 
-  Clip clip_;
+  model::Clip clip_;
   double length_ = 0;
   double time_ = 0;
   static constexpr double margin = 14; // room for the first and last frame labels

@@ -1,4 +1,4 @@
-#include "TransportBar.h"
+#include "gui/curves/TransportBar.h"
 
 #include <QCheckBox>
 #include <QDoubleSpinBox>

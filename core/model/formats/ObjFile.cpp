@@ -1,0 +1,562 @@
+#include "model/formats/ObjFile.h"
+
+#include "model/mesh/FaceImage.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/JsonText.h"
+#include "model/base/Limits.h"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <ostream>
+#include <string_view>
+
+namespace mien::model
+{
+namespace
+{
+
+void writeFloat(std::ostream& out, float value)
+{
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  out.write(buffer, result.ptr - buffer);
+}
+
+// One line per column: `prefix` then x y z.
+void writeColumns(std::ostream& out, const char* prefix, const Eigen::Matrix3Xf& columns)
+{
+  for (Eigen::Index v = 0; v < columns.cols(); ++v)
+  {
+    out << prefix;
+    writeFloat(out, columns(0, v));
+    out << ' ';
+    writeFloat(out, columns(1, v));
+    out << ' ';
+    writeFloat(out, columns(2, v));
+    out << '\n';
+  }
+}
+
+std::string_view nextToken(std::string_view& rest)
+{
+  const size_t begin = rest.find_first_not_of(" \t\r");
+  if (begin == std::string_view::npos)
+  {
+    rest = {};
+    return {};
+  }
+  rest.remove_prefix(begin);
+  const size_t end = rest.find_first_of(" \t\r");
+  const std::string_view token = rest.substr(0, end);
+  rest.remove_prefix(end == std::string_view::npos ? rest.size() : end);
+  return token;
+}
+
+} // namespace
+
+void writeObj(std::ostream& out, const std::vector<ObjObject>& objects)
+{
+  out << "# written by Mien\n";
+  long long base = 1;
+  for (const ObjObject& object : objects)
+  {
+    out << "o " << object.name << '\n';
+    const Eigen::Matrix3Xf& p = *object.positions;
+    writeColumns(out, "v ", p);
+    if (object.normals != nullptr)
+    {
+      writeColumns(out, "vn ", *object.normals);
+    }
+    const Eigen::Matrix3Xi& t = *object.triangles;
+    for (Eigen::Index f = 0; f < t.cols(); ++f)
+    {
+      out << 'f';
+      for (int c = 0; c < 3; ++c)
+      {
+        const long long index = base + t(c, f);
+        out << ' ' << index;
+        if (object.normals != nullptr)
+        {
+          out << "//" << index;
+        }
+      }
+      out << '\n';
+    }
+    base += p.cols();
+  }
+}
+
+namespace
+{
+
+// A number token, or nothing when the token is not a finite number of sane size.
+bool parseCoordinate(std::string_view token, float& out)
+{
+  double value = 0;
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
+  if (token.empty() || ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value) ||
+      std::fabs(value) > 1e30)
+  {
+    return false;
+  }
+  out = static_cast<float>(value);
+  return true;
+}
+
+// A 1-based (or negative, relative) OBJ index into `count` items; -1 when malformed or out of range.
+long long parseIndex(std::string_view token, long long count)
+{
+  long long index = 0;
+  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), index);
+  if (token.empty() || ec != std::errc() || ptr != token.data() + token.size() || index == 0)
+  {
+    return -2;
+  }
+  const long long zeroBased = index > 0 ? index - 1 : count + index;
+  return zeroBased >= 0 && zeroBased < count ? zeroBased : -1;
+}
+
+// Calls line(lineNumber, keyword, rest) for each line of the text.
+template <typename Line>
+void forEachLine(const std::string& text, Line&& line)
+{
+  size_t lineNumber = 0;
+  size_t lineStart = 0;
+  while (lineStart < text.size())
+  {
+    ++lineNumber;
+    size_t lineEnd = text.find('\n', lineStart);
+    if (lineEnd == std::string::npos)
+    {
+      lineEnd = text.size();
+    }
+    std::string_view rest(text.data() + lineStart, lineEnd - lineStart);
+    lineStart = lineEnd + 1;
+    const std::string_view keyword = nextToken(rest);
+    line(lineNumber, keyword, rest);
+  }
+}
+
+// The rest of a statement as one name (material names and file names may hold spaces).
+std::string restOfLine(std::string_view rest)
+{
+  const size_t begin = rest.find_first_not_of(" \t");
+  const size_t end = rest.find_last_not_of(" \t\r");
+  return begin == std::string_view::npos ? std::string() : std::string(rest.substr(begin, end - begin + 1));
+}
+
+} // namespace
+
+ObjContents parseObj(const std::string& text, const std::string& sourceName)
+{
+  std::vector<float> coords;
+  std::vector<float> colours; // r g b per vertex, while every vertex so far has one
+  bool everyVertexColoured = true;
+  std::vector<float> texCoords;
+  std::vector<int> indices;
+  std::vector<int> polygon;
+  std::vector<long long> polygonUvs;
+  std::vector<long long> uvOfVertex; // index into texCoords / 2, or -1
+  size_t seamVertices = 0;
+  std::vector<char> seamCounted;
+  ObjContents result;
+  int currentPart = -1;
+  size_t lineNumber = 0;
+  const auto fail = [&](const std::string& message) {
+    throw FileFormatError(sourceName + ":" + std::to_string(lineNumber) + ": " + message);
+  };
+  forEachLine(text, [&](size_t number, std::string_view keyword, std::string_view rest) {
+    lineNumber = number;
+    if (keyword == "v")
+    {
+      float xyz[6];
+      int count = 0;
+      for (std::string_view token = nextToken(rest); !token.empty() && count < 7; token = nextToken(rest), ++count)
+      {
+        if (count >= 6 || !parseCoordinate(token, xyz[count]))
+        {
+          fail(count < 3 ? "expected 3 finite numbers after 'v', got \"" + std::string(token) + "\""
+                         : "expected x y z, or x y z r g b, after 'v', got \"" + std::string(token) + "\"");
+        }
+      }
+      if (count < 3)
+      {
+        fail("expected 3 finite numbers after 'v', got \"\"");
+      }
+      if (count != 3 && count != 6)
+      {
+        fail("expected x y z, or x y z r g b, after 'v', got " + std::to_string(count) + " numbers");
+      }
+      coords.insert(coords.end(), xyz, xyz + 3);
+      if (count == 6 && everyVertexColoured)
+      {
+        colours.insert(colours.end(), xyz + 3, xyz + 6);
+      }
+      else
+      {
+        everyVertexColoured = false;
+      }
+      if (coords.size() / 3 > limits::maxVertices)
+      {
+        fail("too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
+      }
+    }
+    else if (keyword == "vt")
+    {
+      float uv[2];
+      for (float& c : uv)
+      {
+        const std::string_view token = nextToken(rest);
+        if (!parseCoordinate(token, c))
+        {
+          fail("expected 2 finite numbers after 'vt', got \"" + std::string(token) + "\"");
+        }
+      }
+      texCoords.insert(texCoords.end(), uv, uv + 2);
+      if (texCoords.size() / 2 > limits::maxVertices)
+      {
+        fail("too many texture coordinates (the limit is " + std::to_string(limits::maxVertices) + ")");
+      }
+    }
+    else if (keyword == "usemtl")
+    {
+      const std::string name = restOfLine(rest);
+      if (name.empty() || name.size() > 256)
+      {
+        fail("expected a material name of 1 to 256 bytes after 'usemtl'");
+      }
+      // The name becomes a part's, saved in the project (JSON text is UTF-8).
+      if (!isValidUtf8(name))
+      {
+        fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+      }
+      currentPart = -1;
+      for (size_t p = 0; p < result.parts.size(); ++p)
+      {
+        if (result.parts[p].name == name)
+        {
+          currentPart = static_cast<int>(p);
+        }
+      }
+      if (currentPart < 0)
+      {
+        if (result.parts.size() >= limits::maxMeshParts)
+        {
+          fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+        }
+        result.parts.push_back({name, {}, std::nullopt});
+        currentPart = static_cast<int>(result.parts.size()) - 1;
+      }
+    }
+    else if (keyword == "mtllib")
+    {
+      const std::string name = restOfLine(rest);
+      if (!name.empty() && result.materialLibraries.size() < 64)
+      {
+        result.materialLibraries.push_back(name);
+      }
+    }
+    else if (keyword == "f")
+    {
+      polygon.clear();
+      polygonUvs.clear();
+      const long long vertexCount = static_cast<long long>(coords.size() / 3);
+      const long long uvCount = static_cast<long long>(texCoords.size() / 2);
+      for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest))
+      {
+        const size_t slash = token.find('/');
+        const long long index = parseIndex(token.substr(0, slash), vertexCount);
+        if (index == -2)
+        {
+          fail("expected a vertex index after 'f', got \"" + std::string(token) + "\"");
+        }
+        if (index < 0)
+        {
+          fail("vertex index " + std::string(token.substr(0, slash)) + " is out of range (" +
+               std::to_string(vertexCount) + " vertices so far)");
+        }
+        polygon.push_back(static_cast<int>(index));
+        long long uv = -1;
+        if (slash != std::string_view::npos)
+        {
+          const std::string_view rest2 = token.substr(slash + 1);
+          const std::string_view uvToken = rest2.substr(0, rest2.find('/'));
+          if (!uvToken.empty())
+          {
+            uv = parseIndex(uvToken, uvCount);
+            if (uv < 0)
+            {
+              fail("texture coordinate index " + std::string(uvToken) + " is " +
+                   (uv == -2 ? "not a number" : "out of range (" + std::to_string(uvCount) + " so far)"));
+            }
+          }
+        }
+        polygonUvs.push_back(uv);
+      }
+      if (polygon.size() < 3)
+      {
+        fail("a face needs at least 3 vertices, got " + std::to_string(polygon.size()));
+      }
+      for (size_t i = 1; i + 1 < polygon.size(); ++i)
+      {
+        const int a = polygon[0], b = polygon[i], c = polygon[i + 1];
+        if (a == b || b == c || a == c)
+        {
+          fail("face repeats a vertex");
+        }
+        if (currentPart >= 0)
+        {
+          result.parts[static_cast<size_t>(currentPart)].triangles.push_back(static_cast<int>(indices.size() / 3));
+        }
+        indices.insert(indices.end(), {a, b, c});
+      }
+      if (uvOfVertex.size() < static_cast<size_t>(vertexCount))
+      {
+        uvOfVertex.resize(static_cast<size_t>(vertexCount), -1);
+        seamCounted.resize(static_cast<size_t>(vertexCount), 0);
+      }
+      for (size_t i = 0; i < polygon.size(); ++i)
+      {
+        const long long uv = polygonUvs[i];
+        long long& kept = uvOfVertex[static_cast<size_t>(polygon[i])];
+        if (uv < 0)
+        {
+          continue;
+        }
+        if (kept < 0)
+        {
+          kept = uv;
+        }
+        else if (kept != uv &&
+                 (texCoords[2 * kept] != texCoords[2 * uv] || texCoords[2 * kept + 1] != texCoords[2 * uv + 1]) &&
+                 seamCounted[static_cast<size_t>(polygon[i])] == 0)
+        {
+          seamCounted[static_cast<size_t>(polygon[i])] = 1;
+          ++seamVertices;
+        }
+      }
+      if (indices.size() / 3 > limits::maxTriangles)
+      {
+        fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+      }
+    }
+  });
+  if (indices.empty())
+  {
+    throw FileFormatError(sourceName + ": no faces: expected at least one 'f' line");
+  }
+  const Eigen::Index n = static_cast<Eigen::Index>(coords.size() / 3);
+  Eigen::Matrix3Xf positions = Eigen::Map<const Eigen::Matrix3Xf>(coords.data(), 3, n);
+  Eigen::Matrix3Xi triangles =
+    Eigen::Map<const Eigen::Matrix3Xi>(indices.data(), 3, static_cast<Eigen::Index>(indices.size() / 3));
+  result.mesh = TriangleMesh(std::move(positions), std::move(triangles));
+
+  if (everyVertexColoured && n > 0)
+  {
+    result.colours = Eigen::Map<const Eigen::Matrix3Xf>(colours.data(), 3, n).cwiseMax(0.0f).cwiseMin(1.0f);
+  }
+  uvOfVertex.resize(static_cast<size_t>(n), -1);
+  size_t withoutUv = 0;
+  bool anyUv = false;
+  for (long long uv : uvOfVertex)
+  {
+    anyUv = anyUv || uv >= 0;
+  }
+  if (anyUv)
+  {
+    result.uvs.setZero(2, n);
+    for (Eigen::Index v = 0; v < n; ++v)
+    {
+      const long long uv = uvOfVertex[static_cast<size_t>(v)];
+      if (uv >= 0)
+      {
+        result.uvs.col(v) = Eigen::Vector2f(texCoords[2 * uv], texCoords[2 * uv + 1]);
+      }
+      else if (!result.mesh.vertexTriangles().empty() &&
+               result.mesh.vertexTriangleOffsets()[v] != result.mesh.vertexTriangleOffsets()[v + 1])
+      {
+        ++withoutUv;
+      }
+    }
+  }
+  addUvWarnings(result.warnings, sourceName, seamVertices, withoutUv);
+  if (!result.parts.empty())
+  {
+    // Triangles before the first usemtl form a part of their own.
+    std::vector<char> inPart(static_cast<size_t>(result.mesh.triangleCount()), 0);
+    for (const MeshPart& part : result.parts)
+    {
+      for (int t : part.triangles)
+      {
+        inPart[static_cast<size_t>(t)] = 1;
+      }
+    }
+    MeshPart unassigned{"default", {}, std::nullopt};
+    for (int t = 0; t < result.mesh.triangleCount(); ++t)
+    {
+      if (inPart[static_cast<size_t>(t)] == 0)
+      {
+        unassigned.triangles.push_back(t);
+      }
+    }
+    // A material the file itself names "default" is the same part (two parts of one name could
+    // not be saved and loaded back).
+    const auto named = std::find_if(result.parts.begin(), result.parts.end(),
+                                    [](const MeshPart& part) { return part.name == "default"; });
+    if (!unassigned.triangles.empty() && named != result.parts.end())
+    {
+      named->triangles.insert(named->triangles.end(), unassigned.triangles.begin(), unassigned.triangles.end());
+      std::sort(named->triangles.begin(), named->triangles.end());
+    }
+    else if (!unassigned.triangles.empty())
+    {
+      if (result.parts.size() >= limits::maxMeshParts)
+      {
+        throw FileFormatError(sourceName + ": too many materials (the limit is " +
+                              std::to_string(limits::maxMeshParts) + ", counting the faces before the first 'usemtl')");
+      }
+      result.parts.insert(result.parts.begin(), std::move(unassigned));
+    }
+    std::erase_if(result.parts, [](const MeshPart& part) { return part.triangles.empty(); });
+  }
+  return result;
+}
+
+TriangleMesh parseObjMesh(const std::string& text, const std::string& sourceName)
+{
+  return parseObj(text, sourceName).mesh;
+}
+
+std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::string& sourceName)
+{
+  std::map<std::string, ObjMaterial> materials;
+  ObjMaterial* current = nullptr;
+  forEachLine(text, [&](size_t lineNumber, std::string_view keyword, std::string_view rest) {
+    const auto fail = [&](const std::string& message) {
+      throw FileFormatError(sourceName + ":" + std::to_string(lineNumber) + ": " + message);
+    };
+    if (keyword == "newmtl")
+    {
+      const std::string name = restOfLine(rest);
+      if (name.empty() || name.size() > 256)
+      {
+        fail("expected a material name of 1 to 256 bytes after 'newmtl'");
+      }
+      if (!isValidUtf8(name))
+      {
+        fail("expected a material name in UTF-8 after 'newmtl', got bytes that are not");
+      }
+      if (materials.size() >= limits::maxMeshParts)
+      {
+        fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+      }
+      current = &materials[name];
+    }
+    else if (keyword == "Kd" || keyword == "map_Kd")
+    {
+      if (current == nullptr)
+      {
+        fail("'" + std::string(keyword) + "' before any 'newmtl'");
+      }
+      if (keyword == "Kd")
+      {
+        Eigen::Vector3f rgb;
+        for (int c = 0; c < 3; ++c)
+        {
+          const std::string_view token = nextToken(rest);
+          if (!parseCoordinate(token, rgb[c]) || rgb[c] < 0.0f || rgb[c] > 1.0f)
+          {
+            fail("expected 3 numbers in [0, 1] after 'Kd', got \"" + std::string(token) + "\"");
+          }
+        }
+        current->diffuse = rgb;
+      }
+      else
+      {
+        // map_Kd [-option value ...] file: the options are ours to skip; the file is the last word.
+        std::string_view file;
+        for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest))
+        {
+          file = token;
+        }
+        if (file.empty())
+        {
+          fail("expected an image file name after 'map_Kd'");
+        }
+        // The path is saved in the project (UTF-8 JSON text, at most maxStringBytes).
+        if (!isValidUtf8(file) || file.size() > limits::maxStringBytes)
+        {
+          fail("expected an image file name in UTF-8 of at most " + std::to_string(limits::maxStringBytes) +
+               " bytes after 'map_Kd'");
+        }
+        current->diffuseMap = std::string(file);
+      }
+    }
+  });
+  return materials;
+}
+
+ObjContents readObj(const std::filesystem::path& path)
+{
+  ObjContents contents = parseObj(readInputFile(path, limits::maxFileBytes), path.string());
+  std::map<std::string, ObjMaterial> materials;
+  for (const std::string& library : contents.materialLibraries)
+  {
+    const std::filesystem::path mtl = path.parent_path() / library;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(mtl, ec))
+    {
+      contents.warnings.push_back(path.string() + ": material library " + library +
+                                  " not found beside it; parts keep the default colour");
+      continue;
+    }
+    for (auto& [name, material] : parseMtl(readInputFile(mtl, limits::maxFileBytes), mtl.string()))
+    {
+      if (material.diffuseMap.size() > 0)
+      {
+        material.diffuseMap = (mtl.parent_path() / material.diffuseMap).string();
+      }
+      materials.emplace(name, std::move(material));
+    }
+  }
+  for (MeshPart& part : contents.parts)
+  {
+    const auto found = materials.find(part.name);
+    if (found == materials.end())
+    {
+      continue;
+    }
+    part.colour = found->second.diffuse;
+    if (contents.texture.empty() && !found->second.diffuseMap.empty())
+    {
+      contents.texture = found->second.diffuseMap;
+    }
+  }
+  if (!contents.texture.empty())
+  {
+    if (const auto problem = textureFileProblem(contents.texture, contents.uvs.cols() > 0))
+    {
+      contents.warnings.push_back(path.string() + ": texture " + contents.texture.string() + " (map_Kd) " + *problem);
+      contents.texture.clear();
+    }
+  }
+  return contents;
+}
+
+Face meshOnlyFace(ObjContents contents)
+{
+  Face face = meshOnlyFace(std::move(contents.mesh));
+  face.uvs = std::move(contents.uvs);
+  face.skinColours = std::move(contents.colours);
+  face.parts = std::move(contents.parts);
+  face.baseColourTexture = std::move(contents.texture);
+  return face;
+}
+
+TriangleMesh readObjMesh(const std::filesystem::path& path)
+{
+  return parseObjMesh(readInputFile(path, limits::maxFileBytes), path.string());
+}
+
+} // namespace mien::model

@@ -1,0 +1,73 @@
+#pragma once
+// Pose evaluation: primitives -> muscles in order -> jaw -> eyelids -> eyes -> head -> normals,
+// always from the rest positions (so reset is free and the result is deterministic).
+//
+// Waters' muscles act in sequence, each on the positions the previous one left, but every step
+// reads and writes one vertex only. So the fast path runs all muscles over one block of nearby
+// vertices before the next block (blocks in parallel), and skips a muscle for a block whose
+// bounding box lies beyond the muscle's reach. Blocks are runs of 256 vertices in Morton
+// (Z-curve) order of the rest shape, so they are compact whatever order the file's vertices
+// come in; the vertex order itself is never changed. Normals are recomputed only in
+// 64-vertex patches near a moved vertex; elsewhere the rest normals are exact. The result is bit-for-bit
+// the one of the plain loop in evaluateReference(), which tests check.
+
+#include "model/rig/Face.h"
+#include "model/rig/Primitive.h"
+
+#include <Eigen/Geometry>
+
+#include <vector>
+
+namespace mien::model
+{
+
+class PoseEvaluator
+{
+public:
+  static constexpr int blockSize = 256; // vertices a muscle is culled against together
+  static constexpr int patchSize = 64;  // vertices whose normals are refreshed together
+
+  // Precomputes the blocks of `face.mesh`; `face` must outlive the evaluator and its mesh must
+  // not change (build a new evaluator for a new mesh). Rig, tags and eyes are read afresh on
+  // every evaluation, so they may be edited between poses.
+  explicit PoseEvaluator(const Face& face);
+
+  // `values` are indexed as PrimitiveSet(face.rig): muscles first, then the fixed primitives.
+  // Throws std::invalid_argument when the count does not match.
+  void evaluate(const PrimitiveValues& values, PosedFace& out);
+
+  // The plain loop over every vertex and muscle, single-threaded: the definition of the result.
+  static void evaluateReference(const Face& face, const PrimitiveValues& values, PosedFace& out);
+
+private:
+  int blockBegin(int b) const { return b * blockSize; }
+  int blockEnd(int b) const;
+  int patchBegin(int p) const { return p * patchSize; }
+  int patchEnd(int p) const;
+
+  const Face& face_;
+  int blockCount_ = 0;
+  std::vector<int> order_;   // vertex indices in Morton order; block b is a run of it
+  bool identityOrder_ = false; // order_ is 0, 1, 2, ...: blocks are runs of the arrays
+  int patchCount_ = 0;
+  std::vector<int> patchOf_; // per vertex, its patch
+  std::vector<Eigen::AlignedBox3f> restBoxes_;
+  // Patches whose vertices share a triangle with patch p: normalDeps_[depOffsets_[p]..[p+1]).
+  // If none of them moved, patch p keeps its rest normals.
+  std::vector<int> depOffsets_;
+  std::vector<int> normalDeps_;
+  // What moved in this evaluation: per patch (to skip whole patches) and per vertex (so that
+  // only triangles with a moved corner and vertices next to one get new normals).
+  std::vector<unsigned char> patchMoved_;
+  std::vector<unsigned char> vertexMoved_;
+  // Triangle cross products of the current pose. Each triangle belongs to the patch of its first
+  // corner (ownedTriangles_[ownedOffsets_[p]..[p+1])); a patch's triangles are recomputed when a
+  // patch near it moved, and put back to rest once, when nothing near it moves any more.
+  std::vector<int> ownedOffsets_;
+  std::vector<int> ownedTriangles_;
+  std::vector<unsigned char> ownedPosed_;
+  std::vector<unsigned char> triangleMoved_; // a corner moved (so the cross product is new)
+  Eigen::Matrix3Xf crosses_;
+};
+
+} // namespace mien::model

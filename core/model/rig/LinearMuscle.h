@@ -1,0 +1,127 @@
+#pragma once
+// Waters' linear muscle (Waters 1987, as in his SimpleFace code): a vector from the bony
+// attachment (tail) to the insertion in the skin (head) that pulls the skin inside a cone of
+// half-angle `zone` around it towards the tail, fading out radially between the fall-off start
+// and end distances.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+namespace mien::model
+{
+
+enum class Side
+{
+  Centre,
+  Left,
+  Right,
+};
+
+struct LinearMuscle
+{
+  std::string name;
+  Eigen::Vector3f head = Eigen::Vector3f::Zero(); // insertion in the skin
+  Eigen::Vector3f tail = Eigen::Vector3f::Zero(); // bony attachment
+  float falloffStart = 0.0f;                      // distance from the tail
+  float falloffEnd = 1.0f;
+  float zoneDegrees = 45.0f; // half-angle of the cone of influence, in (0, 90)
+  float scale = 1.0f;        // multiplies the contraction; Waters' data has none (1)
+  Side side = Side::Centre;
+  std::string mirror; // name of the partner muscle on the other side, empty for none
+
+  bool operator==(const LinearMuscle&) const = default;
+};
+
+// Everything the per-vertex step needs, computed once per muscle and pose.
+struct MuscleKernel
+{
+  Eigen::Vector3f tail;
+  Eigen::Vector3f axis; // head - tail
+  float axisLength;
+  float zoneRadians;
+  float cosZone;
+  float k; // contraction * scale
+  float start;
+  float end;
+  float reachSquared; // end² with a little slack: a cheap, conservative first test
+
+  MuscleKernel(const LinearMuscle& m, float contraction)
+    : tail(m.tail)
+    , axis(m.head - m.tail)
+    , axisLength(axis.norm())
+    , zoneRadians(m.zoneDegrees * std::numbers::pi_v<float> / 180.0f)
+    , cosZone(std::cos(zoneRadians))
+    , k(contraction * m.scale)
+    , start(m.falloffStart)
+    , end(m.falloffEnd)
+    , reachSquared(m.falloffEnd * m.falloffEnd * 1.0001f)
+  {
+  }
+
+  // Moves the vertex at p = {x, y, z} as Waters' model says, or returns false when p is out of
+  // reach. The one formula both the reference loop and the fast evaluator call, so they agree
+  // exactly.
+  bool displace(float* p) const
+  {
+    const float bx = p[0] - tail.x();
+    const float by = p[1] - tail.y();
+    const float bz = p[2] - tail.z();
+    const float d2 = bx * bx + by * by + bz * bz;
+    if (d2 > reachSquared)
+    {
+      return false;
+    }
+    const float d = std::sqrt(d2);
+    if (d > end || d == 0.0f || axisLength == 0.0f)
+    {
+      return false;
+    }
+    const float cosAlpha = (axis.x() * bx + axis.y() * by + axis.z() * bz) / (axisLength * d);
+    if (cosAlpha < cosZone)
+    {
+      return false;
+    }
+    const float angular = k * (1.0f - cosAlpha / cosZone);
+    const float radial =
+      (d < start || end <= start)
+        ? 1.0f
+        : std::cos(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
+    const float f = angular * radial;
+    p[0] += f * bx;
+    p[1] += f * by;
+    p[2] += f * bz;
+    return true;
+  }
+
+  // False only when no point of the box can be moved: the box lies beyond the fall-off end, or
+  // outside the cone of influence (tested on the box's bounding sphere, with a margin so that
+  // rounding in displace() can never disagree).
+  bool mayReach(const Eigen::AlignedBox3f& box) const
+  {
+    if (box.squaredExteriorDistance(tail) > reachSquared)
+    {
+      return false;
+    }
+    const Eigen::Vector3f toCentre = box.center() - tail;
+    const float distance = toCentre.norm();
+    const float radius = 0.5f * box.diagonal().norm();
+    if (distance <= radius || axisLength == 0.0f)
+    {
+      return true;
+    }
+    const float limit = zoneRadians + std::asin(radius / distance) + 1e-3f;
+    if (limit >= std::numbers::pi_v<float>)
+    {
+      return true;
+    }
+    return axis.dot(toCentre) >= std::cos(limit) * axisLength * distance;
+  }
+};
+
+const char* sideName(Side side);
+
+} // namespace mien::model

@@ -1,0 +1,65 @@
+#include "model/rig/Rig.h"
+
+namespace mien::model
+{
+
+int Rig::findMuscle(const std::string& name) const
+{
+  for (size_t i = 0; i < muscles.size(); ++i)
+  {
+    if (muscles[i].name == name)
+    {
+      return static_cast<int>(i);
+    }
+  }
+  return -1;
+}
+
+const Eigen::Vector3f& Rig::pivot(Pivot which) const
+{
+  switch (which)
+  {
+    case Pivot::JawHinge: return jaw.pivot;
+    case Pivot::JawAxis: return jaw.axis;
+    case Pivot::LeftEyelid: return leftEyelid.pivot;
+    case Pivot::RightEyelid: return rightEyelid.pivot;
+    case Pivot::LeftEyeCentre: return leftEyeCentre;
+    case Pivot::RightEyeCentre: return rightEyeCentre;
+    case Pivot::Neck: break;
+  }
+  return neckPivot;
+}
+
+Eigen::Vector3f& Rig::pivot(Pivot which)
+{
+  return const_cast<Eigen::Vector3f&>(static_cast<const Rig&>(*this).pivot(which));
+}
+
+const char* pivotName(Pivot pivot)
+{
+  switch (pivot)
+  {
+    case Pivot::JawHinge: return "jaw hinge";
+    case Pivot::JawAxis: return "jaw axis";
+    case Pivot::LeftEyelid: return "left eyelid pivot";
+    case Pivot::RightEyelid: return "right eyelid pivot";
+    case Pivot::LeftEyeCentre: return "left eye centre";
+    case Pivot::RightEyeCentre: return "right eye centre";
+    case Pivot::Neck: break;
+  }
+  return "neck pivot";
+}
+
+Pivot mirroredPivot(Pivot pivot)
+{
+  switch (pivot)
+  {
+    case Pivot::LeftEyelid: return Pivot::RightEyelid;
+    case Pivot::RightEyelid: return Pivot::LeftEyelid;
+    case Pivot::LeftEyeCentre: return Pivot::RightEyeCentre;
+    case Pivot::RightEyeCentre: return Pivot::LeftEyeCentre;
+    default: return pivot;
+  }
+}
+
+} // namespace mien::model

@@ -1,0 +1,68 @@
+#pragma once
+// The rig: what moves the face. Waters' linear muscles (in order: they act one after another),
+// the jaw hinge and the eyelid pivots (rotating their weighted tags), the eyeballs (rotating
+// about their centres) and the head (rotating everything about the neck pivot, last).
+
+#include "model/rig/LinearMuscle.h"
+
+#include <Eigen/Core>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace mien::model
+{
+
+// A rotation of a tagged region about an axis through a point; positive angles follow the
+// right-hand rule about `axis`.
+struct TagRotation
+{
+  Eigen::Vector3f pivot = Eigen::Vector3f::Zero();
+  Eigen::Vector3f axis = Eigen::Vector3f::UnitX();
+  std::string tag;
+
+  bool operator==(const TagRotation&) const = default;
+};
+
+// The rig's points and axes that are not muscles, in one order for every view that lists or
+// edits them (the muscle editor's fields, the scene's handles, the undo step's name).
+enum class Pivot
+{
+  JawHinge,
+  JawAxis, // a direction, not a point
+  LeftEyelid,
+  RightEyelid,
+  LeftEyeCentre,
+  RightEyeCentre,
+  Neck,
+};
+
+inline constexpr std::array<Pivot, 7> allPivots{Pivot::JawHinge,      Pivot::JawAxis,        Pivot::LeftEyelid,
+                                                Pivot::RightEyelid,   Pivot::LeftEyeCentre,  Pivot::RightEyeCentre,
+                                                Pivot::Neck};
+
+// Lower case, for an undo step's name: "jaw hinge", "left eyelid pivot", ...
+const char* pivotName(Pivot pivot);
+// The pivot on the other side of the face (itself for the jaw and the neck).
+Pivot mirroredPivot(Pivot pivot);
+// Whether a pivot is a position (all but the jaw's axis), so that it can be dragged as a point.
+constexpr bool isPoint(Pivot pivot) { return pivot != Pivot::JawAxis; }
+
+struct Rig
+{
+  std::vector<LinearMuscle> muscles;
+  TagRotation jaw{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "jaw"};
+  TagRotation leftEyelid{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "left_eyelid"};
+  TagRotation rightEyelid{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "right_eyelid"};
+  Eigen::Vector3f leftEyeCentre = Eigen::Vector3f::Zero();
+  Eigen::Vector3f rightEyeCentre = Eigen::Vector3f::Zero();
+  Eigen::Vector3f neckPivot = Eigen::Vector3f::Zero();
+
+  int findMuscle(const std::string& name) const; // -1 when absent
+  const Eigen::Vector3f& pivot(Pivot which) const;
+  Eigen::Vector3f& pivot(Pivot which);
+  bool operator==(const Rig&) const = default;
+};
+
+} // namespace mien::model
