@@ -75,7 +75,7 @@ void BM_RedrawOnly(benchmark::State& state)
     const int drawn = window->viewport()->framesDrawn();
     QElapsedTimer timer;
     timer.start();
-    window->viewport()->update();
+    window->viewport()->requestFrame();
     if (!waitForFrame(drawn))
     {
       state.SkipWithError("no frame within 5 s of an update");

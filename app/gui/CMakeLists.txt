@@ -1,4 +1,4 @@
-# mien::gui — the Qt6 workstation: main window, VTK viewport (hosted in a QOpenGLWidget, see
+# mien::gui — the Qt6 workstation: main window, VTK viewport (a native child window, see
 # ViewportWidget.h), the docks, modes and the one undo stack. Depends on the model, the
 # renderer and the plugins; nothing below depends on it.
 add_library(mien_gui STATIC
@@ -21,6 +21,6 @@ add_library(mien_gui STATIC
 add_library(mien::gui ALIAS mien_gui)
 set_target_properties(mien_gui PROPERTIES AUTOMOC ON)
 target_include_directories(mien_gui PUBLIC ${PROJECT_SOURCE_DIR}/app)
-target_link_libraries(mien_gui PUBLIC mien::gui_curves mien_app_common mien::render Qt6::Widgets Qt6::OpenGL Qt6::OpenGLWidgets
+target_link_libraries(mien_gui PUBLIC mien::gui_curves mien_app_common mien::render Qt6::Widgets Qt6::OpenGL
                       CLI11::CLI11)
 mien_set_warnings(mien_gui)

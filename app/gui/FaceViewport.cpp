@@ -47,7 +47,7 @@ void FaceViewport::setFace(const model::Face* face)
   face_ = face;
   if (face_ == nullptr)
   {
-    update();
+    requestFrame();
     return;
   }
   evaluator_ = std::make_unique<model::PoseEvaluator>(*face_);
@@ -79,7 +79,7 @@ void FaceViewport::showPose(const model::PrimitiveValues& values)
   scene_->setPose(posed_, values);
   evaluationMs_ = static_cast<double>(sincePose_.nsecsElapsed()) / 1e6;
   poseWaiting_ = true;
-  update();
+  requestFrame();
 }
 
 void FaceViewport::rigChanged()
@@ -87,7 +87,7 @@ void FaceViewport::rigChanged()
   if (scene_)
   {
     scene_->rigChanged();
-    update();
+    requestFrame();
   }
 }
 
@@ -96,7 +96,7 @@ void FaceViewport::tagsChanged()
   if (scene_)
   {
     scene_->tagsChanged();
-    update();
+    requestFrame();
   }
 }
 
@@ -107,7 +107,7 @@ void FaceViewport::setDisplay(const render::DisplaySettings& display)
   {
     scene_->setDisplay(display);
   }
-  update();
+  requestFrame();
 }
 
 render::DisplaySettings FaceViewport::display() const
@@ -118,7 +118,7 @@ render::DisplaySettings FaceViewport::display() const
 void FaceViewport::setCameraPreset(render::CameraPreset preset)
 {
   render::applyCameraPreset(renderer(), preset);
-  update();
+  requestFrame();
 }
 
 void FaceViewport::setSelectedMuscle(int muscle)
@@ -126,7 +126,7 @@ void FaceViewport::setSelectedMuscle(int muscle)
   if (scene_)
   {
     scene_->setSelectedMuscle(muscle);
-    update();
+    requestFrame();
   }
 }
 
@@ -136,7 +136,7 @@ void FaceViewport::setTool(Tool tool)
   if (scene_)
   {
     scene_->setPivotHandlesVisible(tool == Tool::Muscles); // pivots are placed like handles
-    update();
+    requestFrame();
   }
 }
 
@@ -264,13 +264,12 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
     {
       drag_ = Drag::Box;
       boxStart_ = event->position();
-      auto* band = findChild<QRubberBand*>();
-      if (band == nullptr)
+      // A window of its own: a child widget would be hidden under the view's native window.
+      if (!band_)
       {
-        band = new QRubberBand(QRubberBand::Rectangle, this);
+        band_ = std::make_unique<QRubberBand>(QRubberBand::Rectangle);
       }
-      band->setGeometry(QRect(boxStart_.toPoint(), QSize()));
-      band->show();
+      showBand(QRectF(boxStart_, boxStart_));
       return;
     }
     drag_ = Drag::Brush;
@@ -280,6 +279,12 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
   }
   drag_ = Drag::Camera;
   ViewportWidget::mousePressEvent(event);
+}
+
+void FaceViewport::showBand(const QRectF& rect)
+{
+  band_->setGeometry(QRect(mapToGlobal(rect.topLeft().toPoint()), rect.size().toSize()));
+  band_->show();
 }
 
 void FaceViewport::mouseMoveEvent(QMouseEvent* event)
@@ -311,10 +316,7 @@ void FaceViewport::mouseMoveEvent(QMouseEvent* event)
       dab(event->position(), event->modifiers() & Qt::ControlModifier);
       return;
     case Drag::Box:
-      if (auto* band = findChild<QRubberBand*>())
-      {
-        band->setGeometry(QRectF(boxStart_, event->position()).normalized().toRect());
-      }
+      showBand(QRectF(boxStart_, event->position()).normalized());
       return;
     default:
       ViewportWidget::mouseMoveEvent(event);
@@ -327,9 +329,9 @@ void FaceViewport::mouseReleaseEvent(QMouseEvent* event)
   drag_ = Drag::None;
   if (finished == Drag::Box)
   {
-    if (auto* band = findChild<QRubberBand*>())
+    if (band_)
     {
-      band->hide();
+      band_->hide();
     }
     boxSelect(QRectF(boxStart_, event->position()).normalized(), event->modifiers() & Qt::ControlModifier);
     return;

@@ -17,6 +17,8 @@
 #include <memory>
 #include <vector>
 
+class QRubberBand;
+
 namespace mien::gui
 {
 
@@ -85,6 +87,7 @@ protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
   void mouseReleaseEvent(QMouseEvent* event) override;
+  void showBand(const QRectF& rect); // the tag brush's box selection, in widget coordinates
 
 private:
   void dab(const QPointF& at, bool erase);
@@ -117,6 +120,7 @@ private:
   model::Pivot dragPivot_ = model::Pivot::JawHinge;
   int mergeId_ = 0;
   QPointF boxStart_;
+  std::unique_ptr<QRubberBand> band_;
 
   QElapsedTimer sincePose_;
   bool poseWaiting_ = false;

@@ -2,10 +2,13 @@
 
 #include "render/OffscreenRenderer.h" // setUpLook: the same look as the headless renders
 
+#include <QApplication>
 #include <QElapsedTimer>
 #include <QMouseEvent>
 #include <QOpenGLContext>
 #include <QOpenGLFunctions>
+#include <QOpenGLWindow>
+#include <QVBoxLayout>
 #include <QWheelEvent>
 
 #include <vtkCallbackCommand.h>
@@ -17,6 +20,58 @@
 
 namespace mien::gui
 {
+
+// The native child window VTK draws into. It draws straight into its back buffer (no partial
+// updates: every frame is whole) and hands its input to the ViewportWidget that owns it.
+class ViewportWindow : public QOpenGLWindow
+{
+public:
+  explicit ViewportWindow(ViewportWidget& owner)
+    : QOpenGLWindow(QOpenGLWindow::NoPartialUpdate)
+    , owner_(owner)
+  {
+    setFormat(ViewportWidget::vtkSurfaceFormat());
+    connect(this, &QOpenGLWindow::frameSwapped, this, [this] { owner_.frameShown(); });
+  }
+
+protected:
+  void initializeGL() override { owner_.initializeGraphics(); }
+  void resizeGL(int, int) override { owner_.resizeGraphics(); }
+  void paintGL() override { owner_.paintGraphics(defaultFramebufferObject()); }
+
+  bool event(QEvent* event) override
+  {
+    switch (event->type())
+    {
+      case QEvent::MouseButtonPress:
+      case QEvent::MouseButtonRelease:
+      case QEvent::MouseButtonDblClick:
+      case QEvent::MouseMove:
+      {
+        // The container fills the widget: window and widget positions are the same.
+        const auto* mouse = static_cast<QMouseEvent*>(event);
+        if (event->type() == QEvent::MouseButtonPress)
+        {
+          owner_.setFocus(Qt::MouseFocusReason);
+        }
+        QMouseEvent copy(mouse->type(), mouse->position(), mouse->scenePosition(), mouse->globalPosition(),
+                         mouse->button(), mouse->buttons(), mouse->modifiers(), mouse->pointingDevice());
+        QApplication::sendEvent(&owner_, &copy);
+        return true;
+      }
+      case QEvent::Wheel:
+      case QEvent::KeyPress:
+      case QEvent::KeyRelease:
+        QApplication::sendEvent(&owner_, event);
+        return true;
+      default:
+        return QOpenGLWindow::event(event);
+    }
+  }
+
+private:
+  ViewportWidget& owner_;
+};
 
 QSurfaceFormat ViewportWidget::vtkSurfaceFormat()
 {
@@ -35,63 +90,64 @@ QSurfaceFormat ViewportWidget::vtkSurfaceFormat()
 }
 
 ViewportWidget::ViewportWidget(QWidget* parent)
-  : QOpenGLWidget(parent)
-  , window_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New())
+  : QWidget(parent)
+  , window_(new ViewportWindow(*this))
+  , vtkWindow_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New())
   , interactor_(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New())
   , renderer_(vtkSmartPointer<vtkRenderer>::New())
   , overlay_(vtkSmartPointer<vtkRenderer>::New())
 {
-  setFormat(vtkSurfaceFormat());
   setFocusPolicy(Qt::StrongFocus);
-  setMouseTracking(false);
   setMinimumSize(200, 200);
+  auto* layout = new QVBoxLayout(this);
+  layout->setContentsMargins(0, 0, 0, 0);
+  QWidget* container = QWidget::createWindowContainer(window_, this);
+  container->setFocusPolicy(Qt::NoFocus); // keys reach this widget (the window forwards them)
+  layout->addWidget(container);
 
   render::setUpLook(renderer_);
-  window_->AddRenderer(renderer_);
+  vtkWindow_->AddRenderer(renderer_);
   // Layer 1 keeps the colour of layer 0 and clears only depth: its props draw over the scene.
-  window_->SetNumberOfLayers(2);
+  vtkWindow_->SetNumberOfLayers(2);
   overlay_->SetLayer(1);
   overlay_->SetActiveCamera(renderer_->GetActiveCamera());
   overlay_->InteractiveOff();
-  window_->AddRenderer(overlay_);
-  window_->SetReadyForRendering(false); // until initializeGL
-  window_->SetMultiSamples(0);
-  // Frame() copies the render framebuffer into the display framebuffer (which paintGL blits)
-  // only when swapping buffers is on.
-  window_->SwapBuffersOn();
+  vtkWindow_->AddRenderer(overlay_);
+  vtkWindow_->SetReadyForRendering(false); // until initializeGraphics
+  vtkWindow_->SetMultiSamples(0);
+  // Frame() copies the render framebuffer into the display framebuffer (which paintGraphics
+  // blits) only when swapping buffers is on.
+  vtkWindow_->SwapBuffersOn();
 
-  // VTK asks to make its context current and whether it is: both mean the widget's context.
+  // VTK asks to make its context current and whether it is: both mean the window's context.
   auto makeCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
   makeCurrent->SetClientData(this);
   makeCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    // Only when it is not current already: QOpenGLWidget::makeCurrent() also rebinds the widget's
-    // FBO, which in the middle of VTK's render puts VTK's cached framebuffer binding out of step
-    // (VTK then attached its buffers to the widget's FBO and nothing showed).
     auto* widget = static_cast<ViewportWidget*>(self);
-    if (QOpenGLContext::currentContext() != widget->context())
+    if (QOpenGLContext::currentContext() != widget->window_->context())
     {
-      widget->makeCurrent();
+      widget->window_->makeCurrent();
     }
   });
-  window_->AddObserver(vtkCommand::WindowMakeCurrentEvent, makeCurrent);
+  vtkWindow_->AddObserver(vtkCommand::WindowMakeCurrentEvent, makeCurrent);
   auto isCurrent = vtkSmartPointer<vtkCallbackCommand>::New();
   isCurrent->SetClientData(this);
   isCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void* answer) {
     auto* widget = static_cast<ViewportWidget*>(self);
-    *static_cast<bool*>(answer) = widget->context() != nullptr &&
-                                  QOpenGLContext::currentContext() == widget->context();
+    *static_cast<bool*>(answer) = widget->window_->context() != nullptr &&
+                                  QOpenGLContext::currentContext() == widget->window_->context();
   });
-  window_->AddObserver(vtkCommand::WindowIsCurrentEvent, isCurrent);
+  vtkWindow_->AddObserver(vtkCommand::WindowIsCurrentEvent, isCurrent);
 
-  // The interactor never renders itself; its requests become Qt paints.
-  interactor_->SetRenderWindow(window_);
+  // The interactor never renders itself; its requests become frames asked of Qt.
+  interactor_->SetRenderWindow(vtkWindow_);
   interactor_->EnableRenderOff();
   auto style = vtkSmartPointer<vtkInteractorStyleTrackballCamera>::New();
   interactor_->SetInteractorStyle(style);
   auto renderRequest = vtkSmartPointer<vtkCallbackCommand>::New();
   renderRequest->SetClientData(this);
   renderRequest->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<ViewportWidget*>(self)->update();
+    static_cast<ViewportWidget*>(self)->requestFrame();
   });
   interactor_->AddObserver(vtkCommand::RenderEvent, renderRequest);
   interactor_->Initialize();
@@ -99,11 +155,14 @@ ViewportWidget::ViewportWidget(QWidget* parent)
 
 ViewportWidget::~ViewportWidget()
 {
-  // QOpenGLWidget's destructor destroys the context after this object is gone: no callback then.
-  disconnect(contextWatch_);
-  makeCurrent();
-  releaseGraphics();
-  doneCurrent();
+  // The window (and its context) goes with the container after this object: release VTK's
+  // resources while the context still exists.
+  if (window_->context() != nullptr)
+  {
+    window_->makeCurrent();
+    releaseGraphics();
+    window_->doneCurrent();
+  }
 }
 
 vtkRenderer* ViewportWidget::renderer() const
@@ -118,7 +177,7 @@ vtkRenderer* ViewportWidget::overlay() const
 
 vtkGenericOpenGLRenderWindow* ViewportWidget::renderWindow() const
 {
-  return window_;
+  return vtkWindow_;
 }
 
 vtkGenericRenderWindowInteractor* ViewportWidget::interactor() const
@@ -126,68 +185,85 @@ vtkGenericRenderWindowInteractor* ViewportWidget::interactor() const
   return interactor_;
 }
 
-void ViewportWidget::releaseGraphics()
+void ViewportWidget::makeCurrent()
 {
-  if (window_ && window_->GetReadyForRendering())
+  if (window_->context() != nullptr)
   {
-    window_->Finalize();
-    window_->SetReadyForRendering(false);
+    window_->makeCurrent();
   }
 }
 
-void ViewportWidget::initializeGL()
+void ViewportWidget::doneCurrent()
 {
-  // The context is destroyed before the widget when the widget moves to another top level
-  // window (a floating dock) or when the program quits: VTK's resources go with it.
-  disconnect(contextWatch_);
-  contextWatch_ = connect(context(), &QOpenGLContext::aboutToBeDestroyed, this, [this] {
-    makeCurrent();
-    releaseGraphics();
-  });
-  window_->SetOwnContext(false);
-  window_->SetFrameBlitModeToNoBlit();
-  window_->SetUseOffScreenBuffers(false);
-  window_->SetReadyForRendering(true);
-  // Size only once VTK knows the context: framebuffers sized before that are never usable
-  // (every blit failed with GL_INVALID_FRAMEBUFFER_OPERATION until the next resize).
-  window_->InitializeFromCurrentContext();
-  const QSize device = size() * devicePixelRatioF();
-  window_->SetSize(device.width(), device.height());
-  interactor_->SetSize(device.width(), device.height());
+  if (window_->context() != nullptr)
+  {
+    window_->doneCurrent();
+  }
 }
 
-void ViewportWidget::resizeGL(int, int)
+void ViewportWidget::requestFrame()
 {
-  const QSize device = size() * devicePixelRatioF();
-  window_->SetSize(device.width(), device.height());
+  window_->update();
+}
+
+double ViewportWidget::pixelRatio() const
+{
+  return window_->devicePixelRatio();
+}
+
+void ViewportWidget::releaseGraphics()
+{
+  if (vtkWindow_ && vtkWindow_->GetReadyForRendering())
+  {
+    vtkWindow_->Finalize();
+    vtkWindow_->SetReadyForRendering(false);
+  }
+}
+
+void ViewportWidget::initializeGraphics()
+{
+  vtkWindow_->SetOwnContext(false);
+  vtkWindow_->SetFrameBlitModeToNoBlit();
+  vtkWindow_->SetUseOffScreenBuffers(false);
+  vtkWindow_->SetReadyForRendering(true);
+  // Size only once VTK knows the context: framebuffers sized before that are never usable
+  // (every blit failed with GL_INVALID_FRAMEBUFFER_OPERATION until the next resize).
+  vtkWindow_->InitializeFromCurrentContext();
+  resizeGraphics();
+}
+
+void ViewportWidget::resizeGraphics()
+{
+  const QSize device = window_->size() * pixelRatio();
+  vtkWindow_->SetSize(device.width(), device.height());
   interactor_->SetSize(device.width(), device.height());
   interactor_->ConfigureEvent();
 }
 
-void ViewportWidget::paintGL()
+void ViewportWidget::paintGraphics(unsigned framebuffer)
 {
-  if (!window_->GetReadyForRendering())
+  if (!vtkWindow_->GetReadyForRendering())
   {
     return;
   }
   QElapsedTimer timer;
   timer.start();
-  vtkOpenGLState* state = window_->GetState();
+  vtkOpenGLState* state = vtkWindow_->GetState();
   state->Reset();
   state->Push();
-  window_->Render();
+  vtkWindow_->Render();
   state->Pop();
 
-  // Blit VTK's framebuffer into the widget's.
-  const QSize device = size() * devicePixelRatioF();
-  QOpenGLFunctions* gl = context()->functions();
+  // Blit VTK's framebuffer into the window's.
+  const QSize device = window_->size() * pixelRatio();
+  QOpenGLFunctions* gl = window_->context()->functions();
   state->PushDrawFramebufferBinding();
-  gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, defaultFramebufferObject());
+  gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   state->vtkglDisable(GL_SCISSOR_TEST);
   gl->glDisable(GL_SCISSOR_TEST);
-  window_->BlitDisplayFramebuffer(0, 0, 0, device.width(), device.height(), 0, 0, device.width(),
-                                  device.height(), GL_COLOR_BUFFER_BIT, GL_LINEAR);
-  // VTK leaves the background's alpha as it was; without an opaque alpha, grabs of the widget
+  vtkWindow_->BlitDisplayFramebuffer(0, 0, 0, device.width(), device.height(), 0, 0, device.width(),
+                                     device.height(), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  // VTK leaves the background's alpha as it was; without an opaque alpha, grabs of the view
   // show the background as transparent.
   GLboolean mask[4];
   gl->glGetBooleanv(GL_COLOR_WRITEMASK, mask);
@@ -199,21 +275,46 @@ void ViewportWidget::paintGL()
   gl->glColorMask(mask[0], mask[1], mask[2], mask[3]);
   gl->glClearColor(clear[0], clear[1], clear[2], clear[3]);
   state->PopDrawFramebufferBinding();
-
   lastFrameMs_ = static_cast<double>(timer.nsecsElapsed()) / 1e6;
+}
+
+void ViewportWidget::frameShown()
+{
   ++framesDrawn_;
   emit frameDrawn();
 }
 
+QImage ViewportWidget::grabFramebuffer()
+{
+  if (window_->context() == nullptr || !vtkWindow_->GetReadyForRendering())
+  {
+    return {};
+  }
+  // Draw the frame into the back buffer and read it there, before any swap: what a swap leaves
+  // in the back buffer is undefined.
+  window_->makeCurrent();
+  paintGraphics(window_->defaultFramebufferObject());
+  const QSize device = window_->size() * pixelRatio();
+  QImage image(device, QImage::Format_RGBA8888);
+  QOpenGLFunctions* gl = window_->context()->functions();
+  gl->glBindFramebuffer(GL_READ_FRAMEBUFFER, window_->defaultFramebufferObject());
+  gl->glPixelStorei(GL_PACK_ALIGNMENT, 4);
+  gl->glReadPixels(0, 0, device.width(), device.height(), GL_RGBA, GL_UNSIGNED_BYTE, image.bits());
+  window_->doneCurrent();
+  image = std::move(image).mirrored(false, true); // GL's rows go bottom up
+  image.setDevicePixelRatio(pixelRatio());
+  return image;
+}
+
 QPointF ViewportWidget::toDisplay(const QPointF& p) const
 {
-  const double ratio = devicePixelRatioF();
+  const double ratio = pixelRatio();
   return {p.x() * ratio, (height() - p.y()) * ratio - 1.0};
 }
 
 void ViewportWidget::forwardMouse(QMouseEvent* event)
 {
-  const double ratio = devicePixelRatioF();
+  const double ratio = pixelRatio();
   interactor_->SetEventInformationFlipY(static_cast<int>(event->position().x() * ratio),
                                         static_cast<int>(event->position().y() * ratio),
                                         (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
@@ -264,7 +365,7 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
 
 void ViewportWidget::wheelEvent(QWheelEvent* event)
 {
-  const double ratio = devicePixelRatioF();
+  const double ratio = pixelRatio();
   interactor_->SetEventInformationFlipY(static_cast<int>(event->position().x() * ratio),
                                         static_cast<int>(event->position().y() * ratio),
                                         (event->modifiers() & Qt::ControlModifier) ? 1 : 0,

@@ -1,26 +1,35 @@
 #pragma once
-// A VTK render window hosted in a Qt6 QOpenGLWidget. Debian's VTK 9.1 Qt module is built for
-// Qt5, so this does what VTK's QVTKRenderWindowAdapter does (see PLATFORM.md): a
-// vtkGenericOpenGLRenderWindow that draws with the widget's context into its own framebuffer,
-// blitted into the widget's on every paint. VTK never renders on its own: its render requests
-// become QWidget::update(), so Qt decides when a frame is drawn.
+// A VTK render window hosted in a native child window of the Qt6 workstation. Debian's VTK 9.1
+// Qt module is built for Qt5, so this does what VTK's QVTKRenderWindowAdapter does (see
+// PLATFORM.md): a vtkGenericOpenGLRenderWindow that draws with our context into its own
+// framebuffer, blitted into the window on every frame. VTK never renders on its own: its render
+// requests become requestFrame(), so Qt decides when a frame is drawn.
+//
+// Why a QOpenGLWindow in QWidget::createWindowContainer and not a QOpenGLWidget: a QOpenGLWidget
+// makes its whole top-level window compose through OpenGL on every frame, and on a software
+// renderer that cost more than VTK's own render (a slider step took 2.3x the viewport's render).
+// A native child window swaps alone; the docks around it are not repainted. The price: the
+// window's mouse, wheel and key events arrive at the child window, which hands them to this
+// widget (so subclasses and tests see ordinary QWidget events), and QWidget::grab() cannot see
+// into it (grabFramebuffer() reads the frame; the workstation's --screenshot puts the two
+// together).
 
-#include <QOpenGLWidget>
+#include <QImage>
 #include <QSurfaceFormat>
+#include <QWidget>
 
 #include <vtkSmartPointer.h>
-
-#include <functional>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
 class vtkRenderer;
-class vtkInteractorObserver;
 
 namespace mien::gui
 {
 
-class ViewportWidget : public QOpenGLWidget
+class ViewportWindow;
+
+class ViewportWidget : public QWidget
 {
   Q_OBJECT
 
@@ -38,8 +47,14 @@ public:
   vtkGenericOpenGLRenderWindow* renderWindow() const;
   vtkGenericRenderWindowInteractor* interactor() const;
 
-  // Frames drawn so far and how long the last one took (VTK's Render plus the blit), for the
-  // response measurements and for tests that wait for a frame.
+  // Asks for a frame: drawn at the window's next update (several requests make one frame).
+  void requestFrame();
+  // The view as it is now, drawn afresh and read back (device pixels); null before the window
+  // has been shown.
+  QImage grabFramebuffer();
+
+  // Frames shown so far (drawn and swapped) and how long VTK's render and the blit of the last
+  // one took, for the response measurements and for tests that wait for a frame.
   int framesDrawn() const { return framesDrawn_; }
   double lastFrameMilliseconds() const { return lastFrameMs_; }
 
@@ -50,9 +65,9 @@ signals:
   void frameDrawn();
 
 protected:
-  void initializeGL() override;
-  void resizeGL(int width, int height) override;
-  void paintGL() override;
+  // VTK's context, for releasing graphics resources.
+  void makeCurrent();
+  void doneCurrent();
 
   // Mouse, wheel and key events go to VTK's interactor (the camera) unless a subclass takes them.
   void mousePressEvent(QMouseEvent* event) override;
@@ -62,13 +77,19 @@ protected:
   void forwardMouse(QMouseEvent* event);
 
 private:
+  friend class ViewportWindow;
+  void initializeGraphics();
+  void resizeGraphics();
+  void paintGraphics(unsigned framebuffer);
+  void frameShown();
   void releaseGraphics();
+  double pixelRatio() const;
 
-  vtkSmartPointer<vtkGenericOpenGLRenderWindow> window_;
+  ViewportWindow* window_ = nullptr; // owned by its container, a child of this widget
+  vtkSmartPointer<vtkGenericOpenGLRenderWindow> vtkWindow_;
   vtkSmartPointer<vtkGenericRenderWindowInteractor> interactor_;
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderer> overlay_;
-  QMetaObject::Connection contextWatch_; // the context's end releases VTK's resources
   int framesDrawn_ = 0;
   double lastFrameMs_ = 0;
 };

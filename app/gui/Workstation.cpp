@@ -11,6 +11,7 @@
 #include <CLI/CLI.hpp>
 
 #include <QApplication>
+#include <QPainter>
 #include <QSurfaceFormat>
 #include <QTimer>
 
@@ -18,6 +19,25 @@
 
 namespace mien::gui
 {
+namespace
+{
+
+// The whole window as it shows: QWidget::grab() draws the widgets, and the 3D view, a native
+// window of its own that grab() cannot see into, is read from its framebuffer and put in place.
+QImage grabWholeWindow(MainWindow& window)
+{
+  QImage image = window.grab().toImage();
+  FaceViewport* viewport = window.viewport();
+  if (viewport->isVisible())
+  {
+    const QImage view = viewport->grabFramebuffer();
+    QPainter painter(&image);
+    painter.drawImage(QRect(viewport->mapTo(&window, QPoint(0, 0)), viewport->size()), view);
+  }
+  return image;
+}
+
+} // namespace
 
 int runWorkstation(int argc, char** argv)
 {
@@ -127,7 +147,7 @@ int runWorkstation(int argc, char** argv)
       return;
     }
     poll.stop();
-    const QImage image = window.grab().toImage();
+    const QImage image = grabWholeWindow(window);
     const QString path = QString::fromStdString(screenshot);
     const QString temporary = path + ".writing.png";
     if (image.save(temporary, "PNG") && std::rename(temporary.toLocal8Bit().constData(), path.toLocal8Bit().constData()) == 0)

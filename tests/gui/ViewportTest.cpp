@@ -1,5 +1,5 @@
-// The VTK viewport hosted in a QOpenGLWidget: it really draws VTK's scene (not an empty or
-// garbage framebuffer), and it follows resizes.
+// The VTK viewport hosted in a native child window: it really draws VTK's scene (not an empty
+// or garbage framebuffer), and it follows resizes.
 
 #include "GuiTestSupport.h"
 #include "gui/ViewportWidget.h"
@@ -50,7 +50,7 @@ TEST(ViewportWidget, DrawsTheVtkSceneIntoTheWidget)
 
   viewport.resize(200, 300);
   const int before = viewport.framesDrawn();
-  viewport.update();
+  viewport.requestFrame();
   ASSERT_TRUE(mien::testing::waitForFrames(viewport, before + 1));
   const QImage resized = viewport.grabFramebuffer();
   EXPECT_EQ(resized.width(), 200);
