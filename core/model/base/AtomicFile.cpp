@@ -266,7 +266,7 @@ std::string readFile(const std::filesystem::path& path, std::uintmax_t maxBytes)
   };
   // Only regular files: a FIFO would block and /dev/zero would never end (a project's mesh
   // path can name anything).
-  struct stat info{};
+  struct stat info = {};
   if (::fstat(fd, &info) != 0 || !S_ISREG(info.st_mode))
   {
     failWith("not a regular file");
