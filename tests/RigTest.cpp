@@ -134,5 +134,66 @@ TEST(Rig, MissingTagOrZeroAngleMovesNothing)
   EXPECT_EQ(pose(smallFace(), {}).positions, smallFace().mesh.restPositions());
 }
 
+// The one definition of where each primitive's value sits agrees with the primitives' names, for
+// any number of muscles (the evaluation, the renderer and the files all read values through it).
+TEST(Rig, ThePrimitiveLayoutAgreesWithThePrimitivesNames)
+{
+  const std::pair<PrimitiveKind, const char*> fixed[] = {
+    {PrimitiveKind::Jaw, primnames::jaw},           {PrimitiveKind::LeftEyelid, primnames::leftEyelid},
+    {PrimitiveKind::RightEyelid, primnames::rightEyelid}, {PrimitiveKind::LeftEyeX, primnames::leftEyeX},
+    {PrimitiveKind::LeftEyeY, primnames::leftEyeY}, {PrimitiveKind::RightEyeX, primnames::rightEyeX},
+    {PrimitiveKind::RightEyeY, primnames::rightEyeY}, {PrimitiveKind::HeadX, primnames::headX},
+    {PrimitiveKind::HeadY, primnames::headY}};
+  for (const int muscles : {0, 1, 18, 40})
+  {
+    Rig rig;
+    for (int m = 0; m < muscles; ++m)
+    {
+      LinearMuscle muscle;
+      muscle.name = "M" + std::to_string(m);
+      rig.muscles.push_back(muscle);
+    }
+    const PrimitiveSet set(rig);
+    const PrimitiveLayout& layout = set.layout();
+    ASSERT_EQ(layout.size(), set.size()) << muscles << " muscles";
+    EXPECT_EQ(layout.muscleCount(), muscles);
+    for (int m = 0; m < muscles; ++m)
+    {
+      EXPECT_EQ(set[layout.ofMuscle(m)].name, rig.muscles[static_cast<size_t>(m)].name);
+      EXPECT_EQ(set[layout.ofMuscle(m)].muscle, m);
+    }
+    for (const auto& [kind, name] : fixed)
+    {
+      EXPECT_EQ(layout.of(kind), *set.find(name)) << name << " with " << muscles << " muscles";
+      EXPECT_EQ(set[layout.of(kind)].kind, kind);
+      EXPECT_EQ(set.indexOf(kind), layout.of(kind));
+    }
+  }
+}
+
+// The pivots are one list: each names one point of the rig, left and right mirror each other.
+TEST(Rig, PivotsNameTheRigsPointsAndMirrorLeftAndRight)
+{
+  Rig rig;
+  for (size_t i = 0; i < allPivots.size(); ++i)
+  {
+    rig.pivot(allPivots[i]) = Eigen::Vector3f(static_cast<float>(i), 0, 0);
+  }
+  EXPECT_EQ(rig.jaw.pivot.x(), 0.0f);
+  EXPECT_EQ(rig.jaw.axis.x(), 1.0f);
+  EXPECT_EQ(rig.leftEyelid.pivot.x(), 2.0f);
+  EXPECT_EQ(rig.rightEyelid.pivot.x(), 3.0f);
+  EXPECT_EQ(rig.leftEyeCentre.x(), 4.0f);
+  EXPECT_EQ(rig.rightEyeCentre.x(), 5.0f);
+  EXPECT_EQ(rig.neckPivot.x(), 6.0f);
+  EXPECT_EQ(mirroredPivot(Pivot::LeftEyelid), Pivot::RightEyelid);
+  EXPECT_EQ(mirroredPivot(Pivot::RightEyeCentre), Pivot::LeftEyeCentre);
+  EXPECT_EQ(mirroredPivot(Pivot::JawHinge), Pivot::JawHinge);
+  EXPECT_EQ(mirroredPivot(Pivot::Neck), Pivot::Neck);
+  EXPECT_FALSE(isPoint(Pivot::JawAxis));
+  EXPECT_TRUE(isPoint(Pivot::Neck));
+  EXPECT_STREQ(pivotName(Pivot::LeftEyelid), "left eyelid pivot");
+}
+
 } // namespace
 } // namespace mien::model
