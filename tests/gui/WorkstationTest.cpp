@@ -43,6 +43,21 @@ void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton butto
   QApplication::sendEvent(w, &event);
 }
 
+// Drags the second key of the jaw curve of clip 0 straight up the curve view, in two moves.
+void dragSecondJawKeyUp(mien::gui::AnimationPanel* animation, double pixels)
+{
+  animation->setClipIndex(0);
+  mien::gui::CurveView* view = animation->curves()->curveView();
+  view->frameAll();
+  mien::testing::settle(50);
+  const mien::model::Key key = animation->clip()->curves.at("jaw").keys()[1];
+  const QPointF at = view->viewToScreen(QPointF(key.time, key.value));
+  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -pixels / 3), Qt::NoButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -pixels), Qt::NoButton, Qt::LeftButton);
+  sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -pixels), Qt::LeftButton, Qt::NoButton);
+}
+
 // A window shown at a fixed size with its first frame drawn.
 class Workstation : public ::testing::Test
 {
@@ -149,18 +164,11 @@ TEST_F(Workstation, KeysMovedInTheCurveViewChangeTheClip)
   mien::gui::AnimationPanel* animation = window->animation();
   animation->setClipIndex(0);
   const mien::model::Clip before = *animation->clip();
-  mien::gui::CurveView* view = animation->curves()->curveView();
-  view->frameAll();
-  mien::testing::settle(50);
   // The jaw curve's second key, dragged up.
   const auto& jaw = before.curves.at("jaw");
   ASSERT_GE(jaw.size(), 2u);
   const mien::model::Key key = jaw.keys()[1];
-  const QPointF at = view->viewToScreen(QPointF(key.time, key.value));
-  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -10), Qt::NoButton, Qt::LeftButton);
-  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -30), Qt::NoButton, Qt::LeftButton);
-  sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -30), Qt::LeftButton, Qt::NoButton);
+  dragSecondJawKeyUp(animation, 30);
   const mien::model::Clip& after = *animation->clip();
   EXPECT_GT(after.curves.at("jaw").keys()[1].value, key.value);
   EXPECT_DOUBLE_EQ(after.curves.at("jaw").keys()[1].time, key.time) << "a vertical drag keeps the time";
@@ -412,14 +420,7 @@ TEST_F(Workstation, ACurveDragThenASliderSweepInAnimationModeAreTwoUndoSteps)
   mien::gui::AnimationPanel* animation = window->animation();
   animation->setClipIndex(0);
   const mien::model::Clip before = *animation->clip();
-  mien::gui::CurveView* view = animation->curves()->curveView();
-  view->frameAll();
-  mien::testing::settle(50);
-  const mien::model::Key key = before.curves.at("jaw").keys()[1];
-  const QPointF at = view->viewToScreen(QPointF(key.time, key.value));
-  sendMouse(view, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
-  sendMouse(view, QEvent::MouseMove, at + QPointF(0, -20), Qt::NoButton, Qt::LeftButton);
-  sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -20), Qt::LeftButton, Qt::NoButton);
+  dragSecondJawKeyUp(animation, 30);
   const mien::model::Clip dragged = *animation->clip();
   ASSERT_NE(dragged, before);
   ASSERT_EQ(session().undoStack()->count(), 1);
