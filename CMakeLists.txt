@@ -17,6 +17,16 @@ option(MIEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIEN_BUILD_BENCHMARKS "Build mien_bench (Google Benchmark)" ON)
 option(MIEN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; preset \"fuzz\")" OFF)
 
+# ccache when the machine has it: a second build of the same sources (another clone, the
+# sanitizer preset after a clean) then costs seconds. Paths are made relative to the source tree
+# (CCACHE_BASEDIR), so clones in different folders share the cache.
+option(MIEN_USE_CCACHE "Compile through ccache when it is installed" ON)
+find_program(MIEN_CCACHE ccache)
+if(MIEN_USE_CCACHE AND MIEN_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_C_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${MIEN_CCACHE})
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_BASEDIR=${CMAKE_SOURCE_DIR} CCACHE_NOHASHDIR=1 ${MIEN_CCACHE})
+endif()
+
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(MienWarnings)
 
