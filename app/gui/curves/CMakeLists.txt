@@ -11,6 +11,11 @@ add_library(mien_gui_curves STATIC
   CurveEditorPanel.h
   CurveView.cpp
   CurveView.h
+  CurveViewDrag.cpp
+  CurveViewHitTest.cpp
+  CurveViewPaint.cpp
+  CurveViewTransform.cpp
+  CurveViewTransform.h
   GridTicks.cpp
   GridTicks.h
   TimelineWidget.cpp

@@ -17,6 +17,7 @@
 // when nothing is selected), Home (frame all).
 
 #include "gui/curves/ClipEdits.h"
+#include "gui/curves/CurveViewTransform.h"
 
 #include "model/animation/Clip.h"
 
@@ -38,6 +39,9 @@ class QPainter;
 namespace mien::gui
 {
 
+// One class in several files along its seams: CurveView.cpp (state, edits, keys),
+// CurveViewTransform.cpp (mapping, framing, zoom), CurveViewHitTest.cpp, CurveViewDrag.cpp (the
+// mouse's drag state machine) and CurveViewPaint.cpp.
 class CurveView : public QWidget
 {
   Q_OBJECT
@@ -147,15 +151,33 @@ private:
     TangentSide side = TangentSide::Out;
   };
 
-  Hit hitTest(QPointF pixel) const;
-  void frame(const std::vector<KeyRef>& keys);
+  // State and edits (CurveView.cpp).
   void setSelection(std::set<KeyRef> selection);
   void emitEdit(const model::Clip& after, const QString& action, int mergeId);
+
+  // The view transform (CurveViewTransform.cpp). setView goes through setVisibleRange's checks.
+  void setView(const CurveViewTransform& view);
+  void frame(const std::vector<KeyRef>& keys);
+
+  // Hit testing (CurveViewHitTest.cpp).
+  Hit hitTest(QPointF pixel) const;
+  std::set<KeyRef> keysInBox(const QRectF& box) const; // of the visible curves, box in pixels
+
+  // The drag state machine (CurveViewDrag.cpp).
+  bool draggingEdit() const; // moving keys or a handle
+  void endDragIfSuperseded(const model::Clip& clip);
+  void cancelDrag();
   double timeAtRuler(double x) const;
+  void pressGraph(QPointF pixel, bool shift);
+  void beginDrag();
   void dragKeys(QPointF pixel, bool constrain);
   void dragHandle(QPointF pixel);
+  void dragBox(QPointF pixel);
+  void click(); // a release that never became a drag
 
+  // Painting (CurveViewPaint.cpp).
   void drawGrid(QPainter& p) const;
+  std::vector<double> sampleTimes(const model::Curve& curve) const; // where a curve is drawn
   void drawCurve(QPainter& p, const std::string& primitive, const model::Curve& curve) const;
   void drawKeys(QPainter& p, const std::string& primitive, const model::Curve& curve) const;
   void drawRuler(QPainter& p) const;
@@ -170,7 +192,7 @@ private:
   double playhead_ = 0;
   bool snapping_ = true;
   bool framed_ = false; // framed once a clip with keys arrived
-  double t0_ = -0.1, t1_ = 2.1, v0_ = -0.1, v1_ = 1.1;
+  CurveViewTransform view_;
 
   // The drag in progress. Every step is computed from dragClip_, the clip as it was when the
   // drag began, so the keys follow the mouse exactly.
