@@ -3,6 +3,7 @@
 # renderer and the plugins; nothing below depends on it.
 add_library(mien_gui STATIC
   AnimationPanel.cpp
+  CoordinateFields.cpp
   DisplayPanel.cpp
   PluginOptionsDialog.cpp
   ExpressionComposer.cpp
@@ -12,8 +13,11 @@ add_library(mien_gui STATIC
   MainWindow.cpp
   MainWindowFiles.cpp
   MuscleEditor.cpp
+  MuscleListPanel.cpp
+  PivotPanel.cpp
   Playback.cpp
   Session.cpp
+  TagPanel.cpp
   ThumbnailRenderer.cpp
   ViewportWidget.cpp
   Workstation.cpp

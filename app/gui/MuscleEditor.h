@@ -1,27 +1,25 @@
 #pragma once
-// The muscle editor: the rig's muscles in order (name, side, kind, contraction) with a property
-// panel for the selected one, the operations on the list (add, duplicate, delete, rename,
-// reorder, mirror to the other side, symmetric editing), and the rig's other parts: tag painting
-// in the viewport and the pivots of the jaw, eyelids, eyes and neck. Every change is one undo
-// step through the session; a handle drag or a spin-box sweep is merged into one.
+// The muscle editor: the viewport's tool for it, the symmetric-editing switch, and three panels
+// it composes: the rig's muscles in order with the selected one's properties (MuscleListPanel),
+// tag painting in the viewport (TagPanel) and the pivots of the jaw, eyelids, eyes and neck
+// (PivotPanel). Every change is one undo step through the session; a handle drag or a spin-box
+// sweep is merged into one.
 
 #include "gui/FaceViewport.h"
 
 #include <Eigen/Core>
 #include <QWidget>
 
-#include <array>
-
 class QCheckBox;
-class QComboBox;
-class QDoubleSpinBox;
-class QLineEdit;
 class QTableWidget;
 
 namespace mien::gui
 {
 
+class MuscleListPanel;
+class PivotPanel;
 class Session;
+class TagPanel;
 
 class MuscleEditor : public QWidget
 {
@@ -35,7 +33,7 @@ public:
   bool symmetric() const;
   void setSymmetric(bool on);
   QString activeTag() const;
-  QTableWidget* table() const { return table_; }
+  QTableWidget* table() const;
 
   // The list operations (also on the editor's toolbar).
   void addMuscle();
@@ -60,35 +58,15 @@ signals:
   void message(const QString& text, bool warning);
 
 private:
-  QWidget* makePropertyPanel();
-  QWidget* makeTagPanel();
-  QWidget* makePivotPanel();
-  void refreshList();
-  void showProperties();
-  void propertyEdited(); // the panel's fields into the selected muscle
-  void pivotEdited();
-  void showPivots();
-  void refreshTagList();
+  QLayout* makeToolRow();
+  QWidget* makePages();
+  void connectSession();
 
   Session& session_;
-  QTableWidget* table_ = nullptr;
-  QLineEdit* name_ = nullptr;
-  QComboBox* side_ = nullptr;
-  std::array<QDoubleSpinBox*, 3> head_{};
-  std::array<QDoubleSpinBox*, 3> tail_{};
-  QDoubleSpinBox* zone_ = nullptr;
-  QDoubleSpinBox* falloffStart_ = nullptr;
-  QDoubleSpinBox* falloffEnd_ = nullptr;
-  QDoubleSpinBox* scale_ = nullptr;
   QCheckBox* symmetric_ = nullptr;
-  QComboBox* tag_ = nullptr;
-  QDoubleSpinBox* radius_ = nullptr;
-  QDoubleSpinBox* strength_ = nullptr;
-  // The pivots' fields, in model::allPivots' order.
-  std::array<std::array<QDoubleSpinBox*, 3>, model::allPivots.size()> pivots_{};
-  model::PrimitiveValues pose_;
-  bool updating_ = false;
-  int fieldMergeId_ = 0;
+  MuscleListPanel* list_ = nullptr;
+  TagPanel* tags_ = nullptr;
+  PivotPanel* pivots_ = nullptr;
 };
 
 } // namespace mien::gui

@@ -1,0 +1,86 @@
+#pragma once
+// The muscle editor's list: the rig's muscles in order (name, side, kind, contraction), the
+// operations on it (add, duplicate, delete, rename, reorder, mirror to the other side), the
+// property page of the selected muscle and the viewport's drags of a muscle's head or tail.
+// Every change is one undo step through the session; a handle drag or a spin-box sweep is
+// merged into one.
+
+#include "model/rig/Primitive.h"
+
+#include <Eigen/Core>
+#include <QWidget>
+
+#include <array>
+#include <functional>
+
+class QComboBox;
+class QDoubleSpinBox;
+class QLineEdit;
+class QTableWidget;
+class QToolBar;
+
+namespace mien::gui
+{
+
+class Session;
+
+class MuscleListPanel : public QWidget
+{
+  Q_OBJECT
+
+public:
+  // `symmetric` says whether edits move the partner muscle too (the editor's switch).
+  MuscleListPanel(Session& session, std::function<bool()> symmetric, QWidget* parent = nullptr);
+
+  QTableWidget* table() const { return table_; }
+  // The selected muscle's fields. Made with the panel; the editor shows it on a page of its own.
+  QWidget* propertyPage() const { return properties_; }
+
+  int selectedMuscle() const;
+  void selectMuscle(int index);
+
+  void addMuscle();
+  void duplicateMuscle();
+  void deleteMuscle();
+  void moveMuscle(int by); // -1 up, +1 down
+  void renameMuscle(const QString& name);
+  void mirrorMuscle();
+
+  void handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
+  // The rig's muscles into the rows (reusing the rows' items) and the property page.
+  void refreshList();
+  // The contraction column, for the pose on screen.
+  void setPose(const model::PrimitiveValues& values);
+  // A new document: its working pose and its muscles into the rows.
+  void documentReplaced();
+
+signals:
+  void selectedMuscleChanged(int muscle);
+  void message(const QString& text, bool warning);
+
+private:
+  QToolBar* makeToolBar();
+  QTableWidget* makeTable();
+  QWidget* makePropertyPage();
+  void renameFromDialog();
+  void showProperties();
+  void propertyEdited(); // the page's fields into the selected muscle
+
+  Session& session_;
+  std::function<bool()> symmetric_;
+  QTableWidget* table_ = nullptr;
+  QWidget* properties_ = nullptr;
+  QLineEdit* name_ = nullptr;
+  QComboBox* side_ = nullptr;
+  std::array<QDoubleSpinBox*, 3> head_{};
+  std::array<QDoubleSpinBox*, 3> tail_{};
+  QDoubleSpinBox* zone_ = nullptr;
+  QDoubleSpinBox* falloffStart_ = nullptr;
+  QDoubleSpinBox* falloffEnd_ = nullptr;
+  QDoubleSpinBox* scale_ = nullptr;
+  model::PrimitiveValues pose_;
+  bool updating_ = false;
+  int fieldMergeId_ = 0;
+};
+
+} // namespace mien::gui
