@@ -12,6 +12,7 @@ add_library(mien_gui STATIC
   LogPanel.cpp
   MainWindow.cpp
   MainWindowFiles.cpp
+  Modes.cpp
   MuscleEditor.cpp
   MuscleListPanel.cpp
   PivotPanel.cpp

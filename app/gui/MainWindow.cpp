@@ -45,7 +45,6 @@ QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name
 
 MainWindow::MainWindow(QWidget* parent)
   : QMainWindow(parent)
-  , random_(1)
 {
   setObjectName("MainWindow");
   setAcceptDrops(true);
@@ -61,8 +60,6 @@ MainWindow::MainWindow(QWidget* parent)
   connectSession();
   status_ = new QLabel;
   statusBar()->addPermanentWidget(status_);
-  randomTimer_.setInterval(3000);
-  connect(&randomTimer_, &QTimer::timeout, this, &MainWindow::proposeRandom);
   connect(&autosaveTimer_, &QTimer::timeout, this, &MainWindow::autosave);
 
   session_.replaceDocument(model::defaultDocument(), {});
@@ -109,8 +106,6 @@ void MainWindow::createDocks()
   resizeDocks({composerDock, libraryDock}, {620, 380}, Qt::Vertical);
   resizeDocks({curveDock}, {320}, Qt::Vertical);
 
-  connect(composer_, &ExpressionComposer::valuesEdited, this, &MainWindow::valuesEdited);
-  connect(library_, &ExpressionLibraryPanel::applyRequested, this, &MainWindow::applyExpression);
   connect(library_, &ExpressionLibraryPanel::message, this, &MainWindow::message);
   connect(muscles_, &MuscleEditor::message, this, &MainWindow::message);
   connect(animation_, &AnimationPanel::message, this, &MainWindow::message);
@@ -126,25 +121,20 @@ void MainWindow::createDocks()
     viewport_->setMorphWeights(weights);
     refreshPose();
   });
-  connect(animation_, &AnimationPanel::clipChosen, this, [this] {
-    if (mode_ == Mode::Animation)
-    {
-      refreshPose();
-    }
-  });
-  connect(playback_, &Playback::timeChanged, this, [this] {
-    if (mode_ == Mode::Animation)
-    {
-      refreshPose();
-    }
-  });
-  connect(playback_, &Playback::playingChanged, this, [this](bool playing) {
-    playAction_->setChecked(playing);
-    if (playing && mode_ != Mode::Animation)
-    {
-      setMode(Mode::Animation); // playing means the clip drives the face
-    }
-  });
+  connect(playback_, &Playback::playingChanged, this, [this](bool playing) { playAction_->setChecked(playing); });
+  createModes();
+}
+
+void MainWindow::createModes()
+{
+  // Made after the playing action's connection above, so that the action is checked before
+  // playing switches to animation mode.
+  modes_ = new ModeController(session_, *playback_, *animation_, this);
+  connect(modes_, &ModeController::modeChanged, this, &MainWindow::modeChanged);
+  connect(modes_, &ModeController::shownValuesChanged, this, &MainWindow::refreshPose);
+  connect(modes_, &ModeController::message, this, &MainWindow::message);
+  connect(composer_, &ExpressionComposer::valuesEdited, modes_, &ModeController::valuesEdited);
+  connect(library_, &ExpressionLibraryPanel::applyRequested, modes_, &ModeController::applyExpression);
 }
 
 void MainWindow::createActions()
@@ -214,15 +204,12 @@ void MainWindow::createActions()
 
   nextRandom_ = new QAction(tr("&Next proposal"), this);
   nextRandom_->setShortcut(QKeySequence("Ctrl+J"));
-  connect(nextRandom_, &QAction::triggered, this, &MainWindow::proposeRandom);
+  connect(nextRandom_, &QAction::triggered, modes_, &ModeController::proposeRandom);
   keepRandom_ = new QAction(tr("&Keep in library"), this);
   keepRandom_->setShortcut(QKeySequence("Ctrl+K"));
-  connect(keepRandom_, &QAction::triggered, this, &MainWindow::keepRandom);
+  connect(keepRandom_, &QAction::triggered, modes_, &ModeController::keepRandom);
   useRandom_ = new QAction(tr("&Use as pose"), this);
-  connect(useRandom_, &QAction::triggered, this, [this] {
-    session_.setPoseValues(model::toValues(proposal_, session_.primitives()), tr("Use random proposal"));
-    setMode(Mode::Adjust);
-  });
+  connect(useRandom_, &QAction::triggered, modes_, &ModeController::useRandom);
 }
 
 void MainWindow::createMenus()
@@ -323,19 +310,14 @@ void MainWindow::createToolBars()
   randomInterval_->setValue(3);
   randomInterval_->setSuffix(tr(" s"));
   randomInterval_->setToolTip(tr("How often random mode proposes a new expression"));
-  connect(randomInterval_, &QSpinBox::valueChanged, this, [this](int s) { randomTimer_.setInterval(s * 1000); });
+  connect(randomInterval_, &QSpinBox::valueChanged, modes_, &ModeController::setRandomInterval);
   modes->addWidget(randomInterval_);
   modes->addWidget(new QLabel(tr(" seed ")));
   randomSeed_ = new QSpinBox;
   randomSeed_->setRange(0, 999999);
   randomSeed_->setValue(1);
-  connect(randomSeed_, &QSpinBox::valueChanged, this, [this](int seed) {
-    random_.reseed(static_cast<std::uint64_t>(seed));
-    if (mode_ == Mode::Random)
-    {
-      proposeRandom();
-    }
-  });
+  connect(randomSeed_, &QSpinBox::valueChanged, modes_,
+          [this](int seed) { modes_->setRandomSeed(static_cast<std::uint64_t>(seed)); });
   modes->addWidget(randomSeed_);
 
   QToolBar* display = addToolBar(tr("Display"));
@@ -359,7 +341,7 @@ void MainWindow::createToolBars()
   {
     camera->addAction(text, this, [this, preset = preset] { viewport_->setCameraPreset(preset); });
   }
-  const bool random = mode_ == Mode::Random;
+  const bool random = modes_->mode() == Mode::Random;
   nextRandom_->setEnabled(random);
   keepRandom_->setEnabled(random);
   useRandom_->setEnabled(random);
@@ -397,7 +379,7 @@ void MainWindow::connectSession()
   connect(&session_, &Session::rigChanged, this, [this] { viewport_->rigChanged(); });
   connect(&session_, &Session::tagsChanged, this, [this] { viewport_->tagsChanged(); });
   connect(&session_, &Session::poseChanged, this, [this] { poseStale_ = true; });
-  connect(&session_, &Session::clipsChanged, this, [this] { poseStale_ = poseStale_ || mode_ == Mode::Animation; });
+  connect(&session_, &Session::clipsChanged, this, [this] { poseStale_ = poseStale_ || modes_->mode() == Mode::Animation; });
   connect(&session_, &Session::edited, this, [this] {
     if (poseStale_)
     {
@@ -414,25 +396,6 @@ void MainWindow::connectSession()
   });
 }
 
-model::PrimitiveValues MainWindow::shownValues() const
-{
-  const model::PrimitiveSet primitives = session_.primitives();
-  switch (mode_)
-  {
-    case Mode::Animation:
-      if (const model::Clip* clip = animation_->clip())
-      {
-        return clip->evaluate(playback_->time(), primitives, session_.poseValues());
-      }
-      return session_.poseValues();
-    case Mode::Random:
-      return model::toValues(proposal_, primitives);
-    case Mode::Adjust:
-    default:
-      return session_.poseValues();
-  }
-}
-
 void MainWindow::refreshPose()
 {
   const model::PrimitiveValues values = shownValues();
@@ -441,64 +404,8 @@ void MainWindow::refreshPose()
   muscles_->setPose(values);
 }
 
-void MainWindow::valuesEdited(const std::vector<std::pair<std::string, float>>& values, int mergeId)
+void MainWindow::modeChanged(Mode mode)
 {
-  if (mode_ == Mode::Animation)
-  {
-    animation_->keyValues(values, mergeId); // auto-key at the playhead
-    return;
-  }
-  if (mode_ == Mode::Random)
-  {
-    return; // the composer is read-only there
-  }
-  model::Expression pose = session_.poseWith(values);
-  if (pose == session_.pose())
-  {
-    return;
-  }
-  const QString what = values.size() == 1 ? QString::fromStdString(values.front().first)
-                                          : tr("%1 and %2").arg(QString::fromStdString(values[0].first),
-                                                                QString::fromStdString(values[1].first));
-  session_.edit(values.size() > 2 ? tr("Reset pose") : tr("Set %1").arg(what), DocumentParts::ofPose(std::move(pose)), mergeId);
-}
-
-void MainWindow::applyExpression(const QString& name, float intensity)
-{
-  const model::Expression* e = session_.document().library.find(name.toStdString());
-  if (e == nullptr)
-  {
-    message(tr("No expression \"%1\"").arg(name), true);
-    return;
-  }
-  const model::PrimitiveSet primitives = session_.primitives();
-  // Intensity scales the expression's action (its difference from the default pose).
-  const model::PrimitiveValues target = model::toValues(intensity == 1.0f ? *e : model::blend(e->name, {{e, intensity}}), primitives);
-  if (mode_ == Mode::Animation)
-  {
-    std::vector<std::pair<std::string, float>> keys;
-    for (int i = 0; i < primitives.size(); ++i)
-    {
-      keys.emplace_back(primitives[i].name, target[static_cast<size_t>(i)]);
-    }
-    animation_->keyValues(keys, 0);
-    message(tr("Keyed %1 at %2 s").arg(name).arg(playback_->time()));
-    return;
-  }
-  session_.setPoseValues(target, tr("Apply %1").arg(name));
-  if (mode_ == Mode::Random)
-  {
-    setMode(Mode::Adjust);
-  }
-}
-
-void MainWindow::setMode(Mode mode)
-{
-  if (mode_ == Mode::Animation && mode != Mode::Animation)
-  {
-    playback_->pause();
-  }
-  mode_ = mode;
   for (QAction* a : modeGroup_->actions())
   {
     a->setChecked(a->data().toInt() == static_cast<int>(mode));
@@ -507,47 +414,9 @@ void MainWindow::setMode(Mode mode)
   nextRandom_->setEnabled(random);
   keepRandom_->setEnabled(random);
   useRandom_->setEnabled(random);
-  composer_->setEditable(!random);
-  if (random)
-  {
-    proposeRandom();
-    randomTimer_.start();
-  }
-  else
-  {
-    randomTimer_.stop();
-  }
-  refreshPose();
+  composer_->setEditable(!random); // the composer shows the proposal there, read-only
   const QString names[] = {tr("Adjust"), tr("Animation"), tr("Random")};
   status_->setText(tr("Mode: %1").arg(names[static_cast<int>(mode)]));
-}
-
-void MainWindow::proposeRandom()
-{
-  proposal_ = random_.next(session_.document().library, session_.primitives());
-  if (mode_ == Mode::Random)
-  {
-    refreshPose();
-  }
-}
-
-void MainWindow::keepRandom()
-{
-  if (proposal_.values.empty())
-  {
-    return;
-  }
-  model::ExpressionLibrary library = session_.document().library;
-  model::Expression kept = proposal_;
-  for (int n = 2; library.find(kept.name) != nullptr; ++n)
-  {
-    kept.name = proposal_.name + " (" + std::to_string(n) + ")";
-  }
-  kept.tags = {"random"};
-  const QString name = QString::fromStdString(kept.name);
-  library.add(std::move(kept));
-  session_.setLibrary(std::move(library), tr("Keep %1").arg(name));
-  message(tr("Kept %1 in the library").arg(name));
 }
 
 void MainWindow::setDisplay(const render::DisplaySettings& display)

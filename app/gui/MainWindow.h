@@ -1,11 +1,12 @@
 #pragma once
 // The workstation's main window: the face viewport in the middle; docks for the muscle editor,
 // the expression composer and library, the curve editor with its timeline, the display switches
-// and the log; menus and toolbars; the book's three modes (adjust, animation, random). It owns
-// the session (document + undo stack) and routes every gesture of a dock into one edit of it.
+// and the log; menus and toolbars; the book's three modes (adjust, animation, random), whose
+// logic lives in the ModeController (Modes.h). It owns the session (document + undo stack) and
+// routes every gesture of a dock into one edit of it.
 
 #include "render/DisplaySettings.h"
-#include "model/animation/RandomExpression.h"
+#include "gui/Modes.h"
 #include "gui/Session.h"
 
 #include <QMainWindow>
@@ -33,13 +34,6 @@ class LogPanel;
 class MuscleEditor;
 class Playback;
 
-enum class Mode
-{
-  Adjust,    // primitives and expressions are edited directly
-  Animation, // the clip drives the face
-  Random,    // a seeded generator proposes expressions
-};
-
 class MainWindow : public QMainWindow
 {
   Q_OBJECT
@@ -56,6 +50,7 @@ public:
   AnimationPanel* animation() const { return animation_; }
   LogPanel* log() const { return log_; }
   Playback* playback() const { return playback_; }
+  ModeController* modes() const { return modes_; }
 
   // Opens a project or anything an importer reads; on failure shows why and keeps the document.
   // `options`: the importer's options as text (checked against its declaration).
@@ -64,15 +59,13 @@ public:
   bool saveTo(const std::filesystem::path& path);
   void newDocument();
 
-  Mode mode() const { return mode_; }
-  void setMode(Mode mode);
-  // The values on screen: the pose (adjust), the clip at the playhead (animation), the
-  // proposal (random).
-  model::PrimitiveValues shownValues() const;
-  // Applies a library expression the way the mode says (the pose, or keys at the playhead).
-  void applyExpression(const QString& name, float intensity = 1.0f);
-  void proposeRandom();
-  void keepRandom();
+  // The modes, forwarded to the ModeController (see there).
+  Mode mode() const { return modes_->mode(); }
+  void setMode(Mode mode) { modes_->setMode(mode); }
+  model::PrimitiveValues shownValues() const { return modes_->shownValues(); }
+  void applyExpression(const QString& name, float intensity = 1.0f) { modes_->applyExpression(name, intensity); }
+  void proposeRandom() { modes_->proposeRandom(); }
+  void keepRandom() { modes_->keepRandom(); }
 
   // Where autosave writes the unsaved document; removed on a clean exit.
   static std::filesystem::path recoveryPath();
@@ -99,9 +92,10 @@ private:
   void restoreSettings();
   void saveSettings();
 
+  void createModes();
+  void modeChanged(Mode mode);
   void refreshPose();
   void refreshTitle();
-  void valuesEdited(const std::vector<std::pair<std::string, float>>& values, int mergeId);
   void setDisplay(const render::DisplaySettings& display);
   bool maybeSave();
   bool save();
@@ -125,10 +119,10 @@ private:
   DisplayPanel* displayPanel_ = nullptr;
   LogPanel* log_ = nullptr;
   Playback* playback_ = nullptr;
+  ModeController* modes_ = nullptr;
   QLabel* status_ = nullptr;
   std::vector<QDockWidget*> docks_;
 
-  Mode mode_ = Mode::Adjust;
   bool poseStale_ = false; // an edit changed what the shown pose depends on (see connectSession)
   QActionGroup* modeGroup_ = nullptr;
   QActionGroup* displayGroup_ = nullptr;
@@ -146,9 +140,6 @@ private:
   QMenu* importMenu_ = nullptr;
   QMenu* viewMenu_ = nullptr;
 
-  model::RandomExpressionGenerator random_;
-  model::Expression proposal_;
-  QTimer randomTimer_;
   QTimer autosaveTimer_;
   bool interactive_ = true;
 };
