@@ -21,8 +21,12 @@ add_library(mien_model STATIC
   animation/Curve.cpp
   animation/Expression.cpp
   animation/RandomExpression.cpp
+  pose/BlockOrder.cpp
   pose/MorphTargets.cpp
+  pose/MuscleLanes.cpp
+  pose/NormalBatch.cpp
   pose/PoseEvaluator.cpp
+  pose/RigidTransforms.cpp
   document/Document.cpp
   document/RigEdits.cpp
   formats/ObjFile.cpp

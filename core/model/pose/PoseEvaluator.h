@@ -16,6 +16,7 @@
 
 #include <Eigen/Geometry>
 
+#include <optional>
 #include <vector>
 
 namespace mien::model
@@ -44,6 +45,15 @@ private:
   int blockEnd(int b) const;
   int patchBegin(int p) const { return p * patchSize; }
   int patchEnd(int p) const;
+  // Construction's steps: which patches a patch's normals depend on, and the triangles it owns.
+  void buildNormalDependencies();
+  void buildOwnedTriangles();
+  // evaluate()'s steps (PoseEvaluator.cpp).
+  void displaceBlock(int b, const std::vector<MuscleKernel>& kernels, PosedFace& out);
+  void flagTagPatches();
+  bool nearMoved(int b) const;
+  void refreshCrosses(const PosedFace& out);
+  void refreshNormals(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
 
   const Face& face_;
   int blockCount_ = 0;

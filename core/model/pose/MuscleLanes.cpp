@@ -1,0 +1,124 @@
+// The muscles' step of the pose evaluator: the active kernels, and MuscleKernel::displace four
+// vertices at a time with SSE (see MuscleLanes.h).
+#include "model/pose/MuscleLanes.h"
+
+#include <cmath>
+#include <cstddef>
+#include <numbers>
+
+#if defined(__SSE2__)
+#include <immintrin.h> // displaceRun: exact square roots and divisions four at a time
+#endif
+
+namespace mien::model::detail
+{
+
+// One function on purpose (about 90 lines): it is MuscleKernel::displace written out for four
+// lanes, step for step in displace()'s order so that the two read side by side and stay bit for
+// bit the same, and it is the evaluator's hottest loop, kept as it was tuned.
+bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved)
+{
+  bool any = false;
+  int v = first;
+#if defined(__SSE2__)
+  if (k.axisLength != 0.0f)
+  {
+    const __m128 tx = _mm_set1_ps(k.tail.x()), ty = _mm_set1_ps(k.tail.y()), tz = _mm_set1_ps(k.tail.z());
+    const __m128 ax = _mm_set1_ps(k.axis.x()), ay = _mm_set1_ps(k.axis.y()), az = _mm_set1_ps(k.axis.z());
+    const __m128 reach = _mm_set1_ps(k.reachSquared);
+    const __m128 fallEnd = _mm_set1_ps(k.end);
+    const __m128 axisLength = _mm_set1_ps(k.axisLength);
+    const __m128 cosZone = _mm_set1_ps(k.cosZone);
+    const __m128 one = _mm_set1_ps(1.0f);
+    const __m128 contraction = _mm_set1_ps(k.k);
+    const bool band = !(k.end <= k.start); // otherwise the radial factor is 1 everywhere
+    for (; v + 4 <= end; v += 4)
+    {
+      float* p = positions + 3 * static_cast<size_t>(v);
+      alignas(16) float px[4], py[4], pz[4];
+      for (int j = 0; j < 4; ++j)
+      {
+        px[j] = p[3 * j];
+        py[j] = p[3 * j + 1];
+        pz[j] = p[3 * j + 2];
+      }
+      const __m128 bx = _mm_sub_ps(_mm_load_ps(px), tx);
+      const __m128 by = _mm_sub_ps(_mm_load_ps(py), ty);
+      const __m128 bz = _mm_sub_ps(_mm_load_ps(pz), tz);
+      const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(bx, bx), _mm_mul_ps(by, by)), _mm_mul_ps(bz, bz));
+      __m128 live = _mm_cmpngt_ps(d2, reach); // !(d2 > reach), as displace() tests it
+      if (_mm_movemask_ps(live) == 0)
+      {
+        continue; // the usual case: all four out of reach
+      }
+      const __m128 d = _mm_sqrt_ps(d2);
+      live = _mm_and_ps(live, _mm_and_ps(_mm_cmpngt_ps(d, fallEnd), _mm_cmpneq_ps(d, _mm_setzero_ps())));
+      const __m128 dot = _mm_add_ps(_mm_add_ps(_mm_mul_ps(ax, bx), _mm_mul_ps(ay, by)), _mm_mul_ps(az, bz));
+      const __m128 cosAlpha = _mm_div_ps(dot, _mm_mul_ps(axisLength, d));
+      live = _mm_and_ps(live, _mm_cmpnlt_ps(cosAlpha, cosZone)); // !(cosAlpha < cosZone)
+      const int mask = _mm_movemask_ps(live);
+      if (mask == 0)
+      {
+        continue;
+      }
+      const __m128 angular = _mm_mul_ps(contraction, _mm_sub_ps(one, _mm_div_ps(cosAlpha, cosZone)));
+      alignas(16) float radial[4] = {1.0f, 1.0f, 1.0f, 1.0f};
+      if (band)
+      {
+        alignas(16) float dist[4];
+        _mm_store_ps(dist, d);
+        for (int j = 0; j < 4; ++j)
+        {
+          if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
+          {
+            radial[j] = std::cos(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
+          }
+        }
+      }
+      const __m128 f = _mm_mul_ps(angular, _mm_load_ps(radial));
+      alignas(16) float nx[4], ny[4], nz[4];
+      _mm_store_ps(nx, _mm_add_ps(_mm_load_ps(px), _mm_mul_ps(f, bx)));
+      _mm_store_ps(ny, _mm_add_ps(_mm_load_ps(py), _mm_mul_ps(f, by)));
+      _mm_store_ps(nz, _mm_add_ps(_mm_load_ps(pz), _mm_mul_ps(f, bz)));
+      for (int j = 0; j < 4; ++j)
+      {
+        if ((mask >> j & 1) != 0)
+        {
+          p[3 * j] = nx[j];
+          p[3 * j + 1] = ny[j];
+          p[3 * j + 2] = nz[j];
+          moved[static_cast<size_t>(v + j)] = 1;
+        }
+      }
+      any = true;
+    }
+  }
+#endif
+  for (; v < end; ++v) // the tail (and every vertex where there is no SSE)
+  {
+    if (k.displace(positions + 3 * static_cast<size_t>(v)))
+    {
+      moved[static_cast<size_t>(v)] = 1;
+      any = true;
+    }
+  }
+  return any;
+}
+
+std::vector<MuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values)
+{
+  std::vector<MuscleKernel> kernels;
+  kernels.reserve(rig.muscles.size());
+  const PrimitiveLayout layout(rig);
+  for (size_t i = 0; i < rig.muscles.size(); ++i)
+  {
+    const MuscleKernel kernel(rig.muscles[i], values[static_cast<size_t>(layout.ofMuscle(static_cast<int>(i)))]);
+    if (kernel.k != 0.0f) // zero contraction moves nothing
+    {
+      kernels.push_back(kernel);
+    }
+  }
+  return kernels;
+}
+
+} // namespace mien::model::detail

@@ -1,0 +1,50 @@
+#pragma once
+// Internal to the pose evaluator (a detail, not model API): the rigid parts of a pose. The fixed
+// primitives' values; tags turned about a hinge (jaw, eyelids); runs of columns turned about a
+// pivot; the eyes about their centres and the head about the neck.
+
+#include "model/rig/Face.h"
+#include "model/rig/Primitive.h"
+
+#include <Eigen/Geometry>
+
+#include <optional>
+
+namespace mien::model::detail
+{
+
+struct Fixed // the values of the fixed primitives
+{
+  float jaw, leftEyelid, rightEyelid, leftEyeX, leftEyeY, rightEyeX, rightEyeY, headX, headY;
+};
+
+// The fixed primitives' values out of `values` (indexed as PrimitiveSet(face.rig)). Throws
+// std::invalid_argument when the count does not match the rig.
+Fixed fixedValues(const Face& face, const PrimitiveValues& values);
+
+// Rotates the tagged vertices about the hinge, each by angle × its weight; flags each vertex it
+// moves in `moved` when given. Returns the tag when it moved anything. Missing tags rotate
+// nothing.
+template <bool Parallel>
+const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
+                     Eigen::Matrix3Xf& positions, unsigned char* moved);
+extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
+extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
+
+// dst = pivot + r (src - pivot) over `count` xyz columns; src and dst must not overlap.
+void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                   float* __restrict dst, int count);
+
+// The head's rotation about the neck; none when the head is straight.
+std::optional<Eigen::Matrix3f> headRotation(const Fixed& f);
+
+// Eyes about their centres, then the head about the neck, rigidly. The skin's normals are left
+// to the caller when `skinNormalsRotated` (the fast path rotates them as it writes them).
+void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin,
+                     bool skinNormalsRotated);
+
+// dst = src (or rotation * src), split over the threads in large contiguous chunks.
+void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,
+                 const std::optional<Eigen::Matrix3f>& rotation = std::nullopt);
+
+} // namespace mien::model::detail
