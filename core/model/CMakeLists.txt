@@ -33,7 +33,12 @@ add_library(mien_model STATIC
   formats/ProjectFile.cpp
   generator/DefaultFace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
+  generator/EyeCut.cpp
   generator/HeadGenerator.cpp
+  generator/HeadGrid.cpp
+  generator/HeadRig.cpp
+  generator/HeadShape.cpp
+  generator/MouthSeam.cpp
 )
 add_library(mien::model ALIAS mien_model)
 

@@ -1,0 +1,87 @@
+// The head's structured grid: row heights, the tiled numbering and the grid's points (see
+// HeadGrid.h).
+#include "model/generator/HeadGrid.h"
+
+#include "model/generator/GridNumbering.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace mien::model::detail
+{
+namespace
+{
+
+// The rows' heights, crown to neck; `mouthRow` is the one put exactly on the mouth line.
+std::vector<float> rowHeights(const HeadBuilder& h, int rows, int& mouthRow)
+{
+  // Heights: the crown's rows are spaced along its arc, the rest evenly; one row lies exactly on
+  // the mouth line (the seam).
+  std::vector<float> ys;
+  const float crownArc = 74.0f * pi / 2;
+  const float lower = 40.0f - sections.back().y;
+  // Rows are spread by a density that is higher over the face (brow to chin) than elsewhere.
+  const auto heightAt = [&](float s) { return s < crownArc ? 40.0f + 74.0f * std::cos(s / 74.0f) : 40.0f - (s - crownArc); };
+  const auto density = [&](float s) {
+    const float y = heightAt(s);
+    return 1.0f + 1.6f * smoothstep(45.0f, 25.0f, y) * smoothstep(-135.0f, -115.0f, y);
+  };
+  std::vector<float> cumulative{0.0f};
+  constexpr int samples = 4000;
+  const float ds = (crownArc + lower) / samples;
+  for (int i = 0; i < samples; ++i)
+  {
+    cumulative.push_back(cumulative.back() + density((static_cast<float>(i) + 0.5f) * ds) * ds);
+  }
+  for (int r = 1; r <= rows; ++r)
+  {
+    const float target = cumulative.back() * static_cast<float>(r) / static_cast<float>(rows + 1);
+    const size_t i = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin());
+    const float s0 = static_cast<float>(i - 1) * ds;
+    const float f = (target - cumulative[i - 1]) / std::max(1e-6f, cumulative[i] - cumulative[i - 1]);
+    ys.push_back(heightAt(s0 + f * ds));
+  }
+  mouthRow = 0;
+  for (int r = 0; r < rows; ++r)
+  {
+    if (std::fabs(ys[static_cast<size_t>(r)] - h.mouthY_) < std::fabs(ys[static_cast<size_t>(mouthRow)] - h.mouthY_))
+    {
+      mouthRow = r;
+    }
+  }
+  ys[static_cast<size_t>(mouthRow)] = h.mouthY_;
+  return ys;
+}
+
+} // namespace
+
+HeadGrid headGrid(const HeadBuilder& h, int triangles, std::vector<Eigen::Vector3f>& points)
+{
+  HeadGrid grid;
+  // Rows from crown to neck and columns around: about `triangles` triangles in all.
+  const int budget = std::max(500, triangles);
+  grid.rows = std::max(12, static_cast<int>(std::sqrt(budget / 2.0 * 0.66)));
+  grid.columns = std::max(16, budget / (2 * grid.rows));
+  const int rows = grid.rows;
+  const int columns = grid.columns;
+  const std::vector<float> ys = rowHeights(h, rows, grid.mouthRow);
+  // Grid vertices are numbered tile by tile, so that the pose evaluator streams through them.
+  grid.index = tiledGridNumbering(rows, columns, 16, 1);
+  points.resize(static_cast<size_t>(1 + rows * columns));
+  points[0] = Eigen::Vector3f(0.0f, 114.0f, 0.0f);
+  for (int r = 0; r < rows; ++r)
+  {
+    for (int c = 0; c < columns; ++c)
+    {
+      // Denser at the front: theta = 2π (u - a sin(2πu) / 2π), u in [-1/2, 1/2).
+      const float u = static_cast<float>(c) / static_cast<float>(columns) - (c * 2 >= columns ? 1.0f : 0.0f);
+      const float theta = 2 * pi * u - 0.55f * std::sin(2 * pi * u);
+      points[static_cast<size_t>(grid(r, c))] = h.surface(ys[static_cast<size_t>(r)], theta);
+    }
+  }
+  points.emplace_back(0.0f, sections.back().y - 4.0f, -8.0f);
+  grid.bottom = static_cast<int>(points.size()) - 1;
+  return grid;
+}
+
+} // namespace mien::model::detail

@@ -1,0 +1,244 @@
+// The generated head's rig: tags, pivots, eyeballs, skin colours and muscles (see HeadRig.h).
+#include "model/generator/HeadRig.h"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <string>
+#include <utility>
+
+namespace mien::model::detail
+{
+namespace
+{
+
+Tag weightedTag(const char* name, const Eigen::Matrix3Xf& rest, auto weightOf)
+{
+  Tag tag;
+  tag.name = name;
+  for (int v = 0; v < rest.cols(); ++v)
+  {
+    const float w = std::clamp(weightOf(v, Eigen::Vector3f(rest.col(v))), 0.0f, 1.0f);
+    if (w > 1e-3f)
+    {
+      tag.vertices.push_back(v);
+      tag.weights.push_back(w);
+    }
+  }
+  return tag;
+}
+
+TriangleMesh eyeball(const Eigen::Vector3f& centre, float radius, int segments)
+{
+  const int rings = segments / 2;
+  std::vector<Eigen::Vector3f> points;
+  // Poles on the z axis, so the iris (around +z) gets even rings.
+  points.push_back(centre + Eigen::Vector3f(0, 0, radius));
+  for (int r = 1; r < rings; ++r)
+  {
+    const float polar = pi * static_cast<float>(r) / static_cast<float>(rings);
+    for (int s = 0; s < segments; ++s)
+    {
+      const float around = 2 * pi * static_cast<float>(s) / static_cast<float>(segments);
+      // The cornea bulges a little in front of the sphere.
+      const float bulge = polar < 0.5f ? 0.9f * std::cos(polar / 0.5f * pi / 2) : 0.0f;
+      const float rr = radius + bulge;
+      points.push_back(centre + Eigen::Vector3f(rr * std::sin(polar) * std::cos(around), rr * std::sin(polar) * std::sin(around),
+                                                rr * std::cos(polar)));
+    }
+  }
+  points.push_back(centre - Eigen::Vector3f(0, 0, radius));
+  const int last = static_cast<int>(points.size()) - 1;
+  const auto ring = [&](int r, int s) { return 1 + (r - 1) * segments + (s % segments); };
+  std::vector<int> t;
+  for (int s = 0; s < segments; ++s)
+  {
+    t.insert(t.end(), {0, ring(1, s), ring(1, s + 1)});
+    t.insert(t.end(), {last, ring(rings - 1, s + 1), ring(rings - 1, s)});
+    for (int r = 1; r + 1 < rings; ++r)
+    {
+      t.insert(t.end(), {ring(r, s), ring(r + 1, s), ring(r + 1, s + 1)});
+      t.insert(t.end(), {ring(r, s), ring(r + 1, s + 1), ring(r, s + 1)});
+    }
+  }
+  Eigen::Matrix3Xf p(3, static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    p.col(static_cast<Eigen::Index>(i)) = points[i];
+  }
+  return TriangleMesh(std::move(p), Eigen::Map<Eigen::Matrix3Xi>(t.data(), 3, static_cast<Eigen::Index>(t.size() / 3)));
+}
+
+Eigen::Vector3f mix(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float t)
+{
+  return a + (b - a) * std::clamp(t, 0.0f, 1.0f);
+}
+
+// Colour so the face does not look like grey plastic: skin, redder lips, darker brows, a touch
+// of colour in the cheeks, short dark hair.
+void colourSkin(const HeadBuilder& h, Face& face)
+{
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  const float k = h.p_.size;
+  const Eigen::Vector3f skin(0.87f, 0.69f, 0.58f);
+  const Eigen::Vector3f lips(0.72f, 0.40f, 0.39f);
+  const Eigen::Vector3f cheeks(0.90f, 0.60f, 0.53f);
+  const Eigen::Vector3f brows(0.30f, 0.21f, 0.16f);
+  const Eigen::Vector3f hair(0.22f, 0.16f, 0.12f);
+  face.skinColours.resize(3, rest.cols());
+  for (Eigen::Index v = 0; v < rest.cols(); ++v)
+  {
+    const Eigen::Vector3f u = rest.col(v) / k;
+    const float ax = std::fabs(u.x());
+    Eigen::Vector3f c = skin;
+    if (u.z() > 0)
+    {
+      const float lipFade = smoothstep(h.mouthHalfWidth_ + 3.0f, h.mouthHalfWidth_ - 6.0f, ax);
+      const float lip = lipFade * std::max(gauss(ax, 60.0f, u.y() - (h.mouthY_ + 3.5f), 3.2f),
+                                           gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
+      c = mix(c, cheeks, 0.45f * gauss(ax - 44.0f, 14.0f, u.y() + 28.0f, 12.0f));
+      c = mix(c, lips, 1.3f * lip);
+      const float browY = 15.0f + 4.0f * gauss(ax - 26.0f, 14.0f, 0.0f, 1.0f);
+      const float brow = smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) *
+                         smoothstep(10.0f, 16.0f, ax);
+      c = mix(c, brows, 0.85f * brow);
+    }
+    // Hair: above a hairline that is high at the forehead and drops towards the nape.
+    const float theta = std::atan2(u.x(), u.z());
+    const float hairline = 62.0f - 90.0f * (1.0f - std::cos(theta)) / 2.0f - 20.0f * std::pow(std::fabs(std::sin(theta)), 3.0f);
+    c = mix(c, hair, smoothstep(hairline - 6.0f, hairline + 5.0f, u.y()));
+    face.skinColours.col(v) = c;
+  }
+}
+
+struct MuscleSpot
+{
+  const char* name;
+  float headX, headY, tailX, tailY, tailDepth, zone, startFraction;
+  float scale = 1.0f;
+  float reachBelowHead = 0; // mm past the head the fall-off ends; 0: a quarter of the length
+};
+
+// Waters' nine muscles of one side, placed on this head's landmarks (mm at size 1, x towards
+// the face's own side). Heads sit in the skin, tails `tailDepth` under it.
+constexpr std::array<MuscleSpot, 9> muscleSpots{{
+  {"Zygomatic_Major", 24, -70, 55, -22, 10, 45, 0.03f},
+  {"Angular_Depressor", 24, -72, 34, -104, 22, 55, 0.08f},
+  // The frontalis rises from the scalp (the galea), above the hairline: a tail on the forehead
+  // gathered the skin around it into ridges. Its fall-off ends as far below the brow as when the
+  // tails were on the forehead, so it does not pull the upper lids off the eyeballs, and its
+  // scale keeps the brow's lift per unit of contraction (Waters' displacement grows with the
+  // distance from the tail and falls with R): the library's values lift the brows as tuned.
+  {"Frontalis_Inner", 7, 14, 6, 72, 6, 35, 0.03f, 0.92f, 9.0f},
+  {"Frontalis_Major", 28, 16, 28, 74, 6, 50, 0.03f, 0.97f, 9.5f},
+  {"Frontalis_Outer", 42, 16, 42, 66, 6, 45, 0.03f, 0.77f, 7.5f},
+  {"Labii_Nasi", 17, -60, 22, -22, 8, 35, 0.03f},
+  {"Inner_Labii_Nasi", 13, -44, 9, -8, 6, 35, 0.03f},
+  {"Lateral_Corrugator", 16, 20, 2, 8, 6, 45, 0.15f},
+  {"Secondary_Frontalis", 8, 6, 13, 28, 4, 45, 0.03f},
+}};
+
+// Jaw: everything below the mouth line in the lower face, fading out at the mouth corners, along
+// the jaw towards the ears, and under the chin towards the throat.
+void tagJaw(const HeadBuilder& h, const HeadParameters& p, const std::vector<int>& lowerLipVertices, Face& face)
+{
+  const float k = p.size;
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  std::vector<char> isLowerLip(static_cast<size_t>(rest.cols()), 0);
+  for (int v : lowerLipVertices)
+  {
+    isLowerLip[static_cast<size_t>(v)] = 1;
+  }
+  face.tags.set(weightedTag(tagnames::jaw, rest, [&](int v, const Eigen::Vector3f& q) {
+    const Eigen::Vector3f u = q / k;
+    const bool seam = std::fabs(u.y() - h.mouthY_) < 1e-3f;
+    if ((seam && !isLowerLip[static_cast<size_t>(v)]) || u.y() > h.mouthY_ + 1e-3f)
+    {
+      return 0.0f;
+    }
+    // Narrow at the lips (the corners stay put), as wide as the jaw lower down; wide fall-offs
+    // so that opening the jaw stretches the skin rather than shearing it.
+    const float reach = h.mouthHalfWidth_ * 0.72f + (44.0f * p.jawWidth - h.mouthHalfWidth_ * 0.72f) * smoothstep(h.mouthY_, h.mouthY_ - 40.0f, u.y());
+    const float lateral = smoothstep(reach + 9.0f, reach - 16.0f, std::fabs(u.x()));
+    const float front = smoothstep(-35.0f, 55.0f, u.z());
+    const float throat = smoothstep(-170.0f, h.chinY_ - 2.0f, u.y());
+    return lateral * front * throat;
+  }));
+  face.rig.jaw = {Eigen::Vector3f(0, -38.0f, 10.0f) * k, Eigen::Vector3f::UnitX(), tagnames::jaw};
+}
+
+// Upper lids: the skin just above each opening, fading into the brow and towards the corners;
+// and the eyeballs under them.
+void placeEyes(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes, Face& face)
+{
+  const float k = p.size;
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  for (const float side : {1.0f, -1.0f})
+  {
+    const Eigen::Vector3f centre(side * h.eyeX_ * k, 0.0f, eyes.centreZ * k);
+    const char* tagName = side > 0 ? tagnames::leftEyelid : tagnames::rightEyelid;
+    face.tags.set(weightedTag(tagName, rest, [&](int, const Eigen::Vector3f& q) {
+      const Eigen::Vector3f u = q / k;
+      if (u.z() <= 0 || u.x() * side <= 0 || u.y() < -0.5f)
+      {
+        return 0.0f;
+      }
+      const float dx = std::fabs(u.x()) - h.eyeX_;
+      const float radius = almondRadius(h, dx, u.y());
+      // Along the eye the lid turns in proportion to the opening it closes there, so that the
+      // whole rim reaches the lower one together and none of it passes through the lower lid
+      // near the corners, where the opening narrows to nothing.
+      // Weight 1 in the middle, so the eyelid primitive is the middle's rotation: the lid closes
+      // at 41.5 degrees, the library's Blink (the opening and the eyeball's wrap scale together,
+      // so that angle is the same for every parameter set).
+      const float closing = std::clamp(closingAngle(h, eyes, dx) / closingAngle(h, eyes, 0.0f), 0.0f, 1.0f);
+      return smoothstep(2.2f, 1.25f, radius) * closing;
+    }));
+    TagRotation lid{centre, Eigen::Vector3f::UnitX(), tagName};
+    (side > 0 ? face.rig.leftEyelid : face.rig.rightEyelid) = lid;
+    (side > 0 ? face.rig.leftEyeCentre : face.rig.rightEyeCentre) = centre;
+    (side > 0 ? face.leftEye : face.rightEye) = eyeball(centre, h.eyeRadius_ * k, 32);
+  }
+}
+
+// Both sides of each of muscleSpots, heads in the skin, tails under it.
+void placeMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
+{
+  const float k = p.size;
+  for (const MuscleSpot& spot : muscleSpots)
+  {
+    for (const float side : {1.0f, -1.0f})
+    {
+      LinearMuscle m;
+      const bool left = side > 0;
+      m.name = std::string(left ? "Left_" : "Right_") + spot.name;
+      m.mirror = std::string(left ? "Right_" : "Left_") + spot.name;
+      m.side = left ? Side::Left : Side::Right;
+      const float hx = side * spot.headX * (spot.headX == 24 ? h.mouthHalfWidth_ / 24.0f : p.faceWidth);
+      const float tx = side * spot.tailX * p.faceWidth;
+      m.head = Eigen::Vector3f(hx, spot.headY, h.skinZ(hx, spot.headY)) * k;
+      m.tail = Eigen::Vector3f(tx, spot.tailY, h.skinZ(tx, spot.tailY) - spot.tailDepth) * k;
+      const float length = (m.head - m.tail).norm();
+      m.falloffEnd = spot.reachBelowHead > 0 ? length + spot.reachBelowHead * k : 1.25f * length;
+      m.falloffStart = spot.startFraction * length;
+      m.zoneDegrees = spot.zone;
+      m.scale = spot.scale;
+      face.rig.muscles.push_back(std::move(m));
+    }
+  }
+}
+
+} // namespace
+
+void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
+             const std::vector<int>& lowerLipVertices, Face& face)
+{
+  const float k = p.size;
+  tagJaw(h, p, lowerLipVertices, face);
+  placeEyes(h, p, eyes, face);
+  face.rig.neckPivot = Eigen::Vector3f(0, -150.0f, -10.0f) * k;
+  colourSkin(h, face);
+  placeMuscles(h, p, face);
+}
+
+} // namespace mien::model::detail

@@ -1,0 +1,18 @@
+#pragma once
+// Internal to the head generator (a detail, not model API): the rig placed on the generated
+// skin. Weighted jaw and eyelid tags, eye centres and eyeballs, jaw hinge, neck pivot, the skin's
+// colours, and Waters' 18 muscles placed from the head's landmarks.
+
+#include "model/generator/EyeCut.h"
+#include "model/generator/HeadShape.h"
+
+#include <vector>
+
+namespace mien::model::detail
+{
+
+// `face.mesh` is the finished skin; `lowerLipVertices` are the mouth seam's lower-lip copies.
+void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
+             const std::vector<int>& lowerLipVertices, Face& face);
+
+} // namespace mien::model::detail

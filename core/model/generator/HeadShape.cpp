@@ -1,0 +1,144 @@
+// The head's shape: cross-sections, the base surface and the feature offsets (see HeadShape.h).
+#include "model/generator/HeadShape.h"
+
+namespace mien::model::detail
+{
+namespace
+{
+
+Section sectionAt(float y)
+{
+  if (y >= sections.front().y)
+  {
+    return sections.front();
+  }
+  if (y <= sections.back().y)
+  {
+    return sections.back();
+  }
+  size_t i = 0;
+  while (!(y <= sections[i].y && y >= sections[i + 1].y))
+  {
+    ++i;
+  }
+  const Section& a = sections[i];
+  const Section& b = sections[i + 1];
+  const Section& a0 = sections[i == 0 ? 0 : i - 1];
+  const Section& b1 = sections[std::min(sections.size() - 1, i + 2)];
+  const float t = (a.y - y) / (a.y - b.y);
+  const auto cr = [t](float p0, float p1, float p2, float p3) {
+    return 0.5f * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t + (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
+  };
+  return {y, cr(a0.halfWidth, a.halfWidth, b.halfWidth, b1.halfWidth), cr(a0.front, a.front, b.front, b1.front),
+          cr(a0.back, a.back, b.back, b1.back)};
+}
+
+float signedPow(float v, float e)
+{
+  return std::copysign(std::pow(std::fabs(v), e), v);
+}
+
+} // namespace
+
+HeadBuilder::HeadBuilder(const HeadParameters& p)
+  : p_(p)
+{
+  eyeX_ = 32.0f * p.eyeSpacing;
+  eyeRadius_ = 12.0f * p.eyeSize;
+  eyeHalfWidth_ = 14.0f * p.eyeSize;
+  eyeUp_ = 5.0f * p.eyeSize;
+  eyeDown_ = 4.5f * p.eyeSize;
+  mouthY_ = -70.0f;
+  mouthHalfWidth_ = 25.0f * std::sqrt(p.jawWidth);
+  chinY_ = -70.0f - 44.0f * p.chinLength;
+}
+
+Eigen::Vector3f HeadBuilder::base(float y, float theta) const
+{
+  float scale = 1.0f;
+  float sy = y;
+  if (y > sections.front().y)
+  {
+    // Crown: a dome whose sections shrink as a quarter ellipse up to y = 114.
+    const float t = std::min(1.0f, (y - sections.front().y) / 74.0f);
+    scale = std::sqrt(std::max(0.0f, 1.0f - t * t));
+    sy = sections.front().y;
+  }
+  Section s = sectionAt(sy);
+  const float widthFactor = y < -20 ? (1.0f + (p_.jawWidth - 1.0f) * smoothstep(-20, -90, y)) * p_.faceWidth : p_.faceWidth;
+  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : 1.0f);
+  const float c = std::cos(theta);
+  const float sn = std::sin(theta);
+  // Superellipse: the front a little flatter than an ellipse.
+  const float e = c > 0 ? 0.86f : 0.92f;
+  const float x = hw * signedPow(sn, e);
+  const float z = (c > 0 ? s.front : s.back) * scale * signedPow(c, e);
+  return {x, y, z};
+}
+
+float HeadBuilder::feature(float x, float y, float z) const
+{
+  if (z <= 0)
+  {
+    return 0;
+  }
+  const float ax = std::fabs(x);
+  const float front = smoothstep(10.0f, 45.0f, z);
+  float d = 0;
+  // Brow ridge and forehead.
+  d += 5.0f * gauss(ax - 28.0f, 22.0f, y - 16.0f, 7.0f);
+  d += 2.0f * gauss(x, 14.0f, y - 14.0f, 8.0f); // glabella
+  // Eye sockets.
+  d -= 11.0f * p_.eyeSize * gauss(ax - eyeX_, 17.0f, y - 0.5f, 11.0f);
+  // Cheekbones and cheeks.
+  d += 6.0f * gauss(ax - 47.0f * p_.faceWidth, 15.0f, y + 20.0f, 12.0f);
+  d += 3.0f * gauss(ax - 35.0f, 14.0f, y + 42.0f, 14.0f);
+  // Nose: a ridge growing from the bridge to the tip, then the base.
+  const float L = p_.noseLength;
+  const float tipY = -38.0f * L;
+  const float baseY = -50.0f * L;
+  float ridge = 0;
+  if (y < 8.0f && y > baseY - 6.0f)
+  {
+    const float along = std::clamp((8.0f - y) / (8.0f - tipY), 0.0f, 1.2f);
+    const float height = (5.0f + 17.0f * along * along) * L * smoothstep(baseY - 6.0f, tipY + 2.0f, y);
+    const float width = (5.5f + 5.5f * along) * p_.noseWidth;
+    ridge = height * gauss(x, width, 0.0f, 1.0f);
+  }
+  d += ridge;
+  d += 6.0f * L * gauss(x, 8.0f * p_.noseWidth, y - tipY, 6.0f);                              // tip
+  d += 6.5f * gauss(ax - 15.0f * p_.noseWidth, 5.5f * p_.noseWidth, y - (baseY + 5.0f), 5.5f); // wings
+  // Lips: upper and lower, a philtrum above, a groove below, and the chin.
+  const float F = p_.lipFullness;
+  const float lipFade = smoothstep(mouthHalfWidth_ + 6.0f, mouthHalfWidth_ - 10.0f, ax);
+  d += 7.0f * F * lipFade * gauss(x, 30.0f, y - (mouthY_ + 4.0f), 4.0f);
+  d += 8.0f * F * lipFade * gauss(x, 26.0f, y - (mouthY_ - 5.5f), 4.8f);
+  d -= 2.5f * gauss(x, 60.0f, y - mouthY_, 1.2f) * lipFade; // the line between the lips
+  d += 2.5f * gauss(x, 16.0f, y - (mouthY_ + 13.0f), 6.0f);
+  d -= 1.2f * gauss(x, 2.5f, y - (mouthY_ + 12.0f), 5.0f); // philtrum groove
+  d -= 3.0f * gauss(x, 18.0f, y - (mouthY_ - 17.0f), 4.5f);
+  d += 8.0f * gauss(x, 17.0f, y - (chinY_ + 12.0f), 10.0f);
+  return d * front;
+}
+
+Eigen::Vector3f HeadBuilder::surface(float y, float theta) const
+{
+  Eigen::Vector3f b = base(y, theta);
+  b.z() += feature(b.x(), b.y(), b.z());
+  return b;
+}
+
+float HeadBuilder::skinZ(float x, float y) const
+{
+  float lo = 0.0f;
+  float hi = pi / 2;
+  const float target = std::fabs(x);
+  for (int i = 0; i < 40; ++i)
+  {
+    const float mid = 0.5f * (lo + hi);
+    (base(y, mid).x() < target ? lo : hi) = mid;
+  }
+  return surface(y, std::copysign(0.5f * (lo + hi), x)).z();
+}
+
+} // namespace mien::model::detail
