@@ -31,6 +31,8 @@ add_library(mien_model STATIC
   document/RigEdits.cpp
   formats/ObjFile.cpp
   formats/ProjectFile.cpp
+  formats/ProjectReader.cpp
+  formats/ProjectWriter.cpp
   generator/DefaultFace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   generator/EyeCut.cpp

@@ -1,0 +1,260 @@
+// Writing project files and expression libraries: projectToText and libraryToText (declared in
+// ProjectFile.h). Keys are written in a fixed order and floats exactly (JsonText.h), so that
+// save -> load -> save is byte-identical.
+#include "model/formats/ProjectFile.h"
+
+#include "model/base/JsonText.h"
+
+#include <optional>
+
+namespace mien::model
+{
+namespace
+{
+
+using Json = nlohmann::ordered_json;
+
+Json vec3(const Eigen::Vector3f& v)
+{
+  return Json::array({jsonFloat(v.x()), jsonFloat(v.y()), jsonFloat(v.z())});
+}
+
+Json meshJson(const TriangleMesh& mesh)
+{
+  Json vertices = Json::array();
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    vertices.push_back(vec3(mesh.restPositions().col(v)));
+  }
+  Json triangles = Json::array();
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    const auto tri = mesh.triangles().col(t);
+    triangles.push_back(Json::array({tri[0], tri[1], tri[2]}));
+  }
+  return Json{{"vertices", std::move(vertices)}, {"triangles", std::move(triangles)}};
+}
+
+Json tagRotationJson(const TagRotation& r)
+{
+  return Json{{"pivot", vec3(r.pivot)}, {"axis", vec3(r.axis)}, {"tag", r.tag}};
+}
+
+Json muscleJson(const LinearMuscle& m)
+{
+  return Json{{"name", m.name},
+              {"side", sideName(m.side)},
+              {"mirror", m.mirror},
+              {"head", vec3(m.head)},
+              {"tail", vec3(m.tail)},
+              {"falloff_start", jsonFloat(m.falloffStart)},
+              {"falloff_end", jsonFloat(m.falloffEnd)},
+              {"zone_degrees", jsonFloat(m.zoneDegrees)},
+              {"scale", jsonFloat(m.scale)}};
+}
+
+Json expressionJson(const Expression& e)
+{
+  Json values = Json::object();
+  for (const auto& [name, value] : e.values)
+  {
+    values[name] = jsonFloat(value);
+  }
+  return Json{{"name", e.name},
+              {"description", e.description},
+              {"tags", e.tags},
+              {"values", std::move(values)}};
+}
+
+Json clipJson(const Clip& clip)
+{
+  Json curves = Json::object();
+  for (const auto& [name, curve] : clip.curves)
+  {
+    curves[name] = Json(toJson(curve));
+  }
+  return Json{{"name", clip.name}, {"fps", clip.fps}, {"curves", std::move(curves)}};
+}
+
+// Optional, written only when the face has morph targets, so other projects stay as they were.
+Json morphTargetsJson(const std::vector<MorphTarget>& targets)
+{
+  Json list = Json::array();
+  for (const MorphTarget& target : targets)
+  {
+    Json deltas = Json::array();
+    for (Eigen::Index i = 0; i < target.deltas.size(); ++i)
+    {
+      deltas.push_back(jsonFloat(target.deltas.data()[i]));
+    }
+    list.push_back(Json{{"name", target.name}, {"deltas", std::move(deltas)}});
+  }
+  return list;
+}
+
+// "mesh": the skin (embedded, or the path of its file) with its colours, uvs, texture and parts.
+Json skinJson(const Document& doc, const std::filesystem::path* folder)
+{
+  Json mesh = doc.meshPath.empty() ? meshJson(doc.face.mesh) : Json{{"path", doc.meshPath}};
+  if (doc.face.skinColours.cols() > 0)
+  {
+    Json colours = Json::array();
+    for (Eigen::Index v = 0; v < doc.face.skinColours.cols(); ++v)
+    {
+      colours.push_back(vec3(doc.face.skinColours.col(v)));
+    }
+    mesh["colours"] = std::move(colours);
+  }
+  if (doc.face.uvs.cols() > 0)
+  {
+    Json uvs = Json::array();
+    for (Eigen::Index v = 0; v < doc.face.uvs.cols(); ++v)
+    {
+      uvs.push_back(Json::array({jsonFloat(doc.face.uvs(0, v)), jsonFloat(doc.face.uvs(1, v))}));
+    }
+    mesh["uvs"] = std::move(uvs);
+  }
+  if (!doc.face.baseColourTexture.empty())
+  {
+    const std::filesystem::path texture =
+      folder != nullptr ? pathFromFolder(doc.face.baseColourTexture, *folder) : doc.face.baseColourTexture;
+    mesh["texture"] = texture.generic_string();
+  }
+  if (!doc.face.parts.empty())
+  {
+    Json parts = Json::array();
+    for (const MeshPart& part : doc.face.parts)
+    {
+      Json item{{"name", part.name}, {"triangles", part.triangles}};
+      if (part.colour)
+      {
+        item["colour"] = vec3(*part.colour);
+      }
+      parts.push_back(std::move(item));
+    }
+    mesh["parts"] = std::move(parts);
+  }
+  return mesh;
+}
+
+Json eyesJson(const Document& doc)
+{
+  const auto eyeJson = [](const TriangleMesh& mesh, const Eigen::Vector3f& centre) {
+    Json eye{{"centre", vec3(centre)}};
+    if (!mesh.empty())
+    {
+      eye["mesh"] = meshJson(mesh);
+    }
+    return eye;
+  };
+  return Json{{"left", eyeJson(doc.face.leftEye, doc.face.rig.leftEyeCentre)},
+              {"right", eyeJson(doc.face.rightEye, doc.face.rig.rightEyeCentre)}};
+}
+
+Json tagsJson(const Document& doc)
+{
+  Json tags = Json::array();
+  for (const Tag& tag : doc.face.tags.tags())
+  {
+    Json weights = Json::array();
+    for (float w : tag.weights)
+    {
+      weights.push_back(jsonFloat(w));
+    }
+    tags.push_back(Json{{"name", tag.name}, {"vertices", tag.vertices}, {"weights", std::move(weights)}});
+  }
+  return tags;
+}
+
+Json rigJson(const Rig& rig)
+{
+  Json muscles = Json::array();
+  for (const LinearMuscle& m : rig.muscles)
+  {
+    muscles.push_back(muscleJson(m));
+  }
+  return Json{{"muscles", std::move(muscles)},
+              {"jaw", tagRotationJson(rig.jaw)},
+              {"eyelids", Json{{"left", tagRotationJson(rig.leftEyelid)},
+                               {"right", tagRotationJson(rig.rightEyelid)}}},
+              {"neck_pivot", vec3(rig.neckPivot)}};
+}
+
+// The working pose, defaults left out; empty when the face is at rest.
+Json poseJson(const Document& doc)
+{
+  Json pose = Json::object();
+  const PrimitiveSet primitives(doc.face.rig);
+  for (const auto& [name, value] : doc.pose.values)
+  {
+    const std::optional<int> index = primitives.find(name);
+    if (!index || value != primitives[*index].defaultValue)
+    {
+      pose[name] = jsonFloat(value);
+    }
+  }
+  return pose;
+}
+
+std::string toText(const Document& doc, const std::filesystem::path* folder)
+{
+  Json root;
+  root["format"] = "mien";
+  root["version"] = projectFormatVersion;
+  root["mesh"] = skinJson(doc, folder);
+  root["eyes"] = eyesJson(doc);
+  root["tags"] = tagsJson(doc);
+  root["rig"] = rigJson(doc.face.rig);
+  Json expressions = Json::array();
+  for (const Expression& e : doc.library.expressions())
+  {
+    expressions.push_back(expressionJson(e));
+  }
+  root["expressions"] = std::move(expressions);
+  Json clips = Json::array();
+  for (const Clip& clip : doc.clips)
+  {
+    clips.push_back(clipJson(clip));
+  }
+  root["clips"] = std::move(clips);
+  if (!doc.face.morphTargets.empty())
+  {
+    root["morph_targets"] = morphTargetsJson(doc.face.morphTargets);
+  }
+  // The working pose: absent when the face is at rest (as in files written before the pose was
+  // kept, which therefore save unchanged).
+  Json pose = poseJson(doc);
+  if (!pose.empty())
+  {
+    root["pose"] = std::move(pose);
+  }
+  return toJsonText(root);
+}
+
+} // namespace
+
+std::string projectToText(const Document& doc)
+{
+  return toText(doc, nullptr);
+}
+
+std::string projectToText(const Document& doc, const std::filesystem::path& folder)
+{
+  return toText(doc, &folder);
+}
+
+std::string libraryToText(const ExpressionLibrary& library)
+{
+  Json root;
+  root["format"] = "mien-library";
+  root["version"] = projectFormatVersion;
+  Json expressions = Json::array();
+  for (const Expression& e : library.expressions())
+  {
+    expressions.push_back(expressionJson(e));
+  }
+  root["expressions"] = std::move(expressions);
+  return toJsonText(root);
+}
+
+} // namespace mien::model
