@@ -10,6 +10,9 @@ add_library(mien_render STATIC
   PngQueue.cpp
   PngWriter.cpp
   PoseMapper.cpp
+  SceneDisplay.cpp
+  SceneGlyphs.cpp
+  ScenePicking.cpp
   SkinSurface.cpp
 )
 add_library(mien::render ALIAS mien_render)

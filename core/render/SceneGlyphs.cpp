@@ -1,0 +1,205 @@
+// FaceScene's glyphs and handles: muscle arrows, normal lines, tag dots and the pivot cubes,
+// built once and refreshed from the rig and tag set as they change (see FaceSceneImpl.h).
+#include "render/FaceSceneImpl.h"
+
+#include <vtkArrowSource.h>
+#include <vtkCubeSource.h>
+#include <vtkLineSource.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkProperty.h>
+#include <vtkSphereSource.h>
+
+#include <algorithm>
+#include <array>
+
+namespace mien::render
+{
+
+using detail::floatArray;
+
+void FaceScene::Impl::buildPivots()
+{
+  updatePivotData();
+  auto cube = Ptr<vtkCubeSource>::New(); // cubes, to tell pivots from the round muscle handles
+  auto mapper = Ptr<vtkGlyph3DMapper>::New();
+  mapper->SetInputData(pivots);
+  mapper->SetSourceConnection(cube->GetOutputPort());
+  mapper->SetScaleFactor(0.02 * size);
+  mapper->ScalarVisibilityOff();
+  pivotActor->SetMapper(mapper);
+  pivotActor->GetProperty()->SetColor(0.3, 0.9, 0.6);
+  pivotActor->GetProperty()->SetAmbient(0.4);
+  pivotActor->PickableOff();
+  pivotActor->SetVisibility(false);
+}
+
+void FaceScene::Impl::updatePivotData()
+{
+  auto points = Ptr<vtkPoints>::New();
+  for (size_t i = 0; i < FaceScene::pivotHandles.size(); ++i)
+  {
+    const Eigen::Vector3f& p = face.rig.pivot(FaceScene::pivotHandles[i]);
+    points->InsertNextPoint(p.x(), p.y(), p.z());
+  }
+  pivots->SetPoints(points);
+  pivots->Modified();
+}
+
+// The muscle glyphs' points and arrays, from the rig as it is now (muscles may have been
+// added, removed or moved since the scene was built).
+void FaceScene::Impl::updateMuscleData()
+{
+  const vtkIdType m = static_cast<vtkIdType>(face.rig.muscles.size());
+  auto points = Ptr<vtkPoints>::New();
+  points->SetNumberOfPoints(m);
+  Ptr<vtkFloatArray> direction;
+  direction.TakeReference(floatArray("direction", 3, m));
+  Ptr<vtkFloatArray> contraction;
+  contraction.TakeReference(floatArray("contraction", 1, m));
+  for (vtkIdType i = 0; i < m; ++i)
+  {
+    const model::LinearMuscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
+    points->SetPoint(i, muscle.tail.x(), muscle.tail.y(), muscle.tail.z());
+    const Eigen::Vector3f d = muscle.head - muscle.tail;
+    direction->SetTuple3(i, d.x(), d.y(), d.z());
+    contraction->SetValue(i, 0.0f);
+  }
+  muscles->SetPoints(points);
+  muscles->GetPointData()->AddArray(direction);
+  muscles->GetPointData()->SetScalars(contraction);
+  muscles->Modified();
+}
+
+void FaceScene::Impl::buildMuscles()
+{
+  updateMuscleData();
+  auto arrow = Ptr<vtkArrowSource>::New();
+  arrow->SetTipLength(0.22);
+  arrow->SetTipRadius(0.07);
+  arrow->SetShaftRadius(0.025);
+  arrow->SetTipResolution(16);
+  arrow->SetShaftResolution(12);
+  auto mapper = Ptr<vtkGlyph3DMapper>::New();
+  mapper->SetInputData(muscles);
+  mapper->SetSourceConnection(arrow->GetOutputPort());
+  mapper->SetOrientationArray("direction");
+  mapper->SetOrientationModeToDirection();
+  mapper->SetScaleArray("direction");
+  mapper->SetScaleModeToScaleByMagnitude();
+  mapper->SetScalarModeToUsePointData();
+  mapper->SetScalarRange(0.0, 2.0);
+  auto lut = Ptr<vtkLookupTable>::New();
+  lut->SetHueRange(0.6, 0.0); // blue at rest to red at full contraction
+  lut->SetSaturationRange(0.8, 0.9);
+  lut->SetValueRange(0.9, 0.95);
+  lut->Build();
+  mapper->SetLookupTable(lut);
+  muscleActor->SetMapper(mapper);
+  muscleActor->GetProperty()->SetAmbient(0.3);
+}
+
+// Normals are drawn about two edges long, so they stay readable on any mesh density.
+double FaceScene::Impl::meanEdgeLength() const
+{
+  const model::TriangleMesh& mesh = face.mesh;
+  double sum = 0;
+  const int step = std::max(1, mesh.triangleCount() / 2000);
+  int count = 0;
+  for (int t = 0; t < mesh.triangleCount(); t += step, ++count)
+  {
+    sum += (mesh.restPositions().col(mesh.triangles()(0, t)) - mesh.restPositions().col(mesh.triangles()(1, t))).norm();
+  }
+  return count == 0 ? 0.01 * size : sum / count;
+}
+
+void FaceScene::Impl::buildNormals()
+{
+  auto line = Ptr<vtkLineSource>::New();
+  line->SetPoint1(0, 0, 0);
+  line->SetPoint2(1, 0, 0);
+  auto mapper = Ptr<vtkGlyph3DMapper>::New();
+  mapper->SetInputData(skin.polyData);
+  mapper->SetSourceConnection(line->GetOutputPort());
+  mapper->SetOrientationArray("Normals");
+  mapper->SetOrientationModeToDirection();
+  mapper->ScalingOn();
+  mapper->SetScaleModeToNoDataScaling();
+  mapper->SetScaleFactor(2.0 * meanEdgeLength());
+  mapper->ScalarVisibilityOff();
+  normalActor->SetMapper(mapper);
+  normalActor->GetProperty()->SetColor(0.25, 0.55, 0.95);
+  normalActor->GetProperty()->LightingOff();
+}
+
+void FaceScene::Impl::buildTags()
+{
+  auto sphere = Ptr<vtkSphereSource>::New();
+  sphere->SetThetaResolution(8);
+  sphere->SetPhiResolution(6);
+  tagMapper->SetInputData(tags);
+  tagMapper->SetSourceConnection(sphere->GetOutputPort());
+  tagMapper->SetScaleArray("weight");
+  tagMapper->SetScaleModeToScaleByMagnitude();
+  tagMapper->SetScaleFactor(0.012 * size);
+  tagMapper->SetScalarModeToUsePointData();
+  tagActor->SetMapper(tagMapper);
+  updateTagData();
+}
+
+// Tag dots from the tag set as it is now (the workstation paints tags).
+void FaceScene::Impl::updateTagData()
+{
+  auto points = Ptr<vtkPoints>::New();
+  Ptr<vtkFloatArray> weight;
+  weight.TakeReference(floatArray("weight", 1, 0));
+  Ptr<vtkFloatArray> group;
+  group.TakeReference(floatArray("group", 1, 0));
+  const auto& all = face.tags.tags();
+  for (size_t g = 0; g < all.size(); ++g)
+  {
+    for (size_t i = 0; i < all[g].vertices.size(); ++i)
+    {
+      const auto p = face.mesh.restPositions().col(all[g].vertices[i]);
+      points->InsertNextPoint(p.x(), p.y(), p.z());
+      weight->InsertNextValue(0.3f + 0.7f * all[g].weights[i]);
+      group->InsertNextValue(static_cast<float>(g));
+    }
+  }
+  tags->SetPoints(points);
+  tags->GetPointData()->AddArray(weight);
+  tags->GetPointData()->SetScalars(group);
+  tags->Modified();
+  auto lut = Ptr<vtkLookupTable>::New();
+  const int groups = std::max<int>(1, static_cast<int>(all.size()));
+  lut->SetNumberOfTableValues(groups);
+  const std::array<std::array<double, 3>, 6> palette{{{0.95, 0.6, 0.1}, {0.2, 0.75, 0.3}, {0.3, 0.5, 0.95},
+                                                       {0.85, 0.25, 0.7}, {0.9, 0.85, 0.2}, {0.4, 0.85, 0.9}}};
+  for (int g = 0; g < groups; ++g)
+  {
+    const auto& c = palette[static_cast<size_t>(g) % palette.size()];
+    lut->SetTableValue(g, c[0], c[1], c[2], 1.0);
+  }
+  lut->SetTableRange(0, groups - 1);
+  tagMapper->SetLookupTable(lut);
+  tagMapper->SetScalarRange(0, groups - 1);
+}
+
+// The tag dots follow the posed skin (read back from the skin's own point array).
+void FaceScene::Impl::updateTags()
+{
+  vtkPoints* points = tags->GetPoints();
+  const float* posed = skin.points->GetPointer(0);
+  vtkIdType k = 0;
+  for (const model::Tag& tag : face.tags.tags())
+  {
+    for (const int v : tag.vertices)
+    {
+      points->SetPoint(k++, posed[3 * v], posed[3 * v + 1], posed[3 * v + 2]);
+    }
+  }
+  points->Modified();
+  tags->Modified();
+}
+
+} // namespace mien::render
