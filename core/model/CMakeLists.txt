@@ -21,15 +21,26 @@ add_library(mien_model STATIC
   animation/Curve.cpp
   animation/Expression.cpp
   animation/RandomExpression.cpp
+  pose/BlockOrder.cpp
   pose/MorphTargets.cpp
+  pose/MuscleLanes.cpp
+  pose/NormalBatch.cpp
   pose/PoseEvaluator.cpp
+  pose/RigidTransforms.cpp
   document/Document.cpp
   document/RigEdits.cpp
   formats/ObjFile.cpp
   formats/ProjectFile.cpp
+  formats/ProjectReader.cpp
+  formats/ProjectWriter.cpp
   generator/DefaultFace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
+  generator/EyeCut.cpp
   generator/HeadGenerator.cpp
+  generator/HeadGrid.cpp
+  generator/HeadRig.cpp
+  generator/HeadShape.cpp
+  generator/MouthSeam.cpp
 )
 add_library(mien::model ALIAS mien_model)
 
