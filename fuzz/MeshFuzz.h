@@ -6,17 +6,20 @@
 
 #include "FaceFuzz.h"
 #include "meshes/MeshImporters.h"
+#include "model/base/TemporaryFile.h"
 
 #include <string>
 
 namespace mien::fuzz
 {
 
-// Writes the input as input<extension>, imports it with `importer` and checks the result.
+// Writes the input as input<extension> in a folder of its own (removed again when done, so the
+// folder holds nothing but the input: a file the input refers to, a texture or buffer, is never
+// found there but itself), imports it with `importer` and checks the result.
 inline void importAndCheck(const plugin::Importer& importer, const std::uint8_t* data, std::size_t size,
                            const std::string& extension)
 {
-  const InputFile input(data, size, extension);
+  const model::TemporaryFile input(text(data, size), extension, "mien-fuzz");
   plugin::ImportResult result;
   try
   {

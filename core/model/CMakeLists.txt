@@ -9,6 +9,7 @@ add_library(mien_model STATIC
   base/AtomicFile.cpp
   base/JsonReader.cpp
   base/JsonText.cpp
+  base/TemporaryFile.cpp
   mesh/FaceImage.cpp
   mesh/MeshChecks.cpp
   mesh/TriangleMesh.cpp

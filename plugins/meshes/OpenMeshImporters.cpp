@@ -10,14 +10,15 @@
 
 #include "model/base/FileFormatError.h"
 #include "model/base/Limits.h"
+#include "model/base/TemporaryFile.h"
 #include "meshes/ValidatedMesh.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
 
-#include <atomic>
 #include <fstream>
-#include <unistd.h>
+#include <optional>
+#include <stdexcept>
 
 namespace mien::plugin
 {
@@ -36,36 +37,6 @@ using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<>;
 using Validator = meshes::ValidatedMesh (*)(const std::string&, const std::string&);
 using Sniffer = bool (*)(const std::string& head, unsigned long long size);
 
-// The validated bytes, in a private temporary file named with the format's extension (OpenMesh
-// picks its reader by extension), removed again when done.
-class PrivateCopy
-{
-public:
-  PrivateCopy(const std::string& bytes, const std::string& extension)
-  {
-    static std::atomic<unsigned> counter{0};
-    path_ = std::filesystem::temp_directory_path() /
-            ("mien-import-" + std::to_string(::getpid()) + "-" + std::to_string(counter++) + extension);
-    std::ofstream out(path_, std::ios::binary | std::ios::trunc);
-    out.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-    if (!out.flush())
-    {
-      throw std::runtime_error(path_.string() + ": cannot write a temporary copy for OpenMesh");
-    }
-  }
-  ~PrivateCopy()
-  {
-    std::error_code ignored;
-    std::filesystem::remove(path_, ignored);
-  }
-  PrivateCopy(const PrivateCopy&) = delete;
-  PrivateCopy& operator=(const PrivateCopy&) = delete;
-  const std::filesystem::path& path() const { return path_; }
-
-private:
-  std::filesystem::path path_;
-};
-
 ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate)
 {
   const std::string name = path.string();
@@ -74,10 +45,20 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
 
   OpenMeshPoly om;
   {
-    const PrivateCopy copy(checked.forOpenMesh.empty() ? bytes : checked.forOpenMesh, extension);
+    // The validated bytes, in a private temporary file named with the format's extension
+    // (OpenMesh picks its reader by extension), removed again when done.
+    std::optional<model::TemporaryFile> copy;
+    try
+    {
+      copy.emplace(checked.forOpenMesh.empty() ? bytes : checked.forOpenMesh, extension, "mien-import");
+    }
+    catch (const std::runtime_error& e)
+    {
+      throw std::runtime_error(name + ": cannot write a temporary copy for OpenMesh (" + e.what() + ")");
+    }
     std::string().swap(checked.forOpenMesh);
     OpenMesh::IO::Options options;
-    if (!OpenMesh::IO::read_mesh(om, copy.path().string(), options))
+    if (!OpenMesh::IO::read_mesh(om, copy->path().string(), options))
     {
       throw model::FileFormatError(name + ": OpenMesh could not read the file");
     }
