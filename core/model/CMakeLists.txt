@@ -10,6 +10,7 @@ add_library(mien_model STATIC
   base/JsonReader.cpp
   base/JsonText.cpp
   base/TemporaryFile.cpp
+  base/TextScanner.cpp
   mesh/FaceImage.cpp
   mesh/MeshChecks.cpp
   mesh/TriangleMesh.cpp

@@ -5,8 +5,10 @@
 // indices) a line, the file's own number texts; no comments, colours or edge count.
 
 #include "model/base/Limits.h"
-#include "meshes/TextScanner.h"
+#include "model/base/TextScanner.h"
 #include "meshes/ValidatedMesh.h"
+
+#include <cmath>
 
 namespace mien::meshes
 {
@@ -49,7 +51,7 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       throw model::FileFormatError(name + ": unreadable bytes: not a text OFF file");
     }
   }
-  TextScanner s(bytes, name);
+  model::TextScanner s(bytes, name);
   if (!s.nextLine())
   {
     throw model::FileFormatError(name + ": empty file: expected \"OFF\"");

@@ -2,11 +2,12 @@
 
 #include "model/mesh/FaceImage.h"
 #include "model/base/Limits.h"
-#include "meshes/TextScanner.h"
+#include "model/base/TextScanner.h"
 #include "meshes/ValidatedMesh.h"
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace mien::meshes
@@ -138,8 +139,7 @@ public:
       {
         const std::string_view t = text_.token();
         long long v = 0;
-        const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-        if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
+        if (!model::parseWhole(t, v))
         {
           fail("expected an integer for " + std::string(what) + ", got \"" + std::string(t) + "\"");
         }
@@ -155,15 +155,14 @@ public:
       }
       const std::string_view t = text_.token();
       double v = 0;
-      const auto [ptr, ec] = std::from_chars(t.data(), t.data() + t.size(), v);
-      if (t.empty() || ec != std::errc() || ptr != t.data() + t.size())
+      if (!model::parseWhole(t, v))
       {
         fail("expected a number for " + std::string(what) + ", got \"" + std::string(t) + "\"");
       }
       if (type == Type::float32)
       {
         float f = 0;
-        std::from_chars(t.data(), t.data() + t.size(), f); // the float OpenMesh reads, rounded once
+        model::parseWhole(t, f); // the float OpenMesh reads, rounded once
         return f;
       }
       return v;
@@ -228,7 +227,7 @@ private:
   const std::string& bytes_;
   size_t offset_;
   Format format_;
-  TextScanner text_;
+  model::TextScanner text_;
   std::string name_;
   const char* element_ = "";
   unsigned long long index_ = 0;
@@ -283,7 +282,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
       throw model::FileFormatError(name + ": unreadable bytes in the PLY header");
     }
   }
-  TextScanner h(header, name);
+  model::TextScanner h(header, name);
   h.nextLine(false); // "ply"
   Format format = Format::ascii;
   bool haveFormat = false;

@@ -3,10 +3,11 @@
 // order of first occurrence, comparing values (so -0 and 0 are one), like OpenMesh's reader.
 
 #include "model/base/Limits.h"
-#include "meshes/TextScanner.h"
+#include "model/base/TextScanner.h"
 #include "meshes/ValidatedMesh.h"
 
 #include <array>
+#include <cmath>
 #include <cstring>
 #include <map>
 
@@ -121,7 +122,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
                                    "triangle count at byte 80) nor a text one");
     }
   }
-  TextScanner s(bytes, name);
+  model::TextScanner s(bytes, name);
   const auto expect = [&](std::string_view word) {
     if (!s.nextLine(false))
     {

@@ -42,6 +42,32 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name);
 // OpenMesh's STL reader does, and a warning says so; triangles left degenerate are dropped.
 ValidatedMesh validateStl(const std::string& bytes, const std::string& name);
 
+// Appends polygon `poly` after checking its size and that it repeats no vertex; `fail` throws.
+template <typename Fail>
+void addPolygon(std::vector<int>& offsets, std::vector<int>& indices, const std::vector<int>& poly, Fail&& fail)
+{
+  if (poly.size() < 3)
+  {
+    fail("a face needs at least 3 vertices, got " + std::to_string(poly.size()));
+  }
+  for (size_t i = 0; i < poly.size(); ++i)
+  {
+    for (size_t j = i + 1; j < poly.size(); ++j)
+    {
+      if (poly[i] == poly[j])
+      {
+        fail("face repeats vertex " + std::to_string(poly[i]));
+      }
+    }
+  }
+  if (offsets.empty())
+  {
+    offsets.push_back(0);
+  }
+  indices.insert(indices.end(), poly.begin(), poly.end());
+  offsets.push_back(static_cast<int>(indices.size()));
+}
+
 // Whether the bytes start like the format (for the importers' scores).
 bool looksLikePly(const std::string& head);
 bool looksLikeOff(const std::string& head);

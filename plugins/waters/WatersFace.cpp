@@ -3,12 +3,11 @@
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonText.h"
 #include "model/base/Limits.h"
+#include "model/base/TextScanner.h"
 
 #include <algorithm>
 #include <array>
 #include <cctype>
-#include <charconv>
-#include <cmath>
 #include <map>
 
 namespace mien::waters
@@ -66,8 +65,7 @@ public:
   {
     const std::string w = word(what);
     long long value = 0;
-    const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || ptr != w.data() + w.size() || value < min || value > max)
+    if (!model::parseWhole(std::string_view(w), value) || value < min || value > max)
     {
       fail(std::string("expected ") + what + " (an integer in [" + std::to_string(min) + ", " +
            std::to_string(max) + "]), got \"" + w + "\"");
@@ -78,13 +76,12 @@ public:
   float number(const char* what)
   {
     const std::string w = word(what);
-    double value = 0;
-    const auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), value);
-    if (ec != std::errc() || ptr != w.data() + w.size() || !std::isfinite(value) || std::fabs(value) > 1e30)
+    float value = 0;
+    if (!model::parseCoordinate(w, value))
     {
       fail(std::string("expected ") + what + " (a finite number), got \"" + w + "\"");
     }
-    return static_cast<float>(value);
+    return value;
   }
 
   [[noreturn]] void fail(const std::string& message) const

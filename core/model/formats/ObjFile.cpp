@@ -4,10 +4,10 @@
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonText.h"
 #include "model/base/Limits.h"
+#include "model/base/TextScanner.h"
 
 #include <algorithm>
 #include <charconv>
-#include <cmath>
 #include <ostream>
 #include <string_view>
 
@@ -36,21 +36,6 @@ void writeColumns(std::ostream& out, const char* prefix, const Eigen::Matrix3Xf&
     writeFloat(out, columns(2, v));
     out << '\n';
   }
-}
-
-std::string_view nextToken(std::string_view& rest)
-{
-  const size_t begin = rest.find_first_not_of(" \t\r");
-  if (begin == std::string_view::npos)
-  {
-    rest = {};
-    return {};
-  }
-  rest.remove_prefix(begin);
-  const size_t end = rest.find_first_of(" \t\r");
-  const std::string_view token = rest.substr(0, end);
-  rest.remove_prefix(end == std::string_view::npos ? rest.size() : end);
-  return token;
 }
 
 } // namespace
@@ -90,26 +75,11 @@ void writeObj(std::ostream& out, const std::vector<ObjObject>& objects)
 namespace
 {
 
-// A number token, or nothing when the token is not a finite number of sane size.
-bool parseCoordinate(std::string_view token, float& out)
-{
-  double value = 0;
-  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
-  if (token.empty() || ec != std::errc() || ptr != token.data() + token.size() || !std::isfinite(value) ||
-      std::fabs(value) > 1e30)
-  {
-    return false;
-  }
-  out = static_cast<float>(value);
-  return true;
-}
-
 // A 1-based (or negative, relative) OBJ index into `count` items; -1 when malformed or out of range.
 long long parseIndex(std::string_view token, long long count)
 {
   long long index = 0;
-  const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), index);
-  if (token.empty() || ec != std::errc() || ptr != token.data() + token.size() || index == 0)
+  if (!parseWhole(token, index) || index == 0)
   {
     return -2;
   }
@@ -117,33 +87,11 @@ long long parseIndex(std::string_view token, long long count)
   return zeroBased >= 0 && zeroBased < count ? zeroBased : -1;
 }
 
-// Calls line(lineNumber, keyword, rest) for each line of the text.
-template <typename Line>
-void forEachLine(const std::string& text, Line&& line)
+// OBJ and MTL split tokens at spaces, tabs and carriage returns only, and have no comments
+// but lines that start with '#' (whose keyword nothing takes).
+TextScanner objScanner(const std::string& text, const std::string& sourceName)
 {
-  size_t lineNumber = 0;
-  size_t lineStart = 0;
-  while (lineStart < text.size())
-  {
-    ++lineNumber;
-    size_t lineEnd = text.find('\n', lineStart);
-    if (lineEnd == std::string::npos)
-    {
-      lineEnd = text.size();
-    }
-    std::string_view rest(text.data() + lineStart, lineEnd - lineStart);
-    lineStart = lineEnd + 1;
-    const std::string_view keyword = nextToken(rest);
-    line(lineNumber, keyword, rest);
-  }
-}
-
-// The rest of a statement as one name (material names and file names may hold spaces).
-std::string restOfLine(std::string_view rest)
-{
-  const size_t begin = rest.find_first_not_of(" \t");
-  const size_t end = rest.find_last_not_of(" \t\r");
-  return begin == std::string_view::npos ? std::string() : std::string(rest.substr(begin, end - begin + 1));
+  return TextScanner(text, sourceName, 1, " \t\r");
 }
 
 } // namespace
@@ -162,31 +110,29 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
   std::vector<char> seamCounted;
   ObjContents result;
   int currentPart = -1;
-  size_t lineNumber = 0;
-  const auto fail = [&](const std::string& message) {
-    throw FileFormatError(sourceName + ":" + std::to_string(lineNumber) + ": " + message);
-  };
-  forEachLine(text, [&](size_t number, std::string_view keyword, std::string_view rest) {
-    lineNumber = number;
+  TextScanner s = objScanner(text, sourceName);
+  while (s.nextLine(false))
+  {
+    const std::string_view keyword = s.token();
     if (keyword == "v")
     {
       float xyz[6];
       int count = 0;
-      for (std::string_view token = nextToken(rest); !token.empty() && count < 7; token = nextToken(rest), ++count)
+      for (std::string_view token = s.token(); !token.empty() && count < 7; token = s.token(), ++count)
       {
         if (count >= 6 || !parseCoordinate(token, xyz[count]))
         {
-          fail(count < 3 ? "expected 3 finite numbers after 'v', got \"" + std::string(token) + "\""
+          s.fail(count < 3 ? "expected 3 finite numbers after 'v', got \"" + std::string(token) + "\""
                          : "expected x y z, or x y z r g b, after 'v', got \"" + std::string(token) + "\"");
         }
       }
       if (count < 3)
       {
-        fail("expected 3 finite numbers after 'v', got \"\"");
+        s.fail("expected 3 finite numbers after 'v', got \"\"");
       }
       if (count != 3 && count != 6)
       {
-        fail("expected x y z, or x y z r g b, after 'v', got " + std::to_string(count) + " numbers");
+        s.fail("expected x y z, or x y z r g b, after 'v', got " + std::to_string(count) + " numbers");
       }
       coords.insert(coords.end(), xyz, xyz + 3);
       if (count == 6 && everyVertexColoured)
@@ -199,7 +145,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       }
       if (coords.size() / 3 > limits::maxVertices)
       {
-        fail("too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
+        s.fail("too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
       }
     }
     else if (keyword == "vt")
@@ -207,29 +153,29 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       float uv[2];
       for (float& c : uv)
       {
-        const std::string_view token = nextToken(rest);
+        const std::string_view token = s.token();
         if (!parseCoordinate(token, c))
         {
-          fail("expected 2 finite numbers after 'vt', got \"" + std::string(token) + "\"");
+          s.fail("expected 2 finite numbers after 'vt', got \"" + std::string(token) + "\"");
         }
       }
       texCoords.insert(texCoords.end(), uv, uv + 2);
       if (texCoords.size() / 2 > limits::maxVertices)
       {
-        fail("too many texture coordinates (the limit is " + std::to_string(limits::maxVertices) + ")");
+        s.fail("too many texture coordinates (the limit is " + std::to_string(limits::maxVertices) + ")");
       }
     }
     else if (keyword == "usemtl")
     {
-      const std::string name = restOfLine(rest);
+      const std::string name(s.restOfLine());
       if (name.empty() || name.size() > 256)
       {
-        fail("expected a material name of 1 to 256 bytes after 'usemtl'");
+        s.fail("expected a material name of 1 to 256 bytes after 'usemtl'");
       }
       // The name becomes a part's, saved in the project (JSON text is UTF-8).
       if (!isValidUtf8(name))
       {
-        fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+        s.fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
       }
       currentPart = -1;
       for (size_t p = 0; p < result.parts.size(); ++p)
@@ -243,7 +189,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       {
         if (result.parts.size() >= limits::maxMeshParts)
         {
-          fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+          s.fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
         }
         result.parts.push_back({name, {}, std::nullopt});
         currentPart = static_cast<int>(result.parts.size()) - 1;
@@ -251,7 +197,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
     }
     else if (keyword == "mtllib")
     {
-      const std::string name = restOfLine(rest);
+      const std::string name(s.restOfLine());
       if (!name.empty() && result.materialLibraries.size() < 64)
       {
         result.materialLibraries.push_back(name);
@@ -263,17 +209,17 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       polygonUvs.clear();
       const long long vertexCount = static_cast<long long>(coords.size() / 3);
       const long long uvCount = static_cast<long long>(texCoords.size() / 2);
-      for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest))
+      for (std::string_view token = s.token(); !token.empty(); token = s.token())
       {
         const size_t slash = token.find('/');
         const long long index = parseIndex(token.substr(0, slash), vertexCount);
         if (index == -2)
         {
-          fail("expected a vertex index after 'f', got \"" + std::string(token) + "\"");
+          s.fail("expected a vertex index after 'f', got \"" + std::string(token) + "\"");
         }
         if (index < 0)
         {
-          fail("vertex index " + std::string(token.substr(0, slash)) + " is out of range (" +
+          s.fail("vertex index " + std::string(token.substr(0, slash)) + " is out of range (" +
                std::to_string(vertexCount) + " vertices so far)");
         }
         polygon.push_back(static_cast<int>(index));
@@ -287,7 +233,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
             uv = parseIndex(uvToken, uvCount);
             if (uv < 0)
             {
-              fail("texture coordinate index " + std::string(uvToken) + " is " +
+              s.fail("texture coordinate index " + std::string(uvToken) + " is " +
                    (uv == -2 ? "not a number" : "out of range (" + std::to_string(uvCount) + " so far)"));
             }
           }
@@ -296,14 +242,14 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       }
       if (polygon.size() < 3)
       {
-        fail("a face needs at least 3 vertices, got " + std::to_string(polygon.size()));
+        s.fail("a face needs at least 3 vertices, got " + std::to_string(polygon.size()));
       }
       for (size_t i = 1; i + 1 < polygon.size(); ++i)
       {
         const int a = polygon[0], b = polygon[i], c = polygon[i + 1];
         if (a == b || b == c || a == c)
         {
-          fail("face repeats a vertex");
+          s.fail("face repeats a vertex");
         }
         if (currentPart >= 0)
         {
@@ -338,10 +284,10 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
       }
       if (indices.size() / 3 > limits::maxTriangles)
       {
-        fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+        s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
       }
     }
-  });
+  }
   if (indices.empty())
   {
     throw FileFormatError(sourceName + ": no faces: expected at least one 'f' line");
@@ -432,24 +378,24 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
 {
   std::map<std::string, ObjMaterial> materials;
   ObjMaterial* current = nullptr;
-  forEachLine(text, [&](size_t lineNumber, std::string_view keyword, std::string_view rest) {
-    const auto fail = [&](const std::string& message) {
-      throw FileFormatError(sourceName + ":" + std::to_string(lineNumber) + ": " + message);
-    };
+  TextScanner s = objScanner(text, sourceName);
+  while (s.nextLine(false))
+  {
+    const std::string_view keyword = s.token();
     if (keyword == "newmtl")
     {
-      const std::string name = restOfLine(rest);
+      const std::string name(s.restOfLine());
       if (name.empty() || name.size() > 256)
       {
-        fail("expected a material name of 1 to 256 bytes after 'newmtl'");
+        s.fail("expected a material name of 1 to 256 bytes after 'newmtl'");
       }
       if (!isValidUtf8(name))
       {
-        fail("expected a material name in UTF-8 after 'newmtl', got bytes that are not");
+        s.fail("expected a material name in UTF-8 after 'newmtl', got bytes that are not");
       }
       if (materials.size() >= limits::maxMeshParts)
       {
-        fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+        s.fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
       }
       current = &materials[name];
     }
@@ -457,17 +403,17 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
     {
       if (current == nullptr)
       {
-        fail("'" + std::string(keyword) + "' before any 'newmtl'");
+        s.fail("'" + std::string(keyword) + "' before any 'newmtl'");
       }
       if (keyword == "Kd")
       {
         Eigen::Vector3f rgb;
         for (int c = 0; c < 3; ++c)
         {
-          const std::string_view token = nextToken(rest);
+          const std::string_view token = s.token();
           if (!parseCoordinate(token, rgb[c]) || rgb[c] < 0.0f || rgb[c] > 1.0f)
           {
-            fail("expected 3 numbers in [0, 1] after 'Kd', got \"" + std::string(token) + "\"");
+            s.fail("expected 3 numbers in [0, 1] after 'Kd', got \"" + std::string(token) + "\"");
           }
         }
         current->diffuse = rgb;
@@ -476,24 +422,24 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
       {
         // map_Kd [-option value ...] file: the options are ours to skip; the file is the last word.
         std::string_view file;
-        for (std::string_view token = nextToken(rest); !token.empty(); token = nextToken(rest))
+        for (std::string_view token = s.token(); !token.empty(); token = s.token())
         {
           file = token;
         }
         if (file.empty())
         {
-          fail("expected an image file name after 'map_Kd'");
+          s.fail("expected an image file name after 'map_Kd'");
         }
         // The path is saved in the project (UTF-8 JSON text, at most maxStringBytes).
         if (!isValidUtf8(file) || file.size() > limits::maxStringBytes)
         {
-          fail("expected an image file name in UTF-8 of at most " + std::to_string(limits::maxStringBytes) +
+          s.fail("expected an image file name in UTF-8 of at most " + std::to_string(limits::maxStringBytes) +
                " bytes after 'map_Kd'");
         }
         current->diffuseMap = std::string(file);
       }
     }
-  });
+  }
   return materials;
 }
 
