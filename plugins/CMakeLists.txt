@@ -15,7 +15,9 @@ add_library(mien_plugin_meshes STATIC
   meshes/AssimpScene.cpp
   meshes/OffValidation.cpp
   meshes/OpenMeshImporters.cpp
+  meshes/PlyBody.cpp
   meshes/PlyExporter.cpp
+  meshes/PlyHeader.cpp
   meshes/PlyValidation.cpp
   meshes/StlValidation.cpp)
 add_library(mien::plugin_meshes ALIAS mien_plugin_meshes)
