@@ -1,5 +1,5 @@
 // The curve reader (curveFromJson), reached as the project reader reaches it: JSON text parsed
-// by parseJsonText, converted to nlohmann::json. A curve that loads must save (as the project
+// by parseJsonText, read through a JsonReader. A curve that loads must save (as the project
 // writer saves it) and load back unchanged, and evaluate anywhere without trouble.
 
 #include "model/animation/Clip.h"
@@ -17,20 +17,16 @@ using namespace mien::model;
   Curve curve;
   try
   {
-    curve = curveFromJson(nlohmann::json(parseJsonText(fuzz::text(data, size), "fuzz.json")), "");
+    curve = curveFromJson(JsonReader("fuzz.json"), parseJsonText(fuzz::text(data, size), "fuzz.json"), "");
   }
   catch (const FileFormatError&)
-  {
-    return 0;
-  }
-  catch (const CurveError&)
   {
     return 0;
   }
   const std::string saved = toJsonText(nlohmann::ordered_json(toJson(curve)));
   try
   {
-    if (!(curveFromJson(nlohmann::json(parseJsonText(saved, "saved.json")), "") == curve))
+    if (!(curveFromJson(JsonReader("saved.json"), parseJsonText(saved, "saved.json"), "") == curve))
     {
       fuzz::propertyFailed("save -> load changed the curve", saved);
     }

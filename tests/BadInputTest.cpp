@@ -52,7 +52,7 @@ const BadInput badInputs[] = {
   {"zone-wrong-type.mien", "/rig/muscles/0/zone_degrees: expected a number, got \"wide\""},
   {"weight-not-number.mien", "/tags/0/weights/0: expected a number, got true"},
   {"expression-value-string.mien", "/expressions/0/values/jaw: expected a number, got \"open\""},
-  {"key-time-string.mien", "/clips/0/curves/jaw/keys/0/t: expected a finite number (got \"soon\")"},
+  {"key-time-string.mien", "/clips/0/curves/jaw/keys/0/t: expected a number, got \"soon\""},
   {"fractional-index.mien", "/mesh/triangles/0/1: expected an integer, got 1.5"},
   // NaN and infinity (JSON has neither: as a string, or a number beyond a double's range).
   {"nan-coordinate.mien", "/mesh/vertices/2/0: expected a number, got \"NaN\""},

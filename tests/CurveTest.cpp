@@ -578,12 +578,12 @@ TEST(Curve, JsonRejectsNonObjects)
 {
   expectError(json::array(), "/c: expected an object");
   expectError(json(3), "/clips/0/curves/jaw: expected an object", "/clips/0/curves/jaw");
-  expectError(json::array(), "<root>: expected an object", "");
+  expectError(json::array(), "/: expected an object", "");
 }
 
 TEST(Curve, JsonRejectsBadKeysArray)
 {
-  expectError(json::object(), "/c: missing field \"keys\"");
+  expectError(json::object(), "/c/keys: missing");
   expectError({{"keys", {{"t", 1}}}}, "/c/keys: expected an array");
   expectError({{"keys", "none"}}, "/c/keys: expected an array");
   expectError({{"keys", {validKey(0), 5}}}, "/c/keys/1: expected an object");
@@ -592,21 +592,21 @@ TEST(Curve, JsonRejectsBadKeysArray)
 TEST(Curve, JsonRejectsBadNumbers)
 {
   expectError({{"keys", {validKey(0), validKey(1), validKey(2), {{"t", "3"}, {"v", 1}}}}},
-              "/clips/0/curves/jaw/keys/3/t: expected a finite number", "/clips/0/curves/jaw");
-  expectError({{"keys", {{{"t", 0}, {"v", true}}}}}, "/c/keys/0/v: expected a finite number");
+              "/clips/0/curves/jaw/keys/3/t: expected a number, got \"3\"", "/clips/0/curves/jaw");
+  expectError({{"keys", {{{"t", 0}, {"v", true}}}}}, "/c/keys/0/v: expected a number, got true");
   expectError({{"keys", {{{"t", std::numeric_limits<double>::quiet_NaN()}, {"v", 0}}}}},
               "/c/keys/0/t: expected a finite number");
   expectError({{"keys", {{{"t", 0}, {"v", 0}, {"in", std::numeric_limits<double>::infinity()}}}}},
               "/c/keys/0/in: expected a finite number");
   expectError({{"keys", {{{"t", 0}, {"v", 0}, {"out", nullptr}}}}},
-              "/c/keys/0/out: expected a finite number");
+              "/c/keys/0/out: expected a number, got null");
   // Within 1e30 every derived slope stays finite, so the curve saves (JSON has no infinity):
   // values of +-1e300 one second apart once gave an infinite slope, saved as null.
   expectError({{"keys", {{{"t", 0}, {"v", 1e300}}, {{"t", 1}, {"v", -1e300}}}}},
               "/c/keys/0/v: expected a number of at most 1e30 in magnitude");
   expectError({{"keys", {{{"t", -2e30}, {"v", 0}}}}}, "/c/keys/0/t: expected a number of at most 1e30 in magnitude");
-  expectError({{"keys", {{{"v", 0}}}}}, "/c/keys/0: missing field \"t\"");
-  expectError({{"keys", {{{"t", 0}}}}}, "/c/keys/0: missing field \"v\"");
+  expectError({{"keys", {{{"v", 0}}}}}, "/c/keys/0/t: missing");
+  expectError({{"keys", {{{"t", 0}}}}}, "/c/keys/0/v: missing");
 }
 
 TEST(Curve, JsonRejectsBadEnums)
@@ -617,7 +617,7 @@ TEST(Curve, JsonRejectsBadEnums)
               "/c/keys/0/handle: expected one of \"free\", \"aligned\", \"auto\", "
               "\"auto_clamped\"");
   expectError({{"keys", json::array()}, {"pre", "mirror"}},
-              "/c/pre: expected one of \"constant\", \"linear\", \"cycle\" (got \"mirror\")");
+              "/c/pre: expected one of \"constant\", \"linear\", \"cycle\", got \"mirror\"");
   expectError({{"keys", json::array()}, {"post", "Linear"}}, "/c/post: expected one of");
 }
 
@@ -632,9 +632,9 @@ TEST(Curve, JsonRejectsDuplicateTimes)
 TEST(Curve, JsonRejectsUnknownFields)
 {
   expectError({{"keys", {{{"t", 0}, {"v", 0}, {"tangent", 1}}}}},
-              "/c/keys/0/tangent: unknown field \"tangent\"");
-  expectError({{"keys", json::array()}, {"loop", true}}, "/c/loop: unknown field \"loop\"");
-  expectError({{"keys", json::array()}, {"a/b", 1}}, "/c/a~1b: unknown field \"a/b\"");
+              "/c/keys/0/tangent: unknown field (expected one of: t, v, interp, handle, in, out)");
+  expectError({{"keys", json::array()}, {"loop", true}}, "/c/loop: unknown field (expected one of: keys, pre, post)");
+  expectError({{"keys", json::array()}, {"a/b", 1}}, "/c/a~1b: unknown field");
 }
 
 TEST(Curve, JsonRejectsTooManyKeys)

@@ -1,9 +1,10 @@
 #include "model/animation/Curve.h"
 
+#include "model/base/JsonReader.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <initializer_list>
 #include <limits>
 #include <numeric>
 #include <string_view>
@@ -370,111 +371,49 @@ std::string nameOf(const Table& table, E value)
   return {}; // unreachable for valid enum values
 }
 
-[[noreturn]] void fail(const std::string& path, const std::string& problem)
+using Json = nlohmann::ordered_json;
+
+// A time, value or slope: a finite number (JsonReader), and at most Curve::maxMagnitude in
+// magnitude. Keys are at least timeTolerance apart, so with times, values and slopes within this
+// bound every derived slope stays finite (|slope| <= 2e30 / 1e-9): a loaded curve saves as
+// numbers (JSON has no infinity) and loads back.
+double curveNumber(const JsonReader& reader, const Json& value, const std::string& path)
 {
-  throw CurveError((path.empty() ? std::string("<root>") : path) + ": " + problem);
+  const double d = reader.number(value, path);
+  if (std::fabs(d) > Curve::maxMagnitude)
+  {
+    reader.expected(path, "a number of at most 1e30 in magnitude", value);
+  }
+  return d;
 }
 
-// JSON pointer escaping, so an odd field name still yields a readable, unambiguous path.
-std::string pointerToken(std::string_view name)
+double optionalNumber(const JsonReader& reader, const Json& object, const std::string& path, const char* field,
+                      double fallback)
 {
-  std::string out;
-  for (const char c : name)
-  {
-    if (c == '~')
-    {
-      out += "~0";
-    }
-    else if (c == '/')
-    {
-      out += "~1";
-    }
-    else
-    {
-      out += c;
-    }
-  }
-  return out;
+  const Json* value = reader.optionalMember(object, field);
+  return value == nullptr ? fallback : curveNumber(reader, *value, childPath(path, field));
 }
 
-// A short rendering of an offending value for messages (values can be arbitrarily large).
-std::string shortDump(const json& j)
+template <typename Table>
+auto optionalEnum(const JsonReader& reader, const Json& object, const std::string& path, const char* field,
+                  const Table& table, decltype(table.begin()->second) fallback)
 {
-  std::string s = j.dump();
-  constexpr std::size_t maxLength = 40;
-  if (s.size() > maxLength)
-  {
-    s.resize(maxLength);
-    s += "...";
-  }
-  return s;
+  const Json* value = reader.optionalMember(object, field);
+  return value == nullptr ? fallback : reader.oneOf(*value, childPath(path, field), table);
 }
 
-void rejectUnknownFields(const json& object, std::initializer_list<std::string_view> allowed,
-                         const std::string& path)
+Key readKey(const JsonReader& reader, const Json& item, const std::string& path)
 {
-  for (const auto& item : object.items())
-  {
-    if (std::find(allowed.begin(), allowed.end(), item.key()) == allowed.end())
-    {
-      fail(path + "/" + pointerToken(item.key()), "unknown field \"" + item.key() + "\"");
-    }
-  }
-}
-
-double readNumber(const json& object, const char* field, const std::string& path, bool required,
-                  double fallback)
-{
-  const auto it = object.find(field);
-  if (it == object.end())
-  {
-    if (required)
-    {
-      fail(path, std::string("missing field \"") + field + "\"");
-    }
-    return fallback;
-  }
-  // is_number() excludes booleans; in-memory json can still hold NaN or infinity.
-  if (!it->is_number() || !std::isfinite(it->get<double>()))
-  {
-    fail(path + "/" + field, "expected a finite number (got " + shortDump(*it) + ")");
-  }
-  // Keys are at least timeTolerance apart, so with times, values and slopes within this bound
-  // every derived slope stays finite (|slope| <= 2e30 / 1e-9): a loaded curve saves as numbers
-  // (JSON has no infinity) and loads back.
-  if (std::fabs(it->get<double>()) > Curve::maxMagnitude)
-  {
-    fail(path + "/" + field, "expected a number of at most 1e30 in magnitude (got " + shortDump(*it) + ")");
-  }
-  return it->get<double>();
-}
-
-template <typename Table, typename E>
-E readEnum(const json& object, const char* field, const Table& table, const std::string& path,
-           E fallback)
-{
-  const auto it = object.find(field);
-  if (it == object.end())
-  {
-    return fallback;
-  }
-  if (it->is_string())
-  {
-    const auto& s = it->get_ref<const std::string&>();
-    for (const auto& [name, e] : table)
-    {
-      if (name == s)
-      {
-        return e;
-      }
-    }
-  }
-  std::string choices;
-  for (const auto& entry : table)
-  {
-    choices += (choices.empty() ? "\"" : ", \"") + std::string(entry.first) + "\"";
-  }
-  fail(path + "/" + field, "expected one of " + choices + " (got " + shortDump(*it) + ")");
+  reader.object(item, path, {"t", "v", "interp", "handle", "in", "out"});
+  const Key defaults;
+  Key k;
+  k.time = curveNumber(reader, reader.member(item, path, "t"), childPath(path, "t"));
+  k.value = curveNumber(reader, reader.member(item, path, "v"), childPath(path, "v"));
+  k.interpolation = optionalEnum(reader, item, path, "interp", interpolationNames, defaults.interpolation);
+  k.handle = optionalEnum(reader, item, path, "handle", handleNames, defaults.handle);
+  k.inSlope = optionalNumber(reader, item, path, "in", defaults.inSlope);
+  k.outSlope = optionalNumber(reader, item, path, "out", defaults.outSlope);
+  return k;
 }
 
 } // namespace
@@ -500,54 +439,25 @@ nlohmann::json toJson(const Curve& curve)
   };
 }
 
-Curve curveFromJson(const nlohmann::json& j, const std::string& where)
+Curve curveFromJson(const JsonReader& reader, const nlohmann::ordered_json& j, const std::string& where)
 {
-  if (!j.is_object())
-  {
-    fail(where, "expected an object (got " + shortDump(j) + ")");
-  }
-  rejectUnknownFields(j, {"keys", "pre", "post"}, where);
-
+  reader.object(j, where, {"keys", "pre", "post"});
   Curve curve;
-  curve.pre_ = readEnum(j, "pre", extrapolationNames, where, Extrapolation::Constant);
-  curve.post_ = readEnum(j, "post", extrapolationNames, where, Extrapolation::Constant);
+  curve.pre_ = optionalEnum(reader, j, where, "pre", extrapolationNames, Extrapolation::Constant);
+  curve.post_ = optionalEnum(reader, j, where, "post", extrapolationNames, Extrapolation::Constant);
 
-  const auto keysIt = j.find("keys");
-  if (keysIt == j.end())
+  const std::string keysPath = childPath(where, "keys");
+  const Json& list = reader.array(reader.member(j, where, "keys"), keysPath, std::numeric_limits<std::size_t>::max());
+  if (list.size() > Curve::maxKeys)
   {
-    fail(where, "missing field \"keys\"");
+    reader.fail(keysPath, "too many keys (" + std::to_string(list.size()) + ", the limit is " +
+                            std::to_string(Curve::maxKeys) + ")");
   }
-  const std::string keysPath = where + "/keys";
-  if (!keysIt->is_array())
-  {
-    fail(keysPath, "expected an array (got " + shortDump(*keysIt) + ")");
-  }
-  if (keysIt->size() > Curve::maxKeys)
-  {
-    fail(keysPath, "too many keys (" + std::to_string(keysIt->size()) + ", the limit is " +
-                     std::to_string(Curve::maxKeys) + ")");
-  }
-
   std::vector<Key> keys;
-  keys.reserve(keysIt->size());
-  for (std::size_t i = 0; i < keysIt->size(); ++i)
+  keys.reserve(list.size());
+  for (std::size_t i = 0; i < list.size(); ++i)
   {
-    const json& item = (*keysIt)[i];
-    const std::string path = keysPath + "/" + std::to_string(i);
-    if (!item.is_object())
-    {
-      fail(path, "expected an object (got " + shortDump(item) + ")");
-    }
-    rejectUnknownFields(item, {"t", "v", "interp", "handle", "in", "out"}, path);
-    const Key defaults;
-    Key k;
-    k.time = readNumber(item, "t", path, true, 0.0);
-    k.value = readNumber(item, "v", path, true, 0.0);
-    k.interpolation = readEnum(item, "interp", interpolationNames, path, defaults.interpolation);
-    k.handle = readEnum(item, "handle", handleNames, path, defaults.handle);
-    k.inSlope = readNumber(item, "in", path, false, defaults.inSlope);
-    k.outSlope = readNumber(item, "out", path, false, defaults.outSlope);
-    keys.push_back(k);
+    keys.push_back(readKey(reader, list[i], childPath(keysPath, i)));
   }
 
   // Sort through an index permutation so a duplicate can be reported by its original indices.
@@ -562,9 +472,9 @@ Curve curveFromJson(const nlohmann::json& j, const std::string& where)
     if (keys[b].time - keys[a].time < Curve::timeTolerance &&
         keys[a].time - keys[b].time < Curve::timeTolerance)
     {
-      fail(keysPath + "/" + std::to_string(b) + "/t",
-           "duplicate time " + json(keys[b].time).dump() + ", keys " + std::to_string(a) +
-             " and " + std::to_string(b) + " are less than 1e-9 apart");
+      reader.fail(childPath(childPath(keysPath, b), "t"),
+                  "duplicate time " + json(keys[b].time).dump() + ", keys " + std::to_string(a) + " and " +
+                    std::to_string(b) + " are less than 1e-9 apart");
     }
   }
 
@@ -575,6 +485,18 @@ Curve curveFromJson(const nlohmann::json& j, const std::string& where)
   }
   curve.normaliseAll(); // one O(n) pass instead of n insertKey calls
   return curve;
+}
+
+Curve curveFromJson(const nlohmann::json& j, const std::string& where)
+{
+  try
+  {
+    return curveFromJson(JsonReader(""), nlohmann::ordered_json(j), where);
+  }
+  catch (const FileFormatError& e)
+  {
+    throw CurveError(e.what()); // "<pointer>: <problem>": a reader without a file names none
+  }
 }
 
 } // namespace mien::model

@@ -40,6 +40,8 @@
 namespace mien::model
 {
 
+class JsonReader;
+
 enum class Interpolation
 {
   Constant,
@@ -74,7 +76,8 @@ struct Key
   bool operator==(const Key&) const = default;
 };
 
-// Thrown by curveFromJson; the message starts with the JSON pointer of the offending value.
+// Thrown by curveFromJson without a reader; the message starts with the JSON pointer of the
+// offending value.
 class CurveError : public std::runtime_error
 {
 public:
@@ -123,7 +126,7 @@ public:
   bool operator==(const Curve&) const = default;
 
 private:
-  friend Curve curveFromJson(const nlohmann::json& j, const std::string& where);
+  friend Curve curveFromJson(const JsonReader& reader, const nlohmann::ordered_json& j, const std::string& where);
 
   void normaliseSlopes(std::size_t index);
   void normaliseAround(std::size_t index); // index-1 .. index+1, the keys whose slopes can change
@@ -147,12 +150,16 @@ nlohmann::json toJson(const Curve& curve);
 
 // Reads the format above. "keys", "t" and "v" are required; "interp", "handle", "in", "out",
 // "pre" and "post" default to Key's / Curve's defaults. Keys may come in any order (they are
-// sorted). Throws CurveError whose message is "<where><pointer below it>: <problem>", e.g.
-// "/clips/0/curves/jaw/keys/3/t: expected a finite number" ("<root>" stands for an empty path;
-// field names are escaped as in JSON pointers, "/" -> "~1"). Errors: not an object / array,
-// non-finite or non-numeric numbers, numbers beyond maxMagnitude, unknown enum strings (the message lists the valid ones),
-// unknown or missing fields, two keys within Curve::timeTolerance (naming both indices), and more
-// than Curve::maxKeys keys. Auto/AutoClamped/Aligned slopes are recomputed as after any edit.
+// sorted). The value is `j`, at JSON pointer `where`, read through `reader` (JsonReader.h, the
+// project reader's): its errors are the reader's FileFormatError, "<file>: <where><pointer below
+// it>: <problem>", e.g. "face.mien: /clips/0/curves/jaw/keys/3/t: expected a number, got "3""
+// ("/" stands for an empty path; field names are escaped as in JSON pointers, "/" -> "~1").
+// Errors: not an object / array, non-numeric or non-finite numbers, numbers beyond maxMagnitude,
+// unknown enum strings (the message lists the valid ones), unknown or missing fields, two keys
+// within Curve::timeTolerance (naming both indices), and more than Curve::maxKeys keys.
+// Auto/AutoClamped/Aligned slopes are recomputed as after any edit.
+Curve curveFromJson(const JsonReader& reader, const nlohmann::ordered_json& j, const std::string& where);
+// The same for a curve outside any file: throws CurveError "<where><pointer below it>: <problem>".
 Curve curveFromJson(const nlohmann::json& j, const std::string& where);
 
 } // namespace mien::model

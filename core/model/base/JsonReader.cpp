@@ -74,7 +74,7 @@ nlohmann::ordered_json parseJsonText(const std::string& text, const std::string&
 
 void JsonReader::fail(const std::string& path, const std::string& message) const
 {
-  throw FileFormatError(source_ + ": " + (path.empty() ? "/" : path) + ": " + message);
+  throw FileFormatError((source_.empty() ? "" : source_ + ": ") + (path.empty() ? "/" : path) + ": " + message);
 }
 
 void JsonReader::expected(const std::string& path, const std::string& what, const Json& got) const

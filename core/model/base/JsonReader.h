@@ -11,6 +11,7 @@
 #include <initializer_list>
 #include <stdexcept>
 #include <string>
+#include <type_traits>
 
 namespace mien::model
 {
@@ -26,6 +27,8 @@ class JsonReader
 public:
   using Json = nlohmann::ordered_json;
 
+  // `source` names the file in every message; an empty one leaves the message at the pointer
+  // ("/keys/3/t: ..."), for a value read outside any file (curveFromJson's CurveError).
   explicit JsonReader(std::string source)
     : source_(std::move(source))
   {
@@ -50,6 +53,30 @@ public:
   std::string string(const Json& value, const std::string& path, size_t maxLength) const;
   std::string name(const Json& value, const std::string& path) const; // non-empty, <= 256
   Eigen::Vector3f vector3(const Json& value, const std::string& path) const;
+  // A string among `names`, pairs of a name and the value it stands for (an enum's): its value.
+  // The message lists the names.
+  template <typename Names>
+  auto oneOf(const Json& value, const std::string& path, const Names& names) const
+    -> std::remove_cvref_t<decltype(names.begin()->second)>
+  {
+    if (value.is_string())
+    {
+      const std::string& s = value.get_ref<const std::string&>();
+      for (const auto& [key, e] : names)
+      {
+        if (key == s)
+        {
+          return e;
+        }
+      }
+    }
+    std::string list;
+    for (const auto& entry : names)
+    {
+      list += (list.empty() ? "\"" : ", \"") + std::string(entry.first) + "\"";
+    }
+    expected(path, "one of " + list, value);
+  }
 
   static std::string describe(const Json& value); // a short quote of the offending value
 
@@ -57,9 +84,27 @@ private:
   std::string source_;
 };
 
+// A member's pointer: the key escaped as JSON pointers escape it ("~" as "~0", "/" as "~1"), so
+// that an odd name still gives an unambiguous path.
 inline std::string childPath(const std::string& parent, const std::string& key)
 {
-  return parent + "/" + key;
+  std::string path = parent + "/";
+  for (const char c : key)
+  {
+    if (c == '~')
+    {
+      path += "~0";
+    }
+    else if (c == '/')
+    {
+      path += "~1";
+    }
+    else
+    {
+      path += c;
+    }
+  }
+  return path;
 }
 inline std::string childPath(const std::string& parent, size_t index)
 {

@@ -634,14 +634,7 @@ private:
       for (const auto& [name, curve] : curves.items())
       {
         const std::string curvePath = childPath(cPath, name);
-        try
-        {
-          clip.curves[name] = curveFromJson(nlohmann::json(curve), curvePath);
-        }
-        catch (const CurveError& e)
-        {
-          throw FileFormatError(source_ + ": " + e.what());
-        }
+        clip.curves[name] = curveFromJson(json_, curve, curvePath);
         if (!primitives.find(name))
         {
           result.warnings.push_back(source_ + ": " + curvePath +
