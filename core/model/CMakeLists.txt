@@ -9,6 +9,8 @@ add_library(mien_model STATIC
   base/AtomicFile.cpp
   base/JsonReader.cpp
   base/JsonText.cpp
+  base/TemporaryFile.cpp
+  base/TextScanner.cpp
   mesh/FaceImage.cpp
   mesh/MeshChecks.cpp
   mesh/TriangleMesh.cpp
