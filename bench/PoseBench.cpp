@@ -140,7 +140,13 @@ void BM_DefaultFaceEvaluate(benchmark::State& state)
 }
 
 BENCHMARK(BM_PoseEvaluate)->Apply(sizes);
-BENCHMARK(BM_DefaultFaceEvaluate)->ArgName("vertices")->Arg(20000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMicrosecond)->UseRealTime();
+BENCHMARK(BM_DefaultFaceEvaluate)
+  ->ArgName("vertices")
+  ->Arg(20000)
+  ->Arg(200000)
+  ->Arg(1000000)
+  ->Unit(benchmark::kMicrosecond)
+  ->UseRealTime();
 BENCHMARK(BM_PoseReference)->Apply(sizes);
 BENCHMARK(BM_CopyFloor)->Apply(sizes);
 BENCHMARK_MAIN();

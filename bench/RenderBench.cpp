@@ -13,12 +13,12 @@
 //   BM_ContactSheet         `mien render --sheet`: scenes built, posed, rendered, written
 // Pose evaluation itself is measured by mien_bench.
 
+#include "model/generator/DefaultFace.h"
+#include "model/pose/PoseEvaluator.h"
 #include "render/BatchRender.h"
 #include "render/Camera.h"
-#include "model/generator/DefaultFace.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
-#include "model/pose/PoseEvaluator.h"
 
 #include <benchmark/benchmark.h>
 
@@ -153,10 +153,7 @@ struct ClipStage
   render::FrameSequence sequence{doc.face, 800, 800, {}, render::CameraPreset::Front};
   int frame = 0;
 
-  void showNextFrame()
-  {
-    sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults()));
-  }
+  void showNextFrame() { sequence.showPose(clip.evaluate(clipTime(clip, frame++), primitives, primitives.defaults())); }
 };
 
 // The floor the PNG sequence is held to: the same frames (a frame with the mouth open draws the

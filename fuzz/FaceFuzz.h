@@ -18,8 +18,8 @@ inline void checkFace(const model::Face& face, const std::string& what)
   {
     propertyFailed("an import was accepted without vertices or triangles", what);
   }
-  if (face.skinColours.cols() != 0 &&
-      (face.skinColours.cols() != n || (face.skinColours.array() < 0.0f).any() || (face.skinColours.array() > 1.0f).any()))
+  if (face.skinColours.cols() != 0 && (face.skinColours.cols() != n || (face.skinColours.array() < 0.0f).any() ||
+                                       (face.skinColours.array() > 1.0f).any()))
   {
     propertyFailed("skin colours not one per vertex in 0..1", what);
   }

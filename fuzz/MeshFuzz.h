@@ -34,10 +34,9 @@ inline void importAndCheck(const plugin::Importer& importer, const std::uint8_t*
   checkFace(face, input.path().string());
   checkSavesAndLoadsBack(result.document, input.path().parent_path());
   outcome("accepted", std::to_string(face.mesh.vertexCount()) + " vertices, " +
-                        std::to_string(face.mesh.triangleCount()) + " triangles, " +
-                        std::to_string(face.parts.size()) + " parts, " + std::to_string(face.morphTargets.size()) +
-                        " morph targets" + (face.uvs.cols() > 0 ? ", UVs" : "") +
-                        (face.skinColours.cols() > 0 ? ", colours" : ""));
+                        std::to_string(face.mesh.triangleCount()) + " triangles, " + std::to_string(face.parts.size()) +
+                        " parts, " + std::to_string(face.morphTargets.size()) + " morph targets" +
+                        (face.uvs.cols() > 0 ? ", UVs" : "") + (face.skinColours.cols() > 0 ? ", colours" : ""));
 }
 
 } // namespace mien::fuzz

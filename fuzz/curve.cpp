@@ -2,8 +2,8 @@
 // by parseJsonText, read through a JsonReader. A curve that loads must save (as the project
 // writer saves it) and load back unchanged, and evaluate anywhere without trouble.
 
-#include "model/animation/Clip.h"
 #include "FuzzSupport.h"
+#include "model/animation/Clip.h"
 #include "model/base/JsonReader.h"
 #include "model/base/JsonText.h"
 
@@ -13,7 +13,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
-using namespace mien::model;
+  using namespace mien::model;
   Curve curve;
   try
   {

@@ -1,14 +1,14 @@
 // The expression-library reader (parseLibrary). A library that loads must save and load back
 // unchanged.
 
-#include "model/generator/DefaultFace.h"
 #include "FuzzSupport.h"
 #include "model/formats/ProjectFile.h"
+#include "model/generator/DefaultFace.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
-using namespace mien::model;
+  using namespace mien::model;
   // The default face's primitives: what a library is read against in the program.
   static const PrimitiveSet primitives = defaultDocument({.triangles = 2000}).buildPrimitives();
   std::vector<std::string> warnings;

@@ -23,7 +23,7 @@ std::string floatText(float f)
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
-using namespace mien::model;
+  using namespace mien::model;
   std::map<std::string, ObjMaterial> materials;
   try
   {
@@ -71,8 +71,8 @@ using namespace mien::model;
     bool same = back.size() == materials.size();
     for (auto a = materials.cbegin(), b = back.cbegin(); same && a != materials.end(); ++a, ++b)
     {
-      same = a->first == b->first && a->second.diffuse == b->second.diffuse &&
-             a->second.diffuseMap == b->second.diffuseMap;
+      same =
+        a->first == b->first && a->second.diffuse == b->second.diffuse && a->second.diffuseMap == b->second.diffuseMap;
     }
     if (!same)
     {

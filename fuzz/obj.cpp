@@ -11,7 +11,7 @@
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
-using namespace mien::model;
+  using namespace mien::model;
   ObjContents obj;
   try
   {

@@ -3,8 +3,8 @@
 // must pose without trouble.
 
 #include "FuzzSupport.h"
-#include "model/pose/PoseEvaluator.h"
 #include "model/formats/ProjectFile.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <filesystem>
 
@@ -23,7 +23,7 @@ std::filesystem::path emptyFolder()
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size)
 {
   using namespace mien;
-using namespace mien::model;
+  using namespace mien::model;
   static const std::filesystem::path baseDir = emptyFolder();
   LoadedProject loaded;
   try

@@ -3,10 +3,10 @@
 // follow the default face and the writers as those change. The mesh importers' seeds (PLY, OFF,
 // STL) are the default skin written here by hand, as Mien writes none of those formats.
 
-#include "model/generator/DefaultFace.h"
 #include "model/base/JsonText.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
+#include "model/generator/DefaultFace.h"
 
 #include <algorithm>
 #include <charconv>
@@ -42,8 +42,8 @@ void writeMeshFormats(const mien::model::TriangleMesh& mesh, const auto& write)
                              "\nproperty float x\nproperty float y\nproperty float z\nproperty uchar red\n"
                              "property uchar green\nproperty uchar blue\nelement face " +
                              std::to_string(t.cols()) + "\nproperty list uchar int vertex_indices\nend_header\n";
-  std::string ascii = header, binary = header, off = "OFF\n" + std::to_string(p.cols()) + " " +
-                                                       std::to_string(t.cols()) + " 0\n";
+  std::string ascii = header, binary = header,
+              off = "OFF\n" + std::to_string(p.cols()) + " " + std::to_string(t.cols()) + " 0\n";
   ascii.replace(ascii.find("FORMAT"), 6, "ascii");
   binary.replace(binary.find("FORMAT"), 6, "binary_little_endian");
   for (Eigen::Index v = 0; v < p.cols(); ++v)
@@ -66,8 +66,8 @@ void writeMeshFormats(const mien::model::TriangleMesh& mesh, const auto& write)
   put(stl, static_cast<std::uint32_t>(stlTriangles));
   for (Eigen::Index f = 0; f < t.cols(); ++f)
   {
-    const std::string face = "3 " + std::to_string(t(0, f)) + " " + std::to_string(t(1, f)) + " " +
-                             std::to_string(t(2, f)) + "\n";
+    const std::string face =
+      "3 " + std::to_string(t(0, f)) + " " + std::to_string(t(1, f)) + " " + std::to_string(t(2, f)) + "\n";
     ascii += face;
     off += face;
     binary += '\3';
@@ -104,7 +104,7 @@ void writeMeshFormats(const mien::model::TriangleMesh& mesh, const auto& write)
 int main(int argc, char** argv)
 {
   using namespace mien;
-using namespace mien::model;
+  using namespace mien::model;
   namespace fs = std::filesystem;
   if (argc != 2)
   {

@@ -31,7 +31,8 @@ namespace fs = std::filesystem;
 // Version k of the document: the base with k added expressions, so each save is larger.
 Document version(int k)
 {
-  static const Document base = testing::makeSyntheticDocument({.targetVertices = 300, .musclePairs = 9, .eyeSegments = 8});
+  static const Document base =
+    testing::makeSyntheticDocument({.targetVertices = 300, .musclePairs = 9, .eyeSegments = 8});
   Document doc = base;
   for (int i = 1; i <= k; ++i)
   {
@@ -77,7 +78,8 @@ TEST(AtomicSave, KilledMidSaveTheFileIsAlwaysACompleteVersion)
   {
     saveProject(version(0), file);
   }
-  const auto saveTime = std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - started) / 3;
+  const auto saveTime =
+    std::chrono::duration_cast<std::chrono::microseconds>(std::chrono::steady_clock::now() - started) / 3;
   std::mt19937 random(12345);
   int last = 0;
   int progressed = 0;
@@ -157,7 +159,10 @@ TEST(AtomicSave, TheBackupIsThePreviousVersionAndAFailedSaveChangesNeither)
   }
   catch (const std::runtime_error& e)
   {
-    EXPECT_EQ(std::string(e.what()).rfind(file.string() + ": not saved: " + file.string() + ": /mesh/path: cannot read the mesh", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(
+                file.string() + ": not saved: " + file.string() + ": /mesh/path: cannot read the mesh", 0),
+              0u)
+      << e.what();
   }
   EXPECT_EQ(loadProject(file).document, version(2));
   EXPECT_EQ(loadProject(backupPath(file)).document, version(1));

@@ -13,8 +13,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <set>
 #include <fstream>
+#include <set>
 #include <sys/stat.h>
 
 namespace mien::model
@@ -37,12 +37,16 @@ struct BadInput
 
 const BadInput badInputs[] = {
   // Not JSON at all, or not the right JSON.
-  {"empty.mien", "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
-  {"not-json.mien", "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - invalid literal; last read: 'T'"},
-  {"truncated.mien", "not valid JSON: parse error at line 11, column 12: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"muscle'; expected string literal"},
+  {"empty.mien",
+   "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+  {"not-json.mien",
+   "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - invalid literal; last read: 'T'"},
+  {"truncated.mien",
+   "not valid JSON: parse error at line 11, column 12: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"muscle'; expected string literal"},
   {"array-root.mien", "/: expected an object, got an array of 3"},
   {"deep-nesting.mien", "not valid JSON: nested deeper than 64 levels"},
-  {"non-utf8-name.mien", "not valid JSON: parse error at line 12, column 28: syntax error while parsing value - invalid string: ill-formed UTF-8 byte; last read: '\"Left_Souri\\xE9\"'"},
+  {"non-utf8-name.mien",
+   "not valid JSON: parse error at line 12, column 28: syntax error while parsing value - invalid string: ill-formed UTF-8 byte; last read: '\"Left_Souri\\xE9\"'"},
   {"wrong-format.mien", "/format: expected \"mien\", got \"obj\""},
   {"future-version.mien", "/version: this program reads version 1 project files, not version 7"},
   // Wrong types.
@@ -70,12 +74,14 @@ const BadInput badInputs[] = {
   {"duplicate-muscle.mien", "/rig/muscles/1/name: a second muscle named \"Left_Smile\""},
   {"duplicate-tag.mien", "/tags/1/name: a second tag named \"jaw\""},
   {"duplicate-expression.mien", "/expressions/1/name: a second expression named \"Smile\""},
-  {"duplicate-key-time.mien", "/clips/0/curves/jaw/keys/2/t: duplicate time 1.0, keys 1 and 2 are less than 1e-9 apart"},
+  {"duplicate-key-time.mien",
+   "/clips/0/curves/jaw/keys/2/t: duplicate time 1.0, keys 1 and 2 are less than 1e-9 apart"},
   {"missing-neck.mien", "/rig/neck_pivot: missing"},
   {"unknown-field.mien", "/rig/spine: unknown field (expected one of: muscles, jaw, eyelids, neck_pivot)"},
   // The mesh a project refers to.
   {"missing-obj.mien", "/mesh/path: cannot read the mesh: @/no-such-face.obj: cannot open: No such file or directory"},
-  {"broken-obj.mien", "/mesh/path: cannot read the mesh: @/broken.obj:5: vertex index 7 is out of range (3 vertices so far)"},
+  {"broken-obj.mien",
+   "/mesh/path: cannot read the mesh: @/broken.obj:5: vertex index 7 is out of range (3 vertices so far)"},
   {"mesh-path-directory.mien", "/mesh/path: cannot read the mesh: @/.: is a directory, expected a file"},
   // OBJ meshes.
   {"broken.obj", "5: vertex index 7 is out of range (3 vertices so far)"},
@@ -89,10 +95,14 @@ const BadInput badInputs[] = {
   {"binary.obj", "no faces: expected at least one 'f' line"},
   {"material-not-utf8.obj", "4: expected a material name in UTF-8 after 'usemtl', got bytes that are not"},
   // Expression libraries.
-  {"empty.json", "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
-  {"not-json.json", "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - invalid literal; last read: 'H'"},
-  {"library-truncated.json", "not valid JSON: parse error at line 1, column 61: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"n'; expected string literal"},
-  {"library-non-utf8.json", "not valid JSON: parse error at line 1, column 237: syntax error while parsing value - invalid string: ill-formed UTF-8 byte; last read: '\"Regard\\xE9\"'"},
+  {"empty.json",
+   "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},
+  {"not-json.json",
+   "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - invalid literal; last read: 'H'"},
+  {"library-truncated.json",
+   "not valid JSON: parse error at line 1, column 61: syntax error while parsing object key - invalid string: missing closing quote; last read: '\"n'; expected string literal"},
+  {"library-non-utf8.json",
+   "not valid JSON: parse error at line 1, column 237: syntax error while parsing value - invalid string: ill-formed UTF-8 byte; last read: '\"Regard\\xE9\"'"},
   {"library-wrong-format.json", "/format: expected \"mien-library\", got \"mien\""},
   {"library-duplicate-expression.json", "/expressions/1/name: a second expression named \"Smile\""},
   {"library-value-string.json", "/expressions/0/values/jaw: expected a number, got \"wide\""},
@@ -118,8 +128,8 @@ std::string loadInto(Document& open, const fs::path& path)
     else if (extension == ".json")
     {
       std::vector<std::string> warnings;
-      open.library = parseLibrary(readInputFile(path, limits::maxFileBytes), path.string(),
-                                  open.buildPrimitives(), warnings);
+      open.library =
+        parseLibrary(readInputFile(path, limits::maxFileBytes), path.string(), open.buildPrimitives(), warnings);
     }
     else
     {
@@ -218,7 +228,8 @@ TEST_F(BadInputsMadeAtRunTime, NestingAMillionLevelsDeepIsRefusedWithoutRecursio
   std::ofstream(dir_ / "deep.mien") << text;
   Document open = openDocument();
   const Document before = open;
-  EXPECT_EQ(loadInto(open, dir_ / "deep.mien"), (dir_ / "deep.mien").string() + ": not valid JSON: nested deeper than 64 levels");
+  EXPECT_EQ(loadInto(open, dir_ / "deep.mien"),
+            (dir_ / "deep.mien").string() + ": not valid JSON: nested deeper than 64 levels");
   EXPECT_EQ(open, before);
 }
 

@@ -2,8 +2,8 @@
 
 #include "model/base/FileFormatError.h"
 #include "model/formats/ObjFile.h"
-#include "model/pose/PoseEvaluator.h"
 #include "model/formats/ProjectFile.h"
+#include "model/pose/PoseEvaluator.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -77,7 +77,8 @@ TEST_F(Cli, InfoPrintsTheCounts)
 TEST_F(Cli, ExportWritesThePosedFaceExactlyInItsOwnVertexOrder)
 {
   const fs::path out = dir_ / "smile.obj";
-  const RunResult r = run("export " + project_.string() + " --expression Smile --set jaw=8 --face-only -o " + out.string());
+  const RunResult r =
+    run("export " + project_.string() + " --expression Smile --set jaw=8 --face-only -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::TriangleMesh exported = model::readObjMesh(out);
 
@@ -97,7 +98,8 @@ TEST_F(Cli, ExportEvaluatesAClipAtATimeAndAppendsTheEyes)
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::TriangleMesh exported = model::readObjMesh(out);
   const int skin = document_.face.mesh.vertexCount();
-  EXPECT_EQ(exported.vertexCount(), skin + document_.face.leftEye.vertexCount() + document_.face.rightEye.vertexCount());
+  EXPECT_EQ(exported.vertexCount(),
+            skin + document_.face.leftEye.vertexCount() + document_.face.rightEye.vertexCount());
   const model::PrimitiveSet set = document_.buildPrimitives();
   model::PosedFace posed;
   model::PoseEvaluator(document_.face).evaluate(document_.clips[0].evaluate(0.25, set, set.defaults()), posed);
@@ -152,13 +154,16 @@ TEST_F(Cli, ExportWritesGlbAndPlyAndRefusesABadClipTargets)
   EXPECT_EQ(head(glb, 4), "glTF");
 
   const fs::path ply = dir_ / "out.ply";
-  r = run("export " + project_.string() + " --expression Smile --face-only --write-option ascii=true -o " + ply.string());
+  r =
+    run("export " + project_.string() + " --expression Smile --face-only --write-option ascii=true -o " + ply.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(head(ply, 64).rfind("ply\nformat ascii 1.0\n", 0), 0u);
 
   r = run("plugins");
-  EXPECT_NE(r.output.find("  gltf: .gltf, .glb\n      --write-option eyes=true  (bool) "), std::string::npos) << r.output;
-  EXPECT_NE(r.output.find("      --write-option clip_targets=frames  (string) How clips become animations"), std::string::npos);
+  EXPECT_NE(r.output.find("  gltf: .gltf, .glb\n      --write-option eyes=true  (bool) "), std::string::npos)
+    << r.output;
+  EXPECT_NE(r.output.find("      --write-option clip_targets=frames  (string) How clips become animations"),
+            std::string::npos);
 }
 
 TEST_F(Cli, HelpForEachCommand)
@@ -279,7 +284,8 @@ TEST_F(Cli, ImportCheckSaysWhichImporterReadsTheFileAndWhatCameIn)
 
   const RunResult missing = run("import-check " + (dir_ / "nothing.obj").string());
   EXPECT_EQ(missing.exitCode, 1);
-  EXPECT_NE(missing.output.find("nothing.obj: cannot open: no such file or directory"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("nothing.obj: cannot open: no such file or directory"), std::string::npos)
+    << missing.output;
 }
 
 // A GLB of the tile, its image embedded: import-check shows that the image's bytes arrived.
@@ -298,16 +304,18 @@ TEST_F(Cli, ImportCheckShowsAnEmbeddedTextureAndTheAnimations)
 TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
 {
   const fs::path out = dir_ / "posed.obj";
-  RunResult r = run("export " + project_.string() + " --write-option normals=true --write-option eyes=false -o " +
-                    out.string());
+  RunResult r =
+    run("export " + project_.string() + " --write-option normals=true --write-option eyes=false -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::ObjContents back = model::parseObj(model::readInputFile(out, 1 << 28), out.string());
   EXPECT_EQ(back.mesh.vertexCount(), document_.face.mesh.vertexCount()); // no eyes
   r = run("export " + project_.string() + " --write-option normals=maybe -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
-  EXPECT_NE(r.output.find("mien: obj-mesh: option 'normals': 'maybe' is not true or false"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mien: obj-mesh: option 'normals': 'maybe' is not true or false"), std::string::npos)
+    << r.output;
   r = run("export " + project_.string() + " --write-option colour=red -o " + out.string());
-  EXPECT_NE(r.output.find("mien: obj-mesh: no option 'colour' (its options: normals, eyes)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("mien: obj-mesh: no option 'colour' (its options: normals, eyes)"), std::string::npos)
+    << r.output;
   r = run("export " + project_.string() + " --write-option normals -o " + out.string());
   EXPECT_NE(r.output.find("option 'normals': expected NAME=VALUE"), std::string::npos) << r.output;
   r = run("export " + project_.string() + " -o " + (dir_ / "posed.xyz").string());

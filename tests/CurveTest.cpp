@@ -23,8 +23,8 @@ using nlohmann::json;
 namespace
 {
 
-Key key(double t, double v, Interpolation interp = Interpolation::Bezier,
-        HandleType handle = HandleType::AutoClamped, double in = 0, double out = 0)
+Key key(double t, double v, Interpolation interp = Interpolation::Bezier, HandleType handle = HandleType::AutoClamped,
+        double in = 0, double out = 0)
 {
   Key k;
   k.time = t;
@@ -66,7 +66,10 @@ void expectError(const json& j, const std::string& expected, const std::string& 
   }
 }
 
-json validKey(double t) { return {{"t", t}, {"v", 1.0}}; }
+json validKey(double t)
+{
+  return {{"t", t}, {"v", 1.0}};
+}
 
 } // namespace
 
@@ -90,8 +93,7 @@ TEST(Curve, EmptyCurveEvaluatesToZero)
 
 TEST(Curve, SingleKeyIsConstantInEveryMode)
 {
-  for (const Extrapolation e :
-       {Extrapolation::Constant, Extrapolation::Linear, Extrapolation::Cycle})
+  for (const Extrapolation e : {Extrapolation::Constant, Extrapolation::Linear, Extrapolation::Cycle})
   {
     Curve c;
     c.setPreExtrapolation(e);
@@ -242,9 +244,9 @@ TEST(Curve, AutoSlopeIsCatmullRomInsideAndFlatAtEnds)
   c.setPreExtrapolation(Extrapolation::Linear);
   c.setPostExtrapolation(Extrapolation::Linear);
   EXPECT_DOUBLE_EQ(c.keys()[0].outSlope, 2.0); // (2 - 0) / 1
-  EXPECT_DOUBLE_EQ(c.keys()[2].inSlope, 0.5); // (3 - 2) / 2
-  EXPECT_DOUBLE_EQ(c.evaluate(-1), -2.0); // 0 + 2 * (-1)
-  EXPECT_DOUBLE_EQ(c.evaluate(5), 4.0); // 3 + 0.5 * 2
+  EXPECT_DOUBLE_EQ(c.keys()[2].inSlope, 0.5);  // (3 - 2) / 2
+  EXPECT_DOUBLE_EQ(c.evaluate(-1), -2.0);      // 0 + 2 * (-1)
+  EXPECT_DOUBLE_EQ(c.evaluate(5), 4.0);        // 3 + 0.5 * 2
 
   // Back to Constant: the ends go flat again.
   c.setPreExtrapolation(Extrapolation::Constant);
@@ -261,7 +263,7 @@ TEST(Curve, AutoSlopesFollowEdits)
   // Inserting a key between changes its neighbours' slopes.
   c.insertKey(key(3, 1, Interpolation::Bezier, HandleType::Auto));
   EXPECT_DOUBLE_EQ(c.keys()[1].outSlope, 1.0 / 3.0); // (1 - 0) / (3 - 0)
-  EXPECT_DOUBLE_EQ(c.keys()[2].outSlope, 2.0); // (4 - 0) / (4 - 2)
+  EXPECT_DOUBLE_EQ(c.keys()[2].outSlope, 2.0);       // (4 - 0) / (4 - 2)
   // Removing it restores them.
   c.removeKey(2);
   EXPECT_DOUBLE_EQ(c.keys()[1].outSlope, 1.0);
@@ -372,7 +374,7 @@ TEST(Curve, LinearExtrapolationOfBezierUsesEndSlopes)
   c.setPreExtrapolation(Extrapolation::Linear);
   c.setPostExtrapolation(Extrapolation::Linear);
   EXPECT_DOUBLE_EQ(c.evaluate(-2), 2.0); // 0 + (-1)(-2): first key's inSlope
-  EXPECT_DOUBLE_EQ(c.evaluate(3), 9.0); // 1 + 4 * 2: last key's outSlope
+  EXPECT_DOUBLE_EQ(c.evaluate(3), 9.0);  // 1 + 4 * 2: last key's outSlope
 }
 
 TEST(Curve, CycleRepeatsOverSeveralPeriodsBothWays)
@@ -382,17 +384,17 @@ TEST(Curve, CycleRepeatsOverSeveralPeriodsBothWays)
   c.setPreExtrapolation(Extrapolation::Cycle);
   c.setPostExtrapolation(Extrapolation::Cycle);
   // After the range: t -> t - 3k.
-  EXPECT_DOUBLE_EQ(c.evaluate(4.5), 1.5); // -> 1.5
-  EXPECT_DOUBLE_EQ(c.evaluate(5), 3.0); // -> 2
-  EXPECT_DOUBLE_EQ(c.evaluate(6), 1.5); // -> 3
+  EXPECT_DOUBLE_EQ(c.evaluate(4.5), 1.5);  // -> 1.5
+  EXPECT_DOUBLE_EQ(c.evaluate(5), 3.0);    // -> 2
+  EXPECT_DOUBLE_EQ(c.evaluate(6), 1.5);    // -> 3
   EXPECT_DOUBLE_EQ(c.evaluate(10.5), 1.5); // -> 1.5 (three periods)
-  EXPECT_DOUBLE_EQ(c.evaluate(302), 3.0); // -> 2 (100 periods)
+  EXPECT_DOUBLE_EQ(c.evaluate(302), 3.0);  // -> 2 (100 periods)
   // Before the range, including negative times.
-  EXPECT_DOUBLE_EQ(c.evaluate(0.5), 0.75); // -> 3.5: 3 - 1.5 * 1.5
-  EXPECT_DOUBLE_EQ(c.evaluate(-1), 3.0); // -> 2
-  EXPECT_DOUBLE_EQ(c.evaluate(-2), 0.0); // -> 1 (a period boundary)
-  EXPECT_DOUBLE_EQ(c.evaluate(-6.5), 2.25); // -> 2.5: 3 - 0.5 * 1.5
-  EXPECT_DOUBLE_EQ(c.evaluate(-7.5), 1.5); // -> 1.5 (three periods back)
+  EXPECT_DOUBLE_EQ(c.evaluate(0.5), 0.75);    // -> 3.5: 3 - 1.5 * 1.5
+  EXPECT_DOUBLE_EQ(c.evaluate(-1), 3.0);      // -> 2
+  EXPECT_DOUBLE_EQ(c.evaluate(-2), 0.0);      // -> 1 (a period boundary)
+  EXPECT_DOUBLE_EQ(c.evaluate(-6.5), 2.25);   // -> 2.5: 3 - 0.5 * 1.5
+  EXPECT_DOUBLE_EQ(c.evaluate(-7.5), 1.5);    // -> 1.5 (three periods back)
   EXPECT_DOUBLE_EQ(c.evaluate(-296.5), 0.75); // -> 3.5 (100 periods back)
   // Inside the range nothing changes.
   EXPECT_DOUBLE_EQ(c.evaluate(3), 1.5);
@@ -406,7 +408,7 @@ TEST(Curve, PreAndPostExtrapolationAreIndependent)
   EXPECT_EQ(c.preExtrapolation(), Extrapolation::Cycle);
   EXPECT_EQ(c.postExtrapolation(), Extrapolation::Linear);
   EXPECT_DOUBLE_EQ(c.evaluate(-0.25), 1.5); // -> 0.75
-  EXPECT_DOUBLE_EQ(c.evaluate(3), 6.0); // 2 + 2 * 2
+  EXPECT_DOUBLE_EQ(c.evaluate(3), 6.0);     // 2 + 2 * 2
   c.setPreExtrapolation(Extrapolation::Constant);
   c.setPostExtrapolation(Extrapolation::Cycle);
   EXPECT_DOUBLE_EQ(c.evaluate(-0.25), 0.0);
@@ -458,10 +460,8 @@ TEST(Curve, InsertAtSameTimeReplaces)
 TEST(Curve, InsertRejectsNonFiniteKeys)
 {
   Curve c;
-  EXPECT_THROW(c.insertKey(key(std::numeric_limits<double>::quiet_NaN(), 0)),
-               std::invalid_argument);
-  EXPECT_THROW(c.insertKey(key(0, std::numeric_limits<double>::infinity())),
-               std::invalid_argument);
+  EXPECT_THROW(c.insertKey(key(std::numeric_limits<double>::quiet_NaN(), 0)), std::invalid_argument);
+  EXPECT_THROW(c.insertKey(key(0, std::numeric_limits<double>::infinity())), std::invalid_argument);
   EXPECT_TRUE(c.empty());
   EXPECT_THROW(c.removeKey(0), std::out_of_range);
 }
@@ -496,8 +496,7 @@ TEST(Curve, SetKeyReordersAndLeavesCurveAloneOnError)
   EXPECT_EQ(c.keys()[2].time, 5.0);
   EXPECT_EQ(c.keys()[2].value, 50.0);
   const Curve before = c;
-  EXPECT_THROW(c.setKey(0, key(std::numeric_limits<double>::infinity(), 0)),
-               std::invalid_argument);
+  EXPECT_THROW(c.setKey(0, key(std::numeric_limits<double>::infinity(), 0)), std::invalid_argument);
   EXPECT_EQ(c, before);
   EXPECT_THROW(c.setKey(3, key(0, 0)), std::out_of_range);
 }
@@ -511,13 +510,7 @@ TEST(Curve, JsonLayout)
   c.insertKey(key(0.5, -2, Interpolation::Linear, HandleType::Free, 1.25, -3));
   c.setPostExtrapolation(Extrapolation::Cycle);
   const json expected = {
-    {"keys",
-     {{{"t", 0.5},
-       {"v", -2.0},
-       {"interp", "linear"},
-       {"handle", "free"},
-       {"in", 1.25},
-       {"out", -3.0}}}},
+    {"keys", {{{"t", 0.5}, {"v", -2.0}, {"interp", "linear"}, {"handle", "free"}, {"in", 1.25}, {"out", -3.0}}}},
     {"pre", "constant"},
     {"post", "cycle"},
   };
@@ -598,8 +591,7 @@ TEST(Curve, JsonRejectsBadNumbers)
               "/c/keys/0/t: expected a finite number");
   expectError({{"keys", {{{"t", 0}, {"v", 0}, {"in", std::numeric_limits<double>::infinity()}}}}},
               "/c/keys/0/in: expected a finite number");
-  expectError({{"keys", {{{"t", 0}, {"v", 0}, {"out", nullptr}}}}},
-              "/c/keys/0/out: expected a number, got null");
+  expectError({{"keys", {{{"t", 0}, {"v", 0}, {"out", nullptr}}}}}, "/c/keys/0/out: expected a number, got null");
   // Within 1e30 every derived slope stays finite, so the curve saves (JSON has no infinity):
   // values of +-1e300 one second apart once gave an infinite slope, saved as null.
   expectError({{"keys", {{{"t", 0}, {"v", 1e300}}, {{"t", 1}, {"v", -1e300}}}}},
@@ -623,8 +615,7 @@ TEST(Curve, JsonRejectsBadEnums)
 
 TEST(Curve, JsonRejectsDuplicateTimes)
 {
-  expectError({{"keys", {validKey(1), validKey(2), validKey(1)}}},
-              "/c/keys/2/t: duplicate time 1.0, keys 0 and 2");
+  expectError({{"keys", {validKey(1), validKey(2), validKey(1)}}}, "/c/keys/2/t: duplicate time 1.0, keys 0 and 2");
   // Within the tolerance counts as the same time, whatever the order.
   expectError({{"keys", {validKey(5 + 1e-10), validKey(0), validKey(5)}}}, "keys 0 and 2");
 }

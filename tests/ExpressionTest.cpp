@@ -63,9 +63,8 @@ TEST(Expression, MirrorSwapsSidesByTheRigsPairingAndFlipsYaw)
   Expression e;
   e.name = "Sneer left";
   e.description = "kept";
-  e.values = {{"Left_Labi_Nasi", 1.5f}, {"left_eyelid", 20.0f}, {"left_eye_y", -5.0f},
-              {"left_eye_x", 3.0f}, {"head_y", 10.0f}, {"head_x", 4.0f}, {"jaw", 6.0f},
-              {"Unknown", 2.0f}};
+  e.values = {{"Left_Labi_Nasi", 1.5f}, {"left_eyelid", 20.0f}, {"left_eye_y", -5.0f}, {"left_eye_x", 3.0f},
+              {"head_y", 10.0f},        {"head_x", 4.0f},       {"jaw", 6.0f},         {"Unknown", 2.0f}};
   const Expression m = mirrored(e, set, "Sneer right");
   EXPECT_EQ(m.name, "Sneer right");
   EXPECT_EQ(m.description, "kept");

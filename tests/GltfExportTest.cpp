@@ -3,8 +3,8 @@
 // evaluated poses, the clips as weight animations, textures, parts and the failures.
 
 #include "builtins/Builtins.h"
-#include "model/generator/DefaultFace.h"
 #include "gltf/MorphPlan.h"
+#include "model/generator/DefaultFace.h"
 #include "model/pose/MorphTargets.h"
 #include "model/pose/PoseEvaluator.h"
 #include "support/SyntheticFace.h"
@@ -204,7 +204,8 @@ TEST_P(GltfRoundTrip, OptionsLeaveOutClipsExpressionsAndEyes)
   EXPECT_EQ(skin->mNumAnimMeshes, static_cast<unsigned>(doc.library.size()));
 
   Assimp::Importer again;
-  writeWith(registry_.exporterFor(path_), doc, model::PosedFace{}, path_, {{"clip_targets", "none"}, {"expressions", "false"}});
+  writeWith(registry_.exporterFor(path_), doc, model::PosedFace{}, path_,
+            {{"clip_targets", "none"}, {"expressions", "false"}});
   scene = again.ReadFile(path_.string(), aiProcess_ValidateDataStructure);
   ASSERT_NE(scene, nullptr) << again.GetErrorString();
   EXPECT_EQ(meshNamed(*scene, "face")->mNumAnimMeshes, 0u);
@@ -362,7 +363,8 @@ TEST_F(GltfExport, BadOptionValuesAreRefusedNamingTheOptionAndTheAllowedValues)
     EXPECT_STREQ(e.what(), "gltf: option 'clip_targets': 'bogus' is not one of: frames (every sampled frame a "
                            "morph target), none (no animations)");
   }
-  EXPECT_NE(errorOf(path, {{"fps", "-3"}}).find("gltf: option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got -3"),
+  EXPECT_NE(errorOf(path, {{"fps", "-3"}})
+              .find("gltf: option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got -3"),
             std::string::npos);
   EXPECT_NE(errorOf(path, {{"normals", "true"}}).find("gltf: no option 'normals'"), std::string::npos);
   EXPECT_FALSE(fs::exists(path));
@@ -426,7 +428,8 @@ TEST(GltfMorphRoundTrip, AnImportedTargetOverTheRestShapeIsTheMusclePose)
   ASSERT_EQ(imported.morphTargets.size(), static_cast<size_t>(doc.library.size()));
 
   model::PosedFace happy;
-  model::PoseEvaluator(doc.face).evaluate(model::toValues(*doc.library.find("Happiness"), doc.buildPrimitives()), happy);
+  model::PoseEvaluator(doc.face).evaluate(model::toValues(*doc.library.find("Happiness"), doc.buildPrimitives()),
+                                          happy);
   model::PosedFace shown{imported.mesh.restPositions(), imported.mesh.restNormals(), {}, {}, {}, {}};
   model::addMorphTargets(imported, {{"Happiness", 1.0f}}, shown);
   // The skin comes first in the imported mesh (the eyeballs follow it).

@@ -315,12 +315,12 @@ TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
 {
   // Two triangles crossing like a plus sign, a third far away, a fourth sharing a vertex.
   Eigen::Matrix3Xf p(3, 10);
-  p << 0, 2, 0, 1, 1, 1, 10, 11, 10, -1, //
+  p << 0, 2, 0, 1, 1, 1, 10, 11, 10, -1,    //
     0, 0, 2, 0.5f, 0.5f, -1, 10, 10, 11, 1, //
     0, 0, 0, -1, 1, 0, 0, 0, 0, 1;
   Eigen::Matrix3Xi t(3, 4);
   t << 0, 3, 6, 0, //
-    1, 4, 7, 2, //
+    1, 4, 7, 2,    //
     2, 5, 8, 9;
   const auto found = selfIntersections(p, t);
   ASSERT_EQ(found.size(), 1u);

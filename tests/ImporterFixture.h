@@ -20,9 +20,8 @@ class ImporterTest : public ::testing::Test
 protected:
   void SetUp() override
   {
-    dir_ = std::filesystem::temp_directory_path() /
-           ("mien-import-test-" + std::to_string(::getpid()) + "-" +
-            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = std::filesystem::temp_directory_path() / ("mien-import-test-" + std::to_string(::getpid()) + "-" +
+                                                     ::testing::UnitTest::GetInstance()->current_test_info()->name());
     std::filesystem::create_directories(dir_);
     registerBuiltins(registry_);
   }

@@ -1,10 +1,10 @@
 // Every reader refuses input beyond the limits in core/model/Limits.h (and Curve::maxKeys) with
 // a message naming the limit, before allocating for it.
 
-#include "model/base/AtomicFile.h"
-#include "model/animation/Curve.h"
-#include "model/base/JsonReader.h"
 #include "model/base/Limits.h"
+#include "model/animation/Curve.h"
+#include "model/base/AtomicFile.h"
+#include "model/base/JsonReader.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
 #include "support/SyntheticFace.h"
@@ -26,7 +26,8 @@ using Json = nlohmann::ordered_json;
 
 Json sampleProject()
 {
-  return Json::parse(projectToText(testing::makeSyntheticDocument({.targetVertices = 200, .musclePairs = 9, .eyeSegments = 8})));
+  return Json::parse(
+    projectToText(testing::makeSyntheticDocument({.targetVertices = 200, .musclePairs = 9, .eyeSegments = 8})));
 }
 
 std::string projectError(const Json& j)
@@ -120,7 +121,8 @@ TEST(Limits, JsonNesting)
     nested = "[" + nested + "]";
   }
   // At the limit the JSON parses (and the reader then says what it wanted instead).
-  EXPECT_EQ(projectError(Json::parse("{\"format\": " + nested + "}")).rfind("big.mien: /format: expected \"mien\"", 0), 0u);
+  EXPECT_EQ(projectError(Json::parse("{\"format\": " + nested + "}")).rfind("big.mien: /format: expected \"mien\"", 0),
+            0u);
   try
   {
     parseProject("{\"format\": [" + nested + "]}", "big.mien", ".");
@@ -194,7 +196,8 @@ TEST(Limits, WatersCountsAndNames)
   ASSERT_EQ(watersError(texts), "no error");
   waters::WatersTexts t = texts;
   t.faceline = "1000001\n";
-  EXPECT_EQ(watersError(t), "w/faceline.dat:1: expected the vertex count (an integer in [3, 1000000]), got \"1000001\"");
+  EXPECT_EQ(watersError(t),
+            "w/faceline.dat:1: expected the vertex count (an integer in [3, 1000000]), got \"1000001\"");
   t = texts;
   t.index = "5000001\n";
   EXPECT_EQ(watersError(t), "w/index.dat:1: expected the polygon count (an integer in [1, 5000000]), got \"5000001\"");
@@ -203,7 +206,8 @@ TEST(Limits, WatersCountsAndNames)
   EXPECT_EQ(watersError(t), "w/muscle.dat:1: expected the muscle count (an integer in [0, 4096]), got \"4097\"");
   t = texts;
   t.macros = "100001\n";
-  EXPECT_EQ(watersError(t), "w/expression-macros.dat:1: expected the expression count (an integer in [0, 100000]), got \"100001\"");
+  EXPECT_EQ(watersError(t),
+            "w/expression-macros.dat:1: expected the expression count (an integer in [0, 100000]), got \"100001\"");
   t = texts;
   t.muscle = "1\n" + std::string(257, 'm') + "\n-1 0 1\n-1 1 0\n0.1 2 40 1\n";
   EXPECT_EQ(watersError(t), "w/muscle.dat:2: expected a muscle name of at most 256 bytes, got 257");

@@ -2,10 +2,10 @@
 // own validation, and glTF through Assimp with a morph target. Good files keep vertex order and
 // coordinates exactly; bad ones get an error naming the file and the line or element.
 
-#include "builtins/Builtins.h"
-#include "model/base/FileFormatError.h"
 #include "ImporterFixture.h"
+#include "builtins/Builtins.h"
 #include "meshes/MeshImporters.h"
+#include "model/base/FileFormatError.h"
 #include "model/formats/ProjectFile.h"
 
 #include <gtest/gtest.h>
@@ -15,9 +15,9 @@
 #include <algorithm>
 #include <charconv>
 #include <cstring>
-#include <limits>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <unistd.h>
 
 namespace mien::plugin
@@ -32,8 +32,8 @@ class MeshImport : public ImporterTest
 };
 
 // Five vertices with awkward coordinates, a quad (fan: 0 1 2, 0 2 3) and a triangle.
-const float corners[5][3] = {{0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f}, {1.25f, 1.0f, 0.0f},
-                             {-0.0f, 123456.78f, 2.0f}, {3.0f, 3.0f, 3.0f}};
+const float corners[5][3] = {
+  {0.1f, -2.5f, 3.0f}, {1e-7f, 1.0f, -0.3f}, {1.25f, 1.0f, 0.0f}, {-0.0f, 123456.78f, 2.0f}, {3.0f, 3.0f, 3.0f}};
 const unsigned char rgb[5][3] = {{255, 0, 0}, {0, 255, 0}, {0, 0, 255}, {10, 20, 30}, {128, 128, 128}};
 
 std::string floatText(float f)
@@ -74,9 +74,11 @@ void expectTheFiveCorners(const ImportResult& r, bool colours)
 
 std::string plyHeader(const std::string& format, int faces = 2)
 {
-  return "ply\nformat " + format + " 1.0\ncomment made by a test\nelement vertex 5\nproperty float x\n"
+  return "ply\nformat " + format +
+         " 1.0\ncomment made by a test\nelement vertex 5\nproperty float x\n"
          "property float y\nproperty float z\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-         "element face " + std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
+         "element face " +
+         std::to_string(faces) + "\nproperty list uchar int vertex_indices\nend_header\n";
 }
 
 std::string asciiPly(const std::string& faceLines = "4 0 1 2 3\n3 1 4 2\n")
@@ -278,8 +280,7 @@ TEST_F(MeshImport, BadFilesGetTheSpecificError)
                 "of data, but the file has 75");
   // Truncated past the minimum (a quad's extra index missing): the element is named.
   EXPECT_EQ(errorOf(write("cut.ply", binary.substr(0, binary.size() - 2)), "ply-mesh"),
-            d + "cut.ply: element face 1: the file ends early: truncated at byte " +
-              std::to_string(binary.size() - 2));
+            d + "cut.ply: element face 1: the file ends early: truncated at byte " + std::to_string(binary.size() - 2));
   const std::string png("\x89PNG\r\n\x1a\n\0\0\0\rIHDR", 16);
   const fs::path fake = write("picture.ply", png);
   EXPECT_EQ(registry_.importerFor(fake, "ply-mesh").score(fake), 0);
@@ -453,7 +454,8 @@ TEST_F(MeshImport, TextCoordinatesBeyondAProjectsRangeAreRefused)
   std::string stl = "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1.6666667e+34 0\nvertex 0 1 0\n"
                     "endloop\nendfacet\nendsolid t\n";
   EXPECT_EQ(errorOf(write("huge.stl", stl), "stl-mesh"),
-            (dir_ / "huge.stl").string() + ":5: triangle 0 vertex coordinate is beyond 1e30 in magnitude (\"1.6666667e+34\")");
+            (dir_ / "huge.stl").string() +
+              ":5: triangle 0 vertex coordinate is beyond 1e30 in magnitude (\"1.6666667e+34\")");
   EXPECT_EQ(errorOf(write("huge.off", "OFF\n3 1 0\n0 0 0\n1 0 -2e30\n0 1 0\n3 0 1 2\n"), "off-mesh"),
             (dir_ / "huge.off").string() + ":4: vertex 1 z is beyond 1e30 in magnitude (\"-2e30\")");
 }
@@ -462,8 +464,9 @@ TEST_F(MeshImport, TextCoordinatesBeyondAProjectsRangeAreRefused)
 // see whether it was whole.
 TEST_F(MeshImport, AHugeOffColourIsOutOfRangeNotUndefined)
 {
-  EXPECT_EQ(errorOf(write("colour.off", "COFF\n3 1 0\n0 0 0 255 0 1e30\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n"), "off-mesh"),
-            (dir_ / "colour.off").string() + ":3: vertex 0: colour out of range (0..255 or 0..1)");
+  EXPECT_EQ(
+    errorOf(write("colour.off", "COFF\n3 1 0\n0 0 0 255 0 1e30\n1 0 0 0 0 0\n0 1 0 0 0 0\n3 0 1 2\n"), "off-mesh"),
+    (dir_ / "colour.off").string() + ":3: vertex 0: colour out of range (0..255 or 0..1)");
 }
 
 TEST_F(MeshImport, TheRegistryListsTheNewImportersAndKeepsOurObjReader)
@@ -503,15 +506,20 @@ TEST_F(MeshImport, CorruptedFilesNeverCrashAndAlwaysNameTheFile)
   }
   asciiStl += "endsolid t\n";
   const std::pair<std::string, std::string> goods[] = {
-    {"a.ply", asciiPly()}, {"b.ply", binaryPly(false)}, {"c.off", "COFF\n5 2 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n1 1 0 0 0 1\n0 1 0 1 1 1\n2 2 2 0 0 0\n4 0 1 2 3\n3 1 4 2\n"},
-    {"d.stl", asciiStl}, {"e.stl", binaryStl(2, 2)}};
+    {"a.ply", asciiPly()},
+    {"b.ply", binaryPly(false)},
+    {"c.off", "COFF\n5 2 0\n0 0 0 1 0 0\n1 0 0 0 1 0\n1 1 0 0 0 1\n0 1 0 1 1 1\n2 2 2 0 0 0\n4 0 1 2 3\n3 1 4 2\n"},
+    {"d.stl", asciiStl},
+    {"e.stl", binaryStl(2, 2)}};
   std::mt19937 rng(7);
   const std::string alphabet = "0123456789 \n-.#eE+naif\xff\x00";
   int imported = 0, refused = 0;
   for (const auto& [name, good] : goods)
   {
     const fs::path path = dir_ / name;
-    const std::string importer = name.substr(2) == "ply" ? "ply-mesh" : name.substr(2) == "off" ? "off-mesh" : "stl-mesh";
+    const std::string importer = name.substr(2) == "ply"   ? "ply-mesh"
+                                 : name.substr(2) == "off" ? "off-mesh"
+                                                           : "stl-mesh";
     for (int round = 0; round < 150; ++round)
     {
       std::string bad = good;
@@ -521,10 +529,10 @@ TEST_F(MeshImport, CorruptedFilesNeverCrashAndAlwaysNameTheFile)
         const size_t at = rng() % bad.size();
         switch (rng() % 4)
         {
-        case 0: bad[at] = alphabet[rng() % alphabet.size()]; break;
-        case 1: bad.erase(at, 1 + rng() % 8); break;
-        case 2: bad.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
-        default: bad.resize(at); break;
+          case 0: bad[at] = alphabet[rng() % alphabet.size()]; break;
+          case 1: bad.erase(at, 1 + rng() % 8); break;
+          case 2: bad.insert(at, 1, alphabet[rng() % alphabet.size()]); break;
+          default: bad.resize(at); break;
         }
       }
       write(name, bad);
@@ -580,10 +588,12 @@ std::string gltfJson(const std::string& transform, const std::string& bufferUri)
 {
   return R"({"asset": {"version": "2.0"},
   "scene": 0, "scenes": [{"nodes": [0]}],
-  "nodes": [{"mesh": 0, )" + transform + R"(}],
+  "nodes": [{"mesh": 0, )" +
+         transform + R"(}],
   "meshes": [{"primitives": [{"attributes": {"POSITION": 0}, "indices": 2, "targets": [{"POSITION": 1}]}],
               "weights": [0], "extras": {"targetNames": ["smile"]}}],
-  "buffers": [{"byteLength": 80)" + (bufferUri.empty() ? std::string() : ", \"uri\": \"" + bufferUri + "\"") + R"(}],
+  "buffers": [{"byteLength": 80)" +
+         (bufferUri.empty() ? std::string() : ", \"uri\": \"" + bufferUri + "\"") + R"(}],
   "bufferViews": [{"buffer": 0, "byteOffset": 0, "byteLength": 36, "target": 34962},
                   {"buffer": 0, "byteOffset": 36, "byteLength": 36, "target": 34962},
                   {"buffer": 0, "byteOffset": 72, "byteLength": 6, "target": 34963}],
@@ -721,7 +731,8 @@ TEST_F(MeshImport, AssimpNamesAProjectCannotKeepAreReplacedAndPartNamesStayUniqu
   const auto savesAndLoadsBack = [&](const ImportResult& r) {
     EXPECT_EQ(model::parseProject(model::projectToText(r.document), "saved.mien", dir_).document.face, r.document.face);
   };
-  const fs::path obj = write("bytes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\nusemtl lips\nf 1 3 2\n");
+  const fs::path obj =
+    write("bytes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\nusemtl lips\nf 1 3 2\n");
   const ImportResult fromObj = readWith(registry_.importerFor(obj, "assimp"), obj);
   ASSERT_EQ(fromObj.document.face.parts.size(), 2u);
   EXPECT_EQ(fromObj.document.face.parts[0].name.rfind("material ", 0), 0u) << fromObj.document.face.parts[0].name;
@@ -753,9 +764,10 @@ TEST_F(MeshImport, AHugeMorphTargetDeltaIsRefused)
   std::string buffer = gltfBuffer();
   const float huge = 3e38f;
   std::memcpy(buffer.data() + 36 + 8, &huge, 4); // the target's vertex 0, z
-  const fs::path path = write("huge.gltf", gltfJson(R"("translation": [0, 0, 0])",
-                                                    "data:application/octet-stream;base64," + base64(buffer)));
-  EXPECT_EQ(errorOf(path, "assimp"), path.string() + ": morph target \"smile\" vertex 0: a delta is not a finite number");
+  const fs::path path = write(
+    "huge.gltf", gltfJson(R"("translation": [0, 0, 0])", "data:application/octet-stream;base64," + base64(buffer)));
+  EXPECT_EQ(errorOf(path, "assimp"),
+            path.string() + ": morph target \"smile\" vertex 0: a delta is not a finite number");
 }
 
 // Found by fuzzing (fuzz/assimp.cpp): Debian's Assimp 5.2.5 dereferences a null pointer reading

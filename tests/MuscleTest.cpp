@@ -66,8 +66,8 @@ TEST(Muscle, JustInsideTheZoneMovesALittleJustOutsideNotAtAll)
 TEST(Muscle, BeyondTheFalloffEndBehindTheTailAndAtTheTailNothingMoves)
 {
   const LinearMuscle m = zMuscle();
-  for (const Eigen::Vector3f& p : {Eigen::Vector3f(0, 0, 6.5f), Eigen::Vector3f(0, 0, -1),
-                                  Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(3, 0, 0)})
+  for (const Eigen::Vector3f& p :
+       {Eigen::Vector3f(0, 0, 6.5f), Eigen::Vector3f(0, 0, -1), Eigen::Vector3f(0, 0, 0), Eigen::Vector3f(3, 0, 0)})
   {
     EXPECT_EQ(displaced(m, 0.5f, p), p) << p.transpose();
   }

@@ -1,8 +1,8 @@
 // OBJ: exact writing and the strict reader's errors; materials (usemtl, MTL) that must survive
 // a project file.
 
-#include "model/base/JsonReader.h"
 #include "model/formats/ObjFile.h"
+#include "model/base/JsonReader.h"
 #include "model/formats/ProjectFile.h"
 #include "support/SyntheticFace.h"
 
@@ -32,7 +32,7 @@ TEST(ObjFile, WriteThenReadGivesTheSameFloatsBitForBit)
 {
   Eigen::Matrix3Xf p(3, 4);
   p << 0.1f, -1e-7f, 123456.789f, 1.0f / 3.0f, //
-    2.5f, 3.4e29f, -0.0f, 7.0f,             //
+    2.5f, 3.4e29f, -0.0f, 7.0f,                //
     1e-30f, 0.3f, 42.0f, -2.0f / 7.0f;
   Eigen::Matrix3Xi t(3, 2);
   t << 0, 0, 1, 2, 2, 3;
@@ -66,7 +66,7 @@ TEST(ObjFile, KeepsUvsPerVertexColoursAndMaterialPartsWithVertexOrderUnchanged)
   EXPECT_EQ(obj.mesh.restPositions().col(2), Eigen::Vector3f(1, 1, 0));
   ASSERT_EQ(obj.uvs.cols(), 4);
   EXPECT_EQ(obj.uvs.col(3), Eigen::Vector2f(0, 1)); // the first UV given to vertex 4 is kept ...
-  ASSERT_EQ(obj.warnings.size(), 1u);                // ... and the seam is reported
+  ASSERT_EQ(obj.warnings.size(), 1u);               // ... and the seam is reported
   EXPECT_EQ(obj.warnings[0], "quad.obj: 1 vertices have more than one texture coordinate (UV seams); each keeps "
                              "its first, so the texture may smear along the seams");
   ASSERT_EQ(obj.colours.cols(), 4);

@@ -69,11 +69,12 @@ TEST(Plugins, BrokenPluginsAreReportedAndSkipped)
   EXPECT_FALSE(r.load("/nonexistent/plugin.so"));
   ASSERT_EQ(r.problems().size(), 4u);
   EXPECT_EQ(r.problems()[0], std::string(MIEN_BROKEN_VERSION) + ": built for plugin interface version " +
-                                 std::to_string(mien::plugin::interfaceVersion + 98) + ", this program has version " +
-                                 std::to_string(mien::plugin::interfaceVersion));
+                               std::to_string(mien::plugin::interfaceVersion + 98) + ", this program has version " +
+                               std::to_string(mien::plugin::interfaceVersion));
   EXPECT_EQ(r.problems()[1], std::string(MIEN_BROKEN_SYMBOL) +
                                ": not a Mien plugin (missing mien_plugin_interface_version or mien_plugin_register)");
-  EXPECT_EQ(r.problems()[2], std::string(MIEN_BROKEN_THROWS) + ": failed while registering: cannot find my configuration");
+  EXPECT_EQ(r.problems()[2],
+            std::string(MIEN_BROKEN_THROWS) + ": failed while registering: cannot find my configuration");
   EXPECT_EQ(r.problems()[3].rfind("/nonexistent/plugin.so: cannot load: ", 0), 0u);
   // Nothing a refused plugin added stays, and the rest keep working.
   EXPECT_EQ(r.importers().size(), importers);

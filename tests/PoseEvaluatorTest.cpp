@@ -18,7 +18,8 @@ namespace
 
 bool bitwiseEqual(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b)
 {
-  return a.cols() == b.cols() && std::memcmp(a.data(), b.data(), sizeof(float) * 3 * static_cast<size_t>(a.cols())) == 0;
+  return a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * 3 * static_cast<size_t>(a.cols())) == 0;
 }
 
 void expectSameAsReference(const Face& face, PoseEvaluator& evaluator, const PrimitiveValues& values)
@@ -105,8 +106,7 @@ TEST_P(PoseEvaluatorMatchesReference, OverARandomSequenceOfPoses)
 }
 
 INSTANTIATE_TEST_SUITE_P(Sizes, PoseEvaluatorMatchesReference,
-                         ::testing::Values(std::tuple{600, false}, std::tuple{20000, false},
-                                           std::tuple{20000, true}));
+                         ::testing::Values(std::tuple{600, false}, std::tuple{20000, false}, std::tuple{20000, true}));
 
 // Muscles of unusual shape take the vectorised kernel's side roads: no fall-off band (start at
 // or past the end), a tail on a vertex of the skin (d = 0 there), a muscle of no length, and
@@ -115,10 +115,10 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
 {
   Face face = testing::makeSyntheticFace({.targetVertices = 6000});
   ASSERT_GE(face.rig.muscles.size(), 4u);
-  face.rig.muscles[0].falloffStart = face.rig.muscles[0].falloffEnd;     // no band
-  face.rig.muscles[1].falloffStart = 2.0f * face.rig.muscles[1].falloffEnd; // start past the end
+  face.rig.muscles[0].falloffStart = face.rig.muscles[0].falloffEnd;                     // no band
+  face.rig.muscles[1].falloffStart = 2.0f * face.rig.muscles[1].falloffEnd;              // start past the end
   face.rig.muscles[2].tail = face.mesh.restPositions().col(face.mesh.vertexCount() / 2); // on a vertex
-  face.rig.muscles[3].head = face.rig.muscles[3].tail; // no length: moves nothing
+  face.rig.muscles[3].head = face.rig.muscles[3].tail;                                   // no length: moves nothing
   const PrimitiveSet set(face.rig);
   PoseEvaluator evaluator(face);
   std::mt19937 rng(5);

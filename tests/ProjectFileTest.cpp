@@ -1,9 +1,9 @@
 // The project file: exact round trips, atomic saves and specific errors for bad files.
 
-#include "model/base/AtomicFile.h"
-#include "model/generator/DefaultFace.h"
-#include "model/base/JsonReader.h"
 #include "model/formats/ProjectFile.h"
+#include "model/base/AtomicFile.h"
+#include "model/base/JsonReader.h"
+#include "model/generator/DefaultFace.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -192,13 +192,19 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
     {"future version", [](Json& j) { j["version"] = 2; },
      "bad.mien: /version: this program reads version 1 project files, not version 2"},
     {"no rig", [](Json& j) { j.erase("rig"); }, "bad.mien: /rig: missing"},
-    {"short vertex", [](Json& j) { j["mesh"]["vertices"][1] = Json::array({1, 2}); },
+    {"short vertex",
+     [](Json& j) {
+       j["mesh"]["vertices"][1] = Json::array({1, 2});
+     },
      "bad.mien: /mesh/vertices/1: expected an array of 3 numbers [x, y, z], got an array of 2"},
     {"string coordinate", [](Json& j) { j["mesh"]["vertices"][2][1] = "up"; },
      "bad.mien: /mesh/vertices/2/1: expected a number, got \"up\""},
     {"index out of range", [](Json& j) { j["mesh"]["triangles"][0][2] = 100000; },
      "bad.mien: /mesh/triangles/0/2: expected an integer in [0, "},
-    {"degenerate triangle", [](Json& j) { j["mesh"]["triangles"][3] = Json::array({4, 4, 5}); },
+    {"degenerate triangle",
+     [](Json& j) {
+       j["mesh"]["triangles"][3] = Json::array({4, 4, 5});
+     },
      "bad.mien: /mesh/triangles/3: a triangle needs 3 different vertices"},
     {"zone too wide", [](Json& j) { j["rig"]["muscles"][0]["zone_degrees"] = 120; },
      "bad.mien: /rig/muscles/0/zone_degrees: expected an angle in (0, 90) degrees, got 120"},
@@ -222,7 +228,10 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
      "bad.mien: /tags/0/vertices/1: vertex "},
     {"jaw names a missing tag", [](Json& j) { j["rig"]["jaw"]["tag"] = "chin"; },
      "bad.mien: /rig/jaw/tag: no tag named \"chin\" (see /tags)"},
-    {"zero hinge axis", [](Json& j) { j["rig"]["eyelids"]["left"]["axis"] = Json::array({0, 0, 0}); },
+    {"zero hinge axis",
+     [](Json& j) {
+       j["rig"]["eyelids"]["left"]["axis"] = Json::array({0, 0, 0});
+     },
      "bad.mien: /rig/eyelids/left/axis: expected a non-zero axis"},
     {"expression value not a number", [](Json& j) { j["expressions"][0]["values"]["jaw"] = "wide"; },
      "bad.mien: /expressions/0/values/jaw: expected a number, got \"wide\""},
@@ -361,17 +370,22 @@ TEST(ProjectFile, UvsTextureAndPartsRoundTripAndAreValidated)
   };
   EXPECT_EQ(broken([](auto& b) { b["mesh"]["uvs"][1] = {0.5}; }),
             "bad.mien: /mesh/uvs/1: expected an array of 2 numbers [u, v], got an array of 1");
-  EXPECT_EQ(broken([](auto& b) { b["mesh"]["uvs"].erase(0); }).rfind("bad.mien: /mesh/uvs: expected one [u, v] per vertex", 0), 0u);
+  EXPECT_EQ(
+    broken([](auto& b) { b["mesh"]["uvs"].erase(0); }).rfind("bad.mien: /mesh/uvs: expected one [u, v] per vertex", 0),
+    0u);
   EXPECT_EQ(broken([](auto& b) { b["mesh"]["texture"] = ""; }),
             "bad.mien: /mesh/texture: expected the path of a PNG or JPEG image, got an empty string");
   EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][1]["triangles"][0] = 2; }),
             "bad.mien: /mesh/parts/1/triangles/0: triangle 2 is already in a part");
   EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][1]["name"] = "skin"; }),
             "bad.mien: /mesh/parts/1/name: a part named \"skin\" comes earlier");
-  EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][0]["triangles"][0] = 1 << 30; })
-              .rfind("bad.mien: /mesh/parts/0/triangles/0: expected an integer in [0, ", 0),
+  EXPECT_EQ(broken([](auto& b) {
+              b["mesh"]["parts"][0]["triangles"][0] = 1 << 30;
+            }).rfind("bad.mien: /mesh/parts/0/triangles/0: expected an integer in [0, ", 0),
             0u);
-  EXPECT_EQ(broken([](auto& b) { b["mesh"]["parts"][0]["colour"] = {1, 2, 0}; }),
+  EXPECT_EQ(broken([](auto& b) {
+              b["mesh"]["parts"][0]["colour"] = {1, 2, 0};
+            }),
             "bad.mien: /mesh/parts/0/colour/1: expected a number in [0, 1], got 2");
 }
 

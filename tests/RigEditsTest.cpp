@@ -1,9 +1,9 @@
 // Rig edits the workstation makes (mirror, follow partner, rename everywhere, tag painting) and
 // the random-mode generator.
 
-#include "model/generator/DefaultFace.h"
-#include "model/animation/RandomExpression.h"
 #include "model/document/RigEdits.h"
+#include "model/animation/RandomExpression.h"
+#include "model/generator/DefaultFace.h"
 
 #include <gtest/gtest.h>
 
@@ -112,7 +112,8 @@ TEST(RandomExpression, SeededPlausibleAndInRange)
       active += p < primitives.layout().muscleCount() && v[static_cast<size_t>(p)] > 0.05f ? 1 : 0;
     }
     // Plausible: the eyes look the same way.
-    EXPECT_FLOAT_EQ(v[static_cast<size_t>(*primitives.find("left_eye_x"))], v[static_cast<size_t>(*primitives.find("right_eye_x"))]);
+    EXPECT_FLOAT_EQ(v[static_cast<size_t>(*primitives.find("left_eye_x"))],
+                    v[static_cast<size_t>(*primitives.find("right_eye_x"))]);
     EXPECT_LE(active, 14) << "a face is never every muscle at once";
   }
   EXPECT_TRUE(differs);

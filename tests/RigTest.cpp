@@ -16,8 +16,8 @@ using testing::meshFromPoints;
 
 void expectNear(const Eigen::Vector3f& actual, const Eigen::Vector3f& expected, float tolerance = 1e-5f)
 {
-  EXPECT_LT((actual - expected).norm(), tolerance) << "actual " << actual.transpose() << ", expected "
-                                                   << expected.transpose();
+  EXPECT_LT((actual - expected).norm(), tolerance)
+    << "actual " << actual.transpose() << ", expected " << expected.transpose();
 }
 
 // Four skin points; a jaw tag over the first three with weights 1, 0.5 and 0; eyelid tags on
@@ -118,7 +118,8 @@ TEST(Rig, HeadRotationTurnsTheNormalsToo)
   const Face face = smallFace();
   const PosedFace rest = pose(face, {});
   const PosedFace turned = pose(face, {{"head_y", 90.0f}});
-  const Eigen::Matrix3f r = Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitY()).toRotationMatrix();
+  const Eigen::Matrix3f r =
+    Eigen::AngleAxisf(std::numbers::pi_v<float> / 2, Eigen::Vector3f::UnitY()).toRotationMatrix();
   for (int v = 0; v < face.mesh.vertexCount(); ++v)
   {
     expectNear(turned.normals.col(v), r * rest.normals.col(v));
@@ -138,12 +139,15 @@ TEST(Rig, MissingTagOrZeroAngleMovesNothing)
 // any number of muscles (the evaluation, the renderer and the files all read values through it).
 TEST(Rig, ThePrimitiveLayoutAgreesWithThePrimitivesNames)
 {
-  const std::pair<PrimitiveKind, const char*> fixed[] = {
-    {PrimitiveKind::Jaw, primnames::jaw},           {PrimitiveKind::LeftEyelid, primnames::leftEyelid},
-    {PrimitiveKind::RightEyelid, primnames::rightEyelid}, {PrimitiveKind::LeftEyeX, primnames::leftEyeX},
-    {PrimitiveKind::LeftEyeY, primnames::leftEyeY}, {PrimitiveKind::RightEyeX, primnames::rightEyeX},
-    {PrimitiveKind::RightEyeY, primnames::rightEyeY}, {PrimitiveKind::HeadX, primnames::headX},
-    {PrimitiveKind::HeadY, primnames::headY}};
+  const std::pair<PrimitiveKind, const char*> fixed[] = {{PrimitiveKind::Jaw, primnames::jaw},
+                                                         {PrimitiveKind::LeftEyelid, primnames::leftEyelid},
+                                                         {PrimitiveKind::RightEyelid, primnames::rightEyelid},
+                                                         {PrimitiveKind::LeftEyeX, primnames::leftEyeX},
+                                                         {PrimitiveKind::LeftEyeY, primnames::leftEyeY},
+                                                         {PrimitiveKind::RightEyeX, primnames::rightEyeX},
+                                                         {PrimitiveKind::RightEyeY, primnames::rightEyeY},
+                                                         {PrimitiveKind::HeadX, primnames::headX},
+                                                         {PrimitiveKind::HeadY, primnames::headY}};
   for (const int muscles : {0, 1, 18, 40})
   {
     Rig rig;

@@ -3,13 +3,13 @@
 // through Assimp, saved beside a project, embedded again by the glTF exporter and written beside
 // a PLY; and the animations an imported file holds, which are reported.
 
+#include "ImporterFixture.h"
+#include "builtins/Builtins.h"
 #include "meshes/AssimpScene.h"
 #include "model/base/AtomicFile.h"
-#include "builtins/Builtins.h"
-#include "ImporterFixture.h"
 #include "model/base/FileFormatError.h"
-#include "model/pose/PoseEvaluator.h"
 #include "model/formats/ProjectFile.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <nlohmann/json.hpp>
 
@@ -150,9 +150,9 @@ TEST_F(TextureImport, PlyPerCornerTexcoordsKeepEachVertexsFirst)
                              "property list uchar float texcoord\nend_header\n";
   // Vertex 2 is given (0.5, 0.5) and then (0.75, 0.5): a seam. Vertex 4 is in no face.
   const ImportResult ascii = import(write("wedge.ply", "ply\nformat ascii 1.0\ncomment TextureFile x.png\n" + header +
-                                                        "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 5 5\n"
-                                                        "3 0 1 2 6 0.1 0.2 0.3 0.4 0.5 0.5\n"
-                                                        "3 0 2 3 6 0.1 0.2 0.75 0.5 0.9 1\n"));
+                                                         "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 5 5\n"
+                                                         "3 0 1 2 6 0.1 0.2 0.3 0.4 0.5 0.5\n"
+                                                         "3 0 2 3 6 0.1 0.2 0.75 0.5 0.9 1\n"));
   Eigen::Matrix2Xf expected(2, 5);
   expected << 0.1f, 0.3f, 0.5f, 0.9f, 0.0f, //
     0.2f, 0.4f, 0.5f, 1.0f, 0.0f;
@@ -165,8 +165,9 @@ TEST_F(TextureImport, PlyPerCornerTexcoordsKeepEachVertexsFirst)
   {
     put(binary, c, true);
   }
-  for (const auto& [corners, uvs] : {std::pair{std::vector<int32_t>{0, 1, 2}, std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.5f}},
-                                     std::pair{std::vector<int32_t>{0, 2, 3}, std::vector<float>{0.1f, 0.2f, 0.75f, 0.5f, 0.9f, 1}}})
+  for (const auto& [corners, uvs] :
+       {std::pair{std::vector<int32_t>{0, 1, 2}, std::vector<float>{0.1f, 0.2f, 0.3f, 0.4f, 0.5f, 0.5f}},
+        std::pair{std::vector<int32_t>{0, 2, 3}, std::vector<float>{0.1f, 0.2f, 0.75f, 0.5f, 0.9f, 1}}})
   {
     binary.push_back(3);
     for (const int32_t i : corners)
@@ -184,8 +185,9 @@ TEST_F(TextureImport, PlyPerCornerTexcoordsKeepEachVertexsFirst)
   EXPECT_EQ(big.document.face.mesh.restPositions()(2, 4), 5.0f);
   EXPECT_EQ(big.document.face.mesh.triangleCount(), 2);
 
-  const fs::path short_ = write("wedge.ply", "ply\nformat ascii 1.0\n" + header +
-                                               "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 5 5\n3 0 1 2 4 0.1 0.2 0.3 0.4\n3 0 2 3 0\n");
+  const fs::path short_ =
+    write("wedge.ply", "ply\nformat ascii 1.0\n" + header +
+                         "0 0 0\n1 0 0\n1 1 0\n0 1 0\n5 5 5\n3 0 1 2 4 0.1 0.2 0.3 0.4\n3 0 2 3 0\n");
   EXPECT_EQ(errorOf(short_), short_.string() + ":16: element face 0: texcoord has 4 values, expected 2 per vertex (6)");
 }
 
@@ -195,11 +197,12 @@ TEST_F(TextureImport, PlyCommentTextureFileIsTheBaseColourTexture)
 {
   fs::create_directories(dir_ / "maps");
   fs::copy_file(checkerPng, dir_ / "maps" / "skin image.png");
-  const ImportResult r =
-    import(write("uv.ply", asciiPlyWithUvs("s", "t", "float", "comment made by hand\ncomment TextureFile maps/skin image.png \n")));
+  const ImportResult r = import(write(
+    "uv.ply", asciiPlyWithUvs("s", "t", "float", "comment made by hand\ncomment TextureFile maps/skin image.png \n")));
   EXPECT_EQ(r.document.face.baseColourTexture, dir_ / "maps" / "skin image.png");
 
-  const ImportResult missing = import(write("uv.ply", asciiPlyWithUvs("s", "t", "float", "comment TextureFile gone.png\n")));
+  const ImportResult missing =
+    import(write("uv.ply", asciiPlyWithUvs("s", "t", "float", "comment TextureFile gone.png\n")));
   EXPECT_TRUE(missing.document.face.baseColourTexture.empty());
   EXPECT_TRUE(anyWarning(missing, "uv.ply: texture " + (dir_ / "gone.png").string() +
                                     " (comment TextureFile) not found; the face shows its colours instead"));
@@ -226,7 +229,8 @@ TEST_F(TextureImport, PlyUvsAndTextureRoundTripBitForBit)
     ASSERT_EQ(back.document.face.uvs.cols(), doc.face.uvs.cols());
     EXPECT_EQ(std::memcmp(back.document.face.uvs.data(), doc.face.uvs.data(), sizeof(float) * doc.face.uvs.size()), 0);
     EXPECT_EQ(back.document.face.baseColourTexture, checkerPng);
-    EXPECT_NE(model::readFile(ply, 1 << 20).find("comment TextureFile " + checkerPng.string() + "\n"), std::string::npos)
+    EXPECT_NE(model::readFile(ply, 1 << 20).find("comment TextureFile " + checkerPng.string() + "\n"),
+              std::string::npos)
       << "outside the PLY's folder: absolute";
   }
 }
@@ -285,7 +289,8 @@ TEST_F(TextureImport, ExportersTakeTheEmbeddedImageAlong)
   const ImportResult ply = import(dir_ / "tile.ply");
   EXPECT_EQ(ply.document.face.baseColourTexture, dir_ / "tile.texture.png");
   EXPECT_EQ(model::readFile(dir_ / "tile.texture.png", 1 << 20), r.document.face.baseColourImage.bytes);
-  EXPECT_NE(model::readFile(dir_ / "tile.ply", 1 << 20).find("comment TextureFile tile.texture.png\n"), std::string::npos);
+  EXPECT_NE(model::readFile(dir_ / "tile.ply", 1 << 20).find("comment TextureFile tile.texture.png\n"),
+            std::string::npos);
 }
 
 // An image in a format glTF allows no other reader of ours to show (here BMP, in a data URI) is

@@ -1,8 +1,8 @@
 // Waters' face data: the real data set when it is there (skipped otherwise), and bad files.
 
+#include "waters/WatersFace.h"
 #include "model/base/JsonReader.h"
 #include "model/pose/PoseEvaluator.h"
-#include "waters/WatersFace.h"
 
 #include <gtest/gtest.h>
 
@@ -23,10 +23,10 @@ Document readRealData(std::vector<std::string>& warnings)
   return waters::readWatersFace(watersData, warnings);
 }
 
-#define REQUIRE_WATERS_DATA()                                                                      \
-  if (!fs::is_regular_file(watersData / "faceline.dat"))                                           \
-  {                                                                                                \
-    GTEST_SKIP() << "Waters' data set is not at " << watersData << " (it is not shipped)";        \
+#define REQUIRE_WATERS_DATA()                                                                                          \
+  if (!fs::is_regular_file(watersData / "faceline.dat"))                                                               \
+  {                                                                                                                    \
+    GTEST_SKIP() << "Waters' data set is not at " << watersData << " (it is not shipped)";                             \
   }
 
 TEST(WatersFace, ReadsTheWholeRigWithCoordinatesAsInTheFiles)
@@ -140,7 +140,9 @@ TEST_F(BadWatersData, WhatCouldNotBeSavedAsAProjectIsRefused)
   write("muscle.dat", "1\njaw\n-1 0 1\n-1 1 0\n0.1 2 40 1\n");
   EXPECT_EQ(error(), "muscle.dat:5: \"jaw\" is the name of a built-in primitive");
   write("muscle.dat", "1\nLeft_Test\n-1 0 1\n-1 0 1\n0.1 2 40 1\n");
-  EXPECT_EQ(error(), "muscle.dat:5: muscle Left_Test: expected a head different from the tail and fall-off distances >= 0 and > 0");
+  EXPECT_EQ(
+    error(),
+    "muscle.dat:5: muscle Left_Test: expected a head different from the tail and fall-off distances >= 0 and > 0");
   write("muscle.dat", "1\nLeft_Test\n-1 0 1\n-1 1 0\n0.1 2 40 1\n");
   write("index.dat", "1\n1000 1 4 1\n");
   EXPECT_EQ(error(), "index.dat:2: no triangles: every polygon is degenerate once the midline is welded");

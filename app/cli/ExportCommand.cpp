@@ -1,9 +1,9 @@
 #include "cli/Commands.h"
 
-#include "common/DocumentLoader.h"
 #include "cli/InputOptions.h"
-#include "model/pose/PoseEvaluator.h"
 #include "cli/PoseOptions.h"
+#include "common/DocumentLoader.h"
+#include "model/pose/PoseEvaluator.h"
 
 #include <iostream>
 #include <memory>
@@ -18,7 +18,7 @@ struct ExportOptions
 {
   InputOptions input;
   std::string output;
-  std::string format; // an exporter's name; empty: chosen by the output's extension
+  std::string format;                    // an exporter's name; empty: chosen by the output's extension
   std::vector<std::string> writeOptions; // NAME=VALUE
   bool faceOnly = false;
   bool normals = false;

@@ -1,7 +1,7 @@
 #include "cli/Commands.h"
 
-#include "common/DocumentLoader.h"
 #include "cli/InputOptions.h"
+#include "common/DocumentLoader.h"
 
 #include <algorithm>
 #include <iostream>
@@ -42,8 +42,8 @@ int runImportCheck(const ImportCheckOptions& options)
   const plugin::Importer& chosen = registry.importerFor(options.input.file, options.input.importer);
   std::cout << "  importer: " << chosen.name() << (options.input.importer.empty() ? " (best score)" : " (forced)")
             << '\n';
-  const model::LoadedProject loaded = app::loadDocument(options.input.file, options.input.importer,
-                                                 optionText(options.input.importerOptions));
+  const model::LoadedProject loaded =
+    app::loadDocument(options.input.file, options.input.importer, optionText(options.input.importerOptions));
   const model::Face& face = loaded.document.face;
   std::cout << "  read: " << face.mesh.vertexCount() << " vertices, " << face.mesh.triangleCount() << " triangles, "
             << face.parts.size() << " parts, " << (face.uvs.cols() > 0 ? "UVs, " : "")

@@ -22,7 +22,8 @@ struct InfoOptions
 
 void printPrimitives(const model::PrimitiveSet& set)
 {
-  std::cout << "\n" << "primitive                          group    unit          usual range\n";
+  std::cout << "\n"
+            << "primitive                          group    unit          usual range\n";
   for (const model::PrimitiveInfo& p : set.all())
   {
     std::printf("  %-32s %-8s %-12s  [%g, %g]\n", p.name.c_str(), p.group.c_str(), p.unit.c_str(),
@@ -76,8 +77,7 @@ int runInfo(const InfoOptions& options)
   std::cout << "  tags         " << face.tags.tags().size();
   for (const model::Tag& tag : face.tags.tags())
   {
-    std::cout << (tag.name == face.tags.tags().front().name ? " (" : ", ") << tag.name << ' '
-              << tag.vertices.size();
+    std::cout << (tag.name == face.tags.tags().front().name ? " (" : ", ") << tag.name << ' ' << tag.vertices.size();
   }
   std::cout << (face.tags.tags().empty() ? "" : ")") << '\n';
   std::cout << "  primitives   " << primitives.size() << '\n';

@@ -15,7 +15,7 @@ namespace mien::cli
 struct InputOptions
 {
   std::string file;
-  std::string importer; // forced by name; empty: the best-scoring one
+  std::string importer;                     // forced by name; empty: the best-scoring one
   std::vector<std::string> importerOptions; // NAME=VALUE
 
   void addTo(CLI::App& command);

@@ -22,9 +22,10 @@ void PoseOptions::addTo(CLI::App& command, bool clipNeedsTime)
     clipOption->needs(timeOption);
   }
   timeOption->needs(clipOption);
-  command.add_option("--morph", morphs,
-                     "Add an imported morph target over the pose: NAME or NAME=WEIGHT (repeatable; `mien "
-                     "info` counts them)")
+  command
+    .add_option("--morph", morphs,
+                "Add an imported morph target over the pose: NAME or NAME=WEIGHT (repeatable; `mien "
+                "info` counts them)")
     ->type_name("NAME[=WEIGHT]");
 }
 
@@ -47,7 +48,8 @@ model::MorphWeights PoseOptions::morphWeights(const model::Document& document) c
   }
 }
 
-void PoseOptions::evaluate(const model::Document& document, const model::PrimitiveValues& values, model::PosedFace& posed) const
+void PoseOptions::evaluate(const model::Document& document, const model::PrimitiveValues& values,
+                           model::PosedFace& posed) const
 {
   const model::MorphWeights weights = morphWeights(document);
   model::PoseEvaluator(document.face).evaluate(values, posed);
@@ -64,8 +66,8 @@ const model::Clip& PoseOptions::findClip(const model::Document& document) const
     {
       names += (names.empty() ? "" : ", ") + x.name;
     }
-    throw std::runtime_error("no clip named \"" + clip.value_or("") + "\" (the project has: " +
-                             (names.empty() ? "none" : names) + ")");
+    throw std::runtime_error("no clip named \"" + clip.value_or("") +
+                             "\" (the project has: " + (names.empty() ? "none" : names) + ")");
   }
   return *c;
 }
@@ -85,8 +87,8 @@ model::PrimitiveValues PoseOptions::resolve(const model::Document& document, std
       {
         names += (names.empty() ? "" : ", ") + x.name;
       }
-      throw std::runtime_error("no expression named \"" + *expression + "\" (the library has: " +
-                               (names.empty() ? "none" : names) + ")");
+      throw std::runtime_error("no expression named \"" + *expression +
+                               "\" (the library has: " + (names.empty() ? "none" : names) + ")");
     }
     values = model::toValues(*e, primitives);
   }
@@ -111,8 +113,7 @@ model::PrimitiveValues PoseOptions::resolve(const model::Document& document, std
     const auto index = primitives.find(name);
     if (!index)
     {
-      throw std::runtime_error("--set: no primitive named \"" + name +
-                               "\" (`mien info --primitives` lists them)");
+      throw std::runtime_error("--set: no primitive named \"" + name + "\" (`mien info --primitives` lists them)");
     }
     float value = 0;
     const auto [ptr, ec] = std::from_chars(text.data(), text.data() + text.size(), value);

@@ -1,13 +1,13 @@
 #include "cli/Commands.h"
 
+#include "cli/InputOptions.h"
+#include "cli/PoseOptions.h"
+#include "common/DocumentLoader.h"
+#include "model/pose/PoseEvaluator.h"
 #include "render/BatchRender.h"
 #include "render/Camera.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
-#include "model/pose/PoseEvaluator.h"
-#include "cli/PoseOptions.h"
-#include "common/DocumentLoader.h"
-#include "cli/InputOptions.h"
 
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
@@ -16,9 +16,9 @@
 #include <cmath>
 #include <cstdio>
 #include <iostream>
-#include <unistd.h>
 #include <memory>
 #include <sstream>
+#include <unistd.h>
 
 namespace mien::cli
 {
@@ -94,8 +94,8 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
   const auto mode = render::displayModeFromName(options.display);
   if (!mode)
   {
-    throw std::runtime_error("--display expects smooth, flat, wireframe, points or comic, got \"" +
-                             options.display + "\"");
+    throw std::runtime_error("--display expects smooth, flat, wireframe, points or comic, got \"" + options.display +
+                             "\"");
   }
   display.mode = *mode;
   if (options.subdivide < 0 || options.subdivide > 2)
@@ -123,7 +123,8 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
       display.showTexture = false;
     else
       throw std::runtime_error("--show expects muscles, normals, tags, no-face, no-eyes, no-left-eye, "
-                               "no-right-eye or no-texture, got \"" + item + "\"");
+                               "no-right-eye or no-texture, got \"" +
+                               item + "\"");
   }
   display.hiddenParts = options.hiddenParts;
   return display;
@@ -161,8 +162,9 @@ void renderSheet(const model::Document& doc, const RenderOptions& options, const
 {
   const auto [tileWidth, tileHeight] = parseSize(options.size.empty() ? "280x320" : options.size);
   std::vector<std::string> warnings;
-  render::renderContactSheet(doc, {tileWidth, tileHeight}, display, camera, options.output,
-                             [&](int done, int total) { showProgress(done, total, options.quiet); }, &warnings);
+  render::renderContactSheet(
+    doc, {tileWidth, tileHeight}, display, camera, options.output,
+    [&](int done, int total) { showProgress(done, total, options.quiet); }, &warnings);
   for (const std::string& warning : warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -227,8 +229,8 @@ int runRender(const RenderOptions& options)
   const auto camera = render::cameraPresetFromName(options.camera);
   if (!camera)
   {
-    throw std::runtime_error("--camera expects front, left, right, three-quarter or top, got \"" +
-                             options.camera + "\"");
+    throw std::runtime_error("--camera expects front, left, right, three-quarter or top, got \"" + options.camera +
+                             "\"");
   }
   const model::LoadedProject loaded = options.input.load();
   const model::Document& doc = loaded.document;
@@ -281,9 +283,10 @@ Runner addRenderCommand(CLI::App& app)
   command->add_option("-o,--output", options->output, "Output image (.png), or folder with --frames");
   command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
     ->capture_default_str();
-  command->add_option("--hide-part", options->hiddenParts,
-                      "Leave this part of the skin out (an OBJ material, a glTF primitive; `mien import-check` "
-                      "lists them); repeatable")
+  command
+    ->add_option("--hide-part", options->hiddenParts,
+                 "Leave this part of the skin out (an OBJ material, a glTF primitive; `mien import-check` "
+                 "lists them); repeatable")
     ->delimiter(',');
   command->add_option("--show", options->show, "Overlays: muscles, normals, tags; no-face, no-eyes, no-texture, ...")
     ->delimiter(',');

@@ -14,13 +14,14 @@ plugin::Registry& registry()
   static const std::unique_ptr<plugin::Registry> instance = [] {
     std::error_code ec;
     const std::filesystem::path exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-    return plugin::makeRegistry(ec ? std::filesystem::path() : exe.parent_path().parent_path() / "lib" / "mien" / "plugins");
+    return plugin::makeRegistry(ec ? std::filesystem::path()
+                                   : exe.parent_path().parent_path() / "lib" / "mien" / "plugins");
   }();
   return *instance;
 }
 
 model::LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer,
-                           const plugin::OptionText& options)
+                                  const plugin::OptionText& options)
 {
   if (path.empty())
   {

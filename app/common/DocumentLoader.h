@@ -3,8 +3,8 @@
 // Waters' face data, an OBJ mesh); with no name, the built-in default face. The plugin registry (issue 7)
 // chooses the reader. Shared by the command line and the workstation.
 
-#include "plugin/Plugin.h"
 #include "model/formats/ProjectFile.h"
+#include "plugin/Plugin.h"
 
 #include <filesystem>
 
@@ -17,6 +17,6 @@ plugin::Registry& registry();
 // An empty path means the default face; `importer` forces an importer by name; `options` are the
 // importer's options as the user typed them (checked against its declaration).
 model::LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {},
-                           const plugin::OptionText& options = {});
+                                  const plugin::OptionText& options = {});
 
 } // namespace mien::app

@@ -1,8 +1,8 @@
 #include "gui/AnimationPanel.h"
 
-#include "gui/curves/CurveEditorPanel.h"
 #include "gui/Playback.h"
 #include "gui/Session.h"
+#include "gui/curves/CurveEditorPanel.h"
 
 #include <QComboBox>
 #include <QHBoxLayout>
@@ -62,12 +62,13 @@ AnimationPanel::AnimationPanel(Session& session, Playback& playback, std::functi
       setClipIndex(index);
     }
   });
-  connect(curves_, &CurveEditorPanel::clipEdited, this, [this](const model::Clip& after, const QString& action, int mergeId) {
-    if (clip_ >= 0)
-    {
-      session_.setClip(clip_, after, action, mergeId);
-    }
-  });
+  connect(curves_, &CurveEditorPanel::clipEdited, this,
+          [this](const model::Clip& after, const QString& action, int mergeId) {
+            if (clip_ >= 0)
+            {
+              session_.setClip(clip_, after, action, mergeId);
+            }
+          });
   connect(curves_, &CurveEditorPanel::playheadRequested, &playback_, &Playback::seek);
   connect(curves_, &CurveEditorPanel::keyPoseRequested, this, &AnimationPanel::keyPose);
   connect(curves_, &CurveEditorPanel::playToggled, &playback_, &Playback::setPlaying);
@@ -168,7 +169,8 @@ void AnimationPanel::keyValues(const std::vector<std::pair<std::string, float>>&
       curve.insertKey(model::Key{t, value});
     }
   }
-  const QString what = values.size() == 1 ? QString::fromStdString(values.front().first) : tr("%1 primitives").arg(values.size());
+  const QString what =
+    values.size() == 1 ? QString::fromStdString(values.front().first) : tr("%1 primitives").arg(values.size());
   // A slider sweep in animation mode moves one key: one undo step.
   session_.edit(tr("Key %1 at %2 s").arg(what).arg(t, 0, 'f', 2), DocumentParts::ofClips(std::move(clips)), mergeId);
 }

@@ -36,7 +36,8 @@ QWidget* vectorRow(std::array<QDoubleSpinBox*, 3>& boxes)
 
 Eigen::Vector3f vectorOf(const std::array<QDoubleSpinBox*, 3>& boxes)
 {
-  return {static_cast<float>(boxes[0]->value()), static_cast<float>(boxes[1]->value()), static_cast<float>(boxes[2]->value())};
+  return {static_cast<float>(boxes[0]->value()), static_cast<float>(boxes[1]->value()),
+          static_cast<float>(boxes[2]->value())};
 }
 
 void showVector(std::array<QDoubleSpinBox*, 3>& boxes, const Eigen::Vector3f& v)

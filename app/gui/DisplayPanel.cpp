@@ -22,10 +22,11 @@ DisplayPanel::DisplayPanel(QWidget* parent)
   auto* modeBox = new QGroupBox(tr("Surface"));
   auto* modeLayout = new QVBoxLayout(modeBox);
   modes_ = new QButtonGroup(this);
-  const std::pair<render::DisplayMode, QString> modes[] = {
-    {render::DisplayMode::Smooth, tr("Smooth shading")}, {render::DisplayMode::Flat, tr("Flat triangles")},
-    {render::DisplayMode::Wireframe, tr("Wireframe (edges)")}, {render::DisplayMode::Points, tr("Vertices (points)")},
-    {render::DisplayMode::Comic, tr("Comic (cel shading)")}};
+  const std::pair<render::DisplayMode, QString> modes[] = {{render::DisplayMode::Smooth, tr("Smooth shading")},
+                                                           {render::DisplayMode::Flat, tr("Flat triangles")},
+                                                           {render::DisplayMode::Wireframe, tr("Wireframe (edges)")},
+                                                           {render::DisplayMode::Points, tr("Vertices (points)")},
+                                                           {render::DisplayMode::Comic, tr("Comic (cel shading)")}};
   for (const auto& [mode, label] : modes)
   {
     auto* b = new QRadioButton(label);
@@ -125,8 +126,8 @@ void DisplayPanel::setDisplay(const render::DisplaySettings& d)
   for (int i = 0; i < parts_->count(); ++i)
   {
     QListWidgetItem* item = parts_->item(i);
-    const bool hidden = std::find(d.hiddenParts.begin(), d.hiddenParts.end(), item->text().toStdString()) !=
-                        d.hiddenParts.end();
+    const bool hidden =
+      std::find(d.hiddenParts.begin(), d.hiddenParts.end(), item->text().toStdString()) != d.hiddenParts.end();
     item->setCheckState(hidden ? Qt::Unchecked : Qt::Checked);
   }
   updating_ = false;

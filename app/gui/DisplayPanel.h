@@ -2,9 +2,9 @@
 // The Display dock: every switch of the renderer's DisplaySettings, in one place. It mirrors the
 // View menu's actions (both edit the same settings through the main window).
 
-#include "render/DisplaySettings.h"
-#include "model/rig/Face.h"
 #include "model/pose/MorphTargets.h"
+#include "model/rig/Face.h"
+#include "render/DisplaySettings.h"
 
 #include <QWidget>
 

@@ -1,7 +1,7 @@
 #include "gui/ExpressionComposer.h"
 
-#include "gui/Session.h"
 #include "gui/MergeId.h"
+#include "gui/Session.h"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -141,9 +141,7 @@ QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
       edited(index, static_cast<float>(value), 0);
     }
   });
-  connect(reset, &QToolButton::clicked, this, [this, index] {
-    edited(index, primitives_[index].defaultValue, 0);
-  });
+  connect(reset, &QToolButton::clicked, this, [this, index] { edited(index, primitives_[index].defaultValue, 0); });
   return box;
 }
 

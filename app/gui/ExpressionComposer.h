@@ -53,7 +53,7 @@ private:
     int index = -1;
     QSlider* slider = nullptr;
     QDoubleSpinBox* field = nullptr;
-    int partner = -1;           // the row of the mirror primitive, or -1
+    int partner = -1;            // the row of the mirror primitive, or -1
     QToolButton* link = nullptr; // shared by a pair
   };
   QWidget* makeControl(int index, QToolButton* link);

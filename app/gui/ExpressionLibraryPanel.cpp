@@ -1,11 +1,11 @@
 #include "gui/ExpressionLibraryPanel.h"
 
+#include "gui/Session.h"
+#include "gui/ThumbnailRenderer.h"
 #include "model/base/AtomicFile.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/Limits.h"
 #include "model/formats/ProjectFile.h"
-#include "gui/Session.h"
-#include "gui/ThumbnailRenderer.h"
 
 #include <QDialog>
 #include <QDialogButtonBox>
@@ -93,8 +93,8 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
   add(tr("Update"), tr("Replace the selected expression's values by the current pose"), [this] { updateSelected(); });
   add(tr("Rename"), tr("Rename the selected expression"), [this] {
     bool ok = false;
-    const QString name = QInputDialog::getText(this, tr("Rename expression"), tr("New name:"), QLineEdit::Normal,
-                                               selectedName(), &ok);
+    const QString name =
+      QInputDialog::getText(this, tr("Rename expression"), tr("New name:"), QLineEdit::Normal, selectedName(), &ok);
     if (ok)
     {
       renameSelected(name);
@@ -468,7 +468,8 @@ bool ExpressionLibraryPanel::importLibrary(const QString& path)
   {
     const std::string text = model::readInputFile(path.toStdString(), model::limits::maxFileBytes);
     std::vector<std::string> warnings;
-    const model::ExpressionLibrary incoming = model::parseLibrary(text, path.toStdString(), session_.primitives(), warnings);
+    const model::ExpressionLibrary incoming =
+      model::parseLibrary(text, path.toStdString(), session_.primitives(), warnings);
     model::ExpressionLibrary library = session_.document().library;
     int added = 0;
     for (const model::Expression& e : incoming.expressions())

@@ -1,7 +1,7 @@
 #include "gui/FaceViewport.h"
 
-#include "gui/Session.h"
 #include "gui/MergeId.h"
+#include "gui/Session.h"
 
 #include <QMouseEvent>
 #include <QRubberBand>
@@ -291,8 +291,7 @@ void FaceViewport::mouseMoveEvent(QMouseEvent* event)
 {
   switch (drag_)
   {
-    case Drag::Head:
-    {
+    case Drag::Head: {
       const render::Pick hit = pickAt(event->position());
       if (hit.kind == render::Pick::Kind::Vertex)
       {
@@ -300,26 +299,19 @@ void FaceViewport::mouseMoveEvent(QMouseEvent* event)
       }
       return;
     }
-    case Drag::Tail:
-    {
+    case Drag::Tail: {
       const Eigen::Vector3f tail = face_->rig.muscles[static_cast<size_t>(dragMuscle_)].tail;
       emit muscleHandleDragged(dragMuscle_, false, onViewPlane(event->position(), tail), mergeId_);
       return;
     }
-    case Drag::Pivot:
-    {
+    case Drag::Pivot: {
       const Eigen::Vector3f at = face_->rig.pivot(dragPivot_);
       emit pivotDragged(dragPivot_, onViewPlane(event->position(), at), mergeId_);
       return;
     }
-    case Drag::Brush:
-      dab(event->position(), event->modifiers() & Qt::ControlModifier);
-      return;
-    case Drag::Box:
-      showBand(QRectF(boxStart_, event->position()).normalized());
-      return;
-    default:
-      ViewportWidget::mouseMoveEvent(event);
+    case Drag::Brush: dab(event->position(), event->modifiers() & Qt::ControlModifier); return;
+    case Drag::Box: showBand(QRectF(boxStart_, event->position()).normalized()); return;
+    default: ViewportWidget::mouseMoveEvent(event);
   }
 }
 

@@ -5,12 +5,12 @@
 
 #include "gui/ViewportWidget.h"
 
-#include "render/Camera.h"
-#include "render/DisplaySettings.h"
-#include "model/rig/Face.h"
-#include "render/FaceScene.h"
 #include "model/pose/MorphTargets.h"
 #include "model/pose/PoseEvaluator.h"
+#include "model/rig/Face.h"
+#include "render/Camera.h"
+#include "render/DisplaySettings.h"
+#include "render/FaceScene.h"
 
 #include <QElapsedTimer>
 
@@ -80,8 +80,7 @@ signals:
   void pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId);
   // A brush dab: per vertex, how strongly it is painted (0..1, falling off from the centre);
   // `erase` when Ctrl is held. One stroke shares one merge id.
-  void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase,
-                   int mergeId);
+  void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId);
 
 protected:
   void mousePressEvent(QMouseEvent* event) override;

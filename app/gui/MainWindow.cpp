@@ -1,7 +1,6 @@
 #include "gui/MainWindow.h"
 
 #include "gui/AnimationPanel.h"
-#include "model/generator/DefaultFace.h"
 #include "gui/DisplayPanel.h"
 #include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
@@ -9,6 +8,7 @@
 #include "gui/LogPanel.h"
 #include "gui/MuscleEditor.h"
 #include "gui/Playback.h"
+#include "model/generator/DefaultFace.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -140,8 +140,8 @@ void MainWindow::createModes()
 void MainWindow::createActions()
 {
   modeGroup_ = new QActionGroup(this);
-  const std::pair<Mode, QString> modes[] = {{Mode::Adjust, tr("&Adjust")}, {Mode::Animation, tr("A&nimation")},
-                                             {Mode::Random, tr("&Random")}};
+  const std::pair<Mode, QString> modes[] = {
+    {Mode::Adjust, tr("&Adjust")}, {Mode::Animation, tr("A&nimation")}, {Mode::Random, tr("&Random")}};
   int n = 1;
   for (const auto& [mode, text] : modes)
   {
@@ -155,10 +155,11 @@ void MainWindow::createActions()
   modeGroup_->actions().front()->setChecked(true);
 
   displayGroup_ = new QActionGroup(this);
-  const std::pair<render::DisplayMode, QString> displays[] = {
-    {render::DisplayMode::Smooth, tr("&Smooth")}, {render::DisplayMode::Flat, tr("&Flat")},
-    {render::DisplayMode::Wireframe, tr("&Wireframe")}, {render::DisplayMode::Points, tr("&Points")},
-    {render::DisplayMode::Comic, tr("&Comic")}};
+  const std::pair<render::DisplayMode, QString> displays[] = {{render::DisplayMode::Smooth, tr("&Smooth")},
+                                                              {render::DisplayMode::Flat, tr("&Flat")},
+                                                              {render::DisplayMode::Wireframe, tr("&Wireframe")},
+                                                              {render::DisplayMode::Points, tr("&Points")},
+                                                              {render::DisplayMode::Comic, tr("&Comic")}};
   n = 1;
   for (const auto& [mode, text] : displays)
   {
@@ -253,8 +254,10 @@ void MainWindow::createMenus()
   viewMenu_->addSeparator();
   QMenu* camera = viewMenu_->addMenu(tr("&Camera"));
   const std::pair<render::CameraPreset, QString> presets[] = {
-    {render::CameraPreset::Front, tr("&Front")}, {render::CameraPreset::Left, tr("&Left")},
-    {render::CameraPreset::Right, tr("&Right")}, {render::CameraPreset::ThreeQuarter, tr("&Three-quarter")},
+    {render::CameraPreset::Front, tr("&Front")},
+    {render::CameraPreset::Left, tr("&Left")},
+    {render::CameraPreset::Right, tr("&Right")},
+    {render::CameraPreset::ThreeQuarter, tr("&Three-quarter")},
     {render::CameraPreset::Top, tr("T&op")}};
   int n = 1;
   for (const auto& [preset, text] : presets)
@@ -333,10 +336,11 @@ void MainWindow::createToolBars()
 
   QToolBar* camera = addToolBar(tr("Camera"));
   camera->setObjectName("cameraToolBar");
-  const std::pair<render::CameraPreset, QString> presets[] = {
-    {render::CameraPreset::Front, tr("Front")}, {render::CameraPreset::Left, tr("Left")},
-    {render::CameraPreset::Right, tr("Right")}, {render::CameraPreset::ThreeQuarter, tr("¾")},
-    {render::CameraPreset::Top, tr("Top")}};
+  const std::pair<render::CameraPreset, QString> presets[] = {{render::CameraPreset::Front, tr("Front")},
+                                                              {render::CameraPreset::Left, tr("Left")},
+                                                              {render::CameraPreset::Right, tr("Right")},
+                                                              {render::CameraPreset::ThreeQuarter, tr("¾")},
+                                                              {render::CameraPreset::Top, tr("Top")}};
   for (const auto& [preset, text] : presets)
   {
     camera->addAction(text, this, [this, preset = preset] { viewport_->setCameraPreset(preset); });
@@ -379,7 +383,8 @@ void MainWindow::connectSession()
   connect(&session_, &Session::rigChanged, this, [this] { viewport_->rigChanged(); });
   connect(&session_, &Session::tagsChanged, this, [this] { viewport_->tagsChanged(); });
   connect(&session_, &Session::poseChanged, this, [this] { poseStale_ = true; });
-  connect(&session_, &Session::clipsChanged, this, [this] { poseStale_ = poseStale_ || modes_->mode() == Mode::Animation; });
+  connect(&session_, &Session::clipsChanged, this,
+          [this] { poseStale_ = poseStale_ || modes_->mode() == Mode::Animation; });
   connect(&session_, &Session::edited, this, [this] {
     if (poseStale_)
     {

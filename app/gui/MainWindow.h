@@ -5,9 +5,9 @@
 // logic lives in the ModeController (Modes.h). It owns the session (document + undo stack) and
 // routes every gesture of a dock into one edit of it.
 
-#include "render/DisplaySettings.h"
 #include "gui/Modes.h"
 #include "gui/Session.h"
+#include "render/DisplaySettings.h"
 
 #include <QMainWindow>
 #include <QTimer>

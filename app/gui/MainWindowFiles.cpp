@@ -3,12 +3,12 @@
 
 #include "gui/MainWindow.h"
 
-#include "model/base/AtomicFile.h"
-#include "model/generator/DefaultFace.h"
 #include "common/DocumentLoader.h"
 #include "gui/FaceViewport.h"
 #include "gui/PluginOptionsDialog.h"
+#include "model/base/AtomicFile.h"
 #include "model/formats/ProjectFile.h"
+#include "model/generator/DefaultFace.h"
 
 #include <QApplication>
 #include <QDateTime>
@@ -121,9 +121,10 @@ bool MainWindow::save()
 
 bool MainWindow::saveAs()
 {
-  QString path = QFileDialog::getSaveFileName(this, tr("Save project"),
-                                              session_.filePath().empty() ? "face.mien" : QString::fromStdString(session_.filePath().string()),
-                                              tr("Mien projects (*.mien)"));
+  QString path = QFileDialog::getSaveFileName(
+    this, tr("Save project"),
+    session_.filePath().empty() ? "face.mien" : QString::fromStdString(session_.filePath().string()),
+    tr("Mien projects (*.mien)"));
   if (path.isEmpty())
   {
     return false;
@@ -141,9 +142,9 @@ bool MainWindow::maybeSave()
   {
     return true;
   }
-  const auto answer = QMessageBox::warning(this, tr("Unsaved changes"),
-                                           tr("The document has unsaved changes. Save them?"),
-                                           QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  const auto answer =
+    QMessageBox::warning(this, tr("Unsaved changes"), tr("The document has unsaved changes. Save them?"),
+                         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
   if (answer == QMessageBox::Save)
   {
     return save();
@@ -170,8 +171,8 @@ void MainWindow::importDialog(const std::string& importer)
   {
     return;
   }
-  const QString path = QFileDialog::getOpenFileName(this, tr("Import with %1").arg(QString::fromStdString(importer)), {},
-                                                    importFilter());
+  const QString path =
+    QFileDialog::getOpenFileName(this, tr("Import with %1").arg(QString::fromStdString(importer)), {}, importFilter());
   if (path.isEmpty())
   {
     return;
@@ -181,8 +182,8 @@ void MainWindow::importDialog(const std::string& importer)
   {
     if (candidate->name() == importer)
     {
-      options = PluginOptionsDialog::ask(this, tr("Options of %1").arg(QString::fromStdString(importer)),
-                                         candidate->options());
+      options =
+        PluginOptionsDialog::ask(this, tr("Options of %1").arg(QString::fromStdString(importer)), candidate->options());
     }
   }
   if (options)
@@ -282,12 +283,15 @@ void MainWindow::rebuildRecentMenu()
   const QStringList recent = QSettings().value("recentFiles").toStringList();
   for (const QString& path : recent)
   {
-    recentMenu_->addAction(QFileInfo(path).fileName(), this, [this, path] {
-      if (maybeSave())
-      {
-        openFile(path.toStdString());
-      }
-    })->setToolTip(path);
+    recentMenu_
+      ->addAction(QFileInfo(path).fileName(), this,
+                  [this, path] {
+                    if (maybeSave())
+                    {
+                      openFile(path.toStdString());
+                    }
+                  })
+      ->setToolTip(path);
   }
   recentMenu_->setEnabled(!recent.isEmpty());
   importMenu_->clear();
@@ -303,8 +307,9 @@ void MainWindow::about()
   QString plugins;
   for (const auto& p : app::registry().plugins())
   {
-    plugins += QString("<li>%1 %2 (%3)</li>").arg(QString::fromStdString(p.name), QString::fromStdString(p.version),
-                                                  QString::fromStdString(p.origin));
+    plugins +=
+      QString("<li>%1 %2 (%3)</li>")
+        .arg(QString::fromStdString(p.name), QString::fromStdString(p.version), QString::fromStdString(p.origin));
   }
   QMessageBox::about(this, tr("About Mien"),
                      tr("<h3>Mien 0.1.0</h3><p>Facial expressions with simulated muscles (Waters' linear muscle "

@@ -47,11 +47,9 @@ model::PrimitiveValues ModeController::shownValues() const
         return clip->evaluate(playback_.time(), primitives, session_.poseValues());
       }
       return session_.poseValues();
-    case Mode::Random:
-      return model::toValues(proposal_, primitives);
+    case Mode::Random: return model::toValues(proposal_, primitives);
     case Mode::Adjust:
-    default:
-      return session_.poseValues();
+    default: return session_.poseValues();
   }
 }
 
@@ -91,10 +89,12 @@ void ModeController::valuesEdited(const std::vector<std::pair<std::string, float
   {
     return;
   }
-  const QString what = values.size() == 1 ? QString::fromStdString(values.front().first)
-                                          : tr("%1 and %2").arg(QString::fromStdString(values[0].first),
-                                                                QString::fromStdString(values[1].first));
-  session_.edit(values.size() > 2 ? tr("Reset pose") : tr("Set %1").arg(what), DocumentParts::ofPose(std::move(pose)), mergeId);
+  const QString what =
+    values.size() == 1
+      ? QString::fromStdString(values.front().first)
+      : tr("%1 and %2").arg(QString::fromStdString(values[0].first), QString::fromStdString(values[1].first));
+  session_.edit(values.size() > 2 ? tr("Reset pose") : tr("Set %1").arg(what), DocumentParts::ofPose(std::move(pose)),
+                mergeId);
 }
 
 void ModeController::applyExpression(const QString& name, float intensity)
@@ -107,7 +107,8 @@ void ModeController::applyExpression(const QString& name, float intensity)
   }
   const model::PrimitiveSet primitives = session_.primitives();
   // Intensity scales the expression's action (its difference from the default pose).
-  const model::PrimitiveValues target = model::toValues(intensity == 1.0f ? *e : model::blend(e->name, {{e, intensity}}), primitives);
+  const model::PrimitiveValues target =
+    model::toValues(intensity == 1.0f ? *e : model::blend(e->name, {{e, intensity}}), primitives);
   if (mode_ == Mode::Animation)
   {
     std::vector<std::pair<std::string, float>> keys;

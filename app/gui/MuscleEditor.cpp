@@ -62,9 +62,12 @@ QLayout* MuscleEditor::makeToolRow()
     return b;
   };
   toolButton(tr("Camera"), tr("Drags move the camera"), FaceViewport::Tool::Camera)->setChecked(true);
-  toolButton(tr("Handles"), tr("Drag a muscle's head (on the skin) or tail, or a pivot (green cubes: jaw hinge, lids, neck), in the view"),
-             FaceViewport::Tool::Muscles);
-  toolButton(tr("Paint tag"), tr("Paint the tag's weights (Ctrl erases, Shift-drag selects a box)"), FaceViewport::Tool::TagBrush);
+  toolButton(
+    tr("Handles"),
+    tr("Drag a muscle's head (on the skin) or tail, or a pivot (green cubes: jaw hinge, lids, neck), in the view"),
+    FaceViewport::Tool::Muscles);
+  toolButton(tr("Paint tag"), tr("Paint the tag's weights (Ctrl erases, Shift-drag selects a box)"),
+             FaceViewport::Tool::TagBrush);
   tools->addStretch();
   symmetric_ = new QCheckBox(tr("Symmetric"));
   symmetric_->setToolTip(tr("Edits move the partner muscle on the other side too"));
@@ -106,19 +109,55 @@ void MuscleEditor::connectSession()
   });
 }
 
-int MuscleEditor::selectedMuscle() const { return list_->selectedMuscle(); }
-void MuscleEditor::selectMuscle(int index) { list_->selectMuscle(index); }
-bool MuscleEditor::symmetric() const { return symmetric_->isChecked(); }
-void MuscleEditor::setSymmetric(bool on) { symmetric_->setChecked(on); }
-QString MuscleEditor::activeTag() const { return tags_->activeTag(); }
-QTableWidget* MuscleEditor::table() const { return list_->table(); }
+int MuscleEditor::selectedMuscle() const
+{
+  return list_->selectedMuscle();
+}
+void MuscleEditor::selectMuscle(int index)
+{
+  list_->selectMuscle(index);
+}
+bool MuscleEditor::symmetric() const
+{
+  return symmetric_->isChecked();
+}
+void MuscleEditor::setSymmetric(bool on)
+{
+  symmetric_->setChecked(on);
+}
+QString MuscleEditor::activeTag() const
+{
+  return tags_->activeTag();
+}
+QTableWidget* MuscleEditor::table() const
+{
+  return list_->table();
+}
 
-void MuscleEditor::addMuscle() { list_->addMuscle(); }
-void MuscleEditor::duplicateMuscle() { list_->duplicateMuscle(); }
-void MuscleEditor::deleteMuscle() { list_->deleteMuscle(); }
-void MuscleEditor::moveMuscle(int by) { list_->moveMuscle(by); }
-void MuscleEditor::renameMuscle(const QString& name) { list_->renameMuscle(name); }
-void MuscleEditor::mirrorMuscle() { list_->mirrorMuscle(); }
+void MuscleEditor::addMuscle()
+{
+  list_->addMuscle();
+}
+void MuscleEditor::duplicateMuscle()
+{
+  list_->duplicateMuscle();
+}
+void MuscleEditor::deleteMuscle()
+{
+  list_->deleteMuscle();
+}
+void MuscleEditor::moveMuscle(int by)
+{
+  list_->moveMuscle(by);
+}
+void MuscleEditor::renameMuscle(const QString& name)
+{
+  list_->renameMuscle(name);
+}
+void MuscleEditor::mirrorMuscle()
+{
+  list_->mirrorMuscle();
+}
 
 void MuscleEditor::handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId)
 {
@@ -130,11 +169,15 @@ void MuscleEditor::pivotDragged(model::Pivot pivot, const Eigen::Vector3f& posit
   pivots_->pivotDragged(pivot, position, mergeId);
 }
 
-void MuscleEditor::brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId)
+void MuscleEditor::brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase,
+                               int mergeId)
 {
   tags_->brushStroke(vertices, strength, erase, mergeId);
 }
 
-void MuscleEditor::setPose(const model::PrimitiveValues& values) { list_->setPose(values); }
+void MuscleEditor::setPose(const model::PrimitiveValues& values)
+{
+  list_->setPose(values);
+}
 
 } // namespace mien::gui

@@ -82,8 +82,9 @@ void MuscleListPanel::renameFromDialog()
   {
     return;
   }
-  const QString name = QInputDialog::getText(this, tr("Rename muscle"), tr("New name:"), QLineEdit::Normal,
-                                             QString::fromStdString(session_.face().rig.muscles[static_cast<size_t>(m)].name), &ok);
+  const QString name =
+    QInputDialog::getText(this, tr("Rename muscle"), tr("New name:"), QLineEdit::Normal,
+                          QString::fromStdString(session_.face().rig.muscles[static_cast<size_t>(m)].name), &ok);
   if (ok)
   {
     renameMuscle(name);
@@ -117,7 +118,8 @@ QWidget* MuscleListPanel::makePropertyPage()
   form->addRow(tr("Fall-off start"), falloffStart_);
   form->addRow(tr("Fall-off end"), falloffEnd_);
   form->addRow(tr("Scale"), scale_);
-  for (auto* box : {zone_, falloffStart_, falloffEnd_, scale_, head_[0], head_[1], head_[2], tail_[0], tail_[1], tail_[2]})
+  for (auto* box :
+       {zone_, falloffStart_, falloffEnd_, scale_, head_[0], head_[1], head_[2], tail_[0], tail_[1], tail_[2]})
   {
     connect(box, &QDoubleSpinBox::valueChanged, this, [this] { propertyEdited(); });
   }
@@ -370,7 +372,9 @@ void MuscleListPanel::moveMuscle(int by)
     return;
   }
   std::swap(rig.muscles[static_cast<size_t>(m)], rig.muscles[static_cast<size_t>(to)]);
-  session_.setRig(std::move(rig), tr("Reorder muscle %1").arg(QString::fromStdString(session_.face().rig.muscles[static_cast<size_t>(m)].name)));
+  session_.setRig(
+    std::move(rig),
+    tr("Reorder muscle %1").arg(QString::fromStdString(session_.face().rig.muscles[static_cast<size_t>(m)].name)));
   selectMuscle(to);
 }
 
@@ -418,7 +422,8 @@ void MuscleListPanel::renameMuscle(const QString& newName)
   }
   parts.rig = std::move(rig);
   // One step: the muscle and every expression, curve and pose value that names it.
-  session_.edit(tr("Rename muscle %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to)), std::move(parts));
+  session_.edit(tr("Rename muscle %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to)),
+                std::move(parts));
 }
 
 void MuscleListPanel::mirrorMuscle()

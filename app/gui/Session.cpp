@@ -61,8 +61,8 @@ private:
 
 unsigned DocumentParts::mask() const
 {
-  return (rig ? RigBit : 0u) | (tags ? TagsBit : 0u) | (library ? LibraryBit : 0u) |
-         (clips ? ClipsBit : 0u) | (pose ? PoseBit : 0u);
+  return (rig ? RigBit : 0u) | (tags ? TagsBit : 0u) | (library ? LibraryBit : 0u) | (clips ? ClipsBit : 0u) |
+         (pose ? PoseBit : 0u);
 }
 
 Session::Session(QObject* parent)
@@ -214,8 +214,7 @@ model::Expression Session::poseWith(const std::vector<std::pair<std::string, flo
 
 void Session::setPrimitive(const std::string& name, float value, int mergeId)
 {
-  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts::ofPose(poseWith({{name, value}})),
-       mergeId);
+  edit(QString("Set %1").arg(QString::fromStdString(name)), DocumentParts::ofPose(poseWith({{name, value}})), mergeId);
 }
 
 void Session::setPoseValues(const model::PrimitiveValues& values, const QString& action, int mergeId)

@@ -7,8 +7,8 @@
 // restore them exactly, whatever the edit was; and edits with the same nonzero merge id (one
 // slider sweep, one handle drag) merge into one undo step. The model knows nothing of undo.
 
-#include "model/document/Document.h"
 #include "model/animation/Expression.h"
+#include "model/document/Document.h"
 #include "model/rig/Primitive.h"
 
 #include <QObject>
@@ -35,11 +35,36 @@ struct DocumentParts
   unsigned mask() const;
 
   // One part each (designated initialisers would warn about the parts left out).
-  static DocumentParts ofRig(model::Rig value) { DocumentParts p; p.rig = std::move(value); return p; }
-  static DocumentParts ofTags(model::TagSet value) { DocumentParts p; p.tags = std::move(value); return p; }
-  static DocumentParts ofLibrary(model::ExpressionLibrary value) { DocumentParts p; p.library = std::move(value); return p; }
-  static DocumentParts ofClips(std::vector<model::Clip> value) { DocumentParts p; p.clips = std::move(value); return p; }
-  static DocumentParts ofPose(model::Expression value) { DocumentParts p; p.pose = std::move(value); return p; }
+  static DocumentParts ofRig(model::Rig value)
+  {
+    DocumentParts p;
+    p.rig = std::move(value);
+    return p;
+  }
+  static DocumentParts ofTags(model::TagSet value)
+  {
+    DocumentParts p;
+    p.tags = std::move(value);
+    return p;
+  }
+  static DocumentParts ofLibrary(model::ExpressionLibrary value)
+  {
+    DocumentParts p;
+    p.library = std::move(value);
+    return p;
+  }
+  static DocumentParts ofClips(std::vector<model::Clip> value)
+  {
+    DocumentParts p;
+    p.clips = std::move(value);
+    return p;
+  }
+  static DocumentParts ofPose(model::Expression value)
+  {
+    DocumentParts p;
+    p.pose = std::move(value);
+    return p;
+  }
 };
 
 class Session : public QObject
@@ -97,15 +122,15 @@ public:
 signals:
   // After an edit or an undo step, in this order; each says what changed, so that a view does
   // only the work that change needs (a handle drag must not rebuild the composer's sliders).
-  void documentReplaced();   // a new face: views rebuild
-  void primitivesChanged();  // the set of primitives (a muscle added, removed, renamed, reordered)
-  void rigChanged();         // the rig's geometry (and any change of primitivesChanged)
+  void documentReplaced();  // a new face: views rebuild
+  void primitivesChanged(); // the set of primitives (a muscle added, removed, renamed, reordered)
+  void rigChanged();        // the rig's geometry (and any change of primitivesChanged)
   void tagsChanged();
   void libraryChanged();
   void clipsChanged();
-  void poseChanged();        // the current pose, or what it acts on (rig, tags)
-  void edited();             // last: every part of one edit or undo step is in
-  void fileChanged();        // path or saved state
+  void poseChanged(); // the current pose, or what it acts on (rig, tags)
+  void edited();      // last: every part of one edit or undo step is in
+  void fileChanged(); // path or saved state
 
 private:
   model::Document document_;

@@ -105,7 +105,8 @@ void TagPanel::clearActiveTag()
   }
 }
 
-void TagPanel::brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId)
+void TagPanel::brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase,
+                           int mergeId)
 {
   const QString tag = activeTag();
   if (tag.isEmpty())

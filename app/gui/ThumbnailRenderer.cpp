@@ -1,9 +1,9 @@
 #include "gui/ThumbnailRenderer.h"
 
+#include "model/pose/PoseEvaluator.h"
 #include "render/Camera.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
-#include "model/pose/PoseEvaluator.h"
 
 #include <QOpenGLContext>
 

@@ -46,8 +46,7 @@ protected:
       case QEvent::MouseButtonPress:
       case QEvent::MouseButtonRelease:
       case QEvent::MouseButtonDblClick:
-      case QEvent::MouseMove:
-      {
+      case QEvent::MouseMove: {
         // The container fills the widget: window and widget positions are the same.
         const auto* mouse = static_cast<QMouseEvent*>(event);
         if (event->type() == QEvent::MouseButtonPress)
@@ -61,11 +60,8 @@ protected:
       }
       case QEvent::Wheel:
       case QEvent::KeyPress:
-      case QEvent::KeyRelease:
-        QApplication::sendEvent(&owner_, event);
-        return true;
-      default:
-        return QOpenGLWindow::event(event);
+      case QEvent::KeyRelease: QApplication::sendEvent(&owner_, event); return true;
+      default: return QOpenGLWindow::event(event);
     }
   }
 
@@ -134,8 +130,8 @@ ViewportWidget::ViewportWidget(QWidget* parent)
   isCurrent->SetClientData(this);
   isCurrent->SetCallback([](vtkObject*, unsigned long, void* self, void* answer) {
     auto* widget = static_cast<ViewportWidget*>(self);
-    *static_cast<bool*>(answer) = widget->window_->context() != nullptr &&
-                                  QOpenGLContext::currentContext() == widget->window_->context();
+    *static_cast<bool*>(answer) =
+      widget->window_->context() != nullptr && QOpenGLContext::currentContext() == widget->window_->context();
   });
   vtkWindow_->AddObserver(vtkCommand::WindowIsCurrentEvent, isCurrent);
 
@@ -146,9 +142,8 @@ ViewportWidget::ViewportWidget(QWidget* parent)
   interactor_->SetInteractorStyle(style);
   auto renderRequest = vtkSmartPointer<vtkCallbackCommand>::New();
   renderRequest->SetClientData(this);
-  renderRequest->SetCallback([](vtkObject*, unsigned long, void* self, void*) {
-    static_cast<ViewportWidget*>(self)->requestFrame();
-  });
+  renderRequest->SetCallback(
+    [](vtkObject*, unsigned long, void* self, void*) { static_cast<ViewportWidget*>(self)->requestFrame(); });
   interactor_->AddObserver(vtkCommand::RenderEvent, renderRequest);
   interactor_->Initialize();
 }
@@ -261,8 +256,8 @@ void ViewportWidget::paintGraphics(unsigned framebuffer)
   gl->glBindFramebuffer(GL_DRAW_FRAMEBUFFER, framebuffer);
   state->vtkglDisable(GL_SCISSOR_TEST);
   gl->glDisable(GL_SCISSOR_TEST);
-  vtkWindow_->BlitDisplayFramebuffer(0, 0, 0, device.width(), device.height(), 0, 0, device.width(),
-                                     device.height(), GL_COLOR_BUFFER_BIT, GL_LINEAR);
+  vtkWindow_->BlitDisplayFramebuffer(0, 0, 0, device.width(), device.height(), 0, 0, device.width(), device.height(),
+                                     GL_COLOR_BUFFER_BIT, GL_LINEAR);
   // VTK leaves the background's alpha as it was; without an opaque alpha, grabs of the view
   // show the background as transparent.
   GLboolean mask[4];
@@ -315,32 +310,28 @@ QPointF ViewportWidget::toDisplay(const QPointF& p) const
 void ViewportWidget::forwardMouse(QMouseEvent* event)
 {
   const double ratio = pixelRatio();
-  interactor_->SetEventInformationFlipY(static_cast<int>(event->position().x() * ratio),
-                                        static_cast<int>(event->position().y() * ratio),
-                                        (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                        (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0,
-                                        event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
+  interactor_->SetEventInformationFlipY(
+    static_cast<int>(event->position().x() * ratio), static_cast<int>(event->position().y() * ratio),
+    (event->modifiers() & Qt::ControlModifier) ? 1 : 0, (event->modifiers() & Qt::ShiftModifier) ? 1 : 0, 0,
+    event->type() == QEvent::MouseButtonDblClick ? 1 : 0);
   unsigned long id = vtkCommand::NoEvent;
   switch (event->type())
   {
-    case QEvent::MouseMove:
-      id = vtkCommand::MouseMoveEvent;
-      break;
+    case QEvent::MouseMove: id = vtkCommand::MouseMoveEvent; break;
     case QEvent::MouseButtonPress:
     case QEvent::MouseButtonDblClick:
-      id = event->button() == Qt::LeftButton    ? vtkCommand::LeftButtonPressEvent
-           : event->button() == Qt::RightButton ? vtkCommand::RightButtonPressEvent
+      id = event->button() == Qt::LeftButton     ? vtkCommand::LeftButtonPressEvent
+           : event->button() == Qt::RightButton  ? vtkCommand::RightButtonPressEvent
            : event->button() == Qt::MiddleButton ? vtkCommand::MiddleButtonPressEvent
                                                  : vtkCommand::NoEvent;
       break;
     case QEvent::MouseButtonRelease:
-      id = event->button() == Qt::LeftButton    ? vtkCommand::LeftButtonReleaseEvent
-           : event->button() == Qt::RightButton ? vtkCommand::RightButtonReleaseEvent
+      id = event->button() == Qt::LeftButton     ? vtkCommand::LeftButtonReleaseEvent
+           : event->button() == Qt::RightButton  ? vtkCommand::RightButtonReleaseEvent
            : event->button() == Qt::MiddleButton ? vtkCommand::MiddleButtonReleaseEvent
                                                  : vtkCommand::NoEvent;
       break;
-    default:
-      break;
+    default: break;
   }
   if (id != vtkCommand::NoEvent)
   {
@@ -366,10 +357,9 @@ void ViewportWidget::mouseReleaseEvent(QMouseEvent* event)
 void ViewportWidget::wheelEvent(QWheelEvent* event)
 {
   const double ratio = pixelRatio();
-  interactor_->SetEventInformationFlipY(static_cast<int>(event->position().x() * ratio),
-                                        static_cast<int>(event->position().y() * ratio),
-                                        (event->modifiers() & Qt::ControlModifier) ? 1 : 0,
-                                        (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
+  interactor_->SetEventInformationFlipY(
+    static_cast<int>(event->position().x() * ratio), static_cast<int>(event->position().y() * ratio),
+    (event->modifiers() & Qt::ControlModifier) ? 1 : 0, (event->modifiers() & Qt::ShiftModifier) ? 1 : 0);
   const int delta = event->angleDelta().y();
   if (delta > 0)
   {

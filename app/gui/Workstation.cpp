@@ -61,7 +61,8 @@ int runWorkstation(int argc, char** argv)
   cli.add_option("--expression", expression, "Start with this library expression applied");
   cli.add_option("--clip", clip, "Edit this clip in the curve editor");
   cli.add_option("--time", time, "Put the playhead here (seconds)");
-  cli.add_option("--mode", mode, "adjust, animation or random")->check(CLI::IsMember({"adjust", "animation", "random"}));
+  cli.add_option("--mode", mode, "adjust, animation or random")
+    ->check(CLI::IsMember({"adjust", "animation", "random"}));
   cli.add_option("--show", show, "Also show: muscles,normals,tags (comma-separated)");
   try
   {
@@ -73,7 +74,8 @@ int runWorkstation(int argc, char** argv)
   }
   int width = 1600;
   int height = 1000;
-  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 320 || height < 240 || width > 8192 || height > 8192)
+  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 320 || height < 240 || width > 8192 ||
+      height > 8192)
   {
     std::cerr << "mien: --size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got \"" << size << "\"\n";
     return 2;
@@ -150,7 +152,8 @@ int runWorkstation(int argc, char** argv)
     const QImage image = grabWholeWindow(window);
     const QString path = QString::fromStdString(screenshot);
     const QString temporary = path + ".writing.png";
-    if (image.save(temporary, "PNG") && std::rename(temporary.toLocal8Bit().constData(), path.toLocal8Bit().constData()) == 0)
+    if (image.save(temporary, "PNG") &&
+        std::rename(temporary.toLocal8Bit().constData(), path.toLocal8Bit().constData()) == 0)
     {
       std::cout << "mien: wrote " << screenshot << " (" << image.width() << "x" << image.height() << ")\n";
       result = 0;

@@ -131,11 +131,13 @@ void Registry::loadFrom(const std::vector<std::filesystem::path>& folders)
 int extensionScore(const std::filesystem::path& path, const std::vector<std::string>& extensions)
 {
   std::string name = path.filename().string();
-  std::transform(name.begin(), name.end(), name.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(name.begin(), name.end(), name.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   int best = 0;
   for (const std::string& extension : extensions)
   {
-    if (name.size() > extension.size() && name.compare(name.size() - extension.size(), extension.size(), extension) == 0)
+    if (name.size() > extension.size() &&
+        name.compare(name.size() - extension.size(), extension.size(), extension) == 0)
     {
       best = std::max(best, std::min(90, 40 + 5 * static_cast<int>(extension.size())));
     }

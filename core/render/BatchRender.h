@@ -3,14 +3,14 @@
 // user runs: the contact sheet of a library (one labelled tile per expression, one window) and a
 // sequence of posed frames in one window and one scene (only the pose changes between frames).
 
+#include "model/document/Document.h"
+#include "model/pose/MorphTargets.h"
+#include "model/pose/PoseEvaluator.h"
 #include "render/Camera.h"
 #include "render/DisplaySettings.h"
-#include "model/document/Document.h"
 #include "render/FaceScene.h"
-#include "model/pose/MorphTargets.h"
 #include "render/OffscreenRenderer.h"
 #include "render/PngQueue.h"
-#include "model/pose/PoseEvaluator.h"
 
 #include <filesystem>
 #include <functional>

@@ -33,20 +33,14 @@ void applyCameraPreset(vtkRenderer* renderer, CameraPreset preset)
 {
   double bounds[6];
   renderer->ComputeVisiblePropBounds(bounds);
-  const double centre[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2,
-                            (bounds[4] + bounds[5]) / 2};
+  const double centre[3] = {(bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2};
   double direction[3] = {0, 0, 1}; // from the focal point towards the camera
   double up[3] = {0, 1, 0};
   switch (preset)
   {
-    case CameraPreset::Front:
-      break;
-    case CameraPreset::Left:
-      direction[0] = 1, direction[2] = 0;
-      break;
-    case CameraPreset::Right:
-      direction[0] = -1, direction[2] = 0;
-      break;
+    case CameraPreset::Front: break;
+    case CameraPreset::Left: direction[0] = 1, direction[2] = 0; break;
+    case CameraPreset::Right: direction[0] = -1, direction[2] = 0; break;
     case CameraPreset::ThreeQuarter:
       direction[0] = std::sin(0.6), direction[1] = 0.15, direction[2] = std::cos(0.6);
       break;

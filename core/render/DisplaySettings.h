@@ -28,8 +28,8 @@ struct DisplaySettings
   bool showFace = true;
   bool showLeftEye = true;
   bool showRightEye = true;
-  int subdivision = 0; // smooth display (the book's "patch"): Loop subdivision levels, 0 to 2
-  bool showTexture = true; // the base-colour texture, when the face has one (else its colours)
+  int subdivision = 0;                  // smooth display (the book's "patch"): Loop subdivision levels, 0 to 2
+  bool showTexture = true;              // the base-colour texture, when the face has one (else its colours)
   std::vector<std::string> hiddenParts; // names of the skin's parts (Face::parts) not drawn
 
   bool operator==(const DisplaySettings&) const = default;

@@ -104,9 +104,9 @@ FaceScene::~FaceScene() = default;
 
 void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
 {
-  for (vtkActor* actor : {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(),
-                          impl_->silhouetteActor.Get(), impl_->muscleActor.Get(), impl_->normalActor.Get(),
-                          impl_->tagActor.Get()})
+  for (vtkActor* actor :
+       {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(), impl_->silhouetteActor.Get(),
+        impl_->muscleActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get()})
   {
     renderer->AddActor(actor);
   }

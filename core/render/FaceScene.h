@@ -4,9 +4,9 @@
 // place (no new polydata, no pipeline rebuild), and display changes only flip actor state.
 // Glyphs go through vtkGlyph3DMapper: one actor per kind, not one per item.
 
-#include "render/DisplaySettings.h"
 #include "model/rig/Face.h"
 #include "model/rig/Primitive.h"
+#include "render/DisplaySettings.h"
 
 #include <array>
 #include <memory>
@@ -30,7 +30,7 @@ struct Pick
   Kind kind = Kind::None;
   int index = -1;
   int tag = -1;
-  model::Pivot pivot = model::Pivot::JawHinge; // Pivot only
+  model::Pivot pivot = model::Pivot::JawHinge;            // Pivot only
   Eigen::Vector3f position = Eigen::Vector3f::Zero();     // the hit point on the posed skin (Vertex only)
   Eigen::Vector3f restPosition = Eigen::Vector3f::Zero(); // the same point of the rest shape
 };

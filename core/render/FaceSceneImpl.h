@@ -67,11 +67,11 @@ struct FaceScene::Impl
   // Smooth display: re-executes whenever the posed points change, like the rest of the pipeline.
   Ptr<vtkLoopSubdivisionFilter> subdivision = Ptr<vtkLoopSubdivisionFilter>::New();
   Ptr<vtkUnsignedCharArray> skinColours; // null when the face has none
-  Ptr<vtkTexture> texture;                // the base-colour image; null without one
-  Ptr<vtkUnsignedCharArray> partColours;  // per triangle; null when no part has a colour
-  Ptr<vtkUnsignedCharArray> cellColours;  // partColours of the cells drawn
-  std::vector<int> cellTriangle;          // cell -> skin triangle; empty: the same index
-  std::vector<std::string> hiddenParts;   // as last applied
+  Ptr<vtkTexture> texture;               // the base-colour image; null without one
+  Ptr<vtkUnsignedCharArray> partColours; // per triangle; null when no part has a colour
+  Ptr<vtkUnsignedCharArray> cellColours; // partColours of the cells drawn
+  std::vector<int> cellTriangle;         // cell -> skin triangle; empty: the same index
+  std::vector<std::string> hiddenParts;  // as last applied
   std::vector<std::string> warnings;
   Ptr<vtkFloatArray> comicLight = Ptr<vtkFloatArray>::New();
   Ptr<vtkLookupTable> comicBands = Ptr<vtkLookupTable>::New();
@@ -89,7 +89,7 @@ struct FaceScene::Impl
   Ptr<vtkPolyData> pivots = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> pivotActor = Ptr<vtkActor>::New();
   bool pivotsShown = false;
-  double size = 1; // the face's bounding-box diagonal: glyphs scale with it
+  double size = 1;        // the face's bounding-box diagonal: glyphs scale with it
   bool mouthOpen = false; // the inside is only drawn when it can be seen
   bool tagsStale = false;
 

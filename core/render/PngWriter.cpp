@@ -83,7 +83,8 @@ PngEncoder::PngEncoder()
 
 PngEncoder::~PngEncoder() = default;
 
-void PngEncoder::write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height, RowOrder rows)
+void PngEncoder::write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height,
+                       RowOrder rows)
 {
   if (width <= 0 || height <= 0 || !rgb)
   {
@@ -93,8 +94,8 @@ void PngEncoder::write(const std::filesystem::path& path, const unsigned char* r
   d.filtered.resize((static_cast<size_t>(width) * 3 + 1) * static_cast<size_t>(height));
   filterRows(rgb, width, height, rows, d.filtered.data());
   d.compressed.resize(libdeflate_zlib_compress_bound(d.compressor, d.filtered.size()));
-  const size_t compressedSize =
-    libdeflate_zlib_compress(d.compressor, d.filtered.data(), d.filtered.size(), d.compressed.data(), d.compressed.size());
+  const size_t compressedSize = libdeflate_zlib_compress(d.compressor, d.filtered.data(), d.filtered.size(),
+                                                         d.compressed.data(), d.compressed.size());
   if (compressedSize == 0)
   {
     throw std::runtime_error(path.string() + ": cannot write the image: the compressor ran out of room");
@@ -122,8 +123,8 @@ void PngEncoder::write(const std::filesystem::path& path, const unsigned char* r
   std::FILE* out = std::fopen(temporary.c_str(), "wb");
   if (!out)
   {
-    throw std::runtime_error(path.string() + ": cannot write the image: " +
-                             std::error_code(errno, std::generic_category()).message());
+    throw std::runtime_error(path.string() +
+                             ": cannot write the image: " + std::error_code(errno, std::generic_category()).message());
   }
   const bool written = std::fwrite(d.file.data(), 1, d.file.size(), out) == d.file.size();
   const int writeError = errno;

@@ -30,14 +30,9 @@ PoseMapper::Key PoseMapper::key(vtkRenderer* renderer, vtkActor* actor, vtkPolyD
   const auto address = [](const void* p) { return static_cast<vtkMTimeType>(reinterpret_cast<std::uintptr_t>(p)); };
   vtkProperty* property = actor->GetProperty();
   vtkDataArray* edgeFlags = poly->GetPointData()->GetAttribute(vtkDataSetAttributes::EDGEFLAG);
-  return {address(poly),
-          address(poly->GetPolys()),
-          cellsTime(poly->GetVerts()),
-          cellsTime(poly->GetLines()),
-          cellsTime(poly->GetPolys()),
-          cellsTime(poly->GetStrips()),
-          static_cast<vtkMTimeType>(property->GetRepresentation()),
-          edgeFlags ? edgeFlags->GetMTime() : 0,
+  return {address(poly), address(poly->GetPolys()), cellsTime(poly->GetVerts()), cellsTime(poly->GetLines()),
+          cellsTime(poly->GetPolys()), cellsTime(poly->GetStrips()),
+          static_cast<vtkMTimeType>(property->GetRepresentation()), edgeFlags ? edgeFlags->GetMTime() : 0,
           static_cast<vtkMTimeType>(property->GetEdgeVisibility()),
           static_cast<vtkMTimeType>(property->GetVertexVisibility()),
           // A hardware selector picking points draws every primitive as points.
@@ -69,8 +64,11 @@ void PoseMapper::ComputeBounds()
   }
   const vtkIdType n = points->GetNumberOfPoints();
   vtkCellArray* arrays[4] = {input->GetVerts(), input->GetLines(), input->GetPolys(), input->GetStrips()};
-  const std::array<vtkMTimeType, 6> key{reinterpret_cast<std::uintptr_t>(input), static_cast<vtkMTimeType>(n),
-                                        arrays[0]->GetMTime(), arrays[1]->GetMTime(), arrays[2]->GetMTime(),
+  const std::array<vtkMTimeType, 6> key{reinterpret_cast<std::uintptr_t>(input),
+                                        static_cast<vtkMTimeType>(n),
+                                        arrays[0]->GetMTime(),
+                                        arrays[1]->GetMTime(),
+                                        arrays[2]->GetMTime(),
                                         arrays[3]->GetMTime()};
   if (key != usedKey_)
   {
@@ -123,7 +121,8 @@ void PoseMapper::fitShiftScaleTo(const double bounds[6])
   }
   // Far: the centre more than a thousand sizes away (floats keep about seven digits).
   const bool far = size2 > 0 ? offset2 / size2 > 1.0e6 : offset2 > 1.0e6;
-  SetVBOShiftScaleMethod(far ? vtkOpenGLVertexBufferObject::AUTO_SHIFT_SCALE : vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+  SetVBOShiftScaleMethod(far ? vtkOpenGLVertexBufferObject::AUTO_SHIFT_SCALE
+                             : vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
 }
 
 void PoseMapper::ReleaseGraphicsResources(vtkWindow* window)

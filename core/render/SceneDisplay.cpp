@@ -115,7 +115,8 @@ void FaceScene::Impl::buildComic()
   const std::array<double, 3> shade{0.55, 0.8, 1.0};
   for (int i = 0; i < 3; ++i)
   {
-    comicBands->SetTableValue(i, skinColour[0] * shade[static_cast<size_t>(i)], skinColour[1] * shade[static_cast<size_t>(i)],
+    comicBands->SetTableValue(i, skinColour[0] * shade[static_cast<size_t>(i)],
+                              skinColour[1] * shade[static_cast<size_t>(i)],
                               skinColour[2] * shade[static_cast<size_t>(i)], 1.0);
   }
   comicBands->SetTableRange(0.0, 1.0);
@@ -132,7 +133,8 @@ void FaceScene::Impl::buildComic()
   silhouetteActor->GetProperty()->LightingOff();
 }
 
-void FaceScene::Impl::buildEye(MeshData& data, vtkActor* actor, const model::TriangleMesh& mesh, const Eigen::Vector3f& centre)
+void FaceScene::Impl::buildEye(MeshData& data, vtkActor* actor, const model::TriangleMesh& mesh,
+                               const Eigen::Vector3f& centre)
 {
   data.polyData->GetPointData()->SetScalars(eyeColours(mesh, centre));
   auto mapper = Ptr<PoseMapper>::New();

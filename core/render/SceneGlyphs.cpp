@@ -173,8 +173,8 @@ void FaceScene::Impl::updateTagData()
   auto lut = Ptr<vtkLookupTable>::New();
   const int groups = std::max<int>(1, static_cast<int>(all.size()));
   lut->SetNumberOfTableValues(groups);
-  const std::array<std::array<double, 3>, 6> palette{{{0.95, 0.6, 0.1}, {0.2, 0.75, 0.3}, {0.3, 0.5, 0.95},
-                                                       {0.85, 0.25, 0.7}, {0.9, 0.85, 0.2}, {0.4, 0.85, 0.9}}};
+  const std::array<std::array<double, 3>, 6> palette{
+    {{0.95, 0.6, 0.1}, {0.2, 0.75, 0.3}, {0.3, 0.5, 0.95}, {0.85, 0.25, 0.7}, {0.9, 0.85, 0.2}, {0.4, 0.85, 0.9}}};
   for (int g = 0; g < groups; ++g)
   {
     const auto& c = palette[static_cast<size_t>(g) % palette.size()];

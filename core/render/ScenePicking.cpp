@@ -61,7 +61,8 @@ Pick FaceScene::Impl::pickMuscleHandle(vtkRenderer* renderer, double x, double y
         continue;
       }
       const model::LinearMuscle& muscle = face.rig.muscles[m];
-      for (const auto& [point, kind] : {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
+      for (const auto& [point, kind] :
+           {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
       {
         const double distance = squaredDisplayDistance(renderer, point, x, y);
         if (distance < best)
@@ -98,7 +99,8 @@ Pick FaceScene::Impl::pickSkin(vtkRenderer* renderer, double x, double y) const
   const auto consider = [&](vtkIdType v) {
     double p[3];
     polyData->GetPoint(v, p);
-    const float d = (Eigen::Vector3f(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])) - at).norm();
+    const float d =
+      (Eigen::Vector3f(static_cast<float>(p[0]), static_cast<float>(p[1]), static_cast<float>(p[2])) - at).norm();
     if (d < best)
     {
       best = d;
@@ -125,10 +127,9 @@ Pick FaceScene::Impl::pickSkin(vtkRenderer* renderer, double x, double y) const
   // Where on the rest shape the hit lies (muscle heads live there): the same barycentric point of
   // the rest triangle, or the nearest vertex's rest position on a subdivided skin.
   result.restPosition = face.mesh.restPositions().col(result.index);
-  const vtkIdType triangle =
-    cellTriangle.empty() || cell >= static_cast<vtkIdType>(cellTriangle.size())
-      ? cell
-      : cellTriangle[static_cast<size_t>(cell)];
+  const vtkIdType triangle = cellTriangle.empty() || cell >= static_cast<vtkIdType>(cellTriangle.size())
+                               ? cell
+                               : cellTriangle[static_cast<size_t>(cell)];
   if (!subdivided && triangle < face.mesh.triangleCount())
   {
     const double* pc = picker->GetPCoords();

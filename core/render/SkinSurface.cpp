@@ -1,8 +1,8 @@
 #include "render/SkinSurface.h"
 
 #include <vtkCellArray.h>
-#include <vtkFloatArray.h>
 #include <vtkExecutive.h>
+#include <vtkFloatArray.h>
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
 #include <vtkImageReader2Factory.h>
@@ -151,16 +151,15 @@ vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::
   return textureFrom(*reader, file.string(), error);
 }
 
-vtkSmartPointer<vtkTexture> loadTexture(const model::EmbeddedImage& image, const std::string& source, std::string& error)
+vtkSmartPointer<vtkTexture> loadTexture(const model::EmbeddedImage& image, const std::string& source,
+                                        std::string& error)
 {
   // By the bytes themselves, whatever the file claimed.
   switch (model::imageFormatOf(image.bytes))
   {
-  case model::ImageFormat::png: return decodePng(image.bytes, source, error);
-  case model::ImageFormat::jpeg: break;
-  case model::ImageFormat::none:
-    error = source + ": the embedded texture is neither PNG nor JPEG";
-    return nullptr;
+    case model::ImageFormat::png: return decodePng(image.bytes, source, error);
+    case model::ImageFormat::jpeg: break;
+    case model::ImageFormat::none: error = source + ": the embedded texture is neither PNG nor JPEG"; return nullptr;
   }
   auto reader = vtkSmartPointer<vtkJPEGReader>::New();
   reader->SetMemoryBuffer(image.bytes.data());

@@ -28,7 +28,8 @@ vtkSmartPointer<vtkFloatArray> textureCoordinates(const model::Face& face);
 vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::string& error);
 // The same from an image embedded in the imported file (PNG or JPEG bytes, decoded from memory);
 // `source` names it in the error.
-vtkSmartPointer<vtkTexture> loadTexture(const model::EmbeddedImage& image, const std::string& source, std::string& error);
+vtkSmartPointer<vtkTexture> loadTexture(const model::EmbeddedImage& image, const std::string& source,
+                                        std::string& error);
 // The face's texture: its embedded image, else its image file; null without either (error empty)
 // or when it cannot be read (error says why).
 vtkSmartPointer<vtkTexture> loadTexture(const model::Face& face, std::string& error);

@@ -1,9 +1,9 @@
 #include "builtins/Builtins.h"
 
-#include "model/base/AtomicFile.h"
 #include "gltf/GltfExporter.h"
 #include "meshes/MeshExporters.h"
 #include "meshes/MeshImporters.h"
+#include "model/base/AtomicFile.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
 #include "waters/WatersFace.h"
@@ -24,7 +24,10 @@ public:
   {
     return providesMesh | providesTags | providesMuscles | providesExpressions | providesClips;
   }
-  int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 95 : 0; }
+  int score(const std::filesystem::path& path) const override
+  {
+    return extensionScore(path, extensions()) > 0 ? 95 : 0;
+  }
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     model::LoadedProject loaded = model::loadProject(path);
@@ -55,7 +58,10 @@ public:
   std::string name() const override { return "obj-mesh"; }
   std::vector<std::string> extensions() const override { return {".obj"}; }
   unsigned provides() const override { return providesMesh; }
-  int score(const std::filesystem::path& path) const override { return extensionScore(path, extensions()) > 0 ? 50 : 0; }
+  int score(const std::filesystem::path& path) const override
+  {
+    return extensionScore(path, extensions()) > 0 ? 50 : 0;
+  }
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     model::ObjContents obj = model::readObj(path);
@@ -108,7 +114,8 @@ public:
   {
     return providesMesh | providesTags | providesMuscles | providesExpressions | providesClips;
   }
-  void write(const model::Document& doc, const model::PosedFace&, const std::filesystem::path& path, const Options&) const override
+  void write(const model::Document& doc, const model::PosedFace&, const std::filesystem::path& path,
+             const Options&) const override
   {
     model::saveProject(doc, path);
   }

@@ -49,10 +49,10 @@ int GltfBuilder::addAccessor(int view, int componentType, int type, std::size_t 
 int GltfBuilder::addVec3(const Eigen::Matrix3Xf& columns, bool bounds)
 {
   // A Matrix3Xf is x y z per column, contiguous: glTF's VEC3 layout as it is.
-  const int view = addView(columns.data(), sizeof(float) * static_cast<std::size_t>(columns.size()),
-                           TINYGLTF_TARGET_ARRAY_BUFFER);
-  const int index = addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3,
-                                static_cast<std::size_t>(columns.cols()));
+  const int view =
+    addView(columns.data(), sizeof(float) * static_cast<std::size_t>(columns.size()), TINYGLTF_TARGET_ARRAY_BUFFER);
+  const int index =
+    addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC3, static_cast<std::size_t>(columns.cols()));
   if (bounds && columns.cols() > 0)
   {
     const Eigen::Vector3f low = columns.rowwise().minCoeff();
@@ -65,8 +65,8 @@ int GltfBuilder::addVec3(const Eigen::Matrix3Xf& columns, bool bounds)
 
 int GltfBuilder::addVec2(const Eigen::Matrix2Xf& columns)
 {
-  const int view = addView(columns.data(), sizeof(float) * static_cast<std::size_t>(columns.size()),
-                           TINYGLTF_TARGET_ARRAY_BUFFER);
+  const int view =
+    addView(columns.data(), sizeof(float) * static_cast<std::size_t>(columns.size()), TINYGLTF_TARGET_ARRAY_BUFFER);
   return addAccessor(view, TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_TYPE_VEC2, static_cast<std::size_t>(columns.cols()));
 }
 

@@ -1,9 +1,9 @@
 #include "gltf/GltfExporter.h"
 
-#include "model/base/AtomicFile.h"
 #include "gltf/GltfBuilder.h"
-#include "model/base/Limits.h"
 #include "gltf/MorphPlan.h"
+#include "model/base/AtomicFile.h"
+#include "model/base/Limits.h"
 #include "model/pose/PoseEvaluator.h"
 
 #include <algorithm>
@@ -155,7 +155,8 @@ int addSkin(GltfBuilder& builder, const model::Face& face, int texture)
 
 // `withColours`: a COLOR_0 of white, when the skin has colours, so that a reader joining the meshes
 // (Mien's Assimp importer does) keeps the skin's colours instead of dropping them for all.
-int addEye(GltfBuilder& builder, const model::TriangleMesh& eye, const std::string& name, int material, bool withColours)
+int addEye(GltfBuilder& builder, const model::TriangleMesh& eye, const std::string& name, int material,
+           bool withColours)
 {
   tinygltf::Primitive primitive;
   primitive.attributes["POSITION"] = builder.addVec3(eye.restPositions(), true);
@@ -176,7 +177,8 @@ int addEye(GltfBuilder& builder, const model::TriangleMesh& eye, const std::stri
 
 // Every planned pose, evaluated once, becomes one target of every mesh: the eyes get the same
 // targets as the skin, so that gaze and head turns move them too, under the same weights.
-void addTargets(GltfBuilder& builder, const model::Face& face, const MorphPlan& plan, const std::vector<MeshOut>& meshes)
+void addTargets(GltfBuilder& builder, const model::Face& face, const MorphPlan& plan,
+                const std::vector<MeshOut>& meshes)
 {
   tinygltf::Model& model = builder.model();
   model::PoseEvaluator evaluator(face);
@@ -272,8 +274,8 @@ public:
     {
       std::ostringstream given;
       given << fps;
-      throw std::invalid_argument(name() + ": option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got " +
-                                  given.str());
+      throw std::invalid_argument(
+        name() + ": option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got " + given.str());
     }
     // Binary for .glb, JSON otherwise (also when --format forces this exporter on another name).
     std::string extension = path.extension().string();
@@ -291,16 +293,16 @@ public:
       throw std::runtime_error(path.string() + ": " + e.what());
     }
     const bool eyes = options.flag("eyes");
-    const Eigen::Index vertices = face.mesh.vertexCount() +
-                                  (eyes ? face.leftEye.vertexCount() + face.rightEye.vertexCount() : 0);
+    const Eigen::Index vertices =
+      face.mesh.vertexCount() + (eyes ? face.leftEye.vertexCount() + face.rightEye.vertexCount() : 0);
     // Positions and normals of the rest shape and of every target, 12 bytes each.
     const double bytes = 24.0 * static_cast<double>(vertices) * static_cast<double>(plan.targets.size() + 1);
     const double fileBytes = binary ? bytes : bytes * 4.0 / 3.0; // .gltf: base64 in the JSON
     if (fileBytes > static_cast<double>(model::limits::maxFileBytes))
     {
-      throw std::runtime_error(path.string() + ": the file would be about " + std::to_string(std::lround(fileBytes / 1e6)) +
-                               " MB with " + std::to_string(plan.targets.size()) +
-                               " morph targets, beyond what Mien reads back (" +
+      throw std::runtime_error(path.string() + ": the file would be about " +
+                               std::to_string(std::lround(fileBytes / 1e6)) + " MB with " +
+                               std::to_string(plan.targets.size()) + " morph targets, beyond what Mien reads back (" +
                                std::to_string(model::limits::maxFileBytes / 1'000'000) +
                                " MB); lower fps, set clip_targets=none or expressions=false");
     }
@@ -314,7 +316,8 @@ public:
     const int texture = withTexture ? addTexture(builder, face, path) : -1;
 
     tinygltf::Model& model = builder.model();
-    std::vector<MeshOut> meshes{{addSkin(builder, face, texture), &face.mesh, &model::PosedFace::positions, &model::PosedFace::normals}};
+    std::vector<MeshOut> meshes{
+      {addSkin(builder, face, texture), &face.mesh, &model::PosedFace::positions, &model::PosedFace::normals}};
     std::vector<std::string> nodeNames{"face"};
     if (eyes && (!face.leftEye.empty() || !face.rightEye.empty()))
     {

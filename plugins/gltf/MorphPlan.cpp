@@ -71,7 +71,8 @@ MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTar
     for (long long f = frames.first; f <= frames.last; ++f)
     {
       const double time = static_cast<double>(f) / rate;
-      plan.targets.push_back({clip.name + "@" + std::to_string(f), clip.evaluate(time, primitives, primitives.defaults())});
+      plan.targets.push_back(
+        {clip.name + "@" + std::to_string(f), clip.evaluate(time, primitives, primitives.defaults())});
       planned.times.push_back(static_cast<float>(time));
     }
     plan.clips.push_back(std::move(planned));

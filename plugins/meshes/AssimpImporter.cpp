@@ -93,7 +93,8 @@ struct Builder
     const size_t base = positions.size() / 3;
     if (base + mesh.mNumVertices > model::limits::maxVertices)
     {
-      throw model::FileFormatError(name + ": too many vertices (the limit is " + std::to_string(model::limits::maxVertices) + ")");
+      throw model::FileFormatError(name + ": too many vertices (the limit is " +
+                                   std::to_string(model::limits::maxVertices) + ")");
     }
     aiMatrix3x3 linear(transform);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v)
@@ -104,7 +105,7 @@ struct Builder
         if (!std::isfinite(c) || std::fabs(c) > 1e30f)
         {
           throw model::FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" vertex " + std::to_string(v) +
-                                ": a coordinate is not a finite number");
+                                       ": a coordinate is not a finite number");
         }
         positions.push_back(c);
       }
@@ -153,7 +154,7 @@ struct Builder
       if (a >= mesh.mNumVertices || b >= mesh.mNumVertices || c >= mesh.mNumVertices)
       {
         throw model::FileFormatError(name + ": mesh \"" + mesh.mName.C_Str() + "\" face " + std::to_string(f) +
-                              ": vertex index out of range (0.." + std::to_string(mesh.mNumVertices - 1) + ")");
+                                     ": vertex index out of range (0.." + std::to_string(mesh.mNumVertices - 1) + ")");
       }
       if (a == b || b == c || a == c)
       {
@@ -168,7 +169,8 @@ struct Builder
     }
     if (triangles.size() / 3 > model::limits::maxTriangles)
     {
-      throw model::FileFormatError(name + ": too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
+      throw model::FileFormatError(name + ": too many triangles (the limit is " +
+                                   std::to_string(model::limits::maxTriangles) + ")");
     }
     for (unsigned k = 0; k < mesh.mNumAnimMeshes; ++k)
     {
@@ -195,7 +197,7 @@ struct Builder
           if (!std::isfinite(c) || std::fabs(c) > 1e30f)
           {
             throw model::FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
-                                  ": a delta is not a finite number");
+                                         ": a delta is not a finite number");
           }
           deltas.push_back(c);
         }
@@ -205,7 +207,7 @@ struct Builder
         if (targetOrder.size() >= model::limits::maxMorphTargets)
         {
           throw model::FileFormatError(name + ": too many morph targets (the limit is " +
-                                std::to_string(model::limits::maxMorphTargets) + ")");
+                                       std::to_string(model::limits::maxMorphTargets) + ")");
         }
         targetOrder.push_back(targetName);
       }
@@ -323,11 +325,11 @@ public:
     if (isDirectX(path))
     {
       throw model::FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
-                                   "malformed ones");
+                                          "malformed ones");
     }
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(
-      name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure);
+    const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
+                                                     aiProcess_ValidateDataStructure);
     if (scene == nullptr)
     {
       throw model::FileFormatError(name + ": " + importer.GetErrorString());
@@ -345,10 +347,10 @@ public:
     }
     const Eigen::Index n = static_cast<Eigen::Index>(builder.positions.size() / 3);
     ImportResult result;
-    result.document = meshOnlyDocument(model::TriangleMesh(
-      Eigen::Map<const Eigen::Matrix3Xf>(builder.positions.data(), 3, n),
-      Eigen::Map<const Eigen::Matrix3Xi>(builder.triangles.data(), 3,
-                                         static_cast<Eigen::Index>(builder.triangles.size() / 3))));
+    result.document = meshOnlyDocument(
+      model::TriangleMesh(Eigen::Map<const Eigen::Matrix3Xf>(builder.positions.data(), 3, n),
+                          Eigen::Map<const Eigen::Matrix3Xi>(builder.triangles.data(), 3,
+                                                             static_cast<Eigen::Index>(builder.triangles.size() / 3))));
     if (builder.allColoured && !builder.colours.empty())
     {
       result.document.face.skinColours = Eigen::Map<const Eigen::Matrix3Xf>(builder.colours.data(), 3, n);
@@ -371,7 +373,8 @@ public:
     {
       if (builder.trianglesByMaterial.size() > model::limits::maxMeshParts)
       {
-        throw model::FileFormatError(name + ": too many materials (the limit is " + std::to_string(model::limits::maxMeshParts) + ")");
+        throw model::FileFormatError(name + ": too many materials (the limit is " +
+                                     std::to_string(model::limits::maxMeshParts) + ")");
       }
       std::set<std::string> partNames;
       for (auto& [index, triangles] : builder.trianglesByMaterial)
@@ -381,8 +384,9 @@ public:
           continue;
         }
         bool renamed = false;
-        model::MeshPart part = index < scene->mNumMaterials ? partOf(*scene->mMaterials[index], index, renamed)
-                                                      : model::MeshPart{"material " + std::to_string(index), {}, {}};
+        model::MeshPart part = index < scene->mNumMaterials
+                                 ? partOf(*scene->mMaterials[index], index, renamed)
+                                 : model::MeshPart{"material " + std::to_string(index), {}, {}};
         renamedParts += renamed;
         // Part names are unique (a project refuses two of one name): "skin", "skin (3)", ...
         const std::string base = part.name.size() + 24 <= model::limits::maxNameBytes ? part.name : "material";
@@ -404,11 +408,13 @@ public:
             model::EmbeddedImage image;
             if (const auto problem = embeddedImageOf(embedded, image))
             {
-              result.warnings.push_back(name + ": the base-colour image " + *problem + "; the face shows its colours instead");
+              result.warnings.push_back(name + ": the base-colour image " + *problem +
+                                        "; the face shows its colours instead");
             }
             else if (face.uvs.cols() == 0)
             {
-              result.warnings.push_back(name + ": the embedded base-colour image ignored: the mesh has no texture coordinates");
+              result.warnings.push_back(
+                name + ": the embedded base-colour image ignored: the mesh has no texture coordinates");
             }
             else
             {

@@ -4,9 +4,9 @@
 // keyword alone on the first line, the counts on the next, one vertex (x y z) or face (count and
 // indices) a line, the file's own number texts; no comments, colours or edge count.
 
+#include "meshes/ValidatedMesh.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
-#include "meshes/ValidatedMesh.h"
 
 #include <cmath>
 
@@ -92,7 +92,8 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
     const std::string where = "vertex " + std::to_string(v);
     if (!s.nextLine())
     {
-      s.fail("the file ends early: " + std::to_string(vertexCount) + " vertices declared, " + std::to_string(v) + " found");
+      s.fail("the file ends early: " + std::to_string(vertexCount) + " vertices declared, " + std::to_string(v) +
+             " found");
     }
     for (const char* axis : {"x", "y", "z"})
     {

@@ -8,10 +8,10 @@
 
 #include "meshes/MeshImporters.h"
 
+#include "meshes/ValidatedMesh.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/Limits.h"
 #include "model/base/TemporaryFile.h"
-#include "meshes/ValidatedMesh.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -68,8 +68,8 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
   const size_t n = checked.vertexCount();
   if (om.n_vertices() < n)
   {
-    throw model::FileFormatError(name + ": OpenMesh read " + std::to_string(om.n_vertices()) + " vertices, the file has " +
-                          std::to_string(n));
+    throw model::FileFormatError(name + ": OpenMesh read " + std::to_string(om.n_vertices()) +
+                                 " vertices, the file has " + std::to_string(n));
   }
   Eigen::Matrix3Xf positions(3, static_cast<Eigen::Index>(n));
   for (size_t v = 0; v < n; ++v)
@@ -80,7 +80,7 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
       if (p[c] != checked.positions[3 * v + static_cast<size_t>(c)])
       {
         throw model::FileFormatError(name + ": element vertex " + std::to_string(v) +
-                              ": OpenMesh read a different coordinate than the file holds");
+                                     ": OpenMesh read a different coordinate than the file holds");
       }
       positions(c, static_cast<Eigen::Index>(v)) = p[c];
     }
@@ -99,9 +99,9 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
     const int end = checked.polygonOffsets[p + 1];
     for (int i = begin + 1; i + 1 < end; ++i)
     {
-      triangles.insert(triangles.end(), {checked.indices[static_cast<size_t>(begin)],
-                                         checked.indices[static_cast<size_t>(i)],
-                                         checked.indices[static_cast<size_t>(i + 1)]});
+      triangles.insert(triangles.end(),
+                       {checked.indices[static_cast<size_t>(begin)], checked.indices[static_cast<size_t>(i)],
+                        checked.indices[static_cast<size_t>(i + 1)]});
     }
   }
   Eigen::Matrix3Xi tri =

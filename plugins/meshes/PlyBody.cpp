@@ -1,10 +1,10 @@
 // PLY's body, read through the header's layout: the values of each element's properties from
 // ASCII tokens (one element a line) or binary bytes (either byte order), each checked.
 
-#include "model/mesh/FaceImage.h"
+#include "meshes/PlyFormat.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
-#include "meshes/PlyFormat.h"
+#include "model/mesh/FaceImage.h"
 
 #include <algorithm>
 #include <bit>
@@ -131,14 +131,46 @@ private:
     }
     switch (type)
     {
-    case Type::int8: { int8_t v; std::memcpy(&v, raw, 1); return v; }
-    case Type::uint8: { uint8_t v; std::memcpy(&v, raw, 1); return v; }
-    case Type::int16: { int16_t v; std::memcpy(&v, raw, 2); return v; }
-    case Type::uint16: { uint16_t v; std::memcpy(&v, raw, 2); return v; }
-    case Type::int32: { int32_t v; std::memcpy(&v, raw, 4); return v; }
-    case Type::uint32: { uint32_t v; std::memcpy(&v, raw, 4); return v; }
-    case Type::float32: { float v; std::memcpy(&v, raw, 4); return v; }
-    case Type::float64: { double v; std::memcpy(&v, raw, 8); return v; }
+      case Type::int8: {
+        int8_t v;
+        std::memcpy(&v, raw, 1);
+        return v;
+      }
+      case Type::uint8: {
+        uint8_t v;
+        std::memcpy(&v, raw, 1);
+        return v;
+      }
+      case Type::int16: {
+        int16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case Type::uint16: {
+        uint16_t v;
+        std::memcpy(&v, raw, 2);
+        return v;
+      }
+      case Type::int32: {
+        int32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Type::uint32: {
+        uint32_t v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Type::float32: {
+        float v;
+        std::memcpy(&v, raw, 4);
+        return v;
+      }
+      case Type::float64: {
+        double v;
+        std::memcpy(&v, raw, 8);
+        return v;
+      }
     }
     return 0;
   }
@@ -153,7 +185,10 @@ private:
 };
 
 // Within a project's range of numbers, as coordinates are.
-bool projectNumber(double value) { return std::isfinite(value) && std::fabs(value) <= 1e30; }
+bool projectNumber(double value)
+{
+  return std::isfinite(value) && std::fabs(value) <= 1e30;
+}
 
 void readVertices(ValueSource& source, const Layout& layout, ValidatedMesh& mesh)
 {

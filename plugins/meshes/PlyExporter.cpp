@@ -27,7 +27,7 @@ struct PlyPiece
   const Eigen::Matrix3Xf* normals;
   const Eigen::Matrix3Xi* triangles;
   const Eigen::Matrix3Xf* colours; // null: white (eyeballs carry no skin colour)
-  const Eigen::Matrix2Xf* uvs;      // null: (0, 0) (eyeballs carry no UVs)
+  const Eigen::Matrix2Xf* uvs;     // null: (0, 0) (eyeballs carry no UVs)
 };
 
 // The `comment TextureFile NAME` line (MeshLab's convention, which our importer reads), naming the
@@ -160,7 +160,8 @@ public:
       }
       if (!face.rightEye.empty())
       {
-        pieces.push_back({&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr, nullptr});
+        pieces.push_back(
+          {&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr, nullptr});
       }
     }
     Eigen::Index vertices = 0;

@@ -13,7 +13,17 @@
 namespace mien::meshes::ply
 {
 
-enum class Type { int8, uint8, int16, uint16, int32, uint32, float32, float64 };
+enum class Type
+{
+  int8,
+  uint8,
+  int16,
+  uint16,
+  int32,
+  uint32,
+  float32,
+  float64
+};
 
 bool parseType(std::string_view t, Type& type);
 size_t typeSize(Type t);
@@ -38,7 +48,12 @@ struct Element
   std::vector<Property> properties;
 };
 
-enum class Format { ascii, little, big };
+enum class Format
+{
+  ascii,
+  little,
+  big
+};
 
 struct Header
 {
@@ -60,8 +75,8 @@ struct Layout
   const Element* face = nullptr;
   int xyz[3] = {-1, -1, -1};
   int rgb[3] = {-1, -1, -1};
-  bool colours = false;   // red, green and blue all present
-  int uv[2] = {-1, -1};   // the first pair of texture coordinates present in full
+  bool colours = false; // red, green and blue all present
+  int uv[2] = {-1, -1}; // the first pair of texture coordinates present in full
   bool uvs = false;
   int listIndex = -1;     // the face's vertex index list
   int texcoordIndex = -1; // MeshLab's per-corner ("wedge") texture coordinates

@@ -2,9 +2,9 @@
 // the coordinates, colours, texture coordinates and index list, checked against what OpenMesh
 // (which reads the file after us) can read.
 
+#include "meshes/PlyFormat.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
-#include "meshes/PlyFormat.h"
 
 #include <algorithm>
 
@@ -14,9 +14,9 @@ namespace mien::meshes::ply
 bool parseType(std::string_view t, Type& type)
 {
   static const std::pair<const char*, Type> names[] = {
-    {"char", Type::int8},     {"int8", Type::int8},       {"uchar", Type::uint8},   {"uint8", Type::uint8},
-    {"short", Type::int16},   {"int16", Type::int16},     {"ushort", Type::uint16}, {"uint16", Type::uint16},
-    {"int", Type::int32},     {"int32", Type::int32},     {"uint", Type::uint32},   {"uint32", Type::uint32},
+    {"char", Type::int8},     {"int8", Type::int8},       {"uchar", Type::uint8},    {"uint8", Type::uint8},
+    {"short", Type::int16},   {"int16", Type::int16},     {"ushort", Type::uint16},  {"uint16", Type::uint16},
+    {"int", Type::int32},     {"int32", Type::int32},     {"uint", Type::uint32},    {"uint32", Type::uint32},
     {"float", Type::float32}, {"float32", Type::float32}, {"double", Type::float64}, {"float64", Type::float64}};
   for (const auto& [name, value] : names)
   {
@@ -33,30 +33,33 @@ size_t typeSize(Type t)
 {
   switch (t)
   {
-  case Type::int8:
-  case Type::uint8: return 1;
-  case Type::int16:
-  case Type::uint16: return 2;
-  case Type::int32:
-  case Type::uint32:
-  case Type::float32: return 4;
-  case Type::float64: return 8;
+    case Type::int8:
+    case Type::uint8: return 1;
+    case Type::int16:
+    case Type::uint16: return 2;
+    case Type::int32:
+    case Type::uint32:
+    case Type::float32: return 4;
+    case Type::float64: return 8;
   }
   return 0;
 }
 
-bool isInteger(Type t) { return t != Type::float32 && t != Type::float64; }
+bool isInteger(Type t)
+{
+  return t != Type::float32 && t != Type::float64;
+}
 
 std::pair<long long, long long> integerRange(Type t)
 {
   switch (t)
   {
-  case Type::int8: return {-128, 127};
-  case Type::uint8: return {0, 255};
-  case Type::int16: return {-32768, 32767};
-  case Type::uint16: return {0, 65535};
-  case Type::int32: return {-2147483648LL, 2147483647LL};
-  default: return {0, 4294967295LL};
+    case Type::int8: return {-128, 127};
+    case Type::uint8: return {0, 255};
+    case Type::int16: return {-32768, 32767};
+    case Type::uint16: return {0, 65535};
+    case Type::int32: return {-2147483648LL, 2147483647LL};
+    default: return {0, 4294967295LL};
   }
 }
 
@@ -64,14 +67,14 @@ const char* typeName(Type t)
 {
   switch (t)
   {
-  case Type::int8: return "char";
-  case Type::uint8: return "uchar";
-  case Type::int16: return "short";
-  case Type::uint16: return "ushort";
-  case Type::int32: return "int";
-  case Type::uint32: return "uint";
-  case Type::float32: return "float";
-  case Type::float64: return "double";
+    case Type::int8: return "char";
+    case Type::uint8: return "uchar";
+    case Type::int16: return "short";
+    case Type::uint16: return "ushort";
+    case Type::int32: return "int";
+    case Type::uint32: return "uint";
+    case Type::float32: return "float";
+    case Type::float64: return "double";
   }
   return "";
 }
@@ -89,7 +92,8 @@ size_t findDataStart(const std::string& bytes, const std::string& name)
   for (size_t pos = 0; pos < bytes.size() && pos <= 1'000'000;)
   {
     const size_t end = bytes.find('\n', pos);
-    std::string_view line = std::string_view(bytes).substr(pos, end == std::string::npos ? std::string::npos : end - pos);
+    std::string_view line =
+      std::string_view(bytes).substr(pos, end == std::string::npos ? std::string::npos : end - pos);
     line.remove_prefix(std::min(line.size(), line.find_first_not_of(" \t\r\f\v")));
     if (line.substr(0, 10) == "end_header" &&
         (line.size() == 10 || std::string_view(" \t\r\f\v").find(line[10]) != std::string_view::npos))
@@ -186,10 +190,14 @@ private:
   void format()
   {
     const std::string_view f = h_.token();
-    if (f == "ascii") header_.format = Format::ascii;
-    else if (f == "binary_little_endian") header_.format = Format::little;
-    else if (f == "binary_big_endian") header_.format = Format::big;
-    else h_.fail("unknown PLY format \"" + std::string(f) + "\"");
+    if (f == "ascii")
+      header_.format = Format::ascii;
+    else if (f == "binary_little_endian")
+      header_.format = Format::little;
+    else if (f == "binary_big_endian")
+      header_.format = Format::big;
+    else
+      h_.fail("unknown PLY format \"" + std::string(f) + "\"");
     if (h_.token() != "1.0")
     {
       h_.fail("expected PLY version 1.0");
@@ -390,9 +398,9 @@ size_t faceLayout(Format format, Layout& layout, const std::string& name)
   }
   if (format != Format::ascii && (typeSize(list.countType) == 2 || typeSize(list.type) == 2))
   {
-    throw model::FileFormatError(name + ": face property \"" + list.name + "\" (list " + typeName(list.countType) +
-                                 " " + typeName(list.type) + "): binary counts and indices must be 8- or 32-bit integers" +
-                                 openMesh + "reads no others)");
+    throw model::FileFormatError(
+      name + ": face property \"" + list.name + "\" (list " + typeName(list.countType) + " " + typeName(list.type) +
+      "): binary counts and indices must be 8- or 32-bit integers" + openMesh + "reads no others)");
   }
   return faceMinBytes;
 }

@@ -1,9 +1,9 @@
 // PLY (ASCII, binary little- and big-endian) checked in full before OpenMesh reads it: the
 // header (PlyHeader.cpp), the body (PlyBody.cpp), then what OpenMesh reads in its place.
 
-#include "model/base/FileFormatError.h"
 #include "meshes/PlyFormat.h"
 #include "meshes/ValidatedMesh.h"
+#include "model/base/FileFormatError.h"
 
 #include <algorithm>
 #include <bit>
@@ -112,8 +112,7 @@ ValidatedMesh validatePly(const std::string& bytes, const std::string& name)
   ValidatedMesh mesh;
   mesh.textureFile = header.textureFile;
   ply::readBody(bytes, header, layout, name, mesh);
-  mesh.forOpenMesh =
-    layout.texcoordIndex >= 0 ? positionsAndPolygons(mesh, layout) : headerAnew(bytes, header, layout);
+  mesh.forOpenMesh = layout.texcoordIndex >= 0 ? positionsAndPolygons(mesh, layout) : headerAnew(bytes, header, layout);
   return mesh;
 }
 

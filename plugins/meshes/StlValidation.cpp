@@ -2,9 +2,9 @@
 // checked in full before OpenMesh reads it. Equal positions are merged into shared vertices in
 // order of first occurrence, comparing values (so -0 and 0 are one), like OpenMesh's reader.
 
+#include "meshes/ValidatedMesh.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
-#include "meshes/ValidatedMesh.h"
 
 #include <array>
 #include <cmath>
@@ -91,7 +91,7 @@ ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
   if (count > model::limits::maxTriangles)
   {
     throw model::FileFormatError(name + ": too many triangles (" + std::to_string(count) + ", the limit is " +
-                          std::to_string(model::limits::maxTriangles) + ")");
+                                 std::to_string(model::limits::maxTriangles) + ")");
   }
   ValidatedMesh mesh;
   Merger merger(mesh);
@@ -103,7 +103,8 @@ ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
     {
       if (!std::isfinite(c) || std::fabs(c) > 1e30f)
       {
-        throw model::FileFormatError(name + ": triangle " + std::to_string(t) + ": a coordinate is not a finite number");
+        throw model::FileFormatError(name + ": triangle " + std::to_string(t) +
+                                     ": a coordinate is not a finite number");
       }
     }
     merger.add(corners);
@@ -119,7 +120,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
     if (static_cast<unsigned char>(c) < 0x20 && c != '\n' && c != '\r' && c != '\t')
     {
       throw model::FileFormatError(name + ": unreadable bytes: neither a binary STL (its size does not match the "
-                                   "triangle count at byte 80) nor a text one");
+                                          "triangle count at byte 80) nor a text one");
     }
   }
   model::TextScanner s(bytes, name);
@@ -247,11 +248,11 @@ ValidatedMesh validateStl(const std::string& bytes, const std::string& name)
     uint32_t count = 0;
     std::memcpy(&count, bytes.data() + 80, 4);
     throw model::FileFormatError(name + ": not an STL file: a binary STL declaring " + std::to_string(count) +
-                          " triangles must be " + std::to_string(84 + 50ULL * count) + " bytes, this one is " +
-                          std::to_string(bytes.size()) + ", and it does not start with \"solid\"");
+                                 " triangles must be " + std::to_string(84 + 50ULL * count) + " bytes, this one is " +
+                                 std::to_string(bytes.size()) + ", and it does not start with \"solid\"");
   }
   throw model::FileFormatError(name + ": not an STL file: too short for a binary STL (" + std::to_string(bytes.size()) +
-                        " bytes) and it does not start with \"solid\"");
+                               " bytes) and it does not start with \"solid\"");
 }
 
 } // namespace mien::meshes

@@ -21,13 +21,13 @@ namespace mien::meshes
 
 struct ValidatedMesh
 {
-  std::vector<float> positions;     // x y z per vertex, in file order
-  std::vector<int> polygonOffsets;  // polygon p is indices[offsets[p] .. offsets[p + 1])
+  std::vector<float> positions;    // x y z per vertex, in file order
+  std::vector<int> polygonOffsets; // polygon p is indices[offsets[p] .. offsets[p + 1])
   std::vector<int> indices;
-  std::vector<float> colours;       // r g b in 0..1 per vertex, or empty
-  std::vector<float> uvs;           // u v per vertex (PLY s t, u v, texture_u texture_v, or the first
-                                    // of MeshLab's per-corner texcoord list), or empty
-  std::string textureFile;          // PLY `comment TextureFile NAME` (MeshLab's), as written
+  std::vector<float> colours; // r g b in 0..1 per vertex, or empty
+  std::vector<float> uvs;     // u v per vertex (PLY s t, u v, texture_u texture_v, or the first
+                              // of MeshLab's per-corner texcoord list), or empty
+  std::string textureFile;    // PLY `comment TextureFile NAME` (MeshLab's), as written
   std::vector<std::string> warnings;
   std::string forOpenMesh; // what OpenMesh reads in place of the file (empty: the file as it is)
 

@@ -67,8 +67,8 @@ public:
     long long value = 0;
     if (!model::parseWhole(std::string_view(w), value) || value < min || value > max)
     {
-      fail(std::string("expected ") + what + " (an integer in [" + std::to_string(min) + ", " +
-           std::to_string(max) + "]), got \"" + w + "\"");
+      fail(std::string("expected ") + what + " (an integer in [" + std::to_string(min) + ", " + std::to_string(max) +
+           "]), got \"" + w + "\"");
     }
     return value;
   }
@@ -121,8 +121,7 @@ bool looksLikeWatersData(const fs::path& path)
     return fs::is_regular_file(path / "faceline.dat", ec);
   }
   const std::string name = path.filename().string();
-  return (name == "faceline.dat" || name == "index.dat" || name == "muscle.dat" ||
-          name == "expression-macros.dat") &&
+  return (name == "faceline.dat" || name == "index.dat" || name == "muscle.dat" || name == "expression-macros.dat") &&
          fs::is_regular_file(path.parent_path() / "faceline.dat", ec);
 }
 
@@ -176,11 +175,13 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
   // follows it. We store them counter-clockwise (outward normals by the right-hand rule).
   Tokens index(folder / "index.dat", texts.index);
   // Each record gives up to two triangles and their two mirrors.
-  const int records = static_cast<int>(index.integer("the polygon count", 1, static_cast<long long>(model::limits::maxTriangles / 4)));
+  const int records =
+    static_cast<int>(index.integer("the polygon count", 1, static_cast<long long>(model::limits::maxTriangles / 4)));
   std::vector<int> triangles;
   const auto addTriangle = [&](int a, int b, int c) {
     triangles.insert(triangles.end(), {c, b, a});
-    const int ma = mirror[static_cast<size_t>(a)], mb = mirror[static_cast<size_t>(b)], mc = mirror[static_cast<size_t>(c)];
+    const int ma = mirror[static_cast<size_t>(a)], mb = mirror[static_cast<size_t>(b)],
+              mc = mirror[static_cast<size_t>(c)];
     triangles.insert(triangles.end(), {mc, ma, mb});
   };
   for (int r = 0; r < records; ++r)
@@ -200,7 +201,8 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
     {
       if (first > half)
       {
-        index.fail("node " + std::to_string(first) + " is out of range (faceline.dat has " + std::to_string(half) + ")");
+        index.fail("node " + std::to_string(first) + " is out of range (faceline.dat has " + std::to_string(half) +
+                   ")");
       }
       node[0] = static_cast<int>(first) - 1;
       for (int i = 1; i < 4; ++i)
@@ -240,11 +242,13 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
   {
     index.fail("no triangles: every polygon is degenerate once the midline is welded");
   }
-  doc.face.mesh = model::TriangleMesh(std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
+  doc.face.mesh = model::TriangleMesh(
+    std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
 
   // Muscles, in file order (expressions refer to them by position).
   Tokens muscles(folder / "muscle.dat", texts.muscle);
-  const int muscleCount = static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(model::limits::maxMuscles)));
+  const int muscleCount =
+    static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(model::limits::maxMuscles)));
   for (int m = 0; m < muscleCount; ++m)
   {
     model::LinearMuscle muscle;
@@ -268,7 +272,8 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
     // The project reader's rules too, so that what is read here can be saved and loaded back.
     if (muscle.head == muscle.tail || muscle.falloffStart < 0 || !(muscle.falloffEnd > 0))
     {
-      muscles.fail("muscle " + muscle.name + ": expected a head different from the tail and fall-off distances >= 0 and > 0");
+      muscles.fail("muscle " + muscle.name +
+                   ": expected a head different from the tail and fall-off distances >= 0 and > 0");
     }
     if (model::PrimitiveSet::isReservedName(muscle.name))
     {
@@ -288,7 +293,7 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
   {
     const std::string partner = m.side == model::Side::Left    ? "Right_" + m.name.substr(5)
                                 : m.side == model::Side::Right ? "Left_" + m.name.substr(6)
-                                                        : std::string();
+                                                               : std::string();
     if (!partner.empty() && doc.face.rig.findMuscle(partner) >= 0)
     {
       m.mirror = partner;

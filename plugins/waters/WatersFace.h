@@ -35,6 +35,6 @@ struct WatersTexts
   std::optional<std::string> macros; // expression-macros.dat, when there is one
 };
 model::Document parseWatersFace(const WatersTexts& texts, const std::filesystem::path& folder,
-                         std::vector<std::string>& warnings);
+                                std::vector<std::string>& warnings);
 
 } // namespace mien::waters

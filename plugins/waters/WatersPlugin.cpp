@@ -15,7 +15,10 @@ public:
   {
     return mien::plugin::providesMesh | mien::plugin::providesMuscles | mien::plugin::providesExpressions;
   }
-  int score(const std::filesystem::path& path) const override { return mien::waters::looksLikeWatersData(path) ? 80 : 0; }
+  int score(const std::filesystem::path& path) const override
+  {
+    return mien::waters::looksLikeWatersData(path) ? 80 : 0;
+  }
   mien::plugin::ImportResult read(const std::filesystem::path& path, const mien::plugin::Options&) const override
   {
     mien::plugin::ImportResult result;

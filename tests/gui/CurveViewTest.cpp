@@ -2,17 +2,17 @@
 // (xcb) display. The fixture plays the application: it records every clipEdited and calls
 // setClip back, as the undo stack will.
 
-#include "gui/curves/CurveEditorPanel.h"
 #include "gui/curves/CurveView.h"
+#include "gui/curves/CurveEditorPanel.h"
 #include "gui/curves/TimelineWidget.h"
 #include "gui/curves/TransportBar.h"
 
 #include <QApplication>
 #include <QCheckBox>
 #include <QLabel>
-#include <QToolBar>
 #include <QMouseEvent>
 #include <QTest>
+#include <QToolBar>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QWheelEvent>
@@ -21,15 +21,15 @@
 
 #include <cmath>
 
+using mien::gui::CurveView;
+using mien::gui::KeyRef;
+using mien::gui::TangentSide;
 using mien::model::Clip;
 using mien::model::Curve;
 using mien::model::Extrapolation;
 using mien::model::HandleType;
 using mien::model::Interpolation;
 using mien::model::Key;
-using mien::gui::CurveView;
-using mien::gui::KeyRef;
-using mien::gui::TangentSide;
 
 namespace
 {
@@ -63,8 +63,8 @@ struct Edit
   int mergeId;
 };
 
-void send(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button,
-          Qt::MouseButtons buttons, Qt::KeyboardModifiers modifiers)
+void send(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
+          Qt::KeyboardModifiers modifiers)
 {
   QMouseEvent event(type, pos, w->mapToGlobal(pos), button, buttons, modifiers);
   QApplication::sendEvent(w, &event);
@@ -80,11 +80,10 @@ protected:
     ASSERT_TRUE(QTest::qWaitForWindowExposed(&view));
     view.setClip(testClip());
     view.setVisibleRange(0, 2, 0, 1); // 411 px per second, 400 px per unit value
-    QObject::connect(&view, &CurveView::clipEdited,
-                     [this](const Clip& after, const QString& action, int mergeId) {
-                       edits.push_back({after, action, mergeId});
-                       view.setClip(after);
-                     });
+    QObject::connect(&view, &CurveView::clipEdited, [this](const Clip& after, const QString& action, int mergeId) {
+      edits.push_back({after, action, mergeId});
+      view.setClip(after);
+    });
   }
 
   QPointF at(const std::string& primitive, std::size_t index) const
@@ -99,8 +98,7 @@ protected:
     send(&view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, mods);
     for (int i = 1; i <= steps; ++i)
     {
-      send(&view, QEvent::MouseMove, from + (to - from) * i / steps, Qt::NoButton, Qt::LeftButton,
-           mods);
+      send(&view, QEvent::MouseMove, from + (to - from) * i / steps, Qt::NoButton, Qt::LeftButton, mods);
     }
     send(&view, QEvent::MouseButtonRelease, to, Qt::LeftButton, Qt::NoButton, mods);
   }
@@ -231,8 +229,7 @@ TEST_F(CurveViewTest, EscapeCancelsADragWithinItsUndoStep)
   const Clip original = view.currentClip();
   const QPointF from = at("jaw", 1);
   send(&view, QEvent::MouseButtonPress, from, Qt::LeftButton, Qt::LeftButton, Qt::NoModifier);
-  send(&view, QEvent::MouseMove, from + QPointF(80, 50), Qt::NoButton, Qt::LeftButton,
-       Qt::NoModifier);
+  send(&view, QEvent::MouseMove, from + QPointF(80, 50), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   ASSERT_EQ(edits.size(), 1u);
   EXPECT_FALSE(edits.back().clip == original);
   QTest::keyClick(&view, Qt::Key_Escape);
@@ -240,10 +237,8 @@ TEST_F(CurveViewTest, EscapeCancelsADragWithinItsUndoStep)
   EXPECT_TRUE(edits.back().clip == original);
   EXPECT_EQ(edits.back().mergeId, edits.front().mergeId);
   // Further moves of the same press do nothing.
-  send(&view, QEvent::MouseMove, from + QPointF(120, 50), Qt::NoButton, Qt::LeftButton,
-       Qt::NoModifier);
-  send(&view, QEvent::MouseButtonRelease, from + QPointF(120, 50), Qt::LeftButton, Qt::NoButton,
-       Qt::NoModifier);
+  send(&view, QEvent::MouseMove, from + QPointF(120, 50), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
+  send(&view, QEvent::MouseButtonRelease, from + QPointF(120, 50), Qt::LeftButton, Qt::NoButton, Qt::NoModifier);
   EXPECT_EQ(edits.size(), 2u);
   EXPECT_EQ(view.selectedKeys(), (std::vector<KeyRef>{{"jaw", 1}}));
 }
@@ -404,7 +399,7 @@ TEST_F(CurveViewTest, KeyboardSelectAllAndFrame)
   const QRectF r = view.visibleRange();
   EXPECT_LT(r.left(), 0.0);
   EXPECT_GT(r.right(), 1.5);
-  EXPECT_LT(r.top(), 0.0);   // top() is the smallest value
+  EXPECT_LT(r.top(), 0.0); // top() is the smallest value
   EXPECT_GT(r.bottom(), 1.0);
 }
 
@@ -412,8 +407,8 @@ TEST_F(CurveViewTest, WheelZoomsAboutTheCursorAndCtrlZoomsValuesOnly)
 {
   const QPointF cursor = view.viewToScreen({0.5, 0.25});
   auto wheel = [&](int delta, Qt::KeyboardModifiers mods) {
-    QWheelEvent event(cursor, view.mapToGlobal(cursor), QPoint(), QPoint(0, delta), Qt::NoButton,
-                      mods, Qt::NoScrollPhase, false);
+    QWheelEvent event(cursor, view.mapToGlobal(cursor), QPoint(), QPoint(0, delta), Qt::NoButton, mods,
+                      Qt::NoScrollPhase, false);
     QApplication::sendEvent(&view, &event);
   };
   wheel(120, Qt::NoModifier); // in
@@ -462,14 +457,11 @@ TEST(TimelineWidget, ClickAndDragRequestThePlayheadOnFrames)
   timeline.setClip(testClip());
   EXPECT_EQ(timeline.shownEnd(), 1.5);
   std::vector<double> requested;
-  QObject::connect(&timeline, &mien::gui::TimelineWidget::playheadRequested,
-                   [&](double t) { requested.push_back(t); });
-  QTest::mouseClick(&timeline, Qt::LeftButton, Qt::NoModifier,
-                    QPoint(static_cast<int>(timeline.timeToX(0.73)), 20));
+  QObject::connect(&timeline, &mien::gui::TimelineWidget::playheadRequested, [&](double t) { requested.push_back(t); });
+  QTest::mouseClick(&timeline, Qt::LeftButton, Qt::NoModifier, QPoint(static_cast<int>(timeline.timeToX(0.73)), 20));
   ASSERT_EQ(requested.size(), 1u);
   EXPECT_DOUBLE_EQ(requested[0], 0.7);
-  send(&timeline, QEvent::MouseMove, QPointF(timeline.timeToX(1.28), 20), Qt::NoButton,
-       Qt::LeftButton, Qt::NoModifier);
+  send(&timeline, QEvent::MouseMove, QPointF(timeline.timeToX(1.28), 20), Qt::NoButton, Qt::LeftButton, Qt::NoModifier);
   ASSERT_EQ(requested.size(), 2u);
   EXPECT_DOUBLE_EQ(requested[1], 1.3);
   EXPECT_NEAR(timeline.xToTime(timeline.timeToX(0.42)), 0.42, 1e-12);
@@ -479,8 +471,7 @@ TEST(TransportBar, ReportsUserActionsButNotProgrammaticState)
 {
   mien::gui::TransportBar bar;
   std::vector<bool> played;
-  QObject::connect(&bar, &mien::gui::TransportBar::playToggled,
-                   [&](bool on) { played.push_back(on); });
+  QObject::connect(&bar, &mien::gui::TransportBar::playToggled, [&](bool on) { played.push_back(on); });
   bar.setPlaying(true);
   EXPECT_TRUE(played.empty());
   EXPECT_TRUE(bar.isPlaying());
@@ -488,8 +479,7 @@ TEST(TransportBar, ReportsUserActionsButNotProgrammaticState)
   EXPECT_EQ(played, std::vector<bool>{false});
   bar.setTime(1.5);
   bar.setFps(24);
-  EXPECT_TRUE(bar.timeLabel()->text().contains("frame 36"))
-    << bar.timeLabel()->text().toStdString();
+  EXPECT_TRUE(bar.timeLabel()->text().contains("frame 36")) << bar.timeLabel()->text().toStdString();
 }
 
 TEST(CurveEditorPanel, ForwardsEditsAndListsCurvesWithVisibility)

@@ -2,23 +2,23 @@
 // unticking one hides it in the viewport, the texture can be switched off; and the options
 // dialog built from a plugin's declared options gives text the plugin interface accepts.
 
-#include "model/generator/DefaultFace.h"
+#include "GuiTestSupport.h"
 #include "common/DocumentLoader.h"
 #include "gui/FaceViewport.h"
-#include "GuiTestSupport.h"
 #include "gui/MainWindow.h"
 #include "gui/PluginOptionsDialog.h"
+#include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
 
 #include <gtest/gtest.h>
 
 #include <QCheckBox>
 #include <QComboBox>
-#include <QTemporaryDir>
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QSpinBox>
+#include <QTemporaryDir>
 
 namespace
 {

@@ -2,9 +2,9 @@
 // autosave; the next start finds the recovery file and recovers exactly what was autosaved.
 // The killed workstation is this test program itself, run again with only the child test.
 
+#include "GuiTestSupport.h"
 #include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
-#include "GuiTestSupport.h"
 #include "gui/MainWindow.h"
 #include "model/formats/ProjectFile.h"
 
@@ -68,7 +68,7 @@ TEST(Recovery, AfterTheWorkstationIsKilledItsAutosaveIsRecovered)
   }
   ASSERT_TRUE(std::filesystem::exists(recovery)) << "autosave wrote " << recovery << " within 30 s";
   mien::testing::settle(200); // an autosave is atomic: any moment is a fine moment to kill
-  child.kill(); // SIGKILL: no close event, no clean-up
+  child.kill();               // SIGKILL: no close event, no clean-up
   ASSERT_TRUE(child.waitForFinished(10000));
   EXPECT_EQ(child.exitStatus(), QProcess::CrashExit);
   ASSERT_TRUE(std::filesystem::exists(recovery)) << "a crash leaves the recovery file";

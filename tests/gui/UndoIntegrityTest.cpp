@@ -4,11 +4,10 @@
 // back exactly the state recorded after each step: undo-all/redo-all alone cannot see two
 // gestures wrongly merged into one step.
 
-#include "model/generator/DefaultFace.h"
-#include "model/document/RigEdits.h"
 #include "gui/MergeId.h"
 #include "gui/Session.h"
-#include "gui/MergeId.h"
+#include "model/document/RigEdits.h"
+#include "model/generator/DefaultFace.h"
 
 #include <gtest/gtest.h>
 
@@ -105,7 +104,8 @@ void randomEdit(Session& session, std::mt19937& rng, int kind, int mergeId)
       }
       else if (library.size() > 0 && unit(rng) < 0.5f)
       {
-        library.rename(library.expressions()[static_cast<size_t>(pick(library.size()))].name, "Renamed " + std::to_string(rng()));
+        library.rename(library.expressions()[static_cast<size_t>(pick(library.size()))].name,
+                       "Renamed " + std::to_string(rng()));
       }
       else
       {

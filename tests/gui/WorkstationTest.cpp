@@ -3,18 +3,18 @@
 // change the clip, the timeline plays, modes switch without losing edits, and a saved project
 // reopens equal.
 
+#include "GuiTestSupport.h"
 #include "gui/AnimationPanel.h"
-#include "gui/curves/CurveEditorPanel.h"
-#include "gui/curves/CurveView.h"
 #include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
 #include "gui/FaceViewport.h"
-#include "GuiTestSupport.h"
-#include "gui/MainWindow.h"
 #include "gui/LogPanel.h"
+#include "gui/MainWindow.h"
 #include "gui/MergeId.h"
 #include "gui/MuscleEditor.h"
 #include "gui/Playback.h"
+#include "gui/curves/CurveEditorPanel.h"
+#include "gui/curves/CurveView.h"
 #include "model/formats/ProjectFile.h"
 
 #include <gtest/gtest.h>
@@ -114,7 +114,8 @@ TEST_F(Workstation, ASliderMovesTheFaceAndUndoRestoresItExactly)
   const Eigen::Matrix3Xf smiling = window->viewport()->posed().positions;
   EXPECT_GT((smiling - rest).cwiseAbs().maxCoeff(), 1e-3f) << "the zygomatic pulls the mouth corner";
   // Linked pair: the right side moved too, mirrored.
-  EXPECT_FLOAT_EQ(session().pose().values.at("Right_Zygomatic_Major"), session().pose().values.at("Left_Zygomatic_Major"));
+  EXPECT_FLOAT_EQ(session().pose().values.at("Right_Zygomatic_Major"),
+                  session().pose().values.at("Left_Zygomatic_Major"));
   EXPECT_EQ(session().undoStack()->count(), 1) << "one sweep is one undo step";
   EXPECT_TRUE(window->isWindowModified());
 
@@ -466,4 +467,3 @@ TEST_F(Workstation, AHandleDragStepPosesTheFaceOnceAndRebuildsNoSlider)
 }
 
 } // namespace
-

@@ -13,7 +13,10 @@ public:
   std::vector<std::string> extensions() const override { return {".dummy"}; }
   unsigned provides() const override { return mien::plugin::providesMesh; }
   int score(const std::filesystem::path&) const override { return 100; }
-  mien::plugin::ImportResult read(const std::filesystem::path&, const mien::plugin::Options&) const override { return {}; }
+  mien::plugin::ImportResult read(const std::filesystem::path&, const mien::plugin::Options&) const override
+  {
+    return {};
+  }
 };
 } // namespace
 

@@ -3,12 +3,12 @@
 // in their own colours and can be hidden. And our own textured tile: the map_Kd image is drawn.
 // The shared data is not shipped; those tests skip without it.
 
-#include "model/base/AtomicFile.h"
 #include "builtins/Builtins.h"
+#include "model/base/AtomicFile.h"
+#include "model/pose/PoseEvaluator.h"
 #include "render/Camera.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
-#include "model/pose/PoseEvaluator.h"
 
 #include "render/SkinSurface.h"
 
@@ -238,7 +238,8 @@ TEST(ImportedMeshRender, EmbeddedPngDecodesAsVtksReaderReadsTheFile)
 {
   const fs::path png = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png";
   std::string error;
-  const auto texture = loadTexture(model::EmbeddedImage{model::ImageFormat::png, model::readFile(png, 1 << 20)}, "checker", error);
+  const auto texture =
+    loadTexture(model::EmbeddedImage{model::ImageFormat::png, model::readFile(png, 1 << 20)}, "checker", error);
   ASSERT_TRUE(texture) << error;
   auto reader = vtkSmartPointer<vtkPNGReader>::New();
   reader->SetFileName(png.c_str());
@@ -279,7 +280,8 @@ TEST(ImportedMeshRender, EmbeddedJpegDecodesFromMemory)
   writer->Write();
   vtkUnsignedCharArray* result = writer->GetResult();
   ASSERT_NE(result, nullptr);
-  const std::string bytes(reinterpret_cast<const char*>(result->GetPointer(0)), static_cast<size_t>(result->GetNumberOfTuples()));
+  const std::string bytes(reinterpret_cast<const char*>(result->GetPointer(0)),
+                          static_cast<size_t>(result->GetNumberOfTuples()));
   ASSERT_EQ(model::imageFormatOf(bytes), model::ImageFormat::jpeg);
   std::string error;
   const auto texture = loadTexture(model::EmbeddedImage{model::ImageFormat::jpeg, bytes}, "halves", error);
@@ -311,7 +313,8 @@ TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
       << scene.warnings().front();
   }
   // A PNG cut short after its header.
-  const std::string checker = model::readFile(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png", 1 << 20);
+  const std::string checker =
+    model::readFile(fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "textured" / "checker.png", 1 << 20);
   face.baseColourImage = {model::ImageFormat::png, checker.substr(0, 60)};
   {
     FaceScene scene(face);

@@ -1,10 +1,10 @@
 // Picking on a real render of the default face (needs an X server, like every VTK render).
 
-#include "render/Camera.h"
 #include "model/generator/DefaultFace.h"
+#include "model/pose/PoseEvaluator.h"
+#include "render/Camera.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
-#include "model/pose/PoseEvaluator.h"
 
 #include <vtkRenderer.h>
 
@@ -51,7 +51,8 @@ TEST_F(Picking, FindsTheSkinVertexUnderThePoint)
   const Eigen::Vector2d at = project(document_.face.mesh.restPositions().col(tip));
   const Pick pick = scene_->pick(renderer_.renderer(), at.x(), at.y());
   ASSERT_EQ(pick.kind, Pick::Kind::Vertex);
-  EXPECT_LT((document_.face.mesh.restPositions().col(pick.index) - document_.face.mesh.restPositions().col(tip)).norm(), 4.0f);
+  EXPECT_LT((document_.face.mesh.restPositions().col(pick.index) - document_.face.mesh.restPositions().col(tip)).norm(),
+            4.0f);
   EXPECT_EQ(scene_->pick(renderer_.renderer(), 2, 2).kind, Pick::Kind::None); // the background corner
 }
 
@@ -61,7 +62,8 @@ TEST_F(Picking, FindsTagsAndMuscleHandles)
   const model::Tag* jaw = document_.face.tags.find("jaw");
   ASSERT_NE(jaw, nullptr);
   const auto full = std::find(jaw->weights.begin(), jaw->weights.end(), 1.0f) - jaw->weights.begin();
-  const Eigen::Vector2d chin = project(document_.face.mesh.restPositions().col(jaw->vertices[static_cast<size_t>(full)]));
+  const Eigen::Vector2d chin =
+    project(document_.face.mesh.restPositions().col(jaw->vertices[static_cast<size_t>(full)]));
   const Pick onChin = scene_->pick(renderer_.renderer(), chin.x(), chin.y());
   ASSERT_EQ(onChin.kind, Pick::Kind::Vertex);
   EXPECT_EQ(document_.face.tags.tags()[static_cast<size_t>(onChin.tag)].name, "jaw");

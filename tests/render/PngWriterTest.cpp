@@ -1,8 +1,8 @@
 // Rendered frames are written by our own libpng writer: the image reads back as written (rows the
 // right way up), and a file that cannot be written is an error naming it, with nothing left.
 
-#include "render/PngQueue.h"
 #include "render/PngWriter.h"
+#include "render/PngQueue.h"
 
 #include <vtkImageData.h>
 #include <vtkNew.h>
@@ -12,8 +12,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <tuple>
 #include <stdexcept>
+#include <tuple>
 #include <unistd.h>
 #include <vector>
 
@@ -73,8 +73,9 @@ TEST(PngWriter, AnEncoderReusedForImagesOfOtherSizesAndRowOrdersWritesEachExactl
   const fs::path dir = fs::temp_directory_path() / ("mien-png-reuse-" + std::to_string(::getpid()));
   fs::create_directories(dir);
   PngEncoder encoder;
-  for (const auto& [width, height, order] : {std::tuple{64, 48, RowOrder::BottomUp}, std::tuple{5, 3, RowOrder::TopDown},
-                                             std::tuple{17, 9, RowOrder::BottomUp}})
+  for (const auto& [width, height, order] :
+       {std::tuple{64, 48, RowOrder::BottomUp}, std::tuple{5, 3, RowOrder::TopDown},
+        std::tuple{17, 9, RowOrder::BottomUp}})
   {
     std::vector<unsigned char> pixels(static_cast<size_t>(width * height * 3));
     for (size_t i = 0; i < pixels.size(); ++i)

@@ -1,11 +1,11 @@
 // A new pose reaches the card as new vertex buffers only: the index buffers stay (VTK 9.1 rebuilt
 // them on every pose, see PoseMapper.h), and what is drawn is still exactly the posed face.
 
-#include "render/Camera.h"
 #include "model/generator/DefaultFace.h"
+#include "model/pose/PoseEvaluator.h"
+#include "render/Camera.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
-#include "model/pose/PoseEvaluator.h"
 #include "render/PoseMapper.h"
 
 #include <vtkActor.h>
@@ -14,8 +14,8 @@
 #include <vtkCellArray.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkSmartPointer.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 
 #include <gtest/gtest.h>
 

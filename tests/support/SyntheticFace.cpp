@@ -21,8 +21,7 @@ Eigen::Vector3f surface(float lonDegrees, float latDegrees, float depth = 1.0f)
 {
   const float lon = lonDegrees * pi / 180.0f;
   const float lat = latDegrees * pi / 180.0f;
-  return depth * Eigen::Vector3f(headRadii.x() * std::cos(lat) * std::sin(lon),
-                                 headRadii.y() * std::sin(lat),
+  return depth * Eigen::Vector3f(headRadii.x() * std::cos(lat) * std::sin(lon), headRadii.y() * std::sin(lat),
                                  headRadii.z() * std::cos(lat) * std::cos(lon));
 }
 
@@ -34,14 +33,10 @@ struct MuscleSpec
 
 // Waters' nine muscles on the left side, roughly where they sit on a face.
 constexpr MuscleSpec watersLayout[] = {
-  {"Zygomatic_Major", 18, -22, 42, -2, 0.1f, 4.8f, 45},
-  {"Angular_Depressor", 18, -24, 26, -45, 0.3f, 4.5f, 65},
-  {"Frontalis_Inner", 4, 22, 4, 42, 0.1f, 3.6f, 35},
-  {"Frontalis_Major", 14, 24, 16, 44, 0.2f, 3.8f, 35},
-  {"Frontalis_Outer", 26, 22, 30, 42, 0.3f, 3.8f, 35},
-  {"Labi_Nasi", 8, -12, 14, 4, 0.2f, 3.2f, 40},
-  {"Inner_Labi_Nasi", 4, -12, 6, 2, 0.2f, 3.0f, 40},
-  {"Lateral_Corigator", 6, 18, 16, 22, 0.2f, 3.0f, 40},
+  {"Zygomatic_Major", 18, -22, 42, -2, 0.1f, 4.8f, 45},    {"Angular_Depressor", 18, -24, 26, -45, 0.3f, 4.5f, 65},
+  {"Frontalis_Inner", 4, 22, 4, 42, 0.1f, 3.6f, 35},       {"Frontalis_Major", 14, 24, 16, 44, 0.2f, 3.8f, 35},
+  {"Frontalis_Outer", 26, 22, 30, 42, 0.3f, 3.8f, 35},     {"Labi_Nasi", 8, -12, 14, 4, 0.2f, 3.2f, 40},
+  {"Inner_Labi_Nasi", 4, -12, 6, 2, 0.2f, 3.0f, 40},       {"Lateral_Corigator", 6, 18, 16, 22, 0.2f, 3.0f, 40},
   {"Secondary_Frontalis", 20, 20, 22, 34, 0.2f, 3.6f, 35},
 };
 
@@ -69,8 +64,7 @@ float smoothstep(float edge0, float edge1, float x)
 
 } // namespace
 
-model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
-                           int segments)
+model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings, int segments)
 {
   // Vertices are numbered tile by tile, as a mesh optimised for locality would be; triangles
   // follow the same tiles.
@@ -86,9 +80,8 @@ model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Ve
     for (int s = 0; s < segments; ++s)
     {
       const float lon = 2 * pi * static_cast<float>(s) / static_cast<float>(segments);
-      p.col(ring(r, s)) =
-        centre + Eigen::Vector3f(radii.x() * std::cos(lat) * std::sin(lon), radii.y() * std::sin(lat),
-                                 radii.z() * std::cos(lat) * std::cos(lon));
+      p.col(ring(r, s)) = centre + Eigen::Vector3f(radii.x() * std::cos(lat) * std::sin(lon), radii.y() * std::sin(lat),
+                                                   radii.z() * std::cos(lat) * std::cos(lon));
     }
   }
   p.col(n - 1) = centre - Eigen::Vector3f(0, radii.y(), 0);
@@ -194,8 +187,10 @@ model::Document makeSyntheticDocument(const SyntheticFaceOptions& options)
   doc.library.add(smile);
   model::Expression frown;
   frown.name = "Frown";
-  frown.values = {{"Left_Angular_Depressor", 0.7f}, {"Right_Angular_Depressor", 0.6f},
-                  {"Left_Lateral_Corigator", 1.4f}, {"Right_Lateral_Corigator", 1.3f}};
+  frown.values = {{"Left_Angular_Depressor", 0.7f},
+                  {"Right_Angular_Depressor", 0.6f},
+                  {"Left_Lateral_Corigator", 1.4f},
+                  {"Right_Lateral_Corigator", 1.3f}};
   doc.library.add(frown);
   model::Expression sneer;
   sneer.name = "Sneer left";

@@ -20,7 +20,6 @@ model::Face makeSyntheticFace(const SyntheticFaceOptions& options = {});
 model::Document makeSyntheticDocument(const SyntheticFaceOptions& options = {});
 
 // A UV sphere (poles + rings), outward-facing triangles.
-model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings,
-                           int segments);
+model::TriangleMesh makeEllipsoid(const Eigen::Vector3f& centre, const Eigen::Vector3f& radii, int rings, int segments);
 
 } // namespace mien::testing

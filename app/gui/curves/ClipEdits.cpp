@@ -79,8 +79,8 @@ double snapToFrame(double time, double fps)
   return fps > 0 ? std::round(time * fps) / fps : time;
 }
 
-model::Clip moveKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv,
-              double snapFps, std::vector<KeyRef>* moved)
+model::Clip moveKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv, double snapFps,
+                     std::vector<KeyRef>* moved)
 {
   model::Clip result = clip;
   std::vector<KeyRef> refs;
@@ -155,7 +155,7 @@ model::Clip setTangent(const model::Clip& clip, const KeyRef& key, TangentSide s
 }
 
 model::Clip insertKeys(const model::Clip& clip, const std::vector<std::string>& primitives, double time,
-                std::vector<KeyRef>* inserted)
+                       std::vector<KeyRef>* inserted)
 {
   model::Clip result = clip;
   std::vector<KeyRef> refs;
@@ -196,8 +196,7 @@ std::vector<CopiedKey> copyKeys(const model::Clip& clip, const std::vector<KeyRe
   {
     return copied;
   }
-  const double start = std::min_element(copied.begin(), copied.end(), [](const auto& a,
-                                                                          const auto& b) {
+  const double start = std::min_element(copied.begin(), copied.end(), [](const auto& a, const auto& b) {
                          return a.key.time < b.key.time;
                        })->key.time;
   for (CopiedKey& c : copied)
@@ -208,7 +207,7 @@ std::vector<CopiedKey> copyKeys(const model::Clip& clip, const std::vector<KeyRe
 }
 
 model::Clip pasteKeys(const model::Clip& clip, const std::vector<CopiedKey>& keys, double time,
-               std::vector<KeyRef>* pasted)
+                      std::vector<KeyRef>* pasted)
 {
   model::Clip result = clip;
   std::vector<std::pair<std::string, double>> placed;
@@ -234,7 +233,7 @@ model::Clip pasteKeys(const model::Clip& clip, const std::vector<CopiedKey>& key
 }
 
 model::Clip setExtrapolation(const model::Clip& clip, const std::vector<std::string>& primitives,
-                      model::Extrapolation pre, model::Extrapolation post)
+                             model::Extrapolation pre, model::Extrapolation post)
 {
   model::Clip result = clip;
   for (const std::string& primitive : primitives)

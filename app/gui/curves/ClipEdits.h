@@ -44,8 +44,8 @@ double snapToFrame(double time, double fps);
 // Moves `keys` by (dt, dv), snapping each moved key's time to frames when snapFps > 0. A moved
 // key landing on another key's time replaces it (as Curve::insertKey does). The moved keys' new
 // references go to `moved` (sorted; fewer when two moved keys met).
-model::Clip moveKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv,
-              double snapFps, std::vector<KeyRef>* moved = nullptr);
+model::Clip moveKeys(const model::Clip& clip, const std::vector<KeyRef>& keys, double dt, double dv, double snapFps,
+                     std::vector<KeyRef>* moved = nullptr);
 
 model::Clip removeKeys(const model::Clip& clip, const std::vector<KeyRef>& keys);
 
@@ -61,16 +61,16 @@ model::Clip setTangent(const model::Clip& clip, const KeyRef& key, TangentSide s
 // A key on each named curve at `time` with the curve's current value there (so the curve's shape
 // is kept); curves that do not exist yet are created. New references go to `inserted`.
 model::Clip insertKeys(const model::Clip& clip, const std::vector<std::string>& primitives, double time,
-                std::vector<KeyRef>* inserted = nullptr);
+                       std::vector<KeyRef>* inserted = nullptr);
 
 // The keys with times relative to the earliest one.
 std::vector<CopiedKey> copyKeys(const model::Clip& clip, const std::vector<KeyRef>& keys);
 
 // Pastes copied keys with the earliest at `time`, onto the curves they came from.
 model::Clip pasteKeys(const model::Clip& clip, const std::vector<CopiedKey>& keys, double time,
-               std::vector<KeyRef>* pasted = nullptr);
+                      std::vector<KeyRef>* pasted = nullptr);
 
 model::Clip setExtrapolation(const model::Clip& clip, const std::vector<std::string>& primitives,
-                      model::Extrapolation pre, model::Extrapolation post);
+                             model::Extrapolation pre, model::Extrapolation post);
 
 } // namespace mien::gui

@@ -43,9 +43,15 @@ constexpr int primitiveRole = Qt::UserRole;
 } // namespace
 
 CurveEditorPanel::CurveEditorPanel(QWidget* parent)
-  : QWidget(parent), view_(new CurveView(this)), timeline_(new TimelineWidget(this)),
-    transport_(new TransportBar(this)), list_(new QTreeWidget(this)),
-    toolBar_(new QToolBar(this)), typeBar_(new QToolBar(this)), pre_(new QComboBox(this)), post_(new QComboBox(this))
+  : QWidget(parent)
+  , view_(new CurveView(this))
+  , timeline_(new TimelineWidget(this))
+  , transport_(new TransportBar(this))
+  , list_(new QTreeWidget(this))
+  , toolBar_(new QToolBar(this))
+  , typeBar_(new QToolBar(this))
+  , pre_(new QComboBox(this))
+  , post_(new QComboBox(this))
 {
   // Two rows: what acts on keys and the view, then what sets the keys' and curves' types. One
   // row would not fit beside a viewport.
@@ -62,14 +68,11 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   };
   QToolBar* bar = toolBar_;
   add(bar, tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
-  add(bar, tr("Frame selected"), tr("Show the selected keys (F)"),
-      [this] { view_->frameSelected(); });
+  add(bar, tr("Frame selected"), tr("Show the selected keys (F)"), [this] { view_->frameSelected(); });
   bar->addSeparator();
   add(bar, tr("Insert key"), tr("Key the selected curves at the playhead"), [this] { insertKeys(); });
-  add(bar, tr("Key pose"), tr("Key every primitive at the playhead"),
-      [this] { emit keyPoseRequested(); });
-  add(bar, tr("Delete"), tr("Delete the selected keys (Delete)"),
-      [this] { view_->deleteSelectedKeys(); });
+  add(bar, tr("Key pose"), tr("Key every primitive at the playhead"), [this] { emit keyPoseRequested(); });
+  add(bar, tr("Delete"), tr("Delete the selected keys (Delete)"), [this] { view_->deleteSelectedKeys(); });
   bar->addSeparator();
   QAction* snap = bar->addAction(tr("Snap to frames"));
   snap->setCheckable(true);
@@ -118,12 +121,8 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
                        "a colour."));
   list_->setMinimumWidth(120);
   connect(list_, &QTreeWidget::itemSelectionChanged, this, [this] { listSelectionChanged(); });
-  connect(list_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item) {
-    listItemChanged(item);
-  });
-  connect(list_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) {
-    chooseColour(item);
-  });
+  connect(list_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item) { listItemChanged(item); });
+  connect(list_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) { chooseColour(item); });
 
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   splitter->addWidget(list_);
@@ -144,8 +143,7 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   connect(view_, &CurveView::clipEdited, this, &CurveEditorPanel::clipEdited);
   connect(view_, &CurveView::playheadRequested, this, &CurveEditorPanel::playheadRequested);
   connect(view_, &CurveView::selectionChanged, this, [this] { showTargetExtrapolation(); });
-  connect(timeline_, &TimelineWidget::playheadRequested, this,
-          &CurveEditorPanel::playheadRequested);
+  connect(timeline_, &TimelineWidget::playheadRequested, this, &CurveEditorPanel::playheadRequested);
   connect(transport_, &TransportBar::playToggled, this, &CurveEditorPanel::playToggled);
   connect(transport_, &TransportBar::loopToggled, this, &CurveEditorPanel::loopToggled);
   connect(transport_, &TransportBar::fpsEdited, this, &CurveEditorPanel::fpsEdited);
@@ -185,9 +183,15 @@ void CurveEditorPanel::setClip(const model::Clip& clip)
   showTargetExtrapolation();
 }
 
-const model::Clip& CurveEditorPanel::currentClip() const { return view_->currentClip(); }
+const model::Clip& CurveEditorPanel::currentClip() const
+{
+  return view_->currentClip();
+}
 
-double CurveEditorPanel::playbackEnd() const { return timeline_->shownEnd(); }
+double CurveEditorPanel::playbackEnd() const
+{
+  return timeline_->shownEnd();
+}
 
 void CurveEditorPanel::setPlayhead(double seconds)
 {
@@ -196,11 +200,20 @@ void CurveEditorPanel::setPlayhead(double seconds)
   transport_->setTime(seconds);
 }
 
-void CurveEditorPanel::setPlaying(bool playing) { transport_->setPlaying(playing); }
+void CurveEditorPanel::setPlaying(bool playing)
+{
+  transport_->setPlaying(playing);
+}
 
-void CurveEditorPanel::setLooping(bool looping) { transport_->setLooping(looping); }
+void CurveEditorPanel::setLooping(bool looping)
+{
+  transport_->setLooping(looping);
+}
 
-void CurveEditorPanel::insertKeys() { view_->insertKeysOnTargetCurves(); }
+void CurveEditorPanel::insertKeys()
+{
+  view_->insertKeysOnTargetCurves();
+}
 
 void CurveEditorPanel::rebuildList()
 {
@@ -253,8 +266,7 @@ void CurveEditorPanel::listSelectionChanged()
 
 void CurveEditorPanel::listItemChanged(QTreeWidgetItem* item)
 {
-  view_->setCurveVisible(item->data(0, primitiveRole).toString().toStdString(),
-                         item->checkState(0) == Qt::Checked);
+  view_->setCurveVisible(item->data(0, primitiveRole).toString().toStdString(), item->checkState(0) == Qt::Checked);
 }
 
 void CurveEditorPanel::chooseColour(QTreeWidgetItem* item)

@@ -35,8 +35,8 @@ public:
   TimelineWidget* timeline() const { return timeline_; }
   TransportBar* transport() const { return transport_; }
   QTreeWidget* curveList() const { return list_; }
-  QToolBar* toolBar() const { return toolBar_; }   // view and key operations
-  QToolBar* typeBar() const { return typeBar_; }   // interpolation, handles, extrapolation
+  QToolBar* toolBar() const { return toolBar_; } // view and key operations
+  QToolBar* typeBar() const { return typeBar_; } // interpolation, handles, extrapolation
 
   // The end of the shown and played range: the transport's End, at least the clip's last key
   // and 1 s. The application's playback timer wraps or stops there.

@@ -15,7 +15,8 @@
 namespace mien::gui
 {
 
-CurveView::CurveView(QWidget* parent) : QWidget(parent)
+CurveView::CurveView(QWidget* parent)
+  : QWidget(parent)
 {
   setFocusPolicy(Qt::StrongFocus);
   setMouseTracking(false);
@@ -49,8 +50,8 @@ void CurveView::setClip(const model::Clip& clip)
   {
     framed_ = false;
   }
-  const bool hasKeys = std::any_of(clip_.curves.begin(), clip_.curves.end(),
-                                   [](const auto& entry) { return !entry.second.empty(); });
+  const bool hasKeys =
+    std::any_of(clip_.curves.begin(), clip_.curves.end(), [](const auto& entry) { return !entry.second.empty(); });
   if (!framed_ && hasKeys)
   {
     frameAll();
@@ -204,8 +205,10 @@ void CurveView::selectAll()
   setSelection(std::move(all));
 }
 
-void CurveView::clearSelection() { setSelection({}); }
-
+void CurveView::clearSelection()
+{
+  setSelection({});
+}
 
 // ---------------------------------------------------------------------------------------------
 // Edits

@@ -132,7 +132,7 @@ private:
   enum class DragMode
   {
     None,
-    Pending,    // pressed, not yet moved far enough to be a drag
+    Pending, // pressed, not yet moved far enough to be a drag
     MoveKeys,
     MoveHandle,
     BoxSelect,
@@ -185,8 +185,8 @@ private:
   model::Clip clip_;
   std::set<KeyRef> selection_;
   std::set<std::string> hidden_;
-  std::map<std::string, QColor> colours_;     // the application's choices
-  std::map<std::string, QColor> automatic_;   // distinct colours for the clip's curves
+  std::map<std::string, QColor> colours_;   // the application's choices
+  std::map<std::string, QColor> automatic_; // distinct colours for the clip's curves
   std::vector<std::string> active_;
   std::vector<CopiedKey> clipboard_;
   double playhead_ = 0;

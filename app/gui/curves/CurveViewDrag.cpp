@@ -88,28 +88,26 @@ void CurveView::pressGraph(QPointF pixel, bool shift)
   drag_ = DragMode::Pending;
   switch (pressHit_.kind)
   {
-  case Hit::Kind::Handle:
-    pendingAs_ = DragMode::MoveHandle;
-    break;
-  case Hit::Kind::Key:
-    pendingAs_ = DragMode::MoveKeys;
-    if (selection_.count(pressHit_.key) == 0)
-    {
-      std::set<KeyRef> selection = shift ? selection_ : std::set<KeyRef>{};
-      selection.insert(pressHit_.key);
-      setSelection(std::move(selection));
-    }
-    else
-    {
-      // Already selected: the press may start moving the whole selection, so what a click
-      // means (toggle off / select only this) is decided on release.
-      (shift ? toggleOnRelease_ : selectOnlyOnRelease_) = true;
-    }
-    break;
-  case Hit::Kind::Nothing:
-    pendingAs_ = DragMode::BoxSelect;
-    boxAdds_ = shift;
-    break;
+    case Hit::Kind::Handle: pendingAs_ = DragMode::MoveHandle; break;
+    case Hit::Kind::Key:
+      pendingAs_ = DragMode::MoveKeys;
+      if (selection_.count(pressHit_.key) == 0)
+      {
+        std::set<KeyRef> selection = shift ? selection_ : std::set<KeyRef>{};
+        selection.insert(pressHit_.key);
+        setSelection(std::move(selection));
+      }
+      else
+      {
+        // Already selected: the press may start moving the whole selection, so what a click
+        // means (toggle off / select only this) is decided on release.
+        (shift ? toggleOnRelease_ : selectOnlyOnRelease_) = true;
+      }
+      break;
+    case Hit::Kind::Nothing:
+      pendingAs_ = DragMode::BoxSelect;
+      boxAdds_ = shift;
+      break;
   }
 }
 
@@ -138,24 +136,13 @@ void CurveView::mouseMoveEvent(QMouseEvent* event)
   }
   switch (drag_)
   {
-  case DragMode::MoveKeys:
-    dragKeys(pixel, shift);
-    break;
-  case DragMode::MoveHandle:
-    dragHandle(pixel);
-    break;
-  case DragMode::BoxSelect:
-    dragBox(pixel);
-    break;
-  case DragMode::Pan:
-    setView(view_.panned(screenToView(lastPixel_) - screenToView(pixel)));
-    break;
-  case DragMode::Playhead:
-    emit playheadRequested(timeAtRuler(pixel.x()));
-    break;
-  case DragMode::None:
-  case DragMode::Pending:
-    break;
+    case DragMode::MoveKeys: dragKeys(pixel, shift); break;
+    case DragMode::MoveHandle: dragHandle(pixel); break;
+    case DragMode::BoxSelect: dragBox(pixel); break;
+    case DragMode::Pan: setView(view_.panned(screenToView(lastPixel_) - screenToView(pixel))); break;
+    case DragMode::Playhead: emit playheadRequested(timeAtRuler(pixel.x())); break;
+    case DragMode::None:
+    case DragMode::Pending: break;
   }
   lastPixel_ = pixel;
 }
@@ -188,9 +175,8 @@ void CurveView::dragHandle(QPointF pixel)
   const QPointF tv = screenToView(pixel);
   // A handle cannot cross its key in time: the slope is taken from the side it belongs to.
   const double minDt = 1e-6 * view_.timeSpan();
-  const double slope = pressHit_.side == TangentSide::Out
-                         ? (tv.y() - k->value) / std::max(tv.x() - k->time, minDt)
-                         : (k->value - tv.y()) / std::max(k->time - tv.x(), minDt);
+  const double slope = pressHit_.side == TangentSide::Out ? (tv.y() - k->value) / std::max(tv.x() - k->time, minDt)
+                                                          : (k->value - tv.y()) / std::max(k->time - tv.x(), minDt);
   const model::Clip after =
     setTangent(dragClip_, pressHit_.key, pressHit_.side, std::clamp(slope, -maxSlope, maxSlope));
   if (lastEmitted_ && *lastEmitted_ == after)

@@ -37,10 +37,10 @@ QColor handleColour(model::HandleType type)
 {
   switch (type)
   {
-  case model::HandleType::Free: return {0xd0, 0xd0, 0xd0};
-  case model::HandleType::Aligned: return {0xf0, 0x8c, 0xd2};
-  case model::HandleType::Auto: return {0xf0, 0xd2, 0x50};
-  case model::HandleType::AutoClamped: return {0xf0, 0x8c, 0x5a};
+    case model::HandleType::Free: return {0xd0, 0xd0, 0xd0};
+    case model::HandleType::Aligned: return {0xf0, 0x8c, 0xd2};
+    case model::HandleType::Auto: return {0xf0, 0xd2, 0x50};
+    case model::HandleType::AutoClamped: return {0xf0, 0x8c, 0x5a};
   }
   return Qt::white;
 }
@@ -101,14 +101,13 @@ void CurveView::drawGrid(QPainter& p) const
   // outside the scene range.
   const double left = viewToScreen({0, 0}).x();
   const double right = viewToScreen({std::max(clip_.endTime(), 0.0), 0}).x();
-  p.fillRect(QRectF(plot.left(), plot.top(), std::clamp(left - plot.left(), 0.0, plot.width()),
-                    plot.height()),
+  p.fillRect(QRectF(plot.left(), plot.top(), std::clamp(left - plot.left(), 0.0, plot.width()), plot.height()),
              outsideClipColour);
   if (right < plot.right())
   {
-    p.fillRect(QRectF(std::max(right, plot.left()), plot.top(),
-                      plot.right() - std::max(right, plot.left()), plot.height()),
-               outsideClipColour);
+    p.fillRect(
+      QRectF(std::max(right, plot.left()), plot.top(), plot.right() - std::max(right, plot.left()), plot.height()),
+      outsideClipColour);
   }
 
   // Frame lines when frames are far enough apart to tell apart.
@@ -147,8 +146,7 @@ void CurveView::drawGrid(QPainter& p) const
   font.setPointSizeF(8);
   p.setFont(font);
   const double labelWidth = 44;
-  p.fillRect(QRectF(plot.left(), plot.top(), labelWidth, plot.height()),
-             QColor(0x22, 0x22, 0x22, 200));
+  p.fillRect(QRectF(plot.left(), plot.top(), labelWidth, plot.height()), QColor(0x22, 0x22, 0x22, 200));
   p.setPen(labelColour);
   for (double v : values)
   {
@@ -288,8 +286,8 @@ void CurveView::drawKeys(QPainter& p, const std::string& primitive, const model:
     if (k.interpolation == model::Interpolation::Constant)
     {
       const double r = selected ? 5 : 4.5;
-      const QPointF pts[4] = {pixel + QPointF(0, -r), pixel + QPointF(r, 0),
-                              pixel + QPointF(0, r), pixel + QPointF(-r, 0)};
+      const QPointF pts[4] = {pixel + QPointF(0, -r), pixel + QPointF(r, 0), pixel + QPointF(0, r),
+                              pixel + QPointF(-r, 0)};
       p.drawPolygon(pts, 4);
     }
     else

@@ -27,8 +27,7 @@ bool CurveViewTransform::acceptable(double t0, double t1, double v0, double v1)
 
 QPointF CurveViewTransform::toScreen(QPointF tv, const QRectF& r) const
 {
-  return {r.left() + (tv.x() - t0_) / (t1_ - t0_) * r.width(),
-          r.bottom() - (tv.y() - v0_) / (v1_ - v0_) * r.height()};
+  return {r.left() + (tv.x() - t0_) / (t1_ - t0_) * r.width(), r.bottom() - (tv.y() - v0_) / (v1_ - v0_) * r.height()};
 }
 
 QPointF CurveViewTransform::toView(QPointF pixel, const QRectF& r) const
@@ -80,7 +79,10 @@ QRectF CurveView::plotRect() const
   return QRectF(0, rulerHeight, std::max(1, width()), std::max(1, height() - rulerHeight));
 }
 
-QRectF CurveView::visibleRange() const { return view_.range(); }
+QRectF CurveView::visibleRange() const
+{
+  return view_.range();
+}
 
 void CurveView::setVisibleRange(double t0, double t1, double v0, double v1)
 {
@@ -98,9 +100,15 @@ void CurveView::setView(const CurveViewTransform& view)
   setVisibleRange(view.t0(), view.t1(), view.v0(), view.v1());
 }
 
-QPointF CurveView::viewToScreen(QPointF tv) const { return view_.toScreen(tv, plotRect()); }
+QPointF CurveView::viewToScreen(QPointF tv) const
+{
+  return view_.toScreen(tv, plotRect());
+}
 
-QPointF CurveView::screenToView(QPointF pixel) const { return view_.toView(pixel, plotRect()); }
+QPointF CurveView::screenToView(QPointF pixel) const
+{
+  return view_.toView(pixel, plotRect());
+}
 
 void CurveView::frameAll()
 {

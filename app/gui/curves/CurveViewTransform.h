@@ -14,7 +14,13 @@ class CurveViewTransform
 {
 public:
   CurveViewTransform() = default;
-  CurveViewTransform(double t0, double t1, double v0, double v1) : t0_(t0), t1_(t1), v0_(v0), v1_(v1) {}
+  CurveViewTransform(double t0, double t1, double v0, double v1)
+    : t0_(t0)
+    , t1_(t1)
+    , v0_(v0)
+    , v1_(v1)
+  {
+  }
 
   // False for ranges that are not finite, degenerate or absurdly wide: they would make the
   // mapping singular or the grid meaningless.

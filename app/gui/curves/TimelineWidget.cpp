@@ -13,7 +13,8 @@
 namespace mien::gui
 {
 
-TimelineWidget::TimelineWidget(QWidget* parent) : QWidget(parent)
+TimelineWidget::TimelineWidget(QWidget* parent)
+  : QWidget(parent)
 {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   setAttribute(Qt::WA_OpaquePaintEvent);
@@ -31,7 +32,10 @@ void TimelineWidget::setLength(double seconds)
   update();
 }
 
-double TimelineWidget::shownEnd() const { return std::max({length_, clip_.endTime(), 1.0}); }
+double TimelineWidget::shownEnd() const
+{
+  return std::max({length_, clip_.endTime(), 1.0});
+}
 
 void TimelineWidget::setTime(double seconds)
 {
@@ -83,8 +87,7 @@ void TimelineWidget::paintEvent(QPaintEvent*)
   const double end = shownEnd();
   const double top = 2, bottom = height() - 2;
   // The clip's own span (0 .. last key) is lighter than the rest of the shown range.
-  p.fillRect(QRectF(timeToX(0), top, timeToX(clip_.endTime()) - timeToX(0), bottom - top),
-             QColor(0x30, 0x30, 0x30));
+  p.fillRect(QRectF(timeToX(0), top, timeToX(clip_.endTime()) - timeToX(0), bottom - top), QColor(0x30, 0x30, 0x30));
 
   QFont font = p.font();
   font.setPointSizeF(8);

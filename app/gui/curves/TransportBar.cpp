@@ -14,8 +14,12 @@ namespace mien::gui
 {
 
 TransportBar::TransportBar(QWidget* parent)
-  : QWidget(parent), play_(new QToolButton(this)), loop_(new QCheckBox(tr("Loop"), this)),
-    fps_(new QDoubleSpinBox(this)), length_(new QDoubleSpinBox(this)), time_(new QLabel(this))
+  : QWidget(parent)
+  , play_(new QToolButton(this))
+  , loop_(new QCheckBox(tr("Loop"), this))
+  , fps_(new QDoubleSpinBox(this))
+  , length_(new QDoubleSpinBox(this))
+  , time_(new QLabel(this))
 {
   play_->setCheckable(true);
   play_->setToolButtonStyle(Qt::ToolButtonTextBesideIcon);
@@ -63,10 +67,22 @@ TransportBar::TransportBar(QWidget* parent)
   showTime();
 }
 
-bool TransportBar::isPlaying() const { return play_->isChecked(); }
-bool TransportBar::isLooping() const { return loop_->isChecked(); }
-double TransportBar::fps() const { return fps_->value(); }
-double TransportBar::length() const { return length_->value(); }
+bool TransportBar::isPlaying() const
+{
+  return play_->isChecked();
+}
+bool TransportBar::isLooping() const
+{
+  return loop_->isChecked();
+}
+double TransportBar::fps() const
+{
+  return fps_->value();
+}
+double TransportBar::length() const
+{
+  return length_->value();
+}
 
 void TransportBar::setPlaying(bool playing)
 {

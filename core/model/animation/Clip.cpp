@@ -49,8 +49,7 @@ PrimitiveValues Clip::evaluate(double time, const PrimitiveSet& primitives, Prim
         // A finite double beyond float's range does not convert (undefined behaviour); a
         // curve can reach one by extrapolating far enough, so it saturates instead.
         constexpr double largest = std::numeric_limits<float>::max();
-        base[static_cast<size_t>(*index)] =
-          static_cast<float>(std::clamp(curve.evaluate(time), -largest, largest));
+        base[static_cast<size_t>(*index)] = static_cast<float>(std::clamp(curve.evaluate(time), -largest, largest));
       }
     }
     else if (unknown != nullptr)

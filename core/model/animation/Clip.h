@@ -15,7 +15,7 @@ namespace mien::model
 struct Clip
 {
   std::string name;
-  double fps = 30.0; // the frame rate keys snap to and playback uses
+  double fps = 30.0;                   // the frame rate keys snap to and playback uses
   std::map<std::string, Curve> curves; // primitive name -> curve
 
   double startTime() const; // earliest key over all curves (0 when there are none)

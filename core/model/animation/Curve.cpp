@@ -20,8 +20,7 @@ namespace
 
 void requireFinite(const Key& k)
 {
-  if (!std::isfinite(k.time) || !std::isfinite(k.value) || !std::isfinite(k.inSlope) ||
-      !std::isfinite(k.outSlope))
+  if (!std::isfinite(k.time) || !std::isfinite(k.value) || !std::isfinite(k.inSlope) || !std::isfinite(k.outSlope))
   {
     throw std::invalid_argument("Curve: key time, value and slopes must be finite");
   }
@@ -112,9 +111,15 @@ void Curve::setPostExtrapolation(Extrapolation e)
   }
 }
 
-double Curve::startTime() const { return keys_.empty() ? 0.0 : keys_.front().time; }
+double Curve::startTime() const
+{
+  return keys_.empty() ? 0.0 : keys_.front().time;
+}
 
-double Curve::endTime() const { return keys_.empty() ? 0.0 : keys_.back().time; }
+double Curve::endTime() const
+{
+  return keys_.empty() ? 0.0 : keys_.back().time;
+}
 
 // ---------------------------------------------------------------------------------------------
 // Slopes
@@ -159,8 +164,7 @@ double Curve::autoSlope(std::size_t i, bool clamped) const
     return 0.0;
   }
   // Fritsch-Carlson: slopes within 3x each adjacent secant keep both segments monotone.
-  const double limit =
-    3.0 * std::min(std::abs(left) / (b.time - a.time), std::abs(right) / (c.time - b.time));
+  const double limit = 3.0 * std::min(std::abs(left) / (b.time - a.time), std::abs(right) / (c.time - b.time));
   return std::clamp(catmullRom, -limit, limit);
 }
 
@@ -169,15 +173,10 @@ void Curve::normaliseSlopes(std::size_t i)
   Key& k = keys_[i];
   switch (k.handle)
   {
-  case HandleType::Free:
-    break;
-  case HandleType::Aligned:
-    k.inSlope = k.outSlope;
-    break;
-  case HandleType::Auto:
-  case HandleType::AutoClamped:
-    k.inSlope = k.outSlope = autoSlope(i, k.handle == HandleType::AutoClamped);
-    break;
+    case HandleType::Free: break;
+    case HandleType::Aligned: k.inSlope = k.outSlope; break;
+    case HandleType::Auto:
+    case HandleType::AutoClamped: k.inSlope = k.outSlope = autoSlope(i, k.handle == HandleType::AutoClamped); break;
   }
 }
 
@@ -211,12 +210,9 @@ double Curve::preSlope() const
   }
   switch (k.interpolation)
   {
-  case Interpolation::Constant:
-    return 0.0;
-  case Interpolation::Linear:
-    return secant(0);
-  case Interpolation::Bezier:
-    break;
+    case Interpolation::Constant: return 0.0;
+    case Interpolation::Linear: return secant(0);
+    case Interpolation::Bezier: break;
   }
   return k.inSlope;
 }
@@ -232,12 +228,9 @@ double Curve::postSlope() const
   // The segment arriving at the last key is governed by the key before it.
   switch (keys_[n - 2].interpolation)
   {
-  case Interpolation::Constant:
-    return 0.0;
-  case Interpolation::Linear:
-    return secant(n - 2);
-  case Interpolation::Bezier:
-    break;
+    case Interpolation::Constant: return 0.0;
+    case Interpolation::Linear: return secant(n - 2);
+    case Interpolation::Bezier: break;
   }
   return k.outSlope;
 }
@@ -245,8 +238,8 @@ double Curve::postSlope() const
 double Curve::evaluateInside(double t) const
 {
   // First key strictly after t; the segment is the one starting just before it.
-  const auto next = std::upper_bound(keys_.begin(), keys_.end(), t,
-                                     [](double time, const Key& k) { return time < k.time; });
+  const auto next =
+    std::upper_bound(keys_.begin(), keys_.end(), t, [](double time, const Key& k) { return time < k.time; });
   if (next == keys_.end())
   {
     return keys_.back().value; // t == endTime (or rounding in Cycle put it there)
@@ -259,12 +252,9 @@ double Curve::evaluateInside(double t) const
   const Key& b = *next;
   switch (a.interpolation)
   {
-  case Interpolation::Constant:
-    return a.value;
-  case Interpolation::Linear:
-    return a.value + (b.value - a.value) * ((t - a.time) / (b.time - a.time));
-  case Interpolation::Bezier:
-    break;
+    case Interpolation::Constant: return a.value;
+    case Interpolation::Linear: return a.value + (b.value - a.value) * ((t - a.time) / (b.time - a.time));
+    case Interpolation::Bezier: break;
   }
   // Cubic Hermite basis; h scales the slopes from per-time to per-segment.
   const double h = b.time - a.time;
@@ -300,16 +290,13 @@ double Curve::evaluate(double t) const
   const Key& end = before ? first : last;
   switch (mode)
   {
-  case Extrapolation::Constant:
-    return end.value;
-  case Extrapolation::Linear:
-  {
-    const double slope = before ? preSlope() : postSlope();
-    // Guard 0 * inf, so a flat extrapolation stays flat even at infinity.
-    return slope == 0.0 ? end.value : end.value + slope * (t - end.time);
-  }
-  case Extrapolation::Cycle:
-    break;
+    case Extrapolation::Constant: return end.value;
+    case Extrapolation::Linear: {
+      const double slope = before ? preSlope() : postSlope();
+      // Guard 0 * inf, so a flat extrapolation stays flat even at infinity.
+      return slope == 0.0 ? end.value : end.value + slope * (t - end.time);
+    }
+    case Extrapolation::Cycle: break;
   }
   const double period = last.time - first.time;
   if (period <= 0.0)
@@ -469,12 +456,11 @@ Curve curveFromJson(const JsonReader& reader, const nlohmann::ordered_json& j, c
   {
     const std::size_t a = std::min(order[i - 1], order[i]);
     const std::size_t b = std::max(order[i - 1], order[i]);
-    if (keys[b].time - keys[a].time < Curve::timeTolerance &&
-        keys[a].time - keys[b].time < Curve::timeTolerance)
+    if (keys[b].time - keys[a].time < Curve::timeTolerance && keys[a].time - keys[b].time < Curve::timeTolerance)
     {
-      reader.fail(childPath(childPath(keysPath, b), "t"),
-                  "duplicate time " + json(keys[b].time).dump() + ", keys " + std::to_string(a) + " and " +
-                    std::to_string(b) + " are less than 1e-9 apart");
+      reader.fail(childPath(childPath(keysPath, b), "t"), "duplicate time " + json(keys[b].time).dump() + ", keys " +
+                                                            std::to_string(a) + " and " + std::to_string(b) +
+                                                            " are less than 1e-9 apart");
     }
   }
 

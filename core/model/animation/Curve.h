@@ -70,7 +70,7 @@ struct Key
   double value = 0;
   Interpolation interpolation = Interpolation::Bezier; // of the segment leaving this key
   HandleType handle = HandleType::AutoClamped;
-  double inSlope = 0; // derivative dv/dt arriving at the key (left side)
+  double inSlope = 0;  // derivative dv/dt arriving at the key (left side)
   double outSlope = 0; // derivative dv/dt leaving the key (right side)
 
   bool operator==(const Key&) const = default;

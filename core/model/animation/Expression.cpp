@@ -23,8 +23,7 @@ PrimitiveValues toValues(const Expression& expression, const PrimitiveSet& primi
   return values;
 }
 
-Expression fromValues(std::string name, const PrimitiveValues& values,
-                      const PrimitiveSet& primitives)
+Expression fromValues(std::string name, const PrimitiveValues& values, const PrimitiveSet& primitives)
 {
   Expression expression;
   expression.name = std::move(name);
@@ -38,8 +37,7 @@ Expression fromValues(std::string name, const PrimitiveValues& values,
   return expression;
 }
 
-Expression blend(std::string name, const std::vector<std::pair<const Expression*, float>>& parts,
-                 float intensity)
+Expression blend(std::string name, const std::vector<std::pair<const Expression*, float>>& parts, float intensity)
 {
   Expression result;
   result.name = std::move(name);

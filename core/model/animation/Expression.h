@@ -28,16 +28,14 @@ struct Expression
 PrimitiveValues toValues(const Expression& expression, const PrimitiveSet& primitives,
                          std::vector<std::string>* unknown = nullptr);
 // An expression holding every primitive whose value differs from its default.
-Expression fromValues(std::string name, const PrimitiveValues& values,
-                      const PrimitiveSet& primitives);
+Expression fromValues(std::string name, const PrimitiveValues& values, const PrimitiveSet& primitives);
 
 // Weighted sum of expressions (missing values count as 0, i.e. no action), times intensity.
 Expression blend(std::string name, const std::vector<std::pair<const Expression*, float>>& parts,
                  float intensity = 1.0f);
 // Left and right swapped by the rig's pairing (muscle partners, eye and lid pairs); yaw angles
 // change sign. Values of unknown primitives are copied unchanged.
-Expression mirrored(const Expression& expression, const PrimitiveSet& primitives,
-                    std::string name);
+Expression mirrored(const Expression& expression, const PrimitiveSet& primitives, std::string name);
 
 class ExpressionLibrary
 {

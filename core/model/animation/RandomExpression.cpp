@@ -34,7 +34,8 @@ Expression RandomExpressionGenerator::next(const ExpressionLibrary& library, con
   PrimitiveValues values = primitives.defaults();
   const auto set = [&](int i, float v) {
     const PrimitiveInfo& info = primitives[i];
-    values[static_cast<size_t>(i)] = std::clamp(v, std::min(info.usualMin, info.usualMax), std::max(info.usualMin, info.usualMax));
+    values[static_cast<size_t>(i)] =
+      std::clamp(v, std::min(info.usualMin, info.usualMax), std::max(info.usualMin, info.usualMax));
   };
   if (!ingredients.empty())
   {

@@ -4,13 +4,13 @@
 
 #include <cerrno>
 #include <cstdio>
-#include <cstring>
 #include <cstdlib>
+#include <cstring>
 #include <fcntl.h>
 #include <limits>
 #include <signal.h>
-#include <sys/stat.h>
 #include <stdexcept>
+#include <sys/stat.h>
 #include <unistd.h>
 
 namespace mien::model
@@ -180,8 +180,7 @@ void writeFileAtomically(const fs::path& target, std::string_view contents, cons
     std::error_code ignored;
     fs::remove(stray, ignored);
   }
-  std::string pattern =
-    (folderOf(target) / (temporaryPrefix(target) + ownTag() + "XXXXXX")).string();
+  std::string pattern = (folderOf(target) / (temporaryPrefix(target) + ownTag() + "XXXXXX")).string();
   const int fd = ::mkstemp(pattern.data());
   if (fd < 0)
   {

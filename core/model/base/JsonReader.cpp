@@ -36,8 +36,8 @@ nlohmann::ordered_json parseJsonText(const std::string& text, const std::string&
   }
   catch (const TooDeep&)
   {
-    throw FileFormatError(sourceName + ": not valid JSON: nested deeper than " +
-                          std::to_string(limits::maxJsonDepth) + " levels");
+    throw FileFormatError(sourceName + ": not valid JSON: nested deeper than " + std::to_string(limits::maxJsonDepth) +
+                          " levels");
   }
   catch (const Json::exception& e)
   {
@@ -104,8 +104,7 @@ std::string JsonReader::describe(const Json& value)
   return text;
 }
 
-void JsonReader::object(const Json& value, const std::string& path,
-                        std::initializer_list<const char*> allowed) const
+void JsonReader::object(const Json& value, const std::string& path, std::initializer_list<const char*> allowed) const
 {
   if (!value.is_object())
   {
@@ -115,8 +114,7 @@ void JsonReader::object(const Json& value, const std::string& path,
   {
     // Not a structured binding: clang 14 (the fuzz preset) cannot capture one in a lambda.
     const std::string& key = item.key();
-    const bool known = std::any_of(allowed.begin(), allowed.end(),
-                                   [&](const char* a) { return key == a; });
+    const bool known = std::any_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; });
     if (!known)
     {
       std::string list;
@@ -129,8 +127,7 @@ void JsonReader::object(const Json& value, const std::string& path,
   }
 }
 
-const JsonReader::Json& JsonReader::member(const Json& object, const std::string& path,
-                                           const char* key) const
+const JsonReader::Json& JsonReader::member(const Json& object, const std::string& path, const char* key) const
 {
   const auto it = object.find(key);
   if (it == object.end())
@@ -146,8 +143,7 @@ const JsonReader::Json* JsonReader::optionalMember(const Json& object, const cha
   return it == object.end() ? nullptr : &*it;
 }
 
-const JsonReader::Json& JsonReader::array(const Json& value, const std::string& path,
-                                          size_t maxSize) const
+const JsonReader::Json& JsonReader::array(const Json& value, const std::string& path, size_t maxSize) const
 {
   if (!value.is_array())
   {
@@ -155,8 +151,7 @@ const JsonReader::Json& JsonReader::array(const Json& value, const std::string& 
   }
   if (value.size() > maxSize)
   {
-    fail(path, "too many entries: " + std::to_string(value.size()) + " (the limit is " +
-                 std::to_string(maxSize) + ")");
+    fail(path, "too many entries: " + std::to_string(value.size()) + " (the limit is " + std::to_string(maxSize) + ")");
   }
   return value;
 }
@@ -185,8 +180,7 @@ float JsonReader::floatNumber(const Json& value, const std::string& path) const
   return static_cast<float>(d);
 }
 
-float JsonReader::numberInRange(const Json& value, const std::string& path, float min,
-                                float max) const
+float JsonReader::numberInRange(const Json& value, const std::string& path, float min, float max) const
 {
   const float f = floatNumber(value, path);
   if (f < min || f > max)
@@ -198,27 +192,24 @@ float JsonReader::numberInRange(const Json& value, const std::string& path, floa
   return f;
 }
 
-long long JsonReader::integer(const Json& value, const std::string& path, long long min,
-                              long long max) const
+long long JsonReader::integer(const Json& value, const std::string& path, long long min, long long max) const
 {
   if (!value.is_number_integer())
   {
     expected(path, "an integer", value);
   }
   const bool isUnsigned = value.is_number_unsigned();
-  const long long i = isUnsigned ? static_cast<long long>(std::min<unsigned long long>(
-                                     value.get<unsigned long long>(), 1ull << 62))
-                                 : value.get<long long>();
+  const long long i =
+    isUnsigned ? static_cast<long long>(std::min<unsigned long long>(value.get<unsigned long long>(), 1ull << 62))
+               : value.get<long long>();
   if (i < min || i > max)
   {
-    expected(path, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]",
-             value);
+    expected(path, "an integer in [" + std::to_string(min) + ", " + std::to_string(max) + "]", value);
   }
   return i;
 }
 
-std::string JsonReader::string(const Json& value, const std::string& path,
-                               size_t maxLength) const
+std::string JsonReader::string(const Json& value, const std::string& path, size_t maxLength) const
 {
   if (!value.is_string())
   {
@@ -227,8 +218,8 @@ std::string JsonReader::string(const Json& value, const std::string& path,
   const auto& s = value.get_ref<const std::string&>();
   if (s.size() > maxLength)
   {
-    fail(path, "string too long: " + std::to_string(s.size()) + " bytes (the limit is " +
-                 std::to_string(maxLength) + ")");
+    fail(path,
+         "string too long: " + std::to_string(s.size()) + " bytes (the limit is " + std::to_string(maxLength) + ")");
   }
   return s;
 }

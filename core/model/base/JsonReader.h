@@ -35,12 +35,10 @@ public:
   }
 
   [[noreturn]] void fail(const std::string& path, const std::string& message) const;
-  [[noreturn]] void expected(const std::string& path, const std::string& what,
-                             const Json& got) const;
+  [[noreturn]] void expected(const std::string& path, const std::string& what, const Json& got) const;
 
   // Fails on members other than `allowed`: a misspelt field should not be silently ignored.
-  void object(const Json& value, const std::string& path,
-              std::initializer_list<const char*> allowed) const;
+  void object(const Json& value, const std::string& path, std::initializer_list<const char*> allowed) const;
   const Json& member(const Json& object, const std::string& path, const char* key) const;
   const Json* optionalMember(const Json& object, const char* key) const;
   const Json& array(const Json& value, const std::string& path, size_t maxSize) const;
@@ -48,8 +46,7 @@ public:
   double number(const Json& value, const std::string& path) const; // finite
   float floatNumber(const Json& value, const std::string& path) const;
   float numberInRange(const Json& value, const std::string& path, float min, float max) const;
-  long long integer(const Json& value, const std::string& path, long long min,
-                    long long max) const;
+  long long integer(const Json& value, const std::string& path, long long min, long long max) const;
   std::string string(const Json& value, const std::string& path, size_t maxLength) const;
   std::string name(const Json& value, const std::string& path) const; // non-empty, <= 256
   Eigen::Vector3f vector3(const Json& value, const std::string& path) const;

@@ -17,6 +17,6 @@ inline constexpr std::size_t maxMorphTargets = 4096;
 inline constexpr std::size_t maxMeshParts = 4096;
 inline constexpr std::size_t maxStringBytes = 4096;
 inline constexpr std::size_t maxNameBytes = 256; // muscle, tag, expression and clip names
-inline constexpr std::size_t maxJsonDepth = 64;   // nesting of JSON arrays and objects
+inline constexpr std::size_t maxJsonDepth = 64;  // nesting of JSON arrays and objects
 inline constexpr std::uintmax_t maxFileBytes = 2'000'000'000;
 } // namespace mien::model::limits

@@ -64,8 +64,8 @@ long long TextScanner::integer(const std::string& what, long long min, long long
   }
   if (value < min || value > max)
   {
-    fail(what + " " + std::to_string(value) + " out of range (" + std::to_string(min) + ".." +
-         std::to_string(max) + ")");
+    fail(what + " " + std::to_string(value) + " out of range (" + std::to_string(min) + ".." + std::to_string(max) +
+         ")");
   }
   return value;
 }

@@ -37,8 +37,7 @@ public:
 
   // `text` must outlive the scanner; `firstLine` is the number of its first line (a body after
   // a header scanned on its own).
-  TextScanner(std::string_view text, std::string name, std::size_t firstLine = 1,
-              std::string_view blanks = allBlanks)
+  TextScanner(std::string_view text, std::string name, std::size_t firstLine = 1, std::string_view blanks = allBlanks)
     : text_(text)
     , name_(std::move(name))
     , blanks_(blanks)

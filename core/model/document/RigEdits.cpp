@@ -187,8 +187,7 @@ void paintTag(TagSet& tags, const std::string& name, const std::vector<int>& ver
   *tag = std::move(kept);
 }
 
-void smoothTag(TagSet& tags, const std::string& name, const std::vector<std::vector<int>>& neighbours,
-               int iterations)
+void smoothTag(TagSet& tags, const std::string& name, const std::vector<std::vector<int>>& neighbours, int iterations)
 {
   Tag* tag = tags.find(name);
   if (tag == nullptr)

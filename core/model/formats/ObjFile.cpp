@@ -1,10 +1,10 @@
 #include "model/formats/ObjFile.h"
 
-#include "model/mesh/FaceImage.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonText.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
+#include "model/mesh/FaceImage.h"
 
 #include <algorithm>
 #include <charconv>
@@ -123,7 +123,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
         if (count >= 6 || !parseCoordinate(token, xyz[count]))
         {
           s.fail(count < 3 ? "expected 3 finite numbers after 'v', got \"" + std::string(token) + "\""
-                         : "expected x y z, or x y z r g b, after 'v', got \"" + std::string(token) + "\"");
+                           : "expected x y z, or x y z r g b, after 'v', got \"" + std::string(token) + "\"");
         }
       }
       if (count < 3)
@@ -220,7 +220,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
         if (index < 0)
         {
           s.fail("vertex index " + std::string(token.substr(0, slash)) + " is out of range (" +
-               std::to_string(vertexCount) + " vertices so far)");
+                 std::to_string(vertexCount) + " vertices so far)");
         }
         polygon.push_back(static_cast<int>(index));
         long long uv = -1;
@@ -234,7 +234,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
             if (uv < 0)
             {
               s.fail("texture coordinate index " + std::string(uvToken) + " is " +
-                   (uv == -2 ? "not a number" : "out of range (" + std::to_string(uvCount) + " so far)"));
+                     (uv == -2 ? "not a number" : "out of range (" + std::to_string(uvCount) + " so far)"));
             }
           }
         }
@@ -434,7 +434,7 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
         if (!isValidUtf8(file) || file.size() > limits::maxStringBytes)
         {
           s.fail("expected an image file name in UTF-8 of at most " + std::to_string(limits::maxStringBytes) +
-               " bytes after 'map_Kd'");
+                 " bytes after 'map_Kd'");
         }
         current->diffuseMap = std::string(file);
       }

@@ -3,8 +3,8 @@
 // project refers to. A strict reader of our own (v and f lines), because Debian's OpenMesh
 // aborts on malformed OBJ input; the importer plugins handle the full format.
 
-#include "model/rig/Face.h"
 #include "model/mesh/TriangleMesh.h"
+#include "model/rig/Face.h"
 
 #include <filesystem>
 #include <iosfwd>
@@ -32,11 +32,11 @@ void writeObj(std::ostream& out, const std::vector<ObjObject>& objects);
 struct ObjContents
 {
   TriangleMesh mesh;
-  Eigen::Matrix2Xf uvs;       // one per vertex (see Face::uvs), or empty when no face names one
-  Eigen::Matrix3Xf colours;   // from `v x y z r g b`, when every vertex has one; else empty
-  std::vector<MeshPart> parts; // one per `usemtl` material, in order of first use; empty without
+  Eigen::Matrix2Xf uvs;                       // one per vertex (see Face::uvs), or empty when no face names one
+  Eigen::Matrix3Xf colours;                   // from `v x y z r g b`, when every vertex has one; else empty
+  std::vector<MeshPart> parts;                // one per `usemtl` material, in order of first use; empty without
   std::vector<std::string> materialLibraries; // `mtllib` names, as written
-  std::filesystem::path texture; // the first used material's map_Kd (readObj only)
+  std::filesystem::path texture;              // the first used material's map_Kd (readObj only)
   std::vector<std::string> warnings;
 };
 

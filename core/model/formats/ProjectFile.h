@@ -39,8 +39,8 @@ std::string projectToText(const Document& document, const std::filesystem::path&
 // An expression library on its own ({"format": "mien-library", "version": 1, "expressions": [...]}),
 // for import/export and for the default face's library. Values for primitives `primitives` lacks
 // are kept and reported in `warnings`.
-ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName,
-                               const PrimitiveSet& primitives, std::vector<std::string>& warnings);
+ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName, const PrimitiveSet& primitives,
+                               std::vector<std::string>& warnings);
 std::string libraryToText(const ExpressionLibrary& library);
 // Atomic (AtomicFile.h): the new file is written beside, read back and loaded, and only then
 // renamed over `path`; the file it replaces stays as `<path>.bak` (the previous version, kept).

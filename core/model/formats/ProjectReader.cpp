@@ -41,8 +41,8 @@ public:
   {
     LoadedProject result;
     Document& doc = result.document;
-    json_.object(root, "", {"format", "version", "mesh", "eyes", "tags", "rig", "expressions", "clips", "morph_targets",
-                            "pose"});
+    json_.object(root, "",
+                 {"format", "version", "mesh", "eyes", "tags", "rig", "expressions", "clips", "morph_targets", "pose"});
     readHeader(root, "mien", "project files");
     readSkin(json_.member(root, "", "mesh"), doc);
     if (const Json* targets = json_.optionalMember(root, "morph_targets"))
@@ -358,8 +358,8 @@ private:
       const Json& weights = json_.array(json_.member(t, path, "weights"), wPath, limits::maxVertices);
       if (weights.size() != vertices.size())
       {
-        json_.fail(wPath, "expected one weight per vertex (" + std::to_string(vertices.size()) +
-                            "), got " + std::to_string(weights.size()));
+        json_.fail(wPath, "expected one weight per vertex (" + std::to_string(vertices.size()) + "), got " +
+                            std::to_string(weights.size()));
       }
       std::set<int> seen;
       for (size_t k = 0; k < vertices.size(); ++k)
@@ -396,8 +396,8 @@ private:
 
   LinearMuscle readMuscle(const Json& m, const std::string& path)
   {
-    json_.object(m, path, {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end",
-                           "zone_degrees", "scale"});
+    json_.object(m, path,
+                 {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees", "scale"});
     LinearMuscle muscle;
     muscle.name = json_.name(json_.member(m, path, "name"), childPath(path, "name"));
     if (PrimitiveSet::isReservedName(muscle.name))
@@ -429,8 +429,8 @@ private:
     {
       json_.fail(childPath(path, "tail"), "the tail must differ from the head");
     }
-    muscle.falloffStart = json_.numberInRange(json_.member(m, path, "falloff_start"),
-                                              childPath(path, "falloff_start"), 0.0f, 1e30f);
+    muscle.falloffStart =
+      json_.numberInRange(json_.member(m, path, "falloff_start"), childPath(path, "falloff_start"), 0.0f, 1e30f);
     muscle.falloffEnd = json_.floatNumber(json_.member(m, path, "falloff_end"), childPath(path, "falloff_end"));
     if (!(muscle.falloffEnd > 0.0f) || muscle.falloffEnd < muscle.falloffStart)
     {
@@ -510,8 +510,8 @@ private:
   }
 
   // {"primitive name": value, ...}: an expression's values, or the working pose.
-  std::map<std::string, float> readValues(const Json& values, const std::string& path,
-                                          const PrimitiveSet& primitives, LoadedProject& result)
+  std::map<std::string, float> readValues(const Json& values, const std::string& path, const PrimitiveSet& primitives,
+                                          LoadedProject& result)
   {
     if (!values.is_object())
     {
@@ -577,14 +577,13 @@ private:
 
 } // namespace
 
-LoadedProject parseProject(const std::string& text, const std::string& sourceName,
-                           const std::filesystem::path& baseDir)
+LoadedProject parseProject(const std::string& text, const std::string& sourceName, const std::filesystem::path& baseDir)
 {
   return ProjectReader(sourceName, baseDir).read(parseJsonText(text, sourceName));
 }
 
-ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName,
-                               const PrimitiveSet& primitives, std::vector<std::string>& warnings)
+ExpressionLibrary parseLibrary(const std::string& text, const std::string& sourceName, const PrimitiveSet& primitives,
+                               std::vector<std::string>& warnings)
 {
   return ProjectReader(sourceName, ".").readLibrary(parseJsonText(text, sourceName), primitives, warnings);
 }

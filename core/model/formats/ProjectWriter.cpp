@@ -60,10 +60,7 @@ Json expressionJson(const Expression& e)
   {
     values[name] = jsonFloat(value);
   }
-  return Json{{"name", e.name},
-              {"description", e.description},
-              {"tags", e.tags},
-              {"values", std::move(values)}};
+  return Json{{"name", e.name}, {"description", e.description}, {"tags", e.tags}, {"values", std::move(values)}};
 }
 
 Json clipJson(const Clip& clip)
@@ -175,8 +172,7 @@ Json rigJson(const Rig& rig)
   }
   return Json{{"muscles", std::move(muscles)},
               {"jaw", tagRotationJson(rig.jaw)},
-              {"eyelids", Json{{"left", tagRotationJson(rig.leftEyelid)},
-                               {"right", tagRotationJson(rig.rightEyelid)}}},
+              {"eyelids", Json{{"left", tagRotationJson(rig.leftEyelid)}, {"right", tagRotationJson(rig.rightEyelid)}}},
               {"neck_pivot", vec3(rig.neckPivot)}};
 }
 

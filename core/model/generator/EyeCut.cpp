@@ -97,8 +97,10 @@ std::vector<char> eyeCutCells(const HeadBuilder& h, const HeadGrid& grid, const 
     {
       for (int c = 0; c < columns; ++c)
       {
-        const Eigen::Vector3f centre = (points[static_cast<size_t>(grid(r, c))] + points[static_cast<size_t>(grid(r, c + 1))] +
-                                        points[static_cast<size_t>(grid(r + 1, c))] + points[static_cast<size_t>(grid(r + 1, c + 1))]) / 4.0f;
+        const Eigen::Vector3f centre =
+          (points[static_cast<size_t>(grid(r, c))] + points[static_cast<size_t>(grid(r, c + 1))] +
+           points[static_cast<size_t>(grid(r + 1, c))] + points[static_cast<size_t>(grid(r + 1, c + 1))]) /
+          4.0f;
         if (centre.x() * side > 0 && insideEye(centre))
         {
           auto& run = runs[static_cast<size_t>(r)];

@@ -15,9 +15,9 @@ namespace mien::model::detail
 
 struct EyeFit
 {
-  float centreZ;    // eye centres at (±eyeX, 0, centreZ)
-  float wrapX;      // the spheroid's half-length along x
-  float wrapUpper;  // its radius above the eye (upper lid) and below (lower lid)
+  float centreZ;   // eye centres at (±eyeX, 0, centreZ)
+  float wrapX;     // the spheroid's half-length along x
+  float wrapUpper; // its radius above the eye (upper lid) and below (lower lid)
   float wrapLower;
 };
 

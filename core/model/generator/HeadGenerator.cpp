@@ -22,8 +22,8 @@ namespace
 
 // The grid's triangles, in `tris`; those of the cells the eye openings cut, in `cut` instead. Across
 // the mouth row the upper vertices are the lower lip's copies.
-void triangulate(const HeadGrid& grid, const MouthSeam& seam, const std::vector<char>& cutCell,
-                 std::vector<int>& tris, std::vector<int>& cut)
+void triangulate(const HeadGrid& grid, const MouthSeam& seam, const std::vector<char>& cutCell, std::vector<int>& tris,
+                 std::vector<int>& cut)
 {
   const int rows = grid.rows;
   const int columns = grid.columns;
@@ -89,7 +89,8 @@ TriangleMesh compactMesh(const std::vector<Eigen::Vector3f>& points, float size,
   {
     v = remap[static_cast<size_t>(v)];
   }
-  return TriangleMesh(std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(tris.data(), 3, static_cast<Eigen::Index>(tris.size() / 3)));
+  return TriangleMesh(std::move(rest),
+                      Eigen::Map<Eigen::Matrix3Xi>(tris.data(), 3, static_cast<Eigen::Index>(tris.size() / 3)));
 }
 
 } // namespace

@@ -21,7 +21,9 @@ std::vector<float> rowHeights(const HeadBuilder& h, int rows, int& mouthRow)
   const float crownArc = 74.0f * pi / 2;
   const float lower = 40.0f - sections.back().y;
   // Rows are spread by a density that is higher over the face (brow to chin) than elsewhere.
-  const auto heightAt = [&](float s) { return s < crownArc ? 40.0f + 74.0f * std::cos(s / 74.0f) : 40.0f - (s - crownArc); };
+  const auto heightAt = [&](float s) {
+    return s < crownArc ? 40.0f + 74.0f * std::cos(s / 74.0f) : 40.0f - (s - crownArc);
+  };
   const auto density = [&](float s) {
     const float y = heightAt(s);
     return 1.0f + 1.6f * smoothstep(45.0f, 25.0f, y) * smoothstep(-135.0f, -115.0f, y);
@@ -36,7 +38,8 @@ std::vector<float> rowHeights(const HeadBuilder& h, int rows, int& mouthRow)
   for (int r = 1; r <= rows; ++r)
   {
     const float target = cumulative.back() * static_cast<float>(r) / static_cast<float>(rows + 1);
-    const size_t i = static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin());
+    const size_t i =
+      static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin());
     const float s0 = static_cast<float>(i - 1) * ds;
     const float f = (target - cumulative[i - 1]) / std::max(1e-6f, cumulative[i] - cumulative[i - 1]);
     ys.push_back(heightAt(s0 + f * ds));

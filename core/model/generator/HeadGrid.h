@@ -16,8 +16,8 @@ struct HeadGrid
 {
   int rows = 0;
   int columns = 0;
-  int mouthRow = 0; // the row on the mouth line: the seam
-  int bottom = 0;   // the vertex closing the neck (vertex 0 closes the crown)
+  int mouthRow = 0;       // the row on the mouth line: the seam
+  int bottom = 0;         // the vertex closing the neck (vertex 0 closes the crown)
   std::vector<int> index; // tiledGridNumbering(rows, columns, ...)
 
   // The vertex at row r, column c (c taken round the head).

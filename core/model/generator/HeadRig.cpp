@@ -43,8 +43,8 @@ TriangleMesh eyeball(const Eigen::Vector3f& centre, float radius, int segments)
       // The cornea bulges a little in front of the sphere.
       const float bulge = polar < 0.5f ? 0.9f * std::cos(polar / 0.5f * pi / 2) : 0.0f;
       const float rr = radius + bulge;
-      points.push_back(centre + Eigen::Vector3f(rr * std::sin(polar) * std::cos(around), rr * std::sin(polar) * std::sin(around),
-                                                rr * std::cos(polar)));
+      points.push_back(centre + Eigen::Vector3f(rr * std::sin(polar) * std::cos(around),
+                                                rr * std::sin(polar) * std::sin(around), rr * std::cos(polar)));
     }
   }
   points.push_back(centre - Eigen::Vector3f(0, 0, radius));
@@ -99,13 +99,14 @@ void colourSkin(const HeadBuilder& h, Face& face)
       c = mix(c, cheeks, 0.45f * gauss(ax - 44.0f, 14.0f, u.y() + 28.0f, 12.0f));
       c = mix(c, lips, 1.3f * lip);
       const float browY = 15.0f + 4.0f * gauss(ax - 26.0f, 14.0f, 0.0f, 1.0f);
-      const float brow = smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) *
-                         smoothstep(10.0f, 16.0f, ax);
+      const float brow =
+        smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) * smoothstep(10.0f, 16.0f, ax);
       c = mix(c, brows, 0.85f * brow);
     }
     // Hair: above a hairline that is high at the forehead and drops towards the nape.
     const float theta = std::atan2(u.x(), u.z());
-    const float hairline = 62.0f - 90.0f * (1.0f - std::cos(theta)) / 2.0f - 20.0f * std::pow(std::fabs(std::sin(theta)), 3.0f);
+    const float hairline =
+      62.0f - 90.0f * (1.0f - std::cos(theta)) / 2.0f - 20.0f * std::pow(std::fabs(std::sin(theta)), 3.0f);
     c = mix(c, hair, smoothstep(hairline - 6.0f, hairline + 5.0f, u.y()));
     face.skinColours.col(v) = c;
   }
@@ -158,7 +159,8 @@ void tagJaw(const HeadBuilder& h, const HeadParameters& p, const std::vector<int
     }
     // Narrow at the lips (the corners stay put), as wide as the jaw lower down; wide fall-offs
     // so that opening the jaw stretches the skin rather than shearing it.
-    const float reach = h.mouthHalfWidth_ * 0.72f + (44.0f * p.jawWidth - h.mouthHalfWidth_ * 0.72f) * smoothstep(h.mouthY_, h.mouthY_ - 40.0f, u.y());
+    const float reach = h.mouthHalfWidth_ * 0.72f + (44.0f * p.jawWidth - h.mouthHalfWidth_ * 0.72f) *
+                                                      smoothstep(h.mouthY_, h.mouthY_ - 40.0f, u.y());
     const float lateral = smoothstep(reach + 9.0f, reach - 16.0f, std::fabs(u.x()));
     const float front = smoothstep(-35.0f, 55.0f, u.z());
     const float throat = smoothstep(-170.0f, h.chinY_ - 2.0f, u.y());

@@ -27,7 +27,8 @@ Section sectionAt(float y)
   const Section& b1 = sections[std::min(sections.size() - 1, i + 2)];
   const float t = (a.y - y) / (a.y - b.y);
   const auto cr = [t](float p0, float p1, float p2, float p3) {
-    return 0.5f * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t + (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
+    return 0.5f * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t +
+                   (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
   };
   return {y, cr(a0.halfWidth, a.halfWidth, b.halfWidth, b1.halfWidth), cr(a0.front, a.front, b.front, b1.front),
           cr(a0.back, a.back, b.back, b1.back)};
@@ -65,7 +66,8 @@ Eigen::Vector3f HeadBuilder::base(float y, float theta) const
     sy = sections.front().y;
   }
   Section s = sectionAt(sy);
-  const float widthFactor = y < -20 ? (1.0f + (p_.jawWidth - 1.0f) * smoothstep(-20, -90, y)) * p_.faceWidth : p_.faceWidth;
+  const float widthFactor =
+    y < -20 ? (1.0f + (p_.jawWidth - 1.0f) * smoothstep(-20, -90, y)) * p_.faceWidth : p_.faceWidth;
   const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : 1.0f);
   const float c = std::cos(theta);
   const float sn = std::sin(theta);
@@ -106,7 +108,7 @@ float HeadBuilder::feature(float x, float y, float z) const
     ridge = height * gauss(x, width, 0.0f, 1.0f);
   }
   d += ridge;
-  d += 6.0f * L * gauss(x, 8.0f * p_.noseWidth, y - tipY, 6.0f);                              // tip
+  d += 6.0f * L * gauss(x, 8.0f * p_.noseWidth, y - tipY, 6.0f);                               // tip
   d += 6.5f * gauss(ax - 15.0f * p_.noseWidth, 5.5f * p_.noseWidth, y - (baseY + 5.0f), 5.5f); // wings
   // Lips: upper and lower, a philtrum above, a groove below, and the chin.
   const float F = p_.lipFullness;

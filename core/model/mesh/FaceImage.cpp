@@ -24,9 +24,9 @@ const char* imageExtension(ImageFormat format)
 {
   switch (format)
   {
-  case ImageFormat::png: return ".png";
-  case ImageFormat::jpeg: return ".jpg";
-  case ImageFormat::none: break;
+    case ImageFormat::png: return ".png";
+    case ImageFormat::jpeg: return ".jpg";
+    case ImageFormat::none: break;
   }
   return "";
 }
@@ -35,9 +35,9 @@ const char* imageMimeType(ImageFormat format)
 {
   switch (format)
   {
-  case ImageFormat::png: return "image/png";
-  case ImageFormat::jpeg: return "image/jpeg";
-  case ImageFormat::none: break;
+    case ImageFormat::png: return "image/png";
+    case ImageFormat::jpeg: return "image/jpeg";
+    case ImageFormat::none: break;
   }
   return "";
 }
@@ -103,8 +103,7 @@ std::filesystem::path writeImageBeside(const std::filesystem::path& target, cons
   return file;
 }
 
-void addUvWarnings(std::vector<std::string>& warnings, const std::string& source, size_t seamVertices,
-                   size_t withoutUv)
+void addUvWarnings(std::vector<std::string>& warnings, const std::string& source, size_t seamVertices, size_t withoutUv)
 {
   if (seamVertices > 0)
   {
@@ -114,7 +113,8 @@ void addUvWarnings(std::vector<std::string>& warnings, const std::string& source
   }
   if (withoutUv > 0)
   {
-    warnings.push_back(source + ": " + std::to_string(withoutUv) + " vertices have no texture coordinate; they get (0, 0)");
+    warnings.push_back(source + ": " + std::to_string(withoutUv) +
+                       " vertices have no texture coordinate; they get (0, 0)");
   }
 }
 

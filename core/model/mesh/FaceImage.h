@@ -13,7 +13,12 @@
 namespace mien::model
 {
 
-enum class ImageFormat { none, png, jpeg };
+enum class ImageFormat
+{
+  none,
+  png,
+  jpeg
+};
 
 struct EmbeddedImage
 {

@@ -58,8 +58,8 @@ bool trianglesCross(const Eigen::Vector3d (&a)[3], const Eigen::Vector3d (&b)[3]
 
 } // namespace
 
-std::vector<std::pair<int, int>> selfIntersections(const Eigen::Matrix3Xf& positions,
-                                                   const Eigen::Matrix3Xi& triangles, size_t limit)
+std::vector<std::pair<int, int>> selfIntersections(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xi& triangles,
+                                                   size_t limit)
 {
   std::vector<std::pair<int, int>> found;
   const int count = static_cast<int>(triangles.cols());
@@ -123,8 +123,7 @@ std::vector<std::pair<int, int>> selfIntersections(const Eigen::Matrix3Xf& posit
             const auto tb = triangles.col(b);
             bool shared = false;
             for (int i = 0; i < 3; ++i)
-              for (int j = 0; j < 3; ++j)
-                shared = shared || ta[i] == tb[j];
+              for (int j = 0; j < 3; ++j) shared = shared || ta[i] == tb[j];
             if (shared)
             {
               continue;

@@ -14,7 +14,7 @@ namespace mien::model
 // construction). Two triangles intersect when an edge of one crosses the other; coplanar
 // overlaps are not reported. A uniform grid over the triangles' boxes keeps it near-linear.
 // Stops after `limit` pairs.
-std::vector<std::pair<int, int>> selfIntersections(const Eigen::Matrix3Xf& positions,
-                                                   const Eigen::Matrix3Xi& triangles, size_t limit = 100);
+std::vector<std::pair<int, int>> selfIntersections(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xi& triangles,
+                                                   size_t limit = 100);
 
 } // namespace mien::model

@@ -28,9 +28,8 @@ TriangleMesh::TriangleMesh(Eigen::Matrix3Xf restPositions, Eigen::Matrix3Xi tria
     {
       if (tri[c] < 0 || tri[c] >= n)
       {
-        throw std::invalid_argument("triangle " + std::to_string(t) + " refers to vertex " +
-                                    std::to_string(tri[c]) + ", but there are " +
-                                    std::to_string(n) + " vertices");
+        throw std::invalid_argument("triangle " + std::to_string(t) + " refers to vertex " + std::to_string(tri[c]) +
+                                    ", but there are " + std::to_string(n) + " vertices");
       }
     }
     if (tri[0] == tri[1] || tri[1] == tri[2] || tri[0] == tri[2])
@@ -77,16 +76,14 @@ Eigen::Vector3f TriangleMesh::vertexNormal(const Eigen::Matrix3Xf& positions, in
   return normalFromSum(sum, fallback);
 }
 
-void TriangleMesh::computeVertexNormals(const Eigen::Matrix3Xf& positions,
-                                        Eigen::Matrix3Xf& normals) const
+void TriangleMesh::computeVertexNormals(const Eigen::Matrix3Xf& positions, Eigen::Matrix3Xf& normals) const
 {
   normals.resize(3, vertexCount());
   // Before restNormals_ exists (construction), isolated vertices fall back to +z.
   const bool haveRest = restNormals_.cols() == vertexCount();
   for (int v = 0; v < vertexCount(); ++v)
   {
-    const Eigen::Vector3f fallback = haveRest ? Eigen::Vector3f(restNormals_.col(v))
-                                              : Eigen::Vector3f::UnitZ();
+    const Eigen::Vector3f fallback = haveRest ? Eigen::Vector3f(restNormals_.col(v)) : Eigen::Vector3f::UnitZ();
     normals.col(v) = vertexNormal(positions, v, fallback);
   }
 }

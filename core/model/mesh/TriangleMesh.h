@@ -47,8 +47,7 @@ public:
     const float length = sum.norm();
     return length > 0.0f ? Eigen::Vector3f(sum / length) : fallback;
   }
-  Eigen::Vector3f vertexNormal(const Eigen::Matrix3Xf& positions, int v,
-                               const Eigen::Vector3f& fallback) const;
+  Eigen::Vector3f vertexNormal(const Eigen::Matrix3Xf& positions, int v, const Eigen::Vector3f& fallback) const;
   // All vertex normals, serially: the reference the fast evaluator must reproduce exactly.
   void computeVertexNormals(const Eigen::Matrix3Xf& positions, Eigen::Matrix3Xf& normals) const;
   const Eigen::Matrix3Xf& restTriangleCrosses() const { return restCrosses_; }
@@ -56,8 +55,8 @@ public:
   bool operator==(const TriangleMesh& other) const
   {
     // Eigen's == needs equal sizes.
-    return rest_.cols() == other.rest_.cols() && triangles_.cols() == other.triangles_.cols() &&
-           rest_ == other.rest_ && triangles_ == other.triangles_;
+    return rest_.cols() == other.rest_.cols() && triangles_.cols() == other.triangles_.cols() && rest_ == other.rest_ &&
+           triangles_ == other.triangles_;
   }
 
 private:

@@ -16,7 +16,6 @@ namespace mien::model::detail
 namespace
 {
 
-
 // Interleaves the low 10 bits of x, y and z into a 30-bit Z-curve key.
 std::uint32_t mortonKey(std::uint32_t x, std::uint32_t y, std::uint32_t z)
 {

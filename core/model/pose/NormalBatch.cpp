@@ -32,8 +32,9 @@ void NormalBatch::normalise(const std::optional<Eigen::Matrix3f>& head)
     if (head)
     {
       const auto row = [&](int k) {
-        const __m128 sum = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(r(k, 0)), vx), _mm_mul_ps(_mm_set1_ps(r(k, 1)), vy)),
-                                      _mm_mul_ps(_mm_set1_ps(r(k, 2)), vz));
+        const __m128 sum =
+          _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_set1_ps(r(k, 0)), vx), _mm_mul_ps(_mm_set1_ps(r(k, 1)), vy)),
+                     _mm_mul_ps(_mm_set1_ps(r(k, 2)), vz));
         return _mm_add_ps(_mm_setzero_ps(), sum); // rotateColumns adds the (zero) pivot
       };
       const __m128 rx = row(0), ry = row(1), rz = row(2);

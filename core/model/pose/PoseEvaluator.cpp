@@ -142,9 +142,9 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   // 2. Jaw and eyelids, in the rig's order; then the patches they touched are flagged from the
   // vertex flags (a pass over patches rather than over the tags, so it runs in parallel).
   bool tagsMoved = false;
-  for (const auto& [hinge, degrees] : {std::pair{&face.rig.jaw, fixed.jaw},
-                                       std::pair{&face.rig.leftEyelid, fixed.leftEyelid},
-                                       std::pair{&face.rig.rightEyelid, fixed.rightEyelid}})
+  for (const auto& [hinge, degrees] :
+       {std::pair{&face.rig.jaw, fixed.jaw}, std::pair{&face.rig.leftEyelid, fixed.leftEyelid},
+        std::pair{&face.rig.rightEyelid, fixed.rightEyelid}})
   {
     tagsMoved |= rotateTag<true>(face, *hinge, degrees, out.positions, vertexMoved_.data()) != nullptr;
   }
@@ -217,8 +217,9 @@ void PoseEvaluator::flagTagPatches()
     {
       const int* first = order_.data() + patchBegin(p);
       const int* last = order_.data() + patchEnd(p);
-      patchMoved_[static_cast<size_t>(p)] =
-        patchMoved_[static_cast<size_t>(p)] || std::any_of(first, last, [&](int v) { return vertexMoved_[static_cast<size_t>(v)] != 0; });
+      patchMoved_[static_cast<size_t>(p)] = patchMoved_[static_cast<size_t>(p)] || std::any_of(first, last, [&](int v) {
+                                              return vertexMoved_[static_cast<size_t>(v)] != 0;
+                                            });
     }
   });
 }
@@ -249,8 +250,9 @@ void PoseEvaluator::refreshCrosses(const PosedFace& out)
       for (int i = ownedOffsets_[static_cast<size_t>(b)]; i < ownedOffsets_[static_cast<size_t>(b) + 1]; ++i)
       {
         const int t = ownedTriangles_[static_cast<size_t>(i)];
-        const bool cornerMoved = posed && (vertexMoved_[static_cast<size_t>(tris(0, t))] | vertexMoved_[static_cast<size_t>(tris(1, t))] |
-                                           vertexMoved_[static_cast<size_t>(tris(2, t))]);
+        const bool cornerMoved =
+          posed && (vertexMoved_[static_cast<size_t>(tris(0, t))] | vertexMoved_[static_cast<size_t>(tris(1, t))] |
+                    vertexMoved_[static_cast<size_t>(tris(2, t))]);
         if (cornerMoved)
         {
           crosses_.col(t) = mesh.triangleCross(out.positions, t);
@@ -321,8 +323,7 @@ void PoseEvaluator::refreshNormals(const std::optional<Eigen::Matrix3f>& head, P
   });
 }
 
-void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& values,
-                                      PosedFace& out)
+void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& values, PosedFace& out)
 {
   const Fixed fixed = fixedValues(face, values);
   const TriangleMesh& mesh = face.mesh;

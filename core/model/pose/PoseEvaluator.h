@@ -57,7 +57,7 @@ private:
 
   const Face& face_;
   int blockCount_ = 0;
-  std::vector<int> order_;   // vertex indices in Morton order; block b is a run of it
+  std::vector<int> order_;     // vertex indices in Morton order; block b is a run of it
   bool identityOrder_ = false; // order_ is 0, 1, 2, ...: blocks are runs of the arrays
   int patchCount_ = 0;
   std::vector<int> patchOf_; // per vertex, its patch

@@ -29,8 +29,8 @@ Eigen::Matrix3f rotationXY(float xDegrees, float yDegrees)
 }
 
 // The same in place, through a small buffer so that source and destination never overlap.
-void rotateInPlace(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::Matrix3Xf& columns,
-                   int begin, int end)
+void rotateInPlace(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::Matrix3Xf& columns, int begin,
+                   int end)
 {
   constexpr int chunk = 256;
   float buffer[3 * chunk];
@@ -43,8 +43,8 @@ void rotateInPlace(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen
   }
 }
 
-void rotatePositions(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
-                     Eigen::Matrix3Xf& positions, int begin, int end)
+void rotatePositions(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::Matrix3Xf& positions, int begin,
+                     int end)
 {
   rotateInPlace(r, pivot, positions, begin, end);
 }
@@ -56,8 +56,8 @@ void rigidRotate(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, Eigen::
   rotateInPlace(r, Eigen::Vector3f::Zero(), normals, begin, end);
 }
 
-void poseEye(const TriangleMesh& eye, const Eigen::Vector3f& centre, float xDegrees,
-             float yDegrees, Eigen::Matrix3Xf& positions, Eigen::Matrix3Xf& normals)
+void poseEye(const TriangleMesh& eye, const Eigen::Vector3f& centre, float xDegrees, float yDegrees,
+             Eigen::Matrix3Xf& positions, Eigen::Matrix3Xf& normals)
 {
   positions = eye.restPositions();
   normals = eye.restNormals();
@@ -74,8 +74,8 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values)
   const PrimitiveLayout layout(face.rig);
   if (values.size() != static_cast<size_t>(layout.size()))
   {
-    throw std::invalid_argument("pose has " + std::to_string(values.size()) +
-                                " primitive values, the rig has " + std::to_string(layout.size()));
+    throw std::invalid_argument("pose has " + std::to_string(values.size()) + " primitive values, the rig has " +
+                                std::to_string(layout.size()));
   }
   const auto value = [&](PrimitiveKind kind) { return values[static_cast<size_t>(layout.of(kind))]; };
   return {value(PrimitiveKind::Jaw),       value(PrimitiveKind::LeftEyelid), value(PrimitiveKind::RightEyelid),
@@ -84,8 +84,8 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values)
 }
 
 template <bool Parallel>
-const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
-                     Eigen::Matrix3Xf& positions, unsigned char* moved)
+const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
+                     unsigned char* moved)
 {
   const Tag* tag = face.tags.find(hinge.tag);
   if (degrees == 0.0f || tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
@@ -164,13 +164,10 @@ std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)
   return rotationXY(f.headX, f.headY);
 }
 
-void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin,
-                     bool skinNormalsRotated)
+void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated)
 {
-  poseEye(face.leftEye, face.rig.leftEyeCentre, f.leftEyeX, f.leftEyeY, out.leftEyePositions,
-          out.leftEyeNormals);
-  poseEye(face.rightEye, face.rig.rightEyeCentre, f.rightEyeX, f.rightEyeY,
-          out.rightEyePositions, out.rightEyeNormals);
+  poseEye(face.leftEye, face.rig.leftEyeCentre, f.leftEyeX, f.leftEyeY, out.leftEyePositions, out.leftEyeNormals);
+  poseEye(face.rightEye, face.rig.rightEyeCentre, f.rightEyeX, f.rightEyeY, out.rightEyePositions, out.rightEyeNormals);
   const std::optional<Eigen::Matrix3f> r = headRotation(f);
   if (!r)
   {
@@ -178,8 +175,7 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
   }
   const Eigen::Vector3f& pivot = face.rig.neckPivot;
   rigidRotate(*r, pivot, out.leftEyePositions, out.leftEyeNormals, 0, face.leftEye.vertexCount());
-  rigidRotate(*r, pivot, out.rightEyePositions, out.rightEyeNormals, 0,
-              face.rightEye.vertexCount());
+  rigidRotate(*r, pivot, out.rightEyePositions, out.rightEyeNormals, 0, face.rightEye.vertexCount());
   const int n = face.mesh.vertexCount();
   const auto rotateSkin = [&](int begin, int end) {
     if (skinNormalsRotated)

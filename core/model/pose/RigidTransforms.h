@@ -26,8 +26,8 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values);
 // moves in `moved` when given. Returns the tag when it moved anything. Missing tags rotate
 // nothing.
 template <bool Parallel>
-const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees,
-                     Eigen::Matrix3Xf& positions, unsigned char* moved);
+const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
+                     unsigned char* moved);
 extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
 extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
 
@@ -40,8 +40,7 @@ std::optional<Eigen::Matrix3f> headRotation(const Fixed& f);
 
 // Eyes about their centres, then the head about the neck, rigidly. The skin's normals are left
 // to the caller when `skinNormalsRotated` (the fast path rotates them as it writes them).
-void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin,
-                     bool skinNormalsRotated);
+void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated);
 
 // dst = src (or rotation * src), split over the threads in large contiguous chunks.
 void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,

@@ -3,9 +3,9 @@
 // Everything the pose evaluation reads; nothing here changes while a pose is evaluated.
 
 #include "model/mesh/FaceImage.h"
+#include "model/mesh/TriangleMesh.h"
 #include "model/rig/Rig.h"
 #include "model/rig/Tag.h"
-#include "model/mesh/TriangleMesh.h"
 
 #include <filesystem>
 #include <optional>
@@ -35,7 +35,7 @@ struct MorphTarget
 struct MeshPart
 {
   std::string name;
-  std::vector<int> triangles; // indices into the skin's triangles, ascending
+  std::vector<int> triangles;            // indices into the skin's triangles, ascending
   std::optional<Eigen::Vector3f> colour; // the material's diffuse colour (RGB in 0..1), if it has one
 
   bool operator==(const MeshPart&) const = default;

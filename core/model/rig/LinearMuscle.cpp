@@ -7,12 +7,9 @@ const char* sideName(Side side)
 {
   switch (side)
   {
-    case Side::Left:
-      return "left";
-    case Side::Right:
-      return "right";
-    case Side::Centre:
-      break;
+    case Side::Left: return "left";
+    case Side::Right: return "right";
+    case Side::Centre: break;
   }
   return "centre";
 }

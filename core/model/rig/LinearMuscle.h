@@ -87,9 +87,7 @@ struct MuscleKernel
     }
     const float angular = k * (1.0f - cosAlpha / cosZone);
     const float radial =
-      (d < start || end <= start)
-        ? 1.0f
-        : std::cos(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
+      (d < start || end <= start) ? 1.0f : std::cos(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
     const float f = angular * radial;
     p[0] += f * bx;
     p[1] += f * by;

@@ -41,7 +41,7 @@ struct PrimitiveInfo
   float usualMin = 0; // the usual range, for sliders: values outside it are kept, never clamped
   float usualMax = 1;
   float defaultValue = 0;
-  std::string mirror; // the primitive on the other side (itself for a centred one)
+  std::string mirror;   // the primitive on the other side (itself for a centred one)
   float mirrorSign = 1; // the value the mirror gets is mirrorSign * value (yaw flips)
 
   bool operator==(const PrimitiveInfo&) const = default;
@@ -59,7 +59,7 @@ inline constexpr const char* rightEyeX = "right_eye_x";
 inline constexpr const char* rightEyeY = "right_eye_y";
 inline constexpr const char* headX = "head_x";
 inline constexpr const char* headY = "head_y";
-}
+} // namespace primnames
 
 // Values of all primitives of a PrimitiveSet, by index.
 using PrimitiveValues = std::vector<float>;
@@ -72,7 +72,10 @@ public:
   static constexpr int fixedCount = static_cast<int>(PrimitiveKind::HeadY);
 
   PrimitiveLayout() = default;
-  explicit PrimitiveLayout(const Rig& rig) : muscles_(static_cast<int>(rig.muscles.size())) {}
+  explicit PrimitiveLayout(const Rig& rig)
+    : muscles_(static_cast<int>(rig.muscles.size()))
+  {
+  }
 
   int size() const { return muscles_ + fixedCount; }
   int muscleCount() const { return muscles_; }

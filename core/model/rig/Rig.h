@@ -38,8 +38,8 @@ enum class Pivot
   Neck,
 };
 
-inline constexpr std::array<Pivot, 7> allPivots{Pivot::JawHinge,      Pivot::JawAxis,        Pivot::LeftEyelid,
-                                                Pivot::RightEyelid,   Pivot::LeftEyeCentre,  Pivot::RightEyeCentre,
+inline constexpr std::array<Pivot, 7> allPivots{Pivot::JawHinge,    Pivot::JawAxis,       Pivot::LeftEyelid,
+                                                Pivot::RightEyelid, Pivot::LeftEyeCentre, Pivot::RightEyeCentre,
                                                 Pivot::Neck};
 
 // Lower case, for an undo step's name: "jaw hinge", "left eyelid pivot", ...
@@ -47,7 +47,10 @@ const char* pivotName(Pivot pivot);
 // The pivot on the other side of the face (itself for the jaw and the neck).
 Pivot mirroredPivot(Pivot pivot);
 // Whether a pivot is a position (all but the jaw's axis), so that it can be dragged as a point.
-constexpr bool isPoint(Pivot pivot) { return pivot != Pivot::JawAxis; }
+constexpr bool isPoint(Pivot pivot)
+{
+  return pivot != Pivot::JawAxis;
+}
 
 struct Rig
 {

@@ -8,8 +8,7 @@ namespace mien::model
 
 const Tag* TagSet::find(const std::string& name) const
 {
-  const auto it =
-    std::find_if(tags_.begin(), tags_.end(), [&](const Tag& t) { return t.name == name; });
+  const auto it = std::find_if(tags_.begin(), tags_.end(), [&](const Tag& t) { return t.name == name; });
   return it == tags_.end() ? nullptr : &*it;
 }
 

@@ -13,7 +13,7 @@ namespace mien::model
 struct Tag
 {
   std::string name;
-  std::vector<int> vertices; // distinct vertex indices
+  std::vector<int> vertices;  // distinct vertex indices
   std::vector<float> weights; // one per vertex, in [0, 1]
 
   bool operator==(const Tag&) const = default;
@@ -25,7 +25,7 @@ namespace tagnames
 inline constexpr const char* jaw = "jaw";
 inline constexpr const char* leftEyelid = "left_eyelid";
 inline constexpr const char* rightEyelid = "right_eyelid";
-}
+} // namespace tagnames
 
 class TagSet
 {
