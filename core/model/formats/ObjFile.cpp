@@ -94,10 +94,295 @@ TextScanner objScanner(const std::string& text, const std::string& sourceName)
   return TextScanner(text, sourceName, 1, " \t\r");
 }
 
-} // namespace
-
-ObjContents parseObj(const std::string& text, const std::string& sourceName)
+// parseObj's state while it reads the lines: one member function per statement it takes.
+struct ObjReader
 {
+  ObjReader(const std::string& text, const std::string& sourceName)
+    : s(objScanner(text, sourceName))
+  {
+  }
+
+  void readLines()
+  {
+    while (s.nextLine(false))
+    {
+      const std::string_view keyword = s.token();
+      if (keyword == "v")
+      {
+        readVertex();
+      }
+      else if (keyword == "vt")
+      {
+        readTexCoord();
+      }
+      else if (keyword == "usemtl")
+      {
+        readUseMtl();
+      }
+      else if (keyword == "mtllib")
+      {
+        readMtlLib();
+      }
+      else if (keyword == "f")
+      {
+        readFace();
+      }
+    }
+  }
+
+  // v x y z, or v x y z r g b.
+  void readVertex()
+  {
+    float xyz[6];
+    int count = 0;
+    for (std::string_view token = s.token(); !token.empty() && count < 7; token = s.token(), ++count)
+    {
+      if (count >= 6 || !parseCoordinate(token, xyz[count]))
+      {
+        s.fail(count < 3 ? "expected 3 finite numbers after 'v', got \"" + std::string(token) + "\""
+                         : "expected x y z, or x y z r g b, after 'v', got \"" + std::string(token) + "\"");
+      }
+    }
+    if (count < 3)
+    {
+      s.fail("expected 3 finite numbers after 'v', got \"\"");
+    }
+    if (count != 3 && count != 6)
+    {
+      s.fail("expected x y z, or x y z r g b, after 'v', got " + std::to_string(count) + " numbers");
+    }
+    coords.insert(coords.end(), xyz, xyz + 3);
+    if (count == 6 && everyVertexColoured)
+    {
+      colours.insert(colours.end(), xyz + 3, xyz + 6);
+    }
+    else
+    {
+      everyVertexColoured = false;
+    }
+    if (coords.size() / 3 > limits::maxVertices)
+    {
+      s.fail("too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
+    }
+  }
+
+  // vt u v.
+  void readTexCoord()
+  {
+    float uv[2];
+    for (float& c : uv)
+    {
+      const std::string_view token = s.token();
+      if (!parseCoordinate(token, c))
+      {
+        s.fail("expected 2 finite numbers after 'vt', got \"" + std::string(token) + "\"");
+      }
+    }
+    texCoords.insert(texCoords.end(), uv, uv + 2);
+    if (texCoords.size() / 2 > limits::maxVertices)
+    {
+      s.fail("too many texture coordinates (the limit is " + std::to_string(limits::maxVertices) + ")");
+    }
+  }
+
+  // usemtl name: the faces that follow belong to that material's part.
+  void readUseMtl()
+  {
+    const std::string name(s.restOfLine());
+    if (name.empty() || name.size() > 256)
+    {
+      s.fail("expected a material name of 1 to 256 bytes after 'usemtl'");
+    }
+    // The name becomes a part's, saved in the project (JSON text is UTF-8).
+    if (!isValidUtf8(name))
+    {
+      s.fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+    }
+    currentPart = -1;
+    for (size_t p = 0; p < result.parts.size(); ++p)
+    {
+      if (result.parts[p].name == name)
+      {
+        currentPart = static_cast<int>(p);
+      }
+    }
+    if (currentPart < 0)
+    {
+      if (result.parts.size() >= limits::maxMeshParts)
+      {
+        s.fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
+      }
+      result.parts.push_back({name, {}, std::nullopt});
+      currentPart = static_cast<int>(result.parts.size()) - 1;
+    }
+  }
+
+  void readMtlLib()
+  {
+    const std::string name(s.restOfLine());
+    if (!name.empty() && result.materialLibraries.size() < 64)
+    {
+      result.materialLibraries.push_back(name);
+    }
+  }
+
+  // f v[/vt[/vn]] ...: a polygon, fan-triangulated.
+  void readFace()
+  {
+    const long long vertexCount = static_cast<long long>(coords.size() / 3);
+    readFaceCorners(vertexCount);
+    addFaceTriangles();
+    countSeams(vertexCount);
+    if (indices.size() / 3 > limits::maxTriangles)
+    {
+      s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
+    }
+  }
+
+  // The face's vertex indices into `polygon`, its texture coordinate indices (or -1) into `polygonUvs`.
+  void readFaceCorners(long long vertexCount)
+  {
+    polygon.clear();
+    polygonUvs.clear();
+    const long long uvCount = static_cast<long long>(texCoords.size() / 2);
+    for (std::string_view token = s.token(); !token.empty(); token = s.token())
+    {
+      const size_t slash = token.find('/');
+      const long long index = parseIndex(token.substr(0, slash), vertexCount);
+      if (index == -2)
+      {
+        s.fail("expected a vertex index after 'f', got \"" + std::string(token) + "\"");
+      }
+      if (index < 0)
+      {
+        s.fail("vertex index " + std::string(token.substr(0, slash)) + " is out of range (" +
+               std::to_string(vertexCount) + " vertices so far)");
+      }
+      polygon.push_back(static_cast<int>(index));
+      long long uv = -1;
+      if (slash != std::string_view::npos)
+      {
+        const std::string_view rest2 = token.substr(slash + 1);
+        const std::string_view uvToken = rest2.substr(0, rest2.find('/'));
+        if (!uvToken.empty())
+        {
+          uv = parseIndex(uvToken, uvCount);
+          if (uv < 0)
+          {
+            s.fail("texture coordinate index " + std::string(uvToken) + " is " +
+                   (uv == -2 ? "not a number" : "out of range (" + std::to_string(uvCount) + " so far)"));
+          }
+        }
+      }
+      polygonUvs.push_back(uv);
+    }
+    if (polygon.size() < 3)
+    {
+      s.fail("a face needs at least 3 vertices, got " + std::to_string(polygon.size()));
+    }
+  }
+
+  // The polygon fan-triangulated from its first vertex, into the current part if there is one.
+  void addFaceTriangles()
+  {
+    for (size_t i = 1; i + 1 < polygon.size(); ++i)
+    {
+      const int a = polygon[0], b = polygon[i], c = polygon[i + 1];
+      if (a == b || b == c || a == c)
+      {
+        s.fail("face repeats a vertex");
+      }
+      if (currentPart >= 0)
+      {
+        result.parts[static_cast<size_t>(currentPart)].triangles.push_back(static_cast<int>(indices.size() / 3));
+      }
+      indices.insert(indices.end(), {a, b, c});
+    }
+  }
+
+  // Each vertex keeps the first texture coordinate a face gives it; a vertex given a different
+  // one is counted once as a seam vertex.
+  void countSeams(long long vertexCount)
+  {
+    if (uvOfVertex.size() < static_cast<size_t>(vertexCount))
+    {
+      uvOfVertex.resize(static_cast<size_t>(vertexCount), -1);
+      seamCounted.resize(static_cast<size_t>(vertexCount), 0);
+    }
+    for (size_t i = 0; i < polygon.size(); ++i)
+    {
+      const long long uv = polygonUvs[i];
+      long long& kept = uvOfVertex[static_cast<size_t>(polygon[i])];
+      if (uv < 0)
+      {
+        continue;
+      }
+      if (kept < 0)
+      {
+        kept = uv;
+      }
+      else if (kept != uv &&
+               (texCoords[2 * kept] != texCoords[2 * uv] || texCoords[2 * kept + 1] != texCoords[2 * uv + 1]) &&
+               seamCounted[static_cast<size_t>(polygon[i])] == 0)
+      {
+        seamCounted[static_cast<size_t>(polygon[i])] = 1;
+        ++seamVertices;
+      }
+    }
+  }
+
+  // The mesh and the vertex colours, once every line is read.
+  void buildMesh(const std::string& sourceName)
+  {
+    if (indices.empty())
+    {
+      throw FileFormatError(sourceName + ": no faces: expected at least one 'f' line");
+    }
+    const Eigen::Index n = static_cast<Eigen::Index>(coords.size() / 3);
+    Eigen::Matrix3Xf positions = Eigen::Map<const Eigen::Matrix3Xf>(coords.data(), 3, n);
+    Eigen::Matrix3Xi triangles =
+      Eigen::Map<const Eigen::Matrix3Xi>(indices.data(), 3, static_cast<Eigen::Index>(indices.size() / 3));
+    result.mesh = TriangleMesh(std::move(positions), std::move(triangles));
+
+    if (everyVertexColoured && n > 0)
+    {
+      result.colours = Eigen::Map<const Eigen::Matrix3Xf>(colours.data(), 3, n).cwiseMax(0.0f).cwiseMin(1.0f);
+    }
+  }
+
+  // One texture coordinate per vertex, when any face names one; the warnings about seams and
+  // vertices of faces without one.
+  void buildUvs(const std::string& sourceName)
+  {
+    const Eigen::Index n = static_cast<Eigen::Index>(coords.size() / 3);
+    uvOfVertex.resize(static_cast<size_t>(n), -1);
+    size_t withoutUv = 0;
+    bool anyUv = false;
+    for (long long uv : uvOfVertex)
+    {
+      anyUv = anyUv || uv >= 0;
+    }
+    if (anyUv)
+    {
+      result.uvs.setZero(2, n);
+      for (Eigen::Index v = 0; v < n; ++v)
+      {
+        const long long uv = uvOfVertex[static_cast<size_t>(v)];
+        if (uv >= 0)
+        {
+          result.uvs.col(v) = Eigen::Vector2f(texCoords[2 * uv], texCoords[2 * uv + 1]);
+        }
+        else if (!result.mesh.vertexTriangles().empty() &&
+                 result.mesh.vertexTriangleOffsets()[v] != result.mesh.vertexTriangleOffsets()[v + 1])
+        {
+          ++withoutUv;
+        }
+      }
+    }
+    addUvWarnings(result.warnings, sourceName, seamVertices, withoutUv);
+  }
+
+  TextScanner s;
   std::vector<float> coords;
   std::vector<float> colours; // r g b per vertex, while every vertex so far has one
   bool everyVertexColoured = true;
@@ -110,262 +395,63 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
   std::vector<char> seamCounted;
   ObjContents result;
   int currentPart = -1;
-  TextScanner s = objScanner(text, sourceName);
-  while (s.nextLine(false))
-  {
-    const std::string_view keyword = s.token();
-    if (keyword == "v")
-    {
-      float xyz[6];
-      int count = 0;
-      for (std::string_view token = s.token(); !token.empty() && count < 7; token = s.token(), ++count)
-      {
-        if (count >= 6 || !parseCoordinate(token, xyz[count]))
-        {
-          s.fail(count < 3 ? "expected 3 finite numbers after 'v', got \"" + std::string(token) + "\""
-                           : "expected x y z, or x y z r g b, after 'v', got \"" + std::string(token) + "\"");
-        }
-      }
-      if (count < 3)
-      {
-        s.fail("expected 3 finite numbers after 'v', got \"\"");
-      }
-      if (count != 3 && count != 6)
-      {
-        s.fail("expected x y z, or x y z r g b, after 'v', got " + std::to_string(count) + " numbers");
-      }
-      coords.insert(coords.end(), xyz, xyz + 3);
-      if (count == 6 && everyVertexColoured)
-      {
-        colours.insert(colours.end(), xyz + 3, xyz + 6);
-      }
-      else
-      {
-        everyVertexColoured = false;
-      }
-      if (coords.size() / 3 > limits::maxVertices)
-      {
-        s.fail("too many vertices (the limit is " + std::to_string(limits::maxVertices) + ")");
-      }
-    }
-    else if (keyword == "vt")
-    {
-      float uv[2];
-      for (float& c : uv)
-      {
-        const std::string_view token = s.token();
-        if (!parseCoordinate(token, c))
-        {
-          s.fail("expected 2 finite numbers after 'vt', got \"" + std::string(token) + "\"");
-        }
-      }
-      texCoords.insert(texCoords.end(), uv, uv + 2);
-      if (texCoords.size() / 2 > limits::maxVertices)
-      {
-        s.fail("too many texture coordinates (the limit is " + std::to_string(limits::maxVertices) + ")");
-      }
-    }
-    else if (keyword == "usemtl")
-    {
-      const std::string name(s.restOfLine());
-      if (name.empty() || name.size() > 256)
-      {
-        s.fail("expected a material name of 1 to 256 bytes after 'usemtl'");
-      }
-      // The name becomes a part's, saved in the project (JSON text is UTF-8).
-      if (!isValidUtf8(name))
-      {
-        s.fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
-      }
-      currentPart = -1;
-      for (size_t p = 0; p < result.parts.size(); ++p)
-      {
-        if (result.parts[p].name == name)
-        {
-          currentPart = static_cast<int>(p);
-        }
-      }
-      if (currentPart < 0)
-      {
-        if (result.parts.size() >= limits::maxMeshParts)
-        {
-          s.fail("too many materials (the limit is " + std::to_string(limits::maxMeshParts) + ")");
-        }
-        result.parts.push_back({name, {}, std::nullopt});
-        currentPart = static_cast<int>(result.parts.size()) - 1;
-      }
-    }
-    else if (keyword == "mtllib")
-    {
-      const std::string name(s.restOfLine());
-      if (!name.empty() && result.materialLibraries.size() < 64)
-      {
-        result.materialLibraries.push_back(name);
-      }
-    }
-    else if (keyword == "f")
-    {
-      polygon.clear();
-      polygonUvs.clear();
-      const long long vertexCount = static_cast<long long>(coords.size() / 3);
-      const long long uvCount = static_cast<long long>(texCoords.size() / 2);
-      for (std::string_view token = s.token(); !token.empty(); token = s.token())
-      {
-        const size_t slash = token.find('/');
-        const long long index = parseIndex(token.substr(0, slash), vertexCount);
-        if (index == -2)
-        {
-          s.fail("expected a vertex index after 'f', got \"" + std::string(token) + "\"");
-        }
-        if (index < 0)
-        {
-          s.fail("vertex index " + std::string(token.substr(0, slash)) + " is out of range (" +
-                 std::to_string(vertexCount) + " vertices so far)");
-        }
-        polygon.push_back(static_cast<int>(index));
-        long long uv = -1;
-        if (slash != std::string_view::npos)
-        {
-          const std::string_view rest2 = token.substr(slash + 1);
-          const std::string_view uvToken = rest2.substr(0, rest2.find('/'));
-          if (!uvToken.empty())
-          {
-            uv = parseIndex(uvToken, uvCount);
-            if (uv < 0)
-            {
-              s.fail("texture coordinate index " + std::string(uvToken) + " is " +
-                     (uv == -2 ? "not a number" : "out of range (" + std::to_string(uvCount) + " so far)"));
-            }
-          }
-        }
-        polygonUvs.push_back(uv);
-      }
-      if (polygon.size() < 3)
-      {
-        s.fail("a face needs at least 3 vertices, got " + std::to_string(polygon.size()));
-      }
-      for (size_t i = 1; i + 1 < polygon.size(); ++i)
-      {
-        const int a = polygon[0], b = polygon[i], c = polygon[i + 1];
-        if (a == b || b == c || a == c)
-        {
-          s.fail("face repeats a vertex");
-        }
-        if (currentPart >= 0)
-        {
-          result.parts[static_cast<size_t>(currentPart)].triangles.push_back(static_cast<int>(indices.size() / 3));
-        }
-        indices.insert(indices.end(), {a, b, c});
-      }
-      if (uvOfVertex.size() < static_cast<size_t>(vertexCount))
-      {
-        uvOfVertex.resize(static_cast<size_t>(vertexCount), -1);
-        seamCounted.resize(static_cast<size_t>(vertexCount), 0);
-      }
-      for (size_t i = 0; i < polygon.size(); ++i)
-      {
-        const long long uv = polygonUvs[i];
-        long long& kept = uvOfVertex[static_cast<size_t>(polygon[i])];
-        if (uv < 0)
-        {
-          continue;
-        }
-        if (kept < 0)
-        {
-          kept = uv;
-        }
-        else if (kept != uv &&
-                 (texCoords[2 * kept] != texCoords[2 * uv] || texCoords[2 * kept + 1] != texCoords[2 * uv + 1]) &&
-                 seamCounted[static_cast<size_t>(polygon[i])] == 0)
-        {
-          seamCounted[static_cast<size_t>(polygon[i])] = 1;
-          ++seamVertices;
-        }
-      }
-      if (indices.size() / 3 > limits::maxTriangles)
-      {
-        s.fail("too many triangles (the limit is " + std::to_string(limits::maxTriangles) + ")");
-      }
-    }
-  }
-  if (indices.empty())
-  {
-    throw FileFormatError(sourceName + ": no faces: expected at least one 'f' line");
-  }
-  const Eigen::Index n = static_cast<Eigen::Index>(coords.size() / 3);
-  Eigen::Matrix3Xf positions = Eigen::Map<const Eigen::Matrix3Xf>(coords.data(), 3, n);
-  Eigen::Matrix3Xi triangles =
-    Eigen::Map<const Eigen::Matrix3Xi>(indices.data(), 3, static_cast<Eigen::Index>(indices.size() / 3));
-  result.mesh = TriangleMesh(std::move(positions), std::move(triangles));
+};
 
-  if (everyVertexColoured && n > 0)
+// When there are parts: the triangles of none join a part, and parts without triangles are dropped.
+void completeParts(ObjContents& result, const std::string& sourceName)
+{
+  if (result.parts.empty())
   {
-    result.colours = Eigen::Map<const Eigen::Matrix3Xf>(colours.data(), 3, n).cwiseMax(0.0f).cwiseMin(1.0f);
+    return;
   }
-  uvOfVertex.resize(static_cast<size_t>(n), -1);
-  size_t withoutUv = 0;
-  bool anyUv = false;
-  for (long long uv : uvOfVertex)
+  // Triangles before the first usemtl form a part of their own.
+  std::vector<char> inPart(static_cast<size_t>(result.mesh.triangleCount()), 0);
+  for (const MeshPart& part : result.parts)
   {
-    anyUv = anyUv || uv >= 0;
-  }
-  if (anyUv)
-  {
-    result.uvs.setZero(2, n);
-    for (Eigen::Index v = 0; v < n; ++v)
+    for (int t : part.triangles)
     {
-      const long long uv = uvOfVertex[static_cast<size_t>(v)];
-      if (uv >= 0)
-      {
-        result.uvs.col(v) = Eigen::Vector2f(texCoords[2 * uv], texCoords[2 * uv + 1]);
-      }
-      else if (!result.mesh.vertexTriangles().empty() &&
-               result.mesh.vertexTriangleOffsets()[v] != result.mesh.vertexTriangleOffsets()[v + 1])
-      {
-        ++withoutUv;
-      }
+      inPart[static_cast<size_t>(t)] = 1;
     }
   }
-  addUvWarnings(result.warnings, sourceName, seamVertices, withoutUv);
-  if (!result.parts.empty())
+  MeshPart unassigned{"default", {}, std::nullopt};
+  for (int t = 0; t < result.mesh.triangleCount(); ++t)
   {
-    // Triangles before the first usemtl form a part of their own.
-    std::vector<char> inPart(static_cast<size_t>(result.mesh.triangleCount()), 0);
-    for (const MeshPart& part : result.parts)
+    if (inPart[static_cast<size_t>(t)] == 0)
     {
-      for (int t : part.triangles)
-      {
-        inPart[static_cast<size_t>(t)] = 1;
-      }
+      unassigned.triangles.push_back(t);
     }
-    MeshPart unassigned{"default", {}, std::nullopt};
-    for (int t = 0; t < result.mesh.triangleCount(); ++t)
-    {
-      if (inPart[static_cast<size_t>(t)] == 0)
-      {
-        unassigned.triangles.push_back(t);
-      }
-    }
-    // A material the file itself names "default" is the same part (two parts of one name could
-    // not be saved and loaded back).
-    const auto named = std::find_if(result.parts.begin(), result.parts.end(),
-                                    [](const MeshPart& part) { return part.name == "default"; });
-    if (!unassigned.triangles.empty() && named != result.parts.end())
-    {
-      named->triangles.insert(named->triangles.end(), unassigned.triangles.begin(), unassigned.triangles.end());
-      std::sort(named->triangles.begin(), named->triangles.end());
-    }
-    else if (!unassigned.triangles.empty())
-    {
-      if (result.parts.size() >= limits::maxMeshParts)
-      {
-        throw FileFormatError(sourceName + ": too many materials (the limit is " +
-                              std::to_string(limits::maxMeshParts) + ", counting the faces before the first 'usemtl')");
-      }
-      result.parts.insert(result.parts.begin(), std::move(unassigned));
-    }
-    std::erase_if(result.parts, [](const MeshPart& part) { return part.triangles.empty(); });
   }
+  // A material the file itself names "default" is the same part (two parts of one name could
+  // not be saved and loaded back).
+  const auto named =
+    std::find_if(result.parts.begin(), result.parts.end(), [](const MeshPart& part) { return part.name == "default"; });
+  if (!unassigned.triangles.empty() && named != result.parts.end())
+  {
+    named->triangles.insert(named->triangles.end(), unassigned.triangles.begin(), unassigned.triangles.end());
+    std::sort(named->triangles.begin(), named->triangles.end());
+  }
+  else if (!unassigned.triangles.empty())
+  {
+    if (result.parts.size() >= limits::maxMeshParts)
+    {
+      throw FileFormatError(sourceName + ": too many materials (the limit is " + std::to_string(limits::maxMeshParts) +
+                            ", counting the faces before the first 'usemtl')");
+    }
+    result.parts.insert(result.parts.begin(), std::move(unassigned));
+  }
+  std::erase_if(result.parts, [](const MeshPart& part) { return part.triangles.empty(); });
+}
+
+} // namespace
+
+ObjContents parseObj(const std::string& text, const std::string& sourceName)
+{
+  ObjReader reader(text, sourceName);
+  reader.readLines();
+  reader.buildMesh(sourceName);
+  reader.buildUvs(sourceName);
+  ObjContents result = std::move(reader.result);
+  completeParts(result, sourceName);
   return result;
 }
 
