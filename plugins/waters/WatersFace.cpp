@@ -142,48 +142,63 @@ model::Document readWatersFace(const fs::path& path, std::vector<std::string>& w
   return parseWatersFace(texts, folder, warnings);
 }
 
-model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::vector<std::string>& warnings)
+namespace
 {
-  model::Document doc;
 
-  // Half-face vertices, then their mirrors; a vertex on x = 0 is its own mirror.
-  Tokens faceline(folder / "faceline.dat", texts.faceline);
-  const int half = static_cast<int>(faceline.integer("the vertex count", 3, 1'000'000));
-  std::vector<Eigen::Vector3f> points(static_cast<size_t>(half));
-  for (auto& p : points)
+// faceline.dat: the half-face vertices, then their mirrors; a vertex on x = 0 is its own mirror.
+struct Vertices
+{
+  int half = 0; // the vertices in the file
+  std::vector<Eigen::Vector3f> points;
+  std::vector<int> mirror; // of each of the file's vertices
+};
+
+Vertices readVertices(Tokens& faceline)
+{
+  Vertices v;
+  v.half = static_cast<int>(faceline.integer("the vertex count", 3, 1'000'000));
+  v.points.resize(static_cast<size_t>(v.half));
+  for (auto& p : v.points)
   {
     p.x() = faceline.number("x");
     p.y() = faceline.number("y");
     p.z() = faceline.number("z");
   }
-  std::vector<int> mirror(static_cast<size_t>(half));
-  for (int k = 0; k < half; ++k)
+  v.mirror.resize(static_cast<size_t>(v.half));
+  for (int k = 0; k < v.half; ++k)
   {
-    const Eigen::Vector3f& p = points[static_cast<size_t>(k)];
+    const Eigen::Vector3f& p = v.points[static_cast<size_t>(k)];
     if (p.x() == 0.0f)
     {
-      mirror[static_cast<size_t>(k)] = k;
+      v.mirror[static_cast<size_t>(k)] = k;
     }
     else
     {
-      mirror[static_cast<size_t>(k)] = static_cast<int>(points.size());
-      points.emplace_back(-p.x(), p.y(), p.z());
+      v.mirror[static_cast<size_t>(k)] = static_cast<int>(v.points.size());
+      v.points.emplace_back(-p.x(), p.y(), p.z());
     }
   }
+  return v;
+}
 
-  // Polygons. Stored clockwise seen from the front; each triangle's mirror (p1', p0', p2')
-  // follows it. We store them counter-clockwise (outward normals by the right-hand rule).
-  Tokens index(folder / "index.dat", texts.index);
+// A triangle as stored (clockwise), counter-clockwise, then its mirror (p1', p0', p2').
+void addTriangle(std::vector<int>& triangles, const std::vector<int>& mirror, int a, int b, int c)
+{
+  triangles.insert(triangles.end(), {c, b, a});
+  const int ma = mirror[static_cast<size_t>(a)], mb = mirror[static_cast<size_t>(b)],
+            mc = mirror[static_cast<size_t>(c)];
+  triangles.insert(triangles.end(), {mc, ma, mb});
+}
+
+// index.dat: polygons. Stored clockwise seen from the front; each triangle's mirror (p1', p0', p2')
+// follows it. We store them counter-clockwise (outward normals by the right-hand rule).
+std::vector<int> readPolygons(Tokens& index, const Vertices& vertices)
+{
+  const int half = vertices.half;
   // Each record gives up to two triangles and their two mirrors.
   const int records =
     static_cast<int>(index.integer("the polygon count", 1, static_cast<long long>(model::limits::maxTriangles / 4)));
   std::vector<int> triangles;
-  const auto addTriangle = [&](int a, int b, int c) {
-    triangles.insert(triangles.end(), {c, b, a});
-    const int ma = mirror[static_cast<size_t>(a)], mb = mirror[static_cast<size_t>(b)],
-              mc = mirror[static_cast<size_t>(c)];
-    triangles.insert(triangles.end(), {mc, ma, mb});
-  };
   for (int r = 0; r < records; ++r)
   {
     const long long first = index.integer("a node number or 1000", 1, 1000);
@@ -210,18 +225,18 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
         node[i] = static_cast<int>(index.integer("a node number", 1, half)) - 1;
       }
     }
-    addTriangle(node[0], node[1], node[2]);
+    addTriangle(triangles, vertices.mirror, node[0], node[1], node[2]);
     if (count == 4)
     {
-      addTriangle(node[0], node[2], node[3]);
+      addTriangle(triangles, vertices.mirror, node[0], node[2], node[3]);
     }
   }
-  Eigen::Matrix3Xf rest(3, static_cast<Eigen::Index>(points.size()));
-  for (size_t i = 0; i < points.size(); ++i)
-  {
-    rest.col(static_cast<Eigen::Index>(i)) = points[i];
-  }
-  // A half triangle that lies on the midline mirrors onto itself; keep one copy of each.
+  return triangles;
+}
+
+// A half triangle that lies on the midline mirrors onto itself; keep one copy of each.
+std::vector<int> uniqueTriangles(const std::vector<int>& triangles, const Tokens& index)
+{
   std::vector<int> unique;
   std::map<std::array<int, 3>, bool> seen;
   for (size_t t = 0; t < triangles.size(); t += 3)
@@ -242,85 +257,128 @@ model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder
   {
     index.fail("no triangles: every polygon is degenerate once the midline is welded");
   }
-  doc.face.mesh = model::TriangleMesh(
-    std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
+  return unique;
+}
 
-  // Muscles, in file order (expressions refer to them by position).
-  Tokens muscles(folder / "muscle.dat", texts.muscle);
-  const int muscleCount =
-    static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(model::limits::maxMuscles)));
-  for (int m = 0; m < muscleCount; ++m)
+model::TriangleMesh readMesh(const WatersTexts& texts, const fs::path& folder)
+{
+  Tokens faceline(folder / "faceline.dat", texts.faceline);
+  const Vertices vertices = readVertices(faceline);
+  Tokens index(folder / "index.dat", texts.index);
+  const std::vector<int> triangles = readPolygons(index, vertices);
+  Eigen::Matrix3Xf rest(3, static_cast<Eigen::Index>(vertices.points.size()));
+  for (size_t i = 0; i < vertices.points.size(); ++i)
   {
-    model::LinearMuscle muscle;
-    muscle.name = muscles.name("a muscle name");
-    for (int c = 0; c < 3; ++c)
-    {
-      muscle.head[c] = muscles.number("a head coordinate");
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      muscle.tail[c] = muscles.number("a tail coordinate");
-    }
-    muscle.falloffStart = muscles.number("the fall-off start");
-    muscle.falloffEnd = muscles.number("the fall-off end");
-    muscle.zoneDegrees = muscles.number("the zone angle");
-    muscles.number("the (unused) clamp value");
-    if (!(muscle.zoneDegrees > 0 && muscle.zoneDegrees < 90) || muscle.falloffEnd < muscle.falloffStart)
-    {
-      muscles.fail("muscle " + muscle.name + ": expected a zone in (0, 90) and fall-off start <= end");
-    }
-    // The project reader's rules too, so that what is read here can be saved and loaded back.
-    if (muscle.head == muscle.tail || muscle.falloffStart < 0 || !(muscle.falloffEnd > 0))
-    {
-      muscles.fail("muscle " + muscle.name +
-                   ": expected a head different from the tail and fall-off distances >= 0 and > 0");
-    }
-    if (model::PrimitiveSet::isReservedName(muscle.name))
-    {
-      muscles.fail("\"" + muscle.name + "\" is the name of a built-in primitive");
-    }
-    if (doc.face.rig.findMuscle(muscle.name) >= 0)
-    {
-      muscles.fail("a second muscle named \"" + muscle.name + "\"");
-    }
-    // Waters' "Left_" muscles lie at x < 0 (the viewer's left); names are kept as they are.
-    const bool left = muscle.name.rfind("Left_", 0) == 0;
-    const bool right = muscle.name.rfind("Right_", 0) == 0;
-    muscle.side = left ? model::Side::Left : right ? model::Side::Right : model::Side::Centre;
-    doc.face.rig.muscles.push_back(std::move(muscle));
+    rest.col(static_cast<Eigen::Index>(i)) = vertices.points[i];
   }
-  for (model::LinearMuscle& m : doc.face.rig.muscles)
+  std::vector<int> unique = uniqueTriangles(triangles, index);
+  return model::TriangleMesh(
+    std::move(rest), Eigen::Map<Eigen::Matrix3Xi>(unique.data(), 3, static_cast<Eigen::Index>(unique.size() / 3)));
+}
+
+// One muscle of muscle.dat, checked against those before it.
+model::LinearMuscle readMuscle(Tokens& muscles, const model::Rig& rig)
+{
+  model::LinearMuscle muscle;
+  muscle.name = muscles.name("a muscle name");
+  for (int c = 0; c < 3; ++c)
+  {
+    muscle.head[c] = muscles.number("a head coordinate");
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    muscle.tail[c] = muscles.number("a tail coordinate");
+  }
+  muscle.falloffStart = muscles.number("the fall-off start");
+  muscle.falloffEnd = muscles.number("the fall-off end");
+  muscle.zoneDegrees = muscles.number("the zone angle");
+  muscles.number("the (unused) clamp value");
+  if (!(muscle.zoneDegrees > 0 && muscle.zoneDegrees < 90) || muscle.falloffEnd < muscle.falloffStart)
+  {
+    muscles.fail("muscle " + muscle.name + ": expected a zone in (0, 90) and fall-off start <= end");
+  }
+  // The project reader's rules too, so that what is read here can be saved and loaded back.
+  if (muscle.head == muscle.tail || muscle.falloffStart < 0 || !(muscle.falloffEnd > 0))
+  {
+    muscles.fail("muscle " + muscle.name +
+                 ": expected a head different from the tail and fall-off distances >= 0 and > 0");
+  }
+  if (model::PrimitiveSet::isReservedName(muscle.name))
+  {
+    muscles.fail("\"" + muscle.name + "\" is the name of a built-in primitive");
+  }
+  if (rig.findMuscle(muscle.name) >= 0)
+  {
+    muscles.fail("a second muscle named \"" + muscle.name + "\"");
+  }
+  // Waters' "Left_" muscles lie at x < 0 (the viewer's left); names are kept as they are.
+  const bool left = muscle.name.rfind("Left_", 0) == 0;
+  const bool right = muscle.name.rfind("Right_", 0) == 0;
+  muscle.side = left ? model::Side::Left : right ? model::Side::Right : model::Side::Centre;
+  return muscle;
+}
+
+// "Left_X" and "Right_X" are each other's mirror.
+void pairMirrors(model::Rig& rig)
+{
+  for (model::LinearMuscle& m : rig.muscles)
   {
     const std::string partner = m.side == model::Side::Left    ? "Right_" + m.name.substr(5)
                                 : m.side == model::Side::Right ? "Left_" + m.name.substr(6)
                                                                : std::string();
-    if (!partner.empty() && doc.face.rig.findMuscle(partner) >= 0)
+    if (!partner.empty() && rig.findMuscle(partner) >= 0)
     {
       m.mirror = partner;
     }
   }
+}
 
-  // Expressions: a name, then one (ignored name, value) pair per muscle, by position.
+// Muscles, in file order (expressions refer to them by position).
+void readMuscles(const std::string& text, const fs::path& folder, model::Rig& rig)
+{
+  Tokens muscles(folder / "muscle.dat", text);
+  const int muscleCount =
+    static_cast<int>(muscles.integer("the muscle count", 0, static_cast<long long>(model::limits::maxMuscles)));
+  for (int m = 0; m < muscleCount; ++m)
+  {
+    rig.muscles.push_back(readMuscle(muscles, rig));
+  }
+  pairMirrors(rig);
+}
+
+// Expressions: a name, then one (ignored name, value) pair per muscle, by position.
+void readExpressions(const std::string& text, const fs::path& folder, model::Document& doc)
+{
+  Tokens expressions(folder / "expression-macros.dat", text);
+  const int count = static_cast<int>(expressions.integer("the expression count", 0, 100'000));
+  for (int e = 0; e < count; ++e)
+  {
+    model::Expression expression;
+    expression.name = expressions.name("an expression name");
+    expression.description = "from Waters' expression-macros.dat";
+    for (const model::LinearMuscle& m : doc.face.rig.muscles)
+    {
+      expressions.word("a muscle name");
+      expression.values[m.name] = expressions.number("a contraction");
+    }
+    if (doc.library.find(expression.name) != nullptr)
+    {
+      expressions.fail("a second expression named \"" + expression.name + "\"");
+    }
+    doc.library.add(std::move(expression));
+  }
+}
+
+} // namespace
+
+model::Document parseWatersFace(const WatersTexts& texts, const fs::path& folder, std::vector<std::string>& warnings)
+{
+  model::Document doc;
+  doc.face.mesh = readMesh(texts, folder);
+  readMuscles(texts.muscle, folder, doc.face.rig);
   if (texts.macros)
   {
-    Tokens expressions(folder / "expression-macros.dat", *texts.macros);
-    const int count = static_cast<int>(expressions.integer("the expression count", 0, 100'000));
-    for (int e = 0; e < count; ++e)
-    {
-      model::Expression expression;
-      expression.name = expressions.name("an expression name");
-      expression.description = "from Waters' expression-macros.dat";
-      for (const model::LinearMuscle& m : doc.face.rig.muscles)
-      {
-        expressions.word("a muscle name");
-        expression.values[m.name] = expressions.number("a contraction");
-      }
-      if (doc.library.find(expression.name) != nullptr)
-      {
-        expressions.fail("a second expression named \"" + expression.name + "\"");
-      }
-      doc.library.add(std::move(expression));
-    }
+    readExpressions(*texts.macros, folder, doc);
   }
 
   doc.face.rig.jaw.tag.clear();
