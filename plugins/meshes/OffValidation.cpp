@@ -38,7 +38,17 @@ bool looksLikeOff(const std::string& head)
   return false;
 }
 
-ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
+namespace
+{
+
+struct OffHeader
+{
+  bool colours = false; // COFF
+  long long vertexCount = 0;
+  long long faceCount = 0;
+};
+
+void checkTextBytes(const std::string& bytes, const std::string& name)
 {
   if (bytes.empty())
   {
@@ -51,7 +61,11 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       throw model::FileFormatError(name + ": unreadable bytes: not a text OFF file");
     }
   }
-  model::TextScanner s(bytes, name);
+}
+
+// The keyword, then the vertex, face and edge counts (on its line or the next).
+OffHeader readHeader(model::TextScanner& s, const std::string& bytes, const std::string& name)
+{
   if (!s.nextLine())
   {
     throw model::FileFormatError(name + ": empty file: expected \"OFF\"");
@@ -61,38 +75,74 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
   {
     s.fail("not an OFF file: expected \"OFF\" or \"COFF\", got \"" + std::string(keyword.substr(0, 20)) + "\"");
   }
-  const bool colours = keyword == "COFF";
+  OffHeader header;
+  header.colours = keyword == "COFF";
   if (s.atLineEnd() && !s.nextLine())
   {
     s.fail("the file ends before the vertex and face counts");
   }
-  const long long vertexCount = s.integer("the vertex count", 1, static_cast<long long>(model::limits::maxVertices));
-  const long long faceCount = s.integer("the face count", 0, static_cast<long long>(model::limits::maxTriangles));
+  header.vertexCount = s.integer("the vertex count", 1, static_cast<long long>(model::limits::maxVertices));
+  header.faceCount = s.integer("the face count", 0, static_cast<long long>(model::limits::maxTriangles));
   // The edge count is required: OpenMesh reads three counts whatever the line holds.
   s.integer("the edge count", 0, 1LL << 40);
   if (!s.atLineEnd())
   {
     s.fail("expected 3 counts (vertices faces edges) on the line");
   }
-  if (faceCount == 0)
+  if (header.faceCount == 0)
   {
     s.fail("no faces: the header declares 0 faces");
   }
-  if (static_cast<unsigned long long>(vertexCount + faceCount) > bytes.size() / 2)
+  if (static_cast<unsigned long long>(header.vertexCount + header.faceCount) > bytes.size() / 2)
   {
-    s.fail("the header declares " + std::to_string(vertexCount) + " vertices and " + std::to_string(faceCount) +
-           " faces, more than a file of " + std::to_string(bytes.size()) + " bytes can hold");
+    s.fail("the header declares " + std::to_string(header.vertexCount) + " vertices and " +
+           std::to_string(header.faceCount) + " faces, more than a file of " + std::to_string(bytes.size()) +
+           " bytes can hold");
   }
-  ValidatedMesh mesh;
-  mesh.positions.reserve(3 * static_cast<size_t>(vertexCount));
+  return header;
+}
+
+// A COFF vertex's r g b (and optional alpha), as 0..1 into mesh.colours.
+void readColour(model::TextScanner& s, const std::string& where, ValidatedMesh& mesh)
+{
+  float rgb[3];
+  bool anyDecimal = false;
+  for (int c = 0; c < 3; ++c)
+  {
+    rgb[c] = s.finiteFloat(where + " colour");
+  }
+  // Whole numbers above 1 are bytes 0..255; otherwise the colour is already 0..1.
+  for (const float c : rgb)
+  {
+    // std::trunc, not a cast to an integer: converting a float beyond the integer's range
+    // is undefined (found by fuzzing, fuzz/off.cpp, with a colour of 1e30).
+    anyDecimal = anyDecimal || c != std::trunc(c);
+  }
+  const bool bytesScale = !anyDecimal && (rgb[0] > 1 || rgb[1] > 1 || rgb[2] > 1);
+  for (float c : rgb)
+  {
+    const float unit = bytesScale ? c / 255.0f : c;
+    if (!(unit >= 0.0f && unit <= 1.0f))
+    {
+      s.fail(where + ": colour out of range (0..255 or 0..1)");
+    }
+    mesh.colours.push_back(unit);
+  }
+  if (!s.atLineEnd())
+  {
+    s.finiteFloat(where + " alpha");
+  }
+}
+
+void readVertices(model::TextScanner& s, const OffHeader& header, ValidatedMesh& mesh)
+{
   std::string& om = mesh.forOpenMesh;
-  om = "OFF\n" + std::to_string(vertexCount) + " " + std::to_string(faceCount) + " 0\n";
-  for (long long v = 0; v < vertexCount; ++v)
+  for (long long v = 0; v < header.vertexCount; ++v)
   {
     const std::string where = "vertex " + std::to_string(v);
     if (!s.nextLine())
     {
-      s.fail("the file ends early: " + std::to_string(vertexCount) + " vertices declared, " + std::to_string(v) +
+      s.fail("the file ends early: " + std::to_string(header.vertexCount) + " vertices declared, " + std::to_string(v) +
              " found");
     }
     for (const char* axis : {"x", "y", "z"})
@@ -100,55 +150,35 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       mesh.positions.push_back(s.coordinate(where + " " + axis));
       om.append(s.lastToken()).push_back(*axis == 'z' ? '\n' : ' ');
     }
-    if (colours)
+    if (header.colours)
     {
-      float rgb[3];
-      bool anyDecimal = false;
-      for (int c = 0; c < 3; ++c)
-      {
-        rgb[c] = s.finiteFloat(where + " colour");
-      }
-      // Whole numbers above 1 are bytes 0..255; otherwise the colour is already 0..1.
-      for (const float c : rgb)
-      {
-        // std::trunc, not a cast to an integer: converting a float beyond the integer's range
-        // is undefined (found by fuzzing, fuzz/off.cpp, with a colour of 1e30).
-        anyDecimal = anyDecimal || c != std::trunc(c);
-      }
-      const bool bytesScale = !anyDecimal && (rgb[0] > 1 || rgb[1] > 1 || rgb[2] > 1);
-      for (float c : rgb)
-      {
-        const float unit = bytesScale ? c / 255.0f : c;
-        if (!(unit >= 0.0f && unit <= 1.0f))
-        {
-          s.fail(where + ": colour out of range (0..255 or 0..1)");
-        }
-        mesh.colours.push_back(unit);
-      }
-      if (!s.atLineEnd())
-      {
-        s.finiteFloat(where + " alpha");
-      }
+      readColour(s, where, mesh);
     }
     if (!s.atLineEnd())
     {
       s.fail(where + ": more values than expected on the line");
     }
   }
+}
+
+void readFaces(model::TextScanner& s, const OffHeader& header, ValidatedMesh& mesh)
+{
+  std::string& om = mesh.forOpenMesh;
   std::vector<int> polygon;
-  for (long long f = 0; f < faceCount; ++f)
+  for (long long f = 0; f < header.faceCount; ++f)
   {
     const std::string where = "face " + std::to_string(f);
     if (!s.nextLine())
     {
-      s.fail("the file ends early: " + std::to_string(faceCount) + " faces declared, " + std::to_string(f) + " found");
+      s.fail("the file ends early: " + std::to_string(header.faceCount) + " faces declared, " + std::to_string(f) +
+             " found");
     }
     const long long n = s.integer(where + " vertex count", 3, 1000);
     om.append(s.lastToken());
     polygon.clear();
     for (long long k = 0; k < n; ++k)
     {
-      polygon.push_back(static_cast<int>(s.integer(where + ": vertex index", 0, vertexCount - 1)));
+      polygon.push_back(static_cast<int>(s.integer(where + ": vertex index", 0, header.vertexCount - 1)));
       om.append(" ").append(s.lastToken());
     }
     om.push_back('\n');
@@ -163,6 +193,20 @@ ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
       s.fail("too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
     }
   }
+}
+
+} // namespace
+
+ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
+{
+  checkTextBytes(bytes, name);
+  model::TextScanner s(bytes, name);
+  const OffHeader header = readHeader(s, bytes, name);
+  ValidatedMesh mesh;
+  mesh.positions.reserve(3 * static_cast<size_t>(header.vertexCount));
+  mesh.forOpenMesh = "OFF\n" + std::to_string(header.vertexCount) + " " + std::to_string(header.faceCount) + " 0\n";
+  readVertices(s, header, mesh);
+  readFaces(s, header, mesh);
   if (s.nextLine())
   {
     s.fail("data after the last face the header declares");
