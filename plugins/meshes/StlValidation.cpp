@@ -113,7 +113,7 @@ ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
   return mesh;
 }
 
-ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
+void checkAsciiBytes(const std::string& bytes, const std::string& name)
 {
   for (const char c : bytes)
   {
@@ -123,19 +123,68 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
                                           "triangle count at byte 80) nor a text one");
     }
   }
+}
+
+// The next line, which must start with `word`.
+void expectLine(model::TextScanner& s, std::string_view word)
+{
+  if (!s.nextLine(false))
+  {
+    s.fail("the file ends early: expected \"" + std::string(word) + "\"");
+  }
+  const std::string_view got = s.token();
+  if (got != word)
+  {
+    s.fail("expected \"" + std::string(word) + "\", got \"" + std::string(got.substr(0, 40)) + "\"");
+  }
+}
+
+// The rest of a facet, after its "facet" word: its corners, also appended to `om` as OpenMesh
+// expects them.
+std::array<float, 9> readFacet(model::TextScanner& s, size_t triangle, std::string& om)
+{
+  if (s.token() != "normal")
+  {
+    s.fail("expected \"facet normal nx ny nz\"");
+  }
+  for (int c = 0; c < 3; ++c)
+  {
+    s.finiteFloat("the facet normal");
+  }
+  expectLine(s, "outer");
+  if (s.token() != "loop")
+  {
+    s.fail("expected \"outer loop\"");
+  }
+  std::array<float, 9> corners;
+  om += "facet normal 0 0 0\nouter loop\n";
+  for (int v = 0; v < 3; ++v)
+  {
+    expectLine(s, "vertex");
+    om += "vertex";
+    for (int c = 0; c < 3; ++c)
+    {
+      corners[static_cast<size_t>(3 * v + c)] =
+        s.coordinate("triangle " + std::to_string(triangle) + " vertex coordinate");
+      om.append(" ").append(s.lastToken());
+    }
+    om += "\n";
+    if (!s.atLineEnd())
+    {
+      s.fail("more than 3 coordinates after \"vertex\"");
+    }
+  }
+  expectLine(s, "endloop");
+  expectLine(s, "endfacet");
+  om += "endloop\nendfacet\n";
+  return corners;
+}
+
+ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
+{
+  checkAsciiBytes(bytes, name);
   model::TextScanner s(bytes, name);
-  const auto expect = [&](std::string_view word) {
-    if (!s.nextLine(false))
-    {
-      s.fail("the file ends early: expected \"" + std::string(word) + "\"");
-    }
-    const std::string_view got = s.token();
-    if (got != word)
-    {
-      s.fail("expected \"" + std::string(word) + "\", got \"" + std::string(got.substr(0, 40)) + "\"");
-    }
-  };
-  expect("solid");
+  expectLine(s, "solid");
   ValidatedMesh mesh;
   Merger merger(mesh);
   size_t triangle = 0;
@@ -159,41 +208,7 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
     {
       s.fail("expected \"facet\" or \"endsolid\", got \"" + std::string(word.substr(0, 40)) + "\"");
     }
-    if (s.token() != "normal")
-    {
-      s.fail("expected \"facet normal nx ny nz\"");
-    }
-    for (int c = 0; c < 3; ++c)
-    {
-      s.finiteFloat("the facet normal");
-    }
-    expect("outer");
-    if (s.token() != "loop")
-    {
-      s.fail("expected \"outer loop\"");
-    }
-    std::array<float, 9> corners;
-    om += "facet normal 0 0 0\nouter loop\n";
-    for (int v = 0; v < 3; ++v)
-    {
-      expect("vertex");
-      om += "vertex";
-      for (int c = 0; c < 3; ++c)
-      {
-        corners[static_cast<size_t>(3 * v + c)] =
-          s.coordinate("triangle " + std::to_string(triangle) + " vertex coordinate");
-        om.append(" ").append(s.lastToken());
-      }
-      om += "\n";
-      if (!s.atLineEnd())
-      {
-        s.fail("more than 3 coordinates after \"vertex\"");
-      }
-    }
-    expect("endloop");
-    expect("endfacet");
-    om += "endloop\nendfacet\n";
-    merger.add(corners);
+    merger.add(readFacet(s, triangle, om));
     if (++triangle > model::limits::maxTriangles)
     {
       s.fail("too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
