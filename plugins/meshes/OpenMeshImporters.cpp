@@ -37,34 +37,32 @@ using OpenMeshPoly = OpenMesh::PolyMesh_ArrayKernelT<>;
 using Validator = meshes::ValidatedMesh (*)(const std::string&, const std::string&);
 using Sniffer = bool (*)(const std::string& head, unsigned long long size);
 
-ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate)
+// OpenMesh reads the validated bytes, from a private temporary file named with the format's
+// extension (OpenMesh picks its reader by extension), removed again when done.
+void readWithOpenMesh(OpenMeshPoly& om, meshes::ValidatedMesh& checked, const std::string& bytes,
+                      const std::string& extension, const std::string& name)
 {
-  const std::string name = path.string();
-  const std::string bytes = model::readInputFile(path, model::limits::maxFileBytes);
-  meshes::ValidatedMesh checked = validate(bytes, name);
-
-  OpenMeshPoly om;
+  std::optional<model::TemporaryFile> copy;
+  try
   {
-    // The validated bytes, in a private temporary file named with the format's extension
-    // (OpenMesh picks its reader by extension), removed again when done.
-    std::optional<model::TemporaryFile> copy;
-    try
-    {
-      copy.emplace(checked.forOpenMesh.empty() ? bytes : checked.forOpenMesh, extension, "mien-import");
-    }
-    catch (const std::runtime_error& e)
-    {
-      throw std::runtime_error(name + ": cannot write a temporary copy for OpenMesh (" + e.what() + ")");
-    }
-    std::string().swap(checked.forOpenMesh);
-    OpenMesh::IO::Options options;
-    if (!OpenMesh::IO::read_mesh(om, copy->path().string(), options))
-    {
-      throw model::FileFormatError(name + ": OpenMesh could not read the file");
-    }
+    copy.emplace(checked.forOpenMesh.empty() ? bytes : checked.forOpenMesh, extension, "mien-import");
   }
-  // OpenMesh adds copies of the vertices of a face it cannot attach (a non-manifold edge or
-  // vertex) after the file's own; the file's vertices come first, and must be the same.
+  catch (const std::runtime_error& e)
+  {
+    throw std::runtime_error(name + ": cannot write a temporary copy for OpenMesh (" + e.what() + ")");
+  }
+  std::string().swap(checked.forOpenMesh);
+  OpenMesh::IO::Options options;
+  if (!OpenMesh::IO::read_mesh(om, copy->path().string(), options))
+  {
+    throw model::FileFormatError(name + ": OpenMesh could not read the file");
+  }
+}
+
+// OpenMesh adds copies of the vertices of a face it cannot attach (a non-manifold edge or
+// vertex) after the file's own; the file's vertices come first, and must be the same.
+Eigen::Matrix3Xf agreedPositions(const OpenMeshPoly& om, const meshes::ValidatedMesh& checked, const std::string& name)
+{
   const size_t n = checked.vertexCount();
   if (om.n_vertices() < n)
   {
@@ -85,13 +83,12 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
       positions(c, static_cast<Eigen::Index>(v)) = p[c];
     }
   }
-  ImportResult result;
-  if (om.n_vertices() > n || om.n_faces() != checked.polygonCount())
-  {
-    result.warnings.push_back(name + ": some faces are non-manifold (OpenMesh had to duplicate " +
-                              std::to_string(om.n_vertices() - n) +
-                              " vertices for them); the faces are kept as written, over the shared vertices");
-  }
+  return positions;
+}
+
+// The validated polygons fan-triangulated from each polygon's first vertex.
+Eigen::Matrix3Xi fanTriangles(const meshes::ValidatedMesh& checked)
+{
   std::vector<int> triangles;
   for (size_t p = 0; p < checked.polygonCount(); ++p)
   {
@@ -104,9 +101,14 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
                         checked.indices[static_cast<size_t>(i + 1)]});
     }
   }
-  Eigen::Matrix3Xi tri =
-    Eigen::Map<const Eigen::Matrix3Xi>(triangles.data(), 3, static_cast<Eigen::Index>(triangles.size() / 3));
-  result.document = meshOnlyDocument(model::TriangleMesh(std::move(positions), std::move(tri)));
+  return Eigen::Map<const Eigen::Matrix3Xi>(triangles.data(), 3, static_cast<Eigen::Index>(triangles.size() / 3));
+}
+
+// The vertex colours, texture coordinates and texture the validator found.
+void addSurface(ImportResult& result, const meshes::ValidatedMesh& checked, const std::filesystem::path& path,
+                const std::string& name)
+{
+  const size_t n = checked.vertexCount();
   if (!checked.colours.empty())
   {
     result.document.face.skinColours =
@@ -129,6 +131,27 @@ ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::s
       result.document.face.baseColourTexture = texture;
     }
   }
+}
+
+ImportResult readThroughOpenMesh(const std::filesystem::path& path, const std::string& extension, Validator validate)
+{
+  const std::string name = path.string();
+  const std::string bytes = model::readInputFile(path, model::limits::maxFileBytes);
+  meshes::ValidatedMesh checked = validate(bytes, name);
+
+  OpenMeshPoly om;
+  readWithOpenMesh(om, checked, bytes, extension, name);
+  Eigen::Matrix3Xf positions = agreedPositions(om, checked, name);
+  const size_t n = checked.vertexCount();
+  ImportResult result;
+  if (om.n_vertices() > n || om.n_faces() != checked.polygonCount())
+  {
+    result.warnings.push_back(name + ": some faces are non-manifold (OpenMesh had to duplicate " +
+                              std::to_string(om.n_vertices() - n) +
+                              " vertices for them); the faces are kept as written, over the shared vertices");
+  }
+  result.document = meshOnlyDocument(model::TriangleMesh(std::move(positions), fanTriangles(checked)));
+  addSurface(result, checked, path, name);
   result.warnings.insert(result.warnings.end(), checked.warnings.begin(), checked.warnings.end());
   result.warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");
   return result;
