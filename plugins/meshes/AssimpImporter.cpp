@@ -96,7 +96,20 @@ struct Builder
       throw model::FileFormatError(name + ": too many vertices (the limit is " +
                                    std::to_string(model::limits::maxVertices) + ")");
     }
-    aiMatrix3x3 linear(transform);
+    addPositions(mesh, transform);
+    addColours(mesh);
+    addUvs(mesh);
+    addFaces(mesh, base);
+    if (triangles.size() / 3 > model::limits::maxTriangles)
+    {
+      throw model::FileFormatError(name + ": too many triangles (the limit is " +
+                                   std::to_string(model::limits::maxTriangles) + ")");
+    }
+    addTargets(mesh, aiMatrix3x3(transform), base);
+  }
+
+  void addPositions(const aiMesh& mesh, const aiMatrix4x4& transform)
+  {
     for (unsigned v = 0; v < mesh.mNumVertices; ++v)
     {
       const aiVector3D p = transform * mesh.mVertices[v];
@@ -110,37 +123,46 @@ struct Builder
         positions.push_back(c);
       }
     }
-    if (mesh.HasVertexColors(0))
-    {
-      for (unsigned v = 0; v < mesh.mNumVertices; ++v)
-      {
-        const aiColor4D& c = mesh.mColors[0][v];
-        for (const float value : {c.r, c.g, c.b})
-        {
-          const float clamped = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
-          clampedColours += clamped != value;
-          colours.push_back(clamped);
-        }
-      }
-    }
-    else
+  }
+
+  void addColours(const aiMesh& mesh)
+  {
+    if (!mesh.HasVertexColors(0))
     {
       allColoured = false;
+      return;
     }
-    if (mesh.HasTextureCoords(0))
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v)
     {
-      for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+      const aiColor4D& c = mesh.mColors[0][v];
+      for (const float value : {c.r, c.g, c.b})
       {
-        const aiVector3D& uv = mesh.mTextureCoords[0][v];
-        // A project keeps numbers of at most 1e30 in magnitude.
-        uvs.push_back(std::isfinite(uv.x) && std::fabs(uv.x) <= 1e30f ? uv.x : 0.0f);
-        uvs.push_back(std::isfinite(uv.y) && std::fabs(uv.y) <= 1e30f ? uv.y : 0.0f);
+        const float clamped = std::isfinite(value) ? std::clamp(value, 0.0f, 1.0f) : 0.0f;
+        clampedColours += clamped != value;
+        colours.push_back(clamped);
       }
     }
-    else
+  }
+
+  void addUvs(const aiMesh& mesh)
+  {
+    if (!mesh.HasTextureCoords(0))
     {
       allMapped = false;
+      return;
     }
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+    {
+      const aiVector3D& uv = mesh.mTextureCoords[0][v];
+      // A project keeps numbers of at most 1e30 in magnitude.
+      uvs.push_back(std::isfinite(uv.x) && std::fabs(uv.x) <= 1e30f ? uv.x : 0.0f);
+      uvs.push_back(std::isfinite(uv.y) && std::fabs(uv.y) <= 1e30f ? uv.y : 0.0f);
+    }
+  }
+
+  // The mesh's triangles, its vertices numbered from `base`.
+  void addFaces(const aiMesh& mesh, size_t base)
+  {
     std::vector<int>& materialTriangles = trianglesByMaterial[mesh.mMaterialIndex];
     for (unsigned f = 0; f < mesh.mNumFaces; ++f)
     {
@@ -167,11 +189,11 @@ struct Builder
         triangles.push_back(static_cast<int>(base + i));
       }
     }
-    if (triangles.size() / 3 > model::limits::maxTriangles)
-    {
-      throw model::FileFormatError(name + ": too many triangles (the limit is " +
-                                   std::to_string(model::limits::maxTriangles) + ")");
-    }
+  }
+
+  // The mesh's morph targets, as pieces of deltas starting at vertex `base`.
+  void addTargets(const aiMesh& mesh, const aiMatrix3x3& linear, size_t base)
+  {
     for (unsigned k = 0; k < mesh.mNumAnimMeshes; ++k)
     {
       const aiAnimMesh& anim = *mesh.mAnimMeshes[k];
@@ -185,23 +207,7 @@ struct Builder
         renamedTargets += !targetName.empty();
         targetName = "target " + std::to_string(k);
       }
-      std::vector<float> deltas;
-      deltas.reserve(3 * mesh.mNumVertices);
-      for (unsigned v = 0; v < mesh.mNumVertices; ++v)
-      {
-        // Assimp gives a target's positions absolute (base + delta); a delta is a direction, so
-        // only the transform's linear part applies to it.
-        const aiVector3D d = linear * (anim.mVertices[v] - mesh.mVertices[v]);
-        for (const float c : {d.x, d.y, d.z})
-        {
-          if (!std::isfinite(c) || std::fabs(c) > 1e30f)
-          {
-            throw model::FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
-                                         ": a delta is not a finite number");
-          }
-          deltas.push_back(c);
-        }
-      }
+      std::vector<float> deltas = targetDeltas(mesh, anim, linear, targetName);
       if (!targets.count(targetName))
       {
         if (targetOrder.size() >= model::limits::maxMorphTargets)
@@ -213,6 +219,29 @@ struct Builder
       }
       targets[targetName].emplace_back(base, std::move(deltas));
     }
+  }
+
+  std::vector<float> targetDeltas(const aiMesh& mesh, const aiAnimMesh& anim, const aiMatrix3x3& linear,
+                                  const std::string& targetName) const
+  {
+    std::vector<float> deltas;
+    deltas.reserve(3 * mesh.mNumVertices);
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v)
+    {
+      // Assimp gives a target's positions absolute (base + delta); a delta is a direction, so
+      // only the transform's linear part applies to it.
+      const aiVector3D d = linear * (anim.mVertices[v] - mesh.mVertices[v]);
+      for (const float c : {d.x, d.y, d.z})
+      {
+        if (!std::isfinite(c) || std::fabs(c) > 1e30f)
+        {
+          throw model::FileFormatError(name + ": morph target \"" + targetName + "\" vertex " + std::to_string(v) +
+                                       ": a delta is not a finite number");
+        }
+        deltas.push_back(c);
+      }
+    }
+    return deltas;
   }
 
   void addNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, int depth)
@@ -274,6 +303,188 @@ std::string textureOf(const aiMaterial& material)
   return {};
 }
 
+// Refuses what is not a file, is too large, or is DirectX .x (isDirectX), before Assimp reads it.
+void checkReadable(const std::filesystem::path& path, const std::string& name)
+{
+  std::error_code error;
+  if (!std::filesystem::is_regular_file(path, error))
+  {
+    throw model::FileFormatError(name + ": cannot read: not a file");
+  }
+  if (std::filesystem::file_size(path, error) > model::limits::maxFileBytes)
+  {
+    throw model::FileFormatError(name + ": larger than " + std::to_string(model::limits::maxFileBytes) + " bytes");
+  }
+  if (isDirectX(path))
+  {
+    throw model::FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
+                                        "malformed ones");
+  }
+}
+
+// The mesh, and the colours and texture coordinates if every mesh of the scene has them.
+void setMesh(const Builder& builder, const std::string& name, ImportResult& result)
+{
+  const Eigen::Index n = static_cast<Eigen::Index>(builder.positions.size() / 3);
+  result.document = meshOnlyDocument(
+    model::TriangleMesh(Eigen::Map<const Eigen::Matrix3Xf>(builder.positions.data(), 3, n),
+                        Eigen::Map<const Eigen::Matrix3Xi>(builder.triangles.data(), 3,
+                                                           static_cast<Eigen::Index>(builder.triangles.size() / 3))));
+  if (builder.allColoured && !builder.colours.empty())
+  {
+    result.document.face.skinColours = Eigen::Map<const Eigen::Matrix3Xf>(builder.colours.data(), 3, n);
+  }
+  else if (!builder.colours.empty())
+  {
+    result.warnings.push_back(name + ": only some meshes have vertex colours; colours are left out");
+  }
+  model::Face& face = result.document.face;
+  if (builder.allMapped && !builder.uvs.empty())
+  {
+    face.uvs = Eigen::Map<const Eigen::Matrix2Xf>(builder.uvs.data(), 2, n);
+  }
+  else if (!builder.uvs.empty())
+  {
+    result.warnings.push_back(name + ": only some meshes have texture coordinates; they are left out");
+  }
+}
+
+// A material's base-colour texture `texture` (textureOf) as the face's: an image the scene
+// embeds, or a file beside it.
+void setTexture(const aiScene& scene, const std::string& texture, const std::filesystem::path& path,
+                const std::string& name, ImportResult& result)
+{
+  model::Face& face = result.document.face;
+  // "*N" (glTF/GLB) or the name of a file the scene embeds (FBX): the bytes in the file win.
+  const aiTexture* embedded = scene.GetEmbeddedTexture(texture.c_str());
+  if (embedded != nullptr || texture[0] == '*')
+  {
+    model::EmbeddedImage image;
+    if (const auto problem = embeddedImageOf(embedded, image))
+    {
+      result.warnings.push_back(name + ": the base-colour image " + *problem + "; the face shows its colours instead");
+    }
+    else if (face.uvs.cols() == 0)
+    {
+      result.warnings.push_back(name + ": the embedded base-colour image ignored: the mesh has no texture coordinates");
+    }
+    else
+    {
+      face.baseColourImage = std::move(image);
+    }
+  }
+  else
+  {
+    const std::filesystem::path file = path.parent_path() / texture;
+    if (const auto problem = model::textureFileProblem(file, face.uvs.cols() > 0))
+    {
+      result.warnings.push_back(name + ": texture " + file.string() + " " + *problem);
+    }
+    else
+    {
+      face.baseColourTexture = file;
+    }
+  }
+}
+
+// One part per material that has triangles, and the first base-colour texture; returns how many
+// material names were renamed.
+size_t setParts(const aiScene& scene, Builder& builder, const std::filesystem::path& path, const std::string& name,
+                ImportResult& result)
+{
+  size_t renamedParts = 0;
+  if (!(builder.trianglesByMaterial.size() > 1 || (scene.mNumMaterials > 0 && builder.trianglesByMaterial.size() == 1)))
+  {
+    return renamedParts;
+  }
+  if (builder.trianglesByMaterial.size() > model::limits::maxMeshParts)
+  {
+    throw model::FileFormatError(name + ": too many materials (the limit is " +
+                                 std::to_string(model::limits::maxMeshParts) + ")");
+  }
+  model::Face& face = result.document.face;
+  std::set<std::string> partNames;
+  for (auto& [index, triangles] : builder.trianglesByMaterial)
+  {
+    if (triangles.empty())
+    {
+      continue;
+    }
+    bool renamed = false;
+    model::MeshPart part = index < scene.mNumMaterials ? partOf(*scene.mMaterials[index], index, renamed)
+                                                       : model::MeshPart{"material " + std::to_string(index), {}, {}};
+    renamedParts += renamed;
+    // Part names are unique (a project refuses two of one name): "skin", "skin (3)", ...
+    const std::string base = part.name.size() + 24 <= model::limits::maxNameBytes ? part.name : "material";
+    for (unsigned k = index; partNames.count(part.name) > 0; ++k)
+    {
+      part.name = base + " (" + std::to_string(k) + ")";
+    }
+    partNames.insert(part.name);
+    part.triangles = std::move(triangles);
+    std::sort(part.triangles.begin(), part.triangles.end());
+    face.parts.push_back(std::move(part));
+    const std::string texture = index < scene.mNumMaterials ? textureOf(*scene.mMaterials[index]) : "";
+    if (!texture.empty() && face.baseColourTexture.empty() && face.baseColourImage.empty())
+    {
+      setTexture(scene, texture, path, name, result);
+    }
+  }
+  if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty() &&
+      face.baseColourImage.empty())
+  {
+    face.parts.clear(); // one plain part says nothing the whole skin does not
+  }
+  return renamedParts;
+}
+
+// The morph targets, matched across meshes by name; zero where a mesh has no target of the name.
+void setMorphTargets(Builder& builder, ImportResult& result)
+{
+  const Eigen::Index n = static_cast<Eigen::Index>(builder.positions.size() / 3);
+  for (const std::string& targetName : builder.targetOrder)
+  {
+    model::MorphTarget target{targetName, Eigen::Matrix3Xf::Zero(3, n)};
+    for (const auto& [base, deltas] : builder.targets[targetName])
+    {
+      target.deltas.middleCols(static_cast<Eigen::Index>(base), static_cast<Eigen::Index>(deltas.size() / 3)) =
+        Eigen::Map<const Eigen::Matrix3Xf>(deltas.data(), 3, static_cast<Eigen::Index>(deltas.size() / 3));
+    }
+    result.document.face.morphTargets.push_back(std::move(target));
+  }
+}
+
+// What was renamed, skipped, dropped, clamped or joined on the way.
+void addWarnings(const aiScene& scene, const Builder& builder, size_t renamedParts, const std::string& name,
+                 std::vector<std::string>& warnings)
+{
+  if (renamedParts > 0 || builder.renamedTargets > 0)
+  {
+    warnings.push_back(name + ": " + std::to_string(renamedParts + builder.renamedTargets) +
+                       " material or morph target names renamed (a name must be 1 to " +
+                       std::to_string(model::limits::maxNameBytes) + " bytes of UTF-8)");
+  }
+  if (builder.skippedPrimitives > 0)
+  {
+    warnings.push_back(name + ": " + std::to_string(builder.skippedPrimitives) +
+                       " lines and points skipped (a face mesh takes triangles only)");
+  }
+  if (builder.degenerate > 0)
+  {
+    warnings.push_back(name + ": " + std::to_string(builder.degenerate) + " degenerate triangles dropped");
+  }
+  if (builder.clampedColours > 0)
+  {
+    warnings.push_back(name + ": " + std::to_string(builder.clampedColours) + " colour values outside 0..1 clamped");
+  }
+  reportAnimations(scene, name, warnings);
+  if (scene.mNumMeshes > 1)
+  {
+    warnings.push_back(name + ": " + std::to_string(scene.mNumMeshes) + " meshes joined into one face mesh");
+  }
+  warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");
+}
+
 class AssimpImporter final : public Importer
 {
 public:
@@ -313,20 +524,7 @@ public:
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     const std::string name = path.string();
-    std::error_code error;
-    if (!std::filesystem::is_regular_file(path, error))
-    {
-      throw model::FileFormatError(name + ": cannot read: not a file");
-    }
-    if (std::filesystem::file_size(path, error) > model::limits::maxFileBytes)
-    {
-      throw model::FileFormatError(name + ": larger than " + std::to_string(model::limits::maxFileBytes) + " bytes");
-    }
-    if (isDirectX(path))
-    {
-      throw model::FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
-                                          "malformed ones");
-    }
+    checkReadable(path, name);
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_ValidateDataStructure);
@@ -345,138 +543,11 @@ public:
     {
       throw model::FileFormatError(name + ": no faces: the scene has no triangles");
     }
-    const Eigen::Index n = static_cast<Eigen::Index>(builder.positions.size() / 3);
     ImportResult result;
-    result.document = meshOnlyDocument(
-      model::TriangleMesh(Eigen::Map<const Eigen::Matrix3Xf>(builder.positions.data(), 3, n),
-                          Eigen::Map<const Eigen::Matrix3Xi>(builder.triangles.data(), 3,
-                                                             static_cast<Eigen::Index>(builder.triangles.size() / 3))));
-    if (builder.allColoured && !builder.colours.empty())
-    {
-      result.document.face.skinColours = Eigen::Map<const Eigen::Matrix3Xf>(builder.colours.data(), 3, n);
-    }
-    else if (!builder.colours.empty())
-    {
-      result.warnings.push_back(name + ": only some meshes have vertex colours; colours are left out");
-    }
-    model::Face& face = result.document.face;
-    if (builder.allMapped && !builder.uvs.empty())
-    {
-      face.uvs = Eigen::Map<const Eigen::Matrix2Xf>(builder.uvs.data(), 2, n);
-    }
-    else if (!builder.uvs.empty())
-    {
-      result.warnings.push_back(name + ": only some meshes have texture coordinates; they are left out");
-    }
-    size_t renamedParts = 0;
-    if (builder.trianglesByMaterial.size() > 1 || (scene->mNumMaterials > 0 && builder.trianglesByMaterial.size() == 1))
-    {
-      if (builder.trianglesByMaterial.size() > model::limits::maxMeshParts)
-      {
-        throw model::FileFormatError(name + ": too many materials (the limit is " +
-                                     std::to_string(model::limits::maxMeshParts) + ")");
-      }
-      std::set<std::string> partNames;
-      for (auto& [index, triangles] : builder.trianglesByMaterial)
-      {
-        if (triangles.empty())
-        {
-          continue;
-        }
-        bool renamed = false;
-        model::MeshPart part = index < scene->mNumMaterials
-                                 ? partOf(*scene->mMaterials[index], index, renamed)
-                                 : model::MeshPart{"material " + std::to_string(index), {}, {}};
-        renamedParts += renamed;
-        // Part names are unique (a project refuses two of one name): "skin", "skin (3)", ...
-        const std::string base = part.name.size() + 24 <= model::limits::maxNameBytes ? part.name : "material";
-        for (unsigned k = index; partNames.count(part.name) > 0; ++k)
-        {
-          part.name = base + " (" + std::to_string(k) + ")";
-        }
-        partNames.insert(part.name);
-        part.triangles = std::move(triangles);
-        std::sort(part.triangles.begin(), part.triangles.end());
-        face.parts.push_back(std::move(part));
-        const std::string texture = index < scene->mNumMaterials ? textureOf(*scene->mMaterials[index]) : "";
-        if (!texture.empty() && face.baseColourTexture.empty() && face.baseColourImage.empty())
-        {
-          // "*N" (glTF/GLB) or the name of a file the scene embeds (FBX): the bytes in the file win.
-          const aiTexture* embedded = scene->GetEmbeddedTexture(texture.c_str());
-          if (embedded != nullptr || texture[0] == '*')
-          {
-            model::EmbeddedImage image;
-            if (const auto problem = embeddedImageOf(embedded, image))
-            {
-              result.warnings.push_back(name + ": the base-colour image " + *problem +
-                                        "; the face shows its colours instead");
-            }
-            else if (face.uvs.cols() == 0)
-            {
-              result.warnings.push_back(
-                name + ": the embedded base-colour image ignored: the mesh has no texture coordinates");
-            }
-            else
-            {
-              face.baseColourImage = std::move(image);
-            }
-          }
-          else
-          {
-            const std::filesystem::path file = path.parent_path() / texture;
-            if (const auto problem = model::textureFileProblem(file, face.uvs.cols() > 0))
-            {
-              result.warnings.push_back(name + ": texture " + file.string() + " " + *problem);
-            }
-            else
-            {
-              face.baseColourTexture = file;
-            }
-          }
-        }
-      }
-      if (face.parts.size() == 1 && !face.parts.front().colour && face.baseColourTexture.empty() &&
-          face.baseColourImage.empty())
-      {
-        face.parts.clear(); // one plain part says nothing the whole skin does not
-      }
-    }
-    for (const std::string& targetName : builder.targetOrder)
-    {
-      model::MorphTarget target{targetName, Eigen::Matrix3Xf::Zero(3, n)};
-      for (const auto& [base, deltas] : builder.targets[targetName])
-      {
-        target.deltas.middleCols(static_cast<Eigen::Index>(base), static_cast<Eigen::Index>(deltas.size() / 3)) =
-          Eigen::Map<const Eigen::Matrix3Xf>(deltas.data(), 3, static_cast<Eigen::Index>(deltas.size() / 3));
-      }
-      result.document.face.morphTargets.push_back(std::move(target));
-    }
-    if (renamedParts > 0 || builder.renamedTargets > 0)
-    {
-      result.warnings.push_back(name + ": " + std::to_string(renamedParts + builder.renamedTargets) +
-                                " material or morph target names renamed (a name must be 1 to " +
-                                std::to_string(model::limits::maxNameBytes) + " bytes of UTF-8)");
-    }
-    if (builder.skippedPrimitives > 0)
-    {
-      result.warnings.push_back(name + ": " + std::to_string(builder.skippedPrimitives) +
-                                " lines and points skipped (a face mesh takes triangles only)");
-    }
-    if (builder.degenerate > 0)
-    {
-      result.warnings.push_back(name + ": " + std::to_string(builder.degenerate) + " degenerate triangles dropped");
-    }
-    if (builder.clampedColours > 0)
-    {
-      result.warnings.push_back(name + ": " + std::to_string(builder.clampedColours) +
-                                " colour values outside 0..1 clamped");
-    }
-    reportAnimations(*scene, name, result.warnings);
-    if (scene->mNumMeshes > 1)
-    {
-      result.warnings.push_back(name + ": " + std::to_string(scene->mNumMeshes) + " meshes joined into one face mesh");
-    }
-    result.warnings.push_back(name + ": a mesh only: no muscles, tags or eyes yet");
+    setMesh(builder, name, result);
+    const size_t renamedParts = setParts(*scene, builder, path, name, result);
+    setMorphTargets(builder, result);
+    addWarnings(*scene, builder, renamedParts, name, result.warnings);
     return result;
   }
 
