@@ -16,6 +16,7 @@
 #include <QTimer>
 
 #include <iostream>
+#include <optional>
 
 namespace mien::gui
 {
@@ -37,14 +38,9 @@ QImage grabWholeWindow(MainWindow& window)
   return image;
 }
 
-} // namespace
-
-int runWorkstation(int argc, char** argv)
+// What the command line asks for.
+struct StartOptions
 {
-  CLI::App cli{"Mien: facial expressions with simulated muscles. With no subcommand, opens the workstation.\n"
-               "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, plugins.",
-               "mien"};
-  cli.set_version_flag("--version", "mien 0.1.0");
   std::string file;
   std::string importer;
   std::string screenshot;
@@ -54,16 +50,28 @@ int runWorkstation(int argc, char** argv)
   double time = -1;
   std::string mode = "adjust";
   std::string show;
-  cli.add_option("FILE", file, "A project or anything an importer reads (default: the built-in face)");
-  cli.add_option("--importer", importer, "Read FILE with this importer");
-  cli.add_option("--screenshot", screenshot, "Save a grab of the whole window to this PNG and exit");
-  cli.add_option("--size", size, "Window size for --screenshot, WIDTHxHEIGHT")->capture_default_str();
-  cli.add_option("--expression", expression, "Start with this library expression applied");
-  cli.add_option("--clip", clip, "Edit this clip in the curve editor");
-  cli.add_option("--time", time, "Put the playhead here (seconds)");
-  cli.add_option("--mode", mode, "adjust, animation or random")
+  int width = 1600;
+  int height = 1000;
+};
+
+// Parses the command line into `options`; returns the exit code if mien should exit now
+// (--help, --version, an error).
+std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options)
+{
+  CLI::App cli{"Mien: facial expressions with simulated muscles. With no subcommand, opens the workstation.\n"
+               "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, plugins.",
+               "mien"};
+  cli.set_version_flag("--version", "mien 0.1.0");
+  cli.add_option("FILE", options.file, "A project or anything an importer reads (default: the built-in face)");
+  cli.add_option("--importer", options.importer, "Read FILE with this importer");
+  cli.add_option("--screenshot", options.screenshot, "Save a grab of the whole window to this PNG and exit");
+  cli.add_option("--size", options.size, "Window size for --screenshot, WIDTHxHEIGHT")->capture_default_str();
+  cli.add_option("--expression", options.expression, "Start with this library expression applied");
+  cli.add_option("--clip", options.clip, "Edit this clip in the curve editor");
+  cli.add_option("--time", options.time, "Put the playhead here (seconds)");
+  cli.add_option("--mode", options.mode, "adjust, animation or random")
     ->check(CLI::IsMember({"adjust", "animation", "random"}));
-  cli.add_option("--show", show, "Also show: muscles,normals,tags (comma-separated)");
+  cli.add_option("--show", options.show, "Also show: muscles,normals,tags (comma-separated)");
   try
   {
     cli.parse(argc, argv);
@@ -72,71 +80,54 @@ int runWorkstation(int argc, char** argv)
   {
     return cli.exit(e);
   }
-  int width = 1600;
-  int height = 1000;
-  if (std::sscanf(size.c_str(), "%dx%d", &width, &height) != 2 || width < 320 || height < 240 || width > 8192 ||
-      height > 8192)
+  if (std::sscanf(options.size.c_str(), "%dx%d", &options.width, &options.height) != 2 || options.width < 320 ||
+      options.height < 240 || options.width > 8192 || options.height > 8192)
   {
-    std::cerr << "mien: --size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got \"" << size << "\"\n";
+    std::cerr << "mien: --size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got \"" << options.size << "\"\n";
     return 2;
   }
+  return std::nullopt;
+}
 
-  // Before the QApplication: the context VTK needs (PLATFORM.md).
-  QSurfaceFormat::setDefaultFormat(ViewportWidget::vtkSurfaceFormat());
-  QApplication::setOrganizationName("Mien");
-  QApplication::setApplicationName("Mien");
-  QApplication::setApplicationVersion("0.1.0");
-  QApplication application(argc, argv);
-  MainWindow window;
-  const bool capturing = !screenshot.empty();
-  if (capturing)
-  {
-    window.setInteractive(false);
-    window.resize(width, height);
-  }
-  if (!file.empty() && !window.openFile(file, importer))
-  {
-    if (capturing)
-    {
-      return 1;
-    }
-  }
-  if (!show.empty())
+// What to show, which clip, when and which expression, and the mode, as the options ask.
+void applyStartState(MainWindow& window, const StartOptions& options)
+{
+  if (!options.show.empty())
   {
     render::DisplaySettings d = window.viewport()->display();
-    d.showMuscles = show.find("muscles") != std::string::npos;
-    d.showNormals = show.find("normals") != std::string::npos;
-    d.showTags = show.find("tags") != std::string::npos;
+    d.showMuscles = options.show.find("muscles") != std::string::npos;
+    d.showNormals = options.show.find("normals") != std::string::npos;
+    d.showTags = options.show.find("tags") != std::string::npos;
     window.viewport()->setDisplay(d);
   }
-  if (!clip.empty())
+  if (!options.clip.empty())
   {
     const auto& clips = window.session().document().clips;
     for (size_t i = 0; i < clips.size(); ++i)
     {
-      if (clips[i].name == clip)
+      if (clips[i].name == options.clip)
       {
         window.animation()->setClipIndex(static_cast<int>(i));
       }
     }
   }
-  if (time >= 0)
+  if (options.time >= 0)
   {
-    window.playback()->seek(time);
+    window.playback()->seek(options.time);
   }
-  if (!expression.empty())
+  if (!options.expression.empty())
   {
-    window.applyExpression(QString::fromStdString(expression));
-    window.library()->select(QString::fromStdString(expression));
+    window.applyExpression(QString::fromStdString(options.expression));
+    window.library()->select(QString::fromStdString(options.expression));
   }
+  const std::string& mode = options.mode;
   window.setMode(mode == "animation" ? Mode::Animation : mode == "random" ? Mode::Random : Mode::Adjust);
-  window.show();
-  if (!capturing)
-  {
-    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
-    return application.exec();
-  }
+}
 
+// Runs the application until the window is ready, saves its grab to `screenshot` and quits;
+// returns the exit code.
+int captureScreenshot(QApplication& application, MainWindow& window, const std::string& screenshot)
+{
   // Wait for the viewport's first frame and the library's thumbnails, then grab everything.
   int result = 1;
   QTimer poll;
@@ -168,6 +159,46 @@ int runWorkstation(int argc, char** argv)
   poll.start(50);
   application.exec();
   return result;
+}
+
+} // namespace
+
+int runWorkstation(int argc, char** argv)
+{
+  StartOptions options;
+  if (const std::optional<int> exitCode = parseCommandLine(argc, argv, options))
+  {
+    return *exitCode;
+  }
+
+  // Before the QApplication: the context VTK needs (PLATFORM.md).
+  QSurfaceFormat::setDefaultFormat(ViewportWidget::vtkSurfaceFormat());
+  QApplication::setOrganizationName("Mien");
+  QApplication::setApplicationName("Mien");
+  QApplication::setApplicationVersion("0.1.0");
+  QApplication application(argc, argv);
+  MainWindow window;
+  const bool capturing = !options.screenshot.empty();
+  if (capturing)
+  {
+    window.setInteractive(false);
+    window.resize(options.width, options.height);
+  }
+  if (!options.file.empty() && !window.openFile(options.file, options.importer))
+  {
+    if (capturing)
+    {
+      return 1;
+    }
+  }
+  applyStartState(window, options);
+  window.show();
+  if (!capturing)
+  {
+    QTimer::singleShot(0, &window, [&window] { window.offerRecovery(); });
+    return application.exec();
+  }
+  return captureScreenshot(application, window, options.screenshot);
 }
 
 } // namespace mien::gui
