@@ -37,6 +37,16 @@ QIcon swatch(const QColor& colour)
   return QIcon(pixmap);
 }
 
+// A tool bar action that calls `slot` in `context`.
+template <typename Slot>
+QAction* addTo(QToolBar* bar, QObject* context, const QString& text, const QString& tip, Slot slot)
+{
+  QAction* action = bar->addAction(text);
+  action->setToolTip(tip);
+  QObject::connect(action, &QAction::triggered, context, slot);
+  return action;
+}
+
 // Item data: the primitive name, so renaming the text (translations, decorations) is harmless.
 constexpr int primitiveRole = Qt::UserRole;
 
@@ -60,19 +70,23 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
     bar->setIconSize(QSize(16, 16));
     bar->setToolButtonStyle(Qt::ToolButtonTextOnly);
   }
-  auto add = [this](QToolBar* bar, const QString& text, const QString& tip, auto slot) {
-    QAction* action = bar->addAction(text);
-    action->setToolTip(tip);
-    connect(action, &QAction::triggered, this, slot);
-    return action;
-  };
+  buildToolBar();
+  buildTypeBar();
+  buildList();
+  buildLayout();
+  connectParts();
+  applyDarkPalette();
+}
+
+void CurveEditorPanel::buildToolBar()
+{
   QToolBar* bar = toolBar_;
-  add(bar, tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
-  add(bar, tr("Frame selected"), tr("Show the selected keys (F)"), [this] { view_->frameSelected(); });
+  addTo(bar, this, tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
+  addTo(bar, this, tr("Frame selected"), tr("Show the selected keys (F)"), [this] { view_->frameSelected(); });
   bar->addSeparator();
-  add(bar, tr("Insert key"), tr("Key the selected curves at the playhead"), [this] { insertKeys(); });
-  add(bar, tr("Key pose"), tr("Key every primitive at the playhead"), [this] { emit keyPoseRequested(); });
-  add(bar, tr("Delete"), tr("Delete the selected keys (Delete)"), [this] { view_->deleteSelectedKeys(); });
+  addTo(bar, this, tr("Insert key"), tr("Key the selected curves at the playhead"), [this] { insertKeys(); });
+  addTo(bar, this, tr("Key pose"), tr("Key every primitive at the playhead"), [this] { emit keyPoseRequested(); });
+  addTo(bar, this, tr("Delete"), tr("Delete the selected keys (Delete)"), [this] { view_->deleteSelectedKeys(); });
   bar->addSeparator();
   QAction* snap = bar->addAction(tr("Snap to frames"));
   snap->setCheckable(true);
@@ -80,25 +94,28 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   snap->setToolTip(tr("Moved keys and the playhead land on whole frames"));
   connect(snap, &QAction::toggled, view_, &CurveView::setSnapping);
   connect(view_, &CurveView::snappingChanged, snap, &QAction::setChecked);
+}
 
-  bar = typeBar_;
+void CurveEditorPanel::buildTypeBar()
+{
+  QToolBar* bar = typeBar_;
   bar->addWidget(new QLabel(tr(" Interpolation "), this));
-  add(bar, tr("Constant"), tr("Selected keys: hold the value"),
-      [this] { view_->setSelectedInterpolation(model::Interpolation::Constant); });
-  add(bar, tr("Linear"), tr("Selected keys: straight line to the next key"),
-      [this] { view_->setSelectedInterpolation(model::Interpolation::Linear); });
-  add(bar, tr("Bezier"), tr("Selected keys: smooth curve with handles"),
-      [this] { view_->setSelectedInterpolation(model::Interpolation::Bezier); });
+  addTo(bar, this, tr("Constant"), tr("Selected keys: hold the value"),
+        [this] { view_->setSelectedInterpolation(model::Interpolation::Constant); });
+  addTo(bar, this, tr("Linear"), tr("Selected keys: straight line to the next key"),
+        [this] { view_->setSelectedInterpolation(model::Interpolation::Linear); });
+  addTo(bar, this, tr("Bezier"), tr("Selected keys: smooth curve with handles"),
+        [this] { view_->setSelectedInterpolation(model::Interpolation::Bezier); });
   bar->addSeparator();
   bar->addWidget(new QLabel(tr(" Handles "), this));
-  add(bar, tr("Free"), tr("Selected keys: independent handles"),
-      [this] { view_->setSelectedHandleType(model::HandleType::Free); });
-  add(bar, tr("Aligned"), tr("Selected keys: both handles on one line"),
-      [this] { view_->setSelectedHandleType(model::HandleType::Aligned); });
-  add(bar, tr("Auto"), tr("Selected keys: smooth automatic handles"),
-      [this] { view_->setSelectedHandleType(model::HandleType::Auto); });
-  add(bar, tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
-      [this] { view_->setSelectedHandleType(model::HandleType::AutoClamped); });
+  addTo(bar, this, tr("Free"), tr("Selected keys: independent handles"),
+        [this] { view_->setSelectedHandleType(model::HandleType::Free); });
+  addTo(bar, this, tr("Aligned"), tr("Selected keys: both handles on one line"),
+        [this] { view_->setSelectedHandleType(model::HandleType::Aligned); });
+  addTo(bar, this, tr("Auto"), tr("Selected keys: smooth automatic handles"),
+        [this] { view_->setSelectedHandleType(model::HandleType::Auto); });
+  addTo(bar, this, tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
+        [this] { view_->setSelectedHandleType(model::HandleType::AutoClamped); });
   bar->addSeparator();
   for (QComboBox* box : {pre_, post_})
   {
@@ -113,7 +130,10 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   bar->addWidget(pre_);
   bar->addWidget(new QLabel(tr(" After "), this));
   bar->addWidget(post_);
+}
 
+void CurveEditorPanel::buildList()
+{
   list_->setHeaderHidden(true);
   list_->setRootIsDecorated(false);
   list_->setSelectionMode(QAbstractItemView::ExtendedSelection);
@@ -123,7 +143,10 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   connect(list_, &QTreeWidget::itemSelectionChanged, this, [this] { listSelectionChanged(); });
   connect(list_, &QTreeWidget::itemChanged, this, [this](QTreeWidgetItem* item) { listItemChanged(item); });
   connect(list_, &QTreeWidget::itemDoubleClicked, this, [this](QTreeWidgetItem* item) { chooseColour(item); });
+}
 
+void CurveEditorPanel::buildLayout()
+{
   auto* splitter = new QSplitter(Qt::Horizontal, this);
   splitter->addWidget(list_);
   splitter->addWidget(view_);
@@ -139,7 +162,10 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
   layout->addWidget(splitter, 1);
   layout->addWidget(timeline_);
   layout->addWidget(transport_);
+}
 
+void CurveEditorPanel::connectParts()
+{
   connect(view_, &CurveView::clipEdited, this, &CurveEditorPanel::clipEdited);
   connect(view_, &CurveView::playheadRequested, this, &CurveEditorPanel::playheadRequested);
   connect(view_, &CurveView::selectionChanged, this, [this] { showTargetExtrapolation(); });
@@ -151,7 +177,10 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
     timeline_->setLength(seconds);
     transport_->setLength(timeline_->shownEnd()); // never shows less than the clip
   });
+}
 
+void CurveEditorPanel::applyDarkPalette()
+{
   // A dark theme like Blender's, for the panel only: the graph is dark and the list beside it
   // should not glare. The application may still restyle everything.
   QPalette dark = palette();

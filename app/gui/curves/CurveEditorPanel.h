@@ -59,6 +59,14 @@ signals:
   void fpsEdited(double fps);
 
 private:
+  // The constructor's steps, in order.
+  void buildToolBar();
+  void buildTypeBar();
+  void buildList();
+  void buildLayout();
+  void connectParts();
+  void applyDarkPalette();
+
   void rebuildList();
   void listSelectionChanged();
   void listItemChanged(QTreeWidgetItem* item);
