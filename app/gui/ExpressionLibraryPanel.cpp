@@ -40,12 +40,30 @@ std::string contentKey(const model::Expression& e)
   return key.str();
 }
 
+// A tool bar action that calls `slot` in `context`.
+template <typename Slot>
+QAction* addTo(QToolBar* bar, QObject* context, const QString& text, const QString& tip, Slot slot)
+{
+  QAction* a = bar->addAction(text);
+  a->setToolTip(tip);
+  QObject::connect(a, &QAction::triggered, context, slot);
+  return a;
+}
+
 } // namespace
 
 ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent)
   : QWidget(parent)
   , session_(session)
   , thumbnails_(std::make_unique<ThumbnailRenderer>(96))
+{
+  QToolBar* tools = buildWidgets();
+  addToolActions(tools);
+  connectSignals();
+  rebuild();
+}
+
+QToolBar* ExpressionLibraryPanel::buildWidgets()
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
@@ -74,14 +92,12 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
   strength->addWidget(intensity_, 1);
   strength->addWidget(percent);
   layout->addLayout(strength);
+  return tools;
+}
 
-  const auto add = [&](const QString& text, const QString& tip, auto slot) {
-    QAction* a = tools->addAction(text);
-    a->setToolTip(tip);
-    connect(a, &QAction::triggered, this, slot);
-    return a;
-  };
-  add(tr("New"), tr("Add the current pose to the library"), [this] {
+void ExpressionLibraryPanel::addToolActions(QToolBar* tools)
+{
+  addTo(tools, this, tr("New"), tr("Add the current pose to the library"), [this] {
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("New expression"), tr("Name:"), QLineEdit::Normal,
                                                tr("Expression %1").arg(session_.document().library.size() + 1), &ok);
@@ -90,8 +106,9 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
       newFromCurrent(name);
     }
   });
-  add(tr("Update"), tr("Replace the selected expression's values by the current pose"), [this] { updateSelected(); });
-  add(tr("Rename"), tr("Rename the selected expression"), [this] {
+  addTo(tools, this, tr("Update"), tr("Replace the selected expression's values by the current pose"),
+        [this] { updateSelected(); });
+  addTo(tools, this, tr("Rename"), tr("Rename the selected expression"), [this] {
     bool ok = false;
     const QString name =
       QInputDialog::getText(this, tr("Rename expression"), tr("New name:"), QLineEdit::Normal, selectedName(), &ok);
@@ -100,12 +117,14 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
       renameSelected(name);
     }
   });
-  add(tr("Duplicate"), tr("Copy the selected expression"), [this] { duplicateSelected(); });
-  add(tr("Delete"), tr("Remove the selected expressions"), [this] { deleteSelected(); });
-  add(tr("Mirror"), tr("Add the selected expression with left and right swapped"), [this] { mirrorSelected(); });
-  add(tr("Blend…"), tr("Mix the selected expressions with weights into a new one"), [this] { askBlend(); });
+  addTo(tools, this, tr("Duplicate"), tr("Copy the selected expression"), [this] { duplicateSelected(); });
+  addTo(tools, this, tr("Delete"), tr("Remove the selected expressions"), [this] { deleteSelected(); });
+  addTo(tools, this, tr("Mirror"), tr("Add the selected expression with left and right swapped"),
+        [this] { mirrorSelected(); });
+  addTo(tools, this, tr("Blend…"), tr("Mix the selected expressions with weights into a new one"),
+        [this] { askBlend(); });
   tools->addSeparator();
-  add(tr("Import…"), tr("Add the expressions of a library file"), [this] {
+  addTo(tools, this, tr("Import…"), tr("Add the expressions of a library file"), [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Import expression library"), {},
                                                       tr("Expression libraries (*.json);;All files (*)"));
     if (!path.isEmpty())
@@ -113,7 +132,7 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
       importLibrary(path);
     }
   });
-  add(tr("Export…"), tr("Write the library to a file"), [this] {
+  addTo(tools, this, tr("Export…"), tr("Write the library to a file"), [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export expression library"), "library.json",
                                                       tr("Expression libraries (*.json)"));
     if (!path.isEmpty())
@@ -121,7 +140,10 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
       exportLibrary(path);
     }
   });
+}
 
+void ExpressionLibraryPanel::connectSignals()
+{
   connect(search_, &QLineEdit::textChanged, this, &ExpressionLibraryPanel::filter);
   connect(list_, &QListWidget::itemDoubleClicked, this,
           [this](QListWidgetItem* item) { emit applyRequested(item->text(), intensity()); });
@@ -148,7 +170,6 @@ ExpressionLibraryPanel::ExpressionLibraryPanel(Session& session, QWidget* parent
     thumbnailFaceStale_ = true;
     rebuild();
   });
-  rebuild();
 }
 
 ExpressionLibraryPanel::~ExpressionLibraryPanel() = default;

@@ -15,6 +15,7 @@ class QLineEdit;
 class QListWidget;
 class QListWidgetItem;
 class QSlider;
+class QToolBar;
 
 namespace mien::gui
 {
@@ -57,6 +58,11 @@ protected:
   void showEvent(QShowEvent* event) override;
 
 private:
+  // The constructor's steps, in order.
+  QToolBar* buildWidgets(); // returns the (empty) tool bar
+  void addToolActions(QToolBar* tools);
+  void connectSignals();
+
   void rebuild();
   void refreshThumbnails();
   void filter(const QString& text);
