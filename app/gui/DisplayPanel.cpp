@@ -19,6 +19,18 @@ DisplayPanel::DisplayPanel(QWidget* parent)
 {
   auto* layout = new QVBoxLayout(this);
   layout->setContentsMargins(4, 4, 4, 4);
+  layout->addWidget(buildModeBox());
+  layout->addWidget(buildShowBox());
+  layout->addWidget(buildPartsBox());
+  layout->addWidget(buildMorphBox());
+  layout->addLayout(buildSubdivisionRow());
+  layout->addStretch();
+  connectEdits();
+  setDisplay({});
+}
+
+QGroupBox* DisplayPanel::buildModeBox()
+{
   auto* modeBox = new QGroupBox(tr("Surface"));
   auto* modeLayout = new QVBoxLayout(modeBox);
   modes_ = new QButtonGroup(this);
@@ -33,7 +45,11 @@ DisplayPanel::DisplayPanel(QWidget* parent)
     modes_->addButton(b, static_cast<int>(mode));
     modeLayout->addWidget(b);
   }
-  layout->addWidget(modeBox);
+  return modeBox;
+}
+
+QGroupBox* DisplayPanel::buildShowBox()
+{
   auto* showBox = new QGroupBox(tr("Show"));
   auto* showLayout = new QVBoxLayout(showBox);
   muscles_ = new QCheckBox(tr("Muscle vectors"));
@@ -48,14 +64,13 @@ DisplayPanel::DisplayPanel(QWidget* parent)
   for (QCheckBox* c : {muscles_, normals_, tags_, face_, leftEye_, rightEye_, texture_})
   {
     showLayout->addWidget(c);
-    connect(c, &QCheckBox::toggled, this, [this] {
-      if (!updating_)
-      {
-        emit displayEdited(read());
-      }
-    });
+    connect(c, &QCheckBox::toggled, this, [this] { emitEdited(); });
   }
-  layout->addWidget(showBox);
+  return showBox;
+}
+
+QGroupBox* DisplayPanel::buildPartsBox()
+{
   partsBox_ = new QGroupBox(tr("Parts"));
   partsBox_->setToolTip(tr("The mesh's material groups: untick to hide one"));
   auto* partsLayout = new QVBoxLayout(partsBox_);
@@ -63,7 +78,11 @@ DisplayPanel::DisplayPanel(QWidget* parent)
   parts_->setObjectName("displayParts");
   partsLayout->addWidget(parts_);
   partsBox_->setVisible(false);
-  layout->addWidget(partsBox_);
+  return partsBox_;
+}
+
+QGroupBox* DisplayPanel::buildMorphBox()
+{
   morphBox_ = new QGroupBox(tr("Morph target"));
   morphBox_->setToolTip(tr("An imported shape key shown over the pose, to compare it with the muscles' expressions"));
   auto* morphLayout = new QFormLayout(morphBox_);
@@ -77,35 +96,39 @@ DisplayPanel::DisplayPanel(QWidget* parent)
   morphLayout->addRow(tr("Target"), morph_);
   morphLayout->addRow(tr("Weight"), morphWeight_);
   morphBox_->setVisible(false);
-  layout->addWidget(morphBox_);
-  connect(morph_, &QComboBox::currentIndexChanged, this, [this] { emitMorph(); });
-  connect(morphWeight_, &QDoubleSpinBox::valueChanged, this, [this] { emitMorph(); });
-  connect(parts_, &QListWidget::itemChanged, this, [this] {
-    if (!updating_)
-    {
-      emit displayEdited(read());
-    }
-  });
+  return morphBox_;
+}
+
+QLayout* DisplayPanel::buildSubdivisionRow()
+{
   auto* form = new QFormLayout;
   subdivision_ = new QSpinBox;
   subdivision_->setRange(0, 2);
   subdivision_->setToolTip(tr("Smooth display: Loop subdivision levels of the posed mesh"));
   form->addRow(tr("Subdivision"), subdivision_);
-  layout->addLayout(form);
-  layout->addStretch();
+  return form;
+}
+
+void DisplayPanel::connectEdits()
+{
+  connect(morph_, &QComboBox::currentIndexChanged, this, [this] { emitMorph(); });
+  connect(morphWeight_, &QDoubleSpinBox::valueChanged, this, [this] { emitMorph(); });
+  connect(parts_, &QListWidget::itemChanged, this, [this] { emitEdited(); });
   connect(modes_, &QButtonGroup::idToggled, this, [this](int, bool on) {
-    if (on && !updating_)
+    if (on)
     {
-      emit displayEdited(read());
+      emitEdited();
     }
   });
-  connect(subdivision_, &QSpinBox::valueChanged, this, [this] {
-    if (!updating_)
-    {
-      emit displayEdited(read());
-    }
-  });
-  setDisplay({});
+  connect(subdivision_, &QSpinBox::valueChanged, this, [this] { emitEdited(); });
+}
+
+void DisplayPanel::emitEdited()
+{
+  if (!updating_)
+  {
+    emit displayEdited(read());
+  }
 }
 
 void DisplayPanel::setDisplay(const render::DisplaySettings& d)

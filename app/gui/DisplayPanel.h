@@ -13,6 +13,7 @@ class QCheckBox;
 class QComboBox;
 class QDoubleSpinBox;
 class QGroupBox;
+class QLayout;
 class QListWidget;
 class QSpinBox;
 
@@ -38,6 +39,15 @@ signals:
   void morphEdited(const mien::model::MorphWeights& weights); // empty: none shown
 
 private:
+  // The constructor's steps: each section, then the connections that emit edits.
+  QGroupBox* buildModeBox();
+  QGroupBox* buildShowBox();
+  QGroupBox* buildPartsBox();
+  QGroupBox* buildMorphBox();
+  QLayout* buildSubdivisionRow();
+  void connectEdits();
+  void emitEdited(); // displayEdited(read()), unless updating_
+
   render::DisplaySettings read() const;
 
   QButtonGroup* modes_ = nullptr;
