@@ -131,6 +131,118 @@ unsigned char colourByte(float c)
   return static_cast<unsigned char>(std::lround(std::clamp(std::isfinite(c) ? c : 0.0f, 0.0f, 1.0f) * 255.0f));
 }
 
+// The face, then the eyes if asked for and present.
+std::vector<PlyPiece> piecesOf(const model::Face& face, const model::PosedFace& posed, bool eyes, bool colours,
+                               bool uvs)
+{
+  std::vector<PlyPiece> pieces{{&posed.positions, &posed.normals, &face.mesh.triangles(),
+                                colours ? &face.skinColours : nullptr, uvs ? &face.uvs : nullptr}};
+  if (eyes)
+  {
+    if (!face.leftEye.empty())
+    {
+      pieces.push_back({&posed.leftEyePositions, &posed.leftEyeNormals, &face.leftEye.triangles(), nullptr, nullptr});
+    }
+    if (!face.rightEye.empty())
+    {
+      pieces.push_back(
+        {&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr, nullptr});
+    }
+  }
+  return pieces;
+}
+
+// The texture comment for a face with UVs ("" without an image).
+std::string textureCommentOf(const model::Face& face, const std::filesystem::path& path)
+{
+  // The image goes with the UVs: a file by its name; an embedded one (from a GLB or FBX) written
+  // beside the PLY first, since a PLY cannot hold it.
+  if (!face.baseColourImage.empty())
+  {
+    return textureComment(model::writeImageBeside(path, face.baseColourImage), path);
+  }
+  if (!face.baseColourTexture.empty())
+  {
+    return textureComment(face.baseColourTexture, path);
+  }
+  return {};
+}
+
+void writeHeader(PlyWriter& out, bool ascii, const std::string& texture, const std::vector<PlyPiece>& pieces,
+                 bool normals, bool colours, bool uvs)
+{
+  Eigen::Index vertices = 0;
+  Eigen::Index triangles = 0;
+  for (const PlyPiece& piece : pieces)
+  {
+    vertices += piece.positions->cols();
+    triangles += piece.triangles->cols();
+  }
+  std::string& text = out.text();
+  text = std::string("ply\nformat ") + (ascii ? "ascii" : "binary_little_endian") + " 1.0\ncomment written by Mien\n" +
+         texture + "element vertex " + std::to_string(vertices) +
+         "\nproperty float x\nproperty float y\nproperty float z\n";
+  if (normals)
+  {
+    text += "property float nx\nproperty float ny\nproperty float nz\n";
+  }
+  if (colours)
+  {
+    text += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  }
+  if (uvs)
+  {
+    text += "property float s\nproperty float t\n"; // Blender's and OpenMesh's names
+  }
+  text += "element face " + std::to_string(triangles) + "\nproperty list uchar int vertex_indices\nend_header\n";
+}
+
+void writeVertices(PlyWriter& out, const std::vector<PlyPiece>& pieces, bool normals, bool colours, bool uvs)
+{
+  for (const PlyPiece& piece : pieces)
+  {
+    for (Eigen::Index v = 0; v < piece.positions->cols(); ++v)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        out.number((*piece.positions)(c, v));
+      }
+      for (int c = 0; normals && c < 3; ++c)
+      {
+        out.number((*piece.normals)(c, v));
+      }
+      for (int c = 0; colours && c < 3; ++c)
+      {
+        out.byte(piece.colours != nullptr ? colourByte((*piece.colours)(c, v)) : 255);
+      }
+      for (int c = 0; uvs && c < 2; ++c)
+      {
+        out.number(piece.uvs != nullptr ? (*piece.uvs)(c, v) : 0.0f);
+      }
+      out.endElement();
+    }
+  }
+}
+
+// The pieces' triangles, their indices into the vertices of all pieces.
+void writeTriangles(PlyWriter& out, const std::vector<PlyPiece>& pieces)
+{
+  std::int32_t base = 0;
+  for (const PlyPiece& piece : pieces)
+  {
+    for (Eigen::Index t = 0; t < piece.triangles->cols(); ++t)
+    {
+      out.byte(3);
+      for (int c = 0; c < 3; ++c)
+      {
+        out.index(base + (*piece.triangles)(c, t));
+      }
+      out.endElement();
+    }
+    base += static_cast<std::int32_t>(piece.positions->cols());
+  }
+}
+
 class PlyExporter final : public Exporter
 {
 public:
@@ -150,97 +262,13 @@ public:
     const bool normals = options.flag("normals");
     const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
     const bool uvs = face.uvs.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
-    std::vector<PlyPiece> pieces{{&posed.positions, &posed.normals, &face.mesh.triangles(),
-                                  colours ? &face.skinColours : nullptr, uvs ? &face.uvs : nullptr}};
-    if (options.flag("eyes"))
-    {
-      if (!face.leftEye.empty())
-      {
-        pieces.push_back({&posed.leftEyePositions, &posed.leftEyeNormals, &face.leftEye.triangles(), nullptr, nullptr});
-      }
-      if (!face.rightEye.empty())
-      {
-        pieces.push_back(
-          {&posed.rightEyePositions, &posed.rightEyeNormals, &face.rightEye.triangles(), nullptr, nullptr});
-      }
-    }
-    Eigen::Index vertices = 0;
-    Eigen::Index triangles = 0;
-    for (const PlyPiece& piece : pieces)
-    {
-      vertices += piece.positions->cols();
-      triangles += piece.triangles->cols();
-    }
-
-    // The image goes with the UVs: a file by its name; an embedded one (from a GLB or FBX) written
-    // beside the PLY first, since a PLY cannot hold it.
-    std::string texture;
-    if (uvs && !face.baseColourImage.empty())
-    {
-      texture = textureComment(model::writeImageBeside(path, face.baseColourImage), path);
-    }
-    else if (uvs && !face.baseColourTexture.empty())
-    {
-      texture = textureComment(face.baseColourTexture, path);
-    }
-
+    const std::vector<PlyPiece> pieces = piecesOf(face, posed, options.flag("eyes"), colours, uvs);
+    const std::string texture = uvs ? textureCommentOf(face, path) : std::string();
     PlyWriter out(options.flag("ascii"));
-    std::string& text = out.text();
-    text = std::string("ply\nformat ") + (options.flag("ascii") ? "ascii" : "binary_little_endian") +
-           " 1.0\ncomment written by Mien\n" + texture + "element vertex " + std::to_string(vertices) +
-           "\nproperty float x\nproperty float y\nproperty float z\n";
-    if (normals)
-    {
-      text += "property float nx\nproperty float ny\nproperty float nz\n";
-    }
-    if (colours)
-    {
-      text += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
-    }
-    if (uvs)
-    {
-      text += "property float s\nproperty float t\n"; // Blender's and OpenMesh's names
-    }
-    text += "element face " + std::to_string(triangles) + "\nproperty list uchar int vertex_indices\nend_header\n";
-
-    for (const PlyPiece& piece : pieces)
-    {
-      for (Eigen::Index v = 0; v < piece.positions->cols(); ++v)
-      {
-        for (int c = 0; c < 3; ++c)
-        {
-          out.number((*piece.positions)(c, v));
-        }
-        for (int c = 0; normals && c < 3; ++c)
-        {
-          out.number((*piece.normals)(c, v));
-        }
-        for (int c = 0; colours && c < 3; ++c)
-        {
-          out.byte(piece.colours != nullptr ? colourByte((*piece.colours)(c, v)) : 255);
-        }
-        for (int c = 0; uvs && c < 2; ++c)
-        {
-          out.number(piece.uvs != nullptr ? (*piece.uvs)(c, v) : 0.0f);
-        }
-        out.endElement();
-      }
-    }
-    std::int32_t base = 0;
-    for (const PlyPiece& piece : pieces)
-    {
-      for (Eigen::Index t = 0; t < piece.triangles->cols(); ++t)
-      {
-        out.byte(3);
-        for (int c = 0; c < 3; ++c)
-        {
-          out.index(base + (*piece.triangles)(c, t));
-        }
-        out.endElement();
-      }
-      base += static_cast<std::int32_t>(piece.positions->cols());
-    }
-    model::writeFileAtomically(path, text);
+    writeHeader(out, options.flag("ascii"), texture, pieces, normals, colours, uvs);
+    writeVertices(out, pieces, normals, colours, uvs);
+    writeTriangles(out, pieces);
+    model::writeFileAtomically(path, out.text());
   }
 };
 
