@@ -247,6 +247,123 @@ void addAnimations(GltfBuilder& builder, const MorphPlan& plan, const std::vecto
   }
 }
 
+// The option fps: 0 (each clip's own rate) or a rate in (0, 1000].
+double sampleRate(const Options& options, const std::string& exporter)
+{
+  const double fps = options.number("fps");
+  if (fps != 0.0 && !(fps > 0.0 && fps <= 1000.0))
+  {
+    std::ostringstream given;
+    given << fps;
+    throw std::invalid_argument(
+      exporter + ": option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got " + given.str());
+  }
+  return fps;
+}
+
+// Binary for .glb, JSON otherwise (also when --format forces this exporter on another name).
+bool isBinary(const std::filesystem::path& path)
+{
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return extension == ".glb";
+}
+
+MorphPlan planTargets(const model::Document& doc, const Options& options, gltf::ClipTargets clipTargets, double fps,
+                      const std::filesystem::path& path)
+{
+  try
+  {
+    return gltf::planMorphTargets(doc, options.flag("expressions"), clipTargets, fps, model::limits::maxMorphTargets);
+  }
+  catch (const std::length_error& e)
+  {
+    throw std::runtime_error(path.string() + ": " + e.what());
+  }
+}
+
+// The bytes of the meshes' attributes; refuses a file Mien would not read back.
+double checkedSize(const model::Face& face, bool eyes, const MorphPlan& plan, bool binary,
+                   const std::filesystem::path& path)
+{
+  const Eigen::Index vertices =
+    face.mesh.vertexCount() + (eyes ? face.leftEye.vertexCount() + face.rightEye.vertexCount() : 0);
+  // Positions and normals of the rest shape and of every target, 12 bytes each.
+  const double bytes = 24.0 * static_cast<double>(vertices) * static_cast<double>(plan.targets.size() + 1);
+  const double fileBytes = binary ? bytes : bytes * 4.0 / 3.0; // .gltf: base64 in the JSON
+  if (fileBytes > static_cast<double>(model::limits::maxFileBytes))
+  {
+    throw std::runtime_error(path.string() + ": the file would be about " +
+                             std::to_string(std::lround(fileBytes / 1e6)) + " MB with " +
+                             std::to_string(plan.targets.size()) + " morph targets, beyond what Mien reads back (" +
+                             std::to_string(model::limits::maxFileBytes / 1'000'000) +
+                             " MB); lower fps, set clip_targets=none or expressions=false");
+  }
+  return bytes;
+}
+
+// The skin's mesh, then the eyes' if asked for; `nodeNames` gets the name of each one's node.
+std::vector<MeshOut> addMeshes(GltfBuilder& builder, const model::Face& face, bool eyes, int texture,
+                               std::vector<std::string>& nodeNames)
+{
+  tinygltf::Model& model = builder.model();
+  std::vector<MeshOut> meshes{
+    {addSkin(builder, face, texture), &face.mesh, &model::PosedFace::positions, &model::PosedFace::normals}};
+  nodeNames = {"face"};
+  if (eyes && (!face.leftEye.empty() || !face.rightEye.empty()))
+  {
+    const int eyeMaterial = addMaterial(model, "eye", eyeWhite, -1);
+    const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
+    if (!face.leftEye.empty())
+    {
+      meshes.push_back({addEye(builder, face.leftEye, "left_eye", eyeMaterial, colours), &face.leftEye,
+                        &model::PosedFace::leftEyePositions, &model::PosedFace::leftEyeNormals});
+      nodeNames.emplace_back("left_eye");
+    }
+    if (!face.rightEye.empty())
+    {
+      meshes.push_back({addEye(builder, face.rightEye, "right_eye", eyeMaterial, colours), &face.rightEye,
+                        &model::PosedFace::rightEyePositions, &model::PosedFace::rightEyeNormals});
+      nodeNames.emplace_back("right_eye");
+    }
+  }
+  return meshes;
+}
+
+// One node per mesh, all in the default scene; returns the nodes.
+std::vector<int> addScene(tinygltf::Model& model, const std::vector<MeshOut>& meshes,
+                          const std::vector<std::string>& nodeNames)
+{
+  tinygltf::Scene scene;
+  std::vector<int> nodes;
+  for (std::size_t i = 0; i < meshes.size(); ++i)
+  {
+    tinygltf::Node node;
+    node.name = nodeNames[i];
+    node.mesh = meshes[i].mesh;
+    model.nodes.push_back(std::move(node));
+    nodes.push_back(static_cast<int>(model.nodes.size() - 1));
+  }
+  scene.nodes = nodes;
+  model.scenes.push_back(std::move(scene));
+  model.defaultScene = 0;
+  return nodes;
+}
+
+void save(tinygltf::Model& model, const std::filesystem::path& path, bool binary)
+{
+  // Written to memory, then saved like every other file (AtomicFile.h): tinygltf's own file
+  // writer truncates the target in place, which a failure would leave half-written.
+  std::ostringstream out;
+  tinygltf::TinyGLTF writer;
+  if (!writer.WriteGltfSceneToStream(&model, out, false, binary) || !out)
+  {
+    throw std::runtime_error(path.string() + ": tinygltf could not serialise the scene");
+  }
+  model::writeFileAtomically(path, out.str());
+}
+
 class GltfExporter final : public Exporter
 {
 public:
@@ -269,43 +386,12 @@ public:
   {
     // Options first: a bad value costs no evaluation.
     const gltf::ClipTargets clipTargets = gltf::parseClipTargets(options.text("clip_targets"), name());
-    const double fps = options.number("fps");
-    if (fps != 0.0 && !(fps > 0.0 && fps <= 1000.0))
-    {
-      std::ostringstream given;
-      given << fps;
-      throw std::invalid_argument(
-        name() + ": option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got " + given.str());
-    }
-    // Binary for .glb, JSON otherwise (also when --format forces this exporter on another name).
-    std::string extension = path.extension().string();
-    std::transform(extension.begin(), extension.end(), extension.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    const bool binary = extension == ".glb";
+    const double fps = sampleRate(options, name());
+    const bool binary = isBinary(path);
     const model::Face& face = doc.face;
-    MorphPlan plan;
-    try
-    {
-      plan = gltf::planMorphTargets(doc, options.flag("expressions"), clipTargets, fps, model::limits::maxMorphTargets);
-    }
-    catch (const std::length_error& e)
-    {
-      throw std::runtime_error(path.string() + ": " + e.what());
-    }
+    const MorphPlan plan = planTargets(doc, options, clipTargets, fps, path);
     const bool eyes = options.flag("eyes");
-    const Eigen::Index vertices =
-      face.mesh.vertexCount() + (eyes ? face.leftEye.vertexCount() + face.rightEye.vertexCount() : 0);
-    // Positions and normals of the rest shape and of every target, 12 bytes each.
-    const double bytes = 24.0 * static_cast<double>(vertices) * static_cast<double>(plan.targets.size() + 1);
-    const double fileBytes = binary ? bytes : bytes * 4.0 / 3.0; // .gltf: base64 in the JSON
-    if (fileBytes > static_cast<double>(model::limits::maxFileBytes))
-    {
-      throw std::runtime_error(path.string() + ": the file would be about " +
-                               std::to_string(std::lround(fileBytes / 1e6)) + " MB with " +
-                               std::to_string(plan.targets.size()) + " morph targets, beyond what Mien reads back (" +
-                               std::to_string(model::limits::maxFileBytes / 1'000'000) +
-                               " MB); lower fps, set clip_targets=none or expressions=false");
-    }
+    const double bytes = checkedSize(face, eyes, plan, binary, path);
 
     GltfBuilder builder;
     builder.reserve(static_cast<std::size_t>(bytes) + 1'000'000);
@@ -315,53 +401,12 @@ public:
                              face.uvs.cols() == face.mesh.vertexCount();
     const int texture = withTexture ? addTexture(builder, face, path) : -1;
 
-    tinygltf::Model& model = builder.model();
-    std::vector<MeshOut> meshes{
-      {addSkin(builder, face, texture), &face.mesh, &model::PosedFace::positions, &model::PosedFace::normals}};
-    std::vector<std::string> nodeNames{"face"};
-    if (eyes && (!face.leftEye.empty() || !face.rightEye.empty()))
-    {
-      const int eyeMaterial = addMaterial(model, "eye", eyeWhite, -1);
-      const bool colours = face.skinColours.cols() == face.mesh.vertexCount() && face.mesh.vertexCount() > 0;
-      if (!face.leftEye.empty())
-      {
-        meshes.push_back({addEye(builder, face.leftEye, "left_eye", eyeMaterial, colours), &face.leftEye,
-                          &model::PosedFace::leftEyePositions, &model::PosedFace::leftEyeNormals});
-        nodeNames.emplace_back("left_eye");
-      }
-      if (!face.rightEye.empty())
-      {
-        meshes.push_back({addEye(builder, face.rightEye, "right_eye", eyeMaterial, colours), &face.rightEye,
-                          &model::PosedFace::rightEyePositions, &model::PosedFace::rightEyeNormals});
-        nodeNames.emplace_back("right_eye");
-      }
-    }
+    std::vector<std::string> nodeNames;
+    const std::vector<MeshOut> meshes = addMeshes(builder, face, eyes, texture, nodeNames);
     addTargets(builder, face, plan, meshes);
-
-    tinygltf::Scene scene;
-    std::vector<int> nodes;
-    for (std::size_t i = 0; i < meshes.size(); ++i)
-    {
-      tinygltf::Node node;
-      node.name = nodeNames[i];
-      node.mesh = meshes[i].mesh;
-      model.nodes.push_back(std::move(node));
-      nodes.push_back(static_cast<int>(model.nodes.size() - 1));
-    }
-    scene.nodes = nodes;
-    model.scenes.push_back(std::move(scene));
-    model.defaultScene = 0;
+    const std::vector<int> nodes = addScene(builder.model(), meshes, nodeNames);
     addAnimations(builder, plan, nodes);
-
-    // Written to memory, then saved like every other file (AtomicFile.h): tinygltf's own file
-    // writer truncates the target in place, which a failure would leave half-written.
-    std::ostringstream out;
-    tinygltf::TinyGLTF writer;
-    if (!writer.WriteGltfSceneToStream(&model, out, false, binary) || !out)
-    {
-      throw std::runtime_error(path.string() + ": tinygltf could not serialise the scene");
-    }
-    model::writeFileAtomically(path, out.str());
+    save(builder.model(), path, binary);
   }
 };
 
