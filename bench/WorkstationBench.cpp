@@ -44,6 +44,7 @@ void BM_SliderToFrame(benchmark::State& state)
   int value = slider->value(); // each run continues the sweep: the value always changes
   double frameMs = 0;
   double evaluationMs = 0;
+  double editMs = 0;
   for (auto _ : state)
   {
     const int drawn = window->viewport()->framesDrawn();
@@ -51,6 +52,7 @@ void BM_SliderToFrame(benchmark::State& state)
     QElapsedTimer timer;
     timer.start();
     slider->setValue(value);
+    editMs += static_cast<double>(timer.nsecsElapsed()) / 1e6; // the edit, up to the frame request
     if (!waitForFrame(drawn))
     {
       state.SkipWithError("no frame within 5 s of a slider change");
@@ -63,6 +65,7 @@ void BM_SliderToFrame(benchmark::State& state)
   slider->setSliderDown(false);
   state.counters["vtk_frame_ms"] = frameMs / static_cast<double>(state.iterations());
   state.counters["evaluate_ms"] = evaluationMs / static_cast<double>(state.iterations());
+  state.counters["edit_ms"] = editMs / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SliderToFrame)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
 

@@ -198,7 +198,30 @@ void ViewportWidget::doneCurrent()
 
 void ViewportWidget::requestFrame()
 {
-  window_->update();
+  // Not QWindow::requestUpdate (what update() uses): without a compositor's frame callbacks Qt
+  // delivers it from a 5 ms timer, a fifth of a frame here. Requests made while handling one
+  // event (a slider step moves the pose, the glyphs and the view) still make one frame.
+  if (framePending_)
+  {
+    return;
+  }
+  framePending_ = true;
+  QMetaObject::invokeMethod(this, &ViewportWidget::drawFrame, Qt::QueuedConnection);
+}
+
+void ViewportWidget::drawFrame()
+{
+  framePending_ = false;
+  if (!window_->isExposed() || window_->context() == nullptr || !vtkWindow_->GetReadyForRendering())
+  {
+    window_->update(); // drawn when it can be, through the window's own paint
+    return;
+  }
+  // What QOpenGLWindow's own paint does for a window without partial updates.
+  window_->makeCurrent();
+  paintGraphics(window_->defaultFramebufferObject());
+  window_->context()->swapBuffers(window_);
+  frameShown();
 }
 
 double ViewportWidget::pixelRatio() const

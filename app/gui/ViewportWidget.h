@@ -82,6 +82,7 @@ private:
   void resizeGraphics();
   void paintGraphics(unsigned framebuffer);
   void frameShown();
+  void drawFrame();
   void releaseGraphics();
   double pixelRatio() const;
 
@@ -91,6 +92,7 @@ private:
   vtkSmartPointer<vtkRenderer> renderer_;
   vtkSmartPointer<vtkRenderer> overlay_;
   int framesDrawn_ = 0;
+  bool framePending_ = false; // a frame has been asked for and not drawn yet
   double lastFrameMs_ = 0;
 };
 
