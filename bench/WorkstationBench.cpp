@@ -15,6 +15,8 @@
 #include <QStandardPaths>
 #include <QSurfaceFormat>
 
+#include <chrono>
+
 namespace
 {
 
@@ -36,7 +38,15 @@ bool waitForFrame(int after)
   return true;
 }
 
-// One slider step of a sweep, as a user's drag makes them: value change to frame shown.
+// Milliseconds from `start` to when the viewport's last frame was shown (its swap done).
+double msToFrameShown(std::chrono::steady_clock::time_point start)
+{
+  return std::chrono::duration<double, std::milli>(window->viewport()->lastFrameShownAt() - start).count();
+}
+
+// One slider step of a sweep, as a user's drag makes them: value change to frame shown (the
+// iteration time). `step_ms` is the whole step, until the event loop is free again: after the
+// frame, the docks' own repaints of the step (the slider, its field, the muscle table).
 void BM_SliderToFrame(benchmark::State& state)
 {
   QSlider* slider = window->composer()->slider("Left_Zygomatic_Major");
@@ -45,12 +55,14 @@ void BM_SliderToFrame(benchmark::State& state)
   double frameMs = 0;
   double evaluationMs = 0;
   double editMs = 0;
+  double stepMs = 0;
   for (auto _ : state)
   {
     const int drawn = window->viewport()->framesDrawn();
     value = (value + 37) % slider->maximum();
     QElapsedTimer timer;
     timer.start();
+    const auto start = std::chrono::steady_clock::now();
     slider->setValue(value);
     editMs += static_cast<double>(timer.nsecsElapsed()) / 1e6; // the edit, up to the frame request
     if (!waitForFrame(drawn))
@@ -58,7 +70,8 @@ void BM_SliderToFrame(benchmark::State& state)
       state.SkipWithError("no frame within 5 s of a slider change");
       break;
     }
-    state.SetIterationTime(static_cast<double>(timer.nsecsElapsed()) / 1e9);
+    stepMs += static_cast<double>(timer.nsecsElapsed()) / 1e6;
+    state.SetIterationTime(msToFrameShown(start) / 1e3);
     frameMs += window->viewport()->lastFrameMilliseconds();
     evaluationMs += window->viewport()->lastEvaluationMilliseconds();
   }
@@ -66,6 +79,7 @@ void BM_SliderToFrame(benchmark::State& state)
   state.counters["vtk_frame_ms"] = frameMs / static_cast<double>(state.iterations());
   state.counters["evaluate_ms"] = evaluationMs / static_cast<double>(state.iterations());
   state.counters["edit_ms"] = editMs / static_cast<double>(state.iterations());
+  state.counters["step_ms"] = stepMs / static_cast<double>(state.iterations());
 }
 BENCHMARK(BM_SliderToFrame)->UseManualTime()->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
@@ -76,15 +90,14 @@ void BM_RedrawOnly(benchmark::State& state)
   for (auto _ : state)
   {
     const int drawn = window->viewport()->framesDrawn();
-    QElapsedTimer timer;
-    timer.start();
+    const auto start = std::chrono::steady_clock::now();
     window->viewport()->requestFrame();
     if (!waitForFrame(drawn))
     {
       state.SkipWithError("no frame within 5 s of an update");
       break;
     }
-    state.SetIterationTime(static_cast<double>(timer.nsecsElapsed()) / 1e9);
+    state.SetIterationTime(msToFrameShown(start) / 1e3);
     frameMs += window->viewport()->lastFrameMilliseconds();
   }
   state.counters["vtk_frame_ms"] = frameMs / static_cast<double>(state.iterations());

@@ -199,14 +199,32 @@ void ViewportWidget::doneCurrent()
 void ViewportWidget::requestFrame()
 {
   // Not QWindow::requestUpdate (what update() uses): without a compositor's frame callbacks Qt
-  // delivers it from a 5 ms timer, a fifth of a frame here. Requests made while handling one
-  // event (a slider step moves the pose, the glyphs and the view) still make one frame.
+  // delivers it from a 5 ms timer, a fifth of a frame here. A posted event of high priority
+  // instead, so that the view is drawn before the docks' own layout and paint events of the same
+  // edit (they follow at once; measured, they cost a slider step 4 ms before its frame).
+  // Requests made while handling one event (the pose, the glyphs, the camera) make one frame.
   if (framePending_)
   {
     return;
   }
   framePending_ = true;
-  QMetaObject::invokeMethod(this, &ViewportWidget::drawFrame, Qt::QueuedConnection);
+  QCoreApplication::postEvent(this, new QEvent(frameEventType()), Qt::HighEventPriority);
+}
+
+QEvent::Type ViewportWidget::frameEventType()
+{
+  static const auto type = static_cast<QEvent::Type>(QEvent::registerEventType());
+  return type;
+}
+
+bool ViewportWidget::event(QEvent* event)
+{
+  if (event->type() == frameEventType())
+  {
+    drawFrame();
+    return true;
+  }
+  return QWidget::event(event);
 }
 
 void ViewportWidget::drawFrame()
@@ -298,6 +316,7 @@ void ViewportWidget::paintGraphics(unsigned framebuffer)
 
 void ViewportWidget::frameShown()
 {
+  lastFrameShownAt_ = std::chrono::steady_clock::now();
   ++framesDrawn_;
   emit frameDrawn();
 }

@@ -14,11 +14,14 @@
 // into it (grabFramebuffer() reads the frame; the workstation's --screenshot puts the two
 // together).
 
+#include <QEvent>
 #include <QImage>
 #include <QSurfaceFormat>
 #include <QWidget>
 
 #include <vtkSmartPointer.h>
+
+#include <chrono>
 
 class vtkGenericOpenGLRenderWindow;
 class vtkGenericRenderWindowInteractor;
@@ -57,6 +60,8 @@ public:
   // one took, for the response measurements and for tests that wait for a frame.
   int framesDrawn() const { return framesDrawn_; }
   double lastFrameMilliseconds() const { return lastFrameMs_; }
+  // When the last frame was shown (its swap done): what a response is measured to.
+  std::chrono::steady_clock::time_point lastFrameShownAt() const { return lastFrameShownAt_; }
 
   // Display coordinates VTK uses (device pixels, origin bottom left) of a widget position.
   QPointF toDisplay(const QPointF& widgetPosition) const;
@@ -75,6 +80,7 @@ protected:
   void mouseReleaseEvent(QMouseEvent* event) override;
   void wheelEvent(QWheelEvent* event) override;
   void forwardMouse(QMouseEvent* event);
+  bool event(QEvent* event) override;
 
 private:
   friend class ViewportWindow;
@@ -83,6 +89,7 @@ private:
   void paintGraphics(unsigned framebuffer);
   void frameShown();
   void drawFrame();
+  static QEvent::Type frameEventType(); // the posted event that draws a requested frame
   void releaseGraphics();
   double pixelRatio() const;
 
@@ -94,6 +101,7 @@ private:
   int framesDrawn_ = 0;
   bool framePending_ = false; // a frame has been asked for and not drawn yet
   double lastFrameMs_ = 0;
+  std::chrono::steady_clock::time_point lastFrameShownAt_;
 };
 
 } // namespace mien::gui
