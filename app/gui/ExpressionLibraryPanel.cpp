@@ -2,6 +2,7 @@
 
 #include "gui/Session.h"
 #include "gui/ThumbnailRenderer.h"
+#include "gui/ToolBarAction.h"
 #include "model/base/AtomicFile.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/Limits.h"
@@ -38,16 +39,6 @@ std::string contentKey(const model::Expression& e)
     key << name << '=' << value << ';';
   }
   return key.str();
-}
-
-// A tool bar action that calls `slot` in `context`.
-template <typename Slot>
-QAction* addTo(QToolBar* bar, QObject* context, const QString& text, const QString& tip, Slot slot)
-{
-  QAction* a = bar->addAction(text);
-  a->setToolTip(tip);
-  QObject::connect(a, &QAction::triggered, context, slot);
-  return a;
 }
 
 } // namespace
@@ -97,7 +88,7 @@ QToolBar* ExpressionLibraryPanel::buildWidgets()
 
 void ExpressionLibraryPanel::addToolActions(QToolBar* tools)
 {
-  addTo(tools, this, tr("New"), tr("Add the current pose to the library"), [this] {
+  addToolBarAction(tools, this, tr("New"), tr("Add the current pose to the library"), [this] {
     bool ok = false;
     const QString name = QInputDialog::getText(this, tr("New expression"), tr("Name:"), QLineEdit::Normal,
                                                tr("Expression %1").arg(session_.document().library.size() + 1), &ok);
@@ -106,9 +97,9 @@ void ExpressionLibraryPanel::addToolActions(QToolBar* tools)
       newFromCurrent(name);
     }
   });
-  addTo(tools, this, tr("Update"), tr("Replace the selected expression's values by the current pose"),
-        [this] { updateSelected(); });
-  addTo(tools, this, tr("Rename"), tr("Rename the selected expression"), [this] {
+  addToolBarAction(tools, this, tr("Update"), tr("Replace the selected expression's values by the current pose"),
+                   [this] { updateSelected(); });
+  addToolBarAction(tools, this, tr("Rename"), tr("Rename the selected expression"), [this] {
     bool ok = false;
     const QString name =
       QInputDialog::getText(this, tr("Rename expression"), tr("New name:"), QLineEdit::Normal, selectedName(), &ok);
@@ -117,14 +108,14 @@ void ExpressionLibraryPanel::addToolActions(QToolBar* tools)
       renameSelected(name);
     }
   });
-  addTo(tools, this, tr("Duplicate"), tr("Copy the selected expression"), [this] { duplicateSelected(); });
-  addTo(tools, this, tr("Delete"), tr("Remove the selected expressions"), [this] { deleteSelected(); });
-  addTo(tools, this, tr("Mirror"), tr("Add the selected expression with left and right swapped"),
-        [this] { mirrorSelected(); });
-  addTo(tools, this, tr("Blend…"), tr("Mix the selected expressions with weights into a new one"),
-        [this] { askBlend(); });
+  addToolBarAction(tools, this, tr("Duplicate"), tr("Copy the selected expression"), [this] { duplicateSelected(); });
+  addToolBarAction(tools, this, tr("Delete"), tr("Remove the selected expressions"), [this] { deleteSelected(); });
+  addToolBarAction(tools, this, tr("Mirror"), tr("Add the selected expression with left and right swapped"),
+                   [this] { mirrorSelected(); });
+  addToolBarAction(tools, this, tr("Blend…"), tr("Mix the selected expressions with weights into a new one"),
+                   [this] { askBlend(); });
   tools->addSeparator();
-  addTo(tools, this, tr("Import…"), tr("Add the expressions of a library file"), [this] {
+  addToolBarAction(tools, this, tr("Import…"), tr("Add the expressions of a library file"), [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Import expression library"), {},
                                                       tr("Expression libraries (*.json);;All files (*)"));
     if (!path.isEmpty())
@@ -132,7 +123,7 @@ void ExpressionLibraryPanel::addToolActions(QToolBar* tools)
       importLibrary(path);
     }
   });
-  addTo(tools, this, tr("Export…"), tr("Write the library to a file"), [this] {
+  addToolBarAction(tools, this, tr("Export…"), tr("Write the library to a file"), [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Export expression library"), "library.json",
                                                       tr("Expression libraries (*.json)"));
     if (!path.isEmpty())

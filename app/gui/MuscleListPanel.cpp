@@ -6,6 +6,7 @@
 #include "gui/CoordinateFields.h"
 #include "gui/MergeId.h"
 #include "gui/Session.h"
+#include "gui/ToolBarAction.h"
 #include "model/document/RigEdits.h"
 
 #include <QComboBox>
@@ -43,9 +44,7 @@ QToolBar* MuscleListPanel::makeToolBar()
   auto* listTools = new QToolBar;
   listTools->setToolButtonStyle(Qt::ToolButtonTextOnly);
   const auto add = [&](const QString& text, const QString& tip, auto slot) {
-    QAction* a = listTools->addAction(text);
-    a->setToolTip(tip);
-    connect(a, &QAction::triggered, this, slot);
+    addToolBarAction(listTools, this, text, tip, slot);
   };
   add(tr("Add"), tr("A new muscle at the front of the face"), [this] { addMuscle(); });
   add(tr("Duplicate"), tr("Copy the selected muscle"), [this] { duplicateMuscle(); });

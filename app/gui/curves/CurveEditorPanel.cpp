@@ -1,5 +1,6 @@
 #include "gui/curves/CurveEditorPanel.h"
 
+#include "gui/ToolBarAction.h"
 #include "gui/curves/CurveView.h"
 #include "gui/curves/TimelineWidget.h"
 #include "gui/curves/TransportBar.h"
@@ -37,16 +38,6 @@ QIcon swatch(const QColor& colour)
   return QIcon(pixmap);
 }
 
-// A tool bar action that calls `slot` in `context`.
-template <typename Slot>
-QAction* addTo(QToolBar* bar, QObject* context, const QString& text, const QString& tip, Slot slot)
-{
-  QAction* action = bar->addAction(text);
-  action->setToolTip(tip);
-  QObject::connect(action, &QAction::triggered, context, slot);
-  return action;
-}
-
 // Item data: the primitive name, so renaming the text (translations, decorations) is harmless.
 constexpr int primitiveRole = Qt::UserRole;
 
@@ -81,12 +72,16 @@ CurveEditorPanel::CurveEditorPanel(QWidget* parent)
 void CurveEditorPanel::buildToolBar()
 {
   QToolBar* bar = toolBar_;
-  addTo(bar, this, tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
-  addTo(bar, this, tr("Frame selected"), tr("Show the selected keys (F)"), [this] { view_->frameSelected(); });
+  addToolBarAction(bar, this, tr("Frame all"), tr("Show every key (Home)"), [this] { view_->frameAll(); });
+  addToolBarAction(bar, this, tr("Frame selected"), tr("Show the selected keys (F)"),
+                   [this] { view_->frameSelected(); });
   bar->addSeparator();
-  addTo(bar, this, tr("Insert key"), tr("Key the selected curves at the playhead"), [this] { insertKeys(); });
-  addTo(bar, this, tr("Key pose"), tr("Key every primitive at the playhead"), [this] { emit keyPoseRequested(); });
-  addTo(bar, this, tr("Delete"), tr("Delete the selected keys (Delete)"), [this] { view_->deleteSelectedKeys(); });
+  addToolBarAction(bar, this, tr("Insert key"), tr("Key the selected curves at the playhead"),
+                   [this] { insertKeys(); });
+  addToolBarAction(bar, this, tr("Key pose"), tr("Key every primitive at the playhead"),
+                   [this] { emit keyPoseRequested(); });
+  addToolBarAction(bar, this, tr("Delete"), tr("Delete the selected keys (Delete)"),
+                   [this] { view_->deleteSelectedKeys(); });
   bar->addSeparator();
   QAction* snap = bar->addAction(tr("Snap to frames"));
   snap->setCheckable(true);
@@ -100,22 +95,22 @@ void CurveEditorPanel::buildTypeBar()
 {
   QToolBar* bar = typeBar_;
   bar->addWidget(new QLabel(tr(" Interpolation "), this));
-  addTo(bar, this, tr("Constant"), tr("Selected keys: hold the value"),
-        [this] { view_->setSelectedInterpolation(model::Interpolation::Constant); });
-  addTo(bar, this, tr("Linear"), tr("Selected keys: straight line to the next key"),
-        [this] { view_->setSelectedInterpolation(model::Interpolation::Linear); });
-  addTo(bar, this, tr("Bezier"), tr("Selected keys: smooth curve with handles"),
-        [this] { view_->setSelectedInterpolation(model::Interpolation::Bezier); });
+  addToolBarAction(bar, this, tr("Constant"), tr("Selected keys: hold the value"),
+                   [this] { view_->setSelectedInterpolation(model::Interpolation::Constant); });
+  addToolBarAction(bar, this, tr("Linear"), tr("Selected keys: straight line to the next key"),
+                   [this] { view_->setSelectedInterpolation(model::Interpolation::Linear); });
+  addToolBarAction(bar, this, tr("Bezier"), tr("Selected keys: smooth curve with handles"),
+                   [this] { view_->setSelectedInterpolation(model::Interpolation::Bezier); });
   bar->addSeparator();
   bar->addWidget(new QLabel(tr(" Handles "), this));
-  addTo(bar, this, tr("Free"), tr("Selected keys: independent handles"),
-        [this] { view_->setSelectedHandleType(model::HandleType::Free); });
-  addTo(bar, this, tr("Aligned"), tr("Selected keys: both handles on one line"),
-        [this] { view_->setSelectedHandleType(model::HandleType::Aligned); });
-  addTo(bar, this, tr("Auto"), tr("Selected keys: smooth automatic handles"),
-        [this] { view_->setSelectedHandleType(model::HandleType::Auto); });
-  addTo(bar, this, tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
-        [this] { view_->setSelectedHandleType(model::HandleType::AutoClamped); });
+  addToolBarAction(bar, this, tr("Free"), tr("Selected keys: independent handles"),
+                   [this] { view_->setSelectedHandleType(model::HandleType::Free); });
+  addToolBarAction(bar, this, tr("Aligned"), tr("Selected keys: both handles on one line"),
+                   [this] { view_->setSelectedHandleType(model::HandleType::Aligned); });
+  addToolBarAction(bar, this, tr("Auto"), tr("Selected keys: smooth automatic handles"),
+                   [this] { view_->setSelectedHandleType(model::HandleType::Auto); });
+  addToolBarAction(bar, this, tr("Auto clamped"), tr("Selected keys: automatic handles that never overshoot"),
+                   [this] { view_->setSelectedHandleType(model::HandleType::AutoClamped); });
   bar->addSeparator();
   for (QComboBox* box : {pre_, post_})
   {
