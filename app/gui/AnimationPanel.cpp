@@ -177,7 +177,7 @@ void AnimationPanel::keyValues(const std::vector<std::pair<std::string, float>>&
 
 void AnimationPanel::keyPose()
 {
-  const model::PrimitiveSet primitives = session_.primitives();
+  const model::PrimitiveSet& primitives = session_.primitives();
   const model::PrimitiveValues values = pose_();
   const model::Clip* c = clip();
   std::vector<std::pair<std::string, float>> keys;

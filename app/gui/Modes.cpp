@@ -38,7 +38,7 @@ void ModeController::showIfAnimating()
 
 model::PrimitiveValues ModeController::shownValues() const
 {
-  const model::PrimitiveSet primitives = session_.primitives();
+  const model::PrimitiveSet& primitives = session_.primitives();
   switch (mode_)
   {
     case Mode::Animation:
@@ -105,7 +105,7 @@ void ModeController::applyExpression(const QString& name, float intensity)
     emit message(tr("No expression \"%1\"").arg(name), true);
     return;
   }
-  const model::PrimitiveSet primitives = session_.primitives();
+  const model::PrimitiveSet& primitives = session_.primitives();
   // Intensity scales the expression's action (its difference from the default pose).
   const model::PrimitiveValues target =
     model::toValues(intensity == 1.0f ? *e : model::blend(e->name, {{e, intensity}}), primitives);

@@ -196,7 +196,7 @@ void Session::apply(const DocumentParts& parts)
 model::Expression Session::poseWith(const std::vector<std::pair<std::string, float>>& values) const
 {
   model::Expression pose = document_.pose;
-  const model::PrimitiveSet set = primitives();
+  const model::PrimitiveSet& set = primitives();
   for (const auto& [name, value] : values)
   {
     const auto index = set.find(name);
