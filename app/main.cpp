@@ -3,6 +3,7 @@
 
 #include "cli/Commands.h"
 #include "gui/Workstation.h"
+#include "render/VtkMessages.h"
 
 #include <cstring>
 #include <iostream>
@@ -25,6 +26,13 @@ bool isSubcommand(const char* word)
 
 int runCommandLine(int argc, char** argv)
 {
+  // VTK's errors and warnings are printed as the program's own warnings are; its text is not.
+  mien::render::setVtkMessageSink([](const mien::render::VtkMessage& message) {
+    if (message.kind != mien::render::VtkMessageKind::text)
+    {
+      std::cerr << "warning: VTK: " << message.text << '\n';
+    }
+  });
   CLI::App app{"Mien: facial expressions with simulated muscles", "mien"};
   app.set_version_flag("--version", "mien 0.1.0");
   app.require_subcommand(1);

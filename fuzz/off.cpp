@@ -1,6 +1,6 @@
-// OFF and COFF through the off-mesh importer: our validator (OffValidation.cpp), then OpenMesh
-// on the validated bytes with comments blanked. What is accepted must save as a project and
-// load back the same (MeshFuzz.h).
+// OFF and COFF through the off-mesh importer: our reader (OffReader.cpp) and the triangulation
+// (PolygonMeshImporters.cpp). What is accepted must save as a project and load back the same
+// (MeshFuzz.h).
 
 #include "MeshFuzz.h"
 

@@ -1,6 +1,6 @@
-// PLY, ASCII and binary (both byte orders), through the ply-mesh importer: our validator
-// (PlyValidation.cpp), then OpenMesh on the validated bytes. What is accepted must save as a
-// project and load back the same (MeshFuzz.h).
+// PLY, ASCII and binary (both byte orders), through the ply-mesh importer: our reader
+// (PlyReader.cpp, PlyHeader.cpp, PlyBody.cpp) and the triangulation. What is accepted must save
+// as a project and load back the same (MeshFuzz.h).
 
 #include "MeshFuzz.h"
 

@@ -1,6 +1,6 @@
-// STL, ASCII and binary, through the stl-mesh importer: our validator (StlValidation.cpp, which
-// merges equal corners), then OpenMesh on the validated bytes. What is accepted must save as a
-// project and load back the same (MeshFuzz.h).
+// STL, ASCII (one solid or several) and binary, through the stl-mesh importer: our reader
+// (StlReader.cpp, which merges equal corners) and the triangulation. What is accepted must save
+// as a project and load back the same (MeshFuzz.h).
 
 #include "MeshFuzz.h"
 

@@ -6,23 +6,23 @@ target_link_libraries(mien_plugin_waters PUBLIC mien::model)
 set_target_properties(mien_plugin_waters PROPERTIES POSITION_INDEPENDENT_CODE ON)
 mien_set_warnings(mien_plugin_waters)
 
-# Mesh importers: PLY, OFF and STL through OpenMesh (validated by our own readers first), and
-# everything else through Assimp; the PLY exporter (our own writer).
-find_package(OpenMesh REQUIRED)
+# Mesh importers: PLY, OFF and STL through our own readers (every face the file has, whatever
+# its topology), everything else through Assimp; the PLY exporter (our own writer).
 find_package(assimp REQUIRED)
 add_library(mien_plugin_meshes STATIC
   meshes/AssimpImporter.cpp
+  meshes/AssimpLog.cpp
   meshes/AssimpScene.cpp
-  meshes/OffValidation.cpp
-  meshes/OpenMeshImporters.cpp
+  meshes/OffReader.cpp
+  meshes/PolygonMeshImporters.cpp
   meshes/PlyBody.cpp
   meshes/PlyExporter.cpp
   meshes/PlyHeader.cpp
-  meshes/PlyValidation.cpp
-  meshes/StlValidation.cpp)
+  meshes/PlyReader.cpp
+  meshes/StlReader.cpp)
 add_library(mien::plugin_meshes ALIAS mien_plugin_meshes)
 target_include_directories(mien_plugin_meshes PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_plugin_meshes PUBLIC mien::plugin PRIVATE OpenMeshCore assimp::assimp)
+target_link_libraries(mien_plugin_meshes PUBLIC mien::plugin PRIVATE assimp::assimp)
 mien_set_warnings(mien_plugin_meshes)
 
 # glTF/GLB out through tinygltf: expressions as morph targets, clips as weight animations.

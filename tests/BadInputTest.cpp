@@ -93,7 +93,6 @@ const BadInput badInputs[] = {
   {"word-index.obj", "4: expected a vertex index after 'f', got \"one\""},
   {"empty.obj", "no faces: expected at least one 'f' line"},
   {"binary.obj", "no faces: expected at least one 'f' line"},
-  {"material-not-utf8.obj", "4: expected a material name in UTF-8 after 'usemtl', got bytes that are not"},
   // Expression libraries.
   {"empty.json",
    "not valid JSON: parse error at line 1, column 1: syntax error while parsing value - unexpected end of input; expected '[', '{', or a literal"},

@@ -95,7 +95,8 @@ add_test(NAME render.frames
          WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(render.frames PROPERTIES LABELS render)
 
-add_executable(mien_render_tests render/PickTest.cpp render/PngWriterTest.cpp render/PoseUploadTest.cpp)
+add_executable(mien_render_tests render/PickTest.cpp render/PngWriterTest.cpp render/PoseUploadTest.cpp
+  render/VtkMessagesTest.cpp)
 target_link_libraries(mien_render_tests PRIVATE mien::render GTest::gtest_main)
 mien_set_warnings(mien_render_tests)
 if(CMAKE_CXX_FLAGS MATCHES "sanitize=address")
@@ -125,7 +126,7 @@ endforeach()
 # visible only below the folder that finds them).
 find_package(assimp REQUIRED)
 add_executable(mien_plugin_tests GltfExportTest.cpp MeshImportTest.cpp PlyExportTest.cpp PluginTest.cpp
-  TextureImportTest.cpp)
+  TextureImportTest.cpp ValidFilesOpenTest.cpp)
 target_link_libraries(mien_plugin_tests PRIVATE mien::plugins_builtin mien::testsupport assimp::assimp GTest::gtest_main)
 target_compile_definitions(mien_plugin_tests PRIVATE
   MIEN_WATERS_MODULE="$<TARGET_FILE:mien_waters_module>"

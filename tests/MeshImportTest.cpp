@@ -1,5 +1,5 @@
-// The mesh importers: PLY (ASCII, binary), OFF, STL (ASCII, binary) through OpenMesh after our
-// own validation, and glTF through Assimp with a morph target. Good files keep vertex order and
+// The mesh importers: PLY (ASCII, binary), OFF, STL (ASCII, binary) through our own readers,
+// and glTF through Assimp with a morph target. Good files keep vertex order and
 // coordinates exactly; bad ones get an error naming the file and the line or element.
 
 #include "ImporterFixture.h"
@@ -294,8 +294,9 @@ TEST_F(MeshImport, BadFilesGetTheSpecificError)
             d + "nan.off:4: vertex 1 y is not a finite number (\"nan\")");
   EXPECT_EQ(errorOf(write("nofaces.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "off-mesh"),
             d + "nofaces.off:2: no faces: the header declares 0 faces");
-  EXPECT_EQ(errorOf(write("twocounts.off", "OFF\n3 1\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "off-mesh"),
-            d + "twocounts.off:2: expected an integer for the edge count, got \"\"");
+  EXPECT_EQ(errorOf(write("fourcounts.off", "OFF\n3 1 0 7\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"), "off-mesh"),
+            d + "fourcounts.off:2: expected the counts of vertices, faces and (optionally) edges on the line, and "
+                "nothing more");
   EXPECT_EQ(errorOf(write("short.stl", binaryStl(3, 2)), "stl-mesh"),
             d + "short.stl: not an STL file: a binary STL declaring 3 triangles must be 234 bytes, this one is 184, "
                 "and it does not start with \"solid\"");
@@ -310,8 +311,8 @@ TEST_F(MeshImport, BadFilesGetTheSpecificError)
   EXPECT_EQ(errorOf(dir_ / "picture.off", "off-mesh"), d + "picture.off: unreadable bytes: not a text OFF file");
 }
 
-// Three triangles on one edge: OpenMesh cannot attach the third (it copies its vertices), but
-// the face mesh keeps every face over the file's own vertices, and says so.
+// Three triangles on one edge: a half-edge mesh cannot hold the third, but the face mesh keeps
+// every face over the file's own vertices, and says so.
 TEST_F(MeshImport, NonManifoldFacesAreKeptOverTheFilesVertices)
 {
   const fs::path path = write("fin.ply", "ply\nformat ascii 1.0\nelement vertex 5\nproperty float x\nproperty float y\n"
@@ -321,12 +322,10 @@ TEST_F(MeshImport, NonManifoldFacesAreKeptOverTheFilesVertices)
   EXPECT_EQ(r.document.face.mesh.vertexCount(), 5);
   ASSERT_EQ(r.document.face.mesh.triangleCount(), 3);
   EXPECT_EQ(r.document.face.mesh.triangles().col(2), Eigen::Vector3i(0, 1, 4));
-  bool warned = false;
-  for (const std::string& w : r.warnings)
-  {
-    warned = warned || w.find("non-manifold") != std::string::npos;
-  }
-  EXPECT_TRUE(warned);
+  EXPECT_NE(std::find(r.warnings.begin(), r.warnings.end(),
+                      path.string() + ": the mesh is not manifold (1 edge shared by three or more faces, 0 vertices "
+                                      "where faces meet at the vertex only): every face is kept as written"),
+            r.warnings.end());
 }
 
 // Found by fuzzing (fuzz/ply.cpp): OpenMesh reads the PLY header word by word, so a statement
@@ -344,8 +343,8 @@ TEST_F(MeshImport, APlyHeaderStatementWithMoreWordsThanItTakesIsRefused)
             (dir_ / "format.ply").string() + ":2: \"1.0\" after the format statement");
 }
 
-// Valid PLY files that OpenMesh's reader misread (found by fuzzing and by reading its source):
-// OpenMesh now reads a header written anew over the file's data, so each imports exactly.
+// Valid PLY files that OpenMesh's reader misread when the importer read through it (found by
+// fuzzing and by reading its source): each imports exactly.
 TEST_F(MeshImport, PlyHeadersOpenMeshMisreadImportAsWritten)
 {
   const std::string binary = binaryPly(false);
@@ -386,12 +385,10 @@ TEST_F(MeshImport, PlyHeadersOpenMeshMisreadImportAsWritten)
   }
 }
 
-// What OpenMesh cannot read at all is refused by name before it is asked.
-TEST_F(MeshImport, PlyLayoutsOpenMeshCannotReadAreRefusedByName)
+// Layouts OpenMesh could not read, refused while the importer read through it: binary doubles,
+// a property before the index list, 16-bit counts and indices. Valid PLY, and each imports exactly.
+TEST_F(MeshImport, PlyLayoutsOfAnyTypeAndOrderImportAsWritten)
 {
-  const std::string d = dir_.string() + "/";
-  // Valid files: OpenMesh read no bytes for the double (and everything after it from the wrong
-  // place), and took the flags for the vertex counts.
   std::string text = plyHeader("binary_little_endian");
   text.replace(text.find("property float x"), 16, "property double x");
   for (int v = 0; v < 5; ++v)
@@ -403,19 +400,37 @@ TEST_F(MeshImport, PlyLayoutsOpenMeshCannotReadAreRefusedByName)
   }
   const std::string binary = binaryPly(false);
   text += binary.substr(binary.size() - 30); // the faces
-  EXPECT_EQ(errorOf(write("double.ply", text), "ply-mesh"),
-            d + "double.ply: vertex property \"x\" is double: binary coordinates must be float (OpenMesh, which "
-                "this importer reads through, reads no other type)");
+  expectTheFiveCorners(import(write("double.ply", text)), true);
+
   text = asciiPly("7 4 0 1 2 3\n7 3 1 4 2\n");
   text.replace(text.find("property list"), 0, "property uchar flags\n");
-  EXPECT_EQ(errorOf(write("first.ply", text), "ply-mesh"),
-            d + "first.ply: face property \"flags\" comes before \"vertex_indices\": the index list must come first "
-                "(OpenMesh, which this importer reads through, drops what comes before it)");
+  expectTheFiveCorners(import(write("first.ply", text)), true);
+
   text = plyHeader("binary_big_endian");
-  text.replace(text.find("list uchar int"), 14, "list ushort int");
-  EXPECT_EQ(errorOf(write("short.ply", text + std::string(200, '\0')), "ply-mesh"),
-            d + "short.ply: face property \"vertex_indices\" (list ushort int): binary counts and indices must be 8- "
-                "or 32-bit integers (OpenMesh, which this importer reads through, reads no others)");
+  text.replace(text.find("list uchar int"), 14, "list ushort ushort");
+  for (int v = 0; v < 5; ++v)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      put(text, corners[v][c], true);
+    }
+    text.append(reinterpret_cast<const char*>(rgb[v]), 3);
+  }
+  for (const std::vector<uint16_t>& face : {std::vector<uint16_t>{0, 1, 2, 3}, std::vector<uint16_t>{1, 4, 2}})
+  {
+    put(text, static_cast<uint16_t>(face.size()), true);
+    for (const uint16_t i : face)
+    {
+      put(text, i, true);
+    }
+  }
+  expectTheFiveCorners(import(write("short.ply", text)), true);
+}
+
+// The same refusals as ever for what is malformed.
+TEST_F(MeshImport, PlyValuesBeyondTheirTypeAreRefusedByName)
+{
+  const std::string d = dir_.string() + "/";
   // A text value beyond its declared type (the index would overflow on the way to a message).
   EXPECT_EQ(errorOf(write("range.ply", asciiPly("4 0 1 2 3\n3 1 9223372036854775807 2\n")), "ply-mesh"),
             d + "range.ply:20: element face 1: expected an integer in int's range (-2147483648..2147483647) for a "
@@ -724,8 +739,9 @@ std::string gltfWithMaterials(const std::vector<std::string>& names)
 }
 
 // What Assimp imports must survive the project file (found by fuzzing, fuzz/assimp.cpp: a
-// material name that is not UTF-8 could not be saved). Names a project cannot keep (not UTF-8,
-// longer than 256 bytes) become "material N"; part names stay unique.
+// material name that is not UTF-8 could not be saved). Names that are not UTF-8 are read as
+// Latin-1; names a project cannot keep (longer than 256 bytes) become "material N"; part names
+// stay unique.
 TEST_F(MeshImport, AssimpNamesAProjectCannotKeepAreReplacedAndPartNamesStayUnique)
 {
   const auto savesAndLoadsBack = [&](const ImportResult& r) {
@@ -735,7 +751,11 @@ TEST_F(MeshImport, AssimpNamesAProjectCannotKeepAreReplacedAndPartNamesStayUniqu
     write("bytes.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\nusemtl lips\nf 1 3 2\n");
   const ImportResult fromObj = readWith(registry_.importerFor(obj, "assimp"), obj);
   ASSERT_EQ(fromObj.document.face.parts.size(), 2u);
-  EXPECT_EQ(fromObj.document.face.parts[0].name.rfind("material ", 0), 0u) << fromObj.document.face.parts[0].name;
+  // Not UTF-8: read as Latin-1, the rule of every reader (the obj-mesh importer's too).
+  EXPECT_EQ(fromObj.document.face.parts[0].name, "sk\xc2\x97in");
+  EXPECT_NE(std::find(fromObj.warnings.begin(), fromObj.warnings.end(),
+                      obj.string() + ": 1 material or morph target names are not UTF-8: read as Latin-1"),
+            fromObj.warnings.end());
   EXPECT_EQ(fromObj.document.face.parts[1].name, "lips");
   savesAndLoadsBack(fromObj);
 

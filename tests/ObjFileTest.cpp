@@ -8,7 +8,10 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <sstream>
+#include <unistd.h>
 
 namespace mien::model
 {
@@ -116,12 +119,13 @@ TEST(ObjFile, ErrorsNameTheFileLineAndWhatWasExpected)
   EXPECT_EQ(errorOf("v 0 0 0\nvt 0\n"), "face.obj:2: expected 2 finite numbers after 'vt', got \"\"");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/2 3/1\n"),
             "face.obj:5: texture coordinate index 2 is out of range (1 so far)");
-  EXPECT_EQ(errorOf("v 0 0 0\nusemtl\n"), "face.obj:2: expected a material name of 1 to 256 bytes after 'usemtl'");
+  EXPECT_EQ(errorOf("v 0 0 0\nusemtl " + std::string(257, 'm') + "\n"),
+            "face.obj:2: expected a material name of 1 to 256 bytes after 'usemtl'");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),
             "face.obj:4: vertex index 4 is out of range (3 vertices so far)");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2\n"), "face.obj:3: a face needs at least 3 vertices, got 2");
   EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2 x\n"), "face.obj:3: expected a vertex index after 'f', got \"x\"");
-  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2 1\n"), "face.obj:3: face repeats a vertex");
+  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nf 1 2 1\n"), "face.obj: no faces: every face repeats a vertex");
   EXPECT_EQ(errorOf("v 0 0 0\n"), "face.obj: no faces: expected at least one 'f' line");
   EXPECT_EQ(errorOf(""), "face.obj: no faces: expected at least one 'f' line");
 }
@@ -147,16 +151,77 @@ Document savedAndLoaded(const ObjContents& obj)
   return parseProject(projectToText(doc), "saved.mien", ".").document;
 }
 
-// Found by fuzzing (fuzz/obj.cpp): a material name that is not UTF-8 was read, and the face
-// then could not be saved (the JSON writer throws on such bytes).
-TEST(ObjFile, AMaterialNameMustBeUtf8)
+// A material name that is not UTF-8 (Latin-1, from older exporters) is read as Latin-1, with a
+// warning. Found by fuzzing (fuzz/obj.cpp), when such names were kept as bytes: the face then
+// could not be saved (the JSON writer throws on them); then they were refused, and now a user's
+// file opens, and saves.
+TEST(ObjFile, AMaterialNameThatIsNotUtf8IsReadAsLatin1)
 {
-  EXPECT_EQ(errorOf("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\n"),
-            "face.obj:4: expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+  const ObjContents latin1 = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl peau \xe9t\xe9\nf 1 2 3\n", "face.obj");
+  ASSERT_EQ(latin1.parts.size(), 1u);
+  EXPECT_EQ(latin1.parts[0].name, "peau \xc3\xa9t\xc3\xa9");
+  EXPECT_EQ(latin1.warnings, std::vector<std::string>{"face.obj:4: the material name after 'usemtl' is not UTF-8: read "
+                                                      "as Latin-1, \"peau \xc3\xa9t\xc3\xa9\""});
+  EXPECT_EQ(savedAndLoaded(latin1).face.parts, latin1.parts);
+  const ObjContents fuzzed = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl sk\x97in\nf 1 2 3\n", "face.obj");
+  EXPECT_EQ(fuzzed.parts.at(0).name, "sk\xc2\x97in");
+  EXPECT_EQ(savedAndLoaded(fuzzed).face.parts, fuzzed.parts);
+  // UTF-8 is read as it is, without a warning.
   const ObjContents obj = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl peau \xc3\xa9t\xc3\xa9\nf 1 2 3\n", "face.obj");
   ASSERT_EQ(obj.parts.size(), 1u);
   EXPECT_EQ(obj.parts[0].name, "peau \xc3\xa9t\xc3\xa9");
+  EXPECT_TRUE(obj.warnings.empty());
   EXPECT_EQ(savedAndLoaded(obj).face.parts, obj.parts);
+}
+
+// `usemtl` without a name (some exporters write it for "no material") is the default material:
+// the faces after it join the faces before any `usemtl`, with one warning for all such lines.
+TEST(ObjFile, AUsemtlWithoutANameIsTheDefaultMaterial)
+{
+  const ObjContents obj = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nusemtl skin\nf 1 2 3\nusemtl\nf 2 4 3\n"
+                                   "usemtl \nf 1 3 4\n",
+                                   "face.obj");
+  ASSERT_EQ(obj.parts.size(), 2u);
+  EXPECT_EQ(obj.parts[0].name, "default");
+  EXPECT_EQ(obj.parts[0].triangles, (std::vector<int>{1, 2}));
+  EXPECT_EQ(obj.parts[1].name, "skin");
+  EXPECT_EQ(obj.parts[1].triangles, std::vector<int>{0});
+  EXPECT_EQ(obj.warnings, std::vector<std::string>{"face.obj:7: 'usemtl' without a material name (2 lines, the first "
+                                                   "here): those faces are in the default material"});
+}
+
+// A face that repeats a vertex: its degenerate triangles are dropped and counted, the rest of
+// the file (and of the face) is kept.
+TEST(ObjFile, TrianglesThatRepeatAVertexAreDroppedAndCounted)
+{
+  const ObjContents obj = parseObj("v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 2 4\nf 1 3 3 4\n", "face.obj");
+  Eigen::Matrix3Xi expected(3, 2);
+  expected << 0, 0, //
+    1, 2,           //
+    2, 3;
+  EXPECT_EQ(obj.mesh.triangles(), expected); // f 1 3 3 4 fans into (1 3 3), dropped, and (1 3 4)
+  EXPECT_EQ(obj.warnings, std::vector<std::string>{"face.obj:6: 2 degenerate triangles (a face repeating a vertex) "
+                                                   "dropped, the first here"});
+}
+
+// Numbers as exporters write them: a leading '+' (C's strtod and every OBJ reader take it),
+// exponents, "1." and ".5"; what is not a finite number is still refused.
+TEST(ObjFile, NumbersMayHaveAPlusSignAndEveryFormStrtodReads)
+{
+  const ObjContents obj =
+    parseObj("v +1 -1 +1\nv 1. .5 -.25\nv 1e2 +2.5E-1 -0e+0\nvt +0.5 +1\nf +1/+1 2/1 3/1\n", "face.obj");
+  Eigen::Matrix3Xf expected(3, 3);
+  expected << 1, 1, 100, //
+    -1, 0.5f, 0.25f,     //
+    1, -0.25f, -0.0f;
+  EXPECT_EQ(obj.mesh.restPositions(), expected);
+  EXPECT_EQ(obj.uvs.col(0), Eigen::Vector2f(0.5f, 1.0f));
+  for (const char* bad : {"+nan", "inf", "-inf", "++1", "+-1", "+", "1e", "1.5f", "0x10", "1,5"})
+  {
+    EXPECT_EQ(errorOf(std::string("v 0 0 ") + bad + "\n"),
+              std::string("face.obj:1: expected 3 finite numbers after 'v', got \"") + bad + "\"")
+      << bad;
+  }
 }
 
 // Found by fuzzing: faces before the first usemtl form the part "default"; a material the file
@@ -174,15 +239,37 @@ TEST(ObjFile, AMaterialNamedDefaultIsThePartOfTheFacesBeforeTheFirstUsemtl)
   EXPECT_EQ(savedAndLoaded(obj).face.parts, obj.parts);
 }
 
-TEST(ObjFile, MtlNamesAndImageFilesMustBeUtf8)
+// As `usemtl`: a `newmtl` name that is not UTF-8 is read as Latin-1, so the two still match.
+// An image file name must still be UTF-8 (it names a file on disk, and is saved in the project).
+TEST(ObjFile, MtlNamesAreReadAsLatin1WhenNotUtf8AndImageFilesMustBeUtf8)
 {
-  EXPECT_EQ(mtlErrorOf("newmtl sk\xffin\nKd 1 1 1\n"),
-            "face.mtl:1: expected a material name in UTF-8 after 'newmtl', got bytes that are not");
+  std::vector<std::string> warnings;
+  const auto latin1 = parseMtl("newmtl sk\xffin\nKd 1 1 1\n", "face.mtl", &warnings);
+  ASSERT_EQ(latin1.count("sk\xc3\xbfin"), 1u);
+  EXPECT_EQ(warnings, std::vector<std::string>{"face.mtl:1: the material name after 'newmtl' is not UTF-8: read as "
+                                               "Latin-1, \"sk\xc3\xbfin\""});
   EXPECT_EQ(mtlErrorOf("newmtl skin\nmap_Kd -s 1 1 sk\xe9in.png\n"),
             "face.mtl:2: expected an image file name in UTF-8 of at most 4096 bytes after 'map_Kd'");
   const auto materials = parseMtl("newmtl skin\nKd 1 0.5 0\nmap_Kd -s 1 1 peau\xc3\xa9.png\n", "face.mtl");
   ASSERT_EQ(materials.count("skin"), 1u);
   EXPECT_EQ(materials.at("skin").diffuseMap, "peau\xc3\xa9.png");
+}
+
+// The OBJ and its MTL both in Latin-1: the part gets the material's colour.
+TEST(ObjFile, ALatin1MaterialMatchesAcrossTheObjAndItsMtl)
+{
+  const std::filesystem::path dir =
+    std::filesystem::temp_directory_path() / ("mien-obj-latin1-" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir / "face.mtl", std::ios::binary) << "newmtl caf\xe9\nKd 0.25 0.5 1\n";
+  std::ofstream(dir / "face.obj", std::ios::binary)
+    << "mtllib face.mtl\nv 0 0 0\nv 1 0 0\nv 0 1 0\nusemtl caf\xe9\nf 1 2 3\n";
+  const ObjContents obj = readObj(dir / "face.obj");
+  std::filesystem::remove_all(dir);
+  ASSERT_EQ(obj.parts.size(), 1u);
+  EXPECT_EQ(obj.parts[0].name, "caf\xc3\xa9");
+  EXPECT_EQ(obj.parts[0].colour, Eigen::Vector3f(0.25f, 0.5f, 1.0f));
+  EXPECT_EQ(obj.warnings.size(), 2u); // one for the OBJ's name, one for the MTL's
 }
 
 } // namespace

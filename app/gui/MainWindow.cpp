@@ -9,6 +9,7 @@
 #include "gui/MuscleEditor.h"
 #include "gui/Playback.h"
 #include "model/generator/DefaultFace.h"
+#include "render/VtkMessages.h"
 
 #include <QAction>
 #include <QActionGroup>
@@ -18,6 +19,8 @@
 #include <QFile>
 #include <QLabel>
 #include <QMenuBar>
+#include <QMetaObject>
+#include <QPointer>
 #include <QScrollArea>
 #include <QSettings>
 #include <QSpinBox>
@@ -70,7 +73,10 @@ MainWindow::MainWindow(QWidget* parent)
             .arg(session_.document().library.size()));
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow()
+{
+  render::setVtkMessageSink({}); // the log goes with the window
+}
 
 void MainWindow::createDocks()
 {
@@ -80,6 +86,23 @@ void MainWindow::createDocks()
   animation_ = new AnimationPanel(session_, *playback_, [this] { return shownValues(); });
   displayPanel_ = new DisplayPanel;
   log_ = new LogPanel;
+  // VTK's errors and warnings (from any thread) go to the log, as the program's own do.
+  render::setVtkMessageSink([log = QPointer<LogPanel>(log_)](const render::VtkMessage& message) {
+    if (message.kind == render::VtkMessageKind::text)
+    {
+      return;
+    }
+    const QString text = QStringLiteral("VTK: ") + QString::fromStdString(message.text);
+    QMetaObject::invokeMethod(
+      qApp,
+      [log, text] {
+        if (log)
+        {
+          log->append(text, true);
+        }
+      },
+      Qt::QueuedConnection);
+  });
 
   QDockWidget* muscleDock = dock(this, tr("Muscle editor"), "muscleDock", muscles_, Qt::LeftDockWidgetArea);
   QDockWidget* composerDock = dock(this, tr("Expression composer"), "composerDock", composer_, Qt::RightDockWidgetArea);

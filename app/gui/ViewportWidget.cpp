@@ -1,6 +1,7 @@
 #include "gui/ViewportWidget.h"
 
 #include "render/OffscreenRenderer.h" // setUpLook: the same look as the headless renders
+#include "render/VtkMessages.h"
 
 #include <QApplication>
 #include <QElapsedTimer>
@@ -87,7 +88,7 @@ QSurfaceFormat ViewportWidget::vtkSurfaceFormat()
 
 ViewportWidget::ViewportWidget(QWidget* parent)
   : QWidget(parent)
-  , window_(new ViewportWindow(*this))
+  , window_((render::routeVtkMessages(), new ViewportWindow(*this))) // before the first VTK object
   , vtkWindow_(vtkSmartPointer<vtkGenericOpenGLRenderWindow>::New())
   , interactor_(vtkSmartPointer<vtkGenericRenderWindowInteractor>::New())
   , renderer_(vtkSmartPointer<vtkRenderer>::New())

@@ -1,5 +1,7 @@
 #include "plugin/Plugin.h"
 
+#include "model/mesh/MeshChecks.h"
+
 #include <algorithm>
 #include <cctype>
 #include <cstdlib>
@@ -195,7 +197,14 @@ const Exporter& Registry::exporterFor(const std::filesystem::path& path, const s
 
 ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options)
 {
-  return importer.read(path, Options::resolve(importer.options(), options, importer.name()));
+  ImportResult result = importer.read(path, Options::resolve(importer.options(), options, importer.name()));
+  // Whatever read it: a user should know when the triangles meet other than as a surface (the
+  // muscles and the smooth display treat such a mesh as it is, faces sharing an edge three ways).
+  if (const auto warning = model::nonManifoldWarning(result.document.face.mesh, path.string()))
+  {
+    result.warnings.push_back(*warning);
+  }
+  return result;
 }
 
 void writeWith(const Exporter& exporter, const model::Document& document, const model::PosedFace& posed,

@@ -14,6 +14,7 @@ add_library(mien_render STATIC
   SceneGlyphs.cpp
   ScenePicking.cpp
   SkinSurface.cpp
+  VtkMessages.cpp
 )
 add_library(mien::render ALIAS mien_render)
 target_include_directories(mien_render PUBLIC ${PROJECT_SOURCE_DIR}/core)

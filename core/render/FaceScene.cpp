@@ -1,6 +1,7 @@
 // FaceScene: construction, the pose and the public calls. The skin's display, the glyphs and
 // picking are in SceneDisplay.cpp, SceneGlyphs.cpp and ScenePicking.cpp (FaceSceneImpl.h).
 #include "render/FaceScene.h"
+#include "render/VtkMessages.h"
 
 #include "render/FaceSceneImpl.h"
 
@@ -95,7 +96,8 @@ FaceScene::Impl::Impl(const model::Face& f)
 }
 
 FaceScene::FaceScene(const model::Face& face)
-  : impl_(std::make_unique<Impl>(face))
+  : impl_((routeVtkMessages(), std::make_unique<Impl>(face))) // before the first VTK object
+
 {
   impl_->applyDisplay();
 }

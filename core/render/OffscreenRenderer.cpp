@@ -1,4 +1,5 @@
 #include "render/OffscreenRenderer.h"
+#include "render/VtkMessages.h"
 
 #include "render/PngWriter.h"
 
@@ -41,7 +42,8 @@ struct OffscreenRenderer::Impl
 };
 
 OffscreenRenderer::OffscreenRenderer(int width, int height)
-  : impl_(std::make_unique<Impl>())
+  : impl_((routeVtkMessages(), std::make_unique<Impl>())) // before the first VTK object
+
 {
   impl_->window->SetOffScreenRendering(1);
   impl_->window->SetMultiSamples(0); // identical images on every machine (render tests)

@@ -17,6 +17,7 @@
 
 #include "meshes/MeshImporters.h"
 
+#include "meshes/AssimpLog.h"
 #include "meshes/AssimpScene.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonText.h"
@@ -62,11 +63,32 @@ bool isDirectX(const std::filesystem::path& path)
   return in.gcount() == 4 && std::string_view(head, 4) == "xof ";
 }
 
-// Whether a name from the file can be a part's or morph target's: the project keeps names of 1
-// to maxNameBytes bytes of UTF-8 (JSON text); Assimp passes on whatever bytes the file holds.
-bool usableName(const std::string& name)
+// What the file's names say, counted for the warnings.
+struct NameCounts
 {
-  return !name.empty() && name.size() <= model::limits::maxNameBytes && model::isValidUtf8(name);
+  size_t renamed = 0; // too long to keep: numbered instead
+  size_t latin1 = 0;  // not UTF-8: read as Latin-1
+};
+
+// A name from the file as a part's or morph target's: the project keeps names of 1 to
+// maxNameBytes bytes of UTF-8 (JSON text), and Assimp passes on whatever bytes the file holds.
+// Bytes that are not UTF-8 are read as Latin-1 (model::asUtf8, the rule of every reader); an
+// empty name, or one too long, becomes `fallback`.
+std::string nameFromFile(const std::string& written, const std::string& fallback, NameCounts& counts)
+{
+  if (written.empty())
+  {
+    return fallback;
+  }
+  bool latin1 = false;
+  std::string name = model::asUtf8(written, &latin1);
+  if (name.size() > model::limits::maxNameBytes)
+  {
+    ++counts.renamed;
+    return fallback;
+  }
+  counts.latin1 += latin1 ? 1 : 0;
+  return name;
 }
 
 struct Builder
@@ -86,7 +108,7 @@ struct Builder
   size_t skippedPrimitives = 0;
   size_t degenerate = 0;
   size_t clampedColours = 0;
-  size_t renamedTargets = 0;
+  NameCounts targetNames;
 
   void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform)
   {
@@ -201,12 +223,7 @@ struct Builder
       {
         continue; // a target that does not move positions (normals or colours only)
       }
-      std::string targetName = anim.mName.C_Str();
-      if (!usableName(targetName))
-      {
-        renamedTargets += !targetName.empty();
-        targetName = "target " + std::to_string(k);
-      }
+      const std::string targetName = nameFromFile(anim.mName.C_Str(), "target " + std::to_string(k), targetNames);
       std::vector<float> deltas = targetDeltas(mesh, anim, linear, targetName);
       if (!targets.count(targetName))
       {
@@ -265,18 +282,14 @@ struct Builder
   }
 };
 
-// A material's name and colour (its base-colour image: textureOf). A name that is not usable
-// (usableName) becomes "material INDEX", and `renamed` is set.
-model::MeshPart partOf(const aiMaterial& material, unsigned index, bool& renamed)
+// A material's name and colour (its base-colour image: textureOf). A name that cannot be kept
+// (nameFromFile) becomes "material INDEX".
+model::MeshPart partOf(const aiMaterial& material, unsigned index, NameCounts& names)
 {
   model::MeshPart part;
   aiString name;
-  part.name = material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? std::string(name.C_Str()) : std::string();
-  renamed = !part.name.empty() && !usableName(part.name);
-  if (!usableName(part.name))
-  {
-    part.name = "material " + std::to_string(index);
-  }
+  part.name = nameFromFile(material.Get(AI_MATKEY_NAME, name) == AI_SUCCESS ? std::string(name.C_Str()) : std::string(),
+                           "material " + std::to_string(index), names);
   aiColor4D colour;
   if (material.Get(AI_MATKEY_BASE_COLOR, colour) == AI_SUCCESS ||
       material.Get(AI_MATKEY_COLOR_DIFFUSE, colour) == AI_SUCCESS)
@@ -387,15 +400,15 @@ void setTexture(const aiScene& scene, const std::string& texture, const std::fil
   }
 }
 
-// One part per material that has triangles, and the first base-colour texture; returns how many
-// material names were renamed.
-size_t setParts(const aiScene& scene, Builder& builder, const std::filesystem::path& path, const std::string& name,
-                ImportResult& result)
+// One part per material that has triangles, and the first base-colour texture; returns what
+// became of the material names.
+NameCounts setParts(const aiScene& scene, Builder& builder, const std::filesystem::path& path, const std::string& name,
+                    ImportResult& result)
 {
-  size_t renamedParts = 0;
+  NameCounts partNames;
   if (!(builder.trianglesByMaterial.size() > 1 || (scene.mNumMaterials > 0 && builder.trianglesByMaterial.size() == 1)))
   {
-    return renamedParts;
+    return partNames;
   }
   if (builder.trianglesByMaterial.size() > model::limits::maxMeshParts)
   {
@@ -403,24 +416,22 @@ size_t setParts(const aiScene& scene, Builder& builder, const std::filesystem::p
                                  std::to_string(model::limits::maxMeshParts) + ")");
   }
   model::Face& face = result.document.face;
-  std::set<std::string> partNames;
+  std::set<std::string> taken;
   for (auto& [index, triangles] : builder.trianglesByMaterial)
   {
     if (triangles.empty())
     {
       continue;
     }
-    bool renamed = false;
-    model::MeshPart part = index < scene.mNumMaterials ? partOf(*scene.mMaterials[index], index, renamed)
+    model::MeshPart part = index < scene.mNumMaterials ? partOf(*scene.mMaterials[index], index, partNames)
                                                        : model::MeshPart{"material " + std::to_string(index), {}, {}};
-    renamedParts += renamed;
     // Part names are unique (a project refuses two of one name): "skin", "skin (3)", ...
     const std::string base = part.name.size() + 24 <= model::limits::maxNameBytes ? part.name : "material";
-    for (unsigned k = index; partNames.count(part.name) > 0; ++k)
+    for (unsigned k = index; taken.count(part.name) > 0; ++k)
     {
       part.name = base + " (" + std::to_string(k) + ")";
     }
-    partNames.insert(part.name);
+    taken.insert(part.name);
     part.triangles = std::move(triangles);
     std::sort(part.triangles.begin(), part.triangles.end());
     face.parts.push_back(std::move(part));
@@ -435,7 +446,7 @@ size_t setParts(const aiScene& scene, Builder& builder, const std::filesystem::p
   {
     face.parts.clear(); // one plain part says nothing the whole skin does not
   }
-  return renamedParts;
+  return partNames;
 }
 
 // The morph targets, matched across meshes by name; zero where a mesh has no target of the name.
@@ -455,14 +466,21 @@ void setMorphTargets(Builder& builder, ImportResult& result)
 }
 
 // What was renamed, skipped, dropped, clamped or joined on the way.
-void addWarnings(const aiScene& scene, const Builder& builder, size_t renamedParts, const std::string& name,
+void addWarnings(const aiScene& scene, const Builder& builder, const NameCounts& partNames, const std::string& name,
                  std::vector<std::string>& warnings)
 {
-  if (renamedParts > 0 || builder.renamedTargets > 0)
+  const size_t renamed = partNames.renamed + builder.targetNames.renamed;
+  const size_t latin1 = partNames.latin1 + builder.targetNames.latin1;
+  if (renamed > 0)
   {
-    warnings.push_back(name + ": " + std::to_string(renamedParts + builder.renamedTargets) +
+    warnings.push_back(name + ": " + std::to_string(renamed) +
                        " material or morph target names renamed (a name must be 1 to " +
                        std::to_string(model::limits::maxNameBytes) + " bytes of UTF-8)");
+  }
+  if (latin1 > 0)
+  {
+    warnings.push_back(name + ": " + std::to_string(latin1) +
+                       " material or morph target names are not UTF-8: read as Latin-1");
   }
   if (builder.skippedPrimitives > 0)
   {
@@ -525,6 +543,7 @@ public:
   {
     const std::string name = path.string();
     checkReadable(path, name);
+    const meshes::AssimpLog log; // Assimp's own messages become warnings, never printed
     Assimp::Importer importer;
     const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
                                                      aiProcess_ValidateDataStructure);
@@ -545,9 +564,11 @@ public:
     }
     ImportResult result;
     setMesh(builder, name, result);
-    const size_t renamedParts = setParts(*scene, builder, path, name, result);
+    const NameCounts partNames = setParts(*scene, builder, path, name, result);
     setMorphTargets(builder, result);
-    addWarnings(*scene, builder, renamedParts, name, result.warnings);
+    addWarnings(*scene, builder, partNames, name, result.warnings);
+    const std::vector<std::string> assimpSaid = log.warnings(name);
+    result.warnings.insert(result.warnings.end(), assimpSaid.begin(), assimpSaid.end());
     return result;
   }
 

@@ -1,7 +1,7 @@
 #pragma once
-// Built-in importers for mesh files: PLY, OFF and STL through OpenMesh (each file validated by
-// our own reader first, see ValidatedMesh.h), and everything else Assimp reads (glTF/GLB, FBX,
-// DAE, 3DS, ...), morph targets included. Each gives a mesh only: no muscles, tags or eyes.
+// Built-in importers for mesh files: PLY, OFF and STL through our own readers (PolygonMesh.h),
+// and everything else Assimp reads (glTF/GLB, FBX, DAE, 3DS, ...), morph targets included. Each
+// gives a mesh only: no muscles, tags or eyes.
 
 #include "plugin/Plugin.h"
 

@@ -1,5 +1,7 @@
 // PLY's body, read through the header's layout: the values of each element's properties from
-// ASCII tokens (one element a line) or binary bytes (either byte order), each checked.
+// ASCII tokens (one element a line) or binary bytes (either byte order), each checked, in the
+// header's order of elements; elements and list properties that are not ours are read and
+// skipped, so that what follows them is read from the right place.
 
 #include "meshes/PlyFormat.h"
 #include "model/base/Limits.h"
@@ -30,7 +32,7 @@ public:
   {
   }
 
-  void beginElement(const char* element, unsigned long long index)
+  void beginElement(const std::string& element, unsigned long long index)
   {
     element_ = element;
     index_ = index;
@@ -71,7 +73,7 @@ public:
   // "<file>:<line>: element E I: <message>" (ASCII) or "<file>: element E I: <message>".
   [[noreturn]] void fail(const std::string& message) const
   {
-    const std::string where = "element " + std::string(element_) + " " + std::to_string(index_);
+    const std::string where = "element " + element_ + " " + std::to_string(index_);
     if (format_ == Format::ascii)
     {
       text_.fail(where + ": " + message);
@@ -108,7 +110,7 @@ private:
     if (type == Type::float32)
     {
       float f = 0;
-      model::parseWhole(t, f); // the float OpenMesh reads, rounded once
+      model::parseWhole(t, f); // the text rounded once to float, as a float property is
       return f;
     }
     return v;
@@ -180,7 +182,7 @@ private:
   Format format_;
   model::TextScanner text_;
   std::string name_;
-  const char* element_ = "";
+  std::string element_;
   unsigned long long index_ = 0;
 };
 
@@ -190,7 +192,47 @@ bool projectNumber(double value)
   return std::isfinite(value) && std::fabs(value) <= 1e30;
 }
 
-void readVertices(ValueSource& source, const Layout& layout, ValidatedMesh& mesh)
+// A list property that is not ours: its count, then that many values, read and dropped.
+void skipList(ValueSource& source, const Property& p)
+{
+  const double count = source.value(p.countType, p.label + "'s count");
+  if (count < 0)
+  {
+    source.fail(p.label + ": a list count cannot be negative");
+  }
+  for (double k = 0; k < count; ++k)
+  {
+    source.value(p.type, p.label);
+  }
+}
+
+// A property that is not ours.
+void skipProperty(ValueSource& source, const Property& p)
+{
+  if (p.list)
+  {
+    skipList(source, p);
+  }
+  else
+  {
+    source.value(p.type, p.label);
+  }
+}
+
+void skipElements(ValueSource& source, const Element& e)
+{
+  for (unsigned long long i = 0; i < e.count; ++i)
+  {
+    source.beginElement(e.name, i);
+    for (const Property& p : e.properties)
+    {
+      skipProperty(source, p);
+    }
+    source.endElement();
+  }
+}
+
+void readVertices(ValueSource& source, const Layout& layout, PolygonMesh& mesh)
 {
   const Element& vertex = *layout.vertex;
   mesh.positions.reserve(3 * vertex.count);
@@ -203,6 +245,11 @@ void readVertices(ValueSource& source, const Layout& layout, ValidatedMesh& mesh
     for (size_t i = 0; i < vertex.properties.size(); ++i)
     {
       const Property& p = vertex.properties[i];
+      if (p.list)
+      {
+        skipList(source, p);
+        continue;
+      }
       const double value = source.value(p.type, p.label);
       const int index = static_cast<int>(i);
       for (int c = 0; layout.uvs && c < 2; ++c)
@@ -325,7 +372,7 @@ void readIndices(ValueSource& source, const Property& p, long long lastVertex, s
   }
 }
 
-void readFaces(ValueSource& source, const Layout& layout, ValidatedMesh& mesh, WedgeUvs* wedges)
+void readFaces(ValueSource& source, const Layout& layout, PolygonMesh& mesh, WedgeUvs* wedges)
 {
   const Element& face = *layout.face;
   const long long last = static_cast<long long>(layout.vertex->count) - 1;
@@ -346,7 +393,7 @@ void readFaces(ValueSource& source, const Layout& layout, ValidatedMesh& mesh, W
       }
       else
       {
-        source.value(p.type, p.label);
+        skipProperty(source, p);
       }
     }
     source.endElement();
@@ -361,15 +408,28 @@ void readFaces(ValueSource& source, const Layout& layout, ValidatedMesh& mesh, W
 } // namespace
 
 void readBody(const std::string& bytes, const Header& header, const Layout& layout, const std::string& name,
-              ValidatedMesh& mesh)
+              PolygonMesh& mesh)
 {
   ValueSource source(bytes, header, name);
-  readVertices(source, layout, mesh);
   // Vertex UVs, where the file has both, win over per-corner ones.
   const bool wedges = layout.texcoordIndex >= 0 && !layout.uvs;
   const size_t n = wedges ? layout.vertex->count : 0;
   WedgeUvs wedgeUvs{std::vector<float>(2 * n, 0.0f), std::vector<char>(n, 0)};
-  readFaces(source, layout, mesh, wedges ? &wedgeUvs : nullptr);
+  for (const Element& e : header.elements)
+  {
+    if (&e == layout.vertex)
+    {
+      readVertices(source, layout, mesh);
+    }
+    else if (&e == layout.face)
+    {
+      readFaces(source, layout, mesh, wedges ? &wedgeUvs : nullptr);
+    }
+    else
+    {
+      skipElements(source, e);
+    }
+  }
   source.finish();
   if (wedges)
   {

@@ -1,6 +1,5 @@
 // PLY's header: its statements read into elements and properties, then which properties are
-// the coordinates, colours, texture coordinates and index list, checked against what OpenMesh
-// (which reads the file after us) can read.
+// the coordinates, colours, texture coordinates and index list.
 
 #include "meshes/PlyFormat.h"
 #include "model/base/Limits.h"
@@ -166,8 +165,20 @@ public:
       }
       else
       {
-        h_.fail("unknown header line \"" + std::string(keyword) + "\"");
+        // Not a PLY statement (e.g. "Created by ..." written without `comment`): lenient readers
+        // skip such lines, and so do we, with a warning.
+        if (skippedLines++ == 0)
+        {
+          firstSkipped = h_.line();
+          firstSkippedText = std::string(keyword.substr(0, 40));
+        }
       }
+    }
+    if (skippedLines > 0)
+    {
+      header_.warnings.push_back(h_.name() + ":" + std::to_string(firstSkipped) + ": " + std::to_string(skippedLines) +
+                                 " header lines that are not PLY statements skipped (the first starts \"" +
+                                 firstSkippedText + "\")");
     }
     if (!haveFormat)
     {
@@ -176,9 +187,8 @@ public:
   }
 
 private:
-  // Each statement on a line of its own: OpenMesh reads the header word by word, and a statement
-  // with more words than it takes throws it out of step (it never stops reading, when the next
-  // word it expects as a number is not).
+  // Each statement on a line of its own, with no words beyond its own: more is a malformed
+  // statement (a count or type that is not where it should be), not one to guess at.
   void endOfStatement(const char* statement)
   {
     if (!h_.atLineEnd())
@@ -209,17 +219,24 @@ private:
   {
     Element e;
     e.name = std::string(h_.token());
-    if (e.name != "vertex" && e.name != "face")
+    if (e.name.empty())
     {
-      h_.fail("element \"" + e.name + "\": only vertex and face elements are supported");
+      h_.fail("an element needs a name");
     }
+    const bool ours = e.name == "vertex" || e.name == "face";
     for (const Element& other : header_.elements)
     {
-      if (other.name == e.name)
+      if (ours && other.name == e.name)
       {
         h_.fail("element \"" + e.name + "\" declared twice");
       }
     }
+    if (header_.elements.size() >= 64)
+    {
+      h_.fail("too many elements (the limit is 64)");
+    }
+    // Other elements (edge, material, ...) are read and skipped; their counts are bounded like
+    // the faces', and a binary file's length bounds them again (readLayout).
     const long long max =
       static_cast<long long>(e.name == "vertex" ? model::limits::maxVertices : model::limits::maxTriangles);
     e.count = static_cast<unsigned long long>(h_.integer("the " + e.name + " count", 0, max));
@@ -255,25 +272,35 @@ private:
       h_.fail("a property needs a name");
     }
     endOfStatement("property");
+    if (header_.elements.back().properties.size() >= 256)
+    {
+      h_.fail("too many properties in element \"" + header_.elements.back().name + "\" (the limit is 256)");
+    }
     header_.elements.back().properties.push_back(std::move(p));
   }
 
   model::TextScanner h_;
   Header& header_;
+  size_t skippedLines = 0;
+  size_t firstSkipped = 0;
+  std::string firstSkippedText;
 };
 
 // ---------------------------------------------------------------------------------------------
 // Layout
 
-// OpenMesh reads binary coordinates as float and nothing else, drops the face properties
-// declared before the index list, and reads binary counts and indices of 1 or 4 bytes only.
-const std::string openMesh = " (OpenMesh, which this importer reads through, ";
-
 void findElements(const Header& header, Layout& layout, const std::string& name)
 {
   for (const Element& e : header.elements)
   {
-    (e.name == "vertex" ? layout.vertex : layout.face) = &e;
+    if (e.name == "vertex")
+    {
+      layout.vertex = &e;
+    }
+    else if (e.name == "face")
+    {
+      layout.face = &e;
+    }
   }
   if (layout.vertex == nullptr || layout.vertex->count == 0)
   {
@@ -283,29 +310,19 @@ void findElements(const Header& header, Layout& layout, const std::string& name)
   {
     throw model::FileFormatError(name + ": no faces: the header declares no face element (or 0 faces)");
   }
-  if (&header.elements.front() != layout.vertex)
-  {
-    throw model::FileFormatError(name + ": the vertex element must come before the face element");
-  }
 }
 
-// The coordinates and colours; returns the bytes a binary vertex takes.
-size_t vertexLayout(Format format, Layout& layout, const std::string& name)
+// The coordinates and colours (list properties, which no writer gives a vertex that we know
+// of, are read and skipped).
+void vertexLayout(Layout& layout, const std::string& name)
 {
   static const char* axisNames[3] = {"x", "y", "z"};
   static const char* colourNames[3] = {"red", "green", "blue"};
   const std::vector<Property>& properties = layout.vertex->properties;
-  size_t vertexBytes = 0;
   for (size_t i = 0; i < properties.size(); ++i)
   {
     const Property& p = properties[i];
-    if (p.list)
-    {
-      throw model::FileFormatError(name + ": vertex property \"" + p.name +
-                                   "\": list properties on vertices are not supported");
-    }
-    vertexBytes += typeSize(p.type);
-    for (int c = 0; c < 3; ++c)
+    for (int c = 0; c < 3 && !p.list; ++c)
     {
       if (p.name == axisNames[c]) layout.xyz[c] = static_cast<int>(i);
       if (p.name == colourNames[c]) layout.rgb[c] = static_cast<int>(i);
@@ -318,18 +335,7 @@ size_t vertexLayout(Format format, Layout& layout, const std::string& name)
       throw model::FileFormatError(name + ": the vertex element has no \"" + axisNames[c] + "\" property");
     }
   }
-  // Of a double, OpenMesh reads no bytes, and every value after it from the wrong place.
-  for (int c = 0; c < 3; ++c)
-  {
-    const Property& p = properties[static_cast<size_t>(layout.xyz[c])];
-    if (format != Format::ascii && p.type != Type::float32)
-    {
-      throw model::FileFormatError(name + ": vertex property \"" + p.name + "\" is " + typeName(p.type) +
-                                   ": binary coordinates must be float" + openMesh + "reads no other type)");
-    }
-  }
   layout.colours = layout.rgb[0] >= 0 && layout.rgb[1] >= 0 && layout.rgb[2] >= 0;
-  return vertexBytes;
 }
 
 // Texture coordinates under the names writers use (Blender and OpenMesh: s t; others: u v;
@@ -343,7 +349,7 @@ void uvLayout(Layout& layout)
     int found[2] = {-1, -1};
     for (size_t i = 0; i < properties.size(); ++i)
     {
-      for (int c = 0; c < 2; ++c)
+      for (int c = 0; c < 2 && !properties[i].list; ++c)
       {
         if (properties[i].name == names[c]) found[c] = static_cast<int>(i);
       }
@@ -357,11 +363,10 @@ void uvLayout(Layout& layout)
   layout.uvs = layout.uv[0] >= 0;
 }
 
-// The index list and MeshLab's texcoord list; returns the fewest bytes a binary face takes.
-size_t faceLayout(Format format, Layout& layout, const std::string& name)
+// The index list and MeshLab's texcoord list (other lists are read and skipped).
+void faceLayout(Layout& layout, const std::string& name)
 {
   const std::vector<Property>& properties = layout.face->properties;
-  size_t faceMinBytes = 0;
   for (size_t i = 0; i < properties.size(); ++i)
   {
     const Property& p = properties[i];
@@ -377,32 +382,25 @@ size_t faceLayout(Format format, Layout& layout, const std::string& name)
     {
       layout.texcoordIndex = static_cast<int>(i);
     }
-    else if (p.list)
-    {
-      throw model::FileFormatError(name + ": face property \"" + p.name +
-                                   "\": only the vertex index list and a float texcoord list may be lists");
-    }
-    faceMinBytes += p.list ? typeSize(p.countType) + 3 * typeSize(p.type) : typeSize(p.type);
   }
   if (layout.listIndex < 0)
   {
     throw model::FileFormatError(name + ": the face element has no \"vertex_indices\" list property");
   }
-  // OpenMesh would read the values of properties before the list as counts and indices.
-  const Property& list = properties[static_cast<size_t>(layout.listIndex)];
-  if (layout.listIndex > 0)
+}
+
+// The fewest bytes a binary element can take: its scalars, its lists' counts, and the three
+// indices a face's index list holds at least.
+unsigned long long minimumBytes(const Element& e, const Layout& layout)
+{
+  unsigned long long bytes = 0;
+  for (size_t i = 0; i < e.properties.size(); ++i)
   {
-    throw model::FileFormatError(name + ": face property \"" + properties.front().name + "\" comes before \"" +
-                                 list.name + "\": the index list must come first" + openMesh +
-                                 "drops what comes before it)");
+    const Property& p = e.properties[i];
+    const bool indexList = &e == layout.face && static_cast<int>(i) == layout.listIndex;
+    bytes += p.list ? typeSize(p.countType) + (indexList ? 3 * typeSize(p.type) : 0) : typeSize(p.type);
   }
-  if (format != Format::ascii && (typeSize(list.countType) == 2 || typeSize(list.type) == 2))
-  {
-    throw model::FileFormatError(
-      name + ": face property \"" + list.name + "\" (list " + typeName(list.countType) + " " + typeName(list.type) +
-      "): binary counts and indices must be 8- or 32-bit integers" + openMesh + "reads no others)");
-  }
-  return faceMinBytes;
+  return bytes;
 }
 
 } // namespace
@@ -421,18 +419,23 @@ Layout readLayout(const Header& header, unsigned long long dataBytes, const std:
 {
   Layout layout;
   findElements(header, layout, name);
-  const size_t vertexBytes = vertexLayout(header.format, layout, name);
+  vertexLayout(layout, name);
   uvLayout(layout);
-  const size_t faceMinBytes = faceLayout(header.format, layout, name);
+  faceLayout(layout, name);
   if (header.format != Format::ascii)
   {
-    const unsigned long long need = layout.vertex->count * vertexBytes + layout.face->count * faceMinBytes;
+    unsigned long long need = 0;
+    for (const Element& e : header.elements)
+    {
+      // At most 64 elements of 2^32 entries of 256 properties of 8 bytes: no overflow.
+      need += e.count * minimumBytes(e, layout);
+    }
     if (need > dataBytes)
     {
-      throw model::FileFormatError(name + ": truncated: the header declares " + std::to_string(layout.vertex->count) +
-                                   " vertices and " + std::to_string(layout.face->count) + " faces, needing at least " +
-                                   std::to_string(need) + " bytes of data, but the file has " +
-                                   std::to_string(dataBytes));
+      throw model::FileFormatError(
+        name + ": truncated: the header declares " + std::to_string(layout.vertex->count) + " vertices and " +
+        std::to_string(layout.face->count) + " faces" + (header.elements.size() > 2 ? " (and other elements)" : "") +
+        ", needing at least " + std::to_string(need) + " bytes of data, but the file has " + std::to_string(dataBytes));
     }
   }
   return layout;

@@ -159,4 +159,33 @@ bool isValidUtf8(std::string_view text)
   return true;
 }
 
+std::string asUtf8(std::string_view text, bool* wasLatin1)
+{
+  const bool utf8 = isValidUtf8(text);
+  if (wasLatin1 != nullptr)
+  {
+    *wasLatin1 = !utf8;
+  }
+  if (utf8)
+  {
+    return std::string(text);
+  }
+  std::string out;
+  out.reserve(2 * text.size());
+  for (const char c : text)
+  {
+    const auto byte = static_cast<unsigned char>(c);
+    if (byte < 0x80)
+    {
+      out.push_back(c);
+    }
+    else
+    {
+      out.push_back(static_cast<char>(0xC0 | (byte >> 6)));
+      out.push_back(static_cast<char>(0x80 | (byte & 0x3F)));
+    }
+  }
+  return out;
+}
+
 } // namespace mien::model

@@ -24,4 +24,10 @@ std::string toJsonText(const nlohmann::ordered_json& value);
 // checked before it can reach a saved project.
 bool isValidUtf8(std::string_view text);
 
+// `text` as UTF-8: itself when it is UTF-8 already, else read as Latin-1 (ISO 8859-1, what older
+// exporters write: each byte its own code point), and `*wasLatin1` (when given) says which. The
+// one rule for names read from files of any format, so that a name matches itself everywhere
+// (an OBJ's `usemtl` and its MTL's `newmtl`, an FBX's material).
+std::string asUtf8(std::string_view text, bool* wasLatin1 = nullptr);
+
 } // namespace mien::model

@@ -16,11 +16,17 @@
 namespace mien::model
 {
 
-// The whole token as a number of type T (std::from_chars: no blanks, no leading '+', nothing
-// after it); false when it is not one or is beyond T's range.
+// The whole token as a number of type T: std::from_chars (no blanks, nothing after the number)
+// after one optional leading '+', which strtod and every exporter's reader accept ("v +1 -1 +1");
+// false when it is not a number or is beyond T's range. Exponents, "1." and ".5" are numbers;
+// "nan" and "inf" parse, and the callers that need finite values refuse them.
 template <typename T>
 bool parseWhole(std::string_view token, T& value)
 {
+  if (token.size() > 1 && token.front() == '+' && token[1] != '-' && token[1] != '+')
+  {
+    token.remove_prefix(1);
+  }
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), value);
   return !token.empty() && ec == std::errc() && ptr == token.data() + token.size();
 }

@@ -185,18 +185,33 @@ struct ObjReader
     }
   }
 
-  // usemtl name: the faces that follow belong to that material's part.
+  // usemtl name: the faces that follow belong to that material's part. A name that is not UTF-8
+  // is read as Latin-1 (older exporters'), as the MTL's `newmtl` is, so the two still match; a
+  // `usemtl` without a name is the default material (the faces before any `usemtl`).
   void readUseMtl()
   {
-    const std::string name(s.restOfLine());
-    if (name.empty() || name.size() > 256)
+    const std::string_view written = s.restOfLine();
+    if (written.empty())
+    {
+      if (namelessUseMtl++ == 0)
+      {
+        namelessUseMtlLine = s.line();
+      }
+      currentPart = -1;
+      return;
+    }
+    bool latin1 = false;
+    const std::string name = asUtf8(written, &latin1);
+    // The name becomes a part's, saved in the project (JSON text is UTF-8).
+    if (name.size() > 256)
     {
       s.fail("expected a material name of 1 to 256 bytes after 'usemtl'");
     }
-    // The name becomes a part's, saved in the project (JSON text is UTF-8).
-    if (!isValidUtf8(name))
+    if (latin1 && std::find(latin1Names.begin(), latin1Names.end(), name) == latin1Names.end())
     {
-      s.fail("expected a material name in UTF-8 after 'usemtl', got bytes that are not");
+      latin1Names.push_back(name);
+      result.warnings.push_back(s.name() + ":" + std::to_string(s.line()) +
+                                ": the material name after 'usemtl' is not UTF-8: read as Latin-1, \"" + name + "\"");
     }
     currentPart = -1;
     for (size_t p = 0; p < result.parts.size(); ++p)
@@ -283,6 +298,8 @@ struct ObjReader
   }
 
   // The polygon fan-triangulated from its first vertex, into the current part if there is one.
+  // A triangle that repeats a vertex (a face written with a vertex twice) has no area and no
+  // normal: it is dropped and counted, and the rest of the face is kept.
   void addFaceTriangles()
   {
     for (size_t i = 1; i + 1 < polygon.size(); ++i)
@@ -290,13 +307,34 @@ struct ObjReader
       const int a = polygon[0], b = polygon[i], c = polygon[i + 1];
       if (a == b || b == c || a == c)
       {
-        s.fail("face repeats a vertex");
+        if (degenerateTriangles++ == 0)
+        {
+          degenerateLine = s.line();
+        }
+        continue;
       }
       if (currentPart >= 0)
       {
         result.parts[static_cast<size_t>(currentPart)].triangles.push_back(static_cast<int>(indices.size() / 3));
       }
       indices.insert(indices.end(), {a, b, c});
+    }
+  }
+
+  // The warnings counted while reading, once every line is read.
+  void addCountedWarnings(const std::string& sourceName)
+  {
+    if (degenerateTriangles > 0)
+    {
+      result.warnings.push_back(sourceName + ":" + std::to_string(degenerateLine) + ": " +
+                                countOf(degenerateTriangles, "degenerate triangle") +
+                                " (a face repeating a vertex) dropped, the first here");
+    }
+    if (namelessUseMtl > 0)
+    {
+      result.warnings.push_back(sourceName + ":" + std::to_string(namelessUseMtlLine) +
+                                ": 'usemtl' without a material name (" + countOf(namelessUseMtl, "line") +
+                                ", the first here): those faces are in the default material");
     }
   }
 
@@ -336,7 +374,8 @@ struct ObjReader
   {
     if (indices.empty())
     {
-      throw FileFormatError(sourceName + ": no faces: expected at least one 'f' line");
+      throw FileFormatError(sourceName + (degenerateTriangles > 0 ? ": no faces: every face repeats a vertex"
+                                                                  : ": no faces: expected at least one 'f' line"));
     }
     const Eigen::Index n = static_cast<Eigen::Index>(coords.size() / 3);
     Eigen::Matrix3Xf positions = Eigen::Map<const Eigen::Matrix3Xf>(coords.data(), 3, n);
@@ -395,6 +434,11 @@ struct ObjReader
   std::vector<char> seamCounted;
   ObjContents result;
   int currentPart = -1;
+  size_t degenerateTriangles = 0;
+  size_t degenerateLine = 0;
+  size_t namelessUseMtl = 0;
+  size_t namelessUseMtlLine = 0;
+  std::vector<std::string> latin1Names; // the names read as Latin-1 so far, each warned of once
 };
 
 // When there are parts: the triangles of none join a part, and parts without triangles are dropped.
@@ -448,6 +492,7 @@ ObjContents parseObj(const std::string& text, const std::string& sourceName)
 {
   ObjReader reader(text, sourceName);
   reader.readLines();
+  reader.addCountedWarnings(sourceName);
   reader.buildMesh(sourceName);
   reader.buildUvs(sourceName);
   ObjContents result = std::move(reader.result);
@@ -460,7 +505,8 @@ TriangleMesh parseObjMesh(const std::string& text, const std::string& sourceName
   return parseObj(text, sourceName).mesh;
 }
 
-std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::string& sourceName)
+std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::string& sourceName,
+                                            std::vector<std::string>* warnings)
 {
   std::map<std::string, ObjMaterial> materials;
   ObjMaterial* current = nullptr;
@@ -470,14 +516,16 @@ std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::
     const std::string_view keyword = s.token();
     if (keyword == "newmtl")
     {
-      const std::string name(s.restOfLine());
+      bool latin1 = false;
+      const std::string name = asUtf8(s.restOfLine(), &latin1); // as parseObj reads `usemtl`
       if (name.empty() || name.size() > 256)
       {
         s.fail("expected a material name of 1 to 256 bytes after 'newmtl'");
       }
-      if (!isValidUtf8(name))
+      if (latin1 && warnings != nullptr)
       {
-        s.fail("expected a material name in UTF-8 after 'newmtl', got bytes that are not");
+        warnings->push_back(sourceName + ":" + std::to_string(s.line()) +
+                            ": the material name after 'newmtl' is not UTF-8: read as Latin-1, \"" + name + "\"");
       }
       if (materials.size() >= limits::maxMeshParts)
       {
@@ -543,7 +591,7 @@ ObjContents readObj(const std::filesystem::path& path)
                                   " not found beside it; parts keep the default colour");
       continue;
     }
-    for (auto& [name, material] : parseMtl(readInputFile(mtl, limits::maxFileBytes), mtl.string()))
+    for (auto& [name, material] : parseMtl(readInputFile(mtl, limits::maxFileBytes), mtl.string(), &contents.warnings))
     {
       if (material.diffuseMap.size() > 0)
       {

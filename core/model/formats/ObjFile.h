@@ -41,8 +41,10 @@ struct ObjContents
 };
 
 // Reads v (with optional r g b), vt, f (polygons fan-triangulated; v, v/vt, v/vt/vn, v//vn and
-// negative indices), usemtl and mtllib; other statements are ignored. Throws FileFormatError
-// naming the file and line.
+// negative indices), usemtl and mtllib; other statements are ignored. Triangles that repeat a
+// vertex are dropped, material names that are not UTF-8 read as Latin-1 and a nameless `usemtl`
+// taken as the default material, each with a warning. Throws FileFormatError naming the file
+// and line.
 ObjContents parseObj(const std::string& text, const std::string& sourceName);
 
 // A material as far as we show it: the diffuse colour and image.
@@ -51,7 +53,9 @@ struct ObjMaterial
   std::optional<Eigen::Vector3f> diffuse;
   std::string diffuseMap; // as written in the file (readObj resolves it beside the .mtl)
 };
-std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::string& sourceName);
+// Material names that are not UTF-8 are read as Latin-1 (see asUtf8), with a warning in `warnings`.
+std::map<std::string, ObjMaterial> parseMtl(const std::string& text, const std::string& sourceName,
+                                            std::vector<std::string>* warnings = nullptr);
 
 // parseObj on the file, then its material libraries (beside it): parts get their Kd colour, the
 // texture is the first map_Kd. A missing .mtl or image is a warning, not an error.

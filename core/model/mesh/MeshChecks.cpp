@@ -1,9 +1,12 @@
 #include "model/mesh/MeshChecks.h"
 
+#include "model/base/FileFormatError.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <unordered_map>
 
 namespace mien::model
@@ -141,6 +144,117 @@ std::vector<std::pair<int, int>> selfIntersections(const Eigen::Matrix3Xf& posit
         }
   }
   return found;
+}
+
+namespace
+{
+
+size_t countNonManifoldEdges(const Eigen::Matrix3Xi& triangles)
+{
+  std::vector<uint64_t> edges;
+  edges.reserve(3 * static_cast<size_t>(triangles.cols()));
+  for (Eigen::Index t = 0; t < triangles.cols(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const auto a = static_cast<uint32_t>(triangles(k, t));
+      const auto b = static_cast<uint32_t>(triangles((k + 1) % 3, t));
+      edges.push_back(static_cast<uint64_t>(std::min(a, b)) << 32 | std::max(a, b));
+    }
+  }
+  std::sort(edges.begin(), edges.end());
+  size_t count = 0;
+  for (size_t i = 0; i < edges.size();)
+  {
+    size_t j = i;
+    while (j < edges.size() && edges[j] == edges[i])
+    {
+      ++j;
+    }
+    count += j - i > 2 ? 1 : 0;
+    i = j;
+  }
+  return count;
+}
+
+// The triangles around `v` joined into fans by the edges (v, w) they share: more than one fan is
+// a vertex where surfaces touch at a point.
+bool isNonManifoldVertex(const TriangleMesh& mesh, int v, std::vector<std::pair<int, int>>& around,
+                         std::vector<int>& parent)
+{
+  const auto& offsets = mesh.vertexTriangleOffsets();
+  const auto& list = mesh.vertexTriangles();
+  const int begin = offsets[static_cast<size_t>(v)];
+  const int count = offsets[static_cast<size_t>(v) + 1] - begin;
+  if (count < 2)
+  {
+    return false;
+  }
+  around.clear();
+  parent.resize(static_cast<size_t>(count));
+  for (int i = 0; i < count; ++i)
+  {
+    parent[static_cast<size_t>(i)] = i;
+    const int t = list[static_cast<size_t>(begin + i)];
+    for (int k = 0; k < 3; ++k)
+    {
+      const int w = mesh.triangles()(k, t);
+      if (w != v)
+      {
+        around.emplace_back(w, i);
+      }
+    }
+  }
+  std::sort(around.begin(), around.end());
+  const auto root = [&](int i) {
+    while (parent[static_cast<size_t>(i)] != i)
+    {
+      i = parent[static_cast<size_t>(i)] = parent[static_cast<size_t>(parent[static_cast<size_t>(i)])];
+    }
+    return i;
+  };
+  int fans = count;
+  for (size_t i = 1; i < around.size(); ++i)
+  {
+    if (around[i].first == around[i - 1].first)
+    {
+      const int a = root(around[i].second);
+      const int b = root(around[i - 1].second);
+      if (a != b)
+      {
+        parent[static_cast<size_t>(a)] = b;
+        --fans;
+      }
+    }
+  }
+  return fans > 1;
+}
+
+} // namespace
+
+ManifoldReport manifoldReport(const TriangleMesh& mesh)
+{
+  ManifoldReport report;
+  report.nonManifoldEdges = countNonManifoldEdges(mesh.triangles());
+  std::vector<std::pair<int, int>> around;
+  std::vector<int> parent;
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    report.nonManifoldVertices += isNonManifoldVertex(mesh, v, around, parent) ? 1 : 0;
+  }
+  return report;
+}
+
+std::optional<std::string> nonManifoldWarning(const TriangleMesh& mesh, const std::string& name)
+{
+  const ManifoldReport report = manifoldReport(mesh);
+  if (report.manifold())
+  {
+    return std::nullopt;
+  }
+  return name + ": the mesh is not manifold (" + countOf(report.nonManifoldEdges, "edge") +
+         " shared by three or more faces, " + countOf(report.nonManifoldVertices, "vertex", "vertices") +
+         " where faces meet at the vertex only): every face is kept as written";
 }
 
 } // namespace mien::model

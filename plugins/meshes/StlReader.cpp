@@ -1,11 +1,13 @@
-// STL, binary (84-byte header, then 50 bytes a triangle) and ASCII ("solid" ... "endsolid"),
-// checked in full before OpenMesh reads it. Equal positions are merged into shared vertices in
-// order of first occurrence, comparing values (so -0 and 0 are one), like OpenMesh's reader.
+// STL, binary (84-byte header, then 50 bytes a triangle) and ASCII ("solid" ... "endsolid", one
+// block or several, each then a part), read in full. Equal positions are merged into shared
+// vertices in order of first occurrence, comparing values (so -0 and 0 are one).
 
-#include "meshes/ValidatedMesh.h"
+#include "meshes/PolygonMesh.h"
+#include "model/base/JsonText.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstring>
@@ -19,7 +21,7 @@ namespace
 class Merger
 {
 public:
-  explicit Merger(ValidatedMesh& mesh)
+  explicit Merger(PolygonMesh& mesh)
     : mesh_(mesh)
   {
   }
@@ -53,8 +55,8 @@ public:
                              " vertices at exactly equal positions");
     if (degenerate_ > 0)
     {
-      mesh_.warnings.push_back(name + ": " + std::to_string(degenerate_) +
-                               " degenerate triangles (two equal corners) dropped");
+      mesh_.warnings.push_back(name + ": " + model::countOf(degenerate_, "degenerate triangle") +
+                               " (two equal corners) dropped");
     }
     if (mesh_.indices.empty())
     {
@@ -63,7 +65,7 @@ public:
   }
 
 private:
-  ValidatedMesh& mesh_;
+  PolygonMesh& mesh_;
   std::map<std::array<float, 3>, int> index_;
   size_t corners_ = 0;
   size_t degenerate_ = 0;
@@ -80,7 +82,7 @@ bool binarySizeMatches(const std::string& bytes)
   return bytes.size() == 84 + 50ULL * count;
 }
 
-ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
+PolygonMesh readBinary(const std::string& bytes, const std::string& name)
 {
   uint32_t count = 0;
   std::memcpy(&count, bytes.data() + 80, 4);
@@ -93,7 +95,7 @@ ValidatedMesh readBinary(const std::string& bytes, const std::string& name)
     throw model::FileFormatError(name + ": too many triangles (" + std::to_string(count) + ", the limit is " +
                                  std::to_string(model::limits::maxTriangles) + ")");
   }
-  ValidatedMesh mesh;
+  PolygonMesh mesh;
   Merger merger(mesh);
   for (uint32_t t = 0; t < count; ++t)
   {
@@ -139,9 +141,8 @@ void expectLine(model::TextScanner& s, std::string_view word)
   }
 }
 
-// The rest of a facet, after its "facet" word: its corners, also appended to `om` as OpenMesh
-// expects them.
-std::array<float, 9> readFacet(model::TextScanner& s, size_t triangle, std::string& om)
+// The rest of a facet, after its "facet" word: its corners.
+std::array<float, 9> readFacet(model::TextScanner& s, size_t triangle)
 {
   if (s.token() != "normal")
   {
@@ -157,18 +158,14 @@ std::array<float, 9> readFacet(model::TextScanner& s, size_t triangle, std::stri
     s.fail("expected \"outer loop\"");
   }
   std::array<float, 9> corners;
-  om += "facet normal 0 0 0\nouter loop\n";
   for (int v = 0; v < 3; ++v)
   {
     expectLine(s, "vertex");
-    om += "vertex";
     for (int c = 0; c < 3; ++c)
     {
       corners[static_cast<size_t>(3 * v + c)] =
         s.coordinate("triangle " + std::to_string(triangle) + " vertex coordinate");
-      om.append(" ").append(s.lastToken());
     }
-    om += "\n";
     if (!s.atLineEnd())
     {
       s.fail("more than 3 coordinates after \"vertex\"");
@@ -176,23 +173,38 @@ std::array<float, 9> readFacet(model::TextScanner& s, size_t triangle, std::stri
   }
   expectLine(s, "endloop");
   expectLine(s, "endfacet");
-  om += "endloop\nendfacet\n";
   return corners;
 }
 
-ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
+// A solid's name for its part: the words after "solid", or "solid N" (counted from 1) when there
+// are none or they repeat an earlier solid's (a part's name is its own).
+std::string solidName(std::string_view written, size_t index, const std::vector<PolygonGroup>& groups)
 {
-  checkAsciiBytes(bytes, name);
-  model::TextScanner s(bytes, name);
-  expectLine(s, "solid");
-  ValidatedMesh mesh;
-  Merger merger(mesh);
-  size_t triangle = 0;
-  // OpenMesh finds a facet by the word "outer" anywhere in a line (a solid named "outer_ear"
-  // starts one) and takes the three lines after it for the vertices, blank or not: it reads the
-  // same coordinates laid out as it expects, one statement a line (ValidatedMesh.h).
-  std::string& om = mesh.forOpenMesh;
-  om = "solid\n";
+  // Read as the other formats' names are (UTF-8, else Latin-1); too long to keep, numbered.
+  std::string name = model::asUtf8(written);
+  if (name.size() > model::limits::maxNameBytes)
+  {
+    name.clear();
+  }
+  const auto taken = [&](const std::string& n) {
+    return std::any_of(groups.begin(), groups.end(), [&](const PolygonGroup& g) { return g.name == n; });
+  };
+  if (name.empty() || taken(name))
+  {
+    name = "solid " + std::to_string(index + 1);
+  }
+  while (taken(name))
+  {
+    name += "'";
+  }
+  return name;
+}
+
+// The facets of one solid, after its "solid" line, up to and including its "endsolid"; returns
+// how many facets it has.
+size_t readSolid(model::TextScanner& s, Merger& merger, size_t& triangle)
+{
+  size_t facets = 0;
   while (true)
   {
     if (!s.nextLine(false))
@@ -202,27 +214,58 @@ ValidatedMesh readAscii(const std::string& bytes, const std::string& name)
     const std::string_view word = s.token();
     if (word == "endsolid")
     {
-      break;
+      return facets;
     }
     if (word != "facet")
     {
       s.fail("expected \"facet\" or \"endsolid\", got \"" + std::string(word.substr(0, 40)) + "\"");
     }
-    merger.add(readFacet(s, triangle, om));
+    merger.add(readFacet(s, triangle));
+    ++facets;
     if (++triangle > model::limits::maxTriangles)
     {
       s.fail("too many triangles (the limit is " + std::to_string(model::limits::maxTriangles) + ")");
     }
   }
-  if (s.nextLine(false))
+}
+
+// One solid, or several one after another (CAD programs write an assembly so): each becomes a
+// group (a part) when there are more than one.
+PolygonMesh readAscii(const std::string& bytes, const std::string& name)
+{
+  checkAsciiBytes(bytes, name);
+  model::TextScanner s(bytes, name);
+  PolygonMesh mesh;
+  Merger merger(mesh);
+  size_t triangle = 0;
+  std::vector<PolygonGroup> solids;
+  while (s.nextLine(false))
   {
-    s.fail("data after \"endsolid\"");
+    if (s.token() != "solid")
+    {
+      s.fail(solids.empty() ? "expected \"solid\""
+                            : "expected \"solid\" (another solid) or the end of the file after \"endsolid\"");
+    }
+    if (solids.size() >= model::limits::maxMeshParts)
+    {
+      s.fail("too many solids (the limit is " + std::to_string(model::limits::maxMeshParts) + ")");
+    }
+    solids.push_back({solidName(s.restOfLine(), solids.size(), solids), mesh.polygonCount()});
+    readSolid(s, merger, triangle);
+  }
+  if (solids.empty())
+  {
+    s.fail("the file ends early: expected \"solid\"");
   }
   if (triangle == 0)
   {
     throw model::FileFormatError(name + ": no faces: the STL has no facets");
   }
-  om += "endsolid\n";
+  if (solids.size() > 1)
+  {
+    mesh.groups = std::move(solids);
+    mesh.warnings.push_back(name + ": " + std::to_string(mesh.groups.size()) + " solids: one part each");
+  }
   merger.finish(name);
   return mesh;
 }
@@ -244,7 +287,7 @@ bool looksLikeStl(const std::string& head, unsigned long long fileSize)
   return fileSize == 84 + 50ULL * count;
 }
 
-ValidatedMesh validateStl(const std::string& bytes, const std::string& name)
+PolygonMesh readStl(const std::string& bytes, const std::string& name)
 {
   if (bytes.empty())
   {

@@ -1,10 +1,8 @@
-// OFF and COFF (ASCII) checked in full before OpenMesh reads them: one vertex or face per line,
-// `#` comments. COFF colours are integers 0..255 or decimals 0..1 (an optional alpha is ignored).
-// OpenMesh reads the same coordinates and faces laid out as it expects (ValidatedMesh.h): the
-// keyword alone on the first line, the counts on the next, one vertex (x y z) or face (count and
-// indices) a line, the file's own number texts; no comments, colours or edge count.
+// OFF and COFF (ASCII), read in full: the keyword, the counts (on its line or the next; the edge
+// count, which nothing uses, may be left out), then one vertex or face per line, `#` comments.
+// COFF colours are integers 0..255 or decimals 0..1 (an optional alpha is ignored).
 
-#include "meshes/ValidatedMesh.h"
+#include "meshes/PolygonMesh.h"
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
 
@@ -15,7 +13,7 @@ namespace mien::meshes
 
 bool looksLikeOff(const std::string& head)
 {
-  // After blank and `#` comment lines (the validator takes them, and OpenMesh never sees them).
+  // After blank and `#` comment lines.
   size_t start = head.find_first_not_of(" \t\r\n");
   while (start != std::string::npos && head[start] == '#')
   {
@@ -83,11 +81,13 @@ OffHeader readHeader(model::TextScanner& s, const std::string& bytes, const std:
   }
   header.vertexCount = s.integer("the vertex count", 1, static_cast<long long>(model::limits::maxVertices));
   header.faceCount = s.integer("the face count", 0, static_cast<long long>(model::limits::maxTriangles));
-  // The edge count is required: OpenMesh reads three counts whatever the line holds.
-  s.integer("the edge count", 0, 1LL << 40);
   if (!s.atLineEnd())
   {
-    s.fail("expected 3 counts (vertices faces edges) on the line");
+    s.integer("the edge count", 0, 1LL << 40);
+  }
+  if (!s.atLineEnd())
+  {
+    s.fail("expected the counts of vertices, faces and (optionally) edges on the line, and nothing more");
   }
   if (header.faceCount == 0)
   {
@@ -103,7 +103,7 @@ OffHeader readHeader(model::TextScanner& s, const std::string& bytes, const std:
 }
 
 // A COFF vertex's r g b (and optional alpha), as 0..1 into mesh.colours.
-void readColour(model::TextScanner& s, const std::string& where, ValidatedMesh& mesh)
+void readColour(model::TextScanner& s, const std::string& where, PolygonMesh& mesh)
 {
   float rgb[3];
   bool anyDecimal = false;
@@ -134,9 +134,8 @@ void readColour(model::TextScanner& s, const std::string& where, ValidatedMesh& 
   }
 }
 
-void readVertices(model::TextScanner& s, const OffHeader& header, ValidatedMesh& mesh)
+void readVertices(model::TextScanner& s, const OffHeader& header, PolygonMesh& mesh)
 {
-  std::string& om = mesh.forOpenMesh;
   for (long long v = 0; v < header.vertexCount; ++v)
   {
     const std::string where = "vertex " + std::to_string(v);
@@ -148,7 +147,6 @@ void readVertices(model::TextScanner& s, const OffHeader& header, ValidatedMesh&
     for (const char* axis : {"x", "y", "z"})
     {
       mesh.positions.push_back(s.coordinate(where + " " + axis));
-      om.append(s.lastToken()).push_back(*axis == 'z' ? '\n' : ' ');
     }
     if (header.colours)
     {
@@ -161,9 +159,8 @@ void readVertices(model::TextScanner& s, const OffHeader& header, ValidatedMesh&
   }
 }
 
-void readFaces(model::TextScanner& s, const OffHeader& header, ValidatedMesh& mesh)
+void readFaces(model::TextScanner& s, const OffHeader& header, PolygonMesh& mesh)
 {
-  std::string& om = mesh.forOpenMesh;
   std::vector<int> polygon;
   for (long long f = 0; f < header.faceCount; ++f)
   {
@@ -174,14 +171,11 @@ void readFaces(model::TextScanner& s, const OffHeader& header, ValidatedMesh& me
              " found");
     }
     const long long n = s.integer(where + " vertex count", 3, 1000);
-    om.append(s.lastToken());
     polygon.clear();
     for (long long k = 0; k < n; ++k)
     {
       polygon.push_back(static_cast<int>(s.integer(where + ": vertex index", 0, header.vertexCount - 1)));
-      om.append(" ").append(s.lastToken());
     }
-    om.push_back('\n');
     // The rest of the line may be a face colour; it must be numbers.
     while (!s.atLineEnd())
     {
@@ -197,14 +191,13 @@ void readFaces(model::TextScanner& s, const OffHeader& header, ValidatedMesh& me
 
 } // namespace
 
-ValidatedMesh validateOff(const std::string& bytes, const std::string& name)
+PolygonMesh readOff(const std::string& bytes, const std::string& name)
 {
   checkTextBytes(bytes, name);
   model::TextScanner s(bytes, name);
   const OffHeader header = readHeader(s, bytes, name);
-  ValidatedMesh mesh;
+  PolygonMesh mesh;
   mesh.positions.reserve(3 * static_cast<size_t>(header.vertexCount));
-  mesh.forOpenMesh = "OFF\n" + std::to_string(header.vertexCount) + " " + std::to_string(header.faceCount) + " 0\n";
   readVertices(s, header, mesh);
   readFaces(s, header, mesh);
   if (s.nextLine())
