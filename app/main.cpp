@@ -1,8 +1,9 @@
-// `mien`: with a subcommand (info, export, render, plugins, import-check) the command line; otherwise the
+// `mien`: with a subcommand (info, export, render, plugins, import-check, dataset) the command line; otherwise the
 // workstation (`mien [FILE]`). Errors go to stderr with a non-zero exit code.
 
 #include "cli/Commands.h"
 #include "gui/Workstation.h"
+#include "model/base/Version.h"
 #include "render/VtkMessages.h"
 
 #include <cstring>
@@ -14,7 +15,7 @@ namespace
 
 bool isSubcommand(const char* word)
 {
-  for (const char* name : {"info", "export", "render", "plugins", "import-check"})
+  for (const char* name : {"info", "export", "render", "plugins", "import-check", "dataset"})
   {
     if (std::strcmp(word, name) == 0)
     {
@@ -34,11 +35,11 @@ int runCommandLine(int argc, char** argv)
     }
   });
   CLI::App app{"Mien: facial expressions with simulated muscles", "mien"};
-  app.set_version_flag("--version", "mien 0.1.0");
+  app.set_version_flag("--version", std::string("mien ") + mien::version());
   app.require_subcommand(1);
-  std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app), mien::cli::addExportCommand(app),
-                                         mien::cli::addRenderCommand(app), mien::cli::addPluginsCommand(app),
-                                         mien::cli::addImportCheckCommand(app)};
+  std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),        mien::cli::addExportCommand(app),
+                                         mien::cli::addRenderCommand(app),      mien::cli::addPluginsCommand(app),
+                                         mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app)};
   try
   {
     app.parse(argc, argv);

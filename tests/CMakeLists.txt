@@ -41,6 +41,14 @@ add_dependencies(mien_cli_tests mien)
 mien_set_warnings(mien_cli_tests)
 gtest_discover_tests(mien_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
+# `mien dataset`: it renders, so it runs with the render tests (under an X server).
+add_executable(mien_dataset_tests DatasetCliTest.cpp)
+target_link_libraries(mien_dataset_tests PRIVATE GTest::gtest_main)
+target_compile_definitions(mien_dataset_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>")
+add_dependencies(mien_dataset_tests mien)
+mien_set_warnings(mien_dataset_tests)
+gtest_discover_tests(mien_dataset_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS render)
+
 # The model must stay free of Qt and VTK (docs/ARCHITECTURE.md).
 add_test(NAME ModelIsolation
          COMMAND ${CMAKE_COMMAND} -DMODEL_DIR=${PROJECT_SOURCE_DIR}/core/model

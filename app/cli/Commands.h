@@ -16,5 +16,6 @@ Runner addExportCommand(CLI::App& app);
 Runner addRenderCommand(CLI::App& app);
 Runner addPluginsCommand(CLI::App& app);
 Runner addImportCheckCommand(CLI::App& app);
+Runner addDatasetCommand(CLI::App& app);
 
 } // namespace mien::cli

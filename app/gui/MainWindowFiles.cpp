@@ -2,6 +2,7 @@
 // drop, and autosave with recovery after a crash.
 
 #include "gui/MainWindow.h"
+#include "model/base/Version.h"
 
 #include "common/DocumentLoader.h"
 #include "gui/FaceViewport.h"
@@ -312,7 +313,7 @@ void MainWindow::about()
         .arg(QString::fromStdString(p.name), QString::fromStdString(p.version), QString::fromStdString(p.origin));
   }
   QMessageBox::about(this, tr("About Mien"),
-                     tr("<h3>Mien 0.1.0</h3><p>Facial expressions with simulated muscles (Waters' linear muscle "
+                     tr("<h3>Mien %11</h3><p>Facial expressions with simulated muscles (Waters' linear muscle "
                         "model).</p><p>Qt %1, VTK %2, Eigen %3.%4.%5, nlohmann-json %6.%7.%8, oneTBB %9</p>"
                         "<p>Plugins:</p><ul>%10</ul>")
                        .arg(qVersion(), vtkVersion::GetVTKVersion())
@@ -323,7 +324,8 @@ void MainWindow::about()
                        .arg(NLOHMANN_JSON_VERSION_MINOR)
                        .arg(NLOHMANN_JSON_VERSION_PATCH)
                        .arg(TBB_VERSION_STRING)
-                       .arg(plugins));
+                       .arg(plugins)
+                       .arg(QString::fromLatin1(mien::version())));
 }
 
 void MainWindow::dragEnterEvent(QDragEnterEvent* event)

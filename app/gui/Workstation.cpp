@@ -1,4 +1,5 @@
 #include "gui/Workstation.h"
+#include "model/base/Version.h"
 
 #include "gui/AnimationPanel.h"
 #include "gui/ExpressionLibraryPanel.h"
@@ -61,7 +62,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options
   CLI::App cli{"Mien: facial expressions with simulated muscles. With no subcommand, opens the workstation.\n"
                "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, plugins.",
                "mien"};
-  cli.set_version_flag("--version", "mien 0.1.0");
+  cli.set_version_flag("--version", std::string("mien ") + version());
   cli.add_option("FILE", options.file, "A project or anything an importer reads (default: the built-in face)");
   cli.add_option("--importer", options.importer, "Read FILE with this importer");
   cli.add_option("--screenshot", options.screenshot, "Save a grab of the whole window to this PNG and exit");
@@ -175,7 +176,7 @@ int runWorkstation(int argc, char** argv)
   QSurfaceFormat::setDefaultFormat(ViewportWidget::vtkSurfaceFormat());
   QApplication::setOrganizationName("Mien");
   QApplication::setApplicationName("Mien");
-  QApplication::setApplicationVersion("0.1.0");
+  QApplication::setApplicationVersion(QString::fromLatin1(version()));
   QApplication application(argc, argv);
   MainWindow window;
   const bool capturing = !options.screenshot.empty();

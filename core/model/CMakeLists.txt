@@ -11,6 +11,7 @@ add_library(mien_model STATIC
   base/JsonText.cpp
   base/TemporaryFile.cpp
   base/TextScanner.cpp
+  base/Version.cpp
   mesh/FaceImage.cpp
   mesh/MeshChecks.cpp
   mesh/TriangleMesh.cpp
@@ -21,6 +22,7 @@ add_library(mien_model STATIC
   rig/Tag.cpp
   animation/Clip.cpp
   animation/Curve.cpp
+  animation/DatasetSampler.cpp
   animation/Expression.cpp
   animation/RandomExpression.cpp
   pose/BlockOrder.cpp
@@ -45,6 +47,7 @@ add_library(mien_model STATIC
   generator/MouthSeam.cpp
 )
 add_library(mien::model ALIAS mien_model)
+set_source_files_properties(base/Version.cpp PROPERTIES COMPILE_DEFINITIONS "MIEN_VERSION=\"${PROJECT_VERSION}\"")
 
 # The default face's expression library, embedded so that the program needs no file on disk.
 set(library_json "${PROJECT_SOURCE_DIR}/resources/library/default-expressions.json")

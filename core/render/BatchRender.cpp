@@ -89,6 +89,7 @@ void FrameSequence::writeFrame(const std::filesystem::path& path)
 {
   window_.grab(frame_);
   frame_ = frames_.write(path, std::move(frame_));
+  frames_.takeWritten(); // a sequence keeps no record of its files
 }
 
 void FrameSequence::finishWriting()

@@ -3,8 +3,11 @@
 add_library(mien_render STATIC
   BatchRender.cpp
   Camera.cpp
+  DatasetManifest.cpp
+  DatasetRender.cpp
   DisplaySettings.cpp
   FaceScene.cpp
+  Lighting.cpp
   MuscleHighlight.cpp
   OffscreenRenderer.cpp
   PngQueue.cpp

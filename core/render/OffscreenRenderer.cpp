@@ -1,9 +1,9 @@
 #include "render/OffscreenRenderer.h"
+#include "render/Lighting.h"
 #include "render/VtkMessages.h"
 
 #include "render/PngWriter.h"
 
-#include <vtkLightKit.h>
 #include <vtkOggTheoraWriter.h>
 #include <vtkRenderWindow.h>
 #include <vtkRenderer.h>
@@ -25,11 +25,7 @@ void setUpLook(vtkRenderer* renderer)
   renderer->GradientBackgroundOn();
   renderer->SetBackground(0.16, 0.17, 0.20);  // bottom
   renderer->SetBackground2(0.42, 0.45, 0.51); // top
-  auto lights = vtkSmartPointer<vtkLightKit>::New();
-  lights->SetKeyLightIntensity(0.9);
-  lights->SetKeyToFillRatio(2.5);
-  lights->SetKeyToBackRatio(3.0);
-  lights->AddLightsToRenderer(renderer);
+  applyLightPreset(renderer, LightPreset::studio);
 }
 
 struct OffscreenRenderer::Impl

@@ -5,6 +5,8 @@
 
 #include <filesystem>
 #include <future>
+#include <utility>
+#include <vector>
 
 namespace mien::render
 {
@@ -28,12 +30,16 @@ public:
   RgbImage write(const std::filesystem::path& path, RgbImage image);
   // Waits for the frame in flight; throws its error (std::runtime_error naming the file).
   void finish();
+  // The files written since the last call, in order: every one but the frame in flight (all of
+  // them after finish()).
+  std::vector<WrittenPng> takeWritten();
 
 private:
   RgbImage collect();
 
   PngEncoder encoder_; // used by the one worker in flight
-  std::future<RgbImage> pending_;
+  std::future<std::pair<RgbImage, WrittenPng>> pending_;
+  std::vector<WrittenPng> written_;
 };
 
 } // namespace mien::render

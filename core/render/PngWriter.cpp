@@ -83,8 +83,8 @@ PngEncoder::PngEncoder()
 
 PngEncoder::~PngEncoder() = default;
 
-void PngEncoder::write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height,
-                       RowOrder rows)
+WrittenPng PngEncoder::write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height,
+                             RowOrder rows)
 {
   if (width <= 0 || height <= 0 || !rgb)
   {
@@ -142,6 +142,12 @@ void PngEncoder::write(const std::filesystem::path& path, const unsigned char* r
     std::filesystem::remove(temporary, ec);
     throw std::runtime_error(path.string() + ": cannot write the image: " + ec.message());
   }
+  return {path, d.file.size(), pngCrc32(d.file.data(), d.file.size())};
+}
+
+std::uint32_t pngCrc32(const void* bytes, std::size_t size)
+{
+  return libdeflate_crc32(0, bytes, size);
 }
 
 void writeRgbPng(const std::filesystem::path& path, const unsigned char* bottomUpRows, int width, int height)

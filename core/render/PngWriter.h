@@ -1,5 +1,7 @@
 #pragma once
 
+#include <cstddef>
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 
@@ -12,6 +14,18 @@ enum class RowOrder
   TopDown,
   BottomUp,
 };
+
+// A PNG written: where, how many bytes, and the CRC-32 of the whole file (zlib's polynomial, as
+// `crc32` and Python's zlib.crc32 compute it), for the manifests that say which files are whole.
+struct WrittenPng
+{
+  std::filesystem::path path;
+  std::uintmax_t bytes = 0;
+  std::uint32_t crc32 = 0;
+};
+
+// The CRC-32 of `size` bytes (libdeflate's, the same polynomial as zlib's).
+std::uint32_t pngCrc32(const void* bytes, std::size_t size);
 
 // Encodes 8-bit RGB images as PNG and writes them atomically (a temporary file beside, then a
 // rename). Throws std::runtime_error naming the file.
@@ -32,7 +46,7 @@ public:
   PngEncoder(const PngEncoder&) = delete;
   PngEncoder& operator=(const PngEncoder&) = delete;
 
-  void write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height, RowOrder rows);
+  WrittenPng write(const std::filesystem::path& path, const unsigned char* rgb, int width, int height, RowOrder rows);
 
 private:
   struct Impl;

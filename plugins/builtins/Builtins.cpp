@@ -1,4 +1,5 @@
 #include "builtins/Builtins.h"
+#include "model/base/Version.h"
 
 #include "gltf/GltfExporter.h"
 #include "meshes/MeshExporters.h"
@@ -125,7 +126,7 @@ public:
 
 void registerBuiltins(Registry& registry)
 {
-  registry.beginPlugin("mien-builtins", "0.1.0");
+  registry.beginPlugin("mien-builtins", version());
   registry.addImporter(std::make_unique<ProjectImporter>());
   registry.addImporter(std::make_unique<WatersImporter>());
   registry.addImporter(std::make_unique<ObjImporter>());

@@ -176,9 +176,10 @@ public:
     }
     if (skippedLines > 0)
     {
-      header_.warnings.push_back(h_.name() + ":" + std::to_string(firstSkipped) + ": " + std::to_string(skippedLines) +
-                                 " header lines that are not PLY statements skipped (the first starts \"" +
-                                 firstSkippedText + "\")");
+      header_.warnings.push_back(h_.name() + ":" + std::to_string(firstSkipped) + ": " +
+                                 model::countOf(skippedLines, "header line") +
+                                 (skippedLines == 1 ? " that is not a PLY statement" : " that are not PLY statements") +
+                                 " skipped (the first starts \"" + firstSkippedText + "\")");
     }
     if (!haveFormat)
     {
