@@ -11,18 +11,26 @@
 //   BM_PngSequence          `mien render --clip --frames`: pose, upload, render, PNG per frame
 //   BM_SheetFloor           the sheet's tiled window of static scenes rendered and written
 //   BM_ContactSheet         `mien render --sheet`: scenes built, posed, rendered, written
+//   BM_DatasetFloor         a dataset's items (the sampler's poses) posed, uploaded and drawn to
+//                           completion from each view: the bare render loop of the same views
+//   BM_Dataset              `mien dataset`: the same, read back, written as PNGs, recorded in the
+//                           manifest (items per second; goal: within 1.3x of the floor)
 // Pose evaluation itself is measured by mien_bench.
 
+#include "model/animation/DatasetSampler.h"
 #include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
 #include "render/BatchRender.h"
 #include "render/Camera.h"
+#include "render/DatasetRender.h"
 #include "render/FaceScene.h"
 #include "render/OffscreenRenderer.h"
 
 #include <benchmark/benchmark.h>
 
+#include <vtkCamera.h>
 #include <vtkRenderer.h>
+#include <vtkSmartPointer.h>
 
 #include <chrono>
 #include <cmath>
@@ -221,6 +229,77 @@ void BM_ContactSheet(benchmark::State& state)
     benchmark::Counter(static_cast<double>(state.iterations() * doc.library.size()), benchmark::Counter::kIsRate);
 }
 
+// The dataset both run: 40 items of the default face (20k vertices), front and three-quarter, 512x512.
+render::DatasetSpec benchDataset()
+{
+  render::DatasetSpec spec;
+  spec.count = 40;
+  spec.seed = 7;
+  spec.views = {"front", "three-quarter"};
+  spec.lights = {"studio"};
+  spec.source = "default face";
+  spec.mienVersion = "bench";
+  return spec;
+}
+
+void BM_DatasetFloor(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  const render::DatasetSpec spec = benchDataset();
+  const PrimitiveSet primitives = doc.buildPrimitives();
+  for (auto _ : state)
+  {
+    // The same set-up as a shard: window, scene, each view's camera framed on the rest pose.
+    render::OffscreenRenderer window(spec.width, spec.height);
+    render::FaceScene scene(doc.face);
+    scene.addTo(window.renderer());
+    PoseEvaluator evaluator(doc.face);
+    PosedFace posed;
+    evaluator.evaluate(primitives.defaults(), posed);
+    scene.setPose(posed, primitives.defaults());
+    std::vector<vtkSmartPointer<vtkCamera>> cameras;
+    for (const render::CameraPreset preset : {render::CameraPreset::Front, render::CameraPreset::ThreeQuarter})
+    {
+      render::applyCameraPreset(window.renderer(), preset);
+      cameras.push_back(vtkSmartPointer<vtkCamera>::New());
+      cameras.back()->DeepCopy(window.renderer()->GetActiveCamera());
+    }
+    for (std::uint64_t i = 0; i < spec.count; ++i)
+    {
+      const PrimitiveValues values =
+        datasetItemValues(DatasetSampler::libraryMix, spec.seed, i, doc.library, primitives);
+      evaluator.evaluate(values, posed);
+      scene.setPose(posed, values);
+      for (const auto& camera : cameras)
+      {
+        window.renderer()->GetActiveCamera()->DeepCopy(camera);
+        window.renderer()->GetActiveCamera()->Modified();
+        window.renderer()->ResetCameraClippingRange();
+        window.renderToCompletion();
+      }
+    }
+  }
+  state.counters["rate"] =
+    benchmark::Counter(static_cast<double>(state.iterations() * benchDataset().count), benchmark::Counter::kIsRate);
+}
+
+void BM_Dataset(benchmark::State& state)
+{
+  const Document& doc = documentFor(20000);
+  const render::DatasetSpec spec = benchDataset();
+  const std::filesystem::path folder = std::filesystem::temp_directory_path() / "mien-bench-dataset";
+  for (auto _ : state)
+  {
+    state.PauseTiming();
+    std::filesystem::remove_all(folder);
+    state.ResumeTiming();
+    render::renderDatasetShard(doc, spec, {}, {}, folder);
+  }
+  std::filesystem::remove_all(folder);
+  state.counters["rate"] =
+    benchmark::Counter(static_cast<double>(state.iterations() * spec.count), benchmark::Counter::kIsRate);
+}
+
 void sizes(benchmark::internal::Benchmark* b)
 {
   b->ArgName("vertices")->Arg(20000)->Arg(200000)->Arg(1000000)->Unit(benchmark::kMillisecond)->UseRealTime();
@@ -237,4 +316,6 @@ BENCHMARK(BM_ClipFloor)->Unit(benchmark::kMillisecond)->UseManualTime();
 BENCHMARK(BM_PngSequence)->Unit(benchmark::kMillisecond)->UseRealTime();
 BENCHMARK(BM_SheetFloor)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
 BENCHMARK(BM_ContactSheet)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(5);
+BENCHMARK(BM_DatasetFloor)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_Dataset)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 BENCHMARK_MAIN();
