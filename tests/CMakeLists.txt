@@ -17,6 +17,8 @@ add_executable(mien_model_tests
   HeadGeneratorTest.cpp
   LimitsTest.cpp
   MuscleTest.cpp
+  SheetMuscleTest.cpp
+  SphincterMuscleTest.cpp
   ObjFileTest.cpp
   PoseEvaluatorTest.cpp
   ProjectFileTest.cpp

@@ -4,6 +4,7 @@
 #include "model/document/RigEdits.h"
 #include "model/animation/RandomExpression.h"
 #include "model/generator/DefaultFace.h"
+#include "model/rig/MuscleKernels.h"
 
 #include <gtest/gtest.h>
 
@@ -23,7 +24,7 @@ TEST(RigEdits, MirroredNamesSwapSides)
 TEST(RigEdits, MirrorCreatesThePartnerOnceThenUpdatesIt)
 {
   Rig rig;
-  LinearMuscle m;
+  Muscle m;
   m.name = "Left_Test";
   m.side = Side::Left;
   m.head = {0.3f, 0.1f, 0.9f};
@@ -48,6 +49,92 @@ TEST(RigEdits, MirrorCreatesThePartnerOnceThenUpdatesIt)
   followPartner(rig, 0);
   EXPECT_FLOAT_EQ(rig.muscles[1].tail.z(), 0.0f);
   EXPECT_FLOAT_EQ(rig.muscles[1].falloffEnd, 0.7f);
+}
+
+// A left sphincter (orbicularis oculi) and a left sheet (half a frontalis), tilted so that no
+// axis of theirs lies in a plane of symmetry.
+Muscle leftSphincter()
+{
+  Muscle m;
+  m.name = "Left_Orbicularis_Oculi";
+  m.side = Side::Left;
+  m.kind = MuscleKind::Sphincter;
+  m.sphincter = {{0.3f, 0.4f, 0.8f}, {1, 0.2f, -0.1f}, {0.2f, 0.1f, 1}, 0.25f, 0.15f, 0.2f, SphincterProfile::Cosine};
+  return m;
+}
+
+Muscle leftSheet()
+{
+  Muscle m;
+  m.name = "Left_Frontalis";
+  m.side = Side::Left;
+  m.kind = MuscleKind::Sheet;
+  m.sheet = {{0.2f, 0.9f, 0.7f}, {0.1f, -1, 0.2f}, {0.3f, 0.2f, 1}, 0.4f, 0.5f, 0.3f, 0.2f, 0.1f};
+  return m;
+}
+
+Eigen::Vector3f reflected(const Eigen::Vector3f& p)
+{
+  return {-p.x(), p.y(), p.z()};
+}
+
+// The mirrored muscle moves the mirrored skin to the mirrored place, bit for bit: a grid of
+// points over each shape, some moved and some not.
+TEST(RigEdits, MirroredSphinctersAndSheetsMoveTheMirroredSkinExactly)
+{
+  for (const Muscle& muscle : {leftSphincter(), leftSheet()})
+  {
+    const Muscle partner = mirroredMuscle(muscle);
+    EXPECT_EQ(partner.kind, muscle.kind);
+    EXPECT_EQ(partner.side, Side::Right);
+    EXPECT_EQ(partner.name, muscle.kind == MuscleKind::Sphincter ? "Right_Orbicularis_Oculi" : "Right_Frontalis");
+    const AnyMuscleKernel kernel = muscleKernel(muscle, 0.8f);
+    const AnyMuscleKernel mirrored = muscleKernel(partner, 0.8f);
+    int movedCount = 0;
+    for (float x = 0.0f; x <= 0.6f; x += 0.05f)
+    {
+      for (float y = 0.2f; y <= 1.2f; y += 0.05f)
+      {
+        for (const float z : {0.6f, 0.75f, 0.8f, 0.9f})
+        {
+          Eigen::Vector3f p(x, y, z);
+          Eigen::Vector3f q = reflected(p);
+          const bool moved = displace(kernel, p.data());
+          EXPECT_EQ(displace(mirrored, q.data()), moved);
+          EXPECT_EQ(q, reflected(p)) << muscleKindName(muscle.kind) << " at " << x << ", " << y << ", " << z;
+          movedCount += moved ? 1 : 0;
+        }
+      }
+    }
+    EXPECT_GT(movedCount, 20) << muscleKindName(muscle.kind) << ": the grid must reach into the shape";
+  }
+}
+
+TEST(RigEdits, MirrorAndFollowCarryTheKindAndTheReflectedShape)
+{
+  Rig rig;
+  rig.muscles = {leftSphincter(), leftSheet()};
+  ASSERT_EQ(mirrorMuscle(rig, 0), 2);
+  ASSERT_EQ(mirrorMuscle(rig, 1), 3);
+  const Muscle& oculi = rig.muscles[2];
+  EXPECT_EQ(oculi.kind, MuscleKind::Sphincter);
+  EXPECT_EQ(oculi.sphincter.centre, Eigen::Vector3f(-0.3f, 0.4f, 0.8f));
+  EXPECT_EQ(oculi.sphincter.axis, Eigen::Vector3f(-1, 0.2f, -0.1f));
+  EXPECT_EQ(oculi.sphincter.normal, Eigen::Vector3f(-0.2f, 0.1f, 1));
+  EXPECT_EQ(oculi.sphincter.semiAxisX, 0.25f);
+  EXPECT_EQ(oculi.sphincter.profile, SphincterProfile::Cosine);
+  EXPECT_EQ(rig.muscles[3].sheet.origin, Eigen::Vector3f(-0.2f, 0.9f, 0.7f));
+  EXPECT_EQ(rig.muscles[3].sheet.fibre, Eigen::Vector3f(-0.1f, -1, 0.2f));
+  EXPECT_EQ(rig.muscles[3].sheet.falloffAcross, 0.1f);
+
+  rig.muscles[1].sheet.width = 0.6f;
+  rig.muscles[1].sheet.origin.x() = 0.25f;
+  followPartner(rig, 1);
+  EXPECT_EQ(rig.muscles[3].sheet.width, 0.6f);
+  EXPECT_EQ(rig.muscles[3].sheet.origin.x(), -0.25f);
+  EXPECT_EQ(rig.muscles[3].name, "Right_Frontalis");
+  EXPECT_EQ(rig.muscles[3].mirror, "Left_Frontalis");
+  EXPECT_EQ(rig.muscles[3].side, Side::Right);
 }
 
 TEST(RigEdits, RenameReachesExpressionsCurvesAndPose)

@@ -5,6 +5,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 
 namespace mien::model
@@ -58,7 +59,8 @@ TEST(Rig, TwentySevenPrimitivesForWatersEighteenMuscles)
   Rig rig;
   for (int i = 0; i < 18; ++i)
   {
-    rig.muscles.push_back({"M" + std::to_string(i), {0, 0, 1}, {0, 0, 0}, 0, 1, 45, 1, Side::Centre, ""});
+    rig.muscles.push_back(
+      {"M" + std::to_string(i), {0, 0, 1}, {0, 0, 0}, 0, 1, 45, 1, Side::Centre, "", MuscleKind::Linear, {}, {}});
   }
   const PrimitiveSet set(rig);
   EXPECT_EQ(set.size(), 27);
@@ -148,13 +150,15 @@ TEST(Rig, ThePrimitiveLayoutAgreesWithThePrimitivesNames)
                                                          {PrimitiveKind::RightEyeY, primnames::rightEyeY},
                                                          {PrimitiveKind::HeadX, primnames::headX},
                                                          {PrimitiveKind::HeadY, primnames::headY}};
-  for (const int muscles : {0, 1, 18, 40})
+  constexpr std::array<MuscleKind, 3> allKinds{MuscleKind::Linear, MuscleKind::Sphincter, MuscleKind::Sheet};
+  for (const int muscles : {0, 1, 3, 18, 40})
   {
     Rig rig;
     for (int m = 0; m < muscles; ++m)
     {
-      LinearMuscle muscle;
+      Muscle muscle;
       muscle.name = "M" + std::to_string(m);
+      muscle.kind = allKinds[static_cast<size_t>(m) % allKinds.size()]; // each kind is one primitive alike
       rig.muscles.push_back(muscle);
     }
     const PrimitiveSet set(rig);
@@ -165,6 +169,8 @@ TEST(Rig, ThePrimitiveLayoutAgreesWithThePrimitivesNames)
     {
       EXPECT_EQ(set[layout.ofMuscle(m)].name, rig.muscles[static_cast<size_t>(m)].name);
       EXPECT_EQ(set[layout.ofMuscle(m)].muscle, m);
+      EXPECT_EQ(set[layout.ofMuscle(m)].kind, PrimitiveKind::Muscle);
+      EXPECT_EQ(set[layout.ofMuscle(m)].unit, "contraction");
     }
     for (const auto& [kind, name] : fixed)
     {

@@ -142,7 +142,7 @@ void MuscleListPanel::refreshList()
   table_->setRowCount(static_cast<int>(rig.muscles.size()));
   for (size_t i = 0; i < rig.muscles.size(); ++i)
   {
-    const model::LinearMuscle& m = rig.muscles[i];
+    const model::Muscle& m = rig.muscles[i];
     const int row = static_cast<int>(i);
     const auto set = [&](int column, const QString& text) {
       QTableWidgetItem* item = table_->item(row, column);
@@ -212,7 +212,7 @@ void MuscleListPanel::showProperties()
     return;
   }
   updating_ = true;
-  const model::LinearMuscle& muscle = session_.face().rig.muscles[static_cast<size_t>(m)];
+  const model::Muscle& muscle = session_.face().rig.muscles[static_cast<size_t>(m)];
   name_->setText(QString::fromStdString(muscle.name));
   side_->setCurrentIndex(static_cast<int>(muscle.side));
   showVector(head_, muscle.head);
@@ -232,7 +232,7 @@ void MuscleListPanel::propertyEdited()
     return;
   }
   model::Rig rig = session_.face().rig;
-  model::LinearMuscle& muscle = rig.muscles[static_cast<size_t>(m)];
+  model::Muscle& muscle = rig.muscles[static_cast<size_t>(m)];
   muscle.side = static_cast<model::Side>(side_->currentIndex());
   muscle.head = vectorOf(head_);
   muscle.tail = vectorOf(tail_);
@@ -273,7 +273,7 @@ void MuscleListPanel::handleDragged(int muscle, bool head, const Eigen::Vector3f
   {
     return;
   }
-  model::LinearMuscle& m = rig.muscles[static_cast<size_t>(muscle)];
+  model::Muscle& m = rig.muscles[static_cast<size_t>(muscle)];
   (head ? m.head : m.tail) = position;
   if (symmetric_())
   {
@@ -301,7 +301,7 @@ void MuscleListPanel::addMuscle()
     size = (hi - lo).norm();
     front = {0.5f * (lo.x() + hi.x()), 0.5f * (lo.y() + hi.y()), hi.z()};
   }
-  model::LinearMuscle m;
+  model::Muscle m;
   int n = static_cast<int>(rig.muscles.size()) + 1;
   do
   {
@@ -325,7 +325,7 @@ void MuscleListPanel::duplicateMuscle()
     return;
   }
   model::Rig rig = session_.face().rig;
-  model::LinearMuscle copy = rig.muscles[static_cast<size_t>(m)];
+  model::Muscle copy = rig.muscles[static_cast<size_t>(m)];
   const std::string base = copy.name + "_copy";
   copy.name = base;
   for (int n = 2; rig.findMuscle(copy.name) >= 0; ++n)
@@ -348,7 +348,7 @@ void MuscleListPanel::deleteMuscle()
   model::Rig rig = session_.face().rig;
   const std::string name = rig.muscles[static_cast<size_t>(m)].name;
   rig.muscles.erase(rig.muscles.begin() + m);
-  for (model::LinearMuscle& other : rig.muscles)
+  for (model::Muscle& other : rig.muscles)
   {
     if (other.mirror == name)
     {
@@ -412,7 +412,7 @@ void MuscleListPanel::renameMuscle(const QString& newName)
     return;
   }
   rig.muscles[static_cast<size_t>(m)].name = to;
-  for (model::LinearMuscle& other : rig.muscles)
+  for (model::Muscle& other : rig.muscles)
   {
     if (other.mirror == from)
     {

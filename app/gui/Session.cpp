@@ -223,7 +223,7 @@ void Session::setPoseValues(const model::PrimitiveValues& values, const QString&
   edit(action, DocumentParts::ofPose(std::move(pose)), mergeId);
 }
 
-void Session::setMuscle(int index, const model::LinearMuscle& muscle, const QString& action, int mergeId)
+void Session::setMuscle(int index, const model::Muscle& muscle, const QString& action, int mergeId)
 {
   model::Rig rig = document_.face.rig;
   if (index < 0 || index >= static_cast<int>(rig.muscles.size()))

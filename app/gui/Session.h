@@ -108,7 +108,7 @@ public:
   // Conveniences over edit().
   void setPrimitive(const std::string& name, float value, int mergeId = 0);
   void setPoseValues(const model::PrimitiveValues& values, const QString& action, int mergeId = 0);
-  void setMuscle(int index, const model::LinearMuscle& muscle, const QString& action, int mergeId = 0);
+  void setMuscle(int index, const model::Muscle& muscle, const QString& action, int mergeId = 0);
   void setRig(model::Rig rig, const QString& action, int mergeId = 0);
   void setTags(model::TagSet tags, const QString& action, int mergeId = 0);
   void setLibrary(model::ExpressionLibrary library, const QString& action);

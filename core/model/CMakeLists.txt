@@ -15,7 +15,9 @@ add_library(mien_model STATIC
   mesh/MeshChecks.cpp
   mesh/TriangleMesh.cpp
   rig/Face.cpp
-  rig/LinearMuscle.cpp
+  rig/Muscle.cpp
+  rig/SheetMuscle.cpp
+  rig/SphincterMuscle.cpp
   rig/Primitive.cpp
   rig/Rig.cpp
   rig/Tag.cpp

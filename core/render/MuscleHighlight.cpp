@@ -102,7 +102,7 @@ void MuscleHighlight::addTo(vtkRenderer* renderer)
   }
 }
 
-void MuscleHighlight::show(const model::LinearMuscle& muscle, double handleRadius)
+void MuscleHighlight::show(const model::Muscle& muscle, double handleRadius)
 {
   const Eigen::Vector3d tail = muscle.tail.cast<double>();
   const Eigen::Vector3d head = muscle.head.cast<double>();

@@ -25,7 +25,7 @@ public:
 
   void addTo(vtkRenderer* renderer);
   // `handleRadius` sizes the handle spheres (a fraction of the face's size).
-  void show(const model::LinearMuscle& muscle, double handleRadius);
+  void show(const model::Muscle& muscle, double handleRadius);
   void hide();
 
 private:

@@ -59,7 +59,7 @@ void FaceScene::Impl::updateMuscleData()
   contraction.TakeReference(floatArray("contraction", 1, m));
   for (vtkIdType i = 0; i < m; ++i)
   {
-    const model::LinearMuscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
+    const model::Muscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
     points->SetPoint(i, muscle.tail.x(), muscle.tail.y(), muscle.tail.z());
     const Eigen::Vector3f d = muscle.head - muscle.tail;
     direction->SetTuple3(i, d.x(), d.y(), d.z());

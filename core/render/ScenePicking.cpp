@@ -60,7 +60,7 @@ Pick FaceScene::Impl::pickMuscleHandle(vtkRenderer* renderer, double x, double y
       {
         continue;
       }
-      const model::LinearMuscle& muscle = face.rig.muscles[m];
+      const model::Muscle& muscle = face.rig.muscles[m];
       for (const auto& [point, kind] :
            {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
       {

@@ -277,9 +277,9 @@ model::TriangleMesh readMesh(const WatersTexts& texts, const fs::path& folder)
 }
 
 // One muscle of muscle.dat, checked against those before it.
-model::LinearMuscle readMuscle(Tokens& muscles, const model::Rig& rig)
+model::Muscle readMuscle(Tokens& muscles, const model::Rig& rig)
 {
-  model::LinearMuscle muscle;
+  model::Muscle muscle;
   muscle.name = muscles.name("a muscle name");
   for (int c = 0; c < 3; ++c)
   {
@@ -321,7 +321,7 @@ model::LinearMuscle readMuscle(Tokens& muscles, const model::Rig& rig)
 // "Left_X" and "Right_X" are each other's mirror.
 void pairMirrors(model::Rig& rig)
 {
-  for (model::LinearMuscle& m : rig.muscles)
+  for (model::Muscle& m : rig.muscles)
   {
     const std::string partner = m.side == model::Side::Left    ? "Right_" + m.name.substr(5)
                                 : m.side == model::Side::Right ? "Left_" + m.name.substr(6)
@@ -356,7 +356,7 @@ void readExpressions(const std::string& text, const fs::path& folder, model::Doc
     model::Expression expression;
     expression.name = expressions.name("an expression name");
     expression.description = "from Waters' expression-macros.dat";
-    for (const model::LinearMuscle& m : doc.face.rig.muscles)
+    for (const model::Muscle& m : doc.face.rig.muscles)
     {
       expressions.word("a muscle name");
       expression.values[m.name] = expressions.number("a contraction");

@@ -32,11 +32,9 @@ std::string mirroredMuscleName(const std::string& name, Side side)
   return (side == Side::Left ? "Right_" : "Left_") + name;
 }
 
-LinearMuscle mirroredMuscle(const LinearMuscle& muscle)
+Muscle mirroredMuscle(const Muscle& muscle)
 {
-  LinearMuscle m = muscle;
-  m.head.x() = -m.head.x();
-  m.tail.x() = -m.tail.x();
+  Muscle m = reflectedAcrossX(muscle);
   m.side = muscle.side == Side::Left ? Side::Right : muscle.side == Side::Right ? Side::Left : Side::Centre;
   m.name = mirroredMuscleName(muscle.name, muscle.side);
   m.mirror = muscle.name;
@@ -45,12 +43,12 @@ LinearMuscle mirroredMuscle(const LinearMuscle& muscle)
 
 int mirrorMuscle(Rig& rig, int index)
 {
-  LinearMuscle& source = rig.muscles.at(static_cast<size_t>(index));
+  Muscle& source = rig.muscles.at(static_cast<size_t>(index));
   if (source.side == Side::Centre)
   {
     return index;
   }
-  LinearMuscle partner = mirroredMuscle(source);
+  Muscle partner = mirroredMuscle(source);
   int at = source.mirror.empty() ? -1 : rig.findMuscle(source.mirror);
   if (at < 0)
   {
@@ -72,7 +70,7 @@ int mirrorMuscle(Rig& rig, int index)
 
 void followPartner(Rig& rig, int index)
 {
-  const LinearMuscle& source = rig.muscles.at(static_cast<size_t>(index));
+  const Muscle& source = rig.muscles.at(static_cast<size_t>(index));
   if (source.mirror.empty() || source.side == Side::Centre)
   {
     return;
@@ -82,13 +80,13 @@ void followPartner(Rig& rig, int index)
   {
     return;
   }
-  LinearMuscle& partner = rig.muscles[static_cast<size_t>(at)];
-  partner.head = {-source.head.x(), source.head.y(), source.head.z()};
-  partner.tail = {-source.tail.x(), source.tail.y(), source.tail.z()};
-  partner.zoneDegrees = source.zoneDegrees;
-  partner.falloffStart = source.falloffStart;
-  partner.falloffEnd = source.falloffEnd;
-  partner.scale = source.scale;
+  // The partner takes the source's kind and reflected shape, and keeps its own name, side and mirror.
+  Muscle& partner = rig.muscles[static_cast<size_t>(at)];
+  Muscle moved = reflectedAcrossX(source);
+  moved.name = partner.name;
+  moved.side = partner.side;
+  moved.mirror = partner.mirror;
+  partner = std::move(moved);
 }
 
 void renameReferences(const std::string& from, const std::string& to, ExpressionLibrary& library,

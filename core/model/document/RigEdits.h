@@ -20,7 +20,7 @@ namespace mien::model
 std::string mirroredMuscleName(const std::string& name, Side side);
 
 // The muscle reflected across the x = 0 plane, on the other side, named by mirroredMuscleName.
-LinearMuscle mirroredMuscle(const LinearMuscle& muscle);
+Muscle mirroredMuscle(const Muscle& muscle);
 
 // Creates or updates muscle `index`'s partner so that it mirrors it; links the two by name.
 // Returns the partner's index. A centre muscle (on the midline) is its own mirror: unchanged.

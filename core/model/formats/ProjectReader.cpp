@@ -394,11 +394,11 @@ private:
     return r;
   }
 
-  LinearMuscle readMuscle(const Json& m, const std::string& path)
+  Muscle readMuscle(const Json& m, const std::string& path)
   {
     json_.object(m, path,
                  {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees", "scale"});
-    LinearMuscle muscle;
+    Muscle muscle;
     muscle.name = json_.name(json_.member(m, path, "name"), childPath(path, "name"));
     if (PrimitiveSet::isReservedName(muscle.name))
     {
@@ -455,7 +455,7 @@ private:
     for (size_t i = 0; i < muscles.size(); ++i)
     {
       const std::string path = childPath("/rig/muscles", i);
-      LinearMuscle muscle = readMuscle(muscles[i], path);
+      Muscle muscle = readMuscle(muscles[i], path);
       if (rig.findMuscle(muscle.name) >= 0)
       {
         json_.fail(childPath(path, "name"), "a second muscle named \"" + muscle.name + "\"");
@@ -464,7 +464,7 @@ private:
     }
     for (size_t i = 0; i < rig.muscles.size(); ++i)
     {
-      const LinearMuscle& m = rig.muscles[i];
+      const Muscle& m = rig.muscles[i];
       if (!m.mirror.empty() && rig.findMuscle(m.mirror) < 0)
       {
         json_.fail(childPath(childPath("/rig/muscles", i), "mirror"), "no muscle named \"" + m.mirror + "\"");

@@ -40,7 +40,7 @@ Json tagRotationJson(const TagRotation& r)
   return Json{{"pivot", vec3(r.pivot)}, {"axis", vec3(r.axis)}, {"tag", r.tag}};
 }
 
-Json muscleJson(const LinearMuscle& m)
+Json muscleJson(const Muscle& m)
 {
   return Json{{"name", m.name},
               {"side", sideName(m.side)},
@@ -166,7 +166,7 @@ Json tagsJson(const Document& doc)
 Json rigJson(const Rig& rig)
 {
   Json muscles = Json::array();
-  for (const LinearMuscle& m : rig.muscles)
+  for (const Muscle& m : rig.muscles)
   {
     muscles.push_back(muscleJson(m));
   }

@@ -211,7 +211,7 @@ void placeMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
   {
     for (const float side : {1.0f, -1.0f})
     {
-      LinearMuscle m;
+      Muscle m;
       const bool left = side > 0;
       m.name = std::string(left ? "Left_" : "Right_") + spot.name;
       m.mirror = std::string(left ? "Right_" : "Left_") + spot.name;

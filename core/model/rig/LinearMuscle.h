@@ -4,6 +4,8 @@
 // half-angle `zone` around it towards the tail, fading out radially between the fall-off start
 // and end distances.
 
+#include "model/rig/Muscle.h"
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -14,29 +16,11 @@
 namespace mien::model
 {
 
-enum class Side
-{
-  Centre,
-  Left,
-  Right,
-};
+// The name the linear muscle had before a muscle had a kind. Waters' oracle tests keep it; new
+// code says Muscle.
+using LinearMuscle = Muscle;
 
-struct LinearMuscle
-{
-  std::string name;
-  Eigen::Vector3f head = Eigen::Vector3f::Zero(); // insertion in the skin
-  Eigen::Vector3f tail = Eigen::Vector3f::Zero(); // bony attachment
-  float falloffStart = 0.0f;                      // distance from the tail
-  float falloffEnd = 1.0f;
-  float zoneDegrees = 45.0f; // half-angle of the cone of influence, in (0, 90)
-  float scale = 1.0f;        // multiplies the contraction; Waters' data has none (1)
-  Side side = Side::Centre;
-  std::string mirror; // name of the partner muscle on the other side, empty for none
-
-  bool operator==(const LinearMuscle&) const = default;
-};
-
-// Everything the per-vertex step needs, computed once per muscle and pose.
+// The linear kind: everything the per-vertex step needs, computed once per muscle and pose.
 struct MuscleKernel
 {
   Eigen::Vector3f tail;
@@ -49,7 +33,7 @@ struct MuscleKernel
   float end;
   float reachSquared; // end² with a little slack: a cheap, conservative first test
 
-  MuscleKernel(const LinearMuscle& m, float contraction)
+  MuscleKernel(const Muscle& m, float contraction)
     : tail(m.tail)
     , axis(m.head - m.tail)
     , axisLength(axis.norm())
@@ -119,7 +103,5 @@ struct MuscleKernel
     return axis.dot(toCentre) >= std::cos(limit) * axisLength * distance;
   }
 };
-
-const char* sideName(Side side);
 
 } // namespace mien::model

@@ -77,7 +77,7 @@ PrimitiveSet::PrimitiveSet(const Rig& rig)
   infos_.reserve(rig.muscles.size() + fixedPrimitives.size());
   for (size_t i = 0; i < rig.muscles.size(); ++i)
   {
-    const LinearMuscle& m = rig.muscles[i];
+    const Muscle& m = rig.muscles[i];
     PrimitiveInfo info;
     info.name = m.name;
     info.kind = PrimitiveKind::Muscle;

@@ -1,5 +1,5 @@
 #pragma once
-// The rig: what moves the face. Waters' linear muscles (in order: they act one after another),
+// The rig: what moves the face. Its muscles of every kind (in order: they act one after another),
 // the jaw hinge and the eyelid pivots (rotating their weighted tags), the eyeballs (rotating
 // about their centres) and the head (rotating everything about the neck pivot, last).
 
@@ -54,7 +54,7 @@ constexpr bool isPoint(Pivot pivot)
 
 struct Rig
 {
-  std::vector<LinearMuscle> muscles;
+  std::vector<Muscle> muscles;
   TagRotation jaw{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "jaw"};
   TagRotation leftEyelid{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "left_eyelid"};
   TagRotation rightEyelid{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "right_eyelid"};
