@@ -5,11 +5,13 @@
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
+#include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cstring>
 #include <numeric>
 #include <random>
+#include <string>
 
 namespace mien::model
 {
@@ -134,6 +136,83 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
   }
 }
 
+// The synthetic head (radii 7.5, 10, 9, facing +z) with a sphincter round the mouth, a sheet on
+// the forehead among the linear muscles, and a mirrored pair of sphincters round the eyes last:
+// every kind, in an order that interleaves them.
+Face mixedFace(int vertices)
+{
+  Face face = testing::makeSyntheticFace({.targetVertices = vertices});
+  Muscle mouth;
+  mouth.name = "Orbicularis_Oris";
+  mouth.kind = MuscleKind::Sphincter;
+  mouth.sphincter = {{0, -4.5f, 8}, {1, 0, 0}, {0, -0.3f, 1}, 2.5f, 1.2f, 1.5f, SphincterProfile::Linear};
+  Muscle brow;
+  brow.name = "Frontalis";
+  brow.kind = MuscleKind::Sheet;
+  brow.sheet = {{0, 7.7f, 5.8f}, {0, -1, 0.4f}, {0, 0.6f, 1}, 6, 4, 2.5f, 1.5f, 2};
+  Muscle leftEye;
+  leftEye.name = "Left_Orbicularis_Oculi";
+  leftEye.side = Side::Left;
+  leftEye.mirror = "Right_Orbicularis_Oculi";
+  leftEye.kind = MuscleKind::Sphincter;
+  leftEye.sphincter = {{2.3f, 1.4f, 8.5f}, {1, 0.1f, 0}, {0.3f, 0.1f, 1}, 1.8f, 1.2f, 1.5f, SphincterProfile::Cosine};
+  Muscle rightEye = leftEye;
+  rightEye.name = "Right_Orbicularis_Oculi";
+  rightEye.side = Side::Right;
+  rightEye.mirror = leftEye.name;
+  rightEye.sphincter.centre.x() = -2.3f;
+  rightEye.sphincter.axis.x() = -1;
+  rightEye.sphincter.normal.x() = -0.3f;
+  auto& muscles = face.rig.muscles;
+  muscles.insert(muscles.begin() + 1, mouth);
+  muscles.insert(muscles.begin() + 4, brow);
+  muscles.push_back(leftEye);
+  muscles.push_back(rightEye);
+  return face;
+}
+
+// The new kinds run their scalar kernel inside the evaluator's block loop (the linear ones their
+// four lanes): the result is the plain loop's, bit for bit, on one thread or several, in the
+// mesh's own order or Morton order, and the new kinds do move the skin.
+TEST(PoseEvaluator, AMixedRigMatchesTheReferenceAtEveryThreadCount)
+{
+  const Face original = mixedFace(20000);
+  const PrimitiveSet set(original.rig);
+  for (const std::string name : {"Orbicularis_Oris", "Frontalis", "Left_Orbicularis_Oculi"})
+  {
+    PrimitiveValues values = set.defaults();
+    values[static_cast<size_t>(*set.find(name))] = 0.7f;
+    PosedFace posed;
+    PoseEvaluator::evaluateReference(original, values, posed);
+    const long moved = ((posed.positions - original.mesh.restPositions()).colwise().norm().array() > 1e-4f).count();
+    EXPECT_GT(moved, 20) << name << " must move some skin, or this test proves nothing";
+  }
+  for (const bool shuffle : {false, true})
+  {
+    const Face face = shuffle ? shuffled(original, 3) : original;
+    for (const int threads : {1, 2, 4})
+    {
+      SCOPED_TRACE(::testing::Message() << threads << " threads" << (shuffle ? ", shuffled" : ""));
+      const tbb::global_control limit(tbb::global_control::max_allowed_parallelism, static_cast<size_t>(threads));
+      PoseEvaluator evaluator(face);
+      std::mt19937 rng(99 + static_cast<unsigned>(threads));
+      for (int i = 0; i < 8; ++i)
+      {
+        SCOPED_TRACE(i);
+        PrimitiveValues values = randomPose(set, rng);
+        if (i % 4 == 3) // far outside the usual range, both ways
+        {
+          for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
+          {
+            values[static_cast<size_t>(m)] *= (i == 3) ? 3.0f : -2.0f;
+          }
+        }
+        expectSameAsReference(face, evaluator, values);
+      }
+    }
+  }
+}
+
 TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)
 {
   const Face face = testing::makeSyntheticFace({.targetVertices = 8000});
@@ -179,7 +258,7 @@ TEST(PoseEvaluator, MusclesMoveTheSkinTheyReachOnly)
   values[static_cast<size_t>(zygomatic)] = 1.0f;
   PosedFace posed;
   PoseEvaluator(face).evaluate(values, posed);
-  const LinearMuscle& m = face.rig.muscles[static_cast<size_t>(zygomatic)];
+  const Muscle& m = face.rig.muscles[static_cast<size_t>(zygomatic)];
   int moved = 0;
   for (int v = 0; v < face.mesh.vertexCount(); ++v)
   {

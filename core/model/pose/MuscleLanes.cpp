@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstddef>
 #include <numbers>
+#include <utility>
 
 #if defined(__SSE2__)
 #include <immintrin.h> // displaceRun: exact square roots and divisions four at a time
@@ -105,17 +106,18 @@ bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, un
   return any;
 }
 
-std::vector<MuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values)
+std::vector<AnyMuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values)
 {
-  std::vector<MuscleKernel> kernels;
+  std::vector<AnyMuscleKernel> kernels;
   kernels.reserve(rig.muscles.size());
   const PrimitiveLayout layout(rig);
   for (size_t i = 0; i < rig.muscles.size(); ++i)
   {
-    const MuscleKernel kernel(rig.muscles[i], values[static_cast<size_t>(layout.ofMuscle(static_cast<int>(i)))]);
-    if (kernel.k != 0.0f) // zero contraction moves nothing
+    AnyMuscleKernel kernel =
+      muscleKernel(rig.muscles[i], values[static_cast<size_t>(layout.ofMuscle(static_cast<int>(i)))]);
+    if (movesAnything(kernel))
     {
-      kernels.push_back(kernel);
+      kernels.push_back(std::move(kernel));
     }
   }
   return kernels;

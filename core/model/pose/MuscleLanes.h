@@ -2,6 +2,7 @@
 // Internal to the pose evaluator (a detail, not model API): the muscles' step. The kernels of the
 // muscles a pose contracts, and one kernel run over a run of vertices four lanes at a time.
 
+#include "model/rig/MuscleKernels.h"
 #include "model/rig/Primitive.h"
 #include "model/rig/Rig.h"
 
@@ -17,7 +18,7 @@ namespace mien::model::detail
 bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved);
 
 // The kernels of the rig's muscles at `values` (indexed as PrimitiveSet(rig)), in the rig's
-// order, leaving out those with zero contraction.
-std::vector<MuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values);
+// order and of each muscle's kind, leaving out those that move nothing (zero contraction).
+std::vector<AnyMuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values);
 
 } // namespace mien::model::detail

@@ -13,7 +13,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <type_traits>
 #include <utility>
+#include <variant>
 
 namespace mien::model
 {
@@ -120,7 +122,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   const Fixed fixed = fixedValues(face, values);
   const TriangleMesh& mesh = face.mesh;
   const int n = mesh.vertexCount();
-  const std::vector<MuscleKernel> kernels = activeKernels(face.rig, values);
+  const std::vector<AnyMuscleKernel> kernels = activeKernels(face.rig, values);
   out.positions.resize(3, n);
   out.normals.resize(3, n);
   // Contiguous copies of the rest state first (as fast as memcpy); the blocks then revisit only
@@ -162,34 +164,41 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
 }
 
 // Step 1 for block b: every muscle that may reach it, in order; then its patches' moved flags.
-void PoseEvaluator::displaceBlock(int b, const std::vector<MuscleKernel>& kernels, PosedFace& out)
+// Linear muscles on a block that is a run of the arrays go four vertices at a time; the other
+// kinds (and Morton-ordered blocks) vertex by vertex through the same kernel.
+void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels, PosedFace& out)
 {
   const int* begin = order_.data() + blockBegin(b);
   const int* end = order_.data() + blockEnd(b);
   Eigen::AlignedBox3f box = restBoxes_[static_cast<size_t>(b)];
   bool blockMoved = false;
-  for (const MuscleKernel& kernel : kernels)
+  for (const AnyMuscleKernel& anyKernel : kernels)
   {
-    if (!kernel.mayReach(box))
-    {
-      continue;
-    }
-    bool any = false;
-    if (identityOrder_) // the block is a run of the arrays: four vertices at a time
-    {
-      any = displaceRun(kernel, out.positions.data(), blockBegin(b), blockEnd(b), vertexMoved_.data());
-    }
-    else
-    {
-      for (const int* v = begin; v != end; ++v)
-      {
-        if (kernel.displace(out.positions.col(*v).data()))
+    const bool any = std::visit(
+      [&](const auto& kernel) {
+        if (!kernel.mayReach(box))
         {
-          vertexMoved_[static_cast<size_t>(*v)] = 1;
-          any = true;
+          return false;
         }
-      }
-    }
+        if constexpr (std::is_same_v<std::decay_t<decltype(kernel)>, MuscleKernel>)
+        {
+          if (identityOrder_)
+          {
+            return displaceRun(kernel, out.positions.data(), blockBegin(b), blockEnd(b), vertexMoved_.data());
+          }
+        }
+        bool moved = false;
+        for (const int* v = begin; v != end; ++v)
+        {
+          if (kernel.displace(out.positions.col(*v).data()))
+          {
+            vertexMoved_[static_cast<size_t>(*v)] = 1;
+            moved = true;
+          }
+        }
+        return moved;
+      },
+      anyKernel);
     if (any) // later muscles test against where the vertices are now
     {
       blockMoved = true;
@@ -328,11 +337,11 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
   const Fixed fixed = fixedValues(face, values);
   const TriangleMesh& mesh = face.mesh;
   out.positions = mesh.restPositions();
-  for (const MuscleKernel& kernel : activeKernels(face.rig, values))
+  for (const AnyMuscleKernel& kernel : activeKernels(face.rig, values))
   {
     for (int v = 0; v < mesh.vertexCount(); ++v)
     {
-      kernel.displace(out.positions.col(v).data());
+      displace(kernel, out.positions.col(v).data());
     }
   }
   rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions, nullptr);

@@ -12,6 +12,7 @@
 // the one of the plain loop in evaluateReference(), which tests check.
 
 #include "model/rig/Face.h"
+#include "model/rig/MuscleKernels.h"
 #include "model/rig/Primitive.h"
 
 #include <Eigen/Geometry>
@@ -49,7 +50,7 @@ private:
   void buildNormalDependencies();
   void buildOwnedTriangles();
   // evaluate()'s steps (PoseEvaluator.cpp).
-  void displaceBlock(int b, const std::vector<MuscleKernel>& kernels, PosedFace& out);
+  void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels, PosedFace& out);
   void flagTagPatches();
   bool nearMoved(int b) const;
   void refreshCrosses(const PosedFace& out);
