@@ -16,6 +16,7 @@ add_executable(mien_model_tests
   ExpressionTest.cpp
   HeadGeneratorTest.cpp
   LimitsTest.cpp
+  MuscleKindsFileTest.cpp
   MuscleTest.cpp
   SheetMuscleTest.cpp
   SphincterMuscleTest.cpp

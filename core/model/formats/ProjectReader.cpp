@@ -7,6 +7,7 @@
 #include "model/formats/ObjFile.h"
 
 #include <algorithm>
+#include <array>
 #include <map>
 #include <set>
 
@@ -394,35 +395,73 @@ private:
     return r;
   }
 
+  // A muscle's "kind": absent in files from before there were kinds, which are all linear.
+  MuscleKind readMuscleKind(const Json& m, const std::string& path) const
+  {
+    const Json* kind = m.is_object() ? json_.optionalMember(m, "kind") : nullptr;
+    if (kind == nullptr)
+    {
+      return MuscleKind::Linear;
+    }
+    static constexpr std::array<std::pair<const char*, MuscleKind>, 3> kinds{
+      {{"linear", MuscleKind::Linear}, {"sphincter", MuscleKind::Sphincter}, {"sheet", MuscleKind::Sheet}}};
+    return json_.oneOf(*kind, childPath(path, "kind"), kinds);
+  }
+
   Muscle readMuscle(const Json& m, const std::string& path)
   {
-    json_.object(m, path,
-                 {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees", "scale"});
     Muscle muscle;
+    muscle.kind = readMuscleKind(m, path);
+    switch (muscle.kind)
+    {
+      case MuscleKind::Linear:
+        json_.object(
+          m, path,
+          {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees", "scale", "kind"});
+        break;
+      case MuscleKind::Sphincter:
+        json_.object(m, path,
+                     {"name", "kind", "side", "mirror", "centre", "axis", "normal", "semi_axis_x", "semi_axis_y",
+                      "depth", "profile", "scale"});
+        break;
+      case MuscleKind::Sheet:
+        json_.object(m, path,
+                     {"name", "kind", "side", "mirror", "origin", "fibre", "normal", "width", "length", "depth",
+                      "falloff_along", "falloff_across", "scale"});
+        break;
+    }
     muscle.name = json_.name(json_.member(m, path, "name"), childPath(path, "name"));
     if (PrimitiveSet::isReservedName(muscle.name))
     {
       json_.fail(childPath(path, "name"), "\"" + muscle.name + "\" is the name of a built-in primitive");
     }
-    const Json& side = json_.member(m, path, "side");
-    const std::string sideText = side.is_string() ? side.get<std::string>() : "";
-    if (sideText == "left")
-    {
-      muscle.side = Side::Left;
-    }
-    else if (sideText == "right")
-    {
-      muscle.side = Side::Right;
-    }
-    else if (sideText == "centre")
-    {
-      muscle.side = Side::Centre;
-    }
-    else
-    {
-      json_.expected(childPath(path, "side"), "one of \"left\", \"right\", \"centre\"", side);
-    }
+    static constexpr std::array<std::pair<const char*, Side>, 3> sides{
+      {{"left", Side::Left}, {"right", Side::Right}, {"centre", Side::Centre}}};
+    muscle.side = json_.oneOf(json_.member(m, path, "side"), childPath(path, "side"), sides);
     muscle.mirror = json_.string(json_.member(m, path, "mirror"), childPath(path, "mirror"), limits::maxNameBytes);
+    switch (muscle.kind)
+    {
+      case MuscleKind::Linear: readLinearShape(m, path, muscle); break;
+      case MuscleKind::Sphincter: readSphincterShape(m, path, muscle.sphincter); break;
+      case MuscleKind::Sheet: readSheetShape(m, path, muscle.sheet); break;
+    }
+    // The shape's rules are the model's (shapeFault, which the kernels also obey): one definition.
+    if (const std::optional<MuscleFault> fault = shapeFault(muscle))
+    {
+      const Json& value = json_.member(m, path, fault->field.c_str());
+      const std::string at = childPath(path, fault->field);
+      if (value.is_array()) // a direction: "got an array of 3" would say nothing
+      {
+        json_.fail(at, "expected " + fault->expected);
+      }
+      json_.expected(at, fault->expected, value);
+    }
+    muscle.scale = json_.floatNumber(json_.member(m, path, "scale"), childPath(path, "scale"));
+    return muscle;
+  }
+
+  void readLinearShape(const Json& m, const std::string& path, Muscle& muscle)
+  {
     muscle.head = json_.vector3(json_.member(m, path, "head"), childPath(path, "head"));
     muscle.tail = json_.vector3(json_.member(m, path, "tail"), childPath(path, "tail"));
     if (muscle.head == muscle.tail)
@@ -443,8 +482,41 @@ private:
     {
       json_.expected(childPath(path, "zone_degrees"), "an angle in (0, 90) degrees", zone);
     }
-    muscle.scale = json_.floatNumber(json_.member(m, path, "scale"), childPath(path, "scale"));
-    return muscle;
+  }
+
+  float readNumber(const Json& m, const std::string& path, const char* field) const
+  {
+    return json_.floatNumber(json_.member(m, path, field), childPath(path, field));
+  }
+
+  Eigen::Vector3f readVector(const Json& m, const std::string& path, const char* field) const
+  {
+    return json_.vector3(json_.member(m, path, field), childPath(path, field));
+  }
+
+  void readSphincterShape(const Json& m, const std::string& path, SphincterShape& s) const
+  {
+    s.centre = readVector(m, path, "centre");
+    s.axis = readVector(m, path, "axis");
+    s.normal = readVector(m, path, "normal");
+    s.semiAxisX = readNumber(m, path, "semi_axis_x");
+    s.semiAxisY = readNumber(m, path, "semi_axis_y");
+    s.depth = readNumber(m, path, "depth");
+    static constexpr std::array<std::pair<const char*, SphincterProfile>, 2> profiles{
+      {{"linear", SphincterProfile::Linear}, {"cosine", SphincterProfile::Cosine}}};
+    s.profile = json_.oneOf(json_.member(m, path, "profile"), childPath(path, "profile"), profiles);
+  }
+
+  void readSheetShape(const Json& m, const std::string& path, SheetShape& s) const
+  {
+    s.origin = readVector(m, path, "origin");
+    s.fibre = readVector(m, path, "fibre");
+    s.normal = readVector(m, path, "normal");
+    s.width = readNumber(m, path, "width");
+    s.length = readNumber(m, path, "length");
+    s.depth = readNumber(m, path, "depth");
+    s.falloffAlong = readNumber(m, path, "falloff_along");
+    s.falloffAcross = readNumber(m, path, "falloff_across");
   }
 
   void readRig(const Json& value, Document& doc)

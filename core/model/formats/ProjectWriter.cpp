@@ -40,17 +40,48 @@ Json tagRotationJson(const TagRotation& r)
   return Json{{"pivot", vec3(r.pivot)}, {"axis", vec3(r.axis)}, {"tag", r.tag}};
 }
 
+// A linear muscle is written without "kind", exactly as before there were kinds, so that older
+// projects save unchanged; the other kinds name theirs after the name.
 Json muscleJson(const Muscle& m)
 {
-  return Json{{"name", m.name},
-              {"side", sideName(m.side)},
-              {"mirror", m.mirror},
-              {"head", vec3(m.head)},
-              {"tail", vec3(m.tail)},
-              {"falloff_start", jsonFloat(m.falloffStart)},
-              {"falloff_end", jsonFloat(m.falloffEnd)},
-              {"zone_degrees", jsonFloat(m.zoneDegrees)},
-              {"scale", jsonFloat(m.scale)}};
+  Json j{{"name", m.name}};
+  if (m.kind != MuscleKind::Linear)
+  {
+    j["kind"] = muscleKindName(m.kind);
+  }
+  j["side"] = sideName(m.side);
+  j["mirror"] = m.mirror;
+  switch (m.kind)
+  {
+    case MuscleKind::Linear:
+      j["head"] = vec3(m.head);
+      j["tail"] = vec3(m.tail);
+      j["falloff_start"] = jsonFloat(m.falloffStart);
+      j["falloff_end"] = jsonFloat(m.falloffEnd);
+      j["zone_degrees"] = jsonFloat(m.zoneDegrees);
+      break;
+    case MuscleKind::Sphincter:
+      j["centre"] = vec3(m.sphincter.centre);
+      j["axis"] = vec3(m.sphincter.axis);
+      j["normal"] = vec3(m.sphincter.normal);
+      j["semi_axis_x"] = jsonFloat(m.sphincter.semiAxisX);
+      j["semi_axis_y"] = jsonFloat(m.sphincter.semiAxisY);
+      j["depth"] = jsonFloat(m.sphincter.depth);
+      j["profile"] = sphincterProfileName(m.sphincter.profile);
+      break;
+    case MuscleKind::Sheet:
+      j["origin"] = vec3(m.sheet.origin);
+      j["fibre"] = vec3(m.sheet.fibre);
+      j["normal"] = vec3(m.sheet.normal);
+      j["width"] = jsonFloat(m.sheet.width);
+      j["length"] = jsonFloat(m.sheet.length);
+      j["depth"] = jsonFloat(m.sheet.depth);
+      j["falloff_along"] = jsonFloat(m.sheet.falloffAlong);
+      j["falloff_across"] = jsonFloat(m.sheet.falloffAcross);
+      break;
+  }
+  j["scale"] = jsonFloat(m.scale);
+  return j;
 }
 
 Json expressionJson(const Expression& e)
