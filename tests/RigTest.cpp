@@ -171,6 +171,8 @@ TEST(Rig, ThePrimitiveLayoutAgreesWithThePrimitivesNames)
       EXPECT_EQ(set[layout.ofMuscle(m)].muscle, m);
       EXPECT_EQ(set[layout.ofMuscle(m)].kind, PrimitiveKind::Muscle);
       EXPECT_EQ(set[layout.ofMuscle(m)].unit, "contraction");
+      EXPECT_EQ(set[layout.ofMuscle(m)].usualMax,
+                rig.muscles[static_cast<size_t>(m)].kind == MuscleKind::Linear ? 2 : 1);
     }
     for (const auto& [kind, name] : fixed)
     {

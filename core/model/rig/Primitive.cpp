@@ -85,7 +85,9 @@ PrimitiveSet::PrimitiveSet(const Rig& rig)
     info.unit = "contraction";
     info.group = groupForMuscle(m.name);
     info.usualMin = 0;
-    info.usualMax = 2;
+    // A sphincter at 1 draws the skin near its centre onto the centre, a sheet at 1 the skin in its
+    // full pull onto the attachment edge; beyond, they carry it through (docs/muscles.md).
+    info.usualMax = m.kind == MuscleKind::Linear ? 2.0f : 1.0f;
     // A muscle whose partner is missing mirrors onto itself rather than onto nothing.
     info.mirror = (!m.mirror.empty() && rig.findMuscle(m.mirror) >= 0) ? m.mirror : m.name;
     infos_.push_back(std::move(info));
