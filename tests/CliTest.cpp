@@ -74,6 +74,38 @@ TEST_F(Cli, InfoPrintsTheCounts)
   EXPECT_TRUE(has("tags         3 (jaw "));
 }
 
+// --muscles lists every muscle in the rig's order with its kind, side, partner and primitive.
+TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
+{
+  model::Muscle mouth;
+  mouth.name = "Orbicularis_Oris";
+  mouth.kind = model::MuscleKind::Sphincter;
+  model::Muscle brow;
+  brow.name = "Frontalis";
+  brow.kind = model::MuscleKind::Sheet;
+  document_.face.rig.muscles.push_back(mouth);
+  document_.face.rig.muscles.push_back(brow);
+  const fs::path project = dir_ / "kinds.mien";
+  model::saveProject(document_, project);
+  const RunResult r = run("info " + project.string() + " --muscles");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const auto has = [&](const std::string& line) { return r.output.find(line) != std::string::npos; };
+  const model::Muscle& first = document_.face.rig.muscles[0];
+  char expected[256];
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s 0 %s\n", first.name.c_str(), "linear",
+                model::sideName(first.side), first.mirror.c_str(), first.name.c_str());
+  EXPECT_TRUE(has(expected)) << r.output;
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s 18 %s\n", "Orbicularis_Oris", "sphincter",
+                "centre", "-", "Orbicularis_Oris");
+  EXPECT_TRUE(has(expected)) << r.output;
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s 19 %s\n", "Frontalis", "sheet", "centre", "-",
+                "Frontalis");
+  EXPECT_TRUE(has(expected)) << r.output;
+  EXPECT_TRUE(has("muscles      20\n"));
+  EXPECT_FALSE(run("info " + project.string()).output.find("sphincter") != std::string::npos)
+    << "the list is only shown when asked for";
+}
+
 TEST_F(Cli, ExportWritesThePosedFaceExactlyInItsOwnVertexOrder)
 {
   const fs::path out = dir_ / "smile.obj";

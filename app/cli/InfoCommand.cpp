@@ -4,6 +4,7 @@
 #include "model/mesh/MeshChecks.h"
 #include "model/pose/PoseEvaluator.h"
 
+#include <cstdio>
 #include <iostream>
 #include <memory>
 
@@ -17,6 +18,7 @@ struct InfoOptions
 {
   InputOptions input;
   bool primitives = false;
+  bool muscles = false;
   bool check = false;
 };
 
@@ -28,6 +30,22 @@ void printPrimitives(const model::PrimitiveSet& set)
   {
     std::printf("  %-32s %-8s %-12s  [%g, %g]\n", p.name.c_str(), p.group.c_str(), p.unit.c_str(),
                 static_cast<double>(p.usualMin), static_cast<double>(p.usualMax));
+  }
+}
+
+// Each muscle in the rig's order (the order they act in) with its kind, side, partner and the
+// primitive that contracts it (its index in the primitive values, and its name).
+void printMuscles(const model::Rig& rig, const model::PrimitiveSet& set)
+{
+  std::cout << "\n"
+            << "muscle                           kind       side    mirror                           primitive\n";
+  for (size_t i = 0; i < rig.muscles.size(); ++i)
+  {
+    const model::Muscle& m = rig.muscles[i];
+    const int primitive = set.layout().ofMuscle(static_cast<int>(i));
+    std::printf("  %-30s %-10s %-7s %-32s %d %s\n", m.name.c_str(), model::muscleKindName(m.kind),
+                model::sideName(m.side), m.mirror.empty() ? "-" : m.mirror.c_str(), primitive,
+                set[primitive].name.c_str());
   }
 }
 
@@ -84,6 +102,10 @@ int runInfo(const InfoOptions& options)
   std::cout << "  expressions  " << doc.library.size() << '\n';
   std::cout << "  clips        " << doc.clips.size() << '\n';
   std::cout << "  morph targets " << face.morphTargets.size() << '\n';
+  if (options.muscles)
+  {
+    printMuscles(face.rig, primitives);
+  }
   if (options.primitives)
   {
     printPrimitives(primitives);
@@ -104,6 +126,8 @@ Runner addInfoCommand(CLI::App& app)
                                                  "triangles, muscles, tags, primitives, ...)");
   options->input.addTo(*command);
   command->add_flag("--primitives,-p", options->primitives, "Also list every primitive");
+  command->add_flag("--muscles,-m", options->muscles,
+                    "Also list every muscle in the rig's order: kind, side, mirror and its primitive");
   command->add_flag("--check", options->check,
                     "Also check the skin for self-intersections, at rest and in each library expression");
   return [command, options]() { return command->parsed() ? runInfo(*options) : -1; };
