@@ -192,6 +192,36 @@ TEST_P(GltfRoundTrip, ExpressionsAndClipFramesAreMorphTargetsAndClipsAnimateThei
   EXPECT_TRUE(found);
 }
 
+// A rig with a sphincter and a sheet among its linear muscles exports like any other: an
+// expression that contracts them is a target holding their evaluated pose.
+TEST_P(GltfRoundTrip, AMixedRigsExpressionIsItsEvaluatedPose)
+{
+  model::Document doc = testing::makeSyntheticDocument({.targetVertices = 3000});
+  model::Muscle mouth;
+  mouth.name = "Orbicularis_Oris";
+  mouth.kind = model::MuscleKind::Sphincter;
+  mouth.sphincter = {{0, -4.5f, 8}, {1, 0, 0}, {0, -0.3f, 1}, 2.5f, 1.2f, 1.5f, model::SphincterProfile::Linear};
+  model::Muscle brow;
+  brow.name = "Frontalis";
+  brow.kind = model::MuscleKind::Sheet;
+  brow.sheet = {{0, 7.7f, 5.8f}, {0, -1, 0.4f}, {0, 0.6f, 1}, 6, 4, 2.5f, 1.5f, 2};
+  doc.face.rig.muscles.insert(doc.face.rig.muscles.begin() + 2, mouth);
+  doc.face.rig.muscles.push_back(brow);
+  doc.library = {};
+  doc.library.add(
+    model::Expression{.name = "Pucker and raise", .values = {{"Orbicularis_Oris", 0.8f}, {"Frontalis", 0.6f}}});
+  doc.clips.clear();
+  const aiScene* scene = exportAndRead(doc);
+  ASSERT_NE(scene, nullptr);
+  const aiMesh* skin = meshNamed(*scene, "face");
+  ASSERT_NE(skin, nullptr);
+  ASSERT_EQ(skin->mNumAnimMeshes, 1u);
+  const Eigen::Matrix3Xf delta =
+    poseDelta(doc.face, model::toValues(doc.library.expressions()[0], doc.buildPrimitives()));
+  ASSERT_GT(delta.cwiseAbs().maxCoeff(), 0.05f) << "the sphincter and the sheet move the face";
+  EXPECT_LE(largestDeltaError(*skin, *skin->mAnimMeshes[0], delta), 1e-5f);
+}
+
 TEST_P(GltfRoundTrip, OptionsLeaveOutClipsExpressionsAndEyes)
 {
   const model::Document& doc = defaultDoc();

@@ -141,7 +141,9 @@ void FaceScene::tagsChanged()
 void FaceScene::setSelectedMuscle(int muscle)
 {
   impl_->selectedMuscle = muscle;
-  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()))
+  // Only a linear muscle's cone and handles are drawn for now: a sphincter or sheet shows none.
+  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()) &&
+      impl_->face.rig.muscles[static_cast<size_t>(muscle)].kind == model::MuscleKind::Linear)
   {
     impl_->highlight.show(impl_->face.rig.muscles[static_cast<size_t>(muscle)], 0.012 * impl_->size);
   }

@@ -60,8 +60,15 @@ void FaceScene::Impl::updateMuscleData()
   for (vtkIdType i = 0; i < m; ++i)
   {
     const model::Muscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
-    points->SetPoint(i, muscle.tail.x(), muscle.tail.y(), muscle.tail.z());
-    const Eigen::Vector3f d = muscle.head - muscle.tail;
+    // Only linear muscles have an arrow for now; a sphincter or sheet keeps its slot (the
+    // contraction colours are by muscle index) as an arrow of no length at its centre, which
+    // draws nothing.
+    const bool linear = muscle.kind == model::MuscleKind::Linear;
+    const Eigen::Vector3f at = linear                                        ? muscle.tail
+                               : muscle.kind == model::MuscleKind::Sphincter ? muscle.sphincter.centre
+                                                                             : muscle.sheet.origin;
+    points->SetPoint(i, at.x(), at.y(), at.z());
+    const Eigen::Vector3f d = linear ? Eigen::Vector3f(muscle.head - muscle.tail) : Eigen::Vector3f::Zero();
     direction->SetTuple3(i, d.x(), d.y(), d.z());
     contraction->SetValue(i, 0.0f);
   }

@@ -56,11 +56,11 @@ Pick FaceScene::Impl::pickMuscleHandle(vtkRenderer* renderer, double x, double y
     double best = handlePixels * handlePixels;
     for (size_t m = 0; m < face.rig.muscles.size(); ++m)
     {
-      if (!display.showMuscles && static_cast<int>(m) != selected)
-      {
-        continue;
-      }
       const model::Muscle& muscle = face.rig.muscles[m];
+      if ((!display.showMuscles && static_cast<int>(m) != selected) || muscle.kind != model::MuscleKind::Linear)
+      {
+        continue; // a sphincter or sheet has no head and tail handles (its own are not drawn yet)
+      }
       for (const auto& [point, kind] :
            {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
       {

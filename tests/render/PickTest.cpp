@@ -78,5 +78,58 @@ TEST_F(Picking, FindsTagsAndMuscleHandles)
   EXPECT_EQ(onHead.index, 0);
 }
 
+// A rig with every kind renders, poses, selects and picks without trouble: only the linear
+// muscles have arrows and handles for now, so a sphincter's or sheet's (unused) head and tail at
+// the origin are never picked, and selecting one shows no linear cone.
+TEST(MixedRigScene, RendersPosesSelectsAndPicksEveryKind)
+{
+  model::Document document = model::defaultDocument({.triangles = 8000});
+  model::Muscle mouth;
+  mouth.name = "Test_Sphincter";
+  mouth.kind = model::MuscleKind::Sphincter;
+  const Eigen::Vector3f front = document.face.mesh.restPositions().col(0);
+  mouth.sphincter.centre = front;
+  mouth.sphincter.semiAxisX = 0.3f;
+  mouth.sphincter.semiAxisY = 0.2f;
+  mouth.sphincter.depth = 0.2f;
+  model::Muscle brow;
+  brow.name = "Test_Sheet";
+  brow.kind = model::MuscleKind::Sheet;
+  brow.sheet.origin = front;
+  document.face.rig.muscles.push_back(mouth);
+  document.face.rig.muscles.push_back(brow);
+  const int first = static_cast<int>(document.face.rig.muscles.size()) - 2;
+
+  FaceScene scene(document.face);
+  OffscreenRenderer renderer(300, 300);
+  scene.addTo(renderer.renderer());
+  applyCameraPreset(renderer.renderer(), CameraPreset::Front);
+  DisplaySettings display;
+  display.showMuscles = true;
+  scene.setDisplay(display);
+  model::PrimitiveValues values = document.buildPrimitives().defaults();
+  values[static_cast<size_t>(first)] = 0.8f;
+  values[static_cast<size_t>(first) + 1] = -0.5f;
+  model::PosedFace posed;
+  model::PoseEvaluator(document.face).evaluate(values, posed);
+  EXPECT_TRUE(posed.positions.allFinite());
+  scene.setPose(posed, values);
+  scene.rigChanged();
+  for (int m = 0; m < static_cast<int>(document.face.rig.muscles.size()); ++m)
+  {
+    scene.setSelectedMuscle(m);
+    renderer.render();
+  }
+  renderer.renderToCompletion();
+
+  vtkRenderer* r = renderer.renderer();
+  r->SetWorldPoint(0, 0, 0, 1.0);
+  r->WorldToDisplay();
+  const Pick atOrigin = scene.pick(r, r->GetDisplayPoint()[0], r->GetDisplayPoint()[1]);
+  EXPECT_TRUE(atOrigin.index < first ||
+              (atOrigin.kind != Pick::Kind::MuscleHead && atOrigin.kind != Pick::Kind::MuscleTail))
+    << "picked muscle " << atOrigin.index;
+}
+
 } // namespace
 } // namespace mien::render
