@@ -119,6 +119,16 @@ int main(int argc, char** argv)
   // A coarse head keeps the seed small; libFuzzer's inputs grow no larger than its seeds.
   const Document doc = defaultDocument({.triangles = 200});
   write("project", "default.mien", projectToText(doc));
+  Document everyKind = doc; // a sphincter and a sheet after the linear muscles: the kinds' fields
+  Muscle mouth;
+  mouth.name = "Orbicularis_Oris";
+  mouth.kind = MuscleKind::Sphincter;
+  Muscle brow;
+  brow.name = "Frontalis";
+  brow.kind = MuscleKind::Sheet;
+  everyKind.face.rig.muscles.push_back(mouth);
+  everyKind.face.rig.muscles.push_back(brow);
+  write("project", "every-kind.mien", projectToText(everyKind));
   Document meshOnly = doc; // the smallest valid project: the skin and an empty rig
   meshOnly.face.rig.muscles.clear();
   meshOnly.face.tags = {};
