@@ -337,12 +337,17 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
   const Fixed fixed = fixedValues(face, values);
   const TriangleMesh& mesh = face.mesh;
   out.positions = mesh.restPositions();
-  for (const AnyMuscleKernel& kernel : activeKernels(face.rig, values))
+  for (const AnyMuscleKernel& anyKernel : activeKernels(face.rig, values))
   {
-    for (int v = 0; v < mesh.vertexCount(); ++v)
-    {
-      displace(kernel, out.positions.col(v).data());
-    }
+    // The kind is chosen once per muscle, not per vertex: the plain loop stays as plain as it was.
+    std::visit(
+      [&](const auto& kernel) {
+        for (int v = 0; v < mesh.vertexCount(); ++v)
+        {
+          kernel.displace(out.positions.col(v).data());
+        }
+      },
+      anyKernel);
   }
   rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions, nullptr);
   rotateTag<false>(face, face.rig.leftEyelid, fixed.leftEyelid, out.positions, nullptr);
