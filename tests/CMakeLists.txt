@@ -16,7 +16,10 @@ add_executable(mien_model_tests
   ExpressionTest.cpp
   HeadGeneratorTest.cpp
   LimitsTest.cpp
+  MuscleKindsFileTest.cpp
   MuscleTest.cpp
+  SheetMuscleTest.cpp
+  SphincterMuscleTest.cpp
   ObjFileTest.cpp
   PoseEvaluatorTest.cpp
   ProjectFileTest.cpp
