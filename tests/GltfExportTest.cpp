@@ -208,8 +208,10 @@ TEST_P(GltfRoundTrip, AMixedRigsExpressionIsItsEvaluatedPose)
   doc.face.rig.muscles.insert(doc.face.rig.muscles.begin() + 2, mouth);
   doc.face.rig.muscles.push_back(brow);
   doc.library = {};
-  doc.library.add(
-    model::Expression{.name = "Pucker and raise", .values = {{"Orbicularis_Oris", 0.8f}, {"Frontalis", 0.6f}}});
+  doc.library.add(model::Expression{.name = "Pucker and raise",
+                                    .description = {},
+                                    .tags = {},
+                                    .values = {{"Orbicularis_Oris", 0.8f}, {"Frontalis", 0.6f}}});
   doc.clips.clear();
   const aiScene* scene = exportAndRead(doc);
   ASSERT_NE(scene, nullptr);
