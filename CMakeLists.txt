@@ -16,6 +16,7 @@ endif()
 option(MIEN_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(MIEN_BUILD_BENCHMARKS "Build mien_bench (Google Benchmark)" ON)
 option(MIEN_BUILD_FUZZERS "Build the libFuzzer targets in fuzz/ (clang; preset \"fuzz\")" OFF)
+option(MIEN_BUILD_PYTHON "Build the Python module (`import mien`, pybind11) and its tests" ON)
 
 # ccache when the machine has it: a second build of the same sources (another clone, the
 # sanitizer preset after a clean) then costs seconds. Paths are made relative to the source tree
@@ -57,6 +58,9 @@ add_subdirectory(app)
 if(MIEN_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(MIEN_BUILD_PYTHON)
+  add_subdirectory(python) # after enable_testing(): it adds the module's tests
 endif()
 if(MIEN_BUILD_BENCHMARKS)
   add_subdirectory(bench)

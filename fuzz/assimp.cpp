@@ -1,8 +1,9 @@
 // The Assimp importer (AssimpImporter.cpp) through its plugin entry point. The first byte of the
 // input picks the format (the file's extension, by which Assimp chooses its reader; '0' is the
 // first); the rest is the file. One target so covers glTF, GLB, COLLADA, FBX, 3DS, AC3D and OBJ
-// (the last is ours to read, but `--importer assimp` can force it). DirectX .x is no longer among
-// them: this target found Assimp crashing on it, and the importer now refuses it unread. What is
+// (the last is ours to read, but `--importer assimp` can force it). This target found Assimp
+// crashing on DirectX .x and on an FBX connected to itself; the importer now reads every file in a
+// child process first (AssimpProbe.h), so a crash inside Assimp is a refusal here. What is
 // accepted must save as a project and load back the same (MeshFuzz.h).
 //
 // Debian's Assimp is not instrumented: libFuzzer sees coverage of our code only (the scene

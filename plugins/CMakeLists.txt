@@ -12,6 +12,7 @@ find_package(assimp REQUIRED)
 add_library(mien_plugin_meshes STATIC
   meshes/AssimpImporter.cpp
   meshes/AssimpLog.cpp
+  meshes/AssimpProbe.cpp
   meshes/AssimpScene.cpp
   meshes/OffReader.cpp
   meshes/PolygonMeshImporters.cpp

@@ -790,52 +790,93 @@ TEST_F(MeshImport, AHugeMorphTargetDeltaIsRefused)
             path.string() + ": morph target \"smile\" vertex 0: a delta is not a finite number");
 }
 
-// Found by fuzzing (fuzz/assimp.cpp): Debian's Assimp 5.2.5 dereferences a null pointer reading
-// this DirectX file (a MeshMaterialList whose material is an unknown object), a crash no try can
-// catch. DirectX is refused before Assimp sees the file, by extension or by its "xof " signature.
-TEST_F(MeshImport, DirectXIsRefusedBeforeAssimpSeesIt)
+// Found by fuzzing (fuzz/assimp.cpp): Debian's Assimp 5.2.5 crashes on some malformed files, a
+// crash no try can catch: this DirectX file (a MeshMaterialList whose material is an unknown
+// object: a null pointer) and an FBX whose model is connected to itself (endless recursion). Each
+// file is first read by Assimp in a child process (AssimpProbe.h): such a file is refused by name,
+// the program lives on, and valid DirectX files open again.
+const std::string malformedDirectX = "xof 0303txt 0032\n"
+                                     "Frame root {\n"
+                                     " FrameTransformMatrix { 1.0,0.0,0.0,0.0, 0.0,1.0,0.0,0.0, 0.0,0.0,1.0,0.0, "
+                                     "0.0,0.0,0.0,1.0;; }\n"
+                                     " Mesh tri {\n"
+                                     "  4;\n"
+                                     "  0.0;0.0;0.0;,\n"
+                                     "  1.0;0.0;0.0;,\n"
+                                     "  1.0;1.0;0.0;,\n"
+                                     "  0.0;1.0;0.0;;\n"
+                                     "  2;\n"
+                                     "  3;0,1,2;,\n"
+                                     "  4;0,1,2,3;;\n"
+                                     "  MeshMaterialList {\n"
+                                     "   1;\n"
+                                     "   2;\n"
+                                     "   0,\n"
+                                     "   0;;\n"
+                                     "   \"animations\"n {\n"
+                                     "    0.8;0.6;0.=;1.0;;\n"
+                                     "    10.0;\n"
+                                     "    0.0;0.0;0.0;;\n"
+                                     "    0.0;0.0;0.0;;\n"
+                                     "   }\n"
+                                     "  }\n"
+                                     "  MeshTextureCoords {\n"
+                                     "   4;\n"
+                                     "   0.0;0.0;,\n"
+                                     "   1.0;0.0;,\n"
+                                     "   1.0;1.0;,\n"
+                                     "   0.0;1.0;;\n"
+                                     "  }\n"
+                                     " }\n"
+                                     "}\n";
+
+// "(Segmentation fault)" in a plain build; under AddressSanitizer, which catches the signal in the
+// child and exits, "(exit status 1)".
+void expectCrashRefused(const std::string& message, const fs::path& path)
 {
-  const std::string malformed =
-    "xof 0303txt 0032\n"
-    "Frame root {\n"
-    " FrameTransformMatrix { 1.0,0.0,0.0,0.0, 0.0,1.0,0.0,0.0, 0.0,0.0,1.0,0.0, 0.0,0.0,0.0,1.0;; }\n"
-    " Mesh tri {\n"
-    "  4;\n"
-    "  0.0;0.0;0.0;,\n"
-    "  1.0;0.0;0.0;,\n"
-    "  1.0;1.0;0.0;,\n"
-    "  0.0;1.0;0.0;;\n"
-    "  2;\n"
-    "  3;0,1,2;,\n"
-    "  4;0,1,2,3;;\n"
-    "  MeshMaterialList {\n"
-    "   1;\n"
-    "   2;\n"
-    "   0,\n"
-    "   0;;\n"
-    "   \"animations\"n {\n"
-    "    0.8;0.6;0.=;1.0;;\n"
-    "    10.0;\n"
-    "    0.0;0.0;0.0;;\n"
-    "    0.0;0.0;0.0;;\n"
-    "   }\n"
-    "  }\n"
-    "  MeshTextureCoords {\n"
-    "   4;\n"
-    "   0.0;0.0;,\n"
-    "   1.0;0.0;,\n"
-    "   1.0;1.0;,\n"
-    "   0.0;1.0;;\n"
-    "  }\n"
-    " }\n"
-    "}\n";
-  EXPECT_THROW(registry_.importerFor(write("face.x", malformed)), std::runtime_error);
-  for (const char* name : {"face.x", "face.X", "face.gltf", "face.bin"})
+  const std::string start =
+    path.string() + ": Assimp (Debian's 5.2.5, which reads this format) crashed reading the file (";
+  const std::string end = "): it is malformed in a way Assimp does not check, and is refused";
+  EXPECT_EQ(message.rfind(start, 0), 0u) << message;
+  EXPECT_TRUE(message.size() > end.size() && message.compare(message.size() - end.size(), end.size(), end) == 0)
+    << message;
+}
+
+TEST_F(MeshImport, AFileThatCrashesAssimpIsRefusedAndTheProgramLivesOn)
+{
+  for (const char* name : {"face.x", "face.X"})
   {
-    const fs::path path = write(name, malformed);
-    EXPECT_EQ(errorOf(path, "assimp"), path.string() + ": DirectX .x files are not read: Debian's Assimp 5.2.5 "
-                                                       "crashes on some malformed ones");
+    const fs::path path = write(name, malformedDirectX);
+    EXPECT_EQ(registry_.importerFor(path).name(), "assimp");
+    expectCrashRefused(errorOf(path), path);
   }
+}
+
+// The FBX the fuzzer made of our seed (fuzz/corpus/assimp/triangle.fbx, its first byte the
+// target's format choice): the mesh's model connected to itself. Assimp recursed until the stack
+// ran out, and Mien crashed with it.
+TEST_F(MeshImport, AnFbxWhoseModelIsConnectedToItselfIsRefused)
+{
+  std::ifstream seed(std::string(MIEN_SOURCE_DIR) + "/fuzz/corpus/assimp/triangle.fbx", std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(seed)), std::istreambuf_iterator<char>());
+  ASSERT_GT(text.size(), 1u);
+  text.erase(0, 1);
+  const std::string from = "C: \"OO\",1000,2000";
+  ASSERT_NE(text.find(from), std::string::npos);
+  EXPECT_EQ(import(write("triangle.fbx", text)).document.face.mesh.triangleCount(), 2); // the seed opens
+  text.replace(text.find(from), from.size(), "C: \"OO\",2000,2000");
+  const fs::path path = write("looped.fbx", text);
+  expectCrashRefused(errorOf(path), path);
+}
+
+TEST_F(MeshImport, AValidDirectXFileOpens)
+{
+  std::string valid = malformedDirectX;
+  const size_t list = valid.find("  MeshMaterialList {");
+  valid.erase(list, valid.find("  MeshTextureCoords {") - list);
+  const ImportResult r = import(write("quad.x", valid));
+  EXPECT_EQ(r.document.face.mesh.vertexCount(), 4);
+  EXPECT_EQ(r.document.face.mesh.triangleCount(), 3); // the triangle, and the quad as two
 }
 
 TEST_F(MeshImport, AssimpErrorsNameTheFile)

@@ -18,6 +18,7 @@
 #include "meshes/MeshImporters.h"
 
 #include "meshes/AssimpLog.h"
+#include "meshes/AssimpProbe.h"
 #include "meshes/AssimpScene.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonText.h"
@@ -43,25 +44,6 @@ namespace
 // The formats our specific importers read: Assimp does not claim them (it can still be forced
 // by name with --importer assimp).
 const std::set<std::string> ownFormats = {".obj", ".ply", ".stl", ".off", ".mien", ".dat"};
-
-// DirectX .x: Debian's Assimp 5.2.5 dereferences a null pointer on some malformed files (found by
-// fuzzing, fuzz/assimp.cpp: a MeshMaterialList whose material is an unknown object), a crash no
-// try can catch. Not claimed, and refused before Assimp sees the file, by extension or by the
-// "xof " signature Assimp would recognise under any other name.
-bool isDirectX(const std::filesystem::path& path)
-{
-  std::string extension = path.extension().string();
-  std::transform(extension.begin(), extension.end(), extension.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension == ".x")
-  {
-    return true;
-  }
-  std::ifstream in(path, std::ios::binary);
-  char head[4] = {};
-  in.read(head, sizeof head);
-  return in.gcount() == 4 && std::string_view(head, 4) == "xof ";
-}
 
 // What the file's names say, counted for the warnings.
 struct NameCounts
@@ -316,7 +298,7 @@ std::string textureOf(const aiMaterial& material)
   return {};
 }
 
-// Refuses what is not a file, is too large, or is DirectX .x (isDirectX), before Assimp reads it.
+// Refuses what is not a file or is too large, before Assimp reads it.
 void checkReadable(const std::filesystem::path& path, const std::string& name)
 {
   std::error_code error;
@@ -327,11 +309,6 @@ void checkReadable(const std::filesystem::path& path, const std::string& name)
   if (std::filesystem::file_size(path, error) > model::limits::maxFileBytes)
   {
     throw model::FileFormatError(name + ": larger than " + std::to_string(model::limits::maxFileBytes) + " bytes");
-  }
-  if (isDirectX(path))
-  {
-    throw model::FileFormatError(name + ": DirectX .x files are not read: Debian's Assimp 5.2.5 crashes on some "
-                                        "malformed ones");
   }
 }
 
@@ -524,7 +501,7 @@ public:
       {
         extension.erase(0, 1);
       }
-      if (!extension.empty() && !ownFormats.count(extension) && extension != ".x")
+      if (!extension.empty() && !ownFormats.count(extension))
       {
         extensions_.push_back(extension);
       }
@@ -543,10 +520,12 @@ public:
   {
     const std::string name = path.string();
     checkReadable(path, name);
-    const meshes::AssimpLog log; // Assimp's own messages become warnings, never printed
+    constexpr unsigned flags =
+      aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_ValidateDataStructure;
+    meshes::probeAssimpInChild(name, name, flags); // a file that crashes Assimp is refused (AssimpProbe.h)
+    const meshes::AssimpLog log;                   // Assimp's own messages become warnings, never printed
     Assimp::Importer importer;
-    const aiScene* scene = importer.ReadFile(name, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices |
-                                                     aiProcess_ValidateDataStructure);
+    const aiScene* scene = importer.ReadFile(name, flags);
     if (scene == nullptr)
     {
       throw model::FileFormatError(name + ": " + importer.GetErrorString());
