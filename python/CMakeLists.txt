@@ -9,7 +9,7 @@ if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
 endif()
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development.Module Development.Embed)
 find_package(pybind11 CONFIG REQUIRED) # uses the Python3 found above
-pybind11_add_module(mien_python MienModule.cpp)
+pybind11_add_module(mien_python NO_EXTRAS MienModule.cpp) # no LTO: the module is glue
 set_target_properties(mien_python PROPERTIES OUTPUT_NAME mien LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 target_link_libraries(mien_python PRIVATE mien_app_common mien::render)
 mien_set_warnings(mien_python)
