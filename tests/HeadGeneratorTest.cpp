@@ -11,6 +11,7 @@
 #include <cmath>
 #include <map>
 #include <set>
+#include <tuple>
 
 namespace mien::model
 {
@@ -135,10 +136,15 @@ TEST(HeadGenerator, IsDeterministic)
 TEST(HeadGenerator, RigFollowsTheFace)
 {
   const Face face = generateHead({.triangles = 8000});
-  ASSERT_EQ(face.rig.muscles.size(), 18u);
-  EXPECT_EQ(PrimitiveSet(face.rig).size(), 27);
+  // Waters' 18, the 16 linear muscles FACS adds (8 pairs), the mouth's 2 sphincters and the eyes' 2.
+  ASSERT_EQ(face.rig.muscles.size(), 38u);
+  EXPECT_EQ(PrimitiveSet(face.rig).size(), 47);
   for (const LinearMuscle& m : face.rig.muscles)
   {
+    if (m.kind != MuscleKind::Linear)
+    {
+      continue;
+    }
     // Heads in the skin: within a couple of millimetres of a skin vertex.
     const float nearest = (face.mesh.restPositions().colwise() - m.head).colwise().norm().minCoeff();
     EXPECT_LT(nearest, 4.0f) << m.name;
@@ -350,6 +356,311 @@ TEST(HeadGenerator, NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
       EXPECT_TRUE(found.empty()) << e.name << ": " << found.size() << " pairs, first triangles " << found.front().first
                                  << " and " << found.front().second;
     }
+  }
+}
+
+} // namespace
+} // namespace mien::model
+
+// The muscles the default face gained beyond Waters' 18 (docs/default-face.md): their kind, side
+// and order, their mirroring, and that each moves the skin where its action unit says.
+namespace mien::model
+{
+namespace
+{
+
+struct Expected
+{
+  const char* name;
+  MuscleKind kind;
+  Side side;
+};
+
+TEST(DefaultFaceMuscles, ExistWithTheirKindAndSideLinearBeforeSphincters)
+{
+  const Face face = generateHead({.triangles = 4000});
+  const std::vector<std::pair<std::string, Expected>> table{
+    {"Left_Levator_Labii_Superioris", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Levator_Labii_Superioris", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Depressor_Labii_Inferioris", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Depressor_Labii_Inferioris", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Mentalis", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Mentalis", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Risorius", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Risorius", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Buccinator", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Buccinator", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Zygomaticus_Minor", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Zygomaticus_Minor", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Levator_Anguli_Oris", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Levator_Anguli_Oris", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Left_Procerus", {nullptr, MuscleKind::Linear, Side::Left}},
+    {"Right_Procerus", {nullptr, MuscleKind::Linear, Side::Right}},
+    {"Orbicularis_Oris", {nullptr, MuscleKind::Sphincter, Side::Centre}},
+    {"Orbicularis_Oris_Marginalis", {nullptr, MuscleKind::Sphincter, Side::Centre}},
+    {"Left_Orbicularis_Oculi", {nullptr, MuscleKind::Sphincter, Side::Left}},
+    {"Right_Orbicularis_Oculi", {nullptr, MuscleKind::Sphincter, Side::Right}},
+  };
+  const PrimitiveSet set(face.rig);
+  for (const auto& [name, want] : table)
+  {
+    SCOPED_TRACE(name);
+    const int i = face.rig.findMuscle(name);
+    ASSERT_GE(i, 18) << "after Waters' 18, which keep their places";
+    const Muscle& m = face.rig.muscles[static_cast<size_t>(i)];
+    EXPECT_EQ(m.kind, want.kind);
+    EXPECT_EQ(m.side, want.side);
+    EXPECT_FALSE(shapeFault(m).has_value());
+    EXPECT_TRUE(set.find(name).has_value()) << "one primitive, named by the muscle";
+    if (want.side == Side::Centre)
+    {
+      EXPECT_TRUE(m.mirror.empty());
+      EXPECT_EQ(m.sphincter.centre.x(), 0.0f) << "a centre muscle lies on the midline";
+    }
+    else
+    {
+      EXPECT_EQ(face.rig.muscles[static_cast<size_t>(face.rig.findMuscle(m.mirror))].mirror, name);
+      // The face's left is +x.
+      const float x = m.kind == MuscleKind::Linear ? m.head.x() : m.sphincter.centre.x();
+      EXPECT_EQ(x > 0, want.side == Side::Left);
+    }
+  }
+  // Every linear muscle acts before every sphincter: the rings close on the lips and lids where
+  // the linear muscles left them.
+  bool sphincterSeen = false;
+  for (const Muscle& m : face.rig.muscles)
+  {
+    sphincterSeen = sphincterSeen || m.kind == MuscleKind::Sphincter;
+    EXPECT_FALSE(sphincterSeen && m.kind == MuscleKind::Linear) << m.name << " comes after a sphincter";
+  }
+}
+
+TEST(DefaultFaceMuscles, EachPairMirrorsExactlyAcrossTheMidline)
+{
+  for (const HeadParameters& p : {HeadParameters{.triangles = 2000},
+                                  HeadParameters{.size = 0.9f, .faceWidth = 1.1f, .jawWidth = 1.2f, .triangles = 2000}})
+  {
+    const Face face = generateHead(p);
+    for (size_t i = 18; i < face.rig.muscles.size(); ++i)
+    {
+      const Muscle& m = face.rig.muscles[i];
+      if (m.side != Side::Left)
+      {
+        continue;
+      }
+      SCOPED_TRACE(m.name);
+      const int partner = face.rig.findMuscle(m.mirror);
+      ASSERT_GE(partner, 0);
+      Muscle reflected = reflectedAcrossX(m);
+      const Muscle& right = face.rig.muscles[static_cast<size_t>(partner)];
+      reflected.name = right.name;
+      reflected.side = right.side;
+      reflected.mirror = right.mirror;
+      EXPECT_EQ(reflected, right);
+    }
+  }
+}
+
+// The skin vertex on the front (z > 0) nearest (x, y), across the view: -1 if none within 4 mm.
+int frontVertexNear(const Face& face, float x, float y)
+{
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  int best = -1;
+  float bestDistance = 4.0f;
+  for (int v = 0; v < rest.cols(); ++v)
+  {
+    const float d = std::hypot(rest(0, v) - x, rest(1, v) - y);
+    if (rest(2, v) > 0 && d < bestDistance)
+    {
+      best = v;
+      bestDistance = d;
+    }
+  }
+  return best;
+}
+
+PosedFace posedWith(const Face& face, std::initializer_list<std::pair<const char*, float>> values)
+{
+  const PrimitiveSet set(face.rig);
+  PrimitiveValues v = set.defaults();
+  for (const auto& [name, value] : values)
+  {
+    const auto i = set.find(name);
+    EXPECT_TRUE(i.has_value()) << name;
+    if (i)
+    {
+      v[static_cast<size_t>(*i)] = value;
+    }
+  }
+  PosedFace posed;
+  PoseEvaluator(face).evaluate(v, posed);
+  return posed;
+}
+
+// The mouth seam's vertices (both copies of each): the mouth's corners are its ends.
+std::vector<int> mouthLine(const Face& face)
+{
+  std::vector<int> line;
+  for (const auto& [a, b] : seamPairs(face.mesh))
+  {
+    line.insert(line.end(), {a, b});
+  }
+  return line;
+}
+
+float mouthWidth(const Face& face, const Eigen::Matrix3Xf& positions)
+{
+  float lo = 1e9f;
+  float hi = -1e9f;
+  for (int v : mouthLine(face))
+  {
+    lo = std::min(lo, positions(0, v));
+    hi = std::max(hi, positions(0, v));
+  }
+  return hi - lo;
+}
+
+int leftCorner(const Face& face)
+{
+  int corner = -1;
+  for (int v : mouthLine(face))
+  {
+    if (corner < 0 || face.mesh.restPositions()(0, v) > face.mesh.restPositions()(0, corner))
+    {
+      corner = v;
+    }
+  }
+  return corner;
+}
+
+TEST(DefaultFaceMuscles, OrbicularisOculiRaisesTheCheekAndTheLowerLidAndNarrowsTheEye)
+{
+  const Face face = generateHead({.triangles = 12000});
+  const Eigen::Vector3f eye = face.rig.leftEyeCentre;
+  const int cheek = frontVertexNear(face, eye.x(), -14.0f);
+  const int rightCheek = frontVertexNear(face, -eye.x(), -14.0f);
+  // The lower and upper rims of the left opening, below and above the eye's middle.
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  int lower = -1;
+  int upper = -1;
+  for (int v = 0; v < rest.cols(); ++v)
+  {
+    if (std::fabs(rest(0, v) - eye.x()) > 1.5f || rest(2, v) < eye.z() + 5.0f)
+    {
+      continue;
+    }
+    if (rest(1, v) < 0 && (lower < 0 || rest(1, v) > rest(1, lower)))
+    {
+      lower = v;
+    }
+    if (rest(1, v) > 0 && (upper < 0 || rest(1, v) < rest(1, upper)))
+    {
+      upper = v;
+    }
+  }
+  ASSERT_GE(cheek, 0);
+  ASSERT_GE(lower, 0);
+  ASSERT_GE(upper, 0);
+  const PosedFace posed = posedWith(face, {{"Left_Orbicularis_Oculi", 0.4f}});
+  const Eigen::Matrix3Xf moved = posed.positions - rest;
+  EXPECT_GT(moved(1, cheek), 1.0f) << "the cheek below the eye rises";
+  EXPECT_GT(moved(1, lower), 0.4f) << "the lower lid rises";
+  const float opening = rest(1, upper) - rest(1, lower);
+  const float narrowed = posed.positions(1, upper) - posed.positions(1, lower);
+  EXPECT_LT(narrowed, 0.85f * opening) << "the eye narrows";
+  EXPECT_GT(narrowed, 0.2f * opening) << "but does not close at a smile's contraction";
+  EXPECT_EQ(moved.col(rightCheek).norm(), 0.0f) << "the left ring does not reach the right eye";
+}
+
+TEST(DefaultFaceMuscles, TheMirroredPartnerMovesTheMirroredSkin)
+{
+  const Face face = generateHead({.triangles = 12000});
+  const Eigen::Vector3f eye = face.rig.leftEyeCentre;
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  for (const auto& [muscle, x, y] :
+       {std::tuple{"Orbicularis_Oculi", eye.x(), -14.0f}, std::tuple{"Levator_Labii_Superioris", 10.0f, -63.0f},
+        std::tuple{"Risorius", 24.0f, -71.0f}})
+  {
+    SCOPED_TRACE(muscle);
+    const int left = frontVertexNear(face, x, y);
+    const int right = frontVertexNear(face, -rest(0, left), rest(1, left));
+    ASSERT_GE(right, 0);
+    ASSERT_LT((rest.col(right) - Eigen::Vector3f(-rest(0, left), rest(1, left), rest(2, left))).norm(), 1e-3f)
+      << "the skin is symmetric here";
+    const Eigen::Vector3f l =
+      posedWith(face, {{(std::string("Left_") + muscle).c_str(), 0.8f}}).positions.col(left) - rest.col(left);
+    const Eigen::Vector3f r =
+      posedWith(face, {{(std::string("Right_") + muscle).c_str(), 0.8f}}).positions.col(right) - rest.col(right);
+    EXPECT_GT(l.norm(), 0.3f);
+    EXPECT_NEAR(l.x(), -r.x(), 1e-4f);
+    EXPECT_NEAR(l.y(), r.y(), 1e-4f);
+    EXPECT_NEAR(l.z(), r.z(), 1e-4f);
+  }
+}
+
+TEST(DefaultFaceMuscles, TheMouthsSphinctersNarrowTheMouthOrPressTheLips)
+{
+  const Face face = generateHead({.triangles = 12000});
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  const float width = mouthWidth(face, rest);
+  ASSERT_GT(width, 40.0f);
+  const int upperLip = frontVertexNear(face, 0.0f, -65.0f);
+  const int lowerLip = frontVertexNear(face, 0.0f, -75.0f);
+  {
+    const PosedFace pucker = posedWith(face, {{"Orbicularis_Oris", 0.6f}});
+    EXPECT_LT(mouthWidth(face, pucker.positions), 0.8f * width) << "the ring narrows the mouth";
+    EXPECT_LT(pucker.positions(1, upperLip), rest(1, upperLip));
+    EXPECT_GT(pucker.positions(1, lowerLip), rest(1, lowerLip));
+  }
+  {
+    const PosedFace pressed = posedWith(face, {{"Orbicularis_Oris_Marginalis", 0.8f}});
+    EXPECT_NEAR(mouthWidth(face, pressed.positions), width, 0.05f) << "pressing does not narrow the mouth";
+    EXPECT_LT(pressed.positions(1, upperLip), rest(1, upperLip) - 0.8f) << "the upper lip presses down";
+    EXPECT_GT(pressed.positions(1, lowerLip), rest(1, lowerLip) + 0.8f) << "the lower lip presses up";
+    for (const auto& [a, b] : seamPairs(face.mesh))
+    {
+      EXPECT_LT((pressed.positions.col(a) - pressed.positions.col(b)).norm(), 1e-5f) << "the mouth stays closed";
+    }
+  }
+}
+
+// Each linear muscle FACS adds moves a point of the skin its way at contraction 1 (left side; the
+// right is its mirror, tested above): (muscle, x, y at size 1, the direction, the least move in mm).
+TEST(DefaultFaceMuscles, EachLinearMuscleMovesTheSkinItsActionUnitMoves)
+{
+  const Face face = generateHead({.triangles = 12000});
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  const int corner = leftCorner(face);
+  const Eigen::Vector2f c = rest.col(corner).head<2>();
+  const Eigen::Vector3f up = Eigen::Vector3f::UnitY();
+  const Eigen::Vector3f out = Eigen::Vector3f::UnitX(); // towards the face's left
+  const Eigen::Vector3f back = -Eigen::Vector3f::UnitZ();
+  for (const auto& [muscle, x, y, direction, least] : {
+         std::tuple{"Left_Levator_Labii_Superioris", 10.0f, -63.0f, up, 1.5f}, // AU10: the upper lip up
+         std::tuple{"Left_Depressor_Labii_Inferioris", 10.0f, -77.0f, Eigen::Vector3f(-up), 1.0f}, // AU16
+         std::tuple{"Left_Mentalis", 5.5f, -108.0f, up, 1.0f},                                     // AU17: chin up
+         std::tuple{"Left_Risorius", c.x(), c.y(), out, 1.5f},                                     // AU20
+         std::tuple{"Left_Buccinator", c.x(), c.y(), back, 0.5f},                                  // AU14
+         std::tuple{"Left_Zygomaticus_Minor", 19.0f, -65.0f, up, 1.0f},                            // AU11
+         std::tuple{"Left_Levator_Anguli_Oris", c.x(), c.y(), up, 1.0f},                           // AU13
+         std::tuple{"Left_Procerus", 11.0f, 15.0f, Eigen::Vector3f(-up), 1.0f},                    // AU4
+       })
+  {
+    SCOPED_TRACE(muscle);
+    const int v = frontVertexNear(face, x, y);
+    ASSERT_GE(v, 0);
+    const Eigen::Vector3f moved = posedWith(face, {{muscle, 1.0f}}).positions.col(v) - rest.col(v);
+    EXPECT_GT(moved.dot(direction), least) << "moved by " << moved.transpose();
+    // The left muscle leaves the right side alone, but for the mentalis and the procerus, which
+    // lie beside the midline and reach across it a little.
+    if (x < 8.0f)
+    {
+      continue;
+    }
+    const int mirrored = frontVertexNear(face, -rest(0, v), rest(1, v));
+    ASSERT_GE(mirrored, 0);
+    EXPECT_LT((posedWith(face, {{muscle, 1.0f}}).positions.col(mirrored) - rest.col(mirrored)).norm(),
+              0.3f * moved.norm());
   }
 }
 

@@ -5,8 +5,9 @@
 // feature offsets (brow, eye sockets, nose, cheeks, lips, chin); the eye openings are cut and
 // their rims wrapped round the eyeballs so the lids can close over them; the mouth is a seam of
 // doubled vertices between the lips. Regions the generator knows become the rig: weighted jaw
-// and eyelid tags, eye centres, jaw hinge, neck pivot and Waters' 18 muscles placed from its
-// landmarks. Units are millimetres; the face looks along +z, +y up, its left is +x.
+// and eyelid tags, eye centres, jaw hinge, neck pivot and 38 muscles placed from its landmarks
+// (Waters' 18, 16 more linear ones and 4 sphincters; docs/default-face.md). Units are
+// millimetres; the face looks along +z, +y up, its left is +x.
 
 #include "model/rig/Face.h"
 

@@ -230,6 +230,151 @@ void placeMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
   }
 }
 
+// The muscles FACS needs that Waters' 18 lack (docs/default-face.md has the table): linear ones
+// of one side, placed from this head's landmarks (mm at size 1, x towards the face's own side):
+// the mouth (its corners at (mouthHalfWidth, mouthY)), the eye centres (eyeX, 0), the chin and
+// the cheekbones. Heads in the skin, tails `tailDepth` under it.
+struct FacsSpot
+{
+  const char* name;
+  Eigen::Vector2f head, tail;
+  float tailDepth, zone, startFraction;
+  float scale = 1.0f;
+};
+
+std::vector<FacsSpot> facsSpots(const HeadBuilder& h, const HeadParameters& p)
+{
+  const float corner = h.mouthHalfWidth_;
+  const float mouth = h.mouthY_;
+  const float eye = h.eyeX_;
+  const float cheekbone = 47.0f * p.faceWidth; // HeadShape's cheekbone bump
+  return {
+    // AU10: from the infraorbital margin below the pupil to the upper lip between the philtrum
+    // and the corner (medial to Waters' Labii_Nasi, which inserts nearer the corner).
+    {"Levator_Labii_Superioris", {0.4f * corner, mouth + 7.0f}, {0.75f * eye, -13.0f}, 8, 30, 0.03f},
+    // AU16: from the mandible's oblique line, between the symphysis and the mental foramen, to
+    // the lower lip's skin: down and a little out.
+    {"Depressor_Labii_Inferioris", {0.4f * corner, mouth - 7.0f}, {0.8f * corner, h.chinY_ + 10.0f}, 8, 35, 0.03f},
+    // AU17: from the incisive fossa below the lower incisors to the skin of the chin: lifts the
+    // chin boss and wrinkles it.
+    {"Mentalis", {0.22f * corner, h.chinY_ + 6.0f}, {0.22f * corner, mouth - 15.0f}, 10, 40, 0.03f},
+    // AU20: from the fascia over the masseter to the corner: pulls it straight out.
+    // Short and nearly in the skin, so it is scaled up to stretch the lips about as far as the
+    // zygomaticus major lifts them.
+    {"Risorius", {corner + 1.0f, mouth - 1.0f}, {corner + 0.6f * cheekbone, mouth - 4.0f}, 4, 35, 0.03f, 1.6f},
+    // AU14: from deep behind the corner (the molars' alveoli, the pterygomandibular raphe) to the
+    // modiolus: pulls the corner back into the cheek, the dimple.
+    {"Buccinator", {corner + 2.0f, mouth}, {corner + 12.0f, mouth}, 26, 30, 0.03f, 1.5f},
+    // AU11: from the zygomatic bone, medial to the zygomaticus major's origin, to the upper lip
+    // beside the corner: up and out, deepening the nasolabial fold.
+    {"Zygomaticus_Minor", {0.75f * corner, mouth + 5.0f}, {0.88f * cheekbone, -24.0f}, 8, 30, 0.03f},
+    // AU13: from the canine fossa below the infraorbital foramen to the corner from above: pulls
+    // the corner up, sharply.
+    {"Levator_Anguli_Oris", {0.92f * corner, mouth + 3.0f}, {0.85f * corner, mouth + 30.0f}, 14, 30, 0.03f, 1.5f},
+    // AU4 (with the corrugator): the procerus, from the nasal bone to the skin between the brows,
+    // standing for the depressor supercilii too: pulls the inner brows and the glabella down.
+    {"Procerus", {0.35f * eye, 15.0f}, {0.12f * eye, -10.0f}, 5, 40, 0.03f},
+  };
+}
+
+// A muscle's right-hand partner: the left one reflected across x = 0, so the pair mirror exactly.
+Muscle rightPartner(const Muscle& left, const std::string& base)
+{
+  Muscle right = reflectedAcrossX(left);
+  right.name = "Right_" + base;
+  right.mirror = left.name;
+  right.side = Side::Right;
+  return right;
+}
+
+void pushPair(Muscle left, const std::string& base, Face& face)
+{
+  left.name = "Left_" + base;
+  left.mirror = "Right_" + base;
+  left.side = Side::Left;
+  Muscle right = rightPartner(left, base);
+  face.rig.muscles.push_back(std::move(left));
+  face.rig.muscles.push_back(std::move(right));
+}
+
+void placeFacsMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
+{
+  const float k = p.size;
+  for (const FacsSpot& spot : facsSpots(h, p))
+  {
+    Muscle m;
+    const Eigen::Vector2f& hd = spot.head;
+    const Eigen::Vector2f& tl = spot.tail;
+    m.head = Eigen::Vector3f(hd.x(), hd.y(), h.skinZ(hd.x(), hd.y())) * k;
+    m.tail = Eigen::Vector3f(tl.x(), tl.y(), h.skinZ(tl.x(), tl.y()) - spot.tailDepth) * k;
+    const float length = (m.head - m.tail).norm();
+    m.falloffEnd = 1.25f * length;
+    m.falloffStart = spot.startFraction * length;
+    m.zoneDegrees = spot.zone;
+    m.scale = spot.scale;
+    pushPair(std::move(m), spot.name, face);
+  }
+}
+
+// The sphincters, after every linear muscle: each ring closes on the lips and lids where the
+// elevators and depressors left them (docs/default-face.md).
+void placeSphincters(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes, Face& face)
+{
+  const float k = p.size;
+  const float corner = h.mouthHalfWidth_;
+  const float mouth = h.mouthY_;
+  const float lipFront = h.skinZ(0.0f, mouth);
+  // Orbicularis oris, pars peripheralis: the ring round the mouth in the face's plane, from under
+  // the nose to the groove above the chin and out past the corners. It squeezes everything
+  // towards the mouth's middle: the mouth narrows (the pucker, the funnel; AU18, AU22, AU23).
+  {
+    Muscle m;
+    m.name = "Orbicularis_Oris";
+    m.kind = MuscleKind::Sphincter;
+    m.sphincter.centre = Eigen::Vector3f(0.0f, mouth, lipFront) * k;
+    m.sphincter.axis = Eigen::Vector3f::UnitX();
+    m.sphincter.normal = Eigen::Vector3f::UnitZ();
+    m.sphincter.semiAxisX = 1.7f * corner * k;
+    m.sphincter.semiAxisY = 22.0f * k;
+    m.sphincter.depth = 34.0f * k; // back past the corners, which lie behind the lips' middle
+    m.sphincter.profile = SphincterProfile::Cosine;
+    face.rig.muscles.push_back(std::move(m));
+  }
+  // Orbicularis oris, pars marginalis: the part under the lips' red, which presses them together
+  // (AU24). Its ellipse is the lips' cross-section (in the mid-sagittal plane, normal along x):
+  // it squeezes the lips towards the mouth line and a little back, and nothing across the mouth;
+  // its depth is the mouth's half-width, so the pressing fades to none at the corners.
+  {
+    Muscle m;
+    m.name = "Orbicularis_Oris_Marginalis";
+    m.kind = MuscleKind::Sphincter;
+    m.sphincter.centre = Eigen::Vector3f(0.0f, mouth, lipFront - 3.0f) * k;
+    m.sphincter.axis = Eigen::Vector3f::UnitY();
+    m.sphincter.normal = Eigen::Vector3f::UnitX();
+    m.sphincter.semiAxisX = 14.0f * k; // vertical: the red of both lips and a little skin
+    m.sphincter.semiAxisY = 14.0f * k; // front to back
+    m.sphincter.depth = 1.05f * corner * k;
+    m.sphincter.profile = SphincterProfile::Linear;
+    face.rig.muscles.push_back(std::move(m));
+  }
+  // Orbicularis oculi, pars orbitalis: the ring round each orbit, from the brow to the cheek
+  // over the cheekbone. It draws the skin towards the eye: the cheek and the lower lid up, the
+  // brow's outer part a little down (AU6, with AU7's narrowed lower lid).
+  {
+    Muscle m;
+    m.kind = MuscleKind::Sphincter;
+    const float front = eyes.centreZ + h.eyeRadius_;
+    m.sphincter.centre = Eigen::Vector3f(h.eyeX_, 0.0f, front) * k;
+    m.sphincter.axis = Eigen::Vector3f::UnitX();
+    m.sphincter.normal = Eigen::Vector3f::UnitZ();
+    m.sphincter.semiAxisX = 2.0f * h.eyeHalfWidth_ * k;
+    m.sphincter.semiAxisY = 2.0f * (h.eyeUp_ + h.eyeDown_) * 1.2f * k;
+    m.sphincter.depth = 2.0f * h.eyeRadius_ * k;
+    m.sphincter.profile = SphincterProfile::Linear;
+    pushPair(std::move(m), "Orbicularis_Oculi", face);
+  }
+}
+
 } // namespace
 
 void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
@@ -241,6 +386,8 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
   face.rig.neckPivot = Eigen::Vector3f(0, -150.0f, -10.0f) * k;
   colourSkin(h, face);
   placeMuscles(h, p, face);
+  placeFacsMuscles(h, p, face);
+  placeSphincters(h, p, eyes, face);
 }
 
 } // namespace mien::model::detail

@@ -1,7 +1,8 @@
 #pragma once
 // Internal to the head generator (a detail, not model API): the rig placed on the generated
 // skin. Weighted jaw and eyelid tags, eye centres and eyeballs, jaw hinge, neck pivot, the skin's
-// colours, and Waters' 18 muscles placed from the head's landmarks.
+// colours, and the muscles placed from the head's landmarks: Waters' 18, then the linear muscles
+// FACS needs that his lack, then the sphincters of the mouth and eyes (docs/default-face.md).
 
 #include "model/generator/EyeCut.h"
 #include "model/generator/HeadShape.h"
