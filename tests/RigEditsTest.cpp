@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace
 {
 
@@ -76,6 +78,36 @@ Muscle leftSheet()
 Eigen::Vector3f reflected(const Eigen::Vector3f& p)
 {
   return {-p.x(), p.y(), p.z()};
+}
+
+// Mirroring reflects only the shape of the muscle's kind: the other kinds' shapes are not in the
+// project file, so a mirrored muscle must equal itself saved and loaded (it did not while a linear
+// muscle's unused sphincter axis turned to -x).
+TEST(RigEdits, MirroringReflectsOnlyTheShapeOfTheMusclesKind)
+{
+  Muscle linear;
+  linear.name = "Left_Test";
+  linear.side = Side::Left;
+  linear.head = {3, 2, 1};
+  linear.tail = {4, 1, 0};
+  const Muscle partner = mirroredMuscle(linear);
+  EXPECT_EQ(partner.head, Eigen::Vector3f(-3, 2, 1));
+  EXPECT_EQ(partner.sphincter, SphincterShape{});
+  EXPECT_EQ(partner.sheet, SheetShape{});
+  for (const Muscle& m : {leftSphincter(), leftSheet()})
+  {
+    const Muscle p = mirroredMuscle(m);
+    EXPECT_EQ(p.head, m.head);
+    EXPECT_EQ(p.tail, m.tail);
+    if (m.kind == MuscleKind::Sphincter)
+    {
+      EXPECT_EQ(p.sheet, m.sheet);
+    }
+    else
+    {
+      EXPECT_EQ(p.sphincter, m.sphincter);
+    }
+  }
 }
 
 // The mirrored muscle moves the mirrored skin to the mirrored place, bit for bit: a grid of

@@ -120,17 +120,29 @@ std::optional<MuscleFrame> muscleFrame(const Eigen::Vector3f& axis, const Eigen:
 
 Muscle reflectedAcrossX(const Muscle& muscle)
 {
+  // Only the shape of the muscle's kind: the others are not in the project file (they load at
+  // their defaults), so reflecting them too would make a mirrored muscle differ from itself
+  // saved and loaded (a linear muscle's unused sphincter axis turned to -x).
   Muscle m = muscle;
-  m.head = reflected(muscle.head);
-  m.tail = reflected(muscle.tail);
-  // A reflection turns the frame left-handed: v = n × u then points the other way, which the
-  // shapes do not notice (the ellipse and the rectangle are symmetric about their axes).
-  m.sphincter.centre = reflected(muscle.sphincter.centre);
-  m.sphincter.axis = reflected(muscle.sphincter.axis);
-  m.sphincter.normal = reflected(muscle.sphincter.normal);
-  m.sheet.origin = reflected(muscle.sheet.origin);
-  m.sheet.fibre = reflected(muscle.sheet.fibre);
-  m.sheet.normal = reflected(muscle.sheet.normal);
+  switch (muscle.kind)
+  {
+    case MuscleKind::Linear:
+      m.head = reflected(muscle.head);
+      m.tail = reflected(muscle.tail);
+      break;
+    // A reflection turns the frame left-handed: v = n × u then points the other way, which the
+    // shapes do not notice (the ellipse and the rectangle are symmetric about their axes).
+    case MuscleKind::Sphincter:
+      m.sphincter.centre = reflected(muscle.sphincter.centre);
+      m.sphincter.axis = reflected(muscle.sphincter.axis);
+      m.sphincter.normal = reflected(muscle.sphincter.normal);
+      break;
+    case MuscleKind::Sheet:
+      m.sheet.origin = reflected(muscle.sheet.origin);
+      m.sheet.fibre = reflected(muscle.sheet.fibre);
+      m.sheet.normal = reflected(muscle.sheet.normal);
+      break;
+  }
   return m;
 }
 

@@ -113,8 +113,9 @@ struct MuscleFrame
 };
 std::optional<MuscleFrame> muscleFrame(const Eigen::Vector3f& axis, const Eigen::Vector3f& normal);
 
-// The muscle reflected across the x = 0 plane: every kind's points and directions (name, side
-// and mirror are left as they are; RigEdits' mirroredMuscle names the partner).
+// The muscle reflected across the x = 0 plane: the points and directions of its kind's shape (the
+// other kinds' stay at what they were; name, side and mirror are left as they are; RigEdits'
+// mirroredMuscle names the partner).
 Muscle reflectedAcrossX(const Muscle& muscle);
 
 const char* sideName(Side side);
