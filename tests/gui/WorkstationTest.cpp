@@ -82,7 +82,7 @@ protected:
 TEST_F(Workstation, OpensOnTheDefaultFaceAndDrawsIt)
 {
   EXPECT_GT(session().face().mesh.vertexCount(), 10000);
-  EXPECT_EQ(session().face().rig.muscles.size(), 18u);
+  EXPECT_EQ(session().face().rig.muscles.size(), 38u); // docs/default-face.md
   const QImage frame = window->viewport()->grabFramebuffer();
   // The middle of the view is mostly lit skin (warm), not the grey-blue background.
   int skin = 0;

@@ -72,10 +72,14 @@ TEST_F(Picking, FindsTagsAndMuscleHandles)
   display.showMuscles = true;
   scene_->setDisplay(display);
   renderer_.render();
-  const Eigen::Vector2d head = project(document_.face.rig.muscles[0].head);
+  // A head no other muscle's is near (at the mouth's corner several muscles meet, as at the
+  // modiolus they do).
+  const int frontalis = document_.face.rig.findMuscle("Left_Frontalis_Major");
+  ASSERT_GE(frontalis, 0);
+  const Eigen::Vector2d head = project(document_.face.rig.muscles[static_cast<size_t>(frontalis)].head);
   const Pick onHead = scene_->pick(renderer_.renderer(), head.x() + 2, head.y() - 1);
   EXPECT_EQ(onHead.kind, Pick::Kind::MuscleHead);
-  EXPECT_EQ(onHead.index, 0);
+  EXPECT_EQ(onHead.index, frontalis);
 }
 
 // A rig with every kind renders, poses, selects and picks without trouble: only the linear
