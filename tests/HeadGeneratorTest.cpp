@@ -271,9 +271,10 @@ TEST(HeadGenerator, EveryLibraryExpressionEvaluatesWithoutNaNOrFoldedSkin)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const PrimitiveSet set = doc.buildPrimitives();
-  ASSERT_GE(doc.library.size(), 14);
-  for (const char* name : {"Neutral", "Happiness", "Sadness", "Anger", "Fear", "Surprise", "Disgust", "Blink",
-                           "Wink (left)", "Jaw open", "Smile with open mouth", "Contempt", "Look left", "Look up"})
+  ASSERT_GE(doc.library.size(), 16);
+  for (const char* name :
+       {"Neutral", "Happiness", "Sadness", "Anger", "Fear", "Surprise", "Disgust", "Blink", "Wink (left)", "Jaw open",
+        "Smile with open mouth", "Contempt", "Look left", "Look up", "Pucker", "Lips pressed"})
   {
     ASSERT_NE(doc.library.find(name), nullptr) << name;
   }
@@ -662,6 +663,29 @@ TEST(DefaultFaceMuscles, EachLinearMuscleMovesTheSkinItsActionUnitMoves)
     EXPECT_LT((posedWith(face, {{muscle, 1.0f}}).positions.col(mirrored) - rest.col(mirrored)).norm(),
               0.3f * moved.norm());
   }
+}
+
+TEST(DefaultFaceMuscles, TheLibraryUsesThemWhereTheExpressionCallsForThem)
+{
+  const Document doc = defaultDocument({.triangles = 2000});
+  const auto value = [&](const char* expression, const char* primitive) {
+    const Expression* e = doc.library.find(expression);
+    EXPECT_NE(e, nullptr) << expression;
+    const auto it = e ? e->values.find(primitive) : decltype(e->values.end()){};
+    return e && it != e->values.end() ? it->second : 0.0f;
+  };
+  // A Duchenne smile: the cheek raise (AU6) with the lip corners (AU12).
+  EXPECT_GT(value("Happiness", "Left_Orbicularis_Oculi"), 0.0f);
+  EXPECT_EQ(value("Happiness", "Left_Orbicularis_Oculi"), value("Happiness", "Right_Orbicularis_Oculi"));
+  EXPECT_GT(value("Happiness", "Left_Zygomatic_Major"), 0.0f);
+  // Anger presses the lips (AU24) and lowers the brows (AU4).
+  EXPECT_GT(value("Anger", "Orbicularis_Oris_Marginalis"), 0.0f);
+  EXPECT_GT(value("Anger", "Left_Procerus"), 0.0f);
+  // Disgust: the upper lip raised (AU10) and the nose wrinkled (AU9).
+  EXPECT_GT(value("Disgust", "Left_Levator_Labii_Superioris"), 0.0f);
+  EXPECT_GT(value("Disgust", "Left_Inner_Labii_Nasi"), 0.0f);
+  EXPECT_GT(value("Pucker", "Orbicularis_Oris"), 0.0f);
+  EXPECT_GT(value("Lips pressed", "Orbicularis_Oris_Marginalis"), 0.0f);
 }
 
 } // namespace

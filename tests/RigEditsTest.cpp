@@ -210,6 +210,27 @@ TEST(RandomExpression, SeededPlausibleAndInRange)
 {
   const Document document = defaultDocument();
   const PrimitiveSet primitives = document.buildPrimitives();
+  // The most muscles any two of the library's expressions use between them.
+  int mostInTwo = 0;
+  for (const Expression& e : document.library.expressions())
+  {
+    for (const Expression& f : document.library.expressions())
+    {
+      std::set<std::string> used;
+      for (const Expression* x : {&e, &f})
+      {
+        for (const auto& [name, value] : x->values)
+        {
+          const auto i = primitives.find(name);
+          if (i && *i < primitives.layout().muscleCount() && value > 0.05f)
+          {
+            used.insert(name);
+          }
+        }
+      }
+      mostInTwo = std::max(mostInTwo, static_cast<int>(used.size()));
+    }
+  }
   RandomExpressionGenerator a(7);
   RandomExpressionGenerator b(7);
   RandomExpressionGenerator c(8);
@@ -233,7 +254,9 @@ TEST(RandomExpression, SeededPlausibleAndInRange)
     // Plausible: the eyes look the same way.
     EXPECT_FLOAT_EQ(v[static_cast<size_t>(*primitives.find("left_eye_x"))],
                     v[static_cast<size_t>(*primitives.find("right_eye_x"))]);
-    EXPECT_LE(active, 14) << "a face is never every muscle at once";
+    // A face is never every muscle at once: no more than the two library expressions it mixes.
+    EXPECT_LE(active, mostInTwo);
+    EXPECT_LT(active, primitives.layout().muscleCount());
   }
   EXPECT_TRUE(differs);
 }
