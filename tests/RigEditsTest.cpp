@@ -8,6 +8,8 @@
 
 #include <gtest/gtest.h>
 
+#include <set>
+
 namespace
 {
 
@@ -76,6 +78,36 @@ Muscle leftSheet()
 Eigen::Vector3f reflected(const Eigen::Vector3f& p)
 {
   return {-p.x(), p.y(), p.z()};
+}
+
+// Mirroring reflects only the shape of the muscle's kind: the other kinds' shapes are not in the
+// project file, so a mirrored muscle must equal itself saved and loaded (it did not while a linear
+// muscle's unused sphincter axis turned to -x).
+TEST(RigEdits, MirroringReflectsOnlyTheShapeOfTheMusclesKind)
+{
+  Muscle linear;
+  linear.name = "Left_Test";
+  linear.side = Side::Left;
+  linear.head = {3, 2, 1};
+  linear.tail = {4, 1, 0};
+  const Muscle partner = mirroredMuscle(linear);
+  EXPECT_EQ(partner.head, Eigen::Vector3f(-3, 2, 1));
+  EXPECT_EQ(partner.sphincter, SphincterShape{});
+  EXPECT_EQ(partner.sheet, SheetShape{});
+  for (const Muscle& m : {leftSphincter(), leftSheet()})
+  {
+    const Muscle p = mirroredMuscle(m);
+    EXPECT_EQ(p.head, m.head);
+    EXPECT_EQ(p.tail, m.tail);
+    if (m.kind == MuscleKind::Sphincter)
+    {
+      EXPECT_EQ(p.sheet, m.sheet);
+    }
+    else
+    {
+      EXPECT_EQ(p.sphincter, m.sphincter);
+    }
+  }
 }
 
 // The mirrored muscle moves the mirrored skin to the mirrored place, bit for bit: a grid of
@@ -178,6 +210,27 @@ TEST(RandomExpression, SeededPlausibleAndInRange)
 {
   const Document document = defaultDocument();
   const PrimitiveSet primitives = document.buildPrimitives();
+  // The most muscles any two of the library's expressions use between them.
+  int mostInTwo = 0;
+  for (const Expression& e : document.library.expressions())
+  {
+    for (const Expression& f : document.library.expressions())
+    {
+      std::set<std::string> used;
+      for (const Expression* x : {&e, &f})
+      {
+        for (const auto& [name, value] : x->values)
+        {
+          const auto i = primitives.find(name);
+          if (i && *i < primitives.layout().muscleCount() && value > 0.05f)
+          {
+            used.insert(name);
+          }
+        }
+      }
+      mostInTwo = std::max(mostInTwo, static_cast<int>(used.size()));
+    }
+  }
   RandomExpressionGenerator a(7);
   RandomExpressionGenerator b(7);
   RandomExpressionGenerator c(8);
@@ -201,7 +254,9 @@ TEST(RandomExpression, SeededPlausibleAndInRange)
     // Plausible: the eyes look the same way.
     EXPECT_FLOAT_EQ(v[static_cast<size_t>(*primitives.find("left_eye_x"))],
                     v[static_cast<size_t>(*primitives.find("right_eye_x"))]);
-    EXPECT_LE(active, 14) << "a face is never every muscle at once";
+    // A face is never every muscle at once: no more than the two library expressions it mixes.
+    EXPECT_LE(active, mostInTwo);
+    EXPECT_LT(active, primitives.layout().muscleCount());
   }
   EXPECT_TRUE(differs);
 }
