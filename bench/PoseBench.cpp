@@ -1,9 +1,13 @@
 // mien_bench: full pose evaluation (every primitive active, normals included) on synthetic heads
 // of ~1k to ~1M vertices with 18 and 40 muscles, against the floor of copying the same position
 // and normal arrays. Reports vertices, muscles and ns_per_vertex_muscle (time / V / M).
+// BM_Speedup runs the fast path and the plain reference loop on the same mesh, interleaved in
+// one process, and reports their ratio (`speedup`): Waters' 18 linear muscles (mixed:0) and the
+// same rig with sphincters and a sheet among them (mixed:1, 22 muscles, each counted once).
 //
 //   build/bench/mien_bench                       # all cases
 //   build/bench/mien_bench --benchmark_filter=100000/18
+//   build/bench/mien_bench --benchmark_filter=Speedup --benchmark_repetitions=3
 //   build/bench/mien_bench --benchmark_format=json
 
 #include "model/generator/HeadGenerator.h"
@@ -15,6 +19,7 @@
 #include <chrono>
 #include <map>
 #include <memory>
+#include <tuple>
 
 namespace
 {
@@ -22,16 +27,18 @@ namespace
 using namespace mien;
 using namespace mien::model;
 
-// Faces are expensive to build at 1M vertices: build each once.
-const Face& faceFor(int vertices, int muscles)
+// Faces are expensive to build at 1M vertices: build each once. `mixed` adds the sphincters and
+// the sheet of SyntheticFaceOptions::mixedKinds among the linear muscles.
+const Face& faceFor(int vertices, int muscles, bool mixed = false)
 {
-  static std::map<std::pair<int, int>, std::unique_ptr<Face>> cache;
-  auto& slot = cache[{vertices, muscles}];
+  static std::map<std::tuple<int, int, bool>, std::unique_ptr<Face>> cache;
+  auto& slot = cache[{vertices, muscles, mixed}];
   if (!slot)
   {
     testing::SyntheticFaceOptions options;
     options.targetVertices = vertices;
     options.musclePairs = muscles / 2;
+    options.mixedKinds = mixed;
     slot = std::make_unique<Face>(testing::makeSyntheticFace(options));
   }
   return *slot;
@@ -113,6 +120,57 @@ void BM_CopyFloor(benchmark::State& state)
   });
 }
 
+// The fast path against the reference loop in the same process, interleaved: each iteration
+// times one reference evaluation and then `fastRuns` fast ones, so both see the same machine
+// (its load drifts). The benchmark's time is the fast path's; `speedup` is the reference's mean
+// time over the fast path's, `ns_per_vertex_muscle` and `reference_ns_per_vertex_muscle` each
+// time over vertices and muscles (every muscle counted once, whatever its kind).
+void BM_Speedup(benchmark::State& state)
+{
+  const Face& face = faceFor(static_cast<int>(state.range(0)), 18, state.range(1) != 0);
+  const PrimitiveValues values = activePose(face);
+  PoseEvaluator evaluator(face);
+  PosedFace fast;
+  PosedFace reference;
+  evaluator.evaluate(values, fast); // first touch outside the timing
+  PoseEvaluator::evaluateReference(face, values, reference);
+  constexpr int fastRuns = 8;
+  using Clock = std::chrono::steady_clock;
+  double referenceNs = 0.0;
+  double fastNs = 0.0;
+  long fastCount = 0;
+  for (auto _ : state)
+  {
+    const auto t0 = Clock::now();
+    PoseEvaluator::evaluateReference(face, values, reference);
+    benchmark::DoNotOptimize(reference.positions.data());
+    benchmark::ClobberMemory();
+    const auto t1 = Clock::now();
+    for (int i = 0; i < fastRuns; ++i)
+    {
+      evaluator.evaluate(values, fast);
+      benchmark::DoNotOptimize(fast.positions.data());
+      benchmark::ClobberMemory();
+    }
+    const auto t2 = Clock::now();
+    const double ref = std::chrono::duration<double, std::nano>(t1 - t0).count();
+    const double fst = std::chrono::duration<double, std::nano>(t2 - t1).count();
+    referenceNs += ref;
+    fastNs += fst;
+    fastCount += fastRuns;
+    state.SetIterationTime(fst / fastRuns * 1e-9);
+  }
+  const double v = face.mesh.vertexCount();
+  const double m = static_cast<double>(face.rig.muscles.size());
+  const double referenceMean = referenceNs / static_cast<double>(state.iterations());
+  const double fastMean = fastNs / static_cast<double>(fastCount);
+  state.counters["vertices"] = v;
+  state.counters["muscles"] = m;
+  state.counters["ns_per_vertex_muscle"] = fastMean / (v * m);
+  state.counters["reference_ns_per_vertex_muscle"] = referenceMean / (v * m);
+  state.counters["speedup"] = referenceMean / fastMean;
+}
+
 void sizes(benchmark::internal::Benchmark* b)
 {
   for (const int muscles : {18, 40})
@@ -149,4 +207,9 @@ BENCHMARK(BM_DefaultFaceEvaluate)
   ->UseRealTime();
 BENCHMARK(BM_PoseReference)->Apply(sizes);
 BENCHMARK(BM_CopyFloor)->Apply(sizes);
+BENCHMARK(BM_Speedup)
+  ->ArgNames({"vertices", "mixed"})
+  ->ArgsProduct({{100000, 1000000}, {0, 1}})
+  ->Unit(benchmark::kMicrosecond)
+  ->UseManualTime();
 BENCHMARK_MAIN();

@@ -136,39 +136,10 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
   }
 }
 
-// The synthetic head (radii 7.5, 10, 9, facing +z) with a sphincter round the mouth, a sheet on
-// the forehead among the linear muscles, and a mirrored pair of sphincters round the eyes last:
-// every kind, in an order that interleaves them.
+// The synthetic head with every kind of muscle interleaved (support/SyntheticFace.h).
 Face mixedFace(int vertices)
 {
-  Face face = testing::makeSyntheticFace({.targetVertices = vertices});
-  Muscle mouth;
-  mouth.name = "Orbicularis_Oris";
-  mouth.kind = MuscleKind::Sphincter;
-  mouth.sphincter = {{0, -4.5f, 8}, {1, 0, 0}, {0, -0.3f, 1}, 2.5f, 1.2f, 1.5f, SphincterProfile::Linear};
-  Muscle brow;
-  brow.name = "Frontalis";
-  brow.kind = MuscleKind::Sheet;
-  brow.sheet = {{0, 7.7f, 5.8f}, {0, -1, 0.4f}, {0, 0.6f, 1}, 6, 4, 2.5f, 1.5f, 2};
-  Muscle leftEye;
-  leftEye.name = "Left_Orbicularis_Oculi";
-  leftEye.side = Side::Left;
-  leftEye.mirror = "Right_Orbicularis_Oculi";
-  leftEye.kind = MuscleKind::Sphincter;
-  leftEye.sphincter = {{2.3f, 1.4f, 8.5f}, {1, 0.1f, 0}, {0.3f, 0.1f, 1}, 1.8f, 1.2f, 1.5f, SphincterProfile::Cosine};
-  Muscle rightEye = leftEye;
-  rightEye.name = "Right_Orbicularis_Oculi";
-  rightEye.side = Side::Right;
-  rightEye.mirror = leftEye.name;
-  rightEye.sphincter.centre.x() = -2.3f;
-  rightEye.sphincter.axis.x() = -1;
-  rightEye.sphincter.normal.x() = -0.3f;
-  auto& muscles = face.rig.muscles;
-  muscles.insert(muscles.begin() + 1, mouth);
-  muscles.insert(muscles.begin() + 4, brow);
-  muscles.push_back(leftEye);
-  muscles.push_back(rightEye);
-  return face;
+  return testing::makeSyntheticFace({.targetVertices = vertices, .mixedKinds = true});
 }
 
 // The new kinds run their scalar kernel inside the evaluator's block loop (the linear ones their

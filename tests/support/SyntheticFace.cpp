@@ -6,6 +6,7 @@
 #include <cmath>
 #include <numbers>
 #include <string>
+#include <vector>
 
 namespace mien::testing
 {
@@ -60,6 +61,41 @@ float smoothstep(float edge0, float edge1, float x)
 {
   const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
   return t * t * (3.0f - 2.0f * t);
+}
+
+// The synthetic head (radii 7.5, 10, 9, facing +z) with a sphincter round the mouth, a sheet on
+// the forehead among the linear muscles, and a mirrored pair of sphincters round the eyes last:
+// every kind, in an order that interleaves them.
+void addOtherKinds(std::vector<model::Muscle>& muscles)
+{
+  using model::MuscleKind;
+  using model::Side;
+  using model::SphincterProfile;
+  model::Muscle mouth;
+  mouth.name = "Orbicularis_Oris";
+  mouth.kind = MuscleKind::Sphincter;
+  mouth.sphincter = {{0, -4.5f, 8}, {1, 0, 0}, {0, -0.3f, 1}, 2.5f, 1.2f, 1.5f, SphincterProfile::Linear};
+  model::Muscle brow;
+  brow.name = "Frontalis";
+  brow.kind = MuscleKind::Sheet;
+  brow.sheet = {{0, 7.7f, 5.8f}, {0, -1, 0.4f}, {0, 0.6f, 1}, 6, 4, 2.5f, 1.5f, 2};
+  model::Muscle leftEye;
+  leftEye.name = "Left_Orbicularis_Oculi";
+  leftEye.side = Side::Left;
+  leftEye.mirror = "Right_Orbicularis_Oculi";
+  leftEye.kind = MuscleKind::Sphincter;
+  leftEye.sphincter = {{2.3f, 1.4f, 8.5f}, {1, 0.1f, 0}, {0.3f, 0.1f, 1}, 1.8f, 1.2f, 1.5f, SphincterProfile::Cosine};
+  model::Muscle rightEye = leftEye;
+  rightEye.name = "Right_Orbicularis_Oculi";
+  rightEye.side = Side::Right;
+  rightEye.mirror = leftEye.name;
+  rightEye.sphincter.centre.x() = -2.3f;
+  rightEye.sphincter.axis.x() = -1;
+  rightEye.sphincter.normal.x() = -0.3f;
+  muscles.insert(muscles.begin() + 1, mouth);
+  muscles.insert(muscles.begin() + 4, brow);
+  muscles.push_back(leftEye);
+  muscles.push_back(rightEye);
 }
 
 } // namespace
@@ -145,6 +181,10 @@ model::Face makeSyntheticFace(const SyntheticFaceOptions& options)
       m.zoneDegrees = base.zone;
       face.rig.muscles.push_back(std::move(m));
     }
+  }
+  if (options.mixedKinds && face.rig.muscles.size() >= 4)
+  {
+    addOtherKinds(face.rig.muscles);
   }
 
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();

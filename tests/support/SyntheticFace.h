@@ -13,6 +13,10 @@ struct SyntheticFaceOptions
   int targetVertices = 2000;
   int musclePairs = 9; // 9 pairs = Waters' 18 muscles
   int eyeSegments = 12;
+  // Adds the other kinds among the linear muscles: a sphincter round the mouth (after the first
+  // muscle), a sheet on the forehead (after the third) and a mirrored pair of sphincters round
+  // the eyes (last), so that a rig interleaves every kind.
+  bool mixedKinds = false;
 };
 
 model::Face makeSyntheticFace(const SyntheticFaceOptions& options = {});
