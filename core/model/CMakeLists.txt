@@ -33,6 +33,7 @@ add_library(mien_model STATIC
   pose/NormalBatch.cpp
   pose/PoseEvaluator.cpp
   pose/RigidTransforms.cpp
+  pose/Simd.cpp
   document/Document.cpp
   document/RigEdits.cpp
   formats/ObjFile.cpp
@@ -60,3 +61,7 @@ configure_file(generator/DefaultLibrary.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/gener
 target_include_directories(mien_model PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(mien_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)
 mien_set_warnings(mien_model)
+# The pose evaluator's fast path must give the reference loop's bits: no fused multiply-add
+# contraction anywhere in the model (GCC contracts a * b + c whenever the target has FMA, as under
+# -march=native), so that the scalar kernels, their SSE and AVX2 lanes and the plain loop agree.
+target_compile_options(mien_model PRIVATE $<$<CXX_COMPILER_ID:GNU,Clang>:-ffp-contract=off>)

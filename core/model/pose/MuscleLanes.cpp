@@ -1,6 +1,8 @@
 // The muscles' step of the pose evaluator: the active kernels, and MuscleKernel::displace four
-// vertices at a time with SSE (see MuscleLanes.h).
+// vertices at a time with SSE or eight with AVX2 (see MuscleLanes.h).
 #include "model/pose/MuscleLanes.h"
+
+#include "model/pose/Simd.h"
 
 #include <cmath>
 #include <cstddef>
@@ -13,14 +15,111 @@
 
 namespace mien::model::detail
 {
+namespace
+{
+
+void extend(Eigen::AlignedBox3f& box, const float* p)
+{
+  box.extend(Eigen::Vector3f(p[0], p[1], p[2]));
+}
+
+#if MIEN_HAVE_AVX2
+// The eight-lane twin of the SSE loop in displaceRun below, line for line (the same IEEE
+// operations in the same order; the comparisons' predicates are the SSE ones': "not greater",
+// "not equal" and "not less" are true for NaN). Returns the first vertex it did not do.
+MIEN_TARGET_AVX2 int displaceRun8(const MuscleKernel& k, float* positions, int v, int end, unsigned char* moved,
+                                  Eigen::AlignedBox3f& box, bool& any)
+{
+  const __m256 tx = _mm256_set1_ps(k.tail.x()), ty = _mm256_set1_ps(k.tail.y()), tz = _mm256_set1_ps(k.tail.z());
+  const __m256 ax = _mm256_set1_ps(k.axis.x()), ay = _mm256_set1_ps(k.axis.y()), az = _mm256_set1_ps(k.axis.z());
+  const __m256 reach = _mm256_set1_ps(k.reachSquared);
+  const __m256 fallEnd = _mm256_set1_ps(k.end);
+  const __m256 axisLength = _mm256_set1_ps(k.axisLength);
+  const __m256 cosZone = _mm256_set1_ps(k.cosZone);
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 contraction = _mm256_set1_ps(k.k);
+  const bool band = !(k.end <= k.start);
+  for (; v + 8 <= end; v += 8)
+  {
+    float* p = positions + 3 * static_cast<size_t>(v);
+    // Eight xyz triples as three vectors of x, y and z: gathered from the 24 floats at p.
+    const __m256i stride = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
+    const __m256 vx = _mm256_i32gather_ps(p, stride, 4);
+    const __m256 vy = _mm256_i32gather_ps(p + 1, stride, 4);
+    const __m256 vz = _mm256_i32gather_ps(p + 2, stride, 4);
+    const __m256 bx = _mm256_sub_ps(vx, tx);
+    const __m256 by = _mm256_sub_ps(vy, ty);
+    const __m256 bz = _mm256_sub_ps(vz, tz);
+    const __m256 d2 = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(bx, bx), _mm256_mul_ps(by, by)), _mm256_mul_ps(bz, bz));
+    __m256 live = _mm256_cmp_ps(d2, reach, _CMP_NGT_UQ);
+    if (_mm256_movemask_ps(live) == 0)
+    {
+      continue;
+    }
+    const __m256 d = _mm256_sqrt_ps(d2);
+    live = _mm256_and_ps(
+      live, _mm256_and_ps(_mm256_cmp_ps(d, fallEnd, _CMP_NGT_UQ), _mm256_cmp_ps(d, _mm256_setzero_ps(), _CMP_NEQ_UQ)));
+    const __m256 dot =
+      _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ax, bx), _mm256_mul_ps(ay, by)), _mm256_mul_ps(az, bz));
+    const __m256 cosAlpha = _mm256_div_ps(dot, _mm256_mul_ps(axisLength, d));
+    live = _mm256_and_ps(live, _mm256_cmp_ps(cosAlpha, cosZone, _CMP_NLT_UQ));
+    const int mask = _mm256_movemask_ps(live);
+    if (mask == 0)
+    {
+      continue;
+    }
+    const __m256 angular = _mm256_mul_ps(contraction, _mm256_sub_ps(one, _mm256_div_ps(cosAlpha, cosZone)));
+    alignas(32) float radial[8] = {1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
+    if (band)
+    {
+      alignas(32) float dist[8];
+      _mm256_store_ps(dist, d);
+      for (int j = 0; j < 8; ++j)
+      {
+        if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
+        {
+          radial[j] = std::cos(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
+        }
+      }
+    }
+    const __m256 f = _mm256_mul_ps(angular, _mm256_load_ps(radial));
+    alignas(32) float nx[8], ny[8], nz[8];
+    _mm256_store_ps(nx, _mm256_add_ps(vx, _mm256_mul_ps(f, bx)));
+    _mm256_store_ps(ny, _mm256_add_ps(vy, _mm256_mul_ps(f, by)));
+    _mm256_store_ps(nz, _mm256_add_ps(vz, _mm256_mul_ps(f, bz)));
+    for (int j = 0; j < 8; ++j)
+    {
+      if ((mask >> j & 1) != 0)
+      {
+        p[3 * j] = nx[j];
+        p[3 * j + 1] = ny[j];
+        p[3 * j + 2] = nz[j];
+        moved[static_cast<size_t>(v + j)] = 1;
+        extend(box, p + 3 * j);
+      }
+    }
+    any = true;
+  }
+  return v;
+}
+#endif
+
+} // namespace
 
 // One function on purpose (about 90 lines): it is MuscleKernel::displace written out for four
 // lanes, step for step in displace()'s order so that the two read side by side and stay bit for
 // bit the same, and it is the evaluator's hottest loop, kept as it was tuned.
-bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved)
+bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved,
+                 Eigen::AlignedBox3f& box)
 {
   bool any = false;
   int v = first;
+#if MIEN_HAVE_AVX2
+  if (k.axisLength != 0.0f && simdLevel() == SimdLevel::Avx2)
+  {
+    v = displaceRun8(k, positions, v, end, moved, box, any);
+  }
+#endif
 #if defined(__SSE2__)
   if (k.axisLength != 0.0f)
   {
@@ -89,6 +188,7 @@ bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, un
           p[3 * j + 1] = ny[j];
           p[3 * j + 2] = nz[j];
           moved[static_cast<size_t>(v + j)] = 1;
+          extend(box, p + 3 * j);
         }
       }
       any = true;
@@ -100,6 +200,7 @@ bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, un
     if (k.displace(positions + 3 * static_cast<size_t>(v)))
     {
       moved[static_cast<size_t>(v)] = 1;
+      extend(box, positions + 3 * static_cast<size_t>(v));
       any = true;
     }
   }

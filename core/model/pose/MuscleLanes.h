@@ -6,6 +6,8 @@
 #include "model/rig/Primitive.h"
 #include "model/rig/Rig.h"
 
+#include <Eigen/Geometry>
+
 #include <vector>
 
 namespace mien::model::detail
@@ -14,8 +16,10 @@ namespace mien::model::detail
 // MuscleKernel::displace over the vertices [first, end) of a run of xyz positions, four at a
 // time: the same IEEE operations in the same order in every lane (square root and division are
 // exact), and the fall-off's cosine through the same std::cos, so each vertex ends where
-// displace() would put it, bit for bit. Flags the vertices it moves; returns whether it moved any.
-bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved);
+// displace() would put it, bit for bit. Eight at a time where simdLevel() is AVX2. Flags the
+// vertices it moves and extends `box` by their new positions; returns whether it moved any.
+bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved,
+                 Eigen::AlignedBox3f& box);
 
 // The kernels of the rig's muscles at `values` (indexed as PrimitiveSet(rig)), in the rig's
 // order and of each muscle's kind, leaving out those that move nothing (zero contraction).

@@ -3,6 +3,7 @@
 #include "model/pose/NormalBatch.h"
 
 #include "model/pose/RigidTransforms.h"
+#include "model/pose/Simd.h"
 
 #include <cstddef>
 
@@ -12,10 +13,118 @@
 
 namespace mien::model::detail
 {
+namespace
+{
+
+#if MIEN_HAVE_AVX2
+// Row k of r times (x, y, z), plus the zero pivot, as rotateColumns turns a normal.
+MIEN_TARGET_AVX2 inline __m256 turnedRow(const Eigen::Matrix3f& r, int k, __m256 vx, __m256 vy, __m256 vz)
+{
+  const __m256 sum =
+    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(r(k, 0)), vx), _mm256_mul_ps(_mm256_set1_ps(r(k, 1)), vy)),
+                  _mm256_mul_ps(_mm256_set1_ps(r(k, 2)), vz));
+  return _mm256_add_ps(_mm256_setzero_ps(), sum);
+}
+
+// The eight-lane twin of normalise()'s SSE loop below, operation for operation.
+MIEN_TARGET_AVX2 void normalise8(NormalBatch& b, const Eigen::Matrix3f& r, bool turn)
+{
+  for (int i = 0; i < b.count; i += 8) // the arrays' capacity is a multiple of 8
+  {
+    const auto at = static_cast<size_t>(i);
+    __m256 vx = _mm256_load_ps(b.x.data() + at);
+    __m256 vy = _mm256_load_ps(b.y.data() + at);
+    __m256 vz = _mm256_load_ps(b.z.data() + at);
+    const __m256 len =
+      _mm256_sqrt_ps(_mm256_add_ps(_mm256_mul_ps(vx, vx), _mm256_add_ps(_mm256_mul_ps(vy, vy), _mm256_mul_ps(vz, vz))));
+    _mm256_store_ps(b.length.data() + at, len);
+    vx = _mm256_div_ps(vx, len);
+    vy = _mm256_div_ps(vy, len);
+    vz = _mm256_div_ps(vz, len);
+    if (turn)
+    {
+      const __m256 rx = turnedRow(r, 0, vx, vy, vz), ry = turnedRow(r, 1, vx, vy, vz), rz = turnedRow(r, 2, vx, vy, vz);
+      vx = rx;
+      vy = ry;
+      vz = rz;
+    }
+    _mm256_store_ps(b.x.data() + at, vx);
+    _mm256_store_ps(b.y.data() + at, vy);
+    _mm256_store_ps(b.z.data() + at, vz);
+  }
+}
+
+#endif
+
+} // namespace
+
+void triangleCrosses(const float* positions, const int* corners, int count, float* crosses)
+{
+#if defined(__SSE2__)
+  // A corner's xyz and the float after it in one load (the caller pads the array); the cross
+  // product from shuffles of the two edges: lane by lane (e.y f.z - e.z f.y, e.z f.x - e.x f.z,
+  // e.x f.y - e.y f.x), Eigen's cross. The fourth lane is cleared.
+  const __m128 xyz = _mm_castsi128_ps(_mm_setr_epi32(-1, -1, -1, 0));
+  for (int i = 0; i < count; ++i)
+  {
+    const __m128 p0 = _mm_loadu_ps(positions + 3 * static_cast<size_t>(corners[3 * i]));
+    const __m128 e = _mm_sub_ps(_mm_loadu_ps(positions + 3 * static_cast<size_t>(corners[3 * i + 1])), p0);
+    const __m128 f = _mm_sub_ps(_mm_loadu_ps(positions + 3 * static_cast<size_t>(corners[3 * i + 2])), p0);
+    const __m128 eYzx = _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 eZxy = _mm_shuffle_ps(e, e, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m128 fYzx = _mm_shuffle_ps(f, f, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m128 fZxy = _mm_shuffle_ps(f, f, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m128 cross = _mm_sub_ps(_mm_mul_ps(eYzx, fZxy), _mm_mul_ps(eZxy, fYzx));
+    _mm_store_ps(crosses + 4 * static_cast<size_t>(i), _mm_and_ps(cross, xyz));
+  }
+#else
+  for (int i = 0; i < count; ++i)
+  {
+    const float* p0 = positions + 3 * static_cast<size_t>(corners[3 * i]);
+    const float* p1 = positions + 3 * static_cast<size_t>(corners[3 * i + 1]);
+    const float* p2 = positions + 3 * static_cast<size_t>(corners[3 * i + 2]);
+    const float ex = p1[0] - p0[0], ey = p1[1] - p0[1], ez = p1[2] - p0[2];
+    const float fx = p2[0] - p0[0], fy = p2[1] - p0[1], fz = p2[2] - p0[2];
+    float* c = crosses + 4 * static_cast<size_t>(i);
+    c[0] = ey * fz - ez * fy;
+    c[1] = ez * fx - ex * fz;
+    c[2] = ex * fy - ey * fx;
+    c[3] = 0.0f;
+  }
+#endif
+}
+
+void sumCrosses(const float* crosses, const int* slots, int count, float* sum)
+{
+#if defined(__SSE2__)
+  __m128 s = _mm_setzero_ps(); // 0 + c0 + c1 + ..., as Eigen's sum of Vector3f from Zero()
+  for (int i = 0; i < count; ++i)
+  {
+    s = _mm_add_ps(s, _mm_load_ps(crosses + 4 * static_cast<size_t>(slots[i])));
+  }
+  _mm_storeu_ps(sum, s);
+#else
+  sum[0] = sum[1] = sum[2] = sum[3] = 0.0f;
+  for (int i = 0; i < count; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      sum[k] += crosses[4 * static_cast<size_t>(slots[i]) + static_cast<size_t>(k)];
+    }
+  }
+#endif
+}
 
 void NormalBatch::normalise(const std::optional<Eigen::Matrix3f>& head)
 {
   const Eigen::Matrix3f r = head ? *head : Eigen::Matrix3f::Identity();
+#if MIEN_HAVE_AVX2
+  if (simdLevel() == SimdLevel::Avx2)
+  {
+    normalise8(*this, r, head.has_value());
+    return;
+  }
+#endif
   for (int i = 0; i < count; i += 4) // the arrays' capacity is a multiple of 4
   {
     const auto at = static_cast<size_t>(i);

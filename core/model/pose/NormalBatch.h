@@ -17,12 +17,12 @@ namespace mien::model::detail
 struct NormalBatch
 {
   static constexpr int capacity = PoseEvaluator::patchSize;
-  static_assert(capacity % 4 == 0, "normalise() works four lanes at a time");
+  static_assert(capacity % 8 == 0, "normalise() works four or eight lanes at a time");
   std::array<int, capacity> vertex{};
-  alignas(16) std::array<float, capacity> x{};
-  alignas(16) std::array<float, capacity> y{};
-  alignas(16) std::array<float, capacity> z{};
-  alignas(16) std::array<float, capacity> length{};
+  alignas(32) std::array<float, capacity> x{};
+  alignas(32) std::array<float, capacity> y{};
+  alignas(32) std::array<float, capacity> z{};
+  alignas(32) std::array<float, capacity> length{};
   int count = 0;
 
   void add(int v, const Eigen::Vector3f& sum)
@@ -36,9 +36,19 @@ struct NormalBatch
 
   // sum / |sum| (a zero sum leaves a length of 0, for the caller's fallback), then turned by
   // `head` as rotateColumns turns a normal: the same operations in the same order, four lanes at
-  // a time. Written with SSE intrinsics: Eigen's vectorised square root of floats is an
-  // approximation refined by one Newton step (EIGEN_FAST_MATH), not the exact one.
+  // a time (eight with AVX2). Written with intrinsics: Eigen's vectorised square root of floats
+  // is an approximation refined by one Newton step (EIGEN_FAST_MATH), not the exact one.
   void normalise(const std::optional<Eigen::Matrix3f>& head);
 };
+
+// The cross products (p1 - p0) × (p2 - p0) of `count` triangles, whose corners are
+// corners[3i .. 3i + 2] (vertex indices into xyz `positions`, which must hold one float more
+// than the last vertex's), into crosses[4i .. 4i + 2] (16-byte aligned; [4i + 3] is 0): the bits of
+// TriangleMesh::triangleCross, a triangle to an SSE register.
+void triangleCrosses(const float* positions, const int* corners, int count, float* crosses);
+
+// sum[0..2] = 0 + crosses of slots[0] + ... + of slots[count - 1] (four floats a slot, as
+// triangleCrosses writes them): the bits of TriangleMesh::vertexNormal's sum.
+void sumCrosses(const float* crosses, const int* slots, int count, float* sum);
 
 } // namespace mien::model::detail

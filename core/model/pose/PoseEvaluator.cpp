@@ -22,15 +22,17 @@ namespace mien::model
 
 using detail::activeKernels;
 using detail::chooseBlockOrder;
-using detail::copyColumns;
 using detail::displaceRun;
 using detail::Fixed;
 using detail::fixedValues;
 using detail::headRotation;
 using detail::NormalBatch;
+using detail::poseEyes;
 using detail::poseEyesAndHead;
 using detail::rotateColumns;
 using detail::rotateTag;
+using detail::sumCrosses;
+using detail::triangleCrosses;
 
 int PoseEvaluator::blockEnd(int b) const
 {
@@ -61,8 +63,9 @@ PoseEvaluator::PoseEvaluator(const Face& face)
   }
   buildNormalDependencies();
   buildOwnedTriangles();
-  crosses_ = mesh.restTriangleCrosses();
-  triangleMoved_.assign(static_cast<size_t>(mesh.triangleCount()), 0);
+  // One column more than the mesh: triangleCrosses reads a float past a corner's xyz.
+  posed_.setZero(3, n + 1);
+  posed_.leftCols(n) = mesh.restPositions();
   vertexMoved_.assign(static_cast<size_t>(n), 0);
 }
 
@@ -107,11 +110,34 @@ void PoseEvaluator::buildOwnedTriangles()
   {
     ownedOffsets_[static_cast<size_t>(p) + 1] += ownedOffsets_[static_cast<size_t>(p)];
   }
-  ownedTriangles_.resize(static_cast<size_t>(mesh.triangleCount()));
+  const auto triangles = static_cast<size_t>(mesh.triangleCount());
+  std::vector<int> slotOf(triangles);
   std::vector<int> fill(ownedOffsets_.begin(), ownedOffsets_.end() - 1);
   for (int t = 0; t < mesh.triangleCount(); ++t)
   {
-    ownedTriangles_[static_cast<size_t>(fill[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(0, t))])]++)] = t;
+    slotOf[static_cast<size_t>(t)] = fill[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(0, t))])]++;
+  }
+  // The owned triangles' corners and rest crosses, patch after patch, and each vertex's triangles
+  // as slots of that order.
+  ownedCorners_.resize(3 * triangles);
+  restCrosses_.assign(4 * triangles, 0.0f);
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    const auto slot = static_cast<size_t>(slotOf[static_cast<size_t>(t)]);
+    for (int a = 0; a < 3; ++a)
+    {
+      ownedCorners_[3 * slot + static_cast<size_t>(a)] = tris(a, t);
+    }
+    for (int a = 0; a < 3; ++a)
+    {
+      restCrosses_[4 * slot + static_cast<size_t>(a)] = mesh.restTriangleCrosses()(a, t);
+    }
+  }
+  crosses_ = restCrosses_;
+  vertexSlots_.resize(mesh.vertexTriangles().size());
+  for (size_t i = 0; i < vertexSlots_.size(); ++i)
+  {
+    vertexSlots_[i] = slotOf[static_cast<size_t>(mesh.vertexTriangles()[i])];
   }
   ownedPosed_.assign(static_cast<size_t>(patchCount_), 0);
 }
@@ -125,56 +151,78 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   const std::vector<AnyMuscleKernel> kernels = activeKernels(face.rig, values);
   out.positions.resize(3, n);
   out.normals.resize(3, n);
-  // Contiguous copies of the rest state first (as fast as memcpy); the blocks then revisit only
-  // the vertices that something may move.
-  // The head's rotation is applied to the normals as they are written (it is the last step).
   const std::optional<Eigen::Matrix3f> head = headRotation(fixed);
-  copyColumns(mesh.restPositions(), out.positions);
-  copyColumns(mesh.restNormals(), out.normals, head);
-  std::fill(vertexMoved_.begin(), vertexMoved_.end(), 0);
 
-  // 1. Muscles, in order, block by block.
+  // 1. Muscles, in order, block by block, on the unturned positions (posed_); each block first
+  // puts back to rest what the previous evaluation moved in it.
   tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 2), [&](const tbb::blocked_range<int>& range) {
     for (int b = range.begin(); b != range.end(); ++b)
     {
-      displaceBlock(b, kernels, out);
+      restoreBlock(b);
+      displaceBlock(b, kernels);
     }
   });
 
-  // 2. Jaw and eyelids, in the rig's order; then the patches they touched are flagged from the
-  // vertex flags (a pass over patches rather than over the tags, so it runs in parallel).
-  bool tagsMoved = false;
+  // 2. Jaw and eyelids, in the rig's order; they flag the vertices and patches they move.
   for (const auto& [hinge, degrees] :
        {std::pair{&face.rig.jaw, fixed.jaw}, std::pair{&face.rig.leftEyelid, fixed.leftEyelid},
         std::pair{&face.rig.rightEyelid, fixed.rightEyelid}})
   {
-    tagsMoved |= rotateTag<true>(face, *hinge, degrees, out.positions, vertexMoved_.data()) != nullptr;
+    rotateTag<true>(face, *hinge, degrees, posed_, vertexMoved_.data(), patchOf_.data(), patchMoved_.data());
   }
-  if (tagsMoved)
+
+  // 3. Triangle cross products where something near moved; then every vertex's position and
+  // normal, turned with the head, the normals new where something near moved (the rest normals
+  // are exact elsewhere).
+  refreshCrosses();
+  writeOutput(head, out);
+
+  // 4. The eyes about their centres, then with the head about the neck.
+  poseEyes(face, fixed, out);
+}
+
+// Puts the vertices that the previous evaluation moved in block b's patches back to rest.
+void PoseEvaluator::restoreBlock(int b)
+{
+  const TriangleMesh& mesh = face_.mesh;
+  for (int p = blockBegin(b) / patchSize; p * patchSize < blockEnd(b); ++p)
   {
-    flagTagPatches();
+    if (!patchMoved_[static_cast<size_t>(p)])
+    {
+      continue;
+    }
+    patchMoved_[static_cast<size_t>(p)] = 0;
+    if (identityOrder_)
+    {
+      const int first = patchBegin(p);
+      const int count = patchEnd(p) - first;
+      posed_.middleCols(first, count) = mesh.restPositions().middleCols(first, count);
+      std::fill(vertexMoved_.begin() + first, vertexMoved_.begin() + first + count, 0);
+      continue;
+    }
+    for (const int* v = order_.data() + patchBegin(p); v != order_.data() + patchEnd(p); ++v)
+    {
+      posed_.col(*v) = mesh.restPositions().col(*v);
+      vertexMoved_[static_cast<size_t>(*v)] = 0;
+    }
   }
-
-  // 3. Normals where something near moved; elsewhere the rest normals copied above are exact.
-  refreshCrosses(out);
-  refreshNormals(head, out);
-
-  // 4. Eyes about their centres, then the head about the neck, rigidly (normals rotate too).
-  poseEyesAndHead(face, fixed, out, true, true);
 }
 
 // Step 1 for block b: every muscle that may reach it, in order; then its patches' moved flags.
-// Linear muscles on a block that is a run of the arrays go four vertices at a time; the other
-// kinds (and Morton-ordered blocks) vertex by vertex through the same kernel.
-void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels, PosedFace& out)
+// Linear muscles on a block that is a run of the arrays go four or eight vertices at a time; the
+// other kinds (and Morton-ordered blocks) vertex by vertex through the same kernel. The block's
+// box grows by each moved vertex's new position, so later muscles test against where the
+// vertices are now.
+void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels)
 {
   const int* begin = order_.data() + blockBegin(b);
   const int* end = order_.data() + blockEnd(b);
   Eigen::AlignedBox3f box = restBoxes_[static_cast<size_t>(b)];
   bool blockMoved = false;
+  float* positions = posed_.data();
   for (const AnyMuscleKernel& anyKernel : kernels)
   {
-    const bool any = std::visit(
+    blockMoved |= std::visit(
       [&](const auto& kernel) {
         if (!kernel.mayReach(box))
         {
@@ -184,53 +232,37 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
         {
           if (identityOrder_)
           {
-            return displaceRun(kernel, out.positions.data(), blockBegin(b), blockEnd(b), vertexMoved_.data());
+            return displaceRun(kernel, positions, blockBegin(b), blockEnd(b), vertexMoved_.data(), box);
           }
         }
         bool moved = false;
+        Eigen::AlignedBox3f grown = box;
         for (const int* v = begin; v != end; ++v)
         {
-          if (kernel.displace(out.positions.col(*v).data()))
+          float* p = positions + 3 * static_cast<size_t>(*v);
+          if (kernel.displace(p))
           {
             vertexMoved_[static_cast<size_t>(*v)] = 1;
+            grown.extend(Eigen::Vector3f(p[0], p[1], p[2]));
             moved = true;
           }
         }
+        box = grown;
         return moved;
       },
       anyKernel);
-    if (any) // later muscles test against where the vertices are now
-    {
-      blockMoved = true;
-      box.setEmpty();
-      for (const int* v = begin; v != end; ++v)
-      {
-        box.extend(out.positions.col(*v));
-      }
-    }
+  }
+  if (!blockMoved)
+  {
+    return;
   }
   for (int p = blockBegin(b) / patchSize; p * patchSize < blockEnd(b); ++p)
   {
     const int* first = order_.data() + patchBegin(p);
     const int* last = order_.data() + patchEnd(p);
     patchMoved_[static_cast<size_t>(p)] =
-      blockMoved && std::any_of(first, last, [&](int v) { return vertexMoved_[static_cast<size_t>(v)] != 0; });
+      std::any_of(first, last, [&](int v) { return vertexMoved_[static_cast<size_t>(v)] != 0; }) ? 1 : 0;
   }
-}
-
-// Step 2's patch flags: a patch moved when the muscles moved it or a tag moved one of its vertices.
-void PoseEvaluator::flagTagPatches()
-{
-  tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 64), [&](const tbb::blocked_range<int>& range) {
-    for (int p = range.begin(); p != range.end(); ++p)
-    {
-      const int* first = order_.data() + patchBegin(p);
-      const int* last = order_.data() + patchEnd(p);
-      patchMoved_[static_cast<size_t>(p)] = patchMoved_[static_cast<size_t>(p)] || std::any_of(first, last, [&](int v) {
-                                              return vertexMoved_[static_cast<size_t>(v)] != 0;
-                                            });
-    }
-  });
 }
 
 // Patch b's normals may change: a patch sharing a triangle with it moved.
@@ -241,91 +273,105 @@ bool PoseEvaluator::nearMoved(int b) const
   return std::any_of(depsBegin, depsEnd, [&](int d) { return patchMoved_[static_cast<size_t>(d)] != 0; });
 }
 
-// Step 3a: the cross products of triangles near a moved block (those with no moved corner keep
-// the rest value, which is the same number).
-void PoseEvaluator::refreshCrosses(const PosedFace& out)
+// Step 3a: the cross products of the triangles a patch near a moved one owns (those with no moved
+// corner get the rest value again, the same number); a patch's that were posed last time and are
+// not now are put back to rest.
+void PoseEvaluator::refreshCrosses()
 {
-  const TriangleMesh& mesh = face_.mesh;
-  const Eigen::Matrix3Xi& tris = mesh.triangles();
   tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
     for (int b = range.begin(); b != range.end(); ++b)
     {
       const bool posed = nearMoved(b);
-      if (!posed && !ownedPosed_[static_cast<size_t>(b)])
+      const auto first = static_cast<size_t>(ownedOffsets_[static_cast<size_t>(b)]);
+      const auto count = static_cast<size_t>(ownedOffsets_[static_cast<size_t>(b) + 1]) - first;
+      if (posed)
       {
-        continue;
+        triangleCrosses(posed_.data(), ownedCorners_.data() + 3 * first, static_cast<int>(count),
+                        crosses_.data() + 4 * first);
+      }
+      else if (ownedPosed_[static_cast<size_t>(b)])
+      {
+        std::copy_n(restCrosses_.data() + 4 * first, 4 * count, crosses_.data() + 4 * first);
       }
       ownedPosed_[static_cast<size_t>(b)] = posed ? 1 : 0;
-      for (int i = ownedOffsets_[static_cast<size_t>(b)]; i < ownedOffsets_[static_cast<size_t>(b) + 1]; ++i)
-      {
-        const int t = ownedTriangles_[static_cast<size_t>(i)];
-        const bool cornerMoved =
-          posed && (vertexMoved_[static_cast<size_t>(tris(0, t))] | vertexMoved_[static_cast<size_t>(tris(1, t))] |
-                    vertexMoved_[static_cast<size_t>(tris(2, t))]);
-        if (cornerMoved)
-        {
-          crosses_.col(t) = mesh.triangleCross(out.positions, t);
-        }
-        else if (triangleMoved_[static_cast<size_t>(t)]) // moved last time: back to rest
-        {
-          crosses_.col(t) = mesh.restTriangleCrosses().col(t);
-        }
-        triangleMoved_[static_cast<size_t>(t)] = cornerMoved ? 1 : 0;
-      }
     }
   });
 }
 
-// Step 3b: the vertex sums, in the same order as TriangleMesh::vertexNormal so that the result
-// matches it bit for bit.
-void PoseEvaluator::refreshNormals(const std::optional<Eigen::Matrix3f>& head, PosedFace& out)
+// Step 3b, patch by patch: positions (turned about the neck), rest normals (turned), then, in a
+// patch near a moved one, the new normals: the vertex sums in the order of
+// TriangleMesh::vertexNormal, normalised (and turned) together so that the square roots and
+// divisions run four or eight to a register (IEEE square roots and quotients are exact in every
+// lane, so the bits are those of TriangleMesh::normalFromSum and rotateColumns).
+void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out)
 {
   const TriangleMesh& mesh = face_.mesh;
   const std::vector<int>& vtOffsets = mesh.vertexTriangleOffsets();
-  const std::vector<int>& vtTriangles = mesh.vertexTriangles();
-  // A patch's new normals are summed first and then normalised (and turned with the head)
-  // together, so the square roots and divisions run four to a register: IEEE square roots and
-  // quotients are exact in every lane, so the bits are those of TriangleMesh::normalFromSum.
+  const Eigen::Vector3f& pivot = face_.rig.neckPivot;
   tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
     NormalBatch batch;
+    alignas(32) float from[3 * patchSize];
+    alignas(32) float to[3 * patchSize];
     for (int b = range.begin(); b != range.end(); ++b)
     {
+      const int first = patchBegin(b);
+      const int count = patchEnd(b) - first;
+      const int* vertices = order_.data() + first;
+      // Turns (or copies) `count` columns of src into dst, through buffers when the patch is not a run.
+      const auto write = [&](const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const Eigen::Vector3f& centre) {
+        if (identityOrder_)
+        {
+          if (head)
+          {
+            rotateColumns(*head, centre, src.col(first).data(), dst.col(first).data(), count);
+          }
+          else
+          {
+            dst.middleCols(first, count) = src.middleCols(first, count);
+          }
+          return;
+        }
+        for (int i = 0; i < count; ++i)
+        {
+          std::copy_n(src.col(vertices[i]).data(), 3, from + 3 * i);
+        }
+        if (head)
+        {
+          rotateColumns(*head, centre, from, to, count);
+        }
+        else
+        {
+          std::copy_n(from, 3 * count, to);
+        }
+        for (int i = 0; i < count; ++i)
+        {
+          std::copy_n(to + 3 * i, 3, dst.col(vertices[i]).data());
+        }
+      };
+      write(posed_, out.positions, pivot);
+      write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
       if (!nearMoved(b))
       {
         continue;
       }
       batch.count = 0;
-      for (const int* v = order_.data() + patchBegin(b); v != order_.data() + patchEnd(b); ++v)
+      for (int i = 0; i < count; ++i)
       {
-        const int* first = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v)];
-        const int* last = vtTriangles.data() + vtOffsets[static_cast<size_t>(*v) + 1];
-        if (std::none_of(first, last, [&](int t) { return triangleMoved_[static_cast<size_t>(t)] != 0; }))
-        {
-          continue; // nothing around it moved: the (rotated) rest normal written above is exact
-        }
-        Eigen::Vector3f sum = Eigen::Vector3f::Zero();
-        for (const int* t = first; t != last; ++t)
-        {
-          sum += crosses_.col(*t);
-        }
-        batch.add(*v, sum);
+        const int v = vertices[i];
+        const int offset = vtOffsets[static_cast<size_t>(v)];
+        float sum[4];
+        sumCrosses(crosses_.data(), vertexSlots_.data() + offset, vtOffsets[static_cast<size_t>(v) + 1] - offset, sum);
+        batch.add(v, Eigen::Vector3f(sum[0], sum[1], sum[2]));
       }
       batch.normalise(head);
       for (int i = 0; i < batch.count; ++i)
       {
-        const int v = batch.vertex[static_cast<size_t>(i)];
-        if (batch.length[static_cast<size_t>(i)] > 0.0f)
+        if (batch.length[static_cast<size_t>(i)] > 0.0f) // otherwise the (turned) rest normal, written above
         {
-          out.normals.col(v) = Eigen::Vector3f(batch.x[static_cast<size_t>(i)], batch.y[static_cast<size_t>(i)],
-                                               batch.z[static_cast<size_t>(i)]);
-        }
-        else if (head) // no area around it: the rest normal, as normalFromSum falls back to it
-        {
-          rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), out.normals.col(v).data(), 1);
-        }
-        else
-        {
-          out.normals.col(v) = mesh.restNormals().col(v);
+          float* normal = out.normals.col(batch.vertex[static_cast<size_t>(i)]).data();
+          normal[0] = batch.x[static_cast<size_t>(i)];
+          normal[1] = batch.y[static_cast<size_t>(i)];
+          normal[2] = batch.z[static_cast<size_t>(i)];
         }
       }
     }

@@ -50,11 +50,11 @@ private:
   void buildNormalDependencies();
   void buildOwnedTriangles();
   // evaluate()'s steps (PoseEvaluator.cpp).
-  void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels, PosedFace& out);
-  void flagTagPatches();
+  void restoreBlock(int b);
+  void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels);
   bool nearMoved(int b) const;
-  void refreshCrosses(const PosedFace& out);
-  void refreshNormals(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
+  void refreshCrosses();
+  void writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
 
   const Face& face_;
   int blockCount_ = 0;
@@ -67,18 +67,25 @@ private:
   // If none of them moved, patch p keeps its rest normals.
   std::vector<int> depOffsets_;
   std::vector<int> normalDeps_;
-  // What moved in this evaluation: per patch (to skip whole patches) and per vertex (so that
-  // only triangles with a moved corner and vertices next to one get new normals).
+  // The skin's positions before the head turns them (muscles and tags act on them; the normals
+  // are worked from them), and one column of padding. Between evaluations they keep the last pose: each block puts back to
+  // rest the patches the last evaluation moved before its muscles act.
+  Eigen::Matrix3Xf posed_;
+  // What moved in this evaluation: per patch (to skip whole patches, and to know what to put
+  // back next time) and per vertex.
   std::vector<unsigned char> patchMoved_;
   std::vector<unsigned char> vertexMoved_;
-  // Triangle cross products of the current pose. Each triangle belongs to the patch of its first
-  // corner (ownedTriangles_[ownedOffsets_[p]..[p+1])); a patch's triangles are recomputed when a
-  // patch near it moved, and put back to rest once, when nothing near it moves any more.
+  // Triangle cross products of the current pose, in "owned" order: each triangle belongs to the
+  // patch of its first corner, and a patch's triangles are the slots
+  // [ownedOffsets_[p], ownedOffsets_[p + 1]); their corners are ownedCorners_[3 slot ..]. A patch's
+  // are recomputed when a patch near it moved, and put back to rest once, when nothing near it
+  // moves any more. vertexSlots_ is the mesh's vertexTriangles() as slots.
   std::vector<int> ownedOffsets_;
-  std::vector<int> ownedTriangles_;
+  std::vector<int> ownedCorners_;
   std::vector<unsigned char> ownedPosed_;
-  std::vector<unsigned char> triangleMoved_; // a corner moved (so the cross product is new)
-  Eigen::Matrix3Xf crosses_;
+  // Four floats a slot (x, y, z, 0), so that a cross is one SSE register: 16-byte aligned.
+  std::vector<float, Eigen::aligned_allocator<float>> crosses_, restCrosses_;
+  std::vector<int> vertexSlots_;
 };
 
 } // namespace mien::model

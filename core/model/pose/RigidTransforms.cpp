@@ -2,10 +2,13 @@
 // rotations of column runs, the eyes and the head (see RigidTransforms.h).
 #include "model/pose/RigidTransforms.h"
 
+#include "model/pose/Simd.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -85,7 +88,7 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values)
 
 template <bool Parallel>
 const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
-                     unsigned char* moved)
+                     unsigned char* moved, const int* patchOf, unsigned char* patchMoved)
 {
   const Tag* tag = face.tags.find(hinge.tag);
   if (degrees == 0.0f || tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
@@ -120,6 +123,10 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
       {
         moved[v] = 1;
       }
+      if (patchMoved != nullptr) // chunks of the tag share patches: one flag, stored by any of them
+      {
+        std::atomic_ref<unsigned char>(patchMoved[patchOf[v]]).store(1, std::memory_order_relaxed);
+      }
     }
   };
   if constexpr (Parallel)
@@ -134,13 +141,20 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
   return tag;
 }
 
-template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
-template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
+template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
+                                    const int*, unsigned char*);
+template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
+                                     const int*, unsigned char*);
 
-// Written out on non-overlapping arrays so that the compiler vectorises it (Eigen's per-column
-// product does not, and a possibly aliasing loop stays scalar).
-void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
-                   float* __restrict dst, int count)
+namespace
+{
+
+// rotateColumns' loop: written out on non-overlapping arrays so that the compiler vectorises it
+// (Eigen's per-column product does not, and a possibly aliasing loop stays scalar). Inlined into
+// a baseline and an AVX2 copy; element by element the same operations, so the same bits.
+inline __attribute__((always_inline)) void rotateColumnsLoop(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
+                                                             const float* __restrict src, float* __restrict dst,
+                                                             int count)
 {
   const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
   const float r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
@@ -155,6 +169,29 @@ void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const
   }
 }
 
+#if MIEN_HAVE_AVX2
+MIEN_TARGET_AVX2 void rotateColumnsAvx2(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
+                                        const float* __restrict src, float* __restrict dst, int count)
+{
+  rotateColumnsLoop(r, pivot, src, dst, count);
+}
+#endif
+
+} // namespace
+
+void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                   float* __restrict dst, int count)
+{
+#if MIEN_HAVE_AVX2
+  if (simdLevel() == SimdLevel::Avx2)
+  {
+    rotateColumnsAvx2(r, pivot, src, dst, count);
+    return;
+  }
+#endif
+  rotateColumnsLoop(r, pivot, src, dst, count);
+}
+
 std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)
 {
   if (f.headX == 0.0f && f.headY == 0.0f)
@@ -164,7 +201,7 @@ std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)
   return rotationXY(f.headX, f.headY);
 }
 
-void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated)
+void poseEyes(const Face& face, const Fixed& f, PosedFace& out)
 {
   poseEye(face.leftEye, face.rig.leftEyeCentre, f.leftEyeX, f.leftEyeY, out.leftEyePositions, out.leftEyeNormals);
   poseEye(face.rightEye, face.rig.rightEyeCentre, f.rightEyeX, f.rightEyeY, out.rightEyePositions, out.rightEyeNormals);
@@ -176,6 +213,17 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
   const Eigen::Vector3f& pivot = face.rig.neckPivot;
   rigidRotate(*r, pivot, out.leftEyePositions, out.leftEyeNormals, 0, face.leftEye.vertexCount());
   rigidRotate(*r, pivot, out.rightEyePositions, out.rightEyeNormals, 0, face.rightEye.vertexCount());
+}
+
+void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated)
+{
+  poseEyes(face, f, out);
+  const std::optional<Eigen::Matrix3f> r = headRotation(f);
+  if (!r)
+  {
+    return;
+  }
+  const Eigen::Vector3f& pivot = face.rig.neckPivot;
   const int n = face.mesh.vertexCount();
   const auto rotateSkin = [&](int begin, int end) {
     if (skinNormalsRotated)

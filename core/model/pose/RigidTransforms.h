@@ -23,15 +23,18 @@ struct Fixed // the values of the fixed primitives
 Fixed fixedValues(const Face& face, const PrimitiveValues& values);
 
 // Rotates the tagged vertices about the hinge, each by angle × its weight; flags each vertex it
-// moves in `moved` when given. Returns the tag when it moved anything. Missing tags rotate
-// nothing.
+// moves in `moved` when given, and its patch (patchOf[v]) in `patchMoved` when given. Returns the
+// tag when it moved anything. Missing tags rotate nothing.
 template <bool Parallel>
 const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
-                     unsigned char* moved);
-extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
-extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
+                     unsigned char* moved, const int* patchOf = nullptr, unsigned char* patchMoved = nullptr);
+extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
+                                           const int*, unsigned char*);
+extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
+                                            const int*, unsigned char*);
 
-// dst = pivot + r (src - pivot) over `count` xyz columns; src and dst must not overlap.
+// dst = pivot + r (src - pivot) over `count` xyz columns; src and dst must not overlap. Eight
+// columns' worth of lanes at a time where simdLevel() is AVX2: the same operations, the same bits.
 void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
                    float* __restrict dst, int count);
 
@@ -41,6 +44,8 @@ std::optional<Eigen::Matrix3f> headRotation(const Fixed& f);
 // Eyes about their centres, then the head about the neck, rigidly. The skin's normals are left
 // to the caller when `skinNormalsRotated` (the fast path rotates them as it writes them).
 void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated);
+// The eyes' part of it alone (the fast path turns the skin as it writes it).
+void poseEyes(const Face& face, const Fixed& f, PosedFace& out);
 
 // dst = src (or rotation * src), split over the threads in large contiguous chunks.
 void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,
