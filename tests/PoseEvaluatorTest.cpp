@@ -2,12 +2,14 @@
 // vertex order or what was evaluated before.
 
 #include "model/pose/PoseEvaluator.h"
+#include "model/pose/Simd.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <random>
@@ -182,6 +184,54 @@ TEST(PoseEvaluator, AMixedRigMatchesTheReferenceAtEveryThreadCount)
       }
     }
   }
+}
+
+// The lanes' width is chosen at run time (AVX2 where the processor has it, SSE otherwise): each
+// width, and SSE forced on a processor with AVX2, gives the plain loop's bits for every kind of
+// muscle, unusual shapes and extreme contractions included, in the mesh's order and Morton order.
+TEST(PoseEvaluator, EveryVectorWidthMatchesTheReference)
+{
+  const SimdLevel chosen = simdLevel();
+  if (avx2Supported() && std::getenv("MIEN_SIMD") == nullptr)
+  {
+    EXPECT_EQ(chosen, SimdLevel::Avx2) << "AVX2 is there but not chosen";
+  }
+  Face unusual = mixedFace(12000);
+  unusual.rig.muscles[0].falloffStart = unusual.rig.muscles[0].falloffEnd;                        // no band
+  unusual.rig.muscles[2].tail = unusual.mesh.restPositions().col(unusual.mesh.vertexCount() / 3); // on a vertex
+  const Face faces[] = {mixedFace(20000), shuffled(mixedFace(20000), 11), unusual};
+  std::vector<SimdLevel> levels{SimdLevel::Sse};
+  if (avx2Supported())
+  {
+    levels.push_back(SimdLevel::Avx2);
+  }
+  for (const SimdLevel level : levels)
+  {
+    ASSERT_TRUE(setSimdLevel(level));
+    SCOPED_TRACE(simdLevelName(level));
+    for (const Face& face : faces)
+    {
+      const PrimitiveSet set(face.rig);
+      PoseEvaluator evaluator(face);
+      std::mt19937 rng(2024);
+      for (int i = 0; i < 6; ++i)
+      {
+        SCOPED_TRACE(i);
+        PrimitiveValues values = randomPose(set, rng);
+        if (i >= 4)
+        {
+          for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
+          {
+            values[static_cast<size_t>(m)] *= (i == 4) ? 4.0f : -3.0f;
+          }
+        }
+        expectSameAsReference(face, evaluator, values);
+      }
+    }
+  }
+  setSimdLevel(chosen);
+  EXPECT_EQ(setSimdLevel(SimdLevel::Avx2), avx2Supported());
+  setSimdLevel(chosen);
 }
 
 TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)

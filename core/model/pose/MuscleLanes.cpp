@@ -1,16 +1,20 @@
 // The muscles' step of the pose evaluator: the active kernels, and MuscleKernel::displace four
-// vertices at a time with SSE or eight with AVX2 (see MuscleLanes.h).
+// vertices at a time with SSE or eight with AVX2, on a block's coordinates (see MuscleLanes.h).
 #include "model/pose/MuscleLanes.h"
 
 #include "model/pose/Simd.h"
 
+#include <array>
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
+#include <cstring>
+#include <limits>
 #include <numbers>
 #include <utility>
 
 #if defined(__SSE2__)
-#include <immintrin.h> // displaceRun: exact square roots and divisions four at a time
+#include <immintrin.h> // exact square roots and divisions four (or eight) at a time
 #endif
 
 namespace mien::model::detail
@@ -18,17 +22,53 @@ namespace mien::model::detail
 namespace
 {
 
-void extend(Eigen::AlignedBox3f& box, const float* p)
+// moved[i + j] = 1 for the bits j set in `mask` (up to eight lanes), eight flags in one store.
+void flagLanes(int mask, int i, unsigned char* moved)
 {
-  box.extend(Eigen::Vector3f(p[0], p[1], p[2]));
+  static const auto spread = [] {
+    std::array<std::uint64_t, 256> table{};
+    for (int m = 0; m < 256; ++m)
+    {
+      for (int j = 0; j < 8; ++j)
+      {
+        table[static_cast<size_t>(m)] |= static_cast<std::uint64_t>(m >> j & 1) << (8 * j);
+      }
+    }
+    return table;
+  }();
+  std::uint64_t flags;
+  std::memcpy(&flags, moved + i, sizeof flags);
+  flags |= spread[static_cast<size_t>(mask)];
+  std::memcpy(moved + i, &flags, sizeof flags);
+}
+
+// The radial fall-off of the lanes in `mask` at distances `dist`, 1 in the others (and
+// everywhere when there is no band): std::cos lane by lane, as displace() computes it.
+void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radial, int lanes)
+{
+  for (int j = 0; j < lanes; ++j)
+  {
+    radial[j] = 1.0f;
+  }
+  if (k.end <= k.start)
+  {
+    return;
+  }
+  for (int j = 0; j < lanes; ++j)
+  {
+    if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
+    {
+      radial[j] = std::cos(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
+    }
+  }
 }
 
 #if MIEN_HAVE_AVX2
-// The eight-lane twin of the SSE loop in displaceRun below, line for line (the same IEEE
+// The eight-lane twin of the SSE loop in displaceLanes below, line for line (the same IEEE
 // operations in the same order; the comparisons' predicates are the SSE ones': "not greater",
 // "not equal" and "not less" are true for NaN). Returns the first vertex it did not do.
-MIEN_TARGET_AVX2 int displaceRun8(const MuscleKernel& k, float* positions, int v, int end, unsigned char* moved,
-                                  Eigen::AlignedBox3f& box, bool& any)
+MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                                    Eigen::AlignedBox3f& box, bool& any)
 {
   const __m256 tx = _mm256_set1_ps(k.tail.x()), ty = _mm256_set1_ps(k.tail.y()), tz = _mm256_set1_ps(k.tail.z());
   const __m256 ax = _mm256_set1_ps(k.axis.x()), ay = _mm256_set1_ps(k.axis.y()), az = _mm256_set1_ps(k.axis.z());
@@ -38,15 +78,17 @@ MIEN_TARGET_AVX2 int displaceRun8(const MuscleKernel& k, float* positions, int v
   const __m256 cosZone = _mm256_set1_ps(k.cosZone);
   const __m256 one = _mm256_set1_ps(1.0f);
   const __m256 contraction = _mm256_set1_ps(k.k);
-  const bool band = !(k.end <= k.start);
-  for (; v + 8 <= end; v += 8)
+  // The box of the moved lanes' new coordinates (min(new, bound): a NaN leaves the bound, as
+  // Eigen's extend does).
+  const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+  const __m256 negInf = _mm256_set1_ps(-std::numeric_limits<float>::infinity());
+  __m256 lowX = inf, lowY = inf, lowZ = inf, highX = negInf, highY = negInf, highZ = negInf;
+  int i = 0;
+  for (; i + 8 <= count; i += 8)
   {
-    float* p = positions + 3 * static_cast<size_t>(v);
-    // Eight xyz triples as three vectors of x, y and z: gathered from the 24 floats at p.
-    const __m256i stride = _mm256_setr_epi32(0, 3, 6, 9, 12, 15, 18, 21);
-    const __m256 vx = _mm256_i32gather_ps(p, stride, 4);
-    const __m256 vy = _mm256_i32gather_ps(p + 1, stride, 4);
-    const __m256 vz = _mm256_i32gather_ps(p + 2, stride, 4);
+    const __m256 vx = _mm256_load_ps(c.x + i);
+    const __m256 vy = _mm256_load_ps(c.y + i);
+    const __m256 vz = _mm256_load_ps(c.z + i);
     const __m256 bx = _mm256_sub_ps(vx, tx);
     const __m256 by = _mm256_sub_ps(vy, ty);
     const __m256 bz = _mm256_sub_ps(vz, tz);
@@ -69,55 +111,63 @@ MIEN_TARGET_AVX2 int displaceRun8(const MuscleKernel& k, float* positions, int v
       continue;
     }
     const __m256 angular = _mm256_mul_ps(contraction, _mm256_sub_ps(one, _mm256_div_ps(cosAlpha, cosZone)));
-    alignas(32) float radial[8] = {1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f, 1.0f};
-    if (band)
-    {
-      alignas(32) float dist[8];
-      _mm256_store_ps(dist, d);
-      for (int j = 0; j < 8; ++j)
-      {
-        if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
-        {
-          radial[j] = std::cos(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
-        }
-      }
-    }
+    alignas(32) float dist[8];
+    alignas(32) float radial[8];
+    _mm256_store_ps(dist, d);
+    radialLanes(k, mask, dist, radial, 8);
     const __m256 f = _mm256_mul_ps(angular, _mm256_load_ps(radial));
-    alignas(32) float nx[8], ny[8], nz[8];
-    _mm256_store_ps(nx, _mm256_add_ps(vx, _mm256_mul_ps(f, bx)));
-    _mm256_store_ps(ny, _mm256_add_ps(vy, _mm256_mul_ps(f, by)));
-    _mm256_store_ps(nz, _mm256_add_ps(vz, _mm256_mul_ps(f, bz)));
-    for (int j = 0; j < 8; ++j)
-    {
-      if ((mask >> j & 1) != 0)
-      {
-        p[3 * j] = nx[j];
-        p[3 * j + 1] = ny[j];
-        p[3 * j + 2] = nz[j];
-        moved[static_cast<size_t>(v + j)] = 1;
-        extend(box, p + 3 * j);
-      }
-    }
+    // The lanes out of reach keep their coordinates, bit for bit.
+    const __m256 nx = _mm256_add_ps(vx, _mm256_mul_ps(f, bx));
+    const __m256 ny = _mm256_add_ps(vy, _mm256_mul_ps(f, by));
+    const __m256 nz = _mm256_add_ps(vz, _mm256_mul_ps(f, bz));
+    _mm256_store_ps(c.x + i, _mm256_blendv_ps(vx, nx, live));
+    _mm256_store_ps(c.y + i, _mm256_blendv_ps(vy, ny, live));
+    _mm256_store_ps(c.z + i, _mm256_blendv_ps(vz, nz, live));
+    lowX = _mm256_min_ps(_mm256_blendv_ps(inf, nx, live), lowX);
+    lowY = _mm256_min_ps(_mm256_blendv_ps(inf, ny, live), lowY);
+    lowZ = _mm256_min_ps(_mm256_blendv_ps(inf, nz, live), lowZ);
+    highX = _mm256_max_ps(_mm256_blendv_ps(negInf, nx, live), highX);
+    highY = _mm256_max_ps(_mm256_blendv_ps(negInf, ny, live), highY);
+    highZ = _mm256_max_ps(_mm256_blendv_ps(negInf, nz, live), highZ);
+    flagLanes(mask, i, moved);
     any = true;
   }
-  return v;
+  if (any)
+  {
+    alignas(32) float lx[8], ly[8], lz[8], hx[8], hy[8], hz[8];
+    _mm256_store_ps(lx, lowX);
+    _mm256_store_ps(ly, lowY);
+    _mm256_store_ps(lz, lowZ);
+    _mm256_store_ps(hx, highX);
+    _mm256_store_ps(hy, highY);
+    _mm256_store_ps(hz, highZ);
+    for (int j = 0; j < 8; ++j)
+    {
+      if (lx[j] <= hx[j]) // a lane that moved something
+      {
+        box.extend(Eigen::Vector3f(lx[j], ly[j], lz[j]));
+        box.extend(Eigen::Vector3f(hx[j], hy[j], hz[j]));
+      }
+    }
+  }
+  return i;
 }
 #endif
 
 } // namespace
 
-// One function on purpose (about 90 lines): it is MuscleKernel::displace written out for four
-// lanes, step for step in displace()'s order so that the two read side by side and stay bit for
-// bit the same, and it is the evaluator's hottest loop, kept as it was tuned.
-bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved,
-                 Eigen::AlignedBox3f& box)
+// One function on purpose: it is MuscleKernel::displace written out for four lanes, step for
+// step in displace()'s order so that the two read side by side and stay bit for bit the same,
+// and it is the evaluator's hottest loop.
+bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                   Eigen::AlignedBox3f& box)
 {
   bool any = false;
-  int v = first;
+  int i = 0;
 #if MIEN_HAVE_AVX2
   if (k.axisLength != 0.0f && simdLevel() == SimdLevel::Avx2)
   {
-    v = displaceRun8(k, positions, v, end, moved, box, any);
+    i = displaceLanes8(k, c, count, moved, box, any);
   }
 #endif
 #if defined(__SSE2__)
@@ -131,20 +181,14 @@ bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, un
     const __m128 cosZone = _mm_set1_ps(k.cosZone);
     const __m128 one = _mm_set1_ps(1.0f);
     const __m128 contraction = _mm_set1_ps(k.k);
-    const bool band = !(k.end <= k.start); // otherwise the radial factor is 1 everywhere
-    for (; v + 4 <= end; v += 4)
+    for (; i + 4 <= count; i += 4)
     {
-      float* p = positions + 3 * static_cast<size_t>(v);
-      alignas(16) float px[4], py[4], pz[4];
-      for (int j = 0; j < 4; ++j)
-      {
-        px[j] = p[3 * j];
-        py[j] = p[3 * j + 1];
-        pz[j] = p[3 * j + 2];
-      }
-      const __m128 bx = _mm_sub_ps(_mm_load_ps(px), tx);
-      const __m128 by = _mm_sub_ps(_mm_load_ps(py), ty);
-      const __m128 bz = _mm_sub_ps(_mm_load_ps(pz), tz);
+      const __m128 vx = _mm_load_ps(c.x + i);
+      const __m128 vy = _mm_load_ps(c.y + i);
+      const __m128 vz = _mm_load_ps(c.z + i);
+      const __m128 bx = _mm_sub_ps(vx, tx);
+      const __m128 by = _mm_sub_ps(vy, ty);
+      const __m128 bz = _mm_sub_ps(vz, tz);
       const __m128 d2 = _mm_add_ps(_mm_add_ps(_mm_mul_ps(bx, bx), _mm_mul_ps(by, by)), _mm_mul_ps(bz, bz));
       __m128 live = _mm_cmpngt_ps(d2, reach); // !(d2 > reach), as displace() tests it
       if (_mm_movemask_ps(live) == 0)
@@ -162,47 +206,34 @@ bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, un
         continue;
       }
       const __m128 angular = _mm_mul_ps(contraction, _mm_sub_ps(one, _mm_div_ps(cosAlpha, cosZone)));
-      alignas(16) float radial[4] = {1.0f, 1.0f, 1.0f, 1.0f};
-      if (band)
-      {
-        alignas(16) float dist[4];
-        _mm_store_ps(dist, d);
-        for (int j = 0; j < 4; ++j)
-        {
-          if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
-          {
-            radial[j] = std::cos(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
-          }
-        }
-      }
+      alignas(16) float dist[4];
+      alignas(16) float radial[4];
+      _mm_store_ps(dist, d);
+      radialLanes(k, mask, dist, radial, 4);
       const __m128 f = _mm_mul_ps(angular, _mm_load_ps(radial));
-      alignas(16) float nx[4], ny[4], nz[4];
-      _mm_store_ps(nx, _mm_add_ps(_mm_load_ps(px), _mm_mul_ps(f, bx)));
-      _mm_store_ps(ny, _mm_add_ps(_mm_load_ps(py), _mm_mul_ps(f, by)));
-      _mm_store_ps(nz, _mm_add_ps(_mm_load_ps(pz), _mm_mul_ps(f, bz)));
+      // The lanes out of reach keep their coordinates, bit for bit (and-or select).
+      const auto keep = [&](__m128 old, __m128 now) {
+        return _mm_or_ps(_mm_and_ps(live, now), _mm_andnot_ps(live, old));
+      };
+      _mm_store_ps(c.x + i, keep(vx, _mm_add_ps(vx, _mm_mul_ps(f, bx))));
+      _mm_store_ps(c.y + i, keep(vy, _mm_add_ps(vy, _mm_mul_ps(f, by))));
+      _mm_store_ps(c.z + i, keep(vz, _mm_add_ps(vz, _mm_mul_ps(f, bz))));
       for (int j = 0; j < 4; ++j)
       {
         if ((mask >> j & 1) != 0)
         {
-          p[3 * j] = nx[j];
-          p[3 * j + 1] = ny[j];
-          p[3 * j + 2] = nz[j];
-          moved[static_cast<size_t>(v + j)] = 1;
-          extend(box, p + 3 * j);
+          const auto at = static_cast<size_t>(i + j);
+          moved[at] = 1;
+          box.extend(Eigen::Vector3f(c.x[at], c.y[at], c.z[at]));
         }
       }
       any = true;
     }
   }
 #endif
-  for (; v < end; ++v) // the tail (and every vertex where there is no SSE)
+  for (; i < count; ++i) // the tail (and every vertex where there is no SSE)
   {
-    if (k.displace(positions + 3 * static_cast<size_t>(v)))
-    {
-      moved[static_cast<size_t>(v)] = 1;
-      extend(box, positions + 3 * static_cast<size_t>(v));
-      any = true;
-    }
+    any |= displaceOne(k, c, i, moved, box);
   }
   return any;
 }

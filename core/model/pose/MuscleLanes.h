@@ -13,13 +13,42 @@
 namespace mien::model::detail
 {
 
-// MuscleKernel::displace over the vertices [first, end) of a run of xyz positions, four at a
-// time: the same IEEE operations in the same order in every lane (square root and division are
-// exact), and the fall-off's cosine through the same std::cos, so each vertex ends where
-// displace() would put it, bit for bit. Eight at a time where simdLevel() is AVX2. Flags the
-// vertices it moves and extends `box` by their new positions; returns whether it moved any.
-bool displaceRun(const MuscleKernel& k, float* positions, int first, int end, unsigned char* moved,
-                 Eigen::AlignedBox3f& box);
+// A block's coordinates, one array per axis (so that lanes load them straight), for the
+// muscles to act on before they go back to the xyz positions.
+struct BlockCoordinates
+{
+  static constexpr int capacity = 256; // PoseEvaluator::blockSize
+  alignas(32) float x[capacity];
+  alignas(32) float y[capacity];
+  alignas(32) float z[capacity];
+};
+
+// Any kernel's displace() on vertex i of the block: flags it and grows `box` by its new
+// position when it moved; returns whether it did.
+template <typename Kernel>
+bool displaceOne(const Kernel& k, BlockCoordinates& c, int i, unsigned char* moved, Eigen::AlignedBox3f& box)
+{
+  const auto at = static_cast<size_t>(i);
+  float p[3] = {c.x[at], c.y[at], c.z[at]};
+  if (!k.displace(p))
+  {
+    return false;
+  }
+  c.x[at] = p[0];
+  c.y[at] = p[1];
+  c.z[at] = p[2];
+  moved[at] = 1;
+  box.extend(Eigen::Vector3f(p[0], p[1], p[2]));
+  return true;
+}
+
+// MuscleKernel::displace over the block's vertices [0, count), four at a time (eight where
+// simdLevel() is AVX2): the same IEEE operations in the same order in every lane (square root and
+// division are exact), and the fall-off's cosine through the same std::cos, so each vertex ends
+// where displace() would put it, bit for bit. Flags the vertices it moves in moved[i] and grows
+// `box` by their new positions; returns whether it moved any.
+bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                   Eigen::AlignedBox3f& box);
 
 // The kernels of the rig's muscles at `values` (indexed as PrimitiveSet(rig)), in the rig's
 // order and of each muscle's kind, leaving out those that move nothing (zero contraction).

@@ -94,27 +94,6 @@ void triangleCrosses(const float* positions, const int* corners, int count, floa
 #endif
 }
 
-void sumCrosses(const float* crosses, const int* slots, int count, float* sum)
-{
-#if defined(__SSE2__)
-  __m128 s = _mm_setzero_ps(); // 0 + c0 + c1 + ..., as Eigen's sum of Vector3f from Zero()
-  for (int i = 0; i < count; ++i)
-  {
-    s = _mm_add_ps(s, _mm_load_ps(crosses + 4 * static_cast<size_t>(slots[i])));
-  }
-  _mm_storeu_ps(sum, s);
-#else
-  sum[0] = sum[1] = sum[2] = sum[3] = 0.0f;
-  for (int i = 0; i < count; ++i)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      sum[k] += crosses[4 * static_cast<size_t>(slots[i]) + static_cast<size_t>(k)];
-    }
-  }
-#endif
-}
-
 void NormalBatch::normalise(const std::optional<Eigen::Matrix3f>& head)
 {
   const Eigen::Matrix3f r = head ? *head : Eigen::Matrix3f::Identity();

@@ -10,6 +10,10 @@
 #include <cstddef>
 #include <optional>
 
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
+
 namespace mien::model::detail
 {
 
@@ -49,6 +53,25 @@ void triangleCrosses(const float* positions, const int* corners, int count, floa
 
 // sum[0..2] = 0 + crosses of slots[0] + ... + of slots[count - 1] (four floats a slot, as
 // triangleCrosses writes them): the bits of TriangleMesh::vertexNormal's sum.
-void sumCrosses(const float* crosses, const int* slots, int count, float* sum);
+inline void sumCrosses(const float* crosses, const int* slots, int count, float* sum)
+{
+#if defined(__SSE2__)
+  __m128 s = _mm_setzero_ps(); // 0 + c0 + c1 + ..., as Eigen's sum of Vector3f from Zero()
+  for (int i = 0; i < count; ++i)
+  {
+    s = _mm_add_ps(s, _mm_load_ps(crosses + 4 * static_cast<size_t>(slots[i])));
+  }
+  _mm_storeu_ps(sum, s);
+#else
+  sum[0] = sum[1] = sum[2] = sum[3] = 0.0f;
+  for (int i = 0; i < count; ++i)
+  {
+    for (int k = 0; k < 4; ++k)
+    {
+      sum[k] += crosses[4 * static_cast<size_t>(slots[i]) + static_cast<size_t>(k)];
+    }
+  }
+#endif
+}
 
 } // namespace mien::model::detail

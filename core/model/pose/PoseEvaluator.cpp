@@ -13,6 +13,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -22,7 +23,6 @@ namespace mien::model
 
 using detail::activeKernels;
 using detail::chooseBlockOrder;
-using detail::displaceRun;
 using detail::Fixed;
 using detail::fixedValues;
 using detail::headRotation;
@@ -62,7 +62,7 @@ PoseEvaluator::PoseEvaluator(const Face& face)
     restBoxes_[static_cast<size_t>(i / blockSize)].extend(mesh.restPositions().col(v));
   }
   buildNormalDependencies();
-  buildOwnedTriangles();
+  buildPatchTriangles();
   // One column more than the mesh: triangleCrosses reads a float past a corner's xyz.
   posed_.setZero(3, n + 1);
   posed_.leftCols(n) = mesh.restPositions();
@@ -97,49 +97,45 @@ void PoseEvaluator::buildNormalDependencies()
   patchMoved_.assign(static_cast<size_t>(patchCount_), 0);
 }
 
-void PoseEvaluator::buildOwnedTriangles()
+void PoseEvaluator::buildPatchTriangles()
 {
   const TriangleMesh& mesh = face_.mesh;
   const Eigen::Matrix3Xi& tris = mesh.triangles();
-  ownedOffsets_.assign(static_cast<size_t>(patchCount_) + 1, 0);
-  for (int t = 0; t < mesh.triangleCount(); ++t)
-  {
-    ++ownedOffsets_[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(0, t))]) + 1];
-  }
+  const std::vector<int>& vtOffsets = mesh.vertexTriangleOffsets();
+  const std::vector<int>& vtTriangles = mesh.vertexTriangles();
+  std::vector<int> localOf(static_cast<size_t>(mesh.triangleCount()), -1);
+  std::vector<int> local;
+  patchTriangleOffsets_.assign(1, 0);
+  vertexSlots_.assign(vtTriangles.size(), 0);
   for (int p = 0; p < patchCount_; ++p)
   {
-    ownedOffsets_[static_cast<size_t>(p) + 1] += ownedOffsets_[static_cast<size_t>(p)];
-  }
-  const auto triangles = static_cast<size_t>(mesh.triangleCount());
-  std::vector<int> slotOf(triangles);
-  std::vector<int> fill(ownedOffsets_.begin(), ownedOffsets_.end() - 1);
-  for (int t = 0; t < mesh.triangleCount(); ++t)
-  {
-    slotOf[static_cast<size_t>(t)] = fill[static_cast<size_t>(patchOf_[static_cast<size_t>(tris(0, t))])]++;
-  }
-  // The owned triangles' corners and rest crosses, patch after patch, and each vertex's triangles
-  // as slots of that order.
-  ownedCorners_.resize(3 * triangles);
-  restCrosses_.assign(4 * triangles, 0.0f);
-  for (int t = 0; t < mesh.triangleCount(); ++t)
-  {
-    const auto slot = static_cast<size_t>(slotOf[static_cast<size_t>(t)]);
-    for (int a = 0; a < 3; ++a)
+    local.clear();
+    for (const int* v = order_.data() + patchBegin(p); v != order_.data() + patchEnd(p); ++v)
     {
-      ownedCorners_[3 * slot + static_cast<size_t>(a)] = tris(a, t);
+      local.insert(local.end(), vtTriangles.begin() + vtOffsets[static_cast<size_t>(*v)],
+                   vtTriangles.begin() + vtOffsets[static_cast<size_t>(*v) + 1]);
     }
-    for (int a = 0; a < 3; ++a)
+    std::sort(local.begin(), local.end());
+    local.erase(std::unique(local.begin(), local.end()), local.end());
+    for (size_t i = 0; i < local.size(); ++i)
     {
-      restCrosses_[4 * slot + static_cast<size_t>(a)] = mesh.restTriangleCrosses()(a, t);
+      const int t = local[i];
+      localOf[static_cast<size_t>(t)] = static_cast<int>(i);
+      for (int a = 0; a < 3; ++a)
+      {
+        patchCorners_.push_back(tris(a, t));
+      }
     }
+    for (const int* v = order_.data() + patchBegin(p); v != order_.data() + patchEnd(p); ++v)
+    {
+      for (int i = vtOffsets[static_cast<size_t>(*v)]; i < vtOffsets[static_cast<size_t>(*v) + 1]; ++i)
+      {
+        vertexSlots_[static_cast<size_t>(i)] = localOf[static_cast<size_t>(vtTriangles[static_cast<size_t>(i)])];
+      }
+    }
+    patchTriangleOffsets_.push_back(static_cast<int>(patchCorners_.size() / 3));
+    maxPatchTriangles_ = std::max(maxPatchTriangles_, static_cast<int>(local.size()));
   }
-  crosses_ = restCrosses_;
-  vertexSlots_.resize(mesh.vertexTriangles().size());
-  for (size_t i = 0; i < vertexSlots_.size(); ++i)
-  {
-    vertexSlots_[i] = slotOf[static_cast<size_t>(mesh.vertexTriangles()[i])];
-  }
-  ownedPosed_.assign(static_cast<size_t>(patchCount_), 0);
 }
 
 void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
@@ -171,10 +167,8 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
     rotateTag<true>(face, *hinge, degrees, posed_, vertexMoved_.data(), patchOf_.data(), patchMoved_.data());
   }
 
-  // 3. Triangle cross products where something near moved; then every vertex's position and
-  // normal, turned with the head, the normals new where something near moved (the rest normals
-  // are exact elsewhere).
-  refreshCrosses();
+  // 3. Every vertex's position and normal, turned with the head, the normals new where something
+  // near moved (the rest normals are exact elsewhere).
   writeOutput(head, out);
 
   // 4. The eyes about their centres, then with the head about the neck.
@@ -208,16 +202,21 @@ void PoseEvaluator::restoreBlock(int b)
   }
 }
 
-// Step 1 for block b: every muscle that may reach it, in order; then its patches' moved flags.
-// Linear muscles on a block that is a run of the arrays go four or eight vertices at a time; the
-// other kinds (and Morton-ordered blocks) vertex by vertex through the same kernel. The block's
-// box grows by each moved vertex's new position, so later muscles test against where the
-// vertices are now.
+// Step 1 for block b: every muscle that may reach it, in order, on the block's coordinates
+// (copied out of posed_ when the first muscle reaches it, and the moved vertices copied back);
+// then its patches' moved flags. Linear muscles go four or eight vertices at a time, the other
+// kinds vertex by vertex through the same kernel. The block's box grows by each moved vertex's
+// new position, so later muscles test against where the vertices are now.
 void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels)
 {
-  const int* begin = order_.data() + blockBegin(b);
-  const int* end = order_.data() + blockEnd(b);
+  static_assert(detail::BlockCoordinates::capacity == blockSize);
+  const int first = blockBegin(b);
+  const int count = blockEnd(b) - first;
+  const int* vertices = order_.data() + first;
   Eigen::AlignedBox3f box = restBoxes_[static_cast<size_t>(b)];
+  detail::BlockCoordinates c;
+  std::array<unsigned char, blockSize> moved{};
+  bool loaded = false;
   bool blockMoved = false;
   float* positions = posed_.data();
   for (const AnyMuscleKernel& anyKernel : kernels)
@@ -228,27 +227,30 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
         {
           return false;
         }
+        if (!loaded)
+        {
+          for (int i = 0; i < count; ++i)
+          {
+            const float* p = positions + 3 * static_cast<size_t>(identityOrder_ ? first + i : vertices[i]);
+            c.x[i] = p[0];
+            c.y[i] = p[1];
+            c.z[i] = p[2];
+          }
+          loaded = true;
+        }
         if constexpr (std::is_same_v<std::decay_t<decltype(kernel)>, MuscleKernel>)
         {
-          if (identityOrder_)
-          {
-            return displaceRun(kernel, positions, blockBegin(b), blockEnd(b), vertexMoved_.data(), box);
-          }
+          return detail::displaceLanes(kernel, c, count, moved.data(), box);
         }
-        bool moved = false;
-        Eigen::AlignedBox3f grown = box;
-        for (const int* v = begin; v != end; ++v)
+        else
         {
-          float* p = positions + 3 * static_cast<size_t>(*v);
-          if (kernel.displace(p))
+          bool any = false;
+          for (int i = 0; i < count; ++i)
           {
-            vertexMoved_[static_cast<size_t>(*v)] = 1;
-            grown.extend(Eigen::Vector3f(p[0], p[1], p[2]));
-            moved = true;
+            any |= detail::displaceOne(kernel, c, i, moved.data(), box);
           }
+          return any;
         }
-        box = grown;
-        return moved;
       },
       anyKernel);
   }
@@ -256,12 +258,23 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
   {
     return;
   }
-  for (int p = blockBegin(b) / patchSize; p * patchSize < blockEnd(b); ++p)
+  for (int i = 0; i < count; ++i)
   {
-    const int* first = order_.data() + patchBegin(p);
-    const int* last = order_.data() + patchEnd(p);
-    patchMoved_[static_cast<size_t>(p)] =
-      std::any_of(first, last, [&](int v) { return vertexMoved_[static_cast<size_t>(v)] != 0; }) ? 1 : 0;
+    if (moved[static_cast<size_t>(i)] != 0)
+    {
+      const int v = identityOrder_ ? first + i : vertices[i];
+      float* p = positions + 3 * static_cast<size_t>(v);
+      p[0] = c.x[i];
+      p[1] = c.y[i];
+      p[2] = c.z[i];
+      vertexMoved_[static_cast<size_t>(v)] = 1;
+    }
+  }
+  for (int p = first / patchSize; p * patchSize < blockEnd(b); ++p)
+  {
+    const auto from = moved.begin() + (patchBegin(p) - first);
+    const auto to = moved.begin() + (patchEnd(p) - first);
+    patchMoved_[static_cast<size_t>(p)] = std::any_of(from, to, [](unsigned char m) { return m != 0; }) ? 1 : 0;
   }
 }
 
@@ -273,36 +286,13 @@ bool PoseEvaluator::nearMoved(int b) const
   return std::any_of(depsBegin, depsEnd, [&](int d) { return patchMoved_[static_cast<size_t>(d)] != 0; });
 }
 
-// Step 3a: the cross products of the triangles a patch near a moved one owns (those with no moved
-// corner get the rest value again, the same number); a patch's that were posed last time and are
-// not now are put back to rest.
-void PoseEvaluator::refreshCrosses()
-{
-  tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
-    for (int b = range.begin(); b != range.end(); ++b)
-    {
-      const bool posed = nearMoved(b);
-      const auto first = static_cast<size_t>(ownedOffsets_[static_cast<size_t>(b)]);
-      const auto count = static_cast<size_t>(ownedOffsets_[static_cast<size_t>(b) + 1]) - first;
-      if (posed)
-      {
-        triangleCrosses(posed_.data(), ownedCorners_.data() + 3 * first, static_cast<int>(count),
-                        crosses_.data() + 4 * first);
-      }
-      else if (ownedPosed_[static_cast<size_t>(b)])
-      {
-        std::copy_n(restCrosses_.data() + 4 * first, 4 * count, crosses_.data() + 4 * first);
-      }
-      ownedPosed_[static_cast<size_t>(b)] = posed ? 1 : 0;
-    }
-  });
-}
-
-// Step 3b, patch by patch: positions (turned about the neck), rest normals (turned), then, in a
-// patch near a moved one, the new normals: the vertex sums in the order of
+// Step 3, patch by patch: positions (turned about the neck), rest normals (turned), then, in a
+// patch near a moved one, the new normals: the cross products of the triangles round its
+// vertices (into a buffer that stays in the first-level cache), the vertex sums in the order of
 // TriangleMesh::vertexNormal, normalised (and turned) together so that the square roots and
 // divisions run four or eight to a register (IEEE square roots and quotients are exact in every
-// lane, so the bits are those of TriangleMesh::normalFromSum and rotateColumns).
+// lane, so the bits are those of TriangleMesh::normalFromSum and rotateColumns). A triangle
+// with no moved corner gets its rest cross again, the same number.
 void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out)
 {
   const TriangleMesh& mesh = face_.mesh;
@@ -310,6 +300,7 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
   const Eigen::Vector3f& pivot = face_.rig.neckPivot;
   tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
     NormalBatch batch;
+    std::vector<float, Eigen::aligned_allocator<float>> crosses(4 * static_cast<size_t>(maxPatchTriangles_));
     alignas(32) float from[3 * patchSize];
     alignas(32) float to[3 * patchSize];
     for (int b = range.begin(); b != range.end(); ++b)
@@ -354,13 +345,16 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
       {
         continue;
       }
+      const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
+      triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
+                      patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle, crosses.data());
       batch.count = 0;
       for (int i = 0; i < count; ++i)
       {
         const int v = vertices[i];
         const int offset = vtOffsets[static_cast<size_t>(v)];
         float sum[4];
-        sumCrosses(crosses_.data(), vertexSlots_.data() + offset, vtOffsets[static_cast<size_t>(v) + 1] - offset, sum);
+        sumCrosses(crosses.data(), vertexSlots_.data() + offset, vtOffsets[static_cast<size_t>(v) + 1] - offset, sum);
         batch.add(v, Eigen::Vector3f(sum[0], sum[1], sum[2]));
       }
       batch.normalise(head);

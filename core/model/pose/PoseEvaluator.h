@@ -48,12 +48,11 @@ private:
   int patchEnd(int p) const;
   // Construction's steps: which patches a patch's normals depend on, and the triangles it owns.
   void buildNormalDependencies();
-  void buildOwnedTriangles();
+  void buildPatchTriangles();
   // evaluate()'s steps (PoseEvaluator.cpp).
   void restoreBlock(int b);
   void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels);
   bool nearMoved(int b) const;
-  void refreshCrosses();
   void writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
 
   const Face& face_;
@@ -75,16 +74,13 @@ private:
   // back next time) and per vertex.
   std::vector<unsigned char> patchMoved_;
   std::vector<unsigned char> vertexMoved_;
-  // Triangle cross products of the current pose, in "owned" order: each triangle belongs to the
-  // patch of its first corner, and a patch's triangles are the slots
-  // [ownedOffsets_[p], ownedOffsets_[p + 1]); their corners are ownedCorners_[3 slot ..]. A patch's
-  // are recomputed when a patch near it moved, and put back to rest once, when nothing near it
-  // moves any more. vertexSlots_ is the mesh's vertexTriangles() as slots.
-  std::vector<int> ownedOffsets_;
-  std::vector<int> ownedCorners_;
-  std::vector<unsigned char> ownedPosed_;
-  // Four floats a slot (x, y, z, 0), so that a cross is one SSE register: 16-byte aligned.
-  std::vector<float, Eigen::aligned_allocator<float>> crosses_, restCrosses_;
+  // The triangles round each patch's vertices: patch p's are the slots
+  // [patchTriangleOffsets_[p], patchTriangleOffsets_[p + 1]), their corners patchCorners_[3 slot ..].
+  // vertexSlots_ is the mesh's vertexTriangles(), each as its slot in its vertex's patch's list
+  // (counted from the patch's first).
+  std::vector<int> patchTriangleOffsets_;
+  std::vector<int> patchCorners_;
+  int maxPatchTriangles_ = 0;
   std::vector<int> vertexSlots_;
 };
 

@@ -2,8 +2,6 @@
 // rotations of column runs, the eyes and the head (see RigidTransforms.h).
 #include "model/pose/RigidTransforms.h"
 
-#include "model/pose/Simd.h"
-
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -146,15 +144,10 @@ template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eige
 template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
                                      const int*, unsigned char*);
 
-namespace
-{
-
-// rotateColumns' loop: written out on non-overlapping arrays so that the compiler vectorises it
-// (Eigen's per-column product does not, and a possibly aliasing loop stays scalar). Inlined into
-// a baseline and an AVX2 copy; element by element the same operations, so the same bits.
-inline __attribute__((always_inline)) void rotateColumnsLoop(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
-                                                             const float* __restrict src, float* __restrict dst,
-                                                             int count)
+// Written out on non-overlapping arrays so that the compiler vectorises it (Eigen's per-column
+// product does not, and a possibly aliasing loop stays scalar).
+void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                   float* __restrict dst, int count)
 {
   const float r00 = r(0, 0), r01 = r(0, 1), r02 = r(0, 2);
   const float r10 = r(1, 0), r11 = r(1, 1), r12 = r(1, 2);
@@ -167,29 +160,6 @@ inline __attribute__((always_inline)) void rotateColumnsLoop(const Eigen::Matrix
     dst[3 * v + 1] = py + (r10 * x + r11 * y + r12 * z);
     dst[3 * v + 2] = pz + (r20 * x + r21 * y + r22 * z);
   }
-}
-
-#if MIEN_HAVE_AVX2
-MIEN_TARGET_AVX2 void rotateColumnsAvx2(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot,
-                                        const float* __restrict src, float* __restrict dst, int count)
-{
-  rotateColumnsLoop(r, pivot, src, dst, count);
-}
-#endif
-
-} // namespace
-
-void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
-                   float* __restrict dst, int count)
-{
-#if MIEN_HAVE_AVX2
-  if (simdLevel() == SimdLevel::Avx2)
-  {
-    rotateColumnsAvx2(r, pivot, src, dst, count);
-    return;
-  }
-#endif
-  rotateColumnsLoop(r, pivot, src, dst, count);
 }
 
 std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)

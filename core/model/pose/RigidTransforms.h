@@ -33,8 +33,7 @@ extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, floa
 extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
                                             const int*, unsigned char*);
 
-// dst = pivot + r (src - pivot) over `count` xyz columns; src and dst must not overlap. Eight
-// columns' worth of lanes at a time where simdLevel() is AVX2: the same operations, the same bits.
+// dst = pivot + r (src - pivot) over `count` xyz columns; src and dst must not overlap.
 void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
                    float* __restrict dst, int count);
 
