@@ -8,8 +8,9 @@
 // bounding box lies beyond the muscle's reach. Blocks are runs of 256 vertices in Morton
 // (Z-curve) order of the rest shape, so they are compact whatever order the file's vertices
 // come in; the vertex order itself is never changed. Normals are recomputed only in
-// 64-vertex patches near a moved vertex; elsewhere the rest normals are exact. The result is bit-for-bit
-// the one of the plain loop in evaluateReference(), which tests check.
+// 64-vertex patches near a moved vertex; elsewhere the rest normals are exact. Lanes are four wide
+// (SSE) or eight (AVX2), chosen at run time (Simd.h). The result is bit-for-bit the one of the
+// plain loop in evaluateReference(), whichever width runs, which tests check.
 
 #include "model/rig/Face.h"
 #include "model/rig/MuscleKernels.h"

@@ -214,20 +214,4 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
                     [&](const tbb::blocked_range<int>& range) { rotateSkin(range.begin(), range.end()); });
 }
 
-void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const std::optional<Eigen::Matrix3f>& rotation)
-{
-  const Eigen::Index n = src.cols();
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16384), [&](const tbb::blocked_range<Eigen::Index>& r) {
-    if (rotation)
-    {
-      rotateColumns(*rotation, Eigen::Vector3f::Zero(), src.col(r.begin()).data(), dst.col(r.begin()).data(),
-                    static_cast<int>(r.end() - r.begin()));
-    }
-    else
-    {
-      dst.middleCols(r.begin(), r.end() - r.begin()) = src.middleCols(r.begin(), r.end() - r.begin());
-    }
-  });
-}
-
 } // namespace mien::model::detail

@@ -46,8 +46,4 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
 // The eyes' part of it alone (the fast path turns the skin as it writes it).
 void poseEyes(const Face& face, const Fixed& f, PosedFace& out);
 
-// dst = src (or rotation * src), split over the threads in large contiguous chunks.
-void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst,
-                 const std::optional<Eigen::Matrix3f>& rotation = std::nullopt);
-
 } // namespace mien::model::detail
