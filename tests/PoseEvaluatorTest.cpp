@@ -2,12 +2,14 @@
 // vertex order or what was evaluated before.
 
 #include "model/pose/PoseEvaluator.h"
+#include "model/pose/Simd.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
 #include <tbb/global_control.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <cstring>
 #include <numeric>
 #include <random>
@@ -136,39 +138,10 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
   }
 }
 
-// The synthetic head (radii 7.5, 10, 9, facing +z) with a sphincter round the mouth, a sheet on
-// the forehead among the linear muscles, and a mirrored pair of sphincters round the eyes last:
-// every kind, in an order that interleaves them.
+// The synthetic head with every kind of muscle interleaved (support/SyntheticFace.h).
 Face mixedFace(int vertices)
 {
-  Face face = testing::makeSyntheticFace({.targetVertices = vertices});
-  Muscle mouth;
-  mouth.name = "Orbicularis_Oris";
-  mouth.kind = MuscleKind::Sphincter;
-  mouth.sphincter = {{0, -4.5f, 8}, {1, 0, 0}, {0, -0.3f, 1}, 2.5f, 1.2f, 1.5f, SphincterProfile::Linear};
-  Muscle brow;
-  brow.name = "Frontalis";
-  brow.kind = MuscleKind::Sheet;
-  brow.sheet = {{0, 7.7f, 5.8f}, {0, -1, 0.4f}, {0, 0.6f, 1}, 6, 4, 2.5f, 1.5f, 2};
-  Muscle leftEye;
-  leftEye.name = "Left_Orbicularis_Oculi";
-  leftEye.side = Side::Left;
-  leftEye.mirror = "Right_Orbicularis_Oculi";
-  leftEye.kind = MuscleKind::Sphincter;
-  leftEye.sphincter = {{2.3f, 1.4f, 8.5f}, {1, 0.1f, 0}, {0.3f, 0.1f, 1}, 1.8f, 1.2f, 1.5f, SphincterProfile::Cosine};
-  Muscle rightEye = leftEye;
-  rightEye.name = "Right_Orbicularis_Oculi";
-  rightEye.side = Side::Right;
-  rightEye.mirror = leftEye.name;
-  rightEye.sphincter.centre.x() = -2.3f;
-  rightEye.sphincter.axis.x() = -1;
-  rightEye.sphincter.normal.x() = -0.3f;
-  auto& muscles = face.rig.muscles;
-  muscles.insert(muscles.begin() + 1, mouth);
-  muscles.insert(muscles.begin() + 4, brow);
-  muscles.push_back(leftEye);
-  muscles.push_back(rightEye);
-  return face;
+  return testing::makeSyntheticFace({.targetVertices = vertices, .mixedKinds = true});
 }
 
 // The new kinds run their scalar kernel inside the evaluator's block loop (the linear ones their
@@ -211,6 +184,54 @@ TEST(PoseEvaluator, AMixedRigMatchesTheReferenceAtEveryThreadCount)
       }
     }
   }
+}
+
+// The lanes' width is chosen at run time (AVX2 where the processor has it, SSE otherwise): each
+// width, and SSE forced on a processor with AVX2, gives the plain loop's bits for every kind of
+// muscle, unusual shapes and extreme contractions included, in the mesh's order and Morton order.
+TEST(PoseEvaluator, EveryVectorWidthMatchesTheReference)
+{
+  const SimdLevel chosen = simdLevel();
+  if (avx2Supported() && std::getenv("MIEN_SIMD") == nullptr)
+  {
+    EXPECT_EQ(chosen, SimdLevel::Avx2) << "AVX2 is there but not chosen";
+  }
+  Face unusual = mixedFace(12000);
+  unusual.rig.muscles[0].falloffStart = unusual.rig.muscles[0].falloffEnd;                        // no band
+  unusual.rig.muscles[2].tail = unusual.mesh.restPositions().col(unusual.mesh.vertexCount() / 3); // on a vertex
+  const Face faces[] = {mixedFace(20000), shuffled(mixedFace(20000), 11), unusual};
+  std::vector<SimdLevel> levels{SimdLevel::Sse};
+  if (avx2Supported())
+  {
+    levels.push_back(SimdLevel::Avx2);
+  }
+  for (const SimdLevel level : levels)
+  {
+    ASSERT_TRUE(setSimdLevel(level));
+    SCOPED_TRACE(simdLevelName(level));
+    for (const Face& face : faces)
+    {
+      const PrimitiveSet set(face.rig);
+      PoseEvaluator evaluator(face);
+      std::mt19937 rng(2024);
+      for (int i = 0; i < 6; ++i)
+      {
+        SCOPED_TRACE(i);
+        PrimitiveValues values = randomPose(set, rng);
+        if (i >= 4)
+        {
+          for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
+          {
+            values[static_cast<size_t>(m)] *= (i == 4) ? 4.0f : -3.0f;
+          }
+        }
+        expectSameAsReference(face, evaluator, values);
+      }
+    }
+  }
+  setSimdLevel(chosen);
+  EXPECT_EQ(setSimdLevel(SimdLevel::Avx2), avx2Supported());
+  setSimdLevel(chosen);
 }
 
 TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)

@@ -8,8 +8,9 @@
 // bounding box lies beyond the muscle's reach. Blocks are runs of 256 vertices in Morton
 // (Z-curve) order of the rest shape, so they are compact whatever order the file's vertices
 // come in; the vertex order itself is never changed. Normals are recomputed only in
-// 64-vertex patches near a moved vertex; elsewhere the rest normals are exact. The result is bit-for-bit
-// the one of the plain loop in evaluateReference(), which tests check.
+// 64-vertex patches near a moved vertex; elsewhere the rest normals are exact. Lanes are four wide
+// (SSE) or eight (AVX2), chosen at run time (Simd.h). The result is bit-for-bit the one of the
+// plain loop in evaluateReference(), whichever width runs, which tests check.
 
 #include "model/rig/Face.h"
 #include "model/rig/MuscleKernels.h"
@@ -48,13 +49,12 @@ private:
   int patchEnd(int p) const;
   // Construction's steps: which patches a patch's normals depend on, and the triangles it owns.
   void buildNormalDependencies();
-  void buildOwnedTriangles();
+  void buildPatchTriangles();
   // evaluate()'s steps (PoseEvaluator.cpp).
-  void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels, PosedFace& out);
-  void flagTagPatches();
+  void restoreBlock(int b);
+  void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels);
   bool nearMoved(int b) const;
-  void refreshCrosses(const PosedFace& out);
-  void refreshNormals(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
+  void writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
 
   const Face& face_;
   int blockCount_ = 0;
@@ -67,18 +67,22 @@ private:
   // If none of them moved, patch p keeps its rest normals.
   std::vector<int> depOffsets_;
   std::vector<int> normalDeps_;
-  // What moved in this evaluation: per patch (to skip whole patches) and per vertex (so that
-  // only triangles with a moved corner and vertices next to one get new normals).
+  // The skin's positions before the head turns them (muscles and tags act on them; the normals
+  // are worked from them), and one column of padding. Between evaluations they keep the last pose: each block puts back to
+  // rest the patches the last evaluation moved before its muscles act.
+  Eigen::Matrix3Xf posed_;
+  // What moved in this evaluation: per patch (to skip whole patches, and to know what to put
+  // back next time) and per vertex.
   std::vector<unsigned char> patchMoved_;
   std::vector<unsigned char> vertexMoved_;
-  // Triangle cross products of the current pose. Each triangle belongs to the patch of its first
-  // corner (ownedTriangles_[ownedOffsets_[p]..[p+1])); a patch's triangles are recomputed when a
-  // patch near it moved, and put back to rest once, when nothing near it moves any more.
-  std::vector<int> ownedOffsets_;
-  std::vector<int> ownedTriangles_;
-  std::vector<unsigned char> ownedPosed_;
-  std::vector<unsigned char> triangleMoved_; // a corner moved (so the cross product is new)
-  Eigen::Matrix3Xf crosses_;
+  // The triangles round each patch's vertices: patch p's are the slots
+  // [patchTriangleOffsets_[p], patchTriangleOffsets_[p + 1]), their corners patchCorners_[3 slot ..].
+  // vertexSlots_ is the mesh's vertexTriangles(), each as its slot in its vertex's patch's list
+  // (counted from the patch's first).
+  std::vector<int> patchTriangleOffsets_;
+  std::vector<int> patchCorners_;
+  int maxPatchTriangles_ = 0;
+  std::vector<int> vertexSlots_;
 };
 
 } // namespace mien::model

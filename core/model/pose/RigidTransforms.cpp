@@ -6,6 +6,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <atomic>
 #include <numbers>
 #include <stdexcept>
 #include <string>
@@ -85,7 +86,7 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values)
 
 template <bool Parallel>
 const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
-                     unsigned char* moved)
+                     unsigned char* moved, const int* patchOf, unsigned char* patchMoved)
 {
   const Tag* tag = face.tags.find(hinge.tag);
   if (degrees == 0.0f || tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
@@ -120,6 +121,10 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
       {
         moved[v] = 1;
       }
+      if (patchMoved != nullptr) // chunks of the tag share patches: one flag, stored by any of them
+      {
+        std::atomic_ref<unsigned char>(patchMoved[patchOf[v]]).store(1, std::memory_order_relaxed);
+      }
     }
   };
   if constexpr (Parallel)
@@ -134,8 +139,10 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
   return tag;
 }
 
-template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
-template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*);
+template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
+                                    const int*, unsigned char*);
+template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
+                                     const int*, unsigned char*);
 
 // Written out on non-overlapping arrays so that the compiler vectorises it (Eigen's per-column
 // product does not, and a possibly aliasing loop stays scalar).
@@ -164,7 +171,7 @@ std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)
   return rotationXY(f.headX, f.headY);
 }
 
-void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated)
+void poseEyes(const Face& face, const Fixed& f, PosedFace& out)
 {
   poseEye(face.leftEye, face.rig.leftEyeCentre, f.leftEyeX, f.leftEyeY, out.leftEyePositions, out.leftEyeNormals);
   poseEye(face.rightEye, face.rig.rightEyeCentre, f.rightEyeX, f.rightEyeY, out.rightEyePositions, out.rightEyeNormals);
@@ -176,6 +183,17 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
   const Eigen::Vector3f& pivot = face.rig.neckPivot;
   rigidRotate(*r, pivot, out.leftEyePositions, out.leftEyeNormals, 0, face.leftEye.vertexCount());
   rigidRotate(*r, pivot, out.rightEyePositions, out.rightEyeNormals, 0, face.rightEye.vertexCount());
+}
+
+void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool parallelSkin, bool skinNormalsRotated)
+{
+  poseEyes(face, f, out);
+  const std::optional<Eigen::Matrix3f> r = headRotation(f);
+  if (!r)
+  {
+    return;
+  }
+  const Eigen::Vector3f& pivot = face.rig.neckPivot;
   const int n = face.mesh.vertexCount();
   const auto rotateSkin = [&](int begin, int end) {
     if (skinNormalsRotated)
@@ -194,22 +212,6 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
   }
   tbb::parallel_for(tbb::blocked_range<int>(0, n, 8192),
                     [&](const tbb::blocked_range<int>& range) { rotateSkin(range.begin(), range.end()); });
-}
-
-void copyColumns(const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const std::optional<Eigen::Matrix3f>& rotation)
-{
-  const Eigen::Index n = src.cols();
-  tbb::parallel_for(tbb::blocked_range<Eigen::Index>(0, n, 16384), [&](const tbb::blocked_range<Eigen::Index>& r) {
-    if (rotation)
-    {
-      rotateColumns(*rotation, Eigen::Vector3f::Zero(), src.col(r.begin()).data(), dst.col(r.begin()).data(),
-                    static_cast<int>(r.end() - r.begin()));
-    }
-    else
-    {
-      dst.middleCols(r.begin(), r.end() - r.begin()) = src.middleCols(r.begin(), r.end() - r.begin());
-    }
-  });
 }
 
 } // namespace mien::model::detail
