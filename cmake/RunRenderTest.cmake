@@ -6,6 +6,16 @@ set(difference "${OUT_DIR}/${NAME}.diff.png")
 file(REMOVE "${actual}" "${difference}")
 execute_process(COMMAND "${MIEN}" render ${arguments} --size 400x400 -o "${actual}"
                 RESULT_VARIABLE result ERROR_VARIABLE errors)
+# Under the sanitizer preset, LeakSanitizer's own exit-time tracer can crash beside Mesa's threads
+# ("Tracer caught signal 11": a failure of the tool, not a finding; docs/reliability.md). Then the
+# render runs once more with the leak check off: AddressSanitizer still checks every access.
+if(NOT result EQUAL 0 AND errors MATCHES "Tracer caught signal")
+  message(STATUS "LeakSanitizer's tracer crashed (not a finding); rendering again without the leak check")
+  set(ENV{ASAN_OPTIONS} "$ENV{ASAN_OPTIONS}:detect_leaks=0")
+  file(REMOVE "${actual}")
+  execute_process(COMMAND "${MIEN}" render ${arguments} --size 400x400 -o "${actual}"
+                  RESULT_VARIABLE result ERROR_VARIABLE errors)
+endif()
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "mien render failed (${result}):\n${errors}")
 endif()
