@@ -11,6 +11,7 @@ mien_set_warnings(mien_app_common)
 add_library(mien_cli STATIC
   cli/DatasetCommand.cpp
   cli/ExportCommand.cpp
+  cli/ImageSize.cpp
   cli/ImportCheckCommand.cpp
   cli/InfoCommand.cpp
   cli/InputOptions.cpp

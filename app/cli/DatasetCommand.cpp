@@ -5,6 +5,7 @@
 
 #include "cli/Commands.h"
 
+#include "cli/ImageSize.h"
 #include "cli/InputOptions.h"
 #include "model/base/Version.h"
 #include "render/DatasetRender.h"
@@ -131,19 +132,6 @@ render::Shard parseShard(const DatasetOptions& options)
   return shard;
 }
 
-std::pair<int, int> parseSize(const std::string& text)
-{
-  int w = 0;
-  int h = 0;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || x != 'x' || !in.eof() || w < 16 || h < 16 || w > 8192 || h > 8192)
-  {
-    throw std::runtime_error("--size expects WIDTHxHEIGHT between 16x16 and 8192x8192, got \"" + text + "\"");
-  }
-  return {w, h};
-}
-
 std::string duration(double seconds)
 {
   const long long s = std::llround(seconds);
@@ -210,7 +198,7 @@ int runDataset(const DatasetOptions& options)
   spec.sampler = options.sampler;
   spec.views = options.views;
   spec.lights = options.lights;
-  std::tie(spec.width, spec.height) = parseSize(options.size);
+  std::tie(spec.width, spec.height) = parseImageSize(options.size);
   spec.source = options.input.file.empty() ? "default face" : options.input.file;
   spec.mienVersion = version();
   try

@@ -1,5 +1,6 @@
 #include "cli/Commands.h"
 
+#include "cli/ImageSize.h"
 #include "cli/InputOptions.h"
 #include "cli/PoseOptions.h"
 #include "common/DocumentLoader.h"
@@ -75,19 +76,6 @@ void showProgress(int done, int total, bool quiet)
   }
 }
 
-std::pair<int, int> parseSize(const std::string& text)
-{
-  int w = 0;
-  int h = 0;
-  char x = 0;
-  std::istringstream in(text);
-  if (!(in >> w >> x >> h) || x != 'x' || !in.eof() || w < 16 || h < 16 || w > 8192 || h > 8192)
-  {
-    throw std::runtime_error("--size expects WIDTHxHEIGHT between 16 and 8192, got \"" + text + "\"");
-  }
-  return {w, h};
-}
-
 render::DisplaySettings parseDisplay(const RenderOptions& options)
 {
   render::DisplaySettings display;
@@ -160,7 +148,7 @@ void reportSceneWarnings(const render::FaceScene& scene)
 void renderSheet(const model::Document& doc, const RenderOptions& options, const render::DisplaySettings& display,
                  render::CameraPreset camera)
 {
-  const auto [tileWidth, tileHeight] = parseSize(options.size.empty() ? "280x320" : options.size);
+  const auto [tileWidth, tileHeight] = parseImageSize(options.size.empty() ? "280x320" : options.size);
   std::vector<std::string> warnings;
   render::renderContactSheet(
     doc, {tileWidth, tileHeight}, display, camera, options.output,
@@ -193,7 +181,7 @@ void renderFrames(const model::Document& doc, const RenderOptions& options, cons
       throw std::runtime_error(dir.string() + ": cannot create the output folder");
     }
   }
-  const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
+  const auto [width, height] = parseImageSize(options.size.empty() ? "800x800" : options.size);
   const model::MorphWeights morphs = options.pose.morphWeights(doc);
   render::FrameSequence sequence(doc.face, width, height, display, camera);
   reportSceneWarnings(sequence.scene());
@@ -224,7 +212,7 @@ void renderFrames(const model::Document& doc, const RenderOptions& options, cons
 int runRender(const RenderOptions& options)
 {
   // Everything the user typed is checked before the (slow) window is created.
-  const auto [width, height] = parseSize(options.size.empty() ? "800x800" : options.size);
+  const auto [width, height] = parseImageSize(options.size.empty() ? "800x800" : options.size);
   const render::DisplaySettings display = parseDisplay(options);
   const auto camera = render::cameraPresetFromName(options.camera);
   if (!camera)
