@@ -2,7 +2,7 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # A stand-in face shared by the tests and the benchmark.
-add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h)
+add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h support/RunCommand.h)
 add_library(mien::testsupport ALIAS mien_testsupport)
 target_include_directories(mien_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_testsupport PUBLIC mien::model)
@@ -46,7 +46,7 @@ gtest_discover_tests(mien_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)
 
 # `mien dataset`: it renders, so it runs with the render tests (under an X server).
 add_executable(mien_dataset_tests DatasetCliTest.cpp)
-target_link_libraries(mien_dataset_tests PRIVATE GTest::gtest_main)
+target_link_libraries(mien_dataset_tests PRIVATE mien::testsupport GTest::gtest_main)
 target_compile_definitions(mien_dataset_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>")
 add_dependencies(mien_dataset_tests mien)
 mien_set_warnings(mien_dataset_tests)

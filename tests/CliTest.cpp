@@ -4,6 +4,7 @@
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
 #include "model/pose/PoseEvaluator.h"
+#include "support/RunCommand.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -20,25 +21,11 @@ namespace
 
 namespace fs = std::filesystem;
 
-struct RunResult
-{
-  int exitCode;
-  std::string output; // stdout and stderr together
-};
+using testing::RunResult;
 
 RunResult run(const std::string& arguments)
 {
-  const std::string command = std::string(MIEN_EXECUTABLE) + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-  {
-    output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return testing::runCommand(std::string(MIEN_EXECUTABLE) + " " + arguments);
 }
 
 class Cli : public ::testing::Test

@@ -2,6 +2,8 @@
 // a pre-empted run resumed, the merge's completeness checks, --shard auto from the job-array
 // engines' variables, and the errors.
 
+#include "support/RunCommand.h"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -20,25 +22,11 @@ namespace
 
 namespace fs = std::filesystem;
 
-struct RunResult
-{
-  int exitCode;
-  std::string output; // stdout and stderr together
-};
+using testing::RunResult;
 
 RunResult run(const std::string& arguments, const std::string& environment = "")
 {
-  const std::string command = environment + " " + std::string(MIEN_EXECUTABLE) + " " + arguments + " 2>&1";
-  FILE* pipe = ::popen(command.c_str(), "r");
-  std::string output;
-  std::array<char, 4096> buffer{};
-  size_t n = 0;
-  while ((n = std::fread(buffer.data(), 1, buffer.size(), pipe)) > 0)
-  {
-    output.append(buffer.data(), n);
-  }
-  const int status = ::pclose(pipe);
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
+  return testing::runCommand(environment + " " + std::string(MIEN_EXECUTABLE) + " " + arguments);
 }
 
 std::string contents(const fs::path& path)
