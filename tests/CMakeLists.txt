@@ -2,7 +2,8 @@ find_package(GTest REQUIRED)
 include(GoogleTest)
 
 # A stand-in face shared by the tests and the benchmark.
-add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h support/RunCommand.h)
+add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h support/RunCommand.h
+  support/MuscleChecks.h)
 add_library(mien::testsupport ALIAS mien_testsupport)
 target_include_directories(mien_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_testsupport PUBLIC mien::model)

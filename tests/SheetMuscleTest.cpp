@@ -3,6 +3,7 @@
 //   p' = p - k G(s; Sa, L) G(|t|; Sc, W/2) cos(π/2 |w|/D) s f for 0 < s < L, |t| < W/2, |w| < D.
 
 #include "model/rig/MuscleKernels.h"
+#include "support/MuscleChecks.h"
 
 #include <gtest/gtest.h>
 
@@ -30,16 +31,8 @@ Muscle brow()
   return m;
 }
 
-Eigen::Vector3f displaced(const Muscle& m, float k, Eigen::Vector3f p)
-{
-  displace(muscleKernel(m, k), p.data());
-  return p;
-}
-
-void expectNear(const Eigen::Vector3f& got, const Eigen::Vector3f& expected)
-{
-  EXPECT_LT((got - expected).norm(), 1e-6f) << "got " << got.transpose() << ", expected " << expected.transpose();
-}
+using testing::displaced;
+using testing::expectNear;
 
 TEST(Sheet, TheKindMakesASheetKernel)
 {

@@ -3,6 +3,7 @@
 //   p' = p - k F(r) cos(π/2 |w|/D) (x u + y v) for r < 1 and |w| < D.
 
 #include "model/rig/MuscleKernels.h"
+#include "support/MuscleChecks.h"
 
 #include <gtest/gtest.h>
 
@@ -28,16 +29,8 @@ Muscle mouth()
   return m;
 }
 
-Eigen::Vector3f displaced(const Muscle& m, float k, Eigen::Vector3f p)
-{
-  displace(muscleKernel(m, k), p.data());
-  return p;
-}
-
-void expectNear(const Eigen::Vector3f& got, const Eigen::Vector3f& expected)
-{
-  EXPECT_LT((got - expected).norm(), 1e-6f) << "got " << got.transpose() << ", expected " << expected.transpose();
-}
+using testing::displaced;
+using testing::expectNear;
 
 TEST(Sphincter, TheKindMakesASphincterKernel)
 {
