@@ -26,6 +26,7 @@ add_executable(mien_model_tests
   ProjectFileTest.cpp
   RigEditsTest.cpp
   RigTest.cpp
+  TrigTest.cpp
   WatersFaceTest.cpp
 )
 target_link_libraries(mien_model_tests PRIVATE mien::testsupport mien::plugin_waters GTest::gtest_main)

@@ -3,6 +3,7 @@
 #include "model/pose/MuscleLanes.h"
 
 #include "model/pose/Simd.h"
+#include "model/pose/VectorTrig.h"
 
 #include <array>
 #include <cmath>
@@ -43,7 +44,7 @@ void flagLanes(int mask, int i, unsigned char* moved)
 }
 
 // The radial fall-off of the lanes in `mask` at distances `dist`, 1 in the others (and
-// everywhere when there is no band): std::cos lane by lane, as displace() computes it.
+// everywhere when there is no band): cosine() lane by lane, as displace() computes it.
 void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radial, int lanes)
 {
   for (int j = 0; j < lanes; ++j)
@@ -58,7 +59,7 @@ void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radi
   {
     if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
     {
-      radial[j] = std::cos(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
+      radial[j] = cosine(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
     }
   }
 }
@@ -78,6 +79,10 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
   const __m256 cosZone = _mm256_set1_ps(k.cosZone);
   const __m256 one = _mm256_set1_ps(1.0f);
   const __m256 contraction = _mm256_set1_ps(k.k);
+  const bool band = !(k.end <= k.start);
+  const __m256 fallStart = _mm256_set1_ps(k.start);
+  const __m256 bandWidth = _mm256_set1_ps(k.end - k.start);
+  const __m256 halfPi = _mm256_set1_ps(std::numbers::pi_v<float> / 2.0f);
   // The box of the moved lanes' new coordinates (min(new, bound): a NaN leaves the bound, as
   // Eigen's extend does).
   const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
@@ -111,11 +116,16 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
       continue;
     }
     const __m256 angular = _mm256_mul_ps(contraction, _mm256_sub_ps(one, _mm256_div_ps(cosAlpha, cosZone)));
-    alignas(32) float dist[8];
-    alignas(32) float radial[8];
-    _mm256_store_ps(dist, d);
-    radialLanes(k, mask, dist, radial, 8);
-    const __m256 f = _mm256_mul_ps(angular, _mm256_load_ps(radial));
+    // The radial fall-off: 1 before its start (and where there is no band), else cosine8 of
+    // π/2 (d - start) / (end - start), displace()'s operations; lanes out of reach take 0.
+    __m256 radial = one;
+    if (band)
+    {
+      const __m256 inBand = _mm256_and_ps(live, _mm256_cmp_ps(d, fallStart, _CMP_NLT_UQ));
+      const __m256 arg = _mm256_div_ps(_mm256_mul_ps(halfPi, _mm256_sub_ps(d, fallStart)), bandWidth);
+      radial = _mm256_blendv_ps(one, cosine8(_mm256_and_ps(arg, inBand)), inBand);
+    }
+    const __m256 f = _mm256_mul_ps(angular, radial);
     // The lanes out of reach keep their coordinates, bit for bit.
     const __m256 nx = _mm256_add_ps(vx, _mm256_mul_ps(f, bx));
     const __m256 ny = _mm256_add_ps(vy, _mm256_mul_ps(f, by));

@@ -44,8 +44,9 @@ bool displaceOne(const Kernel& k, BlockCoordinates& c, int i, unsigned char* mov
 
 // MuscleKernel::displace over the block's vertices [0, count), four at a time (eight where
 // simdLevel() is AVX2): the same IEEE operations in the same order in every lane (square root and
-// division are exact), and the fall-off's cosine through the same std::cos, so each vertex ends
-// where displace() would put it, bit for bit. Flags the vertices it moves in moved[i] and grows
+// division are exact), and the fall-off's cosine through the same cosine() (model/base/Trig.h;
+// eight lanes of it, VectorTrig.h, under AVX2), so each vertex ends where displace() would put
+// it, bit for bit. Flags the vertices it moves in moved[i] and grows
 // `box` by their new positions; returns whether it moved any.
 bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
                    Eigen::AlignedBox3f& box);

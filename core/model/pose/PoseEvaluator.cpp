@@ -30,6 +30,7 @@ using detail::NormalBatch;
 using detail::poseEyes;
 using detail::poseEyesAndHead;
 using detail::rotateColumns;
+using detail::rotateColumnsWide;
 using detail::rotateTag;
 using detail::sumCrosses;
 using detail::triangleCrosses;
@@ -314,7 +315,7 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
         {
           if (head)
           {
-            rotateColumns(*head, centre, src.col(first).data(), dst.col(first).data(), count);
+            rotateColumnsWide(*head, centre, src.col(first).data(), dst.col(first).data(), count);
           }
           else
           {
@@ -328,7 +329,7 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
         }
         if (head)
         {
-          rotateColumns(*head, centre, from, to, count);
+          rotateColumnsWide(*head, centre, from, to, count);
         }
         else
         {
@@ -340,9 +341,9 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
         }
       };
       write(posed_, out.positions, pivot);
-      write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
       if (!nearMoved(b))
       {
+        write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
         continue;
       }
       const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
@@ -360,12 +361,21 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
       batch.normalise(head);
       for (int i = 0; i < batch.count; ++i)
       {
-        if (batch.length[static_cast<size_t>(i)] > 0.0f) // otherwise the (turned) rest normal, written above
+        const int v = batch.vertex[static_cast<size_t>(i)];
+        float* normal = out.normals.col(v).data();
+        if (batch.length[static_cast<size_t>(i)] > 0.0f)
         {
-          float* normal = out.normals.col(batch.vertex[static_cast<size_t>(i)]).data();
           normal[0] = batch.x[static_cast<size_t>(i)];
           normal[1] = batch.y[static_cast<size_t>(i)];
           normal[2] = batch.z[static_cast<size_t>(i)];
+        }
+        else if (head) // no area round it: the rest normal, turned (normalFromSum's fallback)
+        {
+          rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), normal, 1);
+        }
+        else
+        {
+          std::copy_n(mesh.restNormals().col(v).data(), 3, normal);
         }
       }
     }

@@ -2,6 +2,10 @@
 // rotations of column runs, the eyes and the head (see RigidTransforms.h).
 #include "model/pose/RigidTransforms.h"
 
+#include "model/base/Trig.h"
+#include "model/pose/Simd.h"
+#include "model/pose/VectorTrig.h"
+
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
 
@@ -10,6 +14,10 @@
 #include <numbers>
 #include <stdexcept>
 #include <string>
+
+#if defined(__SSE2__)
+#include <immintrin.h>
+#endif
 
 namespace mien::model::detail
 {
@@ -68,6 +76,89 @@ void poseEye(const TriangleMesh& eye, const Eigen::Vector3f& centre, float xDegr
   }
 }
 
+// Rodrigues' formula, written out so that turnLanes8 can repeat it: with q = p - pivot,
+// p' = pivot + ((c q + s (u × q)) + ((1 - c) (u · q)) u).
+inline void turnAboutHinge(const Eigen::Vector3f& u, const Eigen::Vector3f& pivot, float s, float c, float* p)
+{
+  const float qx = p[0] - pivot.x(), qy = p[1] - pivot.y(), qz = p[2] - pivot.z();
+  const float kx = u.y() * qz - u.z() * qy;
+  const float ky = u.z() * qx - u.x() * qz;
+  const float kz = u.x() * qy - u.y() * qx;
+  const float along = (1.0f - c) * ((u.x() * qx + u.y() * qy) + u.z() * qz);
+  p[0] = pivot.x() + ((c * qx + s * kx) + along * u.x());
+  p[1] = pivot.y() + ((c * qy + s * ky) + along * u.y());
+  p[2] = pivot.z() + ((c * qz + s * kz) + along * u.z());
+}
+
+#if MIEN_HAVE_AVX2
+// One axis of turnAboutHinge's result: p + ((c q + s k) + along u).
+MIEN_TARGET_AVX2 inline __m256 turnedAxis(__m256 p, __m256 q, __m256 k, __m256 u, __m256 s, __m256 c, __m256 along)
+{
+  return _mm256_add_ps(p,
+                       _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(c, q), _mm256_mul_ps(s, k)), _mm256_mul_ps(along, u)));
+}
+
+// turnAboutHinge on the tag's entries [begin, end) eight at a time, each by sinCos8(angle × its
+// weight) (sinCos' bits), entries of weight 0 left alone; flags each vertex it moves and its
+// patch. Returns the first entry it did not do.
+MIEN_TARGET_AVX2 size_t turnLanes8(const Tag& tag, const Eigen::Vector3f& u, const Eigen::Vector3f& pivot, float angle,
+                                   size_t begin, size_t end, float* positions, unsigned char* moved, const int* patchOf,
+                                   unsigned char* patchMoved)
+{
+  const __m256 ux = _mm256_set1_ps(u.x()), uy = _mm256_set1_ps(u.y()), uz = _mm256_set1_ps(u.z());
+  const __m256 px = _mm256_set1_ps(pivot.x()), py = _mm256_set1_ps(pivot.y()), pz = _mm256_set1_ps(pivot.z());
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 a = _mm256_set1_ps(angle);
+  size_t i = begin;
+  for (; i + 8 <= end; i += 8)
+  {
+    const __m256 w = _mm256_loadu_ps(tag.weights.data() + i);
+    const int live = _mm256_movemask_ps(_mm256_cmp_ps(w, _mm256_setzero_ps(), _CMP_NEQ_UQ));
+    if (live == 0)
+    {
+      continue;
+    }
+    const int* v = tag.vertices.data() + i;
+    alignas(32) float x[8], y[8], z[8];
+    for (int j = 0; j < 8; ++j)
+    {
+      const float* p = positions + 3 * static_cast<size_t>(v[j]);
+      x[j] = p[0];
+      y[j] = p[1];
+      z[j] = p[2];
+    }
+    __m256 s, c;
+    sinCos8(_mm256_mul_ps(a, w), s, c);
+    const __m256 qx = _mm256_sub_ps(_mm256_load_ps(x), px);
+    const __m256 qy = _mm256_sub_ps(_mm256_load_ps(y), py);
+    const __m256 qz = _mm256_sub_ps(_mm256_load_ps(z), pz);
+    const __m256 kx = _mm256_sub_ps(_mm256_mul_ps(uy, qz), _mm256_mul_ps(uz, qy));
+    const __m256 ky = _mm256_sub_ps(_mm256_mul_ps(uz, qx), _mm256_mul_ps(ux, qz));
+    const __m256 kz = _mm256_sub_ps(_mm256_mul_ps(ux, qy), _mm256_mul_ps(uy, qx));
+    const __m256 along =
+      _mm256_mul_ps(_mm256_sub_ps(one, c),
+                    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ux, qx), _mm256_mul_ps(uy, qy)), _mm256_mul_ps(uz, qz)));
+    _mm256_store_ps(x, turnedAxis(px, qx, kx, ux, s, c, along));
+    _mm256_store_ps(y, turnedAxis(py, qy, ky, uy, s, c, along));
+    _mm256_store_ps(z, turnedAxis(pz, qz, kz, uz, s, c, along));
+    for (int j = 0; j < 8; ++j)
+    {
+      if ((live >> j & 1) == 0)
+      {
+        continue;
+      }
+      float* p = positions + 3 * static_cast<size_t>(v[j]);
+      p[0] = x[j];
+      p[1] = y[j];
+      p[2] = z[j];
+      moved[v[j]] = 1;
+      std::atomic_ref<unsigned char>(patchMoved[patchOf[v[j]]]).store(1, std::memory_order_relaxed);
+    }
+  }
+  return i;
+}
+#endif
+
 } // namespace
 
 Fixed fixedValues(const Face& face, const PrimitiveValues& values)
@@ -96,12 +187,20 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
   const Eigen::Vector3f u = hinge.axis.normalized();
   const float angle = radians(degrees);
   // A tag's vertices are distinct, so chunks of it may rotate in parallel. Each vertex turns by
-  // its own angle (Rodrigues' formula: one sine and cosine, no matrix).
+  // its own angle (Rodrigues' formula: one sine and cosine, no matrix), eight at a time in the
+  // fast path where simdLevel() is AVX2.
   const auto rotateRange = [&](size_t begin, size_t end) {
     float lastWeight = 0.0f;
     float s = 0.0f;
     float c = 1.0f;
-    for (size_t i = begin; i < end; ++i)
+    size_t first = begin;
+#if MIEN_HAVE_AVX2
+    if (moved != nullptr && patchMoved != nullptr && simdLevel() == SimdLevel::Avx2)
+    {
+      first = turnLanes8(*tag, u, hinge.pivot, angle, begin, end, positions.data(), moved, patchOf, patchMoved);
+    }
+#endif
+    for (size_t i = first; i < end; ++i)
     {
       const float w = tag->weights[i];
       if (w == 0.0f)
@@ -111,12 +210,12 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
       const int v = tag->vertices[i];
       if (w != lastWeight) // runs of equal weight (the fully tagged core) share one sine and cosine
       {
-        s = std::sin(angle * w);
-        c = std::cos(angle * w);
+        const SinCos sc = sinCos(angle * w);
+        s = sc.sin;
+        c = sc.cos;
         lastWeight = w;
       }
-      const Eigen::Vector3f p = positions.col(v) - hinge.pivot;
-      positions.col(v) = hinge.pivot + (c * p + s * u.cross(p) + ((1.0f - c) * u.dot(p)) * u);
+      turnAboutHinge(u, hinge.pivot, s, c, positions.col(v).data());
       if (moved != nullptr)
       {
         moved[v] = 1;
@@ -160,6 +259,75 @@ void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const
     dst[3 * v + 1] = py + (r10 * x + r11 * y + r12 * z);
     dst[3 * v + 2] = pz + (r20 * x + r21 * y + r22 * z);
   }
+}
+
+#if MIEN_HAVE_AVX2
+namespace
+{
+
+// p + ((a x + b y) + c z), rotateColumns' row.
+MIEN_TARGET_AVX2 inline __m256 turnedRow(__m256 a, __m256 b, __m256 c, __m256 p, __m256 x, __m256 y, __m256 z)
+{
+  return _mm256_add_ps(p, _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(a, x), _mm256_mul_ps(b, y)), _mm256_mul_ps(c, z)));
+}
+
+// rotateColumns eight columns at a time: 24 floats in three registers, split into x, y and z
+// lanes (each 128-bit half holds four columns), the same operations in the same order, and put
+// back together. Returns the columns done.
+MIEN_TARGET_AVX2 int rotateColumns8(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                                    float* __restrict dst, int count)
+{
+  const __m256 r00 = _mm256_set1_ps(r(0, 0)), r01 = _mm256_set1_ps(r(0, 1)), r02 = _mm256_set1_ps(r(0, 2));
+  const __m256 r10 = _mm256_set1_ps(r(1, 0)), r11 = _mm256_set1_ps(r(1, 1)), r12 = _mm256_set1_ps(r(1, 2));
+  const __m256 r20 = _mm256_set1_ps(r(2, 0)), r21 = _mm256_set1_ps(r(2, 1)), r22 = _mm256_set1_ps(r(2, 2));
+  const __m256 px = _mm256_set1_ps(pivot.x()), py = _mm256_set1_ps(pivot.y()), pz = _mm256_set1_ps(pivot.z());
+  int v = 0;
+  for (; v + 8 <= count; v += 8)
+  {
+    const float* s = src + 3 * static_cast<size_t>(v);
+    // Halves: columns 0-3 low, 4-7 high.
+    const __m256 m03 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(s)), _mm_loadu_ps(s + 12), 1);
+    const __m256 m14 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(s + 4)), _mm_loadu_ps(s + 16), 1);
+    const __m256 m25 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(s + 8)), _mm_loadu_ps(s + 20), 1);
+    const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));
+    const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));
+    const __m256 x = _mm256_sub_ps(_mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0)), px);
+    const __m256 y = _mm256_sub_ps(_mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)), py);
+    const __m256 z = _mm256_sub_ps(_mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1)), pz);
+    const __m256 ox = turnedRow(r00, r01, r02, px, x, y, z);
+    const __m256 oy = turnedRow(r10, r11, r12, py, x, y, z);
+    const __m256 oz = turnedRow(r20, r21, r22, pz, x, y, z);
+    const __m256 rxy = _mm256_shuffle_ps(ox, oy, _MM_SHUFFLE(2, 0, 2, 0));
+    const __m256 ryz = _mm256_shuffle_ps(oy, oz, _MM_SHUFFLE(3, 1, 3, 1));
+    const __m256 rzx = _mm256_shuffle_ps(oz, ox, _MM_SHUFFLE(3, 1, 2, 0));
+    const __m256 o03 = _mm256_shuffle_ps(rxy, rzx, _MM_SHUFFLE(2, 0, 2, 0));
+    const __m256 o14 = _mm256_shuffle_ps(ryz, rxy, _MM_SHUFFLE(3, 1, 2, 0));
+    const __m256 o25 = _mm256_shuffle_ps(rzx, ryz, _MM_SHUFFLE(3, 1, 3, 1));
+    float* d = dst + 3 * static_cast<size_t>(v);
+    _mm_storeu_ps(d, _mm256_castps256_ps128(o03));
+    _mm_storeu_ps(d + 4, _mm256_castps256_ps128(o14));
+    _mm_storeu_ps(d + 8, _mm256_castps256_ps128(o25));
+    _mm_storeu_ps(d + 12, _mm256_extractf128_ps(o03, 1));
+    _mm_storeu_ps(d + 16, _mm256_extractf128_ps(o14, 1));
+    _mm_storeu_ps(d + 20, _mm256_extractf128_ps(o25, 1));
+  }
+  return v;
+}
+
+} // namespace
+#endif
+
+void rotateColumnsWide(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                       float* __restrict dst, int count)
+{
+  int done = 0;
+#if MIEN_HAVE_AVX2
+  if (simdLevel() == SimdLevel::Avx2)
+  {
+    done = rotateColumns8(r, pivot, src, dst, count);
+  }
+#endif
+  rotateColumns(r, pivot, src + 3 * static_cast<size_t>(done), dst + 3 * static_cast<size_t>(done), count - done);
 }
 
 std::optional<Eigen::Matrix3f> headRotation(const Fixed& f)

@@ -37,6 +37,11 @@ extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, flo
 void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
                    float* __restrict dst, int count);
 
+// The same, bit for bit, eight columns at a time where simdLevel() is AVX2 (the fast path's; the
+// reference loop keeps the plain loop above).
+void rotateColumnsWide(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
+                       float* __restrict dst, int count);
+
 // The head's rotation about the neck; none when the head is straight.
 std::optional<Eigen::Matrix3f> headRotation(const Fixed& f);
 

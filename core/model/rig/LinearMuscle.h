@@ -4,6 +4,7 @@
 // half-angle `zone` around it towards the tail, fading out radially between the fall-off start
 // and end distances.
 
+#include "model/base/Trig.h"
 #include "model/rig/Muscle.h"
 
 #include <Eigen/Core>
@@ -48,7 +49,7 @@ struct MuscleKernel
 
   // Moves the vertex at p = {x, y, z} as Waters' model says, or returns false when p is out of
   // reach. The one formula both the reference loop and the fast evaluator call, so they agree
-  // exactly.
+  // exactly (the fall-off's cosine is model/base/Trig.h's, which the evaluator's lanes repeat).
   bool displace(float* p) const
   {
     const float bx = p[0] - tail.x();
@@ -71,7 +72,7 @@ struct MuscleKernel
     }
     const float angular = k * (1.0f - cosAlpha / cosZone);
     const float radial =
-      (d < start || end <= start) ? 1.0f : std::cos(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
+      (d < start || end <= start) ? 1.0f : cosine(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
     const float f = angular * radial;
     p[0] += f * bx;
     p[1] += f * by;

@@ -11,6 +11,7 @@
 // fall-off), Sa and Sc the fall-off starts along and across. Along the fibres, towards the
 // attachment edge, by a share of its distance from it: the fibres shorten evenly.
 
+#include "model/base/Trig.h"
 #include "model/rig/Muscle.h"
 
 #include <Eigen/Geometry>
@@ -36,8 +37,7 @@ struct SheetKernel
   // Waters' radial fall-off: 1 up to start, a quarter cosine from start to end.
   static float falloff(float x, float start, float end)
   {
-    return (x < start || end <= start) ? 1.0f
-                                       : std::cos(std::numbers::pi_v<float> / 2.0f * (x - start) / (end - start));
+    return (x < start || end <= start) ? 1.0f : cosine(std::numbers::pi_v<float> / 2.0f * (x - start) / (end - start));
   }
 
   // Moves the vertex at p = {x, y, z}, or returns false when it is outside the sheet's box. The
@@ -59,7 +59,7 @@ struct SheetKernel
       return false;
     }
     const float pull = k * falloff(s, alongStart, length) * falloff(t, acrossStart, halfWidth) *
-                       std::cos(std::numbers::pi_v<float> / 2.0f * w / depth) * s;
+                       cosine(std::numbers::pi_v<float> / 2.0f * w / depth) * s;
     p[0] -= pull * f.x();
     p[1] -= pull * f.y();
     p[2] -= pull * f.z();

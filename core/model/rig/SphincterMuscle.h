@@ -8,6 +8,7 @@
 // with F(r) = 1 - r (the book's profile) or cos(π/2 · r): towards the centre's axis, in the
 // plane; its distance from the plane (w) is kept.
 
+#include "model/base/Trig.h"
 #include "model/rig/Muscle.h"
 
 #include <Eigen/Geometry>
@@ -53,8 +54,8 @@ struct SphincterKernel
     }
     const float r = std::sqrt(r2);
     const float halfPi = std::numbers::pi_v<float> / 2.0f;
-    const float profile = cosineProfile ? std::cos(halfPi * r) : 1.0f - r;
-    const float f = k * profile * std::cos(halfPi * aw / depth);
+    const float profile = cosineProfile ? cosine(halfPi * r) : 1.0f - r;
+    const float f = k * profile * cosine(halfPi * aw / depth);
     p[0] -= f * (x * u.x() + y * v.x());
     p[1] -= f * (x * u.y() + y * v.y());
     p[2] -= f * (x * u.z() + y * v.z());
