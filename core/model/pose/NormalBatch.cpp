@@ -94,6 +94,51 @@ void triangleCrosses(const float* positions, const int* corners, int count, floa
 #endif
 }
 
+void sumCrosses(const float* crosses, const std::uint16_t* slots, const std::uint16_t* counts, const int* vertices,
+                int count, NormalBatch& batch)
+{
+  batch.count = count;
+  for (int i = 0; i < count; ++i)
+  {
+    const auto at = static_cast<size_t>(i);
+    batch.vertex[at] = vertices[i];
+    const int n = counts[i];
+#if defined(__SSE2__)
+    const auto cross = [&](int k) { return _mm_load_ps(crosses + 4 * static_cast<size_t>(slots[k])); };
+    __m128 s = _mm_setzero_ps(); // 0 + c0 + c1 + ..., as Eigen's sum of Vector3f from Zero()
+    if (n == 6)                  // the usual valence, straight through
+    {
+      s = _mm_add_ps(
+        _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_add_ps(s, cross(0)), cross(1)), cross(2)), cross(3)), cross(4)),
+        cross(5));
+    }
+    else
+    {
+      for (int k = 0; k < n; ++k)
+      {
+        s = _mm_add_ps(s, cross(k));
+      }
+    }
+    batch.x[at] = _mm_cvtss_f32(s);
+    batch.y[at] = _mm_cvtss_f32(_mm_shuffle_ps(s, s, _MM_SHUFFLE(1, 1, 1, 1)));
+    batch.z[at] = _mm_cvtss_f32(_mm_shuffle_ps(s, s, _MM_SHUFFLE(2, 2, 2, 2)));
+#else
+    float sum[3] = {0.0f, 0.0f, 0.0f};
+    for (int k = 0; k < n; ++k)
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        sum[a] += crosses[4 * static_cast<size_t>(slots[k]) + static_cast<size_t>(a)];
+      }
+    }
+    batch.x[at] = sum[0];
+    batch.y[at] = sum[1];
+    batch.z[at] = sum[2];
+#endif
+    slots += n;
+  }
+}
+
 void NormalBatch::normalise(const std::optional<Eigen::Matrix3f>& head)
 {
   const Eigen::Matrix3f r = head ? *head : Eigen::Matrix3f::Identity();

@@ -8,6 +8,7 @@
 
 #include <array>
 #include <cstddef>
+#include <cstdint>
 #include <optional>
 
 #if defined(__SSE2__)
@@ -51,27 +52,10 @@ struct NormalBatch
 // TriangleMesh::triangleCross, a triangle to an SSE register.
 void triangleCrosses(const float* positions, const int* corners, int count, float* crosses);
 
-// sum[0..2] = 0 + crosses of slots[0] + ... + of slots[count - 1] (four floats a slot, as
-// triangleCrosses writes them): the bits of TriangleMesh::vertexNormal's sum.
-inline void sumCrosses(const float* crosses, const int* slots, int count, float* sum)
-{
-#if defined(__SSE2__)
-  __m128 s = _mm_setzero_ps(); // 0 + c0 + c1 + ..., as Eigen's sum of Vector3f from Zero()
-  for (int i = 0; i < count; ++i)
-  {
-    s = _mm_add_ps(s, _mm_load_ps(crosses + 4 * static_cast<size_t>(slots[i])));
-  }
-  _mm_storeu_ps(sum, s);
-#else
-  sum[0] = sum[1] = sum[2] = sum[3] = 0.0f;
-  for (int i = 0; i < count; ++i)
-  {
-    for (int k = 0; k < 4; ++k)
-    {
-      sum[k] += crosses[4 * static_cast<size_t>(slots[i]) + static_cast<size_t>(k)];
-    }
-  }
-#endif
-}
+// The vertex sums of a patch's `count` vertices into `batch` (vertex i is vertices[i]): vertex i's
+// is 0 + the crosses of its counts[i] slots in `slots` (four floats a slot, as triangleCrosses
+// writes them; vertex after vertex), the bits of TriangleMesh::vertexNormal's sum.
+void sumCrosses(const float* crosses, const std::uint16_t* slots, const std::uint16_t* counts, const int* vertices,
+                int count, NormalBatch& batch);
 
 } // namespace mien::model::detail

@@ -14,6 +14,7 @@
 
 #include <algorithm>
 #include <array>
+#include <stdexcept>
 #include <type_traits>
 #include <utility>
 #include <variant>
@@ -107,7 +108,9 @@ void PoseEvaluator::buildPatchTriangles()
   std::vector<int> localOf(static_cast<size_t>(mesh.triangleCount()), -1);
   std::vector<int> local;
   patchTriangleOffsets_.assign(1, 0);
-  vertexSlots_.assign(vtTriangles.size(), 0);
+  vertexSlots_.clear();
+  vertexSlotOffsets_.clear();
+  slotCounts_.clear();
   for (int p = 0; p < patchCount_; ++p)
   {
     local.clear();
@@ -127,11 +130,19 @@ void PoseEvaluator::buildPatchTriangles()
         patchCorners_.push_back(tris(a, t));
       }
     }
+    if (local.size() > 65535)
+    {
+      throw std::length_error("a patch's vertices have more than 65535 triangles round them");
+    }
+    vertexSlotOffsets_.push_back(static_cast<int>(vertexSlots_.size()));
     for (const int* v = order_.data() + patchBegin(p); v != order_.data() + patchEnd(p); ++v)
     {
+      const int valence = vtOffsets[static_cast<size_t>(*v) + 1] - vtOffsets[static_cast<size_t>(*v)];
+      slotCounts_.push_back(static_cast<std::uint16_t>(valence)); // at most the patch's slots
       for (int i = vtOffsets[static_cast<size_t>(*v)]; i < vtOffsets[static_cast<size_t>(*v) + 1]; ++i)
       {
-        vertexSlots_[static_cast<size_t>(i)] = localOf[static_cast<size_t>(vtTriangles[static_cast<size_t>(i)])];
+        vertexSlots_.push_back(
+          static_cast<std::uint16_t>(localOf[static_cast<size_t>(vtTriangles[static_cast<size_t>(i)])]));
       }
     }
     patchTriangleOffsets_.push_back(static_cast<int>(patchCorners_.size() / 3));
@@ -297,7 +308,6 @@ bool PoseEvaluator::nearMoved(int b) const
 void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out)
 {
   const TriangleMesh& mesh = face_.mesh;
-  const std::vector<int>& vtOffsets = mesh.vertexTriangleOffsets();
   const Eigen::Vector3f& pivot = face_.rig.neckPivot;
   tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
     NormalBatch batch;
@@ -349,15 +359,8 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
       const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
       triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
                       patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle, crosses.data());
-      batch.count = 0;
-      for (int i = 0; i < count; ++i)
-      {
-        const int v = vertices[i];
-        const int offset = vtOffsets[static_cast<size_t>(v)];
-        float sum[4];
-        sumCrosses(crosses.data(), vertexSlots_.data() + offset, vtOffsets[static_cast<size_t>(v) + 1] - offset, sum);
-        batch.add(v, Eigen::Vector3f(sum[0], sum[1], sum[2]));
-      }
+      sumCrosses(crosses.data(), vertexSlots_.data() + vertexSlotOffsets_[static_cast<size_t>(b)],
+                 slotCounts_.data() + first, vertices, count, batch);
       batch.normalise(head);
       for (int i = 0; i < batch.count; ++i)
       {

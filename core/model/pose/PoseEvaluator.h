@@ -18,6 +18,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstdint>
 #include <optional>
 #include <vector>
 
@@ -77,12 +78,15 @@ private:
   std::vector<unsigned char> vertexMoved_;
   // The triangles round each patch's vertices: patch p's are the slots
   // [patchTriangleOffsets_[p], patchTriangleOffsets_[p + 1]), their corners patchCorners_[3 slot ..].
-  // vertexSlots_ is the mesh's vertexTriangles(), each as its slot in its vertex's patch's list
-  // (counted from the patch's first).
+  // vertexSlots_ holds, for the vertices in block order, the slots of their triangles (the mesh's
+  // vertexTriangles() order, counted from their patch's first slot), vertex after vertex; patch p's
+  // begin at vertexSlotOffsets_[p], and slotCounts_[i] are the i-th vertex's in block order.
   std::vector<int> patchTriangleOffsets_;
   std::vector<int> patchCorners_;
   int maxPatchTriangles_ = 0;
-  std::vector<int> vertexSlots_;
+  std::vector<std::uint16_t> vertexSlots_;
+  std::vector<int> vertexSlotOffsets_;
+  std::vector<std::uint16_t> slotCounts_;
 };
 
 } // namespace mien::model
