@@ -54,12 +54,44 @@ MIEN_TARGET_AVX2 void normalise8(NormalBatch& b, const Eigen::Matrix3f& r, bool 
   }
 }
 
+// triangleCrosses' SSE loop below two triangles to a register (one in each 128-bit half: the
+// same shuffles, subtractions and products); returns the triangles done.
+MIEN_TARGET_AVX2 int triangleCrosses2(const float* positions, const int* corners, int count, float* crosses)
+{
+  const __m256 xyz = _mm256_castsi256_ps(_mm256_setr_epi32(-1, -1, -1, 0, -1, -1, -1, 0));
+  const auto corner = [positions](int v) { return positions + 3 * static_cast<size_t>(v); };
+  int i = 0;
+  for (; i + 2 <= count; i += 2)
+  {
+    const int* c = corners + 3 * i;
+    const __m256 p0 = _mm256_loadu2_m128(corner(c[3]), corner(c[0]));
+    const __m256 e = _mm256_sub_ps(_mm256_loadu2_m128(corner(c[4]), corner(c[1])), p0);
+    const __m256 f = _mm256_sub_ps(_mm256_loadu2_m128(corner(c[5]), corner(c[2])), p0);
+    const __m256 eYzx = _mm256_shuffle_ps(e, e, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m256 eZxy = _mm256_shuffle_ps(e, e, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m256 fYzx = _mm256_shuffle_ps(f, f, _MM_SHUFFLE(3, 0, 2, 1));
+    const __m256 fZxy = _mm256_shuffle_ps(f, f, _MM_SHUFFLE(3, 1, 0, 2));
+    const __m256 cross = _mm256_sub_ps(_mm256_mul_ps(eYzx, fZxy), _mm256_mul_ps(eZxy, fYzx));
+    _mm256_storeu_ps(crosses + 4 * static_cast<size_t>(i), _mm256_and_ps(cross, xyz));
+  }
+  return i;
+}
 #endif
 
 } // namespace
 
 void triangleCrosses(const float* positions, const int* corners, int count, float* crosses)
 {
+  int first = 0;
+#if MIEN_HAVE_AVX2
+  if (simdLevel() == SimdLevel::Avx2)
+  {
+    first = triangleCrosses2(positions, corners, count, crosses);
+  }
+#endif
+  corners += 3 * first;
+  crosses += 4 * static_cast<size_t>(first);
+  count -= first;
 #if defined(__SSE2__)
   // A corner's xyz and the float after it in one load (the caller pads the array); the cross
   // product from shuffles of the two edges: lane by lane (e.y f.z - e.z f.y, e.z f.x - e.x f.z,
