@@ -5,6 +5,7 @@
 #include "model/base/Trig.h"
 #include "model/pose/Simd.h"
 #include "model/pose/VectorTrig.h"
+#include "model/pose/Xyz8.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -119,28 +120,56 @@ MIEN_TARGET_AVX2 size_t turnLanes8(const Tag& tag, const Eigen::Vector3f& u, con
       continue;
     }
     const int* v = tag.vertices.data() + i;
+    // Eight vertices in a run (the usual case: tags list them in order) load and store as one.
+    const __m256i expected = _mm256_add_epi32(_mm256_set1_epi32(v[0]), _mm256_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7));
+    const bool run =
+      _mm256_movemask_epi8(_mm256_cmpeq_epi32(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(v)), expected)) == -1;
     alignas(32) float x[8], y[8], z[8];
-    for (int j = 0; j < 8; ++j)
+    __m256 vx, vy, vz;
+    if (run)
     {
-      const float* p = positions + 3 * static_cast<size_t>(v[j]);
-      x[j] = p[0];
-      y[j] = p[1];
-      z[j] = p[2];
+      loadXyz8(positions + 3 * static_cast<size_t>(v[0]), vx, vy, vz);
+    }
+    else
+    {
+      for (int j = 0; j < 8; ++j)
+      {
+        const float* p = positions + 3 * static_cast<size_t>(v[j]);
+        x[j] = p[0];
+        y[j] = p[1];
+        z[j] = p[2];
+      }
+      vx = _mm256_load_ps(x);
+      vy = _mm256_load_ps(y);
+      vz = _mm256_load_ps(z);
     }
     __m256 s, c;
     sinCos8(_mm256_mul_ps(a, w), s, c);
-    const __m256 qx = _mm256_sub_ps(_mm256_load_ps(x), px);
-    const __m256 qy = _mm256_sub_ps(_mm256_load_ps(y), py);
-    const __m256 qz = _mm256_sub_ps(_mm256_load_ps(z), pz);
+    const __m256 qx = _mm256_sub_ps(vx, px);
+    const __m256 qy = _mm256_sub_ps(vy, py);
+    const __m256 qz = _mm256_sub_ps(vz, pz);
     const __m256 kx = _mm256_sub_ps(_mm256_mul_ps(uy, qz), _mm256_mul_ps(uz, qy));
     const __m256 ky = _mm256_sub_ps(_mm256_mul_ps(uz, qx), _mm256_mul_ps(ux, qz));
     const __m256 kz = _mm256_sub_ps(_mm256_mul_ps(ux, qy), _mm256_mul_ps(uy, qx));
     const __m256 along =
       _mm256_mul_ps(_mm256_sub_ps(one, c),
                     _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ux, qx), _mm256_mul_ps(uy, qy)), _mm256_mul_ps(uz, qz)));
-    _mm256_store_ps(x, turnedAxis(px, qx, kx, ux, s, c, along));
-    _mm256_store_ps(y, turnedAxis(py, qy, ky, uy, s, c, along));
-    _mm256_store_ps(z, turnedAxis(pz, qz, kz, uz, s, c, along));
+    const __m256 tx = turnedAxis(px, qx, kx, ux, s, c, along);
+    const __m256 ty = turnedAxis(py, qy, ky, uy, s, c, along);
+    const __m256 tz = turnedAxis(pz, qz, kz, uz, s, c, along);
+    if (run && live == 0xff)
+    {
+      storeXyz8(positions + 3 * static_cast<size_t>(v[0]), tx, ty, tz);
+      std::fill_n(moved + v[0], 8, static_cast<unsigned char>(1));
+      for (int j = 0; j < 8; ++j)
+      {
+        std::atomic_ref<unsigned char>(patchMoved[patchOf[v[j]]]).store(1, std::memory_order_relaxed);
+      }
+      continue;
+    }
+    _mm256_store_ps(x, tx);
+    _mm256_store_ps(y, ty);
+    _mm256_store_ps(z, tz);
     for (int j = 0; j < 8; ++j)
     {
       if ((live >> j & 1) == 0)
@@ -272,8 +301,8 @@ MIEN_TARGET_AVX2 inline __m256 turnedRow(__m256 a, __m256 b, __m256 c, __m256 p,
 }
 
 // rotateColumns eight columns at a time: 24 floats in three registers, split into x, y and z
-// lanes (each 128-bit half holds four columns), the same operations in the same order, and put
-// back together. Returns the columns done.
+// lanes (Xyz8.h), the same operations in the same order, and put back together. Returns the
+// columns done.
 MIEN_TARGET_AVX2 int rotateColumns8(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
                                     float* __restrict dst, int count)
 {
@@ -284,32 +313,15 @@ MIEN_TARGET_AVX2 int rotateColumns8(const Eigen::Matrix3f& r, const Eigen::Vecto
   int v = 0;
   for (; v + 8 <= count; v += 8)
   {
-    const float* s = src + 3 * static_cast<size_t>(v);
-    // Halves: columns 0-3 low, 4-7 high.
-    const __m256 m03 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(s)), _mm_loadu_ps(s + 12), 1);
-    const __m256 m14 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(s + 4)), _mm_loadu_ps(s + 16), 1);
-    const __m256 m25 = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(s + 8)), _mm_loadu_ps(s + 20), 1);
-    const __m256 xy = _mm256_shuffle_ps(m14, m25, _MM_SHUFFLE(2, 1, 3, 2));
-    const __m256 yz = _mm256_shuffle_ps(m03, m14, _MM_SHUFFLE(1, 0, 2, 1));
-    const __m256 x = _mm256_sub_ps(_mm256_shuffle_ps(m03, xy, _MM_SHUFFLE(2, 0, 3, 0)), px);
-    const __m256 y = _mm256_sub_ps(_mm256_shuffle_ps(yz, xy, _MM_SHUFFLE(3, 1, 2, 0)), py);
-    const __m256 z = _mm256_sub_ps(_mm256_shuffle_ps(yz, m25, _MM_SHUFFLE(3, 0, 3, 1)), pz);
+    __m256 x, y, z;
+    loadXyz8(src + 3 * static_cast<size_t>(v), x, y, z);
+    x = _mm256_sub_ps(x, px);
+    y = _mm256_sub_ps(y, py);
+    z = _mm256_sub_ps(z, pz);
     const __m256 ox = turnedRow(r00, r01, r02, px, x, y, z);
     const __m256 oy = turnedRow(r10, r11, r12, py, x, y, z);
     const __m256 oz = turnedRow(r20, r21, r22, pz, x, y, z);
-    const __m256 rxy = _mm256_shuffle_ps(ox, oy, _MM_SHUFFLE(2, 0, 2, 0));
-    const __m256 ryz = _mm256_shuffle_ps(oy, oz, _MM_SHUFFLE(3, 1, 3, 1));
-    const __m256 rzx = _mm256_shuffle_ps(oz, ox, _MM_SHUFFLE(3, 1, 2, 0));
-    const __m256 o03 = _mm256_shuffle_ps(rxy, rzx, _MM_SHUFFLE(2, 0, 2, 0));
-    const __m256 o14 = _mm256_shuffle_ps(ryz, rxy, _MM_SHUFFLE(3, 1, 2, 0));
-    const __m256 o25 = _mm256_shuffle_ps(rzx, ryz, _MM_SHUFFLE(3, 1, 3, 1));
-    float* d = dst + 3 * static_cast<size_t>(v);
-    _mm_storeu_ps(d, _mm256_castps256_ps128(o03));
-    _mm_storeu_ps(d + 4, _mm256_castps256_ps128(o14));
-    _mm_storeu_ps(d + 8, _mm256_castps256_ps128(o25));
-    _mm_storeu_ps(d + 12, _mm256_extractf128_ps(o03, 1));
-    _mm_storeu_ps(d + 16, _mm256_extractf128_ps(o14, 1));
-    _mm_storeu_ps(d + 20, _mm256_extractf128_ps(o25, 1));
+    storeXyz8(dst + 3 * static_cast<size_t>(v), ox, oy, oz);
   }
   return v;
 }
