@@ -162,14 +162,19 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   const std::optional<Eigen::Matrix3f> head = headRotation(fixed);
 
   // 1. Muscles, in order, block by block, on the unturned positions (posed_); each block first
-  // puts back to rest what the previous evaluation moved in it.
-  tbb::parallel_for(tbb::blocked_range<int>(0, blockCount_, 2), [&](const tbb::blocked_range<int>& range) {
-    for (int b = range.begin(); b != range.end(); ++b)
-    {
-      restoreBlock(b);
-      displaceBlock(b, kernels);
-    }
-  });
+  // puts back to rest what the previous evaluation moved in it. Small tasks (simple_partitioner):
+  // on a loaded machine a thread may be descheduled in the middle of its task, and what it holds
+  // no other thread can take.
+  tbb::parallel_for(
+    tbb::blocked_range<int>(0, blockCount_, 4),
+    [&](const tbb::blocked_range<int>& range) {
+      for (int b = range.begin(); b != range.end(); ++b)
+      {
+        restoreBlock(b);
+        displaceBlock(b, kernels);
+      }
+    },
+    tbb::simple_partitioner());
 
   // 2. Jaw and eyelids, in the rig's order; they flag the vertices and patches they move.
   for (const auto& [hinge, degrees] :
@@ -298,10 +303,10 @@ bool PoseEvaluator::nearMoved(int b) const
   return std::any_of(depsBegin, depsEnd, [&](int d) { return patchMoved_[static_cast<size_t>(d)] != 0; });
 }
 
-// Step 3, patch by patch: positions (turned about the neck), rest normals (turned), then, in a
-// patch near a moved one, the new normals: the cross products of the triangles round its
-// vertices (into a buffer that stays in the first-level cache), the vertex sums in the order of
-// TriangleMesh::vertexNormal, normalised (and turned) together so that the square roots and
+// Step 3, patch by patch: positions (turned about the neck), then the normals: in a patch far from
+// every moved one the rest normals (turned); in a patch near a moved one new normals: the cross
+// products of the triangles round its vertices (into a buffer that stays in the first-level
+// cache), the vertex sums in the order of TriangleMesh::vertexNormal, normalised (and turned) together so that the square roots and
 // divisions run four or eight to a register (IEEE square roots and quotients are exact in every
 // lane, so the bits are those of TriangleMesh::normalFromSum and rotateColumns). A triangle
 // with no moved corner gets its rest cross again, the same number.
@@ -309,80 +314,87 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
 {
   const TriangleMesh& mesh = face_.mesh;
   const Eigen::Vector3f& pivot = face_.rig.neckPivot;
-  tbb::parallel_for(tbb::blocked_range<int>(0, patchCount_, 16), [&](const tbb::blocked_range<int>& range) {
-    NormalBatch batch;
-    std::vector<float, Eigen::aligned_allocator<float>> crosses(4 * static_cast<size_t>(maxPatchTriangles_));
-    alignas(32) float from[3 * patchSize];
-    alignas(32) float to[3 * patchSize];
-    for (int b = range.begin(); b != range.end(); ++b)
-    {
-      const int first = patchBegin(b);
-      const int count = patchEnd(b) - first;
-      const int* vertices = order_.data() + first;
-      // Turns (or copies) `count` columns of src into dst, through buffers when the patch is not a run.
-      const auto write = [&](const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const Eigen::Vector3f& centre) {
-        if (identityOrder_)
-        {
+  tbb::parallel_for(
+    tbb::blocked_range<int>(0, patchCount_, 16),
+    [&](const tbb::blocked_range<int>& range) {
+      NormalBatch batch;
+      thread_local std::vector<float, Eigen::aligned_allocator<float>> crosses; // no allocation per task
+      if (crosses.size() < 4 * static_cast<size_t>(maxPatchTriangles_))
+      {
+        crosses.resize(4 * static_cast<size_t>(maxPatchTriangles_));
+      }
+      alignas(32) float from[3 * patchSize];
+      alignas(32) float to[3 * patchSize];
+      for (int b = range.begin(); b != range.end(); ++b)
+      {
+        const int first = patchBegin(b);
+        const int count = patchEnd(b) - first;
+        const int* vertices = order_.data() + first;
+        // Turns (or copies) `count` columns of src into dst, through buffers when the patch is not a run.
+        const auto write = [&](const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const Eigen::Vector3f& centre) {
+          if (identityOrder_)
+          {
+            if (head)
+            {
+              rotateColumnsWide(*head, centre, src.col(first).data(), dst.col(first).data(), count);
+            }
+            else
+            {
+              dst.middleCols(first, count) = src.middleCols(first, count);
+            }
+            return;
+          }
+          for (int i = 0; i < count; ++i)
+          {
+            std::copy_n(src.col(vertices[i]).data(), 3, from + 3 * i);
+          }
           if (head)
           {
-            rotateColumnsWide(*head, centre, src.col(first).data(), dst.col(first).data(), count);
+            rotateColumnsWide(*head, centre, from, to, count);
           }
           else
           {
-            dst.middleCols(first, count) = src.middleCols(first, count);
+            std::copy_n(from, 3 * count, to);
           }
-          return;
-        }
-        for (int i = 0; i < count; ++i)
+          for (int i = 0; i < count; ++i)
+          {
+            std::copy_n(to + 3 * i, 3, dst.col(vertices[i]).data());
+          }
+        };
+        write(posed_, out.positions, pivot);
+        if (!nearMoved(b))
         {
-          std::copy_n(src.col(vertices[i]).data(), 3, from + 3 * i);
+          write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
+          continue;
         }
-        if (head)
+        const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
+        triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
+                        patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle, crosses.data());
+        sumCrosses(crosses.data(), vertexSlots_.data() + vertexSlotOffsets_[static_cast<size_t>(b)],
+                   slotCounts_.data() + first, vertices, count, batch);
+        batch.normalise(head);
+        for (int i = 0; i < batch.count; ++i)
         {
-          rotateColumnsWide(*head, centre, from, to, count);
-        }
-        else
-        {
-          std::copy_n(from, 3 * count, to);
-        }
-        for (int i = 0; i < count; ++i)
-        {
-          std::copy_n(to + 3 * i, 3, dst.col(vertices[i]).data());
-        }
-      };
-      write(posed_, out.positions, pivot);
-      if (!nearMoved(b))
-      {
-        write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
-        continue;
-      }
-      const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
-      triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
-                      patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle, crosses.data());
-      sumCrosses(crosses.data(), vertexSlots_.data() + vertexSlotOffsets_[static_cast<size_t>(b)],
-                 slotCounts_.data() + first, vertices, count, batch);
-      batch.normalise(head);
-      for (int i = 0; i < batch.count; ++i)
-      {
-        const int v = batch.vertex[static_cast<size_t>(i)];
-        float* normal = out.normals.col(v).data();
-        if (batch.length[static_cast<size_t>(i)] > 0.0f)
-        {
-          normal[0] = batch.x[static_cast<size_t>(i)];
-          normal[1] = batch.y[static_cast<size_t>(i)];
-          normal[2] = batch.z[static_cast<size_t>(i)];
-        }
-        else if (head) // no area round it: the rest normal, turned (normalFromSum's fallback)
-        {
-          rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), normal, 1);
-        }
-        else
-        {
-          std::copy_n(mesh.restNormals().col(v).data(), 3, normal);
+          const int v = batch.vertex[static_cast<size_t>(i)];
+          float* normal = out.normals.col(v).data();
+          if (batch.length[static_cast<size_t>(i)] > 0.0f)
+          {
+            normal[0] = batch.x[static_cast<size_t>(i)];
+            normal[1] = batch.y[static_cast<size_t>(i)];
+            normal[2] = batch.z[static_cast<size_t>(i)];
+          }
+          else if (head) // no area round it: the rest normal, turned (normalFromSum's fallback)
+          {
+            rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), normal, 1);
+          }
+          else
+          {
+            std::copy_n(mesh.restNormals().col(v).data(), 3, normal);
+          }
         }
       }
-    }
-  });
+    },
+    tbb::simple_partitioner());
 }
 
 void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& values, PosedFace& out)

@@ -257,8 +257,10 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
   };
   if constexpr (Parallel)
   {
-    tbb::parallel_for(tbb::blocked_range<size_t>(0, tag->vertices.size(), 2048),
-                      [&](const tbb::blocked_range<size_t>& range) { rotateRange(range.begin(), range.end()); });
+    tbb::parallel_for(
+      tbb::blocked_range<size_t>(0, tag->vertices.size(), 2048),
+      [&](const tbb::blocked_range<size_t>& range) { rotateRange(range.begin(), range.end()); },
+      tbb::simple_partitioner()); // small tasks, as the evaluator's (PoseEvaluator.cpp)
   }
   else
   {
