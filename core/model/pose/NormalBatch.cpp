@@ -4,6 +4,7 @@
 
 #include "model/pose/RigidTransforms.h"
 #include "model/pose/Simd.h"
+#include "model/pose/Xyz8.h"
 
 #include <cstddef>
 
@@ -76,9 +77,38 @@ MIEN_TARGET_AVX2 int triangleCrosses2(const float* positions, const int* corners
   }
   return i;
 }
+MIEN_TARGET_AVX2 int storeRun8(const NormalBatch& b, float* dst)
+{
+  int i = 0;
+  for (; i + 8 <= b.count; i += 8)
+  {
+    const auto at = static_cast<size_t>(i);
+    storeXyz8(dst + 3 * at, _mm256_load_ps(b.x.data() + at), _mm256_load_ps(b.y.data() + at),
+              _mm256_load_ps(b.z.data() + at));
+  }
+  return i;
+}
 #endif
 
 } // namespace
+
+void NormalBatch::storeRun(float* dst) const
+{
+  int i = 0;
+#if MIEN_HAVE_AVX2
+  if (simdLevel() == SimdLevel::Avx2)
+  {
+    i = storeRun8(*this, dst);
+  }
+#endif
+  for (; i < count; ++i)
+  {
+    const auto at = static_cast<size_t>(i);
+    dst[3 * at] = x[at];
+    dst[3 * at + 1] = y[at];
+    dst[3 * at + 2] = z[at];
+  }
+}
 
 void triangleCrosses(const float* positions, const int* corners, int count, float* crosses)
 {

@@ -44,6 +44,10 @@ struct NormalBatch
   // a time (eight with AVX2). Written with intrinsics: Eigen's vectorised square root of floats
   // is an approximation refined by one Newton step (EIGEN_FAST_MATH), not the exact one.
   void normalise(const std::optional<Eigen::Matrix3f>& head);
+
+  // Writes lanes [0, count) as xyz columns from dst on (the batch's vertices being a run of the
+  // arrays), eight columns to three stores where simdLevel() is AVX2. Only moves the bits.
+  void storeRun(float* dst) const;
 };
 
 // The cross products (p1 - p0) × (p2 - p0) of `count` triangles, whose corners are

@@ -373,12 +373,20 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
         sumCrosses(crosses.data(), vertexSlots_.data() + vertexSlotOffsets_[static_cast<size_t>(b)],
                    slotCounts_.data() + first, vertices, count, batch);
         batch.normalise(head);
+        if (identityOrder_)
+        {
+          batch.storeRun(out.normals.col(first).data()); // the lanes of no length are put right below
+        }
         for (int i = 0; i < batch.count; ++i)
         {
           const int v = batch.vertex[static_cast<size_t>(i)];
           float* normal = out.normals.col(v).data();
           if (batch.length[static_cast<size_t>(i)] > 0.0f)
           {
+            if (identityOrder_)
+            {
+              continue;
+            }
             normal[0] = batch.x[static_cast<size_t>(i)];
             normal[1] = batch.y[static_cast<size_t>(i)];
             normal[2] = batch.z[static_cast<size_t>(i)];
