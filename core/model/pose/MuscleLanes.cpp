@@ -164,7 +164,238 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
 }
 #endif
 
+#if MIEN_HAVE_AVX2
+// The moved lanes' new coordinates, gathered into a box eight lanes at a time (min(new, bound): a
+// NaN leaves the bound, as Eigen's extend does).
+struct LaneBox
+{
+  __m256 lowX, lowY, lowZ, highX, highY, highZ;
+
+  MIEN_TARGET_AVX2 LaneBox()
+  {
+    const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+    const __m256 negInf = _mm256_set1_ps(-std::numeric_limits<float>::infinity());
+    lowX = lowY = lowZ = inf;
+    highX = highY = highZ = negInf;
+  }
+
+  // Stores the new coordinates of the lanes in `live` (the others keep their bits), flags them and
+  // grows the box by them.
+  MIEN_TARGET_AVX2 void take(BlockCoordinates& c, int i, __m256 live, int mask, __m256 vx, __m256 vy, __m256 vz,
+                             __m256 nx, __m256 ny, __m256 nz, unsigned char* moved)
+  {
+    const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
+    const __m256 negInf = _mm256_set1_ps(-std::numeric_limits<float>::infinity());
+    _mm256_store_ps(c.x + i, _mm256_blendv_ps(vx, nx, live));
+    _mm256_store_ps(c.y + i, _mm256_blendv_ps(vy, ny, live));
+    _mm256_store_ps(c.z + i, _mm256_blendv_ps(vz, nz, live));
+    lowX = _mm256_min_ps(_mm256_blendv_ps(inf, nx, live), lowX);
+    lowY = _mm256_min_ps(_mm256_blendv_ps(inf, ny, live), lowY);
+    lowZ = _mm256_min_ps(_mm256_blendv_ps(inf, nz, live), lowZ);
+    highX = _mm256_max_ps(_mm256_blendv_ps(negInf, nx, live), highX);
+    highY = _mm256_max_ps(_mm256_blendv_ps(negInf, ny, live), highY);
+    highZ = _mm256_max_ps(_mm256_blendv_ps(negInf, nz, live), highZ);
+    flagLanes(mask, i, moved);
+  }
+
+  MIEN_TARGET_AVX2 void into(Eigen::AlignedBox3f& box) const
+  {
+    alignas(32) float lx[8], ly[8], lz[8], hx[8], hy[8], hz[8];
+    _mm256_store_ps(lx, lowX);
+    _mm256_store_ps(ly, lowY);
+    _mm256_store_ps(lz, lowZ);
+    _mm256_store_ps(hx, highX);
+    _mm256_store_ps(hy, highY);
+    _mm256_store_ps(hz, highZ);
+    for (int j = 0; j < 8; ++j)
+    {
+      if (lx[j] <= hx[j]) // a lane that moved something
+      {
+        box.extend(Eigen::Vector3f(lx[j], ly[j], lz[j]));
+        box.extend(Eigen::Vector3f(hx[j], hy[j], hz[j]));
+      }
+    }
+  }
+};
+
+// (a x + b y) + c z, the kernels' dot products.
+MIEN_TARGET_AVX2 inline __m256 dot8(const Eigen::Vector3f& a, __m256 x, __m256 y, __m256 z)
+{
+  return _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(_mm256_set1_ps(a.x()), x), _mm256_mul_ps(_mm256_set1_ps(a.y()), y)),
+                       _mm256_mul_ps(_mm256_set1_ps(a.z()), z));
+}
+
+MIEN_TARGET_AVX2 inline __m256 abs8(__m256 v)
+{
+  return _mm256_andnot_ps(_mm256_set1_ps(-0.0f), v);
+}
+
+// x ua + y va: the sphincter's pull in the plane along one axis.
+MIEN_TARGET_AVX2 inline __m256 inPlane(__m256 x, __m256 y, float ua, float va)
+{
+  return _mm256_add_ps(_mm256_mul_ps(x, _mm256_set1_ps(ua)), _mm256_mul_ps(y, _mm256_set1_ps(va)));
+}
+
+// SphincterKernel::displace in eight lanes, line for line. Returns the first vertex not done.
+MIEN_TARGET_AVX2 int displaceSphincter8(const SphincterKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                                        Eigen::AlignedBox3f& box, bool& any)
+{
+  const __m256 cx = _mm256_set1_ps(k.centre.x()), cy = _mm256_set1_ps(k.centre.y()), cz = _mm256_set1_ps(k.centre.z());
+  const __m256 depth = _mm256_set1_ps(k.depth);
+  const __m256 lx = _mm256_set1_ps(k.lx), ly = _mm256_set1_ps(k.ly);
+  const __m256 one = _mm256_set1_ps(1.0f);
+  const __m256 halfPi = _mm256_set1_ps(std::numbers::pi_v<float> / 2.0f);
+  const __m256 contraction = _mm256_set1_ps(k.k);
+  LaneBox lanes;
+  int i = 0;
+  for (; i + 8 <= count; i += 8)
+  {
+    const __m256 vx = _mm256_load_ps(c.x + i), vy = _mm256_load_ps(c.y + i), vz = _mm256_load_ps(c.z + i);
+    const __m256 bx = _mm256_sub_ps(vx, cx), by = _mm256_sub_ps(vy, cy), bz = _mm256_sub_ps(vz, cz);
+    const __m256 aw = abs8(dot8(k.n, bx, by, bz));
+    __m256 live = _mm256_cmp_ps(aw, depth, _CMP_LT_OQ);
+    if (_mm256_movemask_ps(live) == 0)
+    {
+      continue;
+    }
+    const __m256 x = dot8(k.u, bx, by, bz);
+    const __m256 y = dot8(k.v, bx, by, bz);
+    const __m256 xr = _mm256_div_ps(x, lx);
+    const __m256 yr = _mm256_div_ps(y, ly);
+    const __m256 r2 = _mm256_add_ps(_mm256_mul_ps(xr, xr), _mm256_mul_ps(yr, yr));
+    live = _mm256_and_ps(
+      live, _mm256_and_ps(_mm256_cmp_ps(r2, one, _CMP_LT_OQ), _mm256_cmp_ps(r2, _mm256_setzero_ps(), _CMP_NEQ_UQ)));
+    const int mask = _mm256_movemask_ps(live);
+    if (mask == 0)
+    {
+      continue;
+    }
+    // Lanes out of reach take 0 into the square root and the cosines (their results are dropped).
+    const __m256 r = _mm256_sqrt_ps(_mm256_and_ps(r2, live));
+    const __m256 profile = k.cosineProfile ? cosine8(_mm256_mul_ps(halfPi, r)) : _mm256_sub_ps(one, r);
+    const __m256 across = cosine8(_mm256_and_ps(_mm256_div_ps(_mm256_mul_ps(halfPi, aw), depth), live));
+    const __m256 f = _mm256_mul_ps(_mm256_mul_ps(contraction, profile), across);
+    const __m256 nx = _mm256_sub_ps(vx, _mm256_mul_ps(f, inPlane(x, y, k.u.x(), k.v.x())));
+    const __m256 ny = _mm256_sub_ps(vy, _mm256_mul_ps(f, inPlane(x, y, k.u.y(), k.v.y())));
+    const __m256 nz = _mm256_sub_ps(vz, _mm256_mul_ps(f, inPlane(x, y, k.u.z(), k.v.z())));
+    lanes.take(c, i, live, mask, vx, vy, vz, nx, ny, nz, moved);
+    any = true;
+  }
+  if (any)
+  {
+    lanes.into(box);
+  }
+  return i;
+}
+
+// Waters' radial fall-off (SheetKernel::falloff) in eight lanes: 1 before start (or with no band),
+// else the cosine; lanes not in `live` take 1.
+MIEN_TARGET_AVX2 inline __m256 falloff8(__m256 x, float start, float end, __m256 live)
+{
+  const __m256 one = _mm256_set1_ps(1.0f);
+  if (end <= start)
+  {
+    return one;
+  }
+  const __m256 s = _mm256_set1_ps(start);
+  const __m256 in = _mm256_and_ps(live, _mm256_cmp_ps(x, s, _CMP_NLT_UQ));
+  const __m256 arg = _mm256_div_ps(_mm256_mul_ps(_mm256_set1_ps(std::numbers::pi_v<float> / 2.0f), _mm256_sub_ps(x, s)),
+                                   _mm256_set1_ps(end - start));
+  return _mm256_blendv_ps(one, cosine8(_mm256_and_ps(arg, in)), in);
+}
+
+// SheetKernel::displace in eight lanes, line for line. Returns the first vertex not done.
+MIEN_TARGET_AVX2 int displaceSheet8(const SheetKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                                    Eigen::AlignedBox3f& box, bool& any)
+{
+  const __m256 ox = _mm256_set1_ps(k.origin.x()), oy = _mm256_set1_ps(k.origin.y()), oz = _mm256_set1_ps(k.origin.z());
+  const __m256 length = _mm256_set1_ps(k.length);
+  const __m256 halfWidth = _mm256_set1_ps(k.halfWidth);
+  const __m256 depth = _mm256_set1_ps(k.depth);
+  const __m256 halfPi = _mm256_set1_ps(std::numbers::pi_v<float> / 2.0f);
+  const __m256 contraction = _mm256_set1_ps(k.k);
+  LaneBox lanes;
+  int i = 0;
+  for (; i + 8 <= count; i += 8)
+  {
+    const __m256 vx = _mm256_load_ps(c.x + i), vy = _mm256_load_ps(c.y + i), vz = _mm256_load_ps(c.z + i);
+    const __m256 bx = _mm256_sub_ps(vx, ox), by = _mm256_sub_ps(vy, oy), bz = _mm256_sub_ps(vz, oz);
+    const __m256 s = dot8(k.f, bx, by, bz);
+    __m256 live =
+      _mm256_and_ps(_mm256_cmp_ps(s, _mm256_setzero_ps(), _CMP_GT_OQ), _mm256_cmp_ps(s, length, _CMP_LT_OQ));
+    if (_mm256_movemask_ps(live) == 0)
+    {
+      continue;
+    }
+    const __m256 t = abs8(dot8(k.a, bx, by, bz));
+    const __m256 w = abs8(dot8(k.n, bx, by, bz));
+    live =
+      _mm256_and_ps(live, _mm256_and_ps(_mm256_cmp_ps(t, halfWidth, _CMP_LT_OQ), _mm256_cmp_ps(w, depth, _CMP_LT_OQ)));
+    const int mask = _mm256_movemask_ps(live);
+    if (mask == 0)
+    {
+      continue;
+    }
+    const __m256 along = falloff8(s, k.alongStart, k.length, live);
+    const __m256 across = falloff8(t, k.acrossStart, k.halfWidth, live);
+    const __m256 deep = cosine8(_mm256_and_ps(_mm256_div_ps(_mm256_mul_ps(halfPi, w), depth), live));
+    const __m256 pull = _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(contraction, along), across), deep), s);
+    const __m256 nx = _mm256_sub_ps(vx, _mm256_mul_ps(pull, _mm256_set1_ps(k.f.x())));
+    const __m256 ny = _mm256_sub_ps(vy, _mm256_mul_ps(pull, _mm256_set1_ps(k.f.y())));
+    const __m256 nz = _mm256_sub_ps(vz, _mm256_mul_ps(pull, _mm256_set1_ps(k.f.z())));
+    lanes.take(c, i, live, mask, vx, vy, vz, nx, ny, nz, moved);
+    any = true;
+  }
+  if (any)
+  {
+    lanes.into(box);
+  }
+  return i;
+}
+#endif
+
+// The other kinds' lanes where there are, then vertex by vertex.
+template <typename Kernel>
+bool displaceKind(const Kernel& k, BlockCoordinates& c, int count, unsigned char* moved, Eigen::AlignedBox3f& box,
+                  int (*lanes)(const Kernel&, BlockCoordinates&, int, unsigned char*, Eigen::AlignedBox3f&, bool&))
+{
+  bool any = false;
+  int i = 0;
+#if MIEN_HAVE_AVX2
+  if (simdLevel() == SimdLevel::Avx2)
+  {
+    i = lanes(k, c, count, moved, box, any);
+  }
+#else
+  (void)lanes;
+#endif
+  for (; i < count; ++i)
+  {
+    any |= displaceOne(k, c, i, moved, box);
+  }
+  return any;
+}
+
 } // namespace
+
+bool displaceLanes(const SphincterKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                   Eigen::AlignedBox3f& box)
+{
+#if MIEN_HAVE_AVX2
+  return displaceKind(k, c, count, moved, box, displaceSphincter8);
+#else
+  return displaceKind<SphincterKernel>(k, c, count, moved, box, nullptr);
+#endif
+}
+
+bool displaceLanes(const SheetKernel& k, BlockCoordinates& c, int count, unsigned char* moved, Eigen::AlignedBox3f& box)
+{
+#if MIEN_HAVE_AVX2
+  return displaceKind(k, c, count, moved, box, displaceSheet8);
+#else
+  return displaceKind<SheetKernel>(k, c, count, moved, box, nullptr);
+#endif
+}
 
 // One function on purpose: it is MuscleKernel::displace written out for four lanes, step for
 // step in displace()'s order so that the two read side by side and stay bit for bit the same,

@@ -51,6 +51,14 @@ bool displaceOne(const Kernel& k, BlockCoordinates& c, int i, unsigned char* mov
 bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
                    Eigen::AlignedBox3f& box);
 
+// SphincterKernel::displace and SheetKernel::displace over the block's vertices [0, count), eight
+// at a time where simdLevel() is AVX2 (displace()'s operations in its order, the cosines
+// VectorTrig.h's), else vertex by vertex; flags and box as displaceLanes.
+bool displaceLanes(const SphincterKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                   Eigen::AlignedBox3f& box);
+bool displaceLanes(const SheetKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
+                   Eigen::AlignedBox3f& box);
+
 // The kernels of the rig's muscles at `values` (indexed as PrimitiveSet(rig)), in the rig's
 // order and of each muscle's kind, leaving out those that move nothing (zero contraction).
 std::vector<AnyMuscleKernel> activeKernels(const Rig& rig, const PrimitiveValues& values);

@@ -255,19 +255,7 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
           }
           loaded = true;
         }
-        if constexpr (std::is_same_v<std::decay_t<decltype(kernel)>, MuscleKernel>)
-        {
-          return detail::displaceLanes(kernel, c, count, moved.data(), box);
-        }
-        else
-        {
-          bool any = false;
-          for (int i = 0; i < count; ++i)
-          {
-            any |= detail::displaceOne(kernel, c, i, moved.data(), box);
-          }
-          return any;
-        }
+        return detail::displaceLanes(kernel, c, count, moved.data(), box);
       },
       anyKernel);
   }
