@@ -234,6 +234,49 @@ TEST(PoseEvaluator, EveryVectorWidthMatchesTheReference)
   setSimdLevel(chosen);
 }
 
+// The tags' eight-lane turn (AVX2) skips entries of weight 0 and takes runs of eight consecutive
+// vertices as one load: a jaw with every fifth weight 0, a lid listed backwards (no runs) and a
+// tag turned far (its angles beyond the shared sine's polynomial range) all give the plain loop's
+// bits, at every width.
+TEST(PoseEvaluator, TagsWithZeroWeightsUnsortedVerticesAndLargeAnglesMatchTheReference)
+{
+  Face face = mixedFace(20000);
+  Tag* jaw = face.tags.find(face.rig.jaw.tag);
+  Tag* lid = face.tags.find(face.rig.leftEyelid.tag);
+  ASSERT_NE(jaw, nullptr);
+  ASSERT_NE(lid, nullptr);
+  for (size_t i = 0; i < jaw->weights.size(); i += 5)
+  {
+    jaw->weights[i] = 0.0f;
+  }
+  std::reverse(lid->vertices.begin(), lid->vertices.end());
+  std::reverse(lid->weights.begin(), lid->weights.end());
+  const PrimitiveSet set(face.rig);
+  const PrimitiveLayout layout(face.rig);
+  const SimdLevel chosen = simdLevel();
+  std::vector<SimdLevel> levels{SimdLevel::Sse};
+  if (avx2Supported())
+  {
+    levels.push_back(SimdLevel::Avx2);
+  }
+  for (const SimdLevel level : levels)
+  {
+    ASSERT_TRUE(setSimdLevel(level));
+    SCOPED_TRACE(simdLevelName(level));
+    PoseEvaluator evaluator(face);
+    for (const float degrees : {12.0f, -35.0f, 20000.0f})
+    {
+      SCOPED_TRACE(degrees);
+      PrimitiveValues values = set.defaults();
+      values[static_cast<size_t>(layout.of(PrimitiveKind::Jaw))] = degrees;
+      values[static_cast<size_t>(layout.of(PrimitiveKind::LeftEyelid))] = degrees;
+      values[static_cast<size_t>(layout.of(PrimitiveKind::HeadX))] = 5.0f;
+      expectSameAsReference(face, evaluator, values);
+    }
+  }
+  setSimdLevel(chosen);
+}
+
 TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)
 {
   const Face face = testing::makeSyntheticFace({.targetVertices = 8000});

@@ -30,15 +30,6 @@ struct NormalBatch
   alignas(32) std::array<float, capacity> length{};
   int count = 0;
 
-  void add(int v, const Eigen::Vector3f& sum)
-  {
-    const auto i = static_cast<size_t>(count++);
-    vertex[i] = v;
-    x[i] = sum.x();
-    y[i] = sum.y();
-    z[i] = sum.z();
-  }
-
   // sum / |sum| (a zero sum leaves a length of 0, for the caller's fallback), then turned by
   // `head` as rotateColumns turns a normal: the same operations in the same order, four lanes at
   // a time (eight with AVX2). Written with intrinsics: Eigen's vectorised square root of floats

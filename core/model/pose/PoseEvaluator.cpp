@@ -15,7 +15,6 @@
 #include <algorithm>
 #include <array>
 #include <stdexcept>
-#include <type_traits>
 #include <utility>
 #include <variant>
 
