@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -44,12 +45,12 @@ std::vector<float> samples(float limit, std::uint32_t stride)
   return xs;
 }
 
-// Within 1.5 ulp of the exact value for |x| ≤ 2π (where the pose's arguments are: fall-offs in
-// [0, π/2], the tags' turns), 3 ulp up to trigLimit; some 2.5 million arguments of each range.
+// Within 1.52 ulp of the exact value for |x| ≤ trigLimit (= 4: the fall-offs' arguments are in
+// [0, π/2], a tag's turn up to 229°); some 2.5 million arguments of each range, and every float of
+// [3.5, 4] (where the sine's worst, 1.515 ulp at 3.655, lies).
 TEST(Trig, WithinTheStatedUlpOfTheExactValue)
 {
-  for (const auto& [limit, bound] : {std::pair{std::numbers::pi_v<float> / 2.0f, 1.5},
-                                     std::pair{2.0f * std::numbers::pi_v<float>, 1.5}, std::pair{trigLimit, 3.0}})
+  for (const auto& [limit, bound] : {std::pair{std::numbers::pi_v<float> / 2.0f, 1.52}, std::pair{trigLimit, 1.52}})
   {
     SCOPED_TRACE(limit);
     double worstSin = 0.0;
@@ -64,6 +65,14 @@ TEST(Trig, WithinTheStatedUlpOfTheExactValue)
     EXPECT_LE(worstSin, bound);
     EXPECT_LE(worstCos, bound);
   }
+  double worst = 0.0;
+  for (float x = 3.5f; x <= trigLimit; x = std::nextafter(x, trigLimit + 1.0f))
+  {
+    const SinCos sc = sinCos(x);
+    worst =
+      std::max({worst, ulps(sc.sin, std::sin(static_cast<double>(x))), ulps(sc.cos, std::cos(static_cast<double>(x)))});
+  }
+  EXPECT_LE(worst, 1.52);
 }
 
 TEST(Trig, BeyondTheLimitAndForNaNTheLibrarysOwn)

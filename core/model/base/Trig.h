@@ -8,18 +8,18 @@
 // The method is Cephes' sinf/cosf (S. L. Moshier): |x| reduced by the nearest multiple j of π/4
 // (j even) in three exact-ish steps (Cody and Waite), then a degree-7 odd polynomial for the sine
 // and a degree-8 even one for the cosine on [-π/4, π/4], the octant choosing which and the sign.
-// No fused multiply-add: the model is compiled with -ffp-contract=off. Within 1.5 ulp of the exact
-// value for |x| ≤ trigLimit (TrigTest checks 2 against double precision; glibc's are within 0.56),
-// where the pose's arguments lie (the fall-offs' in [0, π/2], the tags' turns within a few
-// turns); beyond it (the reduction loses bits past 2^8: 24 ulp at 840), and for NaN and
-// infinities, std::sin and std::cos themselves.
+// No fused multiply-add: the model is compiled with -ffp-contract=off. Within 1.52 ulp of the exact
+// value for |x| ≤ trigLimit (every float from 10^-3 to 4 checked against double precision once;
+// TrigTest samples them; glibc's are within 0.56), where the pose's arguments lie (the fall-offs'
+// in [0, π/2], a tag's turn up to 229°). Beyond it std::sin and std::cos themselves (and for NaN
+// and infinities): near the zeros past π, at 3π/2 first, this reduction leaves ~14 ulp.
 
 #include <cmath>
 
 namespace mien::model
 {
 
-inline constexpr float trigLimit = 256.0f;
+inline constexpr float trigLimit = 4.0f;
 
 namespace trig
 {
