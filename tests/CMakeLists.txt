@@ -13,6 +13,7 @@ add_executable(mien_model_tests
   AtomicSaveTest.cpp
   BadInputTest.cpp
   ClipTest.cpp
+  VocabularyTest.cpp
   CurveTest.cpp
   ExpressionTest.cpp
   HeadGeneratorTest.cpp

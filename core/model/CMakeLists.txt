@@ -4,7 +4,7 @@
 #
 # Folders, bottom first; a file includes only from its own folder or those before it
 # (tests/LayerCheck.cmake checks this, docs/ARCHITECTURE.md says why each file is where it is):
-#   base → mesh → rig → animation → pose → document → formats → generator
+#   base → mesh → rig → animation → vocabulary → pose → document → formats → generator
 add_library(mien_model STATIC
   base/AtomicFile.cpp
   base/JsonReader.cpp
@@ -27,6 +27,8 @@ add_library(mien_model STATIC
   animation/DatasetSampler.cpp
   animation/Expression.cpp
   animation/RandomExpression.cpp
+  vocabulary/Take.cpp
+  vocabulary/Vocabulary.cpp
   pose/BlockOrder.cpp
   pose/MorphTargets.cpp
   pose/MuscleLanes.cpp
@@ -42,6 +44,7 @@ add_library(mien_model STATIC
   formats/ProjectWriter.cpp
   generator/DefaultFace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp
   generator/EyeCut.cpp
   generator/HeadGenerator.cpp
   generator/HeadGrid.cpp
@@ -57,6 +60,14 @@ set(library_json "${PROJECT_SOURCE_DIR}/resources/library/default-expressions.js
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${library_json}")
 file(READ "${library_json}" MIEN_DEFAULT_LIBRARY_JSON)
 configure_file(generator/DefaultLibrary.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp @ONLY)
+# The vocabulary layers (FACS, ARKit, visemes), embedded the same way.
+foreach(layer facs arkit visemes)
+  set(layer_json "${PROJECT_SOURCE_DIR}/resources/vocabularies/${layer}.json")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${layer_json}")
+  string(TOUPPER "${layer}" upper)
+  file(READ "${layer_json}" MIEN_${upper}_JSON)
+endforeach()
+configure_file(generator/DefaultVocabularies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp @ONLY)
 # Includes name their layer and folder: #include "model/rig/Rig.h".
 target_include_directories(mien_model PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(mien_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)

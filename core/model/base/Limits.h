@@ -19,4 +19,10 @@ inline constexpr std::size_t maxStringBytes = 4096;
 inline constexpr std::size_t maxNameBytes = 256; // muscle, tag, expression and clip names
 inline constexpr std::size_t maxJsonDepth = 64;  // nesting of JSON arrays and objects
 inline constexpr std::uintmax_t maxFileBytes = 2'000'000'000;
+inline constexpr std::size_t maxVocabularyUnits = 4096; // units of one vocabulary layer
+inline constexpr std::uintmax_t maxVocabularyBytes = 16'000'000;
+// Takes (capture and lip-sync files): a 60 fps take of 4.6 hours is a million frames, the most a
+// curve keeps (Curve::maxKeys); a Live Link Face CSV of that length is about 400 MB.
+inline constexpr std::uintmax_t maxTakeBytes = 512'000'000;
+inline constexpr std::size_t maxTakeFrames = 1'000'000;
 } // namespace mien::model::limits
