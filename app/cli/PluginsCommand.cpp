@@ -39,6 +39,7 @@ int runPlugins()
     std::cout << p.name << ' ' << p.version << "  (" << p.origin << ")\n";
     std::cout << "  importers: " << joined(p.importers) << '\n';
     std::cout << "  exporters: " << joined(p.exporters) << '\n';
+    std::cout << "  clip importers: " << joined(p.clipImporters) << '\n';
   }
   std::cout << "\nformats read:\n";
   for (const auto& importer : r.importers())
@@ -51,6 +52,12 @@ int runPlugins()
   {
     std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
     printOptions(exporter->options(), "--write-option");
+  }
+  std::cout << "takes read (mien import-clip):\n";
+  for (const auto& importer : r.clipImporters())
+  {
+    std::cout << "  " << importer->name() << ": " << joined(importer->extensions()) << '\n';
+    printOptions(importer->options(), "--read-option");
   }
   for (const std::string& problem : r.problems())
   {

@@ -1,11 +1,13 @@
 #pragma once
-// The plugin interfaces: importers bring faces and rigs in, exporters take documents out. No Qt,
-// no VTK. A plugin is a shared library exporting two C symbols:
+// The plugin interfaces: importers bring faces and rigs in, exporters take documents out, clip
+// importers bring takes (performance capture, lip sync) in as clips. No Qt, no VTK. A plugin is a shared library exporting two C symbols:
 //   int  mien_plugin_interface_version();               // must return interfaceVersion
 //   void mien_plugin_register(mien::plugin::Registry&); // adds its importers and exporters
 // Built-in plugins register the same way, linked statically (plugins/builtins).
+// (The interface version is checked because the registry's layout is compiled into a plugin.)
 
 #include "model/document/Document.h"
+#include "model/vocabulary/Take.h"
 #include "plugin/Options.h"
 
 #include <filesystem>
@@ -17,7 +19,8 @@ namespace mien::plugin
 {
 
 // 2: read() and write() take their checked options; exporters say what they write.
-inline constexpr int interfaceVersion = 2;
+// 3: clip importers.
+inline constexpr int interfaceVersion = 3;
 
 enum Provides : unsigned
 {
@@ -63,6 +66,30 @@ public:
   virtual std::vector<OptionSpec> options() const { return {}; }
 };
 
+struct TakeResult
+{
+  model::Take take;
+  std::vector<std::string> warnings;
+};
+
+// Reads a take: a performance-capture or lip-sync file, frame by frame, in the vocabulary it
+// speaks (model/vocabulary/Take.h); `mien import-clip` maps it onto the face's primitives through
+// the layers and adds it to a document as a clip. Shaped like Importer: several formats share an
+// extension (.csv), so score() looks into the file.
+class ClipImporter
+{
+public:
+  virtual ~ClipImporter() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> extensions() const = 0; // with the dot: ".csv"
+  // 0: cannot read it; otherwise how sure the importer is (best wins), up to 100.
+  virtual int score(const std::filesystem::path& path) const = 0;
+  // Throws FileFormatError naming the file, the line and the column (or the JSON pointer) and
+  // what was expected; a file that fails gives nothing, never part of a take.
+  virtual TakeResult read(const std::filesystem::path& path, const Options& options) const = 0;
+  virtual std::vector<OptionSpec> options() const { return {}; }
+};
+
 struct PluginRecord
 {
   std::string name;
@@ -70,6 +97,7 @@ struct PluginRecord
   std::string origin; // "built-in" or the library's path
   std::vector<std::string> importers;
   std::vector<std::string> exporters;
+  std::vector<std::string> clipImporters;
 };
 
 class Registry
@@ -79,6 +107,7 @@ public:
   void beginPlugin(std::string name, std::string version);
   void addImporter(std::unique_ptr<Importer> importer);
   void addExporter(std::unique_ptr<Exporter> exporter);
+  void addClipImporter(std::unique_ptr<ClipImporter> importer);
 
   // Loads every shared library in the folders (nonexistent folders are skipped). A library
   // that fails to load, is built for another interface version or throws while registering
@@ -91,11 +120,13 @@ public:
   // std::runtime_error when none can read it.
   const Importer& importerFor(const std::filesystem::path& path, const std::string& forced = {}) const;
   const Exporter& exporterFor(const std::filesystem::path& path, const std::string& forced = {}) const;
+  const ClipImporter& clipImporterFor(const std::filesystem::path& path, const std::string& forced = {}) const;
 
   const std::vector<PluginRecord>& plugins() const { return plugins_; }
   const std::vector<std::string>& problems() const { return problems_; }
   const std::vector<std::unique_ptr<Importer>>& importers() const { return importers_; }
   const std::vector<std::unique_ptr<Exporter>>& exporters() const { return exporters_; }
+  const std::vector<std::unique_ptr<ClipImporter>>& clipImporters() const { return clipImporters_; }
 
   ~Registry();
 
@@ -105,11 +136,14 @@ private:
   std::vector<std::string> problems_;
   std::vector<std::unique_ptr<Importer>> importers_;
   std::vector<std::unique_ptr<Exporter>> exporters_;
+  std::vector<std::unique_ptr<ClipImporter>> clipImporters_;
   std::vector<void*> libraries_; // kept open for as long as their objects live
 };
 
 // Checks the user's option text against the plugin's declaration, then reads or writes.
 ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options = {});
+TakeResult readTakeWith(const ClipImporter& importer, const std::filesystem::path& path,
+                        const OptionText& options = {});
 void writeWith(const Exporter& exporter, const model::Document& document, const model::PosedFace& posed,
                const std::filesystem::path& path, const OptionText& options = {});
 

@@ -16,6 +16,7 @@ Registry::~Registry()
   // Objects made by a library's code must go before the library does.
   importers_.clear();
   exporters_.clear();
+  clipImporters_.clear();
   for (void* library : libraries_)
   {
     ::dlclose(library);
@@ -24,7 +25,7 @@ Registry::~Registry()
 
 void Registry::beginPlugin(std::string name, std::string version)
 {
-  plugins_.push_back({std::move(name), std::move(version), origin_, {}, {}});
+  plugins_.push_back({std::move(name), std::move(version), origin_, {}, {}, {}});
 }
 
 void Registry::addImporter(std::unique_ptr<Importer> importer)
@@ -45,6 +46,16 @@ void Registry::addExporter(std::unique_ptr<Exporter> exporter)
   }
   plugins_.back().exporters.push_back(exporter->name());
   exporters_.push_back(std::move(exporter));
+}
+
+void Registry::addClipImporter(std::unique_ptr<ClipImporter> importer)
+{
+  if (plugins_.empty())
+  {
+    throw std::logic_error("addClipImporter before beginPlugin");
+  }
+  plugins_.back().clipImporters.push_back(importer->name());
+  clipImporters_.push_back(std::move(importer));
 }
 
 bool Registry::load(const std::filesystem::path& library)
@@ -86,6 +97,7 @@ bool Registry::load(const std::filesystem::path& library)
     problems_.push_back(where + ": failed while registering: " + e.what());
     scratch.importers_.clear();
     scratch.exporters_.clear();
+    scratch.clipImporters_.clear();
     ::dlclose(handle);
     return false;
   }
@@ -100,6 +112,10 @@ bool Registry::load(const std::filesystem::path& library)
   for (auto& exporter : scratch.exporters_)
   {
     exporters_.push_back(std::move(exporter));
+  }
+  for (auto& importer : scratch.clipImporters_)
+  {
+    clipImporters_.push_back(std::move(importer));
   }
   libraries_.push_back(handle);
   return true;
@@ -193,6 +209,16 @@ const Exporter& Registry::exporterFor(const std::filesystem::path& path, const s
 {
   return choose(exporters_, path, forced, "exporter",
                 [&](const Exporter& e) { return extensionScore(path, e.extensions()); });
+}
+
+const ClipImporter& Registry::clipImporterFor(const std::filesystem::path& path, const std::string& forced) const
+{
+  return choose(clipImporters_, path, forced, "clip importer", [&](const ClipImporter& i) { return i.score(path); });
+}
+
+TakeResult readTakeWith(const ClipImporter& importer, const std::filesystem::path& path, const OptionText& options)
+{
+  return importer.read(path, Options::resolve(importer.options(), options, importer.name()));
 }
 
 ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options)
