@@ -33,11 +33,24 @@ target_include_directories(mien_plugin_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_gltf PUBLIC mien::plugin PRIVATE TinyGLTF::TinyGLTF)
 mien_set_warnings(mien_plugin_gltf)
 
+# Clip importers: takes from performance capture (Live Link Face, OpenFace) and lip sync (Rhubarb).
+add_library(mien_plugin_clips STATIC
+  clips/CsvReader.cpp
+  clips/LipSync.cpp
+  clips/LiveLinkImporter.cpp
+  clips/OpenFaceImporter.cpp
+  clips/RhubarbImporters.cpp)
+add_library(mien::plugin_clips ALIAS mien_plugin_clips)
+target_include_directories(mien_plugin_clips PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(mien_plugin_clips PUBLIC mien::plugin)
+mien_set_warnings(mien_plugin_clips)
+
 # The built-in plugins, linked statically into the program.
 add_library(mien_plugins_builtin STATIC builtins/Builtins.cpp)
 add_library(mien::plugins_builtin ALIAS mien_plugins_builtin)
 target_include_directories(mien_plugins_builtin PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(mien_plugins_builtin PUBLIC mien::plugin mien::plugin_waters mien::plugin_meshes mien::plugin_gltf)
+target_link_libraries(mien_plugins_builtin PUBLIC mien::plugin mien::plugin_waters mien::plugin_meshes mien::plugin_gltf
+  mien::plugin_clips)
 mien_set_warnings(mien_plugins_builtin)
 
 # Waters' reader also as a module loaded at run time (the tests load it from the build tree).

@@ -1,6 +1,7 @@
 #include "builtins/Builtins.h"
 #include "model/base/Version.h"
 
+#include "clips/ClipImporters.h"
 #include "gltf/GltfExporter.h"
 #include "meshes/MeshExporters.h"
 #include "meshes/MeshImporters.h"
@@ -138,6 +139,10 @@ void registerBuiltins(Registry& registry)
   registry.addExporter(makePlyExporter());
   registry.addExporter(makeGltfExporter());
   registry.addExporter(std::make_unique<ProjectExporter>());
+  registry.addClipImporter(makeLiveLinkImporter());
+  registry.addClipImporter(makeOpenFaceImporter());
+  registry.addClipImporter(makeRhubarbTsvImporter());
+  registry.addClipImporter(makeRhubarbJsonImporter());
 }
 
 std::unique_ptr<Registry> makeRegistry(const std::filesystem::path& installFolder)

@@ -1,7 +1,8 @@
 #pragma once
 // The plugins that come with Mien, linked statically: Mien projects, Waters' face data, OBJ, PLY,
 // OFF and STL meshes and whatever Assimp reads (glTF, FBX, DAE, ...) in; OBJ and PLY meshes,
-// glTF/GLB (expressions as morph targets, clips as animations) and Mien projects out.
+// glTF/GLB (expressions as morph targets, clips as animations) and Mien projects out; takes from
+// Live Link Face, OpenFace and Rhubarb Lip Sync in as clips (plugins/clips).
 
 #include "plugin/Plugin.h"
 

@@ -10,6 +10,55 @@
 namespace mien::model
 {
 
+double frameRateOf(const std::vector<double>& times)
+{
+  if (times.size() < 2)
+  {
+    return 30.0;
+  }
+  std::vector<double> steps;
+  steps.reserve(times.size() - 1);
+  for (std::size_t i = 1; i < times.size(); ++i)
+  {
+    steps.push_back(times[i] - times[i - 1]);
+  }
+  std::nth_element(steps.begin(), steps.begin() + static_cast<std::ptrdiff_t>(steps.size() / 2), steps.end());
+  const double median = steps[steps.size() / 2];
+  if (!(median > 0))
+  {
+    return 30.0;
+  }
+  // The mean of the steps near the median: times written to the millisecond (OpenFace's 0.033,
+  // 0.067, ...) average out to the true step, and a dropped frame's long step is left out.
+  double sum = 0;
+  std::size_t count = 0;
+  for (const double s : steps)
+  {
+    if (std::fabs(s - median) <= 0.25 * median)
+    {
+      sum += s;
+      ++count;
+    }
+  }
+  const double step = sum / static_cast<double>(count);
+  const double rate = 1.0 / step;
+  // The nearest usual rate within 1%: 29.99 is 30, 29.96 is 29.97.
+  double nearest = 0;
+  for (const double usual : {23.976, 24.0, 25.0, 29.97, 30.0, 48.0, 50.0, 59.94, 60.0, 90.0, 100.0, 120.0})
+  {
+    if (std::fabs(rate - usual) <= 0.01 * usual &&
+        (nearest == 0 || std::fabs(rate - usual) < std::fabs(rate - nearest)))
+    {
+      nearest = usual;
+    }
+  }
+  if (nearest > 0)
+  {
+    return nearest;
+  }
+  return std::clamp(std::round(rate * 1000.0) / 1000.0, 0.001, 1000.0);
+}
+
 std::vector<std::size_t> reducedKeys(const std::vector<double>& times, const std::vector<float>& values,
                                      double tolerance)
 {

@@ -52,6 +52,10 @@ struct TakeToClipReport
 Clip takeToClip(const Take& take, const Vocabularies& layers, const PrimitiveSet& primitives, std::string name,
                 const TakeToClipOptions& options, TakeToClipReport& report);
 
+// A take's frame rate from its times: the rate of the mean step of those near the median, snapped to the usual rates (23.976,
+// 24, 25, 29.97, 30, 48, 50, 59.94, 60, 90, 100, 120): the nearest within 1%; 30 for fewer than two frames.
+double frameRateOf(const std::vector<double>& times);
+
 // The fewest keys of a linear curve through (times[i], values[i]) that is within `tolerance` of
 // every value (Douglas-Peucker); the first and last are always kept. Indices, increasing.
 std::vector<std::size_t> reducedKeys(const std::vector<double>& times, const std::vector<float>& values,

@@ -1,0 +1,19 @@
+#pragma once
+// The built-in clip importers: takes from performance capture (Live Link Face CSV, OpenFace 2.x
+// FeatureExtraction CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON), each read completely
+// and checked before anything is returned. docs/vocabularies.md describes the formats and how
+// each maps onto the face.
+
+#include "plugin/Plugin.h"
+
+#include <memory>
+
+namespace mien::plugin
+{
+
+std::unique_ptr<ClipImporter> makeLiveLinkImporter();
+std::unique_ptr<ClipImporter> makeOpenFaceImporter();
+std::unique_ptr<ClipImporter> makeRhubarbTsvImporter();
+std::unique_ptr<ClipImporter> makeRhubarbJsonImporter();
+
+} // namespace mien::plugin
