@@ -13,6 +13,7 @@ add_library(mien_cli STATIC
   cli/ExportCommand.cpp
   cli/ImageSize.cpp
   cli/ImportCheckCommand.cpp
+  cli/ImportClipCommand.cpp
   cli/InfoCommand.cpp
   cli/InputOptions.cpp
   cli/PluginsCommand.cpp

@@ -12,6 +12,7 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sys/wait.h>
 
 namespace mien
@@ -380,6 +381,76 @@ TEST_F(Cli, PluginsListEachFormatsOptions)
   EXPECT_NE(r.output.find("      --write-option normals=false  (bool) Also write the posed vertex normals (vn)\n"),
             std::string::npos)
     << r.output;
+}
+
+// `mien import-clip`: a take through the vocabulary layers into a project's clips, saved atomically.
+std::string fileBytes(const fs::path& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const fs::path takesDir = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "takes";
+
+TEST_F(Cli, ImportClipAddsATakeToTheDefaultFace)
+{
+  const fs::path out = dir_ / "smile.mien";
+  const RunResult r = run("import-clip " + (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("live-link-face, 45 frames at 30 fps, 1.47 s\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("clip \"livelink-smile\": 8 curves"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(tolerance 0.5% of each primitive's usual range)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": AU6+12+26+43\n"), std::string::npos) << r.output;
+  const model::LoadedProject loaded = model::loadProject(out);
+  const model::Clip* clip = loaded.document.findClip("livelink-smile");
+  ASSERT_NE(clip, nullptr);
+  EXPECT_EQ(clip->fps, 30);
+  EXPECT_NEAR(clip->endTime(), 44.0 / 30, 1e-9);
+  EXPECT_NEAR(clip->curves.at("Left_Zygomatic_Major").evaluate(22.0 / 30), 0.9 * 1.3, 0.01);
+  EXPECT_NE(loaded.document.findClip("Talk"), nullptr); // the default face's own clips stay
+}
+
+TEST_F(Cli, ImportClipIntoAProjectWithFewerMusclesWarnsAndImports)
+{
+  const fs::path out = dir_ / "lips.mien";
+  const RunResult r = run("import-clip " + project_.string() + " " + (takesDir / "rhubarb-sentence.json").string() +
+                          " -o " + out.string() + " --name Sentence --read-option fps=24");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: the face lacks"), std::string::npos) << r.output;
+  const model::LoadedProject loaded = model::loadProject(out);
+  ASSERT_NE(loaded.document.findClip("Sentence"), nullptr);
+  EXPECT_EQ(loaded.document.findClip("Sentence")->fps, 24);
+  EXPECT_EQ(loaded.document.clips.size(), document_.clips.size() + 1);
+}
+
+TEST_F(Cli, ImportClipOfABadTakeChangesNothing)
+{
+  const fs::path out = dir_ / "kept.mien";
+  ASSERT_EQ(run("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + out.string()).exitCode, 0);
+  const std::string before = fileBytes(out);
+  std::string take = fileBytes(takesDir / "openface-smile.csv");
+  take.replace(take.find(", 0.27,"), 7, ", high,");
+  const fs::path bad = dir_ / "bad.csv";
+  std::ofstream(bad) << take;
+  RunResult r = run("import-clip " + out.string() + " " + bad.string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.output, "mien: " + bad.string() + ":3: column 24 (AU06_r): expected a number, got \"high\"\n");
+  EXPECT_EQ(fileBytes(out), before);
+  // The same name again is refused unless replaced.
+  r = run("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("already has a clip named \"openface-smile\""), std::string::npos) << r.output;
+  EXPECT_EQ(fileBytes(out), before);
+  r = run("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " + out.string() +
+          " --replace --tolerance 0");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("replaced in"), std::string::npos) << r.output;
+  EXPECT_EQ(model::loadProject(out).document.findClip("openface-smile")->curves.at("Left_Zygomatic_Major").size(), 30u);
+  // An option the importer does not declare is refused before anything is read.
+  r = run("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + (dir_ / "x.mien").string() +
+          " --read-option speed=2");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_FALSE(fs::exists(dir_ / "x.mien"));
 }
 
 } // namespace
