@@ -1,4 +1,4 @@
-// `mien`: with a subcommand (info, export, render, plugins, import-check, import-clip, dataset) the command line; otherwise the
+// `mien`: with a subcommand (info, export, render, plugins, import-check, import-clip, export-clip, dataset) the command line; otherwise the
 // workstation (`mien [FILE]`). Errors go to stderr with a non-zero exit code.
 
 #include "cli/Commands.h"
@@ -15,7 +15,8 @@ namespace
 
 bool isSubcommand(const char* word)
 {
-  for (const char* name : {"info", "export", "render", "plugins", "import-check", "import-clip", "dataset"})
+  for (const char* name :
+       {"info", "export", "render", "plugins", "import-check", "import-clip", "export-clip", "dataset"})
   {
     if (std::strcmp(word, name) == 0)
     {
@@ -40,7 +41,7 @@ int runCommandLine(int argc, char** argv)
   std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),        mien::cli::addExportCommand(app),
                                          mien::cli::addRenderCommand(app),      mien::cli::addPluginsCommand(app),
                                          mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
-                                         mien::cli::addImportClipCommand(app)};
+                                         mien::cli::addImportClipCommand(app),  mien::cli::addExportClipCommand(app)};
   try
   {
     app.parse(argc, argv);

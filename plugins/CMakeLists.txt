@@ -33,10 +33,12 @@ target_include_directories(mien_plugin_gltf PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_gltf PUBLIC mien::plugin PRIVATE TinyGLTF::TinyGLTF)
 mien_set_warnings(mien_plugin_gltf)
 
-# Clip importers: takes from performance capture (Live Link Face, OpenFace) and lip sync (Rhubarb).
+# Clip importers: takes from performance capture (Live Link Face, OpenFace) and lip sync (Rhubarb);
+# a clip out as a Live Link Face CSV.
 add_library(mien_plugin_clips STATIC
   clips/CsvReader.cpp
   clips/LipSync.cpp
+  clips/LiveLinkExporter.cpp
   clips/LiveLinkImporter.cpp
   clips/OpenFaceImporter.cpp
   clips/RhubarbImporters.cpp)

@@ -453,5 +453,22 @@ TEST_F(Cli, ImportClipOfABadTakeChangesNothing)
   EXPECT_FALSE(fs::exists(dir_ / "x.mien"));
 }
 
+TEST_F(Cli, ExportClipWritesALiveLinkTakeThatImportsBack)
+{
+  const fs::path csv = dir_ / "talk.csv";
+  RunResult r = run("export-clip --clip Talk -o " + csv.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output, "clip \"Talk\" written to " + csv.string() + " (live-link-face)\n");
+  const std::string text = fileBytes(csv);
+  EXPECT_EQ(text.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,", 0), 0u);
+  EXPECT_NE(text.find("\n00:00:01:00.000,61,"), std::string::npos); // frame 30 of a 30 fps clip
+  r = run("import-clip " + csv.string() + " -o " + (dir_ / "back.mien").string() + " --tolerance 0");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("31 frames at 30 fps, 1.00 s"), std::string::npos) << r.output;
+  r = run("export-clip --clip Nothing -o " + csv.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.output, "mien: no clip named \"Nothing\" (the document has: Talk, Blink)\n");
+}
+
 } // namespace
 } // namespace mien

@@ -308,5 +308,57 @@ TEST_F(ClipImport, AnEnormousTakeIsRefusedBeforeItIsRead)
   EXPECT_NE(error.find("too large"), std::string::npos) << error;
 }
 
+// The largest difference between two clips' primitives at every frame of `a`, each in fractions
+// of the primitive's usual range.
+double largestDifference(const model::Clip& a, const model::Clip& b, const model::PrimitiveSet& primitives)
+{
+  const model::PrimitiveValues rest = primitives.defaults();
+  double largest = 0;
+  const auto frames = static_cast<int>(std::lround(a.endTime() * a.fps));
+  for (int f = 0; f <= frames; ++f)
+  {
+    const double t = f / a.fps;
+    const model::PrimitiveValues va = a.evaluate(t, primitives, rest);
+    const model::PrimitiveValues vb = b.evaluate(t, primitives, rest);
+    for (int p = 0; p < primitives.size(); ++p)
+    {
+      const double range = primitives[p].usualMax - primitives[p].usualMin;
+      largest = std::max(largest, std::fabs(va[static_cast<size_t>(p)] - vb[static_cast<size_t>(p)]) / range);
+    }
+  }
+  return largest;
+}
+
+TEST_F(ClipImport, ALiveLinkRoundTripReproducesTheCurves)
+{
+  model::Document doc = model::defaultDocument();
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
+  const model::Vocabularies layers = model::builtInVocabularies(primitives);
+  const auto importClip = [&](const fs::path& path, double tolerance) {
+    model::TakeToClipReport report;
+    return model::takeToClip(readTake(path).take, layers, primitives, "take", {.tolerance = tolerance}, report);
+  };
+  const auto exported = [&](const model::Clip& clip) {
+    const fs::path out = dir_ / (clip.name + "-out.csv");
+    registry_.clipExporterFor(out).write(doc, clip, out,
+                                         Options::resolve(registry_.clipExporterFor(out).options(), {}, ""));
+    return out;
+  };
+  for (const double tolerance : {0.0, 0.005})
+  {
+    const model::Clip first = importClip(takes / "livelink-smile.csv", tolerance);
+    const model::Clip second = importClip(exported(first), tolerance);
+    EXPECT_EQ(second.fps, first.fps);
+    EXPECT_EQ(second.curves.size(), first.curves.size());
+    // Without key reduction the curves come back to within float text's rounding; with it, each
+    // import keeps its curves within the tolerance of the frames, so the two within twice it.
+    EXPECT_LT(largestDifference(first, second, primitives), tolerance == 0 ? 1e-5 : 2 * tolerance + 1e-5) << tolerance;
+  }
+  // A clip made in Mien (the default face's Talk: Bezier curves on the jaw and both smiles).
+  const model::Clip talk = *doc.findClip("Talk");
+  const model::Clip back = importClip(exported(talk), 0);
+  EXPECT_LT(largestDifference(talk, back, primitives), 1e-5);
+}
+
 } // namespace
 } // namespace mien::plugin

@@ -18,5 +18,6 @@ Runner addPluginsCommand(CLI::App& app);
 Runner addImportCheckCommand(CLI::App& app);
 Runner addDatasetCommand(CLI::App& app);
 Runner addImportClipCommand(CLI::App& app);
+Runner addExportClipCommand(CLI::App& app);
 
 } // namespace mien::cli

@@ -40,6 +40,7 @@ int runPlugins()
     std::cout << "  importers: " << joined(p.importers) << '\n';
     std::cout << "  exporters: " << joined(p.exporters) << '\n';
     std::cout << "  clip importers: " << joined(p.clipImporters) << '\n';
+    std::cout << "  clip exporters: " << joined(p.clipExporters) << '\n';
   }
   std::cout << "\nformats read:\n";
   for (const auto& importer : r.importers())
@@ -58,6 +59,12 @@ int runPlugins()
   {
     std::cout << "  " << importer->name() << ": " << joined(importer->extensions()) << '\n';
     printOptions(importer->options(), "--read-option");
+  }
+  std::cout << "takes written (mien export-clip):\n";
+  for (const auto& exporter : r.clipExporters())
+  {
+    std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
+    printOptions(exporter->options(), "--write-option");
   }
   for (const std::string& problem : r.problems())
   {

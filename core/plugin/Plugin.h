@@ -1,6 +1,7 @@
 #pragma once
 // The plugin interfaces: importers bring faces and rigs in, exporters take documents out, clip
-// importers bring takes (performance capture, lip sync) in as clips. No Qt, no VTK. A plugin is a shared library exporting two C symbols:
+// importers bring takes (performance capture, lip sync) in as clips, clip exporters take a clip
+// out as a take other tools read. No Qt, no VTK. A plugin is a shared library exporting two C symbols:
 //   int  mien_plugin_interface_version();               // must return interfaceVersion
 //   void mien_plugin_register(mien::plugin::Registry&); // adds its importers and exporters
 // Built-in plugins register the same way, linked statically (plugins/builtins).
@@ -19,7 +20,7 @@ namespace mien::plugin
 {
 
 // 2: read() and write() take their checked options; exporters say what they write.
-// 3: clip importers.
+// 3: clip importers and exporters.
 inline constexpr int interfaceVersion = 3;
 
 enum Provides : unsigned
@@ -90,6 +91,20 @@ public:
   virtual std::vector<OptionSpec> options() const { return {}; }
 };
 
+// Writes one clip of a document as a take (`mien export-clip`): the clip sampled frame by frame
+// and read back through a vocabulary layer (model/vocabulary/Take.h, clipToTake).
+class ClipExporter
+{
+public:
+  virtual ~ClipExporter() = default;
+  virtual std::string name() const = 0;
+  virtual std::vector<std::string> extensions() const = 0;
+  // Atomically; throws std::runtime_error naming the file (which is then unchanged).
+  virtual void write(const model::Document& document, const model::Clip& clip, const std::filesystem::path& path,
+                     const Options& options) const = 0;
+  virtual std::vector<OptionSpec> options() const { return {}; }
+};
+
 struct PluginRecord
 {
   std::string name;
@@ -98,6 +113,7 @@ struct PluginRecord
   std::vector<std::string> importers;
   std::vector<std::string> exporters;
   std::vector<std::string> clipImporters;
+  std::vector<std::string> clipExporters;
 };
 
 class Registry
@@ -108,6 +124,7 @@ public:
   void addImporter(std::unique_ptr<Importer> importer);
   void addExporter(std::unique_ptr<Exporter> exporter);
   void addClipImporter(std::unique_ptr<ClipImporter> importer);
+  void addClipExporter(std::unique_ptr<ClipExporter> exporter);
 
   // Loads every shared library in the folders (nonexistent folders are skipped). A library
   // that fails to load, is built for another interface version or throws while registering
@@ -121,12 +138,14 @@ public:
   const Importer& importerFor(const std::filesystem::path& path, const std::string& forced = {}) const;
   const Exporter& exporterFor(const std::filesystem::path& path, const std::string& forced = {}) const;
   const ClipImporter& clipImporterFor(const std::filesystem::path& path, const std::string& forced = {}) const;
+  const ClipExporter& clipExporterFor(const std::filesystem::path& path, const std::string& forced = {}) const;
 
   const std::vector<PluginRecord>& plugins() const { return plugins_; }
   const std::vector<std::string>& problems() const { return problems_; }
   const std::vector<std::unique_ptr<Importer>>& importers() const { return importers_; }
   const std::vector<std::unique_ptr<Exporter>>& exporters() const { return exporters_; }
   const std::vector<std::unique_ptr<ClipImporter>>& clipImporters() const { return clipImporters_; }
+  const std::vector<std::unique_ptr<ClipExporter>>& clipExporters() const { return clipExporters_; }
 
   ~Registry();
 
@@ -137,6 +156,7 @@ private:
   std::vector<std::unique_ptr<Importer>> importers_;
   std::vector<std::unique_ptr<Exporter>> exporters_;
   std::vector<std::unique_ptr<ClipImporter>> clipImporters_;
+  std::vector<std::unique_ptr<ClipExporter>> clipExporters_;
   std::vector<void*> libraries_; // kept open for as long as their objects live
 };
 

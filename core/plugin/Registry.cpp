@@ -17,6 +17,7 @@ Registry::~Registry()
   importers_.clear();
   exporters_.clear();
   clipImporters_.clear();
+  clipExporters_.clear();
   for (void* library : libraries_)
   {
     ::dlclose(library);
@@ -25,7 +26,7 @@ Registry::~Registry()
 
 void Registry::beginPlugin(std::string name, std::string version)
 {
-  plugins_.push_back({std::move(name), std::move(version), origin_, {}, {}, {}});
+  plugins_.push_back({std::move(name), std::move(version), origin_, {}, {}, {}, {}});
 }
 
 void Registry::addImporter(std::unique_ptr<Importer> importer)
@@ -56,6 +57,16 @@ void Registry::addClipImporter(std::unique_ptr<ClipImporter> importer)
   }
   plugins_.back().clipImporters.push_back(importer->name());
   clipImporters_.push_back(std::move(importer));
+}
+
+void Registry::addClipExporter(std::unique_ptr<ClipExporter> exporter)
+{
+  if (plugins_.empty())
+  {
+    throw std::logic_error("addClipExporter before beginPlugin");
+  }
+  plugins_.back().clipExporters.push_back(exporter->name());
+  clipExporters_.push_back(std::move(exporter));
 }
 
 bool Registry::load(const std::filesystem::path& library)
@@ -98,6 +109,7 @@ bool Registry::load(const std::filesystem::path& library)
     scratch.importers_.clear();
     scratch.exporters_.clear();
     scratch.clipImporters_.clear();
+    scratch.clipExporters_.clear();
     ::dlclose(handle);
     return false;
   }
@@ -116,6 +128,10 @@ bool Registry::load(const std::filesystem::path& library)
   for (auto& importer : scratch.clipImporters_)
   {
     clipImporters_.push_back(std::move(importer));
+  }
+  for (auto& exporter : scratch.clipExporters_)
+  {
+    clipExporters_.push_back(std::move(exporter));
   }
   libraries_.push_back(handle);
   return true;
@@ -214,6 +230,12 @@ const Exporter& Registry::exporterFor(const std::filesystem::path& path, const s
 const ClipImporter& Registry::clipImporterFor(const std::filesystem::path& path, const std::string& forced) const
 {
   return choose(clipImporters_, path, forced, "clip importer", [&](const ClipImporter& i) { return i.score(path); });
+}
+
+const ClipExporter& Registry::clipExporterFor(const std::filesystem::path& path, const std::string& forced) const
+{
+  return choose(clipExporters_, path, forced, "clip exporter",
+                [&](const ClipExporter& e) { return extensionScore(path, e.extensions()); });
 }
 
 TakeResult readTakeWith(const ClipImporter& importer, const std::filesystem::path& path, const OptionText& options)

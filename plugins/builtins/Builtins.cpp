@@ -143,6 +143,7 @@ void registerBuiltins(Registry& registry)
   registry.addClipImporter(makeOpenFaceImporter());
   registry.addClipImporter(makeRhubarbTsvImporter());
   registry.addClipImporter(makeRhubarbJsonImporter());
+  registry.addClipExporter(makeLiveLinkExporter());
 }
 
 std::unique_ptr<Registry> makeRegistry(const std::filesystem::path& installFolder)

@@ -1,5 +1,5 @@
 #pragma once
-// The built-in clip importers: takes from performance capture (Live Link Face CSV, OpenFace 2.x
+// The built-in clip importers and exporter: takes from performance capture (Live Link Face CSV, OpenFace 2.x
 // FeatureExtraction CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON), each read completely
 // and checked before anything is returned. docs/vocabularies.md describes the formats and how
 // each maps onto the face.
@@ -15,5 +15,7 @@ std::unique_ptr<ClipImporter> makeLiveLinkImporter();
 std::unique_ptr<ClipImporter> makeOpenFaceImporter();
 std::unique_ptr<ClipImporter> makeRhubarbTsvImporter();
 std::unique_ptr<ClipImporter> makeRhubarbJsonImporter();
+// A clip out as a Live Link Face CSV (ARKit's shapes read back from each frame's pose).
+std::unique_ptr<ClipExporter> makeLiveLinkExporter();
 
 } // namespace mien::plugin

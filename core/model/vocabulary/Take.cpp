@@ -1,6 +1,7 @@
 #include "model/vocabulary/Take.h"
 
 #include "model/base/FileFormatError.h"
+#include "model/base/Limits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -110,6 +111,51 @@ std::vector<std::size_t> reducedKeys(const std::vector<double>& times, const std
     }
   }
   return kept;
+}
+
+Take clipToTake(const Clip& clip, const Vocabulary& layer, const PrimitiveSet& primitives,
+                const std::vector<std::string>& direct, double fps)
+{
+  Take take;
+  take.fps = fps > 0 ? fps : clip.fps;
+  const double end = clip.endTime();
+  const auto frames = static_cast<std::size_t>(std::floor(end * take.fps + 1e-6)) + 1;
+  if (frames > limits::maxTakeFrames)
+  {
+    throw std::invalid_argument("clip \"" + clip.name + "\" is " + std::to_string(frames) + " frames at " +
+                                std::to_string(take.fps) + " fps, more than a take holds");
+  }
+  for (int u = 0; u < layer.size(); ++u)
+  {
+    take.channels.push_back({layer.name(), layer[u].name, std::vector<float>(frames, 0.0f)});
+  }
+  std::vector<std::pair<std::size_t, int>> directIndex; // channel, primitive
+  for (const std::string& name : direct)
+  {
+    if (const auto index = primitives.find(name))
+    {
+      directIndex.emplace_back(take.channels.size(), *index);
+      take.channels.push_back({"", name, std::vector<float>(frames, 0.0f)});
+    }
+  }
+  const PrimitiveValues rest = primitives.defaults();
+  for (std::size_t f = 0; f < frames; ++f)
+  {
+    const double t = static_cast<double>(f) / take.fps;
+    take.times.push_back(t);
+    const PrimitiveValues pose = clip.evaluate(t, primitives, rest);
+    const std::vector<float> units = layer.solve(pose);
+    for (std::size_t u = 0; u < units.size(); ++u)
+    {
+      take.channels[u].values[f] = units[u];
+    }
+    for (const auto& [channel, primitive] : directIndex)
+    {
+      take.channels[channel].values[f] =
+        pose[static_cast<std::size_t>(primitive)] - rest[static_cast<std::size_t>(primitive)];
+    }
+  }
+  return take;
 }
 
 Clip takeToClip(const Take& take, const Vocabularies& layers, const PrimitiveSet& primitives, std::string name,

@@ -52,6 +52,12 @@ struct TakeToClipReport
 Clip takeToClip(const Take& take, const Vocabularies& layers, const PrimitiveSet& primitives, std::string name,
                 const TakeToClipOptions& options, TakeToClipReport& report);
 
+// The other way, for exporting a clip as a take: the clip sampled at `fps` (its own when 0) from 0
+// to its end, each frame's pose read as the units of `layer` (Vocabulary::solve), and the
+// primitives named in `direct` as channels of their own (changes from rest, in their units).
+Take clipToTake(const Clip& clip, const Vocabulary& layer, const PrimitiveSet& primitives,
+                const std::vector<std::string>& direct, double fps = 0);
+
 // A take's frame rate from its times: the rate of the mean step of those near the median, snapped to the usual rates (23.976,
 // 24, 25, 29.97, 30, 48, 50, 59.94, 60, 90, 100, 120): the nearest within 1%; 30 for fewer than two frames.
 double frameRateOf(const std::vector<double>& times);

@@ -270,6 +270,81 @@ std::vector<UnitActivation> Vocabulary::readout(const PrimitiveValues& pose) con
   return result;
 }
 
+std::vector<float> Vocabulary::solve(const PrimitiveValues& pose) const
+{
+  const size_t n = rest_.size();
+  std::vector<double> scale2(n, 1.0);
+  std::vector<double> residual(n, 0.0); // what is left to explain, in the primitives' own units
+  for (size_t p = 0; p < n && p < pose.size(); ++p)
+  {
+    const double s = 1.0 / std::max(1e-6, static_cast<double>(high_[p] - low_[p]));
+    scale2[p] = s * s;
+    residual[p] = pose[p] - rest_[p];
+  }
+  std::vector<double> norm2(units_.size(), 0.0);
+  for (size_t u = 0; u < units_.size(); ++u)
+  {
+    for (const UnitWeight& w : units_[u].weights)
+    {
+      norm2[u] += scale2[static_cast<size_t>(w.primitive)] * w.weight * w.weight;
+    }
+  }
+  std::vector<double> x(units_.size(), 0.0);
+  // Coordinate descent on ½|residual|² + penalty × Σ x, each x in [0, 1].
+  const auto descend = [&](double penalty, const std::vector<char>& allowed) {
+    for (int sweep = 0; sweep < 1000; ++sweep)
+    {
+      double largestChange = 0;
+      for (size_t u = 0; u < units_.size(); ++u)
+      {
+        if (norm2[u] == 0.0 || !units_[u].supported() || allowed[u] == 0)
+        {
+          continue;
+        }
+        double g = 0;
+        for (const UnitWeight& w : units_[u].weights)
+        {
+          g += scale2[static_cast<size_t>(w.primitive)] * w.weight * residual[static_cast<size_t>(w.primitive)];
+        }
+        const double next = std::clamp(x[u] + (g - penalty) / norm2[u], 0.0, 1.0);
+        const double change = next - x[u];
+        if (change != 0.0)
+        {
+          for (const UnitWeight& w : units_[u].weights)
+          {
+            residual[static_cast<size_t>(w.primitive)] -= change * w.weight;
+          }
+          x[u] = next;
+          largestChange = std::max(largestChange, std::fabs(change));
+        }
+      }
+      if (largestChange < 1e-9)
+      {
+        break;
+      }
+    }
+  };
+  // First with a price on every unit used, so that of the mixes that make the same pose
+  // the one with the fewest units wins (a blink is eyeBlink, not eyeBlink + eyeSquint + eyeWide
+  // cancelling on the lid); then without it, on those units only, so their values are exact.
+  // A price that drops a unit below about 2% of its intensity; the last pass, with every unit and
+  // no price, gives back what that left.
+  const std::vector<char> all(units_.size(), 1);
+  descend(1e-2, all);
+  std::vector<char> used(units_.size(), 0);
+  for (size_t u = 0; u < units_.size(); ++u)
+  {
+    used[u] = x[u] > 0 ? 1 : 0;
+  }
+  descend(0.0, used);
+  descend(0.0, all);
+  for (double& value : x)
+  {
+    value = value < 1e-6 ? 0.0 : value; // what is left of cancelling steps, not a unit used
+  }
+  return {x.begin(), x.end()};
+}
+
 std::string Vocabulary::describe(const std::vector<UnitActivation>& activations) const
 {
   if (activations.empty())

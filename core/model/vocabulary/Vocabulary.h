@@ -86,6 +86,12 @@ public:
   // bilateral unit explains a symmetric pose better than either side, so a smile reads "AU12",
   // not "AU12L+AU12R".
   std::vector<UnitActivation> readout(const PrimitiveValues& pose) const;
+  // The unit values (one per unit, each in [0, 1]) whose evaluation is nearest `pose`: least
+  // squares over the primitives, each in fractions of its range, by coordinate descent (the
+  // problem is convex, so it converges to the best fit). Where several mixes of units make the
+  // same pose, a small price per unit first picks the one with the fewest, which is then fitted
+  // exactly. Unsupported units stay 0. What the layer cannot make is left as near as it gets.
+  std::vector<float> solve(const PrimitiveValues& pose) const;
   // "AU6+12" for FACS units (a side's unit as "L12"), "jawOpen+mouthSmileLeft" for others;
   // "neutral" when empty.
   std::string describe(const std::vector<UnitActivation>& activations) const;
