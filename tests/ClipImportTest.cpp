@@ -13,6 +13,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
 
 namespace mien::plugin
@@ -358,6 +359,62 @@ TEST_F(ClipImport, ALiveLinkRoundTripReproducesTheCurves)
   const model::Clip talk = *doc.findClip("Talk");
   const model::Clip back = importClip(exported(talk), 0);
   EXPECT_LT(largestDifference(talk, back, primitives), 1e-5);
+}
+
+// Never a crash and never half a take: every mutation of every fixture is read whole (times
+// increasing, every channel a value per frame) or refused with a FileFormatError.
+TEST_F(ClipImport, MutatedTakesAreReadWholeOrRefused)
+{
+  std::mt19937 random(17);
+  for (const char* fixture :
+       {"livelink-smile.csv", "openface-smile.csv", "rhubarb-sentence.tsv", "rhubarb-sentence.json"})
+  {
+    const std::string original = fileText(takes / fixture);
+    const std::string importer = registry_.clipImporterFor(takes / fixture).name();
+    int refused = 0;
+    for (int trial = 0; trial < 150; ++trial)
+    {
+      std::string text = original;
+      const int edits = 1 + static_cast<int>(random() % 4);
+      for (int e = 0; e < edits; ++e)
+      {
+        const size_t at = random() % text.size();
+        switch (random() % 4)
+        {
+          case 0: text[at] = static_cast<char>(random() % 256); break;
+          case 1: text.erase(at, 1 + random() % 20); break;
+          case 2: text.insert(at, std::string(1 + random() % 3, ",\n\t:.-e9\"{}[]"[random() % 16])); break;
+          default: text.resize(at); break;
+        }
+        if (text.empty())
+        {
+          text = "x";
+        }
+      }
+      const fs::path path = write(std::string("mutated-") + fixture, text);
+      try
+      {
+        const model::Take take = readTakeWith(registry_.clipImporterFor(path, importer), path).take;
+        for (size_t f = 1; f < take.times.size(); ++f)
+        {
+          ASSERT_GT(take.times[f], take.times[f - 1]) << fixture << " trial " << trial;
+        }
+        for (const model::TakeChannel& c : take.channels)
+        {
+          ASSERT_EQ(c.values.size(), take.times.size()) << fixture << " trial " << trial;
+          for (const float v : c.values)
+          {
+            ASSERT_TRUE(std::isfinite(v)) << fixture << " trial " << trial;
+          }
+        }
+      }
+      catch (const model::FileFormatError&)
+      {
+        ++refused;
+      }
+    }
+    EXPECT_GT(refused, 0) << fixture;
+  }
 }
 
 } // namespace
