@@ -38,10 +38,10 @@ mien_set_warnings(mien_plugin_gltf)
 add_library(mien_plugin_clips STATIC
   clips/CsvReader.cpp
   clips/LipSync.cpp
+  clips/LipSyncImporters.cpp
   clips/LiveLinkExporter.cpp
   clips/LiveLinkImporter.cpp
-  clips/OpenFaceImporter.cpp
-  clips/RhubarbImporters.cpp)
+  clips/OpenFaceImporter.cpp)
 add_library(mien::plugin_clips ALIAS mien_plugin_clips)
 target_include_directories(mien_plugin_clips PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_clips PUBLIC mien::plugin)

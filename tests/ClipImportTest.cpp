@@ -73,6 +73,7 @@ TEST_F(ClipImport, EachTakeIsReadByItsOwnImporter)
   EXPECT_EQ(registry_.clipImporterFor(takes / "openface-smile.csv").name(), "openface");
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.tsv").name(), "rhubarb-tsv");
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.json").name(), "rhubarb-json");
+  EXPECT_EQ(registry_.clipImporterFor(takes / "moho-sentence.dat").name(), "moho-switch");
   EXPECT_THROW(registry_.clipImporterFor(write("other.csv", "a,b\n1,2\n")), std::runtime_error);
 }
 
@@ -227,6 +228,28 @@ TEST_F(ClipImport, LipSyncClosesTheMouthOnBilabialsAndOpensItOnVowels)
   EXPECT_GT(jaw.evaluate(0.825), 7); // C
 }
 
+TEST_F(ClipImport, MohoSwitchFilesCountFramesInPrestonBlairsShapes)
+{
+  const model::Take take = readTake(takes / "moho-sentence.dat").take;
+  EXPECT_EQ(take.fps, 24);
+  EXPECT_DOUBLE_EQ(take.times.front(), 0.0);
+  // "6 MBP": from frame 6 (0.208 s, frame index 5) to "8 AI"; closed at its middle, then wide.
+  EXPECT_NEAR(weightsAt(take, 6)["PP"], 1.0f, 0.05f);
+  EXPECT_NEAR(weightsAt(take, 9)["aa"], 1.0f, 0.05f);
+  EXPECT_GT(readTake(takes / "moho-sentence.dat", {{"fps", "30"}}).take.fps, 29);
+
+  fs::path path = write("nohead.dat", "1 rest\n5 MBP\n");
+  EXPECT_EQ(takeError(path, "moho-switch"), path.string() + ":1: expected the first line to be MohoSwitch1");
+  path = write("back.dat", "MohoSwitch1\n1 rest\n5 MBP\n3 AI\n");
+  EXPECT_EQ(takeError(path), path.string() + ":4: column 1 (frame): 3 is not after the previous switch's frame 5");
+  path = write("shape.dat", "MohoSwitch1\n1 rest\n5 XYZ\n");
+  EXPECT_EQ(takeError(path), path.string() +
+                               ":3: column 2 (mouth shape): expected one of MBP, etc, E, AI, O, U, WQ, FV, L, rest (or "
+                               "A-H, X), got \"XYZ\"");
+  path = write("zero.dat", "MohoSwitch1\n0 rest\n");
+  EXPECT_EQ(takeError(path), path.string() + ":2: the frame (column 1) 0 out of range (1..100000000)");
+}
+
 TEST_F(ClipImport, CoarticulationReachesEveryShapeEvenWhenCuesAreShort)
 {
   const model::Take take = lipSyncTake({{0.0, "sil"}, {0.5, "PP"}, {0.54, "aa"}, {1.0, "sil"}}, 1.5, 100, 0.06);
@@ -366,8 +389,8 @@ TEST_F(ClipImport, ALiveLinkRoundTripReproducesTheCurves)
 TEST_F(ClipImport, MutatedTakesAreReadWholeOrRefused)
 {
   std::mt19937 random(17);
-  for (const char* fixture :
-       {"livelink-smile.csv", "openface-smile.csv", "rhubarb-sentence.tsv", "rhubarb-sentence.json"})
+  for (const char* fixture : {"livelink-smile.csv", "openface-smile.csv", "rhubarb-sentence.tsv",
+                              "rhubarb-sentence.json", "moho-sentence.dat"})
   {
     const std::string original = fileText(takes / fixture);
     const std::string importer = registry_.clipImporterFor(takes / fixture).name();

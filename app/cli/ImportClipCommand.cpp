@@ -139,10 +139,11 @@ Runner addImportClipCommand(CLI::App& app)
 {
   auto options = std::make_shared<ImportClipOptions>();
   CLI::App* command = app.add_subcommand(
-    "import-clip", "Read a take (Live Link Face CSV, OpenFace CSV, Rhubarb Lip Sync TSV/JSON), map it through the "
-                   "vocabulary layers (ARKit, FACS, visemes: docs/vocabularies.md) onto the face's primitives and add "
-                   "it to the document (FILE, or the built-in face) as a clip, saved as OUT.mien. The take's frame "
-                   "rate is kept");
+    "import-clip",
+    "Read a take (Live Link Face CSV, OpenFace CSV, Rhubarb Lip Sync TSV/JSON, Moho switch file), map it through the "
+    "vocabulary layers (ARKit, FACS, visemes: docs/vocabularies.md) onto the face's primitives and add "
+    "it to the document (FILE, or the built-in face) as a clip, saved as OUT.mien. The take's frame "
+    "rate is kept");
   command
     ->add_option("FILE TAKE", options->files,
                  "[FILE] TAKE: the document (a project or anything `mien export` reads; default: the built-in face) "

@@ -143,6 +143,7 @@ void registerBuiltins(Registry& registry)
   registry.addClipImporter(makeOpenFaceImporter());
   registry.addClipImporter(makeRhubarbTsvImporter());
   registry.addClipImporter(makeRhubarbJsonImporter());
+  registry.addClipImporter(makeMohoSwitchImporter());
   registry.addClipExporter(makeLiveLinkExporter());
 }
 

@@ -1,6 +1,7 @@
 #pragma once
 // The built-in clip importers and exporter: takes from performance capture (Live Link Face CSV, OpenFace 2.x
-// FeatureExtraction CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON), each read completely
+// FeatureExtraction CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON, Moho/Papagayo switch
+// files), each read completely
 // and checked before anything is returned. docs/vocabularies.md describes the formats and how
 // each maps onto the face.
 
@@ -15,6 +16,7 @@ std::unique_ptr<ClipImporter> makeLiveLinkImporter();
 std::unique_ptr<ClipImporter> makeOpenFaceImporter();
 std::unique_ptr<ClipImporter> makeRhubarbTsvImporter();
 std::unique_ptr<ClipImporter> makeRhubarbJsonImporter();
+std::unique_ptr<ClipImporter> makeMohoSwitchImporter();
 // A clip out as a Live Link Face CSV (ARKit's shapes read back from each frame's pose).
 std::unique_ptr<ClipExporter> makeLiveLinkExporter();
 

@@ -84,3 +84,10 @@ with open("rhubarb-sentence.json", "w") as out:
                "mouthCues": [{"start": t, "end": (cues[i + 1][0] if i + 1 < len(cues) else 1.80), "value": shape}
                              for i, (t, shape) in enumerate(cues)]}, out, indent=2)
     out.write("\n")
+
+# The same sentence as a Moho switch file at 24 fps (frames from 1), in Preston Blair's names.
+blair = {"X": "rest", "A": "MBP", "B": "etc", "C": "E", "D": "AI"}
+with open("moho-sentence.dat", "w") as out:
+    out.write("MohoSwitch1\n")
+    for t, shape in cues:
+        out.write("%d %s\n" % (round(t * 24) + 1, blair[shape]))

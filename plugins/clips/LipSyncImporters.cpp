@@ -1,6 +1,9 @@
-// Rhubarb Lip Sync's output: TSV ("seconds<TAB>shape" per line, the last line the end, with X)
-// and JSON ({"metadata": {...}, "mouthCues": [{"start", "end", "value"}]}). Mouth shapes A-F,
-// the optional G and H, and X (rest), as visemes eased into one another (LipSync.h).
+// Lip-sync tracks: Rhubarb Lip Sync's TSV ("seconds<TAB>shape" per line, the last line the end,
+// with X) and JSON ({"metadata": {...}, "mouthCues": [{"start", "end", "value"}]}), mouth shapes
+// A-F, the optional G and H, and X (rest); and the Moho switch file ("MohoSwitch1", then
+// "frame shape" lines, frames from 1) that Papagayo and Rhubarb write, in Preston Blair's names
+// (MBP, etc, E, AI, O, U, WQ, FV, L, rest) or Rhubarb's letters. All as visemes eased into one
+// another (LipSync.h).
 
 #include "clips/ClipImporters.h"
 #include "clips/CsvReader.h"
@@ -11,16 +14,19 @@
 #include "model/base/TextScanner.h"
 
 #include <cmath>
+#include <map>
 
 namespace mien::plugin
 {
 namespace
 {
 
-// Rhubarb has no frame rate of its own: the clip's is chosen, as the ease.
-std::vector<OptionSpec> lipSyncOptions()
+// Rhubarb has no frame rate of its own: the clip's is chosen, as the ease. (A Moho switch file
+// counts frames: its rate is the animation's, 24 by Moho's default.)
+std::vector<OptionSpec> lipSyncOptions(const char* fps = "30",
+                                       const char* fpsHelp = "The clip's frame rate (a lip-sync track is in seconds)")
 {
-  return {{"fps", "float", "30", "The clip's frame rate (a lip-sync track is in seconds)"},
+  return {{"fps", "float", fps, fpsHelp},
           {"ease", "float", "0.06",
            "Seconds a mouth shape takes to ease into the next, either side of the change (less where a shape is "
            "shorter, so each still reaches its full shape); 0: as short as a frame allows"}};
@@ -174,6 +180,78 @@ public:
 
 } // namespace
 
+// Preston Blair's mouth shapes (Papagayo's, and Rhubarb's with --datUsePrestonBlair) as visemes;
+// Rhubarb's letters as rhubarbViseme. Empty for anything else.
+std::string switchViseme(std::string_view shape)
+{
+  static const std::map<std::string, std::string> visemes{{"mbp", "PP"}, {"etc", "kk"},  {"e", "E"},   {"ai", "aa"},
+                                                          {"o", "oh"},   {"u", "ou"},    {"wq", "ou"}, {"fv", "FF"},
+                                                          {"l", "nn"},   {"rest", "sil"}};
+  if (std::string letter = rhubarbViseme(shape); !letter.empty())
+  {
+    return letter;
+  }
+  const auto it = visemes.find(lowerCase(shape));
+  return it == visemes.end() ? std::string() : it->second;
+}
+
+class MohoSwitchImporter final : public ClipImporter
+{
+public:
+  std::string name() const override { return "moho-switch"; }
+  std::vector<std::string> extensions() const override { return {".dat", ".txt"}; }
+  int score(const std::filesystem::path& path) const override
+  {
+    return extensionScore(path, extensions()) > 0 && fileStart(path.string(), 16).rfind("MohoSwitch1", 0) == 0 ? 95 : 0;
+  }
+  std::vector<OptionSpec> options() const override
+  {
+    return lipSyncOptions("24", "The animation's frame rate, which the file's frame numbers count (Moho's default 24)");
+  }
+  TakeResult read(const std::filesystem::path& path, const Options& options) const override
+  {
+    const std::string text = model::readInputFile(path, model::limits::maxTakeBytes);
+    model::TextScanner scanner(text, path.string());
+    if (!scanner.nextLine(false) || scanner.token() != "MohoSwitch1" || !scanner.atLineEnd())
+    {
+      scanner.fail("expected the first line to be MohoSwitch1");
+    }
+    const double fps = options.number("fps");
+    std::vector<MouthCue> cues;
+    long long last = 0;
+    while (scanner.nextLine(false))
+    {
+      const long long frame = scanner.integer("the frame (column 1)", 1, 100'000'000);
+      const std::string shape(scanner.token());
+      const std::string viseme = switchViseme(shape);
+      if (viseme.empty())
+      {
+        scanner.fail("column 2 (mouth shape): expected one of MBP, etc, E, AI, O, U, WQ, FV, L, rest (or A-H, X), "
+                     "got \"" +
+                     shape.substr(0, 40) + "\"");
+      }
+      if (!scanner.atLineEnd())
+      {
+        scanner.fail("expected two columns, a frame and a mouth shape");
+      }
+      if (!cues.empty() && frame <= last)
+      {
+        scanner.fail("column 1 (frame): " + std::to_string(frame) + " is not after the previous switch's frame " +
+                     std::to_string(last));
+      }
+      if (cues.size() >= model::limits::maxTakeFrames)
+      {
+        scanner.fail("more than " + std::to_string(model::limits::maxTakeFrames) + " switches");
+      }
+      cues.push_back({static_cast<double>(frame - 1) / fps, viseme});
+      last = frame;
+    }
+    // The last switch holds: for a frame, and for as long as its easing needs.
+    const double end = cues.empty() ? 0.0 : cues.back().start + std::max(1.0 / fps, 2 * options.number("ease"));
+    return lipSync(cues, end, options, path.string());
+  }
+};
+
 std::unique_ptr<ClipImporter> makeRhubarbTsvImporter()
 {
   return std::make_unique<RhubarbTsvImporter>();
@@ -182,6 +260,11 @@ std::unique_ptr<ClipImporter> makeRhubarbTsvImporter()
 std::unique_ptr<ClipImporter> makeRhubarbJsonImporter()
 {
   return std::make_unique<RhubarbJsonImporter>();
+}
+
+std::unique_ptr<ClipImporter> makeMohoSwitchImporter()
+{
+  return std::make_unique<MohoSwitchImporter>();
 }
 
 } // namespace mien::plugin
