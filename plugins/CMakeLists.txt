@@ -41,7 +41,8 @@ add_library(mien_plugin_clips STATIC
   clips/LipSyncImporters.cpp
   clips/LiveLinkExporter.cpp
   clips/LiveLinkImporter.cpp
-  clips/OpenFaceImporter.cpp)
+  clips/OpenFaceImporter.cpp
+  clips/PyFeatImporter.cpp)
 add_library(mien::plugin_clips ALIAS mien_plugin_clips)
 target_include_directories(mien_plugin_clips PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_plugin_clips PUBLIC mien::plugin)

@@ -74,6 +74,7 @@ TEST_F(ClipImport, EachTakeIsReadByItsOwnImporter)
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.tsv").name(), "rhubarb-tsv");
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.json").name(), "rhubarb-json");
   EXPECT_EQ(registry_.clipImporterFor(takes / "moho-sentence.dat").name(), "moho-switch");
+  EXPECT_EQ(registry_.clipImporterFor(takes / "pyfeat-smile.csv").name(), "py-feat");
   EXPECT_THROW(registry_.clipImporterFor(write("other.csv", "a,b\n1,2\n")), std::runtime_error);
 }
 
@@ -161,6 +162,28 @@ TEST_F(ClipImport, OpenFaceHoldsLostFramesAndScalesIntensities)
   // Neutral subtraction: each unit's smallest value becomes 0.
   const model::Take neutral = readTake(takes / "openface-smile.csv", {{"neutral", "true"}}).take;
   EXPECT_EQ(*std::min_element(channel(neutral, "AU12").values.begin(), channel(neutral, "AU12").values.end()), 0.0f);
+}
+
+TEST_F(ClipImport, PyFeatHoldsFramesWithoutAFace)
+{
+  const TakeResult read = readTake(takes / "pyfeat-smile.csv");
+  const model::Take& take = read.take;
+  ASSERT_EQ(take.times.size(), 12u);
+  EXPECT_EQ(take.fps, 30);
+  EXPECT_DOUBLE_EQ(take.times[3], 0.1);
+  const std::vector<float>& au12 = channel(take, "AU12").values;
+  EXPECT_NEAR(au12[3], 0.9 * std::sin(M_PI * 3 / 11), 1e-3);
+  EXPECT_EQ(au12[4], au12[3]); // no face: held
+  EXPECT_EQ(au12[5], au12[3]);
+  ASSERT_EQ(read.warnings.size(), 1u);
+  EXPECT_NE(read.warnings[0].find("2 frames without a face held"), std::string::npos) << read.warnings[0];
+  EXPECT_THROW(channel(take, "head_x"), std::runtime_error); // the angles only when asked
+  EXPECT_FLOAT_EQ(channel(readTake(takes / "pyfeat-smile.csv", {{"head", "true"}}).take, "head_x").values[0], 2.0f);
+
+  std::string text = fileText(takes / "pyfeat-smile.csv");
+  text.replace(text.find(",0.169,"), 7, ",lots,");
+  const fs::path path = write("bad-pyfeat.csv", text);
+  EXPECT_EQ(takeError(path), path.string() + ":3: column 11 (AU06): expected a number, got \"lots\"");
 }
 
 // The weights of the visemes at frame f.

@@ -141,6 +141,7 @@ void registerBuiltins(Registry& registry)
   registry.addExporter(std::make_unique<ProjectExporter>());
   registry.addClipImporter(makeLiveLinkImporter());
   registry.addClipImporter(makeOpenFaceImporter());
+  registry.addClipImporter(makePyFeatImporter());
   registry.addClipImporter(makeRhubarbTsvImporter());
   registry.addClipImporter(makeRhubarbJsonImporter());
   registry.addClipImporter(makeMohoSwitchImporter());

@@ -1,6 +1,6 @@
 #pragma once
 // The built-in clip importers and exporter: takes from performance capture (Live Link Face CSV, OpenFace 2.x
-// FeatureExtraction CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON, Moho/Papagayo switch
+// FeatureExtraction CSV, py-feat CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON, Moho/Papagayo switch
 // files), each read completely
 // and checked before anything is returned. docs/vocabularies.md describes the formats and how
 // each maps onto the face.
@@ -14,6 +14,7 @@ namespace mien::plugin
 
 std::unique_ptr<ClipImporter> makeLiveLinkImporter();
 std::unique_ptr<ClipImporter> makeOpenFaceImporter();
+std::unique_ptr<ClipImporter> makePyFeatImporter();
 std::unique_ptr<ClipImporter> makeRhubarbTsvImporter();
 std::unique_ptr<ClipImporter> makeRhubarbJsonImporter();
 std::unique_ptr<ClipImporter> makeMohoSwitchImporter();

@@ -166,6 +166,15 @@ double CsvReader::number(std::size_t column) const
   return value;
 }
 
+std::optional<double> CsvReader::numberOrMissing(std::size_t column) const
+{
+  if (fields_[column].empty() || lowerCase(fields_[column]) == "nan")
+  {
+    return std::nullopt;
+  }
+  return number(column);
+}
+
 void CsvReader::fail(std::size_t column, const std::string& message) const
 {
   throw model::FileFormatError(name_ + ":" + std::to_string(line_) + ": column " + std::to_string(column + 1) + " (" +

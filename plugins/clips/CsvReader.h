@@ -31,6 +31,8 @@ public:
   std::string_view field(std::size_t column) const { return fields_[column]; }
   // The field as a finite number; fails naming the cell otherwise.
   double number(std::size_t column) const;
+  // The same, but an empty cell or "nan" (a frame where the tracker found no face) is nullopt.
+  std::optional<double> numberOrMissing(std::size_t column) const;
   std::size_t line() const { return line_; }
   std::size_t rows() const { return rows_; } // rows read so far
   const std::string& name() const { return name_; }

@@ -91,3 +91,17 @@ with open("moho-sentence.dat", "w") as out:
     out.write("MohoSwitch1\n")
     for t, shape in cues:
         out.write("%d %s\n" % (round(t * 24) + 1, blair[shape]))
+
+# py-feat's CSV (a Fex from detect_video): a face box, AU01 ... AU43 in 0-1, the head angles and
+# emotions, "frame" counting video frames; frames 4 and 5 found no face (their cells are nan).
+PYFEAT_AUS = [1, 2, 4, 5, 6, 7, 9, 10, 11, 12, 14, 15, 17, 20, 23, 24, 25, 26, 28, 43]
+with open("pyfeat-smile.csv", "w") as out:
+    out.write(",".join(["frame", "FaceRectX", "FaceRectY", "FaceRectWidth", "FaceRectHeight", "FaceScore"] +
+                       ["AU%02d" % a for a in PYFEAT_AUS] + ["Pitch", "Roll", "Yaw", "anger", "happiness"]) + "\n")
+    for f in range(12):
+        s = math.sin(math.pi * f / 11)
+        aus = {a: 0.0 for a in PYFEAT_AUS}
+        aus[6], aus[12] = round(0.6 * s, 3), round(0.9 * s, 3)
+        lost = f in (4, 5)
+        cells = ["nan"] * len(PYFEAT_AUS) if lost else [str(aus[a]) for a in PYFEAT_AUS]
+        out.write(",".join([str(f), "100", "80", "200", "240", "0.99"] + cells + ["2.0", "0.0", "-3.0", "0.01", str(round(s, 3))]) + "\n")
