@@ -34,8 +34,9 @@ target_link_libraries(mien_plugin_gltf PUBLIC mien::plugin PRIVATE TinyGLTF::Tin
 mien_set_warnings(mien_plugin_gltf)
 
 # Clip importers: takes from performance capture (Live Link Face, OpenFace) and lip sync (Rhubarb);
-# a clip out as a Live Link Face CSV.
+# a clip out as a Live Link Face CSV or an action-unit CSV.
 add_library(mien_plugin_clips STATIC
+  clips/AuCsvExporter.cpp
   clips/CsvReader.cpp
   clips/LipSync.cpp
   clips/LipSyncImporters.cpp

@@ -465,6 +465,9 @@ TEST_F(Cli, ExportClipWritesALiveLinkTakeThatImportsBack)
   r = run("import-clip " + csv.string() + " -o " + (dir_ / "back.mien").string() + " --tolerance 0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("31 frames at 30 fps, 1.00 s"), std::string::npos) << r.output;
+  r = run("export-clip --clip Blink -o " + (dir_ / "blink.au.csv").string());
+  EXPECT_EQ(r.output, "clip \"Blink\" written to " + (dir_ / "blink.au.csv").string() + " (au-csv)\n");
+  EXPECT_EQ(fileBytes(dir_ / "blink.au.csv").rfind("frame, face_id, timestamp, confidence, success,", 0), 0u);
   r = run("export-clip --clip Nothing -o " + csv.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.output, "mien: no clip named \"Nothing\" (the document has: Talk, Blink)\n");

@@ -385,8 +385,8 @@ TEST_F(ClipImport, ALiveLinkRoundTripReproducesTheCurves)
     model::TakeToClipReport report;
     return model::takeToClip(readTake(path).take, layers, primitives, "take", {.tolerance = tolerance}, report);
   };
-  const auto exported = [&](const model::Clip& clip) {
-    const fs::path out = dir_ / (clip.name + "-out.csv");
+  const auto exported = [&](const model::Clip& clip, const std::string& extension = ".csv") {
+    const fs::path out = dir_ / (clip.name + "-out" + extension);
     registry_.clipExporterFor(out).write(doc, clip, out,
                                          Options::resolve(registry_.clipExporterFor(out).options(), {}, ""));
     return out;
@@ -405,6 +405,10 @@ TEST_F(ClipImport, ALiveLinkRoundTripReproducesTheCurves)
   const model::Clip talk = *doc.findClip("Talk");
   const model::Clip back = importClip(exported(talk), 0);
   EXPECT_LT(largestDifference(talk, back, primitives), 1e-5);
+  // And as an action-unit CSV, read back by the OpenFace importer.
+  const fs::path au = exported(talk, ".au.csv");
+  EXPECT_EQ(registry_.clipImporterFor(au).name(), "openface");
+  EXPECT_LT(largestDifference(talk, importClip(au, 0), primitives), 1e-5);
 }
 
 // Never a crash and never half a take: every mutation of every fixture is read whole (times

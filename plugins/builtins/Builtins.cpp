@@ -146,6 +146,7 @@ void registerBuiltins(Registry& registry)
   registry.addClipImporter(makeRhubarbJsonImporter());
   registry.addClipImporter(makeMohoSwitchImporter());
   registry.addClipExporter(makeLiveLinkExporter());
+  registry.addClipExporter(makeAuCsvExporter());
 }
 
 std::unique_ptr<Registry> makeRegistry(const std::filesystem::path& installFolder)

@@ -1,5 +1,5 @@
 #pragma once
-// The built-in clip importers and exporter: takes from performance capture (Live Link Face CSV, OpenFace 2.x
+// The built-in clip importers and exporters: takes from performance capture (Live Link Face CSV, OpenFace 2.x
 // FeatureExtraction CSV, py-feat CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON, Moho/Papagayo switch
 // files), each read completely
 // and checked before anything is returned. docs/vocabularies.md describes the formats and how
@@ -20,5 +20,7 @@ std::unique_ptr<ClipImporter> makeRhubarbJsonImporter();
 std::unique_ptr<ClipImporter> makeMohoSwitchImporter();
 // A clip out as a Live Link Face CSV (ARKit's shapes read back from each frame's pose).
 std::unique_ptr<ClipExporter> makeLiveLinkExporter();
+// A clip out as an action-unit CSV in OpenFace's columns (FACS units read back from each frame).
+std::unique_ptr<ClipExporter> makeAuCsvExporter();
 
 } // namespace mien::plugin
