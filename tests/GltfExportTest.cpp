@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <filesystem>
@@ -244,6 +245,32 @@ TEST_P(GltfRoundTrip, OptionsLeaveOutClipsExpressionsAndEyes)
   EXPECT_NE(meshNamed(*scene, "left_eye"), nullptr);
 }
 
+// target_names=arkit: the targets are ARKit's shapes the face can make, named as Apple spells
+// them, each holding the pose of its shape at 1.
+TEST_P(GltfRoundTrip, ArkitTargetNamesGiveTheShapesTheFaceCanMake)
+{
+  const model::Document& doc = defaultDoc();
+  const aiScene* scene = exportAndRead(doc, {{"target_names", "arkit"}, {"clip_targets", "none"}});
+  ASSERT_NE(scene, nullptr);
+  const aiMesh* skin = meshNamed(*scene, "face");
+  ASSERT_NE(skin, nullptr);
+  // 52 less the six it cannot make: jawForward, jawLeft, jawRight, mouthClose, cheekPuff, tongueOut.
+  ASSERT_EQ(skin->mNumAnimMeshes, 46u);
+  EXPECT_STREQ(skin->mAnimMeshes[0]->mName.C_Str(), "eyeBlinkLeft");
+  std::vector<std::string> names;
+  for (unsigned i = 0; i < skin->mNumAnimMeshes; ++i)
+  {
+    names.emplace_back(skin->mAnimMeshes[i]->mName.C_Str());
+  }
+  EXPECT_EQ(std::count(names.begin(), names.end(), "tongueOut"), 0);
+  const auto smile = std::find(names.begin(), names.end(), "mouthSmileLeft");
+  ASSERT_NE(smile, names.end());
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
+  model::PrimitiveValues values = primitives.defaults();
+  values[static_cast<size_t>(*primitives.find("Left_Zygomatic_Major"))] = 1.3f;
+  EXPECT_LE(largestDeltaError(*skin, *skin->mAnimMeshes[smile - names.begin()], poseDelta(doc.face, values)), 1e-5f);
+}
+
 // A 1x1 PNG, as a file beside the project would be.
 const unsigned char onePixelPng[] = {
   0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a, 0x00, 0x00, 0x00, 0x0d, 0x49, 0x48, 0x44, 0x52, 0x00, 0x00,
@@ -399,6 +426,9 @@ TEST_F(GltfExport, BadOptionValuesAreRefusedNamingTheOptionAndTheAllowedValues)
               .find("gltf: option 'fps': expected 0 (each clip's own rate) or a rate in (0, 1000], got -3"),
             std::string::npos);
   EXPECT_NE(errorOf(path, {{"normals", "true"}}).find("gltf: no option 'normals'"), std::string::npos);
+  EXPECT_NE(errorOf(path, {{"target_names", "blender"}})
+              .find("gltf: option 'target_names': 'blender' is not one of: expressions (the library's), arkit"),
+            std::string::npos);
   EXPECT_FALSE(fs::exists(path));
 }
 

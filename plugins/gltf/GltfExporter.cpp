@@ -275,7 +275,8 @@ MorphPlan planTargets(const model::Document& doc, const Options& options, gltf::
 {
   try
   {
-    return gltf::planMorphTargets(doc, options.flag("expressions"), clipTargets, fps, model::limits::maxMorphTargets);
+    return gltf::planMorphTargets(doc, options.flag("expressions"), clipTargets, fps, model::limits::maxMorphTargets,
+                                  gltf::parseTargetNames(options.text("target_names"), "gltf"));
   }
   catch (const std::length_error& e)
   {
@@ -374,6 +375,10 @@ public:
   {
     return {{"eyes", "bool", "true", "Write the eyeballs as two more meshes, with the skin's morph targets"},
             {"expressions", "bool", "true", "Bake every library expression as a morph target of the rest mesh"},
+            {"target_names", "string", "expressions",
+             "The first morph targets: expressions (the library's, as the option expressions says) or arkit (ARKit's "
+             "blend shapes the face can make, each at 1 and named as Apple spells it, for engines that drive "
+             "ARKit-named targets; docs/vocabularies.md)"},
             {"clip_targets", "string", "frames",
              "How clips become animations: frames (every sampled frame a morph target named <clip>@<frame>, "
              "its weight 1 at that frame: exact at the frames, linear between) or none (no animations)"},
@@ -386,6 +391,7 @@ public:
   {
     // Options first: a bad value costs no evaluation.
     const gltf::ClipTargets clipTargets = gltf::parseClipTargets(options.text("clip_targets"), name());
+    gltf::parseTargetNames(options.text("target_names"), name());
     const double fps = sampleRate(options, name());
     const bool binary = isBinary(path);
     const model::Face& face = doc.face;

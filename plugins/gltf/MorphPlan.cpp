@@ -1,5 +1,7 @@
 #include "gltf/MorphPlan.h"
 
+#include "model/generator/DefaultVocabularies.h"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -21,6 +23,21 @@ ClipTargets parseClipTargets(const std::string& text, const std::string& owner)
                               "' is not one of: frames (every sampled frame a morph target), none (no animations)");
 }
 
+TargetNames parseTargetNames(const std::string& text, const std::string& owner)
+{
+  if (text == "expressions")
+  {
+    return TargetNames::expressions;
+  }
+  if (text == "arkit")
+  {
+    return TargetNames::arkit;
+  }
+  throw std::invalid_argument(owner + ": option 'target_names': '" + text +
+                              "' is not one of: expressions (the library's), arkit (ARKit's 52 blend shapes, those "
+                              "the face can make)");
+}
+
 FrameRange clipFrames(const model::Clip& clip, double fps)
 {
   // A key set on a frame (keys snap to frames) must land on that frame, not one beside it.
@@ -34,11 +51,24 @@ FrameRange clipFrames(const model::Clip& clip, double fps)
 }
 
 MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTargets clipTargets, double fps,
-                           std::size_t maxTargets)
+                           std::size_t maxTargets, TargetNames names)
 {
   const model::PrimitiveSet primitives = doc.buildPrimitives();
   MorphPlan plan;
-  if (expressions)
+  if (names == TargetNames::arkit)
+  {
+    std::vector<std::string> missing; // another face: its shapes make what they can
+    const model::Vocabularies layers = model::builtInVocabularies(primitives, &missing);
+    const model::Vocabulary& arkit = *layers.find("arkit");
+    for (const model::VocabularyUnit& shape : arkit.units())
+    {
+      if (shape.supported() && !shape.weights.empty())
+      {
+        plan.targets.push_back({shape.name, arkit.evaluate({{shape.name, 1.0f}}, primitives.defaults())});
+      }
+    }
+  }
+  else if (expressions)
   {
     for (const model::Expression& expression : doc.library.expressions())
     {

@@ -21,6 +21,19 @@ enum class ClipTargets
   none,   // no animations
 };
 
+// What the first targets are: the library's expressions, or ARKit's blend shapes (each supported
+// shape at 1, named as Apple spells it), so the face drops into engines and tools that drive
+// ARKit-named targets.
+enum class TargetNames
+{
+  expressions,
+  arkit,
+};
+
+// Parses the `target_names` option. Throws std::invalid_argument naming the option and the
+// allowed values.
+TargetNames parseTargetNames(const std::string& text, const std::string& owner);
+
 // Parses the `clip_targets` option. Throws std::invalid_argument naming the option and the
 // allowed values.
 ClipTargets parseClipTargets(const std::string& text, const std::string& owner);
@@ -41,7 +54,7 @@ struct PlannedClip
 
 struct MorphPlan
 {
-  std::vector<PlannedTarget> targets; // the library's expressions in order, then clip frames
+  std::vector<PlannedTarget> targets; // the library's expressions (or ARKit's shapes) in order, then clip frames
   std::vector<PlannedClip> clips;
   int expressionCount = 0;
 };
@@ -59,8 +72,10 @@ struct FrameRange
 FrameRange clipFrames(const model::Clip& clip, double fps);
 
 // `fps` 0: each clip's own frame rate. Throws std::length_error (saying what to change) when there
-// would be more than `maxTargets` targets.
+// would be more than `maxTargets` targets. With TargetNames::arkit the first targets are ARKit's
+// shapes the face can make (the vocabulary layer, model/generator/DefaultVocabularies.h), in
+// Apple's order; those it cannot make are left out.
 MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTargets clipTargets, double fps,
-                           std::size_t maxTargets);
+                           std::size_t maxTargets, TargetNames names = TargetNames::expressions);
 
 } // namespace mien::gltf
