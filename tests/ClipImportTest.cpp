@@ -297,6 +297,12 @@ TEST_F(ClipImport, BadTakesAreRefusedNamingFileLineAndColumn)
   word.replace(word.find(",61,0,", secondRow) + 4, 1, "zero");
   path = write("word.csv", word);
   EXPECT_EQ(takeError(path), path.string() + ":3: column 3 (EyeBlinkLeft): expected a number, got \"zero\"");
+  // A number too large to be a shape's value.
+  std::string huge = liveLink;
+  huge.replace(huge.find(",61,0,", secondRow) + 4, 1, "1e300");
+  path = write("huge-cell.csv", huge);
+  EXPECT_EQ(takeError(path),
+            path.string() + ":3: column 3 (EyeBlinkLeft): expected a number in [-1000, 1000], got \"1e300\"");
   // A timecode going backwards.
   std::string back = liveLink;
   back.replace(back.find("10:23:11:05.368"), 15, "10:23:11:03.368");

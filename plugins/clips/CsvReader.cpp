@@ -8,6 +8,7 @@
 #include <cctype>
 #include <cmath>
 #include <fstream>
+#include <sstream>
 
 namespace mien::plugin
 {
@@ -162,6 +163,18 @@ double CsvReader::number(std::size_t column) const
   if (!model::parseWhole(fields_[column], value) || !std::isfinite(value))
   {
     fail(column, "expected a number, got " + quoted(fields_[column]));
+  }
+  return value;
+}
+
+double CsvReader::number(std::size_t column, double bound) const
+{
+  const double value = number(column);
+  if (std::fabs(value) > bound)
+  {
+    std::ostringstream range;
+    range << bound;
+    fail(column, "expected a number in [-" + range.str() + ", " + range.str() + "], got " + quoted(fields_[column]));
   }
   return value;
 }

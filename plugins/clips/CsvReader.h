@@ -31,6 +31,9 @@ public:
   std::string_view field(std::size_t column) const { return fields_[column]; }
   // The field as a finite number; fails naming the cell otherwise.
   double number(std::size_t column) const;
+  // A number in [-bound, bound] (a cell of 1e300 parses, but is no angle or weight, and would
+  // overflow a float); fails naming the cell otherwise.
+  double number(std::size_t column, double bound) const;
   // The same, but an empty cell or "nan" (a frame where the tracker found no face) is nullopt.
   std::optional<double> numberOrMissing(std::size_t column) const;
   std::size_t line() const { return line_; }

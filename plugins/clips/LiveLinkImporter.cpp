@@ -19,6 +19,9 @@ namespace mien::plugin
 namespace
 {
 
+// Shapes are 0-1 and angles radians: a cell beyond this is not a value of either.
+constexpr double maxCell = 1000;
+
 struct Timecode
 {
   long long seconds = 0; // HH:MM:SS as seconds
@@ -215,13 +218,13 @@ public:
       timecodes.push_back(tc);
       for (std::size_t s = 0; s < shapeColumns.size(); ++s)
       {
-        shapes[s].push_back(static_cast<float>(csv.number(shapeColumns[s])));
+        shapes[s].push_back(static_cast<float>(csv.number(shapeColumns[s], maxCell)));
       }
-      headYaw.push_back(yaw ? static_cast<float>(csv.number(*yaw) * 180.0 / std::numbers::pi) : 0.0f);
-      headPitch.push_back(pitch ? static_cast<float>(csv.number(*pitch) * 180.0 / std::numbers::pi) : 0.0f);
+      headYaw.push_back(yaw ? static_cast<float>(csv.number(*yaw, maxCell) * 180.0 / std::numbers::pi) : 0.0f);
+      headPitch.push_back(pitch ? static_cast<float>(csv.number(*pitch, maxCell) * 180.0 / std::numbers::pi) : 0.0f);
       if (roll)
       {
-        largestRoll = std::max(largestRoll, std::fabs(csv.number(*roll)));
+        largestRoll = std::max(largestRoll, std::fabs(csv.number(*roll, maxCell)));
       }
     }
     if (timecodes.empty())

@@ -18,6 +18,8 @@ namespace
 {
 
 constexpr double degrees = 180.0 / std::numbers::pi;
+// Radians: a cell beyond this is no angle.
+constexpr double maxAngle = 1000;
 
 std::string shortNumber(double value)
 {
@@ -111,7 +113,7 @@ public:
       {
         continue;
       }
-      const double t = csv.number(timestamp);
+      const double t = csv.number(timestamp, 1e7); // seconds: 115 days
       if (!times.empty() && !(t > times.back()))
       {
         csv.fail(timestamp, "the timestamp goes back or repeats: " + std::string(csv.field(timestamp)) +
@@ -135,10 +137,10 @@ public:
       // the face's left); the angle y is down: the rig's eye x (+ down). The head's pitch is the
       // rig's head x; its yaw about the camera's downward y is the rig's head y with the sign
       // turned (docs/vocabularies.md).
-      values[angles + 0].push_back(gaze && gazeY ? static_cast<float>(csv.number(*gazeY) * degrees) : 0.0f);
-      values[angles + 1].push_back(gaze && gazeX ? static_cast<float>(csv.number(*gazeX) * degrees) : 0.0f);
-      values[angles + 2].push_back(head && poseX ? static_cast<float>(csv.number(*poseX) * degrees) : 0.0f);
-      values[angles + 3].push_back(head && poseY ? static_cast<float>(-csv.number(*poseY) * degrees) : 0.0f);
+      values[angles + 0].push_back(gaze && gazeY ? static_cast<float>(csv.number(*gazeY, maxAngle) * degrees) : 0.0f);
+      values[angles + 1].push_back(gaze && gazeX ? static_cast<float>(csv.number(*gazeX, maxAngle) * degrees) : 0.0f);
+      values[angles + 2].push_back(head && poseX ? static_cast<float>(csv.number(*poseX, maxAngle) * degrees) : 0.0f);
+      values[angles + 3].push_back(head && poseY ? static_cast<float>(-csv.number(*poseY, maxAngle) * degrees) : 0.0f);
     }
     if (times.empty())
     {

@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 
 namespace mien::plugin
 {
@@ -87,7 +88,7 @@ public:
       {
         csv.failLine("more than " + std::to_string(model::limits::maxTakeFrames) + " frames");
       }
-      const double frame = frameColumn ? csv.number(*frameColumn) : static_cast<double>(csv.rows() - 1);
+      const double frame = frameColumn ? csv.number(*frameColumn, 1e9) : static_cast<double>(csv.rows() - 1);
       const double t = frame / fps;
       if (!times.empty() && !(t > times.back()))
       {
@@ -104,6 +105,15 @@ public:
       }
       const auto p = head && pitch ? csv.numberOrMissing(*pitch) : std::optional<double>(0.0);
       const auto y = head && yaw ? csv.numberOrMissing(*yaw) : std::optional<double>(0.0);
+      // Degrees: beyond a full turn either way is no head angle.
+      if (p && std::fabs(*p) > 360)
+      {
+        csv.fail(*pitch, "expected degrees in [-360, 360], got " + std::string(csv.field(*pitch)));
+      }
+      if (y && std::fabs(*y) > 360)
+      {
+        csv.fail(*yaw, "expected degrees in [-360, 360], got " + std::string(csv.field(*yaw)));
+      }
       values[units.size()].push_back(static_cast<float>(p.value_or(0.0)));
       values[units.size() + 1].push_back(static_cast<float>(y.value_or(0.0)));
       found.push_back(face ? 1 : 0);
