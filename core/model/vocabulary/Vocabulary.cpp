@@ -444,6 +444,7 @@ Vocabulary parseVocabulary(const std::string& text, const std::string& sourceNam
         {
           json.fail(at, "no primitive named \"" + name + "\" on this face");
         }
+        missing->push_back(sourceName + ": " + at + ": the face has no primitive \"" + name + "\"; left out");
         continue;
       }
       vocabulary.low_[static_cast<size_t>(*index)] = lo;
