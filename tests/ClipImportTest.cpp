@@ -74,6 +74,7 @@ TEST_F(ClipImport, EachTakeIsReadByItsOwnImporter)
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.tsv").name(), "rhubarb-tsv");
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.json").name(), "rhubarb-json");
   EXPECT_EQ(registry_.clipImporterFor(takes / "moho-sentence.dat").name(), "moho-switch");
+  EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.xml").name(), "rhubarb-xml");
   EXPECT_EQ(registry_.clipImporterFor(takes / "pyfeat-smile.csv").name(), "py-feat");
   EXPECT_THROW(registry_.clipImporterFor(write("other.csv", "a,b\n1,2\n")), std::runtime_error);
 }
@@ -207,6 +208,12 @@ TEST_F(ClipImport, RhubarbShapesEaseIntoOneAnother)
   for (std::size_t f = 0; f < 48; ++f)
   {
     EXPECT_EQ(weightsAt(tsv, f), weightsAt(json, f)) << f;
+  }
+  const model::Take xml = readTake(takes / "rhubarb-sentence.xml").take;
+  ASSERT_EQ(xml.times.size(), json.times.size());
+  for (std::size_t f = 0; f < json.times.size(); ++f)
+  {
+    EXPECT_EQ(weightsAt(xml, f), weightsAt(json, f)) << f;
   }
   std::size_t overlapping = 0;
   for (std::size_t f = 0; f < json.times.size(); ++f)
@@ -346,6 +353,14 @@ TEST_F(ClipImport, BadTakesAreRefusedNamingFileLineAndColumn)
     write("bad.json",
           R"({"mouthCues": [{"start": 0, "end": 0.2, "value": "X"}, {"start": 0.1, "end": "0.3", "value": "A"}]})");
   EXPECT_EQ(takeError(path), path.string() + ": /mouthCues/1/end: expected a number, got \"0.3\"");
+  std::string xml = fileText(takes / "rhubarb-sentence.xml");
+  xml.replace(xml.find(">D<"), 3, ">Q<");
+  path = write("bad.xml", xml);
+  EXPECT_EQ(takeError(path), path.string() + ":10: <mouthCue>: expected one of A, B, C, D, E, F, G, H, X, got \"Q\"");
+  xml = fileText(takes / "rhubarb-sentence.xml");
+  xml.replace(xml.find(" end=\"0.30\""), 11, "");
+  path = write("noend.xml", xml);
+  EXPECT_EQ(takeError(path), path.string() + ":9: <mouthCue>: expected the attribute end=\"seconds\"");
   path = write("overlap.json",
                R"({"mouthCues": [{"start": 0, "end": 0.2, "value": "X"}, {"start": 0.1, "end": 0.3, "value": "A"}]})");
   EXPECT_EQ(takeError(path), path.string() + ": /mouthCues/1/start: starts before the previous cue ends (0.200000)");

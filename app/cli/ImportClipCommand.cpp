@@ -140,7 +140,7 @@ Runner addImportClipCommand(CLI::App& app)
   auto options = std::make_shared<ImportClipOptions>();
   CLI::App* command = app.add_subcommand(
     "import-clip",
-    "Read a take (Live Link Face CSV, OpenFace or py-feat CSV, Rhubarb Lip Sync TSV/JSON, Moho switch file), map it through the "
+    "Read a take (Live Link Face CSV, OpenFace or py-feat CSV, Rhubarb Lip Sync TSV/JSON/XML, Moho switch file), map it through the "
     "vocabulary layers (ARKit, FACS, visemes: docs/vocabularies.md) onto the face's primitives and add "
     "it to the document (FILE, or the built-in face) as a clip, saved as OUT.mien. The take's frame "
     "rate is kept");

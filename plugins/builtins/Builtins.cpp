@@ -144,6 +144,7 @@ void registerBuiltins(Registry& registry)
   registry.addClipImporter(makePyFeatImporter());
   registry.addClipImporter(makeRhubarbTsvImporter());
   registry.addClipImporter(makeRhubarbJsonImporter());
+  registry.addClipImporter(makeRhubarbXmlImporter());
   registry.addClipImporter(makeMohoSwitchImporter());
   registry.addClipExporter(makeLiveLinkExporter());
   registry.addClipExporter(makeAuCsvExporter());

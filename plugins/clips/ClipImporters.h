@@ -1,6 +1,6 @@
 #pragma once
 // The built-in clip importers and exporters: takes from performance capture (Live Link Face CSV, OpenFace 2.x
-// FeatureExtraction CSV, py-feat CSV) and lip sync (Rhubarb Lip Sync's TSV and JSON, Moho/Papagayo switch
+// FeatureExtraction CSV, py-feat CSV) and lip sync (Rhubarb Lip Sync's TSV, JSON and XML, Moho/Papagayo switch
 // files), each read completely
 // and checked before anything is returned. docs/vocabularies.md describes the formats and how
 // each maps onto the face.
@@ -17,6 +17,7 @@ std::unique_ptr<ClipImporter> makeOpenFaceImporter();
 std::unique_ptr<ClipImporter> makePyFeatImporter();
 std::unique_ptr<ClipImporter> makeRhubarbTsvImporter();
 std::unique_ptr<ClipImporter> makeRhubarbJsonImporter();
+std::unique_ptr<ClipImporter> makeRhubarbXmlImporter();
 std::unique_ptr<ClipImporter> makeMohoSwitchImporter();
 // A clip out as a Live Link Face CSV (ARKit's shapes read back from each frame's pose).
 std::unique_ptr<ClipExporter> makeLiveLinkExporter();

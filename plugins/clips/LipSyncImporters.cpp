@@ -1,5 +1,5 @@
 // Lip-sync tracks: Rhubarb Lip Sync's TSV ("seconds<TAB>shape" per line, the last line the end,
-// with X) and JSON ({"metadata": {...}, "mouthCues": [{"start", "end", "value"}]}), mouth shapes
+// with X), JSON ({"metadata": {...}, "mouthCues": [{"start", "end", "value"}]}) and XML, mouth shapes
 // A-F, the optional G and H, and X (rest); and the Moho switch file ("MohoSwitch1", then
 // "frame shape" lines, frames from 1) that Papagayo and Rhubarb write, in Preston Blair's names
 // (MBP, etc, E, AI, O, U, WQ, FV, L, rest) or Rhubarb's letters. All as visemes eased into one
@@ -13,6 +13,7 @@
 #include "model/base/Limits.h"
 #include "model/base/TextScanner.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -180,6 +181,108 @@ public:
 
 } // namespace
 
+// Rhubarb's XML: <rhubarbResult><metadata>...</metadata><mouthCues><mouthCue start="0.00"
+// end="0.05">X</mouthCue>...</mouthCues></rhubarbResult>. Read by a scanner of exactly that
+// layout (the mouthCue elements, their two attributes and their one-letter text), not a general
+// XML parser: what Rhubarb writes has no entities, namespaces or CDATA in its cues.
+class RhubarbXmlImporter final : public ClipImporter
+{
+public:
+  std::string name() const override { return "rhubarb-xml"; }
+  std::vector<std::string> extensions() const override { return {".xml"}; }
+  int score(const std::filesystem::path& path) const override
+  {
+    return extensionScore(path, extensions()) > 0 &&
+               fileStart(path.string(), 65536).find("<rhubarbResult") != std::string::npos
+             ? 90
+             : 0;
+  }
+  std::vector<OptionSpec> options() const override { return lipSyncOptions(); }
+  TakeResult read(const std::filesystem::path& path, const Options& options) const override
+  {
+    const std::string text = model::readInputFile(path, model::limits::maxTakeBytes);
+    const std::string source = path.string();
+    std::size_t line = 1;
+    std::size_t counted = 0; // `line` is the line of text[counted]
+    const auto lineAt = [&](std::size_t pos) {
+      line += static_cast<std::size_t>(std::count(text.begin() + static_cast<std::ptrdiff_t>(counted),
+                                                  text.begin() + static_cast<std::ptrdiff_t>(pos), '\n'));
+      counted = pos;
+      return line;
+    };
+    const auto fail = [&](std::size_t pos, const std::string& message) {
+      throw model::FileFormatError(source + ":" + std::to_string(lineAt(pos)) + ": " + message);
+    };
+    if (text.find("<rhubarbResult") == std::string::npos)
+    {
+      throw model::FileFormatError(source + ": not a Rhubarb result: no <rhubarbResult> element");
+    }
+    std::vector<MouthCue> cues;
+    double end = 0;
+    for (std::size_t at = text.find("<mouthCue"); at != std::string::npos; at = text.find("<mouthCue", at + 1))
+    {
+      if (text.compare(at, 10, "<mouthCues") == 0)
+      {
+        continue;
+      }
+      const std::size_t close = text.find('>', at);
+      if (close == std::string::npos)
+      {
+        fail(at, "<mouthCue> is not closed");
+      }
+      const std::string tag = text.substr(at, close - at);
+      const auto attribute = [&](const char* name) {
+        const std::string key = std::string(" ") + name + "=\"";
+        const std::size_t from = tag.find(key);
+        const std::size_t to = from == std::string::npos ? from : tag.find('"', from + key.size());
+        if (to == std::string::npos)
+        {
+          fail(at, std::string("<mouthCue>: expected the attribute ") + name + "=\"seconds\"");
+        }
+        const std::string value = tag.substr(from + key.size(), to - from - key.size());
+        double seconds = 0;
+        if (!model::parseWhole(value, seconds) || !std::isfinite(seconds) || seconds < 0 || seconds > 1e7)
+        {
+          fail(at, std::string("<mouthCue>: ") + name + ": expected seconds, got \"" + value.substr(0, 40) + "\"");
+        }
+        return seconds;
+      };
+      const double start = attribute("start");
+      const double stop = attribute("end");
+      const std::size_t textEnd = text.find("</mouthCue>", close);
+      if (textEnd == std::string::npos)
+      {
+        fail(at, "<mouthCue> has no </mouthCue>");
+      }
+      const std::string shape = text.substr(close + 1, textEnd - close - 1);
+      const std::string viseme = rhubarbViseme(shape);
+      if (viseme.empty())
+      {
+        fail(at, "<mouthCue>: expected one of A, B, C, D, E, F, G, H, X, got \"" + shape.substr(0, 40) + "\"");
+      }
+      if (!(stop > start))
+      {
+        fail(at, "<mouthCue>: end " + std::to_string(stop) + " is not after start " + std::to_string(start));
+      }
+      if (!cues.empty() && start < end - 1e-9)
+      {
+        fail(at, "<mouthCue>: starts before the previous cue ends");
+      }
+      if (cues.size() >= model::limits::maxTakeFrames)
+      {
+        fail(at, "more than " + std::to_string(model::limits::maxTakeFrames) + " cues");
+      }
+      if (!cues.empty() && start > end + 1e-9)
+      {
+        cues.push_back({end, "sil"});
+      }
+      cues.push_back({start, viseme});
+      end = stop;
+    }
+    return lipSync(cues, end, options, source);
+  }
+};
+
 // Preston Blair's mouth shapes (Papagayo's, and Rhubarb's with --datUsePrestonBlair) as visemes;
 // Rhubarb's letters as rhubarbViseme. Empty for anything else.
 std::string switchViseme(std::string_view shape)
@@ -260,6 +363,11 @@ std::unique_ptr<ClipImporter> makeRhubarbTsvImporter()
 std::unique_ptr<ClipImporter> makeRhubarbJsonImporter()
 {
   return std::make_unique<RhubarbJsonImporter>();
+}
+
+std::unique_ptr<ClipImporter> makeRhubarbXmlImporter()
+{
+  return std::make_unique<RhubarbXmlImporter>();
 }
 
 std::unique_ptr<ClipImporter> makeMohoSwitchImporter()

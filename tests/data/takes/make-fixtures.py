@@ -105,3 +105,12 @@ with open("pyfeat-smile.csv", "w") as out:
         lost = f in (4, 5)
         cells = ["nan"] * len(PYFEAT_AUS) if lost else [str(aus[a]) for a in PYFEAT_AUS]
         out.write(",".join([str(f), "100", "80", "200", "240", "0.99"] + cells + ["2.0", "0.0", "-3.0", "0.01", str(round(s, 3))]) + "\n")
+
+# The same sentence as Rhubarb's XML.
+with open("rhubarb-sentence.xml", "w") as out:
+    out.write('<?xml version="1.0" encoding="utf-8"?>\n<rhubarbResult>\n  <metadata>\n'
+              '    <soundFile>sentence.wav</soundFile>\n    <duration>1.80</duration>\n  </metadata>\n  <mouthCues>\n')
+    for i, (t, shape) in enumerate(cues):
+        end = cues[i + 1][0] if i + 1 < len(cues) else 1.80
+        out.write('    <mouthCue start="%.2f" end="%.2f">%s</mouthCue>\n' % (t, end, shape))
+    out.write("  </mouthCues>\n</rhubarbResult>\n")
