@@ -18,6 +18,7 @@ add_executable(mien_model_tests
   HeadGeneratorTest.cpp
   LimitsTest.cpp
   MuscleKindsFileTest.cpp
+  MuscleShapesTest.cpp
   MuscleTest.cpp
   SheetMuscleTest.cpp
   SphincterMuscleTest.cpp
@@ -89,6 +90,11 @@ mien_add_render_test(neutral_three_quarter --camera three-quarter)
 mien_add_render_test(neutral_left --camera left)
 mien_add_render_test(smooth_display --subdivide 1 --expression Happiness --camera three-quarter)
 mien_add_render_test(muscles_and_tags --show muscles,tags --camera three-quarter)
+# Each muscle kind's glyph, coloured by its contraction: the default face's sphincters in a
+# pucker, and a rig with a sphincter and a pair of sheets (tests/data/muscle-kinds.mien).
+mien_add_render_test(muscles_sphincters --show muscles --expression Pucker)
+mien_add_render_test(muscle_kinds "${PROJECT_SOURCE_DIR}/tests/data/muscle-kinds.mien" --show muscles
+                     --camera three-quarter --set Orbicularis_Oris=0.6 --set Left_Frontalis_Sheet=0.8)
 mien_add_render_test(normals --show normals --display wireframe)
 foreach(expression Happiness Sadness Anger Fear Surprise Disgust)
   mien_add_render_test(expression_${expression} --expression ${expression})
@@ -171,6 +177,7 @@ gtest_discover_tests(mien_gui_curves_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 add_executable(mien_gui_tests
   gui/GuiTestMain.cpp
   gui/ImportedPartsTest.cpp
+  gui/MuscleKindsEditTest.cpp
   gui/RecoveryTest.cpp
   gui/UndoIntegrityTest.cpp
   gui/ViewportTest.cpp

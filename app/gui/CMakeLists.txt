@@ -15,6 +15,7 @@ add_library(mien_gui STATIC
   Modes.cpp
   MuscleEditor.cpp
   MuscleListPanel.cpp
+  MusclePropertyPage.cpp
   PivotPanel.cpp
   Playback.cpp
   Session.cpp

@@ -257,6 +257,14 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
       emit muscleClicked(hit.index);
       return;
     }
+    if (hit.kind == render::Pick::Kind::MuscleShape)
+    {
+      drag_ = Drag::Shape;
+      dragMuscle_ = hit.index;
+      dragHandle_ = hit.handle;
+      mergeId_ = newMergeId();
+      return;
+    }
   }
   if (left && tool_ == Tool::TagBrush)
   {
@@ -302,6 +310,23 @@ void FaceViewport::mouseMoveEvent(QMouseEvent* event)
     case Drag::Tail: {
       const Eigen::Vector3f tail = face_->rig.muscles[static_cast<size_t>(dragMuscle_)].tail;
       emit muscleHandleDragged(dragMuscle_, false, onViewPlane(event->position(), tail), mergeId_);
+      return;
+    }
+    case Drag::Shape: {
+      if (dragMuscle_ >= static_cast<int>(face_->rig.muscles.size()))
+      {
+        return; // gone since the drag began (undone)
+      }
+      // Through the handle where it is now: the view plane it is dragged in follows it.
+      for (const model::MuscleHandlePoint& handle :
+           model::muscleHandles(face_->rig.muscles[static_cast<size_t>(dragMuscle_)]))
+      {
+        if (handle.role == dragHandle_)
+        {
+          emit muscleShapeHandleDragged(dragMuscle_, dragHandle_, onViewPlane(event->position(), handle.position),
+                                        mergeId_);
+        }
+      }
       return;
     }
     case Drag::Pivot: {

@@ -30,7 +30,7 @@ public:
   enum class Tool
   {
     Camera,   // every drag moves the camera
-    Muscles,  // drag a muscle's head (snapped to the skin) or tail (in the view plane)
+    Muscles,  // drag a muscle's head (snapped to the skin), tail or shape handles (in the view plane)
     TagBrush, // paint the active tag's weights (Ctrl erases); Shift-drag selects a box
   };
 
@@ -75,6 +75,9 @@ signals:
   // The user dragged a handle: the muscle's head (snapped to the rest skin) or tail, to `position`.
   // One drag shares one merge id.
   void muscleHandleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
+  // A handle of a sphincter or sheet (its centre and axes, its origin, fibre end and corners),
+  // dragged in the view plane through where it was.
+  void muscleShapeHandleDragged(int muscle, model::MuscleHandle handle, const Eigen::Vector3f& position, int mergeId);
   void muscleClicked(int muscle);
   // A rig pivot handle (see render::FaceScene::pivotHandles) dragged in the view plane.
   void pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId);
@@ -110,12 +113,14 @@ private:
     Camera,
     Head,
     Tail,
+    Shape, // a sphincter's or sheet's handle
     Pivot,
     Brush,
     Box,
   };
   Drag drag_ = Drag::None;
   int dragMuscle_ = -1;
+  model::MuscleHandle dragHandle_ = model::MuscleHandle::Head;
   model::Pivot dragPivot_ = model::Pivot::JawHinge;
   int mergeId_ = 0;
   QPointF boxStart_;

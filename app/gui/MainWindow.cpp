@@ -136,6 +136,7 @@ void MainWindow::createDocks()
   connect(muscles_, &MuscleEditor::toolRequested, viewport_, &FaceViewport::setTool);
   connect(muscles_, &MuscleEditor::brushChanged, viewport_, &FaceViewport::setBrush);
   connect(viewport_, &FaceViewport::muscleHandleDragged, muscles_, &MuscleEditor::handleDragged);
+  connect(viewport_, &FaceViewport::muscleShapeHandleDragged, muscles_, &MuscleEditor::shapeHandleDragged);
   connect(viewport_, &FaceViewport::muscleClicked, muscles_, &MuscleEditor::selectMuscle);
   connect(viewport_, &FaceViewport::pivotDragged, muscles_, &MuscleEditor::pivotDragged);
   connect(viewport_, &FaceViewport::brushStroke, muscles_, &MuscleEditor::brushStroke);

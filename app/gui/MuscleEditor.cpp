@@ -62,10 +62,10 @@ QLayout* MuscleEditor::makeToolRow()
     return b;
   };
   toolButton(tr("Camera"), tr("Drags move the camera"), FaceViewport::Tool::Camera)->setChecked(true);
-  toolButton(
-    tr("Handles"),
-    tr("Drag a muscle's head (on the skin) or tail, or a pivot (green cubes: jaw hinge, lids, neck), in the view"),
-    FaceViewport::Tool::Muscles);
+  toolButton(tr("Handles"),
+             tr("Drag a muscle's head (on the skin) or tail, the selected sphincter's centre and axes or sheet's edge, "
+                "fibre end and corners, or a pivot (green cubes: jaw hinge, lids, neck), in the view"),
+             FaceViewport::Tool::Muscles);
   toolButton(tr("Paint tag"), tr("Paint the tag's weights (Ctrl erases, Shift-drag selects a box)"),
              FaceViewport::Tool::TagBrush);
   tools->addStretch();
@@ -134,9 +134,9 @@ QTableWidget* MuscleEditor::table() const
   return list_->table();
 }
 
-void MuscleEditor::addMuscle()
+void MuscleEditor::addMuscle(model::MuscleKind kind)
 {
-  list_->addMuscle();
+  list_->addMuscle(kind);
 }
 void MuscleEditor::duplicateMuscle()
 {
@@ -162,6 +162,12 @@ void MuscleEditor::mirrorMuscle()
 void MuscleEditor::handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId)
 {
   list_->handleDragged(muscle, head, position, mergeId);
+}
+
+void MuscleEditor::shapeHandleDragged(int muscle, model::MuscleHandle handle, const Eigen::Vector3f& position,
+                                      int mergeId)
+{
+  list_->shapeHandleDragged(muscle, handle, position, mergeId);
 }
 
 void MuscleEditor::pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId)

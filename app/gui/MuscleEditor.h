@@ -36,7 +36,7 @@ public:
   QTableWidget* table() const;
 
   // The list operations (also on the editor's toolbar).
-  void addMuscle();
+  void addMuscle(model::MuscleKind kind = model::MuscleKind::Linear);
   void duplicateMuscle();
   void deleteMuscle();
   void moveMuscle(int by); // -1 up, +1 down
@@ -46,6 +46,7 @@ public:
 public slots:
   // From the viewport's gestures.
   void handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
+  void shapeHandleDragged(int muscle, model::MuscleHandle handle, const Eigen::Vector3f& position, int mergeId);
   void pivotDragged(model::Pivot pivot, const Eigen::Vector3f& position, int mergeId);
   void brushStroke(const std::vector<int>& vertices, const std::vector<float>& strength, bool erase, int mergeId);
   // Shows the contraction column for the pose on screen.

@@ -3,20 +3,19 @@
 
 #include "gui/MuscleListPanel.h"
 
-#include "gui/CoordinateFields.h"
 #include "gui/MergeId.h"
+#include "gui/MusclePropertyPage.h"
 #include "gui/Session.h"
 #include "gui/ToolBarAction.h"
 #include "model/document/RigEdits.h"
 
-#include <QComboBox>
-#include <QDoubleSpinBox>
-#include <QFormLayout>
 #include <QHeaderView>
 #include <QInputDialog>
 #include <QLineEdit>
+#include <QMenu>
 #include <QTableWidget>
 #include <QToolBar>
+#include <QToolButton>
 #include <QVBoxLayout>
 
 namespace mien::gui
@@ -31,7 +30,11 @@ MuscleListPanel::MuscleListPanel(Session& session, std::function<bool()> symmetr
   layout->setContentsMargins(0, 0, 0, 0);
   layout->addWidget(makeToolBar());
   layout->addWidget(makeTable(), 1);
-  properties_ = makePropertyPage();
+  // A child of the panel until the editor puts it on its page (which takes it over and shows it).
+  properties_ = new MusclePropertyPage(this);
+  properties_->hide();
+  connect(properties_, &MusclePropertyPage::edited, this, &MuscleListPanel::propertyEdited);
+  connect(properties_, &MusclePropertyPage::renameRequested, this, &MuscleListPanel::renameMuscle);
   connect(table_, &QTableWidget::itemSelectionChanged, this, [this] {
     showProperties();
     emit selectedMuscleChanged(selectedMuscle());
@@ -44,9 +47,20 @@ QToolBar* MuscleListPanel::makeToolBar()
   auto* listTools = new QToolBar;
   listTools->setToolButtonStyle(Qt::ToolButtonTextOnly);
   const auto add = [&](const QString& text, const QString& tip, auto slot) {
-    addToolBarAction(listTools, this, text, tip, slot);
+    return addToolBarAction(listTools, this, text, tip, slot);
   };
-  add(tr("Add"), tr("A new muscle at the front of the face"), [this] { addMuscle(); });
+  QAction* addAction =
+    add(tr("Add"), tr("A new linear muscle at the front of the face (the arrow: more kinds)"), [this] { addMuscle(); });
+  auto* kinds = new QMenu(listTools);
+  kinds->setObjectName("addMuscleKinds");
+  kinds->addAction(tr("Linear muscle"), this, [this] { addMuscle(model::MuscleKind::Linear); });
+  kinds->addAction(tr("Sphincter (a ring: lips, eyes)"), this, [this] { addMuscle(model::MuscleKind::Sphincter); });
+  kinds->addAction(tr("Sheet (parallel fibres: forehead)"), this, [this] { addMuscle(model::MuscleKind::Sheet); });
+  addAction->setMenu(kinds);
+  if (auto* button = qobject_cast<QToolButton*>(listTools->widgetForAction(addAction)))
+  {
+    button->setPopupMode(QToolButton::MenuButtonPopup);
+  }
   add(tr("Duplicate"), tr("Copy the selected muscle"), [this] { duplicateMuscle(); });
   add(tr("Delete"), tr("Remove the selected muscle"), [this] { deleteMuscle(); });
   add(tr("Up"), tr("Act earlier (Waters' muscles act in order)"), [this] { moveMuscle(-1); });
@@ -90,48 +104,9 @@ void MuscleListPanel::renameFromDialog()
   }
 }
 
-QWidget* MuscleListPanel::makePropertyPage()
+QWidget* MuscleListPanel::propertyPage() const
 {
-  // A child of the panel until the editor puts it on its page (which takes it over and shows it).
-  auto* panel = new QWidget(this);
-  panel->hide();
-  auto* form = new QFormLayout(panel);
-  form->setContentsMargins(4, 4, 4, 4);
-  name_ = new QLineEdit;
-  name_->setObjectName("muscleName");
-  side_ = new QComboBox;
-  side_->addItems({tr("centre"), tr("left"), tr("right")});
-  form->addRow(tr("Name"), name_);
-  form->addRow(tr("Side"), side_);
-  form->addRow(tr("Head (skin)"), vectorRow(head_));
-  form->addRow(tr("Tail (bone)"), vectorRow(tail_));
-  zone_ = coordinateField(1.0);
-  zone_->setRange(0.1, 89.9);
-  zone_->setDecimals(1);
-  zone_->setSuffix(QStringLiteral("°"));
-  falloffStart_ = coordinateField();
-  falloffEnd_ = coordinateField();
-  scale_ = coordinateField(0.05);
-  scale_->setDecimals(3);
-  form->addRow(tr("Zone"), zone_);
-  form->addRow(tr("Fall-off start"), falloffStart_);
-  form->addRow(tr("Fall-off end"), falloffEnd_);
-  form->addRow(tr("Scale"), scale_);
-  for (auto* box :
-       {zone_, falloffStart_, falloffEnd_, scale_, head_[0], head_[1], head_[2], tail_[0], tail_[1], tail_[2]})
-  {
-    connect(box, &QDoubleSpinBox::valueChanged, this, [this] { propertyEdited(); });
-  }
-  connect(side_, &QComboBox::currentIndexChanged, this, [this] { propertyEdited(); });
-  connect(name_, &QLineEdit::editingFinished, this, [this] {
-    const int m = selectedMuscle();
-    if (m >= 0 && name_->text().toStdString() != session_.face().rig.muscles[static_cast<size_t>(m)].name)
-    {
-      renameMuscle(name_->text());
-    }
-  });
-  panel->setEnabled(false);
-  return panel;
+  return properties_;
 }
 
 void MuscleListPanel::refreshList()
@@ -155,7 +130,7 @@ void MuscleListPanel::refreshList()
     };
     set(0, QString::fromStdString(m.name));
     set(1, model::sideName(m.side));
-    set(2, tr("linear"));
+    set(2, model::muscleKindName(m.kind));
     set(3, i < pose_.size() ? QString::number(pose_[i], 'f', 2) : QString("0.00"));
   }
   updating_ = false;
@@ -206,47 +181,27 @@ void MuscleListPanel::documentReplaced()
 void MuscleListPanel::showProperties()
 {
   const int m = selectedMuscle();
-  properties_->setEnabled(m >= 0);
-  if (m < 0)
-  {
-    return;
-  }
-  updating_ = true;
-  const model::Muscle& muscle = session_.face().rig.muscles[static_cast<size_t>(m)];
-  name_->setText(QString::fromStdString(muscle.name));
-  side_->setCurrentIndex(static_cast<int>(muscle.side));
-  showVector(head_, muscle.head);
-  showVector(tail_, muscle.tail);
-  zone_->setValue(muscle.zoneDegrees);
-  falloffStart_->setValue(muscle.falloffStart);
-  falloffEnd_->setValue(muscle.falloffEnd);
-  scale_->setValue(muscle.scale);
-  updating_ = false;
+  properties_->showMuscle(m < 0 ? nullptr : &session_.face().rig.muscles[static_cast<size_t>(m)]);
 }
 
-void MuscleListPanel::propertyEdited()
+void MuscleListPanel::propertyEdited(const model::Muscle& muscle)
 {
   const int m = selectedMuscle();
   if (updating_ || m < 0)
   {
     return;
   }
-  model::Rig rig = session_.face().rig;
-  model::Muscle& muscle = rig.muscles[static_cast<size_t>(m)];
-  muscle.side = static_cast<model::Side>(side_->currentIndex());
-  muscle.head = vectorOf(head_);
-  muscle.tail = vectorOf(tail_);
-  muscle.zoneDegrees = static_cast<float>(zone_->value());
-  muscle.falloffStart = static_cast<float>(falloffStart_->value());
-  muscle.falloffEnd = static_cast<float>(falloffEnd_->value());
-  muscle.scale = static_cast<float>(scale_->value());
-  if (rig == session_.face().rig)
+  // The spin boxes keep extents above zero; what is left (a zero direction, an axis along the
+  // normal, a fall-off start outside the sheet) is refused by name, and the page shows the
+  // muscle as it was.
+  if (const std::optional<model::MuscleFault> fault = model::shapeFault(muscle))
   {
+    emit message(tr("%1: %2 must be %3")
+                   .arg(QString::fromStdString(muscle.name), QString::fromStdString(fault->field),
+                        QString::fromStdString(fault->expected)),
+                 true);
+    showProperties();
     return;
-  }
-  if (symmetric_())
-  {
-    model::followPartner(rig, m);
   }
   // Repeated steps of the same field while it keeps focus are one undo step. "Focus" is the
   // focus within the widget that shows both the list and this page (the muscle editor), as it
@@ -258,40 +213,57 @@ void MuscleListPanel::propertyEdited()
   }
   QWidget* field = scope->focusWidget();
   static QWidget* lastField = nullptr;
-  if (field != lastField || fieldMergeId_ == 0)
+  if (field == nullptr || field != lastField || fieldMergeId_ == 0) // unfocused: set by a program, a step each
   {
     fieldMergeId_ = newMergeId();
     lastField = field;
   }
-  session_.setRig(std::move(rig), tr("Edit muscle %1").arg(QString::fromStdString(muscle.name)), fieldMergeId_);
+  setMuscle(m, muscle, tr("Edit muscle %1").arg(QString::fromStdString(muscle.name)), fieldMergeId_);
+}
+
+// One undo step: the muscle (and its partner, when symmetric) replaced.
+void MuscleListPanel::setMuscle(int index, const model::Muscle& muscle, const QString& what, int mergeId)
+{
+  model::Rig rig = session_.face().rig;
+  if (index < 0 || index >= static_cast<int>(rig.muscles.size()) || rig.muscles[static_cast<size_t>(index)] == muscle)
+  {
+    return;
+  }
+  rig.muscles[static_cast<size_t>(index)] = muscle;
+  if (symmetric_())
+  {
+    model::followPartner(rig, index);
+  }
+  session_.setRig(std::move(rig), what, mergeId);
+  if (selectedMuscle() != index)
+  {
+    selectMuscle(index);
+  }
 }
 
 void MuscleListPanel::handleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId)
 {
-  model::Rig rig = session_.face().rig;
+  shapeHandleDragged(muscle, head ? model::MuscleHandle::Head : model::MuscleHandle::Tail, position, mergeId);
+}
+
+void MuscleListPanel::shapeHandleDragged(int muscle, model::MuscleHandle handle, const Eigen::Vector3f& position,
+                                         int mergeId)
+{
+  const model::Rig& rig = session_.face().rig;
   if (muscle < 0 || muscle >= static_cast<int>(rig.muscles.size()))
   {
     return;
   }
-  model::Muscle& m = rig.muscles[static_cast<size_t>(muscle)];
-  (head ? m.head : m.tail) = position;
-  if (symmetric_())
-  {
-    model::followPartner(rig, muscle);
-  }
-  const QString what = head ? tr("head") : tr("tail");
-  session_.setRig(std::move(rig), tr("Move %1 %2").arg(QString::fromStdString(m.name), what), mergeId);
-  if (selectedMuscle() != muscle)
-  {
-    selectMuscle(muscle);
-  }
+  const model::Muscle& m = rig.muscles[static_cast<size_t>(muscle)];
+  setMuscle(muscle, model::withHandleMoved(m, handle, position),
+            tr("Move %1 %2").arg(QString::fromStdString(m.name), tr(model::muscleHandleName(handle))), mergeId);
 }
 
-void MuscleListPanel::addMuscle()
+void MuscleListPanel::addMuscle(model::MuscleKind kind)
 {
   model::Rig rig = session_.face().rig;
   const auto& rest = session_.face().mesh.restPositions();
-  // At the front of the face, pulling back and up a little: a starting point to drag from.
+  // At the front of the face: a starting point to drag from.
   Eigen::Vector3f front = Eigen::Vector3f::Zero();
   float size = 1.0f;
   if (rest.cols() > 0)
@@ -302,18 +274,46 @@ void MuscleListPanel::addMuscle()
     front = {0.5f * (lo.x() + hi.x()), 0.5f * (lo.y() + hi.y()), hi.z()};
   }
   model::Muscle m;
+  m.kind = kind;
   int n = static_cast<int>(rig.muscles.size()) + 1;
+  const std::string stem = kind == model::MuscleKind::Sphincter ? "Sphincter_"
+                           : kind == model::MuscleKind::Sheet   ? "Sheet_"
+                                                                : "Muscle_";
   do
   {
-    m.name = "Muscle_" + std::to_string(n++);
+    m.name = stem + std::to_string(n++);
   } while (rig.findMuscle(m.name) >= 0 || model::PrimitiveSet::isReservedName(m.name));
-  m.head = front;
-  m.tail = front + Eigen::Vector3f(0, 0.08f * size, -0.12f * size);
-  m.falloffStart = 0.05f * size;
-  m.falloffEnd = 0.15f * size;
-  m.zoneDegrees = 30;
+  switch (kind)
+  {
+    case model::MuscleKind::Linear: // pulling back and up a little
+      m.head = front;
+      m.tail = front + Eigen::Vector3f(0, 0.08f * size, -0.12f * size);
+      m.falloffStart = 0.05f * size;
+      m.falloffEnd = 0.15f * size;
+      m.zoneDegrees = 30;
+      break;
+    case model::MuscleKind::Sphincter: // a ring facing the viewer, wider than tall, as a mouth's
+      m.sphincter.centre = front - Eigen::Vector3f(0, 0, 0.02f * size);
+      m.sphincter.axis = Eigen::Vector3f::UnitX();
+      m.sphincter.normal = Eigen::Vector3f::UnitZ();
+      m.sphincter.semiAxisX = 0.08f * size;
+      m.sphincter.semiAxisY = 0.05f * size;
+      m.sphincter.depth = 0.06f * size;
+      break;
+    case model::MuscleKind::Sheet: // attached above, fibres running down, as the frontalis'
+      m.sheet.origin = front + Eigen::Vector3f(0, 0.1f * size, -0.02f * size);
+      m.sheet.fibre = -Eigen::Vector3f::UnitY();
+      m.sheet.normal = Eigen::Vector3f::UnitZ();
+      m.sheet.width = 0.15f * size;
+      m.sheet.length = 0.1f * size;
+      m.sheet.depth = 0.06f * size;
+      m.sheet.falloffAlong = 0.6f * m.sheet.length;
+      m.sheet.falloffAcross = 0.25f * m.sheet.width;
+      break;
+  }
   rig.muscles.push_back(m);
-  session_.setRig(std::move(rig), tr("Add muscle %1").arg(QString::fromStdString(m.name)));
+  session_.setRig(std::move(rig),
+                  tr("Add %1 muscle %2").arg(model::muscleKindName(kind), QString::fromStdString(m.name)));
   selectMuscle(static_cast<int>(session_.face().rig.muscles.size()) - 1);
 }
 

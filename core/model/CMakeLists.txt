@@ -17,6 +17,7 @@ add_library(mien_model STATIC
   mesh/TriangleMesh.cpp
   rig/Face.cpp
   rig/Muscle.cpp
+  rig/MuscleShapes.cpp
   rig/SheetMuscle.cpp
   rig/SphincterMuscle.cpp
   rig/Primitive.cpp

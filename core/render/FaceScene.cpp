@@ -108,7 +108,7 @@ void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
 {
   for (vtkActor* actor :
        {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(), impl_->silhouetteActor.Get(),
-        impl_->muscleActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get()})
+        impl_->muscleActor.Get(), impl_->muscleShapeActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get()})
   {
     renderer->AddActor(actor);
   }
@@ -143,9 +143,7 @@ void FaceScene::tagsChanged()
 void FaceScene::setSelectedMuscle(int muscle)
 {
   impl_->selectedMuscle = muscle;
-  // Only a linear muscle's cone and handles are drawn for now: a sphincter or sheet shows none.
-  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()) &&
-      impl_->face.rig.muscles[static_cast<size_t>(muscle)].kind == model::MuscleKind::Linear)
+  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()))
   {
     impl_->highlight.show(impl_->face.rig.muscles[static_cast<size_t>(muscle)], 0.012 * impl_->size);
   }
@@ -176,14 +174,9 @@ void FaceScene::setPose(const model::PosedFace& posed, const model::PrimitiveVal
   {
     impl_->rightEye.update(posed.rightEyePositions, posed.rightEyeNormals);
   }
+  impl_->setMuscleContractions(values);
   const model::PrimitiveLayout layout(impl_->face.rig);
   const bool complete = values.size() == static_cast<size_t>(layout.size());
-  auto* contraction = vtkFloatArray::SafeDownCast(impl_->muscles->GetPointData()->GetScalars());
-  for (vtkIdType i = 0; complete && i < contraction->GetNumberOfTuples() && i < layout.muscleCount(); ++i)
-  {
-    contraction->SetValue(i, values[static_cast<size_t>(layout.ofMuscle(static_cast<int>(i)))]);
-  }
-  contraction->Modified();
   if (impl_->display.showTags)
   {
     impl_->updateTags();

@@ -5,6 +5,7 @@
 // Glyphs go through vtkGlyph3DMapper: one actor per kind, not one per item.
 
 #include "model/rig/Face.h"
+#include "model/rig/MuscleShapes.h"
 #include "model/rig/Primitive.h"
 #include "render/DisplaySettings.h"
 
@@ -25,14 +26,17 @@ struct Pick
     Vertex,     // a skin vertex (`index`); `tag` is the first tag holding it, or -1
     MuscleHead, // a muscle's head handle (`index` is the muscle)
     MuscleTail,
-    Pivot, // a rig pivot handle (`pivot`)
+    MuscleShape, // a handle of the selected sphincter or sheet (`index` the muscle, `handle` which)
+    Pivot,       // a rig pivot handle (`pivot`)
   };
   Kind kind = Kind::None;
   int index = -1;
   int tag = -1;
-  model::Pivot pivot = model::Pivot::JawHinge;            // Pivot only
-  Eigen::Vector3f position = Eigen::Vector3f::Zero();     // the hit point on the posed skin (Vertex only)
-  Eigen::Vector3f restPosition = Eigen::Vector3f::Zero(); // the same point of the rest shape
+  model::MuscleHandle handle = model::MuscleHandle::Head;   // the three muscle kinds
+  Eigen::Vector3f handlePosition = Eigen::Vector3f::Zero(); // where that handle is
+  model::Pivot pivot = model::Pivot::JawHinge;              // Pivot only
+  Eigen::Vector3f position = Eigen::Vector3f::Zero();       // the hit point on the posed skin (Vertex only)
+  Eigen::Vector3f restPosition = Eigen::Vector3f::Zero();   // the same point of the rest shape
 };
 
 class FaceScene
@@ -55,7 +59,8 @@ public:
   // The rig's muscles or the tag set changed (edited in the workstation): glyphs follow.
   void rigChanged();
   void tagsChanged();
-  // The muscle editor's selection: its zone, fall-off rings and handles are drawn; -1 for none.
+  // The muscle editor's selection: its region of influence, fall-off and handles are drawn (a
+  // linear muscle's cone and rings, a sphincter's ellipse, a sheet's rectangle); -1 for none.
   void setSelectedMuscle(int muscle);
   int selectedMuscle() const;
   // Handles for the rig's pivots that are placed by dragging: the jaw hinge, the lids and the

@@ -78,8 +78,13 @@ struct FaceScene::Impl
   Ptr<vtkPolyDataSilhouette> silhouette = Ptr<vtkPolyDataSilhouette>::New();
   Ptr<vtkActor> silhouetteActor = Ptr<vtkActor>::New();
 
-  Ptr<vtkPolyData> muscles = Ptr<vtkPolyData>::New();
+  Ptr<vtkPolyData> muscles = Ptr<vtkPolyData>::New(); // linear muscles' arrows (a point each)
   Ptr<vtkActor> muscleActor = Ptr<vtkActor>::New();
+  // Sphincters' rims and spokes and sheets' rectangles and fibres, as lines: one cell per line,
+  // coloured by its muscle's contraction (shapeCellMuscle: cell -> muscle index).
+  Ptr<vtkPolyData> muscleShapes = Ptr<vtkPolyData>::New();
+  Ptr<vtkActor> muscleShapeActor = Ptr<vtkActor>::New();
+  std::vector<int> shapeCellMuscle;
   Ptr<vtkActor> normalActor = Ptr<vtkActor>::New();
   Ptr<vtkPolyData> tags = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> tagActor = Ptr<vtkActor>::New();
@@ -113,7 +118,9 @@ struct FaceScene::Impl
   void buildPivots();
   void updatePivotData();
   void updateMuscleData();
+  void updateMuscleShapeData();
   void buildMuscles();
+  void setMuscleContractions(const model::PrimitiveValues& values);
   double meanEdgeLength() const;
   void buildNormals();
   void buildTags();

@@ -1,9 +1,12 @@
 #pragma once
-// What the muscle editor shows for the selected muscle: the cone of its zone of influence out
-// to the fall-off end, the rings where the fall-off starts and ends (the cone meets the spheres
-// of those radii about the tail), and the head and tail handles the user drags.
+// What the muscle editor shows for the selected muscle. A linear muscle: the cone of its zone of
+// influence out to the fall-off end, the rings where the fall-off starts and ends (the cone meets
+// the spheres of those radii about the tail), and the head and tail handles the user drags. A
+// sphincter or sheet: its region filled (the ellipse, the rectangle), its outline with the fibres,
+// the fall-off starts and the faces of the depth slab as lines, and its handles
+// (model::muscleHandles: centre and axes, origin, fibre end and corners).
 
-#include "model/rig/LinearMuscle.h"
+#include "model/rig/Muscle.h"
 
 #include <vtkSmartPointer.h>
 

@@ -294,6 +294,7 @@ void FaceScene::Impl::applyVisibility()
   leftEyeActor->SetVisibility(display.showLeftEye && !face.leftEye.empty());
   rightEyeActor->SetVisibility(display.showRightEye && !face.rightEye.empty());
   muscleActor->SetVisibility(display.showMuscles && !face.rig.muscles.empty());
+  muscleShapeActor->SetVisibility(display.showMuscles && !shapeCellMuscle.empty());
   normalActor->SetVisibility(display.showNormals);
   tagActor->SetVisibility(display.showTags && tags->GetNumberOfPoints() > 0);
 }

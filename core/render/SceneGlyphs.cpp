@@ -2,11 +2,16 @@
 // built once and refreshed from the rig and tag set as they change (see FaceSceneImpl.h).
 #include "render/FaceSceneImpl.h"
 
+#include "model/rig/MuscleShapes.h"
+
 #include <vtkArrowSource.h>
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCubeSource.h>
 #include <vtkLineSource.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
+#include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkSphereSource.h>
 
@@ -60,13 +65,11 @@ void FaceScene::Impl::updateMuscleData()
   for (vtkIdType i = 0; i < m; ++i)
   {
     const model::Muscle& muscle = face.rig.muscles[static_cast<size_t>(i)];
-    // Only linear muscles have an arrow for now; a sphincter or sheet keeps its slot (the
-    // contraction colours are by muscle index) as an arrow of no length at its centre, which
-    // draws nothing.
+    // An arrow for a linear muscle; a sphincter or sheet keeps its slot (the contraction
+    // colours are by muscle index) as an arrow of no length, which draws nothing: its lines
+    // are in muscleShapes.
     const bool linear = muscle.kind == model::MuscleKind::Linear;
-    const Eigen::Vector3f at = linear                                        ? muscle.tail
-                               : muscle.kind == model::MuscleKind::Sphincter ? muscle.sphincter.centre
-                                                                             : muscle.sheet.origin;
+    const Eigen::Vector3f at = linear ? muscle.tail : Eigen::Vector3f::Zero();
     points->SetPoint(i, at.x(), at.y(), at.z());
     const Eigen::Vector3f d = linear ? Eigen::Vector3f(muscle.head - muscle.tail) : Eigen::Vector3f::Zero();
     direction->SetTuple3(i, d.x(), d.y(), d.z());
@@ -76,6 +79,69 @@ void FaceScene::Impl::updateMuscleData()
   muscles->GetPointData()->AddArray(direction);
   muscles->GetPointData()->SetScalars(contraction);
   muscles->Modified();
+  updateMuscleShapeData();
+}
+
+// The rim and the pull of each sphincter and sheet (model::muscleOutline), a line cell each.
+void FaceScene::Impl::updateMuscleShapeData()
+{
+  auto points = Ptr<vtkPoints>::New();
+  auto lines = Ptr<vtkCellArray>::New();
+  shapeCellMuscle.clear();
+  for (size_t i = 0; i < face.rig.muscles.size(); ++i)
+  {
+    const model::Muscle& muscle = face.rig.muscles[i];
+    if (muscle.kind == model::MuscleKind::Linear)
+    {
+      continue;
+    }
+    const model::MuscleOutline outline = model::muscleOutline(muscle);
+    for (const auto* group : {&outline.rims, &outline.fibres})
+    {
+      for (const std::vector<Eigen::Vector3f>& line : *group)
+      {
+        lines->InsertNextCell(static_cast<vtkIdType>(line.size()));
+        for (const Eigen::Vector3f& p : line)
+        {
+          lines->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), p.z()));
+        }
+        shapeCellMuscle.push_back(static_cast<int>(i));
+      }
+    }
+  }
+  Ptr<vtkFloatArray> contraction;
+  contraction.TakeReference(floatArray("contraction", 1, static_cast<vtkIdType>(shapeCellMuscle.size())));
+  contraction->FillValue(0.0f);
+  muscleShapes->SetPoints(points);
+  muscleShapes->SetLines(lines);
+  muscleShapes->GetCellData()->SetScalars(contraction);
+  muscleShapes->Modified();
+}
+
+// The glyphs' colours: each muscle's contraction in `values` (a complete set for this rig).
+void FaceScene::Impl::setMuscleContractions(const model::PrimitiveValues& values)
+{
+  const model::PrimitiveLayout layout(face.rig);
+  if (values.size() != static_cast<size_t>(layout.size()))
+  {
+    return;
+  }
+  const auto valueOf = [&](int muscle) { return values[static_cast<size_t>(layout.ofMuscle(muscle))]; };
+  auto* arrows = vtkFloatArray::SafeDownCast(muscles->GetPointData()->GetScalars());
+  for (vtkIdType i = 0; i < arrows->GetNumberOfTuples() && i < layout.muscleCount(); ++i)
+  {
+    arrows->SetValue(i, valueOf(static_cast<int>(i)));
+  }
+  arrows->Modified();
+  auto* shapes = vtkFloatArray::SafeDownCast(muscleShapes->GetCellData()->GetScalars());
+  for (size_t cell = 0; cell < shapeCellMuscle.size(); ++cell)
+  {
+    if (shapeCellMuscle[cell] < layout.muscleCount())
+    {
+      shapes->SetValue(static_cast<vtkIdType>(cell), valueOf(shapeCellMuscle[cell]));
+    }
+  }
+  shapes->Modified();
 }
 
 void FaceScene::Impl::buildMuscles()
@@ -104,6 +170,20 @@ void FaceScene::Impl::buildMuscles()
   mapper->SetLookupTable(lut);
   muscleActor->SetMapper(mapper);
   muscleActor->GetProperty()->SetAmbient(0.3);
+
+  // The sphincters and sheets: their lines in the arrows' colours, drawn over the skin they lie
+  // on (a little towards the camera, so the skin does not hide them where they touch it).
+  auto shapeMapper = Ptr<vtkPolyDataMapper>::New();
+  shapeMapper->SetInputData(muscleShapes);
+  shapeMapper->SetScalarModeToUseCellData();
+  shapeMapper->SetScalarRange(0.0, 2.0);
+  shapeMapper->SetLookupTable(lut);
+  shapeMapper->SetResolveCoincidentTopologyToPolygonOffset();
+  shapeMapper->SetRelativeCoincidentTopologyLineOffsetParameters(0, -8);
+  muscleShapeActor->SetMapper(shapeMapper);
+  muscleShapeActor->GetProperty()->SetLineWidth(2.5f);
+  muscleShapeActor->GetProperty()->LightingOff();
+  muscleShapeActor->PickableOff();
 }
 
 // Normals are drawn about two edges long, so they stay readable on any mesh density.

@@ -49,27 +49,31 @@ Pick FaceScene::Impl::pickPivot(vtkRenderer* renderer, double x, double y, doubl
 Pick FaceScene::Impl::pickMuscleHandle(vtkRenderer* renderer, double x, double y, double handlePixels) const
 {
   Pick result;
-  // Handles of every muscle when they are shown, else of the selected one (its handles are drawn).
+  // A linear muscle's head and tail when the muscles are shown (the arrows end there) or it is
+  // selected; a sphincter's or sheet's handles when it is selected (only then are they drawn).
   const int selected = selectedMuscle;
-  if (display.showMuscles || selected >= 0)
+  double best = handlePixels * handlePixels;
+  for (size_t m = 0; m < face.rig.muscles.size(); ++m)
   {
-    double best = handlePixels * handlePixels;
-    for (size_t m = 0; m < face.rig.muscles.size(); ++m)
+    const model::Muscle& muscle = face.rig.muscles[m];
+    const bool isSelected = static_cast<int>(m) == selected;
+    const bool linear = muscle.kind == model::MuscleKind::Linear;
+    if (!(isSelected || (linear && display.showMuscles)))
     {
-      const model::Muscle& muscle = face.rig.muscles[m];
-      if ((!display.showMuscles && static_cast<int>(m) != selected) || muscle.kind != model::MuscleKind::Linear)
+      continue;
+    }
+    for (const model::MuscleHandlePoint& handle : model::muscleHandles(muscle))
+    {
+      const double distance = squaredDisplayDistance(renderer, handle.position, x, y);
+      if (distance < best)
       {
-        continue; // a sphincter or sheet has no head and tail handles (its own are not drawn yet)
-      }
-      for (const auto& [point, kind] :
-           {std::pair{muscle.head, Pick::Kind::MuscleHead}, std::pair{muscle.tail, Pick::Kind::MuscleTail}})
-      {
-        const double distance = squaredDisplayDistance(renderer, point, x, y);
-        if (distance < best)
-        {
-          best = distance;
-          result = {kind, static_cast<int>(m), -1};
-        }
+        best = distance;
+        const Pick::Kind kind = !linear                                    ? Pick::Kind::MuscleShape
+                                : handle.role == model::MuscleHandle::Head ? Pick::Kind::MuscleHead
+                                                                           : Pick::Kind::MuscleTail;
+        result = {kind, static_cast<int>(m), -1};
+        result.handle = handle.role;
+        result.handlePosition = handle.position;
       }
     }
   }
