@@ -9,6 +9,7 @@ target_link_libraries(mien_app_common PUBLIC mien::model mien::plugins_builtin)
 mien_set_warnings(mien_app_common)
 
 add_library(mien_cli STATIC
+  cli/AnalyzeCommand.cpp
   cli/DatasetCommand.cpp
   cli/ExportCommand.cpp
   cli/ImageSize.cpp

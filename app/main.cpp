@@ -15,7 +15,7 @@ namespace
 
 bool isSubcommand(const char* word)
 {
-  for (const char* name : {"info", "export", "render", "plugins", "import-check", "dataset"})
+  for (const char* name : {"info", "export", "render", "plugins", "import-check", "dataset", "analyze"})
   {
     if (std::strcmp(word, name) == 0)
     {
@@ -39,7 +39,8 @@ int runCommandLine(int argc, char** argv)
   app.require_subcommand(1);
   std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),        mien::cli::addExportCommand(app),
                                          mien::cli::addRenderCommand(app),      mien::cli::addPluginsCommand(app),
-                                         mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app)};
+                                         mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
+                                         mien::cli::addAnalyzeCommand(app)};
   try
   {
     app.parse(argc, argv);

@@ -14,6 +14,7 @@ add_executable(mien_model_tests
   BadInputTest.cpp
   ClipTest.cpp
   CurveTest.cpp
+  ExpressionFitTest.cpp
   ExpressionTest.cpp
   HeadGeneratorTest.cpp
   LimitsTest.cpp

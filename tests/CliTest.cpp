@@ -1,5 +1,6 @@
 // The `mien` program as a user runs it: info and export, and their errors.
 
+#include "model/base/AtomicFile.h"
 #include "model/base/FileFormatError.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
@@ -380,6 +381,52 @@ TEST_F(Cli, PluginsListEachFormatsOptions)
   EXPECT_NE(r.output.find("      --write-option normals=false  (bool) Also write the posed vertex normals (vn)\n"),
             std::string::npos)
     << r.output;
+}
+
+// `mien analyze`: an expression exported as a posed mesh and analysed back lands in the library
+// as an expression that poses the face the same way; a target of another mesh writes nothing.
+TEST_F(Cli, AnalyzeFindsAnExportedExpressionAgainAndKeepsIt)
+{
+  const model::Expression& expression = document_.library.expressions().front();
+  const fs::path target = dir_ / "target.obj";
+  const RunResult exported =
+    run("export " + project_.string() + " --face-only -e \"" + expression.name + "\" -o " + target.string());
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  const fs::path out = dir_ / "fitted.mien";
+  const fs::path report = dir_ / "fit.csv";
+  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " --name Fitted -o " +
+                          out.string() + " --report " + report.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("explained   100.00%"), std::string::npos) << r.output;
+  const model::Document fitted = model::loadProject(out).document;
+  const model::Expression* kept = fitted.library.find("Fitted");
+  ASSERT_NE(kept, nullptr);
+  const model::PrimitiveSet set(fitted.face.rig);
+  model::PosedFace want;
+  model::PosedFace got;
+  model::PoseEvaluator::evaluateReference(fitted.face, model::toValues(expression, set), want);
+  model::PoseEvaluator::evaluateReference(fitted.face, model::toValues(*kept, set), got);
+  const Eigen::Matrix3Xf& rest = fitted.face.mesh.restPositions();
+  const float size = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+  EXPECT_LT((got.positions - want.positions).colwise().norm().maxCoeff(), 1e-3f * size);
+  ASSERT_TRUE(fs::exists(report));
+  EXPECT_EQ(model::readFile(report, 1 << 20).rfind("shape,rms,max,explained", 0), 0u);
+}
+
+TEST_F(Cli, AnalyzeRefusesATargetOfAnotherMeshAndWritesNothing)
+{
+  const fs::path target = dir_ / "triangle.obj";
+  std::FILE* f = std::fopen(target.string().c_str(), "w");
+  std::fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
+  std::fclose(f);
+  const fs::path out = dir_ / "never.mien";
+  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("triangle.obj: 3 vertices; the face has"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const RunResult mask = run("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
+  EXPECT_EQ(mask.exitCode, 1);
+  EXPECT_NE(mask.output.find("--mask nose: no tag of that name"), std::string::npos) << mask.output;
 }
 
 } // namespace

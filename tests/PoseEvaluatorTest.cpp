@@ -2,6 +2,7 @@
 // vertex order or what was evaluated before.
 
 #include "model/pose/PoseEvaluator.h"
+#include "model/generator/DefaultFace.h"
 #include "model/pose/Simd.h"
 #include "support/SyntheticFace.h"
 
@@ -298,6 +299,31 @@ TEST(PoseEvaluator, RejectsAPoseOfTheWrongSize)
   const Face face = testing::makeSyntheticFace({.targetVertices = 500});
   PosedFace posed;
   EXPECT_THROW(PoseEvaluator(face).evaluate(PrimitiveValues(3, 0.0f), posed), std::invalid_argument);
+}
+
+// The default face has what the synthetic one lacks (sphincters acting after the linear muscles,
+// large jaw and lid tags): one primitive stepped after another, as the expression fit does, must
+// still give what a fresh evaluator gives.
+TEST(PoseEvaluator, TheDefaultFaceDoesNotDependOnThePreviousPoseEither)
+{
+  HeadParameters parameters;
+  parameters.triangles = 6000;
+  const Document document = defaultDocument(parameters);
+  const Face& face = document.face;
+  const PrimitiveSet set(face.rig);
+  const PrimitiveValues anger = toValues(*document.library.find("Anger"), set);
+  PosedFace fresh;
+  PoseEvaluator(face).evaluate(anger, fresh);
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  for (int i = 0; i < set.size(); ++i)
+  {
+    PrimitiveValues stepped = anger;
+    stepped[static_cast<size_t>(i)] += 0.01f * (set[i].usualMax - set[i].usualMin);
+    evaluator.evaluate(stepped, posed);
+    evaluator.evaluate(anger, posed);
+    ASSERT_TRUE(bitwiseEqual(posed.positions, fresh.positions)) << "after a step of " << set[i].name;
+  }
 }
 
 } // namespace

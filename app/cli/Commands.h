@@ -17,5 +17,6 @@ Runner addRenderCommand(CLI::App& app);
 Runner addPluginsCommand(CLI::App& app);
 Runner addImportCheckCommand(CLI::App& app);
 Runner addDatasetCommand(CLI::App& app);
+Runner addAnalyzeCommand(CLI::App& app);
 
 } // namespace mien::cli

@@ -59,9 +59,10 @@ struct StartOptions
 // (--help, --version, an error).
 std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options)
 {
-  CLI::App cli{"Mien: facial expressions with simulated muscles. With no subcommand, opens the workstation.\n"
-               "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, plugins.",
-               "mien"};
+  CLI::App cli{
+    "Mien: facial expressions with simulated muscles. With no subcommand, opens the workstation.\n"
+    "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, dataset, analyze, plugins, import-check.",
+    "mien"};
   cli.set_version_flag("--version", std::string("mien ") + version());
   cli.add_option("FILE", options.file, "A project or anything an importer reads (default: the built-in face)");
   cli.add_option("--importer", options.importer, "Read FILE with this importer");

@@ -28,6 +28,7 @@ add_library(mien_model STATIC
   animation/DatasetSampler.cpp
   animation/Expression.cpp
   animation/RandomExpression.cpp
+  analysis/ExpressionFit.cpp
   pose/BlockOrder.cpp
   pose/MorphTargets.cpp
   pose/MuscleLanes.cpp

@@ -130,6 +130,7 @@ TEST_F(MuscleKindsEditing, ASheetIsAddedEditedRefusedMirroredAndDeletedInUndoSte
   EXPECT_EQ(window->muscleEditor()->selectedMuscle(), sheet);
   EXPECT_EQ(window->muscleEditor()->table()->item(sheet, 2)->text(), "sheet");
   EXPECT_EQ(field<QLabel>("muscleKind")->text(), "sheet");
+  window->grab().save(MIEN_TEST_OUTPUT_DIR "/sheet-editor.png"); // left to look at: the sheet's page
 
   // A field: the sheet's width, one undo step.
   const float width = rig().muscles.back().sheet.width;

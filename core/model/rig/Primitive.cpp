@@ -16,7 +16,8 @@ std::string groupForMuscle(const std::string& name)
   std::transform(lower.begin(), lower.end(), lower.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (lower.find("frontalis") != std::string::npos || lower.find("corrugator") != std::string::npos ||
-      lower.find("corigator") != std::string::npos || lower.find("brow") != std::string::npos)
+      lower.find("corigator") != std::string::npos || lower.find("brow") != std::string::npos ||
+      lower.find("procerus") != std::string::npos || lower.find("supercilii") != std::string::npos)
   {
     return "brow";
   }
@@ -45,8 +46,9 @@ struct FixedPrimitive
 // Rotations about x (pitch) keep their sign under a left/right mirror; about y (yaw) they flip.
 constexpr std::array<FixedPrimitive, 9> fixedPrimitives{{
   {primnames::jaw, PrimitiveKind::Jaw, "jaw", 0, 30, primnames::jaw, 1},
-  {primnames::leftEyelid, PrimitiveKind::LeftEyelid, "eyelids", 0, 60, primnames::rightEyelid, 1},
-  {primnames::rightEyelid, PrimitiveKind::RightEyelid, "eyelids", 0, 60, primnames::leftEyelid, 1},
+  // Below 0 the upper lid rises above its rest (FACS AU5, the library's Fear and Surprise).
+  {primnames::leftEyelid, PrimitiveKind::LeftEyelid, "eyelids", -15, 60, primnames::rightEyelid, 1},
+  {primnames::rightEyelid, PrimitiveKind::RightEyelid, "eyelids", -15, 60, primnames::leftEyelid, 1},
   {primnames::leftEyeX, PrimitiveKind::LeftEyeX, "gaze", -30, 30, primnames::rightEyeX, 1},
   {primnames::leftEyeY, PrimitiveKind::LeftEyeY, "gaze", -30, 30, primnames::rightEyeY, -1},
   {primnames::rightEyeX, PrimitiveKind::RightEyeX, "gaze", -30, 30, primnames::leftEyeX, 1},

@@ -1,0 +1,310 @@
+// `mien analyze`: the primitive values with which the rig of FILE (or the default face)
+// reproduces a target shape (model/analysis/ExpressionFit.h), printed with the residuals; with
+// -o, kept as a library expression of the document. --target-dir fits every mesh in a folder, one
+// expression each, with a table of residuals (also as CSV with --report).
+
+#include "cli/Commands.h"
+
+#include "cli/InputOptions.h"
+#include "common/DocumentLoader.h"
+#include "model/analysis/ExpressionFit.h"
+#include "model/base/AtomicFile.h"
+#include "model/formats/ProjectFile.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+#include <memory>
+#include <set>
+#include <sstream>
+
+namespace mien::cli
+{
+
+namespace
+{
+
+namespace fs = std::filesystem;
+
+struct AnalyzeOptions
+{
+  InputOptions input;
+  std::string target;
+  std::string targetDir;
+  std::string mask;
+  std::string name;
+  std::string output;
+  std::string report;
+  std::vector<std::string> free;
+  std::vector<std::string> bounds;
+  float neutral = 1e-6f;
+  float l1 = 0.0f;
+};
+
+// The target's skin positions, as a posed copy of FILE's mesh: the same vertex count (or the
+// face's followed by its eyeballs', as `mien export` writes them) and, where the target has
+// triangles, the same ones.
+Eigen::Matrix3Xf readTarget(const fs::path& path, const model::Face& face)
+{
+  const model::LoadedProject loaded = app::loadDocument(path);
+  const model::TriangleMesh& mesh = loaded.document.face.mesh;
+  const int n = face.mesh.vertexCount();
+  const int eyes = face.leftEye.vertexCount() + face.rightEye.vertexCount();
+  const int count = mesh.vertexCount();
+  if (count != n && !(eyes > 0 && count == n + eyes))
+  {
+    throw std::runtime_error(path.string() + ": " + std::to_string(count) + " vertices; the face has " +
+                             std::to_string(n) +
+                             " (a posed copy of the same mesh is needed: the same vertices in the same order)");
+  }
+  if (mesh.triangleCount() >= face.mesh.triangleCount() &&
+      mesh.triangles().leftCols(face.mesh.triangleCount()) != face.mesh.triangles())
+  {
+    throw std::runtime_error(
+      path.string() + ": its triangles are not the face's: the vertices are in another order or the mesh differs");
+  }
+  return mesh.restPositions().leftCols(n);
+}
+
+std::map<std::string, std::pair<float, float>> parseBounds(const std::vector<std::string>& items)
+{
+  std::map<std::string, std::pair<float, float>> bounds;
+  for (const std::string& item : items)
+  {
+    const size_t eq = item.find('=');
+    const size_t colon = item.find(':', eq == std::string::npos ? 0 : eq);
+    if (eq == std::string::npos || colon == std::string::npos)
+    {
+      throw std::invalid_argument("--bound " + item + ": expected NAME=LOW:HIGH");
+    }
+    try
+    {
+      size_t used = 0;
+      const std::string low = item.substr(eq + 1, colon - eq - 1);
+      const std::string high = item.substr(colon + 1);
+      const float lo = std::stof(low, &used);
+      if (used != low.size())
+      {
+        throw std::invalid_argument(low);
+      }
+      const float hi = std::stof(high, &used);
+      if (used != high.size())
+      {
+        throw std::invalid_argument(high);
+      }
+      bounds[item.substr(0, eq)] = {lo, hi};
+    }
+    catch (const std::exception&)
+    {
+      throw std::invalid_argument("--bound " + item + ": expected NAME=LOW:HIGH with two numbers");
+    }
+  }
+  return bounds;
+}
+
+std::vector<float> maskWeights(const model::Face& face, const std::string& mask)
+{
+  const model::Tag* tag = face.tags.find(mask);
+  if (tag == nullptr)
+  {
+    std::string known;
+    for (const model::Tag& t : face.tags.tags())
+    {
+      known += (known.empty() ? "" : ", ") + t.name;
+    }
+    throw std::invalid_argument(
+      "--mask " + mask + ": no tag of that name (the face has: " + (known.empty() ? std::string("none") : known) + ")");
+  }
+  std::vector<float> weights(static_cast<size_t>(face.mesh.vertexCount()), 0.0f);
+  for (size_t i = 0; i < tag->vertices.size(); ++i)
+  {
+    weights[static_cast<size_t>(tag->vertices[i])] = tag->weights[i];
+  }
+  return weights;
+}
+
+void printFit(const std::string& target, const model::FitResult& fit, const model::PrimitiveSet& primitives)
+{
+  std::printf("target      %s\n", target.c_str());
+  std::printf("fit         %d iterations, %d poses evaluated%s\n", fit.iterations, fit.evaluations,
+              fit.converged ? ", converged" : (fit.cancelled ? ", cancelled" : ", stopped at the iteration limit"));
+  std::printf("residual    rms %.4g, max %.4g (%.3g%% and %.3g%% of the head's size %.4g)\n",
+              static_cast<double>(fit.rms), static_cast<double>(fit.max), 100.0 * fit.rms / fit.size,
+              100.0 * fit.max / fit.size, static_cast<double>(fit.size));
+  std::printf("explained   %.2f%% of the target's displacement (its rms %.4g)\n", 100.0 * fit.explained,
+              static_cast<double>(fit.targetRms));
+  std::printf("values\n");
+  for (int i = 0; i < primitives.size(); ++i)
+  {
+    const float value = fit.values[static_cast<size_t>(i)];
+    if (std::fabs(value - primitives[i].defaultValue) > 1e-4f)
+    {
+      std::printf("  %-32s %9.4f %s\n", primitives[i].name.c_str(), static_cast<double>(value),
+                  primitives[i].unit.c_str());
+    }
+  }
+  std::printf("regions (worst first)\n");
+  for (const model::FitRegion& region : fit.regions)
+  {
+    std::printf("  %-10s %6d points  rms %.4g  max %.4g\n", region.name.c_str(), region.points,
+                static_cast<double>(region.rms), static_cast<double>(region.max));
+  }
+  for (const model::FitConfusion& c : fit.confusable)
+  {
+    std::printf("cannot tell apart: %s and %s (they move the points alike, %.3f): their values may differ from "
+                "the ones that made the shape\n",
+                c.first.c_str(), c.second.c_str(), static_cast<double>(c.similarity));
+  }
+  if (!fit.unreached.empty())
+  {
+    std::string names;
+    for (const std::string& n : fit.unreached)
+    {
+      names += (names.empty() ? "" : ", ") + n;
+    }
+    std::printf("left at rest (they move none of the target's points): %s\n", names.c_str());
+  }
+}
+
+// The meshes of a folder an importer reads, by name.
+std::vector<fs::path> targetsIn(const fs::path& dir)
+{
+  if (!fs::is_directory(dir))
+  {
+    throw std::runtime_error(dir.string() + ": not a folder");
+  }
+  static const std::set<std::string> meshes{".obj", ".ply", ".off", ".stl"};
+  std::vector<fs::path> files;
+  for (const fs::directory_entry& entry : fs::directory_iterator(dir))
+  {
+    std::string ext = entry.path().extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (entry.is_regular_file() && meshes.count(ext) != 0)
+    {
+      files.push_back(entry.path());
+    }
+  }
+  std::sort(files.begin(), files.end());
+  if (files.empty())
+  {
+    throw std::runtime_error(dir.string() + ": no meshes (OBJ, PLY, OFF, STL) in it");
+  }
+  return files;
+}
+
+int runAnalyze(const AnalyzeOptions& options)
+{
+  if (options.target.empty() == options.targetDir.empty())
+  {
+    throw std::invalid_argument("give one of --target and --target-dir");
+  }
+  model::LoadedProject loaded = options.input.load();
+  model::Document& doc = loaded.document;
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
+  model::FitOptions fitOptions;
+  fitOptions.free = options.free;
+  fitOptions.bounds = parseBounds(options.bounds);
+  fitOptions.neutralWeight = options.neutral;
+  fitOptions.l1Weight = options.l1;
+  if (!options.mask.empty())
+  {
+    fitOptions.weights = maskWeights(doc.face, options.mask);
+  }
+  const std::vector<fs::path> targets =
+    options.targetDir.empty() ? std::vector<fs::path>{options.target} : targetsIn(options.targetDir);
+  if (!options.name.empty() && targets.size() > 1)
+  {
+    throw std::invalid_argument("--name names one expression; --target-dir makes one per file, named by it");
+  }
+  // Every target is read and fitted before anything is written: a bad one writes nothing.
+  struct Fitted
+  {
+    std::string name;
+    model::FitResult fit;
+  };
+  std::vector<Fitted> fitted;
+  for (const fs::path& path : targets)
+  {
+    model::FitTarget target;
+    target.positions = readTarget(path, doc.face);
+    Fitted f{options.name.empty() ? path.stem().string() : options.name,
+             model::fitExpression(doc.face, target, fitOptions)};
+    if (targets.size() == 1)
+    {
+      printFit(path.string(), f.fit, primitives);
+    }
+    fitted.push_back(std::move(f));
+  }
+  if (targets.size() > 1)
+  {
+    std::printf("%-24s %10s %10s %9s %6s\n", "shape", "rms", "max", "explained", "iter");
+    for (const Fitted& f : fitted)
+    {
+      std::printf("%-24s %10.4g %10.4g %8.2f%% %6d\n", f.name.c_str(), static_cast<double>(f.fit.rms),
+                  static_cast<double>(f.fit.max), 100.0 * f.fit.explained, f.fit.iterations);
+    }
+  }
+  if (!options.report.empty())
+  {
+    std::ostringstream csv;
+    csv << "shape,rms,max,explained,target_rms,iterations,converged,worst_region\n";
+    for (const Fitted& f : fitted)
+    {
+      csv << '"' << f.name << "\"," << f.fit.rms << ',' << f.fit.max << ',' << f.fit.explained << ',' << f.fit.targetRms
+          << ',' << f.fit.iterations << ',' << (f.fit.converged ? 1 : 0) << ','
+          << (f.fit.regions.empty() ? "" : f.fit.regions.front().name) << '\n';
+    }
+    model::writeFileAtomically(options.report, csv.str());
+  }
+  if (!options.output.empty())
+  {
+    for (const Fitted& f : fitted)
+    {
+      model::Expression expression = model::fromValues(f.name, f.fit.values, primitives);
+      expression.description = "analysed from " + f.name + " (rms " + std::to_string(f.fit.rms) + ")";
+      if (doc.library.find(f.name) != nullptr)
+      {
+        std::cerr << "warning: the library's expression \"" << f.name << "\" is replaced by the fit\n";
+        doc.library.replace(f.name, std::move(expression));
+      }
+      else
+      {
+        doc.library.add(std::move(expression));
+      }
+    }
+    model::saveProject(doc, options.output);
+    std::printf("wrote %s (%zu expression%s added to its library)\n", options.output.c_str(), fitted.size(),
+                fitted.size() == 1 ? "" : "s");
+  }
+  return 0;
+}
+
+} // namespace
+
+Runner addAnalyzeCommand(CLI::App& app)
+{
+  auto options = std::make_shared<AnalyzeOptions>();
+  CLI::App* command = app.add_subcommand(
+    "analyze", "Find the primitive values with which the rig reproduces a target shape (a posed copy of the same "
+               "mesh: same vertices, same order), print them with the residuals, and with -o keep them as a "
+               "library expression");
+  options->input.addTo(*command);
+  command->add_option("--target", options->target, "The shape to reproduce (OBJ, PLY, OFF, STL, ...)");
+  command->add_option("--target-dir", options->targetDir,
+                      "Fit every mesh in this folder, one expression each, named by its file");
+  command->add_option("--mask", options->mask, "Fit only the vertices of this tag (weighted by it)");
+  command->add_option("--name", options->name, "The expression's name (default: the target's file name)");
+  command->add_option("-o,--output", options->output, "Write the document with the fitted expression(s) (.mien)");
+  command->add_option("--report", options->report, "Write the residuals of each shape as CSV");
+  command->add_option("--free", options->free, "Fit only these primitives (the others stay at rest); repeatable")
+    ->delimiter(',');
+  command->add_option("--bound", options->bounds, "NAME=LOW:HIGH: bounds other than the usual range; repeatable");
+  command->add_option("--neutral", options->neutral, "The pull towards rest, relative to the target's displacement")
+    ->capture_default_str();
+  command->add_option("--l1", options->l1, "An L1 weight for sparse values, relative likewise")->capture_default_str();
+  return [command, options] { return command->parsed() ? runAnalyze(*options) : -1; };
+}
+
+} // namespace mien::cli

@@ -1,0 +1,220 @@
+// Expression analysis (model/analysis/ExpressionFit.h): the library's expressions analysed back
+// from their poses, shapes posed by values the fit is not told (with noise and a smooth warp), a
+// shape the rig cannot make, sparse points, masks, and targets that do not fit the face.
+#include "model/analysis/ExpressionFit.h"
+#include "model/generator/DefaultFace.h"
+#include "model/pose/PoseEvaluator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+namespace
+{
+
+using namespace mien::model;
+
+// The default face at a resolution that keeps the suite quick (the benchmark fits the full one).
+const Document& smallFace()
+{
+  static const Document document = [] {
+    HeadParameters parameters;
+    parameters.triangles = 6000;
+    return defaultDocument(parameters);
+  }();
+  return document;
+}
+
+Eigen::Matrix3Xf posedBy(const Face& face, const PrimitiveValues& values)
+{
+  PosedFace posed;
+  PoseEvaluator::evaluateReference(face, values, posed);
+  return posed.positions;
+}
+
+float sizeOf(const Face& face)
+{
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  return (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+}
+
+TEST(ExpressionFit, EveryLibraryExpressionIsAnalysedBackToItsPose)
+{
+  const Face& face = smallFace().face;
+  const PrimitiveSet primitives(face.rig);
+  const float size = sizeOf(face);
+  for (const Expression& expression : smallFace().library.expressions())
+  {
+    const PrimitiveValues values = toValues(expression, primitives);
+    FitTarget target;
+    target.positions = posedBy(face, values);
+    const FitResult fit = fitExpression(face, target);
+    // The pose matches within a thousandth of the head's size, even where values differ.
+    EXPECT_LT(fit.max, 1e-3f * size) << expression.name << ": rms " << fit.rms << ", max " << fit.max;
+    // Values, where the points tell them apart: within 2% of the usual range.
+    for (int i = 0; i < primitives.size(); ++i)
+    {
+      const std::string& name = primitives[i].name;
+      const bool confused = std::any_of(fit.confusable.begin(), fit.confusable.end(),
+                                        [&](const FitConfusion& c) { return c.first == name || c.second == name; });
+      const bool unreached = std::find(fit.unreached.begin(), fit.unreached.end(), name) != fit.unreached.end();
+      if (!confused && !unreached)
+      {
+        EXPECT_NEAR(fit.values[static_cast<size_t>(i)], values[static_cast<size_t>(i)],
+                    0.02f * (primitives[i].usualMax - primitives[i].usualMin))
+          << expression.name << ": " << name;
+      }
+    }
+    if (fit.targetRms > 0)
+    {
+      EXPECT_GT(fit.explained, 0.999f) << expression.name;
+    }
+    const Eigen::Matrix3Xf again = posedBy(face, fit.values);
+    EXPECT_LT((again - target.positions).colwise().norm().maxCoeff(), 1e-3f * size) << expression.name;
+  }
+}
+
+TEST(ExpressionFit, ValuesTheFitIsNotToldAreFoundWhereTheyAreIdentifiable)
+{
+  const Face& face = smallFace().face;
+  const PrimitiveSet primitives(face.rig);
+  PrimitiveValues values = primitives.defaults();
+  const auto set = [&](const char* name, float value) { values[static_cast<size_t>(*primitives.find(name))] = value; };
+  set("Left_Zygomatic_Major", 0.7f);
+  set("Right_Zygomatic_Major", 0.4f);
+  set("jaw", 8.0f);
+  set("left_eyelid", 0.3f);
+  FitTarget target;
+  target.positions = posedBy(face, values);
+  const FitResult fit = fitExpression(face, target);
+  const auto fitted = [&](const char* name) { return fit.values[static_cast<size_t>(*primitives.find(name))]; };
+  EXPECT_NEAR(fitted("Left_Zygomatic_Major"), 0.7f, 0.05f);
+  EXPECT_NEAR(fitted("Right_Zygomatic_Major"), 0.4f, 0.05f);
+  EXPECT_NEAR(fitted("jaw"), 8.0f, 0.2f);
+  EXPECT_NEAR(fitted("left_eyelid"), 0.3f, 0.05f);
+  EXPECT_LT(fit.rms, 1e-4f * fit.size);
+  // The gaze moves no skin: left at rest and said so.
+  EXPECT_NE(std::find(fit.unreached.begin(), fit.unreached.end(), "left_eye_x"), fit.unreached.end());
+}
+
+TEST(ExpressionFit, NoiseAndASmoothWarpStillGiveTheValues)
+{
+  const Face& face = smallFace().face;
+  const PrimitiveSet primitives(face.rig);
+  PrimitiveValues values = primitives.defaults();
+  values[static_cast<size_t>(*primitives.find("Left_Zygomatic_Major"))] = 0.6f;
+  values[static_cast<size_t>(*primitives.find("Right_Zygomatic_Major"))] = 0.6f;
+  FitTarget target;
+  target.positions = posedBy(face, values);
+  const float size = sizeOf(face);
+  std::mt19937 rng(7);
+  std::normal_distribution<float> noise(0.0f, 2e-4f * size);
+  for (Eigen::Index i = 0; i < target.positions.cols(); ++i)
+  {
+    const Eigen::Vector3f p = target.positions.col(i);
+    // A smooth warp: a slight swell of the whole head, more at the top.
+    const float swell = 1e-3f * std::sin(p.y() / size * 3.0f);
+    target.positions.col(i) += swell * p + Eigen::Vector3f(noise(rng), noise(rng), noise(rng));
+  }
+  const FitResult fit = fitExpression(face, target);
+  EXPECT_NEAR(fit.values[static_cast<size_t>(*primitives.find("Left_Zygomatic_Major"))], 0.6f, 0.08f);
+  EXPECT_NEAR(fit.values[static_cast<size_t>(*primitives.find("Right_Zygomatic_Major"))], 0.6f, 0.08f);
+  EXPECT_GT(fit.explained, 0.5f);
+}
+
+TEST(ExpressionFit, AShapeTheRigCannotMakeExplainsLittleAndStaysCalm)
+{
+  // A cheek puff: the cheeks pushed straight out, which no muscle of the rig does.
+  const Face& face = smallFace().face;
+  FitTarget target;
+  target.positions = face.mesh.restPositions();
+  const float size = sizeOf(face);
+  const Eigen::Vector3f left = face.rig.leftEyeCentre + Eigen::Vector3f(0.02f, -0.12f, 0.0f) * size;
+  for (const Eigen::Vector3f& cheek : {left, Eigen::Vector3f(-left.x(), left.y(), left.z())})
+  {
+    for (Eigen::Index i = 0; i < target.positions.cols(); ++i)
+    {
+      const float d = (target.positions.col(i) - cheek).norm() / (0.08f * size);
+      if (d < 1.0f)
+      {
+        const float out = 0.03f * size * 0.5f * (1.0f + std::cos(3.14159265f * d));
+        target.positions(0, i) += (cheek.x() > 0 ? 1.0f : -1.0f) * out;
+      }
+    }
+  }
+  const FitResult fit = fitExpression(face, target);
+  EXPECT_LT(fit.explained, 0.5f);
+  // Within the usual ranges: no wild pose.
+  const PrimitiveSet primitives(face.rig);
+  for (int i = 0; i < primitives.size(); ++i)
+  {
+    EXPECT_GE(fit.values[static_cast<size_t>(i)], primitives[i].usualMin) << primitives[i].name;
+    EXPECT_LE(fit.values[static_cast<size_t>(i)], primitives[i].usualMax) << primitives[i].name;
+  }
+  ASSERT_FALSE(fit.regions.empty());
+  EXPECT_EQ(fit.regions.front().name, "cheeks") << "the worst region is where the puff is";
+}
+
+TEST(ExpressionFit, SparsePointsAndAMaskFitOnlyWhatTheyHold)
+{
+  const Face& face = smallFace().face;
+  const PrimitiveSet primitives(face.rig);
+  PrimitiveValues values = primitives.defaults();
+  values[static_cast<size_t>(*primitives.find("jaw"))] = 10.0f;
+  const Eigen::Matrix3Xf posed = posedBy(face, values);
+  // Every 7th vertex, as a tracker's points.
+  FitTarget sparse;
+  for (int v = 0; v < face.mesh.vertexCount(); v += 7)
+  {
+    sparse.vertices.push_back(v);
+  }
+  sparse.positions.resize(3, static_cast<Eigen::Index>(sparse.vertices.size()));
+  for (size_t i = 0; i < sparse.vertices.size(); ++i)
+  {
+    sparse.positions.col(static_cast<Eigen::Index>(i)) = posed.col(sparse.vertices[i]);
+  }
+  FitOptions jawOnly;
+  jawOnly.free = {"jaw", "Left_Zygomatic_Major"};
+  const FitResult fit = fitExpression(face, sparse, jawOnly);
+  EXPECT_NEAR(fit.values[static_cast<size_t>(*primitives.find("jaw"))], 10.0f, 0.1f);
+  EXPECT_NEAR(fit.values[static_cast<size_t>(*primitives.find("Left_Zygomatic_Major"))], 0.0f, 0.02f);
+}
+
+TEST(ExpressionFit, TargetsThatDoNotFitTheFaceAreRefusedByName)
+{
+  const Face& face = smallFace().face;
+  const auto refusal = [&](const FitTarget& target, const FitOptions& options = {}) -> std::string {
+    try
+    {
+      fitExpression(face, target, options);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      return e.what();
+    }
+    return "(accepted)";
+  };
+  FitTarget wrongCount;
+  wrongCount.positions = Eigen::Matrix3Xf::Zero(3, 10);
+  EXPECT_NE(refusal(wrongCount).find("the target has 10 vertices"), std::string::npos) << refusal(wrongCount);
+  FitTarget nan;
+  nan.positions = face.mesh.restPositions();
+  nan.positions(1, 5) = std::nanf("");
+  EXPECT_NE(refusal(nan).find("target point 5"), std::string::npos);
+  FitTarget outOfRange;
+  outOfRange.vertices = {face.mesh.vertexCount()};
+  outOfRange.positions = Eigen::Matrix3Xf::Zero(3, 1);
+  EXPECT_NE(refusal(outOfRange).find("is not one of the face's"), std::string::npos);
+  FitTarget whole;
+  whole.positions = face.mesh.restPositions();
+  FitOptions empty;
+  empty.weights.assign(static_cast<size_t>(face.mesh.vertexCount()), 0.0f);
+  EXPECT_NE(refusal(whole, empty).find("the mask is empty"), std::string::npos);
+  FitOptions unknown;
+  unknown.free = {"Left_Nose_Wiggler"};
+  EXPECT_NE(refusal(whole, unknown).find("Left_Nose_Wiggler"), std::string::npos);
+}
+
+} // namespace
