@@ -10,6 +10,8 @@
 
 #include <benchmark/benchmark.h>
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 #include <memory>
 
@@ -53,5 +55,47 @@ void BM_ExpressionFit(benchmark::State& state)
 }
 // 30k triangles: the default face as it ships (14.9k vertices); 40k: about 20k vertices.
 BENCHMARK(BM_ExpressionFit)->ArgName("triangles")->Arg(30000)->Arg(40000)->Unit(benchmark::kMillisecond);
+
+// A 300-frame take (ten seconds at 30 fps: a smile rising and falling, the jaw opening, a blink),
+// fitted frame by frame with warm starts (the goal: under 30 s). Counters: poses per frame, the
+// worst frame's residual as a share of the head's size.
+void BM_SequenceFit(benchmark::State& state)
+{
+  const Document& document = defaultFaceOf(30000);
+  const Face& face = document.face;
+  const PrimitiveSet set(face.rig);
+  const auto at = [&](const char* name) { return static_cast<size_t>(*set.find(name)); };
+  std::vector<FitTarget> frames;
+  PosedFace posed;
+  for (int f = 0; f < 300; ++f)
+  {
+    const double t = f / 30.0;
+    PrimitiveValues values = set.defaults();
+    const auto smile = static_cast<float>(0.6 * (1.0 - std::cos(t * 1.3)));
+    values[at("Left_Zygomatic_Major")] = smile;
+    values[at("Right_Zygomatic_Major")] = smile;
+    values[at("jaw")] = static_cast<float>(8.0 * std::max(0.0, std::sin(t * 2.1)));
+    values[at("left_eyelid")] = values[at("right_eyelid")] = (f % 90 > 84) ? 40.0f : 0.0f;
+    PoseEvaluator::evaluateReference(face, values, posed);
+    frames.push_back({posed.positions, {}});
+  }
+  std::vector<FitResult> fits;
+  for (auto _ : state)
+  {
+    fits = fitSequence(face, frames, {}, 1e-4f);
+    benchmark::DoNotOptimize(fits.data());
+  }
+  int poses = 0;
+  float worst = 0;
+  for (const FitResult& fit : fits)
+  {
+    poses += fit.evaluations;
+    worst = std::max(worst, fit.rms / fit.size);
+  }
+  state.counters["frames"] = static_cast<double>(fits.size());
+  state.counters["poses_per_frame"] = static_cast<double>(poses) / static_cast<double>(fits.size());
+  state.counters["worst_rms_of_size"] = worst;
+}
+BENCHMARK(BM_SequenceFit)->Unit(benchmark::kSecond)->Iterations(1);
 
 } // namespace

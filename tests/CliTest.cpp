@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -427,6 +428,38 @@ TEST_F(Cli, AnalyzeRefusesATargetOfAnotherMeshAndWritesNothing)
   const RunResult mask = run("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
   EXPECT_EQ(mask.exitCode, 1);
   EXPECT_NE(mask.output.find("--mask nose: no tag of that name"), std::string::npos) << mask.output;
+}
+
+TEST_F(Cli, AnalyzeTurnsANumberedSequenceIntoAClip)
+{
+  ASSERT_FALSE(document_.clips.empty());
+  const model::Clip& take = document_.clips.front();
+  const fs::path frames = dir_ / "frames";
+  fs::create_directories(frames);
+  for (int f = 0; f < 6; ++f) // numbered so that name order is not frame order: 10 after 2
+  {
+    const double t = take.startTime() + (take.endTime() - take.startTime()) * f / 5.0;
+    const RunResult exported =
+      run("export " + project_.string() + " --face-only --clip \"" + take.name + "\" --time " + std::to_string(t) +
+          " -o " + (frames / ("f" + std::to_string(f == 5 ? 10 : f) + ".obj")).string());
+    ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  }
+  const fs::path out = dir_ / "take.mien";
+  const RunResult r = run("analyze " + project_.string() + " --sequence " + frames.string() +
+                          " --name Fitted --fps 5 --key-tolerance 0 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("6 frames at 5 fps (f0.obj first, f10.obj last)"), std::string::npos) << r.output;
+  const model::Document fitted = model::loadProject(out).document;
+  const auto clip =
+    std::find_if(fitted.clips.begin(), fitted.clips.end(), [](const model::Clip& c) { return c.name == "Fitted"; });
+  ASSERT_NE(clip, fitted.clips.end());
+  EXPECT_EQ(clip->fps, 5.0);
+  EXPECT_DOUBLE_EQ(clip->endTime(), 1.0); // 6 frames at 5 fps: 0 to 1 s
+  // Every curve of the take is found again.
+  for (const auto& [primitive, curve] : take.curves)
+  {
+    EXPECT_EQ(clip->curves.count(primitive), 1u) << primitive;
+  }
 }
 
 } // namespace

@@ -2,6 +2,7 @@
 // from their poses, shapes posed by values the fit is not told (with noise and a smooth warp), a
 // shape the rig cannot make, sparse points, masks, and targets that do not fit the face.
 #include "model/analysis/ExpressionFit.h"
+#include "model/analysis/SequenceClip.h"
 #include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
 
@@ -215,6 +216,93 @@ TEST(ExpressionFit, TargetsThatDoNotFitTheFaceAreRefusedByName)
   FitOptions unknown;
   unknown.free = {"Left_Nose_Wiggler"};
   EXPECT_NE(refusal(whole, unknown).find("Left_Nose_Wiggler"), std::string::npos);
+}
+
+} // namespace
+
+namespace
+{
+
+// A take of 30 frames (a smile rising and the jaw opening), fitted frame by frame: every frame's
+// pose matches, and warm starts with a reused Jacobian cost a fraction of fitting each alone.
+TEST(ExpressionFit, ASequenceIsFittedFrameByFrameFromTheFrameBefore)
+{
+  using namespace mien::model;
+  const Face& face = smallFace().face;
+  const PrimitiveSet primitives(face.rig);
+  std::vector<FitTarget> frames;
+  std::vector<PrimitiveValues> truth;
+  for (int f = 0; f < 30; ++f)
+  {
+    PrimitiveValues values = primitives.defaults();
+    const float t = static_cast<float>(f) / 29.0f;
+    values[static_cast<size_t>(*primitives.find("Left_Zygomatic_Major"))] = 1.2f * t;
+    values[static_cast<size_t>(*primitives.find("Right_Zygomatic_Major"))] = 1.2f * t;
+    values[static_cast<size_t>(*primitives.find("jaw"))] = 12.0f * t * t;
+    truth.push_back(values);
+    frames.push_back({posedBy(face, values), {}});
+  }
+  int seen = 0;
+  const std::vector<FitResult> fits = fitSequence(face, frames, {}, 1e-4f, [&](int frame) {
+    EXPECT_EQ(frame, seen++);
+    return true;
+  });
+  ASSERT_EQ(fits.size(), frames.size());
+  const float size = sizeOf(face);
+  int evaluations = 0;
+  for (size_t f = 0; f < fits.size(); ++f)
+  {
+    EXPECT_LT(fits[f].max, 1e-3f * size) << "frame " << f;
+    EXPECT_NEAR(fits[f].values[static_cast<size_t>(*primitives.find("jaw"))],
+                truth[f][static_cast<size_t>(*primitives.find("jaw"))], 0.3f)
+      << "frame " << f;
+    evaluations += fits[f].evaluations;
+  }
+  const int alone = fitExpression(face, frames[15]).evaluations;
+  EXPECT_LT(evaluations, 30 * alone / 3) << "warm starts and a reused Jacobian: " << evaluations << " poses against "
+                                         << alone << " for one frame alone";
+  // Stopped by the caller after frame 4.
+  const std::vector<FitResult> stopped = fitSequence(face, frames, {}, 0.0f, [](int frame) { return frame < 4; });
+  ASSERT_EQ(stopped.size(), 5u);
+  EXPECT_TRUE(stopped.back().cancelled);
+}
+
+} // namespace
+
+namespace
+{
+
+TEST(SequenceClip, KeysEveryFrameOrOnlyWhereTheLineNeedsThem)
+{
+  using namespace mien::model;
+  const PrimitiveSet primitives(smallFace().face.rig);
+  const size_t jaw = static_cast<size_t>(*primitives.find("jaw"));
+  const size_t smile = static_cast<size_t>(*primitives.find("Left_Zygomatic_Major"));
+  std::vector<PrimitiveValues> frames;
+  for (int f = 0; f < 60; ++f)
+  {
+    PrimitiveValues values = primitives.defaults();
+    values[jaw] = 0.5f * static_cast<float>(f); // a straight ramp
+    values[smile] = static_cast<float>(0.8 * std::sin(f / 10.0));
+    frames.push_back(values);
+  }
+  const Clip every = clipFromFrames("take", frames, primitives, 30.0);
+  EXPECT_EQ(every.fps, 30.0);
+  EXPECT_EQ(every.curves.size(), 2u) << "only the primitives that move";
+  EXPECT_EQ(every.curves.at("jaw").keys().size(), 60u);
+  const Clip reduced = clipFromFrames("take", frames, primitives, 30.0, 0.005);
+  EXPECT_EQ(reduced.curves.at("jaw").keys().size(), 2u) << "a straight line needs its ends only";
+  const size_t smileKeys = reduced.curves.at("Left_Zygomatic_Major").keys().size();
+  EXPECT_GT(smileKeys, 4u);
+  EXPECT_LT(smileKeys, 30u);
+  for (size_t f = 0; f < frames.size(); ++f) // within the tolerance of the range (2) at every frame
+  {
+    const PrimitiveValues at = reduced.evaluate(static_cast<double>(f) / 30.0, primitives, primitives.defaults());
+    EXPECT_NEAR(at[smile], frames[f][smile], 0.005 * 2 + 1e-6) << "frame " << f;
+    EXPECT_NEAR(at[jaw], frames[f][jaw], 1e-4) << "frame " << f;
+  }
+  EXPECT_THROW(clipFromFrames("none", {}, primitives, 30.0), std::invalid_argument);
+  EXPECT_THROW(clipFromFrames("take", frames, primitives, 0.0), std::invalid_argument);
 }
 
 } // namespace

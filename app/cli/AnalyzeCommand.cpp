@@ -8,10 +8,12 @@
 #include "cli/InputOptions.h"
 #include "common/DocumentLoader.h"
 #include "model/analysis/ExpressionFit.h"
+#include "model/analysis/SequenceClip.h"
 #include "model/base/AtomicFile.h"
 #include "model/formats/ProjectFile.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -32,6 +34,10 @@ struct AnalyzeOptions
   InputOptions input;
   std::string target;
   std::string targetDir;
+  std::string sequence;
+  double fps = 30.0;
+  float smoothness = 1e-4f;
+  double keyTolerance = 1e-3;
   std::string mask;
   std::string name;
   std::string output;
@@ -194,11 +200,95 @@ std::vector<fs::path> targetsIn(const fs::path& dir)
   return files;
 }
 
+// The number a frame's file name ends with ("take_0012.obj": 12), for ordering a sequence; -1
+// for a name without one.
+long frameNumber(const fs::path& path)
+{
+  const std::string stem = path.stem().string();
+  size_t end = stem.size();
+  while (end > 0 && !std::isdigit(static_cast<unsigned char>(stem[end - 1])))
+  {
+    --end;
+  }
+  size_t begin = end;
+  while (begin > 0 && std::isdigit(static_cast<unsigned char>(stem[begin - 1])))
+  {
+    --begin;
+  }
+  return begin == end ? -1 : std::stol(stem.substr(begin, std::min<size_t>(end - begin, 15)));
+}
+
+// --sequence: the numbered meshes of a folder, in frame order, fitted frame by frame into a clip.
+int runSequence(const AnalyzeOptions& options, model::Document& doc, const model::FitOptions& fitOptions)
+{
+  std::vector<fs::path> files = targetsIn(options.sequence);
+  std::stable_sort(files.begin(), files.end(),
+                   [](const fs::path& a, const fs::path& b) { return frameNumber(a) < frameNumber(b); });
+  std::vector<model::FitTarget> frames;
+  for (const fs::path& path : files) // every frame read and checked before the first is fitted
+  {
+    frames.push_back({readTarget(path, doc.face), {}});
+  }
+  const std::vector<model::FitResult> fits =
+    model::fitSequence(doc.face, frames, fitOptions, options.smoothness, [&](int frame) {
+      std::fprintf(stderr, "\rfitting frame %d of %zu", frame + 1, frames.size());
+      return true;
+    });
+  std::fprintf(stderr, "\n");
+  std::vector<model::PrimitiveValues> values;
+  float worstRms = 0;
+  float worstMax = 0;
+  float leastExplained = 1;
+  long poses = 0;
+  for (const model::FitResult& fit : fits)
+  {
+    values.push_back(fit.values);
+    worstRms = std::max(worstRms, fit.rms);
+    worstMax = std::max(worstMax, fit.max);
+    leastExplained = std::min(leastExplained, fit.explained);
+    poses += fit.evaluations;
+  }
+  const std::string name = options.name.empty() ? fs::path(options.sequence).filename().string() : options.name;
+  const model::PrimitiveSet primitives = doc.buildPrimitives();
+  model::Clip clip = model::clipFromFrames(name, values, primitives, options.fps, options.keyTolerance);
+  size_t keys = 0;
+  for (const auto& [primitive, curve] : clip.curves)
+  {
+    keys += curve.keys().size();
+  }
+  std::printf("sequence    %s: %zu frames at %g fps (%s first, %s last)\n", options.sequence.c_str(), fits.size(),
+              options.fps, files.front().filename().string().c_str(), files.back().filename().string().c_str());
+  std::printf("fit         %.1f poses evaluated per frame\n",
+              static_cast<double>(poses) / static_cast<double>(fits.size()));
+  std::printf("residual    worst frame: rms %.4g, max %.4g; least explained %.2f%%\n", static_cast<double>(worstRms),
+              static_cast<double>(worstMax), 100.0 * leastExplained);
+  std::printf("clip        \"%s\": %zu curves, %zu keys (a key kept where leaving it out would move its curve by "
+              "more than %g of the primitive's range)\n",
+              name.c_str(), clip.curves.size(), keys, options.keyTolerance);
+  if (!options.output.empty())
+  {
+    const auto same =
+      std::find_if(doc.clips.begin(), doc.clips.end(), [&](const model::Clip& c) { return c.name == name; });
+    if (same != doc.clips.end())
+    {
+      std::cerr << "warning: the clip \"" << name << "\" is replaced by the fitted one\n";
+      *same = std::move(clip);
+    }
+    else
+    {
+      doc.clips.push_back(std::move(clip));
+    }
+    model::saveProject(doc, options.output);
+    std::printf("wrote %s\n", options.output.c_str());
+  }
+  return 0;
+}
+
 int runAnalyze(const AnalyzeOptions& options)
 {
-  if (options.target.empty() == options.targetDir.empty())
+  if (int(!options.target.empty()) + int(!options.targetDir.empty()) + int(!options.sequence.empty()) != 1)
   {
-    throw std::invalid_argument("give one of --target and --target-dir");
+    throw std::invalid_argument("give one of --target, --target-dir and --sequence");
   }
   model::LoadedProject loaded = options.input.load();
   model::Document& doc = loaded.document;
@@ -211,6 +301,10 @@ int runAnalyze(const AnalyzeOptions& options)
   if (!options.mask.empty())
   {
     fitOptions.weights = maskWeights(doc.face, options.mask);
+  }
+  if (!options.sequence.empty())
+  {
+    return runSequence(options, doc, fitOptions);
   }
   const std::vector<fs::path> targets =
     options.targetDir.empty() ? std::vector<fs::path>{options.target} : targetsIn(options.targetDir);
@@ -294,8 +388,21 @@ Runner addAnalyzeCommand(CLI::App& app)
   command->add_option("--target", options->target, "The shape to reproduce (OBJ, PLY, OFF, STL, ...)");
   command->add_option("--target-dir", options->targetDir,
                       "Fit every mesh in this folder, one expression each, named by its file");
+  command->add_option("--sequence", options->sequence,
+                      "Fit the numbered meshes of this folder (frame order: the number ending each name) into a clip");
+  command->add_option("--fps", options->fps, "The sequence's frame rate")->capture_default_str();
+  command
+    ->add_option("--smoothness", options->smoothness,
+                 "A sequence frame's pull towards the frame before, relative to its displacement")
+    ->capture_default_str();
+  command
+    ->add_option("--key-tolerance", options->keyTolerance,
+                 "Keep a clip key where leaving it out would move its curve by more than this share of the "
+                 "primitive's range (0: every frame)")
+    ->capture_default_str();
   command->add_option("--mask", options->mask, "Fit only the vertices of this tag (weighted by it)");
-  command->add_option("--name", options->name, "The expression's name (default: the target's file name)");
+  command->add_option("--name", options->name,
+                      "The expression's name (default: the target's file name), or the clip's (default: the folder's)");
   command->add_option("-o,--output", options->output, "Write the document with the fitted expression(s) (.mien)");
   command->add_option("--report", options->report, "Write the residuals of each shape as CSV");
   command->add_option("--free", options->free, "Fit only these primitives (the others stay at rest); repeatable")

@@ -29,6 +29,7 @@ add_library(mien_model STATIC
   animation/Expression.cpp
   animation/RandomExpression.cpp
   analysis/ExpressionFit.cpp
+  analysis/SequenceClip.cpp
   pose/BlockOrder.cpp
   pose/MorphTargets.cpp
   pose/MuscleLanes.cpp

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
+#include <utility>
 
 namespace mien::model
 {
@@ -71,6 +72,8 @@ struct Regulariser
   double alpha;
   double beta;
   const Variables& v;
+  double gamma = 0;                          // the pull towards the previous frame's values
+  const PrimitiveValues* previous = nullptr; // null: no previous frame
 
   double cost(const PrimitiveValues& x) const
   {
@@ -79,6 +82,12 @@ struct Regulariser
     {
       const double z = (x[static_cast<size_t>(v.index[static_cast<size_t>(j)])] - v.neutral[j]) / v.range[j];
       c += alpha * z * z + beta * std::fabs(z);
+      if (previous != nullptr)
+      {
+        const auto at = static_cast<size_t>(v.index[static_cast<size_t>(j)]);
+        const double y = (x[at] - (*previous)[at]) / v.range[j];
+        c += gamma * y * y;
+      }
     }
     return c;
   }
@@ -90,6 +99,12 @@ struct Regulariser
       const double r = v.range[j];
       g[j] += alpha * z / r + 0.5 * beta * z / (r * (std::fabs(z) + l1Epsilon));
       h(j, j) += alpha / (r * r) + 0.5 * beta / (r * r * (std::fabs(z) + l1Epsilon));
+      if (previous != nullptr)
+      {
+        const auto at = static_cast<size_t>(v.index[static_cast<size_t>(j)]);
+        g[j] += gamma * (x[at] - (*previous)[at]) / (r * r);
+        h(j, j) += gamma / (r * r);
+      }
     }
   }
 };
@@ -202,18 +217,29 @@ float headSize(const Face& face)
   return size > 0 ? size : 1.0f;
 }
 
-} // namespace
-
-FitResult fitExpression(const Face& face, const FitTarget& target, const FitOptions& options)
+// What one frame of a sequence hands the next: its values (the next frame starts there and is
+// pulled towards them) and its Jacobian, reused as long as it leads downhill (a chord method:
+// frames a thirtieth of a second apart differ little, and a Jacobian costs a pose per primitive).
+struct Carry
 {
-  checkTarget(face, target, options);
-  const PrimitiveSet primitives(face.rig);
-  Variables v = freeVariables(primitives, options);
-  Problem problem(face);
+  bool valid = false;
+  PrimitiveValues previous;
+  Eigen::MatrixXd jacobian;
+  Eigen::MatrixXd gaussNewton;
+  std::vector<bool> reached;
+  double smoothness = 0;
+};
+
+FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variables& v, const FitTarget& target,
+                 const FitOptions& options, Carry* carry)
+{
+  const Face& face = problem.face;
   FitResult result;
   result.size = headSize(face);
 
   // The points, their weights and the residual's scale.
+  problem.points.clear();
+  problem.scale.clear();
   const auto count = target.positions.cols();
   double weightSum = 0;
   for (Eigen::Index i = 0; i < count; ++i)
@@ -266,19 +292,41 @@ FitResult fitExpression(const Face& face, const FitTarget& target, const FitOpti
   // The weights are relative to the target's own displacement (its cost at rest), so that they
   // mean the same for a wide smile and a slight twitch, on a head of any size and density.
   const double displacement = std::max(rest.squaredNorm(), 1e-12);
-  const Regulariser regulariser{options.neutralWeight * displacement, options.l1Weight * displacement, v};
+  Regulariser regulariser{options.neutralWeight * displacement, options.l1Weight * displacement, v};
+  const bool chord = carry != nullptr && carry->valid;
+  if (chord)
+  {
+    regulariser.gamma = carry->smoothness * displacement;
+    regulariser.previous = &carry->previous;
+  }
   double cost = r.squaredNorm() + regulariser.cost(x);
   double lambda = 1e-3;
   Eigen::MatrixXd jacobian;
+  Eigen::MatrixXd gaussNewton; // JᵀJ of the Jacobian in hand
   std::vector<bool> reached(v.index.size(), true);
+  bool needFresh = !chord; // a Jacobian of this frame is needed before the first step
+  if (chord)
+  {
+    jacobian = std::move(carry->jacobian);
+    gaussNewton = std::move(carry->gaussNewton);
+    reached = carry->reached;
+    needFresh = jacobian.rows() != r.size(); // another set of points: the old one does not apply
+  }
+  const bool findUnreached = !chord;
 
   for (int iteration = 0; iteration < options.maxIterations; ++iteration)
   {
-    // The Jacobian, one forward difference per free primitive, stepping into the bounds.
+    // The Jacobian, one forward difference per free primitive, stepping into the bounds: every
+    // iteration for one fit; in a sequence, only when the one in hand stops leading downhill.
     const auto n = static_cast<Eigen::Index>(v.index.size());
-    jacobian.resize(r.size(), n);
-    for (Eigen::Index j = 0; j < n; ++j)
+    const bool fresh = carry == nullptr || needFresh;
+    needFresh = false;
+    for (Eigen::Index j = 0; fresh && j < n; ++j)
     {
+      if (j == 0)
+      {
+        jacobian.resize(r.size(), n);
+      }
       if (!reached[static_cast<size_t>(j)])
       {
         jacobian.col(j).setZero();
@@ -294,20 +342,24 @@ FitResult fitExpression(const Face& face, const FitTarget& target, const FitOpti
       stepped[at] = static_cast<float>(x[at] + h);
       h = static_cast<double>(stepped[at]) - x[at]; // the step float can hold
       jacobian.col(j) = (problem.residual(stepped) - r) / h;
-      if (iteration == 0 && jacobian.col(j).norm() * v.range[j] < unreachedNorm)
+      if (findUnreached && iteration == 0 && jacobian.col(j).norm() * v.range[j] < unreachedNorm)
       {
         reached[static_cast<size_t>(j)] = false; // left at its default
         x[at] = static_cast<float>(std::clamp(v.neutral[j], v.lo[j], v.hi[j]));
         jacobian.col(j).setZero();
       }
     }
-    if (iteration == 0)
+    if (findUnreached && iteration == 0)
     {
       r = problem.residual(x);
       cost = r.squaredNorm() + regulariser.cost(x);
     }
     Eigen::VectorXd g = jacobian.transpose() * r;
-    Eigen::MatrixXd h = jacobian.transpose() * jacobian;
+    if (fresh || gaussNewton.rows() != n)
+    {
+      gaussNewton = jacobian.transpose() * jacobian; // the costly product: once per Jacobian
+    }
+    Eigen::MatrixXd h = gaussNewton;
     regulariser.addTo(x, g, h);
 
     // The active set: a value at a bound that the gradient pushes further out stays there.
@@ -372,6 +424,12 @@ FitResult fitExpression(const Face& face, const FitTarget& target, const FitOpti
       }
     }
     result.iterations = iteration + 1;
+    if (!improved && !fresh)
+    {
+      needFresh = true; // the Jacobian in hand is stale: work out this frame's and try again
+      lambda = 1e-3;
+      continue;
+    }
     if (!improved)
     {
       result.converged = true; // no step lowers the cost: a minimum (within the bounds)
@@ -447,8 +505,9 @@ FitResult fitExpression(const Face& face, const FitTarget& target, const FitOpti
   std::sort(result.regions.begin(), result.regions.end(),
             [](const FitRegion& a, const FitRegion& b) { return a.rms > b.rms; });
 
-  // Primitives the points cannot tell apart.
-  for (Eigen::Index a = 0; a < jacobian.cols(); ++a)
+  // Primitives the points cannot tell apart (a frame of a sequence leaves this out: it would
+  // cost more than the frame's fit).
+  for (Eigen::Index a = 0; carry == nullptr && a < jacobian.cols(); ++a)
   {
     const double na = jacobian.col(a).norm();
     for (Eigen::Index b = a + 1; b < jacobian.cols() && na > 0; ++b)
@@ -473,7 +532,62 @@ FitResult fitExpression(const Face& face, const FitTarget& target, const FitOpti
       result.unreached.push_back(primitives[v.index[j]].name);
     }
   }
+  if (carry != nullptr)
+  {
+    carry->valid = true;
+    carry->previous = x;
+    carry->jacobian = std::move(jacobian);
+    carry->gaussNewton = std::move(gaussNewton);
+    carry->reached = reached;
+  }
   return result;
+}
+
+} // namespace
+
+FitResult fitExpression(const Face& face, const FitTarget& target, const FitOptions& options)
+{
+  checkTarget(face, target, options);
+  const PrimitiveSet primitives(face.rig);
+  const Variables v = freeVariables(primitives, options);
+  Problem problem(face);
+  return fitOne(problem, primitives, v, target, options, nullptr);
+}
+
+std::vector<FitResult> fitSequence(const Face& face, const std::vector<FitTarget>& frames, const FitOptions& options,
+                                   float smoothness, const std::function<bool(int frame)>& progress)
+{
+  for (const FitTarget& frame : frames) // all checked before any is fitted
+  {
+    checkTarget(face, frame, options);
+  }
+  if (!(smoothness >= 0.0f) || !std::isfinite(smoothness))
+  {
+    throw std::invalid_argument("the smoothness weight must be a number ≥ 0");
+  }
+  const PrimitiveSet primitives(face.rig);
+  const Variables v = freeVariables(primitives, options);
+  Problem problem(face);
+  Carry carry;
+  carry.smoothness = smoothness;
+  std::vector<FitResult> results;
+  FitOptions frameOptions = options;
+  for (size_t f = 0; f < frames.size(); ++f)
+  {
+    if (carry.valid)
+    {
+      frameOptions.start = carry.previous; // warm-started from the frame before
+    }
+    const int before = problem.evaluations;
+    results.push_back(fitOne(problem, primitives, v, frames[f], frameOptions, &carry));
+    results.back().evaluations = problem.evaluations - before;
+    if (progress && !progress(static_cast<int>(f)))
+    {
+      results.back().cancelled = true;
+      break;
+    }
+  }
+  return results;
 }
 
 } // namespace mien::model

@@ -95,4 +95,12 @@ struct FitResult
 // empty mask), an unknown primitive name, bounds lo > hi.
 FitResult fitExpression(const Face& face, const FitTarget& target, const FitOptions& options = {});
 
+// A sequence of targets (a take, numbered meshes), frame by frame: each frame starts from the
+// values of the one before and is pulled towards them by `smoothness` (γ, relative like α:
+// γ D Σⱼ ((xⱼ − previousⱼ)/Rⱼ)²), and reuses its Jacobian while that still leads downhill.
+// `progress` is called after each frame; false stops (the last result says cancelled). Every
+// frame is checked before the first is fitted (the same errors as fitExpression).
+std::vector<FitResult> fitSequence(const Face& face, const std::vector<FitTarget>& frames, const FitOptions& options,
+                                   float smoothness = 0.0f, const std::function<bool(int frame)>& progress = {});
+
 } // namespace mien::model
