@@ -6,7 +6,7 @@
 #include "cli/Commands.h"
 
 #include "cli/InputOptions.h"
-#include "common/DocumentLoader.h"
+#include "common/TargetShape.h"
 #include "model/analysis/ExpressionFit.h"
 #include "model/analysis/SequenceClip.h"
 #include "model/base/AtomicFile.h"
@@ -47,31 +47,6 @@ struct AnalyzeOptions
   float neutral = 1e-6f;
   float l1 = 0.0f;
 };
-
-// The target's skin positions, as a posed copy of FILE's mesh: the same vertex count (or the
-// face's followed by its eyeballs', as `mien export` writes them) and, where the target has
-// triangles, the same ones.
-Eigen::Matrix3Xf readTarget(const fs::path& path, const model::Face& face)
-{
-  const model::LoadedProject loaded = app::loadDocument(path);
-  const model::TriangleMesh& mesh = loaded.document.face.mesh;
-  const int n = face.mesh.vertexCount();
-  const int eyes = face.leftEye.vertexCount() + face.rightEye.vertexCount();
-  const int count = mesh.vertexCount();
-  if (count != n && !(eyes > 0 && count == n + eyes))
-  {
-    throw std::runtime_error(path.string() + ": " + std::to_string(count) + " vertices; the face has " +
-                             std::to_string(n) +
-                             " (a posed copy of the same mesh is needed: the same vertices in the same order)");
-  }
-  if (mesh.triangleCount() >= face.mesh.triangleCount() &&
-      mesh.triangles().leftCols(face.mesh.triangleCount()) != face.mesh.triangles())
-  {
-    throw std::runtime_error(
-      path.string() + ": its triangles are not the face's: the vertices are in another order or the mesh differs");
-  }
-  return mesh.restPositions().leftCols(n);
-}
 
 std::map<std::string, std::pair<float, float>> parseBounds(const std::vector<std::string>& items)
 {
@@ -227,7 +202,7 @@ int runSequence(const AnalyzeOptions& options, model::Document& doc, const model
   std::vector<model::FitTarget> frames;
   for (const fs::path& path : files) // every frame read and checked before the first is fitted
   {
-    frames.push_back({readTarget(path, doc.face), {}});
+    frames.push_back({app::readTargetShape(path, doc.face), {}});
   }
   const std::vector<model::FitResult> fits =
     model::fitSequence(doc.face, frames, fitOptions, options.smoothness, [&](int frame) {
@@ -322,7 +297,7 @@ int runAnalyze(const AnalyzeOptions& options)
   for (const fs::path& path : targets)
   {
     model::FitTarget target;
-    target.positions = readTarget(path, doc.face);
+    target.positions = app::readTargetShape(path, doc.face);
     Fitted f{options.name.empty() ? path.stem().string() : options.name,
              model::fitExpression(doc.face, target, fitOptions)};
     if (targets.size() == 1)

@@ -2,6 +2,7 @@
 # ViewportWidget.h), the docks, modes and the one undo stack. Depends on the model, the
 # renderer and the plugins; nothing below depends on it.
 add_library(mien_gui STATIC
+  AnalysisPanel.cpp
   AnimationPanel.cpp
   CoordinateFields.cpp
   DisplayPanel.cpp

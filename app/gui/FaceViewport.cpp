@@ -130,6 +130,15 @@ void FaceViewport::setSelectedMuscle(int muscle)
   }
 }
 
+void FaceViewport::setSkinValues(const std::vector<float>& values, float maximum)
+{
+  if (scene_)
+  {
+    scene_->setSkinValues(values, maximum);
+    requestFrame();
+  }
+}
+
 void FaceViewport::setTool(Tool tool)
 {
   tool_ = tool;

@@ -53,6 +53,8 @@ public:
   render::DisplaySettings display() const;
   void setCameraPreset(render::CameraPreset preset);
   void setSelectedMuscle(int muscle);
+  // A value per skin vertex as colour over the skin (render::FaceScene::setSkinValues); empty clears.
+  void setSkinValues(const std::vector<float>& values, float maximum);
 
   void setTool(Tool tool);
   Tool tool() const { return tool_; }

@@ -1,5 +1,6 @@
 #include "gui/MainWindow.h"
 
+#include "gui/AnalysisPanel.h"
 #include "gui/AnimationPanel.h"
 #include "gui/DisplayPanel.h"
 #include "gui/ExpressionComposer.h"
@@ -83,6 +84,7 @@ void MainWindow::createDocks()
   muscles_ = new MuscleEditor(session_);
   composer_ = new ExpressionComposer;
   library_ = new ExpressionLibraryPanel(session_);
+  analysis_ = new AnalysisPanel(session_);
   animation_ = new AnimationPanel(session_, *playback_, [this] { return shownValues(); });
   displayPanel_ = new DisplayPanel;
   log_ = new LogPanel;
@@ -114,6 +116,7 @@ void MainWindow::createDocks()
   displayScroll->setWidget(displayPanel_);
   QDockWidget* displayDock = dock(this, tr("Display"), "displayDock", displayScroll, Qt::LeftDockWidgetArea);
   QDockWidget* logDock = dock(this, tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
+  QDockWidget* analysisDock = dock(this, tr("Analysis"), "analysisDock", analysis_, Qt::RightDockWidgetArea);
   // The side columns run the full height; the curve editor sits under the face only, as in
   // Blender's default layout.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
@@ -123,7 +126,9 @@ void MainWindow::createDocks()
   muscleDock->raise();
   tabifyDockWidget(curveDock, logDock);
   curveDock->raise();
-  docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock};
+  tabifyDockWidget(libraryDock, analysisDock);
+  libraryDock->raise();
+  docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock, analysisDock};
   // The face gets the most room; the docks their natural widths (the saved layout wins later).
   resizeDocks({muscleDock, composerDock}, {330, 470}, Qt::Horizontal);
   resizeDocks({composerDock, libraryDock}, {620, 380}, Qt::Vertical);
@@ -131,6 +136,8 @@ void MainWindow::createDocks()
 
   connect(library_, &ExpressionLibraryPanel::message, this, &MainWindow::message);
   connect(muscles_, &MuscleEditor::message, this, &MainWindow::message);
+  connect(analysis_, &AnalysisPanel::message, this, &MainWindow::message);
+  connect(analysis_, &AnalysisPanel::residualChanged, viewport_, &FaceViewport::setSkinValues);
   connect(animation_, &AnimationPanel::message, this, &MainWindow::message);
   connect(muscles_, &MuscleEditor::selectedMuscleChanged, viewport_, &FaceViewport::setSelectedMuscle);
   connect(muscles_, &MuscleEditor::toolRequested, viewport_, &FaceViewport::setTool);

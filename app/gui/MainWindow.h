@@ -28,6 +28,7 @@ namespace mien::gui
 class AnimationPanel;
 class DisplayPanel;
 class ExpressionComposer;
+class AnalysisPanel;
 class ExpressionLibraryPanel;
 class FaceViewport;
 class LogPanel;
@@ -46,6 +47,7 @@ public:
   FaceViewport* viewport() const { return viewport_; }
   ExpressionComposer* composer() const { return composer_; }
   ExpressionLibraryPanel* library() const { return library_; }
+  AnalysisPanel* analysis() const { return analysis_; }
   MuscleEditor* muscleEditor() const { return muscles_; }
   AnimationPanel* animation() const { return animation_; }
   LogPanel* log() const { return log_; }
@@ -114,6 +116,7 @@ private:
   FaceViewport* viewport_ = nullptr;
   ExpressionComposer* composer_ = nullptr;
   ExpressionLibraryPanel* library_ = nullptr;
+  AnalysisPanel* analysis_ = nullptr;
   MuscleEditor* muscles_ = nullptr;
   AnimationPanel* animation_ = nullptr;
   DisplayPanel* displayPanel_ = nullptr;

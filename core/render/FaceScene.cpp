@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace mien::render
 {
@@ -151,6 +152,39 @@ void FaceScene::setSelectedMuscle(int muscle)
   {
     impl_->highlight.hide();
   }
+}
+
+void FaceScene::setSkinValues(const std::vector<float>& values, float maximum)
+{
+  if (values.empty())
+  {
+    impl_->skinValues = nullptr;
+    impl_->applyDisplay();
+    return;
+  }
+  if (values.size() != static_cast<size_t>(impl_->face.mesh.vertexCount()))
+  {
+    throw std::invalid_argument("skin values: " + std::to_string(values.size()) + " for " +
+                                std::to_string(impl_->face.mesh.vertexCount()) + " vertices");
+  }
+  auto array = detail::Ptr<vtkFloatArray>::New();
+  array->SetName("skinValues");
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  impl_->skinValues = array;
+  vtkLookupTable* lut = impl_->skinValueColours;
+  lut->SetTableRange(0.0, std::max(maximum, 1e-12f));
+  lut->SetHueRange(0.0, 0.0); // white through pink to deep red
+  lut->SetSaturationRange(0.0, 0.95);
+  lut->SetValueRange(1.0, 0.75);
+  lut->SetNumberOfTableValues(256);
+  lut->Build();
+  impl_->applyDisplay();
+}
+
+bool FaceScene::showsSkinValues() const
+{
+  return impl_->skinValues != nullptr;
 }
 
 int FaceScene::selectedMuscle() const

@@ -11,6 +11,7 @@
 
 #include <array>
 #include <memory>
+#include <vector>
 
 class vtkRenderer;
 
@@ -55,6 +56,13 @@ public:
   // The evaluated pose (and the primitive values, for the muscle glyphs' colours).
   void setPose(const model::PosedFace& posed, const model::PrimitiveValues& values);
   void setDisplay(const DisplaySettings& display);
+
+  // A value per skin vertex drawn as colour over the skin (white at 0 to deep red at `maximum`
+  // and above), e.g. an analysis's residual; it replaces the skin's texture and colours while
+  // shown. Empty values clear it. Values of another count than the skin's vertices are refused
+  // (std::invalid_argument).
+  void setSkinValues(const std::vector<float>& values, float maximum);
+  bool showsSkinValues() const;
 
   // The rig's muscles or the tag set changed (edited in the workstation): glyphs follow.
   void rigChanged();

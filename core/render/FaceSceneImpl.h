@@ -73,6 +73,8 @@ struct FaceScene::Impl
   std::vector<int> cellTriangle;         // cell -> skin triangle; empty: the same index
   std::vector<std::string> hiddenParts;  // as last applied
   std::vector<std::string> warnings;
+  Ptr<vtkFloatArray> skinValues; // FaceScene::setSkinValues; null when none are shown
+  Ptr<vtkLookupTable> skinValueColours = Ptr<vtkLookupTable>::New();
   Ptr<vtkFloatArray> comicLight = Ptr<vtkFloatArray>::New();
   Ptr<vtkLookupTable> comicBands = Ptr<vtkLookupTable>::New();
   Ptr<vtkPolyDataSilhouette> silhouette = Ptr<vtkPolyDataSilhouette>::New();

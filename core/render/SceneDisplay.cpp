@@ -223,6 +223,21 @@ void FaceScene::Impl::applyRepresentation()
 void FaceScene::Impl::applyColouring()
 {
   vtkProperty* p = skinActor->GetProperty();
+  if (skinValues)
+  {
+    // Values over everything else: the texture and the skin's colours would hide them.
+    skinActor->SetTexture(nullptr);
+    p->SetColor(1.0, 1.0, 1.0);
+    skin.polyData->GetCellData()->SetScalars(nullptr);
+    skin.polyData->GetPointData()->SetScalars(skinValues);
+    skinMapper->SetLookupTable(skinValueColours);
+    skinMapper->SetColorModeToMapScalars();
+    skinMapper->UseLookupTableScalarRangeOn();
+    skinMapper->SetScalarModeToUsePointData();
+    skinMapper->InterpolateScalarsBeforeMappingOn();
+    skinMapper->ScalarVisibilityOn();
+    return;
+  }
   const bool comic = display.mode == DisplayMode::Comic;
   if (comic)
   {
