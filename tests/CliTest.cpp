@@ -462,5 +462,26 @@ TEST_F(Cli, AnalyzeTurnsANumberedSequenceIntoAClip)
   }
 }
 
+TEST_F(Cli, AnalyzeTurnsAShapeSetIntoExpressions)
+{
+  // The test face's library written as glTF morph targets (a shape set as engines and Blender
+  // take it), then each shape analysed back into an expression of its name.
+  const fs::path shapes = dir_ / "shapes.glb";
+  const RunResult exported = run("export " + project_.string() + " -o " + shapes.string());
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  const fs::path out = dir_ / "shapes.mien";
+  const RunResult r = run("analyze " + project_.string() + " --shapes " + shapes.string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const model::Expression& e : document_.library.expressions())
+  {
+    EXPECT_NE(r.output.find(e.name + " "), std::string::npos) << e.name << " in the table:\n" << r.output;
+  }
+  const model::Document fitted = model::loadProject(out).document;
+  EXPECT_GE(fitted.library.size(), document_.library.size());
+  const RunResult none = run("analyze " + project_.string() + " --morph-targets");
+  EXPECT_EQ(none.exitCode, 1);
+  EXPECT_NE(none.output.find("no morph targets to analyse"), std::string::npos) << none.output;
+}
+
 } // namespace
 } // namespace mien

@@ -6,6 +6,7 @@
 #include "cli/Commands.h"
 
 #include "cli/InputOptions.h"
+#include "common/DocumentLoader.h"
 #include "common/TargetShape.h"
 #include "model/analysis/ExpressionFit.h"
 #include "model/analysis/SequenceClip.h"
@@ -35,6 +36,8 @@ struct AnalyzeOptions
   std::string target;
   std::string targetDir;
   std::string sequence;
+  bool morphTargets = false;
+  std::string shapes;
   double fps = 30.0;
   float smoothness = 1e-4f;
   double keyTolerance = 1e-3;
@@ -261,9 +264,11 @@ int runSequence(const AnalyzeOptions& options, model::Document& doc, const model
 
 int runAnalyze(const AnalyzeOptions& options)
 {
-  if (int(!options.target.empty()) + int(!options.targetDir.empty()) + int(!options.sequence.empty()) != 1)
+  const int sources = int(!options.target.empty()) + int(!options.targetDir.empty()) + int(!options.sequence.empty()) +
+                      int(options.morphTargets) + int(!options.shapes.empty());
+  if (sources != 1)
   {
-    throw std::invalid_argument("give one of --target, --target-dir and --sequence");
+    throw std::invalid_argument("give one of --target, --target-dir, --sequence, --morph-targets and --shapes");
   }
   model::LoadedProject loaded = options.input.load();
   model::Document& doc = loaded.document;
@@ -281,32 +286,72 @@ int runAnalyze(const AnalyzeOptions& options)
   {
     return runSequence(options, doc, fitOptions);
   }
-  const std::vector<fs::path> targets =
-    options.targetDir.empty() ? std::vector<fs::path>{options.target} : targetsIn(options.targetDir);
-  if (!options.name.empty() && targets.size() > 1)
+  // Every target is read (and checked) before the first is fitted, and every one fitted before
+  // anything is written: a bad one writes nothing.
+  struct Shape
   {
-    throw std::invalid_argument("--name names one expression; --target-dir makes one per file, named by it");
+    std::string name;
+    std::string source;
+    Eigen::Matrix3Xf positions;
+  };
+  std::vector<Shape> shapes;
+  if (!options.target.empty() || !options.targetDir.empty())
+  {
+    const std::vector<fs::path> files =
+      options.targetDir.empty() ? std::vector<fs::path>{options.target} : targetsIn(options.targetDir);
+    for (const fs::path& path : files)
+    {
+      shapes.push_back({path.stem().string(), path.string(), app::readTargetShape(path, doc.face)});
+    }
   }
-  // Every target is read and fitted before anything is written: a bad one writes nothing.
+  else
+  {
+    // Morph targets (blend shapes): FILE's own, or those of another file of the same mesh (a
+    // glTF or FBX shape set), each the rest shape moved by its deltas.
+    model::LoadedProject other;
+    const model::Face* holder = &doc.face;
+    if (!options.shapes.empty())
+    {
+      other = app::loadDocument(options.shapes);
+      holder = &other.document.face;
+      (void)app::readTargetShape(options.shapes, doc.face); // the same mesh, or a clear error
+    }
+    const int n = doc.face.mesh.vertexCount();
+    for (const model::MorphTarget& morph : holder->morphTargets)
+    {
+      shapes.push_back({morph.name, "morph target " + morph.name,
+                        holder->mesh.restPositions().leftCols(n) + morph.deltas.leftCols(n)});
+    }
+    if (shapes.empty())
+    {
+      throw std::runtime_error((options.shapes.empty()
+                                  ? (options.input.file.empty() ? std::string("the default face") : options.input.file)
+                                  : options.shapes) +
+                               ": no morph targets to analyse");
+    }
+  }
+  if (!options.name.empty() && shapes.size() > 1)
+  {
+    throw std::invalid_argument("--name names one expression; a shape set makes one per shape, named by it");
+  }
   struct Fitted
   {
     std::string name;
     model::FitResult fit;
   };
   std::vector<Fitted> fitted;
-  for (const fs::path& path : targets)
+  for (const Shape& shape : shapes)
   {
     model::FitTarget target;
-    target.positions = app::readTargetShape(path, doc.face);
-    Fitted f{options.name.empty() ? path.stem().string() : options.name,
-             model::fitExpression(doc.face, target, fitOptions)};
-    if (targets.size() == 1)
+    target.positions = shape.positions;
+    Fitted f{options.name.empty() ? shape.name : options.name, model::fitExpression(doc.face, target, fitOptions)};
+    if (shapes.size() == 1)
     {
-      printFit(path.string(), f.fit, primitives);
+      printFit(shape.source, f.fit, primitives);
     }
     fitted.push_back(std::move(f));
   }
-  if (targets.size() > 1)
+  if (shapes.size() > 1)
   {
     std::printf("%-24s %10s %10s %9s %6s\n", "shape", "rms", "max", "explained", "iter");
     for (const Fitted& f : fitted)
@@ -329,6 +374,7 @@ int runAnalyze(const AnalyzeOptions& options)
   }
   if (!options.output.empty())
   {
+    size_t replaced = 0;
     for (const Fitted& f : fitted)
     {
       model::Expression expression = model::fromValues(f.name, f.fit.values, primitives);
@@ -337,6 +383,7 @@ int runAnalyze(const AnalyzeOptions& options)
       {
         std::cerr << "warning: the library's expression \"" << f.name << "\" is replaced by the fit\n";
         doc.library.replace(f.name, std::move(expression));
+        ++replaced;
       }
       else
       {
@@ -344,8 +391,8 @@ int runAnalyze(const AnalyzeOptions& options)
       }
     }
     model::saveProject(doc, options.output);
-    std::printf("wrote %s (%zu expression%s added to its library)\n", options.output.c_str(), fitted.size(),
-                fitted.size() == 1 ? "" : "s");
+    std::printf("wrote %s (%zu expression%s in its library from the fit, %zu of them replacing one of the same name)\n",
+                options.output.c_str(), fitted.size(), fitted.size() == 1 ? "" : "s", replaced);
   }
   return 0;
 }
@@ -363,6 +410,10 @@ Runner addAnalyzeCommand(CLI::App& app)
   command->add_option("--target", options->target, "The shape to reproduce (OBJ, PLY, OFF, STL, ...)");
   command->add_option("--target-dir", options->targetDir,
                       "Fit every mesh in this folder, one expression each, named by its file");
+  command->add_flag("--morph-targets", options->morphTargets,
+                    "Fit each of FILE's morph targets (blend shapes) into a library expression of its name");
+  command->add_option("--shapes", options->shapes,
+                      "Fit each morph target of this file (a shape set on FILE's mesh: glTF, FBX, ...) likewise");
   command->add_option("--sequence", options->sequence,
                       "Fit the numbered meshes of this folder (frame order: the number ending each name) into a clip");
   command->add_option("--fps", options->fps, "The sequence's frame rate")->capture_default_str();
