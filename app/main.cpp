@@ -16,7 +16,7 @@ namespace
 bool isSubcommand(const char* word)
 {
   for (const char* name :
-       {"info", "export", "render", "plugins", "import-check", "import-clip", "export-clip", "dataset"})
+       {"info", "export", "render", "plugins", "import-check", "import-clip", "export-clip", "dataset", "analyze"})
   {
     if (std::strcmp(word, name) == 0)
     {
@@ -41,7 +41,8 @@ int runCommandLine(int argc, char** argv)
   std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),        mien::cli::addExportCommand(app),
                                          mien::cli::addRenderCommand(app),      mien::cli::addPluginsCommand(app),
                                          mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
-                                         mien::cli::addImportClipCommand(app),  mien::cli::addExportClipCommand(app)};
+                                         mien::cli::addImportClipCommand(app),  mien::cli::addExportClipCommand(app),
+                                         mien::cli::addAnalyzeCommand(app)};
   try
   {
     app.parse(argc, argv);

@@ -1,5 +1,6 @@
 // The `mien` program as a user runs it: info and export, and their errors.
 
+#include "model/base/AtomicFile.h"
 #include "model/base/FileFormatError.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
@@ -9,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
@@ -471,6 +473,103 @@ TEST_F(Cli, ExportClipWritesALiveLinkTakeThatImportsBack)
   r = run("export-clip --clip Nothing -o " + csv.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.output, "mien: no clip named \"Nothing\" (the document has: Talk, Blink)\n");
+// `mien analyze`: an expression exported as a posed mesh and analysed back lands in the library
+// as an expression that poses the face the same way; a target of another mesh writes nothing.
+TEST_F(Cli, AnalyzeFindsAnExportedExpressionAgainAndKeepsIt)
+{
+  const model::Expression& expression = document_.library.expressions().front();
+  const fs::path target = dir_ / "target.obj";
+  const RunResult exported =
+    run("export " + project_.string() + " --face-only -e \"" + expression.name + "\" -o " + target.string());
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  const fs::path out = dir_ / "fitted.mien";
+  const fs::path report = dir_ / "fit.csv";
+  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " --name Fitted -o " +
+                          out.string() + " --report " + report.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("explained   100.00%"), std::string::npos) << r.output;
+  const model::Document fitted = model::loadProject(out).document;
+  const model::Expression* kept = fitted.library.find("Fitted");
+  ASSERT_NE(kept, nullptr);
+  const model::PrimitiveSet set(fitted.face.rig);
+  model::PosedFace want;
+  model::PosedFace got;
+  model::PoseEvaluator::evaluateReference(fitted.face, model::toValues(expression, set), want);
+  model::PoseEvaluator::evaluateReference(fitted.face, model::toValues(*kept, set), got);
+  const Eigen::Matrix3Xf& rest = fitted.face.mesh.restPositions();
+  const float size = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+  EXPECT_LT((got.positions - want.positions).colwise().norm().maxCoeff(), 1e-3f * size);
+  ASSERT_TRUE(fs::exists(report));
+  EXPECT_EQ(model::readFile(report, 1 << 20).rfind("shape,rms,max,explained", 0), 0u);
+}
+
+TEST_F(Cli, AnalyzeRefusesATargetOfAnotherMeshAndWritesNothing)
+{
+  const fs::path target = dir_ / "triangle.obj";
+  std::FILE* f = std::fopen(target.string().c_str(), "w");
+  std::fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
+  std::fclose(f);
+  const fs::path out = dir_ / "never.mien";
+  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("triangle.obj: 3 vertices; the face has"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const RunResult mask = run("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
+  EXPECT_EQ(mask.exitCode, 1);
+  EXPECT_NE(mask.output.find("--mask nose: no tag of that name"), std::string::npos) << mask.output;
+}
+
+TEST_F(Cli, AnalyzeTurnsANumberedSequenceIntoAClip)
+{
+  ASSERT_FALSE(document_.clips.empty());
+  const model::Clip& take = document_.clips.front();
+  const fs::path frames = dir_ / "frames";
+  fs::create_directories(frames);
+  for (int f = 0; f < 6; ++f) // numbered so that name order is not frame order: 10 after 2
+  {
+    const double t = take.startTime() + (take.endTime() - take.startTime()) * f / 5.0;
+    const RunResult exported =
+      run("export " + project_.string() + " --face-only --clip \"" + take.name + "\" --time " + std::to_string(t) +
+          " -o " + (frames / ("f" + std::to_string(f == 5 ? 10 : f) + ".obj")).string());
+    ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  }
+  const fs::path out = dir_ / "take.mien";
+  const RunResult r = run("analyze " + project_.string() + " --sequence " + frames.string() +
+                          " --name Fitted --fps 5 --key-tolerance 0 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("6 frames at 5 fps (f0.obj first, f10.obj last)"), std::string::npos) << r.output;
+  const model::Document fitted = model::loadProject(out).document;
+  const auto clip =
+    std::find_if(fitted.clips.begin(), fitted.clips.end(), [](const model::Clip& c) { return c.name == "Fitted"; });
+  ASSERT_NE(clip, fitted.clips.end());
+  EXPECT_EQ(clip->fps, 5.0);
+  EXPECT_DOUBLE_EQ(clip->endTime(), 1.0); // 6 frames at 5 fps: 0 to 1 s
+  // Every curve of the take is found again.
+  for (const auto& [primitive, curve] : take.curves)
+  {
+    EXPECT_EQ(clip->curves.count(primitive), 1u) << primitive;
+  }
+}
+
+TEST_F(Cli, AnalyzeTurnsAShapeSetIntoExpressions)
+{
+  // The test face's library written as glTF morph targets (a shape set as engines and Blender
+  // take it), then each shape analysed back into an expression of its name.
+  const fs::path shapes = dir_ / "shapes.glb";
+  const RunResult exported = run("export " + project_.string() + " -o " + shapes.string());
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  const fs::path out = dir_ / "shapes.mien";
+  const RunResult r = run("analyze " + project_.string() + " --shapes " + shapes.string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const model::Expression& e : document_.library.expressions())
+  {
+    EXPECT_NE(r.output.find(e.name + " "), std::string::npos) << e.name << " in the table:\n" << r.output;
+  }
+  const model::Document fitted = model::loadProject(out).document;
+  EXPECT_GE(fitted.library.size(), document_.library.size());
+  const RunResult none = run("analyze " + project_.string() + " --morph-targets");
+  EXPECT_EQ(none.exitCode, 1);
+  EXPECT_NE(none.output.find("no morph targets to analyse"), std::string::npos) << none.output;
 }
 
 } // namespace

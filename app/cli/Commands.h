@@ -19,5 +19,6 @@ Runner addImportCheckCommand(CLI::App& app);
 Runner addDatasetCommand(CLI::App& app);
 Runner addImportClipCommand(CLI::App& app);
 Runner addExportClipCommand(CLI::App& app);
+Runner addAnalyzeCommand(CLI::App& app);
 
 } // namespace mien::cli

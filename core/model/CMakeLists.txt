@@ -4,7 +4,7 @@
 #
 # Folders, bottom first; a file includes only from its own folder or those before it
 # (tests/LayerCheck.cmake checks this, docs/ARCHITECTURE.md says why each file is where it is):
-#   base → mesh → rig → animation → vocabulary → pose → document → formats → generator
+#   base → mesh → rig → animation → vocabulary → pose → analysis → document → formats → generator
 add_library(mien_model STATIC
   base/AtomicFile.cpp
   base/JsonReader.cpp
@@ -17,6 +17,7 @@ add_library(mien_model STATIC
   mesh/TriangleMesh.cpp
   rig/Face.cpp
   rig/Muscle.cpp
+  rig/MuscleShapes.cpp
   rig/SheetMuscle.cpp
   rig/SphincterMuscle.cpp
   rig/Primitive.cpp
@@ -27,6 +28,8 @@ add_library(mien_model STATIC
   animation/DatasetSampler.cpp
   animation/Expression.cpp
   animation/RandomExpression.cpp
+  analysis/ExpressionFit.cpp
+  analysis/SequenceClip.cpp
   vocabulary/Take.cpp
   vocabulary/Vocabulary.cpp
   pose/BlockOrder.cpp

@@ -13,6 +13,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <stdexcept>
 
 namespace mien::render
 {
@@ -108,7 +109,7 @@ void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
 {
   for (vtkActor* actor :
        {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(), impl_->silhouetteActor.Get(),
-        impl_->muscleActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get()})
+        impl_->muscleActor.Get(), impl_->muscleShapeActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get()})
   {
     renderer->AddActor(actor);
   }
@@ -143,9 +144,7 @@ void FaceScene::tagsChanged()
 void FaceScene::setSelectedMuscle(int muscle)
 {
   impl_->selectedMuscle = muscle;
-  // Only a linear muscle's cone and handles are drawn for now: a sphincter or sheet shows none.
-  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()) &&
-      impl_->face.rig.muscles[static_cast<size_t>(muscle)].kind == model::MuscleKind::Linear)
+  if (muscle >= 0 && muscle < static_cast<int>(impl_->face.rig.muscles.size()))
   {
     impl_->highlight.show(impl_->face.rig.muscles[static_cast<size_t>(muscle)], 0.012 * impl_->size);
   }
@@ -153,6 +152,39 @@ void FaceScene::setSelectedMuscle(int muscle)
   {
     impl_->highlight.hide();
   }
+}
+
+void FaceScene::setSkinValues(const std::vector<float>& values, float maximum)
+{
+  if (values.empty())
+  {
+    impl_->skinValues = nullptr;
+    impl_->applyDisplay();
+    return;
+  }
+  if (values.size() != static_cast<size_t>(impl_->face.mesh.vertexCount()))
+  {
+    throw std::invalid_argument("skin values: " + std::to_string(values.size()) + " for " +
+                                std::to_string(impl_->face.mesh.vertexCount()) + " vertices");
+  }
+  auto array = detail::Ptr<vtkFloatArray>::New();
+  array->SetName("skinValues");
+  array->SetNumberOfTuples(static_cast<vtkIdType>(values.size()));
+  std::copy(values.begin(), values.end(), array->GetPointer(0));
+  impl_->skinValues = array;
+  vtkLookupTable* lut = impl_->skinValueColours;
+  lut->SetTableRange(0.0, std::max(maximum, 1e-12f));
+  lut->SetHueRange(0.0, 0.0); // white through pink to deep red
+  lut->SetSaturationRange(0.0, 0.95);
+  lut->SetValueRange(1.0, 0.75);
+  lut->SetNumberOfTableValues(256);
+  lut->Build();
+  impl_->applyDisplay();
+}
+
+bool FaceScene::showsSkinValues() const
+{
+  return impl_->skinValues != nullptr;
 }
 
 int FaceScene::selectedMuscle() const
@@ -176,14 +208,9 @@ void FaceScene::setPose(const model::PosedFace& posed, const model::PrimitiveVal
   {
     impl_->rightEye.update(posed.rightEyePositions, posed.rightEyeNormals);
   }
+  impl_->setMuscleContractions(values);
   const model::PrimitiveLayout layout(impl_->face.rig);
   const bool complete = values.size() == static_cast<size_t>(layout.size());
-  auto* contraction = vtkFloatArray::SafeDownCast(impl_->muscles->GetPointData()->GetScalars());
-  for (vtkIdType i = 0; complete && i < contraction->GetNumberOfTuples() && i < layout.muscleCount(); ++i)
-  {
-    contraction->SetValue(i, values[static_cast<size_t>(layout.ofMuscle(static_cast<int>(i)))]);
-  }
-  contraction->Modified();
   if (impl_->display.showTags)
   {
     impl_->updateTags();
