@@ -214,9 +214,11 @@ void AnalysisPanel::fit()
   job_->face = session_.face();
   job_->target.positions = *target_;
   std::shared_ptr<Job> job = job_;
-  job->options.progress = [job](int iteration, double) {
-    job->iteration = iteration + 1;
-    return !job->cancel.load();
+  // A plain pointer: the job holds this function, so a shared one would keep the job alive for
+  // ever. The worker's own share keeps it alive while the fit runs.
+  job->options.progress = [raw = job.get()](int iteration, double) {
+    raw->iteration = iteration + 1;
+    return !raw->cancel.load();
   };
   worker_ = std::thread([job] {
     try
