@@ -38,11 +38,10 @@ int runCommandLine(int argc, char** argv)
   CLI::App app{"Mien: facial expressions with simulated muscles", "mien"};
   app.set_version_flag("--version", std::string("mien ") + mien::version());
   app.require_subcommand(1);
-  std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),        mien::cli::addExportCommand(app),
-                                         mien::cli::addRenderCommand(app),      mien::cli::addPluginsCommand(app),
-                                         mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
-                                         mien::cli::addImportClipCommand(app),  mien::cli::addExportClipCommand(app),
-                                         mien::cli::addAnalyzeCommand(app)};
+  std::vector<mien::cli::Runner> runners{
+    mien::cli::addInfoCommand(app),       mien::cli::addExportCommand(app),      mien::cli::addRenderCommand(app),
+    mien::cli::addPluginsCommand(app),    mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
+    mien::cli::addImportClipCommand(app), mien::cli::addExportClipCommand(app),  mien::cli::addAnalyzeCommand(app)};
   try
   {
     app.parse(argc, argv);

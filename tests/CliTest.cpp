@@ -473,6 +473,8 @@ TEST_F(Cli, ExportClipWritesALiveLinkTakeThatImportsBack)
   r = run("export-clip --clip Nothing -o " + csv.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.output, "mien: no clip named \"Nothing\" (the document has: Talk, Blink)\n");
+}
+
 // `mien analyze`: an expression exported as a posed mesh and analysed back lands in the library
 // as an expression that poses the face the same way; a target of another mesh writes nothing.
 TEST_F(Cli, AnalyzeFindsAnExportedExpressionAgainAndKeepsIt)
