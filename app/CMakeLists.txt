@@ -3,7 +3,7 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 
 # What the command line and the workstation share: opening documents through the plugins.
-add_library(mien_app_common STATIC common/DocumentLoader.cpp common/TargetShape.cpp)
+add_library(mien_app_common STATIC common/ClipImport.cpp common/DocumentLoader.cpp common/TargetShape.cpp)
 target_include_directories(mien_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_app_common PUBLIC mien::model mien::plugins_builtin)
 mien_set_warnings(mien_app_common)

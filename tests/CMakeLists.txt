@@ -178,6 +178,7 @@ gtest_discover_tests(mien_gui_curves_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABEL
 # The workstation, driven by synthesised input under Xvfb (GuiTestMain.cpp makes the QApplication).
 add_executable(mien_gui_tests
   gui/AnalysisPanelTest.cpp
+  gui/ClipImportTest.cpp
   gui/GuiTestMain.cpp
   gui/ImportedPartsTest.cpp
   gui/MuscleKindsEditTest.cpp

@@ -260,6 +260,7 @@ void MainWindow::createMenus()
   file->addAction(tr("Save &As…"), QKeySequence::SaveAs, this, &MainWindow::saveAs);
   file->addSeparator();
   importMenu_ = file->addMenu(tr("&Import"));
+  file->addAction(tr("Import &clip…"), QKeySequence("Ctrl+Shift+I"), this, &MainWindow::importClipDialog);
   file->addAction(tr("&Export…"), QKeySequence("Ctrl+E"), this, &MainWindow::exportDialog);
   file->addAction(tr("Render &image…"), QKeySequence("Ctrl+R"), this, &MainWindow::renderImageDialog);
   file->addSeparator();

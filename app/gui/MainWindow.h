@@ -56,6 +56,9 @@ public:
 
   // Opens a project or anything an importer reads; on failure shows why and keeps the document.
   // `options`: the importer's options as text (checked against its declaration).
+  // A take (Live Link, OpenFace, py-feat CSV, Rhubarb, Moho) into a clip of the document, one
+  // undo step, shown in the curve editor; false, with a message, for a bad take (nothing changes).
+  bool importClip(const std::filesystem::path& take);
   bool openFile(const std::filesystem::path& path, const std::string& importer = {},
                 const std::map<std::string, std::string>& options = {});
   bool saveTo(const std::filesystem::path& path);
@@ -104,6 +107,7 @@ private:
   bool saveAs();
   void openDialog();
   void importDialog(const std::string& importer);
+  void importClipDialog();
   void exportDialog();
   void renderImageDialog();
   void addRecent(const QString& path);

@@ -4,7 +4,9 @@
 #include "gui/MainWindow.h"
 #include "model/base/Version.h"
 
+#include "common/ClipImport.h"
 #include "common/DocumentLoader.h"
+#include "gui/AnimationPanel.h"
 #include "gui/FaceViewport.h"
 #include "gui/PluginOptionsDialog.h"
 #include "model/base/AtomicFile.h"
@@ -23,6 +25,7 @@
 #include <QMimeData>
 #include <QSettings>
 #include <QStandardPaths>
+#include <algorithm>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -191,6 +194,54 @@ void MainWindow::importDialog(const std::string& importer)
   {
     openFile(path.toStdString(), importer, *options);
   }
+}
+
+void MainWindow::importClipDialog()
+{
+  const QString path = QFileDialog::getOpenFileName(
+    this, tr("Import clip"), {}, tr("Takes and lip sync (*.csv *.tsv *.json *.xml *.dat *.txt);;All files (*)"));
+  if (!path.isEmpty())
+  {
+    importClip(path.toStdString());
+  }
+}
+
+bool MainWindow::importClip(const std::filesystem::path& take)
+{
+  app::ImportedClip imported;
+  try
+  {
+    const std::vector<model::Clip>& clips = session_.document().clips;
+    // A name not taken: the take's, or the take's with a number.
+    std::string name = take.stem().string();
+    for (int n = 2; std::any_of(clips.begin(), clips.end(), [&](const model::Clip& c) { return c.name == name; }); ++n)
+    {
+      name = take.stem().string() + " " + std::to_string(n);
+    }
+    imported = app::importClip(take, session_.document().buildPrimitives(), {}, {}, name);
+  }
+  catch (const std::exception& e)
+  {
+    message(tr("Import clip: %1").arg(QString::fromLocal8Bit(e.what())), true);
+    return false;
+  }
+  for (const std::string& warning : imported.warnings)
+  {
+    message(QString::fromStdString(warning), true);
+  }
+  std::vector<model::Clip> clips = session_.document().clips;
+  clips.push_back(imported.clip);
+  const QString name = QString::fromStdString(imported.clip.name);
+  session_.setClips(std::move(clips), tr("Import clip %1").arg(name));
+  animation_->setClipIndex(static_cast<int>(session_.document().clips.size()) - 1);
+  message(tr("Imported %1 (%2, %3 frames at %4 fps): %5 curves; strongest at %6 s: %7")
+            .arg(name, QString::fromStdString(imported.importer))
+            .arg(imported.frames)
+            .arg(imported.fps)
+            .arg(imported.clip.curves.size())
+            .arg(imported.peakTime, 0, 'f', 2)
+            .arg(QString::fromStdString(imported.peakReadout)));
+  return true;
 }
 
 void MainWindow::exportDialog()
