@@ -1,5 +1,7 @@
 #include "gui/ExpressionComposer.h"
 
+#include "model/generator/DefaultVocabularies.h"
+
 #include "gui/MergeId.h"
 #include "gui/Session.h"
 
@@ -69,6 +71,12 @@ ExpressionComposer::ExpressionComposer(QWidget* parent)
   top->addStretch();
   top->addWidget(resetAll);
   layout->addLayout(top);
+  readout_ = new QLabel;
+  readout_->setObjectName("composerReadout");
+  readout_->setToolTip(tr("The FACS action units and ARKit shapes the pose holds (docs/vocabularies.md)"));
+  readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  readout_->setWordWrap(true);
+  layout->addWidget(readout_);
   auto* scroll = new QScrollArea;
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -148,6 +156,18 @@ QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
 void ExpressionComposer::setPrimitives(const model::PrimitiveSet& primitives)
 {
   primitives_ = primitives;
+  // The layers for this face: units that name primitives it lacks are left out (a face of
+  // another rig reads out what it can).
+  std::vector<std::string> missing;
+  try
+  {
+    layers_ = model::builtInVocabularies(primitives, &missing);
+  }
+  catch (const std::exception&)
+  {
+    layers_ = {};
+  }
+  readout_->clear();
   rows_.assign(static_cast<size_t>(primitives.size()), Row{});
   while (QLayoutItem* item = groups_->takeAt(0))
   {
@@ -224,8 +244,31 @@ void ExpressionComposer::setPrimitives(const model::PrimitiveSet& primitives)
   setEditable(editable_);
 }
 
+QString ExpressionComposer::readout() const
+{
+  return readout_->text();
+}
+
+void ExpressionComposer::showReadout(const model::PrimitiveValues& values)
+{
+  QStringList parts;
+  for (const char* name : {"facs", "arkit"})
+  {
+    if (const model::Vocabulary* layer = layers_.find(name))
+    {
+      parts << QStringLiteral("%1 %2").arg(name == std::string("facs") ? "FACS" : "ARKit",
+                                           QString::fromStdString(layer->describe(layer->readout(values))));
+    }
+  }
+  readout_->setText(parts.join(QStringLiteral(" · ")));
+}
+
 void ExpressionComposer::setValues(const model::PrimitiveValues& values)
 {
+  if (values.size() == static_cast<size_t>(primitives_.size()))
+  {
+    showReadout(values);
+  }
   updating_ = true;
   for (Row& row : rows_)
   {

@@ -6,6 +6,7 @@
 // the current mode (the pose in adjust mode, a key at the playhead in animation mode).
 
 #include "model/rig/Primitive.h"
+#include "model/vocabulary/Vocabulary.h"
 
 #include <QWidget>
 
@@ -15,6 +16,7 @@
 #include <vector>
 
 class QDoubleSpinBox;
+class QLabel;
 class QSlider;
 class QToolButton;
 class QVBoxLayout;
@@ -38,6 +40,9 @@ public:
   void setEditable(bool editable);
 
   QSlider* slider(const std::string& primitive) const;
+  // The live readout of the values shown: which FACS action units and ARKit shapes they hold
+  // ("FACS AU6+12 · ARKit mouthSmileLeft+mouthSmileRight"), through the vocabulary layers.
+  QString readout() const;
   QDoubleSpinBox* field(const std::string& primitive) const;
   // Slider positions per unit of a primitive's usual range.
   static constexpr int sliderSteps = 1000;
@@ -61,7 +66,11 @@ private:
   float valueOf(const Row& row, int sliderPosition) const;
   int positionOf(const Row& row, float value) const;
 
+  void showReadout(const model::PrimitiveValues& values);
+
   model::PrimitiveSet primitives_;
+  model::Vocabularies layers_; // for the face's primitives (none a layer needs that it lacks)
+  QLabel* readout_ = nullptr;
   std::vector<Row> rows_; // by primitive index
   QVBoxLayout* groups_ = nullptr;
   QWidget* content_ = nullptr;

@@ -25,6 +25,7 @@
 #include <QListWidget>
 #include <QMouseEvent>
 #include <QPointer>
+#include <QRegularExpression>
 #include <QSlider>
 #include <QTableWidget>
 #include <QTemporaryDir>
@@ -464,6 +465,18 @@ TEST_F(Workstation, AHandleDragStepPosesTheFaceOnceAndRebuildsNoSlider)
   const std::string added = session().face().rig.muscles.back().name;
   EXPECT_NE(window->composer()->slider(added), nullptr) << "a new muscle gets its slider";
   EXPECT_TRUE(slider.isNull()) << "the sliders were rebuilt for the new set of primitives";
+}
+
+TEST_F(Workstation, TheComposerReadsOutTheActionUnitsOfThePose)
+{
+  EXPECT_TRUE(window->composer()->readout().startsWith("FACS neutral")) << window->composer()->readout().toStdString();
+  const mien::model::PrimitiveSet set(session().face().rig);
+  session().setPoseValues(mien::model::toValues(*session().document().library.find("Happiness"), set), "smile");
+  mien::testing::settle(50);
+  const QString readout = window->composer()->readout();
+  // A Duchenne smile: the cheek raiser (orbicularis oculi) and the lip-corner puller.
+  EXPECT_TRUE(readout.contains(QRegularExpression("^FACS AU([0-9]+\\+)*6\\+12"))) << readout.toStdString();
+  EXPECT_TRUE(readout.contains("ARKit ") && readout.contains("mouthSmile")) << readout.toStdString();
 }
 
 } // namespace
