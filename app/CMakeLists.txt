@@ -3,16 +3,19 @@
 find_package(Qt6 REQUIRED COMPONENTS Widgets OpenGL OpenGLWidgets)
 
 # What the command line and the workstation share: opening documents through the plugins.
-add_library(mien_app_common STATIC common/DocumentLoader.cpp)
+add_library(mien_app_common STATIC common/ClipImport.cpp common/DocumentLoader.cpp common/TargetShape.cpp)
 target_include_directories(mien_app_common PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_app_common PUBLIC mien::model mien::plugins_builtin)
 mien_set_warnings(mien_app_common)
 
 add_library(mien_cli STATIC
+  cli/AnalyzeCommand.cpp
   cli/DatasetCommand.cpp
+  cli/ExportClipCommand.cpp
   cli/ExportCommand.cpp
   cli/ImageSize.cpp
   cli/ImportCheckCommand.cpp
+  cli/ImportClipCommand.cpp
   cli/InfoCommand.cpp
   cli/InputOptions.cpp
   cli/PluginsCommand.cpp

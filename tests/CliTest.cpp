@@ -1,5 +1,6 @@
 // The `mien` program as a user runs it: info and export, and their errors.
 
+#include "model/base/AtomicFile.h"
 #include "model/base/FileFormatError.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
@@ -9,9 +10,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <filesystem>
+#include <fstream>
 #include <sys/wait.h>
 
 namespace mien
@@ -380,6 +383,195 @@ TEST_F(Cli, PluginsListEachFormatsOptions)
   EXPECT_NE(r.output.find("      --write-option normals=false  (bool) Also write the posed vertex normals (vn)\n"),
             std::string::npos)
     << r.output;
+}
+
+// `mien import-clip`: a take through the vocabulary layers into a project's clips, saved atomically.
+std::string fileBytes(const fs::path& path)
+{
+  std::ifstream in(path, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
+const fs::path takesDir = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "takes";
+
+TEST_F(Cli, ImportClipAddsATakeToTheDefaultFace)
+{
+  const fs::path out = dir_ / "smile.mien";
+  const RunResult r = run("import-clip " + (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("live-link-face, 45 frames at 30 fps, 1.47 s\n"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("clip \"livelink-smile\": 8 curves"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("(tolerance 0.5% of each primitive's usual range)"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find(": AU6+12+26+43\n"), std::string::npos) << r.output;
+  const model::LoadedProject loaded = model::loadProject(out);
+  const model::Clip* clip = loaded.document.findClip("livelink-smile");
+  ASSERT_NE(clip, nullptr);
+  EXPECT_EQ(clip->fps, 30);
+  EXPECT_NEAR(clip->endTime(), 44.0 / 30, 1e-9);
+  EXPECT_NEAR(clip->curves.at("Left_Zygomatic_Major").evaluate(22.0 / 30), 0.9 * 1.3, 0.01);
+  EXPECT_NE(loaded.document.findClip("Talk"), nullptr); // the default face's own clips stay
+}
+
+TEST_F(Cli, ImportClipIntoAProjectWithFewerMusclesWarnsAndImports)
+{
+  const fs::path out = dir_ / "lips.mien";
+  const RunResult r = run("import-clip " + project_.string() + " " + (takesDir / "rhubarb-sentence.json").string() +
+                          " -o " + out.string() + " --name Sentence --read-option fps=24");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("warning: the face lacks"), std::string::npos) << r.output;
+  const model::LoadedProject loaded = model::loadProject(out);
+  ASSERT_NE(loaded.document.findClip("Sentence"), nullptr);
+  EXPECT_EQ(loaded.document.findClip("Sentence")->fps, 24);
+  EXPECT_EQ(loaded.document.clips.size(), document_.clips.size() + 1);
+}
+
+TEST_F(Cli, ImportClipOfABadTakeChangesNothing)
+{
+  const fs::path out = dir_ / "kept.mien";
+  ASSERT_EQ(run("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + out.string()).exitCode, 0);
+  const std::string before = fileBytes(out);
+  std::string take = fileBytes(takesDir / "openface-smile.csv");
+  take.replace(take.find(", 0.27,"), 7, ", high,");
+  const fs::path bad = dir_ / "bad.csv";
+  std::ofstream(bad) << take;
+  RunResult r = run("import-clip " + out.string() + " " + bad.string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.output, "mien: " + bad.string() + ":3: column 24 (AU06_r): expected a number, got \"high\"\n");
+  EXPECT_EQ(fileBytes(out), before);
+  // The same name again is refused unless replaced.
+  r = run("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("already has a clip named \"openface-smile\""), std::string::npos) << r.output;
+  EXPECT_EQ(fileBytes(out), before);
+  r = run("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " + out.string() +
+          " --replace --tolerance 0");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("replaced in"), std::string::npos) << r.output;
+  EXPECT_EQ(model::loadProject(out).document.findClip("openface-smile")->curves.at("Left_Zygomatic_Major").size(), 30u);
+  // An option the importer does not declare is refused before anything is read.
+  r = run("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + (dir_ / "x.mien").string() +
+          " --read-option speed=2");
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_FALSE(fs::exists(dir_ / "x.mien"));
+}
+
+TEST_F(Cli, ExportClipWritesALiveLinkTakeThatImportsBack)
+{
+  const fs::path csv = dir_ / "talk.csv";
+  RunResult r = run("export-clip --clip Talk -o " + csv.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_EQ(r.output, "clip \"Talk\" written to " + csv.string() + " (live-link-face)\n");
+  const std::string text = fileBytes(csv);
+  EXPECT_EQ(text.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,", 0), 0u);
+  EXPECT_NE(text.find("\n00:00:01:00.000,61,"), std::string::npos); // frame 30 of a 30 fps clip
+  r = run("import-clip " + csv.string() + " -o " + (dir_ / "back.mien").string() + " --tolerance 0");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("31 frames at 30 fps, 1.00 s"), std::string::npos) << r.output;
+  r = run("export-clip --clip Blink -o " + (dir_ / "blink.au.csv").string());
+  EXPECT_EQ(r.output, "clip \"Blink\" written to " + (dir_ / "blink.au.csv").string() + " (au-csv)\n");
+  EXPECT_EQ(fileBytes(dir_ / "blink.au.csv").rfind("frame, face_id, timestamp, confidence, success,", 0), 0u);
+  r = run("export-clip --clip Nothing -o " + csv.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_EQ(r.output, "mien: no clip named \"Nothing\" (the document has: Talk, Blink)\n");
+}
+
+// `mien analyze`: an expression exported as a posed mesh and analysed back lands in the library
+// as an expression that poses the face the same way; a target of another mesh writes nothing.
+TEST_F(Cli, AnalyzeFindsAnExportedExpressionAgainAndKeepsIt)
+{
+  const model::Expression& expression = document_.library.expressions().front();
+  const fs::path target = dir_ / "target.obj";
+  const RunResult exported =
+    run("export " + project_.string() + " --face-only -e \"" + expression.name + "\" -o " + target.string());
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  const fs::path out = dir_ / "fitted.mien";
+  const fs::path report = dir_ / "fit.csv";
+  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " --name Fitted -o " +
+                          out.string() + " --report " + report.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("explained   100.00%"), std::string::npos) << r.output;
+  const model::Document fitted = model::loadProject(out).document;
+  const model::Expression* kept = fitted.library.find("Fitted");
+  ASSERT_NE(kept, nullptr);
+  const model::PrimitiveSet set(fitted.face.rig);
+  model::PosedFace want;
+  model::PosedFace got;
+  model::PoseEvaluator::evaluateReference(fitted.face, model::toValues(expression, set), want);
+  model::PoseEvaluator::evaluateReference(fitted.face, model::toValues(*kept, set), got);
+  const Eigen::Matrix3Xf& rest = fitted.face.mesh.restPositions();
+  const float size = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
+  EXPECT_LT((got.positions - want.positions).colwise().norm().maxCoeff(), 1e-3f * size);
+  ASSERT_TRUE(fs::exists(report));
+  EXPECT_EQ(model::readFile(report, 1 << 20).rfind("shape,rms,max,explained", 0), 0u);
+}
+
+TEST_F(Cli, AnalyzeRefusesATargetOfAnotherMeshAndWritesNothing)
+{
+  const fs::path target = dir_ / "triangle.obj";
+  std::FILE* f = std::fopen(target.string().c_str(), "w");
+  std::fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
+  std::fclose(f);
+  const fs::path out = dir_ / "never.mien";
+  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " -o " + out.string());
+  EXPECT_EQ(r.exitCode, 1);
+  EXPECT_NE(r.output.find("triangle.obj: 3 vertices; the face has"), std::string::npos) << r.output;
+  EXPECT_FALSE(fs::exists(out));
+  const RunResult mask = run("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
+  EXPECT_EQ(mask.exitCode, 1);
+  EXPECT_NE(mask.output.find("--mask nose: no tag of that name"), std::string::npos) << mask.output;
+}
+
+TEST_F(Cli, AnalyzeTurnsANumberedSequenceIntoAClip)
+{
+  ASSERT_FALSE(document_.clips.empty());
+  const model::Clip& take = document_.clips.front();
+  const fs::path frames = dir_ / "frames";
+  fs::create_directories(frames);
+  for (int f = 0; f < 6; ++f) // numbered so that name order is not frame order: 10 after 2
+  {
+    const double t = take.startTime() + (take.endTime() - take.startTime()) * f / 5.0;
+    const RunResult exported =
+      run("export " + project_.string() + " --face-only --clip \"" + take.name + "\" --time " + std::to_string(t) +
+          " -o " + (frames / ("f" + std::to_string(f == 5 ? 10 : f) + ".obj")).string());
+    ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  }
+  const fs::path out = dir_ / "take.mien";
+  const RunResult r = run("analyze " + project_.string() + " --sequence " + frames.string() +
+                          " --name Fitted --fps 5 --key-tolerance 0 -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("6 frames at 5 fps (f0.obj first, f10.obj last)"), std::string::npos) << r.output;
+  const model::Document fitted = model::loadProject(out).document;
+  const auto clip =
+    std::find_if(fitted.clips.begin(), fitted.clips.end(), [](const model::Clip& c) { return c.name == "Fitted"; });
+  ASSERT_NE(clip, fitted.clips.end());
+  EXPECT_EQ(clip->fps, 5.0);
+  EXPECT_DOUBLE_EQ(clip->endTime(), 1.0); // 6 frames at 5 fps: 0 to 1 s
+  // Every curve of the take is found again.
+  for (const auto& [primitive, curve] : take.curves)
+  {
+    EXPECT_EQ(clip->curves.count(primitive), 1u) << primitive;
+  }
+}
+
+TEST_F(Cli, AnalyzeTurnsAShapeSetIntoExpressions)
+{
+  // The test face's library written as glTF morph targets (a shape set as engines and Blender
+  // take it), then each shape analysed back into an expression of its name.
+  const fs::path shapes = dir_ / "shapes.glb";
+  const RunResult exported = run("export " + project_.string() + " -o " + shapes.string());
+  ASSERT_EQ(exported.exitCode, 0) << exported.output;
+  const fs::path out = dir_ / "shapes.mien";
+  const RunResult r = run("analyze " + project_.string() + " --shapes " + shapes.string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  for (const model::Expression& e : document_.library.expressions())
+  {
+    EXPECT_NE(r.output.find(e.name + " "), std::string::npos) << e.name << " in the table:\n" << r.output;
+  }
+  const model::Document fitted = model::loadProject(out).document;
+  EXPECT_GE(fitted.library.size(), document_.library.size());
+  const RunResult none = run("analyze " + project_.string() + " --morph-targets");
+  EXPECT_EQ(none.exitCode, 1);
+  EXPECT_NE(none.output.find("no morph targets to analyse"), std::string::npos) << none.output;
 }
 
 } // namespace

@@ -39,6 +39,8 @@ int runPlugins()
     std::cout << p.name << ' ' << p.version << "  (" << p.origin << ")\n";
     std::cout << "  importers: " << joined(p.importers) << '\n';
     std::cout << "  exporters: " << joined(p.exporters) << '\n';
+    std::cout << "  clip importers: " << joined(p.clipImporters) << '\n';
+    std::cout << "  clip exporters: " << joined(p.clipExporters) << '\n';
   }
   std::cout << "\nformats read:\n";
   for (const auto& importer : r.importers())
@@ -48,6 +50,18 @@ int runPlugins()
   }
   std::cout << "formats written:\n";
   for (const auto& exporter : r.exporters())
+  {
+    std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
+    printOptions(exporter->options(), "--write-option");
+  }
+  std::cout << "takes read (mien import-clip):\n";
+  for (const auto& importer : r.clipImporters())
+  {
+    std::cout << "  " << importer->name() << ": " << joined(importer->extensions()) << '\n';
+    printOptions(importer->options(), "--read-option");
+  }
+  std::cout << "takes written (mien export-clip):\n";
+  for (const auto& exporter : r.clipExporters())
   {
     std::cout << "  " << exporter->name() << ": " << joined(exporter->extensions()) << '\n';
     printOptions(exporter->options(), "--write-option");

@@ -28,6 +28,7 @@ namespace mien::gui
 class AnimationPanel;
 class DisplayPanel;
 class ExpressionComposer;
+class AnalysisPanel;
 class ExpressionLibraryPanel;
 class FaceViewport;
 class LogPanel;
@@ -46,6 +47,7 @@ public:
   FaceViewport* viewport() const { return viewport_; }
   ExpressionComposer* composer() const { return composer_; }
   ExpressionLibraryPanel* library() const { return library_; }
+  AnalysisPanel* analysis() const { return analysis_; }
   MuscleEditor* muscleEditor() const { return muscles_; }
   AnimationPanel* animation() const { return animation_; }
   LogPanel* log() const { return log_; }
@@ -54,6 +56,9 @@ public:
 
   // Opens a project or anything an importer reads; on failure shows why and keeps the document.
   // `options`: the importer's options as text (checked against its declaration).
+  // A take (Live Link, OpenFace, py-feat CSV, Rhubarb, Moho) into a clip of the document, one
+  // undo step, shown in the curve editor; false, with a message, for a bad take (nothing changes).
+  bool importClip(const std::filesystem::path& take);
   bool openFile(const std::filesystem::path& path, const std::string& importer = {},
                 const std::map<std::string, std::string>& options = {});
   bool saveTo(const std::filesystem::path& path);
@@ -102,6 +107,7 @@ private:
   bool saveAs();
   void openDialog();
   void importDialog(const std::string& importer);
+  void importClipDialog();
   void exportDialog();
   void renderImageDialog();
   void addRecent(const QString& path);
@@ -114,6 +120,7 @@ private:
   FaceViewport* viewport_ = nullptr;
   ExpressionComposer* composer_ = nullptr;
   ExpressionLibraryPanel* library_ = nullptr;
+  AnalysisPanel* analysis_ = nullptr;
   MuscleEditor* muscles_ = nullptr;
   AnimationPanel* animation_ = nullptr;
   DisplayPanel* displayPanel_ = nullptr;

@@ -16,6 +16,8 @@ Registry::~Registry()
   // Objects made by a library's code must go before the library does.
   importers_.clear();
   exporters_.clear();
+  clipImporters_.clear();
+  clipExporters_.clear();
   for (void* library : libraries_)
   {
     ::dlclose(library);
@@ -24,7 +26,7 @@ Registry::~Registry()
 
 void Registry::beginPlugin(std::string name, std::string version)
 {
-  plugins_.push_back({std::move(name), std::move(version), origin_, {}, {}});
+  plugins_.push_back({std::move(name), std::move(version), origin_, {}, {}, {}, {}});
 }
 
 void Registry::addImporter(std::unique_ptr<Importer> importer)
@@ -45,6 +47,26 @@ void Registry::addExporter(std::unique_ptr<Exporter> exporter)
   }
   plugins_.back().exporters.push_back(exporter->name());
   exporters_.push_back(std::move(exporter));
+}
+
+void Registry::addClipImporter(std::unique_ptr<ClipImporter> importer)
+{
+  if (plugins_.empty())
+  {
+    throw std::logic_error("addClipImporter before beginPlugin");
+  }
+  plugins_.back().clipImporters.push_back(importer->name());
+  clipImporters_.push_back(std::move(importer));
+}
+
+void Registry::addClipExporter(std::unique_ptr<ClipExporter> exporter)
+{
+  if (plugins_.empty())
+  {
+    throw std::logic_error("addClipExporter before beginPlugin");
+  }
+  plugins_.back().clipExporters.push_back(exporter->name());
+  clipExporters_.push_back(std::move(exporter));
 }
 
 bool Registry::load(const std::filesystem::path& library)
@@ -86,6 +108,8 @@ bool Registry::load(const std::filesystem::path& library)
     problems_.push_back(where + ": failed while registering: " + e.what());
     scratch.importers_.clear();
     scratch.exporters_.clear();
+    scratch.clipImporters_.clear();
+    scratch.clipExporters_.clear();
     ::dlclose(handle);
     return false;
   }
@@ -100,6 +124,14 @@ bool Registry::load(const std::filesystem::path& library)
   for (auto& exporter : scratch.exporters_)
   {
     exporters_.push_back(std::move(exporter));
+  }
+  for (auto& importer : scratch.clipImporters_)
+  {
+    clipImporters_.push_back(std::move(importer));
+  }
+  for (auto& exporter : scratch.clipExporters_)
+  {
+    clipExporters_.push_back(std::move(exporter));
   }
   libraries_.push_back(handle);
   return true;
@@ -193,6 +225,22 @@ const Exporter& Registry::exporterFor(const std::filesystem::path& path, const s
 {
   return choose(exporters_, path, forced, "exporter",
                 [&](const Exporter& e) { return extensionScore(path, e.extensions()); });
+}
+
+const ClipImporter& Registry::clipImporterFor(const std::filesystem::path& path, const std::string& forced) const
+{
+  return choose(clipImporters_, path, forced, "clip importer", [&](const ClipImporter& i) { return i.score(path); });
+}
+
+const ClipExporter& Registry::clipExporterFor(const std::filesystem::path& path, const std::string& forced) const
+{
+  return choose(clipExporters_, path, forced, "clip exporter",
+                [&](const ClipExporter& e) { return extensionScore(path, e.extensions()); });
+}
+
+TakeResult readTakeWith(const ClipImporter& importer, const std::filesystem::path& path, const OptionText& options)
+{
+  return importer.read(path, Options::resolve(importer.options(), options, importer.name()));
 }
 
 ImportResult readWith(const Importer& importer, const std::filesystem::path& path, const OptionText& options)

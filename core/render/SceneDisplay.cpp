@@ -223,6 +223,21 @@ void FaceScene::Impl::applyRepresentation()
 void FaceScene::Impl::applyColouring()
 {
   vtkProperty* p = skinActor->GetProperty();
+  if (skinValues)
+  {
+    // Values over everything else: the texture and the skin's colours would hide them.
+    skinActor->SetTexture(nullptr);
+    p->SetColor(1.0, 1.0, 1.0);
+    skin.polyData->GetCellData()->SetScalars(nullptr);
+    skin.polyData->GetPointData()->SetScalars(skinValues);
+    skinMapper->SetLookupTable(skinValueColours);
+    skinMapper->SetColorModeToMapScalars();
+    skinMapper->UseLookupTableScalarRangeOn();
+    skinMapper->SetScalarModeToUsePointData();
+    skinMapper->InterpolateScalarsBeforeMappingOn();
+    skinMapper->ScalarVisibilityOn();
+    return;
+  }
   const bool comic = display.mode == DisplayMode::Comic;
   if (comic)
   {
@@ -294,6 +309,7 @@ void FaceScene::Impl::applyVisibility()
   leftEyeActor->SetVisibility(display.showLeftEye && !face.leftEye.empty());
   rightEyeActor->SetVisibility(display.showRightEye && !face.rightEye.empty());
   muscleActor->SetVisibility(display.showMuscles && !face.rig.muscles.empty());
+  muscleShapeActor->SetVisibility(display.showMuscles && !shapeCellMuscle.empty());
   normalActor->SetVisibility(display.showNormals);
   tagActor->SetVisibility(display.showTags && tags->GetNumberOfPoints() > 0);
 }
