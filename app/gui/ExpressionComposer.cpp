@@ -76,6 +76,7 @@ ExpressionComposer::ExpressionComposer(QWidget* parent)
   readout_->setToolTip(tr("The FACS action units and ARKit shapes the pose holds (docs/vocabularies.md)"));
   readout_->setTextInteractionFlags(Qt::TextSelectableByMouse);
   readout_->setWordWrap(true);
+  readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred); // never wider than the dock
   layout->addWidget(readout_);
   auto* scroll = new QScrollArea;
   scroll->setWidgetResizable(true);
@@ -246,7 +247,7 @@ void ExpressionComposer::setPrimitives(const model::PrimitiveSet& primitives)
 
 QString ExpressionComposer::readout() const
 {
-  return readout_->text();
+  return readout_->text().remove(QChar(0x200b));
 }
 
 void ExpressionComposer::showReadout(const model::PrimitiveValues& values)
@@ -260,7 +261,8 @@ void ExpressionComposer::showReadout(const model::PrimitiveValues& values)
                                            QString::fromStdString(layer->describe(layer->readout(values))));
     }
   }
-  readout_->setText(parts.join(QStringLiteral(" · ")));
+  // A zero-width space after each "+": a long readout wraps instead of widening the dock.
+  readout_->setText(parts.join(QStringLiteral(" · ")).replace(QStringLiteral("+"), QStringLiteral("+\u200b")));
 }
 
 void ExpressionComposer::setValues(const model::PrimitiveValues& values)
