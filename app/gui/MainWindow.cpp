@@ -34,6 +34,9 @@ namespace mien::gui
 namespace
 {
 
+// Raised whenever a dock is added or removed: a saved layout of another version is not restored.
+constexpr int docksVersion = 2; // 2: the Analysis dock
+
 QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
                   Qt::DockWidgetArea area)
 {
@@ -505,7 +508,12 @@ void MainWindow::restoreSettings()
   {
     resize(1600, 1000);
   }
-  restoreState(settings.value("window/state").toByteArray());
+  // The docks as the user left them, unless the set of docks has changed since (a layout saved
+  // without the Analysis dock would put it beside the library instead of in a tab with it).
+  if (settings.value("window/docksVersion", 1).toInt() == docksVersion)
+  {
+    restoreState(settings.value("window/state").toByteArray(), docksVersion);
+  }
   render::DisplaySettings d;
   d.mode = render::displayModeFromName(settings.value("display/mode", "smooth").toString().toStdString())
              .value_or(render::DisplayMode::Smooth);
@@ -525,7 +533,8 @@ void MainWindow::saveSettings()
 {
   QSettings settings;
   settings.setValue("window/geometry", saveGeometry());
-  settings.setValue("window/state", saveState());
+  settings.setValue("window/state", saveState(docksVersion));
+  settings.setValue("window/docksVersion", docksVersion);
   const render::DisplaySettings d = viewport_->display();
   settings.setValue("display/mode", render::displayModeName(d.mode));
   settings.setValue("display/muscles", d.showMuscles);
