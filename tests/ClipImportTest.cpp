@@ -454,7 +454,11 @@ TEST_F(ClipImport, MutatedTakesAreReadWholeOrRefused)
         {
           case 0: text[at] = static_cast<char>(random() % 256); break;
           case 1: text.erase(at, 1 + random() % 20); break;
-          case 2: text.insert(at, std::string(1 + random() % 3, ",\n\t:.-e9\"{}[]"[random() % 16])); break;
+          case 2: {
+            static constexpr char punctuation[] = ",\n\t:.-e9\"{}[]"; // what readers split on
+            text.insert(at, std::string(1 + random() % 3, punctuation[random() % (sizeof(punctuation) - 1)]));
+            break;
+          }
           default: text.resize(at); break;
         }
         if (text.empty())
