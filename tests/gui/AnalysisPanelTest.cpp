@@ -3,7 +3,7 @@
 // the pose (one undo step each); a target of another mesh refused by name; a fit cancelled.
 
 #include "gui/AnalysisPanel.h"
-#include "GuiTestSupport.h"
+#include "WindowTest.h"
 #include "gui/FaceViewport.h"
 #include "gui/MainWindow.h"
 #include "model/pose/PoseEvaluator.h"
@@ -21,23 +21,28 @@ namespace
 {
 
 using mien::gui::AnalysisPanel;
-using mien::gui::MainWindow;
 
-// The face posed by `values`, written as an OBJ of its vertices and triangles.
-void writePosedObj(const std::string& path, const mien::model::Face& face, const mien::model::PrimitiveValues& values)
+// `positions` over the face's triangles, written as an OBJ.
+void writeObj(const std::string& path, const Eigen::Matrix3Xf& positions, const mien::model::Face& face)
 {
-  mien::model::PosedFace posed;
-  mien::model::PoseEvaluator::evaluateReference(face, values, posed);
   std::ofstream out(path);
-  for (Eigen::Index v = 0; v < posed.positions.cols(); ++v)
+  for (Eigen::Index v = 0; v < positions.cols(); ++v)
   {
-    out << "v " << posed.positions(0, v) << ' ' << posed.positions(1, v) << ' ' << posed.positions(2, v) << '\n';
+    out << "v " << positions(0, v) << ' ' << positions(1, v) << ' ' << positions(2, v) << '\n';
   }
   for (int t = 0; t < face.mesh.triangleCount(); ++t)
   {
     out << "f " << face.mesh.triangles()(0, t) + 1 << ' ' << face.mesh.triangles()(1, t) + 1 << ' '
         << face.mesh.triangles()(2, t) + 1 << '\n';
   }
+}
+
+// The face posed by `values`, written as an OBJ.
+void writePosedObj(const std::string& path, const mien::model::Face& face, const mien::model::PrimitiveValues& values)
+{
+  mien::model::PosedFace posed;
+  mien::model::PoseEvaluator::evaluateReference(face, values, posed);
+  writeObj(path, posed.positions, face);
 }
 
 bool waitForFit(AnalysisPanel& panel, int timeoutMs = 30000)
@@ -52,24 +57,9 @@ bool waitForFit(AnalysisPanel& panel, int timeoutMs = 30000)
   return !panel.fitting();
 }
 
-class AnalysisDock : public ::testing::Test
+class AnalysisDock : public mien::testing::WindowTest
 {
 protected:
-  void SetUp() override
-  {
-    window = std::make_unique<MainWindow>();
-    window->setInteractive(false);
-    window->resize(1400, 900);
-    window->show();
-    ASSERT_TRUE(mien::testing::waitForFrames(*window->viewport(), 1));
-  }
-  void TearDown() override
-  {
-    window->close();
-    window.reset();
-  }
-  mien::gui::Session& session() { return window->session(); }
-  std::unique_ptr<MainWindow> window;
   QTemporaryDir dir;
 };
 
@@ -142,26 +132,19 @@ TEST_F(AnalysisDock, WhatTheRigCannotMakeIsDrawnRedWhereItIs)
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
   const float size = (rest.rowwise().maxCoeff() - rest.rowwise().minCoeff()).norm();
   const std::string path = dir.filePath("puff.obj").toStdString();
+  Eigen::Matrix3Xf puffed = rest;
+  const Eigen::Vector3f cheek = face.rig.leftEyeCentre + Eigen::Vector3f(0.02f, -0.12f, 0.0f) * size;
+  for (Eigen::Index v = 0; v < puffed.cols(); ++v)
   {
-    std::ofstream out(path);
-    const Eigen::Vector3f cheek = face.rig.leftEyeCentre + Eigen::Vector3f(0.02f, -0.12f, 0.0f) * size;
-    for (Eigen::Index v = 0; v < rest.cols(); ++v)
+    const Eigen::Vector3f p = rest.col(v);
+    const Eigen::Vector3f mirrored(std::fabs(p.x()), p.y(), p.z());
+    const float d = (mirrored - cheek).norm() / (0.08f * size);
+    if (d < 1.0f)
     {
-      Eigen::Vector3f p = rest.col(v);
-      const Eigen::Vector3f mirrored(std::fabs(p.x()), p.y(), p.z());
-      const float d = (mirrored - cheek).norm() / (0.08f * size);
-      if (d < 1.0f)
-      {
-        p.x() += (p.x() > 0 ? 1.0f : -1.0f) * 0.03f * size * 0.5f * (1.0f + std::cos(3.14159265f * d));
-      }
-      out << "v " << p.x() << ' ' << p.y() << ' ' << p.z() << '\n';
-    }
-    for (int t = 0; t < face.mesh.triangleCount(); ++t)
-    {
-      out << "f " << face.mesh.triangles()(0, t) + 1 << ' ' << face.mesh.triangles()(1, t) + 1 << ' '
-          << face.mesh.triangles()(2, t) + 1 << '\n';
+      puffed(0, v) += (p.x() > 0 ? 1.0f : -1.0f) * 0.03f * size * 0.5f * (1.0f + std::cos(3.14159265f * d));
     }
   }
+  writeObj(path, puffed, face);
   AnalysisPanel* panel = window->analysis();
   ASSERT_TRUE(panel->setTargetFile(QString::fromStdString(path)));
   panel->fit();

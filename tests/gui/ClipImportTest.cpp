@@ -2,7 +2,7 @@
 // clips of the document in one undo step each, shown in the curve editor; a bad take is refused
 // by name and changes nothing.
 
-#include "GuiTestSupport.h"
+#include "WindowTest.h"
 #include "gui/AnimationPanel.h"
 #include "gui/FaceViewport.h"
 #include "gui/LogPanel.h"
@@ -19,27 +19,10 @@
 namespace
 {
 
-using mien::gui::MainWindow;
-
 const std::filesystem::path takes = std::filesystem::path(MIEN_SOURCE_DIR) / "tests" / "data" / "takes";
 
-class ImportClip : public ::testing::Test
+class ImportClip : public mien::testing::WindowTest
 {
-protected:
-  void SetUp() override
-  {
-    window = std::make_unique<MainWindow>();
-    window->setInteractive(false);
-    window->resize(1400, 900);
-    window->show();
-    ASSERT_TRUE(mien::testing::waitForFrames(*window->viewport(), 1));
-  }
-  void TearDown() override
-  {
-    window->close();
-    window.reset();
-  }
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(ImportClip, TakesBecomeClipsInOneUndoStepEach)

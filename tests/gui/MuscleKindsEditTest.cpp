@@ -2,7 +2,7 @@
 // axis dragged in the view, a sheet added, edited in its fields, refused when a field makes it a
 // shape the formulas cannot use, mirrored and deleted — each one undo step, all undone exactly.
 
-#include "GuiTestSupport.h"
+#include "WindowTest.h"
 #include "gui/FaceViewport.h"
 #include "gui/MainWindow.h"
 #include "gui/MuscleEditor.h"
@@ -21,14 +21,9 @@ namespace
 {
 
 using mien::gui::FaceViewport;
-using mien::gui::MainWindow;
 using namespace mien::model;
 
-void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons)
-{
-  QMouseEvent event(type, pos, w->mapToGlobal(pos), button, buttons, Qt::NoModifier);
-  QApplication::sendEvent(w, &event);
-}
+using mien::testing::sendMouse;
 
 // Presses on `from`, moves to `to` in five steps and releases there.
 void drag(QWidget* w, QPointF from, QPointF to)
@@ -54,23 +49,9 @@ Eigen::Vector3f handleOf(const Muscle& m, MuscleHandle role)
   return Eigen::Vector3f::Zero();
 }
 
-class MuscleKindsEditing : public ::testing::Test
+class MuscleKindsEditing : public mien::testing::WindowTest
 {
 protected:
-  void SetUp() override
-  {
-    window = std::make_unique<MainWindow>();
-    window->setInteractive(false);
-    window->resize(1400, 900);
-    window->show();
-    ASSERT_TRUE(mien::testing::waitForFrames(*window->viewport(), 1));
-  }
-  void TearDown() override
-  {
-    window->close();
-    window.reset();
-  }
-  mien::gui::Session& session() { return window->session(); }
   const Rig& rig() { return session().face().rig; }
   template <typename T>
   T* field(const char* name)
@@ -79,7 +60,6 @@ protected:
     EXPECT_NE(w, nullptr) << name;
     return w;
   }
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(MuscleKindsEditing, DraggingASphinctersAxisInTheViewWidensItAndItsPartner)

@@ -3,7 +3,7 @@
 // change the clip, the timeline plays, modes switch without losing edits, and a saved project
 // reopens equal.
 
-#include "GuiTestSupport.h"
+#include "WindowTest.h"
 #include "gui/AnimationPanel.h"
 #include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
@@ -34,15 +34,9 @@
 namespace
 {
 
-using mien::gui::MainWindow;
 using mien::gui::Mode;
 
-void sendMouse(QWidget* w, QEvent::Type type, QPointF pos, Qt::MouseButton button, Qt::MouseButtons buttons,
-               Qt::KeyboardModifiers modifiers = Qt::NoModifier)
-{
-  QMouseEvent event(type, pos, w->mapToGlobal(pos), button, buttons, modifiers);
-  QApplication::sendEvent(w, &event);
-}
+using mien::testing::sendMouse;
 
 // Drags the second key of the jaw curve of clip 0 straight up the curve view, in two moves.
 void dragSecondJawKeyUp(mien::gui::AnimationPanel* animation, double pixels)
@@ -59,25 +53,8 @@ void dragSecondJawKeyUp(mien::gui::AnimationPanel* animation, double pixels)
   sendMouse(view, QEvent::MouseButtonRelease, at + QPointF(0, -pixels), Qt::LeftButton, Qt::NoButton);
 }
 
-// A window shown at a fixed size with its first frame drawn.
-class Workstation : public ::testing::Test
+class Workstation : public mien::testing::WindowTest
 {
-protected:
-  void SetUp() override
-  {
-    window = std::make_unique<MainWindow>();
-    window->setInteractive(false);
-    window->resize(1400, 900);
-    window->show();
-    ASSERT_TRUE(mien::testing::waitForFrames(*window->viewport(), 1));
-  }
-  void TearDown() override
-  {
-    window->close();
-    window.reset();
-  }
-  mien::gui::Session& session() { return window->session(); }
-  std::unique_ptr<MainWindow> window;
 };
 
 TEST_F(Workstation, OpensOnTheDefaultFaceAndDrawsIt)
