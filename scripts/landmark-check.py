@@ -198,9 +198,11 @@ def main():
         return "%s%s (%.3f)" % ("+" if d[k] > 0 else "-", "xyz"[k], abs(d[k]))
     r.note("subject's left %s, up %s, forward %s" % (axis(left), axis(up), axis(forward)))
     outer_mid = mul(add(P["left_eye_outer"], P["right_eye_outer"]), 0.5)
-    r.check(dot(sub(P["nose_tip"], outer_mid), forward) > 0.05 * scale,
-            "the nose is forward of the eyes' outer corners with left = the subject's left "
-            "(left x up points forward)")
+    if not r.check(dot(sub(P["nose_tip"], outer_mid), forward) > 0.05 * scale,
+                   "the nose is forward of the eyes' outer corners with left = the subject's left "
+                   "(left x up points forward)"):
+        print("%d check(s) failed (left and right swapped, or up reversed: the rest is not checked)" % r.failures)
+        return 1
     centre = mul(tuple(sum(add(P["left_" + p], P["right_" + p])[k] for p in pairs) for k in range(3)),
                  0.5 / len(pairs))
 
