@@ -29,6 +29,7 @@ add_executable(mien_model_tests
   ProjectFileTest.cpp
   RigEditsTest.cpp
   RigTest.cpp
+  RigTransferTest.cpp
   TrigTest.cpp
   WatersFaceTest.cpp
 )

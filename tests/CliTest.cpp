@@ -4,6 +4,8 @@
 #include "model/base/FileFormatError.h"
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
+#include "model/generator/DefaultFace.h"
+#include "model/mesh/Landmarks.h"
 #include "model/pose/PoseEvaluator.h"
 #include "support/RunCommand.h"
 #include "support/SyntheticFace.h"
@@ -572,6 +574,39 @@ TEST_F(Cli, AnalyzeTurnsAShapeSetIntoExpressions)
   const RunResult none = run("analyze " + project_.string() + " --morph-targets");
   EXPECT_EQ(none.exitCode, 1);
   EXPECT_NE(none.output.find("no morph targets to analyse"), std::string::npos) << none.output;
+}
+
+TEST_F(Cli, RigCarriesTheDefaultRigOntoAMeshByItsLandmarksAndRefusesWithoutThem)
+{
+  // The default head's skin as a plain OBJ: a mesh Mien does not know by its topology.
+  const fs::path mesh = dir_ / "head.obj";
+  ASSERT_EQ(run("export -o " + mesh.string()).exitCode, 0);
+  const fs::path out = dir_ / "rigged.mien";
+  const RunResult without = run("rig " + mesh.string() + " -o " + out.string());
+  EXPECT_EQ(without.exitCode, 1);
+  EXPECT_NE(without.output.find("is not a topology Mien knows"), std::string::npos) << without.output;
+  EXPECT_NE(without.output.find("--landmarks"), std::string::npos) << without.output;
+  EXPECT_FALSE(fs::exists(out));
+  // Its landmarks, one of them missing: refused by name, nothing written.
+  const model::Document head = model::defaultDocument();
+  model::Landmarks landmarks = head.face.landmarks;
+  landmarks.remove("chin");
+  const fs::path partial = dir_ / "partial.json";
+  model::saveLandmarksFile(landmarks, partial.string());
+  const RunResult missing = run("rig " + mesh.string() + " --landmarks " + partial.string() + " -o " + out.string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.output.find("landmark chin is missing"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(out));
+  // All of them: the mesh gets the rig, the library and the clips.
+  const fs::path full = dir_ / "full.json";
+  model::saveLandmarksFile(head.face.landmarks, full.string());
+  const RunResult r = run("rig " + mesh.string() + " --landmarks " + full.string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("rig: 38 muscles, 3 tags, 16 expressions"), std::string::npos) << r.output;
+  const model::Document rigged = model::loadProject(out).document;
+  EXPECT_EQ(rigged.face.rig.muscles.size(), head.face.rig.muscles.size());
+  EXPECT_EQ(rigged.face.landmarks, head.face.landmarks);
+  EXPECT_EQ(rigged.library.expressions().size(), head.library.expressions().size());
 }
 
 } // namespace

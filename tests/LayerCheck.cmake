@@ -1,10 +1,10 @@
 # Fails when an #include points up a layer. The layers, bottom first:
-#   core/model (its folders in order: base mesh rig animation vocabulary pose analysis document formats generator)
+#   core/model (its folders in order: base mesh rig animation vocabulary pose analysis transfer document formats generator)
 #   → core/render, core/plugin → plugins → app
 # A model file may include its own folder and the folders before it, never one after; the model
 # includes nothing of render, plugin, plugins or app; render and plugin include nothing of
 # plugins or app. Run with -DSOURCE_DIR=<repository>.
-set(model_order base mesh rig animation vocabulary pose analysis document formats generator)
+set(model_order base mesh rig animation vocabulary pose analysis transfer document formats generator)
 set(offenders "")
 set(count 0)
 

@@ -20,5 +20,6 @@ Runner addDatasetCommand(CLI::App& app);
 Runner addImportClipCommand(CLI::App& app);
 Runner addExportClipCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);
+Runner addRigCommand(CLI::App& app);
 
 } // namespace mien::cli

@@ -35,6 +35,7 @@ struct RenderOptions
   std::string display = "smooth";
   std::vector<std::string> show;
   std::vector<std::string> hiddenParts;
+  std::vector<std::string> shownParts;
   std::string camera = "front";
   std::string size;
   bool sheet = false;
@@ -118,7 +119,7 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
   return display;
 }
 
-void checkPartNames(const model::Face& face, const std::vector<std::string>& names)
+void checkPartNames(const model::Face& face, const std::vector<std::string>& names, const char* option)
 {
   for (const std::string& name : names)
   {
@@ -129,7 +130,7 @@ void checkPartNames(const model::Face& face, const std::vector<std::string>& nam
       {
         known += (known.empty() ? "" : ", ") + part.name;
       }
-      throw std::runtime_error("--hide-part: the face has no part \"" + name + "\" (" +
+      throw std::runtime_error(std::string(option) + ": the face has no part \"" + name + "\" (" +
                                (known.empty() ? "it has no parts" : "its parts: " + known) + ")");
     }
   }
@@ -213,7 +214,7 @@ int runRender(const RenderOptions& options)
 {
   // Everything the user typed is checked before the (slow) window is created.
   const auto [width, height] = parseImageSize(options.size.empty() ? "800x800" : options.size);
-  const render::DisplaySettings display = parseDisplay(options);
+  render::DisplaySettings display = parseDisplay(options);
   const auto camera = render::cameraPresetFromName(options.camera);
   if (!camera)
   {
@@ -222,7 +223,17 @@ int runRender(const RenderOptions& options)
   }
   const model::LoadedProject loaded = options.input.load();
   const model::Document& doc = loaded.document;
-  checkPartNames(doc.face, display.hiddenParts);
+  checkPartNames(doc.face, display.hiddenParts, "--hide-part");
+  checkPartNames(doc.face, options.shownParts, "--show-part");
+  // The parts the project hides (eye shells, lash cards) stay hidden unless --show-part names them.
+  for (const model::MeshPart& part : doc.face.parts)
+  {
+    if (part.hidden &&
+        std::find(options.shownParts.begin(), options.shownParts.end(), part.name) == options.shownParts.end())
+    {
+      display.hiddenParts.push_back(part.name);
+    }
+  }
   if (options.output.empty() && (options.frames.empty() || options.video.empty()))
   {
     throw std::runtime_error("render needs -o OUT.png (or, with --frames, -o DIR and/or --video OUT.ogv)");
@@ -275,6 +286,10 @@ Runner addRenderCommand(CLI::App& app)
     ->add_option("--hide-part", options->hiddenParts,
                  "Leave this part of the skin out (an OBJ material, a glTF primitive; `mien import-check` "
                  "lists them); repeatable")
+    ->delimiter(',');
+  command
+    ->add_option("--show-part", options->shownParts,
+                 "Draw this part although the project hides it (eye shells, lash cards); repeatable")
     ->delimiter(',');
   command->add_option("--show", options->show, "Overlays: muscles, normals, tags; no-face, no-eyes, no-texture, ...")
     ->delimiter(',');

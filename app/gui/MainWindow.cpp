@@ -392,9 +392,17 @@ void MainWindow::connectSession()
     playback_->pause();
     // The scene goes first: the old one refers to the face the session has just replaced.
     viewport_->setFace(&session_.face());
-    // A new face has its own parts: hide none of them, and say what its scene could not show.
+    // A new face has its own parts: hide those it hides (eye shells, lash cards), and say what its
+    // scene could not show.
     render::DisplaySettings display = viewport_->display();
     display.hiddenParts.clear();
+    for (const model::MeshPart& part : session_.face().parts)
+    {
+      if (part.hidden)
+      {
+        display.hiddenParts.push_back(part.name);
+      }
+    }
     displayPanel_->setParts(session_.face().parts);
     displayPanel_->setHasTexture(!session_.face().baseColourTexture.empty() ||
                                  !session_.face().baseColourImage.empty());

@@ -4,7 +4,7 @@
 #
 # Folders, bottom first; a file includes only from its own folder or those before it
 # (tests/LayerCheck.cmake checks this, docs/ARCHITECTURE.md says why each file is where it is):
-#   base → mesh → rig → animation → vocabulary → pose → analysis → document → formats → generator
+#   base → mesh → rig → animation → vocabulary → pose → analysis → transfer → document → formats → generator
 add_library(mien_model STATIC
   base/AtomicFile.cpp
   base/JsonReader.cpp
@@ -13,7 +13,9 @@ add_library(mien_model STATIC
   base/TextScanner.cpp
   base/Version.cpp
   mesh/FaceImage.cpp
+  mesh/Landmarks.cpp
   mesh/MeshChecks.cpp
+  mesh/SurfaceLocator.cpp
   mesh/TriangleMesh.cpp
   rig/Face.cpp
   rig/Muscle.cpp
@@ -39,6 +41,8 @@ add_library(mien_model STATIC
   pose/PoseEvaluator.cpp
   pose/RigidTransforms.cpp
   pose/Simd.cpp
+  transfer/RigTransfer.cpp
+  transfer/SpaceWarp.cpp
   document/Document.cpp
   document/RigEdits.cpp
   formats/ObjFile.cpp
@@ -48,9 +52,11 @@ add_library(mien_model STATIC
   generator/DefaultFace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/generator/KnownTopologies.cpp
   generator/EyeCut.cpp
   generator/HeadGenerator.cpp
   generator/HeadGrid.cpp
+  generator/HeadLandmarks.cpp
   generator/HeadRig.cpp
   generator/HeadShape.cpp
   generator/MouthSeam.cpp
@@ -71,6 +77,15 @@ foreach(layer facs arkit visemes)
   file(READ "${layer_json}" MIEN_${upper}_JSON)
 endforeach()
 configure_file(generator/DefaultVocabularies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp @ONLY)
+# The known topologies' landmark files (docs/landmarks.md), embedded the same way.
+foreach(topology mediapipe-canonical ict-facekit)
+  set(landmarks_json "${PROJECT_SOURCE_DIR}/resources/landmarks/${topology}.json")
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS "${landmarks_json}")
+  string(REGEX REPLACE "-.*" "" short "${topology}")
+  string(TOUPPER "${short}" upper)
+  file(READ "${landmarks_json}" MIEN_LANDMARKS_${upper}_JSON)
+endforeach()
+configure_file(generator/KnownTopologies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generator/KnownTopologies.cpp @ONLY)
 # Includes name their layer and folder: #include "model/rig/Rig.h".
 target_include_directories(mien_model PUBLIC ${PROJECT_SOURCE_DIR}/core)
 target_link_libraries(mien_model PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json TBB::tbb)

@@ -7,6 +7,8 @@
 #include <cmath>
 #include <cstring>
 #include <sstream>
+#include <unordered_set>
+#include <vector>
 
 namespace mien::model
 {
@@ -16,28 +18,57 @@ namespace
 struct TooDeep
 {
 };
+struct DuplicateKey
+{
+  std::string key;
+};
 } // namespace
 
 nlohmann::ordered_json parseJsonText(const std::string& text, const std::string& sourceName)
 {
   using Json = nlohmann::ordered_json;
-  // Called as each value starts; `depth` counts the enclosing containers.
-  const Json::parser_callback_t limitDepth = [](int depth, Json::parse_event_t event, Json&) {
+  // Called as each value starts; `depth` counts the enclosing containers. It also keeps the keys
+  // of each open object: nlohmann keeps the last of two equal keys silently, and a file that says
+  // one thing twice is ambiguous (which landmark, which muscle field?), so it is refused.
+  std::vector<std::unordered_set<std::string>> openKeys;
+  const Json::parser_callback_t check = [&openKeys](int depth, Json::parse_event_t event, Json& parsed) {
     if ((event == Json::parse_event_t::object_start || event == Json::parse_event_t::array_start) &&
         depth >= static_cast<int>(limits::maxJsonDepth))
     {
       throw TooDeep{};
     }
+    if (event == Json::parse_event_t::object_start)
+    {
+      openKeys.emplace_back();
+    }
+    else if (event == Json::parse_event_t::object_end && !openKeys.empty())
+    {
+      openKeys.pop_back();
+    }
+    else if (event == Json::parse_event_t::key && !openKeys.empty() && parsed.is_string())
+    {
+      auto& keys = openKeys.back();
+      const std::string& key = parsed.get_ref<const std::string&>();
+      if (!keys.insert(key).second)
+      {
+        throw DuplicateKey{key};
+      }
+    }
     return true;
   };
   try
   {
-    return Json::parse(text, limitDepth);
+    return Json::parse(text, check);
   }
   catch (const TooDeep&)
   {
     throw FileFormatError(sourceName + ": not valid JSON: nested deeper than " + std::to_string(limits::maxJsonDepth) +
                           " levels");
+  }
+  catch (const DuplicateKey& d)
+  {
+    throw FileFormatError(sourceName + ": the key \"" + (isValidUtf8(d.key) ? d.key : std::string("(not UTF-8)")) +
+                          "\" appears twice in one object; say each thing once");
   }
   catch (const Json::exception& e)
   {

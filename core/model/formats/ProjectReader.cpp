@@ -43,7 +43,8 @@ public:
     LoadedProject result;
     Document& doc = result.document;
     json_.object(root, "",
-                 {"format", "version", "mesh", "eyes", "tags", "rig", "expressions", "clips", "morph_targets", "pose"});
+                 {"format", "version", "mesh", "eyes", "tags", "rig", "landmarks", "expressions", "clips",
+                  "morph_targets", "pose"});
     readHeader(root, "mien", "project files");
     readSkin(json_.member(root, "", "mesh"), doc);
     if (const Json* targets = json_.optionalMember(root, "morph_targets"))
@@ -59,6 +60,10 @@ public:
       readTags(*tags, doc);
     }
     readRig(json_.member(root, "", "rig"), doc);
+    if (const Json* landmarks = json_.optionalMember(root, "landmarks"))
+    {
+      doc.face.landmarks = readLandmarkObject(json_, *landmarks, "/landmarks", doc.face.mesh.vertexCount());
+    }
     const PrimitiveSet primitives(doc.face.rig);
     if (const Json* expressions = json_.optionalMember(root, "expressions"))
     {
@@ -256,7 +261,7 @@ private:
     for (size_t p = 0; p < list.size(); ++p)
     {
       const std::string pPath = childPath("/mesh/parts", p);
-      json_.object(list[p], pPath, {"name", "triangles", "colour"});
+      json_.object(list[p], pPath, {"name", "triangles", "colour", "hidden"});
       MeshPart part;
       part.name = json_.name(json_.member(list[p], pPath, "name"), childPath(pPath, "name"));
       for (const MeshPart& earlier : doc.face.parts)
@@ -292,6 +297,14 @@ private:
           rgb[static_cast<Eigen::Index>(c)] = json_.numberInRange((*colour)[c], childPath(cPath, c), 0.0f, 1.0f);
         }
         part.colour = rgb;
+      }
+      if (const Json* hidden = json_.optionalMember(list[p], "hidden"))
+      {
+        if (!hidden->is_boolean())
+        {
+          json_.expected(childPath(pPath, "hidden"), "true or false", *hidden);
+        }
+        part.hidden = hidden->get<bool>();
       }
       doc.face.parts.push_back(std::move(part));
     }

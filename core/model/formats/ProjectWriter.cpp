@@ -158,6 +158,10 @@ Json skinJson(const Document& doc, const std::filesystem::path* folder)
       {
         item["colour"] = vec3(*part.colour);
       }
+      if (part.hidden)
+      {
+        item["hidden"] = true;
+      }
       parts.push_back(std::move(item));
     }
     mesh["parts"] = std::move(parts);
@@ -232,6 +236,11 @@ std::string toText(const Document& doc, const std::filesystem::path* folder)
   root["eyes"] = eyesJson(doc);
   root["tags"] = tagsJson(doc);
   root["rig"] = rigJson(doc.face.rig);
+  // Absent when the face has none (files from before landmarks save unchanged).
+  if (!doc.face.landmarks.empty())
+  {
+    root["landmarks"] = landmarkObjectJson(doc.face.landmarks);
+  }
   Json expressions = Json::array();
   for (const Expression& e : doc.library.expressions())
   {

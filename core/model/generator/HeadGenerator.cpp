@@ -5,6 +5,7 @@
 
 #include "model/generator/EyeCut.h"
 #include "model/generator/HeadGrid.h"
+#include "model/generator/HeadLandmarks.h"
 #include "model/generator/HeadRig.h"
 #include "model/generator/HeadShape.h"
 #include "model/generator/MouthSeam.h"
@@ -114,7 +115,9 @@ Face generateHead(const HeadParameters& parameters)
   std::vector<int> remap;
   face.mesh = compactMesh(points, parameters.size, tris, remap);
   // The lower lip's copies, by their new index.
-  rigHead(h, parameters, eyes, seam.lowerLipVertices(remap), face);
+  const std::vector<int> lowerLip = seam.lowerLipVertices(remap);
+  rigHead(h, parameters, eyes, lowerLip, face);
+  placeLandmarks(h, parameters, lowerLip, face);
   return face;
 }
 

@@ -20,7 +20,7 @@ bool Face::operator==(const Face& other) const
   return mesh == other.mesh && leftEye == other.leftEye && rightEye == other.rightEye && tags == other.tags &&
          rig == other.rig && sameMatrix(skinColours, other.skinColours) && morphTargets == other.morphTargets &&
          sameMatrix(uvs, other.uvs) && baseColourTexture == other.baseColourTexture &&
-         baseColourImage == other.baseColourImage && parts == other.parts;
+         baseColourImage == other.baseColourImage && parts == other.parts && landmarks == other.landmarks;
 }
 
 Face meshOnlyFace(TriangleMesh mesh)

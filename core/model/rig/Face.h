@@ -3,6 +3,7 @@
 // Everything the pose evaluation reads; nothing here changes while a pose is evaluated.
 
 #include "model/mesh/FaceImage.h"
+#include "model/mesh/Landmarks.h"
 #include "model/mesh/TriangleMesh.h"
 #include "model/rig/Rig.h"
 #include "model/rig/Tag.h"
@@ -37,6 +38,9 @@ struct MeshPart
   std::string name;
   std::vector<int> triangles;            // indices into the skin's triangles, ascending
   std::optional<Eigen::Vector3f> colour; // the material's diffuse colour (RGB in 0..1), if it has one
+  // Not drawn unless the user shows it: parts meant to be transparent or alpha-textured (eye
+  // shells, tear film, lash cards), which drawn opaque would hide what is behind them.
+  bool hidden = false;
 
   bool operator==(const MeshPart&) const = default;
 };
@@ -66,6 +70,10 @@ struct Face
   EmbeddedImage baseColourImage;
   // Empty: the skin is one part.
   std::vector<MeshPart> parts;
+  // The head's named landmarks on the skin (docs/landmarks.md): the default head's are placed by
+  // the generator, a rigged mesh keeps the ones it was rigged by. A rig transfer from this face
+  // reads them; the pose evaluation does not.
+  Landmarks landmarks;
 
   bool operator==(const Face& other) const;
 };

@@ -1,0 +1,732 @@
+#include "model/transfer/RigTransfer.h"
+
+#include "model/mesh/SurfaceLocator.h"
+
+#include <Eigen/LU>
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <numeric>
+#include <stdexcept>
+#include <unordered_map>
+
+namespace mien::model
+{
+
+namespace
+{
+
+std::string lower(std::string s)
+{
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s;
+}
+
+bool contains(const std::string& s, std::initializer_list<const char*> words)
+{
+  return std::any_of(words.begin(), words.end(), [&](const char* w) { return s.find(w) != std::string::npos; });
+}
+
+// The triangles of the outer skin: all, or those of the parts that are not inner parts.
+std::vector<int> outerTriangles(const Face& face)
+{
+  std::vector<int> result;
+  if (face.parts.empty())
+  {
+    result.resize(static_cast<size_t>(face.mesh.triangleCount()));
+    std::iota(result.begin(), result.end(), 0);
+    return result;
+  }
+  for (const MeshPart& part : face.parts)
+  {
+    if (!isInnerPartName(part.name))
+    {
+      result.insert(result.end(), part.triangles.begin(), part.triangles.end());
+    }
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+SurfaceLocator locatorOf(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xi& triangles,
+                         const std::vector<int>& ids)
+{
+  Eigen::Matrix3Xi subset(3, static_cast<Eigen::Index>(ids.size()));
+  for (size_t i = 0; i < ids.size(); ++i)
+  {
+    subset.col(static_cast<Eigen::Index>(i)) = triangles.col(ids[i]);
+  }
+  return SurfaceLocator(positions, subset, ids);
+}
+
+std::vector<char> verticesOf(const TriangleMesh& mesh, const std::vector<int>& triangles)
+{
+  std::vector<char> on(static_cast<size_t>(mesh.vertexCount()), 0);
+  for (const int t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      on[static_cast<size_t>(mesh.triangles()(k, t))] = 1;
+    }
+  }
+  return on;
+}
+
+// About `count` of the marked vertices, spread evenly: one per cell of a grid over their box.
+std::vector<int> spreadSample(const Eigen::Matrix3Xf& positions, const std::vector<char>& marked, int count)
+{
+  Eigen::Vector3f lo = Eigen::Vector3f::Constant(3.4e38f), hi = Eigen::Vector3f::Constant(-3.4e38f);
+  int total = 0;
+  for (Eigen::Index v = 0; v < positions.cols(); ++v)
+  {
+    if (marked[static_cast<size_t>(v)])
+    {
+      lo = lo.cwiseMin(positions.col(v));
+      hi = hi.cwiseMax(positions.col(v));
+      ++total;
+    }
+  }
+  std::vector<int> chosen;
+  if (total == 0 || count <= 0)
+  {
+    return chosen;
+  }
+  // A surface of area ~ extent² holds about (extent / cell)² samples.
+  const Eigen::Vector3f extent = (hi - lo).cwiseMax(1e-12f);
+  float cell = std::sqrt((extent.x() * extent.y() + extent.y() * extent.z() + extent.x() * extent.z()) /
+                         static_cast<float>(count));
+  for (int attempt = 0; attempt < 6; ++attempt)
+  {
+    std::unordered_map<long long, int> cells;
+    for (Eigen::Index v = 0; v < positions.cols(); ++v)
+    {
+      if (!marked[static_cast<size_t>(v)])
+      {
+        continue;
+      }
+      const Eigen::Vector3f g = (positions.col(v) - lo) / cell;
+      const long long key =
+        (static_cast<long long>(g.x()) * 4096 + static_cast<long long>(g.y())) * 4096 + static_cast<long long>(g.z());
+      cells.emplace(key, static_cast<int>(v));
+    }
+    if (static_cast<int>(cells.size()) >= count / 2 || attempt == 5)
+    {
+      for (const auto& [key, v] : cells)
+      {
+        chosen.push_back(v);
+      }
+      break;
+    }
+    cell *= 0.7f;
+  }
+  std::sort(chosen.begin(), chosen.end());
+  return chosen;
+}
+
+// The spread sample, made symmetric across x = 0 where the source is (the default head is): the
+// vertices on the left and their mirror partners, so a symmetric target gets a symmetric warp.
+std::vector<int> symmetricSample(const Face& source, const std::vector<int>& outer, int count)
+{
+  const Eigen::Matrix3Xf& x = source.mesh.restPositions();
+  std::vector<char> marked = verticesOf(source.mesh, outer);
+  std::vector<char> left = marked;
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    left[static_cast<size_t>(v)] = left[static_cast<size_t>(v)] && x(0, v) >= 0.0f;
+  }
+  const std::vector<int> half = spreadSample(x, left, count / 2);
+  const SurfaceLocator surface = locatorOf(x, source.mesh.triangles(), outer);
+  const float size = (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
+  std::vector<int> chosen;
+  for (const int v : half)
+  {
+    const Eigen::Vector3f mirrored(-x(0, v), x(1, v), x(2, v));
+    const SurfacePoint q = surface.closest(mirrored, 1e-4f * size);
+    if (q.triangle < 0)
+    {
+      return spreadSample(x, marked, count); // not symmetric
+    }
+    int corner = 0;
+    q.barycentric.maxCoeff(&corner);
+    const int partner = source.mesh.triangles()(corner, q.triangle);
+    if ((x.col(partner) - mirrored).norm() > 1e-4f * size)
+    {
+      return spreadSample(x, marked, count);
+    }
+    chosen.push_back(v);
+    if (partner != v)
+    {
+      chosen.push_back(partner);
+    }
+  }
+  std::sort(chosen.begin(), chosen.end());
+  chosen.erase(std::unique(chosen.begin(), chosen.end()), chosen.end());
+  return chosen;
+}
+
+Eigen::Vector3f triangleNormal(const Eigen::Matrix3Xf& x, const Eigen::Matrix3Xi& t, int i)
+{
+  const Eigen::Vector3f a = x.col(t(0, i)), b = x.col(t(1, i)), c = x.col(t(2, i));
+  return (b - a).cross(c - a).normalized();
+}
+
+// A normal carried by the warp: by the inverse transpose of its derivative.
+Eigen::Vector3f carriedNormal(const SpaceWarp& warp, const Eigen::Vector3f& p, const Eigen::Vector3f& n)
+{
+  const Eigen::Matrix3f j = warp.jacobian(p);
+  const Eigen::Vector3f m = j.inverse().transpose() * n;
+  const float length = m.norm();
+  return length > 0 && std::isfinite(length) ? Eigen::Vector3f(m / length) : n;
+}
+
+struct Warps
+{
+  SpaceWarp landmarks; // through the landmarks alone: smooth inside the head, symmetric as they are
+  SpaceWarp surface;   // refined by the closest-point rounds: the skin onto the target's skin
+};
+
+Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const LandmarkPairs& pairs,
+                 const SpaceWarp& similarity, const Face& target, const SurfaceLocator& targetSurface,
+                 const RigTransferOptions& options, RigTransferReport& report);
+
+// The warp: similarity and spline through the landmarks, then closest-point rounds.
+Warps fitWarp(const Face& source, const std::vector<int>& sourceOuter, const LandmarkPairs& pairs, const Face& target,
+              const SurfaceLocator& targetSurface, const RigTransferOptions& options, RigTransferReport& report)
+{
+  const SpaceWarp similarity = SpaceWarp::similarity(pairs.from, pairs.to);
+  // Landmarks at one place on the source (the lips along its mouth seam) are one control point,
+  // carried to the middle of their targets: a spline cannot send one point to two places.
+  LandmarkPairs merged;
+  {
+    const float span = (pairs.from.rowwise().maxCoeff() - pairs.from.rowwise().minCoeff()).norm();
+    std::vector<Eigen::Vector3f> from, to;
+    std::vector<int> count;
+    for (Eigen::Index i = 0; i < pairs.from.cols(); ++i)
+    {
+      size_t j = 0;
+      while (j < from.size() && (from[j] - pairs.from.col(i)).norm() > 1e-4f * span)
+      {
+        ++j;
+      }
+      if (j == from.size())
+      {
+        from.push_back(pairs.from.col(i));
+        to.push_back(pairs.to.col(i));
+        count.push_back(1);
+        merged.names.push_back(pairs.names[static_cast<size_t>(i)]);
+      }
+      else
+      {
+        to[j] = (to[j] * static_cast<float>(count[j]) + pairs.to.col(i)) / static_cast<float>(count[j] + 1);
+        ++count[j];
+      }
+    }
+    merged.from.resize(3, static_cast<Eigen::Index>(from.size()));
+    merged.to.resize(3, static_cast<Eigen::Index>(to.size()));
+    for (size_t j = 0; j < from.size(); ++j)
+    {
+      merged.from.col(static_cast<Eigen::Index>(j)) = from[j];
+      merged.to.col(static_cast<Eigen::Index>(j)) = to[j];
+    }
+  }
+  return fitSplines(source, sourceOuter, merged, similarity, target, targetSurface, options, report);
+}
+
+Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const LandmarkPairs& pairs,
+                 const SpaceWarp& similarity, const Face& target, const SurfaceLocator& targetSurface,
+                 const RigTransferOptions& options, RigTransferReport& report)
+{
+  const SpaceWarp byLandmarks =
+    similarity.withSpline(pairs.from, pairs.to, std::vector<float>(static_cast<size_t>(pairs.from.cols()), 0.0f));
+  SpaceWarp warp = byLandmarks;
+  const Eigen::Vector3f lo = pairs.to.rowwise().minCoeff(), hi = pairs.to.rowwise().maxCoeff();
+  const float size = (hi - lo).norm();
+  const Eigen::Matrix3Xf& x = source.mesh.restPositions();
+  const Eigen::Matrix3Xf& normals = source.mesh.restNormals();
+  const std::vector<int> samples = symmetricSample(source, sourceOuter, options.samples);
+  const Eigen::Matrix3Xi& targetTriangles = target.mesh.triangles();
+  const Eigen::Matrix3Xf& targetX = target.mesh.restPositions();
+  // Stiff to supple: the samples' smoothing falls and so does the distance they may pair over.
+  static constexpr float smoothing[] = {3e-2f, 1e-2f, 3e-3f, 1e-3f, 5e-4f, 3e-4f};
+  static constexpr float reach[] = {0.08f, 0.06f, 0.045f, 0.035f, 0.03f, 0.025f};
+  for (int round = 0; round < options.refinementRounds; ++round)
+  {
+    const int r = std::min(round, 5);
+    std::vector<Eigen::Vector3f> to(samples.size());
+    std::vector<char> paired(samples.size(), 0);
+    tbb::parallel_for(size_t{0}, samples.size(), [&](size_t i) {
+      const Eigen::Vector3f p = x.col(samples[i]);
+      const Eigen::Vector3f w = warp(p);
+      const SurfacePoint q = targetSurface.closest(w, reach[r] * size);
+      if (q.triangle < 0)
+      {
+        return;
+      }
+      const Eigen::Vector3f n = carriedNormal(warp, p, normals.col(samples[i]));
+      if (n.dot(triangleNormal(targetX, targetTriangles, q.triangle)) < 0.5f)
+      {
+        return;
+      }
+      to[i] = q.point;
+      paired[i] = 1;
+    });
+    const int count = static_cast<int>(std::count(paired.begin(), paired.end(), 1));
+    const Eigen::Index landmarks = pairs.from.cols();
+    Eigen::Matrix3Xf from(3, landmarks + count), into(3, landmarks + count);
+    std::vector<float> weights(static_cast<size_t>(landmarks + count), 0.0f);
+    from.leftCols(landmarks) = pairs.from;
+    into.leftCols(landmarks) = pairs.to;
+    Eigen::Index k = landmarks;
+    float squared = 0.0f;
+    for (size_t i = 0; i < samples.size(); ++i)
+    {
+      if (paired[i])
+      {
+        from.col(k) = x.col(samples[i]);
+        into.col(k) = to[i];
+        weights[static_cast<size_t>(k)] = smoothing[r];
+        squared += (warp(x.col(samples[i])) - to[i]).squaredNorm();
+        ++k;
+      }
+    }
+    report.surfacePairs = count;
+    report.surfaceRms = count > 0 ? std::sqrt(squared / static_cast<float>(count)) : 0.0f;
+    if (count == 0)
+    {
+      break;
+    }
+    // Landmarks drawn from the same surface as the samples must not be duplicated as centres.
+    warp = similarity.withSpline(from, into, weights);
+  }
+  // The fit as it ended: the samples' distance to the target's surface under the final warp.
+  float squared = 0.0f;
+  int count = 0;
+  for (const int v : samples)
+  {
+    const SurfacePoint q = targetSurface.closest(warp(x.col(v)), reach[std::min(options.refinementRounds, 5)] * size);
+    if (q.triangle >= 0)
+    {
+      squared += q.distance * q.distance;
+      ++count;
+    }
+  }
+  report.surfacePairs = count;
+  report.surfaceRms = count > 0 ? std::sqrt(squared / static_cast<float>(count)) : 0.0f;
+  return {byLandmarks, warp};
+}
+
+// Per-vertex weights of a tag (0 where it has none).
+std::vector<float> denseWeights(const Tag& tag, int vertexCount)
+{
+  std::vector<float> dense(static_cast<size_t>(vertexCount), 0.0f);
+  for (size_t i = 0; i < tag.vertices.size(); ++i)
+  {
+    dense[static_cast<size_t>(tag.vertices[i])] = tag.weights[i];
+  }
+  return dense;
+}
+
+// Vertex neighbours from the triangles.
+std::vector<std::vector<int>> neighbours(const TriangleMesh& mesh)
+{
+  std::vector<std::vector<int>> result(static_cast<size_t>(mesh.vertexCount()));
+  const Eigen::Matrix3Xi& t = mesh.triangles();
+  for (Eigen::Index i = 0; i < t.cols(); ++i)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      result[static_cast<size_t>(t(k, i))].push_back(t((k + 1) % 3, i));
+      result[static_cast<size_t>(t(k, i))].push_back(t((k + 2) % 3, i));
+    }
+  }
+  for (auto& list : result)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return result;
+}
+
+// Connected pieces of a part's triangles, as lists of vertices.
+std::vector<std::vector<int>> pieces(const TriangleMesh& mesh, const std::vector<int>& triangles)
+{
+  std::vector<int> parent(static_cast<size_t>(mesh.vertexCount()));
+  std::iota(parent.begin(), parent.end(), 0);
+  const auto root = [&](int v) {
+    while (parent[static_cast<size_t>(v)] != v)
+    {
+      parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
+      v = parent[static_cast<size_t>(v)];
+    }
+    return v;
+  };
+  for (const int t : triangles)
+  {
+    for (int k = 1; k < 3; ++k)
+    {
+      parent[static_cast<size_t>(root(mesh.triangles()(k, t)))] = root(mesh.triangles()(0, t));
+    }
+  }
+  std::unordered_map<int, std::vector<int>> byRoot;
+  const std::vector<char> on = verticesOf(mesh, triangles);
+  for (int v = 0; v < mesh.vertexCount(); ++v)
+  {
+    if (on[static_cast<size_t>(v)])
+    {
+      byRoot[root(v)].push_back(v);
+    }
+  }
+  std::vector<std::vector<int>> result;
+  for (auto& [r, list] : byRoot)
+  {
+    result.push_back(std::move(list));
+  }
+  std::sort(result.begin(), result.end());
+  return result;
+}
+
+} // namespace
+
+bool isInnerPartName(const std::string& name)
+{
+  const std::string n = lower(name);
+  return contains(n, {"teeth", "tooth", "gum", "tongue", "eye", "iris", "sclera", "pupil", "cornea", "lash", "socket",
+                      "lacrimal", "tear", "occlusion", "mouth", "caruncle"});
+}
+
+Face transferRig(const Face& source, const Face& target, const Landmarks& targetLandmarks,
+                 const RigTransferOptions& options, RigTransferReport* reportOut)
+{
+  if (const auto fault = landmarkFault(source.landmarks, source.mesh, "the source face's landmarks"))
+  {
+    throw std::invalid_argument(*fault);
+  }
+  if (const auto fault = landmarkFault(targetLandmarks, target.mesh, "the target's landmarks"))
+  {
+    throw std::invalid_argument(*fault);
+  }
+  RigTransferReport report;
+  const LandmarkPairs pairs =
+    pairLandmarks(source.landmarks, source.mesh.restPositions(), targetLandmarks, target.mesh.restPositions());
+  report.landmarkPairs = static_cast<int>(pairs.names.size());
+  const std::vector<int> sourceOuter = outerTriangles(source);
+  const std::vector<int> targetOuter = outerTriangles(target);
+  if (targetOuter.empty() || sourceOuter.empty())
+  {
+    throw std::invalid_argument("the target has no outer skin to fit to (every part is an inner part)");
+  }
+  const SurfaceLocator targetSurface = locatorOf(target.mesh.restPositions(), target.mesh.triangles(), targetOuter);
+  const Warps warps = fitWarp(source, sourceOuter, pairs, target, targetSurface, options, report);
+  // The rig's points go through the landmark warp: the closest-point rounds fit the skin to the
+  // skin, and what they add bends the inside of the head (muscle tails, pivots) unevenly.
+  const SpaceWarp& warp = warps.landmarks;
+  report.scale = static_cast<float>(warp.similarityScale());
+  for (Eigen::Index i = 0; i < pairs.from.cols(); ++i)
+  {
+    const float e = (warp(pairs.from.col(i)) - pairs.to.col(i)).norm();
+    report.landmarkRms += e * e;
+    if (e >= report.landmarkMax)
+    {
+      report.landmarkMax = e;
+      report.worstLandmark = pairs.names[static_cast<size_t>(i)];
+    }
+  }
+  report.landmarkRms = std::sqrt(report.landmarkRms / static_cast<float>(std::max<Eigen::Index>(1, pairs.from.cols())));
+
+  Face out = target;
+  out.landmarks = targetLandmarks;
+  // Eye shells, tear film and lash cards are drawn transparent or alpha-textured where they come
+  // from; drawn opaque they turn the eyes into dark holes, so the rigged face hides them.
+  for (MeshPart& part : out.parts)
+  {
+    const std::string name = lower(part.name);
+    if (contains(name, {"occlusion", "blend", "lacrimal", "tear", "lash"}))
+    {
+      part.hidden = true;
+      report.notes.push_back("part " + part.name + " is hidden (drawn opaque it would hide the eye; " +
+                             "`mien render --show-part` or the Display dock shows it)");
+    }
+  }
+  out.rig = source.rig;
+  Rig& rig = out.rig;
+  const SurfaceLocator sourceSurface = locatorOf(source.mesh.restPositions(), source.mesh.triangles(), sourceOuter);
+  const float sourceSize = (pairs.from.rowwise().maxCoeff() - pairs.from.rowwise().minCoeff()).norm();
+  const float targetSize = (pairs.to.rowwise().maxCoeff() - pairs.to.rowwise().minCoeff()).norm();
+
+  // Muscles. A linear muscle's head on the source skin lands on the target's skin.
+  for (Muscle& m : rig.muscles)
+  {
+    if (m.kind == MuscleKind::Linear)
+    {
+      const float s = 0.5f * (warp.localScale(m.head) + warp.localScale(m.tail));
+      // The head keeps its place relative to the skin: its foot on the source skin goes onto the
+      // target's skin, and the head stays as far off it (warped) as it was.
+      const SurfacePoint foot = sourceSurface.closest(m.head);
+      Eigen::Vector3f head = warp(m.head);
+      if (foot.triangle >= 0 && foot.distance <= 0.05f * sourceSize)
+      {
+        const Eigen::Vector3f footOnTarget = warp(foot.point);
+        head = targetSurface.closest(footOnTarget).point + (head - footOnTarget);
+      }
+      m.tail = warp(m.tail);
+      m.head = head;
+      m.falloffStart *= s;
+      m.falloffEnd *= s;
+    }
+    else if (m.kind == MuscleKind::Sphincter)
+    {
+      SphincterShape& e = m.sphincter;
+      const auto frame = muscleFrame(e.axis, e.normal);
+      const Eigen::Matrix3f j = warp.jacobian(e.centre);
+      if (frame)
+      {
+        e.semiAxisX *= (j * frame->u).norm();
+        e.semiAxisY *= (j * frame->v).norm();
+        e.axis = (j * frame->u).normalized();
+      }
+      e.normal = carriedNormal(warp, e.centre, e.normal.normalized());
+      e.depth *= warp.localScale(e.centre);
+      e.centre = warp(e.centre);
+    }
+    else
+    {
+      SheetShape& sh = m.sheet;
+      const auto frame = muscleFrame(sh.fibre, sh.normal);
+      const Eigen::Matrix3f j = warp.jacobian(sh.origin);
+      if (frame)
+      {
+        const float along = (j * frame->u).norm(), across = (j * frame->v).norm();
+        sh.length *= along;
+        sh.falloffAlong *= along;
+        sh.width *= across;
+        sh.falloffAcross *= across;
+        sh.fibre = (j * frame->u).normalized();
+      }
+      sh.normal = carriedNormal(warp, sh.origin, sh.normal.normalized());
+      sh.depth *= warp.localScale(sh.origin);
+      sh.origin = warp(sh.origin);
+    }
+    if (const auto fault = shapeFault(m))
+    {
+      report.notes.push_back("muscle " + m.name + ": its carried shape is unusable (" + fault->field + ": " +
+                             fault->expected + "); it keeps the source's");
+      m = *std::find_if(source.rig.muscles.begin(), source.rig.muscles.end(),
+                        [&](const Muscle& s) { return s.name == m.name; });
+    }
+  }
+  // Pivots and axes.
+  rig.jaw.axis = warp.direction(source.rig.jaw.pivot, source.rig.jaw.axis);
+  rig.leftEyelid.axis = warp.direction(source.rig.leftEyelid.pivot, source.rig.leftEyelid.axis);
+  rig.rightEyelid.axis = warp.direction(source.rig.rightEyelid.pivot, source.rig.rightEyelid.axis);
+  for (const Pivot p : allPivots)
+  {
+    if (isPoint(p))
+    {
+      rig.pivot(p) = warp(source.rig.pivot(p));
+    }
+  }
+
+  // Eyeballs: the source's, carried rigidly (turned and scaled as the warp is about the eye's centre).
+  const auto carryEye = [&](const TriangleMesh& eye, const Eigen::Vector3f& centre) {
+    if (eye.empty())
+    {
+      return eye;
+    }
+    const Eigen::Matrix3f j = warp.jacobian(centre);
+    const Eigen::JacobiSVD<Eigen::Matrix3f> svd(j, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    Eigen::Matrix3f rotation = svd.matrixU() * svd.matrixV().transpose();
+    if (rotation.determinant() < 0)
+    {
+      rotation = -rotation;
+    }
+    const float s = warp.localScale(centre);
+    const Eigen::Vector3f c = warp(centre);
+    Eigen::Matrix3Xf x = eye.restPositions();
+    for (Eigen::Index v = 0; v < x.cols(); ++v)
+    {
+      x.col(v) = c + s * (rotation * (x.col(v) - centre));
+    }
+    return TriangleMesh(std::move(x), eye.triangles());
+  };
+  out.leftEye = carryEye(source.leftEye, source.rig.leftEyeCentre);
+  out.rightEye = carryEye(source.rightEye, source.rig.rightEyeCentre);
+
+  // Tags: each target vertex of the outer skin reads the warped source skin where it lands.
+  const Eigen::Matrix3Xf warped = warps.surface.apply(source.mesh.restPositions());
+  const SurfaceLocator warpedSurface = locatorOf(warped, source.mesh.triangles(), sourceOuter);
+  const int n = target.mesh.vertexCount();
+  const std::vector<char> targetOuterVertex = verticesOf(target.mesh, targetOuter);
+  std::vector<SurfacePoint> landing(static_cast<size_t>(n));
+  const Eigen::Matrix3Xf& tx = target.mesh.restPositions();
+  tbb::parallel_for(0, n, [&](int v) {
+    if (targetOuterVertex[static_cast<size_t>(v)])
+    {
+      // On a triangle facing the same way, so that each lip reads its own lip's weights.
+      SurfacePoint q = warpedSurface.closestFacing(tx.col(v), target.mesh.restNormals().col(v), 0.0f);
+      landing[static_cast<size_t>(v)] = q.triangle >= 0 ? q : warpedSurface.closest(tx.col(v));
+    }
+  });
+  const std::vector<std::vector<int>> around = neighbours(target.mesh);
+  // How far a vertex may be from the warped source before its weight is smoothed: its own edges.
+  std::vector<float> blend(static_cast<size_t>(n), 0.0f);
+  for (int v = 0; v < n; ++v)
+  {
+    if (!targetOuterVertex[static_cast<size_t>(v)] || around[static_cast<size_t>(v)].empty())
+    {
+      continue;
+    }
+    float edge = 0.0f;
+    for (const int u : around[static_cast<size_t>(v)])
+    {
+      edge += (tx.col(u) - tx.col(v)).norm();
+    }
+    edge /= static_cast<float>(around[static_cast<size_t>(v)].size());
+    blend[static_cast<size_t>(v)] =
+      edge > 0 ? std::clamp(landing[static_cast<size_t>(v)].distance / edge, 0.0f, 1.0f) : 0.0f;
+  }
+  // The mouth line and the up direction on the target, for the parts inside the mouth.
+  const auto at = [&](const char* name) { return landmarkPosition(*targetLandmarks.find(name), tx); };
+  const Eigen::Vector3f mouthCentre = 0.5f * (at("upper_lip_inner") + at("lower_lip_inner"));
+  const Eigen::Vector3f up =
+    warp.direction(source.landmarks.find("nose_tip")
+                     ? landmarkPosition(*source.landmarks.find("nose_tip"), source.mesh.restPositions())
+                     : Eigen::Vector3f::Zero(),
+                   Eigen::Vector3f::UnitY());
+  out.tags = TagSet();
+  for (const Tag& tag : source.tags.tags())
+  {
+    const std::vector<float> src = denseWeights(tag, source.mesh.vertexCount());
+    std::vector<float> w(static_cast<size_t>(n), 0.0f);
+    for (int v = 0; v < n; ++v)
+    {
+      const SurfacePoint& q = landing[static_cast<size_t>(v)];
+      if (q.triangle >= 0)
+      {
+        const auto tri = source.mesh.triangles().col(q.triangle);
+        // Where the target goes on past the source (a bust below the default head's neck), the
+        // source says nothing: the weight fades out with the distance, from 2% to 5% of the size.
+        const float near = 0.02f * targetSize, far = 0.05f * targetSize;
+        const float trust = std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f);
+        w[static_cast<size_t>(v)] = trust * (q.barycentric.x() * src[static_cast<size_t>(tri[0])] +
+                                             q.barycentric.y() * src[static_cast<size_t>(tri[1])] +
+                                             q.barycentric.z() * src[static_cast<size_t>(tri[2])]);
+      }
+    }
+    // Smoothed where the target lands off the source: two passes of blending towards the neighbours.
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      std::vector<float> next = w;
+      for (int v = 0; v < n; ++v)
+      {
+        const float b = blend[static_cast<size_t>(v)];
+        if (b <= 0.0f)
+        {
+          continue;
+        }
+        float sum = 0.0f;
+        int count = 0;
+        for (const int u : around[static_cast<size_t>(v)])
+        {
+          if (targetOuterVertex[static_cast<size_t>(u)])
+          {
+            sum += w[static_cast<size_t>(u)];
+            ++count;
+          }
+        }
+        if (count > 0)
+        {
+          next[static_cast<size_t>(v)] =
+            (1.0f - 0.5f * b) * w[static_cast<size_t>(v)] + 0.5f * b * sum / static_cast<float>(count);
+        }
+      }
+      w = std::move(next);
+    }
+    // The parts inside: the jaw takes the pieces below the mouth line (lower teeth and gums, the
+    // tongue) whole, and nothing above it; no other tag takes an inner part.
+    if (tag.name == rig.jaw.tag)
+    {
+      for (const MeshPart& part : target.parts)
+      {
+        const std::string name = lower(part.name);
+        if (!isInnerPartName(part.name) || !contains(name, {"teeth", "tooth", "gum", "tongue", "mouth", "socket"}) ||
+            contains(name, {"eye"}))
+        {
+          continue;
+        }
+        int taken = 0, left = 0, split = 0;
+        const std::vector<std::vector<int>> all = pieces(target.mesh, part.triangles);
+        const auto heightOf = [&](const std::vector<int>& piece) {
+          float sum = 0.0f;
+          for (const int v : piece)
+          {
+            sum += (tx.col(v) - mouthCentre).dot(up);
+          }
+          return sum / static_cast<float>(piece.size());
+        };
+        // Teeth come in two rows: split them at the widest gap between the pieces' heights (the
+        // lips' meeting line need not lie between the rows), else at the mouth line.
+        float rowSplit = 0.0f;
+        if (contains(name, {"teeth", "tooth"}) && all.size() >= 2)
+        {
+          std::vector<float> heights;
+          for (const auto& piece : all)
+          {
+            heights.push_back(heightOf(piece));
+          }
+          std::sort(heights.begin(), heights.end());
+          size_t widest = 0;
+          for (size_t i = 1; i + 1 < heights.size(); ++i)
+          {
+            widest = heights[i + 1] - heights[i] > heights[widest + 1] - heights[widest] ? i : widest;
+          }
+          rowSplit = 0.5f * (heights[widest] + heights[widest + 1]);
+        }
+        for (const std::vector<int>& piece : all)
+        {
+          const bool below = heightOf(piece) < rowSplit;
+          // A piece on both sides of the mouth line (a mouth socket round the whole mouth, gums and
+          // tongue in one) goes by each vertex's own height; a tooth goes whole.
+          float lo = 3.4e38f, hi = -3.4e38f;
+          for (const int v : piece)
+          {
+            const float h = (tx.col(v) - mouthCentre).dot(up);
+            lo = std::min(lo, h);
+            hi = std::max(hi, h);
+          }
+          const bool straddles =
+            !contains(name, {"teeth", "tooth"}) && lo < -0.25f * (hi - lo) && hi > 0.25f * (hi - lo);
+          for (const int v : piece)
+          {
+            const float h = (tx.col(v) - mouthCentre).dot(up);
+            w[static_cast<size_t>(v)] = straddles ? (h < 0.0f ? 1.0f : 0.0f) : (below ? 1.0f : 0.0f);
+          }
+          (straddles ? split : below ? taken : left) += 1;
+        }
+        report.notes.push_back("jaw tag: part " + part.name + ": " + std::to_string(taken) +
+                               " pieces below the mouth line go with the jaw, " + std::to_string(left) +
+                               " above stay, " + std::to_string(split) + " across it are split at it");
+      }
+    }
+    Tag carried;
+    carried.name = tag.name;
+    for (int v = 0; v < n; ++v)
+    {
+      if (w[static_cast<size_t>(v)] > 1e-4f)
+      {
+        carried.vertices.push_back(v);
+        carried.weights.push_back(std::min(1.0f, w[static_cast<size_t>(v)]));
+      }
+    }
+    out.tags.set(std::move(carried));
+  }
+  report.warp = warps.surface;
+  if (reportOut)
+  {
+    *reportOut = std::move(report);
+  }
+  return out;
+}
+
+} // namespace mien::model

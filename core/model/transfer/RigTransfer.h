@@ -1,0 +1,52 @@
+#pragma once
+// Rig transfer: a rigged face carried onto another mesh by their landmarks. The source is warped
+// onto the target (SpaceWarp: a similarity, a thin-plate spline through the landmarks, then
+// rounds of closest-point pairs between the warped source skin and the target's outer surface
+// with a stiffness schedule), and every rig element goes through the warp: muscle heads onto the
+// target's skin, tails, fall-offs and shapes scaled by the warp's local change of size, the jaw
+// hinge and axis, the lid pivots, eye centres and eyeballs, the neck pivot, and the tags' weights
+// (each target vertex reads the warped source surface's weight where it lands, smoothed where it
+// lands far from it). The target's parts are respected: the teeth and gums below the mouth
+// line and the tongue go with the jaw, those above and the eyeballs with nothing.
+// docs/rigging.md has the method and its figures.
+
+#include "model/mesh/Landmarks.h"
+#include "model/rig/Face.h"
+#include "model/transfer/SpaceWarp.h"
+
+#include <string>
+#include <vector>
+
+namespace mien::model
+{
+
+struct RigTransferOptions
+{
+  int refinementRounds = 4; // closest-point rounds after the landmark warp (0: landmarks only)
+  int samples = 600;        // source skin vertices paired with the target's surface each round
+};
+
+struct RigTransferReport
+{
+  int landmarkPairs = 0;
+  float landmarkRms = 0.0f; // of the warped source landmarks from the target's, in target units
+  float landmarkMax = 0.0f;
+  std::string worstLandmark;
+  int surfacePairs = 0;           // samples paired with the target's surface in the last round
+  float surfaceRms = 0.0f;        // their distance, in target units
+  float scale = 1.0f;             // the similarity's: target size / source size
+  std::vector<std::string> notes; // what was decided about parts and eyes, for the user
+  SpaceWarp warp;
+};
+
+// Whether a part's name says it is inside the head or not skin (teeth, gums, tongue, eyeballs,
+// lashes, the mouth and eye sockets, tear film): such parts are not the surface a warp fits to.
+bool isInnerPartName(const std::string& name);
+
+// `target` is the mesh to rig (as an importer brought it: its parts, colours and UVs are kept),
+// `targetLandmarks` its landmarks; the source's are `source.landmarks`. Throws
+// std::invalid_argument naming the landmark when either set is unusable (landmarkFault).
+Face transferRig(const Face& source, const Face& target, const Landmarks& targetLandmarks,
+                 const RigTransferOptions& options = {}, RigTransferReport* report = nullptr);
+
+} // namespace mien::model
