@@ -690,3 +690,70 @@ TEST(DefaultFaceMuscles, TheLibraryUsesThemWhereTheExpressionCallsForThem)
 
 } // namespace
 } // namespace mien::model
+
+namespace mien::model
+{
+namespace
+{
+
+// The skin's colour at the front vertex nearest (x, y) (mm at size 1).
+Eigen::Vector3f skinColourNear(const Face& face, float x, float y)
+{
+  const int v = frontVertexNear(face, x, y);
+  EXPECT_GE(v, 0) << x << ", " << y;
+  return v < 0 ? Eigen::Vector3f::Zero() : Eigen::Vector3f(face.skinColours.col(v));
+}
+
+// How red, whatever how light: the share of red that green lacks.
+float redness(const Eigen::Vector3f& c)
+{
+  return (c.x() - c.y()) / std::max(c.x(), 1e-6f);
+}
+
+float luminance(const Eigen::Vector3f& c)
+{
+  return 0.2126f * c.x() + 0.7152f * c.y() + 0.0722f * c.z();
+}
+
+TEST(HeadGenerator, SkinColoursVaryLikeSkinNotLikePaint)
+{
+  const Document doc = defaultDocument({.triangles = 20000});
+  const Face& face = doc.face;
+  ASSERT_EQ(face.skinColours.cols(), face.mesh.vertexCount());
+  const Eigen::Vector3f forehead = skinColourNear(face, 0, 38);
+  const Eigen::Vector3f lips = skinColourNear(face, 0, -75);
+  const Eigen::Vector3f noseTip = skinColourNear(face, 0, -40);
+  const Eigen::Vector3f cheek = skinColourNear(face, 38, -30);
+  const Eigen::Vector3f underNose = skinColourNear(face, 0, -57);
+  const Eigen::Vector3f jaw = skinColourNear(face, 42, -98);
+  EXPECT_GT(redness(lips), redness(forehead) + 0.12f) << "red lips";
+  EXPECT_GT(redness(noseTip), redness(forehead) + 0.03f) << "a flushed nose";
+  EXPECT_GT(redness(cheek), redness(forehead) + 0.03f) << "flushed cheeks";
+  // Between nose and cheek the flush does not fall back to the forehead's: one field, not two
+  // pasted-on circles.
+  for (float x = 0; x <= 38; x += 4)
+  {
+    EXPECT_GT(redness(skinColourNear(face, x, -32)), redness(forehead) + 0.01f) << x;
+  }
+  // Under the nose, no dark smudge (a "moustache"): as light as the forehead, less red than the lips.
+  EXPECT_GT(luminance(underNose), 0.93f * luminance(forehead));
+  EXPECT_LT(redness(underNose), redness(lips) - 0.08f);
+  // The jaw a little darker and cooler than the rest of the skin.
+  EXPECT_LT(luminance(jaw), luminance(forehead) - 0.02f);
+  EXPECT_GT(jaw.z() / jaw.x(), forehead.z() / forehead.x() + 0.02f);
+  // Some variation over the forehead, but smooth: neighbours differ little.
+  std::vector<float> values;
+  for (float x = -30; x <= 30; x += 3)
+  {
+    values.push_back(luminance(skinColourNear(face, x, 38)));
+  }
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  EXPECT_GT(*high - *low, 0.005f) << "not one flat colour";
+  for (size_t i = 1; i < values.size(); ++i)
+  {
+    EXPECT_LT(std::fabs(values[i] - values[i - 1]), 0.02f) << "smooth, not speckled";
+  }
+}
+
+} // namespace
+} // namespace mien::model

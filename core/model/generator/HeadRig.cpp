@@ -74,30 +74,82 @@ Eigen::Vector3f mix(const Eigen::Vector3f& a, const Eigen::Vector3f& b, float t)
   return a + (b - a) * std::clamp(t, 0.0f, 1.0f);
 }
 
-// Colour so the face does not look like grey plastic: skin, redder lips, darker brows, a touch
-// of colour in the cheeks, short dark hair.
+// Smooth value noise in [-1, 1]: a hashed lattice, trilinear with smoothstep weights (no seams,
+// no circles), for the skin's slight variation of colour.
+float valueNoise(const Eigen::Vector3f& p)
+{
+  const auto hash = [](int x, int y, int z) {
+    unsigned h = static_cast<unsigned>(x) * 73856093u ^ static_cast<unsigned>(y) * 19349663u ^
+                 static_cast<unsigned>(z) * 83492791u;
+    h = (h ^ (h >> 13)) * 1274126177u;
+    return static_cast<float>((h ^ (h >> 16)) & 0xffffu) / 32767.5f - 1.0f;
+  };
+  const Eigen::Vector3f f = p.array().floor();
+  const int x = static_cast<int>(f.x());
+  const int y = static_cast<int>(f.y());
+  const int z = static_cast<int>(f.z());
+  const Eigen::Vector3f t = p - f;
+  const Eigen::Vector3f w = t.array() * t.array() * (3.0f - 2.0f * t.array());
+  const auto lerp = [](float a, float b, float u) { return a + (b - a) * u; };
+  const auto plane = [&](int dz) {
+    return lerp(lerp(hash(x, y, z + dz), hash(x + 1, y, z + dz), w.x()),
+                lerp(hash(x, y + 1, z + dz), hash(x + 1, y + 1, z + dz), w.x()), w.y());
+  };
+  return lerp(plane(0), plane(1), w.z());
+}
+
+// Colour so the face does not look like grey plastic: skin with a slight variation, a flush
+// over the nose, cheeks and ears' height blended into one smooth field (a soft union, so no
+// round patches), redder lips with a border, a cooler, darker jaw and chin (beard shadow, kept
+// off the upper lip: no moustache), a paler neck, darker brows, short dark hair.
 void colourSkin(const HeadBuilder& h, Face& face)
 {
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
   const float k = h.p_.size;
-  const Eigen::Vector3f skin(0.87f, 0.69f, 0.58f);
-  const Eigen::Vector3f lips(0.72f, 0.40f, 0.39f);
-  const Eigen::Vector3f cheeks(0.90f, 0.60f, 0.53f);
+  const Eigen::Vector3f skin(0.85f, 0.68f, 0.58f);
+  const Eigen::Vector3f flush(0.84f, 0.55f, 0.49f);
+  const Eigen::Vector3f lips(0.70f, 0.40f, 0.39f);
+  const Eigen::Vector3f jaw(0.74f, 0.62f, 0.56f);
+  const Eigen::Vector3f neck(0.87f, 0.71f, 0.60f);
   const Eigen::Vector3f brows(0.30f, 0.21f, 0.16f);
   const Eigen::Vector3f hair(0.22f, 0.16f, 0.12f);
+  const float tipY = -38.0f * h.p_.noseLength;
+  const float baseY = -50.0f * h.p_.noseLength;
   face.skinColours.resize(3, rest.cols());
   for (Eigen::Index v = 0; v < rest.cols(); ++v)
   {
     const Eigen::Vector3f u = rest.col(v) / k;
     const float ax = std::fabs(u.x());
-    Eigen::Vector3f c = skin;
+    // A little variation: broad patches and finer mottling, in value and in redness.
+    const float broad = valueNoise(u / 22.0f + Eigen::Vector3f(3.1f, 7.7f, 1.3f));
+    const float fine = valueNoise(u / 7.0f + Eigen::Vector3f(11.3f, 2.9f, 5.1f));
+    Eigen::Vector3f c = skin * (1.0f + 0.035f * broad + 0.018f * fine);
+    c.x() += 0.012f * fine;
+    // Below the face, the neck is paler and less red.
+    c = mix(c, neck, 0.7f * smoothstep(h.chinY_ - 5.0f, h.chinY_ - 35.0f, u.y()));
     if (u.z() > 0)
     {
+      const float front = smoothstep(0.0f, 40.0f, u.z());
+      // Flush: one field over the nose, across the cheeks below the eyes and at the chin, each
+      // part soft, joined by 1 - prod(1 - part) so where they meet there is no edge.
+      const float nose =
+        gauss(u.x(), 10.0f, u.y() - 0.5f * (tipY + baseY), 14.0f) * smoothstep(8.0f, -10.0f, u.y() - tipY - 20.0f);
+      const float cheeks = gauss(ax - 38.0f, 19.0f, u.y() + 30.0f, 16.0f);
+      const float bridge = gauss(ax - 20.0f, 16.0f, u.y() + 24.0f, 8.0f); // joins nose and cheeks
+      const float chin = 0.5f * gauss(u.x(), 16.0f, u.y() - (h.chinY_ + 14.0f), 9.0f);
+      const float red = 1.0f - (1.0f - 0.75f * nose) * (1.0f - 0.6f * cheeks) * (1.0f - 0.35f * bridge) * (1.0f - chin);
+      c = mix(c, flush, front * red * (0.85f + 0.3f * broad));
+      // Jaw and chin a little darker and cooler (beard shadow), from below the mouth corners
+      // down and round the jaw's line; nothing above the mouth.
+      const float belowMouth = smoothstep(h.mouthY_ - 8.0f, h.mouthY_ - 24.0f, u.y());
+      const float jawLine = smoothstep(25.0f, 50.0f, ax) * smoothstep(h.mouthY_ + 15.0f, h.mouthY_ - 15.0f, u.y());
+      const float aboveNeck = smoothstep(h.chinY_ - 25.0f, h.chinY_ - 5.0f, u.y());
+      c = mix(c, jaw, 0.55f * std::max(belowMouth * (1.0f - chin), jawLine) * aboveNeck);
+      // Lips: the red part, with a border that is soft but there, fading at the corners.
       const float lipFade = smoothstep(h.mouthHalfWidth_ + 3.0f, h.mouthHalfWidth_ - 6.0f, ax);
       const float lip = lipFade * std::max(gauss(ax, 60.0f, u.y() - (h.mouthY_ + 3.5f), 3.2f),
                                            gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
-      c = mix(c, cheeks, 0.45f * gauss(ax - 44.0f, 14.0f, u.y() + 28.0f, 12.0f));
-      c = mix(c, lips, 1.3f * lip);
+      c = mix(c, lips, smoothstep(0.08f, 0.7f, lip) * (0.95f + 0.1f * fine));
       const float browY = 15.0f + 4.0f * gauss(ax - 26.0f, 14.0f, 0.0f, 1.0f);
       const float brow =
         smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) * smoothstep(10.0f, 16.0f, ax);
@@ -107,8 +159,8 @@ void colourSkin(const HeadBuilder& h, Face& face)
     const float theta = std::atan2(u.x(), u.z());
     const float hairline =
       62.0f - 90.0f * (1.0f - std::cos(theta)) / 2.0f - 20.0f * std::pow(std::fabs(std::sin(theta)), 3.0f);
-    c = mix(c, hair, smoothstep(hairline - 6.0f, hairline + 5.0f, u.y()));
-    face.skinColours.col(v) = c;
+    c = mix(c, hair * (1.0f + 0.08f * fine), smoothstep(hairline - 6.0f, hairline + 5.0f, u.y()));
+    face.skinColours.col(v) = c.cwiseMax(0.0f).cwiseMin(1.0f);
   }
 }
 
