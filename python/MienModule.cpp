@@ -130,7 +130,7 @@ py::array_t<std::uint8_t> renderImage(Face& face, const std::map<std::string, fl
   const auto mode = render::displayModeFromName(display);
   if (!mode)
   {
-    throw py::value_error("display: expected smooth, flat, wireframe, points or comic, got \"" + display + "\"");
+    throw py::value_error("display: expected " + render::displayModeNames() + ", got \"" + display + "\"");
   }
   if (size.first < 16 || size.second < 16 || size.first > 8192 || size.second > 8192)
   {

@@ -212,8 +212,13 @@ TEST_F(Cli, RenderRefusesBadOptionsClearly)
   const std::string base = "render " + project_.string() + " -o " + (dir_ / "x.png").string();
   RunResult r = run(base + " --display cartoon");
   EXPECT_NE(r.exitCode, 0);
-  EXPECT_NE(r.output.find("--display expects smooth, flat, wireframe, points or comic, got \"cartoon\""),
+  EXPECT_NE(r.output.find("--display expects smooth, flat, wireframe, wireframe-xray, points or comic, got "
+                          "\"cartoon\""),
             std::string::npos)
+    << r.output;
+  r = run(base + " --normals-every -3");
+  EXPECT_NE(r.exitCode, 0);
+  EXPECT_NE(r.output.find("--normals-every expects 0 (automatic) or a stride of 1 or more, got -3"), std::string::npos)
     << r.output;
   r = run(base + " --camera behind");
   EXPECT_NE(r.output.find("--camera expects front, left, right, three-quarter or top, got \"behind\""),

@@ -8,6 +8,7 @@
 #include "render/BatchRender.h"
 #include "render/Camera.h"
 #include "render/FaceScene.h"
+#include "render/NormalSample.h"
 #include "render/OffscreenRenderer.h"
 
 #include <vtkRenderer.h>
@@ -42,7 +43,8 @@ struct RenderOptions
   std::optional<double> fps;
   bool quiet = false;
   int subdivide = 0;
-  std::string video; // .ogv, with --clip and --frames
+  int normalsEvery = 0; // 0: automatic
+  std::string video;    // .ogv, with --clip and --frames
   PoseOptions pose;
 };
 
@@ -82,8 +84,7 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
   const auto mode = render::displayModeFromName(options.display);
   if (!mode)
   {
-    throw std::runtime_error("--display expects smooth, flat, wireframe, points or comic, got \"" + options.display +
-                             "\"");
+    throw std::runtime_error("--display expects " + render::displayModeNames() + ", got \"" + options.display + "\"");
   }
   display.mode = *mode;
   if (options.subdivide < 0 || options.subdivide > 2)
@@ -91,6 +92,12 @@ render::DisplaySettings parseDisplay(const RenderOptions& options)
     throw std::runtime_error("--subdivide expects 0, 1 or 2, got " + std::to_string(options.subdivide));
   }
   display.subdivision = options.subdivide;
+  if (options.normalsEvery < 0)
+  {
+    throw std::runtime_error("--normals-every expects 0 (automatic) or a stride of 1 or more, got " +
+                             std::to_string(options.normalsEvery));
+  }
+  display.normalsEvery = options.normalsEvery;
   for (const std::string& item : options.show)
   {
     if (item == "muscles")
@@ -269,8 +276,7 @@ Runner addRenderCommand(CLI::App& app)
                                                    "use xvfb-run where there is none)");
   options->input.addTo(*command);
   command->add_option("-o,--output", options->output, "Output image (.png), or folder with --frames");
-  command->add_option("--display,-d", options->display, "smooth, flat, wireframe, points or comic")
-    ->capture_default_str();
+  command->add_option("--display,-d", options->display, render::displayModeNames())->capture_default_str();
   command
     ->add_option("--hide-part", options->hiddenParts,
                  "Leave this part of the skin out (an OBJ material, a glTF primitive; `mien import-check` "
@@ -278,6 +284,10 @@ Runner addRenderCommand(CLI::App& app)
     ->delimiter(',');
   command->add_option("--show", options->show, "Overlays: muscles, normals, tags; no-face, no-eyes, no-texture, ...")
     ->delimiter(',');
+  command->add_option("--normals-every", options->normalsEvery,
+                      "With --show normals: draw one vertex normal in N, spread evenly (1: all; default 0: "
+                      "automatic, about " +
+                        std::to_string(render::autoNormalCount) + ")");
   command->add_option("--camera,-c", options->camera, "front, left, right, three-quarter or top")
     ->capture_default_str();
   command->add_option("--size", options->size,

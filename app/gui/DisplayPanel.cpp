@@ -1,5 +1,7 @@
 #include "gui/DisplayPanel.h"
 
+#include "render/NormalSample.h"
+
 #include <QButtonGroup>
 #include <QCheckBox>
 #include <QComboBox>
@@ -34,14 +36,21 @@ QGroupBox* DisplayPanel::buildModeBox()
   auto* modeBox = new QGroupBox(tr("Surface"));
   auto* modeLayout = new QVBoxLayout(modeBox);
   modes_ = new QButtonGroup(this);
-  const std::pair<render::DisplayMode, QString> modes[] = {{render::DisplayMode::Smooth, tr("Smooth shading")},
-                                                           {render::DisplayMode::Flat, tr("Flat triangles")},
-                                                           {render::DisplayMode::Wireframe, tr("Wireframe (edges)")},
-                                                           {render::DisplayMode::Points, tr("Vertices (points)")},
-                                                           {render::DisplayMode::Comic, tr("Comic (cel shading)")}};
+  const std::pair<render::DisplayMode, QString> modes[] = {
+    {render::DisplayMode::Smooth, tr("Smooth shading")},
+    {render::DisplayMode::Flat, tr("Flat triangles")},
+    {render::DisplayMode::Wireframe, tr("Wireframe (edges)")},
+    {render::DisplayMode::WireframeXray, tr("Wireframe, see-through")},
+    {render::DisplayMode::Points, tr("Vertices (points)")},
+    {render::DisplayMode::Comic, tr("Comic (cel shading)")}};
   for (const auto& [mode, label] : modes)
   {
     auto* b = new QRadioButton(label);
+    b->setObjectName(QString("displayMode:%1").arg(render::displayModeName(mode)));
+    if (mode == render::DisplayMode::WireframeXray)
+    {
+      b->setToolTip(tr("Every edge, front and back, faint and unlit: the mesh's density reads as brightness"));
+    }
     modes_->addButton(b, static_cast<int>(mode));
     modeLayout->addWidget(b);
   }
@@ -106,6 +115,14 @@ QLayout* DisplayPanel::buildSubdivisionRow()
   subdivision_->setRange(0, 2);
   subdivision_->setToolTip(tr("Smooth display: Loop subdivision levels of the posed mesh"));
   form->addRow(tr("Subdivision"), subdivision_);
+  normalsEvery_ = new QSpinBox;
+  normalsEvery_->setObjectName("normalsEvery");
+  normalsEvery_->setRange(0, 1000);
+  normalsEvery_->setSpecialValueText(tr("auto"));
+  normalsEvery_->setPrefix(tr("1 in "));
+  normalsEvery_->setToolTip(tr("Normals: draw one vertex normal in N, spread evenly over the skin (auto: about %1)")
+                              .arg(render::autoNormalCount));
+  form->addRow(tr("Normals"), normalsEvery_);
   return form;
 }
 
@@ -121,6 +138,7 @@ void DisplayPanel::connectEdits()
     }
   });
   connect(subdivision_, &QSpinBox::valueChanged, this, [this] { emitEdited(); });
+  connect(normalsEvery_, &QSpinBox::valueChanged, this, [this] { emitEdited(); });
 }
 
 void DisplayPanel::emitEdited()
@@ -145,6 +163,7 @@ void DisplayPanel::setDisplay(const render::DisplaySettings& d)
   leftEye_->setChecked(d.showLeftEye);
   rightEye_->setChecked(d.showRightEye);
   subdivision_->setValue(d.subdivision);
+  normalsEvery_->setValue(d.normalsEvery);
   texture_->setChecked(d.showTexture);
   for (int i = 0; i < parts_->count(); ++i)
   {
@@ -218,6 +237,7 @@ render::DisplaySettings DisplayPanel::read() const
   d.showLeftEye = leftEye_->isChecked();
   d.showRightEye = rightEye_->isChecked();
   d.subdivision = subdivision_->value();
+  d.normalsEvery = normalsEvery_->value();
   d.showTexture = texture_->isChecked();
   for (int i = 0; i < parts_->count(); ++i)
   {

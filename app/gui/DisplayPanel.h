@@ -59,6 +59,7 @@ private:
   QCheckBox* rightEye_ = nullptr;
   QCheckBox* texture_ = nullptr;
   QSpinBox* subdivision_ = nullptr;
+  QSpinBox* normalsEvery_ = nullptr; // 0: automatic
   QGroupBox* partsBox_ = nullptr;
   QListWidget* parts_ = nullptr;
   QGroupBox* morphBox_ = nullptr;

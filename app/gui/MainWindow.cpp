@@ -189,11 +189,13 @@ void MainWindow::createActions()
   modeGroup_->actions().front()->setChecked(true);
 
   displayGroup_ = new QActionGroup(this);
-  const std::pair<render::DisplayMode, QString> displays[] = {{render::DisplayMode::Smooth, tr("&Smooth")},
-                                                              {render::DisplayMode::Flat, tr("&Flat")},
-                                                              {render::DisplayMode::Wireframe, tr("&Wireframe")},
-                                                              {render::DisplayMode::Points, tr("&Points")},
-                                                              {render::DisplayMode::Comic, tr("&Comic")}};
+  const std::pair<render::DisplayMode, QString> displays[] = {
+    {render::DisplayMode::Smooth, tr("&Smooth")},
+    {render::DisplayMode::Flat, tr("&Flat")},
+    {render::DisplayMode::Wireframe, tr("&Wireframe")},
+    {render::DisplayMode::Points, tr("&Points")},
+    {render::DisplayMode::Comic, tr("&Comic")},
+    {render::DisplayMode::WireframeXray, tr("Wireframe, see-&through")}};
   n = 1;
   for (const auto& [mode, text] : displays)
   {
@@ -524,6 +526,7 @@ void MainWindow::restoreSettings()
   d.showLeftEye = settings.value("display/leftEye", true).toBool();
   d.showRightEye = settings.value("display/rightEye", true).toBool();
   d.subdivision = std::clamp(settings.value("display/subdivision", 0).toInt(), 0, 2);
+  d.normalsEvery = std::max(0, settings.value("display/normalsEvery", 0).toInt());
   setDisplay(d);
   autosaveTimer_.setInterval(std::max(0, settings.value("autosave/seconds", 60).toInt()) * 1000);
   autosaveTimer_.setSingleShot(true);
@@ -544,6 +547,7 @@ void MainWindow::saveSettings()
   settings.setValue("display/leftEye", d.showLeftEye);
   settings.setValue("display/rightEye", d.showRightEye);
   settings.setValue("display/subdivision", d.subdivision);
+  settings.setValue("display/normalsEvery", d.normalsEvery);
 }
 
 } // namespace mien::gui

@@ -9,6 +9,7 @@ add_library(mien_render STATIC
   FaceScene.cpp
   Lighting.cpp
   MuscleHighlight.cpp
+  NormalSample.cpp
   OffscreenRenderer.cpp
   PngQueue.cpp
   PngWriter.cpp

@@ -12,19 +12,23 @@ namespace mien::render
 
 enum class DisplayMode
 {
-  Smooth,    // smooth shading
-  Flat,      // flat triangles
-  Wireframe, // edges
-  Points,    // vertices
-  Comic,     // cel shading in flat bands with a dark silhouette
+  Smooth,        // smooth shading
+  Flat,          // flat triangles
+  Wireframe,     // edges
+  Points,        // vertices
+  Comic,         // cel shading in flat bands with a dark silhouette
+  WireframeXray, // see-through edges: unlit, faint, every edge front and back, density reads as brightness
 };
 
 struct DisplaySettings
 {
   DisplayMode mode = DisplayMode::Smooth;
   bool showMuscles = false; // a glyph from tail to head per muscle, coloured by contraction
-  bool showNormals = false; // a short line along each vertex normal
-  bool showTags = false;    // a dot per tagged vertex, coloured by group and sized by weight
+  bool showNormals = false; // a short line along the normal of every normalsEvery-th vertex
+  // 1: every vertex's normal; N: one in N, spread evenly over the skin (render/NormalSample.h);
+  // 0: automatic, about autoNormalCount normals whatever the mesh's density.
+  int normalsEvery = 0;
+  bool showTags = false; // a dot per tagged vertex, coloured by group and sized by weight
   bool showFace = true;
   bool showLeftEye = true;
   bool showRightEye = true;
@@ -37,5 +41,7 @@ struct DisplaySettings
 
 std::optional<DisplayMode> displayModeFromName(std::string_view name);
 const char* displayModeName(DisplayMode mode);
+// "smooth, flat, wireframe, wireframe-xray, points or comic": for help texts and messages.
+std::string displayModeNames();
 
 } // namespace mien::render

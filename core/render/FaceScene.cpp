@@ -246,6 +246,16 @@ void FaceScene::setDisplay(const DisplaySettings& display)
   impl_->applyDisplay();
 }
 
+int FaceScene::normalsShown() const
+{
+  return impl_->normalsShown;
+}
+
+bool FaceScene::skinMaterialInUse() const
+{
+  return impl_->skinMapper->skinShaderInUse();
+}
+
 const std::vector<std::string>& FaceScene::warnings() const
 {
   return impl_->warnings;

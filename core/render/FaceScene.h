@@ -80,6 +80,13 @@ public:
   // The face's bounding-box diagonal (glyphs and handles scale with it).
   double size() const;
   const DisplaySettings& display() const;
+  // How many normals the normals display draws (DisplaySettings::normalsEvery); 0 until they
+  // are first shown.
+  int normalsShown() const;
+  // Whether the skin's last shader was built with the skin material (PoseMapper::setSkinShading);
+  // false before the first render and in the unlit modes. VTK's shader text is matched, so a VTK
+  // that writes it differently falls back to its own lighting; the render tests check this.
+  bool skinMaterialInUse() const;
   // What the scene could not show as the face asks (a texture that is missing or unreadable).
   const std::vector<std::string>& warnings() const;
 

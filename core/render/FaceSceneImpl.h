@@ -9,6 +9,7 @@
 #include "render/PoseMapper.h"
 
 #include <vtkActor.h>
+#include <vtkBitArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGlyph3DMapper.h>
 #include <vtkLookupTable.h>
@@ -88,6 +89,10 @@ struct FaceScene::Impl
   Ptr<vtkActor> muscleShapeActor = Ptr<vtkActor>::New();
   std::vector<int> shapeCellMuscle;
   Ptr<vtkActor> normalActor = Ptr<vtkActor>::New();
+  Ptr<vtkGlyph3DMapper> normalMapper = Ptr<vtkGlyph3DMapper>::New();
+  Ptr<vtkBitArray> normalMask; // per vertex: 1 where a normal is drawn (the glyph mapper's mask)
+  int normalStride = 0;        // of the mask; 0: not made yet
+  int normalsShown = 0;        // how many of the mask's flags are set
   Ptr<vtkPolyData> tags = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> tagActor = Ptr<vtkActor>::New();
   Ptr<vtkGlyph3DMapper> tagMapper = Ptr<vtkGlyph3DMapper>::New();
@@ -125,6 +130,7 @@ struct FaceScene::Impl
   void setMuscleContractions(const model::PrimitiveValues& values);
   double meanEdgeLength() const;
   void buildNormals();
+  void applyNormalSample();
   void buildTags();
   void updateTagData();
   void updateTags();

@@ -1,6 +1,6 @@
 #include "render/Lighting.h"
 
-#include <vtkLightKit.h>
+#include <vtkLight.h>
 #include <vtkRenderer.h>
 #include <vtkSmartPointer.h>
 
@@ -56,23 +56,55 @@ std::string lightPresetNames()
   return list;
 }
 
+std::vector<KitLight> threePointKit(LightPreset preset)
+{
+  // Angles are relative to the camera (degrees; azimuth to the viewer's right, elevation up).
+  // The key is warm and from the upper left, the fill cool, low and from the other side, the
+  // rim behind the head and above it, so the silhouette catches a bright edge; no headlight,
+  // which lights every surface facing the viewer alike and flattens the forms.
+  KitLight key{"key", 32, -42, 1.1, {1.0, 0.98, 0.95}};
+  KitLight fill{"fill", 5, 60, 0.32, {0.85, 0.90, 1.0}};
+  KitLight rim{"rim", 35, 155, 0.85, {1.0, 0.98, 0.95}};
+  switch (preset)
+  {
+    case LightPreset::studio: break;
+    case LightPreset::left:
+      key.elevation = 20;
+      key.azimuth = -70;
+      break;
+    case LightPreset::right:
+      key.elevation = 20;
+      key.azimuth = 70;
+      fill.azimuth = -55;
+      rim.azimuth = -155;
+      break;
+    case LightPreset::top:
+      key.elevation = 85;
+      key.azimuth = 0;
+      break;
+    case LightPreset::soft:
+      key.intensity = 0.75;
+      fill.intensity = 0.62;
+      rim.intensity = 0.45;
+      break;
+  }
+  return {key, fill, rim};
+}
+
 void applyLightPreset(vtkRenderer* renderer, LightPreset preset)
 {
   renderer->RemoveAllLights();
-  auto kit = vtkSmartPointer<vtkLightKit>::New();
-  kit->SetKeyLightIntensity(0.9);
-  kit->SetKeyToFillRatio(2.5);
-  kit->SetKeyToBackRatio(3.0);
-  // Angles are the kit's (degrees, relative to the camera: azimuth to the viewer's right).
-  switch (preset)
+  renderer->AutomaticLightCreationOff();
+  for (const KitLight& k : threePointKit(preset))
   {
-    case LightPreset::studio: break; // the kit's own angles: elevation 50, azimuth 10
-    case LightPreset::left: kit->SetKeyLightAngle(20, -70); break;
-    case LightPreset::right: kit->SetKeyLightAngle(20, 70); break;
-    case LightPreset::top: kit->SetKeyLightAngle(85, 0); break;
-    case LightPreset::soft: kit->SetKeyToFillRatio(1.2); break;
+    auto light = vtkSmartPointer<vtkLight>::New();
+    light->SetLightTypeToCameraLight(); // they follow the camera, in the window too
+    light->SetPositional(false);
+    light->SetDirectionAngle(k.elevation, k.azimuth);
+    light->SetIntensity(k.intensity);
+    light->SetColor(k.colour[0], k.colour[1], k.colour[2]);
+    renderer->AddLight(light);
   }
-  kit->AddLightsToRenderer(renderer);
 }
 
 } // namespace mien::render

@@ -13,9 +13,13 @@
 #include <vtkPolyData.h>
 #include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkShader.h>
+#include <vtkShaderProgram.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <regex>
+#include <sstream>
 
 namespace mien::render
 {
@@ -123,6 +127,82 @@ void PoseMapper::fitShiftScaleTo(const double bounds[6])
   const bool far = size2 > 0 ? offset2 / size2 > 1.0e6 : offset2 > 1.0e6;
   SetVBOShiftScaleMethod(far ? vtkOpenGLVertexBufferObject::AUTO_SHIFT_SCALE
                              : vtkOpenGLVertexBufferObject::DISABLE_SHIFT_SCALE);
+}
+
+void PoseMapper::setSkinShading(bool on)
+{
+  if (on != skinShading_)
+  {
+    skinShading_ = on;
+    Modified(); // the shaders are rebuilt
+  }
+}
+
+std::string PoseMapper::skinLightingCode(int lights)
+{
+  std::ostringstream code;
+  code << "  vec3 skinN = normalize(normalVCVSOutput);\n"
+          "  vec3 skinV = normalize(-vertexVC.xyz);\n"
+          // Each channel wraps past the terminator by its own amount: red most.
+          "  const vec3 skinWrap = vec3(0.32, 0.15, 0.08);\n"
+          "  vec3 diffuse = vec3(0.0);\n"
+          "  vec3 specular = vec3(0.0);\n"
+          "  vec3 skinL;\n"
+          "  vec3 skinH;\n"
+          "  float skinNdL;\n"
+          "  float skinNdH;\n"
+          "  float skinFresnel;\n";
+  for (int i = 0; i < lights; ++i)
+  {
+    code << "  skinL = -lightDirectionVC" << i << ";\n"
+         << "  skinNdL = dot(skinN, skinL);\n"
+            "  diffuse += max(vec3(0.0), (vec3(skinNdL) + skinWrap) / (vec3(1.0) + skinWrap)) * lightColor"
+         << i << ";\n"
+         << "  skinH = normalize(skinL + skinV);\n"
+            "  skinNdH = max(0.0, dot(skinN, skinH));\n"
+            "  skinFresnel = 0.4 + 0.6 * pow(1.0 - max(0.0, dot(skinV, skinH)), 5.0);\n"
+            "  specular += smoothstep(0.0, 0.25, skinNdL) * skinFresnel * (pow(skinNdH, specularPower) + 0.5 * "
+            "pow(skinNdH, 6.0 * specularPower)) * lightColor"
+         << i << ";\n";
+  }
+  code << "  vec3 skinAmbient = ambientColor * (0.85 + 0.2 * skinN.y);\n"
+          "  diffuse = diffuse * diffuseColor;\n"
+          "  specular = specular * specularColor;\n"
+          "  gl_FragData[0] = vec4(skinAmbient + diffuse + specular, opacity);\n";
+  return code.str();
+}
+
+// VTK 9.1 writes the lighting of directional lights (its "light kit" complexity) as one block
+// from "vec3 diffuse = vec3(0,0,0);" to the line that writes gl_FragData[0]; with skin shading
+// on, that block is replaced, for as many lights as the declarations name. Anything else (no
+// lighting, a headlight alone, positional lights, PBR) is left as VTK wrote it.
+void PoseMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer,
+                                    vtkActor* actor)
+{
+  vtkOpenGLPolyDataMapper::ReplaceShaderLight(shaders, renderer, actor);
+  skinShaderInUse_ = false;
+  if (!skinShading_)
+  {
+    return;
+  }
+  std::string source = shaders[vtkShader::Fragment]->GetSource();
+  const std::string first = "  vec3 diffuse = vec3(0,0,0);\n";
+  const std::string last = "  gl_FragData[0] = vec4(ambientColor + diffuse + specular, opacity);";
+  const size_t begin = source.find(first);
+  const size_t end = begin == std::string::npos ? std::string::npos : source.find(last, begin);
+  if (end == std::string::npos || source.find("lightPositional") != std::string::npos)
+  {
+    return;
+  }
+  static const std::regex declaration("uniform vec3 lightDirectionVC([0-9]+);");
+  int lights = 0;
+  for (auto it = std::sregex_iterator(source.begin(), source.end(), declaration); it != std::sregex_iterator(); ++it)
+  {
+    lights = std::max(lights, std::stoi((*it)[1].str()) + 1);
+  }
+  source.replace(begin, end + last.size() - begin, skinLightingCode(lights));
+  shaders[vtkShader::Fragment]->SetSource(source);
+  skinShaderInUse_ = true;
 }
 
 void PoseMapper::ReleaseGraphicsResources(vtkWindow* window)

@@ -3,6 +3,8 @@
 #include <vtkOpenGLPolyDataMapper.h>
 
 #include <array>
+#include <map>
+#include <string>
 #include <vector>
 
 namespace mien::render
@@ -34,10 +36,26 @@ public:
   // How many times the index buffers were built (for the tests).
   int indexBufferBuilds() const { return indexBufferBuilds_; }
 
+  // Skin shading (the skin's mapper; off for the eyes): VTK's Phong lighting of directional
+  // lights replaced by a skin material. Diffuse light wraps past the terminator, red furthest
+  // (light scattered under the skin comes out red), so shadows edge warm instead of grey; the
+  // ambient term is brighter facing up than facing down; the highlight is broad and dim, a
+  // Blinn lobe with a Fresnel rise at grazing angles and a small sharper lobe over it, so the
+  // skin has a sheen instead of one plastic highlight. Unlit modes (comic, x-ray) and
+  // positional lights keep VTK's own code.
+  void setSkinShading(bool on);
+  // Whether the last shader built for a lit surface used the skin material (for the tests).
+  bool skinShaderInUse() const { return skinShaderInUse_; }
+  // The skin material's lighting for `lights` directional lights (the fragment shader's
+  // //VTK::Light::Impl); exposed for the tests.
+  static std::string skinLightingCode(int lights);
+
 protected:
   PoseMapper() = default;
   void BuildIBO(vtkRenderer* renderer, vtkActor* actor, vtkPolyData* poly) override;
   void ComputeBounds() override;
+  void ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer,
+                          vtkActor* actor) override;
 
 private:
   using Key = std::array<vtkMTimeType, 12>;
@@ -51,6 +69,8 @@ private:
   Key built_{};
   bool haveBuilt_ = false;
   int indexBufferBuilds_ = 0;
+  bool skinShading_ = false;
+  bool skinShaderInUse_ = false;
 };
 
 } // namespace mien::render

@@ -9,6 +9,7 @@
 #include <vtkPolyDataMapper.h>
 #include <vtkProperty.h>
 #include <vtkShaderProperty.h>
+#include <vtkUniforms.h>
 
 #include <algorithm>
 #include <array>
@@ -22,6 +23,10 @@ using detail::skinColour;
 
 namespace
 {
+
+// The see-through wireframe's edges: pale, faint, blended.
+constexpr std::array<double, 3> xrayColour{0.70, 0.85, 1.0};
+constexpr double xrayOpacity = 0.12;
 
 // Sclera, iris and pupil told apart by the angle from the eye's forward (+z) axis at rest.
 Ptr<vtkUnsignedCharArray> eyeColours(const model::TriangleMesh& eye, const Eigen::Vector3f& centre)
@@ -53,20 +58,25 @@ void FaceScene::Impl::buildSkin()
   subdivision->SetInputData(skin.polyData);
   vtkProperty* p = skinActor->GetProperty();
   p->SetColor(skinColour[0], skinColour[1], skinColour[2]);
-  p->SetSpecular(0.18);
-  p->SetSpecularPower(18);
-  p->SetDiffuse(0.85);
-  p->SetAmbient(0.08);
+  // The skin material (PoseMapper::setSkinShading): a dim, broad sheen, not a plastic highlight.
+  skinMapper->setSkinShading(true);
+  p->SetSpecular(0.3);
+  p->SetSpecularPower(12);
+  p->SetSpecularColor(1.0, 0.97, 0.94);
+  p->SetDiffuse(0.88);
+  p->SetAmbient(0.12);
   // The inside of the head, seen through an open mouth, reads as the mouth's dark interior: the
   // skin's back faces are drawn in a dark red, after lighting and texture, in the skin's own
   // pass (a second actor culling front faces uploaded and processed every vertex again).
   // Back faces are culled while the mouth is shut (applyInsideVisibility): drawn, they cost
   // half a frame again at 800x800, in llvmpipe's triangle set-up.
+  // The see-through wireframe turns that off (the uniform insideDark), so its edges are one colour.
   skinActor->GetShaderProperty()->AddFragmentShaderReplacement(
     "//VTK::DepthPeeling::Impl", true,
-    "if (!gl_FrontFacing) { gl_FragData[0] = vec4(0.16, 0.04, 0.047, gl_FragData[0].a); }\n"
+    "if (!gl_FrontFacing && insideDark > 0.5) { gl_FragData[0] = vec4(0.16, 0.04, 0.047, gl_FragData[0].a); }\n"
     "//VTK::DepthPeeling::Impl",
     false);
+  skinActor->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformf("insideDark", 1.0f);
   buildSkinColours();
   buildComic();
 }
@@ -189,7 +199,8 @@ void FaceScene::Impl::applyHiddenParts()
 void FaceScene::Impl::applyInsideVisibility()
 {
   const DisplayMode mode = display.mode;
-  const bool surface = mode != DisplayMode::Wireframe && mode != DisplayMode::Points;
+  const bool surface =
+    mode != DisplayMode::Wireframe && mode != DisplayMode::WireframeXray && mode != DisplayMode::Points;
   skinActor->GetProperty()->SetBackfaceCulling(surface && !mouthOpen);
 }
 
@@ -201,22 +212,27 @@ void FaceScene::Impl::applyDisplay()
   applyRepresentation();
   applyColouring();
   applySubdivision();
+  applyNormalSample();
   applyVisibility();
 }
 
-// Surface, wireframe or points; flat or smooth; lit unless comic.
+// Surface, wireframe or points; flat or smooth; lit unless comic or see-through. The see-through
+// wireframe is the plain wireframe unlit, faint and blended (no depth written), so edges behind
+// show through those in front and the mesh's density reads as brightness.
 void FaceScene::Impl::applyRepresentation()
 {
   vtkProperty* p = skinActor->GetProperty();
   const DisplayMode mode = display.mode;
-  p->SetRepresentation(mode == DisplayMode::Wireframe ? VTK_WIREFRAME
-                       : mode == DisplayMode::Points  ? VTK_POINTS
-                                                      : VTK_SURFACE);
+  const bool xray = mode == DisplayMode::WireframeXray;
+  p->SetRepresentation(mode == DisplayMode::Wireframe || xray ? VTK_WIREFRAME
+                       : mode == DisplayMode::Points          ? VTK_POINTS
+                                                              : VTK_SURFACE);
   p->SetInterpolation(mode == DisplayMode::Flat ? VTK_FLAT : VTK_GOURAUD);
   p->SetPointSize(3);
   p->SetLineWidth(1);
-  const bool comic = mode == DisplayMode::Comic;
-  p->SetLighting(!comic);
+  p->SetLighting(mode != DisplayMode::Comic && !xray);
+  p->SetOpacity(xray ? xrayOpacity : 1.0);
+  skinActor->GetShaderProperty()->GetFragmentCustomUniforms()->SetUniformf("insideDark", xray ? 0.0f : 1.0f);
 }
 
 // The comic bands, a texture, the vertex colours, the parts' colours or the plain material.
@@ -248,6 +264,16 @@ void FaceScene::Impl::applyColouring()
     skinMapper->UseLookupTableScalarRangeOn();
     skinMapper->InterpolateScalarsBeforeMappingOn();
     skinMapper->ScalarVisibilityOn();
+  }
+  if (display.mode == DisplayMode::WireframeXray)
+  {
+    // One pale colour: the skin's colours and texture would read as a shaded face again.
+    skinActor->SetTexture(nullptr);
+    p->SetColor(xrayColour[0], xrayColour[1], xrayColour[2]);
+    skin.polyData->GetCellData()->SetScalars(nullptr);
+    skin.polyData->GetPointData()->SetScalars(nullptr);
+    skinMapper->ScalarVisibilityOff();
+    return;
   }
   const bool textured = !comic && texture && display.showTexture;
   skinActor->SetTexture(textured ? texture.Get() : nullptr);

@@ -1,6 +1,7 @@
 // FaceScene's glyphs and handles: muscle arrows, normal lines, tag dots and the pivot cubes,
 // built once and refreshed from the rig and tag set as they change (see FaceSceneImpl.h).
 #include "render/FaceSceneImpl.h"
+#include "render/NormalSample.h"
 
 #include "model/rig/MuscleShapes.h"
 
@@ -17,6 +18,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cmath>
 
 namespace mien::render
 {
@@ -205,18 +207,49 @@ void FaceScene::Impl::buildNormals()
   auto line = Ptr<vtkLineSource>::New();
   line->SetPoint1(0, 0, 0);
   line->SetPoint2(1, 0, 0);
-  auto mapper = Ptr<vtkGlyph3DMapper>::New();
-  mapper->SetInputData(skin.polyData);
-  mapper->SetSourceConnection(line->GetOutputPort());
-  mapper->SetOrientationArray("Normals");
-  mapper->SetOrientationModeToDirection();
-  mapper->ScalingOn();
-  mapper->SetScaleModeToNoDataScaling();
-  mapper->SetScaleFactor(2.0 * meanEdgeLength());
-  mapper->ScalarVisibilityOff();
-  normalActor->SetMapper(mapper);
+  normalMapper->SetInputData(skin.polyData);
+  normalMapper->SetSourceConnection(line->GetOutputPort());
+  normalMapper->SetOrientationArray("Normals");
+  normalMapper->SetOrientationModeToDirection();
+  normalMapper->ScalingOn();
+  normalMapper->SetScaleModeToNoDataScaling();
+  normalMapper->SetScaleFactor(2.0 * meanEdgeLength());
+  normalMapper->ScalarVisibilityOff();
+  normalMapper->SetMaskArray("NormalMask");
+  normalMapper->MaskingOn();
+  normalActor->SetMapper(normalMapper);
   normalActor->GetProperty()->SetColor(0.25, 0.55, 0.95);
   normalActor->GetProperty()->LightingOff();
+}
+
+// One normal in normalsEvery (render/NormalSample.h), made when the normals are first shown
+// and when the stride changes; the lines grow with the gap between them (about two edges for
+// every vertex, longer when sparser), so a sparse display still reads as directions.
+void FaceScene::Impl::applyNormalSample()
+{
+  const int stride = render::normalStride(display.normalsEvery, face.mesh.vertexCount());
+  if (!display.showNormals || stride == normalStride)
+  {
+    return;
+  }
+  normalStride = stride;
+  const std::vector<unsigned char> shown = normalSample(face.mesh.restPositions(), stride);
+  if (!normalMask)
+  {
+    normalMask = Ptr<vtkBitArray>::New();
+    normalMask->SetName("NormalMask");
+    normalMask->SetNumberOfComponents(1);
+    normalMask->SetNumberOfTuples(static_cast<vtkIdType>(shown.size()));
+    skin.polyData->GetPointData()->AddArray(normalMask);
+  }
+  for (size_t v = 0; v < shown.size(); ++v)
+  {
+    normalMask->SetValue(static_cast<vtkIdType>(v), shown[v]);
+  }
+  normalMask->Modified();
+  normalMapper->Modified();
+  normalsShown = static_cast<int>(std::count(shown.begin(), shown.end(), 1));
+  normalMapper->SetScaleFactor(meanEdgeLength() * std::max(2.0, 0.9 * std::sqrt(static_cast<double>(stride))));
 }
 
 void FaceScene::Impl::buildTags()

@@ -17,6 +17,7 @@
 #include <QDoubleSpinBox>
 #include <QLineEdit>
 #include <QListWidget>
+#include <QRadioButton>
 #include <QSpinBox>
 #include <QTemporaryDir>
 
@@ -157,6 +158,79 @@ TEST(ImportedParts, TheOptionsDialogIsBuiltFromTheDeclarationAndGivesCheckedText
   EXPECT_EQ(options.text("mode"), "none");
   // No options: no dialog, empty text.
   EXPECT_EQ(mien::gui::PluginOptionsDialog::ask(nullptr, "None", {}), mien::plugin::OptionText{});
+}
+
+// The Display dock's see-through wireframe and normals stride reach the viewport's settings,
+// and what it draws: the x-ray has no skin colour, a sparser stride draws fewer normals.
+TEST(DisplayDock, SeeThroughWireframeAndNormalsStrideReachTheViewport)
+{
+  MainWindow window;
+  window.setInteractive(false);
+  window.resize(1200, 800);
+  window.show();
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  auto* xray = window.findChild<QRadioButton*>("displayMode:wireframe-xray");
+  auto* every = window.findChild<QSpinBox*>("normalsEvery");
+  ASSERT_NE(xray, nullptr);
+  ASSERT_NE(every, nullptr);
+  EXPECT_EQ(every->value(), 0);
+  EXPECT_EQ(every->text(), "auto");
+
+  const auto warm = [](const QImage& frame) {
+    int n = 0;
+    for (int y = 0; y < frame.height(); y += 2)
+    {
+      for (int x = 0; x < frame.width(); x += 2)
+      {
+        const QColor c = frame.pixelColor(x, y);
+        n += c.red() > c.blue() + 30 ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_GT(warm(window.viewport()->grabFramebuffer()), 2000) << "the skin is warm";
+  xray->setChecked(true);
+  EXPECT_EQ(window.viewport()->display().mode, mien::render::DisplayMode::WireframeXray);
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  EXPECT_LT(warm(window.viewport()->grabFramebuffer()), 50) << "edges only, in one cool colour";
+
+  const auto normalPixels = [](const QImage& frame) {
+    int n = 0;
+    for (int y = 0; y < frame.height(); ++y)
+    {
+      for (int x = 0; x < frame.width(); ++x)
+      {
+        const QColor c = frame.pixelColor(x, y);
+        n += c.blue() > 200 && c.red() < 110 ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  window.findChild<QRadioButton*>("displayMode:points")->setChecked(true);
+  for (QCheckBox* box : window.findChildren<QCheckBox*>())
+  {
+    if (box->text() == "Face" || box->text() == "Left eye" || box->text() == "Right eye")
+    {
+      box->setChecked(false);
+    }
+    if (box->text() == "Normals")
+    {
+      box->setChecked(true);
+    }
+  }
+  EXPECT_TRUE(window.viewport()->display().showNormals);
+  EXPECT_FALSE(window.viewport()->display().showFace);
+  every->setValue(1);
+  EXPECT_EQ(window.viewport()->display().normalsEvery, 1);
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  const int all = normalPixels(window.viewport()->grabFramebuffer());
+  every->setValue(40);
+  EXPECT_EQ(window.viewport()->display().normalsEvery, 40);
+  ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
+  const int sparse = normalPixels(window.viewport()->grabFramebuffer());
+  EXPECT_GT(sparse, 0);
+  EXPECT_LT(sparse, all);
+  window.close();
 }
 
 } // namespace

@@ -1,0 +1,270 @@
+// The default look: the skin material in the skin's shader, the three-point lights, the normals
+// display's sampling and the see-through wireframe.
+
+#include "model/generator/DefaultFace.h"
+#include "model/pose/PoseEvaluator.h"
+#include "render/Camera.h"
+#include "render/FaceScene.h"
+#include "render/Lighting.h"
+#include "render/NormalSample.h"
+#include "render/OffscreenRenderer.h"
+#include "render/PoseMapper.h"
+
+#include <vtkLight.h>
+#include <vtkLightCollection.h>
+#include <vtkRenderer.h>
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <set>
+
+namespace mien::render
+{
+namespace
+{
+
+class SkinLook : public ::testing::Test
+{
+protected:
+  void SetUp() override
+  {
+    document_ = model::defaultDocument({.triangles = 8000});
+    set_ = document_.buildPrimitives();
+    model::PoseEvaluator evaluator(document_.face);
+    evaluator.evaluate(set_.defaults(), posed_);
+  }
+
+  // The default face at rest in `display`, rendered at 200x200 from the front.
+  RgbImage render(const DisplaySettings& display, bool* material = nullptr, int* normals = nullptr)
+  {
+    OffscreenRenderer renderer(200, 200);
+    FaceScene scene(document_.face);
+    scene.setDisplay(display);
+    scene.setPose(posed_, set_.defaults());
+    scene.addTo(renderer.renderer());
+    applyCameraPreset(renderer.renderer(), CameraPreset::Front);
+    RgbImage image = renderer.grab();
+    if (material)
+    {
+      *material = scene.skinMaterialInUse();
+    }
+    if (normals)
+    {
+      *normals = scene.normalsShown();
+    }
+    return image;
+  }
+
+  model::Document document_;
+  model::PrimitiveSet set_;
+  model::PosedFace posed_;
+};
+
+double meanBrightness(const RgbImage& image)
+{
+  return std::accumulate(image.pixels.begin(), image.pixels.end(), 0.0) / static_cast<double>(image.pixels.size());
+}
+
+TEST_F(SkinLook, TheLitModesShadeTheSkinWithTheSkinMaterialAndTheUnlitOnesDoNot)
+{
+  for (DisplayMode mode : {DisplayMode::Smooth, DisplayMode::Flat, DisplayMode::Wireframe})
+  {
+    bool material = false;
+    render({.mode = mode, .hiddenParts = {}}, &material);
+    EXPECT_TRUE(material) << displayModeName(mode)
+                          << ": VTK's lighting code was not found, so the skin is lit as plastic";
+  }
+  for (DisplayMode mode : {DisplayMode::Comic, DisplayMode::WireframeXray})
+  {
+    bool material = true;
+    render({.mode = mode, .hiddenParts = {}}, &material);
+    EXPECT_FALSE(material) << displayModeName(mode) << " is unlit";
+  }
+}
+
+TEST(SkinMaterial, WrapsRedFurthestAndDeclaresEveryLight)
+{
+  const std::string code = PoseMapper::skinLightingCode(3);
+  for (const char* light : {"lightDirectionVC0", "lightDirectionVC1", "lightDirectionVC2", "lightColor2"})
+  {
+    EXPECT_NE(code.find(light), std::string::npos) << light;
+  }
+  EXPECT_EQ(code.find("lightDirectionVC3"), std::string::npos);
+  EXPECT_NE(code.find("gl_FragData[0]"), std::string::npos);
+}
+
+TEST(Lights, TheDefaultIsAKeyAFillAndARimWithNoHeadlight)
+{
+  const std::vector<KitLight> kit = threePointKit(LightPreset::studio);
+  ASSERT_EQ(kit.size(), 3u);
+  EXPECT_STREQ(kit[0].role, "key");
+  EXPECT_STREQ(kit[1].role, "fill");
+  EXPECT_STREQ(kit[2].role, "rim");
+  EXPECT_GT(kit[0].intensity, 2 * kit[1].intensity) << "a fill as bright as the key flattens the forms";
+  EXPECT_GT(kit[0].elevation, 15) << "the key is above the eyes: the nose and brows cast shade";
+  EXPECT_LT(kit[0].azimuth * kit[1].azimuth, 0) << "key and fill from opposite sides";
+  EXPECT_GT(std::fabs(kit[2].azimuth), 90) << "the rim is behind the head";
+
+  vtkNew<vtkRenderer> renderer;
+  applyLightPreset(renderer, LightPreset::studio);
+  vtkLightCollection* lights = renderer->GetLights();
+  ASSERT_EQ(lights->GetNumberOfItems(), 3);
+  lights->InitTraversal();
+  int behind = 0;
+  while (vtkLight* light = lights->GetNextItem())
+  {
+    EXPECT_TRUE(light->LightTypeIsCameraLight()) << "the lights follow the camera";
+    EXPECT_FALSE(light->GetPositional());
+    EXPECT_FALSE(light->LightTypeIsHeadlight());
+    behind += light->GetPosition()[2] < 0 ? 1 : 0; // camera coordinates: the viewer is at +z
+  }
+  EXPECT_EQ(behind, 1);
+  for (LightPreset preset : {LightPreset::left, LightPreset::right, LightPreset::top, LightPreset::soft})
+  {
+    EXPECT_EQ(threePointKit(preset).size(), 3u) << lightPresetName(preset);
+  }
+}
+
+TEST(NormalSample, OneInNSpreadEvenlyWithoutStripes)
+{
+  // A grid of 120 columns by 100 rows, numbered row by row (as the head's grid is).
+  const int columns = 120;
+  const int rows = 100;
+  Eigen::Matrix3Xf points(3, columns * rows);
+  for (int r = 0; r < rows; ++r)
+  {
+    for (int c = 0; c < columns; ++c)
+    {
+      points.col(r * columns + c) = Eigen::Vector3f(static_cast<float>(c), static_cast<float>(r), 0.0f);
+    }
+  }
+  for (int every : {1, 3, 8, 10, 40})
+  {
+    const std::vector<unsigned char> shown = normalSample(points, every);
+    ASSERT_EQ(shown.size(), static_cast<size_t>(columns * rows));
+    const int count = static_cast<int>(std::count(shown.begin(), shown.end(), 1));
+    EXPECT_EQ(count, (columns * rows + every - 1) / every) << every;
+    // Spread: every 20x20 block holds about 400 / every of them; a stride along the numbering
+    // (columns divisible by `every`) would put them all in a few columns.
+    std::set<int> columnsUsed;
+    for (int v = 0; v < columns * rows; ++v)
+    {
+      if (shown[static_cast<size_t>(v)])
+      {
+        columnsUsed.insert(v % columns);
+      }
+    }
+    EXPECT_GT(static_cast<int>(columnsUsed.size()), columns * 3 / 4) << every;
+    for (int br = 0; br < rows; br += 20)
+    {
+      for (int bc = 0; bc < columns; bc += 20)
+      {
+        int inBlock = 0;
+        for (int r = br; r < br + 20; ++r)
+        {
+          for (int c = bc; c < bc + 20; ++c)
+          {
+            inBlock += shown[static_cast<size_t>(r * columns + c)];
+          }
+        }
+        const double expected = 400.0 / every;
+        EXPECT_GT(inBlock, 0.5 * expected) << every << " at " << br << "," << bc;
+        EXPECT_LT(inBlock, 1.5 * expected + 1) << every << " at " << br << "," << bc;
+      }
+    }
+  }
+}
+
+TEST(NormalSample, TheAutomaticStrideKeepsAReadableCount)
+{
+  EXPECT_EQ(normalStride(0, 500), 1);
+  EXPECT_EQ(normalStride(0, autoNormalCount), 1);
+  EXPECT_EQ(normalStride(0, 15000), 13);
+  EXPECT_EQ(normalStride(5, 15000), 5);
+  EXPECT_EQ(normalStride(1, 15000), 1);
+  for (int n : {2000, 15000, 200000})
+  {
+    const int shown = (n + normalStride(0, n) - 1) / normalStride(0, n);
+    EXPECT_LE(shown, autoNormalCount) << n;
+    EXPECT_GT(shown, autoNormalCount / 2) << n;
+  }
+}
+
+TEST_F(SkinLook, TheNormalsDisplayDrawsOneInNAndAReadableNumberByDefault)
+{
+  const auto blue = [](const RgbImage& image) {
+    size_t count = 0;
+    for (size_t i = 0; i + 2 < image.pixels.size(); i += 3)
+    {
+      const int r = image.pixels[i];
+      const int b = image.pixels[i + 2];
+      count += b > 150 && b > r + 60 ? 1 : 0;
+    }
+    return count;
+  };
+  EXPECT_EQ(blue(render({.mode = DisplayMode::Points,
+                         .showFace = false,
+                         .showLeftEye = false,
+                         .showRightEye = false,
+                         .hiddenParts = {}})),
+            0u)
+    << "nothing blue without the normals";
+  const int n = document_.face.mesh.vertexCount();
+  int all = 0;
+  int sparse = 0;
+  int automatic = 0;
+  const RgbImage allImage = render({.mode = DisplayMode::Points,
+                                    .showNormals = true,
+                                    .normalsEvery = 1,
+                                    .showFace = false,
+                                    .showLeftEye = false,
+                                    .showRightEye = false,
+                                    .hiddenParts = {}},
+                                   nullptr, &all);
+  const RgbImage sparseImage = render({.mode = DisplayMode::Points,
+                                       .showNormals = true,
+                                       .normalsEvery = 16,
+                                       .showFace = false,
+                                       .showLeftEye = false,
+                                       .showRightEye = false,
+                                       .hiddenParts = {}},
+                                      nullptr, &sparse);
+  render({.showNormals = true, .showLeftEye = false, .showRightEye = false, .hiddenParts = {}}, nullptr, &automatic);
+  EXPECT_EQ(all, n);
+  EXPECT_EQ(sparse, (n + 15) / 16);
+  EXPECT_EQ(automatic, (n + normalStride(0, n) - 1) / normalStride(0, n));
+  EXPECT_LE(automatic, autoNormalCount);
+  EXPECT_GT(blue(sparseImage), 500u) << "the sampled normals are drawn";
+  EXPECT_NE(blue(sparseImage), blue(allImage));
+}
+
+TEST_F(SkinLook, TheSeeThroughWireframeIsFaintAndShowsTheEdgesBehind)
+{
+  const DisplaySettings noEyes{.showLeftEye = false, .showRightEye = false, .hiddenParts = {}};
+  DisplaySettings wire = noEyes;
+  wire.mode = DisplayMode::Wireframe;
+  DisplaySettings xray = noEyes;
+  xray.mode = DisplayMode::WireframeXray;
+  const RgbImage background =
+    render({.showFace = false, .showLeftEye = false, .showRightEye = false, .hiddenParts = {}});
+  const RgbImage opaque = render(wire);
+  const RgbImage through = render(xray);
+  // Unlit and one colour: its pixels are bluish grey, never the skin's warm colours.
+  size_t warm = 0;
+  size_t changed = 0;
+  for (size_t i = 0; i + 2 < through.pixels.size(); i += 3)
+  {
+    const bool differs = through.pixels[i] != background.pixels[i] || through.pixels[i + 2] != background.pixels[i + 2];
+    changed += differs ? 1 : 0;
+    warm += differs && through.pixels[i] > through.pixels[i + 2] + 10 ? 1 : 0;
+  }
+  EXPECT_GT(changed, 2000u) << "the edges are drawn";
+  EXPECT_EQ(warm, 0u) << "no skin colour in the see-through wireframe";
+  EXPECT_NE(meanBrightness(opaque), meanBrightness(through));
+}
+
+} // namespace
+} // namespace mien::render
