@@ -64,7 +64,7 @@ std::vector<KitLight> threePointKit(LightPreset preset)
   // which lights every surface facing the viewer alike and flattens the forms.
   KitLight key{"key", 32, -42, 1.1, {1.0, 0.98, 0.95}};
   KitLight fill{"fill", 5, 60, 0.32, {0.85, 0.90, 1.0}};
-  KitLight rim{"rim", 35, 155, 0.85, {1.0, 0.98, 0.95}};
+  KitLight rim{"rim", 35, 155, 0.7, {0.95, 0.97, 1.0}};
   switch (preset)
   {
     case LightPreset::studio: break;

@@ -144,7 +144,7 @@ std::string PoseMapper::skinLightingCode(int lights)
   code << "  vec3 skinN = normalize(normalVCVSOutput);\n"
           "  vec3 skinV = normalize(-vertexVC.xyz);\n"
           // Each channel wraps past the terminator by its own amount: red most.
-          "  const vec3 skinWrap = vec3(0.32, 0.15, 0.08);\n"
+          "  const vec3 skinWrap = vec3(0.26, 0.12, 0.06);\n"
           "  vec3 diffuse = vec3(0.0);\n"
           "  vec3 specular = vec3(0.0);\n"
           "  vec3 skinL;\n"

@@ -106,7 +106,7 @@ void colourSkin(const HeadBuilder& h, Face& face)
 {
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
   const float k = h.p_.size;
-  const Eigen::Vector3f skin(0.85f, 0.68f, 0.58f);
+  const Eigen::Vector3f skin(0.85f, 0.69f, 0.60f);
   const Eigen::Vector3f flush(0.84f, 0.55f, 0.49f);
   const Eigen::Vector3f lips(0.70f, 0.40f, 0.39f);
   const Eigen::Vector3f jaw(0.74f, 0.62f, 0.56f);
@@ -138,7 +138,7 @@ void colourSkin(const HeadBuilder& h, Face& face)
       const float bridge = gauss(ax - 20.0f, 16.0f, u.y() + 24.0f, 8.0f); // joins nose and cheeks
       const float chin = 0.5f * gauss(u.x(), 16.0f, u.y() - (h.chinY_ + 14.0f), 9.0f);
       const float red = 1.0f - (1.0f - 0.75f * nose) * (1.0f - 0.6f * cheeks) * (1.0f - 0.35f * bridge) * (1.0f - chin);
-      c = mix(c, flush, front * red * (0.85f + 0.3f * broad));
+      c = mix(c, flush, front * red * (0.7f + 0.25f * broad));
       // Jaw and chin a little darker and cooler (beard shadow), from below the mouth corners
       // down and round the jaw's line; nothing above the mouth.
       const float belowMouth = smoothstep(h.mouthY_ - 8.0f, h.mouthY_ - 24.0f, u.y());
