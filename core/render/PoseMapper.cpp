@@ -151,18 +151,23 @@ std::string PoseMapper::skinLightingCode(int lights)
           "  vec3 skinH;\n"
           "  float skinNdL;\n"
           "  float skinNdH;\n"
-          "  float skinFresnel;\n";
+          "  float skinFresnel;\n"
+          "  float skinSharp;\n";
   for (int i = 0; i < lights; ++i)
   {
+    // One pow per light: the sharper lobe is the broad one to the sixth, and Schlick's fifth
+    // power is multiplied out (llvmpipe shades every pixel on the processor).
     code << "  skinL = -lightDirectionVC" << i << ";\n"
          << "  skinNdL = dot(skinN, skinL);\n"
             "  diffuse += max(vec3(0.0), (vec3(skinNdL) + skinWrap) / (vec3(1.0) + skinWrap)) * lightColor"
          << i << ";\n"
          << "  skinH = normalize(skinL + skinV);\n"
-            "  skinNdH = max(0.0, dot(skinN, skinH));\n"
-            "  skinFresnel = 0.4 + 0.6 * pow(1.0 - max(0.0, dot(skinV, skinH)), 5.0);\n"
-            "  specular += smoothstep(0.0, 0.25, skinNdL) * skinFresnel * (pow(skinNdH, specularPower) + 0.5 * "
-            "pow(skinNdH, 6.0 * specularPower)) * lightColor"
+            "  skinNdH = pow(max(0.0, dot(skinN, skinH)), specularPower);\n"
+            "  skinFresnel = 1.0 - max(0.0, dot(skinV, skinH));\n"
+            "  skinFresnel = 0.4 + 0.6 * skinFresnel * skinFresnel * skinFresnel * skinFresnel * skinFresnel;\n"
+            "  skinSharp = skinNdH * skinNdH * skinNdH;\n"
+            "  specular += smoothstep(0.0, 0.25, skinNdL) * skinFresnel * (skinNdH + 0.5 * skinSharp * skinSharp) * "
+            "lightColor"
          << i << ";\n";
   }
   code << "  vec3 skinAmbient = ambientColor * (0.85 + 0.2 * skinN.y);\n"
