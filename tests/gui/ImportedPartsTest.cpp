@@ -18,6 +18,7 @@
 #include <QLineEdit>
 #include <QListWidget>
 #include <QRadioButton>
+#include <QSettings>
 #include <QSpinBox>
 #include <QTemporaryDir>
 
@@ -164,6 +165,7 @@ TEST(ImportedParts, TheOptionsDialogIsBuiltFromTheDeclarationAndGivesCheckedText
 // and what it draws: the x-ray has no skin colour, a sparser stride draws fewer normals.
 TEST(DisplayDock, SeeThroughWireframeAndNormalsStrideReachTheViewport)
 {
+  QSettings().remove("display"); // the default display, whatever a test before left
   MainWindow window;
   window.setInteractive(false);
   window.resize(1200, 800);
@@ -230,6 +232,22 @@ TEST(DisplayDock, SeeThroughWireframeAndNormalsStrideReachTheViewport)
   const int sparse = normalPixels(window.viewport()->grabFramebuffer());
   EXPECT_GT(sparse, 0);
   EXPECT_LT(sparse, all);
+
+  // The display choices persist (QSettings): put them back for the tests after this one.
+  every->setValue(0);
+  window.findChild<QRadioButton*>("displayMode:smooth")->setChecked(true);
+  for (QCheckBox* box : window.findChildren<QCheckBox*>())
+  {
+    if (box->text() == "Face" || box->text() == "Left eye" || box->text() == "Right eye")
+    {
+      box->setChecked(true);
+    }
+    if (box->text() == "Normals")
+    {
+      box->setChecked(false);
+    }
+  }
+  EXPECT_EQ(window.viewport()->display(), mien::render::DisplaySettings{});
   window.close();
 }
 
