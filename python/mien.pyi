@@ -72,7 +72,7 @@ class Face:
     ) -> npt.NDArray[np.uint8]:
         """An offscreen image of the posed face, H x W x 3 uint8 (needs an X server).
 
-        camera: front, left, right, three-quarter or top; display: smooth, flat, wireframe, points or comic."""
+        camera: front, left, right, three-quarter or top; display: smooth, flat, wireframe, wireframe-xray, points or comic."""
     def save(self, path: Union[str, PathLike[str]]) -> None:
         """Saves the face as a Mien project (atomically: written beside, then renamed)."""
     @property
