@@ -85,6 +85,48 @@ TEST_F(SkinLook, TheLitModesShadeTheSkinWithTheSkinMaterialAndTheUnlitOnesDoNot)
   }
 }
 
+// Light that scatters under the skin comes out red, so the skin material's shadows edge warm:
+// red leads green by more in the half-lit skin than in the lit skin. (VTK's Phong, the same
+// colour under the same lights, keeps the ratio or lowers it in the cool fill's shadow.)
+TEST_F(SkinLook, ShadowsOnTheSkinAreWarmerThanItsLight)
+{
+  model::Face plain = document_.face;
+  plain.skinColours.resize(3, 0); // the material's one colour: no hair, lips or flush
+  OffscreenRenderer renderer(200, 200);
+  FaceScene scene(plain);
+  scene.setDisplay({.showLeftEye = false, .showRightEye = false, .hiddenParts = {}});
+  scene.setPose(posed_, set_.defaults());
+  scene.addTo(renderer.renderer());
+  applyCameraPreset(renderer.renderer(), CameraPreset::ThreeQuarter);
+  const RgbImage image = renderer.grab();
+  ASSERT_TRUE(scene.skinMaterialInUse());
+  double litRed = 0, litGreen = 0, shadeRed = 0, shadeGreen = 0;
+  for (size_t i = 0; i + 2 < image.pixels.size(); i += 3)
+  {
+    const double r = image.pixels[i];
+    const double g = image.pixels[i + 1];
+    const double b = image.pixels[i + 2];
+    if (r <= b + 15) // the background is bluish grey; the skin is not
+    {
+      continue;
+    }
+    if (r > 170)
+    {
+      litRed += r;
+      litGreen += g;
+    }
+    else if (r > 40 && r < 120)
+    {
+      shadeRed += r;
+      shadeGreen += g;
+    }
+  }
+  ASSERT_GT(litGreen, 0);
+  ASSERT_GT(shadeGreen, 0);
+  EXPECT_GT(shadeRed / shadeGreen, litRed / litGreen + 0.08)
+    << "lit " << litRed / litGreen << ", half-lit " << shadeRed / shadeGreen;
+}
+
 TEST(SkinMaterial, WrapsRedFurthestAndDeclaresEveryLight)
 {
   const std::string code = PoseMapper::skinLightingCode(3);
