@@ -339,10 +339,10 @@ TEST(RigTransfer, AMovedAndScaledHeadGetsTheRigMovedAndScaledAndItsLidsClose)
     Eigen::Index worstVertex = 0;
     for (Eigen::Index v = 0; v < a.positions.cols(); ++v)
     {
-      const float e = (b.positions.col(v) - move(a.positions.col(v))).norm();
-      if (e > off)
+      const float distance = (b.positions.col(v) - move(a.positions.col(v))).norm();
+      if (distance > off)
       {
-        off = e;
+        off = distance;
         worstVertex = v;
       }
     }
