@@ -43,11 +43,13 @@ const model::Document& defaultDoc()
   return doc;
 }
 
+// The mesh of that name, or the first primitive of it: Assimp names a glTF mesh of several
+// primitives (the default face's skin, teeth, gums, tongue and mouth) "name-0", "name-1", ...
 const aiMesh* meshNamed(const aiScene& scene, const std::string& name)
 {
   for (unsigned i = 0; i < scene.mNumMeshes; ++i)
   {
-    if (name == scene.mMeshes[i]->mName.C_Str())
+    if (name == scene.mMeshes[i]->mName.C_Str() || name + "-0" == scene.mMeshes[i]->mName.C_Str())
     {
       return scene.mMeshes[i];
     }

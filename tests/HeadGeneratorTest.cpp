@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
 #include <cmath>
 #include <map>
 #include <set>
@@ -72,6 +73,38 @@ Edges edgeReport(const TriangleMesh& mesh)
   return report;
 }
 
+// The skin's vertices come first, the mouth's parts' after them: how many are the skin's.
+int skinVertexCount(const Face& face)
+{
+  const MeshPart& skin = face.parts.at(0);
+  int count = 0;
+  for (int t : skin.triangles)
+  {
+    count = std::max(count, face.mesh.triangles().col(t).maxCoeff() + 1);
+  }
+  return count;
+}
+
+// The mesh of one part's triangles (over all the face's vertices).
+TriangleMesh partMesh(const Face& face, const std::string& name)
+{
+  for (const MeshPart& part : face.parts)
+  {
+    if (part.name != name)
+    {
+      continue;
+    }
+    Eigen::Matrix3Xi tris(3, static_cast<Eigen::Index>(part.triangles.size()));
+    for (size_t i = 0; i < part.triangles.size(); ++i)
+    {
+      tris.col(static_cast<Eigen::Index>(i)) = face.mesh.triangles().col(part.triangles[i]);
+    }
+    return TriangleMesh(face.mesh.restPositions(), std::move(tris));
+  }
+  ADD_FAILURE() << "no part " << name;
+  return {};
+}
+
 std::vector<HeadParameters> parameterSets()
 {
   HeadParameters wide;
@@ -100,16 +133,29 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
   {
     SCOPED_TRACE(p.triangles);
     const Face face = generateHead(p);
-    const TriangleMesh& mesh = face.mesh;
+    ASSERT_FALSE(face.parts.empty());
+    ASSERT_EQ(face.parts[0].name, "skin");
+    const TriangleMesh mesh = partMesh(face, "skin");
+    // The budget is the skin's; the mouth's parts come on top of it.
     EXPECT_NEAR(mesh.triangleCount(), p.triangles, p.triangles * 0.25);
-    for (int t = 0; t < mesh.triangleCount(); ++t)
+    for (int t = 0; t < face.mesh.triangleCount(); ++t)
     {
-      ASSERT_GT(mesh.triangleCross(mesh.restPositions(), t).norm(), 1e-4f) << "degenerate triangle " << t;
+      ASSERT_GT(face.mesh.triangleCross(face.mesh.restPositions(), t).norm(), 1e-4f) << "degenerate triangle " << t;
     }
     const Edges edges = edgeReport(mesh);
     EXPECT_EQ(edges.nonManifoldEdges, 0);
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
+    // The teeth, gums and tongue are closed; the mouth's lining is open towards the lips.
+    for (const auto& [name, loops] :
+         {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1}})
+    {
+      SCOPED_TRACE(name);
+      const Edges part = edgeReport(partMesh(face, name));
+      EXPECT_EQ(part.nonManifoldEdges, 0);
+      EXPECT_EQ(part.inconsistentEdges, 0);
+      EXPECT_EQ(part.boundaryLoops, loops);
+    }
   }
 }
 
@@ -265,6 +311,113 @@ TEST(HeadGenerator, MouthIsClosedAtRestAndOpensWithTheJaw)
     widest = std::max(widest, (posed.positions.col(a) - posed.positions.col(b)).norm());
   }
   EXPECT_GT(widest, 15.0f);
+}
+
+// The vertices of a part, ascending.
+std::vector<int> partVertices(const Face& face, const std::string& name)
+{
+  std::set<int> vertices;
+  for (const MeshPart& part : face.parts)
+  {
+    for (int t : part.name == name ? part.triangles : std::vector<int>{})
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        vertices.insert(face.mesh.triangles()(c, t));
+      }
+    }
+  }
+  return {vertices.begin(), vertices.end()};
+}
+
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining, behind the lips at rest, seen
+// through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
+// rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
+// with the skull.
+TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
+{
+  const Document doc = defaultDocument({.triangles = 8000});
+  const Face& face = doc.face;
+  ASSERT_EQ(face.parts.size(), 5u);
+  const std::array<const char*, 5> names{"skin", "teeth", "gums", "tongue", "mouth"};
+  for (size_t i = 0; i < names.size(); ++i)
+  {
+    EXPECT_EQ(face.parts[i].name, names[i]);
+    EXPECT_EQ(face.parts[i].muscles, i == 0) << names[i];
+    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i]; // the skin has its vertex colours
+  }
+  const int skin = skinVertexCount(face);
+  const PrimitiveSet set = doc.buildPrimitives();
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  for (const char* name : {"Happiness", "Disgust", "Anger", "Pucker", "Lips pressed", "Sadness"})
+  {
+    SCOPED_TRACE(name);
+    // The expression's muscles alone (not its jaw, lids or head).
+    PrimitiveValues values = toValues(*doc.library.find(name), set);
+    for (size_t i = face.rig.muscles.size(); i < values.size(); ++i)
+    {
+      values[i] = set.defaults()[i];
+    }
+    evaluator.evaluate(values, posed);
+    for (int v = skin; v < face.mesh.vertexCount(); ++v)
+    {
+      ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << v;
+    }
+  }
+
+  const Tag& jaw = *face.tags.find(tagnames::jaw);
+  std::map<int, float> jawWeight;
+  for (size_t i = 0; i < jaw.vertices.size(); ++i)
+  {
+    jawWeight[jaw.vertices[i]] = jaw.weights[i];
+  }
+  evaluator.evaluate(toValues(*doc.library.find("Jaw open"), set), posed);
+  int upper = 0;
+  float lowestDrop = 0;
+  for (int v : partVertices(face, "teeth"))
+  {
+    const Eigen::Vector3f moved = posed.positions.col(v) - face.mesh.restPositions().col(v);
+    const float w = jawWeight.count(v) ? jawWeight[v] : 0.0f;
+    EXPECT_TRUE(w == 0.0f || w == 1.0f) << "a tooth is rigid, on the skull or on the jaw";
+    if (w == 0.0f)
+    {
+      ++upper;
+      EXPECT_EQ(moved.norm(), 0.0f);
+    }
+    else
+    {
+      lowestDrop = std::max(lowestDrop, -moved.y());
+    }
+  }
+  EXPECT_GT(upper, 100);
+  EXPECT_GT(lowestDrop, 10.0f) << "the lower teeth go down with the chin";
+  for (int v : partVertices(face, "tongue"))
+  {
+    EXPECT_EQ(jawWeight.count(v) ? jawWeight[v] : 0.0f, 1.0f);
+  }
+
+  // Behind the lips at rest (some skin in front of every part vertex); the teeth and the tongue
+  // show through the open mouth.
+  const TriangleMesh skinMesh = partMesh(face, "skin");
+  const auto hiddenBySkin = [&](const Eigen::Matrix3Xf& positions, int v) {
+    const Eigen::Vector3f p = positions.col(v);
+    const float z = skinHeightAt(skinMesh, positions, p.x(), p.y(), p.z());
+    return !std::isnan(z) && z > p.z();
+  };
+  for (int v = skin; v < face.mesh.vertexCount(); v += 5)
+  {
+    EXPECT_TRUE(hiddenBySkin(face.mesh.restPositions(), v)) << "part vertex " << v << " shows at rest";
+  }
+  for (const char* name : {"teeth", "tongue"})
+  {
+    int shown = 0;
+    for (int v : partVertices(face, name))
+    {
+      shown += hiddenBySkin(posed.positions, v) ? 0 : 1;
+    }
+    EXPECT_GT(shown, 10) << name << " cannot be seen in the open mouth";
+  }
 }
 
 TEST(HeadGenerator, EveryLibraryExpressionEvaluatesWithoutNaNOrFoldedSkin)
@@ -463,12 +616,13 @@ TEST(DefaultFaceMuscles, EachPairMirrorsExactlyAcrossTheMidline)
 }
 
 // The skin vertex on the front (z > 0) nearest (x, y), across the view: -1 if none within 4 mm.
+// Only the skin's (the first part's): the teeth behind the lips are not what a muscle moves.
 int frontVertexNear(const Face& face, float x, float y)
 {
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
   int best = -1;
   float bestDistance = 4.0f;
-  for (int v = 0; v < rest.cols(); ++v)
+  for (int v = 0; v < skinVertexCount(face); ++v)
   {
     const float d = std::hypot(rest(0, v) - x, rest(1, v) - y);
     if (rest(2, v) > 0 && d < bestDistance)

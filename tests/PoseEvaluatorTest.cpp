@@ -113,6 +113,69 @@ TEST_P(PoseEvaluatorMatchesReference, OverARandomSequenceOfPoses)
 INSTANTIATE_TEST_SUITE_P(Sizes, PoseEvaluatorMatchesReference,
                          ::testing::Values(std::tuple{600, false}, std::tuple{20000, false}, std::tuple{20000, true}));
 
+// A part the muscles leave alone (the default head's teeth and tongue): its vertices stay at rest
+// in every pose that moves no tag, the rest of the skin moves as it would without the part's flag,
+// and the fast path matches the plain loop bit for bit, in the mesh's order and in Morton order.
+TEST(PoseEvaluator, MuscleFreePartsStayPutAndMatchTheReference)
+{
+  const Face plain = testing::makeSyntheticFace({.targetVertices = 6000});
+  for (const bool shuffle : {false, true})
+  {
+    SCOPED_TRACE(shuffle);
+    Face face = shuffle ? shuffled(plain, 3) : plain;
+    MeshPart rigid{"rigid", {}, std::nullopt, false};
+    for (int t = 0; t < face.mesh.triangleCount(); t += 3)
+    {
+      rigid.triangles.push_back(t);
+    }
+    face.parts = {rigid};
+    const std::vector<int> free = muscleFreeVertices(face);
+    ASSERT_GT(free.size(), 100u);
+    const Face withoutFlag = [&] {
+      Face f = face;
+      f.parts[0].muscles = true;
+      return f;
+    }();
+    const PrimitiveSet set(face.rig);
+    PoseEvaluator evaluator(face);
+    PoseEvaluator unflagged(withoutFlag);
+    std::mt19937 rng(99);
+    for (int i = 0; i < 8; ++i)
+    {
+      SCOPED_TRACE(i);
+      PrimitiveValues values = set.defaults();
+      for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
+      {
+        values[static_cast<size_t>(m)] = std::uniform_real_distribution<float>(0.2f, 1.0f)(rng);
+      }
+      expectSameAsReference(face, evaluator, values);
+      PosedFace posed;
+      PosedFace moved;
+      evaluator.evaluate(values, posed);
+      unflagged.evaluate(values, moved);
+      int movedFree = 0;
+      for (int v : free)
+      {
+        EXPECT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v));
+        movedFree += moved.positions.col(v) != face.mesh.restPositions().col(v) ? 1 : 0;
+      }
+      EXPECT_GT(movedFree, 0) << "the muscles reach the part when it is not flagged";
+      std::vector<char> isFree(static_cast<size_t>(face.mesh.vertexCount()), 0);
+      for (int v : free)
+      {
+        isFree[static_cast<size_t>(v)] = 1;
+      }
+      for (int v = 0; v < face.mesh.vertexCount(); ++v)
+      {
+        if (isFree[static_cast<size_t>(v)] == 0)
+        {
+          ASSERT_EQ(posed.positions.col(v), moved.positions.col(v)) << v;
+        }
+      }
+    }
+  }
+}
+
 // Muscles of unusual shape take the vectorised kernel's side roads: no fall-off band (start at
 // or past the end), a tail on a vertex of the skin (d = 0 there), a muscle of no length, and
 // contractions far outside the usual range. Each must still match the plain loop bit for bit.

@@ -352,8 +352,13 @@ TEST(ProjectFile, UvsTextureAndPartsRoundTripAndAreValidated)
   doc.face.uvs(0, 1) = 0.25f;
   doc.face.uvs(1, 2) = 1.0f / 3.0f;
   doc.face.baseColourTexture = "/textures/skin.png";
-  doc.face.parts = {{"skin", {0, 1, 2}, Eigen::Vector3f(0.9f, 0.7f, 0.6f)}, {"lips", {3, 4}, std::nullopt}};
+  doc.face.parts = {{"skin", {0, 1, 2}, Eigen::Vector3f(0.9f, 0.7f, 0.6f)},
+                    {"lips", {3, 4}, std::nullopt},
+                    {"teeth", {5}, Eigen::Vector3f(0.9f, 0.9f, 0.8f), false}};
   const std::string text = projectToText(doc);
+  // Only a part the muscles leave alone says so.
+  EXPECT_EQ(nlohmann::ordered_json::parse(text)["mesh"]["parts"][2]["muscles"], false);
+  EXPECT_FALSE(nlohmann::ordered_json::parse(text)["mesh"]["parts"][0].contains("muscles"));
   const LoadedProject loaded = parseProject(text, "p.mien", ".");
   EXPECT_EQ(loaded.document.face, doc.face);
   EXPECT_EQ(projectToText(loaded.document), text);
@@ -387,6 +392,10 @@ TEST(ProjectFile, UvsTextureAndPartsRoundTripAndAreValidated)
               b["mesh"]["parts"][0]["colour"] = {1, 2, 0};
             }),
             "bad.mien: /mesh/parts/0/colour/1: expected a number in [0, 1], got 2");
+  EXPECT_EQ(broken([](auto& b) {
+              b["mesh"]["parts"][2]["muscles"] = 0;
+            }).rfind("bad.mien: /mesh/parts/2/muscles: expected true or false", 0),
+            0u);
 }
 
 // The default face survives a save and a load exactly (so a user can start from it).

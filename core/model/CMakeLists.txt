@@ -53,6 +53,7 @@ add_library(mien_model STATIC
   generator/HeadGrid.cpp
   generator/HeadRig.cpp
   generator/HeadShape.cpp
+  generator/MouthParts.cpp
   generator/MouthSeam.cpp
 )
 add_library(mien::model ALIAS mien_model)

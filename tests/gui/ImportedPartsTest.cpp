@@ -49,7 +49,10 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
   auto* parts = window.findChild<QListWidget*>("displayParts");
   ASSERT_NE(parts, nullptr);
-  EXPECT_FALSE(parts->isVisibleTo(&window)); // the default face is one part
+  // The default face's parts: its skin and what is inside its mouth.
+  ASSERT_EQ(parts->count(), 5);
+  EXPECT_EQ(parts->item(1)->text(), "teeth");
+  EXPECT_TRUE(parts->isVisibleTo(&window));
 
   ASSERT_TRUE(window.openFile(std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj"));
   ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 2));
@@ -87,7 +90,7 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   parts->item(1)->setCheckState(Qt::Unchecked);
   window.newDocument();
   EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
-  EXPECT_EQ(parts->count(), 0);
+  EXPECT_EQ(parts->count(), 5);
   window.close();
 }
 

@@ -256,7 +256,7 @@ private:
     for (size_t p = 0; p < list.size(); ++p)
     {
       const std::string pPath = childPath("/mesh/parts", p);
-      json_.object(list[p], pPath, {"name", "triangles", "colour"});
+      json_.object(list[p], pPath, {"name", "triangles", "colour", "muscles"});
       MeshPart part;
       part.name = json_.name(json_.member(list[p], pPath, "name"), childPath(pPath, "name"));
       for (const MeshPart& earlier : doc.face.parts)
@@ -292,6 +292,14 @@ private:
           rgb[static_cast<Eigen::Index>(c)] = json_.numberInRange((*colour)[c], childPath(cPath, c), 0.0f, 1.0f);
         }
         part.colour = rgb;
+      }
+      if (const Json* muscles = json_.optionalMember(list[p], "muscles"))
+      {
+        if (!muscles->is_boolean())
+        {
+          json_.expected(childPath(pPath, "muscles"), "true or false (whether the muscles move the part)", *muscles);
+        }
+        part.muscles = muscles->get<bool>();
       }
       doc.face.parts.push_back(std::move(part));
     }

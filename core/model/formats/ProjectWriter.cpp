@@ -158,6 +158,10 @@ Json skinJson(const Document& doc, const std::filesystem::path* folder)
       {
         item["colour"] = vec3(*part.colour);
       }
+      if (!part.muscles)
+      {
+        item["muscles"] = false;
+      }
       parts.push_back(std::move(item));
     }
     mesh["parts"] = std::move(parts);

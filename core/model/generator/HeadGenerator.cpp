@@ -1,12 +1,14 @@
 // generateHead: the steps in order. The shape (HeadShape) is sampled on a grid (HeadGrid), the
 // mouth seam doubled (MouthSeam), the eye openings cut and fitted to the eyes (EyeCut), the grid
-// triangulated and compacted into the skin, and the rig placed on it (HeadRig).
+// triangulated and compacted into the skin, the inside of the mouth added after it (MouthParts),
+// and the rig placed on it (HeadRig).
 #include "model/generator/HeadGenerator.h"
 
 #include "model/generator/EyeCut.h"
 #include "model/generator/HeadGrid.h"
 #include "model/generator/HeadRig.h"
 #include "model/generator/HeadShape.h"
+#include "model/generator/MouthParts.h"
 #include "model/generator/MouthSeam.h"
 
 #include <utility>
@@ -59,9 +61,10 @@ void triangulate(const HeadGrid& grid, const MouthSeam& seam, const std::vector<
 }
 
 // The skin from the grid's points (scaled by `size`) and `tris`, without the vertices the eye
-// cut left unused; `tris` is renumbered, `remap` is old index -> new (or -1).
+// cut left unused, then the parts' vertices and triangles; `tris` is renumbered, `remap` is old
+// index -> new (or -1).
 TriangleMesh compactMesh(const std::vector<Eigen::Vector3f>& points, float size, std::vector<int>& tris,
-                         std::vector<int>& remap)
+                         std::vector<int>& remap, const std::vector<PartGeometry>& parts)
 {
   Eigen::Matrix3Xf rest(3, static_cast<Eigen::Index>(points.size()));
   for (size_t i = 0; i < points.size(); ++i)
@@ -84,10 +87,27 @@ TriangleMesh compactMesh(const std::vector<Eigen::Vector3f>& points, float size,
       remap[i] = kept++;
     }
   }
-  rest.conservativeResize(3, kept);
+  size_t partPoints = 0;
+  for (const PartGeometry& part : parts)
+  {
+    partPoints += part.points.size();
+  }
+  rest.conservativeResize(3, kept + static_cast<Eigen::Index>(partPoints));
   for (int& v : tris)
   {
     v = remap[static_cast<size_t>(v)];
+  }
+  for (const PartGeometry& part : parts)
+  {
+    const int first = kept;
+    for (const Eigen::Vector3f& p : part.points)
+    {
+      rest.col(kept++) = p * size;
+    }
+    for (int v : part.triangles)
+    {
+      tris.push_back(first + v);
+    }
   }
   return TriangleMesh(std::move(rest),
                       Eigen::Map<Eigen::Matrix3Xi>(tris.data(), 3, static_cast<Eigen::Index>(tris.size() / 3)));
@@ -112,9 +132,17 @@ Face generateHead(const HeadParameters& parameters)
   const EyeFit eyes = fitEyes(h, points, tris, cut);
   Face face;
   std::vector<int> remap;
-  face.mesh = compactMesh(points, parameters.size, tris, remap);
+  const int skinTriangles = static_cast<int>(tris.size() / 3);
+  const std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
+  face.mesh = compactMesh(points, parameters.size, tris, remap, parts);
+  int skinVertices = face.mesh.vertexCount();
+  for (const PartGeometry& part : parts)
+  {
+    skinVertices -= static_cast<int>(part.points.size());
+  }
   // The lower lip's copies, by their new index.
   rigHead(h, parameters, eyes, seam.lowerLipVertices(remap), face);
+  finishMouthParts(parts, skinVertices, skinTriangles, face);
   return face;
 }
 

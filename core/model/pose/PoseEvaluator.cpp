@@ -62,6 +62,23 @@ PoseEvaluator::PoseEvaluator(const Face& face)
     patchOf_[static_cast<size_t>(v)] = i / patchSize;
     restBoxes_[static_cast<size_t>(i / blockSize)].extend(mesh.restPositions().col(v));
   }
+  std::vector<char> free(static_cast<size_t>(n), 0);
+  for (int v : muscleFreeVertices(face))
+  {
+    free[static_cast<size_t>(v)] = 1;
+  }
+  freeOffsets_.assign(1, 0);
+  for (int b = 0; b < blockCount_; ++b)
+  {
+    for (int i = blockBegin(b); i < blockEnd(b); ++i)
+    {
+      if (free[static_cast<size_t>(order_[static_cast<size_t>(i)])] != 0)
+      {
+        freeInBlock_.push_back(static_cast<std::uint16_t>(i - blockBegin(b)));
+      }
+    }
+    freeOffsets_.push_back(static_cast<int>(freeInBlock_.size()));
+  }
   buildNormalDependencies();
   buildPatchTriangles();
   // One column more than the mesh: triangleCrosses reads a float past a corner's xyz.
@@ -262,6 +279,10 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
   {
     return;
   }
+  for (int f = freeOffsets_[static_cast<size_t>(b)]; f < freeOffsets_[static_cast<size_t>(b) + 1]; ++f)
+  {
+    moved[freeInBlock_[static_cast<size_t>(f)]] = 0;
+  }
   for (int i = 0; i < count; ++i)
   {
     if (moved[static_cast<size_t>(i)] != 0)
@@ -397,6 +418,11 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
   const Fixed fixed = fixedValues(face, values);
   const TriangleMesh& mesh = face.mesh;
   out.positions = mesh.restPositions();
+  std::vector<char> moves(static_cast<size_t>(mesh.vertexCount()), 1);
+  for (int v : muscleFreeVertices(face))
+  {
+    moves[static_cast<size_t>(v)] = 0;
+  }
   for (const AnyMuscleKernel& anyKernel : activeKernels(face.rig, values))
   {
     // The kind is chosen once per muscle, not per vertex: the plain loop stays as plain as it was.
@@ -404,7 +430,10 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
       [&](const auto& kernel) {
         for (int v = 0; v < mesh.vertexCount(); ++v)
         {
-          kernel.displace(out.positions.col(v).data());
+          if (moves[static_cast<size_t>(v)] != 0)
+          {
+            kernel.displace(out.positions.col(v).data());
+          }
         }
       },
       anyKernel);

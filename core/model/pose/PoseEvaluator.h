@@ -31,7 +31,8 @@ public:
   static constexpr int blockSize = 256; // vertices a muscle is culled against together
   static constexpr int patchSize = 64;  // vertices whose normals are refreshed together
 
-  // Precomputes the blocks of `face.mesh`; `face` must outlive the evaluator and its mesh must
+  // Precomputes the blocks of `face.mesh` and which of its vertices the muscles leave alone (the
+  // parts whose `muscles` is false); `face` must outlive the evaluator and its mesh and parts must
   // not change (build a new evaluator for a new mesh). Rig, tags and eyes are read afresh on
   // every evaluation, so they may be edited between poses.
   explicit PoseEvaluator(const Face& face);
@@ -64,6 +65,11 @@ private:
   int patchCount_ = 0;
   std::vector<int> patchOf_; // per vertex, its patch
   std::vector<Eigen::AlignedBox3f> restBoxes_;
+  // The muscle-free vertices of block b, by their place in it: freeInBlock_[freeOffsets_[b]..[b+1]).
+  // The muscles' lanes run over them with the rest (a vertex's result depends on it alone) and
+  // their results are dropped, so they stay where the muscles found them.
+  std::vector<int> freeOffsets_;
+  std::vector<std::uint16_t> freeInBlock_;
   // Patches whose vertices share a triangle with patch p: normalDeps_[depOffsets_[p]..[p+1]).
   // If none of them moved, patch p keeps its rest normals.
   std::vector<int> depOffsets_;

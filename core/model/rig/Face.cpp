@@ -1,5 +1,7 @@
 #include "model/rig/Face.h"
 
+#include <vector>
+
 namespace mien::model
 {
 
@@ -21,6 +23,39 @@ bool Face::operator==(const Face& other) const
          rig == other.rig && sameMatrix(skinColours, other.skinColours) && morphTargets == other.morphTargets &&
          sameMatrix(uvs, other.uvs) && baseColourTexture == other.baseColourTexture &&
          baseColourImage == other.baseColourImage && parts == other.parts;
+}
+
+std::vector<int> muscleFreeVertices(const Face& face)
+{
+  std::vector<char> free;
+  for (const MeshPart& part : face.parts)
+  {
+    if (part.muscles)
+    {
+      continue;
+    }
+    free.resize(static_cast<size_t>(face.mesh.vertexCount()), 0);
+    for (int t : part.triangles)
+    {
+      if (t < 0 || t >= face.mesh.triangleCount())
+      {
+        continue;
+      }
+      for (int c = 0; c < 3; ++c)
+      {
+        free[static_cast<size_t>(face.mesh.triangles()(c, t))] = 1;
+      }
+    }
+  }
+  std::vector<int> vertices;
+  for (size_t v = 0; v < free.size(); ++v)
+  {
+    if (free[v] != 0)
+    {
+      vertices.push_back(static_cast<int>(v));
+    }
+  }
+  return vertices;
 }
 
 Face meshOnlyFace(TriangleMesh mesh)

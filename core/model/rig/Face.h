@@ -30,13 +30,16 @@ struct MorphTarget
 };
 
 // A named group of skin triangles: an OBJ material group, a glTF primitive, one of ICT-FaceKit's
-// face / teeth / eyeball / lash parts. The renderer colours and hides parts one by one; the pose
-// evaluation ignores them (muscles move vertices, whichever part they are in).
+// face / teeth / eyeball / lash parts, the default head's skin, teeth, gums, tongue and mouth. The
+// renderer colours and hides parts one by one. The muscles move every vertex except those of a
+// part whose `muscles` is false (teeth and a tongue are not skin: a muscle's cone or ring that
+// reaches the lips would drag them); the tags and the head move every vertex.
 struct MeshPart
 {
   std::string name;
   std::vector<int> triangles;            // indices into the skin's triangles, ascending
   std::optional<Eigen::Vector3f> colour; // the material's diffuse colour (RGB in 0..1), if it has one
+  bool muscles = true;                   // whether the muscles move its triangles' vertices
 
   bool operator==(const MeshPart&) const = default;
 };
@@ -69,6 +72,10 @@ struct Face
 
   bool operator==(const Face& other) const;
 };
+
+// The vertices the muscles do not move: those of the triangles of the parts whose `muscles` is
+// false, ascending (empty for most faces).
+std::vector<int> muscleFreeVertices(const Face& face);
 
 // A face of the mesh alone, as the mesh importers bring it: no muscles, no eyes, and no tags for
 // the jaw and eyelids (a default Rig names them; an imported mesh has none).
