@@ -842,5 +842,45 @@ TEST(DefaultFaceMuscles, TheLibraryUsesThemWhereTheExpressionCallsForThem)
   EXPECT_GT(value("Lips pressed", "Orbicularis_Oris_Marginalis"), 0.0f);
 }
 
+// Jaw open drops the chin (more down than back: the jaw's pivot stands for its turn and its forward
+// glide); Contempt moves one mouth corner, not the nose or the chin sideways.
+TEST(HeadGenerator, JawOpenDropsTheChinAndContemptMovesOnlyTheCorner)
+{
+  const Document doc = defaultDocument({.triangles = 8000});
+  const Face& face = doc.face;
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  const PrimitiveSet set = doc.buildPrimitives();
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  // The front-most skin vertex on the midline at a height.
+  const auto midline = [&](float y) {
+    int best = -1;
+    for (int v = 0; v < skinVertexCount(face); ++v)
+    {
+      if (std::fabs(rest(0, v)) < 1.5f && std::fabs(rest(1, v) - y) < 2.0f && (best < 0 || rest(2, v) > rest(2, best)))
+      {
+        best = v;
+      }
+    }
+    return best;
+  };
+  const int chin = midline(-105.0f);
+  ASSERT_GE(chin, 0);
+  evaluator.evaluate(toValues(*doc.library.find("Jaw open"), set), posed);
+  const Eigen::Vector3f drop = posed.positions.col(chin) - rest.col(chin);
+  EXPECT_LT(drop.y(), -20.0f);
+  EXPECT_GT(-drop.y(), -drop.z() * 1.2f) << "the chin goes back into the throat";
+
+  evaluator.evaluate(toValues(*doc.library.find("Contempt"), set), posed);
+  Eigen::Index tip = 0;
+  rest.row(2).maxCoeff(&tip);
+  for (const int v : {static_cast<int>(tip), chin})
+  {
+    EXPECT_LT(std::fabs(posed.positions(0, v) - rest(0, v)), 1.0f) << "vertex " << v << " moves sideways";
+  }
+  const int corner = leftCorner(face);
+  EXPECT_GT((posed.positions.col(corner) - rest.col(corner)).norm(), 3.0f);
+}
+
 } // namespace
 } // namespace mien::model

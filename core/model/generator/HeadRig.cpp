@@ -166,7 +166,11 @@ void tagJaw(const HeadBuilder& h, const HeadParameters& p, const std::vector<int
     const float throat = smoothstep(-170.0f, h.chinY_ - 2.0f, u.y());
     return lateral * front * throat;
   }));
-  face.rig.jaw = {Eigen::Vector3f(0, -38.0f, 10.0f) * k, Eigen::Vector3f::UnitX(), tagnames::jaw};
+  // The jaw turns about the temporomandibular joint and glides forward as it opens; a single
+  // rotation standing for both turns about a point lower than the joint (near the ramus's middle,
+  // level with the mouth), so the chin goes down more than back (about the joint itself it went as
+  // far back as down, into the throat).
+  face.rig.jaw = {Eigen::Vector3f(0, jawHingeY, jawHingeZ) * k, Eigen::Vector3f::UnitX(), tagnames::jaw};
 }
 
 // Upper lids: the skin just above each opening, fading into the brow and towards the corners;

@@ -52,6 +52,11 @@ inline constexpr std::array<Section, 12> sections{{
   {-200, 53, 47, 64},
 }};
 
+// Where the jaw turns (mm at size 1, on the midline): HeadRig's jaw pivot; the mouth's parts
+// keep the lining's floor still behind it.
+inline constexpr float jawHingeY = -62.0f;
+inline constexpr float jawHingeZ = 5.0f;
+
 class HeadBuilder
 {
 public:

@@ -362,7 +362,7 @@ std::vector<PartGeometry> mouthParts(const HeadBuilder& h, int triangles)
     const float halfWidth = 38.0f * scale;
     const float halfHeight = 30.0f;
     const float centreY = h.mouthY_ - 1.0f;
-    const float hingeZ = 10.0f; // HeadRig's jaw hinge
+    const float hingeZ = jawHingeZ;
     const int mouthRings = fine ? 16 : 12;
     const int mouthAround = fine ? 40 : 28;
     mouth.points.emplace_back(0.0f, centreY, rimZ - depth);
@@ -398,7 +398,7 @@ std::vector<PartGeometry> mouthParts(const HeadBuilder& h, int triangles)
       mouth.colours.push_back(mouth.colour * (1.0f - 0.8f * back));
       // None behind the jaw's hinge (there the jaw's turn would lift the floor into the roof).
       mouth.jaw.push_back(smoothstep(y.upperOcclusal + 6.0f, y.lowerOcclusal - 10.0f, p.y()) *
-                          smoothstep(hingeZ, hingeZ + 35.0f, p.z()));
+                          smoothstep(hingeZ - 10.0f, hingeZ + 20.0f, p.z()));
     }
   }
   return {std::move(teeth), std::move(gums), std::move(tongue), std::move(mouth)};
