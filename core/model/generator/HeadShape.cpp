@@ -108,16 +108,41 @@ float HeadBuilder::feature(float x, float y, float z) const
     ridge = height * gauss(x, width, 0.0f, 1.0f);
   }
   d += ridge;
-  d += 6.0f * L * gauss(x, 8.0f * p_.noseWidth, y - tipY, 6.0f);                               // tip
-  d += 6.5f * gauss(ax - 15.0f * p_.noseWidth, 5.5f * p_.noseWidth, y - (baseY + 5.0f), 5.5f); // wings
-  // Lips: upper and lower, a philtrum above, a groove below, and the chin.
+  // The tip: two domes (the alar cartilages' domes) either side of the midline, so it is not a
+  // blob.
+  const float W = p_.noseWidth;
+  d += 5.0f * L * gauss(x, 8.0f * W, y - tipY, 6.0f);
+  d += 1.6f * L * gauss(ax - 3.2f * W, 2.8f * W, y - (tipY + 0.5f), 3.2f);
+  // The wings (alae): round, set back from the tip, with the alar crease round them where they
+  // meet the cheek, and the nostrils: hollows in the nose's underside between the wings and the
+  // column (columella) in the middle.
+  const float wingX = 13.5f * W;
+  const float wingY = baseY + 5.0f;
+  d += 7.0f * gauss(ax - wingX, 5.0f * W, y - wingY, 5.0f);
+  d -= 2.2f * gauss(std::hypot((ax - wingX) / W, y - wingY) - 6.2f, 1.4f, 0.0f, 1.0f) *
+       smoothstep(wingX - 2.0f * W, wingX + 1.0f * W, ax);
+  d -= 3.0f * L * gauss(ax - 6.5f * W, 2.6f * W, y - (baseY + 3.0f), 2.0f);
+  // Lips: the upper lip's red rises to the vermilion border in a cupid's bow (two peaks over the
+  // philtrum's columns, a dip between), with the tubercle below the dip and a raised border (the
+  // white roll); the lower lip is fuller, in two soft lobes; the corners turn in (the
+  // commissures); above, the philtrum (a groove between two columns), below, the groove above
+  // the chin, and the chin.
   const float F = p_.lipFullness;
   const float lipFade = smoothstep(mouthHalfWidth_ + 6.0f, mouthHalfWidth_ - 10.0f, ax);
-  d += 7.0f * F * lipFade * gauss(x, 30.0f, y - (mouthY_ + 4.0f), 4.0f);
+  const float border = mouthY_ + 8.0f * std::sqrt(F) + 1.6f * gauss(ax - 5.5f, 3.5f, 0.0f, 1.0f) -
+                       1.0f * gauss(x, 2.2f, 0.0f, 1.0f) - 3.0f * smoothstep(8.0f, mouthHalfWidth_, ax);
+  const float upperMiddle = 0.5f * (mouthY_ + border);
+  const float upperHalf = std::max(1.5f, 0.5f * (border - mouthY_));
+  d += 6.5f * F * lipFade * gauss(x, 30.0f, y - upperMiddle, upperHalf);
+  d += 1.4f * F * gauss(x, 4.5f, y - (mouthY_ + 2.2f), 2.2f); // the tubercle
+  d += 0.7f * lipFade * gauss(x, 60.0f, y - border, 0.9f);    // the white roll
   d += 8.0f * F * lipFade * gauss(x, 26.0f, y - (mouthY_ - 5.5f), 4.8f);
-  d -= 2.5f * gauss(x, 60.0f, y - mouthY_, 1.2f) * lipFade; // the line between the lips
+  d += 0.8f * F * lipFade * gauss(ax - 7.0f, 5.0f, y - (mouthY_ - 5.0f), 3.0f); // its lobes
+  d -= 2.5f * gauss(x, 60.0f, y - mouthY_, 1.2f) * lipFade;                     // the line between the lips
+  d -= 1.8f * gauss(ax - mouthHalfWidth_, 3.0f, y - mouthY_, 2.5f);             // the corners
   d += 2.5f * gauss(x, 16.0f, y - (mouthY_ + 13.0f), 6.0f);
-  d -= 1.2f * gauss(x, 2.5f, y - (mouthY_ + 12.0f), 5.0f); // philtrum groove
+  d -= 1.2f * gauss(x, 2.5f, y - (mouthY_ + 12.0f), 5.0f);         // philtrum groove
+  d += 0.9f * gauss(ax - 5.0f, 1.8f, y - (mouthY_ + 13.0f), 5.0f); // its columns
   d -= 3.0f * gauss(x, 18.0f, y - (mouthY_ - 17.0f), 4.5f);
   d += 8.0f * gauss(x, 17.0f, y - (chinY_ + 12.0f), 10.0f);
   return d * front;
