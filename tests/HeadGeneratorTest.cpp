@@ -146,9 +146,9 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.nonManifoldEdges, 0);
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
-    // The teeth, gums and tongue are closed; the mouth's lining is open towards the lips.
-    for (const auto& [name, loops] :
-         {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1}})
+    // The teeth, gums, tongue and collar are closed; the mouth's lining is open towards the lips.
+    for (const auto& [name, loops] : {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0},
+                                      std::pair{"mouth", 1}, std::pair{"collar", 0}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -330,7 +330,8 @@ std::vector<int> partVertices(const Face& face, const std::string& name)
   return {vertices.begin(), vertices.end()};
 }
 
-// Inside the mouth: teeth, gums, a tongue and the mouth's lining, behind the lips at rest, seen
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining (and the collar after them), behind
+// the lips at rest, seen
 // through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
 // rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
 // with the skull.
@@ -338,8 +339,8 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 5u);
-  const std::array<const char*, 5> names{"skin", "teeth", "gums", "tongue", "mouth"};
+  ASSERT_EQ(face.parts.size(), 6u);
+  const std::array<const char*, 6> names{"skin", "teeth", "gums", "tongue", "mouth", "collar"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
@@ -405,9 +406,14 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
     const float z = skinHeightAt(skinMesh, positions, p.x(), p.y(), p.z());
     return !std::isnan(z) && z > p.z();
   };
-  for (int v = skin; v < face.mesh.vertexCount(); v += 5)
+  for (const char* name : {"teeth", "gums", "tongue", "mouth"})
   {
-    EXPECT_TRUE(hiddenBySkin(face.mesh.restPositions(), v)) << "part vertex " << v << " shows at rest";
+    const std::vector<int> vertices = partVertices(face, name);
+    for (size_t i = 0; i < vertices.size(); i += 5)
+    {
+      EXPECT_TRUE(hiddenBySkin(face.mesh.restPositions(), vertices[i]))
+        << name << " vertex " << vertices[i] << " shows at rest";
+    }
   }
   for (const char* name : {"teeth", "tongue"})
   {

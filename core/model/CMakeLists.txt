@@ -45,6 +45,7 @@ add_library(mien_model STATIC
   formats/ProjectFile.cpp
   formats/ProjectReader.cpp
   formats/ProjectWriter.cpp
+  generator/Collar.cpp
   generator/DefaultFace.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp

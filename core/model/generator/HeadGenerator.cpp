@@ -1,9 +1,10 @@
 // generateHead: the steps in order. The shape (HeadShape) is sampled on a grid (HeadGrid), the
 // mouth seam doubled (MouthSeam), the eye openings cut and fitted to the eyes (EyeCut), the grid
-// triangulated and compacted into the skin, the inside of the mouth added after it (MouthParts),
+// triangulated and compacted into the skin, the inside of the mouth and a collar added after it (MouthParts, Collar),
 // and the rig placed on it (HeadRig).
 #include "model/generator/HeadGenerator.h"
 
+#include "model/generator/Collar.h"
 #include "model/generator/EyeCut.h"
 #include "model/generator/HeadGrid.h"
 #include "model/generator/HeadRig.h"
@@ -133,7 +134,8 @@ Face generateHead(const HeadParameters& parameters)
   Face face;
   std::vector<int> remap;
   const int skinTriangles = static_cast<int>(tris.size() / 3);
-  const std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
+  std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
+  parts.push_back(collar(h, parameters.triangles));
   face.mesh = compactMesh(points, parameters.size, tris, remap, parts);
   int skinVertices = face.mesh.vertexCount();
   for (const PartGeometry& part : parts)
