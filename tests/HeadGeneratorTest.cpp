@@ -146,9 +146,9 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.nonManifoldEdges, 0);
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
-    // The teeth, gums, tongue and collar are closed; the mouth's lining is open towards the lips.
+    // The teeth, gums, tongue, collar and ears are closed; the mouth's lining is open towards the lips.
     for (const auto& [name, loops] : {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0},
-                                      std::pair{"mouth", 1}, std::pair{"collar", 0}})
+                                      std::pair{"mouth", 1}, std::pair{"collar", 0}, std::pair{"ears", 0}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -330,7 +330,7 @@ std::vector<int> partVertices(const Face& face, const std::string& name)
   return {vertices.begin(), vertices.end()};
 }
 
-// Inside the mouth: teeth, gums, a tongue and the mouth's lining (and the collar after them), behind
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the collar and ears after them), behind
 // the lips at rest, seen
 // through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
 // rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
@@ -339,8 +339,8 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 6u);
-  const std::array<const char*, 6> names{"skin", "teeth", "gums", "tongue", "mouth", "collar"};
+  ASSERT_EQ(face.parts.size(), 7u);
+  const std::array<const char*, 7> names{"skin", "teeth", "gums", "tongue", "mouth", "collar", "ears"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);

@@ -47,6 +47,7 @@ add_library(mien_model STATIC
   formats/ProjectWriter.cpp
   generator/Collar.cpp
   generator/DefaultFace.cpp
+  generator/Ears.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp
   generator/EyeCut.cpp

@@ -12,6 +12,7 @@
 #include <Eigen/Core>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace mien::model::detail
@@ -26,6 +27,54 @@ struct PartGeometry
   std::vector<float> jaw;               // per vertex: its weight in the jaw's tag
   std::vector<int> triangles;           // corners, three by three, into `points`
 };
+
+// A closed surface from a grid of rings (rings x around) between two poles: `position(v, u)` with
+// v in (0, 1) from the first pole to the second and u in [0, 1) around. Wound so that the normals
+// point out of it (`inward`: into it).
+template <typename Position>
+void addClosed(PartGeometry& g, int rings, int around, Position position, bool inward = false)
+{
+  const int first = static_cast<int>(g.points.size());
+  g.points.push_back(position(0.0f, 0.0f));
+  for (int r = 1; r < rings; ++r)
+  {
+    for (int a = 0; a < around; ++a)
+    {
+      g.points.push_back(position(static_cast<float>(r) / static_cast<float>(rings),
+                                  static_cast<float>(a) / static_cast<float>(around)));
+    }
+  }
+  g.points.push_back(position(1.0f, 0.0f));
+  const int last = static_cast<int>(g.points.size()) - 1;
+  const auto ring = [&](int r, int a) { return first + 1 + (r - 1) * around + (a % around); };
+  const size_t firstCorner = g.triangles.size();
+  for (int a = 0; a < around; ++a)
+  {
+    g.triangles.insert(g.triangles.end(), {first, ring(1, a + 1), ring(1, a)});
+    g.triangles.insert(g.triangles.end(), {last, ring(rings - 1, a), ring(rings - 1, a + 1)});
+    for (int r = 1; r + 1 < rings; ++r)
+    {
+      g.triangles.insert(g.triangles.end(), {ring(r, a), ring(r, a + 1), ring(r + 1, a + 1)});
+      g.triangles.insert(g.triangles.end(), {ring(r, a), ring(r + 1, a + 1), ring(r + 1, a)});
+    }
+  }
+  // Which way the parametrisation turned: the signed volume says.
+  double volume = 0;
+  for (size_t c = firstCorner; c < g.triangles.size(); c += 3)
+  {
+    const Eigen::Vector3d p0 = g.points[static_cast<size_t>(g.triangles[c])].cast<double>();
+    const Eigen::Vector3d p1 = g.points[static_cast<size_t>(g.triangles[c + 1])].cast<double>();
+    const Eigen::Vector3d p2 = g.points[static_cast<size_t>(g.triangles[c + 2])].cast<double>();
+    volume += p0.dot(p1.cross(p2));
+  }
+  if ((volume < 0) != inward)
+  {
+    for (size_t c = firstCorner; c < g.triangles.size(); c += 3)
+    {
+      std::swap(g.triangles[c + 1], g.triangles[c + 2]);
+    }
+  }
+}
 
 // "teeth", "gums", "tongue" and "mouth" for this head; about `triangles` is the skin's budget
 // (the teeth are rounder on a finer head).
