@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 namespace mien::model::detail
 {
@@ -19,7 +20,7 @@ float skinSideX(const HeadBuilder& h, float y, float z)
 {
   float lo = 0.0f;
   float hi = pi;
-  for (int i = 0; i < 40; ++i)
+  for (int i = 0; i < 22; ++i) // to a few micro-radians
   {
     const float mid = 0.5f * (lo + hi);
     (h.base(y, mid).z() > z ? lo : hi) = mid;
@@ -77,18 +78,20 @@ PartGeometry ears(const HeadBuilder& h, int triangles)
       return Eigen::Vector3f(centre + p.x() * across + p.y() * up + p.z() * out);
     });
     // Placed just off the skin: moved out until its nearest point is 0.6 from it.
+    std::vector<float> skinX;
     float shift = -1e9f;
     for (size_t i = static_cast<size_t>(first); i < g.points.size(); ++i)
     {
       const Eigen::Vector3f& p = g.points[i];
-      shift = std::max(shift, skinSideX(h, p.y(), p.z()) + 0.6f - side * p.x());
+      skinX.push_back(skinSideX(h, p.y(), p.z()));
+      shift = std::max(shift, skinX.back() + 0.6f - side * p.x());
     }
     for (size_t i = static_cast<size_t>(first); i < g.points.size(); ++i)
     {
       g.points[i].x() += side * shift;
       // Darker in the hollows (nearer the head's side).
       const float depth =
-        std::clamp((side * g.points[i].x() - skinSideX(h, g.points[i].y(), g.points[i].z())) / 8.0f, 0.0f, 1.0f);
+        std::clamp((side * g.points[i].x() - skinX[i - static_cast<size_t>(first)]) / 8.0f, 0.0f, 1.0f);
       g.colours.push_back(g.colour * (0.72f + 0.28f * depth));
     }
   }
