@@ -253,7 +253,8 @@ float rigDistance(const Face& a, const Face& b)
 TEST(RigTransfer, AFaceTransferredOntoItselfGetsItsOwnRigBack)
 {
   const Face& face = defaultHead();
-  const Face target = meshOnlyFace(face.mesh);
+  Face target = meshOnlyFace(face.mesh);
+  target.parts = face.parts; // its teeth, gums, tongue and lining, by name
   RigTransferReport report;
   const Face rigged = transferRig(face, target, face.landmarks, {}, &report);
   EXPECT_LT(report.landmarkMax / sizeOf(face.mesh.restPositions()), 1e-5f);
@@ -277,10 +278,29 @@ TEST(RigTransfer, AFaceTransferredOntoItselfGetsItsOwnRigBack)
     {
       b[static_cast<size_t>(carried->vertices[i])] = carried->weights[i];
     }
+    // The skin's weights come back; the parts inside the mouth go by the rule for inner parts
+    // (the lower row of teeth and what lies below the mouth line with the jaw), not by reading.
+    std::vector<char> inner(a.size(), 0);
+    for (const MeshPart& part : face.parts)
+    {
+      if (isInnerPartName(part.name))
+      {
+        for (const int t : part.triangles)
+        {
+          for (int k = 0; k < 3; ++k)
+          {
+            inner[static_cast<size_t>(face.mesh.triangles()(k, t))] = 1;
+          }
+        }
+      }
+    }
     float worst = 0.0f;
     for (size_t v = 0; v < a.size(); ++v)
     {
-      worst = std::max(worst, std::fabs(a[v] - b[v]));
+      if (!inner[v])
+      {
+        worst = std::max(worst, std::fabs(a[v] - b[v]));
+      }
     }
     EXPECT_LT(worst, 1e-4f) << tag.name;
   }
@@ -300,7 +320,8 @@ TEST(RigTransfer, AMovedAndScaledHeadGetsTheRigMovedAndScaledAndItsLidsClose)
   {
     moved.col(v) = move(moved.col(v));
   }
-  const Face target = meshOnlyFace(TriangleMesh(moved, face.mesh.triangles()));
+  Face target = meshOnlyFace(TriangleMesh(moved, face.mesh.triangles()));
+  target.parts = face.parts;
   const Face rigged = transferRig(face, target, face.landmarks);
   const float size = sizeOf(moved);
   float worst = 0.0f;
@@ -337,8 +358,24 @@ TEST(RigTransfer, AMovedAndScaledHeadGetsTheRigMovedAndScaledAndItsLidsClose)
     PoseEvaluator::evaluateReference(rigged, values, b);
     float off = 0.0f;
     Eigen::Index worstVertex = 0;
+    // The skin (the parts inside the mouth go by the inner parts' rule: RigTransfer.h).
+    std::vector<char> inner(static_cast<size_t>(a.positions.cols()), 0);
+    for (const MeshPart& part : face.parts)
+    {
+      for (const int t : part.triangles)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          inner[static_cast<size_t>(face.mesh.triangles()(k, t))] = isInnerPartName(part.name) ? 1 : 0;
+        }
+      }
+    }
     for (Eigen::Index v = 0; v < a.positions.cols(); ++v)
     {
+      if (inner[static_cast<size_t>(v)])
+      {
+        continue;
+      }
       const float distance = (b.positions.col(v) - move(a.positions.col(v))).norm();
       if (distance > off)
       {

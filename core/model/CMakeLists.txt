@@ -49,7 +49,9 @@ add_library(mien_model STATIC
   formats/ProjectFile.cpp
   formats/ProjectReader.cpp
   formats/ProjectWriter.cpp
+  generator/Collar.cpp
   generator/DefaultFace.cpp
+  generator/Ears.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/KnownTopologies.cpp
@@ -59,6 +61,7 @@ add_library(mien_model STATIC
   generator/HeadLandmarks.cpp
   generator/HeadRig.cpp
   generator/HeadShape.cpp
+  generator/MouthParts.cpp
   generator/MouthSeam.cpp
 )
 add_library(mien::model ALIAS mien_model)

@@ -51,7 +51,10 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
   auto* parts = window.findChild<QListWidget*>("displayParts");
   ASSERT_NE(parts, nullptr);
-  EXPECT_FALSE(parts->isVisibleTo(&window)); // the default face is one part
+  // The default face's parts: its skin, what is inside its mouth, its collar and its ears.
+  ASSERT_EQ(parts->count(), 7);
+  EXPECT_EQ(parts->item(1)->text(), "teeth");
+  EXPECT_TRUE(parts->isVisibleTo(&window));
 
   ASSERT_TRUE(window.openFile(std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj"));
   ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 2));
@@ -89,7 +92,7 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   parts->item(1)->setCheckState(Qt::Unchecked);
   window.newDocument();
   EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
-  EXPECT_EQ(parts->count(), 0);
+  EXPECT_EQ(parts->count(), 7);
   window.close();
 }
 

@@ -261,7 +261,7 @@ private:
     for (size_t p = 0; p < list.size(); ++p)
     {
       const std::string pPath = childPath("/mesh/parts", p);
-      json_.object(list[p], pPath, {"name", "triangles", "colour", "hidden"});
+      json_.object(list[p], pPath, {"name", "triangles", "colour", "hidden", "muscles"});
       MeshPart part;
       part.name = json_.name(json_.member(list[p], pPath, "name"), childPath(pPath, "name"));
       for (const MeshPart& earlier : doc.face.parts)
@@ -305,6 +305,14 @@ private:
           json_.expected(childPath(pPath, "hidden"), "true or false", *hidden);
         }
         part.hidden = hidden->get<bool>();
+      }
+      if (const Json* muscles = json_.optionalMember(list[p], "muscles"))
+      {
+        if (!muscles->is_boolean())
+        {
+          json_.expected(childPath(pPath, "muscles"), "true or false (whether the muscles move the part)", *muscles);
+        }
+        part.muscles = muscles->get<bool>();
       }
       doc.face.parts.push_back(std::move(part));
     }

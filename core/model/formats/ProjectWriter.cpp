@@ -162,6 +162,10 @@ Json skinJson(const Document& doc, const std::filesystem::path* folder)
       {
         item["hidden"] = true;
       }
+      if (!part.muscles)
+      {
+        item["muscles"] = false;
+      }
       parts.push_back(std::move(item));
     }
     mesh["parts"] = std::move(parts);

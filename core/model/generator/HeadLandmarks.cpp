@@ -1,5 +1,6 @@
 #include "model/generator/HeadLandmarks.h"
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -40,11 +41,12 @@ std::vector<char> boundaryVertices(const TriangleMesh& mesh)
 
 } // namespace
 
-void placeLandmarks(const HeadBuilder& h, const HeadParameters& p, const std::vector<int>& lowerLipVertices, Face& face)
+void placeLandmarks(const HeadBuilder& h, const HeadParameters& p, const std::vector<int>& lowerLipVertices,
+                    int skinVertices, Face& face)
 {
   const float k = p.size;
   const Eigen::Matrix3Xf& x = face.mesh.restPositions();
-  const int n = face.mesh.vertexCount();
+  const int n = std::min(skinVertices, face.mesh.vertexCount());
   const std::set<int> lowerLip(lowerLipVertices.begin(), lowerLipVertices.end());
   const std::vector<char> rim = boundaryVertices(face.mesh);
   // The best vertex by `score` among those `keep` accepts (the face's front half only: z > 0).

@@ -11,8 +11,10 @@
 namespace mien::model::detail
 {
 
-// `face.mesh` is the finished skin; `lowerLipVertices` the mouth seam's lower-lip copies.
+// `face.mesh` is the finished mesh, whose first `skinVertices` vertices are the skin (the mouth's
+// parts, the collar and the ears come after it and hold no landmark); `lowerLipVertices` are the
+// mouth seam's lower-lip copies.
 void placeLandmarks(const HeadBuilder& h, const HeadParameters& p, const std::vector<int>& lowerLipVertices,
-                    Face& face);
+                    int skinVertices, Face& face);
 
 } // namespace mien::model::detail
