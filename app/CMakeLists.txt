@@ -11,6 +11,7 @@ mien_set_warnings(mien_app_common)
 add_library(mien_cli STATIC
   cli/AnalyzeCommand.cpp
   cli/RigCommand.cpp
+  cli/ConformCommand.cpp
   cli/DatasetCommand.cpp
   cli/ExportClipCommand.cpp
   cli/ExportCommand.cpp

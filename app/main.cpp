@@ -1,4 +1,4 @@
-// `mien`: with a subcommand (info, export, render, plugins, import-check, import-clip, export-clip, dataset, analyze, rig) the command line; otherwise the
+// `mien`: with a subcommand (info, export, render, plugins, import-check, import-clip, export-clip, dataset, analyze, rig, conform) the command line; otherwise the
 // workstation (`mien [FILE]`). Errors go to stderr with a non-zero exit code.
 
 #include "cli/Commands.h"
@@ -16,7 +16,7 @@ namespace
 bool isSubcommand(const char* word)
 {
   for (const char* name : {"info", "export", "render", "plugins", "import-check", "import-clip", "export-clip",
-                           "dataset", "analyze", "rig"})
+                           "dataset", "analyze", "rig", "conform"})
   {
     if (std::strcmp(word, name) == 0)
     {
@@ -38,11 +38,11 @@ int runCommandLine(int argc, char** argv)
   CLI::App app{"Mien: facial expressions with simulated muscles", "mien"};
   app.set_version_flag("--version", std::string("mien ") + mien::version());
   app.require_subcommand(1);
-  std::vector<mien::cli::Runner> runners{mien::cli::addInfoCommand(app),        mien::cli::addExportCommand(app),
-                                         mien::cli::addRenderCommand(app),      mien::cli::addPluginsCommand(app),
-                                         mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
-                                         mien::cli::addImportClipCommand(app),  mien::cli::addExportClipCommand(app),
-                                         mien::cli::addAnalyzeCommand(app),     mien::cli::addRigCommand(app)};
+  std::vector<mien::cli::Runner> runners{
+    mien::cli::addInfoCommand(app),       mien::cli::addExportCommand(app),      mien::cli::addRenderCommand(app),
+    mien::cli::addPluginsCommand(app),    mien::cli::addImportCheckCommand(app), mien::cli::addDatasetCommand(app),
+    mien::cli::addImportClipCommand(app), mien::cli::addExportClipCommand(app),  mien::cli::addAnalyzeCommand(app),
+    mien::cli::addRigCommand(app),        mien::cli::addConformCommand(app)};
   try
   {
     app.parse(argc, argv);

@@ -30,6 +30,7 @@ add_executable(mien_model_tests
   RigEditsTest.cpp
   RigTest.cpp
   RigTransferTest.cpp
+  ConformTest.cpp
   TrigTest.cpp
   WatersFaceTest.cpp
 )

@@ -5,6 +5,7 @@
 #include "model/formats/ObjFile.h"
 #include "model/formats/ProjectFile.h"
 #include "model/generator/DefaultFace.h"
+#include "model/generator/HeadGenerator.h"
 #include "model/mesh/Landmarks.h"
 #include "model/pose/PoseEvaluator.h"
 #include "support/RunCommand.h"
@@ -612,6 +613,50 @@ TEST_F(Cli, RigCarriesTheDefaultRigOntoAMeshByItsLandmarksAndRefusesWithoutThem)
   EXPECT_EQ(rigged.face.rig.muscles.size(), head.face.rig.muscles.size());
   EXPECT_EQ(rigged.face.landmarks, head.face.landmarks);
   EXPECT_EQ(rigged.library.expressions().size(), head.library.expressions().size());
+}
+
+TEST_F(Cli, ConformFitsTheDefaultHeadToAScanAndRefusesAMissingLandmark)
+{
+  // A person's head we make ourselves, as a plain OBJ scan, and its landmarks on the scan's vertices.
+  const model::Face person =
+    model::generateHead({.faceWidth = 1.15f, .chinLength = 1.1f, .noseLength = 0.85f, .triangles = 6000});
+  const fs::path scan = dir_ / "scan.obj";
+  {
+    std::ofstream obj(scan);
+    const Eigen::Matrix3Xf& x = person.mesh.restPositions();
+    for (Eigen::Index v = 0; v < x.cols(); ++v)
+    {
+      obj << "v " << 10.0f * x(0, v) << ' ' << 10.0f * x(1, v) << ' ' << 10.0f * x(2, v) << '\n';
+    }
+    const Eigen::Matrix3Xi& t = person.mesh.triangles();
+    for (Eigen::Index i = 0; i < t.cols(); ++i)
+    {
+      obj << "f " << t(0, i) + 1 << ' ' << t(1, i) + 1 << ' ' << t(2, i) + 1 << '\n';
+    }
+  }
+  const fs::path out = dir_ / "conformed.mien";
+  model::Landmarks landmarks = person.landmarks;
+  landmarks.remove("left_eye_outer");
+  const fs::path partial = dir_ / "partial.json";
+  model::saveLandmarksFile(landmarks, partial.string());
+  const RunResult missing =
+    run("conform --landmarks " + partial.string() + " --scan " + scan.string() + " -o " + out.string());
+  EXPECT_EQ(missing.exitCode, 1);
+  EXPECT_NE(missing.output.find("landmark left_eye_outer is missing"), std::string::npos) << missing.output;
+  EXPECT_NE(missing.output.find("nothing was written"), std::string::npos) << missing.output;
+  EXPECT_FALSE(fs::exists(out));
+  const fs::path full = dir_ / "full.json";
+  model::saveLandmarksFile(person.landmarks, full.string());
+  const RunResult r = run("conform --landmarks " + full.string() + " --scan " + scan.string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("distance to the scan RMS"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("landmark nose_tip: "), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("rig: 38 muscles"), std::string::npos) << r.output;
+  const model::Document head = model::defaultDocument();
+  const model::Document conformed = model::loadProject(out).document;
+  EXPECT_EQ(conformed.face.mesh.triangles(), head.face.mesh.triangles());
+  EXPECT_EQ(conformed.face.landmarks, head.face.landmarks);
+  EXPECT_EQ(conformed.library.expressions().size(), head.library.expressions().size());
 }
 
 } // namespace

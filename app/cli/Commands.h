@@ -21,5 +21,6 @@ Runner addImportClipCommand(CLI::App& app);
 Runner addExportClipCommand(CLI::App& app);
 Runner addAnalyzeCommand(CLI::App& app);
 Runner addRigCommand(CLI::App& app);
+Runner addConformCommand(CLI::App& app);
 
 } // namespace mien::cli

@@ -61,7 +61,7 @@ std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options
 {
   CLI::App cli{
     "Mien: facial expressions with simulated muscles. With no subcommand, opens the workstation.\n"
-    "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, dataset, analyze, rig, import-clip, export-clip, plugins, import-check.",
+    "Subcommands (see `mien SUBCOMMAND --help`): info, export, render, dataset, analyze, rig, conform, import-clip, export-clip, plugins, import-check.",
     "mien"};
   cli.set_version_flag("--version", std::string("mien ") + version());
   cli.add_option("FILE", options.file, "A project or anything an importer reads (default: the built-in face)");

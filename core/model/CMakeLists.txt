@@ -41,6 +41,7 @@ add_library(mien_model STATIC
   pose/PoseEvaluator.cpp
   pose/RigidTransforms.cpp
   pose/Simd.cpp
+  transfer/Conform.cpp
   transfer/RigTransfer.cpp
   transfer/SpaceWarp.cpp
   document/Document.cpp

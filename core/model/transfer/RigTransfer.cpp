@@ -29,7 +29,8 @@ bool contains(const std::string& s, std::initializer_list<const char*> words)
   return std::any_of(words.begin(), words.end(), [&](const char* w) { return s.find(w) != std::string::npos; });
 }
 
-// The triangles of the outer skin: all, or those of the parts that are not inner parts.
+} // namespace
+
 std::vector<int> outerTriangles(const Face& face)
 {
   std::vector<int> result;
@@ -74,7 +75,6 @@ std::vector<char> verticesOf(const TriangleMesh& mesh, const std::vector<int>& t
   return on;
 }
 
-// About `count` of the marked vertices, spread evenly: one per cell of a grid over their box.
 std::vector<int> spreadSample(const Eigen::Matrix3Xf& positions, const std::vector<char>& marked, int count)
 {
   Eigen::Vector3f lo = Eigen::Vector3f::Constant(3.4e38f), hi = Eigen::Vector3f::Constant(-3.4e38f);
@@ -125,6 +125,9 @@ std::vector<int> spreadSample(const Eigen::Matrix3Xf& positions, const std::vect
   return chosen;
 }
 
+namespace
+{
+
 // The spread sample, made symmetric across x = 0 where the source is (the default head is): the
 // vertices on the left and their mirror partners, so a symmetric target gets a symmetric warp.
 std::vector<int> symmetricSample(const Face& source, const std::vector<int>& outer, int count)
@@ -172,7 +175,8 @@ Eigen::Vector3f triangleNormal(const Eigen::Matrix3Xf& x, const Eigen::Matrix3Xi
   return (b - a).cross(c - a).normalized();
 }
 
-// A normal carried by the warp: by the inverse transpose of its derivative.
+} // namespace
+
 Eigen::Vector3f carriedNormal(const SpaceWarp& warp, const Eigen::Vector3f& p, const Eigen::Vector3f& n)
 {
   const Eigen::Matrix3f j = warp.jacobian(p);
@@ -180,6 +184,9 @@ Eigen::Vector3f carriedNormal(const SpaceWarp& warp, const Eigen::Vector3f& p, c
   const float length = m.norm();
   return length > 0 && std::isfinite(length) ? Eigen::Vector3f(m / length) : n;
 }
+
+namespace
+{
 
 struct Warps
 {
@@ -191,13 +198,10 @@ Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const 
                  const SpaceWarp& similarity, const Face& target, const SurfaceLocator& targetSurface,
                  const RigTransferOptions& options, RigTransferReport& report);
 
-// The warp: similarity and spline through the landmarks, then closest-point rounds.
-Warps fitWarp(const Face& source, const std::vector<int>& sourceOuter, const LandmarkPairs& pairs, const Face& target,
-              const SurfaceLocator& targetSurface, const RigTransferOptions& options, RigTransferReport& report)
+} // namespace
+
+LandmarkPairs mergeCoincidentLandmarks(const LandmarkPairs& pairs)
 {
-  const SpaceWarp similarity = SpaceWarp::similarity(pairs.from, pairs.to);
-  // Landmarks at one place on the source (the lips along its mouth seam) are one control point,
-  // carried to the middle of their targets: a spline cannot send one point to two places.
   LandmarkPairs merged;
   {
     const float span = (pairs.from.rowwise().maxCoeff() - pairs.from.rowwise().minCoeff()).norm();
@@ -231,7 +235,19 @@ Warps fitWarp(const Face& source, const std::vector<int>& sourceOuter, const Lan
       merged.to.col(static_cast<Eigen::Index>(j)) = to[j];
     }
   }
-  return fitSplines(source, sourceOuter, merged, similarity, target, targetSurface, options, report);
+  return merged;
+}
+
+namespace
+{
+
+// The warp: similarity and spline through the landmarks, then closest-point rounds.
+Warps fitWarp(const Face& source, const std::vector<int>& sourceOuter, const LandmarkPairs& pairs, const Face& target,
+              const SurfaceLocator& targetSurface, const RigTransferOptions& options, RigTransferReport& report)
+{
+  const SpaceWarp similarity = SpaceWarp::similarity(pairs.from, pairs.to);
+  return fitSplines(source, sourceOuter, mergeCoincidentLandmarks(pairs), similarity, target, targetSurface, options,
+                    report);
 }
 
 Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const LandmarkPairs& pairs,
@@ -396,64 +412,22 @@ bool isInnerPartName(const std::string& name)
                       "lacrimal", "tear", "occlusion", "mouth", "caruncle"});
 }
 
-Face transferRig(const Face& source, const Face& target, const Landmarks& targetLandmarks,
-                 const RigTransferOptions& options, RigTransferReport* reportOut)
+std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Face& out)
 {
-  if (const auto fault = landmarkFault(source.landmarks, source.mesh, "the source face's landmarks"))
-  {
-    throw std::invalid_argument(*fault);
-  }
-  if (const auto fault = landmarkFault(targetLandmarks, target.mesh, "the target's landmarks"))
-  {
-    throw std::invalid_argument(*fault);
-  }
-  RigTransferReport report;
-  const LandmarkPairs pairs =
-    pairLandmarks(source.landmarks, source.mesh.restPositions(), targetLandmarks, target.mesh.restPositions());
-  report.landmarkPairs = static_cast<int>(pairs.names.size());
-  const std::vector<int> sourceOuter = outerTriangles(source);
-  const std::vector<int> targetOuter = outerTriangles(target);
-  if (targetOuter.empty() || sourceOuter.empty())
-  {
-    throw std::invalid_argument("the target has no outer skin to fit to (every part is an inner part)");
-  }
-  const SurfaceLocator targetSurface = locatorOf(target.mesh.restPositions(), target.mesh.triangles(), targetOuter);
-  const Warps warps = fitWarp(source, sourceOuter, pairs, target, targetSurface, options, report);
-  // The rig's points go through the landmark warp: the closest-point rounds fit the skin to the
-  // skin, and what they add bends the inside of the head (muscle tails, pivots) unevenly.
-  const SpaceWarp& warp = warps.landmarks;
-  report.scale = static_cast<float>(warp.similarityScale());
-  for (Eigen::Index i = 0; i < pairs.from.cols(); ++i)
-  {
-    const float e = (warp(pairs.from.col(i)) - pairs.to.col(i)).norm();
-    report.landmarkRms += e * e;
-    if (e >= report.landmarkMax)
-    {
-      report.landmarkMax = e;
-      report.worstLandmark = pairs.names[static_cast<size_t>(i)];
-    }
-  }
-  report.landmarkRms = std::sqrt(report.landmarkRms / static_cast<float>(std::max<Eigen::Index>(1, pairs.from.cols())));
-
-  Face out = target;
-  out.landmarks = targetLandmarks;
-  // Eye shells, tear film and lash cards are drawn transparent or alpha-textured where they come
-  // from; drawn opaque they turn the eyes into dark holes, so the rigged face hides them.
-  for (MeshPart& part : out.parts)
-  {
-    const std::string name = lower(part.name);
-    if (contains(name, {"occlusion", "blend", "lacrimal", "tear", "lash"}))
-    {
-      part.hidden = true;
-      report.notes.push_back("part " + part.name + " is hidden (drawn opaque it would hide the eye; " +
-                             "`mien render --show-part` or the Display dock shows it)");
-    }
-  }
+  std::vector<std::string> notes;
   out.rig = source.rig;
   Rig& rig = out.rig;
+  const std::vector<int> sourceOuter = outerTriangles(source);
   const SurfaceLocator sourceSurface = locatorOf(source.mesh.restPositions(), source.mesh.triangles(), sourceOuter);
-  const float sourceSize = (pairs.from.rowwise().maxCoeff() - pairs.from.rowwise().minCoeff()).norm();
-  const float targetSize = (pairs.to.rowwise().maxCoeff() - pairs.to.rowwise().minCoeff()).norm();
+  const SurfaceLocator targetSurface = locatorOf(out.mesh.restPositions(), out.mesh.triangles(), outerTriangles(out));
+  // The source's size: its landmarks' extent (its mesh's without them).
+  Eigen::Matrix3Xf marks(3, source.landmarks.size());
+  for (int i = 0; i < source.landmarks.size(); ++i)
+  {
+    marks.col(i) = landmarkPosition(source.landmarks.list()[static_cast<size_t>(i)], source.mesh.restPositions());
+  }
+  const Eigen::Matrix3Xf& extentOf = marks.cols() >= 2 ? marks : source.mesh.restPositions();
+  const float sourceSize = (extentOf.rowwise().maxCoeff() - extentOf.rowwise().minCoeff()).norm();
 
   // Muscles. A linear muscle's head on the source skin lands on the target's skin.
   for (Muscle& m : rig.muscles)
@@ -510,8 +484,8 @@ Face transferRig(const Face& source, const Face& target, const Landmarks& target
     }
     if (const auto fault = shapeFault(m))
     {
-      report.notes.push_back("muscle " + m.name + ": its carried shape is unusable (" + fault->field + ": " +
-                             fault->expected + "); it keeps the source's");
+      notes.push_back("muscle " + m.name + ": its carried shape is unusable (" + fault->field + ": " + fault->expected +
+                      "); it keeps the source's");
       m = *std::find_if(source.rig.muscles.begin(), source.rig.muscles.end(),
                         [&](const Muscle& s) { return s.name == m.name; });
     }
@@ -552,6 +526,69 @@ Face transferRig(const Face& source, const Face& target, const Landmarks& target
   };
   out.leftEye = carryEye(source.leftEye, source.rig.leftEyeCentre);
   out.rightEye = carryEye(source.rightEye, source.rig.rightEyeCentre);
+
+  return notes;
+}
+
+Face transferRig(const Face& source, const Face& target, const Landmarks& targetLandmarks,
+                 const RigTransferOptions& options, RigTransferReport* reportOut)
+{
+  if (const auto fault = landmarkFault(source.landmarks, source.mesh, "the source face's landmarks"))
+  {
+    throw std::invalid_argument(*fault);
+  }
+  if (const auto fault = landmarkFault(targetLandmarks, target.mesh, "the target's landmarks"))
+  {
+    throw std::invalid_argument(*fault);
+  }
+  RigTransferReport report;
+  const LandmarkPairs pairs =
+    pairLandmarks(source.landmarks, source.mesh.restPositions(), targetLandmarks, target.mesh.restPositions());
+  report.landmarkPairs = static_cast<int>(pairs.names.size());
+  const std::vector<int> sourceOuter = outerTriangles(source);
+  const std::vector<int> targetOuter = outerTriangles(target);
+  if (targetOuter.empty() || sourceOuter.empty())
+  {
+    throw std::invalid_argument("the target has no outer skin to fit to (every part is an inner part)");
+  }
+  const SurfaceLocator targetSurface = locatorOf(target.mesh.restPositions(), target.mesh.triangles(), targetOuter);
+  const Warps warps = fitWarp(source, sourceOuter, pairs, target, targetSurface, options, report);
+  // The rig's points go through the landmark warp: the closest-point rounds fit the skin to the
+  // skin, and what they add bends the inside of the head (muscle tails, pivots) unevenly.
+  const SpaceWarp& warp = warps.landmarks;
+  report.scale = static_cast<float>(warp.similarityScale());
+  for (Eigen::Index i = 0; i < pairs.from.cols(); ++i)
+  {
+    const float e = (warp(pairs.from.col(i)) - pairs.to.col(i)).norm();
+    report.landmarkRms += e * e;
+    if (e >= report.landmarkMax)
+    {
+      report.landmarkMax = e;
+      report.worstLandmark = pairs.names[static_cast<size_t>(i)];
+    }
+  }
+  report.landmarkRms = std::sqrt(report.landmarkRms / static_cast<float>(std::max<Eigen::Index>(1, pairs.from.cols())));
+
+  Face out = target;
+  out.landmarks = targetLandmarks;
+  // Eye shells, tear film and lash cards are drawn transparent or alpha-textured where they come
+  // from; drawn opaque they turn the eyes into dark holes, so the rigged face hides them.
+  for (MeshPart& part : out.parts)
+  {
+    const std::string name = lower(part.name);
+    if (contains(name, {"occlusion", "blend", "lacrimal", "tear", "lash"}))
+    {
+      part.hidden = true;
+      report.notes.push_back("part " + part.name + " is hidden (drawn opaque it would hide the eye; " +
+                             "`mien render --show-part` or the Display dock shows it)");
+    }
+  }
+  for (std::string& note : carryRig(source, warp, out))
+  {
+    report.notes.push_back(std::move(note));
+  }
+  const Rig& rig = out.rig;
+  const float targetSize = (pairs.to.rowwise().maxCoeff() - pairs.to.rowwise().minCoeff()).norm();
 
   // Tags: each target vertex of the outer skin reads the warped source skin where it lands.
   const Eigen::Matrix3Xf warped = warps.surface.apply(source.mesh.restPositions());

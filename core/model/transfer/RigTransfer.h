@@ -11,6 +11,7 @@
 // docs/rigging.md has the method and its figures.
 
 #include "model/mesh/Landmarks.h"
+#include "model/mesh/SurfaceLocator.h"
 #include "model/rig/Face.h"
 #include "model/transfer/SpaceWarp.h"
 
@@ -48,5 +49,30 @@ bool isInnerPartName(const std::string& name);
 // std::invalid_argument naming the landmark when either set is unusable (landmarkFault).
 Face transferRig(const Face& source, const Face& target, const Landmarks& targetLandmarks,
                  const RigTransferOptions& options = {}, RigTransferReport* report = nullptr);
+
+// The rig of `source` carried by `warp` onto `out` (whose mesh is already the warped or target
+// skin): muscle tails through the warp, each linear muscle's head kept where it is relative to the
+// skin (its foot on the source's skin goes onto `out`'s outer skin), fall-offs, semi-axes, depths,
+// widths and lengths scaled by the warp's derivative, directions and normals through it; the jaw
+// hinge and axis, the lid pivots and axes, eye and neck centres; the eyeballs carried rigidly (the
+// warp's rotation and scale at each eye's centre). Sets out.rig, out.leftEye and out.rightEye;
+// returns notes for the user (a muscle whose carried shape was unusable keeps the source's).
+std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Face& out);
+
+// Pieces the rig transfer and the conform step share.
+// The triangles of the outer skin: all, or those of the parts that are not inner parts.
+std::vector<int> outerTriangles(const Face& face);
+// A closest-point search over the triangles `ids` of a mesh.
+SurfaceLocator locatorOf(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xi& triangles,
+                         const std::vector<int>& ids);
+// Which vertices the triangles use (1 per vertex of the mesh that one of them uses).
+std::vector<char> verticesOf(const TriangleMesh& mesh, const std::vector<int>& triangles);
+// About `count` of the marked vertices, spread evenly: one per cell of a grid over their box.
+std::vector<int> spreadSample(const Eigen::Matrix3Xf& positions, const std::vector<char>& marked, int count);
+// A normal carried by the warp: by the inverse transpose of its derivative.
+Eigen::Vector3f carriedNormal(const SpaceWarp& warp, const Eigen::Vector3f& p, const Eigen::Vector3f& n);
+// Landmarks at one place on the source (the lips along its mouth seam) made one control point,
+// carried to the middle of their targets: a spline cannot send one point to two places.
+LandmarkPairs mergeCoincidentLandmarks(const LandmarkPairs& pairs);
 
 } // namespace mien::model

@@ -1,0 +1,376 @@
+#include "model/transfer/Conform.h"
+
+#include "model/mesh/SurfaceLocator.h"
+#include "model/transfer/RigTransfer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mien::model
+{
+
+namespace
+{
+
+float smoothstep(float t)
+{
+  t = std::clamp(t, 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+float extentOf(const Eigen::Matrix3Xf& x)
+{
+  return x.cols() == 0 ? 0.0f : (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
+}
+
+// Landmarks that are all points get a stand-in mesh through them for the checks (there is no
+// surface to be off without a scan).
+TriangleMesh throughPoints(const Landmarks& landmarks)
+{
+  Eigen::Matrix3Xf x(3, landmarks.size());
+  for (int i = 0; i < landmarks.size(); ++i)
+  {
+    x.col(i) = landmarks.list()[static_cast<size_t>(i)].point;
+  }
+  Eigen::Matrix3Xi t(3, std::max(0, landmarks.size() - 2));
+  for (Eigen::Index i = 0; i < t.cols(); ++i)
+  {
+    t.col(i) = Eigen::Vector3i(0, static_cast<int>(i) + 1, static_cast<int>(i) + 2);
+  }
+  return TriangleMesh(std::move(x), std::move(t));
+}
+
+std::vector<std::vector<int>> neighbours(const TriangleMesh& mesh)
+{
+  std::vector<std::vector<int>> around(static_cast<size_t>(mesh.vertexCount()));
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const int a = mesh.triangles()(k, t), b = mesh.triangles()((k + 1) % 3, t);
+      around[static_cast<size_t>(a)].push_back(b);
+      around[static_cast<size_t>(b)].push_back(a);
+    }
+  }
+  for (auto& list : around)
+  {
+    std::sort(list.begin(), list.end());
+    list.erase(std::unique(list.begin(), list.end()), list.end());
+  }
+  return around;
+}
+
+} // namespace
+
+std::vector<float> faceRegionWeights(const Face& head)
+{
+  const Eigen::Matrix3Xf& x = head.mesh.restPositions();
+  std::vector<float> w(static_cast<size_t>(x.cols()), 0.0f);
+  const auto at = [&](const char* name) -> Eigen::Vector3f {
+    const Landmark* l = head.landmarks.find(name);
+    if (!l)
+    {
+      throw std::invalid_argument(std::string("the head has no landmark ") + name + " to find its face region by");
+    }
+    return landmarkPosition(*l, x);
+  };
+  const float zEar = 0.5f * (at("left_ear").z() + at("right_ear").z());
+  const float zCut = zEar + 0.2f * (at("nose_tip").z() - zEar);
+  const float nasion = at("nasion").y(), menton = at("menton").y(), forehead = at("forehead").y();
+  const float height = nasion - menton;
+  const float yLow = menton - 0.05f * height;
+  const float yHigh = forehead + 0.5f * (forehead - nasion);
+  const float band = 0.1f * height;
+  const std::vector<char> outer = verticesOf(head.mesh, outerTriangles(head));
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    if (outer[static_cast<size_t>(v)])
+    {
+      w[static_cast<size_t>(v)] = smoothstep((x(2, v) - zCut) / band) * smoothstep((x(1, v) - yLow) / band) *
+                                  smoothstep((yHigh - x(1, v)) / band);
+    }
+  }
+  return w;
+}
+
+Face conformHead(const Face& head, const Landmarks& landmarks, const Face* scan, const ConformOptions& options,
+                 ConformReport* reportOut)
+{
+  if (const auto fault = landmarkFault(head.landmarks, head.mesh, "the head's landmarks"))
+  {
+    throw std::invalid_argument(*fault);
+  }
+  if (!scan)
+  {
+    for (const Landmark& l : landmarks.list())
+    {
+      if (l.vertex >= 0)
+      {
+        throw std::invalid_argument("landmark " + l.name + " is vertex " + std::to_string(l.vertex) +
+                                    ", but there is no scan for it to be a vertex of (give the scan, or the point)");
+      }
+    }
+  }
+  const TriangleMesh stand = scan ? TriangleMesh() : throughPoints(landmarks);
+  const TriangleMesh& onto = scan ? scan->mesh : stand;
+  if (const auto fault = landmarkFault(landmarks, onto, scan ? "the landmarks on the scan" : "the landmarks"))
+  {
+    throw std::invalid_argument(*fault);
+  }
+  ConformReport report;
+  const Eigen::Matrix3Xf& x = head.mesh.restPositions();
+  const LandmarkPairs pairs = pairLandmarks(head.landmarks, x, landmarks, onto.restPositions());
+  const LandmarkPairs merged = mergeCoincidentLandmarks(pairs);
+  const SpaceWarp similarity = SpaceWarp::similarity(pairs.from, pairs.to);
+  report.scale = static_cast<float>(similarity.similarityScale());
+  const std::vector<float> held(static_cast<size_t>(merged.from.cols()), 0.0f);
+  const SpaceWarp byLandmarks = similarity.withSpline(merged.from, merged.to, held);
+  SpaceWarp warp = byLandmarks;
+  const float size = extentOf(pairs.to);
+  const float headSize = extentOf(pairs.from);
+
+  const std::vector<float> region = faceRegionWeights(head);
+  for (const float w : region)
+  {
+    report.faceVertices += w > 0.5f ? 1 : 0;
+  }
+  std::vector<int> scanOuter;
+  if (scan)
+  {
+    scanOuter = outerTriangles(*scan);
+    if (scanOuter.empty())
+    {
+      throw std::invalid_argument("the scan has no outer skin to fit to (every part is an inner part)");
+    }
+  }
+  const SurfaceLocator scanSurface = scan ? locatorOf(scan->mesh.restPositions(), scan->mesh.triangles(), scanOuter)
+                                          : SurfaceLocator(Eigen::Matrix3Xf(3, 0), Eigen::Matrix3Xi(3, 0));
+  const auto scanNormal = [&](int t) -> Eigen::Vector3f {
+    const Eigen::Matrix3Xf& sx = scan->mesh.restPositions();
+    const auto c = scan->mesh.triangles().col(t);
+    return (sx.col(c[1]) - sx.col(c[0])).cross(sx.col(c[2]) - sx.col(c[0])).normalized();
+  };
+  float facing = 1.0f; // -1 when the scan's triangles are wound inwards
+  if (scan && options.rounds > 0)
+  {
+    // Samples of the face region, none at a landmark (a spline cannot pass one place twice).
+    std::vector<char> marked(region.size(), 0);
+    for (size_t v = 0; v < region.size(); ++v)
+    {
+      marked[v] = region[v] > 0.5f;
+    }
+    std::vector<int> samples;
+    for (const int v : spreadSample(x, marked, options.samples))
+    {
+      bool free = true;
+      for (Eigen::Index i = 0; i < merged.from.cols() && free; ++i)
+      {
+        free = (x.col(v) - merged.from.col(i)).norm() > 0.01f * headSize;
+      }
+      // Nor two close together (across the mouth seam, or the lids): sent to the two lips, they
+      // would tear the spline.
+      for (size_t i = 0; i < samples.size() && free; ++i)
+      {
+        free = (x.col(v) - x.col(samples[i])).norm() > 0.008f * headSize;
+      }
+      if (free)
+      {
+        samples.push_back(v);
+      }
+    }
+    const Eigen::Matrix3Xf& normals = head.mesh.restNormals();
+    static constexpr float smoothing[] = {1e-2f, 5e-3f, 3e-3f, 1e-3f, 5e-4f, 3e-4f, 2e-4f, 1e-4f};
+    static constexpr float reach[] = {0.08f, 0.06f, 0.045f, 0.035f, 0.03f, 0.025f, 0.02f, 0.02f};
+    for (int round = 0; round < options.rounds; ++round)
+    {
+      const int r = std::min(round, 7);
+      const auto pairRound = [&](float sign, std::vector<Eigen::Vector3f>& to, std::vector<char>& paired) {
+        to.assign(samples.size(), Eigen::Vector3f::Zero());
+        paired.assign(samples.size(), 0);
+        tbb::parallel_for(size_t{0}, samples.size(), [&](size_t i) {
+          const Eigen::Vector3f p = x.col(samples[i]);
+          const Eigen::Vector3f n = sign * carriedNormal(warp, p, normals.col(samples[i]));
+          const SurfacePoint q = scanSurface.closest(warp(p), reach[r] * size);
+          const Eigen::Vector3f m = q.triangle >= 0 ? scanNormal(q.triangle) : Eigen::Vector3f::Zero();
+          if (q.triangle >= 0 && n.dot(m) >= 0.5f)
+          {
+            // Along the scan's normal only (point to plane): the closest points slide sideways
+            // from one sample to the next, and following that sliding wrinkles the skin.
+            const Eigen::Vector3f w = warp(p);
+            to[i] = w + m * m.dot(q.point - w);
+            paired[i] = 1;
+          }
+        });
+        return static_cast<int>(std::count(paired.begin(), paired.end(), 1));
+      };
+      std::vector<Eigen::Vector3f> to;
+      std::vector<char> paired;
+      int count = pairRound(facing, to, paired);
+      if (round == 0)
+      {
+        std::vector<Eigen::Vector3f> flippedTo;
+        std::vector<char> flippedPaired;
+        if (pairRound(-1.0f, flippedTo, flippedPaired) > 2 * count)
+        {
+          facing = -1.0f;
+          count = pairRound(facing, to, paired);
+          report.notes.push_back("the scan's triangles face inwards; its normals are read reversed");
+        }
+      }
+      report.surfacePairs = count;
+      Eigen::Matrix3Xf from(3, merged.from.cols() + count), target(3, merged.from.cols() + count);
+      std::vector<float> weights = held;
+      from.leftCols(merged.from.cols()) = merged.from;
+      target.leftCols(merged.from.cols()) = merged.to;
+      Eigen::Index c = merged.from.cols();
+      for (size_t i = 0; i < samples.size(); ++i)
+      {
+        if (paired[i])
+        {
+          from.col(c) = x.col(samples[i]);
+          target.col(c) = to[i];
+          weights.push_back(smoothing[r]);
+          ++c;
+        }
+      }
+      warp = similarity.withSpline(from, target, weights);
+    }
+  }
+
+  Eigen::Matrix3Xf fitted = warp.apply(x);
+  if (scan && options.snap)
+  {
+    // The last step: each face-region vertex close to the scan (within 2% of the size) and facing
+    // its way goes onto it, in full within 1% and less to nothing at 2%, times its face weight;
+    // the landmarks stay. Then the moves are blended into the warp: each vertex not fully placed
+    // takes, in proportion to how little it is, the mean move of its neighbours (Jacobi passes),
+    // so the moves fade smoothly to none outside the region.
+    const TriangleMesh warped(fitted, head.mesh.triangles());
+    const float snapReach = 0.02f * size;
+    const int n = static_cast<int>(x.cols());
+    std::vector<Eigen::Vector3f> move(static_cast<size_t>(n), Eigen::Vector3f::Zero());
+    std::vector<float> confidence(static_cast<size_t>(n), 0.0f);
+    tbb::parallel_for(0, n, [&](int v) {
+      const float w = region[static_cast<size_t>(v)];
+      if (w <= 0.0f)
+      {
+        return;
+      }
+      const SurfacePoint q =
+        scanSurface.closestFacing(fitted.col(v), facing * warped.restNormals().col(v), 0.7f, snapReach);
+      if (q.triangle >= 0)
+      {
+        move[static_cast<size_t>(v)] = q.point - fitted.col(v);
+        confidence[static_cast<size_t>(v)] =
+          w * (1.0f - smoothstep((q.distance - 0.5f * snapReach) / (0.5f * snapReach)));
+      }
+    });
+    for (const Landmark& l : head.landmarks.list())
+    {
+      if (l.vertex >= 0)
+      {
+        move[static_cast<size_t>(l.vertex)] = Eigen::Vector3f::Zero();
+        confidence[static_cast<size_t>(l.vertex)] = 1.0f;
+      }
+    }
+    const std::vector<std::vector<int>> around = neighbours(head.mesh);
+    std::vector<Eigen::Vector3f> blended(static_cast<size_t>(n), Eigen::Vector3f::Zero());
+    for (int v = 0; v < n; ++v)
+    {
+      blended[static_cast<size_t>(v)] = confidence[static_cast<size_t>(v)] * move[static_cast<size_t>(v)];
+    }
+    for (int pass = 0; pass < 12; ++pass)
+    {
+      std::vector<Eigen::Vector3f> next = blended;
+      tbb::parallel_for(0, n, [&](int v) {
+        const float c = confidence[static_cast<size_t>(v)];
+        const auto& list = around[static_cast<size_t>(v)];
+        if (c >= 1.0f || list.empty())
+        {
+          return;
+        }
+        Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+        for (const int u : list)
+        {
+          mean += blended[static_cast<size_t>(u)];
+        }
+        mean /= static_cast<float>(list.size());
+        // Outside the region the moves fade: a vertex of face weight 0 keeps none of them.
+        const float reachOut = std::max(region[static_cast<size_t>(v)], 0.0f);
+        next[static_cast<size_t>(v)] = c * move[static_cast<size_t>(v)] + (1.0f - c) * reachOut * mean;
+      });
+      blended = std::move(next);
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      fitted.col(v) += blended[static_cast<size_t>(v)];
+      report.snapped += confidence[static_cast<size_t>(v)] > 0.5f ? 1 : 0;
+    }
+  }
+
+  Face out = head;
+  out.mesh = TriangleMesh(std::move(fitted), head.mesh.triangles());
+  out.morphTargets.clear();
+  if (!head.morphTargets.empty())
+  {
+    report.notes.push_back("the head's morph targets are dropped (they were shaped for the default head)");
+  }
+  // The rig goes through the landmark warp, as the rig transfer's does: the closest-point rounds fit
+  // the skin to the skin, and what they add bends the inside of the head (eyes, tails) unevenly.
+  for (std::string& note : carryRig(head, byLandmarks, out))
+  {
+    report.notes.push_back(std::move(note));
+  }
+  const Eigen::Matrix3Xf& y = out.mesh.restPositions();
+  // The figures: the landmarks' residuals and the face region's distance from the scan.
+  float sum = 0.0f;
+  for (size_t i = 0; i < pairs.names.size(); ++i)
+  {
+    const float e =
+      (landmarkPosition(*head.landmarks.find(pairs.names[i]), y) - pairs.to.col(static_cast<Eigen::Index>(i))).norm();
+    report.landmarks.push_back({pairs.names[i], e});
+    sum += e * e;
+    if (e >= report.landmarkMax)
+    {
+      report.landmarkMax = e;
+      report.worstLandmark = pairs.names[i];
+    }
+  }
+  report.landmarkRms = std::sqrt(sum / static_cast<float>(std::max<size_t>(1, pairs.names.size())));
+  if (scan)
+  {
+    std::vector<int> faceVertices;
+    for (size_t v = 0; v < region.size(); ++v)
+    {
+      if (region[v] > 0.5f)
+      {
+        faceVertices.push_back(static_cast<int>(v));
+      }
+    }
+    std::vector<float> d(faceVertices.size(), 0.0f);
+    tbb::parallel_for(size_t{0}, faceVertices.size(),
+                      [&](size_t i) { d[i] = scanSurface.closest(y.col(faceVertices[i])).distance; });
+    double squares = 0.0;
+    for (const float e : d)
+    {
+      squares += static_cast<double>(e) * e;
+    }
+    if (!d.empty())
+    {
+      report.surfaceRms = static_cast<float>(std::sqrt(squares / static_cast<double>(d.size())));
+      std::sort(d.begin(), d.end());
+      report.surfaceP95 = d[std::min(d.size() - 1, static_cast<size_t>(0.95 * static_cast<double>(d.size())))];
+    }
+  }
+  report.warp = warp;
+  if (reportOut)
+  {
+    *reportOut = std::move(report);
+  }
+  return out;
+}
+
+} // namespace mien::model
