@@ -63,7 +63,9 @@ SpaceWarp SpaceWarp::withSpline(const Eigen::Matrix3Xf& from, const Eigen::Matri
       const double r = (u.col(i) - u.col(j)).norm();
       system(i, j) = system(j, i) = r;
     }
-    system(i, i) = smoothing[static_cast<size_t>(i)];
+    // φ(r) = r gives a conditionally negative definite matrix: smoothing is subtracted (Wahba's
+    // K + λI for the kernel −r), else it drives the system towards singular as it grows.
+    system(i, i) = -smoothing[static_cast<size_t>(i)];
     system.block<1, 3>(i, n) = u.col(i).transpose();
     system(i, n + 3) = 1.0;
     system.block<3, 1>(n, i) = u.col(i);
