@@ -185,6 +185,7 @@ add_executable(mien_gui_tests
   gui/ClipImportTest.cpp
   gui/GuiTestMain.cpp
   gui/ImportedPartsTest.cpp
+  gui/LandmarksToolTest.cpp
   gui/MuscleKindsEditTest.cpp
   gui/RecoveryTest.cpp
   gui/UndoIntegrityTest.cpp

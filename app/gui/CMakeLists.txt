@@ -3,6 +3,7 @@
 # renderer and the plugins; nothing below depends on it.
 add_library(mien_gui STATIC
   AnalysisPanel.cpp
+  LandmarksPanel.cpp
   AnimationPanel.cpp
   CoordinateFields.cpp
   DisplayPanel.cpp

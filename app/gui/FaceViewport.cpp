@@ -55,6 +55,7 @@ void FaceViewport::setFace(const model::Face* face)
   scene_->addTo(renderer(), overlay());
   scene_->setDisplay(display_);
   scene_->setPivotHandlesVisible(tool_ == Tool::Muscles);
+  scene_->setLandmarkPoints(landmarkPoints_, landmarkHighlighted_);
   showPose(model::PrimitiveSet(face_->rig).defaults());
   render::applyCameraPreset(renderer(), render::CameraPreset::Front);
 }
@@ -135,6 +136,17 @@ void FaceViewport::setSkinValues(const std::vector<float>& values, float maximum
   if (scene_)
   {
     scene_->setSkinValues(values, maximum);
+    requestFrame();
+  }
+}
+
+void FaceViewport::setLandmarkPoints(std::vector<Eigen::Vector3f> points, int highlighted)
+{
+  landmarkPoints_ = std::move(points);
+  landmarkHighlighted_ = highlighted;
+  if (scene_)
+  {
+    scene_->setLandmarkPoints(landmarkPoints_, landmarkHighlighted_);
     requestFrame();
   }
 }
@@ -272,6 +284,16 @@ void FaceViewport::mousePressEvent(QMouseEvent* event)
       dragMuscle_ = hit.index;
       dragHandle_ = hit.handle;
       mergeId_ = newMergeId();
+      return;
+    }
+  }
+  if (left && tool_ == Tool::Landmark)
+  {
+    const render::Pick hit = pickAt(event->position());
+    if (hit.kind == render::Pick::Kind::Vertex)
+    {
+      drag_ = Drag::None;
+      emit landmarkPicked(hit.index);
       return;
     }
   }

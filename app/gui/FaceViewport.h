@@ -32,6 +32,7 @@ public:
     Camera,   // every drag moves the camera
     Muscles,  // drag a muscle's head (snapped to the skin), tail or shape handles (in the view plane)
     TagBrush, // paint the active tag's weights (Ctrl erases); Shift-drag selects a box
+    Landmark, // a click on the skin places the Landmarks tool's current landmark (landmarkPicked)
   };
 
   explicit FaceViewport(QWidget* parent = nullptr);
@@ -56,6 +57,9 @@ public:
   // A value per skin vertex as colour over the skin (render::FaceScene::setSkinValues); empty clears.
   void setSkinValues(const std::vector<float>& values, float maximum);
 
+  // Landmark spheres (render::FaceScene::setLandmarkPoints), kept over a new face.
+  void setLandmarkPoints(std::vector<Eigen::Vector3f> points, int highlighted);
+
   void setTool(Tool tool);
   Tool tool() const { return tool_; }
   // Brush radius as a fraction of the face's size, strength 0..1.
@@ -74,6 +78,8 @@ public:
   int posesShown() const { return posesShown_; }
 
 signals:
+  // A click on the skin with the Landmark tool: the skin vertex nearest the hit point.
+  void landmarkPicked(int vertex);
   // The user dragged a handle: the muscle's head (snapped to the rest skin) or tail, to `position`.
   // One drag shares one merge id.
   void muscleHandleDragged(int muscle, bool head, const Eigen::Vector3f& position, int mergeId);
@@ -107,6 +113,8 @@ private:
   Tool tool_ = Tool::Camera;
   double brushRadius_ = 0.06;
   double brushStrength_ = 0.5;
+  std::vector<Eigen::Vector3f> landmarkPoints_;
+  int landmarkHighlighted_ = -1;
 
   // The gesture in progress.
   enum class Drag

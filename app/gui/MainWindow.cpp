@@ -6,6 +6,7 @@
 #include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
 #include "gui/FaceViewport.h"
+#include "gui/LandmarksPanel.h"
 #include "gui/LogPanel.h"
 #include "gui/MuscleEditor.h"
 #include "gui/Playback.h"
@@ -35,7 +36,7 @@ namespace
 {
 
 // Raised whenever a dock is added or removed: a saved layout of another version is not restored.
-constexpr int docksVersion = 2; // 2: the Analysis dock
+constexpr int docksVersion = 3; // 2: the Analysis dock; 3: the Landmarks dock
 
 QDockWidget* dock(QMainWindow* window, const QString& title, const QString& name, QWidget* content,
                   Qt::DockWidgetArea area)
@@ -88,6 +89,7 @@ void MainWindow::createDocks()
   composer_ = new ExpressionComposer;
   library_ = new ExpressionLibraryPanel(session_);
   analysis_ = new AnalysisPanel(session_);
+  landmarks_ = new LandmarksPanel(session_);
   animation_ = new AnimationPanel(session_, *playback_, [this] { return shownValues(); });
   displayPanel_ = new DisplayPanel;
   log_ = new LogPanel;
@@ -120,18 +122,20 @@ void MainWindow::createDocks()
   QDockWidget* displayDock = dock(this, tr("Display"), "displayDock", displayScroll, Qt::LeftDockWidgetArea);
   QDockWidget* logDock = dock(this, tr("Log"), "logDock", log_, Qt::BottomDockWidgetArea);
   QDockWidget* analysisDock = dock(this, tr("Analysis"), "analysisDock", analysis_, Qt::RightDockWidgetArea);
+  landmarksDock_ = dock(this, tr("Landmarks"), "landmarksDock", landmarks_, Qt::LeftDockWidgetArea);
   // The side columns run the full height; the curve editor sits under the face only, as in
   // Blender's default layout.
   setCorner(Qt::BottomLeftCorner, Qt::LeftDockWidgetArea);
   setCorner(Qt::BottomRightCorner, Qt::RightDockWidgetArea);
   splitDockWidget(composerDock, libraryDock, Qt::Vertical);
   tabifyDockWidget(muscleDock, displayDock);
+  tabifyDockWidget(displayDock, landmarksDock_);
   muscleDock->raise();
   tabifyDockWidget(curveDock, logDock);
   curveDock->raise();
   tabifyDockWidget(libraryDock, analysisDock);
   libraryDock->raise();
-  docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock, analysisDock};
+  docks_ = {muscleDock, composerDock, libraryDock, curveDock, displayDock, logDock, analysisDock, landmarksDock_};
   // The face gets the most room; the docks their natural widths (the saved layout wins later).
   resizeDocks({muscleDock, composerDock}, {330, 470}, Qt::Horizontal);
   resizeDocks({composerDock, libraryDock}, {620, 380}, Qt::Vertical);
@@ -141,6 +145,25 @@ void MainWindow::createDocks()
   connect(muscles_, &MuscleEditor::message, this, &MainWindow::message);
   connect(analysis_, &AnalysisPanel::message, this, &MainWindow::message);
   connect(analysis_, &AnalysisPanel::residualChanged, viewport_, &FaceViewport::setSkinValues);
+  connect(landmarks_, &LandmarksPanel::message, this, &MainWindow::message);
+  connect(landmarks_, &LandmarksPanel::pointsChanged, viewport_, &FaceViewport::setLandmarkPoints);
+  connect(landmarks_, &LandmarksPanel::placingChanged, viewport_, [this](bool placing) {
+    if (placing)
+    {
+      viewport_->setTool(FaceViewport::Tool::Landmark);
+    }
+    else if (viewport_->tool() == FaceViewport::Tool::Landmark)
+    {
+      viewport_->setTool(FaceViewport::Tool::Camera);
+    }
+  });
+  connect(muscles_, &MuscleEditor::toolRequested, landmarks_, [this](FaceViewport::Tool tool) {
+    if (tool != FaceViewport::Tool::Landmark)
+    {
+      landmarks_->setPlacing(false); // another tool took the viewport's clicks
+    }
+  });
+  connect(viewport_, &FaceViewport::landmarkPicked, landmarks_, &LandmarksPanel::placeAt);
   connect(animation_, &AnimationPanel::message, this, &MainWindow::message);
   connect(muscles_, &MuscleEditor::selectedMuscleChanged, viewport_, &FaceViewport::setSelectedMuscle);
   connect(muscles_, &MuscleEditor::toolRequested, viewport_, &FaceViewport::setTool);
@@ -157,6 +180,16 @@ void MainWindow::createDocks()
   });
   connect(playback_, &Playback::playingChanged, this, [this](bool playing) { playAction_->setChecked(playing); });
   createModes();
+}
+
+void MainWindow::showLandmarksTool(bool place)
+{
+  landmarksDock_->show();
+  landmarksDock_->raise();
+  if (place)
+  {
+    landmarks_->setPlacing(true);
+  }
 }
 
 void MainWindow::createModes()
@@ -266,6 +299,8 @@ void MainWindow::createMenus()
   file->addSeparator();
   importMenu_ = file->addMenu(tr("&Import"));
   file->addAction(tr("Import &clip…"), QKeySequence("Ctrl+Shift+I"), this, &MainWindow::importClipDialog);
+  file->addAction(tr("Ri&g imported mesh…"), this, &MainWindow::rigImportedMesh)
+    ->setToolTip(tr("Carry the default face's rig, library and clips onto this mesh by its landmarks"));
   file->addAction(tr("&Export…"), QKeySequence("Ctrl+E"), this, &MainWindow::exportDialog);
   file->addAction(tr("Render &image…"), QKeySequence("Ctrl+R"), this, &MainWindow::renderImageDialog);
   file->addSeparator();
@@ -322,6 +357,9 @@ void MainWindow::createMenus()
   modeMenu->addAction(nextRandom_);
   modeMenu->addAction(keepRandom_);
   modeMenu->addAction(useRandom_);
+
+  QMenu* tools = menuBar()->addMenu(tr("&Tools"));
+  tools->addAction(tr("&Landmarks"), this, [this] { showLandmarksTool(true); });
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   help->addAction(tr("&About Mien"), this, &MainWindow::about);

@@ -31,6 +31,7 @@ class ExpressionComposer;
 class AnalysisPanel;
 class ExpressionLibraryPanel;
 class FaceViewport;
+class LandmarksPanel;
 class LogPanel;
 class MuscleEditor;
 class Playback;
@@ -48,6 +49,9 @@ public:
   ExpressionComposer* composer() const { return composer_; }
   ExpressionLibraryPanel* library() const { return library_; }
   AnalysisPanel* analysis() const { return analysis_; }
+  LandmarksPanel* landmarks() const { return landmarks_; }
+  // Shows the Landmarks dock (raised) and, with `place`, starts its Place mode.
+  void showLandmarksTool(bool place);
   MuscleEditor* muscleEditor() const { return muscles_; }
   AnimationPanel* animation() const { return animation_; }
   LogPanel* log() const { return log_; }
@@ -62,6 +66,11 @@ public:
   bool openFile(const std::filesystem::path& path, const std::string& importer = {},
                 const std::map<std::string, std::string>& options = {});
   bool saveTo(const std::filesystem::path& path);
+  // File ▸ Rig imported mesh…: the document's mesh rigged with the default face's rig, library and
+  // clips (model::transferRig) by the known topology's landmarks or the Landmarks tool's, as one
+  // undo step, with the figures in the log. False, with a message naming the missing or bad
+  // landmark (and nothing changed), when neither set is usable.
+  bool rigImportedMesh();
   void newDocument();
 
   // The modes, forwarded to the ModeController (see there).
@@ -121,6 +130,8 @@ private:
   ExpressionComposer* composer_ = nullptr;
   ExpressionLibraryPanel* library_ = nullptr;
   AnalysisPanel* analysis_ = nullptr;
+  LandmarksPanel* landmarks_ = nullptr;
+  QDockWidget* landmarksDock_ = nullptr;
   MuscleEditor* muscles_ = nullptr;
   AnimationPanel* animation_ = nullptr;
   DisplayPanel* displayPanel_ = nullptr;

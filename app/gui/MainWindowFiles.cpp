@@ -8,10 +8,13 @@
 #include "common/DocumentLoader.h"
 #include "gui/AnimationPanel.h"
 #include "gui/FaceViewport.h"
+#include "gui/LandmarksPanel.h"
 #include "gui/PluginOptionsDialog.h"
 #include "model/base/AtomicFile.h"
 #include "model/formats/ProjectFile.h"
 #include "model/generator/DefaultFace.h"
+#include "model/generator/KnownTopologies.h"
+#include "model/transfer/RigTransfer.h"
 
 #include <QApplication>
 #include <QDateTime>
@@ -241,6 +244,79 @@ bool MainWindow::importClip(const std::filesystem::path& take)
             .arg(imported.clip.curves.size())
             .arg(imported.peakTime, 0, 'f', 2)
             .arg(QString::fromStdString(imported.peakReadout)));
+  return true;
+}
+
+bool MainWindow::rigImportedMesh()
+{
+  const model::Face& target = session_.face();
+  // The landmarks: the known topology's, else those placed with the Landmarks tool.
+  model::Landmarks landmarks;
+  QString origin;
+  std::string why;
+  if (const auto known = model::recogniseTopology(target.mesh, &why))
+  {
+    landmarks = known->landmarks;
+    origin = tr("the known topology %1").arg(QString::fromStdString(known->topology->name));
+  }
+  else
+  {
+    landmarks = target.landmarks;
+    origin = tr("the Landmarks tool");
+  }
+  const auto refuse = [this](const QString& why) {
+    const QString text =
+      tr("Rig imported mesh: %1. Place the landmarks with the Landmarks tool (Tools ▸ Landmarks) and "
+         "try again; nothing was changed.")
+        .arg(why);
+    message(text, true);
+    if (interactive_)
+    {
+      QMessageBox::warning(this, tr("Rig imported mesh"), text);
+      showLandmarksTool(false);
+    }
+    return false;
+  };
+  if (const auto fault = model::landmarkFault(landmarks, target.mesh, "the mesh's landmarks"))
+  {
+    return refuse(QString::fromStdString(*fault) +
+                  (why.empty() ? QString() : tr(" (not a known topology: %1)").arg(QString::fromStdString(why))));
+  }
+  QApplication::setOverrideCursor(Qt::WaitCursor);
+  const model::Document source = model::defaultDocument();
+  model::RigTransferReport report;
+  model::Document out;
+  try
+  {
+    out.face = model::transferRig(source.face, target, landmarks, {}, &report);
+  }
+  catch (const std::exception& e)
+  {
+    QApplication::restoreOverrideCursor();
+    return refuse(QString::fromStdString(e.what()));
+  }
+  out.library = source.library;
+  out.clips = source.clips;
+  QApplication::restoreOverrideCursor();
+  const int muscles = static_cast<int>(out.face.rig.muscles.size());
+  const int tags = static_cast<int>(out.face.tags.tags().size());
+  const int expressions = static_cast<int>(out.library.expressions().size());
+  const int clips = static_cast<int>(out.clips.size());
+  session_.swapDocument(std::move(out), tr("Rig imported mesh"));
+  message(
+    tr("Rig imported mesh: landmarks from %1 (%2 paired with the default face)").arg(origin).arg(report.landmarkPairs));
+  message(tr("warp: scale %1, landmark residual RMS %2 (max %3 at %4), %5 surface pairs at RMS %6")
+            .arg(report.scale, 0, 'g', 3)
+            .arg(report.landmarkRms, 0, 'g', 3)
+            .arg(report.landmarkMax, 0, 'g', 3)
+            .arg(QString::fromStdString(report.worstLandmark))
+            .arg(report.surfacePairs)
+            .arg(report.surfaceRms, 0, 'g', 3));
+  message(tr("rig: %1 muscles, %2 tags, %3 expressions, %4 clips").arg(muscles).arg(tags).arg(expressions).arg(clips));
+  for (const std::string& note : report.notes)
+  {
+    message(tr("note: %1").arg(QString::fromStdString(note)));
+  }
   return true;
 }
 

@@ -20,6 +20,7 @@ enum PartBit : unsigned
   LibraryBit = 4,
   ClipsBit = 8,
   PoseBit = 16,
+  LandmarksBit = 32,
 };
 
 // Replaces whole parts of the document; keeps the values from before for undo.
@@ -57,12 +58,31 @@ private:
   int mergeId_;
 };
 
+// Swaps the whole document (a rigged mesh for the mesh-only one); undo swaps it back.
+class DocumentSwap : public QUndoCommand
+{
+public:
+  DocumentSwap(Session& session, const QString& text, model::Document other)
+    : QUndoCommand(text)
+    , session_(session)
+    , other_(std::move(other))
+  {
+  }
+
+  void undo() override { session_.exchangeDocument(other_); }
+  void redo() override { session_.exchangeDocument(other_); }
+
+private:
+  Session& session_;
+  model::Document other_;
+};
+
 } // namespace
 
 unsigned DocumentParts::mask() const
 {
   return (rig ? RigBit : 0u) | (tags ? TagsBit : 0u) | (library ? LibraryBit : 0u) | (clips ? ClipsBit : 0u) |
-         (pose ? PoseBit : 0u);
+         (pose ? PoseBit : 0u) | (landmarks ? LandmarksBit : 0u);
 }
 
 Session::Session(QObject* parent)
@@ -91,6 +111,20 @@ void Session::replaceDocument(model::Document document, std::filesystem::path pa
   undo_.setClean();
   emit documentReplaced();
   emit fileChanged();
+}
+
+void Session::swapDocument(model::Document document, const QString& action)
+{
+  undo_.push(new DocumentSwap(*this, action, std::move(document)));
+}
+
+void Session::exchangeDocument(model::Document& document)
+{
+  std::swap(document_, document);
+  primitives_ = document_.buildPrimitives();
+  emit documentReplaced();
+  emit landmarksChanged();
+  emit edited();
 }
 
 void Session::saveAs(const std::filesystem::path& path)
@@ -133,6 +167,10 @@ DocumentParts Session::capture(unsigned mask) const
   {
     parts.pose = document_.pose;
   }
+  if (mask & LandmarksBit)
+  {
+    parts.landmarks = document_.face.landmarks;
+  }
   return parts;
 }
 
@@ -165,6 +203,10 @@ void Session::apply(const DocumentParts& parts)
   {
     document_.pose = *parts.pose;
   }
+  if (parts.landmarks)
+  {
+    document_.face.landmarks = *parts.landmarks;
+  }
   // Signals after all parts are in, so listeners see a consistent document.
   if (structural)
   {
@@ -185,6 +227,10 @@ void Session::apply(const DocumentParts& parts)
   if (parts.clips)
   {
     emit clipsChanged();
+  }
+  if (parts.landmarks)
+  {
+    emit landmarksChanged();
   }
   if (parts.pose || parts.rig || parts.tags)
   {

@@ -30,7 +30,8 @@ struct DocumentParts
   std::optional<model::TagSet> tags;
   std::optional<model::ExpressionLibrary> library;
   std::optional<std::vector<model::Clip>> clips;
-  std::optional<model::Expression> pose; // the current primitive values, by name
+  std::optional<model::Expression> pose;     // the current primitive values, by name
+  std::optional<model::Landmarks> landmarks; // the face's (the Landmarks tool)
 
   unsigned mask() const;
 
@@ -65,6 +66,12 @@ struct DocumentParts
     p.pose = std::move(value);
     return p;
   }
+  static DocumentParts ofLandmarks(model::Landmarks value)
+  {
+    DocumentParts p;
+    p.landmarks = std::move(value);
+    return p;
+  }
 };
 
 class Session : public QObject
@@ -94,6 +101,9 @@ public:
 
   // A new document (open, new): the undo history starts afresh.
   void replaceDocument(model::Document document, std::filesystem::path path);
+  // A new document as one undoable edit (File ▸ Rig imported mesh…): undo brings the document
+  // from before back, whole; the file path stays. Views rebuild as for replaceDocument.
+  void swapDocument(model::Document document, const QString& action);
   // Writes the project atomically and marks the document saved. Throws on failure (nothing
   // changes then).
   void saveAs(const std::filesystem::path& path);
@@ -117,6 +127,8 @@ public:
 
   // Applies parts without undo: for the undo commands only.
   void apply(const DocumentParts& parts);
+  // Exchanges the document with `document` without undo: for the undo commands only.
+  void exchangeDocument(model::Document& document);
   DocumentParts capture(unsigned mask) const;
 
 signals:
@@ -129,6 +141,7 @@ signals:
   void libraryChanged();
   void clipsChanged();
   void poseChanged(); // the current pose, or what it acts on (rig, tags)
+  void landmarksChanged();
   void edited();      // last: every part of one edit or undo step is in
   void fileChanged(); // path or saved state
 

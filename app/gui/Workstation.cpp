@@ -73,7 +73,8 @@ std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options
   cli.add_option("--time", options.time, "Put the playhead here (seconds)");
   cli.add_option("--mode", options.mode, "adjust, animation or random")
     ->check(CLI::IsMember({"adjust", "animation", "random"}));
-  cli.add_option("--show", options.show, "Also show: muscles,normals,tags (comma-separated)");
+  cli.add_option("--show", options.show,
+                 "Also show: muscles,normals,tags, and landmarks (the Landmarks tool, placing) (comma-separated)");
   try
   {
     cli.parse(argc, argv);
@@ -101,6 +102,10 @@ void applyStartState(MainWindow& window, const StartOptions& options)
     d.showNormals = options.show.find("normals") != std::string::npos;
     d.showTags = options.show.find("tags") != std::string::npos;
     window.viewport()->setDisplay(d);
+    if (options.show.find("landmarks") != std::string::npos)
+    {
+      window.showLandmarksTool(true);
+    }
   }
   if (!options.clip.empty())
   {

@@ -94,6 +94,7 @@ FaceScene::Impl::Impl(const model::Face& f)
   buildNormals();
   buildTags();
   buildPivots();
+  buildLandmarks();
 }
 
 FaceScene::FaceScene(const model::Face& face)
@@ -109,7 +110,8 @@ void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
 {
   for (vtkActor* actor :
        {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(), impl_->silhouetteActor.Get(),
-        impl_->muscleActor.Get(), impl_->muscleShapeActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get()})
+        impl_->muscleActor.Get(), impl_->muscleShapeActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get(),
+        impl_->landmarkActor.Get(), impl_->currentLandmarkActor.Get()})
   {
     renderer->AddActor(actor);
   }

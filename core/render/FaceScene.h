@@ -77,6 +77,11 @@ public:
   void setPivotHandlesVisible(bool visible);
   static constexpr std::array<model::Pivot, 4> pivotHandles{model::Pivot::JawHinge, model::Pivot::LeftEyelid,
                                                             model::Pivot::RightEyelid, model::Pivot::Neck};
+  // Landmarks drawn as small spheres at `points` (rest-space positions, e.g. the Landmarks tool's
+  // placed ones); the one at `highlighted` (an index into `points`, or -1) larger and in another
+  // colour. Empty points hide them. They are not pickable: a click goes through to the skin.
+  void setLandmarkPoints(const std::vector<Eigen::Vector3f>& points, int highlighted = -1);
+  int landmarkPointsShown() const;
   // The face's bounding-box diagonal (glyphs and handles scale with it).
   double size() const;
   const DisplaySettings& display() const;

@@ -101,6 +101,10 @@ struct FaceScene::Impl
   Ptr<vtkPolyData> pivots = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> pivotActor = Ptr<vtkActor>::New();
   bool pivotsShown = false;
+  Ptr<vtkPolyData> landmarks = Ptr<vtkPolyData>::New(); // FaceScene::setLandmarkPoints
+  Ptr<vtkActor> landmarkActor = Ptr<vtkActor>::New();
+  Ptr<vtkPolyData> currentLandmark = Ptr<vtkPolyData>::New();
+  Ptr<vtkActor> currentLandmarkActor = Ptr<vtkActor>::New();
   double size = 1;        // the face's bounding-box diagonal: glyphs scale with it
   bool mouthOpen = false; // the inside is only drawn when it can be seen
   bool tagsStale = false;
@@ -123,6 +127,7 @@ struct FaceScene::Impl
 
   // Glyphs and handles (SceneGlyphs.cpp).
   void buildPivots();
+  void buildLandmarks();
   void updatePivotData();
   void updateMuscleData();
   void updateMuscleShapeData();

@@ -41,6 +41,50 @@ void FaceScene::Impl::buildPivots()
   pivotActor->SetVisibility(false);
 }
 
+void FaceScene::Impl::buildLandmarks()
+{
+  const auto spheres = [this](vtkPolyData* input, vtkActor* actor, double radius, std::array<double, 3> colour) {
+    auto sphere = Ptr<vtkSphereSource>::New();
+    sphere->SetThetaResolution(12);
+    sphere->SetPhiResolution(8);
+    auto mapper = Ptr<vtkGlyph3DMapper>::New();
+    mapper->SetInputData(input);
+    mapper->SetSourceConnection(sphere->GetOutputPort());
+    mapper->SetScaleFactor(radius * size);
+    mapper->ScalarVisibilityOff();
+    input->SetPoints(Ptr<vtkPoints>::New());
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(colour[0], colour[1], colour[2]);
+    actor->GetProperty()->SetAmbient(0.35);
+    actor->PickableOff();
+    actor->SetVisibility(false);
+  };
+  spheres(landmarks, landmarkActor, 0.012, {0.15, 0.55, 0.95});
+  spheres(currentLandmark, currentLandmarkActor, 0.02, {1.0, 0.85, 0.1});
+}
+
+void FaceScene::setLandmarkPoints(const std::vector<Eigen::Vector3f>& points, int highlighted)
+{
+  auto all = detail::Ptr<vtkPoints>::New();
+  auto current = detail::Ptr<vtkPoints>::New();
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    const Eigen::Vector3f& p = points[i];
+    (static_cast<int>(i) == highlighted ? current : all)->InsertNextPoint(p.x(), p.y(), p.z());
+  }
+  impl_->landmarks->SetPoints(all);
+  impl_->landmarks->Modified();
+  impl_->currentLandmark->SetPoints(current);
+  impl_->currentLandmark->Modified();
+  impl_->landmarkActor->SetVisibility(all->GetNumberOfPoints() > 0);
+  impl_->currentLandmarkActor->SetVisibility(current->GetNumberOfPoints() > 0);
+}
+
+int FaceScene::landmarkPointsShown() const
+{
+  return static_cast<int>(impl_->landmarks->GetNumberOfPoints() + impl_->currentLandmark->GetNumberOfPoints());
+}
+
 void FaceScene::Impl::updatePivotData()
 {
   auto points = Ptr<vtkPoints>::New();
