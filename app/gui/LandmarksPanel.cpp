@@ -5,6 +5,7 @@
 
 #include <QCheckBox>
 #include <QFileDialog>
+#include <QGridLayout>
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QListWidget>
@@ -208,6 +209,7 @@ LandmarksPanel::LandmarksPanel(Session& session, QWidget* parent)
   layout->addLayout(modeRow);
 
   count_ = new QLabel;
+  count_->setWordWrap(true);
   layout->addWidget(count_);
   list_ = new QListWidget;
   list_->setObjectName("landmarkList");
@@ -219,16 +221,17 @@ LandmarksPanel::LandmarksPanel(Session& session, QWidget* parent)
   }
   layout->addWidget(list_, 1);
 
-  auto* buttons = new QHBoxLayout;
+  // Two rows of two: the dock is tabbed with the muscle editor and must not widen it.
+  auto* buttons = new QGridLayout;
   auto* clear = new QPushButton(tr("Clear"));
   clear->setToolTip(tr("Remove the current landmark"));
   auto* clearAllButton = new QPushButton(tr("Clear all"));
   auto* save = new QPushButton(tr("Save…"));
   auto* load = new QPushButton(tr("Load…"));
-  for (QPushButton* b : {clear, clearAllButton, save, load})
-  {
-    buttons->addWidget(b);
-  }
+  buttons->addWidget(clear, 0, 0);
+  buttons->addWidget(clearAllButton, 0, 1);
+  buttons->addWidget(save, 1, 0);
+  buttons->addWidget(load, 1, 1);
   layout->addLayout(buttons);
   status_ = new QLabel;
   status_->setObjectName("landmarkStatus");

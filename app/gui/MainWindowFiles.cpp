@@ -264,11 +264,11 @@ bool MainWindow::rigImportedMesh()
     landmarks = target.landmarks;
     origin = tr("the Landmarks tool");
   }
-  const auto refuse = [this](const QString& why) {
+  const auto refuse = [this](const QString& reason) {
     const QString text =
       tr("Rig imported mesh: %1. Place the landmarks with the Landmarks tool (Tools ▸ Landmarks) and "
          "try again; nothing was changed.")
-        .arg(why);
+        .arg(reason);
     message(text, true);
     if (interactive_)
     {
