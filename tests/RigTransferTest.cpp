@@ -362,11 +362,11 @@ TEST(RigTransfer, AMovedAndScaledHeadGetsTheRigMovedAndScaledAndItsLidsClose)
     std::vector<char> inner(static_cast<size_t>(a.positions.cols()), 0);
     for (const MeshPart& part : face.parts)
     {
-      for (const int t : part.triangles)
+      for (const int triangle : part.triangles)
       {
         for (int k = 0; k < 3; ++k)
         {
-          inner[static_cast<size_t>(face.mesh.triangles()(k, t))] = isInnerPartName(part.name) ? 1 : 0;
+          inner[static_cast<size_t>(face.mesh.triangles()(k, triangle))] = isInnerPartName(part.name) ? 1 : 0;
         }
       }
     }
