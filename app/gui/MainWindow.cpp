@@ -146,7 +146,29 @@ void MainWindow::createDocks()
   connect(analysis_, &AnalysisPanel::message, this, &MainWindow::message);
   connect(analysis_, &AnalysisPanel::residualChanged, viewport_, &FaceViewport::setSkinValues);
   connect(landmarks_, &LandmarksPanel::message, this, &MainWindow::message);
-  connect(landmarks_, &LandmarksPanel::pointsChanged, viewport_, &FaceViewport::setLandmarkPoints);
+  // The landmark spheres are the Landmarks tool's: drawn while its dock is showing, not over the
+  // face the rest of the time (the default head has all 37).
+  struct Spheres
+  {
+    std::vector<Eigen::Vector3f> points;
+    int highlighted = -1;
+    bool shown = false;
+  };
+  const auto spheres = std::make_shared<Spheres>();
+  const auto drawSpheres = [this, spheres] {
+    viewport_->setLandmarkPoints(spheres->shown ? spheres->points : std::vector<Eigen::Vector3f>{},
+                                 spheres->shown ? spheres->highlighted : -1);
+  };
+  connect(landmarks_, &LandmarksPanel::pointsChanged, this,
+          [spheres, drawSpheres](const std::vector<Eigen::Vector3f>& points, int highlighted) {
+            spheres->points = points;
+            spheres->highlighted = highlighted;
+            drawSpheres();
+          });
+  connect(landmarksDock_, &QDockWidget::visibilityChanged, this, [spheres, drawSpheres](bool visible) {
+    spheres->shown = visible;
+    drawSpheres();
+  });
   connect(landmarks_, &LandmarksPanel::placingChanged, viewport_, [this](bool placing) {
     if (placing)
     {
