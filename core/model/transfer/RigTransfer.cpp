@@ -169,12 +169,6 @@ std::vector<int> symmetricSample(const Face& source, const std::vector<int>& out
   return chosen;
 }
 
-Eigen::Vector3f triangleNormal(const Eigen::Matrix3Xf& x, const Eigen::Matrix3Xi& t, int i)
-{
-  const Eigen::Vector3f a = x.col(t(0, i)), b = x.col(t(1, i)), c = x.col(t(2, i));
-  return (b - a).cross(c - a).normalized();
-}
-
 } // namespace
 
 Eigen::Vector3f carriedNormal(const SpaceWarp& warp, const Eigen::Vector3f& p, const Eigen::Vector3f& n)
@@ -262,7 +256,6 @@ Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const 
   const Eigen::Matrix3Xf& x = source.mesh.restPositions();
   const Eigen::Matrix3Xf& normals = source.mesh.restNormals();
   const std::vector<int> samples = symmetricSample(source, sourceOuter, options.samples);
-  const Eigen::Matrix3Xi& targetTriangles = target.mesh.triangles();
   const Eigen::Matrix3Xf& targetX = target.mesh.restPositions();
   // Stiff to supple: the samples' smoothing falls and so does the distance they may pair over.
   static constexpr float smoothing[] = {3e-2f, 1e-2f, 3e-3f, 1e-3f, 5e-4f, 3e-4f};
@@ -281,7 +274,7 @@ Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const 
         return;
       }
       const Eigen::Vector3f n = carriedNormal(warp, p, normals.col(samples[i]));
-      if (n.dot(triangleNormal(targetX, targetTriangles, q.triangle)) < 0.5f)
+      if (n.dot(target.mesh.triangleCross(targetX, q.triangle).normalized()) < 0.5f)
       {
         return;
       }
