@@ -31,6 +31,7 @@ add_executable(mien_model_tests
   RigTest.cpp
   RigTransferTest.cpp
   ConformTest.cpp
+  TargetPartsTest.cpp
   TrigTest.cpp
   WatersFaceTest.cpp
 )

@@ -34,24 +34,25 @@ struct RigOptions
   int samples = model::RigTransferOptions{}.samples;
 };
 
-// The target's landmarks: the file given, the known topology's, or those its project keeps.
-model::Landmarks targetLandmarks(const RigOptions& options, const model::Face& target, std::string& origin)
+// The target's landmarks (with the file's part ranges): the file given, the known topology's, or
+// those its project keeps.
+model::LandmarkFile targetLandmarks(const RigOptions& options, const model::Face& target, std::string& origin)
 {
   if (!options.landmarks.empty())
   {
     origin = options.landmarks;
-    return model::loadLandmarksFile(options.landmarks, target.mesh.vertexCount()).landmarks;
+    return model::loadLandmarksFile(options.landmarks, target.mesh.vertexCount());
   }
   std::string why;
   if (const auto known = model::recogniseTopology(target.mesh, &why))
   {
     origin = "the known topology " + known->topology->name;
-    return known->landmarks;
+    return *known;
   }
   if (!target.landmarks.empty())
   {
     origin = "the project's own landmarks";
-    return target.landmarks;
+    return model::LandmarkFile{target.landmarks, {}, {}, {}};
   }
   throw std::runtime_error(options.target.file + ": a mesh of " + std::to_string(target.mesh.vertexCount()) +
                            " vertices and " + std::to_string(target.mesh.triangleCount()) +
@@ -66,7 +67,7 @@ int runRig(const RigOptions& options)
   model::LoadedProject loaded = options.target.load();
   const model::Face& target = loaded.document.face;
   std::string origin;
-  const model::Landmarks landmarks = targetLandmarks(options, target, origin);
+  const model::LandmarkFile landmarks = targetLandmarks(options, target, origin);
   model::Document source;
   if (options.from.empty())
   {
@@ -86,11 +87,12 @@ int runRig(const RigOptions& options)
   model::RigTransferOptions transfer;
   transfer.refinementRounds = options.rounds;
   transfer.samples = options.samples;
+  transfer.partRanges = landmarks.vertexRanges;
   model::RigTransferReport report;
   model::Document out;
   try
   {
-    out.face = model::transferRig(source.face, target, landmarks, transfer, &report);
+    out.face = model::transferRig(source.face, target, landmarks.landmarks, transfer, &report);
   }
   catch (const std::invalid_argument& e)
   {

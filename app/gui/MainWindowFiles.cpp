@@ -252,11 +252,13 @@ bool MainWindow::rigImportedMesh()
   const model::Face& target = session_.face();
   // The landmarks: the known topology's, else those placed with the Landmarks tool.
   model::Landmarks landmarks;
+  model::RigTransferOptions transfer;
   QString origin;
   std::string why;
   if (const auto known = model::recogniseTopology(target.mesh, &why))
   {
     landmarks = known->landmarks;
+    transfer.partRanges = known->vertexRanges;
     origin = tr("the known topology %1").arg(QString::fromStdString(known->topology->name));
   }
   else
@@ -288,7 +290,7 @@ bool MainWindow::rigImportedMesh()
   model::Document out;
   try
   {
-    out.face = model::transferRig(source.face, target, landmarks, {}, &report);
+    out.face = model::transferRig(source.face, target, landmarks, transfer, &report);
   }
   catch (const std::exception& e)
   {

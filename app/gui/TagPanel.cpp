@@ -4,6 +4,7 @@
 
 #include "gui/Session.h"
 #include "model/document/RigEdits.h"
+#include "model/mesh/MeshGraph.h"
 
 #include <QComboBox>
 #include <QDoubleSpinBox>
@@ -16,34 +17,6 @@
 
 namespace mien::gui
 {
-
-namespace
-{
-
-// Each vertex's neighbours along the triangles' edges, for smoothing a tag.
-std::vector<std::vector<int>> vertexNeighbours(const model::TriangleMesh& mesh)
-{
-  std::vector<std::vector<int>> neighbours(static_cast<size_t>(mesh.vertexCount()));
-  const auto& tris = mesh.triangles();
-  for (int t = 0; t < tris.cols(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      auto& n = neighbours[static_cast<size_t>(tris(c, t))];
-      for (int o = 1; o < 3; ++o)
-      {
-        const int other = tris((c + o) % 3, t);
-        if (std::find(n.begin(), n.end(), other) == n.end())
-        {
-          n.push_back(other);
-        }
-      }
-    }
-  }
-  return neighbours;
-}
-
-} // namespace
 
 TagPanel::TagPanel(Session& session, QWidget* parent)
   : QWidget(parent)
@@ -88,7 +61,7 @@ QString TagPanel::activeTag() const
 void TagPanel::smoothActiveTag()
 {
   const model::Face& face = session_.face();
-  const std::vector<std::vector<int>> neighbours = vertexNeighbours(face.mesh);
+  const std::vector<std::vector<int>> neighbours = model::vertexNeighbours(face.mesh);
   model::TagSet tags = face.tags;
   model::smoothTag(tags, activeTag().toStdString(), neighbours, 2);
   session_.setTags(std::move(tags), tr("Smooth tag %1").arg(activeTag()));

@@ -14,6 +14,7 @@ add_library(mien_model STATIC
   base/Version.cpp
   mesh/FaceImage.cpp
   mesh/Landmarks.cpp
+  mesh/MeshGraph.cpp
   mesh/MeshChecks.cpp
   mesh/SurfaceLocator.cpp
   mesh/TriangleMesh.cpp
@@ -42,8 +43,11 @@ add_library(mien_model STATIC
   pose/RigidTransforms.cpp
   pose/Simd.cpp
   transfer/Conform.cpp
+  transfer/MouthSides.cpp
   transfer/RigTransfer.cpp
   transfer/SpaceWarp.cpp
+  transfer/TagTransfer.cpp
+  transfer/TargetParts.cpp
   document/Document.cpp
   document/RigEdits.cpp
   formats/ObjFile.cpp

@@ -209,11 +209,15 @@ void tagJaw(const HeadBuilder& h, const HeadParameters& p, const std::vector<int
     {
       return 0.0f;
     }
-    // Narrow at the lips (the corners stay put), as wide as the jaw lower down; wide fall-offs
-    // so that opening the jaw stretches the skin rather than shearing it.
-    const float reach = h.mouthHalfWidth_ * 0.72f + (44.0f * p.jawWidth - h.mouthHalfWidth_ * 0.72f) *
-                                                      smoothstep(h.mouthY_, h.mouthY_ - 40.0f, u.y());
-    const float lateral = smoothstep(reach + 9.0f, reach - 16.0f, std::fabs(u.x()));
+    // At the lips the whole lower lip goes with the jaw and the corners half way (a real jaw
+    // opens the mouth into an oval; a lip held still towards the corners tears it into a V), as
+    // wide as the jaw lower down; wide fall-offs so that opening the jaw stretches the skin
+    // rather than shearing it.
+    const float m = h.mouthHalfWidth_;
+    const float down = smoothstep(h.mouthY_, h.mouthY_ - 40.0f, u.y());
+    const float outer = 1.25f * m + (44.0f * p.jawWidth + 9.0f - 1.25f * m) * down;
+    const float inner = 0.55f * m + (44.0f * p.jawWidth - 16.0f - 0.55f * m) * down;
+    const float lateral = smoothstep(outer, inner, std::fabs(u.x()));
     const float front = smoothstep(-35.0f, 55.0f, u.z());
     const float throat = smoothstep(-170.0f, h.chinY_ - 2.0f, u.y());
     return lateral * front * throat;

@@ -1,5 +1,6 @@
 #include "model/transfer/Conform.h"
 
+#include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/transfer/RigTransfer.h"
 
@@ -41,26 +42,6 @@ TriangleMesh throughPoints(const Landmarks& landmarks)
     t.col(i) = Eigen::Vector3i(0, static_cast<int>(i) + 1, static_cast<int>(i) + 2);
   }
   return TriangleMesh(std::move(x), std::move(t));
-}
-
-std::vector<std::vector<int>> neighbours(const TriangleMesh& mesh)
-{
-  std::vector<std::vector<int>> around(static_cast<size_t>(mesh.vertexCount()));
-  for (int t = 0; t < mesh.triangleCount(); ++t)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      const int a = mesh.triangles()(k, t), b = mesh.triangles()((k + 1) % 3, t);
-      around[static_cast<size_t>(a)].push_back(b);
-      around[static_cast<size_t>(b)].push_back(a);
-    }
-  }
-  for (auto& list : around)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return around;
 }
 
 } // namespace
@@ -276,7 +257,7 @@ Face conformHead(const Face& head, const Landmarks& landmarks, const Face* scan,
         confidence[static_cast<size_t>(l.vertex)] = 1.0f;
       }
     }
-    const std::vector<std::vector<int>> around = neighbours(head.mesh);
+    const std::vector<std::vector<int>> around = vertexNeighbours(head.mesh);
     std::vector<Eigen::Vector3f> blended(static_cast<size_t>(n), Eigen::Vector3f::Zero());
     for (int v = 0; v < n; ++v)
     {

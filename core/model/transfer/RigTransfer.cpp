@@ -1,6 +1,9 @@
 #include "model/transfer/RigTransfer.h"
 
+#include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
+#include "model/transfer/TagTransfer.h"
+#include "model/transfer/TargetParts.h"
 
 #include <Eigen/LU>
 #include <tbb/parallel_for.h>
@@ -326,76 +329,6 @@ Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const 
   return {byLandmarks, warp};
 }
 
-// Per-vertex weights of a tag (0 where it has none).
-std::vector<float> denseWeights(const Tag& tag, int vertexCount)
-{
-  std::vector<float> dense(static_cast<size_t>(vertexCount), 0.0f);
-  for (size_t i = 0; i < tag.vertices.size(); ++i)
-  {
-    dense[static_cast<size_t>(tag.vertices[i])] = tag.weights[i];
-  }
-  return dense;
-}
-
-// Vertex neighbours from the triangles.
-std::vector<std::vector<int>> neighbours(const TriangleMesh& mesh)
-{
-  std::vector<std::vector<int>> result(static_cast<size_t>(mesh.vertexCount()));
-  const Eigen::Matrix3Xi& t = mesh.triangles();
-  for (Eigen::Index i = 0; i < t.cols(); ++i)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      result[static_cast<size_t>(t(k, i))].push_back(t((k + 1) % 3, i));
-      result[static_cast<size_t>(t(k, i))].push_back(t((k + 2) % 3, i));
-    }
-  }
-  for (auto& list : result)
-  {
-    std::sort(list.begin(), list.end());
-    list.erase(std::unique(list.begin(), list.end()), list.end());
-  }
-  return result;
-}
-
-// Connected pieces of a part's triangles, as lists of vertices.
-std::vector<std::vector<int>> pieces(const TriangleMesh& mesh, const std::vector<int>& triangles)
-{
-  std::vector<int> parent(static_cast<size_t>(mesh.vertexCount()));
-  std::iota(parent.begin(), parent.end(), 0);
-  const auto root = [&](int v) {
-    while (parent[static_cast<size_t>(v)] != v)
-    {
-      parent[static_cast<size_t>(v)] = parent[static_cast<size_t>(parent[static_cast<size_t>(v)])];
-      v = parent[static_cast<size_t>(v)];
-    }
-    return v;
-  };
-  for (const int t : triangles)
-  {
-    for (int k = 1; k < 3; ++k)
-    {
-      parent[static_cast<size_t>(root(mesh.triangles()(k, t)))] = root(mesh.triangles()(0, t));
-    }
-  }
-  std::unordered_map<int, std::vector<int>> byRoot;
-  const std::vector<char> on = verticesOf(mesh, triangles);
-  for (int v = 0; v < mesh.vertexCount(); ++v)
-  {
-    if (on[static_cast<size_t>(v)])
-    {
-      byRoot[root(v)].push_back(v);
-    }
-  }
-  std::vector<std::vector<int>> result;
-  for (auto& [r, list] : byRoot)
-  {
-    result.push_back(std::move(list));
-  }
-  std::sort(result.begin(), result.end());
-  return result;
-}
-
 } // namespace
 
 bool isInnerPartName(const std::string& name)
@@ -523,9 +456,11 @@ std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Fac
   return notes;
 }
 
-Face transferRig(const Face& source, const Face& target, const Landmarks& targetLandmarks,
+Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks& targetLandmarks,
                  const RigTransferOptions& options, RigTransferReport* reportOut)
 {
+  Face target = targetAsGiven;
+  std::vector<std::string> partNotes = carvePartRanges(target, options.partRanges);
   if (const auto fault = landmarkFault(source.landmarks, source.mesh, "the source face's landmarks"))
   {
     throw std::invalid_argument(*fault);
@@ -535,6 +470,7 @@ Face transferRig(const Face& source, const Face& target, const Landmarks& target
     throw std::invalid_argument(*fault);
   }
   RigTransferReport report;
+  report.notes = std::move(partNotes);
   const LandmarkPairs pairs =
     pairLandmarks(source.landmarks, source.mesh.restPositions(), targetLandmarks, target.mesh.restPositions());
   report.landmarkPairs = static_cast<int>(pairs.names.size());
@@ -580,177 +516,23 @@ Face transferRig(const Face& source, const Face& target, const Landmarks& target
   {
     report.notes.push_back(std::move(note));
   }
+  // The target's own eyeballs, where it has them, turn with the gaze instead of Mien's.
+  const float eyeReach = 0.5f * (out.rig.leftEyeCentre - out.rig.rightEyeCentre).norm();
+  for (std::string& note : adoptEyeballParts(out, eyeReach))
+  {
+    report.notes.push_back(std::move(note));
+  }
   const Rig& rig = out.rig;
   const float targetSize = (pairs.to.rowwise().maxCoeff() - pairs.to.rowwise().minCoeff()).norm();
 
   // Tags: each target vertex of the outer skin reads the warped source skin where it lands.
-  const Eigen::Matrix3Xf warped = warps.surface.apply(source.mesh.restPositions());
-  const SurfaceLocator warpedSurface = locatorOf(warped, source.mesh.triangles(), sourceOuter);
-  const int n = target.mesh.vertexCount();
-  const std::vector<char> targetOuterVertex = verticesOf(target.mesh, targetOuter);
-  std::vector<SurfacePoint> landing(static_cast<size_t>(n));
-  const Eigen::Matrix3Xf& tx = target.mesh.restPositions();
-  tbb::parallel_for(0, n, [&](int v) {
-    if (targetOuterVertex[static_cast<size_t>(v)])
-    {
-      // On a triangle facing the same way, so that each lip reads its own lip's weights.
-      SurfacePoint q = warpedSurface.closestFacing(tx.col(v), target.mesh.restNormals().col(v), 0.0f);
-      landing[static_cast<size_t>(v)] = q.triangle >= 0 ? q : warpedSurface.closest(tx.col(v));
-    }
-  });
-  const std::vector<std::vector<int>> around = neighbours(target.mesh);
-  // How far a vertex may be from the warped source before its weight is smoothed: its own edges.
-  std::vector<float> blend(static_cast<size_t>(n), 0.0f);
-  for (int v = 0; v < n; ++v)
-  {
-    if (!targetOuterVertex[static_cast<size_t>(v)] || around[static_cast<size_t>(v)].empty())
-    {
-      continue;
-    }
-    float edge = 0.0f;
-    for (const int u : around[static_cast<size_t>(v)])
-    {
-      edge += (tx.col(u) - tx.col(v)).norm();
-    }
-    edge /= static_cast<float>(around[static_cast<size_t>(v)].size());
-    blend[static_cast<size_t>(v)] =
-      edge > 0 ? std::clamp(landing[static_cast<size_t>(v)].distance / edge, 0.0f, 1.0f) : 0.0f;
-  }
-  // The mouth line and the up direction on the target, for the parts inside the mouth.
-  const auto at = [&](const char* name) { return landmarkPosition(*targetLandmarks.find(name), tx); };
-  const Eigen::Vector3f mouthCentre = 0.5f * (at("upper_lip_inner") + at("lower_lip_inner"));
   const Eigen::Vector3f up =
     warp.direction(source.landmarks.find("nose_tip")
                      ? landmarkPosition(*source.landmarks.find("nose_tip"), source.mesh.restPositions())
                      : Eigen::Vector3f::Zero(),
                    Eigen::Vector3f::UnitY());
-  out.tags = TagSet();
-  for (const Tag& tag : source.tags.tags())
-  {
-    const std::vector<float> src = denseWeights(tag, source.mesh.vertexCount());
-    std::vector<float> w(static_cast<size_t>(n), 0.0f);
-    for (int v = 0; v < n; ++v)
-    {
-      const SurfacePoint& q = landing[static_cast<size_t>(v)];
-      if (q.triangle >= 0)
-      {
-        const auto tri = source.mesh.triangles().col(q.triangle);
-        // Where the target goes on past the source (a bust below the default head's neck), the
-        // source says nothing: the weight fades out with the distance, from 2% to 5% of the size.
-        const float near = 0.02f * targetSize, far = 0.05f * targetSize;
-        const float trust = std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f);
-        w[static_cast<size_t>(v)] = trust * (q.barycentric.x() * src[static_cast<size_t>(tri[0])] +
-                                             q.barycentric.y() * src[static_cast<size_t>(tri[1])] +
-                                             q.barycentric.z() * src[static_cast<size_t>(tri[2])]);
-      }
-    }
-    // Smoothed where the target lands off the source: two passes of blending towards the neighbours.
-    for (int pass = 0; pass < 2; ++pass)
-    {
-      std::vector<float> next = w;
-      for (int v = 0; v < n; ++v)
-      {
-        const float b = blend[static_cast<size_t>(v)];
-        if (b <= 0.0f)
-        {
-          continue;
-        }
-        float sum = 0.0f;
-        int count = 0;
-        for (const int u : around[static_cast<size_t>(v)])
-        {
-          if (targetOuterVertex[static_cast<size_t>(u)])
-          {
-            sum += w[static_cast<size_t>(u)];
-            ++count;
-          }
-        }
-        if (count > 0)
-        {
-          next[static_cast<size_t>(v)] =
-            (1.0f - 0.5f * b) * w[static_cast<size_t>(v)] + 0.5f * b * sum / static_cast<float>(count);
-        }
-      }
-      w = std::move(next);
-    }
-    // The parts inside: the jaw takes the pieces below the mouth line (lower teeth and gums, the
-    // tongue) whole, and nothing above it; no other tag takes an inner part.
-    if (tag.name == rig.jaw.tag)
-    {
-      for (const MeshPart& part : target.parts)
-      {
-        const std::string name = lower(part.name);
-        if (!isInnerPartName(part.name) || !contains(name, {"teeth", "tooth", "gum", "tongue", "mouth", "socket"}) ||
-            contains(name, {"eye"}))
-        {
-          continue;
-        }
-        int taken = 0, left = 0, split = 0;
-        const std::vector<std::vector<int>> all = pieces(target.mesh, part.triangles);
-        const auto heightOf = [&](const std::vector<int>& piece) {
-          float sum = 0.0f;
-          for (const int v : piece)
-          {
-            sum += (tx.col(v) - mouthCentre).dot(up);
-          }
-          return sum / static_cast<float>(piece.size());
-        };
-        // Teeth come in two rows: split them at the widest gap between the pieces' heights (the
-        // lips' meeting line need not lie between the rows), else at the mouth line.
-        float rowSplit = 0.0f;
-        if (contains(name, {"teeth", "tooth"}) && all.size() >= 2)
-        {
-          std::vector<float> heights;
-          for (const auto& piece : all)
-          {
-            heights.push_back(heightOf(piece));
-          }
-          std::sort(heights.begin(), heights.end());
-          size_t widest = 0;
-          for (size_t i = 1; i + 1 < heights.size(); ++i)
-          {
-            widest = heights[i + 1] - heights[i] > heights[widest + 1] - heights[widest] ? i : widest;
-          }
-          rowSplit = 0.5f * (heights[widest] + heights[widest + 1]);
-        }
-        for (const std::vector<int>& piece : all)
-        {
-          const bool below = heightOf(piece) < rowSplit;
-          // A piece on both sides of the mouth line (a mouth socket round the whole mouth, gums and
-          // tongue in one) goes by each vertex's own height; a tooth goes whole.
-          float lo = 3.4e38f, hi = -3.4e38f;
-          for (const int v : piece)
-          {
-            const float h = (tx.col(v) - mouthCentre).dot(up);
-            lo = std::min(lo, h);
-            hi = std::max(hi, h);
-          }
-          const bool straddles =
-            !contains(name, {"teeth", "tooth"}) && lo < -0.25f * (hi - lo) && hi > 0.25f * (hi - lo);
-          for (const int v : piece)
-          {
-            const float h = (tx.col(v) - mouthCentre).dot(up);
-            w[static_cast<size_t>(v)] = straddles ? (h < 0.0f ? 1.0f : 0.0f) : (below ? 1.0f : 0.0f);
-          }
-          (straddles ? split : below ? taken : left) += 1;
-        }
-        report.notes.push_back("jaw tag: part " + part.name + ": " + std::to_string(taken) +
-                               " pieces below the mouth line go with the jaw, " + std::to_string(left) +
-                               " above stay, " + std::to_string(split) + " across it are split at it");
-      }
-    }
-    Tag carried;
-    carried.name = tag.name;
-    for (int v = 0; v < n; ++v)
-    {
-      if (w[static_cast<size_t>(v)] > 1e-4f)
-      {
-        carried.vertices.push_back(v);
-        carried.weights.push_back(std::min(1.0f, w[static_cast<size_t>(v)]));
-      }
-    }
-    out.tags.set(std::move(carried));
-  }
+  out.tags = carryTags(source, warps.surface.apply(source.mesh.restPositions()), target, targetLandmarks,
+                       {up, targetSize, rig.jaw.tag}, report.notes);
   report.warp = warps.surface;
   if (reportOut)
   {

@@ -14,6 +14,7 @@
 #include "model/mesh/SurfaceLocator.h"
 #include "model/rig/Face.h"
 #include "model/transfer/SpaceWarp.h"
+#include "model/transfer/TargetParts.h"
 
 #include <string>
 #include <vector>
@@ -25,6 +26,9 @@ struct RigTransferOptions
 {
   int refinementRounds = 4; // closest-point rounds after the landmark warp (0: landmarks only)
   int samples = 600;        // source skin vertices paired with the target's surface each round
+  // Parts the target's materials do not separate, by vertex range (a known topology's file gives
+  // them: ICT-FaceKit's mouth and eye sockets); carvePartRanges says which are used.
+  std::vector<PartRange> partRanges;
 };
 
 struct RigTransferReport

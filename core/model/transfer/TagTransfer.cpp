@@ -1,0 +1,276 @@
+#include "model/transfer/TagTransfer.h"
+
+#include "model/base/Strings.h"
+#include "model/mesh/MeshGraph.h"
+#include "model/mesh/SurfaceLocator.h"
+#include "model/transfer/MouthSides.h"
+#include "model/transfer/RigTransfer.h"
+
+#include <tbb/parallel_for.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace mien::model
+{
+
+namespace
+{
+
+// Per-vertex weights of a tag (0 where it has none).
+std::vector<float> denseWeights(const Tag& tag, int vertexCount)
+{
+  std::vector<float> dense(static_cast<size_t>(vertexCount), 0.0f);
+  for (size_t i = 0; i < tag.vertices.size(); ++i)
+  {
+    dense[static_cast<size_t>(tag.vertices[i])] = tag.weights[i];
+  }
+  return dense;
+}
+
+// Height above the mouth line, along `up`.
+struct MouthFrame
+{
+  Eigen::Vector3f centre;
+  Eigen::Vector3f up;
+  float operator()(const Eigen::Vector3f& p) const { return (p - centre).dot(up); }
+};
+
+float meanHeight(const std::vector<int>& piece, const Eigen::Matrix3Xf& x, const MouthFrame& height)
+{
+  float sum = 0.0f;
+  for (const int v : piece)
+  {
+    sum += height(x.col(v));
+  }
+  return sum / static_cast<float>(piece.size());
+}
+
+bool isMouthPart(const MeshPart& part)
+{
+  const std::string name = toLower(part.name);
+  return isInnerPartName(part.name) && containsAny(name, {"teeth", "tooth", "gum", "tongue", "mouth", "socket"}) &&
+         !containsAny(name, {"eye"});
+}
+
+bool isTeethPart(const MeshPart& part)
+{
+  return containsAny(toLower(part.name), {"teeth", "tooth"});
+}
+
+// Where the jaw's rows part: teeth come in two rows, split at the widest gap between their
+// pieces' heights (the lips' meeting line need not lie between the rows); the mouth line (0)
+// without teeth.
+float rowSplit(const Face& target, const MouthFrame& height)
+{
+  std::vector<float> heights;
+  for (const MeshPart& part : target.parts)
+  {
+    if (isMouthPart(part) && isTeethPart(part))
+    {
+      for (const auto& piece : connectedPieces(target.mesh, part.triangles))
+      {
+        heights.push_back(meanHeight(piece, target.mesh.restPositions(), height));
+      }
+    }
+  }
+  if (heights.size() < 2)
+  {
+    return 0.0f;
+  }
+  std::sort(heights.begin(), heights.end());
+  size_t widest = 0;
+  for (size_t i = 1; i + 1 < heights.size(); ++i)
+  {
+    widest = heights[i + 1] - heights[i] > heights[widest + 1] - heights[widest] ? i : widest;
+  }
+  return 0.5f * (heights[widest] + heights[widest + 1]);
+}
+
+// The parts inside the mouth in the jaw's weights `w`: each tooth below the rows' split goes with
+// the jaw whole, each above stays; a piece on both sides (a mouth socket round the whole mouth,
+// gums and tongue in one) goes by each vertex's own height, eased over a tenth of the piece's
+// height so that its triangles stretch instead of tearing at the split.
+void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const Eigen::Vector3f& up,
+                   std::vector<float>& w, std::vector<std::string>& notes)
+{
+  const Eigen::Matrix3Xf& x = target.mesh.restPositions();
+  const MouthFrame height{mouthCentre, up};
+  const float split = rowSplit(target, height);
+  for (const MeshPart& part : target.parts)
+  {
+    if (!isMouthPart(part))
+    {
+      continue;
+    }
+    int taken = 0, left = 0, across = 0;
+    for (const std::vector<int>& piece : connectedPieces(target.mesh, part.triangles))
+    {
+      float lo = 3.4e38f, hi = -3.4e38f;
+      for (const int v : piece)
+      {
+        lo = std::min(lo, height(x.col(v)) - split);
+        hi = std::max(hi, height(x.col(v)) - split);
+      }
+      const bool straddles = !isTeethPart(part) && lo < -0.25f * (hi - lo) && hi > 0.25f * (hi - lo);
+      const bool below = meanHeight(piece, x, height) < split;
+      const float band = 0.05f * (hi - lo);
+      for (const int v : piece)
+      {
+        const float t = std::clamp((band - (height(x.col(v)) - split)) / (2.0f * band), 0.0f, 1.0f);
+        w[static_cast<size_t>(v)] = straddles ? t * t * (3.0f - 2.0f * t) : (below ? 1.0f : 0.0f);
+      }
+      (straddles ? across : below ? taken : left) += 1;
+    }
+    notes.push_back("jaw tag: part " + part.name + ": " + std::to_string(taken) + " pieces below the rows' split " +
+                    "go with the jaw, " + std::to_string(left) + " above stay, " + std::to_string(across) +
+                    " across it are eased across it");
+  }
+}
+
+} // namespace
+
+TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const Face& target,
+                 const Landmarks& targetLandmarks, const TagCarryFrame& frame, std::vector<std::string>& notes)
+{
+  const std::vector<int> sourceOuter = outerTriangles(source);
+  const std::vector<int> targetOuter = outerTriangles(target);
+  const SurfaceLocator warpedSurface = locatorOf(warpedSource, source.mesh.triangles(), sourceOuter);
+  const int n = target.mesh.vertexCount();
+  const std::vector<char> targetOuterVertex = verticesOf(target.mesh, targetOuter);
+  const std::vector<std::vector<int>> around = vertexNeighbours(target.mesh);
+  // Near the mouth each lip reads only its own lip on the source (MouthSides.h says why).
+  const std::vector<MouthSide> targetSides = mouthSides(target.mesh, targetOuterVertex, around, targetLandmarks);
+  const std::vector<MouthSide> sourceSides =
+    mouthSides(source.mesh, verticesOf(source.mesh, sourceOuter), vertexNeighbours(source.mesh), source.landmarks);
+  std::vector<int> upperIds, lowerIds;
+  for (const int t : sourceOuter)
+  {
+    int upper = 0, lower = 0;
+    for (int k = 0; k < 3; ++k)
+    {
+      const MouthSide side = sourceSides[static_cast<size_t>(source.mesh.triangles()(k, t))];
+      upper += side == MouthSide::Upper;
+      lower += side == MouthSide::Lower;
+    }
+    if (upper >= 2)
+    {
+      upperIds.push_back(t);
+    }
+    else if (lower >= 2)
+    {
+      lowerIds.push_back(t);
+    }
+  }
+  const SurfaceLocator upperLip = locatorOf(warpedSource, source.mesh.triangles(), upperIds);
+  const SurfaceLocator lowerLip = locatorOf(warpedSource, source.mesh.triangles(), lowerIds);
+  int sided = 0;
+  std::vector<SurfacePoint> landing(static_cast<size_t>(n));
+  const Eigen::Matrix3Xf& tx = target.mesh.restPositions();
+  tbb::parallel_for(0, n, [&](int v) {
+    if (!targetOuterVertex[static_cast<size_t>(v)])
+    {
+      return;
+    }
+    const MouthSide side = targetSides[static_cast<size_t>(v)];
+    const SurfaceLocator& where = side == MouthSide::Upper && !upperIds.empty()   ? upperLip
+                                  : side == MouthSide::Lower && !lowerIds.empty() ? lowerLip
+                                                                                  : warpedSurface;
+    // On a triangle facing the same way, so that each lip reads its own lip's weights.
+    SurfacePoint q = where.closestFacing(tx.col(v), target.mesh.restNormals().col(v), 0.0f);
+    landing[static_cast<size_t>(v)] = q.triangle >= 0 ? q : where.closest(tx.col(v));
+  });
+  for (const MouthSide side : targetSides)
+  {
+    sided += side != MouthSide::Neither;
+  }
+  // How far a vertex may be from the warped source before its weight is smoothed: its own edges.
+  std::vector<float> blend(static_cast<size_t>(n), 0.0f);
+  for (int v = 0; v < n; ++v)
+  {
+    if (!targetOuterVertex[static_cast<size_t>(v)] || around[static_cast<size_t>(v)].empty())
+    {
+      continue;
+    }
+    float edge = 0.0f;
+    for (const int u : around[static_cast<size_t>(v)])
+    {
+      edge += (tx.col(u) - tx.col(v)).norm();
+    }
+    edge /= static_cast<float>(around[static_cast<size_t>(v)].size());
+    blend[static_cast<size_t>(v)] =
+      edge > 0 ? std::clamp(landing[static_cast<size_t>(v)].distance / edge, 0.0f, 1.0f) : 0.0f;
+  }
+  // The mouth line and the up direction on the target, for the parts inside the mouth.
+  const auto at = [&](const char* name) { return landmarkPosition(*targetLandmarks.find(name), tx); };
+  const Eigen::Vector3f mouthCentre = 0.5f * (at("upper_lip_inner") + at("lower_lip_inner"));
+  TagSet tags;
+  for (const Tag& tag : source.tags.tags())
+  {
+    const std::vector<float> src = denseWeights(tag, source.mesh.vertexCount());
+    std::vector<float> w(static_cast<size_t>(n), 0.0f);
+    for (int v = 0; v < n; ++v)
+    {
+      const SurfacePoint& q = landing[static_cast<size_t>(v)];
+      if (q.triangle >= 0)
+      {
+        const auto tri = source.mesh.triangles().col(q.triangle);
+        // Where the target goes on past the source (a bust below the default head's neck), the
+        // source says nothing: the weight fades out with the distance, from 2% to 5% of the size.
+        const float near = 0.02f * frame.targetSize, far = 0.05f * frame.targetSize;
+        const float trust = std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f);
+        w[static_cast<size_t>(v)] = trust * (q.barycentric.x() * src[static_cast<size_t>(tri[0])] +
+                                             q.barycentric.y() * src[static_cast<size_t>(tri[1])] +
+                                             q.barycentric.z() * src[static_cast<size_t>(tri[2])]);
+      }
+    }
+    // Smoothed where the target lands off the source: two passes of blending towards the neighbours.
+    for (int pass = 0; pass < 2; ++pass)
+    {
+      std::vector<float> next = w;
+      for (int v = 0; v < n; ++v)
+      {
+        const float b = blend[static_cast<size_t>(v)];
+        if (b <= 0.0f)
+        {
+          continue;
+        }
+        float sum = 0.0f;
+        int count = 0;
+        for (const int u : around[static_cast<size_t>(v)])
+        {
+          if (targetOuterVertex[static_cast<size_t>(u)])
+          {
+            sum += w[static_cast<size_t>(u)];
+            ++count;
+          }
+        }
+        if (count > 0)
+        {
+          next[static_cast<size_t>(v)] =
+            (1.0f - 0.5f * b) * w[static_cast<size_t>(v)] + 0.5f * b * sum / static_cast<float>(count);
+        }
+      }
+      w = std::move(next);
+    }
+    if (tag.name == frame.jawTag)
+    {
+      jawInnerParts(target, mouthCentre, frame.up, w, notes);
+    }
+    Tag carried;
+    carried.name = tag.name;
+    for (int v = 0; v < n; ++v)
+    {
+      if (w[static_cast<size_t>(v)] > 1e-4f)
+      {
+        carried.vertices.push_back(v);
+        carried.weights.push_back(std::min(1.0f, w[static_cast<size_t>(v)]));
+      }
+    }
+    tags.set(std::move(carried));
+  }
+  notes.push_back("tags: " + std::to_string(sided) + " vertices near the mouth read their own lip on the source");
+  return tags;
+}
+
+} // namespace mien::model

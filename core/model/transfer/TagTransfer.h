@@ -1,0 +1,32 @@
+#pragma once
+// The tags of a rigged face read across onto another mesh, for the rig transfer: each vertex of
+// the target's outer skin takes the weight of the warped source skin where it lands (on a triangle
+// facing its way; near the mouth on its own lip, MouthSides.h), fading out where the target goes
+// on past the source and smoothed where it lands far from it. Inside the mouth the jaw's tag takes
+// the lower row of teeth, the tongue and the lower gums, and nothing above; no other tag takes an
+// inner part.
+
+#include "model/mesh/Landmarks.h"
+#include "model/rig/Face.h"
+
+#include <Eigen/Core>
+
+#include <string>
+#include <vector>
+
+namespace mien::model
+{
+
+struct TagCarryFrame
+{
+  Eigen::Vector3f up = Eigen::Vector3f::UnitY(); // the target's up, for what lies above the mouth
+  float targetSize = 1.0f;                       // the extent of the target's landmarks
+  std::string jawTag = "jaw";
+};
+
+// `warpedSource` is the source's rest skin after the warp (one column per source vertex).
+// Appends what it decided about the inner parts to `notes`.
+TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const Face& target,
+                 const Landmarks& targetLandmarks, const TagCarryFrame& frame, std::vector<std::string>& notes);
+
+} // namespace mien::model

@@ -1,0 +1,301 @@
+// The mesh graph (neighbours, pieces, distances over the surface), the lips told apart over the
+// surface, and what the rig transfer makes of a target's own parts: the part ranges a known
+// topology gives and its own eyeballs (model/mesh/MeshGraph.h, model/transfer/MouthSides.h,
+// model/transfer/TargetParts.h).
+
+#include "model/transfer/TargetParts.h"
+#include "model/formats/ObjFile.h"
+#include "model/generator/HeadGenerator.h"
+#include "model/generator/KnownTopologies.h"
+#include "model/mesh/MeshGraph.h"
+#include "model/transfer/MouthSides.h"
+#include "model/transfer/RigTransfer.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+#include <numeric>
+
+namespace mien::model
+{
+namespace
+{
+
+namespace fs = std::filesystem;
+
+// A strip of n x 2 vertices (squares of side 1 split into two triangles), optionally with the
+// squares from `gapFrom` to `gapTo` left out.
+TriangleMesh strip(int n, int gapFrom = -1, int gapTo = -1)
+{
+  Eigen::Matrix3Xf x(3, 2 * n);
+  for (int i = 0; i < n; ++i)
+  {
+    x.col(2 * i) = Eigen::Vector3f(static_cast<float>(i), 0, 0);
+    x.col(2 * i + 1) = Eigen::Vector3f(static_cast<float>(i), 1, 0);
+  }
+  std::vector<Eigen::Vector3i> tris;
+  for (int i = 0; i + 1 < n; ++i)
+  {
+    if (i >= gapFrom && i < gapTo)
+    {
+      continue;
+    }
+    tris.emplace_back(2 * i, 2 * i + 2, 2 * i + 3);
+    tris.emplace_back(2 * i, 2 * i + 3, 2 * i + 1);
+  }
+  Eigen::Matrix3Xi t(3, static_cast<Eigen::Index>(tris.size()));
+  for (size_t i = 0; i < tris.size(); ++i)
+  {
+    t.col(static_cast<Eigen::Index>(i)) = tris[i];
+  }
+  return TriangleMesh(std::move(x), std::move(t));
+}
+
+TEST(MeshGraph, NeighboursPiecesAndDistancesAlongTheEdges)
+{
+  const TriangleMesh mesh = strip(5);
+  const auto around = vertexNeighbours(mesh);
+  EXPECT_EQ(around[0], (std::vector<int>{1, 2, 3}));
+  EXPECT_EQ(around[9], (std::vector<int>{6, 7, 8}));
+  // From vertex 0 along the bottom edge: 1 per square; to the far top corner, the diagonals.
+  const std::vector<float> d = edgeDistances(mesh, around, {0});
+  EXPECT_FLOAT_EQ(d[8], 4.0f);
+  EXPECT_NEAR(d[9], 3.0f + std::numbers::sqrt2_v<float>, 1e-5f);
+  EXPECT_FLOAT_EQ(d[1], 1.0f);
+  // Bounded: nothing past the limit is reached; a wall of disallowed vertices stops the paths.
+  const std::vector<float> near = edgeDistances(mesh, around, {0}, {}, 2.5f);
+  EXPECT_TRUE(std::isinf(near[8]));
+  EXPECT_FLOAT_EQ(near[4], 2.0f);
+  std::vector<char> allowed(10, 1);
+  allowed[4] = allowed[5] = 0;
+  EXPECT_TRUE(std::isinf(edgeDistances(mesh, around, {0}, allowed)[6]));
+  // A gap in the triangles makes two pieces, and no path crosses it.
+  const TriangleMesh cut = strip(6, 2, 3);
+  std::vector<int> all(static_cast<size_t>(cut.triangleCount()));
+  std::iota(all.begin(), all.end(), 0);
+  const auto pieces = connectedPieces(cut, all);
+  ASSERT_EQ(pieces.size(), 2u);
+  EXPECT_EQ(pieces[0], (std::vector<int>{0, 1, 2, 3, 4, 5}));
+  EXPECT_TRUE(std::isinf(edgeDistances(cut, vertexNeighbours(cut), {0})[11]));
+}
+
+TEST(TargetParts, ASphereFitFindsTheCentreAndRadiusAndRefusesAPlane)
+{
+  std::vector<Eigen::Vector3f> points;
+  const Eigen::Vector3f centre(3.0f, -2.0f, 7.5f);
+  for (int i = 0; i < 40; ++i)
+  {
+    const float a = 0.37f * static_cast<float>(i), b = 0.11f * static_cast<float>(i) - 2.0f;
+    points.push_back(centre +
+                     1.25f * Eigen::Vector3f(std::cos(a) * std::cos(b), std::sin(b), std::sin(a) * std::cos(b)));
+  }
+  const auto [c, r] = fitSphere(points);
+  EXPECT_LT((c - centre).norm(), 1e-4f);
+  EXPECT_NEAR(r, 1.25f, 1e-4f);
+  for (Eigen::Vector3f& p : points)
+  {
+    p.z() = 0.0f;
+  }
+  EXPECT_EQ(fitSphere(points).second, 0.0f);
+  EXPECT_EQ(fitSphere({Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX()}).second, 0.0f);
+}
+
+// A UV sphere's vertices and triangles appended to `x` and `tris`.
+void addSphere(const Eigen::Vector3f& centre, float radius, std::vector<Eigen::Vector3f>& x,
+               std::vector<Eigen::Vector3i>& tris)
+{
+  const int rings = 8, segments = 12, first = static_cast<int>(x.size());
+  for (int i = 0; i <= rings; ++i)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      const float a = std::numbers::pi_v<float> * static_cast<float>(i) / rings;
+      const float b = 2.0f * std::numbers::pi_v<float> * static_cast<float>(j) / segments;
+      x.push_back(centre + radius * Eigen::Vector3f(std::sin(a) * std::cos(b), std::cos(a), std::sin(a) * std::sin(b)));
+    }
+  }
+  for (int i = 0; i < rings; ++i)
+  {
+    for (int j = 0; j < segments; ++j)
+    {
+      const int a = first + i * segments + j, b = first + i * segments + (j + 1) % segments;
+      tris.emplace_back(a, a + segments, b + segments);
+      tris.emplace_back(a, b + segments, b);
+    }
+  }
+}
+
+TEST(TargetParts, TheTargetsOwnEyeballsBecomeTheRigsEyes)
+{
+  std::vector<Eigen::Vector3f> points;
+  std::vector<Eigen::Vector3i> tris;
+  const Eigen::Vector3f left(3.1f, 3.6f, 8.0f), right(-3.1f, 3.6f, 8.0f);
+  addSphere(Eigen::Vector3f(0, 0, 0), 8.0f, points, tris); // the head
+  const int skinTriangles = static_cast<int>(tris.size());
+  addSphere(left, 1.2f, points, tris);
+  addSphere(right, 1.2f, points, tris);
+  Eigen::Matrix3Xf x(3, static_cast<Eigen::Index>(points.size()));
+  Eigen::Matrix3Xi t(3, static_cast<Eigen::Index>(tris.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    x.col(static_cast<Eigen::Index>(i)) = points[i];
+  }
+  for (size_t i = 0; i < tris.size(); ++i)
+  {
+    t.col(static_cast<Eigen::Index>(i)) = tris[i];
+  }
+  Face face;
+  face.mesh = TriangleMesh(std::move(x), std::move(t));
+  MeshPart skin{"Skin", {}, std::nullopt, true, false}, eyes{"Eyeballs", {}, std::nullopt, true, false};
+  for (int i = 0; i < face.mesh.triangleCount(); ++i)
+  {
+    (i < skinTriangles ? skin : eyes).triangles.push_back(i);
+  }
+  face.parts = {skin, eyes};
+  // Where the warp put the source's eyes: near, not at, the target's.
+  face.rig.leftEyeCentre = left + Eigen::Vector3f(0.2f, -0.1f, -0.3f);
+  face.rig.rightEyeCentre = right + Eigen::Vector3f(-0.2f, 0.1f, -0.3f);
+  face.rig.leftEyelid.pivot = face.rig.leftEyeCentre;
+  const std::vector<std::string> notes = adoptEyeballParts(face, 3.0f);
+  ASSERT_EQ(notes.size(), 2u);
+  EXPECT_NE(notes[0].find("target's own"), std::string::npos) << notes[0];
+  EXPECT_LT((face.rig.leftEyeCentre - left).norm(), 1e-3f);
+  EXPECT_LT((face.rig.rightEyeCentre - right).norm(), 1e-3f);
+  EXPECT_LT((face.rig.leftEyelid.pivot - left).norm(), 1e-3f); // the lid pivot moved with its eye
+  EXPECT_EQ(face.leftEye.vertexCount(), 9 * 12);
+  EXPECT_EQ(face.leftEye.triangleCount(), 8 * 12 * 2);
+  EXPECT_GT(face.leftEye.restPositions().row(0).minCoeff(), 0.0f); // the subject's left is +x
+  EXPECT_LT(face.rightEye.restPositions().row(0).maxCoeff(), 0.0f);
+  EXPECT_TRUE(face.parts[1].hidden);
+  EXPECT_FALSE(face.parts[0].hidden);
+  // Out of reach of the carried centres, nothing is taken.
+  Face far = face;
+  far.parts[1].hidden = false;
+  far.leftEye = far.rightEye = TriangleMesh();
+  far.rig.leftEyeCentre += Eigen::Vector3f(0, 10, 0);
+  far.rig.rightEyeCentre += Eigen::Vector3f(0, 10, 0);
+  EXPECT_TRUE(adoptEyeballParts(far, 3.0f).empty());
+  EXPECT_TRUE(far.leftEye.empty());
+  EXPECT_FALSE(far.parts[1].hidden);
+}
+
+TEST(TargetParts, ARangeInsideAnOuterPartBecomesItsOwnPart)
+{
+  Face face;
+  face.mesh = strip(8);
+  MeshPart skin{"Face", {}, Eigen::Vector3f(1, 0.5f, 0.5f), true, false};
+  MeshPart teeth{"Teeth", {}, std::nullopt, true, false};
+  for (int i = 0; i < face.mesh.triangleCount(); ++i)
+  {
+    (i < 10 ? skin : teeth).triangles.push_back(i);
+  }
+  face.parts = {skin, teeth};
+  // Squares 2 and 3 use vertices 4..9: their four triangles become the socket.
+  const auto notes = carvePartRanges(face, {{"mouth_socket", {4, 9}},
+                                            {"all_teeth", {10, 15}},     // the whole of Teeth: no change
+                                            {"across", {8, 13}},         // over two parts: no change
+                                            {"upper_teeth", {12, 15}}}); // inside an inner part: no change
+  ASSERT_EQ(notes.size(), 1u);
+  ASSERT_EQ(face.parts.size(), 3u);
+  EXPECT_EQ(face.parts[2].name, "mouth_socket");
+  EXPECT_EQ(face.parts[2].triangles, (std::vector<int>{4, 5, 6, 7}));
+  EXPECT_EQ(face.parts[2].colour, skin.colour);
+  EXPECT_EQ(face.parts[0].triangles, (std::vector<int>{0, 1, 2, 3, 8, 9}));
+  EXPECT_EQ(face.parts[1].triangles.size(), 4u);
+}
+
+TEST(MouthSides, EachLipIsItsOwnSideToTheCornersAndTheRestIsNeither)
+{
+  const Face head = generateHead({.triangles = 8000});
+  const std::vector<int> outer = outerTriangles(head);
+  const std::vector<char> outerVertex = verticesOf(head.mesh, outer);
+  const std::vector<MouthSide> sides = mouthSides(head.mesh, outerVertex, vertexNeighbours(head.mesh), head.landmarks);
+  const Eigen::Matrix3Xf& x = head.mesh.restPositions();
+  const auto at = [&](const char* name) { return landmarkPosition(*head.landmarks.find(name), x); };
+  const auto sideOf = [&](const char* name) { return sides[static_cast<size_t>(head.landmarks.find(name)->vertex)]; };
+  EXPECT_EQ(sideOf("upper_lip_outer"), MouthSide::Upper);
+  EXPECT_EQ(sideOf("lower_lip_outer"), MouthSide::Lower);
+  EXPECT_EQ(sideOf("nasion"), MouthSide::Neither);
+  // Near the corners the lips are still told apart by their height about the mouth line.
+  const float halfWidth = 0.5f * (at("left_mouth_corner") - at("right_mouth_corner")).norm();
+  const float mouthY = at("left_mouth_corner").y();
+  int upper = 0, lower = 0, wrong = 0;
+  for (int v = 0; v < head.mesh.vertexCount(); ++v)
+  {
+    const float ax = std::fabs(x(0, v)), dy = x(1, v) - mouthY;
+    if (!outerVertex[static_cast<size_t>(v)] || ax < 0.6f * halfWidth || ax > 0.85f * halfWidth ||
+        std::fabs(dy) < 0.02f * halfWidth || std::fabs(dy) > 0.3f * halfWidth || x(2, v) < at("left_mouth_corner").z())
+    {
+      continue;
+    }
+    const MouthSide s = sides[static_cast<size_t>(v)];
+    upper += s == MouthSide::Upper;
+    lower += s == MouthSide::Lower;
+    wrong += (dy > 0) != (s == MouthSide::Upper);
+  }
+  EXPECT_GT(upper, 4);
+  EXPECT_GT(lower, 4);
+  EXPECT_EQ(wrong, 0);
+  // Without the lips' landmarks, nothing is told.
+  Landmarks none;
+  EXPECT_TRUE(std::all_of(mouthSides(head.mesh, outerVertex, vertexNeighbours(head.mesh), none).begin(),
+                          mouthSides(head.mesh, outerVertex, vertexNeighbours(head.mesh), none).end(),
+                          [](MouthSide s) { return s == MouthSide::Neither; }));
+}
+
+TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
+{
+  const fs::path ict = fs::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
+  if (!fs::exists(ict))
+  {
+    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << ict << ")";
+  }
+  const Face target = meshOnlyFace(readObj(ict));
+  const auto known = recogniseTopology(target.mesh);
+  ASSERT_TRUE(known.has_value());
+  RigTransferOptions options;
+  options.partRanges = known->vertexRanges;
+  RigTransferReport report;
+  const Face rigged = transferRig(generateHead({.triangles = 8000}), target, known->landmarks, options, &report);
+  // Its own eyeballs (sclera and iris, 1570 vertices each), centred in its sockets, turn with the gaze.
+  EXPECT_EQ(rigged.leftEye.vertexCount(), 1570);
+  EXPECT_EQ(rigged.rightEye.vertexCount(), 1570);
+  EXPECT_GT(rigged.rig.leftEyeCentre.x(), 0.0f);
+  EXPECT_NEAR(rigged.rig.leftEyeCentre.x(), -rigged.rig.rightEyeCentre.x(), 0.01f);
+  // The mouth socket, in its face material, is a part of its own.
+  EXPECT_TRUE(
+    std::any_of(rigged.parts.begin(), rigged.parts.end(), [](const MeshPart& p) { return p.name == "mouth_socket"; }));
+  // The lower lip goes with the jaw most of the way to the corners (it tore into a V when the
+  // corners' half of it read the other face's upper lip).
+  const Tag* jaw = rigged.tags.find("jaw");
+  ASSERT_NE(jaw, nullptr);
+  std::vector<float> w(static_cast<size_t>(target.mesh.vertexCount()), 0.0f);
+  for (size_t i = 0; i < jaw->vertices.size(); ++i)
+  {
+    w[static_cast<size_t>(jaw->vertices[i])] = jaw->weights[i];
+  }
+  const Eigen::Matrix3Xf& x = target.mesh.restPositions();
+  const auto at = [&](const char* name) { return landmarkPosition(*known->landmarks.find(name), x); };
+  const float halfWidth = 0.5f * (at("left_mouth_corner") - at("right_mouth_corner")).norm();
+  const Eigen::Vector3f inner = at("lower_lip_inner"), outer = at("lower_lip_outer");
+  double sum = 0;
+  int count = 0;
+  for (int v = 0; v < target.mesh.vertexCount(); ++v)
+  {
+    const float ax = std::fabs(x(0, v));
+    if (ax > 0.6f * halfWidth && ax < 0.75f * halfWidth && x(1, v) < inner.y() && x(1, v) > outer.y() &&
+        x(2, v) > outer.z() - 0.6f)
+    {
+      sum += w[static_cast<size_t>(v)];
+      ++count;
+    }
+  }
+  ASSERT_GT(count, 4);
+  EXPECT_GT(sum / count, 0.75) << count << " vertices";
+}
+
+} // namespace
+} // namespace mien::model
