@@ -1,5 +1,7 @@
 #include "model/rig/Primitive.h"
 
+#include "model/base/Strings.h"
+
 #include <algorithm>
 #include <array>
 #include <cctype>
@@ -12,20 +14,16 @@ namespace
 // A muscle's group from its name: a guess that only affects how sliders are grouped.
 std::string groupForMuscle(const std::string& name)
 {
-  std::string lower(name);
-  std::transform(lower.begin(), lower.end(), lower.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (lower.find("frontalis") != std::string::npos || lower.find("corrugator") != std::string::npos ||
-      lower.find("corigator") != std::string::npos || lower.find("brow") != std::string::npos ||
-      lower.find("procerus") != std::string::npos || lower.find("supercilii") != std::string::npos)
+  const std::string lower = toLower(name);
+  if (containsAny(lower, {"frontalis", "corrugator", "corigator", "brow", "procerus", "supercilii"}))
   {
     return "brow";
   }
-  if (lower.find("zygomatic") != std::string::npos || lower.find("nasi") != std::string::npos)
+  if (containsAny(lower, {"zygomatic", "nasi"}))
   {
     return "cheeks";
   }
-  if (lower.find("oculi") != std::string::npos)
+  if (containsAny(lower, {"oculi"}))
   {
     return "eyes";
   }

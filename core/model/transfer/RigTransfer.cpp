@@ -1,5 +1,6 @@
 #include "model/transfer/RigTransfer.h"
 
+#include "model/base/Strings.h"
 #include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/transfer/TagTransfer.h"
@@ -17,22 +18,6 @@
 
 namespace mien::model
 {
-
-namespace
-{
-
-std::string lower(std::string s)
-{
-  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return s;
-}
-
-bool contains(const std::string& s, std::initializer_list<const char*> words)
-{
-  return std::any_of(words.begin(), words.end(), [&](const char* w) { return s.find(w) != std::string::npos; });
-}
-
-} // namespace
 
 std::vector<int> outerTriangles(const Face& face)
 {
@@ -333,9 +318,9 @@ Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const 
 
 bool isInnerPartName(const std::string& name)
 {
-  const std::string n = lower(name);
-  return contains(n, {"teeth", "tooth", "gum", "tongue", "eye", "iris", "sclera", "pupil", "cornea", "lash", "socket",
-                      "lacrimal", "tear", "occlusion", "mouth", "caruncle"});
+  const std::string n = toLower(name);
+  return containsAny(n, {"teeth", "tooth", "gum", "tongue", "eye", "iris", "sclera", "pupil", "cornea", "lash",
+                         "socket", "lacrimal", "tear", "occlusion", "mouth", "caruncle"});
 }
 
 std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Face& out)
@@ -504,8 +489,8 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
   // from; drawn opaque they turn the eyes into dark holes, so the rigged face hides them.
   for (MeshPart& part : out.parts)
   {
-    const std::string name = lower(part.name);
-    if (contains(name, {"occlusion", "blend", "lacrimal", "tear", "lash"}))
+    const std::string name = toLower(part.name);
+    if (containsAny(name, {"occlusion", "blend", "lacrimal", "tear", "lash"}))
     {
       part.hidden = true;
       report.notes.push_back("part " + part.name + " is hidden (drawn opaque it would hide the eye; " +

@@ -1,5 +1,6 @@
 #include "model/transfer/TargetParts.h"
 
+#include "model/base/Strings.h"
 #include "model/mesh/MeshGraph.h"
 #include "model/transfer/RigTransfer.h"
 
@@ -18,16 +19,9 @@ namespace mien::model
 namespace
 {
 
-bool nameHas(const std::string& name, std::initializer_list<const char*> words)
-{
-  std::string n = name;
-  std::transform(n.begin(), n.end(), n.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return std::any_of(words.begin(), words.end(), [&](const char* w) { return n.find(w) != std::string::npos; });
-}
-
 bool isEyeballName(const std::string& name)
 {
-  return nameHas(name, {"eyeball", "sclera", "iris", "pupil", "cornea"});
+  return containsAny(toLower(name), {"eyeball", "sclera", "iris", "pupil", "cornea"});
 }
 
 } // namespace
@@ -138,7 +132,7 @@ std::vector<std::string> adoptEyeballParts(Face& out, float reach)
     {
       continue;
     }
-    const bool sclera = nameHas(part.name, {"eyeball", "sclera"});
+    const bool sclera = containsAny(toLower(part.name), {"eyeball", "sclera"});
     // Each connected piece on its own: one part may hold both eyes.
     std::unordered_map<int, int> pieceOf;
     const std::vector<std::vector<int>> pieces = connectedPieces(out.mesh, part.triangles);
