@@ -4,7 +4,9 @@
 // model/transfer/TargetParts.h).
 
 #include "model/transfer/TargetParts.h"
+#include "model/document/IntersectionCheck.h"
 #include "model/formats/ObjFile.h"
+#include "model/generator/DefaultFace.h"
 #include "model/generator/HeadGenerator.h"
 #include "model/generator/KnownTopologies.h"
 #include "model/mesh/MeshGraph.h"
@@ -194,15 +196,15 @@ TEST(TargetParts, ARangeInsideAnOuterPartBecomesItsOwnPart)
   }
   face.parts = {skin, teeth};
   // Squares 2 and 3 use vertices 4..9: their four triangles become the socket.
-  const auto notes = carvePartRanges(face, {{"mouth_socket", {4, 9}},
+  const auto notes = carvePartRanges(face, {{"left_eye_socket", {4, 9}},
                                             {"all_teeth", {10, 15}},     // the whole of Teeth: no change
                                             {"across", {8, 13}},         // over two parts: no change
                                             {"upper_teeth", {12, 15}}}); // inside an inner part: no change
   ASSERT_EQ(notes.size(), 1u);
   ASSERT_EQ(face.parts.size(), 3u);
-  EXPECT_EQ(face.parts[2].name, "mouth_socket");
+  EXPECT_EQ(face.parts[2].name, "left_eye_socket");
   EXPECT_EQ(face.parts[2].triangles, (std::vector<int>{4, 5, 6, 7}));
-  EXPECT_EQ(face.parts[2].colour, skin.colour);
+  EXPECT_EQ(face.parts[2].colour, skin.colour); // a mouth's would be its lining's dark red
   EXPECT_EQ(face.parts[0].triangles, (std::vector<int>{0, 1, 2, 3, 8, 9}));
   EXPECT_EQ(face.parts[1].triangles.size(), 4u);
 }
@@ -259,7 +261,8 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
   RigTransferOptions options;
   options.partRanges = known->vertexRanges;
   RigTransferReport report;
-  const Face rigged = transferRig(generateHead({.triangles = 8000}), target, known->landmarks, options, &report);
+  const Document source = defaultDocument(); // as `mien rig` carries it: the full default face
+  const Face rigged = transferRig(source.face, target, known->landmarks, options, &report);
   // Its own eyeballs (sclera and iris, 1570 vertices each), centred in its sockets, turn with the gaze.
   EXPECT_EQ(rigged.leftEye.vertexCount(), 1570);
   EXPECT_EQ(rigged.rightEye.vertexCount(), 1570);
@@ -295,6 +298,63 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
   }
   ASSERT_GT(count, 4);
   EXPECT_GT(sum / count, 0.75) << count << " vertices";
+  // Jaw open adds no more than a few crossings (under the chin) to those the file has at rest:
+  // before the gums went with their row of teeth and each lip read its own lip, it added 1270.
+  Document doc;
+  doc.face = rigged;
+  doc.library = source.library;
+  const IntersectionCheck check = checkIntersections(doc);
+  EXPECT_GT(check.rest.pairs.size(), 1000u); // the file's own: lashes, teeth in the gums, ...
+  for (const PoseIntersections& pose : check.expressions)
+  {
+    if (pose.pose == "Neutral" || pose.pose == "Look left")
+    {
+      EXPECT_EQ(pose.pairs.size(), 0u) << pose.pose;
+    }
+    if (pose.pose == "Jaw open")
+    {
+      EXPECT_LT(pose.pairs.size(), 20u);
+    }
+  }
+}
+
+TEST(IntersectionCheck, APoseIsJudgedByTheCrossingsItAddsToTheFilesOwn)
+{
+  // The default face: none at rest, none in any library expression.
+  const Document doc = defaultDocument();
+  const IntersectionCheck clean = checkIntersections(doc);
+  EXPECT_TRUE(clean.rest.pairs.empty());
+  ASSERT_EQ(clean.expressions.size(), doc.library.expressions().size());
+  for (const PoseIntersections& pose : clean.expressions)
+  {
+    EXPECT_EQ(pose.pairs.size(), 0u) << pose.pose;
+  }
+  // A card through the skin in the file itself (like a lash card): said at rest by its parts,
+  // not counted against the poses; hidden, it is counted apart.
+  Document crossed = doc;
+  TriangleMesh& mesh = crossed.face.mesh;
+  const Eigen::Vector3f tip = landmarkPosition(*doc.face.landmarks.find("nose_tip"), mesh.restPositions());
+  Eigen::Matrix3Xf x(3, mesh.vertexCount() + 3);
+  x << mesh.restPositions(), (tip + Eigen::Vector3f(1.3f, -3, -20)), (tip + Eigen::Vector3f(1.3f, 3, -20)),
+    (tip + Eigen::Vector3f(1.3f, 0, 20));
+  Eigen::Matrix3Xi t(3, mesh.triangleCount() + 1);
+  t << mesh.triangles(), Eigen::Vector3i(mesh.vertexCount(), mesh.vertexCount() + 1, mesh.vertexCount() + 2);
+  mesh = TriangleMesh(std::move(x), std::move(t));
+  crossed.face.parts.push_back({"Card", {mesh.triangleCount() - 1}, std::nullopt, false, true});
+  const IntersectionCheck check = checkIntersections(crossed);
+  ASSERT_FALSE(check.rest.pairs.empty());
+  EXPECT_EQ(check.rest.inHiddenParts, check.rest.pairs.size());
+  EXPECT_EQ(check.rest.drawn(), 0u);
+  ASSERT_FALSE(check.rest.byParts.empty());
+  EXPECT_TRUE(check.rest.byParts[0].first == "Card" || check.rest.byParts[0].second == "Card");
+  for (const PoseIntersections& pose : check.expressions)
+  {
+    // The card does not move with the nose, so a pose may cross it elsewhere; never the same pairs.
+    for (const auto& pair : pose.pairs)
+    {
+      EXPECT_EQ(std::count(check.rest.pairs.begin(), check.rest.pairs.end(), pair), 0) << pose.pose;
+    }
+  }
 }
 
 } // namespace

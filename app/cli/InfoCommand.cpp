@@ -1,7 +1,7 @@
 #include "cli/Commands.h"
 
 #include "cli/InputOptions.h"
-#include "model/mesh/MeshChecks.h"
+#include "model/document/IntersectionCheck.h"
 #include "model/pose/PoseEvaluator.h"
 
 #include <cstdio>
@@ -49,34 +49,51 @@ void printMuscles(const model::Rig& rig, const model::PrimitiveSet& set)
   }
 }
 
-// At rest and in each library expression: how many triangle pairs pass through each other, and
+// At rest and in each library expression: how many triangle pairs pass through each other (a
+// pose: those it adds to the rest's, which are the file's own), by the parts they join, and
 // where the first ones are (their centres), so a modeller can find them.
 void printSelfIntersections(const model::Document& doc)
 {
-  const model::PrimitiveSet set = doc.buildPrimitives();
-  model::PoseEvaluator evaluator(doc.face);
-  model::PosedFace posed;
-  const auto report = [&](const std::string& name, const Eigen::Matrix3Xf& positions) {
-    const auto pairs = model::selfIntersections(positions, doc.face.mesh.triangles(), 1000);
-    std::cout << "  " << name << ": " << pairs.size() << (pairs.size() >= 1000 ? "+" : "")
-              << " intersecting triangle pairs\n";
-    for (size_t i = 0; i < pairs.size() && i < 3; ++i)
+  const model::IntersectionCheck check = model::checkIntersections(doc);
+  const auto print = [&](const model::PoseIntersections& pose, const Eigen::Matrix3Xf& positions, const char* what) {
+    std::cout << "  " << pose.pose << ": " << pose.pairs.size() << (pose.truncated ? "+" : "") << what;
+    if (pose.inHiddenParts > 0)
     {
-      const auto centre = [&](int t) {
-        const auto tri = doc.face.mesh.triangles().col(t);
-        return Eigen::Vector3f((positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f);
-      };
-      const Eigen::Vector3f a = centre(pairs[i].first);
-      std::printf("    triangles %d and %d near (%.2f, %.2f, %.2f)\n", pairs[i].first, pairs[i].second,
+      std::cout << ", " << pose.drawn() << " between parts that are drawn (" << pose.inHiddenParts
+                << " with a hidden part, not drawn)";
+    }
+    std::cout << '\n';
+    for (size_t i = 0; i < pose.byParts.size() && i < 6; ++i)
+    {
+      const model::PartPairCount& c = pose.byParts[i];
+      std::cout << "    " << c.first << (c.first == c.second ? " within itself" : " x " + c.second) << ": " << c.pairs
+                << '\n';
+    }
+    for (size_t i = 0; i < pose.pairs.size() && i < 3; ++i)
+    {
+      const auto tri = doc.face.mesh.triangles().col(pose.pairs[i].first);
+      const Eigen::Vector3f a = (positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f;
+      std::printf("    triangles %d and %d near (%.2f, %.2f, %.2f)\n", pose.pairs[i].first, pose.pairs[i].second,
                   static_cast<double>(a.x()), static_cast<double>(a.y()), static_cast<double>(a.z()));
     }
   };
   std::cout << "\nself-intersections\n";
-  report("rest", doc.face.mesh.restPositions());
-  for (const model::Expression& e : doc.library.expressions())
+  print(check.rest, doc.face.mesh.restPositions(),
+        check.rest.pairs.empty()
+          ? " intersecting triangle pairs"
+          : " intersecting triangle pairs in the file itself (each pose below: the pairs it adds)");
+  const model::PrimitiveSet set = doc.buildPrimitives();
+  model::PoseEvaluator evaluator(doc.face);
+  model::PosedFace posed;
+  for (size_t i = 0; i < check.expressions.size(); ++i)
   {
-    evaluator.evaluate(model::toValues(e, set), posed);
-    report(e.name, posed.positions);
+    const model::PoseIntersections& pose = check.expressions[i];
+    if (!pose.pairs.empty())
+    {
+      evaluator.evaluate(model::toValues(doc.library.expressions()[i], set), posed); // for where they are
+    }
+    print(pose, pose.pairs.empty() ? doc.face.mesh.restPositions() : posed.positions,
+          check.rest.pairs.empty() ? " intersecting triangle pairs" : " new intersecting triangle pairs");
   }
 }
 

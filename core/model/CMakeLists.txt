@@ -49,6 +49,7 @@ add_library(mien_model STATIC
   transfer/TagTransfer.cpp
   transfer/TargetParts.cpp
   document/Document.cpp
+  document/IntersectionCheck.cpp
   document/RigEdits.cpp
   formats/ObjFile.cpp
   formats/ProjectFile.cpp

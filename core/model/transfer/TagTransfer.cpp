@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace mien::model
 {
@@ -87,16 +88,60 @@ float rowSplit(const Face& target, const MouthFrame& height)
   return 0.5f * (heights[widest] + heights[widest + 1]);
 }
 
+// The rows of teeth, as closest-point searches over their triangles: the pieces below the split
+// and those above (empty searches where the target has no teeth).
+struct TeethRows
+{
+  std::vector<int> lowerIds, upperIds;
+  std::optional<SurfaceLocator> lower, upper; // both or neither
+};
+
+TeethRows teethRows(const Face& target, const MouthFrame& height, float split)
+{
+  TeethRows rows;
+  const Eigen::Matrix3Xf& x = target.mesh.restPositions();
+  for (const MeshPart& part : target.parts)
+  {
+    if (!isMouthPart(part) || !isTeethPart(part))
+    {
+      continue;
+    }
+    const std::vector<std::vector<int>> pieces = connectedPieces(target.mesh, part.triangles);
+    std::vector<char> below(static_cast<size_t>(target.mesh.vertexCount()), 0);
+    for (const auto& piece : pieces)
+    {
+      const bool low = meanHeight(piece, x, height) < split;
+      for (const int v : piece)
+      {
+        below[static_cast<size_t>(v)] = low;
+      }
+    }
+    for (const int t : part.triangles)
+    {
+      (below[static_cast<size_t>(target.mesh.triangles()(0, t))] ? rows.lowerIds : rows.upperIds).push_back(t);
+    }
+  }
+  if (!rows.lowerIds.empty() && !rows.upperIds.empty())
+  {
+    rows.lower = locatorOf(x, target.mesh.triangles(), rows.lowerIds);
+    rows.upper = locatorOf(x, target.mesh.triangles(), rows.upperIds);
+  }
+  return rows;
+}
+
 // The parts inside the mouth in the jaw's weights `w`: each tooth below the rows' split goes with
 // the jaw whole, each above stays; a piece on both sides (a mouth socket round the whole mouth,
-// gums and tongue in one) goes by each vertex's own height, eased over a tenth of the piece's
-// height so that its triangles stretch instead of tearing at the split.
+// gums and tongue in one) goes, vertex by vertex, with the row of teeth it is nearer (so the gums
+// stay on their teeth), or without teeth by its height; eased over a tenth of the piece's height
+// so that its triangles stretch instead of tearing between the rows.
 void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const Eigen::Vector3f& up,
                    std::vector<float>& w, std::vector<std::string>& notes)
 {
   const Eigen::Matrix3Xf& x = target.mesh.restPositions();
   const MouthFrame height{mouthCentre, up};
   const float split = rowSplit(target, height);
+  const TeethRows rows = teethRows(target, height, split);
+  const bool byTeeth = rows.lower.has_value();
   for (const MeshPart& part : target.parts)
   {
     if (!isMouthPart(part))
@@ -117,14 +162,17 @@ void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const
       const float band = 0.05f * (hi - lo);
       for (const int v : piece)
       {
-        const float t = std::clamp((band - (height(x.col(v)) - split)) / (2.0f * band), 0.0f, 1.0f);
+        // How far towards the lower row: positive nearer the lower teeth (or below the split).
+        const float lean = byTeeth ? rows.upper->closest(x.col(v)).distance - rows.lower->closest(x.col(v)).distance
+                                   : split - height(x.col(v));
+        const float t = std::clamp((lean + band) / (2.0f * band), 0.0f, 1.0f);
         w[static_cast<size_t>(v)] = straddles ? t * t * (3.0f - 2.0f * t) : (below ? 1.0f : 0.0f);
       }
       (straddles ? across : below ? taken : left) += 1;
     }
     notes.push_back("jaw tag: part " + part.name + ": " + std::to_string(taken) + " pieces below the rows' split " +
                     "go with the jaw, " + std::to_string(left) + " above stay, " + std::to_string(across) +
-                    " across it are eased across it");
+                    " across it go with the row of teeth they are nearer" + (byTeeth ? "" : " (no teeth: by height)"));
   }
 }
 

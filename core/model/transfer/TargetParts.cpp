@@ -70,7 +70,10 @@ std::vector<std::string> carvePartRanges(Face& face, const std::vector<PartRange
     MeshPart part;
     part.name = name;
     part.triangles = std::move(carved);
-    part.colour = owner->colour;
+    // The inside of the mouth in the face's material reads as pale skin when the jaw opens: the
+    // mouth's lining is dark red (the default head's is this colour at its front).
+    part.colour =
+      containsAny(toLower(name), {"mouth"}) ? std::optional(Eigen::Vector3f(0.42f, 0.16f, 0.16f)) : owner->colour;
     notes.push_back("part " + name + ": " + std::to_string(part.triangles.size()) + " triangles of part " +
                     owner->name + " (vertices " + std::to_string(range.first) + "-" + std::to_string(range.second) +
                     ")");

@@ -20,7 +20,7 @@ using PartRange = std::pair<std::string, std::pair<int, int>>;
 // part that is not an inner part becomes a part of its own, so that the warp does not fit the
 // source's skin to the inside of the mouth and no tag reads the lips' weights onto it. Ranges that
 // are whole parts, or cut across parts, or lie in an inner part (upper teeth within the teeth),
-// change nothing. Returns a note for each part made.
+// change nothing. A mouth's part is coloured as a mouth's lining. Returns a note for each part made.
 std::vector<std::string> carvePartRanges(Face& face, const std::vector<PartRange>& ranges);
 
 // Where the face has eyeballs of its own (parts named eyeball, sclera, iris, pupil or cornea),

@@ -1,0 +1,106 @@
+#include "model/document/IntersectionCheck.h"
+
+#include "model/mesh/MeshChecks.h"
+#include "model/pose/PoseEvaluator.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace mien::model
+{
+
+std::vector<std::string> trianglePartNames(const Face& face)
+{
+  std::vector<std::string> names(static_cast<size_t>(face.mesh.triangleCount()), face.parts.empty() ? "skin" : "");
+  for (const MeshPart& part : face.parts)
+  {
+    for (const int t : part.triangles)
+    {
+      if (t >= 0 && t < face.mesh.triangleCount())
+      {
+        names[static_cast<size_t>(t)] = part.name;
+      }
+    }
+  }
+  return names;
+}
+
+namespace
+{
+
+std::vector<PartPairCount> countByParts(const std::vector<std::pair<int, int>>& pairs,
+                                        const std::vector<std::string>& partOf)
+{
+  std::map<std::pair<std::string, std::string>, size_t> counts;
+  for (const auto& [a, b] : pairs)
+  {
+    std::string x = partOf[static_cast<size_t>(a)], y = partOf[static_cast<size_t>(b)];
+    if (y < x)
+    {
+      std::swap(x, y);
+    }
+    ++counts[{x, y}];
+  }
+  std::vector<PartPairCount> result;
+  for (const auto& [names, n] : counts)
+  {
+    result.push_back({names.first, names.second, n});
+  }
+  std::stable_sort(result.begin(), result.end(),
+                   [](const PartPairCount& l, const PartPairCount& r) { return l.pairs > r.pairs; });
+  return result;
+}
+
+size_t countHidden(const std::vector<std::pair<int, int>>& pairs, const std::vector<char>& hidden)
+{
+  return static_cast<size_t>(std::count_if(pairs.begin(), pairs.end(), [&](const std::pair<int, int>& p) {
+    return hidden[static_cast<size_t>(p.first)] || hidden[static_cast<size_t>(p.second)];
+  }));
+}
+
+} // namespace
+
+IntersectionCheck checkIntersections(const Document& doc, size_t limit)
+{
+  const TriangleMesh& mesh = doc.face.mesh;
+  const std::vector<std::string> partOf = trianglePartNames(doc.face);
+  std::vector<char> hidden(static_cast<size_t>(mesh.triangleCount()), 0);
+  for (const MeshPart& part : doc.face.parts)
+  {
+    for (const int t : part.triangles)
+    {
+      if (part.hidden && t >= 0 && t < mesh.triangleCount())
+      {
+        hidden[static_cast<size_t>(t)] = 1;
+      }
+    }
+  }
+  IntersectionCheck check;
+  check.rest.pose = "rest";
+  check.rest.pairs = selfIntersections(mesh.restPositions(), mesh.triangles(), limit);
+  check.rest.truncated = check.rest.pairs.size() >= limit;
+  check.rest.byParts = countByParts(check.rest.pairs, partOf);
+  check.rest.inHiddenParts = countHidden(check.rest.pairs, hidden);
+  const std::set<std::pair<int, int>> atRest(check.rest.pairs.begin(), check.rest.pairs.end());
+
+  const PrimitiveSet set = doc.buildPrimitives();
+  PoseEvaluator evaluator(doc.face);
+  PosedFace posed;
+  for (const Expression& e : doc.library.expressions())
+  {
+    evaluator.evaluate(toValues(e, set), posed);
+    PoseIntersections pose;
+    pose.pose = e.name;
+    const auto found = selfIntersections(posed.positions, mesh.triangles(), limit);
+    pose.truncated = found.size() >= limit;
+    std::copy_if(found.begin(), found.end(), std::back_inserter(pose.pairs),
+                 [&](const std::pair<int, int>& p) { return !atRest.count(p); });
+    pose.byParts = countByParts(pose.pairs, partOf);
+    pose.inHiddenParts = countHidden(pose.pairs, hidden);
+    check.expressions.push_back(std::move(pose));
+  }
+  return check;
+}
+
+} // namespace mien::model

@@ -1,0 +1,48 @@
+#pragma once
+// `mien info --check`: where a face's skin passes through itself, at rest and in each library
+// expression. A mesh from elsewhere often intersects in the file itself (ICT-FaceKit's lash cards
+// pass through its lids, its eye shells through the skin); those pairs are the file's own, said
+// once and by the parts they join, and each pose is judged by the pairs it adds.
+
+#include "model/document/Document.h"
+
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace mien::model
+{
+
+// Intersecting triangle pairs between two parts (the same name twice: within one part).
+struct PartPairCount
+{
+  std::string first;
+  std::string second;
+  size_t pairs = 0;
+};
+
+struct PoseIntersections
+{
+  std::string pose;                       // "rest" or the expression's name
+  std::vector<std::pair<int, int>> pairs; // new in this pose (at rest: all), at most the limit
+  bool truncated = false;                 // the search stopped at the limit
+  std::vector<PartPairCount> byParts;     // the pairs by the parts they join, most first
+  size_t inHiddenParts = 0;               // of `pairs`, those with a triangle of a hidden part
+  // The pairs between parts that are drawn (a hidden part's, such as a lash card's, are not seen).
+  size_t drawn() const { return pairs.size() - inHiddenParts; }
+};
+
+struct IntersectionCheck
+{
+  PoseIntersections rest;
+  std::vector<PoseIntersections> expressions; // in the library's order; pairs not at rest only
+};
+
+// The name of the part each triangle is in ("skin" for a face without parts, "" for triangles
+// no part holds).
+std::vector<std::string> trianglePartNames(const Face& face);
+
+// `limit` bounds the pairs searched for in each pose (at rest and posed).
+IntersectionCheck checkIntersections(const Document& doc, size_t limit = 200000);
+
+} // namespace mien::model
