@@ -1,6 +1,8 @@
 find_package(benchmark REQUIRED)
-add_executable(mien_bench PoseBench.cpp AnalysisBench.cpp)
+add_executable(mien_bench PoseBench.cpp AnalysisBench.cpp TransferBench.cpp)
 target_link_libraries(mien_bench PRIVATE mien::testsupport benchmark::benchmark)
+# The ICT-FaceKit run reads ../shared/data when it is beside the checkout (skipped otherwise).
+target_compile_definitions(mien_bench PRIVATE MIEN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 mien_set_warnings(mien_bench)
 
 # The renderer's costs (needs an X server: xvfb-run -a build/bench/mien_render_bench).
