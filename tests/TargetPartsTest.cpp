@@ -10,6 +10,7 @@
 #include "model/generator/HeadGenerator.h"
 #include "model/generator/KnownTopologies.h"
 #include "model/mesh/MeshGraph.h"
+#include "model/pose/PoseEvaluator.h"
 #include "model/transfer/MouthSides.h"
 #include "model/transfer/RigTransfer.h"
 
@@ -248,6 +249,62 @@ TEST(MouthSides, EachLipIsItsOwnSideToTheCornersAndTheRestIsNeither)
                           [](MouthSide s) { return s == MouthSide::Neither; }));
 }
 
+// The vertices of a posed eye that nothing of the drawn skin covers, seen from the front (+z):
+// those with no skin triangle over them nearer the viewer.
+int uncoveredEyeVertices(const Face& face, const PosedFace& posed, const Eigen::Matrix3Xf& eye)
+{
+  std::vector<char> drawn(static_cast<size_t>(face.mesh.triangleCount()), 1);
+  for (const MeshPart& part : face.parts)
+  {
+    for (const int t : part.triangles)
+    {
+      drawn[static_cast<size_t>(t)] = !part.hidden && !isInnerPartName(part.name);
+    }
+  }
+  const Eigen::Vector3f lo = eye.rowwise().minCoeff(), hi = eye.rowwise().maxCoeff();
+  std::vector<int> over; // skin triangles whose box overlaps the eye's, seen from the front
+  for (int t = 0; t < face.mesh.triangleCount(); ++t)
+  {
+    Eigen::Vector3f a = posed.positions.col(face.mesh.triangles()(0, t)), b = a;
+    for (int k = 1; k < 3; ++k)
+    {
+      a = a.cwiseMin(posed.positions.col(face.mesh.triangles()(k, t)));
+      b = b.cwiseMax(posed.positions.col(face.mesh.triangles()(k, t)));
+    }
+    if (drawn[static_cast<size_t>(t)] && b.x() >= lo.x() && a.x() <= hi.x() && b.y() >= lo.y() && a.y() <= hi.y())
+    {
+      over.push_back(t);
+    }
+  }
+  int uncovered = 0;
+  for (Eigen::Index v = 0; v < eye.cols(); ++v)
+  {
+    const Eigen::Vector3f p = eye.col(v);
+    bool covered = false;
+    for (const int t : over)
+    {
+      const Eigen::Vector3f a = posed.positions.col(face.mesh.triangles()(0, t));
+      const Eigen::Vector3f b = posed.positions.col(face.mesh.triangles()(1, t));
+      const Eigen::Vector3f c = posed.positions.col(face.mesh.triangles()(2, t));
+      // Barycentric coordinates of p in the triangle's projection on the xy plane.
+      const float d = (b.y() - c.y()) * (a.x() - c.x()) + (c.x() - b.x()) * (a.y() - c.y());
+      if (std::fabs(d) < 1e-12f)
+      {
+        continue;
+      }
+      const float u = ((b.y() - c.y()) * (p.x() - c.x()) + (c.x() - b.x()) * (p.y() - c.y())) / d;
+      const float w = ((c.y() - a.y()) * (p.x() - c.x()) + (a.x() - c.x()) * (p.y() - c.y())) / d;
+      if (u >= 0 && w >= 0 && u + w <= 1 && u * a.z() + w * b.z() + (1 - u - w) * c.z() > p.z())
+      {
+        covered = true;
+        break;
+      }
+    }
+    uncovered += !covered;
+  }
+  return uncovered;
+}
+
 TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
 {
   const fs::path ict = fs::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
@@ -298,6 +355,17 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
   }
   ASSERT_GT(count, 4);
   EXPECT_GT(sum / count, 0.75) << count << " vertices";
+  // Open, the eyes show; at Blink the lids close over them: no eyeball vertex in front of the skin.
+  {
+    const PrimitiveSet set(rigged.rig);
+    PoseEvaluator evaluator(rigged);
+    PosedFace open, blink;
+    evaluator.evaluate(toValues(*source.library.find("Neutral"), set), open);
+    evaluator.evaluate(toValues(*source.library.find("Blink"), set), blink);
+    EXPECT_GT(uncoveredEyeVertices(rigged, open, open.leftEyePositions), 100);
+    EXPECT_EQ(uncoveredEyeVertices(rigged, blink, blink.leftEyePositions), 0);
+    EXPECT_EQ(uncoveredEyeVertices(rigged, blink, blink.rightEyePositions), 0);
+  }
   // Jaw open adds no more than a few crossings (under the chin) to those the file has at rest:
   // before the gums went with their row of teeth and each lip read its own lip, it added 1270.
   Document doc;
