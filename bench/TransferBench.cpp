@@ -39,6 +39,7 @@ void BM_RigTransferIct(benchmark::State& state)
     const auto known = recogniseTopology(target.mesh);
     RigTransferOptions options;
     options.partRanges = known->vertexRanges;
+    options.openings = known->openings;
     Face rigged = transferRig(source.face, target, known->landmarks, options);
     benchmark::DoNotOptimize(rigged);
   }

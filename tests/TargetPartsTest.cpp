@@ -210,6 +210,25 @@ TEST(TargetParts, ARangeInsideAnOuterPartBecomesItsOwnPart)
   EXPECT_EQ(face.parts[1].triangles.size(), 4u);
 }
 
+TEST(TargetParts, AClosedOpeningIsCutOpenAndAnOpenOneIsLeft)
+{
+  Face face;
+  face.mesh = strip(4); // three squares; the middle one (vertices 2, 3, 5, 4) stands for a closed mouth
+  face.parts = {{"Face", {0, 1, 2, 3, 4, 5}, std::nullopt, true, false}};
+  const std::vector<Opening> mouth{{"mouth", {2, 4, 5, 3}}};
+  const auto notes = cutOpenings(face, mouth);
+  ASSERT_EQ(notes.size(), 1u);
+  EXPECT_NE(notes[0].find("2 triangles"), std::string::npos) << notes[0];
+  EXPECT_EQ(face.mesh.triangleCount(), 4);
+  EXPECT_EQ(face.mesh.vertexCount(), 8); // the vertices stay, in their order
+  EXPECT_EQ(face.parts[0].triangles, (std::vector<int>{0, 1, 2, 3}));
+  // The two sides of the opening are no longer joined across it (in this strip, not at all).
+  EXPECT_TRUE(std::isinf(edgeDistances(face.mesh, vertexNeighbours(face.mesh), {2})[4]));
+  // Open now: a second cut changes nothing.
+  EXPECT_TRUE(cutOpenings(face, mouth).empty());
+  EXPECT_EQ(face.mesh.triangleCount(), 4);
+}
+
 TEST(MouthSides, EachLipIsItsOwnSideToTheCornersAndTheRestIsNeither)
 {
   const Face head = generateHead({.triangles = 8000});
@@ -243,10 +262,8 @@ TEST(MouthSides, EachLipIsItsOwnSideToTheCornersAndTheRestIsNeither)
   EXPECT_GT(lower, 4);
   EXPECT_EQ(wrong, 0);
   // Without the lips' landmarks, nothing is told.
-  Landmarks none;
-  EXPECT_TRUE(std::all_of(mouthSides(head.mesh, outerVertex, vertexNeighbours(head.mesh), none).begin(),
-                          mouthSides(head.mesh, outerVertex, vertexNeighbours(head.mesh), none).end(),
-                          [](MouthSide s) { return s == MouthSide::Neither; }));
+  const std::vector<MouthSide> none = mouthSides(head.mesh, outerVertex, vertexNeighbours(head.mesh), Landmarks());
+  EXPECT_TRUE(std::all_of(none.begin(), none.end(), [](MouthSide s) { return s == MouthSide::Neither; }));
 }
 
 // The vertices of a posed eye that nothing of the drawn skin covers, seen from the front (+z):
@@ -317,9 +334,11 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
   ASSERT_TRUE(known.has_value());
   RigTransferOptions options;
   options.partRanges = known->vertexRanges;
+  options.openings = known->openings;
   RigTransferReport report;
   const Document source = defaultDocument(); // as `mien rig` carries it: the full default face
   const Face rigged = transferRig(source.face, target, known->landmarks, options, &report);
+  EXPECT_EQ(rigged.mesh.triangleCount(), target.mesh.triangleCount()); // its mouth and eyes are open already
   // Its own eyeballs (sclera and iris, 1570 vertices each), centred in its sockets, turn with the gaze.
   EXPECT_EQ(rigged.leftEye.vertexCount(), 1570);
   EXPECT_EQ(rigged.rightEye.vertexCount(), 1570);

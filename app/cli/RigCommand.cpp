@@ -88,6 +88,7 @@ int runRig(const RigOptions& options)
   transfer.refinementRounds = options.rounds;
   transfer.samples = options.samples;
   transfer.partRanges = landmarks.vertexRanges;
+  transfer.openings = landmarks.openings;
   model::RigTransferReport report;
   model::Document out;
   try

@@ -259,6 +259,7 @@ bool MainWindow::rigImportedMesh()
   {
     landmarks = known->landmarks;
     transfer.partRanges = known->vertexRanges;
+    transfer.openings = known->openings;
     origin = tr("the known topology %1").arg(QString::fromStdString(known->topology->name));
   }
   else

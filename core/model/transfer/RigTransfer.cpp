@@ -445,7 +445,11 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
                  const RigTransferOptions& options, RigTransferReport* reportOut)
 {
   Face target = targetAsGiven;
-  std::vector<std::string> partNotes = carvePartRanges(target, options.partRanges);
+  std::vector<std::string> partNotes = cutOpenings(target, options.openings);
+  for (std::string& note : carvePartRanges(target, options.partRanges))
+  {
+    partNotes.push_back(std::move(note));
+  }
   if (const auto fault = landmarkFault(source.landmarks, source.mesh, "the source face's landmarks"))
   {
     throw std::invalid_argument(*fault);

@@ -29,6 +29,9 @@ struct RigTransferOptions
   // Parts the target's materials do not separate, by vertex range (a known topology's file gives
   // them: ICT-FaceKit's mouth and eye sockets); carvePartRanges says which are used.
   std::vector<PartRange> partRanges;
+  // Loops along which the target's mouth and eyes open (a known topology's file gives them); a
+  // closed one is cut open first (cutOpenings).
+  std::vector<Opening> openings;
 };
 
 struct RigTransferReport

@@ -11,6 +11,7 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <unordered_map>
 
 namespace mien::model
@@ -78,6 +79,87 @@ std::vector<std::string> carvePartRanges(Face& face, const std::vector<PartRange
                     owner->name + " (vertices " + std::to_string(range.first) + "-" + std::to_string(range.second) +
                     ")");
     face.parts.push_back(std::move(part));
+  }
+  return notes;
+}
+
+std::vector<std::string> cutOpenings(Face& face, const std::vector<Opening>& openings)
+{
+  std::vector<std::string> notes;
+  for (const auto& [name, loop] : openings)
+  {
+    if (loop.size() < 3)
+    {
+      continue;
+    }
+    const int n = face.mesh.vertexCount();
+    std::vector<char> onLoop(static_cast<size_t>(n), 0);
+    for (const int v : loop)
+    {
+      if (v >= 0 && v < n)
+      {
+        onLoop[static_cast<size_t>(v)] = 1;
+      }
+    }
+    const Eigen::Matrix3Xi& t = face.mesh.triangles();
+    // How many triangles use each edge of the loop: one each where it is open already.
+    std::map<std::pair<int, int>, int> uses;
+    for (size_t i = 0; i < loop.size(); ++i)
+    {
+      const int a = loop[i], b = loop[(i + 1) % loop.size()];
+      uses[{std::min(a, b), std::max(a, b)}] = 0;
+    }
+    std::vector<char> spans(static_cast<size_t>(t.cols()), 0);
+    int spanning = 0;
+    for (Eigen::Index i = 0; i < t.cols(); ++i)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const int a = t(k, i), b = t((k + 1) % 3, i);
+        if (const auto it = uses.find({std::min(a, b), std::max(a, b)}); it != uses.end())
+        {
+          ++it->second;
+        }
+      }
+      if (onLoop[static_cast<size_t>(t(0, i))] && onLoop[static_cast<size_t>(t(1, i))] &&
+          onLoop[static_cast<size_t>(t(2, i))])
+      {
+        spans[static_cast<size_t>(i)] = 1;
+        ++spanning;
+      }
+    }
+    const bool open = std::all_of(uses.begin(), uses.end(), [](const auto& e) { return e.second <= 1; });
+    if (open || spanning == 0)
+    {
+      continue;
+    }
+    // The triangles kept, renumbered; the parts follow.
+    std::vector<int> renumbered(static_cast<size_t>(t.cols()), -1);
+    Eigen::Matrix3Xi kept(3, t.cols() - spanning);
+    Eigen::Index next = 0;
+    for (Eigen::Index i = 0; i < t.cols(); ++i)
+    {
+      if (!spans[static_cast<size_t>(i)])
+      {
+        renumbered[static_cast<size_t>(i)] = static_cast<int>(next);
+        kept.col(next++) = t.col(i);
+      }
+    }
+    for (MeshPart& part : face.parts)
+    {
+      std::vector<int> triangles;
+      for (const int i : part.triangles)
+      {
+        if (renumbered[static_cast<size_t>(i)] >= 0)
+        {
+          triangles.push_back(renumbered[static_cast<size_t>(i)]);
+        }
+      }
+      part.triangles = std::move(triangles);
+    }
+    face.mesh = TriangleMesh(face.mesh.restPositions(), std::move(kept));
+    notes.push_back("opening " + name + ": cut open along its loop of " + std::to_string(loop.size()) + " vertices (" +
+                    std::to_string(spanning) + " triangles spanning it taken out)");
   }
   return notes;
 }

@@ -23,6 +23,16 @@ using PartRange = std::pair<std::string, std::pair<int, int>>;
 // change nothing. A mouth's part is coloured as a mouth's lining. Returns a note for each part made.
 std::vector<std::string> carvePartRanges(Face& face, const std::vector<PartRange>& ranges);
 
+// A closed loop of vertices along which a mesh's mouth or eye opens ("mouth": its inner lip).
+using Opening = std::pair<std::string, std::vector<int>>;
+
+// Each loop that is not yet open (a closed mouth, an eye covered by skin: MediaPipe's face) is cut
+// open: the triangles with all three vertices on the loop, which span it, are taken out (the
+// vertices stay, in their order, so posed copies and exports still match the file). A loop whose
+// edges are already the mesh's boundary changes nothing. The parts' triangle numbers follow.
+// Returns a note for each opening cut.
+std::vector<std::string> cutOpenings(Face& face, const std::vector<Opening>& openings);
+
 // Where the face has eyeballs of its own (parts named eyeball, sclera, iris, pupil or cornea),
 // each side's pieces become that eye's mesh (out.leftEye, out.rightEye), its centre the centre of
 // the sphere that fits the sclera (or the whole eyeball) best, the lid pivot moved with it, and the
