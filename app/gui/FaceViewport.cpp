@@ -56,6 +56,7 @@ void FaceViewport::setFace(const model::Face* face)
   scene_->setDisplay(display_);
   scene_->setPivotHandlesVisible(tool_ == Tool::Muscles);
   scene_->setLandmarkPoints(landmarkPoints_, landmarkHighlighted_);
+  scene_->setGuideMesh(guidePositions_, guideTriangles_);
   showPose(model::PrimitiveSet(face_->rig).defaults());
   render::applyCameraPreset(renderer(), render::CameraPreset::Front);
 }
@@ -147,6 +148,17 @@ void FaceViewport::setLandmarkPoints(std::vector<Eigen::Vector3f> points, int hi
   if (scene_)
   {
     scene_->setLandmarkPoints(landmarkPoints_, landmarkHighlighted_);
+    requestFrame();
+  }
+}
+
+void FaceViewport::setGuideMesh(Eigen::Matrix3Xf positions, Eigen::Matrix3Xi triangles)
+{
+  guidePositions_ = std::move(positions);
+  guideTriangles_ = std::move(triangles);
+  if (scene_)
+  {
+    scene_->setGuideMesh(guidePositions_, guideTriangles_);
     requestFrame();
   }
 }

@@ -59,6 +59,9 @@ public:
 
   // Landmark spheres (render::FaceScene::setLandmarkPoints), kept over a new face.
   void setLandmarkPoints(std::vector<Eigen::Vector3f> points, int highlighted);
+  // A surface drawn over the face as a ghost (render::FaceScene::setGuideMesh), kept over a new
+  // face; empty triangles hide it.
+  void setGuideMesh(Eigen::Matrix3Xf positions, Eigen::Matrix3Xi triangles);
 
   void setTool(Tool tool);
   Tool tool() const { return tool_; }
@@ -115,6 +118,8 @@ private:
   double brushStrength_ = 0.5;
   std::vector<Eigen::Vector3f> landmarkPoints_;
   int landmarkHighlighted_ = -1;
+  Eigen::Matrix3Xf guidePositions_;
+  Eigen::Matrix3Xi guideTriangles_;
 
   // The gesture in progress.
   enum class Drag

@@ -204,6 +204,22 @@ void MainWindow::createDocks()
   createModes();
 }
 
+void MainWindow::updateWarpedSource()
+{
+  // The rig step undone (or the history restarted by New and Open): the warp no longer applies.
+  if (warpedSourceUndoIndex_ >= 0 && session_.undoStack()->index() != warpedSourceUndoIndex_)
+  {
+    warpedSourceUndoIndex_ = -1;
+    warpedSource_.resize(3, 0);
+    warpedSourceTriangles_.resize(3, 0);
+  }
+  const bool available = warpedSourceUndoIndex_ >= 0;
+  showWarpedSource_->setEnabled(available);
+  const bool shown = available && showWarpedSource_->isChecked();
+  viewport_->setGuideMesh(shown ? warpedSource_ : Eigen::Matrix3Xf(3, 0),
+                          shown ? warpedSourceTriangles_ : Eigen::Matrix3Xi(3, 0));
+}
+
 void MainWindow::showLandmarksTool(bool place)
 {
   landmarksDock_->show();
@@ -345,6 +361,15 @@ void MainWindow::createMenus()
   viewMenu_->addAction(showMuscles_);
   viewMenu_->addAction(showNormals_);
   viewMenu_->addAction(showTags_);
+  showWarpedSource_ = viewMenu_->addAction(tr("&Warped default face (after rigging)"));
+  showWarpedSource_->setCheckable(true);
+  showWarpedSource_->setEnabled(false);
+  showWarpedSource_->setToolTip(tr("The default face as File ▸ Rig imported mesh… warped it onto this mesh, drawn "
+                                   "over it as a translucent ghost, to check the fit"));
+  connect(showWarpedSource_, &QAction::toggled, this, &MainWindow::updateWarpedSource);
+  connect(&session_, &Session::documentReplaced, this, &MainWindow::updateWarpedSource);
+  connect(session_.undoStack(), &QUndoStack::indexChanged, this,
+          &MainWindow::updateWarpedSource); // after the step: the index is the one stepped to
   viewMenu_->addSeparator();
   QMenu* camera = viewMenu_->addMenu(tr("&Camera"));
   const std::pair<render::CameraPreset, QString> presets[] = {

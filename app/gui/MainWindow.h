@@ -147,6 +147,13 @@ private:
   QAction* showMuscles_ = nullptr;
   QAction* showNormals_ = nullptr;
   QAction* showTags_ = nullptr;
+  // View ▸ Warped default face: the default face as File ▸ Rig imported mesh… warped it onto the
+  // mesh, drawn over the rigged face for checking the fit, until that step is undone.
+  QAction* showWarpedSource_ = nullptr;
+  Eigen::Matrix3Xf warpedSource_;
+  Eigen::Matrix3Xi warpedSourceTriangles_;
+  int warpedSourceUndoIndex_ = -1; // the undo stack's index just after the rig step
+  void updateWarpedSource();
   QAction* playAction_ = nullptr;
   QAction* loopAction_ = nullptr;
   QAction* nextRandom_ = nullptr;

@@ -305,7 +305,19 @@ bool MainWindow::rigImportedMesh()
   const int tags = static_cast<int>(out.face.tags.tags().size());
   const int expressions = static_cast<int>(out.library.expressions().size());
   const int clips = static_cast<int>(out.clips.size());
+  // The warped default face's skin, for View ▸ Warped default face (the inner parts left out: they
+  // would hide the fit behind the teeth and eyes).
+  const std::vector<int> outer = model::outerTriangles(source.face);
+  warpedSourceTriangles_.resize(3, static_cast<Eigen::Index>(outer.size()));
+  for (size_t i = 0; i < outer.size(); ++i)
+  {
+    warpedSourceTriangles_.col(static_cast<Eigen::Index>(i)) = source.face.mesh.triangles().col(outer[i]);
+  }
+  warpedSource_ = report.warp.apply(source.face.mesh.restPositions());
   session_.swapDocument(std::move(out), tr("Rig imported mesh"));
+  warpedSourceUndoIndex_ = session_.undoStack()->index();
+  showWarpedSource_->setChecked(true);
+  updateWarpedSource();
   message(
     tr("Rig imported mesh: landmarks from %1 (%2 paired with the default face)").arg(origin).arg(report.landmarkPairs));
   message(tr("warp: scale %1, landmark residual RMS %2 (max %3 at %4), %5 surface pairs at RMS %6")

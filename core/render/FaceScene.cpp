@@ -111,7 +111,7 @@ void FaceScene::addTo(vtkRenderer* renderer, vtkRenderer* overlay)
   for (vtkActor* actor :
        {impl_->skinActor.Get(), impl_->leftEyeActor.Get(), impl_->rightEyeActor.Get(), impl_->silhouetteActor.Get(),
         impl_->muscleActor.Get(), impl_->muscleShapeActor.Get(), impl_->normalActor.Get(), impl_->tagActor.Get(),
-        impl_->landmarkActor.Get(), impl_->currentLandmarkActor.Get()})
+        impl_->landmarkActor.Get(), impl_->currentLandmarkActor.Get(), impl_->guideActor.Get()})
   {
     renderer->AddActor(actor);
   }

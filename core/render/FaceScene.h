@@ -82,6 +82,10 @@ public:
   // colour. Empty points hide them. They are not pickable: a click goes through to the skin.
   void setLandmarkPoints(const std::vector<Eigen::Vector3f>& points, int highlighted = -1);
   int landmarkPointsShown() const;
+  // Another surface drawn over the face as a translucent orange ghost, for checking a fit (the warped default
+  // face over the mesh it was rigged onto); not pickable. Empty triangles hide it.
+  void setGuideMesh(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xi& triangles);
+  int guideTrianglesShown() const;
   // The face's bounding-box diagonal (glyphs and handles scale with it).
   double size() const;
   const DisplaySettings& display() const;

@@ -105,6 +105,8 @@ struct FaceScene::Impl
   Ptr<vtkActor> landmarkActor = Ptr<vtkActor>::New();
   Ptr<vtkPolyData> currentLandmark = Ptr<vtkPolyData>::New();
   Ptr<vtkActor> currentLandmarkActor = Ptr<vtkActor>::New();
+  Ptr<vtkPolyData> guide = Ptr<vtkPolyData>::New(); // FaceScene::setGuideMesh
+  Ptr<vtkActor> guideActor = Ptr<vtkActor>::New();
   double size = 1;        // the face's bounding-box diagonal: glyphs scale with it
   bool mouthOpen = false; // the inside is only drawn when it can be seen
   bool tagsStale = false;

@@ -61,6 +61,43 @@ void FaceScene::Impl::buildLandmarks()
   };
   spheres(landmarks, landmarkActor, 0.012, {0.15, 0.55, 0.95});
   spheres(currentLandmark, currentLandmarkActor, 0.02, {1.0, 0.85, 0.1});
+  auto guideMapper = Ptr<vtkPolyDataMapper>::New();
+  guideMapper->SetInputData(guide);
+  guideMapper->ScalarVisibilityOff();
+  // A translucent orange ghost, not lines: at a head's density lines become a solid mask. Where
+  // it lies in front of the skin the skin is tinted, where behind it is not: the fit shows as
+  // patches.
+  guideActor->SetMapper(guideMapper);
+  guideActor->GetProperty()->SetColor(1.0, 0.55, 0.1);
+  guideActor->GetProperty()->SetOpacity(0.4);
+  guideActor->GetProperty()->SetSpecular(0.0);
+  guideActor->PickableOff();
+  guideActor->SetVisibility(false);
+}
+
+void FaceScene::setGuideMesh(const Eigen::Matrix3Xf& positions, const Eigen::Matrix3Xi& triangles)
+{
+  auto points = detail::Ptr<vtkPoints>::New();
+  points->SetNumberOfPoints(positions.cols());
+  for (Eigen::Index v = 0; v < positions.cols(); ++v)
+  {
+    points->SetPoint(v, positions(0, v), positions(1, v), positions(2, v));
+  }
+  auto cells = detail::Ptr<vtkCellArray>::New();
+  for (Eigen::Index t = 0; t < triangles.cols(); ++t)
+  {
+    const vtkIdType ids[3] = {triangles(0, t), triangles(1, t), triangles(2, t)};
+    cells->InsertNextCell(3, ids);
+  }
+  impl_->guide->SetPoints(points);
+  impl_->guide->SetPolys(cells);
+  impl_->guide->Modified();
+  impl_->guideActor->SetVisibility(triangles.cols() > 0);
+}
+
+int FaceScene::guideTrianglesShown() const
+{
+  return impl_->guideActor->GetVisibility() ? static_cast<int>(impl_->guide->GetNumberOfPolys()) : 0;
 }
 
 void FaceScene::setLandmarkPoints(const std::vector<Eigen::Vector3f>& points, int highlighted)

@@ -158,8 +158,13 @@ TEST_F(LandmarksTool, RigImportedMeshRigsAMeshOnlyDocumentInOneUndoStep)
   EXPECT_EQ(session().undoStack()->count(), steps + 1);
   EXPECT_TRUE(window->log()->toPlainText().contains("38 muscles"));
   mien::testing::settle(50);
+  // The warped default face is drawn over the rigged mesh, for checking the fit, until undone.
+  ASSERT_NE(window->viewport()->scene(), nullptr);
+  EXPECT_GT(window->viewport()->scene()->guideTrianglesShown(), 1000);
 
   session().undoStack()->undo();
+  mien::testing::settle(50);
+  EXPECT_EQ(window->viewport()->scene()->guideTrianglesShown(), 0);
   EXPECT_TRUE(session().face().rig.muscles.empty());
   EXPECT_EQ(session().document().library.size(), 0);
   EXPECT_EQ(session().face().landmarks, defaults.face.landmarks);
