@@ -11,10 +11,14 @@
 #include "model/generator/KnownTopologies.h"
 #include "model/mesh/MeshGraph.h"
 #include "model/pose/PoseEvaluator.h"
+#include "model/transfer/LandmarkGuess.h"
 #include "model/transfer/MouthSides.h"
 #include "model/transfer/RigTransfer.h"
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
+
+#include <iostream>
 
 #include <algorithm>
 #include <cmath>
@@ -442,6 +446,74 @@ TEST(IntersectionCheck, APoseIsJudgedByTheCrossingsItAddsToTheFilesOwn)
       EXPECT_EQ(std::count(check.rest.pairs.begin(), check.rest.pairs.end(), pair), 0) << pose.pose;
     }
   }
+}
+
+} // namespace
+} // namespace mien::model
+
+namespace mien::model
+{
+namespace
+{
+
+// The guess's distance from the true landmarks, per landmark, as a share of the head's size.
+float worstGuess(const Landmarks& guessed, const Landmarks& truth, const Eigen::Matrix3Xf& x, std::string& worstName)
+{
+  const float size = (x.rowwise().maxCoeff() - x.rowwise().minCoeff()).norm();
+  float worst = 0.0f;
+  for (const Landmark& l : truth.list())
+  {
+    const Landmark* g = guessed.find(l.name);
+    if (!g)
+    {
+      worstName = l.name + " (missing)";
+      return 1.0f;
+    }
+    const float e = (landmarkPosition(*g, x) - landmarkPosition(l, x)).norm() / size;
+    if (e > worst)
+    {
+      worst = e;
+      worstName = l.name;
+    }
+  }
+  return worst;
+}
+
+TEST(LandmarkGuess, AMovedTurnedAndScaledHeadGetsItsLandmarksGuessedNearWhereTheyAre)
+{
+  const Face reference = generateHead({.triangles = 8000});
+  Face person = generateHead({.faceWidth = 1.1f, .noseLength = 0.9f, .triangles = 12000});
+  const Eigen::Matrix3f r = Eigen::AngleAxisf(0.12f, Eigen::Vector3f(0.3f, 1.0f, 0.0f).normalized()).toRotationMatrix();
+  Eigen::Matrix3Xf x = person.mesh.restPositions();
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    x.col(v) = 0.1f * (r * x.col(v)) + Eigen::Vector3f(3.0f, 150.0f, -8.0f);
+  }
+  person.mesh = TriangleMesh(std::move(x), person.mesh.triangles());
+  const LandmarkGuess guess = guessLandmarks(reference, person);
+  EXPECT_EQ(guess.landmarks.size(), reference.landmarks.size());
+  EXPECT_NEAR(guess.scale, 0.1f, 0.01f);
+  std::string worst;
+  // A similarity cannot follow a wider face: the jaw angles and the chin, which differ most
+  // between heads, are worst (7% and 9% here); the rest within 5%.
+  EXPECT_LT(worstGuess(guess.landmarks, person.landmarks, person.mesh.restPositions(), worst), 0.1f) << worst;
+}
+
+TEST(LandmarkGuess, ICTFaceKitsHeadIsGuessedCloseEnoughToStartFrom)
+{
+  const fs::path ict = fs::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
+  if (!fs::exists(ict))
+  {
+    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << ict << ")";
+  }
+  const Face target = meshOnlyFace(readObj(ict));
+  const auto known = recogniseTopology(target.mesh);
+  ASSERT_TRUE(known.has_value());
+  const LandmarkGuess guess = guessLandmarks(defaultDocument().face, target);
+  std::string worst;
+  const float error = worstGuess(guess.landmarks, known->landmarks, target.mesh.restPositions(), worst);
+  std::cout << "ICT: worst guessed landmark " << worst << " at " << error << " of the head's size\n";
+  EXPECT_LT(error, 0.15f) << worst; // 0.125, at the menton
 }
 
 } // namespace

@@ -1,7 +1,9 @@
 #include "gui/LandmarksPanel.h"
 
 #include "gui/Session.h"
+#include "model/generator/DefaultFace.h"
 #include "model/mesh/Landmarks.h"
+#include "model/transfer/LandmarkGuess.h"
 
 #include <QCheckBox>
 #include <QFileDialog>
@@ -226,12 +228,16 @@ LandmarksPanel::LandmarksPanel(Session& session, QWidget* parent)
   auto* clear = new QPushButton(tr("Clear"));
   clear->setToolTip(tr("Remove the current landmark"));
   auto* clearAllButton = new QPushButton(tr("Clear all"));
+  auto* guess = new QPushButton(tr("Guess all"));
+  guess->setToolTip(tr("A first guess at every landmark: the default face fitted over this mesh (upright, looking "
+                       "along +z); check each and move those that are wrong"));
   auto* save = new QPushButton(tr("Save…"));
   auto* load = new QPushButton(tr("Load…"));
   buttons->addWidget(clear, 0, 0);
   buttons->addWidget(clearAllButton, 0, 1);
-  buttons->addWidget(save, 1, 0);
-  buttons->addWidget(load, 1, 1);
+  buttons->addWidget(guess, 1, 0, 1, 2);
+  buttons->addWidget(save, 2, 0);
+  buttons->addWidget(load, 2, 1);
   layout->addLayout(buttons);
   status_ = new QLabel;
   status_->setObjectName("landmarkStatus");
@@ -251,6 +257,7 @@ LandmarksPanel::LandmarksPanel(Session& session, QWidget* parent)
   });
   connect(clear, &QPushButton::clicked, this, &LandmarksPanel::clearCurrent);
   connect(clearAllButton, &QPushButton::clicked, this, &LandmarksPanel::clearAll);
+  connect(guess, &QPushButton::clicked, this, &LandmarksPanel::guessAll);
   connect(save, &QPushButton::clicked, this, [this] {
     const QString path = QFileDialog::getSaveFileName(this, tr("Save landmarks"), "landmarks.json",
                                                       tr("Landmarks (*.json);;All files (*)"));
@@ -373,6 +380,24 @@ void LandmarksPanel::clearCurrent()
   if (landmarks.remove(current_))
   {
     session_.edit(tr("Clear landmark %1").arg(nameOf(current_)), DocumentParts::ofLandmarks(std::move(landmarks)));
+  }
+}
+
+void LandmarksPanel::guessAll()
+{
+  try
+  {
+    const model::LandmarkGuess guess = model::guessLandmarks(model::defaultDocument().face, session_.face());
+    session_.edit(tr("Guess landmarks"), DocumentParts::ofLandmarks(guess.landmarks));
+    showStatus(tr("Guessed %1 landmarks (the default face fitted at scale %2, %3 from the mesh): check each")
+                 .arg(guess.landmarks.size())
+                 .arg(guess.scale, 0, 'g', 3)
+                 .arg(guess.fitRms, 0, 'g', 3),
+               false);
+  }
+  catch (const std::exception& e)
+  {
+    showStatus(tr("No guess: %1").arg(QString::fromStdString(e.what())), true);
   }
 }
 

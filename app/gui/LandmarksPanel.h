@@ -46,6 +46,8 @@ public:
   void placeAt(int vertex);
   void clearCurrent();
   void clearAll();
+  // Every landmark guessed (model::guessLandmarks from the default face), as one undo step.
+  void guessAll();
   // The landmarks file; false, with the file's message shown (and nothing changed), on failure.
   bool saveFile(const QString& path);
   bool loadFile(const QString& path);

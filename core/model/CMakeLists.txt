@@ -43,6 +43,7 @@ add_library(mien_model STATIC
   pose/RigidTransforms.cpp
   pose/Simd.cpp
   transfer/Conform.cpp
+  transfer/LandmarkGuess.cpp
   transfer/MouthSides.cpp
   transfer/RigTransfer.cpp
   transfer/SpaceWarp.cpp

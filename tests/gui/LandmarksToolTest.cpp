@@ -147,6 +147,14 @@ TEST_F(LandmarksTool, RigImportedMeshRigsAMeshOnlyDocumentInOneUndoStep)
   EXPECT_EQ(session().undoStack()->count(), 0);
   EXPECT_TRUE(session().face().rig.muscles.empty());
 
+  // Guess all places every landmark in one undo step (on the default head's own mesh, near its own).
+  panel()->guessAll();
+  EXPECT_EQ(session().face().landmarks.size(), defaults.face.landmarks.size());
+  EXPECT_EQ(session().undoStack()->count(), 1);
+  EXPECT_NE(session().face().landmarks.find("nose_tip"), nullptr);
+  session().undoStack()->undo();
+  EXPECT_TRUE(session().face().landmarks.empty());
+
   // With the default head's landmarks (as the tool would place them) it is rigged.
   panel()->clearAll();
   session().edit("Landmarks", mien::gui::DocumentParts::ofLandmarks(defaults.face.landmarks));

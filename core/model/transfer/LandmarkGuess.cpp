@@ -1,0 +1,129 @@
+#include "model/transfer/LandmarkGuess.h"
+
+#include "model/transfer/RigTransfer.h"
+#include "model/transfer/SpaceWarp.h"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+
+namespace mien::model
+{
+
+namespace
+{
+
+// The top of the head (highest vertex) and the nose tip (the vertex furthest forward) of the
+// marked vertices, for the first placement.
+std::pair<Eigen::Vector3f, Eigen::Vector3f> topAndFront(const Eigen::Matrix3Xf& x, const std::vector<char>& marked)
+{
+  Eigen::Vector3f top = Eigen::Vector3f::Constant(-3.4e38f), front = top;
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    if (!marked[static_cast<size_t>(v)])
+    {
+      continue;
+    }
+    top = x(1, v) > top.y() ? Eigen::Vector3f(x.col(v)) : top;
+    front = x(2, v) > front.z() ? Eigen::Vector3f(x.col(v)) : front;
+  }
+  return {top, front};
+}
+
+} // namespace
+
+LandmarkGuess guessLandmarks(const Face& reference, const Face& target)
+{
+  if (reference.landmarks.empty())
+  {
+    throw std::invalid_argument("the reference face has no landmarks to guess from");
+  }
+  const std::vector<int> referenceOuter = outerTriangles(reference), targetOuter = outerTriangles(target);
+  if (targetOuter.empty() || referenceOuter.empty())
+  {
+    throw std::invalid_argument("the mesh has no outer skin to place landmarks on");
+  }
+  const Eigen::Matrix3Xf& rx = reference.mesh.restPositions();
+  const Eigen::Matrix3Xf& tx = target.mesh.restPositions();
+  const std::vector<char> referenceMarked = verticesOf(reference.mesh, referenceOuter);
+  const SurfaceLocator surface = locatorOf(tx, target.mesh.triangles(), targetOuter);
+
+  // First placement: the nose tips together, the heights from nose tip to top of head matched.
+  const auto [refTop, refFront] = topAndFront(rx, referenceMarked);
+  const auto [top, front] = topAndFront(tx, verticesOf(target.mesh, targetOuter));
+  const float s0 = std::max(1e-6f, top.y() - front.y()) / std::max(1e-6f, refTop.y() - refFront.y());
+  Eigen::Matrix3Xf from(3, 2), to(3, 2);
+  float scale = s0;
+  Eigen::Matrix3f rotation = Eigen::Matrix3f::Identity();
+  Eigen::Vector3f translation = front - s0 * refFront;
+
+  // Rounds of closest points: each sample of the reference skin, placed, paired with the nearest
+  // point of the mesh facing its way; the nearer 60% of the pairs give the next similarity.
+  const std::vector<int> samples = spreadSample(rx, referenceMarked, 800);
+  float rms = 0.0f;
+  for (int round = 0; round < 20; ++round)
+  {
+    std::vector<std::pair<float, int>> pairs; // distance, sample index
+    std::vector<Eigen::Vector3f> onMesh(samples.size());
+    for (size_t i = 0; i < samples.size(); ++i)
+    {
+      const Eigen::Vector3f p = scale * (rotation * rx.col(samples[i])) + translation;
+      const Eigen::Vector3f n = rotation * reference.mesh.restNormals().col(samples[i]);
+      SurfacePoint q = surface.closestFacing(p, n, 0.3f);
+      if (q.triangle < 0)
+      {
+        continue;
+      }
+      onMesh[i] = q.point;
+      pairs.emplace_back(q.distance, static_cast<int>(i));
+    }
+    if (pairs.size() < 8)
+    {
+      break;
+    }
+    std::sort(pairs.begin(), pairs.end());
+    pairs.resize(std::max<size_t>(8, pairs.size() * 6 / 10));
+    from.resize(3, static_cast<Eigen::Index>(pairs.size()));
+    to.resize(3, static_cast<Eigen::Index>(pairs.size()));
+    double squared = 0;
+    for (size_t k = 0; k < pairs.size(); ++k)
+    {
+      from.col(static_cast<Eigen::Index>(k)) = rx.col(samples[static_cast<size_t>(pairs[k].second)]);
+      to.col(static_cast<Eigen::Index>(k)) = onMesh[static_cast<size_t>(pairs[k].second)];
+      squared += static_cast<double>(pairs[k].first) * pairs[k].first;
+    }
+    rms = static_cast<float>(std::sqrt(squared / static_cast<double>(pairs.size())));
+    const SpaceWarp fit = SpaceWarp::similarity(from, to);
+    scale = static_cast<float>(fit.similarityScale());
+    // The similarity's parts, read back from where it sends the origin and the axes.
+    translation = fit(Eigen::Vector3f::Zero());
+    for (int a = 0; a < 3; ++a)
+    {
+      rotation.col(a) = (fit(Eigen::Vector3f::Unit(a)) - translation) / scale;
+    }
+  }
+
+  LandmarkGuess guess;
+  guess.fitRms = rms;
+  guess.scale = scale;
+  for (const Landmark& l : reference.landmarks.list())
+  {
+    const Eigen::Vector3f p = scale * (rotation * landmarkPosition(l, rx)) + translation;
+    // On a surface facing the way the reference's does there (the menton's faces down: the
+    // nearest point of any kind may be the front of the neck).
+    const Eigen::Vector3f n =
+      l.vertex >= 0 ? Eigen::Vector3f(rotation * reference.mesh.restNormals().col(l.vertex)) : Eigen::Vector3f::Zero();
+    SurfacePoint q = n.isZero() ? surface.closest(p) : surface.closestFacing(p, n, 0.5f);
+    if (q.triangle < 0)
+    {
+      q = surface.closest(p);
+    }
+    const auto tri = target.mesh.triangles().col(q.triangle);
+    int corner = 0;
+    q.barycentric.maxCoeff(&corner);
+    guess.landmarks.set({l.name, tri[corner], Eigen::Vector3f::Zero()});
+  }
+  return guess;
+}
+
+} // namespace mien::model
