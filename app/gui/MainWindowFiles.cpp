@@ -21,14 +21,20 @@
 #include <QDir>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QEventLoop>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
 #include <QSettings>
 #include <QStandardPaths>
+#include <QTimer>
 #include <algorithm>
+#include <atomic>
+#include <memory>
+#include <thread>
 
 #include <Eigen/Core>
 #include <nlohmann/json.hpp>
@@ -289,15 +295,52 @@ bool MainWindow::rigImportedMesh()
   const model::Document source = model::defaultDocument();
   model::RigTransferReport report;
   model::Document out;
-  try
+  // The transfer (a second or so on a 27k-vertex head) runs on a worker thread on copies, while
+  // the window keeps drawing under a busy dialog that takes its input (so nothing can change the
+  // document meanwhile).
+  struct Job
   {
-    out.face = model::transferRig(source.face, target, landmarks, transfer, &report);
+    model::Face result;
+    model::RigTransferReport report;
+    std::string error;
+    std::atomic<bool> done{false};
+  };
+  const auto job = std::make_shared<Job>();
+  std::thread worker([job, sourceFace = source.face, targetFace = target, landmarks, transfer] {
+    try
+    {
+      job->result = model::transferRig(sourceFace, targetFace, landmarks, transfer, &job->report);
+    }
+    catch (const std::exception& e)
+    {
+      job->error = e.what();
+    }
+    job->done = true;
+  });
+  {
+    QProgressDialog busy(tr("Rigging the mesh…"), QString(), 0, 0, this);
+    busy.setWindowTitle(tr("Rig imported mesh"));
+    busy.setWindowModality(Qt::WindowModal);
+    busy.setMinimumDuration(interactive_ ? 0 : 1000000);
+    QEventLoop loop;
+    QTimer poll;
+    connect(&poll, &QTimer::timeout, &loop, [&] {
+      if (job->done)
+      {
+        loop.quit();
+      }
+    });
+    poll.start(15);
+    loop.exec(QEventLoop::ExcludeUserInputEvents);
   }
-  catch (const std::exception& e)
+  worker.join();
+  if (!job->error.empty())
   {
     QApplication::restoreOverrideCursor();
-    return refuse(QString::fromStdString(e.what()));
+    return refuse(QString::fromStdString(job->error));
   }
+  out.face = std::move(job->result);
+  report = std::move(job->report);
   out.library = source.library;
   out.clips = source.clips;
   QApplication::restoreOverrideCursor();
