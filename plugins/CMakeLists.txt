@@ -43,6 +43,7 @@ add_library(mien_plugin_clips STATIC
   clips/LiveLinkExporter.cpp
   clips/LiveLinkImporter.cpp
   clips/OpenFaceImporter.cpp
+  clips/PapagayoImporter.cpp
   clips/PyFeatImporter.cpp)
 add_library(mien::plugin_clips ALIAS mien_plugin_clips)
 target_include_directories(mien_plugin_clips PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

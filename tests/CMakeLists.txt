@@ -150,7 +150,8 @@ endforeach()
 # The exporters' files are read back through Assimp (found in plugins/, but imported targets are
 # visible only below the folder that finds them).
 find_package(assimp REQUIRED)
-add_executable(mien_plugin_tests ClipImportTest.cpp GltfExportTest.cpp MeshImportTest.cpp PlyExportTest.cpp PluginTest.cpp
+add_executable(mien_plugin_tests ClipImportTest.cpp GltfExportTest.cpp MeshImportTest.cpp PapagayoImportTest.cpp
+  PlyExportTest.cpp PluginTest.cpp
   TextureImportTest.cpp ValidFilesOpenTest.cpp)
 target_link_libraries(mien_plugin_tests PRIVATE mien::plugins_builtin mien::testsupport assimp::assimp GTest::gtest_main)
 target_compile_definitions(mien_plugin_tests PRIVATE

@@ -3,7 +3,7 @@
 // whatever their case, order or padding, the frame rate kept, lost frames held, lip sync eased
 // and closing on P/B/M, and bad files refused naming the file, line and column.
 
-#include "ImporterFixture.h"
+#include "ClipImportFixture.h"
 #include "clips/LipSync.h"
 #include "model/base/Limits.h"
 #include "model/generator/DefaultFace.h"
@@ -23,49 +23,6 @@ namespace
 
 namespace fs = std::filesystem;
 
-const fs::path takes = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "takes";
-
-std::string fileText(const fs::path& path)
-{
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
-
-class ClipImport : public ImporterTest
-{
-protected:
-  TakeResult readTake(const fs::path& path, const OptionText& options = {})
-  {
-    return readTakeWith(registry_.clipImporterFor(path), path, options);
-  }
-  std::string takeError(const fs::path& path, const std::string& importer = "")
-  {
-    try
-    {
-      readTakeWith(registry_.clipImporterFor(path, importer), path);
-    }
-    catch (const model::FileFormatError& e)
-    {
-      return e.what();
-    }
-    return "no error";
-  }
-};
-
-const model::TakeChannel& channel(const model::Take& take, const std::string& name)
-{
-  for (const model::TakeChannel& c : take.channels)
-  {
-    if (c.name == name)
-    {
-      return c;
-    }
-  }
-  throw std::runtime_error("no channel " + name);
-}
-
 TEST_F(ClipImport, EachTakeIsReadByItsOwnImporter)
 {
   EXPECT_EQ(registry_.clipImporterFor(takes / "livelink-smile.csv").name(), "live-link-face");
@@ -74,6 +31,7 @@ TEST_F(ClipImport, EachTakeIsReadByItsOwnImporter)
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.tsv").name(), "rhubarb-tsv");
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.json").name(), "rhubarb-json");
   EXPECT_EQ(registry_.clipImporterFor(takes / "moho-sentence.dat").name(), "moho-switch");
+  EXPECT_EQ(registry_.clipImporterFor(takes / "papagayo-sentence.pgo").name(), "papagayo");
   EXPECT_EQ(registry_.clipImporterFor(takes / "rhubarb-sentence.xml").name(), "rhubarb-xml");
   EXPECT_EQ(registry_.clipImporterFor(takes / "pyfeat-smile.csv").name(), "py-feat");
   EXPECT_THROW(registry_.clipImporterFor(write("other.csv", "a,b\n1,2\n")), std::runtime_error);
@@ -188,16 +146,6 @@ TEST_F(ClipImport, PyFeatHoldsFramesWithoutAFace)
 }
 
 // The weights of the visemes at frame f.
-std::map<std::string, float> weightsAt(const model::Take& take, std::size_t f)
-{
-  std::map<std::string, float> weights;
-  for (const model::TakeChannel& c : take.channels)
-  {
-    weights[c.name] = c.values[f];
-  }
-  return weights;
-}
-
 TEST_F(ClipImport, RhubarbShapesEaseIntoOneAnother)
 {
   const model::Take tsv = readTake(takes / "rhubarb-sentence.tsv").take;
@@ -267,6 +215,10 @@ TEST_F(ClipImport, MohoSwitchFilesCountFramesInPrestonBlairsShapes)
   EXPECT_NEAR(weightsAt(take, 6)["PP"], 1.0f, 0.05f);
   EXPECT_NEAR(weightsAt(take, 9)["aa"], 1.0f, 0.05f);
   EXPECT_GT(readTake(takes / "moho-sentence.dat", {{"fps", "30"}}).take.fps, 29);
+  // "19 E" (frames 19 to 22, indices 18 to 21) is Preston Blair's E, open and spread, in a file of
+  // Preston Blair's names; in a file of Rhubarb's letters E is Rhubarb's, rounded.
+  EXPECT_NEAR(weightsAt(take, 20)["E"], 1.0f, 0.05f);
+  EXPECT_NEAR(weightsAt(readTake(write("letters.dat", "MohoSwitch1\n1 X\n5 E\n12 A\n")).take, 8)["oh"], 1.0f, 0.05f);
 
   fs::path path = write("nohead.dat", "1 rest\n5 MBP\n");
   EXPECT_EQ(takeError(path, "moho-switch"), path.string() + ":1: expected the first line to be MohoSwitch1");
@@ -438,7 +390,7 @@ TEST_F(ClipImport, MutatedTakesAreReadWholeOrRefused)
 {
   std::mt19937 random(17);
   for (const char* fixture : {"livelink-smile.csv", "openface-smile.csv", "rhubarb-sentence.tsv",
-                              "rhubarb-sentence.json", "moho-sentence.dat"})
+                              "rhubarb-sentence.json", "moho-sentence.dat", "papagayo-sentence.pgo"})
   {
     const std::string original = fileText(takes / fixture);
     const std::string importer = registry_.clipImporterFor(takes / fixture).name();

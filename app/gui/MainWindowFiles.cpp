@@ -41,11 +41,14 @@ namespace mien::gui
 namespace
 {
 
-QString importFilter()
+// A file dialog's filter from the registry's importers (mesh or clip): all their extensions, then
+// each importer's own.
+template <typename Importers>
+QString filterOf(const Importers& importers, const QString& everything)
 {
   QStringList patterns;
   QStringList each;
-  for (const auto& importer : app::registry().importers())
+  for (const auto& importer : importers)
   {
     QStringList own;
     for (const std::string& ext : importer->extensions())
@@ -56,7 +59,12 @@ QString importFilter()
     each << QString("%1 (%2)").arg(QString::fromStdString(importer->name()), own.join(' '));
   }
   patterns.removeDuplicates();
-  return QObject::tr("Everything Mien reads (%1);;%2;;All files (*)").arg(patterns.join(' '), each.join(";;"));
+  return QObject::tr("%1 (%2);;%3;;All files (*)").arg(everything, patterns.join(' '), each.join(";;"));
+}
+
+QString importFilter()
+{
+  return filterOf(app::registry().importers(), QObject::tr("Everything Mien reads"));
 }
 
 } // namespace
@@ -202,7 +210,7 @@ void MainWindow::importDialog(const std::string& importer)
 void MainWindow::importClipDialog()
 {
   const QString path = QFileDialog::getOpenFileName(
-    this, tr("Import clip"), {}, tr("Takes and lip sync (*.csv *.tsv *.json *.xml *.dat *.txt);;All files (*)"));
+    this, tr("Import clip"), {}, filterOf(app::registry().clipImporters(), tr("Takes and lip sync")));
   if (!path.isEmpty())
   {
     importClip(path.toStdString());

@@ -146,6 +146,7 @@ void registerBuiltins(Registry& registry)
   registry.addClipImporter(makeRhubarbJsonImporter());
   registry.addClipImporter(makeRhubarbXmlImporter());
   registry.addClipImporter(makeMohoSwitchImporter());
+  registry.addClipImporter(makePapagayoImporter());
   registry.addClipExporter(makeLiveLinkExporter());
   registry.addClipExporter(makeAuCsvExporter());
 }

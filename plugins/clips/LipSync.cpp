@@ -1,9 +1,14 @@
 #include "clips/LipSync.h"
 
+#include "clips/CsvReader.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/Limits.h"
+
 #include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <stdexcept>
 
 namespace mien::plugin
 {
@@ -85,6 +90,74 @@ model::Take lipSyncTake(const std::vector<MouthCue>& cues, double end, double fp
     }
   }
   return take;
+}
+
+std::string switchViseme(std::string_view shape)
+{
+  static const std::map<std::string, std::string> visemes{{"mbp", "PP"}, {"etc", "kk"},  {"e", "E"},   {"ai", "aa"},
+                                                          {"o", "oh"},   {"u", "ou"},    {"wq", "ou"}, {"fv", "FF"},
+                                                          {"l", "nn"},   {"rest", "sil"}};
+  if (shape == "E")
+  {
+    return std::string(ambiguousE);
+  }
+  if (std::string letter = rhubarbViseme(shape); !letter.empty())
+  {
+    return letter;
+  }
+  const auto it = visemes.find(lowerCase(shape));
+  return it == visemes.end() ? std::string() : it->second;
+}
+
+bool isRhubarbLetter(std::string_view shape)
+{
+  return shape != "E" && !rhubarbViseme(shape).empty();
+}
+
+void resolveSwitchShapes(std::vector<MouthCue>& cues, bool rhubarbLetters)
+{
+  for (MouthCue& cue : cues)
+  {
+    if (cue.viseme == ambiguousE)
+    {
+      cue.viseme = rhubarbLetters ? rhubarbViseme("E") : "E";
+    }
+  }
+}
+
+// Rhubarb has no frame rate of its own: the clip's is chosen, as the ease. (A Moho switch file
+// counts frames: its rate is the animation's, 24 by Moho's default.)
+std::vector<OptionSpec> lipSyncOptions(const char* fps, const char* fpsHelp)
+{
+  return {{"fps", "float", fps, fpsHelp},
+          {"ease", "float", "0.06",
+           "Seconds a mouth shape takes to ease into the next, either side of the change (less where a shape is "
+           "shorter, so each still reaches its full shape); 0: as short as a frame allows"}};
+}
+
+double heldEnd(const std::vector<MouthCue>& cues, double fps, const Options& options)
+{
+  return cues.empty() ? 0.0 : cues.back().start + std::max(1.0 / fps, 2 * options.number("ease"));
+}
+
+TakeResult lipSync(const std::vector<MouthCue>& cues, double end, double fps, const Options& options,
+                   const std::string& source)
+{
+  if (!(fps > 0 && fps <= 1000))
+  {
+    throw std::invalid_argument(source + ": fps must be in (0, 1000]");
+  }
+  const double ease = std::max(options.number("ease"), 0.5 / fps);
+  if (cues.empty())
+  {
+    throw model::FileFormatError(source + ": no mouth cues");
+  }
+  if ((end - cues.front().start) * fps > static_cast<double>(model::limits::maxTakeFrames))
+  {
+    throw model::FileFormatError(source + ": longer than " + std::to_string(model::limits::maxTakeFrames) +
+                                 " frames at " + std::to_string(fps) + " fps");
+  }
+  return {lipSyncTake(cues, end, fps, ease), {}};
 }
 
 } // namespace mien::plugin

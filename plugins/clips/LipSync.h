@@ -4,6 +4,7 @@
 // shapes instead of jumping between them.
 
 #include "model/vocabulary/Take.h"
+#include "plugin/Plugin.h"
 
 #include <string>
 #include <vector>
@@ -28,5 +29,31 @@ std::string rhubarbViseme(std::string_view shape);
 // S((t - start_i+1) / h_i+1), with S the raised-cosine step (0 before -1, 1 after 1, smooth
 // between). The weights of all cues sum to 1 at every instant.
 model::Take lipSyncTake(const std::vector<MouthCue>& cues, double end, double fps, double ease);
+
+// Preston Blair's mouth shapes (Papagayo's, and Rhubarb's with --datUsePrestonBlair) as visemes:
+// MBP -> PP, etc -> kk, E -> E, AI -> aa, O -> oh, U and WQ -> ou, FV -> FF, L -> nn, rest -> sil,
+// case-insensitively; Rhubarb's letters as rhubarbViseme. Empty for anything else. "E" is both
+// Rhubarb's E (rounded: oh) and Preston Blair's (open and spread: E): it gives ambiguousE, which
+// resolveSwitchShapes settles for the whole track once it is read.
+std::string switchViseme(std::string_view shape);
+inline constexpr std::string_view ambiguousE = "E?";
+// Whether `shape` is one of Rhubarb's letters other than E (A-D, F-H, X).
+bool isRhubarbLetter(std::string_view shape);
+// Each ambiguousE as Rhubarb's E when the track has other Rhubarb letters, else as Preston Blair's.
+void resolveSwitchShapes(std::vector<MouthCue>& cues, bool rhubarbLetters);
+
+// The options every lip-sync importer has: "fps" (the clip's frame rate, `fps` by default) and
+// "ease" (lipSyncTake's, in seconds).
+std::vector<OptionSpec> lipSyncOptions(const char* fps = "30",
+                                       const char* fpsHelp = "The clip's frame rate (a lip-sync track is in seconds)");
+
+// Where a track whose last cue is held ends: a frame after it, or as long as its easing needs.
+double heldEnd(const std::vector<MouthCue>& cues, double fps, const Options& options);
+
+// The cues as a take sampled at `fps` (checked: in (0, 1000]) and eased by the "ease" option.
+// Throws FileFormatError naming `source` when there are no cues or the take would be longer than
+// limits::maxTakeFrames.
+TakeResult lipSync(const std::vector<MouthCue>& cues, double end, double fps, const Options& options,
+                   const std::string& source);
 
 } // namespace mien::plugin

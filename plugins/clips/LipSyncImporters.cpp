@@ -22,37 +22,6 @@ namespace mien::plugin
 namespace
 {
 
-// Rhubarb has no frame rate of its own: the clip's is chosen, as the ease. (A Moho switch file
-// counts frames: its rate is the animation's, 24 by Moho's default.)
-std::vector<OptionSpec> lipSyncOptions(const char* fps = "30",
-                                       const char* fpsHelp = "The clip's frame rate (a lip-sync track is in seconds)")
-{
-  return {{"fps", "float", fps, fpsHelp},
-          {"ease", "float", "0.06",
-           "Seconds a mouth shape takes to ease into the next, either side of the change (less where a shape is "
-           "shorter, so each still reaches its full shape); 0: as short as a frame allows"}};
-}
-
-TakeResult lipSync(const std::vector<MouthCue>& cues, double end, const Options& options, const std::string& name)
-{
-  const double fps = options.number("fps");
-  if (!(fps > 0 && fps <= 1000))
-  {
-    throw std::invalid_argument(name + ": fps must be in (0, 1000]");
-  }
-  const double ease = std::max(options.number("ease"), 0.5 / fps);
-  if (cues.empty())
-  {
-    throw model::FileFormatError(name + ": no mouth cues");
-  }
-  if ((end - cues.front().start) * fps > static_cast<double>(model::limits::maxTakeFrames))
-  {
-    throw model::FileFormatError(name + ": longer than " + std::to_string(model::limits::maxTakeFrames) +
-                                 " frames at " + std::to_string(fps) + " fps");
-  }
-  return {lipSyncTake(cues, end, fps, ease), {}};
-}
-
 class RhubarbTsvImporter final : public ClipImporter
 {
 public:
@@ -115,7 +84,7 @@ public:
     {
       end += 1.0 / options.number("fps");
     }
-    return lipSync(cues, end, options, path.string());
+    return lipSync(cues, end, options.number("fps"), options, path.string());
   }
 };
 
@@ -175,7 +144,7 @@ public:
       cues.push_back({start, viseme});
       end = stop;
     }
-    return lipSync(cues, end, options, source);
+    return lipSync(cues, end, options.number("fps"), options, source);
   }
 };
 
@@ -279,24 +248,9 @@ public:
       cues.push_back({start, viseme});
       end = stop;
     }
-    return lipSync(cues, end, options, source);
+    return lipSync(cues, end, options.number("fps"), options, source);
   }
 };
-
-// Preston Blair's mouth shapes (Papagayo's, and Rhubarb's with --datUsePrestonBlair) as visemes;
-// Rhubarb's letters as rhubarbViseme. Empty for anything else.
-std::string switchViseme(std::string_view shape)
-{
-  static const std::map<std::string, std::string> visemes{{"mbp", "PP"}, {"etc", "kk"},  {"e", "E"},   {"ai", "aa"},
-                                                          {"o", "oh"},   {"u", "ou"},    {"wq", "ou"}, {"fv", "FF"},
-                                                          {"l", "nn"},   {"rest", "sil"}};
-  if (std::string letter = rhubarbViseme(shape); !letter.empty())
-  {
-    return letter;
-  }
-  const auto it = visemes.find(lowerCase(shape));
-  return it == visemes.end() ? std::string() : it->second;
-}
 
 class MohoSwitchImporter final : public ClipImporter
 {
@@ -322,6 +276,7 @@ public:
     const double fps = options.number("fps");
     std::vector<MouthCue> cues;
     long long last = 0;
+    bool letters = false;
     while (scanner.nextLine(false))
     {
       const long long frame = scanner.integer("the frame (column 1)", 1, 100'000'000);
@@ -347,11 +302,11 @@ public:
         scanner.fail("more than " + std::to_string(model::limits::maxTakeFrames) + " switches");
       }
       cues.push_back({static_cast<double>(frame - 1) / fps, viseme});
+      letters = letters || isRhubarbLetter(shape);
       last = frame;
     }
-    // The last switch holds: for a frame, and for as long as its easing needs.
-    const double end = cues.empty() ? 0.0 : cues.back().start + std::max(1.0 / fps, 2 * options.number("ease"));
-    return lipSync(cues, end, options, path.string());
+    resolveSwitchShapes(cues, letters);
+    return lipSync(cues, heldEnd(cues, fps, options), fps, options, path.string());
   }
 };
 

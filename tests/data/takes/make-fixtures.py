@@ -114,3 +114,17 @@ with open("rhubarb-sentence.xml", "w") as out:
         end = cues[i + 1][0] if i + 1 < len(cues) else 1.80
         out.write('    <mouthCue start="%.2f" end="%.2f">%s</mouthCue>\n' % (t, end, shape))
     out.write("  </mouthCues>\n</rhubarbResult>\n")
+
+# The same sentence as a Papagayo document (.pgo) at 24 fps, frames from 0: one voice, one
+# phrase, each word's phonemes in Preston Blair's shapes (m-ey-k: MBP E etc; m-ay: MBP AI E).
+words = [("Bob,", 5, 12, [(5, "MBP"), (7, "O"), (11, "MBP")]),
+         ("make", 16, 23, [(16, "MBP"), (18, "E"), (22, "etc")]),
+         ("my", 24, 31, [(24, "MBP"), (26, "AI"), (30, "E")]),
+         ("map.", 32, 40, [(32, "MBP"), (35, "AI"), (38, "MBP")])]
+with open("papagayo-sentence.pgo", "w") as out:
+    out.write("lipsync version 1\nsentence.wav\n24\n44\n1\n\tVoice 1\n\tBob, make my map.\n\t1\n")
+    out.write("\t\tBob, make my map.\n\t\t5\n\t\t40\n\t\t%d\n" % len(words))
+    for text, first, last, phonemes in words:
+        out.write("\t\t\t%s %d %d %d\n" % (text, first, last, len(phonemes)))
+        for frame, shape in phonemes:
+            out.write("\t\t\t\t%d %s\n" % (frame, shape))
