@@ -10,6 +10,7 @@ mien_set_warnings(mien_app_common)
 
 add_library(mien_cli STATIC
   cli/AnalyzeCommand.cpp
+  cli/RefineLayer.cpp
   cli/RigCommand.cpp
   cli/ConformCommand.cpp
   cli/DatasetCommand.cpp

@@ -1,11 +1,14 @@
 // `mien analyze`: the primitive values with which the rig of FILE (or the default face)
 // reproduces a target shape (model/analysis/ExpressionFit.h), printed with the residuals; with
 // -o, kept as a library expression of the document. --target-dir fits every mesh in a folder, one
-// expression each, with a table of residuals (also as CSV with --report).
+// expression each, with a table of residuals (also as CSV with --report). --refine-layer makes
+// each shape, named by a unit of a vocabulary layer, that unit's primitives in a refined copy of
+// the layer (RefineLayer.h).
 
 #include "cli/Commands.h"
 
 #include "cli/InputOptions.h"
+#include "cli/RefineLayer.h"
 #include "common/DocumentLoader.h"
 #include "common/TargetShape.h"
 #include "model/analysis/ExpressionFit.h"
@@ -19,6 +22,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <set>
 #include <sstream>
 
@@ -44,6 +48,7 @@ struct AnalyzeOptions
   std::string mask;
   std::string name;
   std::string output;
+  std::string refineLayer;
   std::string report;
   std::vector<std::string> free;
   std::vector<std::string> bounds;
@@ -284,7 +289,20 @@ int runAnalyze(const AnalyzeOptions& options)
   }
   if (!options.sequence.empty())
   {
+    if (!options.refineLayer.empty())
+    {
+      throw std::invalid_argument("--refine-layer refines a layer by a shape set, not a sequence");
+    }
     return runSequence(options, doc, fitOptions);
+  }
+  std::optional<LayerToRefine> layer;
+  if (!options.refineLayer.empty())
+  {
+    if (options.output.empty() || !options.name.empty())
+    {
+      throw std::invalid_argument("--refine-layer: give -o OUT.json, and no --name (each shape is named by its unit)");
+    }
+    layer.emplace(options.refineLayer, options.output, primitives);
   }
   // Every target is read (and checked) before the first is fitted, and every one fitted before
   // anything is written: a bad one writes nothing.
@@ -334,6 +352,13 @@ int runAnalyze(const AnalyzeOptions& options)
   {
     throw std::invalid_argument("--name names one expression; a shape set makes one per shape, named by it");
   }
+  for (const Shape& shape : shapes)
+  {
+    if (layer)
+    {
+      layer->check(shape.name, shape.source); // before anything is fitted
+    }
+  }
   struct Fitted
   {
     std::string name;
@@ -372,7 +397,20 @@ int runAnalyze(const AnalyzeOptions& options)
     }
     model::writeFileAtomically(options.report, csv.str());
   }
-  if (!options.output.empty())
+  if (layer)
+  {
+    std::vector<model::RefinedUnit> units;
+    for (const Fitted& f : fitted)
+    {
+      units.push_back({f.name, f.fit.values});
+    }
+    const std::string source = !options.targetDir.empty() ? options.targetDir
+                               : !options.shapes.empty()  ? options.shapes
+                               : !options.target.empty()  ? options.target
+                                                          : options.input.file;
+    layer->write(units, source.empty() ? std::string("the default face") : source);
+  }
+  else if (!options.output.empty())
   {
     size_t replaced = 0;
     for (const Fitted& f : fitted)
@@ -430,6 +468,9 @@ Runner addAnalyzeCommand(CLI::App& app)
   command->add_option("--name", options->name,
                       "The expression's name (default: the target's file name), or the clip's (default: the folder's)");
   command->add_option("-o,--output", options->output, "Write the document with the fitted expression(s) (.mien)");
+  command->add_option("--refine-layer", options->refineLayer,
+                      "LAYER (facs, arkit, visemes or a layer file): each shape, named by a unit of the layer, "
+                      "becomes that unit's primitives in a refined copy of the layer written to -o OUT.json");
   command->add_option("--report", options->report, "Write the residuals of each shape as CSV");
   command->add_option("--free", options->free, "Fit only these primitives (the others stay at rest); repeatable")
     ->delimiter(',');

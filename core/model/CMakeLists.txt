@@ -32,6 +32,7 @@ add_library(mien_model STATIC
   animation/RandomExpression.cpp
   analysis/ExpressionFit.cpp
   analysis/SequenceClip.cpp
+  vocabulary/LayerRefinement.cpp
   vocabulary/Take.cpp
   vocabulary/Vocabulary.cpp
   pose/BlockOrder.cpp
