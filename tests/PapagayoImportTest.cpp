@@ -134,38 +134,33 @@ TEST_F(ClipImport, DamagedPapagayoDocumentsAreRefusedNamingTheLine)
   const auto error = [&](const std::string& name, const std::string& text) {
     return takeError(write(name, text), "papagayo").substr((dir_ / name).string().size());
   };
+  // The fixture with the first `from` made `to`.
+  const auto edited = [&](const std::string& from, const std::string& to) {
+    std::string text = good;
+    return text.replace(text.find(from), from.size(), to);
+  };
   EXPECT_EQ(error("head.pgo", "lipsync version 2\n" + good.substr(good.find('\n') + 1)),
             ":1: expected the first line to be \"lipsync version 1\"");
   EXPECT_EQ(error("truncated.pgo", good.substr(0, good.find("\t\t\t\t18 E"))),
             ":19: the file ends early: expected a phoneme: its frame and mouth shape");
   EXPECT_EQ(error("empty.pgo", ""), ":1: the file ends early: expected the first line, lipsync version 1");
-  std::string text = good;
-  text.replace(text.find("7 O"), 3, "12 O");
-  EXPECT_EQ(error("back.pgo", text), ":16: column 1 (frame): 11 goes back before the previous phoneme's frame 12");
-  text = good;
-  text.replace(text.find("\n24\n"), 4, "\ntwenty-four\n");
-  EXPECT_EQ(error("fps.pgo", text), ":3: expected an integer for the frame rate, got \"twenty-four\"");
-  text = good;
-  text.replace(text.find("\t1\n"), 3, "\t99999999999\n");
-  EXPECT_EQ(error("phrases.pgo", text), ":8: the number of phrases 99999999999 out of range (0..1000000)");
-  text = good;
-  text.replace(text.find("make 16 23 3"), 12, "make 16 23 900000");
-  EXPECT_EQ(error("phonemes.pgo", text), ":21: expected an integer for the phoneme's frame (column 1), got \"my\"");
+  EXPECT_EQ(error("back.pgo", edited("7 O", "12 O")),
+            ":16: column 1 (frame): 11 goes back before the previous phoneme's frame 12");
+  EXPECT_EQ(error("fps.pgo", edited("\n24\n", "\ntwenty-four\n")),
+            ":3: expected an integer for the frame rate, got \"twenty-four\"");
+  EXPECT_EQ(error("phrases.pgo", edited("\t1\n", "\t99999999999\n")),
+            ":8: the number of phrases 99999999999 out of range (0..1000000)");
+  EXPECT_EQ(error("phonemes.pgo", edited("make 16 23 3", "make 16 23 900000")),
+            ":21: expected an integer for the phoneme's frame (column 1), got \"my\"");
   EXPECT_EQ(error("last.pgo", good.substr(0, good.rfind("\t\t\t\t38 MBP"))),
             ":28: the file ends early: expected a phoneme: its frame and mouth shape");
-  text = good;
-  text.replace(text.find("make 16 23 3"), 12, "make 10 23 3");
-  EXPECT_EQ(error("overlap.pgo", text),
+  EXPECT_EQ(error("overlap.pgo", edited("make 16 23 3", "make 10 23 3")),
             ":17: the word starts at frame 10, not after the previous word's last frame 12");
-  text = good;
-  text.replace(text.find("map. 32 40 3"), 12, "map. 32 41 3");
-  EXPECT_EQ(error("outside.pgo", text), ":25: the word's last frame (column 3) 41 out of range (32..40)");
-  text = good;
-  text.replace(text.find("22 etc"), 6, "22 etc x");
-  EXPECT_EQ(error("columns.pgo", text), ":20: expected two columns, a frame and a mouth shape");
-  text = good;
-  text.replace(text.find("\t\t5\n"), 4, "\t\t\n");
-  EXPECT_EQ(error("blank.pgo", text), ":10: expected the phrase's first frame, got an empty line");
+  EXPECT_EQ(error("outside.pgo", edited("map. 32 40 3", "map. 32 41 3")),
+            ":25: the word's last frame (column 3) 41 out of range (32..40)");
+  EXPECT_EQ(error("columns.pgo", edited("22 etc", "22 etc x")), ":20: expected two columns, a frame and a mouth shape");
+  EXPECT_EQ(error("blank.pgo", edited("\t\t5\n", "\t\t\n")),
+            ":10: expected the phrase's first frame, got an empty line");
   EXPECT_EQ(error("frames.pgo", document("", 1, "0")), ":3: the frame rate 0 out of range (1..1000)");
 }
 
