@@ -87,7 +87,13 @@ void placeLandmarks(const HeadBuilder& h, const HeadParameters& p, const std::ve
       face.landmarks.set({name, vertex, Eigen::Vector3f::Zero()});
     }
   };
-  const auto y = [&](const char* name) { return x(1, face.landmarks.find(name)->vertex) / k; };
+  // A placed landmark's height; NaN for one not found (a coarse head may have no vertex where it
+  // is looked for), which then matches no vertex, so the landmarks placed from it are left out
+  // too instead of read through a null pointer (found by fuzz/seeds.cpp's 2000-triangle head).
+  const auto y = [&](const char* name) {
+    const Landmark* landmark = face.landmarks.find(name);
+    return landmark == nullptr ? std::numeric_limits<float>::quiet_NaN() : x(1, landmark->vertex) / k;
+  };
 
   // The profile down the midline.
   const float mouth = h.mouthY_;
