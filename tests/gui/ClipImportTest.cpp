@@ -40,7 +40,9 @@ TEST_F(ImportClip, TakesBecomeClipsInOneUndoStepEach)
   ASSERT_TRUE(window->importClip(takes / "rhubarb-sentence.tsv"));
   EXPECT_EQ(session.document().clips.back().name, "rhubarb-sentence 2");
   ASSERT_TRUE(window->importClip(takes / "livelink-smile.csv"));
-  EXPECT_EQ(session.undoStack()->count(), 3);
+  ASSERT_TRUE(window->importClip(takes / "papagayo-sentence.pgo")); // a Papagayo document, by the registry
+  EXPECT_EQ(session.document().clips.back().name, "papagayo-sentence");
+  EXPECT_EQ(session.undoStack()->count(), 4);
   while (session.undoStack()->canUndo())
   {
     session.undoStack()->undo();
