@@ -33,6 +33,7 @@ add_library(mien_model STATIC
   animation/RandomExpression.cpp
   analysis/ExpressionFit.cpp
   analysis/SequenceClip.cpp
+  vocabulary/LayerRefinement.cpp
   vocabulary/Take.cpp
   vocabulary/Vocabulary.cpp
   pose/BlockOrder.cpp
