@@ -14,6 +14,7 @@ add_executable(mien_model_tests
   BadInputTest.cpp
   ClipTest.cpp
   VocabularyTest.cpp
+  VocabularyOverridesTest.cpp
   CurveTest.cpp
   ExpressionFitTest.cpp
   ExpressionTest.cpp
@@ -190,6 +191,7 @@ add_executable(mien_gui_tests
   gui/MuscleKindsEditTest.cpp
   gui/RecoveryTest.cpp
   gui/UndoIntegrityTest.cpp
+  gui/VocabularyViewsTest.cpp
   gui/ViewportTest.cpp
   gui/WorkstationTest.cpp
 )

@@ -7,7 +7,7 @@
 #include "clips/LipSync.h"
 #include "model/base/Limits.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <gtest/gtest.h>
 

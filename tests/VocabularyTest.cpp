@@ -5,8 +5,8 @@
 
 #include "model/base/FileFormatError.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
 #include "model/pose/PoseEvaluator.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 #include "model/vocabulary/Take.h"
 
 #include <gtest/gtest.h>
@@ -250,6 +250,33 @@ TEST(Vocabulary, TheReadoutSaysWhichUnitsAPoseContains)
   EXPECT_NEAR(activations[0].value, 0.5f, 1e-4f);
   const Vocabulary& arkit = layer("arkit");
   EXPECT_EQ(arkit.describe(arkit.readout(arkit.evaluate({{"jawOpen", 1.0f}}, primitives().defaults()))), "jawOpen");
+}
+
+// decompose is the readout before its threshold: the amount of every unit, below 0.1 too (what the
+// workstation's unit sliders show).
+TEST(Vocabulary, DecomposeGivesEveryUnitsAmountAndTheReadoutThresholdsIt)
+{
+  const Vocabulary& facs = layer("facs");
+  const PrimitiveValues pose = facs.evaluate({{"AU12", 0.6f}, {"AU1", 0.05f}}, primitives().defaults());
+  const std::vector<float> amounts = facs.decompose(pose);
+  ASSERT_EQ(amounts.size(), static_cast<size_t>(facs.size()));
+  EXPECT_NEAR(amounts[static_cast<size_t>(*facs.find("AU12"))], 0.6f, 1e-4f);
+  EXPECT_NEAR(amounts[static_cast<size_t>(*facs.find("AU1"))], 0.05f, 1e-4f);
+  EXPECT_EQ(amounts[static_cast<size_t>(*facs.find("AU12L"))], 0.0f) << "the bilateral unit explains both sides";
+  EXPECT_EQ(facs.describe(facs.readout(pose)), "AU12") << "AU1 at 0.05 is under the threshold";
+}
+
+// The action units of a muscle: the units whose weights move its contraction, sides included.
+TEST(Vocabulary, UnitsMovingAPrimitiveAreItsActionUnits)
+{
+  const Vocabulary& facs = layer("facs");
+  std::vector<std::string> names;
+  for (const int u : facs.unitsMoving(*primitives().find("Left_Zygomatic_Major")))
+  {
+    names.push_back(facs[u].name);
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"AU12", "AU12L"}));
+  EXPECT_TRUE(facs.unitsMoving(*primitives().find("head_y")).empty());
 }
 
 const char* header = R"({"format": "mien-vocabulary", "version": 1, "vocabulary": "test", )";

@@ -4,7 +4,7 @@
 #include "common/ClipImport.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/Limits.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <cmath>
 #include <iomanip>
@@ -44,7 +44,7 @@ int runImportClip(const ImportClipOptions& options)
                              "\" (--name gives another, --replace replaces it)");
   }
   const model::PrimitiveSet primitives = doc.buildPrimitives();
-  const app::ImportedClip imported = app::importClip(takePath, primitives, options.importer,
+  const app::ImportedClip imported = app::importClip(takePath, primitives, doc.vocabularies, options.importer,
                                                      optionText(options.readOptions), clipName, options.tolerance);
   for (const std::string& warning : imported.warnings)
   {

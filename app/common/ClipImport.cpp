@@ -3,7 +3,7 @@
 #include "common/DocumentLoader.h"
 #include "model/base/FileFormatError.h"
 #include "model/base/Limits.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <cmath>
 #include <stdexcept>
@@ -41,8 +41,8 @@ double strongestTime(const model::Clip& clip, const model::Take& take, const mod
 } // namespace
 
 ImportedClip importClip(const std::filesystem::path& take, const model::PrimitiveSet& primitives,
-                        const std::string& importerName, const plugin::OptionText& options, const std::string& name,
-                        double tolerance)
+                        const model::VocabularyOverrides& vocabularies, const std::string& importerName,
+                        const plugin::OptionText& options, const std::string& name, double tolerance)
 {
   std::error_code ec;
   if (!std::filesystem::exists(take, ec))
@@ -65,7 +65,7 @@ ImportedClip importClip(const std::filesystem::path& take, const model::Primitiv
   ImportedClip result;
   result.importer = importer.name();
   std::vector<std::string> missing;
-  const model::Vocabularies layers = model::builtInVocabularies(primitives, &missing);
+  const model::Vocabularies layers = model::projectVocabularies(primitives, vocabularies, &missing);
   if (!missing.empty())
   {
     result.warnings.push_back("the face lacks " + model::countOf(missing.size(), "primitive") +

@@ -3,6 +3,7 @@
 // document's primitives: what `mien import-clip` and the workstation's File ▸ Import clip… share.
 
 #include "model/animation/Clip.h"
+#include "model/vocabulary/VocabularyOverrides.h"
 #include "plugin/Plugin.h"
 
 #include <filesystem>
@@ -26,12 +27,13 @@ struct ImportedClip
 };
 
 // Reads `take` (with `importer`, or the best-scoring clip importer) and maps it onto
-// `primitives`. `name` names the clip (default: the take's file name without extension);
+// `primitives` through the document's layers (the built-in ones with `vocabularies`, the
+// project's own weights, in place). `name` names the clip (default: the take's file name without extension);
 // `tolerance` is the key reduction's, a fraction of each primitive's usual range. Throws
 // FileFormatError naming file, line and column for a bad take, std::invalid_argument for bad
 // options; nothing else is changed.
 ImportedClip importClip(const std::filesystem::path& take, const model::PrimitiveSet& primitives,
-                        const std::string& importer = {}, const plugin::OptionText& options = {},
-                        const std::string& name = {}, double tolerance = -1);
+                        const model::VocabularyOverrides& vocabularies, const std::string& importer = {},
+                        const plugin::OptionText& options = {}, const std::string& name = {}, double tolerance = -1);
 
 } // namespace mien::app

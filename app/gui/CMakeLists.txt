@@ -22,6 +22,8 @@ add_library(mien_gui STATIC
   Playback.cpp
   Session.cpp
   TagPanel.cpp
+  UnitSliders.cpp
+  UnitWeightsEditor.cpp
   ThumbnailRenderer.cpp
   ViewportWidget.cpp
   Workstation.cpp

@@ -1,9 +1,8 @@
 #include "gui/ExpressionComposer.h"
 
-#include "model/generator/DefaultVocabularies.h"
-
 #include "gui/MergeId.h"
-#include "gui/Session.h"
+#include "gui/UnitSliders.h"
+#include "gui/UnitWeightsEditor.h"
 
 #include <QDoubleSpinBox>
 #include <QGridLayout>
@@ -13,6 +12,9 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSlider>
+#include <QSplitter>
+#include <QTabWidget>
+#include <QTableWidget>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -78,6 +80,21 @@ ExpressionComposer::ExpressionComposer(QWidget* parent)
   readout_->setWordWrap(true);
   readout_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred); // never wider than the dock
   layout->addWidget(readout_);
+  views_ = new QTabWidget;
+  views_->setObjectName("composerViews");
+  views_->setDocumentMode(true);
+  views_->addTab(makePrimitivesView(), tr("Primitives"));
+  views_->addTab(makeLayerView(facs_, facsWeights_), tr("FACS"));
+  views_->setTabToolTip(1, tr("A slider per action unit, and the unit's weighted primitives (this project's FACS "
+                              "layer)"));
+  views_->addTab(makeLayerView(arkit_, arkitWeights_), tr("ARKit"));
+  views_->setTabToolTip(2, tr("A slider per ARKit shape (those the rig cannot make greyed out), and the shape's "
+                              "weighted primitives (this project's ARKit layer)"));
+  layout->addWidget(views_, 1);
+}
+
+QWidget* ExpressionComposer::makePrimitivesView()
+{
   auto* scroll = new QScrollArea;
   scroll->setWidgetResizable(true);
   scroll->setFrameShape(QFrame::NoFrame);
@@ -85,7 +102,61 @@ ExpressionComposer::ExpressionComposer(QWidget* parent)
   groups_ = new QVBoxLayout(content_);
   groups_->setContentsMargins(0, 0, 0, 0);
   scroll->setWidget(content_);
-  layout->addWidget(scroll);
+  return scroll;
+}
+
+QWidget* ExpressionComposer::makeLayerView(UnitSliders*& sliders, UnitWeightsEditor*& weights)
+{
+  auto* splitter = new QSplitter(Qt::Vertical);
+  auto* scroll = new QScrollArea;
+  scroll->setWidgetResizable(true);
+  scroll->setFrameShape(QFrame::NoFrame);
+  sliders = new UnitSliders;
+  scroll->setWidget(sliders);
+  weights = new UnitWeightsEditor;
+  splitter->addWidget(scroll);
+  splitter->addWidget(weights);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
+  // The sliders first: the table of one unit's few weights needs little room until dragged larger.
+  weights->table()->setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Ignored);
+  weights->table()->setMinimumHeight(56);
+  splitter->setSizes({400, 150});
+  UnitWeightsEditor* editor = weights;
+  connect(sliders, &UnitSliders::valuesEdited, this,
+          [this](const PrimitiveEdit& values, const QString& action, int id) {
+            if (editable_)
+            {
+              emit unitValuesEdited(values, action, id);
+            }
+          });
+  connect(sliders, &UnitSliders::unitPicked, editor, &UnitWeightsEditor::showUnit);
+  connect(editor, &UnitWeightsEditor::weightsEdited, this, &ExpressionComposer::unitWeightsEdited);
+  connect(editor, &UnitWeightsEditor::weightsReset, this, &ExpressionComposer::unitWeightsReset);
+  return splitter;
+}
+
+void ExpressionComposer::setVocabularies(const model::Vocabularies& layers, const model::VocabularyOverrides& overrides)
+{
+  layers_ = layers;
+  facs_->setLayer(layers_.find("facs"), primitives_);
+  arkit_->setLayer(layers_.find("arkit"), primitives_);
+  facsWeights_->setLayer(layers_.find("facs"), primitives_, overrides);
+  arkitWeights_->setLayer(layers_.find("arkit"), primitives_, overrides);
+  if (!shown_.empty())
+  {
+    setValues(shown_);
+  }
+}
+
+UnitSliders* ExpressionComposer::unitSliders(const std::string& layer) const
+{
+  return layer == "facs" ? facs_ : layer == "arkit" ? arkit_ : nullptr;
+}
+
+UnitWeightsEditor* ExpressionComposer::weightsEditor(const std::string& layer) const
+{
+  return layer == "facs" ? facsWeights_ : layer == "arkit" ? arkitWeights_ : nullptr;
 }
 
 float ExpressionComposer::valueOf(const Row& row, int position) const
@@ -157,17 +228,13 @@ QWidget* ExpressionComposer::makeControl(int index, QToolButton* link)
 void ExpressionComposer::setPrimitives(const model::PrimitiveSet& primitives)
 {
   primitives_ = primitives;
-  // The layers for this face: units that name primitives it lacks are left out (a face of
-  // another rig reads out what it can).
-  std::vector<std::string> missing;
-  try
-  {
-    layers_ = model::builtInVocabularies(primitives, &missing);
-  }
-  catch (const std::exception&)
-  {
-    layers_ = {};
-  }
+  // The layers were read against the old primitives: none until setVocabularies gives new ones.
+  layers_ = {};
+  shown_.clear();
+  facs_->setLayer(nullptr, primitives_);
+  arkit_->setLayer(nullptr, primitives_);
+  facsWeights_->setLayer(nullptr, primitives_, {});
+  arkitWeights_->setLayer(nullptr, primitives_, {});
   readout_->clear();
   rows_.assign(static_cast<size_t>(primitives.size()), Row{});
   while (QLayoutItem* item = groups_->takeAt(0))
@@ -269,7 +336,10 @@ void ExpressionComposer::setValues(const model::PrimitiveValues& values)
 {
   if (values.size() == static_cast<size_t>(primitives_.size()))
   {
+    shown_ = values;
     showReadout(values);
+    facs_->setValues(values);
+    arkit_->setValues(values);
   }
   updating_ = true;
   for (Row& row : rows_)
@@ -294,6 +364,8 @@ void ExpressionComposer::setValues(const model::PrimitiveValues& values)
 void ExpressionComposer::setEditable(bool editable)
 {
   editable_ = editable;
+  facs_->setEditable(editable);
+  arkit_->setEditable(editable);
   for (Row& row : rows_)
   {
     if (row.slider != nullptr)

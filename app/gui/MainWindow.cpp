@@ -223,6 +223,13 @@ void MainWindow::createModes()
   connect(modes_, &ModeController::shownValuesChanged, this, &MainWindow::refreshPose);
   connect(modes_, &ModeController::message, this, &MainWindow::message);
   connect(composer_, &ExpressionComposer::valuesEdited, modes_, &ModeController::valuesEdited);
+  connect(composer_, &ExpressionComposer::unitValuesEdited, modes_, &ModeController::namedValuesEdited);
+  // A layer edit is the project's, whatever the mode: one undo step of the session.
+  connect(composer_, &ExpressionComposer::unitWeightsEdited, this,
+          [this](const std::string& layer, const std::string& unit, const model::NamedWeights& weights,
+                 const QString& action) { session_.setUnitWeights(layer, unit, weights, action); });
+  connect(composer_, &ExpressionComposer::unitWeightsReset, this,
+          [this](const std::string& layer, const std::string& unit) { session_.resetUnitWeights(layer, unit); });
   connect(library_, &ExpressionLibraryPanel::applyRequested, modes_, &ModeController::applyExpression);
 }
 
@@ -478,6 +485,7 @@ void MainWindow::connectSession()
       }
     }
     composer_->setPrimitives(session_.primitives());
+    composer_->setVocabularies(session_.vocabularies(), session_.document().vocabularies);
     refreshPose();
     refreshTitle();
   });
@@ -485,6 +493,8 @@ void MainWindow::connectSession()
   // evaluated once when the whole edit is in (Session::edited). The composer's sliders are
   // rebuilt only when the set of primitives changes, not when a handle moves.
   connect(&session_, &Session::primitivesChanged, this, [this] { composer_->setPrimitives(session_.primitives()); });
+  connect(&session_, &Session::vocabulariesChanged, this,
+          [this] { composer_->setVocabularies(session_.vocabularies(), session_.document().vocabularies); });
   connect(&session_, &Session::rigChanged, this, [this] { viewport_->rigChanged(); });
   connect(&session_, &Session::tagsChanged, this, [this] { viewport_->tagsChanged(); });
   connect(&session_, &Session::poseChanged, this, [this] { poseStale_ = true; });

@@ -221,7 +221,8 @@ bool MainWindow::importClip(const std::filesystem::path& take)
     {
       name = take.stem().string() + " " + std::to_string(n);
     }
-    imported = app::importClip(take, session_.document().buildPrimitives(), {}, {}, name);
+    imported =
+      app::importClip(take, session_.document().buildPrimitives(), session_.document().vocabularies, {}, {}, name);
   }
   catch (const std::exception& e)
   {

@@ -75,6 +75,12 @@ void ModeController::setMode(Mode mode)
 
 void ModeController::valuesEdited(const std::vector<std::pair<std::string, float>>& values, int mergeId)
 {
+  namedValuesEdited(values, {}, mergeId);
+}
+
+void ModeController::namedValuesEdited(const std::vector<std::pair<std::string, float>>& values, const QString& action,
+                                       int mergeId)
+{
   if (mode_ == Mode::Animation)
   {
     animation_.keyValues(values, mergeId); // auto-key at the playhead
@@ -87,6 +93,11 @@ void ModeController::valuesEdited(const std::vector<std::pair<std::string, float
   model::Expression pose = session_.poseWith(values);
   if (pose == session_.pose())
   {
+    return;
+  }
+  if (!action.isEmpty())
+  {
+    session_.edit(action, DocumentParts::ofPose(std::move(pose)), mergeId);
     return;
   }
   const QString what =

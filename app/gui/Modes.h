@@ -50,6 +50,8 @@ public:
   // The composer's edits: the pose (adjust), keys at the playhead (animation), nothing (random:
   // the composer is read-only there).
   void valuesEdited(const std::vector<std::pair<std::string, float>>& values, int mergeId);
+  // The same, named in the undo history by `action` (a unit slider moves many primitives).
+  void namedValuesEdited(const std::vector<std::pair<std::string, float>>& values, const QString& action, int mergeId);
   // Applies a library expression the way the mode says (the pose, or keys at the playhead).
   void applyExpression(const QString& name, float intensity = 1.0f);
 

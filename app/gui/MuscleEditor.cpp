@@ -101,6 +101,7 @@ void MuscleEditor::connectSession()
     pivots_->showPivots();
   });
   connect(&session_, &Session::tagsChanged, tags_, &TagPanel::refreshTagList);
+  connect(&session_, &Session::vocabulariesChanged, list_, &MuscleListPanel::refreshProperties);
   connect(&session_, &Session::documentReplaced, this, [this] {
     list_->documentReplaced();
     pivots_->showPivots();

@@ -182,6 +182,11 @@ void MuscleListPanel::showProperties()
 {
   const int m = selectedMuscle();
   properties_->showMuscle(m < 0 ? nullptr : &session_.face().rig.muscles[static_cast<size_t>(m)]);
+  if (m >= 0)
+  {
+    const auto primitive = session_.primitives().find(session_.face().rig.muscles[static_cast<size_t>(m)].name);
+    properties_->showActionUnits(session_.vocabularies().find("facs"), primitive ? *primitive : -1);
+  }
 }
 
 void MuscleListPanel::propertyEdited(const model::Muscle& muscle)
@@ -401,6 +406,10 @@ void MuscleListPanel::renameMuscle(const QString& newName)
   parts.library = session_.document().library;
   parts.clips = session_.document().clips;
   parts.pose = session_.pose();
+  if (!session_.document().vocabularies.empty())
+  {
+    parts.vocabularies = session_.document().vocabularies.renamed(from, to); // the project's layer weights
+  }
   try
   {
     model::renameReferences(from, to, *parts.library, *parts.clips, *parts.pose);

@@ -56,6 +56,8 @@ public:
   void setPose(const model::PrimitiveValues& values);
   // A new document: its working pose and its muscles into the rows.
   void documentReplaced();
+  // The selected muscle's fields again (its action units after a layer edit).
+  void refreshProperties() { showProperties(); }
 
 signals:
   void selectedMuscleChanged(int muscle);

@@ -12,6 +12,8 @@
 #include <QStackedWidget>
 #include <QVBoxLayout>
 
+#include <algorithm>
+
 namespace mien::gui
 {
 
@@ -43,6 +45,14 @@ MusclePropertyPage::MusclePropertyPage(QWidget* parent)
   common->addRow(tr("Side"), side_);
   common->addRow(tr("Kind"), kind_);
   common->addRow(tr("Scale"), scale_);
+  actionUnits_ = new QLabel;
+  actionUnits_->setObjectName("muscleActionUnits");
+  actionUnits_->setWordWrap(true);
+  actionUnits_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Preferred); // wraps, never widens the dock
+  actionUnits_->setTextInteractionFlags(Qt::TextSelectableByMouse);
+  actionUnits_->setToolTip(tr("The FACS action units whose weights use this muscle (the project's FACS layer, "
+                              "docs/vocabularies.md)"));
+  common->addRow(tr("Action units"), actionUnits_);
   layout->addLayout(common);
   pages_ = new QStackedWidget;
   pages_->addWidget(linearPage()); // in MuscleKind's order
@@ -208,6 +218,36 @@ void MusclePropertyPage::editShown(const std::function<void(model::Muscle&)>& ch
   {
     emit edited(m);
   }
+}
+
+void MusclePropertyPage::showActionUnits(const model::Vocabulary* facs, int primitive)
+{
+  QStringList units;
+  if (facs != nullptr && primitive >= 0)
+  {
+    const std::vector<int> moving = facs->unitsMoving(primitive);
+    const auto moves = [&](const std::string& name) {
+      const auto u = facs->find(name);
+      return u && std::find(moving.begin(), moving.end(), *u) != moving.end();
+    };
+    for (const int u : moving)
+    {
+      const model::VocabularyUnit& unit = (*facs)[u];
+      if (!unit.bilateral.empty() && moves(unit.bilateral))
+      {
+        continue; // AU12 says it; AU12L and AU12R are its sides
+      }
+      units << (unit.label.empty() ? QString::fromStdString(unit.name)
+                                   : QStringLiteral("%1 (%2)").arg(QString::fromStdString(unit.name),
+                                                                   QString::fromStdString(unit.label)));
+    }
+  }
+  actionUnits_->setText(units.isEmpty() ? tr("none") : units.join(QStringLiteral(", ")));
+}
+
+QString MusclePropertyPage::actionUnits() const
+{
+  return actionUnits_->text();
 }
 
 void MusclePropertyPage::showMuscle(const model::Muscle* muscle)

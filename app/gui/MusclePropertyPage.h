@@ -1,5 +1,6 @@
 #pragma once
-// The selected muscle's fields, for each of the three kinds: name, side and scale for all; the
+// The selected muscle's fields, for each of the three kinds: name, side, scale and (read-only) the
+// FACS action units that use its contraction for all; the
 // linear muscle's head, tail, zone and fall-off; the sphincter's centre, axis, normal, semi-axes,
 // depth and profile; the sheet's origin, fibre direction, normal, width, length, depth and
 // fall-offs. A change of a field reports the shown muscle with that one field changed (the others
@@ -7,6 +8,7 @@
 // makes it an undo step.
 
 #include "model/rig/Muscle.h"
+#include "model/vocabulary/Vocabulary.h"
 
 #include <QWidget>
 
@@ -31,6 +33,11 @@ public:
 
   // Shows `muscle`'s fields (none and disabled for null).
   void showMuscle(const model::Muscle* muscle);
+  // The read-only line of the action units whose weights move `primitive` (the shown muscle's
+  // contraction) in `facs`, e.g. "AU12 (lip corner puller)"; a side's unit only when the unit it
+  // is one side of does not use the muscle too.
+  void showActionUnits(const model::Vocabulary* facs, int primitive);
+  QString actionUnits() const;
 
 signals:
   void edited(const model::Muscle& muscle);
@@ -51,6 +58,7 @@ private:
   QLineEdit* name_ = nullptr;
   QComboBox* side_ = nullptr;
   QLabel* kind_ = nullptr;
+  QLabel* actionUnits_ = nullptr;
   QDoubleSpinBox* scale_ = nullptr;
   QStackedWidget* pages_ = nullptr;
   QComboBox* profile_ = nullptr;

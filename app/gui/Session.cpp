@@ -1,6 +1,7 @@
 #include "gui/Session.h"
 
 #include "model/formats/ProjectFile.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <QUndoCommand>
 
@@ -21,6 +22,7 @@ enum PartBit : unsigned
   ClipsBit = 8,
   PoseBit = 16,
   LandmarksBit = 32,
+  VocabulariesBit = 64,
 };
 
 // Replaces whole parts of the document; keeps the values from before for undo.
@@ -82,7 +84,7 @@ private:
 unsigned DocumentParts::mask() const
 {
   return (rig ? RigBit : 0u) | (tags ? TagsBit : 0u) | (library ? LibraryBit : 0u) | (clips ? ClipsBit : 0u) |
-         (pose ? PoseBit : 0u) | (landmarks ? LandmarksBit : 0u);
+         (pose ? PoseBit : 0u) | (landmarks ? LandmarksBit : 0u) | (vocabularies ? VocabulariesBit : 0u);
 }
 
 Session::Session(QObject* parent)
@@ -107,6 +109,7 @@ void Session::replaceDocument(model::Document document, std::filesystem::path pa
   undo_.clear();
   document_ = std::move(document);
   primitives_ = document_.buildPrimitives();
+  rebuildVocabularies();
   path_ = std::move(path);
   undo_.setClean();
   emit documentReplaced();
@@ -122,6 +125,7 @@ void Session::exchangeDocument(model::Document& document)
 {
   std::swap(document_, document);
   primitives_ = document_.buildPrimitives();
+  rebuildVocabularies();
   emit documentReplaced();
   emit landmarksChanged();
   emit edited();
@@ -171,6 +175,10 @@ DocumentParts Session::capture(unsigned mask) const
   {
     parts.landmarks = document_.face.landmarks;
   }
+  if (mask & VocabulariesBit)
+  {
+    parts.vocabularies = document_.vocabularies;
+  }
   return parts;
 }
 
@@ -207,6 +215,14 @@ void Session::apply(const DocumentParts& parts)
   {
     document_.face.landmarks = *parts.landmarks;
   }
+  if (parts.vocabularies)
+  {
+    document_.vocabularies = *parts.vocabularies;
+  }
+  if (structural || parts.vocabularies)
+  {
+    rebuildVocabularies(); // before any signal: the composer rebuilds its unit sliders from them
+  }
   // Signals after all parts are in, so listeners see a consistent document.
   if (structural)
   {
@@ -231,6 +247,10 @@ void Session::apply(const DocumentParts& parts)
   if (parts.landmarks)
   {
     emit landmarksChanged();
+  }
+  if (structural || parts.vocabularies)
+  {
+    emit vocabulariesChanged();
   }
   if (parts.pose || parts.rig || parts.tags)
   {
@@ -309,6 +329,40 @@ void Session::setClip(int index, model::Clip clip, const QString& action, int me
 void Session::setClips(std::vector<model::Clip> clips, const QString& action)
 {
   edit(action, DocumentParts::ofClips(std::move(clips)));
+}
+
+void Session::setUnitWeights(const std::string& layer, const std::string& unit, const model::NamedWeights& weights,
+                             const QString& action)
+{
+  model::VocabularyOverrides overrides = document_.vocabularies.with(layer, unit, weights);
+  if (!(overrides == document_.vocabularies))
+  {
+    edit(action, DocumentParts::ofVocabularies(std::move(overrides)));
+  }
+}
+
+void Session::resetUnitWeights(const std::string& layer, const std::string& unit)
+{
+  if (document_.vocabularies.find(layer, unit) != nullptr)
+  {
+    edit(tr("Built-in weights of %1").arg(QString::fromStdString(unit)),
+         DocumentParts::ofVocabularies(document_.vocabularies.without(layer, unit)));
+  }
+}
+
+void Session::rebuildVocabularies()
+{
+  // A face other than the default lacks some of the primitives the layers name: they are left
+  // out (the units using them move less). The project's overrides were checked when it was read.
+  std::vector<std::string> missing;
+  try
+  {
+    layers_ = model::projectVocabularies(primitives_, document_.vocabularies, &missing);
+  }
+  catch (const std::exception&)
+  {
+    layers_ = {};
+  }
 }
 
 } // namespace mien::gui

@@ -10,6 +10,8 @@
 #include "model/animation/Expression.h"
 #include "model/document/Document.h"
 #include "model/rig/Primitive.h"
+#include "model/vocabulary/Vocabulary.h"
+#include "model/vocabulary/VocabularyOverrides.h"
 
 #include <QObject>
 #include <QString>
@@ -30,8 +32,9 @@ struct DocumentParts
   std::optional<model::TagSet> tags;
   std::optional<model::ExpressionLibrary> library;
   std::optional<std::vector<model::Clip>> clips;
-  std::optional<model::Expression> pose;     // the current primitive values, by name
-  std::optional<model::Landmarks> landmarks; // the face's (the Landmarks tool)
+  std::optional<model::Expression> pose;                  // the current primitive values, by name
+  std::optional<model::Landmarks> landmarks;              // the face's (the Landmarks tool)
+  std::optional<model::VocabularyOverrides> vocabularies; // the project's own layer weights
 
   unsigned mask() const;
 
@@ -72,6 +75,12 @@ struct DocumentParts
     p.landmarks = std::move(value);
     return p;
   }
+  static DocumentParts ofVocabularies(model::VocabularyOverrides value)
+  {
+    DocumentParts p;
+    p.vocabularies = std::move(value);
+    return p;
+  }
 };
 
 class Session : public QObject
@@ -87,6 +96,9 @@ public:
   // The rig's primitives, kept: rebuilt only when the rig's set of primitives changes.
   const model::PrimitiveSet& primitives() const { return primitives_; }
   QUndoStack* undoStack() { return &undo_; }
+  // The vocabulary layers (FACS, ARKit, visemes) for the rig's primitives with the project's own
+  // weights in place (model::projectVocabularies): rebuilt when either changes.
+  const model::Vocabularies& vocabularies() const { return layers_; }
 
   // The pose being edited in adjust mode (primitive name -> value; absent = default): the
   // document's working pose, saved with it.
@@ -124,6 +136,11 @@ public:
   void setLibrary(model::ExpressionLibrary library, const QString& action);
   void setClip(int index, model::Clip clip, const QString& action, int mergeId = 0);
   void setClips(std::vector<model::Clip> clips, const QString& action);
+  // The project's own weights for one unit of a layer (an override of the built-in layer).
+  void setUnitWeights(const std::string& layer, const std::string& unit, const model::NamedWeights& weights,
+                      const QString& action);
+  // Drops the project's weights for the unit: the built-in layer's again.
+  void resetUnitWeights(const std::string& layer, const std::string& unit);
 
   // Applies parts without undo: for the undo commands only.
   void apply(const DocumentParts& parts);
@@ -142,12 +159,16 @@ signals:
   void clipsChanged();
   void poseChanged(); // the current pose, or what it acts on (rig, tags)
   void landmarksChanged();
-  void edited();      // last: every part of one edit or undo step is in
-  void fileChanged(); // path or saved state
+  void vocabulariesChanged(); // the layers (their weights, or the primitives they are read against)
+  void edited();              // last: every part of one edit or undo step is in
+  void fileChanged();         // path or saved state
 
 private:
   model::Document document_;
+  void rebuildVocabularies();
+
   model::PrimitiveSet primitives_; // of document_.face.rig
+  model::Vocabularies layers_;     // for primitives_ and document_.vocabularies
   std::filesystem::path path_;
   QUndoStack undo_;
 };

@@ -2,6 +2,7 @@
 #include "model/base/Version.h"
 
 #include "gui/AnimationPanel.h"
+#include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
 #include "gui/FaceViewport.h"
 #include "gui/MainWindow.h"
@@ -14,6 +15,7 @@
 #include <QApplication>
 #include <QPainter>
 #include <QSurfaceFormat>
+#include <QTabWidget>
 #include <QTimer>
 
 #include <iostream>
@@ -51,6 +53,8 @@ struct StartOptions
   double time = -1;
   std::string mode = "adjust";
   std::string show;
+  std::string composer = "primitives";
+  std::string muscle;
   int width = 1600;
   int height = 1000;
 };
@@ -75,6 +79,9 @@ std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options
     ->check(CLI::IsMember({"adjust", "animation", "random"}));
   cli.add_option("--show", options.show,
                  "Also show: muscles,normals,tags, and landmarks (the Landmarks tool, placing) (comma-separated)");
+  cli.add_option("--composer", options.composer, "The composer's view: primitives, facs or arkit")
+    ->check(CLI::IsMember({"primitives", "facs", "arkit"}));
+  cli.add_option("--muscle", options.muscle, "Select this muscle in the muscle editor");
   try
   {
     cli.parse(argc, argv);
@@ -126,6 +133,11 @@ void applyStartState(MainWindow& window, const StartOptions& options)
   {
     window.applyExpression(QString::fromStdString(options.expression));
     window.library()->select(QString::fromStdString(options.expression));
+  }
+  window.composer()->views()->setCurrentIndex(options.composer == "facs" ? 1 : options.composer == "arkit" ? 2 : 0);
+  if (!options.muscle.empty())
+  {
+    window.muscleEditor()->selectMuscle(window.session().face().rig.findMuscle(options.muscle));
   }
   const std::string& mode = options.mode;
   window.setMode(mode == "animation" ? Mode::Animation : mode == "random" ? Mode::Random : Mode::Adjust);

@@ -32,8 +32,10 @@ add_library(mien_model STATIC
   animation/RandomExpression.cpp
   analysis/ExpressionFit.cpp
   analysis/SequenceClip.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/vocabulary/DefaultVocabularies.cpp
   vocabulary/Take.cpp
   vocabulary/Vocabulary.cpp
+  vocabulary/VocabularyOverrides.cpp
   pose/BlockOrder.cpp
   pose/MorphTargets.cpp
   pose/MuscleLanes.cpp
@@ -54,7 +56,6 @@ add_library(mien_model STATIC
   generator/DefaultFace.cpp
   generator/Ears.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/KnownTopologies.cpp
   generator/EyeCut.cpp
   generator/HeadGenerator.cpp
@@ -80,7 +81,7 @@ foreach(layer facs arkit visemes)
   string(TOUPPER "${layer}" upper)
   file(READ "${layer_json}" MIEN_${upper}_JSON)
 endforeach()
-configure_file(generator/DefaultVocabularies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultVocabularies.cpp @ONLY)
+configure_file(vocabulary/DefaultVocabularies.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/vocabulary/DefaultVocabularies.cpp @ONLY)
 # The known topologies' landmark files (docs/landmarks.md), embedded the same way.
 foreach(topology mediapipe-canonical ict-facekit)
   set(landmarks_json "${PROJECT_SOURCE_DIR}/resources/landmarks/${topology}.json")

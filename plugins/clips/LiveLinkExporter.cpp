@@ -5,7 +5,7 @@
 #include "clips/ArkitNames.h"
 #include "clips/ClipImporters.h"
 #include "model/base/AtomicFile.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <charconv>
 #include <cmath>
@@ -42,7 +42,7 @@ public:
   {
     const model::PrimitiveSet primitives = document.buildPrimitives();
     std::vector<std::string> missing;
-    const model::Vocabularies layers = model::builtInVocabularies(primitives, &missing);
+    const model::Vocabularies layers = model::projectVocabularies(primitives, document.vocabularies, &missing);
     const model::Vocabulary& arkit = *layers.find("arkit");
     const double fps = options.number("fps") > 0 ? options.number("fps") : clip.fps;
     const int rate = static_cast<int>(std::lround(fps));

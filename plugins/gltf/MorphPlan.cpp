@@ -1,6 +1,6 @@
 #include "gltf/MorphPlan.h"
 
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <algorithm>
 #include <cmath>
@@ -58,7 +58,7 @@ MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTar
   if (names == TargetNames::arkit)
   {
     std::vector<std::string> missing; // another face: its shapes make what they can
-    const model::Vocabularies layers = model::builtInVocabularies(primitives, &missing);
+    const model::Vocabularies layers = model::projectVocabularies(primitives, doc.vocabularies, &missing);
     const model::Vocabulary& arkit = *layers.find("arkit");
     for (const model::VocabularyUnit& shape : arkit.units())
     {

@@ -73,7 +73,7 @@ FrameRange clipFrames(const model::Clip& clip, double fps);
 
 // `fps` 0: each clip's own frame rate. Throws std::length_error (saying what to change) when there
 // would be more than `maxTargets` targets. With TargetNames::arkit the first targets are ARKit's
-// shapes the face can make (the vocabulary layer, model/generator/DefaultVocabularies.h), in
+// shapes the face can make (the project's ARKit layer: model/vocabulary/DefaultVocabularies.h), in
 // Apple's order; those it cannot make are left out.
 MorphPlan planMorphTargets(const model::Document& doc, bool expressions, ClipTargets clipTargets, double fps,
                            std::size_t maxTargets, TargetNames names = TargetNames::expressions);

@@ -5,6 +5,7 @@
 #include "model/animation/Clip.h"
 #include "model/animation/Expression.h"
 #include "model/rig/Face.h"
+#include "model/vocabulary/VocabularyOverrides.h"
 
 #include <string>
 #include <vector>
@@ -21,6 +22,9 @@ struct Document
   // and a value equal to its default is not kept). Saved with the project, so that a reopened
   // or recovered document shows the face as it was left.
   Expression pose;
+  // The project's own weights for units of the built-in vocabulary layers (edited in the
+  // workstation); empty: the built-in layers as they are. projectVocabularies() applies them.
+  VocabularyOverrides vocabularies;
   // When not empty, the skin mesh lives in this OBJ file (relative to the project file) and the
   // project refers to it instead of embedding it.
   std::string meshPath;

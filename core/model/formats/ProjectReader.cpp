@@ -5,6 +5,7 @@
 #include "model/base/JsonReader.h"
 #include "model/base/Limits.h"
 #include "model/formats/ObjFile.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <algorithm>
 #include <array>
@@ -44,7 +45,7 @@ public:
     Document& doc = result.document;
     json_.object(root, "",
                  {"format", "version", "mesh", "eyes", "tags", "rig", "landmarks", "expressions", "clips",
-                  "morph_targets", "pose"});
+                  "morph_targets", "pose", "vocabularies"});
     readHeader(root, "mien", "project files");
     readSkin(json_.member(root, "", "mesh"), doc);
     if (const Json* targets = json_.optionalMember(root, "morph_targets"))
@@ -76,6 +77,10 @@ public:
     if (const Json* pose = json_.optionalMember(root, "pose"))
     {
       doc.pose.values = readValues(*pose, "/pose", primitives, result);
+    }
+    if (const Json* vocabularies = json_.optionalMember(root, "vocabularies"))
+    {
+      readVocabularies(*vocabularies, primitives, result);
     }
     return result;
   }
@@ -621,6 +626,56 @@ private:
       }
     }
     return read;
+  }
+
+  // "vocabularies": {layer: {unit: {primitive: weight}}}, the project's own weights for units of
+  // the built-in layers. Checked against them here (a layer or unit that does not exist, an
+  // unsupported unit), so that a bad override never loads; a primitive the rig lacks is kept with
+  // a warning, as an expression's value is (a muscle deleted since), and left out of the layer.
+  void readVocabularies(const Json& value, const PrimitiveSet& primitives, LoadedProject& result)
+  {
+    const std::string path = "/vocabularies";
+    if (!value.is_object())
+    {
+      json_.expected(path, "an object of layer name -> units", value);
+    }
+    VocabularyOverrides& overrides = result.document.vocabularies;
+    for (const auto& [layer, units] : value.items())
+    {
+      const std::string lPath = childPath(path, layer);
+      json_.name(Json(layer), lPath);
+      if (!units.is_object() || units.empty())
+      {
+        json_.expected(lPath, "an object of unit name -> {primitive: weight}", units);
+      }
+      for (const auto& [unit, weights] : units.items())
+      {
+        const std::string uPath = childPath(lPath, unit);
+        json_.name(Json(unit), uPath);
+        if (!weights.is_object())
+        {
+          json_.expected(uPath, "an object of primitive name -> weight", weights);
+        }
+        NamedWeights& read = overrides.layers[layer][unit];
+        for (const auto& [primitive, weight] : weights.items())
+        {
+          const std::string wPath = childPath(uPath, primitive);
+          const float w = json_.numberInRange(weight, wPath, -1000.0f, 1000.0f);
+          if (w == 0.0f)
+          {
+            json_.expected(wPath, "a weight other than 0 (leave the primitive out instead)", weight);
+          }
+          read[primitive] = w;
+          if (!primitives.find(primitive))
+          {
+            result.warnings.push_back(source_ + ": " + wPath +
+                                      ": the rig has no primitive of that name; the weight is kept");
+          }
+        }
+      }
+    }
+    std::vector<std::string> ignored; // the built-in layers' own misses on a face other than the default
+    projectVocabularies(primitives, overrides, &ignored, source_);
   }
 
   void readClips(const Json& value, const PrimitiveSet& primitives, LoadedProject& result)

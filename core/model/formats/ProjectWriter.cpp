@@ -231,6 +231,27 @@ Json poseJson(const Document& doc)
   return pose;
 }
 
+// The project's own layer weights, layers, units and primitives in name order.
+Json vocabulariesJson(const VocabularyOverrides& overrides)
+{
+  Json layers = Json::object();
+  for (const auto& [layer, units] : overrides.layers)
+  {
+    Json unitsJson = Json::object();
+    for (const auto& [unit, weights] : units)
+    {
+      Json weightsJson = Json::object();
+      for (const auto& [primitive, weight] : weights)
+      {
+        weightsJson[primitive] = jsonFloat(weight);
+      }
+      unitsJson[unit] = std::move(weightsJson);
+    }
+    layers[layer] = std::move(unitsJson);
+  }
+  return layers;
+}
+
 std::string toText(const Document& doc, const std::filesystem::path* folder)
 {
   Json root;
@@ -267,6 +288,11 @@ std::string toText(const Document& doc, const std::filesystem::path* folder)
   if (!pose.empty())
   {
     root["pose"] = std::move(pose);
+  }
+  // Absent while the project uses the built-in layers as they are (older files save unchanged).
+  if (!doc.vocabularies.empty())
+  {
+    root["vocabularies"] = vocabulariesJson(doc.vocabularies);
   }
   return toJsonText(root);
 }

@@ -197,6 +197,37 @@ PrimitiveValues Vocabulary::evaluate(const std::map<std::string, float>& unitVal
 
 std::vector<UnitActivation> Vocabulary::readout(const PrimitiveValues& pose) const
 {
+  const std::vector<float> amounts = decompose(pose);
+  std::vector<UnitActivation> result;
+  for (size_t u = 0; u < amounts.size(); ++u)
+  {
+    if (amounts[u] >= readoutThreshold)
+    {
+      result.push_back({static_cast<int>(u), amounts[u]});
+    }
+  }
+  return result;
+}
+
+std::vector<int> Vocabulary::unitsMoving(int primitive) const
+{
+  std::vector<int> found;
+  for (size_t u = 0; u < units_.size(); ++u)
+  {
+    for (const UnitWeight& w : units_[u].weights)
+    {
+      if (w.primitive == primitive && w.weight != 0.0f)
+      {
+        found.push_back(static_cast<int>(u));
+        break;
+      }
+    }
+  }
+  return found;
+}
+
+std::vector<float> Vocabulary::decompose(const PrimitiveValues& pose) const
+{
   const size_t n = rest_.size();
   std::vector<double> residual(n, 0.0);
   std::vector<double> scale(n, 1.0);
@@ -259,15 +290,7 @@ std::vector<UnitActivation> Vocabulary::readout(const PrimitiveValues& pose) con
       residual[static_cast<size_t>(w.primitive)] -= bestAmount * w.weight * scale[static_cast<size_t>(w.primitive)];
     }
   }
-  std::vector<UnitActivation> result;
-  for (size_t u = 0; u < units_.size(); ++u)
-  {
-    if (activation[u] >= readoutThreshold)
-    {
-      result.push_back({static_cast<int>(u), static_cast<float>(activation[u])});
-    }
-  }
-  return result;
+  return {activation.begin(), activation.end()};
 }
 
 std::vector<float> Vocabulary::solve(const PrimitiveValues& pose) const

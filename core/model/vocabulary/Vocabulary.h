@@ -69,6 +69,12 @@ public:
   const VocabularyUnit& operator[](int i) const { return units_[static_cast<size_t>(i)]; }
   int size() const { return static_cast<int>(units_.size()); }
   std::optional<int> find(const std::string& unit) const;
+  // Replaces unit `unit`'s weights (each primitive once, in the set's order): a project's own
+  // weights for it (VocabularyOverrides.h). Layers read after this one and built on it see them.
+  void setWeights(int unit, std::vector<UnitWeight> weights)
+  {
+    units_[static_cast<size_t>(unit)].weights = std::move(weights);
+  }
   // The range each primitive is clamped to: its usual range, widened by the file's "ranges".
   float low(int primitive) const { return low_[static_cast<size_t>(primitive)]; }
   float high(int primitive) const { return high_[static_cast<size_t>(primitive)]; }
@@ -86,6 +92,11 @@ public:
   // bilateral unit explains a symmetric pose better than either side, so a smile reads "AU12",
   // not "AU12L+AU12R".
   std::vector<UnitActivation> readout(const PrimitiveValues& pose) const;
+  // What readout finds, before the threshold: one amount per unit, each in [0, 1] (the value a
+  // unit's slider shows in the workstation, so that the sliders and the readout agree).
+  std::vector<float> decompose(const PrimitiveValues& pose) const;
+  // The units whose weights move `primitive`, in the file's order (a muscle's action units).
+  std::vector<int> unitsMoving(int primitive) const;
   // The unit values (one per unit, each in [0, 1]) whose evaluation is nearest `pose`: least
   // squares over the primitives, each in fractions of its range, by coordinate descent (the
   // problem is convex, so it converges to the best fit). Where several mixes of units make the

@@ -4,6 +4,7 @@
 // no file on disk. docs/vocabularies.md describes them.
 
 #include "model/vocabulary/Vocabulary.h"
+#include "model/vocabulary/VocabularyOverrides.h"
 
 #include <string>
 #include <vector>
@@ -21,5 +22,15 @@ const char* visemesVocabularyJson();
 // the resource); for another face give `missing`: primitives it lacks are then left out and
 // described there.
 Vocabularies builtInVocabularies(const PrimitiveSet& primitives, std::vector<std::string>* missing = nullptr);
+
+// The layers a project uses: the built-in ones with its own weights (Document::vocabularies) in
+// place. Each layer is read, its overridden units' weights replaced, and only then are the layers
+// built on it read, so an ARKit shape made of AU12L follows an edited AU12L (unless the shape is
+// overridden itself). Errors are FileFormatError "<sourceName>: /vocabularies/<layer>/<unit>: ..."
+// (a layer or unit that does not exist, an unsupported unit); a primitive the face lacks is left
+// out (described in `missing` when given).
+Vocabularies projectVocabularies(const PrimitiveSet& primitives, const VocabularyOverrides& overrides,
+                                 std::vector<std::string>* missing = nullptr,
+                                 const std::string& sourceName = "the project");
 
 } // namespace mien::model
