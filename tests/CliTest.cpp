@@ -420,6 +420,24 @@ TEST_F(Cli, ImportClipAddsATakeToTheDefaultFace)
   EXPECT_NE(loaded.document.findClip("Talk"), nullptr); // the default face's own clips stay
 }
 
+// A project with its own ARKit layer (a weight edited in the workstation) imports through it.
+TEST_F(Cli, ImportClipReadsThroughTheProjectsOwnLayer)
+{
+  model::Document doc = model::defaultDocument();
+  doc.vocabularies = model::VocabularyOverrides{}.with("arkit", "mouthSmileLeft", {{"Left_Zygomatic_Major", 0.5f}});
+  const fs::path own = dir_ / "own.mien";
+  model::saveProject(doc, own);
+  const fs::path out = dir_ / "own-smile.mien";
+  const RunResult r =
+    run("import-clip " + own.string() + " " + (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const model::LoadedProject loaded = model::loadProject(out);
+  EXPECT_EQ(loaded.document.vocabularies, doc.vocabularies) << "the layer is kept in the saved project";
+  const model::Clip& clip = *loaded.document.findClip("livelink-smile");
+  EXPECT_NEAR(clip.curves.at("Left_Zygomatic_Major").evaluate(22.0 / 30), 0.9 * 0.5, 0.01) << "the project's weight";
+  EXPECT_NEAR(clip.curves.at("Right_Zygomatic_Major").evaluate(22.0 / 30), 0.9 * 1.3, 0.01) << "the built-in one";
+}
+
 TEST_F(Cli, ImportClipIntoAProjectWithFewerMusclesWarnsAndImports)
 {
   const fs::path out = dir_ / "lips.mien";
