@@ -8,7 +8,7 @@
 #include "model/base/Limits.h"
 #include "model/base/TemporaryFile.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 #include "model/vocabulary/Take.h"
 #include "plugin/Plugin.h"
 

@@ -5,7 +5,7 @@
 
 #include "FuzzSupport.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <cmath>
 

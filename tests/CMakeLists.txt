@@ -15,6 +15,7 @@ add_executable(mien_model_tests
   ClipTest.cpp
   VocabularyTest.cpp
   LayerRefinementTest.cpp
+  VocabularyOverridesTest.cpp
   CurveTest.cpp
   ExpressionFitTest.cpp
   ExpressionTest.cpp
@@ -193,6 +194,7 @@ add_executable(mien_gui_tests
   gui/MuscleKindsEditTest.cpp
   gui/RecoveryTest.cpp
   gui/UndoIntegrityTest.cpp
+  gui/VocabularyViewsTest.cpp
   gui/ViewportTest.cpp
   gui/WorkstationTest.cpp
 )

@@ -6,7 +6,7 @@
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonReader.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <gtest/gtest.h>
 

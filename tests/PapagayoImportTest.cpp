@@ -5,7 +5,7 @@
 
 #include "ClipImportFixture.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <gtest/gtest.h>
 

@@ -6,8 +6,8 @@
 
 #include "model/base/FileFormatError.h"
 #include "model/generator/DefaultFace.h"
-#include "model/generator/DefaultVocabularies.h"
 #include "model/pose/PoseEvaluator.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 #include "support/RunCommand.h"
 
 #include <gtest/gtest.h>

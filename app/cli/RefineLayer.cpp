@@ -4,7 +4,7 @@
 #include "model/base/FileFormatError.h"
 #include "model/base/JsonReader.h"
 #include "model/base/Limits.h"
-#include "model/generator/DefaultVocabularies.h"
+#include "model/vocabulary/DefaultVocabularies.h"
 
 #include <cstdio>
 #include <filesystem>
