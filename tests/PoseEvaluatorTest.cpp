@@ -341,6 +341,37 @@ TEST(PoseEvaluator, TagsWithZeroWeightsUnsortedVerticesAndLargeAnglesMatchTheRef
   setSimdLevel(chosen);
 }
 
+// The evaluator turns the jaw and lids in its block pass when every turning tag lists its
+// vertices in order, and in passes of their own otherwise; a tag edited between two poses moves
+// it from one way to the other and back, and each pose still gives the plain loop's bits (what
+// one way moved, the other puts back).
+TEST(PoseEvaluator, SwitchingBetweenTheBlockPassAndTheTagPassesMatchesTheReference)
+{
+  Face face = mixedFace(20000);
+  const PrimitiveSet set(face.rig);
+  PoseEvaluator evaluator(face);
+  std::mt19937 rng(5);
+  Tag* lid = face.tags.find(face.rig.leftEyelid.tag);
+  ASSERT_NE(lid, nullptr);
+  for (int i = 0; i < 6; ++i)
+  {
+    SCOPED_TRACE(i);
+    if (i % 2 == 1) // out of order: the tag passes
+    {
+      std::reverse(lid->vertices.begin(), lid->vertices.end());
+      std::reverse(lid->weights.begin(), lid->weights.end());
+    }
+    PrimitiveValues values = randomPose(set, rng);
+    values[static_cast<size_t>(PrimitiveLayout(face.rig).of(PrimitiveKind::LeftEyelid))] = 30.0f;
+    expectSameAsReference(face, evaluator, values);
+    if (i % 2 == 1)
+    {
+      std::reverse(lid->vertices.begin(), lid->vertices.end());
+      std::reverse(lid->weights.begin(), lid->weights.end());
+    }
+  }
+}
+
 TEST(PoseEvaluator, AnEvaluationDoesNotDependOnThePreviousOne)
 {
   const Face face = testing::makeSyntheticFace({.targetVertices = 8000});

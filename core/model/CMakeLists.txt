@@ -35,9 +35,11 @@ add_library(mien_model STATIC
   vocabulary/Take.cpp
   vocabulary/Vocabulary.cpp
   pose/BlockOrder.cpp
+  pose/BlockPass.cpp
   pose/MorphTargets.cpp
   pose/MuscleLanes.cpp
   pose/NormalBatch.cpp
+  pose/PoseBlocks.cpp
   pose/PoseEvaluator.cpp
   pose/RigidTransforms.cpp
   pose/Simd.cpp

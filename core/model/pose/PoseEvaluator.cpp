@@ -5,6 +5,7 @@
 #include "model/pose/PoseEvaluator.h"
 
 #include "model/pose/BlockOrder.h"
+#include "model/pose/HingeTurn.h"
 #include "model/pose/MuscleLanes.h"
 #include "model/pose/NormalBatch.h"
 #include "model/pose/RigidTransforms.h"
@@ -26,6 +27,8 @@ using detail::chooseBlockOrder;
 using detail::Fixed;
 using detail::fixedValues;
 using detail::headRotation;
+using detail::HingeTurn;
+using detail::hingeTurn;
 using detail::NormalBatch;
 using detail::poseEyes;
 using detail::poseEyesAndHead;
@@ -84,7 +87,6 @@ PoseEvaluator::PoseEvaluator(const Face& face)
   // One column more than the mesh: triangleCrosses reads a float past a corner's xyz.
   posed_.setZero(3, n + 1);
   posed_.leftCols(n) = mesh.restPositions();
-  vertexMoved_.assign(static_cast<size_t>(n), 0);
 }
 
 void PoseEvaluator::buildNormalDependencies()
@@ -176,6 +178,28 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   out.positions.resize(3, n);
   out.normals.resize(3, n);
   const std::optional<Eigen::Matrix3f> head = headRotation(fixed);
+  const std::array<std::optional<HingeTurn>, 3> hinges{hingeTurn(face, face.rig.jaw, fixed.jaw),
+                                                       hingeTurn(face, face.rig.leftEyelid, fixed.leftEyelid),
+                                                       hingeTurn(face, face.rig.rightEyelid, fixed.rightEyelid)};
+  HingeTurns turns{};
+  bool inOrder = identityOrder_;
+  for (size_t t = 0; t < hinges.size(); ++t)
+  {
+    turns[t] = hinges[t] ? &*hinges[t] : nullptr;
+    inOrder = inOrder && (turns[t] == nullptr || inBlockOrder(turns[t]->tag->vertices));
+  }
+
+  // 1 and 2 in one pass over the blocks: each vertex's muscles, jaw and lids act in the rig's
+  // order on that vertex alone, so a block can take them all before the next block, finding its
+  // tags' entries by their vertices' order. One parallel step instead of four, and no flags per
+  // vertex from the tags' passes.
+  if (inOrder)
+  {
+    evaluateBlocks(kernels, turns);
+    writeOutput(head, out);
+    poseEyes(face, fixed, out);
+    return;
+  }
 
   // 1. Muscles, in order, block by block, on the unturned positions (posed_); each block first
   // puts back to rest what the previous evaluation moved in it. Small tasks (simple_partitioner):
@@ -197,7 +221,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
        {std::pair{&face.rig.jaw, fixed.jaw}, std::pair{&face.rig.leftEyelid, fixed.leftEyelid},
         std::pair{&face.rig.rightEyelid, fixed.rightEyelid}})
   {
-    rotateTag<true>(face, *hinge, degrees, posed_, vertexMoved_.data(), patchOf_.data(), patchMoved_.data());
+    rotateTag<true>(face, *hinge, degrees, posed_, patchOf_.data(), patchMoved_.data());
   }
 
   // 3. Every vertex's position and normal, turned with the head, the normals new where something
@@ -206,101 +230,6 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
 
   // 4. The eyes about their centres, then with the head about the neck.
   poseEyes(face, fixed, out);
-}
-
-// Puts the vertices that the previous evaluation moved in block b's patches back to rest.
-void PoseEvaluator::restoreBlock(int b)
-{
-  const TriangleMesh& mesh = face_.mesh;
-  for (int p = blockBegin(b) / patchSize; p * patchSize < blockEnd(b); ++p)
-  {
-    if (!patchMoved_[static_cast<size_t>(p)])
-    {
-      continue;
-    }
-    patchMoved_[static_cast<size_t>(p)] = 0;
-    if (identityOrder_)
-    {
-      const int first = patchBegin(p);
-      const int count = patchEnd(p) - first;
-      posed_.middleCols(first, count) = mesh.restPositions().middleCols(first, count);
-      std::fill(vertexMoved_.begin() + first, vertexMoved_.begin() + first + count, 0);
-      continue;
-    }
-    for (const int* v = order_.data() + patchBegin(p); v != order_.data() + patchEnd(p); ++v)
-    {
-      posed_.col(*v) = mesh.restPositions().col(*v);
-      vertexMoved_[static_cast<size_t>(*v)] = 0;
-    }
-  }
-}
-
-// Step 1 for block b: every muscle that may reach it, in order, on the block's coordinates
-// (copied out of posed_ when the first muscle reaches it, and the moved vertices copied back);
-// then its patches' moved flags. Linear muscles go four or eight vertices at a time, the other
-// kinds vertex by vertex through the same kernel. The block's box grows by each moved vertex's
-// new position, so later muscles test against where the vertices are now.
-void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels)
-{
-  static_assert(detail::BlockCoordinates::capacity == blockSize);
-  const int first = blockBegin(b);
-  const int count = blockEnd(b) - first;
-  const int* vertices = order_.data() + first;
-  Eigen::AlignedBox3f box = restBoxes_[static_cast<size_t>(b)];
-  detail::BlockCoordinates c;
-  std::array<unsigned char, blockSize> moved{};
-  bool loaded = false;
-  bool blockMoved = false;
-  float* positions = posed_.data();
-  for (const AnyMuscleKernel& anyKernel : kernels)
-  {
-    blockMoved |= std::visit(
-      [&](const auto& kernel) {
-        if (!kernel.mayReach(box))
-        {
-          return false;
-        }
-        if (!loaded)
-        {
-          for (int i = 0; i < count; ++i)
-          {
-            const float* p = positions + 3 * static_cast<size_t>(identityOrder_ ? first + i : vertices[i]);
-            c.x[i] = p[0];
-            c.y[i] = p[1];
-            c.z[i] = p[2];
-          }
-          loaded = true;
-        }
-        return detail::displaceLanes(kernel, c, count, moved.data(), box);
-      },
-      anyKernel);
-  }
-  if (!blockMoved)
-  {
-    return;
-  }
-  for (int f = freeOffsets_[static_cast<size_t>(b)]; f < freeOffsets_[static_cast<size_t>(b) + 1]; ++f)
-  {
-    moved[freeInBlock_[static_cast<size_t>(f)]] = 0;
-  }
-  for (int i = 0; i < count; ++i)
-  {
-    if (moved[static_cast<size_t>(i)] != 0)
-    {
-      const int v = identityOrder_ ? first + i : vertices[i];
-      float* p = positions + 3 * static_cast<size_t>(v);
-      p[0] = c.x[i];
-      p[1] = c.y[i];
-      p[2] = c.z[i];
-      vertexMoved_[static_cast<size_t>(v)] = 1;
-    }
-  }
-  for (int p = first / patchSize; p * patchSize < blockEnd(b); ++p)
-  {
-    const auto from = moved.begin() + (patchBegin(p) - first);
-    const auto to = moved.begin() + (patchEnd(p) - first);
-    patchMoved_[static_cast<size_t>(p)] = std::any_of(from, to, [](unsigned char m) { return m != 0; }) ? 1 : 0;
-  }
 }
 
 // Patch b's normals may change: a patch sharing a triangle with it moved.
@@ -438,9 +367,9 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
       },
       anyKernel);
   }
-  rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions, nullptr);
-  rotateTag<false>(face, face.rig.leftEyelid, fixed.leftEyelid, out.positions, nullptr);
-  rotateTag<false>(face, face.rig.rightEyelid, fixed.rightEyelid, out.positions, nullptr);
+  rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions);
+  rotateTag<false>(face, face.rig.leftEyelid, fixed.leftEyelid, out.positions);
+  rotateTag<false>(face, face.rig.rightEyelid, fixed.rightEyelid, out.positions);
   mesh.computeVertexNormals(out.positions, out.normals);
   poseEyesAndHead(face, fixed, out, false, false);
 }

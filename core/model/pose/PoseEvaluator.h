@@ -18,12 +18,19 @@
 
 #include <Eigen/Geometry>
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <vector>
 
 namespace mien::model
 {
+
+namespace detail
+{
+struct HingeTurn; // HingeTurn.h
+}
 
 class PoseEvaluator
 {
@@ -52,7 +59,20 @@ private:
   // Construction's steps: which patches a patch's normals depend on, and the triangles it owns.
   void buildNormalDependencies();
   void buildPatchTriangles();
-  // evaluate()'s steps (PoseEvaluator.cpp).
+  // evaluate()'s steps (PoseEvaluator.cpp, PoseBlocks.cpp). The jaw's and lids' turns (none
+  // where a hinge turns nothing), and a tag's entries of one block.
+  using HingeTurns = std::array<const detail::HingeTurn*, 3>;
+  struct TagEntries
+  {
+    size_t begin = 0, end = 0;
+  };
+  // The blocks are runs of the arrays and `vertices` is strictly increasing, within the mesh.
+  bool inBlockOrder(const std::vector<int>& vertices) const;
+  // Steps 1 and 2 in one pass, where inBlockOrder holds for every tag that turns.
+  void evaluateBlocks(const std::vector<AnyMuscleKernel>& kernels, const HingeTurns& turns);
+  void evaluateBlock(int b, const std::vector<AnyMuscleKernel>& kernels, const HingeTurns& turns,
+                     const std::array<TagEntries, 3>& entries);
+  // Otherwise, step 1 block by block (its patches put back to rest, then the muscles) before the tags.
   void restoreBlock(int b);
   void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels);
   bool nearMoved(int b) const;
@@ -78,10 +98,9 @@ private:
   // are worked from them), and one column of padding. Between evaluations they keep the last pose: each block puts back to
   // rest the patches the last evaluation moved before its muscles act.
   Eigen::Matrix3Xf posed_;
-  // What moved in this evaluation: per patch (to skip whole patches, and to know what to put
-  // back next time) and per vertex.
+  // What moved in this evaluation, per patch: to skip whole patches, and to know what to put
+  // back next time.
   std::vector<unsigned char> patchMoved_;
-  std::vector<unsigned char> vertexMoved_;
   // The triangles round each patch's vertices: patch p's are the slots
   // [patchTriangleOffsets_[p], patchTriangleOffsets_[p + 1]), their corners patchCorners_[3 slot ..].
   // vertexSlots_ holds, for the vertices in block order, the slots of their triangles (the mesh's

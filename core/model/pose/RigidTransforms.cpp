@@ -3,6 +3,7 @@
 #include "model/pose/RigidTransforms.h"
 
 #include "model/base/Trig.h"
+#include "model/pose/HingeTurn.h"
 #include "model/pose/Simd.h"
 #include "model/pose/VectorTrig.h"
 #include "model/pose/Xyz8.h"
@@ -77,38 +78,14 @@ void poseEye(const TriangleMesh& eye, const Eigen::Vector3f& centre, float xDegr
   }
 }
 
-// Rodrigues' formula, written out so that turnLanes8 can repeat it: with q = p - pivot,
-// p' = pivot + ((c q + s (u × q)) + ((1 - c) (u · q)) u).
-inline void turnAboutHinge(const Eigen::Vector3f& u, const Eigen::Vector3f& pivot, float s, float c, float* p)
-{
-  const float qx = p[0] - pivot.x(), qy = p[1] - pivot.y(), qz = p[2] - pivot.z();
-  const float kx = u.y() * qz - u.z() * qy;
-  const float ky = u.z() * qx - u.x() * qz;
-  const float kz = u.x() * qy - u.y() * qx;
-  const float along = (1.0f - c) * ((u.x() * qx + u.y() * qy) + u.z() * qz);
-  p[0] = pivot.x() + ((c * qx + s * kx) + along * u.x());
-  p[1] = pivot.y() + ((c * qy + s * ky) + along * u.y());
-  p[2] = pivot.z() + ((c * qz + s * kz) + along * u.z());
-}
-
 #if MIEN_HAVE_AVX2
-// One axis of turnAboutHinge's result: p + ((c q + s k) + along u).
-MIEN_TARGET_AVX2 inline __m256 turnedAxis(__m256 p, __m256 q, __m256 k, __m256 u, __m256 s, __m256 c, __m256 along)
-{
-  return _mm256_add_ps(p,
-                       _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(c, q), _mm256_mul_ps(s, k)), _mm256_mul_ps(along, u)));
-}
-
 // turnAboutHinge on the tag's entries [begin, end) eight at a time, each by sinCos8(angle × its
-// weight) (sinCos' bits), entries of weight 0 left alone; flags each vertex it moves and its
-// patch. Returns the first entry it did not do.
+// weight) (sinCos' bits), entries of weight 0 left alone; flags the patch of each vertex it
+// moves. Returns the first entry it did not do.
 MIEN_TARGET_AVX2 size_t turnLanes8(const Tag& tag, const Eigen::Vector3f& u, const Eigen::Vector3f& pivot, float angle,
-                                   size_t begin, size_t end, float* positions, unsigned char* moved, const int* patchOf,
+                                   size_t begin, size_t end, float* positions, const int* patchOf,
                                    unsigned char* patchMoved)
 {
-  const __m256 ux = _mm256_set1_ps(u.x()), uy = _mm256_set1_ps(u.y()), uz = _mm256_set1_ps(u.z());
-  const __m256 px = _mm256_set1_ps(pivot.x()), py = _mm256_set1_ps(pivot.y()), pz = _mm256_set1_ps(pivot.z());
-  const __m256 one = _mm256_set1_ps(1.0f);
   const __m256 a = _mm256_set1_ps(angle);
   size_t i = begin;
   for (; i + 8 <= end; i += 8)
@@ -145,22 +122,11 @@ MIEN_TARGET_AVX2 size_t turnLanes8(const Tag& tag, const Eigen::Vector3f& u, con
     }
     __m256 s, c;
     sinCos8(_mm256_mul_ps(a, w), s, c);
-    const __m256 qx = _mm256_sub_ps(vx, px);
-    const __m256 qy = _mm256_sub_ps(vy, py);
-    const __m256 qz = _mm256_sub_ps(vz, pz);
-    const __m256 kx = _mm256_sub_ps(_mm256_mul_ps(uy, qz), _mm256_mul_ps(uz, qy));
-    const __m256 ky = _mm256_sub_ps(_mm256_mul_ps(uz, qx), _mm256_mul_ps(ux, qz));
-    const __m256 kz = _mm256_sub_ps(_mm256_mul_ps(ux, qy), _mm256_mul_ps(uy, qx));
-    const __m256 along =
-      _mm256_mul_ps(_mm256_sub_ps(one, c),
-                    _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(ux, qx), _mm256_mul_ps(uy, qy)), _mm256_mul_ps(uz, qz)));
-    const __m256 tx = turnedAxis(px, qx, kx, ux, s, c, along);
-    const __m256 ty = turnedAxis(py, qy, ky, uy, s, c, along);
-    const __m256 tz = turnedAxis(pz, qz, kz, uz, s, c, along);
+    __m256 tx = vx, ty = vy, tz = vz;
+    turnAboutHinge8(u, pivot, s, c, tx, ty, tz);
     if (run && live == 0xff)
     {
       storeXyz8(positions + 3 * static_cast<size_t>(v[0]), tx, ty, tz);
-      std::fill_n(moved + v[0], 8, static_cast<unsigned char>(1));
       for (int j = 0; j < 8; ++j)
       {
         std::atomic_ref<unsigned char>(patchMoved[patchOf[v[j]]]).store(1, std::memory_order_relaxed);
@@ -180,7 +146,6 @@ MIEN_TARGET_AVX2 size_t turnLanes8(const Tag& tag, const Eigen::Vector3f& u, con
       p[0] = x[j];
       p[1] = y[j];
       p[2] = z[j];
-      moved[v[j]] = 1;
       std::atomic_ref<unsigned char>(patchMoved[patchOf[v[j]]]).store(1, std::memory_order_relaxed);
     }
   }
@@ -189,6 +154,16 @@ MIEN_TARGET_AVX2 size_t turnLanes8(const Tag& tag, const Eigen::Vector3f& u, con
 #endif
 
 } // namespace
+
+std::optional<HingeTurn> hingeTurn(const Face& face, const TagRotation& hinge, float degrees)
+{
+  const Tag* tag = face.tags.find(hinge.tag);
+  if (degrees == 0.0f || tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
+  {
+    return std::nullopt;
+  }
+  return HingeTurn{tag, hinge.axis.normalized(), hinge.pivot, radians(degrees)};
+}
 
 Fixed fixedValues(const Face& face, const PrimitiveValues& values)
 {
@@ -206,15 +181,16 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values)
 
 template <bool Parallel>
 const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
-                     unsigned char* moved, const int* patchOf, unsigned char* patchMoved)
+                     const int* patchOf, unsigned char* patchMoved)
 {
-  const Tag* tag = face.tags.find(hinge.tag);
-  if (degrees == 0.0f || tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
+  const std::optional<HingeTurn> turn = hingeTurn(face, hinge, degrees);
+  if (!turn)
   {
     return nullptr;
   }
-  const Eigen::Vector3f u = hinge.axis.normalized();
-  const float angle = radians(degrees);
+  const Tag* tag = turn->tag;
+  const Eigen::Vector3f& u = turn->u;
+  const float angle = turn->angle;
   // A tag's vertices are distinct, so chunks of it may rotate in parallel. Each vertex turns by
   // its own angle (Rodrigues' formula: one sine and cosine, no matrix), eight at a time in the
   // fast path where simdLevel() is AVX2.
@@ -224,9 +200,9 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
     float c = 1.0f;
     size_t first = begin;
 #if MIEN_HAVE_AVX2
-    if (moved != nullptr && patchMoved != nullptr && simdLevel() == SimdLevel::Avx2)
+    if (patchMoved != nullptr && simdLevel() == SimdLevel::Avx2)
     {
-      first = turnLanes8(*tag, u, hinge.pivot, angle, begin, end, positions.data(), moved, patchOf, patchMoved);
+      first = turnLanes8(*tag, u, hinge.pivot, angle, begin, end, positions.data(), patchOf, patchMoved);
     }
 #endif
     for (size_t i = first; i < end; ++i)
@@ -245,10 +221,6 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
         lastWeight = w;
       }
       turnAboutHinge(u, hinge.pivot, s, c, positions.col(v).data());
-      if (moved != nullptr)
-      {
-        moved[v] = 1;
-      }
       if (patchMoved != nullptr) // chunks of the tag share patches: one flag, stored by any of them
       {
         std::atomic_ref<unsigned char>(patchMoved[patchOf[v]]).store(1, std::memory_order_relaxed);
@@ -269,10 +241,10 @@ const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, 
   return tag;
 }
 
-template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
-                                    const int*, unsigned char*);
-template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
-                                     const int*, unsigned char*);
+template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, const int*,
+                                    unsigned char*);
+template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, const int*,
+                                     unsigned char*);
 
 // Written out on non-overlapping arrays so that the compiler vectorises it (Eigen's per-column
 // product does not, and a possibly aliasing loop stays scalar).

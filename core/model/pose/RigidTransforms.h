@@ -22,16 +22,16 @@ struct Fixed // the values of the fixed primitives
 // std::invalid_argument when the count does not match the rig.
 Fixed fixedValues(const Face& face, const PrimitiveValues& values);
 
-// Rotates the tagged vertices about the hinge, each by angle × its weight; flags each vertex it
-// moves in `moved` when given, and its patch (patchOf[v]) in `patchMoved` when given. Returns the
-// tag when it moved anything. Missing tags rotate nothing.
+// Rotates the tagged vertices about the hinge, each by angle × its weight (hingeTurn,
+// HingeTurn.h); flags the patch (patchOf[v]) of each vertex it moves in `patchMoved` when given.
+// Returns the tag when it moved anything. Missing tags rotate nothing.
 template <bool Parallel>
 const Tag* rotateTag(const Face& face, const TagRotation& hinge, float degrees, Eigen::Matrix3Xf& positions,
-                     unsigned char* moved, const int* patchOf = nullptr, unsigned char* patchMoved = nullptr);
-extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
-                                           const int*, unsigned char*);
-extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, unsigned char*,
-                                            const int*, unsigned char*);
+                     const int* patchOf = nullptr, unsigned char* patchMoved = nullptr);
+extern template const Tag* rotateTag<true>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, const int*,
+                                           unsigned char*);
+extern template const Tag* rotateTag<false>(const Face&, const TagRotation&, float, Eigen::Matrix3Xf&, const int*,
+                                            unsigned char*);
 
 // dst = pivot + r (src - pivot) over `count` xyz columns; src and dst must not overlap.
 void rotateColumns(const Eigen::Matrix3f& r, const Eigen::Vector3f& pivot, const float* __restrict src,
