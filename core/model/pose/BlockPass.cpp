@@ -6,6 +6,8 @@
 #include "model/pose/VectorTrig.h"
 #include "model/pose/Xyz8.h"
 
+#include <limits>
+
 #if MIEN_HAVE_AVX2
 #include <immintrin.h>
 #endif
@@ -51,6 +53,10 @@ MIEN_TARGET_AVX2 size_t turnBlockEntries8(const HingeTurn& turn, size_t begin, s
   const __m256 angle = _mm256_set1_ps(turn.angle);
   const float* weights = turn.tag->weights.data();
   const int* vertices = turn.tag->vertices.data();
+  // Eight weights equal to the previous eight (the fully tagged core, all 1) take the same sines
+  // and cosines again: sinCos8 is a function of its lanes, so they are the same bits.
+  __m256 lastW = _mm256_set1_ps(std::numeric_limits<float>::quiet_NaN()); // equal to nothing
+  __m256 s = _mm256_setzero_ps(), cs = _mm256_set1_ps(1.0f);
   size_t i = begin;
   for (; i + 8 <= end; i += 8)
   {
@@ -84,8 +90,11 @@ MIEN_TARGET_AVX2 size_t turnBlockEntries8(const HingeTurn& turn, size_t begin, s
       vy = _mm256_load_ps(y);
       vz = _mm256_load_ps(z);
     }
-    __m256 s, cs;
-    sinCos8(_mm256_mul_ps(angle, w), s, cs);
+    if (_mm256_movemask_ps(_mm256_cmp_ps(w, lastW, _CMP_EQ_OQ)) != 0xff)
+    {
+      sinCos8(_mm256_mul_ps(angle, w), s, cs);
+      lastW = w;
+    }
     __m256 tx = vx, ty = vy, tz = vz;
     turnAboutHinge8(turn.u, turn.pivot, s, cs, tx, ty, tz);
     if (run)

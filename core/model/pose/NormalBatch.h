@@ -36,6 +36,17 @@ struct NormalBatch
   // is an approximation refined by one Newton step (EIGEN_FAST_MATH), not the exact one.
   void normalise(const std::optional<Eigen::Matrix3f>& head);
 
+  // Every lane in [0, count) has a length above 0 (after normalise()): none needs the fallback.
+  bool allHaveLength() const
+  {
+    int without = 0; // no early exit: the loop vectorises
+    for (int i = 0; i < count; ++i)
+    {
+      without |= length[static_cast<size_t>(i)] > 0.0f ? 0 : 1;
+    }
+    return without == 0;
+  }
+
   // Writes lanes [0, count) as xyz columns from dst on (the batch's vertices being a run of the
   // arrays), eight columns to three stores where simdLevel() is AVX2. Only moves the bits.
   void storeRun(float* dst) const;

@@ -313,6 +313,10 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
         if (identityOrder_)
         {
           batch.storeRun(out.normals.col(first).data()); // the lanes of no length are put right below
+          if (batch.allHaveLength())                     // the usual case: nothing to put right, no loop over the lanes
+          {
+            continue;
+          }
         }
         for (int i = 0; i < batch.count; ++i)
         {
