@@ -39,9 +39,11 @@ add_library(mien_model STATIC
   vocabulary/Vocabulary.cpp
   vocabulary/VocabularyOverrides.cpp
   pose/BlockOrder.cpp
+  pose/BlockPass.cpp
   pose/MorphTargets.cpp
   pose/MuscleLanes.cpp
   pose/NormalBatch.cpp
+  pose/PoseBlocks.cpp
   pose/PoseEvaluator.cpp
   pose/RigidTransforms.cpp
   pose/Simd.cpp
