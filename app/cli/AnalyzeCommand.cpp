@@ -38,6 +38,7 @@ struct AnalyzeOptions
 {
   InputOptions input;
   std::string target;
+  std::string landmarks;
   std::string targetDir;
   std::string sequence;
   bool morphTargets = false;
@@ -269,11 +270,18 @@ int runSequence(const AnalyzeOptions& options, model::Document& doc, const model
 
 int runAnalyze(const AnalyzeOptions& options)
 {
-  const int sources = int(!options.target.empty()) + int(!options.targetDir.empty()) + int(!options.sequence.empty()) +
-                      int(options.morphTargets) + int(!options.shapes.empty());
+  // --landmarks alone is a target (points); with --target it says where on that mesh its points are.
+  const int sources = int(!options.target.empty() || !options.landmarks.empty()) + int(!options.targetDir.empty()) +
+                      int(!options.sequence.empty()) + int(options.morphTargets) + int(!options.shapes.empty());
   if (sources != 1)
   {
-    throw std::invalid_argument("give one of --target, --target-dir, --sequence, --morph-targets and --shapes");
+    throw std::invalid_argument(
+      "give one of --target (with or without --landmarks), --landmarks, --target-dir, --sequence, --morph-targets and "
+      "--shapes");
+  }
+  if (!options.landmarks.empty() && !options.mask.empty())
+  {
+    throw std::invalid_argument("--mask weighs a whole mesh's vertices; a landmark target has its points only");
   }
   model::LoadedProject loaded = options.input.load();
   model::Document& doc = loaded.document;
@@ -311,15 +319,26 @@ int runAnalyze(const AnalyzeOptions& options)
     std::string name;
     std::string source;
     Eigen::Matrix3Xf positions;
+    std::vector<int> vertices; // a sparse target's (landmarks): the face's vertices the positions are for
   };
   std::vector<Shape> shapes;
-  if (!options.target.empty() || !options.targetDir.empty())
+  if (!options.landmarks.empty())
+  {
+    // The face's landmarks to the file's points, or to where the file's landmarks are on --target.
+    model::FitTarget sparse = app::readLandmarkTarget(options.landmarks, doc.face, options.target);
+    const fs::path named = options.target.empty() ? fs::path(options.landmarks) : fs::path(options.target);
+    shapes.push_back({named.stem().string(),
+                      options.landmarks + (options.target.empty() ? "" : " on " + options.target) + " (" +
+                        std::to_string(sparse.vertices.size()) + " landmarks)",
+                      std::move(sparse.positions), std::move(sparse.vertices)});
+  }
+  else if (!options.target.empty() || !options.targetDir.empty())
   {
     const std::vector<fs::path> files =
       options.targetDir.empty() ? std::vector<fs::path>{options.target} : targetsIn(options.targetDir);
     for (const fs::path& path : files)
     {
-      shapes.push_back({path.stem().string(), path.string(), app::readTargetShape(path, doc.face)});
+      shapes.push_back({path.stem().string(), path.string(), app::readTargetShape(path, doc.face), {}});
     }
   }
   else
@@ -337,8 +356,10 @@ int runAnalyze(const AnalyzeOptions& options)
     const int n = doc.face.mesh.vertexCount();
     for (const model::MorphTarget& morph : holder->morphTargets)
     {
-      shapes.push_back({morph.name, "morph target " + morph.name,
-                        holder->mesh.restPositions().leftCols(n) + morph.deltas.leftCols(n)});
+      shapes.push_back({morph.name,
+                        "morph target " + morph.name,
+                        holder->mesh.restPositions().leftCols(n) + morph.deltas.leftCols(n),
+                        {}});
     }
     if (shapes.empty())
     {
@@ -369,6 +390,7 @@ int runAnalyze(const AnalyzeOptions& options)
   {
     model::FitTarget target;
     target.positions = shape.positions;
+    target.vertices = shape.vertices;
     Fitted f{options.name.empty() ? shape.name : options.name, model::fitExpression(doc.face, target, fitOptions)};
     if (shapes.size() == 1)
     {
@@ -446,6 +468,9 @@ Runner addAnalyzeCommand(CLI::App& app)
                "library expression");
   options->input.addTo(*command);
   command->add_option("--target", options->target, "The shape to reproduce (OBJ, PLY, OFF, STL, ...)");
+  command->add_option("--landmarks", options->landmarks,
+                      "A sparse target: the face's landmarks to this file's points (JSON, docs/landmarks.md), or with "
+                      "--target to where the file's landmarks are on that mesh (any topology: a scanned expression)");
   command->add_option("--target-dir", options->targetDir,
                       "Fit every mesh in this folder, one expression each, named by its file");
   command->add_flag("--morph-targets", options->morphTargets,

@@ -1,6 +1,7 @@
 #include "common/TargetShape.h"
 
 #include "common/DocumentLoader.h"
+#include "model/mesh/Landmarks.h"
 
 #include <stdexcept>
 
@@ -27,6 +28,58 @@ Eigen::Matrix3Xf readTargetShape(const std::filesystem::path& path, const model:
       path.string() + ": its triangles are not the face's: the vertices are in another order or the mesh differs");
   }
   return mesh.restPositions().leftCols(n);
+}
+
+model::FitTarget readLandmarkTarget(const std::filesystem::path& landmarksPath, const model::Face& face,
+                                    const std::filesystem::path& meshPath)
+{
+  const std::string where = landmarksPath.string();
+  if (face.landmarks.empty())
+  {
+    throw std::runtime_error(where + ": the face has no landmarks to fit by (the default face and a project rigged by "
+                                     "`mien rig` have them; place them with Tools ▸ Landmarks)");
+  }
+  model::LoadedProject mesh;
+  if (!meshPath.empty())
+  {
+    mesh = loadDocument(meshPath);
+  }
+  const int meshVertices = meshPath.empty() ? -1 : mesh.document.face.mesh.vertexCount();
+  const model::LandmarkFile file = model::loadLandmarksFile(where, meshVertices);
+  if (file.landmarks.empty())
+  {
+    throw std::runtime_error(where + ": no landmarks to fit");
+  }
+  model::FitTarget target;
+  target.positions.resize(3, file.landmarks.size());
+  for (const model::Landmark& l : file.landmarks.list())
+  {
+    const model::Landmark* own = face.landmarks.find(l.name);
+    if (own == nullptr)
+    {
+      std::string names;
+      for (const model::Landmark& o : face.landmarks.list())
+      {
+        names += (names.empty() ? "" : ", ") + o.name;
+      }
+      throw std::runtime_error(where + ": landmark " + l.name + ": the face has no landmark of that name (it has " +
+                               names + ")");
+    }
+    if (own->vertex < 0)
+    {
+      throw std::runtime_error(where + ": landmark " + l.name +
+                               ": the face's own is a point, not a vertex; place it on the skin (Tools ▸ Landmarks)");
+    }
+    if (l.vertex >= 0 && meshPath.empty())
+    {
+      throw std::runtime_error(where + ": landmark " + l.name + ": a vertex index (" + std::to_string(l.vertex) +
+                               ") names a place on a mesh: give the mesh with --target, or a point [x, y, z]");
+    }
+    target.positions.col(static_cast<Eigen::Index>(target.vertices.size())) =
+      l.vertex >= 0 ? Eigen::Vector3f(mesh.document.face.mesh.restPositions().col(l.vertex)) : l.point;
+    target.vertices.push_back(own->vertex);
+  }
+  return target;
 }
 
 } // namespace mien::app

@@ -4,6 +4,7 @@
 // `mien export` writes a posed mesh, is accepted and the eyeballs left out). Shared by `mien
 // analyze` and the workstation's Analysis panel.
 
+#include "model/analysis/ExpressionFit.h"
 #include "model/rig/Face.h"
 
 #include <filesystem>
@@ -15,5 +16,15 @@ namespace mien::app
 // file for one of another vertex count, or whose triangles are not the face's (the same count of
 // vertices in another order), and the importers' errors for a file they cannot read.
 Eigen::Matrix3Xf readTargetShape(const std::filesystem::path& path, const model::Face& face);
+
+// A sparse target by landmarks (points a tracker gives, or an expression scanned on a mesh of any
+// topology): for each landmark of the file at `landmarksPath` (JSON, docs/landmarks.md), the
+// face's own landmark of that name is to go to the file's point, or, with `meshPath`, to where
+// the file's landmark is on that mesh (a vertex index or a point). The face's landmarks must be
+// on vertices (the default face's and a rigged project's are). Throws std::runtime_error naming
+// the file and the landmark: a name the face has no landmark for (with the face's names), a
+// vertex index without a mesh, an empty file, a face without landmarks.
+model::FitTarget readLandmarkTarget(const std::filesystem::path& landmarksPath, const model::Face& face,
+                                    const std::filesystem::path& meshPath = {});
 
 } // namespace mien::app
