@@ -37,10 +37,7 @@ void BM_RigTransferIct(benchmark::State& state)
   for (auto _ : state)
   {
     const auto known = recogniseTopology(target.mesh);
-    RigTransferOptions options;
-    options.partRanges = known->vertexRanges;
-    options.openings = known->openings;
-    Face rigged = transferRig(source.face, target, known->landmarks, options);
+    Face rigged = transferRig(source.face, target, known->landmarks, transferOptionsFor(*known));
     benchmark::DoNotOptimize(rigged);
   }
   state.counters["goal_s"] = 5;

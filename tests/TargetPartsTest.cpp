@@ -33,6 +33,12 @@ namespace
 
 namespace fs = std::filesystem;
 
+// ICT-FaceKit's head in ../shared/data (absent on a user's machine: the tests that read it skip).
+fs::path ictHeadPath()
+{
+  return fs::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
+}
+
 // A strip of n x 2 vertices (squares of side 1 split into two triangles), optionally with the
 // squares from `gapFrom` to `gapTo` left out.
 TriangleMesh strip(int n, int gapFrom = -1, int gapTo = -1)
@@ -328,17 +334,14 @@ int uncoveredEyeVertices(const Face& face, const PosedFace& posed, const Eigen::
 
 TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
 {
-  const fs::path ict = fs::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
-  if (!fs::exists(ict))
+  if (!fs::exists(ictHeadPath()))
   {
-    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << ict << ")";
+    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << ictHeadPath() << ")";
   }
-  const Face target = meshOnlyFace(readObj(ict));
+  const Face target = meshOnlyFace(readObj(ictHeadPath()));
   const auto known = recogniseTopology(target.mesh);
   ASSERT_TRUE(known.has_value());
-  RigTransferOptions options;
-  options.partRanges = known->vertexRanges;
-  options.openings = known->openings;
+  const RigTransferOptions options = transferOptionsFor(*known);
   RigTransferReport report;
   const Document source = defaultDocument(); // as `mien rig` carries it: the full default face
   const Face rigged = transferRig(source.face, target, known->landmarks, options, &report);
@@ -501,12 +504,11 @@ TEST(LandmarkGuess, AMovedTurnedAndScaledHeadGetsItsLandmarksGuessedNearWhereThe
 
 TEST(LandmarkGuess, ICTFaceKitsHeadIsGuessedCloseEnoughToStartFrom)
 {
-  const fs::path ict = fs::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
-  if (!fs::exists(ict))
+  if (!fs::exists(ictHeadPath()))
   {
-    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << ict << ")";
+    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << ictHeadPath() << ")";
   }
-  const Face target = meshOnlyFace(readObj(ict));
+  const Face target = meshOnlyFace(readObj(ictHeadPath()));
   const auto known = recogniseTopology(target.mesh);
   ASSERT_TRUE(known.has_value());
   const LandmarkGuess guess = guessLandmarks(defaultDocument().face, target);

@@ -2,7 +2,6 @@
 
 #include "cli/InputOptions.h"
 #include "model/document/IntersectionCheck.h"
-#include "model/pose/PoseEvaluator.h"
 
 #include <cstdio>
 #include <iostream>
@@ -55,7 +54,7 @@ void printMuscles(const model::Rig& rig, const model::PrimitiveSet& set)
 void printSelfIntersections(const model::Document& doc)
 {
   const model::IntersectionCheck check = model::checkIntersections(doc);
-  const auto print = [&](const model::PoseIntersections& pose, const Eigen::Matrix3Xf& positions, const char* what) {
+  const auto print = [&](const model::PoseIntersections& pose, const char* what) {
     std::cout << "  " << pose.pose << ": " << pose.pairs.size() << (pose.truncated ? "+" : "") << what;
     if (pose.inHiddenParts > 0)
     {
@@ -69,31 +68,20 @@ void printSelfIntersections(const model::Document& doc)
       std::cout << "    " << c.first << (c.first == c.second ? " within itself" : " x " + c.second) << ": " << c.pairs
                 << '\n';
     }
-    for (size_t i = 0; i < pose.pairs.size() && i < 3; ++i)
+    for (size_t i = 0; i < pose.firstCentres.size(); ++i)
     {
-      const auto tri = doc.face.mesh.triangles().col(pose.pairs[i].first);
-      const Eigen::Vector3f a = (positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f;
+      const Eigen::Vector3f& a = pose.firstCentres[i];
       std::printf("    triangles %d and %d near (%.2f, %.2f, %.2f)\n", pose.pairs[i].first, pose.pairs[i].second,
                   static_cast<double>(a.x()), static_cast<double>(a.y()), static_cast<double>(a.z()));
     }
   };
   std::cout << "\nself-intersections\n";
-  print(check.rest, doc.face.mesh.restPositions(),
-        check.rest.pairs.empty()
-          ? " intersecting triangle pairs"
-          : " intersecting triangle pairs in the file itself (each pose below: the pairs it adds)");
-  const model::PrimitiveSet set = doc.buildPrimitives();
-  model::PoseEvaluator evaluator(doc.face);
-  model::PosedFace posed;
-  for (size_t i = 0; i < check.expressions.size(); ++i)
+  print(check.rest, check.rest.pairs.empty()
+                      ? " intersecting triangle pairs"
+                      : " intersecting triangle pairs in the file itself (each pose below: the pairs it adds)");
+  for (const model::PoseIntersections& pose : check.expressions)
   {
-    const model::PoseIntersections& pose = check.expressions[i];
-    if (!pose.pairs.empty())
-    {
-      evaluator.evaluate(model::toValues(doc.library.expressions()[i], set), posed); // for where they are
-    }
-    print(pose, pose.pairs.empty() ? doc.face.mesh.restPositions() : posed.positions,
-          check.rest.pairs.empty() ? " intersecting triangle pairs" : " new intersecting triangle pairs");
+    print(pose, check.rest.pairs.empty() ? " intersecting triangle pairs" : " new intersecting triangle pairs");
   }
 }
 

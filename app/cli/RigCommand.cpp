@@ -87,8 +87,7 @@ int runRig(const RigOptions& options)
   model::RigTransferOptions transfer;
   transfer.refinementRounds = options.rounds;
   transfer.samples = options.samples;
-  transfer.partRanges = landmarks.vertexRanges;
-  transfer.openings = landmarks.openings;
+  transfer = model::transferOptionsFor(landmarks, transfer);
   model::RigTransferReport report;
   model::Document out;
   try

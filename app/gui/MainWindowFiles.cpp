@@ -273,8 +273,7 @@ bool MainWindow::rigImportedMesh()
   if (const auto known = model::recogniseTopology(target.mesh, &why))
   {
     landmarks = known->landmarks;
-    transfer.partRanges = known->vertexRanges;
-    transfer.openings = known->openings;
+    transfer = model::transferOptionsFor(*known);
     origin = tr("the known topology %1").arg(QString::fromStdString(known->topology->name));
   }
   else

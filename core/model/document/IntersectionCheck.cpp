@@ -52,6 +52,19 @@ std::vector<PartPairCount> countByParts(const std::vector<std::pair<int, int>>& 
   return result;
 }
 
+// The centres of the first `count` pairs' first triangles in `positions`.
+std::vector<Eigen::Vector3f> firstCentres(const std::vector<std::pair<int, int>>& pairs, const TriangleMesh& mesh,
+                                          const Eigen::Matrix3Xf& positions, size_t count = 3)
+{
+  std::vector<Eigen::Vector3f> centres;
+  for (size_t i = 0; i < pairs.size() && i < count; ++i)
+  {
+    const auto tri = mesh.triangles().col(pairs[i].first);
+    centres.emplace_back((positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f);
+  }
+  return centres;
+}
+
 size_t countHidden(const std::vector<std::pair<int, int>>& pairs, const std::vector<char>& hidden)
 {
   return static_cast<size_t>(std::count_if(pairs.begin(), pairs.end(), [&](const std::pair<int, int>& p) {
@@ -82,6 +95,7 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
   check.rest.truncated = check.rest.pairs.size() >= limit;
   check.rest.byParts = countByParts(check.rest.pairs, partOf);
   check.rest.inHiddenParts = countHidden(check.rest.pairs, hidden);
+  check.rest.firstCentres = firstCentres(check.rest.pairs, mesh, mesh.restPositions());
   const std::set<std::pair<int, int>> atRest(check.rest.pairs.begin(), check.rest.pairs.end());
 
   const PrimitiveSet set = doc.buildPrimitives();
@@ -98,6 +112,7 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
                  [&](const std::pair<int, int>& p) { return !atRest.count(p); });
     pose.byParts = countByParts(pose.pairs, partOf);
     pose.inHiddenParts = countHidden(pose.pairs, hidden);
+    pose.firstCentres = firstCentres(pose.pairs, mesh, posed.positions);
     check.expressions.push_back(std::move(pose));
   }
   return check;

@@ -6,6 +6,8 @@
 
 #include "model/document/Document.h"
 
+#include <Eigen/Core>
+
 #include <string>
 #include <utility>
 #include <vector>
@@ -28,6 +30,9 @@ struct PoseIntersections
   bool truncated = false;                 // the search stopped at the limit
   std::vector<PartPairCount> byParts;     // the pairs by the parts they join, most first
   size_t inHiddenParts = 0;               // of `pairs`, those with a triangle of a hidden part
+  // Where the first few pairs are in the pose (each pair's first triangle's centre), so a report
+  // can point at them without posing the face again.
+  std::vector<Eigen::Vector3f> firstCentres;
   // The pairs between parts that are drawn (a hidden part's, such as a lash card's, are not seen).
   size_t drawn() const { return pairs.size() - inHiddenParts; }
 };

@@ -19,6 +19,13 @@
 namespace mien::model
 {
 
+RigTransferOptions transferOptionsFor(const LandmarkFile& file, RigTransferOptions options)
+{
+  options.partRanges = file.vertexRanges;
+  options.openings = file.openings;
+  return options;
+}
+
 std::vector<int> outerTriangles(const Face& face)
 {
   std::vector<int> result;

@@ -34,6 +34,10 @@ struct RigTransferOptions
   std::vector<Opening> openings;
 };
 
+// The options a landmarks file brings beside its landmarks: its part ranges and its openings (a
+// known topology's file has both; a user's usually neither).
+RigTransferOptions transferOptionsFor(const LandmarkFile& file, RigTransferOptions options = {});
+
 struct RigTransferReport
 {
   int landmarkPairs = 0;
