@@ -47,7 +47,7 @@ target_compile_definitions(mien_model_tests PRIVATE
 mien_set_warnings(mien_model_tests)
 gtest_discover_tests(mien_model_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS model)
 
-add_executable(mien_cli_tests CliTest.cpp RefineLayerCliTest.cpp AnalyzeLandmarksCliTest.cpp)
+add_executable(mien_cli_tests CliTest.cpp RefineLayerCliTest.cpp AnalyzeLandmarksCliTest.cpp AnalyzeAnimationCliTest.cpp)
 target_link_libraries(mien_cli_tests PRIVATE mien::testsupport GTest::gtest_main)
 target_compile_definitions(mien_cli_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>" MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_dependencies(mien_cli_tests mien)

@@ -18,6 +18,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <iostream>
@@ -41,6 +42,7 @@ struct AnalyzeOptions
   std::string landmarks;
   std::string targetDir;
   std::string sequence;
+  std::string animation;
   bool morphTargets = false;
   std::string shapes;
   double fps = 30.0;
@@ -203,15 +205,84 @@ long frameNumber(const fs::path& path)
 }
 
 // --sequence: the numbered meshes of a folder, in frame order, fitted frame by frame into a clip.
-int runSequence(const AnalyzeOptions& options, model::Document& doc, const model::FitOptions& fitOptions)
+// A morph-weight animation of FILE (or of --shapes S's, the same mesh) as frames at --fps: at each
+// frame the rest shape moved by its targets at the animation's weights then.
+std::vector<model::FitTarget> animationFrames(const AnalyzeOptions& options, const model::LoadedProject& loaded,
+                                              const model::Face& face, std::string& described)
 {
-  std::vector<fs::path> files = targetsIn(options.sequence);
-  std::stable_sort(files.begin(), files.end(),
-                   [](const fs::path& a, const fs::path& b) { return frameNumber(a) < frameNumber(b); });
-  std::vector<model::FitTarget> frames;
-  for (const fs::path& path : files) // every frame read and checked before the first is fitted
+  model::LoadedProject other;
+  const model::LoadedProject* holder = &loaded;
+  if (!options.shapes.empty())
   {
-    frames.push_back({app::readTargetShape(path, doc.face), {}});
+    other = app::loadDocument(options.shapes);
+    holder = &other;
+    (void)app::readTargetShape(options.shapes, face); // the same mesh, or a clear error
+  }
+  const std::string file = !options.shapes.empty()     ? options.shapes
+                           : options.input.file.empty() ? std::string("the default face")
+                                                        : options.input.file;
+  const auto& animations = holder->morphAnimations;
+  const auto it = std::find_if(animations.begin(), animations.end(),
+                               [&](const model::MorphAnimation& a) { return a.name == options.animation; });
+  if (it == animations.end())
+  {
+    std::string names;
+    for (const model::MorphAnimation& a : animations)
+    {
+      names += (names.empty() ? "" : ", ") + a.name;
+    }
+    throw std::runtime_error(file + ": no morph-weight animation named \"" + options.animation + "\" (" +
+                             (names.empty() ? std::string("it has none") : "it has: " + names) + ")");
+  }
+  if (!(options.fps > 0) || options.fps > 1000)
+  {
+    throw std::invalid_argument("--fps: give a frame rate above 0 and at most 1000");
+  }
+  const auto& targets = holder->document.face.morphTargets;
+  const int n = face.mesh.vertexCount();
+  const double end = it->times.back();
+  const int count = static_cast<int>(std::floor(end * options.fps + 1e-9)) + 1;
+  std::vector<model::FitTarget> frames;
+  for (int f = 0; f < count; ++f)
+  {
+    const Eigen::VectorXf w = model::morphWeightsAt(*it, f / options.fps);
+    Eigen::Matrix3Xf positions = holder->document.face.mesh.restPositions().leftCols(n);
+    for (Eigen::Index k = 0; k < w.size(); ++k)
+    {
+      if (w(k) != 0.0f)
+      {
+        positions += w(k) * targets[static_cast<size_t>(k)].deltas.leftCols(n);
+      }
+    }
+    frames.push_back({std::move(positions), {}});
+  }
+  described = file + ", animation " + it->name;
+  return frames;
+}
+
+int runSequence(const AnalyzeOptions& options, const model::LoadedProject& loaded, model::Document& doc,
+                const model::FitOptions& fitOptions)
+{
+  std::vector<model::FitTarget> frames;
+  std::string described, first, last;
+  if (!options.animation.empty())
+  {
+    frames = animationFrames(options, loaded, doc.face, described);
+    first = "0 s";
+    last = std::to_string(static_cast<double>(frames.size() - 1) / options.fps) + " s";
+  }
+  else
+  {
+    std::vector<fs::path> files = targetsIn(options.sequence);
+    std::stable_sort(files.begin(), files.end(),
+                     [](const fs::path& a, const fs::path& b) { return frameNumber(a) < frameNumber(b); });
+    for (const fs::path& path : files) // every frame read and checked before the first is fitted
+    {
+      frames.push_back({app::readTargetShape(path, doc.face), {}});
+    }
+    described = options.sequence;
+    first = files.front().filename().string();
+    last = files.back().filename().string();
   }
   const std::vector<model::FitResult> fits =
     model::fitSequence(doc.face, frames, fitOptions, options.smoothness, [&](int frame) {
@@ -232,7 +303,9 @@ int runSequence(const AnalyzeOptions& options, model::Document& doc, const model
     leastExplained = std::min(leastExplained, fit.explained);
     poses += fit.evaluations;
   }
-  const std::string name = options.name.empty() ? fs::path(options.sequence).filename().string() : options.name;
+  const std::string name = !options.name.empty()      ? options.name
+                           : !options.animation.empty() ? options.animation
+                                                        : fs::path(options.sequence).filename().string();
   const model::PrimitiveSet primitives = doc.buildPrimitives();
   model::Clip clip = model::clipFromFrames(name, values, primitives, options.fps, options.keyTolerance);
   size_t keys = 0;
@@ -240,8 +313,8 @@ int runSequence(const AnalyzeOptions& options, model::Document& doc, const model
   {
     keys += curve.keys().size();
   }
-  std::printf("sequence    %s: %zu frames at %g fps (%s first, %s last)\n", options.sequence.c_str(), fits.size(),
-              options.fps, files.front().filename().string().c_str(), files.back().filename().string().c_str());
+  std::printf("sequence    %s: %zu frames at %g fps (%s first, %s last)\n", described.c_str(), fits.size(), options.fps,
+              first.c_str(), last.c_str());
   std::printf("fit         %.1f poses evaluated per frame\n",
               static_cast<double>(poses) / static_cast<double>(fits.size()));
   std::printf("residual    worst frame: rms %.4g, max %.4g; least explained %.2f%%\n", static_cast<double>(worstRms),
@@ -271,12 +344,15 @@ int runSequence(const AnalyzeOptions& options, model::Document& doc, const model
 int runAnalyze(const AnalyzeOptions& options)
 {
   // --landmarks alone is a target (points); with --target it says where on that mesh its points are.
+  // --animation NAME plays FILE's morph-weight animation, or --shapes S's.
   const int sources = int(!options.target.empty() || !options.landmarks.empty()) + int(!options.targetDir.empty()) +
-                      int(!options.sequence.empty()) + int(options.morphTargets) + int(!options.shapes.empty());
+                      int(!options.sequence.empty()) + int(options.morphTargets) +
+                      int(!options.shapes.empty() || !options.animation.empty());
   if (sources != 1)
   {
     throw std::invalid_argument(
-      "give one of --target (with or without --landmarks), --landmarks, --target-dir, --sequence, --morph-targets and "
+      "give one of --target (with or without --landmarks), --landmarks, --target-dir, --sequence, --animation, "
+      "--morph-targets and "
       "--shapes");
   }
   if (!options.landmarks.empty() && !options.mask.empty())
@@ -295,13 +371,13 @@ int runAnalyze(const AnalyzeOptions& options)
   {
     fitOptions.weights = maskWeights(doc.face, options.mask);
   }
-  if (!options.sequence.empty())
+  if (!options.sequence.empty() || !options.animation.empty())
   {
     if (!options.refineLayer.empty())
     {
       throw std::invalid_argument("--refine-layer refines a layer by a shape set, not a sequence");
     }
-    return runSequence(options, doc, fitOptions);
+    return runSequence(options, loaded, doc, fitOptions);
   }
   std::optional<LayerToRefine> layer;
   if (!options.refineLayer.empty())
@@ -479,6 +555,9 @@ Runner addAnalyzeCommand(CLI::App& app)
                       "Fit each morph target of this file (a shape set on FILE's mesh: glTF, FBX, ...) likewise");
   command->add_option("--sequence", options->sequence,
                       "Fit the numbered meshes of this folder (frame order: the number ending each name) into a clip");
+  command->add_option("--animation", options->animation,
+                      "Fit FILE's morph-weight animation of this name (or --shapes S's: glTF, FBX), sampled at --fps, "
+                      "into a clip of its name");
   command->add_option("--fps", options->fps, "The sequence's frame rate")->capture_default_str();
   command
     ->add_option("--smoothness", options->smoothness,

@@ -33,7 +33,7 @@ model::LoadedProject loadDocument(const std::filesystem::path& path, const std::
     throw std::runtime_error(path.string() + ": cannot open: no such file or directory");
   }
   plugin::ImportResult result = plugin::readWith(registry().importerFor(path, importer), path, options);
-  return {std::move(result.document), std::move(result.warnings)};
+  return {std::move(result.document), std::move(result.warnings), std::move(result.morphAnimations)};
 }
 
 } // namespace mien::app

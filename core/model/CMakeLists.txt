@@ -30,6 +30,7 @@ add_library(mien_model STATIC
   animation/Curve.cpp
   animation/DatasetSampler.cpp
   animation/Expression.cpp
+  animation/MorphAnimation.cpp
   animation/RandomExpression.cpp
   analysis/ExpressionFit.cpp
   analysis/SequenceClip.cpp

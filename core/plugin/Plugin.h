@@ -7,6 +7,7 @@
 // Built-in plugins register the same way, linked statically (plugins/builtins).
 // (The interface version is checked because the registry's layout is compiled into a plugin.)
 
+#include "model/animation/MorphAnimation.h"
 #include "model/document/Document.h"
 #include "model/vocabulary/Take.h"
 #include "plugin/Options.h"
@@ -36,6 +37,7 @@ struct ImportResult
 {
   model::Document document;
   std::vector<std::string> warnings;
+  std::vector<model::MorphAnimation> morphAnimations; // the file's morph-weight animations, if it has any
 };
 
 class Importer

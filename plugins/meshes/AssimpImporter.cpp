@@ -91,6 +91,9 @@ struct Builder
   size_t degenerate = 0;
   size_t clampedColours = 0;
   NameCounts targetNames;
+  // Each mesh's morph targets by Assimp's index (the index a morph animation's keys use): the
+  // name it was given, or empty for one that was skipped.
+  std::map<const aiMesh*, std::vector<std::string>> targetsOfMesh;
 
   void addMesh(const aiMesh& mesh, const aiMatrix4x4& transform)
   {
@@ -201,11 +204,14 @@ struct Builder
     for (unsigned k = 0; k < mesh.mNumAnimMeshes; ++k)
     {
       const aiAnimMesh& anim = *mesh.mAnimMeshes[k];
+      std::vector<std::string>& byIndex = targetsOfMesh[&mesh];
+      byIndex.resize(mesh.mNumAnimMeshes);
       if (anim.mVertices == nullptr || anim.mNumVertices != mesh.mNumVertices)
       {
         continue; // a target that does not move positions (normals or colours only)
       }
       const std::string targetName = nameFromFile(anim.mName.C_Str(), "target " + std::to_string(k), targetNames);
+      byIndex[k] = targetName;
       std::vector<float> deltas = targetDeltas(mesh, anim, linear, targetName);
       if (!targets.count(targetName))
       {
@@ -442,6 +448,67 @@ void setMorphTargets(Builder& builder, ImportResult& result)
   }
 }
 
+// The scene's animations of morph-target weights, as weights of the face's morph targets (by the
+// targets' names): the keys of the first channel whose mesh has targets (a face's skin; other
+// meshes' channels, such as its eyes', animate the same targets alike).
+void setMorphAnimations(const aiScene& scene, const Builder& builder, ImportResult& result)
+{
+  const auto& targets = result.document.face.morphTargets;
+  if (targets.empty() || builder.targetsOfMesh.empty())
+  {
+    return;
+  }
+  // A channel's keys index a mesh's own targets; the first mesh with targets gives their names.
+  const std::vector<std::string>* names = nullptr;
+  for (unsigned m = 0; m < scene.mNumMeshes && names == nullptr; ++m)
+  {
+    const auto it = builder.targetsOfMesh.find(scene.mMeshes[m]);
+    names = it != builder.targetsOfMesh.end() ? &it->second : nullptr;
+  }
+  if (names == nullptr)
+  {
+    return;
+  }
+  std::map<std::string, Eigen::Index> row;
+  for (size_t i = 0; i < targets.size(); ++i)
+  {
+    row[targets[i].name] = static_cast<Eigen::Index>(i);
+  }
+  for (unsigned a = 0; a < scene.mNumAnimations; ++a)
+  {
+    const aiAnimation& animation = *scene.mAnimations[a];
+    if (animation.mNumMorphMeshChannels == 0 || animation.mMorphMeshChannels[0]->mNumKeys == 0)
+    {
+      continue;
+    }
+    const aiMeshMorphAnim& channel = *animation.mMorphMeshChannels[0];
+    const double ticks = animation.mTicksPerSecond > 0 ? animation.mTicksPerSecond : 1.0;
+    model::MorphAnimation out;
+    out.name = animation.mName.length > 0 ? animation.mName.C_Str() : "animation " + std::to_string(a);
+    out.weights = Eigen::MatrixXf::Zero(static_cast<Eigen::Index>(targets.size()), channel.mNumKeys);
+    for (unsigned k = 0; k < channel.mNumKeys; ++k)
+    {
+      const aiMeshMorphKey& key = channel.mKeys[k];
+      const double time = key.mTime / ticks;
+      if (!out.times.empty() && !(time > out.times.back()))
+      {
+        throw model::FileFormatError(builder.name + ": animation " + out.name + ": key " + std::to_string(k) + " at " +
+                                     std::to_string(time) + " s is not after the one before");
+      }
+      out.times.push_back(time);
+      for (unsigned v = 0; v < key.mNumValuesAndWeights; ++v)
+      {
+        const unsigned index = key.mValues[v];
+        if (index < names->size() && !(*names)[index].empty())
+        {
+          out.weights(row.at((*names)[index]), k) = static_cast<float>(key.mWeights[v]);
+        }
+      }
+    }
+    result.morphAnimations.push_back(std::move(out));
+  }
+}
+
 // What was renamed, skipped, dropped, clamped or joined on the way.
 void addWarnings(const aiScene& scene, const Builder& builder, const NameCounts& partNames, const std::string& name,
                  std::vector<std::string>& warnings)
@@ -545,6 +612,7 @@ public:
     setMesh(builder, name, result);
     const NameCounts partNames = setParts(*scene, builder, path, name, result);
     setMorphTargets(builder, result);
+    setMorphAnimations(*scene, builder, result);
     addWarnings(*scene, builder, partNames, name, result.warnings);
     const std::vector<std::string> assimpSaid = log.warnings(name);
     result.warnings.insert(result.warnings.end(), assimpSaid.begin(), assimpSaid.end());

@@ -6,6 +6,7 @@
 // expected. Saving is atomic and keeps the previous file as .bak; save -> load -> save is
 // byte-identical.
 
+#include "model/animation/MorphAnimation.h"
 #include "model/document/Document.h"
 
 #include <filesystem>
@@ -21,6 +22,9 @@ struct LoadedProject
 {
   Document document;
   std::vector<std::string> warnings; // e.g. expression values for primitives the rig lacks
+  // A mesh file's animations of its morph-target weights (glTF, FBX), for expression analysis;
+  // a project does not keep them.
+  std::vector<MorphAnimation> morphAnimations;
 };
 
 // Throws FileFormatError (see JsonReader.h) for anything wrong with the file.
