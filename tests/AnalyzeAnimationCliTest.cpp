@@ -39,12 +39,12 @@ TEST(AnalyzeAnimation, AGltfsMorphWeightAnimationBecomesAClipThatPosesTheFaceAli
   EXPECT_NE(r.output.find("animation Talk"), std::string::npos) << r.output;
 
   const model::Document fitted = model::loadProject(out).document;
-  const auto clip = std::find_if(fitted.clips.begin(), fitted.clips.end(),
-                                 [](const model::Clip& c) { return c.name == "Fitted"; });
+  const auto clip =
+    std::find_if(fitted.clips.begin(), fitted.clips.end(), [](const model::Clip& c) { return c.name == "Fitted"; });
   ASSERT_NE(clip, fitted.clips.end());
   const model::Document original = model::defaultDocument();
-  const auto talk = std::find_if(original.clips.begin(), original.clips.end(),
-                                 [](const model::Clip& c) { return c.name == "Talk"; });
+  const auto talk =
+    std::find_if(original.clips.begin(), original.clips.end(), [](const model::Clip& c) { return c.name == "Talk"; });
   ASSERT_NE(talk, original.clips.end());
   const model::PrimitiveSet set = fitted.buildPrimitives();
   const Eigen::Matrix3Xf& rest = fitted.face.mesh.restPositions();
@@ -63,7 +63,8 @@ TEST(AnalyzeAnimation, AGltfsMorphWeightAnimationBecomesAClipThatPosesTheFaceAli
   EXPECT_LT(worst, 5e-3f);
 
   const fs::path never = dir / "never.mien";
-  const testing::RunResult missing = run("analyze --shapes " + glb.string() + " --animation Dance -o " + never.string());
+  const testing::RunResult missing =
+    run("analyze --shapes " + glb.string() + " --animation Dance -o " + never.string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.output.find("no morph-weight animation named \"Dance\""), std::string::npos) << missing.output;
   EXPECT_NE(missing.output.find("Talk"), std::string::npos) << missing.output;

@@ -218,7 +218,7 @@ std::vector<model::FitTarget> animationFrames(const AnalyzeOptions& options, con
     holder = &other;
     (void)app::readTargetShape(options.shapes, face); // the same mesh, or a clear error
   }
-  const std::string file = !options.shapes.empty()     ? options.shapes
+  const std::string file = !options.shapes.empty()      ? options.shapes
                            : options.input.file.empty() ? std::string("the default face")
                                                         : options.input.file;
   const auto& animations = holder->morphAnimations;
@@ -303,7 +303,7 @@ int runSequence(const AnalyzeOptions& options, const model::LoadedProject& loade
     leastExplained = std::min(leastExplained, fit.explained);
     poses += fit.evaluations;
   }
-  const std::string name = !options.name.empty()      ? options.name
+  const std::string name = !options.name.empty()        ? options.name
                            : !options.animation.empty() ? options.animation
                                                         : fs::path(options.sequence).filename().string();
   const model::PrimitiveSet primitives = doc.buildPrimitives();

@@ -25,7 +25,7 @@ model::LoadedProject loadDocument(const std::filesystem::path& path, const std::
 {
   if (path.empty())
   {
-    return {model::defaultDocument(), {}};
+    return {model::defaultDocument(), {}, {}};
   }
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))

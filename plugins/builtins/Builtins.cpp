@@ -33,7 +33,7 @@ public:
   ImportResult read(const std::filesystem::path& path, const Options&) const override
   {
     model::LoadedProject loaded = model::loadProject(path);
-    return {std::move(loaded.document), std::move(loaded.warnings)};
+    return {std::move(loaded.document), std::move(loaded.warnings), {}};
   }
 };
 
