@@ -40,6 +40,7 @@ struct AnalyzeOptions
   InputOptions input;
   std::string target;
   std::string landmarks;
+  std::string points;
   std::string targetDir;
   std::string sequence;
   std::string animation;
@@ -159,21 +160,23 @@ void printFit(const std::string& target, const model::FitResult& fit, const mode
   }
 }
 
-// The meshes of a folder an importer reads, by name.
-std::vector<fs::path> targetsIn(const fs::path& dir)
+// The meshes of a folder an importer reads, by name; with `sparse`, also landmark files (.json)
+// and point files (.csv, .txt), a tracker's frames.
+std::vector<fs::path> targetsIn(const fs::path& dir, bool sparse = false)
 {
   if (!fs::is_directory(dir))
   {
     throw std::runtime_error(dir.string() + ": not a folder");
   }
   static const std::set<std::string> meshes{".obj", ".ply", ".off", ".stl"};
+  static const std::set<std::string> points{".json", ".csv", ".txt"};
   std::vector<fs::path> files;
   for (const fs::directory_entry& entry : fs::directory_iterator(dir))
   {
     std::string ext = entry.path().extension().string();
     std::transform(ext.begin(), ext.end(), ext.begin(),
                    [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-    if (entry.is_regular_file() && meshes.count(ext) != 0)
+    if (entry.is_regular_file() && (meshes.count(ext) != 0 || (sparse && points.count(ext) != 0)))
     {
       files.push_back(entry.path());
     }
@@ -181,7 +184,9 @@ std::vector<fs::path> targetsIn(const fs::path& dir)
   std::sort(files.begin(), files.end());
   if (files.empty())
   {
-    throw std::runtime_error(dir.string() + ": no meshes (OBJ, PLY, OFF, STL) in it");
+    throw std::runtime_error(dir.string() + ": no meshes (OBJ, PLY, OFF, STL)" +
+                             (sparse ? std::string(", landmark files (.json) or point files (.csv, .txt)") : "") +
+                             " in it");
   }
   return files;
 }
@@ -204,7 +209,24 @@ long frameNumber(const fs::path& path)
   return begin == end ? -1 : std::stol(stem.substr(begin, std::min<size_t>(end - begin, 15)));
 }
 
-// --sequence: the numbered meshes of a folder, in frame order, fitted frame by frame into a clip.
+// One frame of --sequence by its kind: a mesh (the whole face), a landmarks file (.json) or a
+// points file (.csv, .txt: vertices of the face).
+model::FitTarget readFrame(const fs::path& path, const model::Face& face)
+{
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".json")
+  {
+    return app::readLandmarkTarget(path, face);
+  }
+  if (ext == ".csv" || ext == ".txt")
+  {
+    return app::readPointsTarget(path, face);
+  }
+  return {app::readTargetShape(path, face), {}};
+}
+
 // A morph-weight animation of FILE (or of --shapes S's, the same mesh) as frames at --fps: at each
 // frame the rest shape moved by its targets at the animation's weights then.
 std::vector<model::FitTarget> animationFrames(const AnalyzeOptions& options, const model::LoadedProject& loaded,
@@ -273,12 +295,12 @@ int runSequence(const AnalyzeOptions& options, const model::LoadedProject& loade
   }
   else
   {
-    std::vector<fs::path> files = targetsIn(options.sequence);
+    std::vector<fs::path> files = targetsIn(options.sequence, true);
     std::stable_sort(files.begin(), files.end(),
                      [](const fs::path& a, const fs::path& b) { return frameNumber(a) < frameNumber(b); });
     for (const fs::path& path : files) // every frame read and checked before the first is fitted
     {
-      frames.push_back({app::readTargetShape(path, doc.face), {}});
+      frames.push_back(readFrame(path, doc.face));
     }
     described = options.sequence;
     first = files.front().filename().string();
@@ -345,19 +367,20 @@ int runAnalyze(const AnalyzeOptions& options)
 {
   // --landmarks alone is a target (points); with --target it says where on that mesh its points are.
   // --animation NAME plays FILE's morph-weight animation, or --shapes S's.
-  const int sources = int(!options.target.empty() || !options.landmarks.empty()) + int(!options.targetDir.empty()) +
-                      int(!options.sequence.empty()) + int(options.morphTargets) +
+  const int sources = int(!options.target.empty() || !options.landmarks.empty()) + int(!options.points.empty()) +
+                      int(!options.targetDir.empty()) + int(!options.sequence.empty()) + int(options.morphTargets) +
                       int(!options.shapes.empty() || !options.animation.empty());
   if (sources != 1)
   {
     throw std::invalid_argument(
-      "give one of --target (with or without --landmarks), --landmarks, --target-dir, --sequence, --animation, "
+      "give one of --target (with or without --landmarks), --landmarks, --points, --target-dir, --sequence, "
+      "--animation, "
       "--morph-targets and "
       "--shapes");
   }
-  if (!options.landmarks.empty() && !options.mask.empty())
+  if ((!options.landmarks.empty() || !options.points.empty()) && !options.mask.empty())
   {
-    throw std::invalid_argument("--mask weighs a whole mesh's vertices; a landmark target has its points only");
+    throw std::invalid_argument("--mask weighs a whole mesh's vertices; a sparse target has its points only");
   }
   model::LoadedProject loaded = options.input.load();
   model::Document& doc = loaded.document;
@@ -406,6 +429,13 @@ int runAnalyze(const AnalyzeOptions& options)
     shapes.push_back({named.stem().string(),
                       options.landmarks + (options.target.empty() ? "" : " on " + options.target) + " (" +
                         std::to_string(sparse.vertices.size()) + " landmarks)",
+                      std::move(sparse.positions), std::move(sparse.vertices)});
+  }
+  else if (!options.points.empty())
+  {
+    model::FitTarget sparse = app::readPointsTarget(options.points, doc.face);
+    shapes.push_back({fs::path(options.points).stem().string(),
+                      options.points + " (" + std::to_string(sparse.vertices.size()) + " vertices)",
                       std::move(sparse.positions), std::move(sparse.vertices)});
   }
   else if (!options.target.empty() || !options.targetDir.empty())
@@ -547,6 +577,9 @@ Runner addAnalyzeCommand(CLI::App& app)
   command->add_option("--landmarks", options->landmarks,
                       "A sparse target: the face's landmarks to this file's points (JSON, docs/landmarks.md), or with "
                       "--target to where the file's landmarks are on that mesh (any topology: a scanned expression)");
+  command->add_option("--points", options->points,
+                      "A sparse target on the face's own vertices: lines \"VERTEX X Y Z\" (a tracker's points; CSV "
+                      "or blank-separated)");
   command->add_option("--target-dir", options->targetDir,
                       "Fit every mesh in this folder, one expression each, named by its file");
   command->add_flag("--morph-targets", options->morphTargets,
@@ -554,7 +587,8 @@ Runner addAnalyzeCommand(CLI::App& app)
   command->add_option("--shapes", options->shapes,
                       "Fit each morph target of this file (a shape set on FILE's mesh: glTF, FBX, ...) likewise");
   command->add_option("--sequence", options->sequence,
-                      "Fit the numbered meshes of this folder (frame order: the number ending each name) into a clip");
+                      "Fit the numbered frames of this folder into a clip (frame order: the number ending each name): "
+                      "meshes, landmark files (.json) or point files (.csv, .txt)");
   command->add_option("--animation", options->animation,
                       "Fit FILE's morph-weight animation of this name (or --shapes S's: glTF, FBX), sampled at --fps, "
                       "into a clip of its name");

@@ -1,7 +1,13 @@
 #include "common/TargetShape.h"
 
 #include "common/DocumentLoader.h"
+#include "model/base/FileFormatError.h"
+#include "model/base/Limits.h"
+#include "model/base/TextScanner.h"
 #include "model/mesh/Landmarks.h"
+
+#include <cctype>
+#include <unordered_set>
 
 #include <stdexcept>
 
@@ -78,6 +84,61 @@ model::FitTarget readLandmarkTarget(const std::filesystem::path& landmarksPath, 
     target.positions.col(static_cast<Eigen::Index>(target.vertices.size())) =
       l.vertex >= 0 ? Eigen::Vector3f(mesh.document.face.mesh.restPositions().col(l.vertex)) : l.point;
     target.vertices.push_back(own->vertex);
+  }
+  return target;
+}
+
+model::FitTarget readPointsTarget(const std::filesystem::path& path, const model::Face& face)
+{
+  // 64 bytes a point is generous; a file beyond what a mesh of the largest size could need is refused.
+  const std::string text = model::readInputFile(path, 64 * model::limits::maxVertices);
+  model::TextScanner scan(text, path.string(), 1, " \t\r\f\v,;");
+  const int n = face.mesh.vertexCount();
+  std::vector<Eigen::Vector3f> points;
+  model::FitTarget target;
+  std::unordered_set<int> seen;
+  bool first = true;
+  while (scan.nextLine())
+  {
+    const std::string_view lead = scan.token();
+    long long vertex = 0;
+    if (!model::parseWhole(lead, vertex))
+    {
+      if (first && !lead.empty() && std::isalpha(static_cast<unsigned char>(lead.front())))
+      {
+        first = false; // the columns' names
+        continue;
+      }
+      scan.fail("expected a vertex index, then x y z; found \"" + std::string(lead) + "\"");
+    }
+    first = false;
+    if (vertex < 0 || vertex >= n)
+    {
+      scan.fail("vertex " + std::to_string(vertex) + ": the face has vertices 0 to " + std::to_string(n - 1));
+    }
+    if (!seen.insert(static_cast<int>(vertex)).second)
+    {
+      scan.fail("vertex " + std::to_string(vertex) + " is given twice");
+    }
+    Eigen::Vector3f p;
+    p.x() = scan.coordinate("x");
+    p.y() = scan.coordinate("y");
+    p.z() = scan.coordinate("z");
+    if (!scan.atLineEnd())
+    {
+      scan.fail("expected four columns (vertex x y z); found more");
+    }
+    points.push_back(p);
+    target.vertices.push_back(static_cast<int>(vertex));
+  }
+  if (points.empty())
+  {
+    throw model::FileFormatError(path.string() + ": no points (expected lines \"VERTEX X Y Z\")");
+  }
+  target.positions.resize(3, static_cast<Eigen::Index>(points.size()));
+  for (size_t i = 0; i < points.size(); ++i)
+  {
+    target.positions.col(static_cast<Eigen::Index>(i)) = points[i];
   }
   return target;
 }

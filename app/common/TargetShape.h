@@ -27,4 +27,11 @@ Eigen::Matrix3Xf readTargetShape(const std::filesystem::path& path, const model:
 model::FitTarget readLandmarkTarget(const std::filesystem::path& landmarksPath, const model::Face& face,
                                     const std::filesystem::path& meshPath = {});
 
+// A sparse target on the face's own vertices (a tracker's points on a mesh it shares with the
+// face): a text file of lines "VERTEX X Y Z" (blanks or commas between; a first line naming the
+// columns, such as "vertex,x,y,z", and `#` comments are skipped). Throws a FileFormatError naming
+// the file and line: a vertex index the face has not (with its count), one given twice, a
+// coordinate that is not a finite number, a line of another length, an empty file.
+model::FitTarget readPointsTarget(const std::filesystem::path& path, const model::Face& face);
+
 } // namespace mien::app
