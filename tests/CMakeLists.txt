@@ -47,9 +47,11 @@ target_compile_definitions(mien_model_tests PRIVATE
 mien_set_warnings(mien_model_tests)
 gtest_discover_tests(mien_model_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS model)
 
-add_executable(mien_cli_tests CliTest.cpp RefineLayerCliTest.cpp AnalyzeLandmarksCliTest.cpp AnalyzeAnimationCliTest.cpp)
+add_executable(mien_cli_tests CliTest.cpp RefineLayerCliTest.cpp AnalyzeLandmarksCliTest.cpp AnalyzeAnimationCliTest.cpp
+  AnalyzeWatersSetCliTest.cpp)
 target_link_libraries(mien_cli_tests PRIVATE mien::testsupport GTest::gtest_main)
-target_compile_definitions(mien_cli_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>" MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+target_compile_definitions(mien_cli_tests PRIVATE MIEN_EXECUTABLE="$<TARGET_FILE:mien>" MIEN_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  MIEN_SHARED_DATA="${PROJECT_SOURCE_DIR}/../shared/data")
 add_dependencies(mien_cli_tests mien)
 mien_set_warnings(mien_cli_tests)
 gtest_discover_tests(mien_cli_tests DISCOVERY_TIMEOUT 60 PROPERTIES LABELS cli)

@@ -158,6 +158,15 @@ void printFit(const std::string& target, const model::FitResult& fit, const mode
     }
     std::printf("left at rest (they move none of the target's points): %s\n", names.c_str());
   }
+  if (!fit.atBound.empty())
+  {
+    std::string names;
+    for (const std::string& n : fit.atBound)
+    {
+      names += (names.empty() ? "" : ", ") + n;
+    }
+    std::printf("held at a bound (the shape asks for more; widen with --bound NAME=LOW:HIGH): %s\n", names.c_str());
+  }
 }
 
 // The meshes of a folder an importer reads, by name; with `sparse`, also landmark files (.json)

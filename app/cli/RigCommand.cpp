@@ -11,12 +11,14 @@
 #include "model/formats/ProjectFile.h"
 #include "model/generator/DefaultFace.h"
 #include "model/generator/KnownTopologies.h"
+#include "model/transfer/LandmarkGuess.h"
 #include "model/transfer/RigTransfer.h"
 
 #include <chrono>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <sstream>
 
 namespace mien::cli
 {
@@ -29,6 +31,8 @@ struct RigOptions
   InputOptions target;
   std::string from;
   std::string landmarks;
+  bool guess = false;
+  std::string saveLandmarks;
   std::string output;
   int rounds = model::RigTransferOptions{}.refinementRounds;
   int samples = model::RigTransferOptions{}.samples;
@@ -36,8 +40,22 @@ struct RigOptions
 
 // The target's landmarks (with the file's part ranges): the file given, the known topology's, or
 // those its project keeps.
-model::LandmarkFile targetLandmarks(const RigOptions& options, const model::Face& target, std::string& origin)
+model::LandmarkFile targetLandmarks(const RigOptions& options, const model::Face& target, const model::Face& source,
+                                    std::string& origin)
 {
+  if (options.guess)
+  {
+    const model::LandmarkGuess guess = model::guessLandmarks(source, target);
+    std::ostringstream text;
+    text << std::setprecision(3) << "a first guess (the source fitted at RMS " << guess.fitRms
+         << "; check it in Tools ▸ Landmarks)";
+    for (const std::string& left : guess.left)
+    {
+      text << "; left out: " << left;
+    }
+    origin = text.str();
+    return model::LandmarkFile{guess.landmarks, {}, {}, {}};
+  }
   if (!options.landmarks.empty())
   {
     origin = options.landmarks;
@@ -66,8 +84,6 @@ int runRig(const RigOptions& options)
   const auto started = std::chrono::steady_clock::now();
   model::LoadedProject loaded = options.target.load();
   const model::Face& target = loaded.document.face;
-  std::string origin;
-  const model::LandmarkFile landmarks = targetLandmarks(options, target, origin);
   model::Document source;
   if (options.from.empty())
   {
@@ -84,6 +100,8 @@ int runRig(const RigOptions& options)
                                               "the default face has them)");
     }
   }
+  std::string origin;
+  const model::LandmarkFile landmarks = targetLandmarks(options, target, source.face, origin);
   model::RigTransferOptions transfer;
   transfer.refinementRounds = options.rounds;
   transfer.samples = options.samples;
@@ -101,6 +119,10 @@ int runRig(const RigOptions& options)
   out.library = source.library;
   out.clips = source.clips;
   model::saveProject(out, options.output);
+  if (!options.saveLandmarks.empty())
+  {
+    model::saveLandmarksFile(landmarks.landmarks, options.saveLandmarks);
+  }
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   std::cout << options.target.file << ": landmarks from " << origin << " (" << report.landmarkPairs << " paired with "
             << (options.from.empty() ? std::string("the default face") : options.from) << ")\n"
@@ -135,6 +157,13 @@ Runner addRigCommand(CLI::App& app)
                       "the built-in face)");
   command->add_option("--landmarks", options->landmarks,
                       "TARGET's landmarks (JSON, docs/landmarks.md); not needed for a known topology");
+  command
+    ->add_flag("--guess-landmarks", options->guess,
+               "Guess TARGET's landmarks by fitting the source face to it (a first guess: check it, "
+               "e.g. with --save-landmarks and Tools ▸ Landmarks)")
+    ->excludes("--landmarks");
+  command->add_option("--save-landmarks", options->saveLandmarks,
+                      "Also write the landmarks used to this file (JSON), to check or correct them");
   command->add_option("-o,--output", options->output, "The project to write (.mien), atomically")->required();
   command->add_option("--rounds", options->rounds, "Closest-point rounds after the landmark warp")
     ->check(CLI::Range(0, 6))

@@ -389,10 +389,16 @@ void LandmarksPanel::guessAll()
   {
     const model::LandmarkGuess guess = model::guessLandmarks(model::defaultDocument().face, session_.face());
     session_.edit(tr("Guess landmarks"), DocumentParts::ofLandmarks(guess.landmarks));
-    showStatus(tr("Guessed %1 landmarks (the default face fitted at scale %2, %3 from the mesh): check each")
+    QString left;
+    for (const std::string& name : guess.left)
+    {
+      left += (left.isEmpty() ? "" : ", ") + QString::fromStdString(name);
+    }
+    showStatus(tr("Guessed %1 landmarks (the default face fitted at scale %2, %3 from the mesh): check each%4")
                  .arg(guess.landmarks.size())
                  .arg(guess.scale, 0, 'g', 3)
-                 .arg(guess.fitRms, 0, 'g', 3),
+                 .arg(guess.fitRms, 0, 'g', 3)
+                 .arg(left.isEmpty() ? QString() : tr("; place yourself: %1").arg(left)),
                false);
   }
   catch (const std::exception& e)

@@ -87,6 +87,8 @@ struct FitResult
   std::vector<FitRegion> regions; // worst (highest rms) first
   std::vector<FitConfusion> confusable;
   std::vector<std::string> unreached; // primitives asked for that move none of the points (left at their defaults)
+  std::vector<std::string> atBound;   // primitives held on a bound other than their rest value: the shape asks
+                                      // for more than the bounds allow (widen them with FitOptions::bounds)
 };
 
 // Throws std::invalid_argument, naming what is wrong, when the target does not fit the face: a

@@ -4,6 +4,7 @@
 #include "model/transfer/SpaceWarp.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <stdexcept>
 
@@ -106,6 +107,21 @@ LandmarkGuess guessLandmarks(const Face& reference, const Face& target)
   LandmarkGuess guess;
   guess.fitRms = rms;
   guess.scale = scale;
+  // An optional landmark with no surface near where it falls (the ears of a face mask, Waters'
+  // face) is left out rather than put on the mesh's rim. On a coarse mesh two may fall on one
+  // vertex; a landmark file holds each vertex once, so the later takes the next corner of its
+  // triangle, or stays a point on the surface when all three are taken.
+  Eigen::Vector3f low = Eigen::Vector3f::Constant(3.4e38f), high = -low;
+  for (Eigen::Index v = 0; v < rx.cols(); ++v)
+  {
+    if (referenceMarked[static_cast<size_t>(v)])
+    {
+      low = low.cwiseMin(rx.col(v));
+      high = high.cwiseMax(rx.col(v));
+    }
+  }
+  const float reach = 0.08f * scale * (high - low).norm();
+  std::vector<int> taken;
   for (const Landmark& l : reference.landmarks.list())
   {
     const Eigen::Vector3f p = scale * (rotation * landmarkPosition(l, rx)) + translation;
@@ -118,10 +134,33 @@ LandmarkGuess guessLandmarks(const Face& reference, const Face& target)
     {
       q = surface.closest(p);
     }
+    const LandmarkDefinition* definition = findLandmarkDefinition(l.name);
+    if (definition != nullptr && definition->optional && (q.point - p).norm() > reach)
+    {
+      guess.left.push_back(l.name + " (no surface near)");
+      continue;
+    }
     const auto tri = target.mesh.triangles().col(q.triangle);
-    int corner = 0;
-    q.barycentric.maxCoeff(&corner);
-    guess.landmarks.set({l.name, tri[corner], Eigen::Vector3f::Zero()});
+    std::array<int, 3> corners{0, 1, 2};
+    std::sort(corners.begin(), corners.end(), [&](int a, int b) { return q.barycentric[a] > q.barycentric[b]; });
+    int vertex = -1;
+    for (int c : corners)
+    {
+      if (std::find(taken.begin(), taken.end(), tri[c]) == taken.end())
+      {
+        vertex = tri[c];
+        break;
+      }
+    }
+    if (vertex >= 0)
+    {
+      taken.push_back(vertex);
+      guess.landmarks.set({l.name, vertex, Eigen::Vector3f::Zero()});
+    }
+    else
+    {
+      guess.landmarks.set({l.name, -1, q.point});
+    }
   }
   return guess;
 }

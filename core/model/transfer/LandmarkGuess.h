@@ -5,10 +5,13 @@
 // the top of its head, both upright and looking along +z as Mien's frame and most head files
 // are, then fitted by rounds of closest points (a similarity each round, Umeyama's, from the
 // nearer part of the pairs, so a bust or a missing back of the head does not pull it); each
-// reference landmark then goes to the mesh's nearest vertex.
+// reference landmark then goes to the mesh's nearest vertex (an optional one only if it is near).
 
 #include "model/mesh/Landmarks.h"
 #include "model/rig/Face.h"
+
+#include <string>
+#include <vector>
 
 namespace mien::model
 {
@@ -18,6 +21,9 @@ struct LandmarkGuess
   Landmarks landmarks; // every reference landmark, on a vertex of the mesh
   float fitRms = 0.0f; // the fitted reference skin's distance to the mesh (the pairs kept), in mesh units
   float scale = 1.0f;  // the similarity's: mesh size / reference size
+  // Optional reference landmarks left out, each with why: no surface near where it falls (a mask
+  // has no ears, crown or neck).
+  std::vector<std::string> left;
 };
 
 // `target` as imported (its outer parts are the surface guessed on). Throws std::invalid_argument
