@@ -2,6 +2,7 @@
 // from their poses, shapes posed by values the fit is not told (with noise and a smooth warp), a
 // shape the rig cannot make, sparse points, masks, and targets that do not fit the face.
 #include "model/analysis/ExpressionFit.h"
+#include "model/analysis/RigidDerivatives.h"
 #include "model/analysis/SequenceClip.h"
 #include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
@@ -306,3 +307,72 @@ TEST(SequenceClip, KeysEveryFrameOrOnlyWhereTheLineNeedsThem)
 }
 
 } // namespace
+
+// The rigid primitives' derivatives (jaw, lids, head turn), worked out analytically, against
+// central differences of the whole pose, at a pose where all of them and the muscles act.
+TEST(RigidDerivatives, MatchCentralDifferencesOfThePose)
+{
+  const Document doc = defaultDocument();
+  const Face& face = doc.face;
+  const PrimitiveSet set = doc.buildPrimitives();
+  const PrimitiveLayout layout(face.rig);
+  PrimitiveValues values = toValues(*doc.library.find("Happiness"), set);
+  values[static_cast<size_t>(layout.of(PrimitiveKind::Jaw))] = 9.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::LeftEyelid))] = 14.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::RightEyelid))] = -6.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::HeadX))] = 8.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::HeadY))] = -12.0f;
+  // Points on every hinge's tag and elsewhere.
+  std::vector<int> points;
+  for (const TagRotation* hinge : {&face.rig.jaw, &face.rig.leftEyelid, &face.rig.rightEyelid})
+  {
+    const Tag* tag = face.tags.find(hinge->tag);
+    ASSERT_NE(tag, nullptr);
+    for (size_t i = 0; i < tag->vertices.size(); i += 7)
+    {
+      points.push_back(tag->vertices[i]);
+    }
+  }
+  for (int v = 0; v < face.mesh.vertexCount(); v += 97)
+  {
+    points.push_back(v);
+  }
+  PrimitiveValues muscled = values;
+  for (const PrimitiveKind kind : rigidKinds)
+  {
+    muscled[static_cast<size_t>(layout.of(kind))] = 0.0f;
+  }
+  PosedFace pose;
+  PoseEvaluator::evaluateReference(face, muscled, pose);
+  Eigen::Matrix3Xd replayed;
+  const std::vector<Eigen::Matrix3Xd> d = rigidDerivatives(face, values, pose.positions, points, &replayed);
+  ASSERT_EQ(d.size(), std::size(rigidKinds));
+
+  PosedFace full;
+  PoseEvaluator::evaluateReference(face, values, full);
+  for (size_t i = 0; i < points.size(); ++i) // the replayed turns are the pose's
+  {
+    EXPECT_LT((replayed.col(static_cast<Eigen::Index>(i)) - full.positions.col(points[i]).cast<double>()).norm(), 1e-3)
+      << "vertex " << points[i];
+  }
+  const float h = 0.25f; // degrees
+  for (size_t k = 0; k < std::size(rigidKinds); ++k)
+  {
+    PrimitiveValues up = values, down = values;
+    up[static_cast<size_t>(layout.of(rigidKinds[k]))] += h;
+    down[static_cast<size_t>(layout.of(rigidKinds[k]))] -= h;
+    PosedFace a, b;
+    PoseEvaluator::evaluateReference(face, up, a);
+    PoseEvaluator::evaluateReference(face, down, b);
+    double largest = 0, worst = 0;
+    for (size_t i = 0; i < points.size(); ++i)
+    {
+      const Eigen::Vector3d difference =
+        (a.positions.col(points[i]) - b.positions.col(points[i])).cast<double>() / (2 * h);
+      largest = std::max(largest, difference.norm());
+      worst = std::max(worst, (difference - d[k].col(static_cast<Eigen::Index>(i))).norm());
+    }
+    EXPECT_GT(largest, 0.1) << "primitive kind " << static_cast<int>(rigidKinds[k]) << " moves the points";
+    EXPECT_LT(worst, 2e-3 * largest) << "primitive kind " << static_cast<int>(rigidKinds[k]);
+  }
+}

@@ -33,6 +33,7 @@ add_library(mien_model STATIC
   animation/MorphAnimation.cpp
   animation/RandomExpression.cpp
   analysis/ExpressionFit.cpp
+  analysis/RigidDerivatives.cpp
   analysis/SequenceClip.cpp
   vocabulary/LayerRefinement.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/vocabulary/DefaultVocabularies.cpp

@@ -3,6 +3,8 @@
 
 #include "model/analysis/ExpressionFit.h"
 
+#include "model/analysis/RigidDerivatives.h"
+
 #include "model/pose/PoseEvaluator.h"
 
 #include <Eigen/Cholesky>
@@ -56,6 +58,32 @@ struct Problem
       r.segment<3>(3 * static_cast<Eigen::Index>(i)) = scale[i] * d;
     }
     return r;
+  }
+
+  // The residual's derivatives by the rigid primitives (RigidDerivatives.h), in rigidKinds'
+  // order: one pose, with them at zero, instead of one a primitive.
+  std::vector<Eigen::VectorXd> rigidColumns(const PrimitiveValues& values)
+  {
+    PrimitiveValues muscled = values;
+    const PrimitiveLayout layout(face.rig);
+    for (const PrimitiveKind kind : rigidKinds)
+    {
+      muscled[static_cast<size_t>(layout.of(kind))] = 0.0f;
+    }
+    evaluator.evaluate(muscled, posed);
+    ++evaluations;
+    const std::vector<Eigen::Matrix3Xd> d = rigidDerivatives(face, values, posed.positions, points);
+    std::vector<Eigen::VectorXd> columns;
+    for (const Eigen::Matrix3Xd& m : d)
+    {
+      Eigen::VectorXd column(3 * static_cast<Eigen::Index>(points.size()));
+      for (size_t i = 0; i < points.size(); ++i)
+      {
+        column.segment<3>(3 * static_cast<Eigen::Index>(i)) = scale[i] * m.col(static_cast<Eigen::Index>(i));
+      }
+      columns.push_back(std::move(column));
+    }
+    return columns;
   }
 };
 
@@ -313,6 +341,21 @@ FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variabl
     needFresh = jacobian.rows() != r.size(); // another set of points: the old one does not apply
   }
   const bool findUnreached = !chord;
+  // Which free values are rigid primitives: their index in rigidKinds, or -1.
+  std::vector<int> rigidAt(v.index.size(), -1);
+  {
+    const PrimitiveLayout layout(face.rig);
+    for (size_t j = 0; j < v.index.size(); ++j)
+    {
+      for (size_t k = 0; k < std::size(rigidKinds); ++k)
+      {
+        if (v.index[j] == layout.of(rigidKinds[k]))
+        {
+          rigidAt[j] = static_cast<int>(k);
+        }
+      }
+    }
+  }
 
   for (int iteration = 0; iteration < options.maxIterations; ++iteration)
   {
@@ -321,6 +364,12 @@ FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variabl
     const auto n = static_cast<Eigen::Index>(v.index.size());
     const bool fresh = carry == nullptr || needFresh;
     needFresh = false;
+    // The rigid primitives' columns analytically (RigidDerivatives.h), the muscles' by differences.
+    std::vector<Eigen::VectorXd> rigid;
+    if (fresh && std::any_of(rigidAt.begin(), rigidAt.end(), [](int k) { return k >= 0; }))
+    {
+      rigid = problem.rigidColumns(x);
+    }
     for (Eigen::Index j = 0; fresh && j < n; ++j)
     {
       if (j == 0)
@@ -333,15 +382,22 @@ FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variabl
         continue;
       }
       const auto at = static_cast<size_t>(v.index[static_cast<size_t>(j)]);
-      PrimitiveValues stepped = x;
-      double h = stepShare * v.range[j];
-      if (x[at] + h > v.hi[j])
+      if (const int k = rigidAt[static_cast<size_t>(j)]; k >= 0)
       {
-        h = -h;
+        jacobian.col(j) = rigid[static_cast<size_t>(k)];
       }
-      stepped[at] = static_cast<float>(x[at] + h);
-      h = static_cast<double>(stepped[at]) - x[at]; // the step float can hold
-      jacobian.col(j) = (problem.residual(stepped) - r) / h;
+      else
+      {
+        PrimitiveValues stepped = x;
+        double h = stepShare * v.range[j];
+        if (x[at] + h > v.hi[j])
+        {
+          h = -h;
+        }
+        stepped[at] = static_cast<float>(x[at] + h);
+        h = static_cast<double>(stepped[at]) - x[at]; // the step float can hold
+        jacobian.col(j) = (problem.residual(stepped) - r) / h;
+      }
       if (findUnreached && iteration == 0 && jacobian.col(j).norm() * v.range[j] < unreachedNorm)
       {
         reached[static_cast<size_t>(j)] = false; // left at its default

@@ -1,0 +1,106 @@
+#include "model/analysis/RigidDerivatives.h"
+
+#include <Eigen/Geometry>
+
+#include <numbers>
+#include <unordered_map>
+
+namespace mien::model
+{
+
+namespace
+{
+
+constexpr double degree = std::numbers::pi / 180.0;
+
+// A hinge's tag weights by vertex (a vertex not in the tag does not turn).
+std::unordered_map<int, double> weightsOf(const Face& face, const TagRotation& hinge)
+{
+  std::unordered_map<int, double> weights;
+  const Tag* tag = face.tags.find(hinge.tag);
+  if (tag == nullptr || hinge.axis.squaredNorm() == 0.0f)
+  {
+    return weights;
+  }
+  for (size_t i = 0; i < tag->vertices.size(); ++i)
+  {
+    if (tag->weights[i] != 0.0f)
+    {
+      weights[tag->vertices[i]] = tag->weights[i];
+    }
+  }
+  return weights;
+}
+
+} // namespace
+
+std::vector<Eigen::Matrix3Xd> rigidDerivatives(const Face& face, const PrimitiveValues& values,
+                                               const Eigen::Matrix3Xf& muscled, const std::vector<int>& points,
+                                               Eigen::Matrix3Xd* posed)
+{
+  const PrimitiveLayout layout(face.rig);
+  const auto count = static_cast<Eigen::Index>(points.size());
+  std::vector<Eigen::Matrix3Xd> d(std::size(rigidKinds), Eigen::Matrix3Xd::Zero(3, count));
+  Eigen::Matrix3Xd p(3, count);
+  for (Eigen::Index i = 0; i < count; ++i)
+  {
+    p.col(i) = muscled.col(points[static_cast<size_t>(i)]).cast<double>();
+  }
+
+  // The hinges, in the pose's order: each turns its tagged points, and the derivatives found so far
+  // with them.
+  const TagRotation* hinges[] = {&face.rig.jaw, &face.rig.leftEyelid, &face.rig.rightEyelid};
+  for (size_t k = 0; k < 3; ++k)
+  {
+    const TagRotation& hinge = *hinges[k];
+    const std::unordered_map<int, double> weights = weightsOf(face, hinge);
+    if (weights.empty())
+    {
+      continue;
+    }
+    const Eigen::Vector3d u = hinge.axis.cast<double>().normalized();
+    const Eigen::Vector3d c = hinge.pivot.cast<double>();
+    const double angle = degree * values[static_cast<size_t>(layout.of(rigidKinds[k]))];
+    for (Eigen::Index i = 0; i < count; ++i)
+    {
+      const auto w = weights.find(points[static_cast<size_t>(i)]);
+      if (w == weights.end())
+      {
+        continue;
+      }
+      const Eigen::Matrix3d turn = Eigen::AngleAxisd(angle * w->second, u).toRotationMatrix();
+      p.col(i) = c + turn * (p.col(i) - c);
+      for (size_t earlier = 0; earlier < k; ++earlier)
+      {
+        d[earlier].col(i) = turn * d[earlier].col(i);
+      }
+      d[k].col(i) = degree * w->second * u.cross(p.col(i) - c);
+    }
+  }
+
+  // The head about the neck: R = R_y(b) R_x(a).
+  const double a = degree * values[static_cast<size_t>(layout.of(PrimitiveKind::HeadX))];
+  const double b = degree * values[static_cast<size_t>(layout.of(PrimitiveKind::HeadY))];
+  const Eigen::Matrix3d r =
+    (Eigen::AngleAxisd(b, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(a, Eigen::Vector3d::UnitX()))
+      .toRotationMatrix();
+  const Eigen::Vector3d neck = face.rig.neckPivot.cast<double>();
+  for (Eigen::Index i = 0; i < count; ++i)
+  {
+    const Eigen::Vector3d q = p.col(i) - neck;
+    for (size_t k = 0; k < 3; ++k)
+    {
+      d[k].col(i) = r * d[k].col(i);
+    }
+    p.col(i) = neck + r * q;
+    d[3].col(i) = degree * (r * Eigen::Vector3d::UnitX().cross(q));
+    d[4].col(i) = degree * Eigen::Vector3d::UnitY().cross(p.col(i) - neck);
+  }
+  if (posed != nullptr)
+  {
+    *posed = std::move(p);
+  }
+  return d;
+}
+
+} // namespace mien::model
