@@ -33,6 +33,7 @@ add_executable(mien_model_tests
   RigTest.cpp
   RigTransferTest.cpp
   ConformTest.cpp
+  LidSweepTest.cpp
   TargetPartsTest.cpp
   TrigTest.cpp
   WatersFaceTest.cpp

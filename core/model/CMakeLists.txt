@@ -51,6 +51,7 @@ add_library(mien_model STATIC
   pose/Simd.cpp
   transfer/Conform.cpp
   transfer/LandmarkGuess.cpp
+  transfer/LidSweep.cpp
   transfer/MouthSides.cpp
   transfer/RigTransfer.cpp
   transfer/SpaceWarp.cpp

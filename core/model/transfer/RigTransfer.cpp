@@ -1,5 +1,7 @@
 #include "model/transfer/RigTransfer.h"
 
+#include "model/transfer/LidSweep.h"
+
 #include "model/base/Strings.h"
 #include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
@@ -529,6 +531,27 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
                    Eigen::Vector3f::UnitY());
   out.tags = carryTags(source, warps.surface.apply(source.mesh.restPositions()), target, targetLandmarks,
                        {up, targetSize, rig.jaw.tag}, report.notes);
+  // The skin ahead of the lids pushed along where they would turn into it (the eyes' corners),
+  // for the turn that closes the source's eyes (LidSweep.h).
+  const std::vector<char> skin = verticesOf(out.mesh, outerTriangles(out));
+  for (const auto& [hinge, side] : {std::pair{&out.rig.leftEyelid, "left"}, std::pair{&out.rig.rightEyelid, "right"}})
+  {
+    const Landmark* upper = source.landmarks.find(std::string(side) + "_upper_lid");
+    const Landmark* lower = source.landmarks.find(std::string(side) + "_lower_lid");
+    const TagRotation& sourceHinge = side == std::string("left") ? source.rig.leftEyelid : source.rig.rightEyelid;
+    if (upper == nullptr || lower == nullptr)
+    {
+      continue;
+    }
+    const float closing = closingDegrees(sourceHinge, landmarkPosition(*upper, source.mesh.restPositions()),
+                                         landmarkPosition(*lower, source.mesh.restPositions()));
+    if (const int lowered = pushSkinAheadOfLid(out, *hinge, closing, skin); lowered > 0)
+    {
+      report.notes.push_back("tags: " + std::to_string(lowered) + " weights of " + hinge->tag +
+                             " raised or added: the skin ahead of the lid pushed along where the lid, closing, "
+                             "would pass through it");
+    }
+  }
   report.warp = warps.surface;
   if (reportOut)
   {
