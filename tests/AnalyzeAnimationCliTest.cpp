@@ -7,6 +7,7 @@
 #include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
 #include "support/RunCommand.h"
+#include "support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -21,20 +22,15 @@ namespace
 
 namespace fs = std::filesystem;
 
-testing::RunResult run(const std::string& arguments)
-{
-  return testing::runCommand(std::string(MIEN_EXECUTABLE) + " " + arguments);
-}
-
 TEST(AnalyzeAnimation, AGltfsMorphWeightAnimationBecomesAClipThatPosesTheFaceAlike)
 {
-  std::string pattern = (fs::temp_directory_path() / "mien-animation-XXXXXX").string();
-  const fs::path dir = ::mkdtemp(pattern.data());
+  const testing::TemporaryFolder folder("mien-animation");
+  const fs::path& dir = folder.path();
   const fs::path glb = dir / "face.glb";
-  ASSERT_EQ(run("export -o " + glb.string()).exitCode, 0);
+  ASSERT_EQ(testing::runMien("export -o " + glb.string()).exitCode, 0);
   const fs::path out = dir / "fitted.mien";
-  const testing::RunResult r =
-    run("analyze --shapes " + glb.string() + " --animation Talk --fps 30 --name Fitted -o " + out.string());
+  const testing::RunResult r = testing::runMien("analyze --shapes " + glb.string() +
+                                                " --animation Talk --fps 30 --name Fitted -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("animation Talk"), std::string::npos) << r.output;
 
@@ -64,12 +60,11 @@ TEST(AnalyzeAnimation, AGltfsMorphWeightAnimationBecomesAClipThatPosesTheFaceAli
 
   const fs::path never = dir / "never.mien";
   const testing::RunResult missing =
-    run("analyze --shapes " + glb.string() + " --animation Dance -o " + never.string());
+    testing::runMien("analyze --shapes " + glb.string() + " --animation Dance -o " + never.string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.output.find("no morph-weight animation named \"Dance\""), std::string::npos) << missing.output;
   EXPECT_NE(missing.output.find("Talk"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(never));
-  fs::remove_all(dir);
 }
 
 } // namespace

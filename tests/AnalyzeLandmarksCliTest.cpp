@@ -10,6 +10,7 @@
 #include "model/mesh/Landmarks.h"
 #include "model/pose/PoseEvaluator.h"
 #include "support/RunCommand.h"
+#include "support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -25,22 +26,14 @@ namespace
 
 namespace fs = std::filesystem;
 
-testing::RunResult run(const std::string& arguments)
-{
-  return testing::runCommand(std::string(MIEN_EXECUTABLE) + " " + arguments);
-}
-
 class AnalyzeLandmarks : public ::testing::Test
 {
 protected:
   void SetUp() override
   {
-    std::string pattern = (fs::temp_directory_path() / "mien-landmarks-XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
     const model::PrimitiveSet set = face_.buildPrimitives();
     model::PoseEvaluator::evaluateReference(face_.face, model::toValues(*face_.library.find("Happiness"), set), happy_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
   // The face's landmarks where Happiness puts them, as points.
   model::Landmarks posedPoints() const
@@ -65,7 +58,8 @@ protected:
     }
   }
 
-  fs::path dir_;
+  testing::TemporaryFolder folder_{"mien-landmarks"};
+  const fs::path dir_ = folder_.path();
   const model::Document face_ = model::defaultDocument();
   model::PosedFace happy_;
 };
@@ -75,7 +69,8 @@ TEST_F(AnalyzeLandmarks, TrackedPointsOrIndicesOnAPosedMeshGiveTheExpressionBack
   const fs::path points = dir_ / "happy-points.json";
   model::saveLandmarksFile(posedPoints(), points.string());
   const fs::path out = dir_ / "fitted.mien";
-  const testing::RunResult r = run("analyze --landmarks " + points.string() + " --name Tracked -o " + out.string());
+  const testing::RunResult r =
+    testing::runMien("analyze --landmarks " + points.string() + " --name Tracked -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("(37 landmarks)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("explained   100.00%"), std::string::npos) << r.output;
@@ -94,10 +89,11 @@ TEST_F(AnalyzeLandmarks, TrackedPointsOrIndicesOnAPosedMeshGiveTheExpressionBack
 
   // The same landmarks as vertex indices on the posed mesh (a scanned expression).
   const fs::path mesh = dir_ / "happy.obj";
-  ASSERT_EQ(run("export --face-only -e Happiness -o " + mesh.string()).exitCode, 0);
+  ASSERT_EQ(testing::runMien("export --face-only -e Happiness -o " + mesh.string()).exitCode, 0);
   const fs::path indices = dir_ / "indices.json";
   model::saveLandmarksFile(face_.face.landmarks, indices.string());
-  const testing::RunResult onMesh = run("analyze --target " + mesh.string() + " --landmarks " + indices.string());
+  const testing::RunResult onMesh =
+    testing::runMien("analyze --target " + mesh.string() + " --landmarks " + indices.string());
   ASSERT_EQ(onMesh.exitCode, 0) << onMesh.output;
   EXPECT_NE(onMesh.output.find("indices.json on " + mesh.string()), std::string::npos) << onMesh.output;
   EXPECT_NE(onMesh.output.find("explained   100.00%"), std::string::npos) << onMesh.output;
@@ -114,7 +110,8 @@ TEST_F(AnalyzeLandmarks, BadLandmarkTargetsAreRefusedNamingTheLandmarkAndWriteNo
   model::saveProject(fewer, project);
   const fs::path points = dir_ / "points.json";
   model::saveLandmarksFile(posedPoints(), points.string());
-  testing::RunResult r = run("analyze " + project.string() + " --landmarks " + points.string() + " -o " + out.string());
+  testing::RunResult r =
+    testing::runMien("analyze " + project.string() + " --landmarks " + points.string() + " -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("points.json: landmark left_ear: the face has no landmark of that name"), std::string::npos)
     << r.output;
@@ -122,20 +119,20 @@ TEST_F(AnalyzeLandmarks, BadLandmarkTargetsAreRefusedNamingTheLandmarkAndWriteNo
   // A vertex index with no mesh to find it on.
   const fs::path indices = dir_ / "indices.json";
   model::saveLandmarksFile(face_.face.landmarks, indices.string());
-  r = run("analyze --landmarks " + indices.string() + " -o " + out.string());
+  r = testing::runMien("analyze --landmarks " + indices.string() + " -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("a vertex index"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("give the mesh with --target"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
   // A mask with a sparse target; a file that is not a landmarks file.
-  r = run("analyze --landmarks " + points.string() + " --mask jaw");
+  r = testing::runMien("analyze --landmarks " + points.string() + " --mask jaw");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("--mask"), std::string::npos) << r.output;
   const fs::path broken = dir_ / "broken.json";
   std::FILE* f = std::fopen(broken.string().c_str(), "w");
   std::fputs(R"({"format": "mien-landmarks", "version": 1, "landmarks": {"nose_tip": [0, "up", 0]}})", f);
   std::fclose(f);
-  r = run("analyze --landmarks " + broken.string() + " -o " + out.string());
+  r = testing::runMien("analyze --landmarks " + broken.string() + " -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("broken.json"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("nose_tip"), std::string::npos) << r.output;
@@ -147,7 +144,8 @@ TEST_F(AnalyzeLandmarks, VertexPointsGiveTheExpressionBack)
   const fs::path points = dir_ / "happy.csv";
   writePoints(points, happy_);
   const fs::path out = dir_ / "fitted.mien";
-  const testing::RunResult r = run("analyze --points " + points.string() + " --name Tracked -o " + out.string());
+  const testing::RunResult r =
+    testing::runMien("analyze --points " + points.string() + " --name Tracked -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const int count = (face_.face.mesh.vertexCount() + 49) / 50;
   EXPECT_NE(r.output.find("(" + std::to_string(count) + " vertices)"), std::string::npos) << r.output;
@@ -195,7 +193,7 @@ TEST_F(AnalyzeLandmarks, AFolderOfTrackedFramesBecomesAClip)
   }
   const fs::path out = dir_ / "clip.mien";
   const testing::RunResult r =
-    run("analyze --sequence " + frames.string() + " --fps 10 --name Tracked -o " + out.string());
+    testing::runMien("analyze --sequence " + frames.string() + " --fps 10 --name Tracked -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("5 frames at 10 fps (frame_1.json first, frame_5.csv last)"), std::string::npos) << r.output;
   const model::Document fitted = model::loadProject(out).document;
@@ -224,7 +222,7 @@ TEST_F(AnalyzeLandmarks, BadPointsFilesAreRefusedByLineAndWriteNothing)
   const auto refused = [&](const std::string& text, const std::string& expected) {
     const fs::path file = dir_ / "bad.csv";
     std::ofstream(file) << text;
-    const testing::RunResult r = run("analyze --points " + file.string() + " -o " + out.string());
+    const testing::RunResult r = testing::runMien("analyze --points " + file.string() + " -o " + out.string());
     EXPECT_EQ(r.exitCode, 1) << text;
     EXPECT_NE(r.output.find(expected), std::string::npos) << r.output;
     EXPECT_FALSE(fs::exists(out)) << text;

@@ -11,6 +11,7 @@
 #include "model/generator/DefaultFace.h"
 #include "model/mesh/Landmarks.h"
 #include "support/RunCommand.h"
+#include "support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -26,17 +27,6 @@ namespace
 {
 
 namespace fs = std::filesystem;
-
-testing::RunResult run(const std::string& arguments)
-{
-  return testing::runCommand(std::string(MIEN_EXECUTABLE) + " " + arguments);
-}
-
-fs::path freshDir(const std::string& stem)
-{
-  std::string pattern = (fs::temp_directory_path() / (stem + "-XXXXXX")).string();
-  return ::mkdtemp(pattern.data());
-}
 
 // The --report CSV's explained fraction by shape.
 std::map<std::string, double> explainedByShape(const fs::path& report)
@@ -60,12 +50,13 @@ std::map<std::string, double> explainedByShape(const fs::path& report)
 
 TEST(RigGuess, AMeshOfNoKnownTopologyIsRiggedByGuessedLandmarksWhichAreSaved)
 {
-  const fs::path dir = freshDir("mien-guess");
+  const testing::TemporaryFolder folder("mien-guess");
+  const fs::path& dir = folder.path();
   const fs::path mesh = dir / "face.obj";
-  ASSERT_EQ(run("export --face-only -o " + mesh.string()).exitCode, 0);
+  ASSERT_EQ(testing::runMien("export --face-only -o " + mesh.string()).exitCode, 0);
   const fs::path out = dir / "rigged.mien", saved = dir / "guessed.json";
-  const testing::RunResult r =
-    run("rig " + mesh.string() + " --guess-landmarks --save-landmarks " + saved.string() + " -o " + out.string());
+  const testing::RunResult r = testing::runMien("rig " + mesh.string() + " --guess-landmarks --save-landmarks " +
+                                                saved.string() + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("landmarks from a first guess"), std::string::npos) << r.output;
   // On the default face's own skin the guess finds its landmarks again, near enough.
@@ -82,11 +73,10 @@ TEST(RigGuess, AMeshOfNoKnownTopologyIsRiggedByGuessedLandmarksWhichAreSaved)
   }
   EXPECT_TRUE(fs::exists(out));
   // A guess and a file are one too many.
-  const testing::RunResult both = run("rig " + mesh.string() + " --guess-landmarks --landmarks " + saved.string() +
-                                      " -o " + (dir / "never.mien").string());
+  const testing::RunResult both = testing::runMien("rig " + mesh.string() + " --guess-landmarks --landmarks " +
+                                                   saved.string() + " -o " + (dir / "never.mien").string());
   EXPECT_NE(both.exitCode, 0);
   EXPECT_FALSE(fs::exists(dir / "never.mien"));
-  fs::remove_all(dir);
 }
 
 TEST(WatersShapeSet, TheDefaultRigOnWatersMeshFindsHisExpressionsInPart)
@@ -96,24 +86,26 @@ TEST(WatersShapeSet, TheDefaultRigOnWatersMeshFindsHisExpressionsInPart)
   {
     GTEST_SKIP() << "Waters' data set is not at " << waters << " (it is not shipped with Mien)";
   }
-  const fs::path dir = freshDir("mien-waters-set");
+  const testing::TemporaryFolder folder("mien-waters-set");
+  const fs::path& dir = folder.path();
   const fs::path shapes = dir / "shapes";
   fs::create_directory(shapes);
   const std::vector<std::string> names{"Happiness", "Anger", "Surprise", "Sadness", "Fear", "Disgust"};
   for (const std::string& name : names)
   {
-    ASSERT_EQ(
-      run("export " + waters.string() + " -e " + name + " --face-only -o " + (shapes / (name + ".obj")).string())
-        .exitCode,
-      0);
+    ASSERT_EQ(testing::runMien("export " + waters.string() + " -e " + name + " --face-only -o " +
+                               (shapes / (name + ".obj")).string())
+                .exitCode,
+              0);
   }
   const fs::path rigged = dir / "rigged.mien";
-  const testing::RunResult rig = run("rig " + waters.string() + " --guess-landmarks -o " + rigged.string());
+  const testing::RunResult rig =
+    testing::runMien("rig " + waters.string() + " --guess-landmarks -o " + rigged.string());
   ASSERT_EQ(rig.exitCode, 0) << rig.output;
 
   const fs::path report = dir / "default-rig.csv", fitted = dir / "fitted.mien";
-  const testing::RunResult fit = run("analyze " + rigged.string() + " --target-dir " + shapes.string() + " --report " +
-                                     report.string() + " -o " + fitted.string());
+  const testing::RunResult fit = testing::runMien("analyze " + rigged.string() + " --target-dir " + shapes.string() +
+                                                  " --report " + report.string() + " -o " + fitted.string());
   ASSERT_EQ(fit.exitCode, 0) << fit.output;
   const std::map<std::string, double> explained = explainedByShape(report);
   ASSERT_EQ(explained.size(), names.size());
@@ -133,22 +125,23 @@ TEST(WatersShapeSet, TheDefaultRigOnWatersMeshFindsHisExpressionsInPart)
   // once Sadness's inner frontalis (3.1, 3.9) and Disgust's corrugators (2.3, 2.4) are let past
   // the usual range, 0 to 2; the fit
   // says which values the bounds hold.
-  const testing::RunResult held = run("analyze " + waters.string() + " --target " + (shapes / "Sadness.obj").string());
+  const testing::RunResult held =
+    testing::runMien("analyze " + waters.string() + " --target " + (shapes / "Sadness.obj").string());
   EXPECT_NE(held.output.find("held at a bound (the shape asks for more; widen with --bound NAME=LOW:HIGH): "
                              "Left_Frontalis_Inner, Right_Frontalis_Inner"),
             std::string::npos)
     << held.output;
   const fs::path own = dir / "own-rig.csv";
-  ASSERT_EQ(run("analyze " + waters.string() + " --target-dir " + shapes.string() + " --report " + own.string() +
-                " --bound Left_Frontalis_Inner=0:4 --bound Right_Frontalis_Inner=0:4"
-                " --bound Left_Lateral_Corigator=0:4 --bound Right_Lateral_Corigator=0:4")
+  ASSERT_EQ(testing::runMien("analyze " + waters.string() + " --target-dir " + shapes.string() + " --report " +
+                             own.string() +
+                             " --bound Left_Frontalis_Inner=0:4 --bound Right_Frontalis_Inner=0:4"
+                             " --bound Left_Lateral_Corigator=0:4 --bound Right_Lateral_Corigator=0:4")
               .exitCode,
             0);
   for (const auto& [name, fraction] : explainedByShape(own))
   {
     EXPECT_GT(fraction, 0.999) << name;
   }
-  fs::remove_all(dir);
 }
 
 } // namespace

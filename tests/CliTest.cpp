@@ -10,6 +10,7 @@
 #include "model/pose/PoseEvaluator.h"
 #include "support/RunCommand.h"
 #include "support/SyntheticFace.h"
+#include "support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -29,32 +30,25 @@ namespace fs = std::filesystem;
 
 using testing::RunResult;
 
-RunResult run(const std::string& arguments)
-{
-  return testing::runCommand(std::string(MIEN_EXECUTABLE) + " " + arguments);
-}
-
 class Cli : public ::testing::Test
 {
 protected:
   void SetUp() override
   {
-    std::string pattern = (fs::temp_directory_path() / "mien-cli-XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
     document_ = testing::makeSyntheticDocument({.targetVertices = 400, .musclePairs = 9, .eyeSegments = 8});
     project_ = dir_ / "face.mien";
     model::saveProject(document_, project_);
   }
-  void TearDown() override { fs::remove_all(dir_); }
 
-  fs::path dir_;
+  testing::TemporaryFolder folder_{"mien-cli"};
+  const fs::path dir_ = folder_.path();
   fs::path project_;
   model::Document document_;
 };
 
 TEST_F(Cli, InfoPrintsTheCounts)
 {
-  const RunResult r = run("info " + project_.string());
+  const RunResult r = testing::runMien("info " + project_.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto has = [&](const std::string& line) { return r.output.find(line) != std::string::npos; };
   EXPECT_TRUE(has("vertices     " + std::to_string(document_.face.mesh.vertexCount()) + "\n")) << r.output;
@@ -80,7 +74,7 @@ TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
   document_.face.rig.muscles.push_back(brow);
   const fs::path project = dir_ / "kinds.mien";
   model::saveProject(document_, project);
-  const RunResult r = run("info " + project.string() + " --muscles");
+  const RunResult r = testing::runMien("info " + project.string() + " --muscles");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto has = [&](const std::string& line) { return r.output.find(line) != std::string::npos; };
   const model::Muscle& first = document_.face.rig.muscles[0];
@@ -95,7 +89,7 @@ TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
                 "Frontalis");
   EXPECT_TRUE(has(expected)) << r.output;
   EXPECT_TRUE(has("muscles      20\n"));
-  EXPECT_FALSE(run("info " + project.string()).output.find("sphincter") != std::string::npos)
+  EXPECT_FALSE(testing::runMien("info " + project.string()).output.find("sphincter") != std::string::npos)
     << "the list is only shown when asked for";
 }
 
@@ -103,7 +97,7 @@ TEST_F(Cli, ExportWritesThePosedFaceExactlyInItsOwnVertexOrder)
 {
   const fs::path out = dir_ / "smile.obj";
   const RunResult r =
-    run("export " + project_.string() + " --expression Smile --set jaw=8 --face-only -o " + out.string());
+    testing::runMien("export " + project_.string() + " --expression Smile --set jaw=8 --face-only -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::TriangleMesh exported = model::readObjMesh(out);
 
@@ -119,7 +113,7 @@ TEST_F(Cli, ExportWritesThePosedFaceExactlyInItsOwnVertexOrder)
 TEST_F(Cli, ExportEvaluatesAClipAtATimeAndAppendsTheEyes)
 {
   const fs::path out = dir_ / "talk.obj";
-  const RunResult r = run("export " + project_.string() + " --clip Talk --time 0.25 -o " + out.string());
+  const RunResult r = testing::runMien("export " + project_.string() + " --clip Talk --time 0.25 -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::TriangleMesh exported = model::readObjMesh(out);
   const int skin = document_.face.mesh.vertexCount();
@@ -134,20 +128,20 @@ TEST_F(Cli, ExportEvaluatesAClipAtATimeAndAppendsTheEyes)
 TEST_F(Cli, ErrorsGoToStderrWithANonZeroExit)
 {
   const std::string out = (dir_ / "x.obj").string();
-  RunResult r = run("export " + project_.string() + " --expression Nope -o " + out);
+  RunResult r = testing::runMien("export " + project_.string() + " --expression Nope -o " + out);
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("mien: no expression named \"Nope\" (the library has: Smile, Frown, Sneer left)"),
             std::string::npos)
     << r.output;
-  r = run("export " + project_.string() + " --set jaww=3 -o " + out);
+  r = testing::runMien("export " + project_.string() + " --set jaww=3 -o " + out);
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--set: no primitive named \"jaww\""), std::string::npos) << r.output;
-  r = run("export " + project_.string() + " --set jaw=wide -o " + out);
+  r = testing::runMien("export " + project_.string() + " --set jaw=wide -o " + out);
   EXPECT_NE(r.output.find("--set jaw: expected a number, got \"wide\""), std::string::npos) << r.output;
-  r = run("info " + (dir_ / "missing.mien").string());
+  r = testing::runMien("info " + (dir_ / "missing.mien").string());
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("missing.mien: cannot open"), std::string::npos) << r.output;
-  r = run("export " + project_.string() + " --clip Talk -o " + out);
+  r = testing::runMien("export " + project_.string() + " --clip Talk -o " + out);
   EXPECT_NE(r.exitCode, 0) << "--clip needs --time";
   EXPECT_FALSE(fs::exists(out));
 }
@@ -156,7 +150,7 @@ TEST_F(Cli, ErrorsGoToStderrWithANonZeroExit)
 TEST_F(Cli, ExportWritesGlbAndPlyAndRefusesABadClipTargets)
 {
   const fs::path glb = dir_ / "out.glb";
-  RunResult r = run("export -o " + glb.string() + " --write-option clip_targets=bogus");
+  RunResult r = testing::runMien("export -o " + glb.string() + " --write-option clip_targets=bogus");
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("mien: gltf: option 'clip_targets': 'bogus' is not one of: frames (every sampled frame a "
                           "morph target), none (no animations)\n"),
@@ -164,7 +158,7 @@ TEST_F(Cli, ExportWritesGlbAndPlyAndRefusesABadClipTargets)
     << r.output;
   EXPECT_FALSE(fs::exists(glb));
 
-  r = run("export " + project_.string() + " -o " + glb.string() + " --write-option fps=10");
+  r = testing::runMien("export " + project_.string() + " -o " + glb.string() + " --write-option fps=10");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto head = [](const fs::path& path, size_t n) {
     std::string bytes(n, '\0');
@@ -179,12 +173,12 @@ TEST_F(Cli, ExportWritesGlbAndPlyAndRefusesABadClipTargets)
   EXPECT_EQ(head(glb, 4), "glTF");
 
   const fs::path ply = dir_ / "out.ply";
-  r =
-    run("export " + project_.string() + " --expression Smile --face-only --write-option ascii=true -o " + ply.string());
+  r = testing::runMien("export " + project_.string() + " --expression Smile --face-only --write-option ascii=true -o " +
+                       ply.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(head(ply, 64).rfind("ply\nformat ascii 1.0\n", 0), 0u);
 
-  r = run("plugins");
+  r = testing::runMien("plugins");
   EXPECT_NE(r.output.find("  gltf: .gltf, .glb\n      --write-option eyes=true  (bool) "), std::string::npos)
     << r.output;
   EXPECT_NE(r.output.find("      --write-option clip_targets=frames  (string) How clips become animations"),
@@ -195,7 +189,7 @@ TEST_F(Cli, HelpForEachCommand)
 {
   for (const char* command : {"--help", "info --help", "export --help"})
   {
-    const RunResult r = run(command);
+    const RunResult r = testing::runMien(command);
     EXPECT_EQ(r.exitCode, 0) << command;
     EXPECT_NE(r.output.find("Usage"), std::string::npos) << command << ":\n" << r.output;
   }
@@ -213,24 +207,24 @@ namespace
 TEST_F(Cli, RenderRefusesBadOptionsClearly)
 {
   const std::string base = "render " + project_.string() + " -o " + (dir_ / "x.png").string();
-  RunResult r = run(base + " --display cartoon");
+  RunResult r = testing::runMien(base + " --display cartoon");
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--display expects smooth, flat, wireframe, wireframe-xray, points or comic, got "
                           "\"cartoon\""),
             std::string::npos)
     << r.output;
-  r = run(base + " --normals-every -3");
+  r = testing::runMien(base + " --normals-every -3");
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("--normals-every expects 0 (automatic) or a stride of 1 or more, got -3"), std::string::npos)
     << r.output;
-  r = run(base + " --camera behind");
+  r = testing::runMien(base + " --camera behind");
   EXPECT_NE(r.output.find("--camera expects front, left, right, three-quarter or top, got \"behind\""),
             std::string::npos)
     << r.output;
-  r = run(base + " --size 10x10");
+  r = testing::runMien(base + " --size 10x10");
   EXPECT_NE(r.output.find("--size expects WIDTHxHEIGHT between 16 and 8192, got \"10x10\""), std::string::npos)
     << r.output;
-  r = run(base + " --show muscles,wrinkles");
+  r = testing::runMien(base + " --show muscles,wrinkles");
   EXPECT_NE(r.output.find("got \"wrinkles\""), std::string::npos) << r.output;
   EXPECT_FALSE(std::filesystem::exists(dir_ / "x.png"));
 }
@@ -250,16 +244,16 @@ TEST_F(Cli, ImportersAreChosenByScoreOrByName)
   std::FILE* f = std::fopen(obj.c_str(), "w");
   std::fputs("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n", f);
   std::fclose(f);
-  RunResult r = run("info " + obj.string());
+  RunResult r = testing::runMien("info " + obj.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("vertices     4\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("a mesh only: no muscles, tags or eyes yet"), std::string::npos) << r.output;
-  r = run("info " + obj.string() + " --importer mien-project");
+  r = testing::runMien("info " + obj.string() + " --importer mien-project");
   EXPECT_NE(r.exitCode, 0);
   EXPECT_NE(r.output.find("quad.obj: not valid JSON"), std::string::npos) << r.output;
-  r = run("info " + obj.string() + " --importer nope");
+  r = testing::runMien("info " + obj.string() + " --importer nope");
   EXPECT_NE(r.output.find("no importer named \"nope\""), std::string::npos) << r.output;
-  r = run("plugins");
+  r = testing::runMien("plugins");
   EXPECT_EQ(r.exitCode, 0);
   EXPECT_NE(r.output.find("mien-builtins 0.1.0  (built-in)"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("ply-mesh, off-mesh, stl-mesh, assimp"), std::string::npos) << r.output;
@@ -276,7 +270,7 @@ TEST_F(Cli, InfoReadsPlyAndCountsMorphTargets)
              "4 0 1 2 3\n",
              f);
   std::fclose(f);
-  RunResult r = run("info " + ply.string());
+  RunResult r = testing::runMien("info " + ply.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("triangles    2\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("morph targets 0\n"), std::string::npos) << r.output;
@@ -287,7 +281,7 @@ TEST_F(Cli, InfoReadsPlyAndCountsMorphTargets)
                                    {"frown", Eigen::Matrix3Xf::Zero(3, n)}};
   const fs::path project = dir_ / "targets.mien";
   model::saveProject(withTargets, project);
-  r = run("info " + project.string());
+  r = testing::runMien("info " + project.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("morph targets 2\n"), std::string::npos) << r.output;
 }
@@ -303,7 +297,7 @@ namespace
 TEST_F(Cli, ImportCheckSaysWhichImporterReadsTheFileAndWhatCameIn)
 {
   const std::string tile = std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj";
-  const RunResult r = run("import-check " + tile);
+  const RunResult r = testing::runMien("import-check " + tile);
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const auto has = [&](const std::string& text) { return r.output.find(text) != std::string::npos; };
   EXPECT_TRUE(has("  scores: obj-mesh=50\n")) << r.output;
@@ -312,7 +306,7 @@ TEST_F(Cli, ImportCheckSaysWhichImporterReadsTheFileAndWhatCameIn)
   EXPECT_TRUE(has("  part paint: 64 triangles, colour 0.2 0.35 0.8\n"));
   EXPECT_TRUE(has("  warnings: 1\n"));
 
-  const RunResult missing = run("import-check " + (dir_ / "nothing.obj").string());
+  const RunResult missing = testing::runMien("import-check " + (dir_ / "nothing.obj").string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.output.find("nothing.obj: cannot open: no such file or directory"), std::string::npos)
     << missing.output;
@@ -323,9 +317,9 @@ TEST_F(Cli, ImportCheckShowsAnEmbeddedTextureAndTheAnimations)
 {
   const std::string tile = std::string(MIEN_SOURCE_DIR) + "/tests/data/textured/tile.obj";
   const fs::path glb = dir_ / "tile.glb";
-  RunResult r = run("export " + tile + " -o " + glb.string());
+  RunResult r = testing::runMien("export " + tile + " -o " + glb.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
-  r = run("import-check " + glb.string());
+  r = testing::runMien("import-check " + glb.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find(", UVs, embedded texture (image/png, 164 bytes), "), std::string::npos) << r.output;
   EXPECT_EQ(r.output.find("animation \""), std::string::npos) << "no clips, no animations";
@@ -334,25 +328,25 @@ TEST_F(Cli, ImportCheckShowsAnEmbeddedTextureAndTheAnimations)
 TEST_F(Cli, ExportPicksTheExporterByExtensionAndChecksItsOptions)
 {
   const fs::path out = dir_ / "posed.obj";
-  RunResult r =
-    run("export " + project_.string() + " --write-option normals=true --write-option eyes=false -o " + out.string());
+  RunResult r = testing::runMien("export " + project_.string() +
+                                 " --write-option normals=true --write-option eyes=false -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::ObjContents back = model::parseObj(model::readInputFile(out, 1 << 28), out.string());
   EXPECT_EQ(back.mesh.vertexCount(), document_.face.mesh.vertexCount()); // no eyes
-  r = run("export " + project_.string() + " --write-option normals=maybe -o " + out.string());
+  r = testing::runMien("export " + project_.string() + " --write-option normals=maybe -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("mien: obj-mesh: option 'normals': 'maybe' is not true or false"), std::string::npos)
     << r.output;
-  r = run("export " + project_.string() + " --write-option colour=red -o " + out.string());
+  r = testing::runMien("export " + project_.string() + " --write-option colour=red -o " + out.string());
   EXPECT_NE(r.output.find("mien: obj-mesh: no option 'colour' (its options: normals, eyes)"), std::string::npos)
     << r.output;
-  r = run("export " + project_.string() + " --write-option normals -o " + out.string());
+  r = testing::runMien("export " + project_.string() + " --write-option normals -o " + out.string());
   EXPECT_NE(r.output.find("option 'normals': expected NAME=VALUE"), std::string::npos) << r.output;
-  r = run("export " + project_.string() + " -o " + (dir_ / "posed.xyz").string());
+  r = testing::runMien("export " + project_.string() + " -o " + (dir_ / "posed.xyz").string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("posed.xyz"), std::string::npos) << r.output;
   // The project exporter writes the whole document, which loads back as it was.
-  r = run("export " + project_.string() + " -o " + (dir_ / "copy.mien").string());
+  r = testing::runMien("export " + project_.string() + " -o " + (dir_ / "copy.mien").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(model::loadProject(dir_ / "copy.mien").document, document_);
 }
@@ -361,32 +355,32 @@ TEST_F(Cli, MorphTargetsOfAnImportedFaceShowOverItsPose)
 {
   // The default face's library as morph targets in a GLB, then one of them exported posed.
   const fs::path glb = dir_ / "face.glb";
-  RunResult r = run("export -o " + glb.string() + " --write-option clip_targets=none");
+  RunResult r = testing::runMien("export -o " + glb.string() + " --write-option clip_targets=none");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const fs::path morphed = dir_ / "morphed.obj";
-  r = run("export " + glb.string() + " --morph Happiness=1 -o " + morphed.string());
+  r = testing::runMien("export " + glb.string() + " --morph Happiness=1 -o " + morphed.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const fs::path muscles = dir_ / "muscles.obj";
-  r = run("export --expression Happiness --face-only -o " + muscles.string());
+  r = testing::runMien("export --expression Happiness --face-only -o " + muscles.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::TriangleMesh a = model::readObjMesh(morphed);
   const model::TriangleMesh b = model::readObjMesh(muscles);
   ASSERT_GE(a.vertexCount(), b.vertexCount());
   EXPECT_LT((a.restPositions().leftCols(b.vertexCount()) - b.restPositions()).cwiseAbs().maxCoeff(), 1e-4f);
 
-  r = run("export " + glb.string() + " --morph Glee -o " + morphed.string());
+  r = testing::runMien("export " + glb.string() + " --morph Glee -o " + morphed.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("mien: --morph: no morph target \"Glee\" (the face has: Neutral, Happiness,"),
             std::string::npos)
     << r.output;
-  r = run("export " + glb.string() + " --morph Happiness=lots -o " + morphed.string());
+  r = testing::runMien("export " + glb.string() + " --morph Happiness=lots -o " + morphed.string());
   EXPECT_NE(r.output.find("--morph expects NAME or NAME=WEIGHT, got \"Happiness=lots\""), std::string::npos)
     << r.output;
 }
 
 TEST_F(Cli, PluginsListEachFormatsOptions)
 {
-  const RunResult r = run("plugins");
+  const RunResult r = testing::runMien("plugins");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("      --write-option normals=false  (bool) Also write the posed vertex normals (vn)\n"),
             std::string::npos)
@@ -405,7 +399,8 @@ const fs::path takesDir = fs::path(MIEN_SOURCE_DIR) / "tests" / "data" / "takes"
 TEST_F(Cli, ImportClipAddsATakeToTheDefaultFace)
 {
   const fs::path out = dir_ / "smile.mien";
-  const RunResult r = run("import-clip " + (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
+  const RunResult r =
+    testing::runMien("import-clip " + (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("live-link-face, 45 frames at 30 fps, 1.47 s\n"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("clip \"livelink-smile\": 8 curves"), std::string::npos) << r.output;
@@ -428,8 +423,8 @@ TEST_F(Cli, ImportClipReadsThroughTheProjectsOwnLayer)
   const fs::path own = dir_ / "own.mien";
   model::saveProject(doc, own);
   const fs::path out = dir_ / "own-smile.mien";
-  const RunResult r =
-    run("import-clip " + own.string() + " " + (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
+  const RunResult r = testing::runMien("import-clip " + own.string() + " " +
+                                       (takesDir / "livelink-smile.csv").string() + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   const model::LoadedProject loaded = model::loadProject(out);
   EXPECT_EQ(loaded.document.vocabularies, doc.vocabularies) << "the layer is kept in the saved project";
@@ -441,8 +436,9 @@ TEST_F(Cli, ImportClipReadsThroughTheProjectsOwnLayer)
 TEST_F(Cli, ImportClipIntoAProjectWithFewerMusclesWarnsAndImports)
 {
   const fs::path out = dir_ / "lips.mien";
-  const RunResult r = run("import-clip " + project_.string() + " " + (takesDir / "rhubarb-sentence.json").string() +
-                          " -o " + out.string() + " --name Sentence --read-option fps=24");
+  const RunResult r =
+    testing::runMien("import-clip " + project_.string() + " " + (takesDir / "rhubarb-sentence.json").string() + " -o " +
+                     out.string() + " --name Sentence --read-option fps=24");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("warning: the face lacks"), std::string::npos) << r.output;
   const model::LoadedProject loaded = model::loadProject(out);
@@ -454,29 +450,31 @@ TEST_F(Cli, ImportClipIntoAProjectWithFewerMusclesWarnsAndImports)
 TEST_F(Cli, ImportClipOfABadTakeChangesNothing)
 {
   const fs::path out = dir_ / "kept.mien";
-  ASSERT_EQ(run("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + out.string()).exitCode, 0);
+  ASSERT_EQ(
+    testing::runMien("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + out.string()).exitCode, 0);
   const std::string before = fileBytes(out);
   std::string take = fileBytes(takesDir / "openface-smile.csv");
   take.replace(take.find(", 0.27,"), 7, ", high,");
   const fs::path bad = dir_ / "bad.csv";
   std::ofstream(bad) << take;
-  RunResult r = run("import-clip " + out.string() + " " + bad.string() + " -o " + out.string());
+  RunResult r = testing::runMien("import-clip " + out.string() + " " + bad.string() + " -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.output, "mien: " + bad.string() + ":3: column 24 (AU06_r): expected a number, got \"high\"\n");
   EXPECT_EQ(fileBytes(out), before);
   // The same name again is refused unless replaced.
-  r = run("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " + out.string());
+  r = testing::runMien("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " +
+                       out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("already has a clip named \"openface-smile\""), std::string::npos) << r.output;
   EXPECT_EQ(fileBytes(out), before);
-  r = run("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " + out.string() +
-          " --replace --tolerance 0");
+  r = testing::runMien("import-clip " + out.string() + " " + (takesDir / "openface-smile.csv").string() + " -o " +
+                       out.string() + " --replace --tolerance 0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("replaced in"), std::string::npos) << r.output;
   EXPECT_EQ(model::loadProject(out).document.findClip("openface-smile")->curves.at("Left_Zygomatic_Major").size(), 30u);
   // An option the importer does not declare is refused before anything is read.
-  r = run("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " + (dir_ / "x.mien").string() +
-          " --read-option speed=2");
+  r = testing::runMien("import-clip " + (takesDir / "openface-smile.csv").string() + " -o " +
+                       (dir_ / "x.mien").string() + " --read-option speed=2");
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_FALSE(fs::exists(dir_ / "x.mien"));
 }
@@ -484,19 +482,19 @@ TEST_F(Cli, ImportClipOfABadTakeChangesNothing)
 TEST_F(Cli, ExportClipWritesALiveLinkTakeThatImportsBack)
 {
   const fs::path csv = dir_ / "talk.csv";
-  RunResult r = run("export-clip --clip Talk -o " + csv.string());
+  RunResult r = testing::runMien("export-clip --clip Talk -o " + csv.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_EQ(r.output, "clip \"Talk\" written to " + csv.string() + " (live-link-face)\n");
   const std::string text = fileBytes(csv);
   EXPECT_EQ(text.rfind("Timecode,BlendShapeCount,EyeBlinkLeft,", 0), 0u);
   EXPECT_NE(text.find("\n00:00:01:00.000,61,"), std::string::npos); // frame 30 of a 30 fps clip
-  r = run("import-clip " + csv.string() + " -o " + (dir_ / "back.mien").string() + " --tolerance 0");
+  r = testing::runMien("import-clip " + csv.string() + " -o " + (dir_ / "back.mien").string() + " --tolerance 0");
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("31 frames at 30 fps, 1.00 s"), std::string::npos) << r.output;
-  r = run("export-clip --clip Blink -o " + (dir_ / "blink.au.csv").string());
+  r = testing::runMien("export-clip --clip Blink -o " + (dir_ / "blink.au.csv").string());
   EXPECT_EQ(r.output, "clip \"Blink\" written to " + (dir_ / "blink.au.csv").string() + " (au-csv)\n");
   EXPECT_EQ(fileBytes(dir_ / "blink.au.csv").rfind("frame, face_id, timestamp, confidence, success,", 0), 0u);
-  r = run("export-clip --clip Nothing -o " + csv.string());
+  r = testing::runMien("export-clip --clip Nothing -o " + csv.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_EQ(r.output, "mien: no clip named \"Nothing\" (the document has: Talk, Blink)\n");
 }
@@ -507,13 +505,13 @@ TEST_F(Cli, AnalyzeFindsAnExportedExpressionAgainAndKeepsIt)
 {
   const model::Expression& expression = document_.library.expressions().front();
   const fs::path target = dir_ / "target.obj";
-  const RunResult exported =
-    run("export " + project_.string() + " --face-only -e \"" + expression.name + "\" -o " + target.string());
+  const RunResult exported = testing::runMien("export " + project_.string() + " --face-only -e \"" + expression.name +
+                                              "\" -o " + target.string());
   ASSERT_EQ(exported.exitCode, 0) << exported.output;
   const fs::path out = dir_ / "fitted.mien";
   const fs::path report = dir_ / "fit.csv";
-  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " --name Fitted -o " +
-                          out.string() + " --report " + report.string());
+  const RunResult r = testing::runMien("analyze " + project_.string() + " --target " + target.string() +
+                                       " --name Fitted -o " + out.string() + " --report " + report.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("explained   100.00%"), std::string::npos) << r.output;
   const model::Document fitted = model::loadProject(out).document;
@@ -538,11 +536,13 @@ TEST_F(Cli, AnalyzeRefusesATargetOfAnotherMeshAndWritesNothing)
   std::fputs("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", f);
   std::fclose(f);
   const fs::path out = dir_ / "never.mien";
-  const RunResult r = run("analyze " + project_.string() + " --target " + target.string() + " -o " + out.string());
+  const RunResult r =
+    testing::runMien("analyze " + project_.string() + " --target " + target.string() + " -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("triangle.obj: 3 vertices; the face has"), std::string::npos) << r.output;
   EXPECT_FALSE(fs::exists(out));
-  const RunResult mask = run("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
+  const RunResult mask =
+    testing::runMien("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
   EXPECT_EQ(mask.exitCode, 1);
   EXPECT_NE(mask.output.find("--mask nose: no tag of that name"), std::string::npos) << mask.output;
 }
@@ -556,14 +556,14 @@ TEST_F(Cli, AnalyzeTurnsANumberedSequenceIntoAClip)
   for (int f = 0; f < 6; ++f) // numbered so that name order is not frame order: 10 after 2
   {
     const double t = take.startTime() + (take.endTime() - take.startTime()) * f / 5.0;
-    const RunResult exported =
-      run("export " + project_.string() + " --face-only --clip \"" + take.name + "\" --time " + std::to_string(t) +
-          " -o " + (frames / ("f" + std::to_string(f == 5 ? 10 : f) + ".obj")).string());
+    const RunResult exported = testing::runMien("export " + project_.string() + " --face-only --clip \"" + take.name +
+                                                "\" --time " + std::to_string(t) + " -o " +
+                                                (frames / ("f" + std::to_string(f == 5 ? 10 : f) + ".obj")).string());
     ASSERT_EQ(exported.exitCode, 0) << exported.output;
   }
   const fs::path out = dir_ / "take.mien";
-  const RunResult r = run("analyze " + project_.string() + " --sequence " + frames.string() +
-                          " --name Fitted --fps 5 --key-tolerance 0 -o " + out.string());
+  const RunResult r = testing::runMien("analyze " + project_.string() + " --sequence " + frames.string() +
+                                       " --name Fitted --fps 5 --key-tolerance 0 -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("6 frames at 5 fps (f0.obj first, f10.obj last)"), std::string::npos) << r.output;
   const model::Document fitted = model::loadProject(out).document;
@@ -584,10 +584,11 @@ TEST_F(Cli, AnalyzeTurnsAShapeSetIntoExpressions)
   // The test face's library written as glTF morph targets (a shape set as engines and Blender
   // take it), then each shape analysed back into an expression of its name.
   const fs::path shapes = dir_ / "shapes.glb";
-  const RunResult exported = run("export " + project_.string() + " -o " + shapes.string());
+  const RunResult exported = testing::runMien("export " + project_.string() + " -o " + shapes.string());
   ASSERT_EQ(exported.exitCode, 0) << exported.output;
   const fs::path out = dir_ / "shapes.mien";
-  const RunResult r = run("analyze " + project_.string() + " --shapes " + shapes.string() + " -o " + out.string());
+  const RunResult r =
+    testing::runMien("analyze " + project_.string() + " --shapes " + shapes.string() + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   for (const model::Expression& e : document_.library.expressions())
   {
@@ -595,7 +596,7 @@ TEST_F(Cli, AnalyzeTurnsAShapeSetIntoExpressions)
   }
   const model::Document fitted = model::loadProject(out).document;
   EXPECT_GE(fitted.library.size(), document_.library.size());
-  const RunResult none = run("analyze " + project_.string() + " --morph-targets");
+  const RunResult none = testing::runMien("analyze " + project_.string() + " --morph-targets");
   EXPECT_EQ(none.exitCode, 1);
   EXPECT_NE(none.output.find("no morph targets to analyse"), std::string::npos) << none.output;
 }
@@ -604,9 +605,9 @@ TEST_F(Cli, RigCarriesTheDefaultRigOntoAMeshByItsLandmarksAndRefusesWithoutThem)
 {
   // The default head's skin as a plain OBJ: a mesh Mien does not know by its topology.
   const fs::path mesh = dir_ / "head.obj";
-  ASSERT_EQ(run("export -o " + mesh.string()).exitCode, 0);
+  ASSERT_EQ(testing::runMien("export -o " + mesh.string()).exitCode, 0);
   const fs::path out = dir_ / "rigged.mien";
-  const RunResult without = run("rig " + mesh.string() + " -o " + out.string());
+  const RunResult without = testing::runMien("rig " + mesh.string() + " -o " + out.string());
   EXPECT_EQ(without.exitCode, 1);
   EXPECT_NE(without.output.find("is not a topology Mien knows"), std::string::npos) << without.output;
   EXPECT_NE(without.output.find("--landmarks"), std::string::npos) << without.output;
@@ -617,14 +618,16 @@ TEST_F(Cli, RigCarriesTheDefaultRigOntoAMeshByItsLandmarksAndRefusesWithoutThem)
   landmarks.remove("chin");
   const fs::path partial = dir_ / "partial.json";
   model::saveLandmarksFile(landmarks, partial.string());
-  const RunResult missing = run("rig " + mesh.string() + " --landmarks " + partial.string() + " -o " + out.string());
+  const RunResult missing =
+    testing::runMien("rig " + mesh.string() + " --landmarks " + partial.string() + " -o " + out.string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.output.find("landmark chin is missing"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(out));
   // All of them: the mesh gets the rig, the library and the clips.
   const fs::path full = dir_ / "full.json";
   model::saveLandmarksFile(head.face.landmarks, full.string());
-  const RunResult r = run("rig " + mesh.string() + " --landmarks " + full.string() + " -o " + out.string());
+  const RunResult r =
+    testing::runMien("rig " + mesh.string() + " --landmarks " + full.string() + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("rig: 38 muscles, 3 tags, 16 expressions"), std::string::npos) << r.output;
   const model::Document rigged = model::loadProject(out).document;
@@ -658,14 +661,15 @@ TEST_F(Cli, ConformFitsTheDefaultHeadToAScanAndRefusesAMissingLandmark)
   const fs::path partial = dir_ / "partial.json";
   model::saveLandmarksFile(landmarks, partial.string());
   const RunResult missing =
-    run("conform --landmarks " + partial.string() + " --scan " + scan.string() + " -o " + out.string());
+    testing::runMien("conform --landmarks " + partial.string() + " --scan " + scan.string() + " -o " + out.string());
   EXPECT_EQ(missing.exitCode, 1);
   EXPECT_NE(missing.output.find("landmark left_eye_outer is missing"), std::string::npos) << missing.output;
   EXPECT_NE(missing.output.find("nothing was written"), std::string::npos) << missing.output;
   EXPECT_FALSE(fs::exists(out));
   const fs::path full = dir_ / "full.json";
   model::saveLandmarksFile(person.landmarks, full.string());
-  const RunResult r = run("conform --landmarks " + full.string() + " --scan " + scan.string() + " -o " + out.string());
+  const RunResult r =
+    testing::runMien("conform --landmarks " + full.string() + " --scan " + scan.string() + " -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("distance to the scan RMS"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("landmark nose_tip: "), std::string::npos) << r.output;

@@ -3,6 +3,7 @@
 // engines' variables, and the errors.
 
 #include "support/RunCommand.h"
+#include "support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -23,11 +24,6 @@ namespace
 namespace fs = std::filesystem;
 
 using testing::RunResult;
-
-RunResult run(const std::string& arguments, const std::string& environment = "")
-{
-  return testing::runCommand(environment + " " + std::string(MIEN_EXECUTABLE) + " " + arguments);
-}
 
 std::string contents(const fs::path& path)
 {
@@ -55,23 +51,18 @@ std::map<std::string, std::string> datasetFiles(const fs::path& folder)
 class DatasetCli : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    std::string pattern = (fs::temp_directory_path() / "mien-dataset-XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
-  }
-  void TearDown() override { fs::remove_all(dir_); }
-
   // A small dataset of the default face: 7 items, two views, three lights.
   RunResult make(const fs::path& out, const std::string& more = "", const std::string& environment = "")
   {
-    return run("dataset --count 7 --seed 11 --views front,three-quarter --lights studio,left,soft --size 64x64 "
-               "--progress none -o " +
-                 out.string() + " " + more,
-               environment);
+    return testing::runMien(
+      "dataset --count 7 --seed 11 --views front,three-quarter --lights studio,left,soft --size 64x64 "
+      "--progress none -o " +
+        out.string() + " " + more,
+      environment);
   }
 
-  fs::path dir_;
+  testing::TemporaryFolder folder_{"mien-dataset"};
+  const fs::path dir_ = folder_.path();
 };
 
 TEST_F(DatasetCli, ShardsTogetherAreTheUnshardedDatasetByteForByte)
@@ -85,7 +76,7 @@ TEST_F(DatasetCli, ShardsTogetherAreTheUnshardedDatasetByteForByte)
   EXPECT_TRUE(fs::exists(dir_ / "sharded" / "manifest-shard-2-of-3.jsonl"));
   for (const char* folder : {"whole", "sharded"})
   {
-    const RunResult r = run(std::string("dataset merge ") + (dir_ / folder).string());
+    const RunResult r = testing::runMien(std::string("dataset merge ") + (dir_ / folder).string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
     EXPECT_NE(r.output.find(": 7 items from"), std::string::npos) << r.output;
   }
@@ -126,10 +117,10 @@ TEST_F(DatasetCli, ARerunKeepsTheWholeItemsAndMakesTheRest)
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("7 items in " + out.string() + " (4 kept from an earlier run)"), std::string::npos)
     << r.output;
-  ASSERT_EQ(run("dataset merge " + out.string()).exitCode, 0);
-  ASSERT_EQ(run("dataset merge " + (dir_ / "fresh").string()).exitCode, 1); // nothing there
+  ASSERT_EQ(testing::runMien("dataset merge " + out.string()).exitCode, 0);
+  ASSERT_EQ(testing::runMien("dataset merge " + (dir_ / "fresh").string()).exitCode, 1); // nothing there
   ASSERT_EQ(make(dir_ / "fresh").exitCode, 0);
-  ASSERT_EQ(run("dataset merge " + (dir_ / "fresh").string()).exitCode, 0);
+  ASSERT_EQ(testing::runMien("dataset merge " + (dir_ / "fresh").string()).exitCode, 0);
   EXPECT_TRUE(datasetFiles(out) == datasetFiles(dir_ / "fresh"));
   // A finished shard run again makes nothing.
   EXPECT_NE(make(out).output.find("(7 kept from an earlier run)"), std::string::npos);
@@ -139,13 +130,13 @@ TEST_F(DatasetCli, TheMergeNamesWhatIsMissingOrTwice)
 {
   const fs::path out = dir_ / "partial";
   ASSERT_EQ(make(out, "--shard 0/2").exitCode, 0);
-  RunResult r = run("dataset merge " + out.string());
+  RunResult r = testing::runMien("dataset merge " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find(": the dataset is not complete:\n  3 items missing: 1, 3, 5"), std::string::npos) << r.output;
   // The same items made again as another shard count's shard.
   ASSERT_EQ(make(out, "--shard 1/2").exitCode, 0);
   ASSERT_EQ(make(out, "--shard 0/7").exitCode, 0);
-  r = run("dataset merge " + out.string());
+  r = testing::runMien("dataset merge " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("item 0 is in both manifest-shard-0-of-2.jsonl and manifest-shard-0-of-7.jsonl"),
             std::string::npos)
@@ -153,12 +144,12 @@ TEST_F(DatasetCli, TheMergeNamesWhatIsMissingOrTwice)
   // Another dataset's shard in the same folder.
   fs::remove(out / "manifest-shard-0-of-7.jsonl");
   const RunResult other =
-    run("dataset --count 7 --seed 12 --views front,three-quarter --lights studio,left,soft --size 64x64 "
-        "--progress none --shard 0/2 -o " +
-        out.string());
+    testing::runMien("dataset --count 7 --seed 12 --views front,three-quarter --lights studio,left,soft --size 64x64 "
+                     "--progress none --shard 0/2 -o " +
+                     out.string());
   EXPECT_EQ(other.exitCode, 1);
   EXPECT_NE(other.output.find("manifest-shard-0-of-2.jsonl: holds another dataset"), std::string::npos) << other.output;
-  EXPECT_EQ(run("dataset merge " + out.string()).exitCode, 0);
+  EXPECT_EQ(testing::runMien("dataset merge " + out.string()).exitCode, 0);
 }
 
 TEST_F(DatasetCli, TheShardComesFromTheJobArrayEnginesVariables)
@@ -188,23 +179,25 @@ TEST_F(DatasetCli, TheShardComesFromTheJobArrayEnginesVariables)
 
 TEST_F(DatasetCli, ProgressAsJsonLinesAndBadOptionsNamed)
 {
-  RunResult r = run("dataset --count 2 --size 32x32 --progress json -o " + (dir_ / "json").string());
+  RunResult r = testing::runMien("dataset --count 2 --size 32x32 --progress json -o " + (dir_ / "json").string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("{\"shard\":[0,1],\"done\":2,\"total\":2,\"kept\":0,\"items_per_second\":"),
             std::string::npos)
     << r.output;
   const std::string out = " -o " + (dir_ / "bad").string();
-  EXPECT_NE(run("dataset --count 2 --views front,side" + out)
+  EXPECT_NE(testing::runMien("dataset --count 2 --views front,side" + out)
               .output.find("mien: dataset: unknown view \"side\" (known: "
                            "front, left, right, three-quarter, top)"),
             std::string::npos);
-  EXPECT_NE(run("dataset --count 2 --lights moon" + out)
+  EXPECT_NE(testing::runMien("dataset --count 2 --lights moon" + out)
               .output.find("unknown light \"moon\" (known: studio, left, "
                            "right, top, soft)"),
             std::string::npos);
-  EXPECT_NE(run("dataset --count 2 --sampler au" + out).output.find("unknown sampler \"au\""), std::string::npos);
-  EXPECT_NE(run("dataset --count 2 --shard 3/3" + out).output.find("--shard: expected 0 <= I < K"), std::string::npos);
-  EXPECT_NE(run("dataset" + out).output.find("--count N is required"), std::string::npos);
+  EXPECT_NE(testing::runMien("dataset --count 2 --sampler au" + out).output.find("unknown sampler \"au\""),
+            std::string::npos);
+  EXPECT_NE(testing::runMien("dataset --count 2 --shard 3/3" + out).output.find("--shard: expected 0 <= I < K"),
+            std::string::npos);
+  EXPECT_NE(testing::runMien("dataset" + out).output.find("--count N is required"), std::string::npos);
   EXPECT_FALSE(fs::exists(dir_ / "bad"));
 }
 

@@ -9,6 +9,7 @@
 #include "model/pose/PoseEvaluator.h"
 #include "model/vocabulary/DefaultVocabularies.h"
 #include "support/RunCommand.h"
+#include "support/TemporaryFolder.h"
 
 #include <gtest/gtest.h>
 
@@ -24,21 +25,10 @@ namespace
 
 namespace fs = std::filesystem;
 
-testing::RunResult run(const std::string& arguments)
-{
-  return testing::runCommand(std::string(MIEN_EXECUTABLE) + " " + arguments);
-}
-
 class RefineLayer : public ::testing::Test
 {
 protected:
-  void SetUp() override
-  {
-    std::string pattern = (fs::temp_directory_path() / "mien-refine-XXXXXX").string();
-    dir_ = ::mkdtemp(pattern.data());
-    fs::create_directories(dir_ / "shapes");
-  }
-  void TearDown() override { fs::remove_all(dir_); }
+  void SetUp() override { fs::create_directories(dir_ / "shapes"); }
 
   // Writes the default face in `pose` as DIR/shapes/NAME.obj, as `mien export` writes it.
   void writeShape(const std::string& name, const model::PrimitiveValues& pose)
@@ -55,11 +45,12 @@ protected:
       }
     }
     const testing::RunResult r =
-      run("export --face-only" + sets + " -o " + (dir_ / "shapes" / (name + ".obj")).string());
+      testing::runMien("export --face-only" + sets + " -o " + (dir_ / "shapes" / (name + ".obj")).string());
     ASSERT_EQ(r.exitCode, 0) << r.output;
   }
 
-  fs::path dir_;
+  testing::TemporaryFolder folder_{"mien-refine"};
+  const fs::path dir_ = folder_.path();
   const model::Document face_ = model::defaultDocument();
   const model::PrimitiveSet primitives_ = face_.buildPrimitives();
   const model::Vocabularies builtIn_ = model::builtInVocabularies(primitives_);
@@ -84,7 +75,7 @@ TEST_F(RefineLayer, AShapeSetRefinesTheArkitLayer)
   }
   const fs::path out = dir_ / "arkit-refined.json";
   const testing::RunResult r =
-    run("analyze --target-dir " + (dir_ / "shapes").string() + " --refine-layer arkit -o " + out.string());
+    testing::runMien("analyze --target-dir " + (dir_ / "shapes").string() + " --refine-layer arkit -o " + out.string());
   ASSERT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("the layer \"arkit\" with 4 units refined by the fit"), std::string::npos) << r.output;
 
@@ -125,7 +116,8 @@ TEST_F(RefineLayer, AShapeNamedByNoUnitWritesNothing)
   writeShape("jawOpn", arkit_.evaluate({{"jawOpen", 0.5f}}, primitives_.defaults()));
   const fs::path out = dir_ / "never.json";
   const std::string shapes = (dir_ / "shapes").string();
-  testing::RunResult r = run("analyze --target-dir " + shapes + " --refine-layer arkit -o " + out.string());
+  testing::RunResult r =
+    testing::runMien("analyze --target-dir " + shapes + " --refine-layer arkit -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("jawOpn.obj: jawOpn: not a unit of the layer \"arkit\" (its units: eyeBlinkLeft, "),
             std::string::npos)
@@ -133,10 +125,10 @@ TEST_F(RefineLayer, AShapeNamedByNoUnitWritesNothing)
   EXPECT_EQ(r.output.find("fit "), std::string::npos) << "nothing is fitted: " << r.output;
   EXPECT_FALSE(fs::exists(out));
   fs::remove(dir_ / "shapes" / "jawOpn.obj");
-  r = run("analyze --target-dir " + shapes + " --refine-layer arkit -o " + (dir_ / "never.mien").string());
+  r = testing::runMien("analyze --target-dir " + shapes + " --refine-layer arkit -o " + (dir_ / "never.mien").string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("--refine-layer writes a layer file: give -o OUT.json"), std::string::npos) << r.output;
-  r = run("analyze --target-dir " + shapes + " --refine-layer klingon -o " + out.string());
+  r = testing::runMien("analyze --target-dir " + shapes + " --refine-layer klingon -o " + out.string());
   EXPECT_EQ(r.exitCode, 1);
   EXPECT_NE(r.output.find("--refine-layer klingon: expected facs, arkit, visemes or a layer file (.json)"),
             std::string::npos)

@@ -1,6 +1,6 @@
 #pragma once
 // Runs a shell command line as a user would and collects what it prints (stdout and stderr
-// together) and its exit code: the command-line tests' way of running `mien`.
+// together) and its exit code: the command-line tests' way of running `mien` (runMien).
 
 #include <array>
 #include <cstdio>
@@ -29,5 +29,14 @@ inline RunResult runCommand(const std::string& commandLine)
   const int status = ::pclose(pipe);
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
+
+#ifdef MIEN_EXECUTABLE
+// `mien ARGUMENTS` as a user types it (the test target defines MIEN_EXECUTABLE), with
+// `environment` ("NAME=VALUE ...") before it when given.
+inline RunResult runMien(const std::string& arguments, const std::string& environment = "")
+{
+  return runCommand((environment.empty() ? "" : environment + " ") + std::string(MIEN_EXECUTABLE) + " " + arguments);
+}
+#endif
 
 } // namespace mien::testing

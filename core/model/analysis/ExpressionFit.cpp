@@ -590,11 +590,11 @@ FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variabl
     // On a bound that is not its rest value: the shape asks for more than the bounds allow.
     const auto at = static_cast<Eigen::Index>(j);
     const double value = x[static_cast<size_t>(v.index[j])];
-    const double rest = primitives[v.index[j]].defaultValue;
+    const double restValue = primitives[v.index[j]].defaultValue;
     const double slack = 1e-6 * v.range[at];
     for (const double bound : {v.lo[at], v.hi[at]})
     {
-      if (std::fabs(value - bound) <= slack && std::fabs(bound - rest) > slack)
+      if (std::fabs(value - bound) <= slack && std::fabs(bound - restValue) > slack)
       {
         result.atBound.push_back(primitives[v.index[j]].name);
       }
