@@ -1,8 +1,8 @@
 // The rig transfer's lids at the eyes' corners (transfer/LidSweep): the skin ahead of a closing
 // lid is pushed along so that the lid, at the turn that closes the source's eyes, does not pass
 // through it. The rule on a few vertices worked out by hand; the default head's closing turn is
-// its Blink's; and MediaPipe's face, rigged, closes its eyes with a fifth of the crossings it had
-// (skipped where ../shared/data is absent).
+// its Blink's; and MediaPipe's face, rigged, closes its eyes, and makes every library expression,
+// without crossing itself (skipped where ../shared/data is absent).
 
 #include "model/transfer/LidSweep.h"
 
@@ -77,7 +77,7 @@ TEST(LidSweep, TheDefaultHeadsClosingTurnIsItsBlinks)
   EXPECT_NEAR(closing, doc.library.find("Blink")->values.at("left_eyelid"), 0.5f);
 }
 
-TEST(LidSweep, MediaPipesRiggedFaceClosesItsEyesWithoutTheLidsCrossingTheSkin)
+TEST(LidSweep, MediaPipesRiggedFaceMakesEveryExpressionWithoutCrossingItself)
 {
   const fs::path file = fs::path(MIEN_SHARED_DATA) / "mediapipe" / "canonical_face_model.obj";
   if (!fs::exists(file))
@@ -92,18 +92,10 @@ TEST(LidSweep, MediaPipesRiggedFaceClosesItsEyesWithoutTheLidsCrossingTheSkin)
   rigged.face = transferRig(source.face, target, known->landmarks, transferOptionsFor(*known));
   rigged.library = source.library;
   const IntersectionCheck check = checkIntersections(rigged);
-  // Blink and Wink added 46 and 23 crossing pairs between drawn parts before the skin ahead was
-  // pushed along; 8 and 4 now (where the lids' corners meet the mask's cut-open eyes).
+  // Blink and Wink added 46 and 23 crossing pairs before the skin ahead was pushed along.
   for (const PoseIntersections& pose : check.expressions)
   {
-    if (pose.pose == "Blink")
-    {
-      EXPECT_LE(pose.drawn(), 11u) << pose.pose;
-    }
-    if (pose.pose == "Wink (left)")
-    {
-      EXPECT_LE(pose.drawn(), 5u) << pose.pose;
-    }
+    EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
   }
 }
 

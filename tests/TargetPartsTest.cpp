@@ -451,6 +451,36 @@ TEST(IntersectionCheck, APoseIsJudgedByTheCrossingsItAddsToTheFilesOwn)
   }
 }
 
+TEST(IntersectionCheck, CrossingsOfTrianglesThatCrossInTheFileItselfAreToldApart)
+{
+  // A drawn card through the nose (a file's own interpenetration, like ICT's gums through its
+  // teeth): when a pose moves the nose along it, the triangles it crosses change, and those new
+  // pairs are counted as the file's crossing moved, not as crossings the pose made.
+  Document doc = defaultDocument();
+  TriangleMesh& mesh = doc.face.mesh;
+  const Eigen::Vector3f tip = landmarkPosition(*doc.face.landmarks.find("nose_tip"), mesh.restPositions());
+  Eigen::Matrix3Xf x(3, mesh.vertexCount() + 3);
+  x << mesh.restPositions(), (tip + Eigen::Vector3f(1.3f, -3, -20)), (tip + Eigen::Vector3f(1.3f, 3, -20)),
+    (tip + Eigen::Vector3f(1.3f, 0, 20));
+  Eigen::Matrix3Xi t(3, mesh.triangleCount() + 1);
+  t << mesh.triangles(), Eigen::Vector3i(mesh.vertexCount(), mesh.vertexCount() + 1, mesh.vertexCount() + 2);
+  mesh = TriangleMesh(std::move(x), std::move(t));
+  doc.face.parts.push_back({"Card", {mesh.triangleCount() - 1}, std::nullopt, false, false});
+  const IntersectionCheck check = checkIntersections(doc);
+  ASSERT_FALSE(check.rest.pairs.empty());
+  EXPECT_EQ(check.rest.drawn(), check.rest.pairs.size());
+  bool moved = false;
+  for (const PoseIntersections& pose : check.expressions)
+  {
+    // The default face is clear in every expression: whatever a pose adds is the card's.
+    EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
+    EXPECT_EQ(pose.inFileCrossings, pose.drawn()) << pose.pose;
+    EXPECT_TRUE(pose.freshByParts.empty()) << pose.pose;
+    moved = moved || pose.inFileCrossings > 0;
+  }
+  EXPECT_TRUE(moved) << "some expression moves the nose along the card";
+}
+
 } // namespace
 } // namespace mien::model
 

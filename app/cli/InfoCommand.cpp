@@ -56,15 +56,25 @@ void printSelfIntersections(const model::Document& doc)
   const model::IntersectionCheck check = model::checkIntersections(doc);
   const auto print = [&](const model::PoseIntersections& pose, const char* what) {
     std::cout << "  " << pose.pose << ": " << pose.pairs.size() << (pose.truncated ? "+" : "") << what;
-    if (pose.inHiddenParts > 0)
+    const bool atRest = &pose == &check.rest;
+    const bool split = !atRest && (pose.inHiddenParts > 0 || pose.inFileCrossings > 0);
+    if (split)
+    {
+      std::cout << ": " << pose.fresh() << " crossing what was clear at rest (" << pose.inHiddenParts
+                << " with a hidden part, not drawn; " << pose.inFileCrossings
+                << " where triangles that cross in the file itself move)";
+    }
+    else if (atRest && pose.inHiddenParts > 0)
     {
       std::cout << ", " << pose.drawn() << " between parts that are drawn (" << pose.inHiddenParts
                 << " with a hidden part, not drawn)";
     }
     std::cout << '\n';
-    for (size_t i = 0; i < pose.byParts.size() && i < 6; ++i)
+    // A pose's fresh crossings by part, when it has others; else all of them.
+    const std::vector<model::PartPairCount>& parts = split ? pose.freshByParts : pose.byParts;
+    for (size_t i = 0; i < parts.size() && i < 6; ++i)
     {
-      const model::PartPairCount& c = pose.byParts[i];
+      const model::PartPairCount& c = parts[i];
       std::cout << "    " << c.first << (c.first == c.second ? " within itself" : " x " + c.second) << ": " << c.pairs
                 << '\n';
     }

@@ -97,6 +97,14 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
   check.rest.inHiddenParts = countHidden(check.rest.pairs, hidden);
   check.rest.firstCentres = firstCentres(check.rest.pairs, mesh, mesh.restPositions());
   const std::set<std::pair<int, int>> atRest(check.rest.pairs.begin(), check.rest.pairs.end());
+  std::vector<char> crossesAtRest(static_cast<size_t>(mesh.triangleCount()), 0);
+  for (const auto& [a, b] : check.rest.pairs) // between drawn parts: a lid through a hidden tear film does not count
+  {
+    if (!hidden[static_cast<size_t>(a)] && !hidden[static_cast<size_t>(b)])
+    {
+      crossesAtRest[static_cast<size_t>(a)] = crossesAtRest[static_cast<size_t>(b)] = 1;
+    }
+  }
 
   const PrimitiveSet set = doc.buildPrimitives();
   PoseEvaluator evaluator(doc.face);
@@ -112,6 +120,18 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
                  [&](const std::pair<int, int>& p) { return !atRest.count(p); });
     pose.byParts = countByParts(pose.pairs, partOf);
     pose.inHiddenParts = countHidden(pose.pairs, hidden);
+    // The fresh pairs first, so that the centres point at what the pose made.
+    std::vector<std::pair<int, int>> fresh, others;
+    for (const auto& p : pose.pairs)
+    {
+      const auto x = static_cast<size_t>(p.first), y = static_cast<size_t>(p.second);
+      const bool file = !hidden[x] && !hidden[y] && (crossesAtRest[x] || crossesAtRest[y]);
+      pose.inFileCrossings += file ? 1 : 0;
+      (hidden[x] || hidden[y] || file ? others : fresh).push_back(p);
+    }
+    pose.freshByParts = countByParts(fresh, partOf);
+    pose.pairs = std::move(fresh);
+    pose.pairs.insert(pose.pairs.end(), others.begin(), others.end());
     pose.firstCentres = firstCentres(pose.pairs, mesh, posed.positions);
     check.expressions.push_back(std::move(pose));
   }

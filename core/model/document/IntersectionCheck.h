@@ -33,8 +33,16 @@ struct PoseIntersections
   // Where the first few pairs are in the pose (each pair's first triangle's centre), so a report
   // can point at them without posing the face again.
   std::vector<Eigen::Vector3f> firstCentres;
+  // Of the pairs between drawn parts, those with a triangle that already crosses another at rest:
+  // the file's own interpenetration (ICT's gums through its teeth), moved by the pose. A pose
+  // shifts such parts against each other, and the pairs of triangles that cross change, though
+  // nothing crosses that did not cross before. None at rest, where every pair is the file's.
+  size_t inFileCrossings = 0;
+  std::vector<PartPairCount> freshByParts; // the pairs that are neither hidden nor the file's, by parts
   // The pairs between parts that are drawn (a hidden part's, such as a lash card's, are not seen).
   size_t drawn() const { return pairs.size() - inHiddenParts; }
+  // The pairs between drawn parts whose triangles were both clear at rest: crossings the pose made.
+  size_t fresh() const { return drawn() - inFileCrossings; }
 };
 
 struct IntersectionCheck

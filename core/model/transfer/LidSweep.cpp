@@ -1,5 +1,7 @@
 #include "model/transfer/LidSweep.h"
 
+#include "model/mesh/MeshGraph.h"
+
 #include <Eigen/Geometry>
 
 #include <algorithm>
@@ -143,6 +145,48 @@ int pushSkinAheadOfLid(Face& face, const TagRotation& hinge, float largestDegree
     if (!any)
     {
       break;
+    }
+  }
+  // What was pushed spreads to the skin round it, falling off over a quarter of the eye's size (over half of it: fewer crossings at ICT's Blink,
+  // but the lower lid, pushed that widely, uncovered the eyeball),
+  // so that a pushed vertex does not shear from its neighbours beyond the lid's circles (which
+  // would cross them instead). Only raised, so the lid still covers the eye.
+  if (!raised.empty())
+  {
+    const std::vector<std::vector<int>> neighbours = vertexNeighbours(face.mesh);
+    float eye = 0.0f;
+    for (const Polar& p : skin)
+    {
+      eye = std::max(eye, p.radius);
+    }
+    const float slope = 1.0f / (0.25f * eye);
+    std::vector<int> front;
+    for (const auto& [v, flag] : raised)
+    {
+      (void)flag;
+      front.push_back(v);
+    }
+    while (!front.empty())
+    {
+      std::vector<int> next;
+      for (const int v : front)
+      {
+        for (const int n : neighbours[static_cast<size_t>(v)])
+        {
+          if (skinVertices[static_cast<size_t>(n)] == 0)
+          {
+            continue;
+          }
+          const float need = weightOf(v) - slope * (x.col(n) - x.col(v)).norm();
+          if (need > weightOf(n) + tolerance)
+          {
+            weight[n] = need;
+            raised[n] = 1;
+            next.push_back(n);
+          }
+        }
+      }
+      front = std::move(next);
     }
   }
   // The tag's weights, and the vertices it gained, after its own.

@@ -11,7 +11,9 @@
 //
 //     (w_v − w_u) · B ≤ Δ,   so   w_u ≥ w_v − Δ / B
 //
-// raised until nothing changes (u pushes the skin ahead of it in turn). Weights are only raised,
+// raised until nothing changes (u pushes the skin ahead of it in turn); what was raised then
+// spreads to the skin round it, falling off over a quarter of the eye's size, so that a pushed vertex
+// does not shear from its neighbours beyond the lid's circles. Weights are only raised,
 // so the lid still reaches as far and covers the eye; holding the lid back instead leaves the
 // eyeball showing at the corners. Raises within 0.01 are left out: carried onto itself, a face's
 // own lids come back as they were (the default head's pass by at most 0.006).
