@@ -75,6 +75,7 @@ add_library(mien_model STATIC
   generator/HeadShape.cpp
   generator/MouthParts.cpp
   generator/MouthSeam.cpp
+  generator/SkinTone.cpp
 )
 add_library(mien::model ALIAS mien_model)
 set_source_files_properties(base/Version.cpp PROPERTIES COMPILE_DEFINITIONS "MIEN_VERSION=\"${PROJECT_VERSION}\"")

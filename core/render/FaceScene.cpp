@@ -258,6 +258,11 @@ bool FaceScene::skinMaterialInUse() const
   return impl_->skinMapper->skinShaderInUse();
 }
 
+bool FaceScene::skinGrainInUse() const
+{
+  return impl_->skinMapper->skinGrainInUse();
+}
+
 const std::vector<std::string>& FaceScene::warnings() const
 {
   return impl_->warnings;

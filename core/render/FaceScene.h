@@ -96,6 +96,8 @@ public:
   // false before the first render and in the unlit modes. VTK's shader text is matched, so a VTK
   // that writes it differently falls back to its own lighting; the render tests check this.
   bool skinMaterialInUse() const;
+  // Whether that material had its grain (the sheen broken up over the rest surface).
+  bool skinGrainInUse() const;
   // What the scene could not show as the face asks (a texture that is missing or unreadable).
   const std::vector<std::string>& warnings() const;
 

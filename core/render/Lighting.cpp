@@ -62,9 +62,9 @@ std::vector<KitLight> threePointKit(LightPreset preset)
   // The key is warm and from the upper left, the fill cool, low and from the other side, the
   // rim behind the head and above it, so the silhouette catches a bright edge; no headlight,
   // which lights every surface facing the viewer alike and flattens the forms.
-  KitLight key{"key", 32, -42, 1.1, {1.0, 0.98, 0.95}};
-  KitLight fill{"fill", 5, 60, 0.32, {0.85, 0.90, 1.0}};
-  KitLight rim{"rim", 35, 155, 0.7, {0.95, 0.97, 1.0}};
+  KitLight key{"key", 32, -40, 1.2, {1.0, 0.98, 0.95}};
+  KitLight fill{"fill", 5, 58, 0.28, {0.82, 0.89, 1.0}};
+  KitLight rim{"rim", 30, 150, 0.9, {0.95, 0.97, 1.0}};
   switch (preset)
   {
     case LightPreset::studio: break;

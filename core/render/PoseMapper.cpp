@@ -7,6 +7,8 @@
 #include <vtkHardwareSelector.h>
 #include <vtkMath.h>
 #include <vtkObjectFactory.h>
+#include <vtkOpenGLRenderWindow.h>
+#include <vtkOpenGLShaderCache.h>
 #include <vtkOpenGLVertexBufferObject.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -18,6 +20,8 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <iomanip>
+#include <locale>
 #include <regex>
 #include <sstream>
 
@@ -138,7 +142,52 @@ void PoseMapper::setSkinShading(bool on)
   }
 }
 
-std::string PoseMapper::skinLightingCode(int lights)
+void PoseMapper::setSkinGrain(const std::string& restArray, float frequency)
+{
+  if (restArray == grainArray_ && frequency == grainFrequency_)
+  {
+    return;
+  }
+  if (!grainArray_.empty())
+  {
+    RemoveVertexAttributeMapping("skinRestMC");
+  }
+  grainArray_ = restArray;
+  grainFrequency_ = frequency;
+  if (!grainArray_.empty())
+  {
+    MapDataArrayToVertexAttribute("skinRestMC", grainArray_.c_str(), vtkDataObject::FIELD_ASSOCIATION_POINTS, -1);
+  }
+  Modified();
+}
+
+namespace
+{
+
+// Smooth value noise in [0, 1] on a hashed lattice (a hash without sines: the same on every
+// card), trilinear with smoothstep weights.
+constexpr const char* grainFunctions = R"(
+float skinHash(vec3 p)
+{
+  p = fract(p * 0.1031);
+  p += dot(p, p.zyx + 31.32);
+  return fract((p.x + p.y) * p.z);
+}
+float skinNoise(vec3 p)
+{
+  vec3 i = floor(p);
+  vec3 f = fract(p);
+  f = f * f * (3.0 - 2.0 * f);
+  return mix(mix(mix(skinHash(i), skinHash(i + vec3(1.0, 0.0, 0.0)), f.x),
+                 mix(skinHash(i + vec3(0.0, 1.0, 0.0)), skinHash(i + vec3(1.0, 1.0, 0.0)), f.x), f.y),
+             mix(mix(skinHash(i + vec3(0.0, 0.0, 1.0)), skinHash(i + vec3(1.0, 0.0, 1.0)), f.x),
+                 mix(skinHash(i + vec3(0.0, 1.0, 1.0)), skinHash(i + vec3(1.0, 1.0, 1.0)), f.x), f.y), f.z);
+}
+)";
+
+} // namespace
+
+std::string PoseMapper::skinLightingCode(int lights, bool grain)
 {
   std::ostringstream code;
   code << "  vec3 skinN = normalize(normalVCVSOutput);\n"
@@ -157,20 +206,31 @@ std::string PoseMapper::skinLightingCode(int lights)
   {
     // One pow per light: the sharper lobe is the broad one to the sixth, and Schlick's fifth
     // power is multiplied out (llvmpipe shades every pixel on the processor).
-    code << "  skinL = -lightDirectionVC" << i << ";\n"
-         << "  skinNdL = dot(skinN, skinL);\n"
-            "  diffuse += max(vec3(0.0), (vec3(skinNdL) + skinWrap) / (vec3(1.0) + skinWrap)) * lightColor"
-         << i << ";\n"
-         << "  skinH = normalize(skinL + skinV);\n"
-            "  skinNdH = pow(max(0.0, dot(skinN, skinH)), specularPower);\n"
-            "  skinFresnel = 1.0 - max(0.0, dot(skinV, skinH));\n"
-            "  skinFresnel = 0.4 + 0.6 * skinFresnel * skinFresnel * skinFresnel * skinFresnel * skinFresnel;\n"
-            "  skinSharp = skinNdH * skinNdH * skinNdH;\n"
-            "  specular += smoothstep(0.0, 0.25, skinNdL) * skinFresnel * (skinNdH + 0.5 * skinSharp * skinSharp) * "
-            "lightColor"
-         << i << ";\n";
+    code
+      << "  skinL = -lightDirectionVC" << i << ";\n"
+      << "  skinNdL = dot(skinN, skinL);\n"
+         "  diffuse += max(vec3(0.0), (vec3(skinNdL) + skinWrap) / (vec3(1.0) + skinWrap)) * lightColor"
+      << i << ";\n"
+      << "  skinH = normalize(skinL + skinV);\n"
+         "  skinNdH = pow(max(0.0, dot(skinN, skinH)), specularPower);\n"
+         "  skinFresnel = 1.0 - max(0.0, dot(skinV, skinH));\n"
+         "  skinFresnel = 0.25 + 0.75 * skinFresnel * skinFresnel * skinFresnel * skinFresnel * skinFresnel;\n"
+         "  skinSharp = skinNdH * skinNdH * skinNdH;\n"
+         "  specular += smoothstep(0.0, 0.25, skinNdL) * skinFresnel * (0.6 * skinNdH + 0.8 * skinSharp * skinSharp) * "
+         "lightColor"
+      << i << ";\n";
+  }
+  if (grain)
+  {
+    // Two octaves: patches of sheen a few cells across and a finer tooth over them.
+    code << "  float skinGrain = skinNoise(skinRestVSOutput * skinGrainFrequency);\n"
+            "  float skinTooth = skinNoise(skinRestVSOutput * (2.9 * skinGrainFrequency) + vec3(17.0));\n"
+            "  specular *= mix(0.35, 1.45, skinGrain) * mix(0.7, 1.15, skinTooth);\n";
   }
   code << "  vec3 skinAmbient = ambientColor * (0.85 + 0.2 * skinN.y);\n"
+          // Light bounced up from the body (a warm reflector below the frame) into what faces
+          // down, so the nose's and the chin's undersides are shade, not holes.
+          "  diffuse += vec3(0.16, 0.12, 0.10) * max(0.0, -skinN.y) * max(0.0, skinN.z + 0.3);\n"
           "  diffuse = diffuse * diffuseColor;\n"
           "  specular = specular * specularColor;\n"
           "  gl_FragData[0] = vec4(skinAmbient + diffuse + specular, opacity);\n";
@@ -186,7 +246,8 @@ void PoseMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shader
 {
   vtkOpenGLPolyDataMapper::ReplaceShaderLight(shaders, renderer, actor);
   skinShaderInUse_ = false;
-  if (!skinShading_)
+  skinGrainInUse_ = false;
+  if (!skinShading_ || skinShaderFailed_)
   {
     return;
   }
@@ -205,9 +266,62 @@ void PoseMapper::ReplaceShaderLight(std::map<vtkShader::Type, vtkShader*> shader
   {
     lights = std::max(lights, std::stoi((*it)[1].str()) + 1);
   }
-  source.replace(begin, end + last.size() - begin, skinLightingCode(lights));
+  // The rest position reaches the fragments straight from the vertex shader: not through a
+  // geometry shader (VTK writes one for some line and point styles).
+  const bool geometryShader = shaders.count(vtkShader::Geometry) != 0 && shaders[vtkShader::Geometry] &&
+                              !shaders[vtkShader::Geometry]->GetSource().empty();
+  const bool grain = !grainArray_.empty() && grainFrequency_ > 0 && !geometryShader && GetInput() &&
+                     GetInput()->GetPointData()->GetArray(grainArray_.c_str()) != nullptr;
+  source.replace(begin, end + last.size() - begin, skinLightingCode(lights, grain));
+  if (grain)
+  {
+    // The rest position goes from the vertex shader to the fragments as it is, declared before
+    // main and copied at its start.
+    std::string vertex = shaders[vtkShader::Vertex]->GetSource();
+    const size_t vertexMain = vertex.find("void main()");
+    const size_t fragmentMain = source.find("void main()");
+    const size_t vertexBody = vertexMain == std::string::npos ? std::string::npos : vertex.find('{', vertexMain);
+    if (vertexBody != std::string::npos && fragmentMain != std::string::npos)
+    {
+      vertex.insert(vertexBody + 1, "\n  skinRestVSOutput = skinRestMC;\n");
+      vertex.insert(vertexMain, "in vec3 skinRestMC;\nout vec3 skinRestVSOutput;\n");
+      shaders[vtkShader::Vertex]->SetSource(vertex);
+      std::ostringstream declarations;
+      declarations.imbue(std::locale::classic());
+      declarations << std::fixed << std::setprecision(6);
+      declarations << "in vec3 skinRestVSOutput;\nconst float skinGrainFrequency = " << grainFrequency_ << ";\n"
+                   << grainFunctions;
+      source.insert(fragmentMain, declarations.str());
+      skinGrainInUse_ = true;
+    }
+    else
+    {
+      source = shaders[vtkShader::Fragment]->GetSource(); // no grain where main is not found
+      source.replace(begin, end + last.size() - begin, skinLightingCode(lights, false));
+    }
+  }
   shaders[vtkShader::Fragment]->SetSource(source);
   skinShaderInUse_ = true;
+}
+
+// The shaders as VTK builds them, with the skin material; then tried at once through the window's
+// shader cache (which keeps the program for the draw). VTK 9.1 does not survive a program that
+// fails to build at the draw, so one that fails here is built again without the material.
+void PoseMapper::BuildShaders(std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* renderer, vtkActor* actor)
+{
+  vtkOpenGLPolyDataMapper::BuildShaders(shaders, renderer, actor);
+  auto* window = renderer ? vtkOpenGLRenderWindow::SafeDownCast(renderer->GetRenderWindow()) : nullptr;
+  if (!skinShaderInUse_ || !window)
+  {
+    return;
+  }
+  if (window->GetShaderCache()->ReadyShaderProgram(shaders, nullptr) == nullptr)
+  {
+    skinShaderFailed_ = true; // its compiler's message has gone to VTK's message sink
+    skinShaderInUse_ = false;
+    skinGrainInUse_ = false;
+    vtkOpenGLPolyDataMapper::BuildShaders(shaders, renderer, actor);
+  }
 }
 
 void PoseMapper::ReleaseGraphicsResources(vtkWindow* window)

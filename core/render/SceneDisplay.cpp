@@ -60,11 +60,18 @@ void FaceScene::Impl::buildSkin()
   p->SetColor(skinColour[0], skinColour[1], skinColour[2]);
   // The skin material (PoseMapper::setSkinShading): a dim, broad sheen, not a plastic highlight.
   skinMapper->setSkinShading(true);
+  // Its grain over the rest surface: patches of sheen about 1/130 of the face's size (3 mm on
+  // the default head), fixed to the skin as it moves.
+  auto rest = Ptr<vtkFloatArray>::Take(detail::floatArray("SkinRest", 3, face.mesh.vertexCount()));
+  std::copy(face.mesh.restPositions().data(), face.mesh.restPositions().data() + face.mesh.restPositions().size(),
+            rest->GetPointer(0));
+  skin.polyData->GetPointData()->AddArray(rest);
+  skinMapper->setSkinGrain("SkinRest", static_cast<float>(130.0 / size));
   p->SetSpecular(0.3);
   p->SetSpecularPower(12);
   p->SetSpecularColor(1.0, 0.97, 0.94);
   p->SetDiffuse(0.88);
-  p->SetAmbient(0.12);
+  p->SetAmbient(0.09);
   // The inside of the head, seen through an open mouth, reads as the mouth's dark interior: the
   // skin's back faces are drawn in a dark red, after lighting and texture, in the skin's own
   // pass (a second actor culling front faces uploaded and processed every vertex again).

@@ -1,4 +1,4 @@
-// The default look: the skin material in the skin's shader, the three-point lights, the normals
+// The default look: the skin material in the skin's shader (and its grain), the three-point lights, the normals
 // display's sampling and the see-through wireframe.
 
 #include "model/generator/DefaultFace.h"
@@ -10,14 +10,22 @@
 #include "render/OffscreenRenderer.h"
 #include "render/PoseMapper.h"
 
+#include <vtkActor.h>
+#include <vtkFloatArray.h>
 #include <vtkLight.h>
 #include <vtkLightCollection.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkProperty.h>
 #include <vtkRenderer.h>
+#include <vtkSphereSource.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numeric>
 #include <set>
 
@@ -38,7 +46,8 @@ protected:
   }
 
   // The default face at rest in `display`, rendered at 200x200 from the front.
-  RgbImage render(const DisplaySettings& display, bool* material = nullptr, int* normals = nullptr)
+  RgbImage render(const DisplaySettings& display, bool* material = nullptr, int* normals = nullptr,
+                  bool* grain = nullptr)
   {
     OffscreenRenderer renderer(200, 200);
     FaceScene scene(document_.face);
@@ -55,6 +64,10 @@ protected:
     {
       *normals = scene.normalsShown();
     }
+    if (grain)
+    {
+      *grain = scene.skinGrainInUse();
+    }
     return image;
   }
 
@@ -70,12 +83,20 @@ double meanBrightness(const RgbImage& image)
 
 TEST_F(SkinLook, TheLitModesShadeTheSkinWithTheSkinMaterialAndTheUnlitOnesDoNot)
 {
+  {
+    bool material = false;
+    bool grain = false;
+    render({.subdivision = 1, .hiddenParts = {}}, &material, nullptr, &grain);
+    EXPECT_TRUE(material && grain) << "subdivided: the rest positions go through the subdivision";
+  }
   for (DisplayMode mode : {DisplayMode::Smooth, DisplayMode::Flat, DisplayMode::Wireframe})
   {
     bool material = false;
-    render({.mode = mode, .hiddenParts = {}}, &material);
+    bool grain = false;
+    render({.mode = mode, .hiddenParts = {}}, &material, nullptr, &grain);
     EXPECT_TRUE(material) << displayModeName(mode)
                           << ": VTK's lighting code was not found, so the skin is lit as plastic";
+    EXPECT_TRUE(grain) << displayModeName(mode) << ": the sheen has no grain";
   }
   for (DisplayMode mode : {DisplayMode::Comic, DisplayMode::WireframeXray})
   {
@@ -136,6 +157,119 @@ TEST(SkinMaterial, WrapsRedFurthestAndDeclaresEveryLight)
   }
   EXPECT_EQ(code.find("lightDirectionVC3"), std::string::npos);
   EXPECT_NE(code.find("gl_FragData[0]"), std::string::npos);
+}
+
+// How much the well-lit pixels' green differs from the mean of their neighbours two pixels away:
+// small on a smooth shading (its curvature, rounding), more where the sheen is broken up.
+double grainOf(const RgbImage& image)
+{
+  const auto green = [&](int x, int y) {
+    return static_cast<double>(image.pixels[3 * (static_cast<size_t>(y) * image.width + x) + 1]);
+  };
+  double sum = 0;
+  int count = 0;
+  for (int y = 2; y + 2 < image.height; ++y)
+  {
+    for (int x = 2; x + 2 < image.width; ++x)
+    {
+      // Only lit skin inside the outline: not the shade, nor the background (bluish grey; the
+      // skin is not), nor the outline's edge.
+      const auto lit = [&](int px, int py) {
+        const size_t i = 3 * (static_cast<size_t>(py) * image.width + px);
+        return image.pixels[i + 1] >= 140 && image.pixels[i] > image.pixels[i + 2] + 15;
+      };
+      if (!lit(x, y) || !lit(x - 2, y) || !lit(x + 2, y) || !lit(x, y - 2) || !lit(x, y + 2))
+      {
+        continue;
+      }
+      sum += std::fabs(green(x, y) - 0.25 * (green(x - 2, y) + green(x + 2, y) + green(x, y - 2) + green(x, y + 2)));
+      ++count;
+    }
+  }
+  return count > 0 ? sum / count : 0.0;
+}
+
+// The skin material's grain breaks up its sheen: a lit sphere in the skin's colour with the grain
+// varies from pixel to pixel about twice as much as without it (a smooth Blinn lobe), and the
+// grain is only in the shader while its array is in the input.
+TEST(SkinMaterial, TheGrainBreaksUpTheSheen)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetRadius(100);
+  source->SetThetaResolution(160);
+  source->SetPhiResolution(160);
+  source->Update();
+  vtkPolyData* sphere = source->GetOutput();
+  vtkNew<vtkFloatArray> rest;
+  rest->SetName("SkinRest");
+  rest->SetNumberOfComponents(3);
+  rest->SetNumberOfTuples(sphere->GetNumberOfPoints());
+  for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i)
+  {
+    rest->SetTuple(i, sphere->GetPoint(i));
+  }
+  sphere->GetPointData()->AddArray(rest);
+  const auto shade = [&](const std::string& array, bool* inUse) {
+    OffscreenRenderer renderer(240, 240);
+    vtkNew<PoseMapper> mapper;
+    mapper->SetInputData(sphere);
+    mapper->setSkinShading(true);
+    mapper->setSkinGrain(array, 0.35f);
+    vtkNew<vtkActor> actor;
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.85, 0.69, 0.60);
+    actor->GetProperty()->SetSpecular(0.3);
+    actor->GetProperty()->SetSpecularPower(12);
+    renderer.renderer()->AddActor(actor);
+    renderer.renderer()->ResetCamera();
+    RgbImage image = renderer.grab();
+    *inUse = mapper->skinGrainInUse();
+    EXPECT_TRUE(mapper->skinShaderInUse());
+    return image;
+  };
+  bool grainy = false;
+  bool smooth = true;
+  const double with = grainOf(shade("SkinRest", &grainy));
+  const double without = grainOf(shade("", &smooth));
+  EXPECT_TRUE(grainy);
+  EXPECT_FALSE(smooth);
+  bool missing = true;
+  shade("NoSuchArray", &missing);
+  EXPECT_FALSE(missing) << "no grain without its array";
+  EXPECT_GT(with, 1.6 * without + 0.1) << "with the grain " << with << ", without " << without;
+}
+
+// A skin shader that does not build (here: a grain frequency written as "inf") leaves the mapper
+// on VTK's own lighting: the sphere is still drawn, lit.
+TEST(SkinMaterial, AShaderThatDoesNotBuildFallsBackToVtksLighting)
+{
+  vtkNew<vtkSphereSource> source;
+  source->SetRadius(100);
+  source->Update();
+  vtkPolyData* sphere = source->GetOutput();
+  vtkNew<vtkFloatArray> rest;
+  rest->DeepCopy(sphere->GetPoints()->GetData());
+  rest->SetName("SkinRest");
+  sphere->GetPointData()->AddArray(rest);
+  OffscreenRenderer renderer(120, 120);
+  vtkNew<PoseMapper> mapper;
+  mapper->SetInputData(sphere);
+  mapper->setSkinShading(true);
+  mapper->setSkinGrain("SkinRest", std::numeric_limits<float>::infinity());
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.69, 0.60);
+  renderer.renderer()->AddActor(actor);
+  renderer.renderer()->ResetCamera();
+  const RgbImage image = renderer.grab();
+  EXPECT_TRUE(mapper->skinShaderFailed());
+  EXPECT_FALSE(mapper->skinShaderInUse());
+  size_t skin = 0;
+  for (size_t i = 0; i + 2 < image.pixels.size(); i += 3)
+  {
+    skin += image.pixels[i] > image.pixels[i + 2] + 30 && image.pixels[i] > 120 ? 1 : 0;
+  }
+  EXPECT_GT(skin, 2000u) << "the sphere is drawn";
 }
 
 TEST(Lights, TheDefaultIsAKeyAFillAndARimWithNoHeadlight)

@@ -1,5 +1,6 @@
 // The generated head's rig: tags, pivots, eyeballs, skin colours and muscles (see HeadRig.h).
 #include "model/generator/HeadRig.h"
+#include "model/generator/SkinTone.h"
 
 #include <algorithm>
 #include <array>
@@ -150,6 +151,7 @@ void colourSkin(const HeadBuilder& h, Face& face)
       const float lip = lipFade * std::max(gauss(ax, 60.0f, u.y() - (h.mouthY_ + 3.5f), 3.2f),
                                            gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
       c = mix(c, lips, smoothstep(0.08f, 0.7f, lip) * (0.95f + 0.1f * fine));
+      c = toneSkin(h, u, c); // round the eyes, nostrils, beard shadow (SkinTone.h)
       const float browY = 15.0f + 4.0f * gauss(ax - 26.0f, 14.0f, 0.0f, 1.0f);
       const float brow =
         smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) * smoothstep(10.0f, 16.0f, ax);
@@ -445,6 +447,7 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
   placeEyes(h, p, eyes, face);
   face.rig.neckPivot = Eigen::Vector3f(0, -150.0f, -10.0f) * k;
   colourSkin(h, face);
+  shadeFolds(h, face); // SkinTone.h
   placeMuscles(h, p, face);
   placeFacsMuscles(h, p, face);
   placeSphincters(h, p, eyes, face);
