@@ -230,7 +230,7 @@ std::string PoseMapper::skinLightingCode(int lights, bool grain)
   code << "  vec3 skinAmbient = ambientColor * (0.85 + 0.2 * skinN.y);\n"
           // Light bounced up from the body (a warm reflector below the frame) into what faces
           // down, so the nose's and the chin's undersides are shade, not holes.
-          "  diffuse += vec3(0.16, 0.12, 0.10) * max(0.0, -skinN.y) * max(0.0, skinN.z + 0.3);\n"
+          "  diffuse += vec3(0.24, 0.18, 0.15) * max(0.0, -skinN.y) * max(0.0, skinN.z + 0.3);\n"
           "  diffuse = diffuse * diffuseColor;\n"
           "  specular = specular * specularColor;\n"
           "  gl_FragData[0] = vec4(skinAmbient + diffuse + specular, opacity);\n";

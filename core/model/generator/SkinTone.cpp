@@ -29,9 +29,9 @@ Eigen::Vector3f toneSkin(const HeadBuilder& h, const Eigen::Vector3f& u, const E
   const float under = gauss(ax - h.eyeX_, 13.0f * p.eyeSize, y + 9.0f * p.eyeSize, 5.0f * p.eyeSize);
   tint(Eigen::Vector3f(0.88f, 0.84f, 0.90f), 0.9f * under * front);
   const float lid = gauss(ax - h.eyeX_, 11.0f * p.eyeSize, y - 6.0f * p.eyeSize, 3.5f * p.eyeSize);
-  tint(Eigen::Vector3f(0.97f, 0.90f, 0.90f), 0.8f * lid * front);
+  tint(Eigen::Vector3f(0.97f, 0.92f, 0.92f), 0.7f * lid * front);
   const float inner = gauss(ax - (h.eyeX_ - h.eyeHalfWidth_ - 2.0f), 4.0f, y + 1.0f, 4.0f);
-  tint(Eigen::Vector3f(0.98f, 0.84f, 0.84f), 0.8f * inner * front);
+  tint(Eigen::Vector3f(0.98f, 0.90f, 0.90f), 0.6f * inner * front);
   // The nose tip a touch warmer than the flush round it.
   const float L = p.noseLength;
   const float W = p.noseWidth;
