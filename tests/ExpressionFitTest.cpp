@@ -131,7 +131,9 @@ TEST(ExpressionFit, AShapeTheRigCannotMakeExplainsLittleAndStaysCalm)
   const Face& face = smallFace().face;
   FitTarget target;
   target.positions = face.mesh.restPositions();
-  const float size = sizeOf(face);
+  // The puff's size from the face's (6.4 times the eyes' spacing: the head's diagonal before it
+  // had a bust, which made the bounding box no measure of a cheek).
+  const float size = 6.4f * (face.rig.leftEyeCentre - face.rig.rightEyeCentre).norm();
   const Eigen::Vector3f left = face.rig.leftEyeCentre + Eigen::Vector3f(0.02f, -0.12f, 0.0f) * size;
   for (const Eigen::Vector3f& cheek : {left, Eigen::Vector3f(-left.x(), left.y(), left.z())})
   {

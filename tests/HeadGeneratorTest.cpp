@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -146,9 +147,10 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.nonManifoldEdges, 0);
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
-    // The teeth, gums, tongue, collar and ears are closed; the mouth's lining is open towards the lips.
+    // The teeth, gums, tongue and ears are closed; the mouth's lining is open towards the lips, the
+    // hair at the hairline.
     for (const auto& [name, loops] : {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0},
-                                      std::pair{"mouth", 1}, std::pair{"collar", 0}, std::pair{"ears", 0}})
+                                      std::pair{"mouth", 1}, std::pair{"ears", 0}, std::pair{"hair", 1}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -330,7 +332,7 @@ std::vector<int> partVertices(const Face& face, const std::string& name)
   return {vertices.begin(), vertices.end()};
 }
 
-// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the collar and ears after them), behind
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the ears and the hair after them), behind
 // the lips at rest, seen
 // through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
 // rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
@@ -340,7 +342,7 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
   ASSERT_EQ(face.parts.size(), 7u);
-  const std::array<const char*, 7> names{"skin", "teeth", "gums", "tongue", "mouth", "collar", "ears"};
+  const std::array<const char*, 7> names{"skin", "teeth", "gums", "tongue", "mouth", "ears", "hair"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
@@ -504,17 +506,35 @@ TEST(HeadGenerator, NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
        {HeadParameters{}, HeadParameters{.faceWidth = 1.1f, .jawWidth = 1.1f},
         HeadParameters{.noseLength = 1.2f, .lipFullness = 1.3f, .eyeSize = 1.1f}, HeadParameters{.triangles = 200000}})
   {
+    SCOPED_TRACE(testing::Message() << parameters.triangles << " triangles, face width " << parameters.faceWidth
+                                    << ", nose length " << parameters.noseLength);
     const Document doc = defaultDocument(parameters);
     const PrimitiveSet set = doc.buildPrimitives();
     PoseEvaluator evaluator(doc.face);
     PosedFace posed;
-    EXPECT_TRUE(selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles()).empty());
+    // Which part a triangle is in, for the message.
+    const auto partOf = [&](int t) {
+      for (const MeshPart& part : doc.face.parts)
+      {
+        if (std::binary_search(part.triangles.begin(), part.triangles.end(), t))
+        {
+          return part.name;
+        }
+      }
+      return std::string("?");
+    };
+    const auto rest = selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles());
+    EXPECT_TRUE(rest.empty())
+      << "rest: " << rest.size() << " pairs, first in " << partOf(rest.front().first) << " and "
+      << partOf(rest.front().second) << " at "
+      << doc.face.mesh.restPositions().col(doc.face.mesh.triangles()(0, rest.front().first)).transpose();
     for (const Expression& e : doc.library.expressions())
     {
       evaluator.evaluate(toValues(e, set), posed);
       const auto found = selfIntersections(posed.positions, doc.face.mesh.triangles());
       EXPECT_TRUE(found.empty()) << e.name << ": " << found.size() << " pairs, first triangles " << found.front().first
-                                 << " and " << found.front().second;
+                                 << " (" << partOf(found.front().first) << ") and " << found.front().second << " ("
+                                 << partOf(found.front().second) << ")";
     }
   }
 }

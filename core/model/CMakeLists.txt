@@ -62,9 +62,9 @@ add_library(mien_model STATIC
   formats/ProjectFile.cpp
   formats/ProjectReader.cpp
   formats/ProjectWriter.cpp
-  generator/Collar.cpp
   generator/DefaultFace.cpp
   generator/Ears.cpp
+  generator/Hair.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/KnownTopologies.cpp
   generator/EyeCut.cpp

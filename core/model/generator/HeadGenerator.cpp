@@ -1,12 +1,12 @@
 // generateHead: the steps in order. The shape (HeadShape) is sampled on a grid (HeadGrid), the
 // mouth seam doubled (MouthSeam), the eye openings cut and fitted to the eyes (EyeCut), the grid
-// triangulated and compacted into the skin, the inside of the mouth, a collar and the ears added after it (MouthParts, Collar, Ears),
+// triangulated and compacted into the skin, the inside of the mouth, the ears and the hair added after it (MouthParts, Ears, Hair),
 // and the rig placed on it (HeadRig).
 #include "model/generator/HeadGenerator.h"
 
-#include "model/generator/Collar.h"
 #include "model/generator/Ears.h"
 #include "model/generator/EyeCut.h"
+#include "model/generator/Hair.h"
 #include "model/generator/HeadGrid.h"
 #include "model/generator/HeadLandmarks.h"
 #include "model/generator/HeadRig.h"
@@ -137,8 +137,8 @@ Face generateHead(const HeadParameters& parameters)
   std::vector<int> remap;
   const int skinTriangles = static_cast<int>(tris.size() / 3);
   std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
-  parts.push_back(collar(h, parameters.triangles));
   parts.push_back(ears(h, parameters.triangles));
+  parts.push_back(hair(h, parameters.triangles));
   face.mesh = compactMesh(points, parameters.size, tris, remap, parts);
   int skinVertices = face.mesh.vertexCount();
   for (const PartGeometry& part : parts)

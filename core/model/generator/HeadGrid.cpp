@@ -12,38 +12,44 @@ namespace mien::model::detail
 namespace
 {
 
-// The rows' heights, crown to neck; `mouthRow` is the one put exactly on the mouth line.
+// The rows' heights, crown to the bust's cut; `mouthRow` is the one put exactly on the mouth
+// line. `rows` rows are spread over the head down to y = -200 (where the neck used to be cut) and
+// as many more as the bust below the neck takes at the same spacing, so the head's own rows are
+// where they were before the bust.
 std::vector<float> rowHeights(const HeadBuilder& h, int rows, int& mouthRow)
 {
   // Heights: the crown's rows are spaced along its arc, the rest evenly; one row lies exactly on
   // the mouth line (the seam).
   std::vector<float> ys;
-  const float crownArc = 74.0f * pi / 2;
   const float lower = 40.0f - sections.back().y;
-  // Rows are spread by a density that is higher over the face (brow to chin) than elsewhere.
-  const auto heightAt = [&](float s) {
-    return s < crownArc ? 40.0f + 74.0f * std::cos(s / 74.0f) : 40.0f - (s - crownArc);
-  };
-  const auto density = [&](float s) {
-    const float y = heightAt(s);
-    return 1.0f + 1.6f * smoothstep(45.0f, 25.0f, y) * smoothstep(-135.0f, -115.0f, y);
+  // Rows are spread by a density that is higher over the face (brow to chin) than elsewhere, and
+  // on the trapezius's slope to the shoulders, which falls little per row's height.
+  const auto density = [&](float s, bool bust) {
+    const float y = heightAtArc(s);
+    return 1.0f + 1.6f * smoothstep(45.0f, 25.0f, y) * smoothstep(-135.0f, -115.0f, y) +
+           (bust ? 1.4f * smoothstep(-160.0f, -175.0f, y) : 0.0f);
   };
   std::vector<float> cumulative{0.0f};
   constexpr int samples = 4000;
   const float ds = (crownArc + lower) / samples;
+  float head = 0.0f; // the old layout's total, to y = -200 without the bust's density
   for (int i = 0; i < samples; ++i)
   {
-    cumulative.push_back(cumulative.back() + density((static_cast<float>(i) + 0.5f) * ds) * ds);
+    const float s = (static_cast<float>(i) + 0.5f) * ds;
+    cumulative.push_back(cumulative.back() + density(s, true) * ds);
+    head += heightAtArc(s) >= -200.0f ? density(s, false) * ds : 0.0f;
   }
-  for (int r = 1; r <= rows; ++r)
+  const float spacing = head / static_cast<float>(rows + 1);
+  for (int r = 1; static_cast<float>(r) * spacing < cumulative.back() - 0.5f * spacing; ++r)
   {
-    const float target = cumulative.back() * static_cast<float>(r) / static_cast<float>(rows + 1);
+    const float target = spacing * static_cast<float>(r);
     const size_t i =
       static_cast<size_t>(std::lower_bound(cumulative.begin(), cumulative.end(), target) - cumulative.begin());
     const float s0 = static_cast<float>(i - 1) * ds;
     const float f = (target - cumulative[i - 1]) / std::max(1e-6f, cumulative[i] - cumulative[i - 1]);
-    ys.push_back(heightAt(s0 + f * ds));
+    ys.push_back(heightAtArc(s0 + f * ds));
   }
+  rows = static_cast<int>(ys.size());
   mouthRow = 0;
   for (int r = 0; r < rows; ++r)
   {
@@ -65,9 +71,10 @@ HeadGrid headGrid(const HeadBuilder& h, int triangles, std::vector<Eigen::Vector
   const int budget = std::max(500, triangles);
   grid.rows = std::max(12, static_cast<int>(std::sqrt(budget / 2.0 * 0.66)));
   grid.columns = std::max(16, budget / (2 * grid.rows));
+  const std::vector<float> ys = rowHeights(h, grid.rows, grid.mouthRow);
+  grid.rows = static_cast<int>(ys.size());
   const int rows = grid.rows;
   const int columns = grid.columns;
-  const std::vector<float> ys = rowHeights(h, rows, grid.mouthRow);
   // Grid vertices are numbered tile by tile, so that the pose evaluator streams through them.
   grid.index = tiledGridNumbering(rows, columns, 16, 1);
   points.resize(static_cast<size_t>(1 + rows * columns));

@@ -155,11 +155,10 @@ void colourSkin(const HeadBuilder& h, Face& face)
         smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) * smoothstep(10.0f, 16.0f, ax);
       c = mix(c, brows, 0.85f * brow);
     }
-    // Hair: above a hairline that is high at the forehead and drops towards the nape.
-    const float theta = std::atan2(u.x(), u.z());
-    const float hairline =
-      62.0f - 90.0f * (1.0f - std::cos(theta)) / 2.0f - 20.0f * std::pow(std::fabs(std::sin(theta)), 3.0f);
-    c = mix(c, hair * (1.0f + 0.08f * fine), smoothstep(hairline - 6.0f, hairline + 5.0f, u.y()));
+    // The scalp under the hair (its own part, Hair.cpp): dark from just above the hairline, hidden
+    // under the hair's sheet, so no skin shows through where the sheet thins at the hairline.
+    const float hairline = hairlineY(std::atan2(u.x(), u.z()));
+    c = mix(c, hair * (1.0f + 0.08f * fine), smoothstep(hairline + 14.0f, hairline + 24.0f, u.y()));
     face.skinColours.col(v) = c.cwiseMax(0.0f).cwiseMin(1.0f);
   }
 }

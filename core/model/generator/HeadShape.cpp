@@ -68,13 +68,21 @@ Eigen::Vector3f HeadBuilder::base(float y, float theta) const
   Section s = sectionAt(sy);
   const float widthFactor =
     y < -20 ? (1.0f + (p_.jawWidth - 1.0f) * smoothstep(-20, -90, y)) * p_.faceWidth : p_.faceWidth;
-  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : 1.0f);
+  // Above y = 40 the face's width fades out over the crown's dome (continuous at y = 40).
+  const float crownWidth = 1.0f + (p_.faceWidth - 1.0f) * (1.0f - smoothstep(0.0f, 1.0f, (y - 40.0f) / 74.0f));
+  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : crownWidth);
   const float c = std::cos(theta);
   const float sn = std::sin(theta);
   // Superellipse: the front a little flatter than an ellipse.
   const float e = c > 0 ? 0.86f : 0.92f;
   const float x = hw * signedPow(sn, e);
   const float z = (c > 0 ? s.front : s.back) * scale * signedPow(c, e);
+  const float neck = neckOffset(y, theta);
+  if (neck > 0.0f)
+  {
+    const float r = std::max(1e-3f, std::hypot(x, z));
+    return {x + neck * x / r, y, z + neck * z / r};
+  }
   return {x, y, z};
 }
 

@@ -35,27 +35,80 @@ struct Section
   float y, halfWidth, front, back;
 };
 
-// Key sections from the crown's base to the neck (mm at size 1); smooth (Catmull-Rom) between.
-// Crown above y = 40 is a dome over the first section.
-inline constexpr std::array<Section, 12> sections{{
-  {40, 75, 86, 98},
-  {12, 72, 90, 96},
-  {-15, 70, 88, 88},
+// Key sections from the crown's base to the bust's cut (mm at size 1); smooth (Catmull-Rom)
+// between. Crown above y = 40 is a dome over the first section. The back is fullest at the
+// occiput (y ~ 12) and curves in under it to the nape, so the skull bulges behind the neck; the
+// neck (narrower than the jaw's angles, hw 50 at y = -100) rises from the bust: the trapezius's
+// slope to the shoulders at the sides and back, the top of the chest in front, cut at y = -218.
+inline constexpr std::array<Section, 15> sections{{
+  {40, 75, 86, 100},
+  {12, 72, 90, 102},
+  {-15, 70, 88, 95},
   {-40, 67, 86, 80},
-  {-62, 62, 86, 70},
-  {-82, 56, 85, 64},
-  {-100, 50, 83, 61},
-  {-112, 44, 78, 60},
-  {-124, 47, 54, 60},
-  {-138, 48, 46, 61},
-  {-165, 50, 45, 62},
-  {-200, 53, 47, 64},
+  {-62, 61, 86, 63},
+  {-82, 55, 85, 54},
+  {-100, 49, 83, 51},
+  {-112, 45, 78, 51},
+  {-124, 45, 52, 51},
+  {-138, 46, 46, 52},
+  {-154, 49, 45, 55},
+  {-168, 60, 48, 62},
+  {-183, 92, 60, 74},
+  {-199, 124, 74, 84},
+  {-218, 145, 86, 90},
 }};
+
+// The neck's muscles and cartilage as radial offsets of the base surface (mm): the
+// sternocleidomastoid, a ridge from behind the ear (the mastoid) down and forwards to the top of
+// the sternum, either side of the suprasternal notch; and the thyroid cartilage (the Adam's
+// apple), subtle, on the midline of the throat.
+inline float neckOffset(float y, float theta)
+{
+  if (y > -50.0f || y < -180.0f)
+  {
+    return 0.0f;
+  }
+  const float t = std::clamp((-60.0f - y) / 105.0f, 0.0f, 1.0f);
+  const float line = (118.0f - 104.0f * t) * std::numbers::pi_v<float> / 180.0f;
+  const float a = std::fabs(theta);
+  const float envelope = smoothstep(-52.0f, -80.0f, y) * smoothstep(-175.0f, -158.0f, y);
+  const float width = 0.2f + 0.06f * t;
+  float d = 3.2f * envelope * std::exp(-(a - line) * (a - line) / (width * width));
+  d += 2.2f * std::exp(-(theta * theta) / (0.15f * 0.15f) - (y + 134.0f) * (y + 134.0f) / (8.0f * 8.0f));
+  return d;
+}
 
 // Where the jaw turns (mm at size 1, on the midline): HeadRig's jaw pivot; the mouth's parts
 // keep the lining's floor still behind it.
 inline constexpr float jawHingeY = -62.0f;
 inline constexpr float jawHingeZ = 5.0f;
+
+// The hairline's height (mm at size 1) at an angle round the head (0 faces +z): high over the
+// forehead, a little receding at the temples, above the ears (their tops are near y = 12), then
+// down behind them to the nape. Catmull-Rom through a value every 15 degrees.
+inline float hairlineY(float theta)
+{
+  static constexpr std::array<float, 13> keys{64, 63, 60, 54, 42, 27, 16, 22, 22, -8, -44, -60, -64};
+  const float a = std::min(std::fabs(theta), pi) / (pi / 12.0f);
+  const int i = std::min(11, static_cast<int>(a));
+  const float t = a - static_cast<float>(i);
+  const auto key = [&](int k) { return keys[static_cast<size_t>(k < 0 ? -k : (k > 12 ? 24 - k : k))]; };
+  const float p0 = key(i - 1), p1 = key(i), p2 = key(i + 1), p3 = key(i + 2);
+  return 0.5f *
+         (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t + (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
+}
+
+// The height of the head's arc parameter s (mm along it from the crown's top, as the grid's
+// rows are spread): the crown a quarter circle of radius 74 down to y = 40, straight below.
+inline constexpr float crownArc = 74.0f * pi / 2;
+inline float heightAtArc(float s)
+{
+  return s < crownArc ? 40.0f + 74.0f * std::cos(s / 74.0f) : 40.0f - (s - crownArc);
+}
+inline float arcAtHeight(float y)
+{
+  return y > 40.0f ? 74.0f * std::acos(std::clamp((y - 40.0f) / 74.0f, -1.0f, 1.0f)) : crownArc + 40.0f - y;
+}
 
 class HeadBuilder
 {
