@@ -495,6 +495,58 @@ TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
   EXPECT_EQ(found[0], std::make_pair(0, 1));
 }
 
+// The hair is its own part, carried by the skull: Surprise raises the brows (the frontalis) by
+// millimetres and leaves the hairline where it was, and the forehead's skin, which the frontalis
+// draws up under the hair's edge, stays under it (the intersection test below checks that for
+// every expression).
+TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
+{
+  const Document doc = defaultDocument(HeadParameters{});
+  const Face& face = doc.face;
+  const PrimitiveSet set = doc.buildPrimitives();
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  evaluator.evaluate(toValues(*doc.library.find("Surprise"), set), posed);
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  std::set<int> hair;
+  for (const MeshPart& part : face.parts)
+  {
+    if (part.name == "hair")
+    {
+      EXPECT_FALSE(part.muscles);
+      for (int t : part.triangles)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          hair.insert(face.mesh.triangles()(c, t));
+        }
+      }
+    }
+  }
+  ASSERT_GT(hair.size(), 100u);
+  float hairMoved = 0;
+  float lowest = 1e9f;
+  for (int v : hair)
+  {
+    hairMoved = std::max(hairMoved, (posed.positions.col(v) - rest.col(v)).norm());
+    lowest = std::min(lowest, rest(1, v));
+  }
+  EXPECT_LT(hairMoved, 0.05f) << "the hairline stays";
+  EXPECT_LT(lowest, 0.0f) << "the hair reaches down the back of the head";
+  // The brows' skin, above the eyes: up by millimetres.
+  const int skin = skinVertexCount(face);
+  float browLift = 0;
+  for (int v = 0; v < skin; ++v)
+  {
+    const Eigen::Vector3f p = rest.col(v);
+    if (p.z() > 40.0f && std::fabs(std::fabs(p.x()) - 28.0f) < 6.0f && std::fabs(p.y() - 17.0f) < 3.0f)
+    {
+      browLift = std::max(browLift, posed.positions(1, v) - p.y());
+    }
+  }
+  EXPECT_GT(browLift, 3.0f);
+}
+
 // The default head is free of self-intersections at rest and in every expression of its
 // library, on several parameter sets (triangle against triangle, not only folds), at the
 // default resolution and at the benchmarks' 200k. Coarser heads are not held to this: at 8000
