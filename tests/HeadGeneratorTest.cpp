@@ -148,9 +148,10 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
     // The teeth, gums, tongue and ears are closed; the mouth's lining is open towards the lips, the
-    // hair at the hairline.
-    for (const auto& [name, loops] : {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0},
-                                      std::pair{"mouth", 1}, std::pair{"ears", 0}, std::pair{"hair", 1}})
+    // hair at the hairline, each brow round its rim.
+    for (const auto& [name, loops] :
+         {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1},
+          std::pair{"ears", 0}, std::pair{"hair", 1}, std::pair{"brows", 2}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -332,7 +333,8 @@ std::vector<int> partVertices(const Face& face, const std::string& name)
   return {vertices.begin(), vertices.end()};
 }
 
-// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the ears and the hair after them), behind
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the ears, the hair and the brows after
+// them), behind
 // the lips at rest, seen
 // through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
 // rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
@@ -341,13 +343,13 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 7u);
-  const std::array<const char*, 7> names{"skin", "teeth", "gums", "tongue", "mouth", "ears", "hair"};
+  ASSERT_EQ(face.parts.size(), 8u);
+  const std::array<std::string, 8> names{"skin", "teeth", "gums", "tongue", "mouth", "ears", "hair", "brows"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
-    EXPECT_EQ(face.parts[i].muscles, i == 0) << names[i];
-    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i]; // the skin has its vertex colours
+    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == "brows") << names[i]; // the brows move with the skin
+    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i];              // the skin has its vertex colours
   }
   const int skin = skinVertexCount(face);
   const PrimitiveSet set = doc.buildPrimitives();
@@ -363,7 +365,13 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
       values[i] = set.defaults()[i];
     }
     evaluator.evaluate(values, posed);
-    for (int v = skin; v < face.mesh.vertexCount(); ++v)
+    // All but the brows, which come last and which the muscles move with the skin.
+    int brows = face.mesh.vertexCount();
+    for (int t : face.parts.back().triangles)
+    {
+      brows = std::min(brows, face.mesh.triangles().col(t).minCoeff());
+    }
+    for (int v = skin; v < brows; ++v)
     {
       ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << v;
     }
@@ -545,6 +553,23 @@ TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
     }
   }
   EXPECT_GT(browLift, 3.0f);
+  // The brows (their own part, which the muscles move) go up with the skin under them.
+  const MeshPart& brows = face.parts.back();
+  ASSERT_EQ(brows.name, "brows");
+  EXPECT_TRUE(brows.muscles);
+  float browsLift = 1e9f;
+  for (int t : brows.triangles)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = face.mesh.triangles()(c, t);
+      if (std::fabs(std::fabs(rest(0, v)) - 28.0f) < 4.0f)
+      {
+        browsLift = std::min(browsLift, posed.positions(1, v) - rest(1, v));
+      }
+    }
+  }
+  EXPECT_GT(browsLift, 0.5f * browLift);
 }
 
 // The default head is free of self-intersections at rest and in every expression of its

@@ -62,6 +62,7 @@ add_library(mien_model STATIC
   formats/ProjectFile.cpp
   formats/ProjectReader.cpp
   formats/ProjectWriter.cpp
+  generator/Brows.cpp
   generator/DefaultFace.cpp
   generator/Ears.cpp
   generator/Hair.cpp

@@ -37,8 +37,8 @@ float hairThickness(float s, float edge)
 {
   // Fullest on top, closer over the sides and the nape; from 0.5 at the hairline to all of it
   // some 25 in.
-  const float full = 3.5f + 5.0f * smoothstep(40.0f, 100.0f, heightAtArc(s));
-  return 0.5f + (full - 0.5f) * smoothstep(edge, edge - 25.0f, s);
+  const float full = 4.5f + 6.5f * smoothstep(30.0f, 100.0f, heightAtArc(s));
+  return 0.5f + (full - 0.5f) * smoothstep(edge, edge - 30.0f, s);
 }
 
 PartGeometry hair(const HeadBuilder& h, int triangles)
@@ -59,7 +59,10 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
     {
       const float u = static_cast<float>(a) / static_cast<float>(around) - (a * 2 >= around ? 1.0f : 0.0f);
       const float theta = 2 * pi * u;
-      const float edge = arcAtHeight(hairlineY(theta));
+      // The hairline a little irregular, not a drawn curve (the same on both sides, and no step at
+      // the back where theta wraps).
+      const float edge = arcAtHeight(hairlineY(theta) + 1.3f * noise2(std::fabs(theta) * 28.0f, 0.5f) +
+                                     0.6f * noise2(std::fabs(theta) * 75.0f, 3.5f));
       const float f = static_cast<float>(r) / static_cast<float>(rows);
       // Rows closer together towards the hairline, where the thickness and colour change.
       const float s = edge * (1.0f - (1.0f - f) * (1.0f - f) * 0.35f - (1.0f - f) * 0.65f);
@@ -76,7 +79,7 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
       // Streaks along the hair's fall, and the last few millimetres thinning to show the skin.
       const float streak = noise2(theta * 40.0f, s / 25.0f) * 0.6f + noise2(theta * 110.0f, s / 9.0f) * 0.4f;
       Eigen::Vector3f c = colour * (1.0f + 0.22f * streak);
-      c = c + (skin * 0.9f - c) * (0.85f * std::pow(smoothstep(edge - 14.0f, edge, s), 1.6f));
+      c = c + (skin * 0.72f - c) * (0.55f * std::pow(smoothstep(edge - 10.0f, edge, s), 1.5f));
       g.colours.push_back(c.cwiseMax(0.0f).cwiseMin(1.0f));
     }
   }

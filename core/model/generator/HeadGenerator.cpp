@@ -1,9 +1,10 @@
 // generateHead: the steps in order. The shape (HeadShape) is sampled on a grid (HeadGrid), the
 // mouth seam doubled (MouthSeam), the eye openings cut and fitted to the eyes (EyeCut), the grid
-// triangulated and compacted into the skin, the inside of the mouth, the ears and the hair added after it (MouthParts, Ears, Hair),
+// triangulated and compacted into the skin, the inside of the mouth, the ears, the hair and the brows added after it (MouthParts, Ears, Hair, Brows),
 // and the rig placed on it (HeadRig).
 #include "model/generator/HeadGenerator.h"
 
+#include "model/generator/Brows.h"
 #include "model/generator/Ears.h"
 #include "model/generator/EyeCut.h"
 #include "model/generator/Hair.h"
@@ -139,6 +140,7 @@ Face generateHead(const HeadParameters& parameters)
   std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
   parts.push_back(ears(h, parameters.triangles));
   parts.push_back(hair(h, parameters.triangles));
+  parts.push_back(brows(h, parameters.triangles));
   face.mesh = compactMesh(points, parameters.size, tris, remap, parts);
   int skinVertices = face.mesh.vertexCount();
   for (const PartGeometry& part : parts)

@@ -147,13 +147,19 @@ void colourSkin(const HeadBuilder& h, Face& face)
       c = mix(c, jaw, 0.55f * std::max(belowMouth * (1.0f - chin), jawLine) * aboveNeck);
       // Lips: the red part, with a border that is soft but there, fading at the corners.
       const float lipFade = smoothstep(h.mouthHalfWidth_ + 3.0f, h.mouthHalfWidth_ - 6.0f, ax);
-      const float lip = lipFade * std::max(gauss(ax, 60.0f, u.y() - (h.mouthY_ + 3.5f), 3.2f),
-                                           gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
+      // The upper lip's red ends at the vermilion border, so its colour follows the cupid's bow
+      // the geometry has (HeadBuilder::vermilionBorder), a sharp edge softened by half a millimetre.
+      const float border = h.vermilionBorder(u.x());
+      const float upper =
+        smoothstep(border + 0.5f, border - 0.9f, u.y()) * smoothstep(h.mouthY_ - 2.0f, h.mouthY_, u.y());
+      const float lip = lipFade * std::max(upper, gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
       c = mix(c, lips, smoothstep(0.08f, 0.7f, lip) * (0.95f + 0.1f * fine));
       const float browY = 15.0f + 4.0f * gauss(ax - 26.0f, 14.0f, 0.0f, 1.0f);
       const float brow =
         smoothstep(4.6f, 1.6f, std::fabs(u.y() - browY)) * smoothstep(50.0f, 40.0f, ax) * smoothstep(10.0f, 16.0f, ax);
-      c = mix(c, brows, 0.85f * brow);
+      // Under the brows (their own part, Brows.cpp): a shadow of their colour, so the skin between
+      // their sparse rim's strands is not bare.
+      c = mix(c, brows, 0.4f * brow);
     }
     // The scalp under the hair (its own part, Hair.cpp): dark from just above the hairline, hidden
     // under the hair's sheet, so no skin shows through where the sheet thins at the hairline.

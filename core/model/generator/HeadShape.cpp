@@ -108,10 +108,13 @@ float HeadBuilder::feature(float x, float y, float z) const
   const float tipY = -38.0f * L;
   const float baseY = -50.0f * L;
   float ridge = 0;
-  if (y < 8.0f && y > baseY - 6.0f)
+  // Above y = 8 the bridge fades into the glabella (it used to stop there in a step, a seam across
+  // the nose's root from eye to eye).
+  if (y < 22.0f && y > baseY - 6.0f)
   {
     const float along = std::clamp((8.0f - y) / (8.0f - tipY), 0.0f, 1.2f);
-    const float height = (5.0f + 17.0f * along * along) * L * smoothstep(baseY - 6.0f, tipY + 2.0f, y);
+    const float height =
+      (5.0f + 17.0f * along * along) * L * smoothstep(baseY - 6.0f, tipY + 2.0f, y) * smoothstep(22.0f, 8.0f, y);
     const float width = (5.5f + 5.5f * along) * p_.noseWidth;
     ridge = height * gauss(x, width, 0.0f, 1.0f);
   }
@@ -137,8 +140,7 @@ float HeadBuilder::feature(float x, float y, float z) const
   // the chin, and the chin.
   const float F = p_.lipFullness;
   const float lipFade = smoothstep(mouthHalfWidth_ + 6.0f, mouthHalfWidth_ - 10.0f, ax);
-  const float border = mouthY_ + 8.0f * std::sqrt(F) + 1.6f * gauss(ax - 5.5f, 3.5f, 0.0f, 1.0f) -
-                       1.0f * gauss(x, 2.2f, 0.0f, 1.0f) - 3.0f * smoothstep(8.0f, mouthHalfWidth_, ax);
+  const float border = vermilionBorder(x);
   const float upperMiddle = 0.5f * (mouthY_ + border);
   const float upperHalf = std::max(1.5f, 0.5f * (border - mouthY_));
   d += 6.5f * F * lipFade * gauss(x, 30.0f, y - upperMiddle, upperHalf);
@@ -154,6 +156,13 @@ float HeadBuilder::feature(float x, float y, float z) const
   d -= 3.0f * gauss(x, 18.0f, y - (mouthY_ - 17.0f), 4.5f);
   d += 8.0f * gauss(x, 17.0f, y - (chinY_ + 12.0f), 10.0f);
   return d * front;
+}
+
+float HeadBuilder::vermilionBorder(float x) const
+{
+  const float ax = std::fabs(x);
+  return mouthY_ + 8.0f * std::sqrt(p_.lipFullness) + 1.6f * gauss(ax - 5.5f, 3.5f, 0.0f, 1.0f) -
+         1.0f * gauss(x, 2.2f, 0.0f, 1.0f) - 3.0f * smoothstep(8.0f, mouthHalfWidth_, ax);
 }
 
 Eigen::Vector3f HeadBuilder::surface(float y, float theta) const

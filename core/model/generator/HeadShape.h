@@ -120,6 +120,8 @@ public:
   // Offsets of the features, along +z, as a function of the base position (front only).
   float feature(float x, float y, float z) const;
   Eigen::Vector3f surface(float y, float theta) const;
+  // The upper lip's vermilion border (y) at x: the cupid's bow, falling towards the corners.
+  float vermilionBorder(float x) const;
   // Front skin height at (x, y), by bisection on the angle.
   float skinZ(float x, float y) const;
 

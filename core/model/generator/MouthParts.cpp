@@ -386,7 +386,7 @@ void finishMouthParts(const std::vector<PartGeometry>& parts, int skinVertices, 
   int triangle = skinTriangles;
   for (const PartGeometry& g : parts)
   {
-    MeshPart part{g.name, {}, g.colour, false};
+    MeshPart part{g.name, {}, g.colour, g.muscles};
     for (size_t i = 0; i < g.points.size(); ++i, ++vertex)
     {
       face.skinColours.col(vertex) = g.colours[i];

@@ -26,6 +26,7 @@ struct PartGeometry
   std::vector<Eigen::Vector3f> colours; // per vertex: the colour, shaded towards the back
   std::vector<float> jaw;               // per vertex: its weight in the jaw's tag
   std::vector<int> triangles;           // corners, three by three, into `points`
+  bool muscles = false;                 // whether the muscles move it (MeshPart::muscles)
 };
 
 // A closed surface from a grid of rings (rings x around) between two poles: `position(v, u)` with
