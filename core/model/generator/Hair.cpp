@@ -37,7 +37,7 @@ float hairThickness(float s, float edge)
 {
   // Fullest on top, closer over the sides and the nape; from 0.5 at the hairline to all of it
   // some 25 in.
-  const float full = 4.5f + 6.5f * smoothstep(30.0f, 100.0f, heightAtArc(s));
+  const float full = 2.5f + 6.0f * smoothstep(20.0f, 100.0f, heightAtArc(s));
   return 0.5f + (full - 0.5f) * smoothstep(edge, edge - 30.0f, s);
 }
 

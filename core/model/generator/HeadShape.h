@@ -88,7 +88,7 @@ inline constexpr float jawHingeZ = 5.0f;
 // down behind them to the nape. Catmull-Rom through a value every 15 degrees.
 inline float hairlineY(float theta)
 {
-  static constexpr std::array<float, 13> keys{64, 63, 60, 54, 42, 27, 16, 22, 22, -8, -44, -60, -64};
+  static constexpr std::array<float, 13> keys{64, 63, 60, 54, 42, 27, 16, 22, 20, -20, -50, -62, -65};
   const float a = std::min(std::fabs(theta), pi) / (pi / 12.0f);
   const int i = std::min(11, static_cast<int>(a));
   const float t = a - static_cast<float>(i);
