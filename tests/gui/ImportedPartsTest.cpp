@@ -92,7 +92,7 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   parts->item(1)->setCheckState(Qt::Unchecked);
   window.newDocument();
   EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
-  EXPECT_EQ(parts->count(), 7);
+  EXPECT_EQ(parts->count(), 8);
   window.close();
 }
 
