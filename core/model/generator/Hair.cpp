@@ -38,7 +38,7 @@ float hairThickness(float s, float edge)
   // Fullest on top, closer over the sides and the nape; from 0.5 at the hairline to all of it
   // some 25 in.
   const float full = 2.5f + 6.0f * smoothstep(20.0f, 100.0f, heightAtArc(s));
-  return 0.5f + (full - 0.5f) * smoothstep(edge, edge - 30.0f, s);
+  return 0.5f + (full - 0.5f) * std::pow(smoothstep(edge, edge - 40.0f, s), 1.4f);
 }
 
 PartGeometry hair(const HeadBuilder& h, int triangles)
@@ -79,7 +79,7 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
       // Streaks along the hair's fall, and the last few millimetres thinning to show the skin.
       const float streak = noise2(theta * 40.0f, s / 25.0f) * 0.6f + noise2(theta * 110.0f, s / 9.0f) * 0.4f;
       Eigen::Vector3f c = colour * (1.0f + 0.22f * streak);
-      c = c + (skin * 0.72f - c) * (0.55f * std::pow(smoothstep(edge - 10.0f, edge, s), 1.5f));
+      c = c + (skin * 0.8f - c) * (0.75f * std::pow(smoothstep(edge - 14.0f, edge, s), 1.3f));
       g.colours.push_back(c.cwiseMax(0.0f).cwiseMin(1.0f));
     }
   }
