@@ -8,6 +8,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <map>
@@ -146,9 +147,11 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.nonManifoldEdges, 0);
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
-    // The teeth, gums, tongue, collar and ears are closed; the mouth's lining is open towards the lips.
-    for (const auto& [name, loops] : {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0},
-                                      std::pair{"mouth", 1}, std::pair{"collar", 0}, std::pair{"ears", 0}})
+    // The teeth, gums, tongue and ears are closed; the mouth's lining is open towards the lips, the
+    // hair at the hairline, each brow round its rim.
+    for (const auto& [name, loops] :
+         {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1},
+          std::pair{"ears", 0}, std::pair{"hair", 1}, std::pair{"brows", 2}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -330,7 +333,8 @@ std::vector<int> partVertices(const Face& face, const std::string& name)
   return {vertices.begin(), vertices.end()};
 }
 
-// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the collar and ears after them), behind
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the ears, the hair and the brows after
+// them), behind
 // the lips at rest, seen
 // through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
 // rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
@@ -339,13 +343,13 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 7u);
-  const std::array<const char*, 7> names{"skin", "teeth", "gums", "tongue", "mouth", "collar", "ears"};
+  ASSERT_EQ(face.parts.size(), 8u);
+  const std::array<std::string, 8> names{"skin", "teeth", "gums", "tongue", "mouth", "ears", "hair", "brows"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
-    EXPECT_EQ(face.parts[i].muscles, i == 0) << names[i];
-    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i]; // the skin has its vertex colours
+    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == "brows") << names[i]; // the brows move with the skin
+    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i];              // the skin has its vertex colours
   }
   const int skin = skinVertexCount(face);
   const PrimitiveSet set = doc.buildPrimitives();
@@ -361,7 +365,13 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
       values[i] = set.defaults()[i];
     }
     evaluator.evaluate(values, posed);
-    for (int v = skin; v < face.mesh.vertexCount(); ++v)
+    // All but the brows, which come last and which the muscles move with the skin.
+    int brows = face.mesh.vertexCount();
+    for (int t : face.parts.back().triangles)
+    {
+      brows = std::min(brows, face.mesh.triangles().col(t).minCoeff());
+    }
+    for (int v = skin; v < brows; ++v)
     {
       ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << v;
     }
@@ -493,6 +503,75 @@ TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
   EXPECT_EQ(found[0], std::make_pair(0, 1));
 }
 
+// The hair is its own part, carried by the skull: Surprise raises the brows (the frontalis) by
+// millimetres and leaves the hairline where it was, and the forehead's skin, which the frontalis
+// draws up under the hair's edge, stays under it (the intersection test below checks that for
+// every expression).
+TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
+{
+  const Document doc = defaultDocument(HeadParameters{});
+  const Face& face = doc.face;
+  const PrimitiveSet set = doc.buildPrimitives();
+  PoseEvaluator evaluator(face);
+  PosedFace posed;
+  evaluator.evaluate(toValues(*doc.library.find("Surprise"), set), posed);
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  std::set<int> hair;
+  for (const MeshPart& part : face.parts)
+  {
+    if (part.name == "hair")
+    {
+      EXPECT_FALSE(part.muscles);
+      for (int t : part.triangles)
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          hair.insert(face.mesh.triangles()(c, t));
+        }
+      }
+    }
+  }
+  ASSERT_GT(hair.size(), 100u);
+  float hairMoved = 0;
+  float lowest = 1e9f;
+  for (int v : hair)
+  {
+    hairMoved = std::max(hairMoved, (posed.positions.col(v) - rest.col(v)).norm());
+    lowest = std::min(lowest, rest(1, v));
+  }
+  EXPECT_LT(hairMoved, 0.05f) << "the hairline stays";
+  EXPECT_LT(lowest, 0.0f) << "the hair reaches down the back of the head";
+  // The brows' skin, above the eyes: up by millimetres.
+  const int skin = skinVertexCount(face);
+  float browLift = 0;
+  for (int v = 0; v < skin; ++v)
+  {
+    const Eigen::Vector3f p = rest.col(v);
+    if (p.z() > 40.0f && std::fabs(std::fabs(p.x()) - 28.0f) < 6.0f && std::fabs(p.y() - 17.0f) < 3.0f)
+    {
+      browLift = std::max(browLift, posed.positions(1, v) - p.y());
+    }
+  }
+  EXPECT_GT(browLift, 3.0f);
+  // The brows (their own part, which the muscles move) go up with the skin under them.
+  const MeshPart& brows = face.parts.back();
+  ASSERT_EQ(brows.name, "brows");
+  EXPECT_TRUE(brows.muscles);
+  float browsLift = 1e9f;
+  for (int t : brows.triangles)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      const int v = face.mesh.triangles()(c, t);
+      if (std::fabs(std::fabs(rest(0, v)) - 28.0f) < 4.0f)
+      {
+        browsLift = std::min(browsLift, posed.positions(1, v) - rest(1, v));
+      }
+    }
+  }
+  EXPECT_GT(browsLift, 0.5f * browLift);
+}
+
 // The default head is free of self-intersections at rest and in every expression of its
 // library, on several parameter sets (triangle against triangle, not only folds), at the
 // default resolution and at the benchmarks' 200k. Coarser heads are not held to this: at 8000
@@ -504,17 +583,35 @@ TEST(HeadGenerator, NoSelfIntersectionsAtRestOrInAnyLibraryExpression)
        {HeadParameters{}, HeadParameters{.faceWidth = 1.1f, .jawWidth = 1.1f},
         HeadParameters{.noseLength = 1.2f, .lipFullness = 1.3f, .eyeSize = 1.1f}, HeadParameters{.triangles = 200000}})
   {
+    SCOPED_TRACE(testing::Message() << parameters.triangles << " triangles, face width " << parameters.faceWidth
+                                    << ", nose length " << parameters.noseLength);
     const Document doc = defaultDocument(parameters);
     const PrimitiveSet set = doc.buildPrimitives();
     PoseEvaluator evaluator(doc.face);
     PosedFace posed;
-    EXPECT_TRUE(selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles()).empty());
+    // Which part a triangle is in, for the message.
+    const auto partOf = [&](int t) {
+      for (const MeshPart& part : doc.face.parts)
+      {
+        if (std::binary_search(part.triangles.begin(), part.triangles.end(), t))
+        {
+          return part.name;
+        }
+      }
+      return std::string("?");
+    };
+    const auto rest = selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles());
+    EXPECT_TRUE(rest.empty())
+      << "rest: " << rest.size() << " pairs, first in " << partOf(rest.front().first) << " and "
+      << partOf(rest.front().second) << " at "
+      << doc.face.mesh.restPositions().col(doc.face.mesh.triangles()(0, rest.front().first)).transpose();
     for (const Expression& e : doc.library.expressions())
     {
       evaluator.evaluate(toValues(e, set), posed);
       const auto found = selfIntersections(posed.positions, doc.face.mesh.triangles());
       EXPECT_TRUE(found.empty()) << e.name << ": " << found.size() << " pairs, first triangles " << found.front().first
-                                 << " and " << found.front().second;
+                                 << " (" << partOf(found.front().first) << ") and " << found.front().second << " ("
+                                 << partOf(found.front().second) << ")";
     }
   }
 }

@@ -68,13 +68,21 @@ Eigen::Vector3f HeadBuilder::base(float y, float theta) const
   Section s = sectionAt(sy);
   const float widthFactor =
     y < -20 ? (1.0f + (p_.jawWidth - 1.0f) * smoothstep(-20, -90, y)) * p_.faceWidth : p_.faceWidth;
-  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : 1.0f);
+  // Above y = 40 the face's width fades out over the crown's dome (continuous at y = 40).
+  const float crownWidth = 1.0f + (p_.faceWidth - 1.0f) * (1.0f - smoothstep(0.0f, 1.0f, (y - 40.0f) / 74.0f));
+  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : crownWidth);
   const float c = std::cos(theta);
   const float sn = std::sin(theta);
   // Superellipse: the front a little flatter than an ellipse.
   const float e = c > 0 ? 0.86f : 0.92f;
   const float x = hw * signedPow(sn, e);
   const float z = (c > 0 ? s.front : s.back) * scale * signedPow(c, e);
+  const float neck = neckOffset(y, theta);
+  if (neck > 0.0f)
+  {
+    const float r = std::max(1e-3f, std::hypot(x, z));
+    return {x + neck * x / r, y, z + neck * z / r};
+  }
   return {x, y, z};
 }
 
@@ -100,10 +108,13 @@ float HeadBuilder::feature(float x, float y, float z) const
   const float tipY = -38.0f * L;
   const float baseY = -50.0f * L;
   float ridge = 0;
-  if (y < 8.0f && y > baseY - 6.0f)
+  // Above y = 8 the bridge fades into the glabella (it used to stop there in a step, a seam across
+  // the nose's root from eye to eye).
+  if (y < 22.0f && y > baseY - 6.0f)
   {
     const float along = std::clamp((8.0f - y) / (8.0f - tipY), 0.0f, 1.2f);
-    const float height = (5.0f + 17.0f * along * along) * L * smoothstep(baseY - 6.0f, tipY + 2.0f, y);
+    const float height =
+      (5.0f + 17.0f * along * along) * L * smoothstep(baseY - 6.0f, tipY + 2.0f, y) * smoothstep(22.0f, 8.0f, y);
     const float width = (5.5f + 5.5f * along) * p_.noseWidth;
     ridge = height * gauss(x, width, 0.0f, 1.0f);
   }
@@ -129,8 +140,7 @@ float HeadBuilder::feature(float x, float y, float z) const
   // the chin, and the chin.
   const float F = p_.lipFullness;
   const float lipFade = smoothstep(mouthHalfWidth_ + 6.0f, mouthHalfWidth_ - 10.0f, ax);
-  const float border = mouthY_ + 8.0f * std::sqrt(F) + 1.6f * gauss(ax - 5.5f, 3.5f, 0.0f, 1.0f) -
-                       1.0f * gauss(x, 2.2f, 0.0f, 1.0f) - 3.0f * smoothstep(8.0f, mouthHalfWidth_, ax);
+  const float border = vermilionBorder(x);
   const float upperMiddle = 0.5f * (mouthY_ + border);
   const float upperHalf = std::max(1.5f, 0.5f * (border - mouthY_));
   d += 6.5f * F * lipFade * gauss(x, 30.0f, y - upperMiddle, upperHalf);
@@ -146,6 +156,13 @@ float HeadBuilder::feature(float x, float y, float z) const
   d -= 3.0f * gauss(x, 18.0f, y - (mouthY_ - 17.0f), 4.5f);
   d += 8.0f * gauss(x, 17.0f, y - (chinY_ + 12.0f), 10.0f);
   return d * front;
+}
+
+float HeadBuilder::vermilionBorder(float x) const
+{
+  const float ax = std::fabs(x);
+  return mouthY_ + 8.0f * std::sqrt(p_.lipFullness) + 1.6f * gauss(ax - 5.5f, 3.5f, 0.0f, 1.0f) -
+         1.0f * gauss(x, 2.2f, 0.0f, 1.0f) - 3.0f * smoothstep(8.0f, mouthHalfWidth_, ax);
 }
 
 Eigen::Vector3f HeadBuilder::surface(float y, float theta) const
