@@ -20,6 +20,7 @@ add_executable(mien_model_tests
   ExpressionFitTest.cpp
   ExpressionTest.cpp
   HeadGeneratorTest.cpp
+  LidsTest.cpp
   LimitsTest.cpp
   MuscleKindsFileTest.cpp
   MuscleShapesTest.cpp

@@ -147,8 +147,9 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
     // The teeth, gums, tongue, collar and ears are closed; the mouth's lining is open towards the lips.
-    for (const auto& [name, loops] : {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0},
-                                      std::pair{"mouth", 1}, std::pair{"collar", 0}, std::pair{"ears", 0}})
+    for (const auto& [name, loops] :
+         {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1},
+          std::pair{"collar", 0}, std::pair{"ears", 0}, std::pair{"conjunctiva", 2}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -339,15 +340,15 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 7u);
-  const std::array<const char*, 7> names{"skin", "teeth", "gums", "tongue", "mouth", "collar", "ears"};
+  ASSERT_EQ(face.parts.size(), 8u);
+  const std::array<const char*, 8> names{"skin", "teeth", "gums", "tongue", "mouth", "collar", "ears", "conjunctiva"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
-    EXPECT_EQ(face.parts[i].muscles, i == 0) << names[i];
+    // The eyes' lining (Lids.cpp) goes with the lids' skin; the mouth's parts only with the jaw.
+    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == std::string("conjunctiva")) << names[i];
     EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i]; // the skin has its vertex colours
   }
-  const int skin = skinVertexCount(face);
   const PrimitiveSet set = doc.buildPrimitives();
   PoseEvaluator evaluator(face);
   PosedFace posed;
@@ -361,9 +362,12 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
       values[i] = set.defaults()[i];
     }
     evaluator.evaluate(values, posed);
-    for (int v = skin; v < face.mesh.vertexCount(); ++v)
+    for (const char* part : {"teeth", "gums", "tongue", "mouth", "collar", "ears"})
     {
-      ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << v;
+      for (int v : partVertices(face, part))
+      {
+        ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << part << " " << v;
+      }
     }
   }
 

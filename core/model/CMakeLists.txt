@@ -68,6 +68,7 @@ add_library(mien_model STATIC
   ${CMAKE_CURRENT_BINARY_DIR}/generator/DefaultLibrary.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/generator/KnownTopologies.cpp
   generator/EyeCut.cpp
+  generator/Lids.cpp
   generator/HeadGenerator.cpp
   generator/HeadGrid.cpp
   generator/HeadLandmarks.cpp

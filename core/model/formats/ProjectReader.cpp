@@ -570,7 +570,11 @@ private:
     }
     rig.jaw = readTagRotation(json_.member(value, "/rig", "jaw"), "/rig/jaw", doc);
     const Json& eyelids = json_.member(value, "/rig", "eyelids");
-    json_.object(eyelids, "/rig/eyelids", {"left", "right"});
+    json_.object(eyelids, "/rig/eyelids", {"left", "right", "gaze_follow"});
+    if (const Json* follow = json_.optionalMember(eyelids, "gaze_follow"))
+    {
+      rig.lidsFollowGaze = json_.numberInRange(*follow, "/rig/eyelids/gaze_follow", -1.0f, 1.0f);
+    }
     rig.leftEyelid = readTagRotation(json_.member(eyelids, "/rig/eyelids", "left"), "/rig/eyelids/left", doc);
     rig.rightEyelid = readTagRotation(json_.member(eyelids, "/rig/eyelids", "right"), "/rig/eyelids/right", doc);
     rig.neckPivot = json_.vector3(json_.member(value, "/rig", "neck_pivot"), "/rig/neck_pivot");

@@ -209,9 +209,14 @@ Json rigJson(const Rig& rig)
   {
     muscles.push_back(muscleJson(m));
   }
+  Json eyelids{{"left", tagRotationJson(rig.leftEyelid)}, {"right", tagRotationJson(rig.rightEyelid)}};
+  if (rig.lidsFollowGaze != 0.0f)
+  {
+    eyelids["gaze_follow"] = rig.lidsFollowGaze;
+  }
   return Json{{"muscles", std::move(muscles)},
               {"jaw", tagRotationJson(rig.jaw)},
-              {"eyelids", Json{{"left", tagRotationJson(rig.leftEyelid)}, {"right", tagRotationJson(rig.rightEyelid)}}},
+              {"eyelids", std::move(eyelids)},
               {"neck_pivot", vec3(rig.neckPivot)}};
 }
 

@@ -2,6 +2,8 @@
 // the eyeballs (see EyeCut.h).
 #include "model/generator/EyeCut.h"
 
+#include "model/generator/Lids.h"
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -167,7 +169,8 @@ EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const
     float dx = std::fabs(p.x()) - h.eyeX_;
     float dy = p.y();
     float q = almondRadius(h, dx, dy);
-    if (onCut[v] && onKept[v] && q > 1e-3f)
+    const bool onRim = onCut[v] && onKept[v] && q > 1e-3f;
+    if (onRim)
     {
       // Onto the rim: to the nearest point of the almond, which moves rim vertices across the
       // rim in the middle and towards the corner near it, continuously, so that the rim's
@@ -180,14 +183,17 @@ EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const
       p.y() = dy;
     }
     const float w = smoothstep(1.9f, 1.0f, q);
-    if (w <= 0)
-    {
-      continue;
-    }
     const float b = wrapRadius(fit, dy);
     const float inside = 1.0f - (dx / fit.wrapX) * (dx / fit.wrapX) - (dy / b) * (dy / b);
-    const float wrapped = fit.centreZ + b * std::sqrt(std::max(0.0f, inside));
-    p.z() += w * (wrapped - p.z());
+    if (w > 0)
+    {
+      const float wrapped = fit.centreZ + b * std::sqrt(std::max(0.0f, inside));
+      p.z() += w * (wrapped - p.z());
+    }
+    if (q < 3.5f)
+    {
+      shapeLid(h, fit, side, dx, dy, onRim, p); // the margin and the crease
+    }
   }
   return fit;
 }

@@ -11,6 +11,7 @@
 #include "model/generator/HeadLandmarks.h"
 #include "model/generator/HeadRig.h"
 #include "model/generator/HeadShape.h"
+#include "model/generator/Lids.h"
 #include "model/generator/MouthParts.h"
 #include "model/generator/MouthSeam.h"
 
@@ -139,6 +140,7 @@ Face generateHead(const HeadParameters& parameters)
   std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
   parts.push_back(collar(h, parameters.triangles));
   parts.push_back(ears(h, parameters.triangles));
+  parts.push_back(eyeLining(h, eyes, parameters.triangles));
   face.mesh = compactMesh(points, parameters.size, tris, remap, parts);
   int skinVertices = face.mesh.vertexCount();
   for (const PartGeometry& part : parts)
@@ -149,6 +151,7 @@ Face generateHead(const HeadParameters& parameters)
   const std::vector<int> lowerLip = seam.lowerLipVertices(remap);
   rigHead(h, parameters, eyes, lowerLip, face);
   finishMouthParts(parts, skinVertices, skinTriangles, face);
+  finishLids(h, eyes, skinVertices, face);
   placeLandmarks(h, parameters, lowerLip, skinVertices, face);
   return face;
 }

@@ -174,9 +174,18 @@ Fixed fixedValues(const Face& face, const PrimitiveValues& values)
                                 std::to_string(layout.size()));
   }
   const auto value = [&](PrimitiveKind kind) { return values[static_cast<size_t>(layout.of(kind))]; };
-  return {value(PrimitiveKind::Jaw),       value(PrimitiveKind::LeftEyelid), value(PrimitiveKind::RightEyelid),
+  Fixed f{value(PrimitiveKind::Jaw),       value(PrimitiveKind::LeftEyelid), value(PrimitiveKind::RightEyelid),
           value(PrimitiveKind::LeftEyeX),  value(PrimitiveKind::LeftEyeY),   value(PrimitiveKind::RightEyeX),
           value(PrimitiveKind::RightEyeY), value(PrimitiveKind::HeadX),      value(PrimitiveKind::HeadY)};
+  // The upper lids follow the gaze's pitch (Rig::lidsFollowGaze): an eye turned up (negative
+  // about x) lifts its lid (negative: opening), one turned down lowers it.
+  const float follow = face.rig.lidsFollowGaze;
+  if (follow != 0.0f)
+  {
+    f.leftEyelid += follow * f.leftEyeX;
+    f.rightEyelid += follow * f.rightEyeX;
+  }
+  return f;
 }
 
 template <bool Parallel>

@@ -61,6 +61,10 @@ struct Rig
   Eigen::Vector3f leftEyeCentre = Eigen::Vector3f::Zero();
   Eigen::Vector3f rightEyeCentre = Eigen::Vector3f::Zero();
   Eigen::Vector3f neckPivot = Eigen::Vector3f::Zero();
+  // How far the upper lids follow the gaze's pitch: each lid turns by this fraction of its eye's
+  // turn about x on top of its own value (real lids rise as the eyes look up and fall as they look
+  // down). 0 (the default, and for a face that does not say): the lids keep still.
+  float lidsFollowGaze = 0.0f;
 
   int findMuscle(const std::string& name) const; // -1 when absent
   const Eigen::Vector3f& pivot(Pivot which) const;
