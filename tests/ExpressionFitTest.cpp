@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace
 {
@@ -61,9 +62,19 @@ TEST(ExpressionFit, EveryLibraryExpressionIsAnalysedBackToItsPose)
       const bool confused = std::any_of(fit.confusable.begin(), fit.confusable.end(),
                                         [&](const FitConfusion& c) { return c.first == name || c.second == name; });
       const bool unreached = std::find(fit.unreached.begin(), fit.unreached.end(), name) != fit.unreached.end();
+      // Where the lids follow the gaze, the eye's pitch is held (unreached) and its lid's value
+      // carries the pitch's share.
+      float expected = values[static_cast<size_t>(i)];
+      for (const auto& [lid, eye] : {std::pair{"left_eyelid", "left_eye_x"}, std::pair{"right_eyelid", "right_eye_x"}})
+      {
+        if (name == lid)
+        {
+          expected += face.rig.lidsFollowGaze * values[static_cast<size_t>(*primitives.find(eye))];
+        }
+      }
       if (!confused && !unreached)
       {
-        EXPECT_NEAR(fit.values[static_cast<size_t>(i)], values[static_cast<size_t>(i)],
+        EXPECT_NEAR(fit.values[static_cast<size_t>(i)], expected,
                     0.02f * (primitives[i].usualMax - primitives[i].usualMin))
           << expression.name << ": " << name;
       }

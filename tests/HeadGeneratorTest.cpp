@@ -704,11 +704,13 @@ TEST(DefaultFaceMuscles, OrbicularisOculiRaisesTheCheekAndTheLowerLidAndNarrowsT
   const Eigen::Vector3f eye = face.rig.leftEyeCentre;
   const int cheek = frontVertexNear(face, eye.x(), -14.0f);
   const int rightCheek = frontVertexNear(face, -eye.x(), -14.0f);
-  // The lower and upper rims of the left opening, below and above the eye's middle.
+  // The lower and upper rims of the left opening, below and above the eye's middle (the skin's,
+  // not the eyes' lining behind them).
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
   int lower = -1;
   int upper = -1;
-  for (int v = 0; v < rest.cols(); ++v)
+  const int skin = skinVertexCount(face);
+  for (int v = 0; v < skin; ++v)
   {
     if (std::fabs(rest(0, v) - eye.x()) > 1.5f || rest(2, v) < eye.z() + 5.0f)
     {

@@ -51,8 +51,9 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   ASSERT_TRUE(mien::testing::waitForFrames(*window.viewport(), 1));
   auto* parts = window.findChild<QListWidget*>("displayParts");
   ASSERT_NE(parts, nullptr);
-  // The default face's parts: its skin, what is inside its mouth, its collar and its ears.
-  ASSERT_EQ(parts->count(), 7);
+  // The default face's parts: its skin, what is inside its mouth, its collar, its ears and the
+  // eyes' lining.
+  ASSERT_EQ(parts->count(), 8);
   EXPECT_EQ(parts->item(1)->text(), "teeth");
   EXPECT_TRUE(parts->isVisibleTo(&window));
 
@@ -92,7 +93,7 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   parts->item(1)->setCheckState(Qt::Unchecked);
   window.newDocument();
   EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
-  EXPECT_EQ(parts->count(), 7);
+  EXPECT_EQ(parts->count(), 8);
   window.close();
 }
 

@@ -285,6 +285,21 @@ FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variabl
     }
   };
   clampInto(x);
+  // An eye's pitch moves the skin only through its lid's follow of the gaze (Rig::lidsFollowGaze),
+  // exactly as the lid's own primitive does: the skin cannot tell the two apart, so the pitch is
+  // held at its default and reported unreached, as on a face whose lids keep still.
+  const auto heldGaze = [&](size_t j) {
+    const PrimitiveKind kind = primitives[v.index[j]].kind;
+    return face.rig.lidsFollowGaze != 0.0f && (kind == PrimitiveKind::LeftEyeX || kind == PrimitiveKind::RightEyeX);
+  };
+  for (size_t j = 0; j < v.index.size(); ++j)
+  {
+    if (heldGaze(j))
+    {
+      const auto e = static_cast<Eigen::Index>(j);
+      x[static_cast<size_t>(v.index[j])] = static_cast<float>(std::clamp(v.neutral[e], v.lo[e], v.hi[e]));
+    }
+  }
 
   const PrimitiveValues neutralValues = primitives.defaults();
   const Eigen::VectorXd rest = problem.residual(neutralValues);
@@ -304,6 +319,10 @@ FitResult fitOne(Problem& problem, const PrimitiveSet& primitives, const Variabl
   Eigen::MatrixXd jacobian;
   Eigen::MatrixXd gaussNewton; // JᵀJ of the Jacobian in hand
   std::vector<bool> reached(v.index.size(), true);
+  for (size_t j = 0; j < v.index.size(); ++j)
+  {
+    reached[j] = !heldGaze(j);
+  }
   bool needFresh = !chord; // a Jacobian of this frame is needed before the first step
   if (chord)
   {
