@@ -182,9 +182,11 @@ EyeFit fitEyes(const HeadBuilder& h, std::vector<Eigen::Vector3f>& points, const
       p.x() = side * (h.eyeX_ + dx);
       p.y() = dy;
     }
-    const float w = smoothstep(1.9f, 1.0f, q);
     const float b = wrapRadius(fit, dy);
     const float inside = 1.0f - (dx / fit.wrapX) * (dx / fit.wrapX) - (dy / b) * (dy / b);
+    // Past the corners, where the spheroid ends, the skin is not drawn back onto its end (that
+    // dug a dark pit beside each corner): the wrap fades out before it.
+    const float w = smoothstep(1.9f, 1.0f, q) * smoothstep(0.0f, 0.3f, inside);
     if (w > 0)
     {
       const float wrapped = fit.centreZ + b * std::sqrt(std::max(0.0f, inside));
