@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 namespace
 {
@@ -62,9 +63,19 @@ TEST(ExpressionFit, EveryLibraryExpressionIsAnalysedBackToItsPose)
       const bool confused = std::any_of(fit.confusable.begin(), fit.confusable.end(),
                                         [&](const FitConfusion& c) { return c.first == name || c.second == name; });
       const bool unreached = std::find(fit.unreached.begin(), fit.unreached.end(), name) != fit.unreached.end();
+      // Where the lids follow the gaze, the eye's pitch is held (unreached) and its lid's value
+      // carries the pitch's share.
+      float expected = values[static_cast<size_t>(i)];
+      for (const auto& [lid, eye] : {std::pair{"left_eyelid", "left_eye_x"}, std::pair{"right_eyelid", "right_eye_x"}})
+      {
+        if (name == lid)
+        {
+          expected += face.rig.lidsFollowGaze * values[static_cast<size_t>(*primitives.find(eye))];
+        }
+      }
       if (!confused && !unreached)
       {
-        EXPECT_NEAR(fit.values[static_cast<size_t>(i)], values[static_cast<size_t>(i)],
+        EXPECT_NEAR(fit.values[static_cast<size_t>(i)], expected,
                     0.02f * (primitives[i].usualMax - primitives[i].usualMin))
           << expression.name << ": " << name;
       }
@@ -324,6 +335,8 @@ TEST(RigidDerivatives, MatchCentralDifferencesOfThePose)
   values[static_cast<size_t>(layout.of(PrimitiveKind::RightEyelid))] = -6.0f;
   values[static_cast<size_t>(layout.of(PrimitiveKind::HeadX))] = 8.0f;
   values[static_cast<size_t>(layout.of(PrimitiveKind::HeadY))] = -12.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::LeftEyeX))] = -10.0f; // the lids follow the gaze
+  ASSERT_NE(face.rig.lidsFollowGaze, 0.0f);
   // Points on every hinge's tag and elsewhere.
   std::vector<int> points;
   for (const TagRotation* hinge : {&face.rig.jaw, &face.rig.leftEyelid, &face.rig.rightEyelid})
@@ -339,13 +352,8 @@ TEST(RigidDerivatives, MatchCentralDifferencesOfThePose)
   {
     points.push_back(v);
   }
-  PrimitiveValues muscled = values;
-  for (const PrimitiveKind kind : rigidKinds)
-  {
-    muscled[static_cast<size_t>(layout.of(kind))] = 0.0f;
-  }
   PosedFace pose;
-  PoseEvaluator::evaluateReference(face, muscled, pose);
+  PoseEvaluator::evaluateReference(face, musclesOnly(face, values), pose);
   Eigen::Matrix3Xd replayed;
   const std::vector<Eigen::Matrix3Xd> d = rigidDerivatives(face, values, pose.positions, points, &replayed);
   ASSERT_EQ(d.size(), std::size(rigidKinds));

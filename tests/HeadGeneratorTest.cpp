@@ -148,10 +148,10 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     EXPECT_EQ(edges.inconsistentEdges, 0);
     EXPECT_EQ(edges.boundaryLoops, 3); // two eye openings and the mouth
     // The teeth, gums, tongue and ears are closed; the mouth's lining is open towards the lips, the
-    // hair at the hairline, each brow round its rim.
+    // hair at the hairline, each brow round its rim, the eyes' lining at each eye.
     for (const auto& [name, loops] :
          {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1},
-          std::pair{"ears", 0}, std::pair{"hair", 1}, std::pair{"brows", 2}})
+          std::pair{"ears", 0}, std::pair{"hair", 1}, std::pair{"brows", 2}, std::pair{"conjunctiva", 2}})
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
@@ -333,25 +333,24 @@ std::vector<int> partVertices(const Face& face, const std::string& name)
   return {vertices.begin(), vertices.end()};
 }
 
-// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the ears, the hair and the brows after
-// them), behind
-// the lips at rest, seen
-// through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
+// Inside the mouth: teeth, gums, a tongue and the mouth's lining (the ears, the hair, the brows and
+// the eyes' lining after them), behind the lips at rest, seen through them when the jaw opens; the muscles do not move them (the smile's cones and the mouth's
 // rings reach behind the lips), the jaw carries the lower teeth and the tongue, the upper teeth stay
 // with the skull.
 TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 8u);
-  const std::array<std::string, 8> names{"skin", "teeth", "gums", "tongue", "mouth", "ears", "hair", "brows"};
+  ASSERT_EQ(face.parts.size(), 9u);
+  const std::array<std::string, 9> names{"skin", "teeth", "gums",  "tongue",     "mouth",
+                                         "ears", "hair",  "brows", "conjunctiva"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
-    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == "brows") << names[i]; // the brows move with the skin
-    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i];              // the skin has its vertex colours
+    // The brows and the eyes' lining (Lids.cpp) go with the skin; the mouth's parts only with the jaw.
+    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == "brows" || names[i] == "conjunctiva") << names[i];
+    EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i]; // the skin has its vertex colours
   }
-  const int skin = skinVertexCount(face);
   const PrimitiveSet set = doc.buildPrimitives();
   PoseEvaluator evaluator(face);
   PosedFace posed;
@@ -365,15 +364,12 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
       values[i] = set.defaults()[i];
     }
     evaluator.evaluate(values, posed);
-    // All but the brows, which come last and which the muscles move with the skin.
-    int brows = face.mesh.vertexCount();
-    for (int t : face.parts.back().triangles)
+    for (const char* part : {"teeth", "gums", "tongue", "mouth", "ears", "hair"})
     {
-      brows = std::min(brows, face.mesh.triangles().col(t).minCoeff());
-    }
-    for (int v = skin; v < brows; ++v)
-    {
-      ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << v;
+      for (int v : partVertices(face, part))
+      {
+        ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << part << " " << v;
+      }
     }
   }
 
@@ -554,8 +550,9 @@ TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
   }
   EXPECT_GT(browLift, 3.0f);
   // The brows (their own part, which the muscles move) go up with the skin under them.
-  const MeshPart& brows = face.parts.back();
-  ASSERT_EQ(brows.name, "brows");
+  const auto found = std::find_if(face.parts.begin(), face.parts.end(), [](const MeshPart& p) { return p.name == "brows"; });
+  ASSERT_NE(found, face.parts.end());
+  const MeshPart& brows = *found;
   EXPECT_TRUE(brows.muscles);
   float browsLift = 1e9f;
   for (int t : brows.triangles)
@@ -797,11 +794,13 @@ TEST(DefaultFaceMuscles, OrbicularisOculiRaisesTheCheekAndTheLowerLidAndNarrowsT
   const Eigen::Vector3f eye = face.rig.leftEyeCentre;
   const int cheek = frontVertexNear(face, eye.x(), -14.0f);
   const int rightCheek = frontVertexNear(face, -eye.x(), -14.0f);
-  // The lower and upper rims of the left opening, below and above the eye's middle.
+  // The lower and upper rims of the left opening, below and above the eye's middle (the skin's,
+  // not the eyes' lining behind them).
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
   int lower = -1;
   int upper = -1;
-  for (int v = 0; v < rest.cols(); ++v)
+  const int skin = skinVertexCount(face);
+  for (int v = 0; v < skin; ++v)
   {
     if (std::fabs(rest(0, v) - eye.x()) > 1.5f || rest(2, v) < eye.z() + 5.0f)
     {

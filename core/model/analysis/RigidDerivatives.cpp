@@ -34,6 +34,18 @@ std::unordered_map<int, double> weightsOf(const Face& face, const TagRotation& h
 
 } // namespace
 
+PrimitiveValues musclesOnly(const Face& face, PrimitiveValues values)
+{
+  const PrimitiveLayout layout(face.rig);
+  for (const PrimitiveKind kind : rigidKinds)
+  {
+    values[static_cast<size_t>(layout.of(kind))] = 0.0f;
+  }
+  values[static_cast<size_t>(layout.of(PrimitiveKind::LeftEyeX))] = 0.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::RightEyeX))] = 0.0f;
+  return values;
+}
+
 std::vector<Eigen::Matrix3Xd> rigidDerivatives(const Face& face, const PrimitiveValues& values,
                                                const Eigen::Matrix3Xf& muscled, const std::vector<int>& points,
                                                Eigen::Matrix3Xd* posed)
@@ -60,7 +72,11 @@ std::vector<Eigen::Matrix3Xd> rigidDerivatives(const Face& face, const Primitive
     }
     const Eigen::Vector3d u = hinge.axis.cast<double>().normalized();
     const Eigen::Vector3d c = hinge.pivot.cast<double>();
-    const double angle = degree * values[static_cast<size_t>(layout.of(rigidKinds[k]))];
+    // The lids follow the gaze's pitch (Rig::lidsFollowGaze): the turn is the lid's value and that
+    // share of its eye's, as the pose makes it (RigidTransforms.cpp, fixedValues).
+    const PrimitiveKind eye = k == 1 ? PrimitiveKind::LeftEyeX : PrimitiveKind::RightEyeX;
+    const double follow = k == 0 ? 0.0 : face.rig.lidsFollowGaze * values[static_cast<size_t>(layout.of(eye))];
+    const double angle = degree * (values[static_cast<size_t>(layout.of(rigidKinds[k]))] + follow);
     for (Eigen::Index i = 0; i < count; ++i)
     {
       const auto w = weights.find(points[static_cast<size_t>(i)]);

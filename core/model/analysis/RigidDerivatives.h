@@ -27,8 +27,12 @@ namespace mien::model
 inline constexpr PrimitiveKind rigidKinds[] = {PrimitiveKind::Jaw, PrimitiveKind::LeftEyelid,
                                                PrimitiveKind::RightEyelid, PrimitiveKind::HeadX, PrimitiveKind::HeadY};
 
-// For `values` and the skin positions the muscles alone give (the pose of `values` with the five
-// rigid primitives at zero), the derivative of each point's posed position (`points`: skin
+// `values` with what turns things after the muscles at zero: the five rigid primitives, and the
+// eyes' pitch, which the lids follow (Rig::lidsFollowGaze). Posed, they give the skin as the
+// muscles alone leave it.
+PrimitiveValues musclesOnly(const Face& face, PrimitiveValues values);
+
+// For `values` and the skin positions the muscles alone give (the pose of musclesOnly(values)), the derivative of each point's posed position (`points`: skin
 // vertices) with respect to each rigid primitive, in rigidKinds' order: five 3 × points matrices,
 // in mesh units per degree. Also the posed positions themselves (as the pose evaluator gives them,
 // to float rounding), in `posed` when it is not null.

@@ -12,7 +12,7 @@ namespace mien::model::detail
 {
 
 // `face.mesh` is the finished mesh, whose first `skinVertices` vertices are the skin (the mouth's
-// parts, the collar and the ears come after it and hold no landmark); `lowerLipVertices` are the
+// parts, the ears, the hair, the brows and the eyes' lining come after it and hold no landmark); `lowerLipVertices` are the
 // mouth seam's lower-lip copies.
 void placeLandmarks(const HeadBuilder& h, const HeadParameters& p, const std::vector<int>& lowerLipVertices,
                     int skinVertices, Face& face);

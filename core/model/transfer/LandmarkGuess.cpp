@@ -46,11 +46,31 @@ LandmarkGuess guessLandmarks(const Face& reference, const Face& target)
   }
   const Eigen::Matrix3Xf& rx = reference.mesh.restPositions();
   const Eigen::Matrix3Xf& tx = target.mesh.restPositions();
-  const std::vector<char> referenceMarked = verticesOf(reference.mesh, referenceOuter);
+  std::vector<char> referenceMarked = verticesOf(reference.mesh, referenceOuter);
+  // The reference's head, not its neck and shoulders (the default head's bust), is what a mesh of
+  // a head or a face is matched to: its skin above the chin less half the chin-to-nose height.
+  const Landmark* chin = reference.landmarks.find("menton");
+  const Landmark* nose = reference.landmarks.find("nose_tip");
+  if (chin != nullptr && nose != nullptr)
+  {
+    const Eigen::Vector3f c = landmarkPosition(*chin, rx), n = landmarkPosition(*nose, rx);
+    const float floor = c.y() - 0.5f * (n.y() - c.y());
+    for (Eigen::Index v = 0; v < rx.cols(); ++v)
+    {
+      if (rx(1, v) < floor)
+      {
+        referenceMarked[static_cast<size_t>(v)] = 0;
+      }
+    }
+  }
   const SurfaceLocator surface = locatorOf(tx, target.mesh.triangles(), targetOuter);
 
   // First placement: the nose tips together, the heights from nose tip to top of head matched.
-  const auto [refTop, refFront] = topAndFront(rx, referenceMarked);
+  auto [refTop, refFront] = topAndFront(rx, referenceMarked);
+  if (nose != nullptr)
+  {
+    refFront = landmarkPosition(*nose, rx); // the reference's nose tip is known
+  }
   const auto [top, front] = topAndFront(tx, verticesOf(target.mesh, targetOuter));
   const float s0 = std::max(1e-6f, top.y() - front.y()) / std::max(1e-6f, refTop.y() - refFront.y());
   Eigen::Matrix3Xf from(3, 2), to(3, 2);

@@ -52,7 +52,8 @@ struct RigTransferReport
 };
 
 // Whether a part's name says it is inside the head or not skin (teeth, gums, tongue, eyeballs,
-// lashes, the mouth and eye sockets, tear film): such parts are not the surface a warp fits to.
+// lashes, the mouth and eye sockets, tear film, hair and brows: the default head's hair stands off
+// its scalp): such parts are not the surface a warp fits to.
 bool isInnerPartName(const std::string& name);
 
 // `target` is the mesh to rig (as an importer brought it: its parts, colours and UVs are kept),
