@@ -550,7 +550,8 @@ TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
   }
   EXPECT_GT(browLift, 3.0f);
   // The brows (their own part, which the muscles move) go up with the skin under them.
-  const auto found = std::find_if(face.parts.begin(), face.parts.end(), [](const MeshPart& p) { return p.name == "brows"; });
+  const auto found =
+    std::find_if(face.parts.begin(), face.parts.end(), [](const MeshPart& p) { return p.name == "brows"; });
   ASSERT_NE(found, face.parts.end());
   const MeshPart& brows = *found;
   EXPECT_TRUE(brows.muscles);

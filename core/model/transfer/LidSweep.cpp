@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdlib>
 #include <numbers>
 #include <unordered_map>
 
@@ -147,8 +148,8 @@ int pushSkinAheadOfLid(Face& face, const TagRotation& hinge, float largestDegree
       break;
     }
   }
-  // What was pushed spreads to the skin round it, falling off over a quarter of the eye's size (over half of it: fewer crossings at ICT's Blink,
-  // but the lower lid, pushed that widely, uncovered the eyeball),
+  // What was pushed spreads to the skin round it, falling off over an eighth of the eye's size (over a quarter: half the crossings at ICT's
+  // Blink, but the lower lid, pushed that widely, uncovered two eyeball vertices at each corner),
   // so that a pushed vertex does not shear from its neighbours beyond the lid's circles (which
   // would cross them instead). Only raised, so the lid still covers the eye.
   if (!raised.empty())
@@ -159,7 +160,7 @@ int pushSkinAheadOfLid(Face& face, const TagRotation& hinge, float largestDegree
     {
       eye = std::max(eye, p.radius);
     }
-    const float slope = 1.0f / (0.25f * eye);
+    const float slope = 1.0f / (0.12f * eye);
     std::vector<int> front;
     for (const auto& [v, flag] : raised)
     {

@@ -12,7 +12,7 @@
 //     (w_v − w_u) · B ≤ Δ,   so   w_u ≥ w_v − Δ / B
 //
 // raised until nothing changes (u pushes the skin ahead of it in turn); what was raised then
-// spreads to the skin round it, falling off over a quarter of the eye's size, so that a pushed vertex
+// spreads to the skin round it, falling off over an eighth of the eye's size, so that a pushed vertex
 // does not shear from its neighbours beyond the lid's circles. Weights are only raised,
 // so the lid still reaches as far and covers the eye; holding the lid back instead leaves the
 // eyeball showing at the corners. Raises within 0.01 are left out: carried onto itself, a face's

@@ -328,8 +328,9 @@ Warps fitSplines(const Face& source, const std::vector<int>& sourceOuter, const 
 bool isInnerPartName(const std::string& name)
 {
   const std::string n = toLower(name);
-  return containsAny(n, {"teeth", "tooth", "gum", "tongue", "eye", "iris", "sclera", "pupil", "cornea", "lash",
-                         "socket", "lacrimal", "tear", "occlusion", "mouth", "caruncle", "conjunctiva", "hair", "brow"});
+  return containsAny(n,
+                     {"teeth", "tooth", "gum", "tongue", "eye", "iris", "sclera", "pupil", "cornea", "lash", "socket",
+                      "lacrimal", "tear", "occlusion", "mouth", "caruncle", "conjunctiva", "hair", "brow"});
 }
 
 std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Face& out)
