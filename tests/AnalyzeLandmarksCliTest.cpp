@@ -99,6 +99,22 @@ TEST_F(AnalyzeLandmarks, TrackedPointsOrIndicesOnAPosedMeshGiveTheExpressionBack
   EXPECT_NE(onMesh.output.find("explained   100.00%"), std::string::npos) << onMesh.output;
 }
 
+TEST_F(AnalyzeLandmarks, AMaskMayBeAPartOfTheFace)
+{
+  const fs::path mesh = dir_ / "happy.obj";
+  ASSERT_EQ(testing::runMien("export --face-only -e Happiness -o " + mesh.string()).exitCode, 0);
+  // The skin alone (not the mouth's parts, ears, hair or lids' lining) still gives Happiness.
+  const testing::RunResult skin = testing::runMien("analyze --target " + mesh.string() + " --mask skin");
+  ASSERT_EQ(skin.exitCode, 0) << skin.output;
+  EXPECT_NE(skin.output.find("explained   100.00%"), std::string::npos) << skin.output;
+  const testing::RunResult nose = testing::runMien("analyze --target " + mesh.string() + " --mask nose");
+  EXPECT_EQ(nose.exitCode, 1);
+  EXPECT_NE(nose.output.find("--mask nose: no tag or part of that name (the face's tags: jaw, left_eyelid, "
+                             "right_eyelid; its parts: skin, teeth"),
+            std::string::npos)
+    << nose.output;
+}
+
 TEST_F(AnalyzeLandmarks, BadLandmarkTargetsAreRefusedNamingTheLandmarkAndWriteNothing)
 {
   const fs::path out = dir_ / "never.mien";

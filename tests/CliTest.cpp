@@ -544,7 +544,7 @@ TEST_F(Cli, AnalyzeRefusesATargetOfAnotherMeshAndWritesNothing)
   const RunResult mask =
     testing::runMien("analyze " + project_.string() + " --target " + target.string() + " --mask nose");
   EXPECT_EQ(mask.exitCode, 1);
-  EXPECT_NE(mask.output.find("--mask nose: no tag of that name"), std::string::npos) << mask.output;
+  EXPECT_NE(mask.output.find("--mask nose: no tag or part of that name"), std::string::npos) << mask.output;
 }
 
 TEST_F(Cli, AnalyzeTurnsANumberedSequenceIntoAClip)

@@ -96,25 +96,44 @@ std::map<std::string, std::pair<float, float>> parseBounds(const std::vector<std
   return bounds;
 }
 
+// --mask NAME: a tag's weights, or 1 on the vertices of a part of that name (the skin, the ears).
 std::vector<float> maskWeights(const model::Face& face, const std::string& mask)
 {
-  const model::Tag* tag = face.tags.find(mask);
-  if (tag == nullptr)
-  {
-    std::string known;
-    for (const model::Tag& t : face.tags.tags())
-    {
-      known += (known.empty() ? "" : ", ") + t.name;
-    }
-    throw std::invalid_argument(
-      "--mask " + mask + ": no tag of that name (the face has: " + (known.empty() ? std::string("none") : known) + ")");
-  }
   std::vector<float> weights(static_cast<size_t>(face.mesh.vertexCount()), 0.0f);
-  for (size_t i = 0; i < tag->vertices.size(); ++i)
+  if (const model::Tag* tag = face.tags.find(mask))
   {
-    weights[static_cast<size_t>(tag->vertices[i])] = tag->weights[i];
+    for (size_t i = 0; i < tag->vertices.size(); ++i)
+    {
+      weights[static_cast<size_t>(tag->vertices[i])] = tag->weights[i];
+    }
+    return weights;
   }
-  return weights;
+  const auto part =
+    std::find_if(face.parts.begin(), face.parts.end(), [&](const model::MeshPart& p) { return p.name == mask; });
+  if (part != face.parts.end())
+  {
+    for (const int t : part->triangles)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        weights[static_cast<size_t>(face.mesh.triangles()(c, t))] = 1.0f;
+      }
+    }
+    return weights;
+  }
+  std::string known;
+  for (const model::Tag& t : face.tags.tags())
+  {
+    known += (known.empty() ? "" : ", ") + t.name;
+  }
+  std::string parts;
+  for (const model::MeshPart& p : face.parts)
+  {
+    parts += (parts.empty() ? "" : ", ") + p.name;
+  }
+  throw std::invalid_argument("--mask " + mask + ": no tag or part of that name (the face's tags: " +
+                              (known.empty() ? std::string("none") : known) +
+                              "; its parts: " + (parts.empty() ? std::string("none") : parts) + ")");
 }
 
 void printFit(const std::string& target, const model::FitResult& fit, const model::PrimitiveSet& primitives)
@@ -611,7 +630,8 @@ Runner addAnalyzeCommand(CLI::App& app)
                  "Keep a clip key where leaving it out would move its curve by more than this share of the "
                  "primitive's range (0: every frame)")
     ->capture_default_str();
-  command->add_option("--mask", options->mask, "Fit only the vertices of this tag (weighted by it)");
+  command->add_option("--mask", options->mask,
+                      "Fit only the vertices of this tag (weighted by it) or part (the skin, the ears)");
   command->add_option("--name", options->name,
                       "The expression's name (default: the target's file name), or the clip's (default: the folder's)");
   command->add_option("-o,--output", options->output, "Write the document with the fitted expression(s) (.mien)");
