@@ -412,6 +412,22 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
   }
 }
 
+// `doc` with a card (one triangle, the part "Card", which the muscles do not move) through the
+// nose: a file's own crossing, like a lash card through the skin or ICT's gums through its teeth.
+Document withCardThroughTheNose(Document doc, bool hidden)
+{
+  TriangleMesh& mesh = doc.face.mesh;
+  const Eigen::Vector3f tip = landmarkPosition(*doc.face.landmarks.find("nose_tip"), mesh.restPositions());
+  Eigen::Matrix3Xf x(3, mesh.vertexCount() + 3);
+  x << mesh.restPositions(), (tip + Eigen::Vector3f(1.3f, -3, -20)), (tip + Eigen::Vector3f(1.3f, 3, -20)),
+    (tip + Eigen::Vector3f(1.3f, 0, 20));
+  Eigen::Matrix3Xi t(3, mesh.triangleCount() + 1);
+  t << mesh.triangles(), Eigen::Vector3i(mesh.vertexCount(), mesh.vertexCount() + 1, mesh.vertexCount() + 2);
+  mesh = TriangleMesh(std::move(x), std::move(t));
+  doc.face.parts.push_back({"Card", {mesh.triangleCount() - 1}, std::nullopt, false, hidden});
+  return doc;
+}
+
 TEST(IntersectionCheck, APoseIsJudgedByTheCrossingsItAddsToTheFilesOwn)
 {
   // The default face: none at rest, none in any library expression.
@@ -425,16 +441,7 @@ TEST(IntersectionCheck, APoseIsJudgedByTheCrossingsItAddsToTheFilesOwn)
   }
   // A card through the skin in the file itself (like a lash card): said at rest by its parts,
   // not counted against the poses; hidden, it is counted apart.
-  Document crossed = doc;
-  TriangleMesh& mesh = crossed.face.mesh;
-  const Eigen::Vector3f tip = landmarkPosition(*doc.face.landmarks.find("nose_tip"), mesh.restPositions());
-  Eigen::Matrix3Xf x(3, mesh.vertexCount() + 3);
-  x << mesh.restPositions(), (tip + Eigen::Vector3f(1.3f, -3, -20)), (tip + Eigen::Vector3f(1.3f, 3, -20)),
-    (tip + Eigen::Vector3f(1.3f, 0, 20));
-  Eigen::Matrix3Xi t(3, mesh.triangleCount() + 1);
-  t << mesh.triangles(), Eigen::Vector3i(mesh.vertexCount(), mesh.vertexCount() + 1, mesh.vertexCount() + 2);
-  mesh = TriangleMesh(std::move(x), std::move(t));
-  crossed.face.parts.push_back({"Card", {mesh.triangleCount() - 1}, std::nullopt, false, true});
+  const Document crossed = withCardThroughTheNose(doc, true);
   const IntersectionCheck check = checkIntersections(crossed);
   ASSERT_FALSE(check.rest.pairs.empty());
   EXPECT_EQ(check.rest.inHiddenParts, check.rest.pairs.size());
@@ -456,16 +463,7 @@ TEST(IntersectionCheck, CrossingsOfTrianglesThatCrossInTheFileItselfAreToldApart
   // A drawn card through the nose (a file's own interpenetration, like ICT's gums through its
   // teeth): when a pose moves the nose along it, the triangles it crosses change, and those new
   // pairs are counted as the file's crossing moved, not as crossings the pose made.
-  Document doc = defaultDocument();
-  TriangleMesh& mesh = doc.face.mesh;
-  const Eigen::Vector3f tip = landmarkPosition(*doc.face.landmarks.find("nose_tip"), mesh.restPositions());
-  Eigen::Matrix3Xf x(3, mesh.vertexCount() + 3);
-  x << mesh.restPositions(), (tip + Eigen::Vector3f(1.3f, -3, -20)), (tip + Eigen::Vector3f(1.3f, 3, -20)),
-    (tip + Eigen::Vector3f(1.3f, 0, 20));
-  Eigen::Matrix3Xi t(3, mesh.triangleCount() + 1);
-  t << mesh.triangles(), Eigen::Vector3i(mesh.vertexCount(), mesh.vertexCount() + 1, mesh.vertexCount() + 2);
-  mesh = TriangleMesh(std::move(x), std::move(t));
-  doc.face.parts.push_back({"Card", {mesh.triangleCount() - 1}, std::nullopt, false, false});
+  const Document doc = withCardThroughTheNose(defaultDocument(), false);
   const IntersectionCheck check = checkIntersections(doc);
   ASSERT_FALSE(check.rest.pairs.empty());
   EXPECT_EQ(check.rest.drawn(), check.rest.pairs.size());

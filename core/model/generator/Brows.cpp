@@ -58,24 +58,8 @@ PartGeometry brows(const HeadBuilder& h, int triangles)
         g.colours.push_back(c);
       }
     }
-    const auto at = [&](int i, int j) { return first + i * (across + 1) + j; };
-    for (int i = 0; i < along; ++i)
-    {
-      for (int j = 0; j < across; ++j)
-      {
-        // Facing out of the skin (+z), whichever side.
-        if (side > 0)
-        {
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-        }
-        else
-        {
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j + 1), at(i + 1, j)});
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1)});
-        }
-      }
-    }
+    // Facing out of the skin (+z), whichever side.
+    addSheetTriangles(g, first, along, across, side <= 0);
   }
   g.jaw.assign(g.points.size(), 0.0f);
   return g;

@@ -127,24 +127,8 @@ PartGeometry eyeLining(const HeadBuilder& h, const EyeFit& fit, int triangles)
         g.jaw.push_back(0.0f);
       }
     }
-    const auto at = [&](int i, int j) { return first + i * (na + 1) + j; };
-    for (int i = 0; i < nx; ++i)
-    {
-      for (int j = 0; j < na; ++j)
-      {
-        // Facing out of the eye (towards the viewer): x then up is +z on the left side.
-        if (side > 0)
-        {
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
-        }
-        else
-        {
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j + 1), at(i + 1, j)});
-          g.triangles.insert(g.triangles.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1)});
-        }
-      }
-    }
+    // Facing out of the eye (towards the viewer): x then up is +z on the left side.
+    addSheetTriangles(g, first, nx, na, side <= 0);
   }
   return g;
 }

@@ -29,6 +29,29 @@ struct PartGeometry
   bool muscles = false;                 // whether the muscles move it (MeshPart::muscles)
 };
 
+// The triangles of an open sheet whose (rows + 1) x (columns + 1) points were added from `first`
+// on, row by row: two per cell, wound one way or (`flip`) the other.
+inline void addSheetTriangles(PartGeometry& g, int first, int rows, int columns, bool flip)
+{
+  const auto at = [&](int i, int j) { return first + i * (columns + 1) + j; };
+  for (int i = 0; i < rows; ++i)
+  {
+    for (int j = 0; j < columns; ++j)
+    {
+      if (!flip)
+      {
+        g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j), at(i + 1, j + 1)});
+        g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j + 1), at(i, j + 1)});
+      }
+      else
+      {
+        g.triangles.insert(g.triangles.end(), {at(i, j), at(i + 1, j + 1), at(i + 1, j)});
+        g.triangles.insert(g.triangles.end(), {at(i, j), at(i, j + 1), at(i + 1, j + 1)});
+      }
+    }
+  }
+}
+
 // A closed surface from a grid of rings (rings x around) between two poles: `position(v, u)` with
 // v in (0, 1) from the first pole to the second and u in [0, 1) around. Wound so that the normals
 // point out of it (`inward`: into it).
