@@ -20,6 +20,7 @@ add_executable(mien_model_tests
   ExpressionFitTest.cpp
   ExpressionTest.cpp
   HeadGeneratorTest.cpp
+  HeadParametersTest.cpp
   LidsTest.cpp
   SkinToneTest.cpp
   LimitsTest.cpp

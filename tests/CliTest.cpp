@@ -681,5 +681,32 @@ TEST_F(Cli, ConformFitsTheDefaultHeadToAScanAndRefusesAMissingLandmark)
   EXPECT_EQ(conformed.library.expressions().size(), head.library.expressions().size());
 }
 
+// --head shapes the built-in face: the head exported is the one the generator makes with those
+// parameters, vertex for vertex; a bad item or --head with a FILE is refused by name, nothing written.
+TEST_F(Cli, HeadParametersShapeTheBuiltInFace)
+{
+  const fs::path out = dir_ / "old.obj";
+  const RunResult r =
+    testing::runMien("export --head age=1,build=0.5 --head triangles=4000 --face-only -o " + out.string());
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  const model::Face expected = model::generateHead({.age = 1.0f, .build = 0.5f, .triangles = 4000});
+  const model::TriangleMesh exported = model::readObjMesh(out);
+  ASSERT_EQ(exported.vertexCount(), expected.mesh.vertexCount());
+  EXPECT_LT((exported.restPositions() - expected.mesh.restPositions()).cwiseAbs().maxCoeff(), 1e-3f);
+
+  const fs::path bad = dir_ / "bad.obj";
+  const RunResult unknown = testing::runMien("export --head wisdom=1 -o " + bad.string());
+  EXPECT_NE(unknown.exitCode, 0);
+  EXPECT_NE(unknown.output.find("no parameter 'wisdom'"), std::string::npos) << unknown.output;
+  const RunResult range = testing::runMien("info --head masculinity=3");
+  EXPECT_NE(range.exitCode, 0);
+  EXPECT_NE(range.output.find("masculinity is from -1 to 1"), std::string::npos) << range.output;
+  const RunResult withFile = testing::runMien("export " + project_.string() + " --head age=1 -o " + bad.string());
+  EXPECT_NE(withFile.exitCode, 0);
+  EXPECT_NE(withFile.output.find("--head shapes the built-in face"), std::string::npos) << withFile.output;
+  EXPECT_FALSE(fs::exists(bad));
+  EXPECT_NE(testing::runMien("render --help").output.find("masculinity (-1..1)"), std::string::npos);
+}
+
 } // namespace
 } // namespace mien

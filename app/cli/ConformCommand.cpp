@@ -26,6 +26,7 @@ struct ConformCommandOptions
   InputOptions scan;
   std::string landmarks;
   std::string output;
+  std::vector<std::string> head; // the default head's parameters, before it is conformed
   int rounds = model::ConformOptions{}.rounds;
   int samples = model::ConformOptions{}.samples;
   bool noSnap = false;
@@ -41,7 +42,7 @@ int runConform(const ConformCommandOptions& options)
   }
   const model::Landmarks landmarks =
     model::loadLandmarksFile(options.landmarks, scan ? scan->document.face.mesh.vertexCount() : -1).landmarks;
-  model::Document head = model::defaultDocument();
+  model::Document head = model::defaultDocument(headParameters(options.head));
   model::ConformOptions conform;
   conform.rounds = options.rounds;
   conform.samples = options.samples;
@@ -101,6 +102,7 @@ Runner addConformCommand(CLI::App& app)
   command->add_option("--read-option", options->scan.importerOptions,
                       "NAME=VALUE: an option of SCAN's importer; repeatable");
   command->add_option("-o,--output", options->output, "The project to write (.mien), atomically")->required();
+  addHeadOption(*command, options->head);
   command->add_option("--rounds", options->rounds, "Closest-point rounds with a scan")
     ->check(CLI::Range(0, 8))
     ->capture_default_str();

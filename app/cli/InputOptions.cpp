@@ -3,6 +3,8 @@
 #include "common/DocumentLoader.h"
 
 #include <iostream>
+#include <sstream>
+#include <stdexcept>
 
 namespace mien::cli
 {
@@ -15,11 +17,16 @@ void InputOptions::addTo(CLI::App& command)
   command.add_option("--importer", importer, "Read FILE with this importer (`mien plugins` lists them)");
   command.add_option("--read-option", importerOptions,
                      "NAME=VALUE: an option of the importer (`mien plugins` lists them); repeatable");
+  addHeadOption(command, head);
 }
 
 model::LoadedProject InputOptions::load() const
 {
-  model::LoadedProject loaded = app::loadDocument(file, importer, optionText(importerOptions));
+  if (!head.empty() && !file.empty())
+  {
+    throw std::invalid_argument("--head shapes the built-in face; it does not go with FILE (" + file + ")");
+  }
+  model::LoadedProject loaded = app::loadDocument(file, importer, optionText(importerOptions), headParameters(head));
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -36,6 +43,26 @@ std::map<std::string, std::string> optionText(const std::vector<std::string>& as
     text[name] = value;
   }
   return text;
+}
+
+void addHeadOption(CLI::App& command, std::vector<std::string>& head)
+{
+  std::string help = "NAME=VALUE[,NAME=VALUE...]: the built-in face's shape; repeatable. Parameters (range, 0 or 1 "
+                     "the default head):";
+  for (const model::HeadParameterInfo& info : model::headParameterTable())
+  {
+    std::ostringstream range;
+    range << info.low << ".." << info.high;
+    help += "\n  " + std::string(info.name) + " (" + range.str() + "): " + std::string(info.description);
+  }
+  help += "\n  triangles (" + std::to_string(model::minHeadTriangles) + ".." + std::to_string(model::maxHeadTriangles) +
+          "): about this many skin triangles";
+  command.add_option("--head", head, help);
+}
+
+model::HeadParameters headParameters(const std::vector<std::string>& head)
+{
+  return model::parseHeadParameters(head);
 }
 
 } // namespace mien::cli

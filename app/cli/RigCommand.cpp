@@ -30,6 +30,7 @@ struct RigOptions
 {
   InputOptions target;
   std::string from;
+  std::vector<std::string> head; // the default face's parameters, when it is the source
   std::string landmarks;
   bool guess = false;
   std::string saveLandmarks;
@@ -85,9 +86,13 @@ int runRig(const RigOptions& options)
   model::LoadedProject loaded = options.target.load();
   const model::Face& target = loaded.document.face;
   model::Document source;
+  if (!options.from.empty() && !options.head.empty())
+  {
+    throw std::invalid_argument("--head shapes the built-in face; it does not go with --from (" + options.from + ")");
+  }
   if (options.from.empty())
   {
-    source = model::defaultDocument();
+    source = model::defaultDocument(headParameters(options.head));
   }
   else
   {
@@ -155,6 +160,7 @@ Runner addRigCommand(CLI::App& app)
   command->add_option("--from", options->from,
                       "The rigged face to carry over (a project with landmarks; default: "
                       "the built-in face)");
+  addHeadOption(*command, options->head);
   command->add_option("--landmarks", options->landmarks,
                       "TARGET's landmarks (JSON, docs/landmarks.md); not needed for a known topology");
   command

@@ -21,11 +21,11 @@ plugin::Registry& registry()
 }
 
 model::LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer,
-                                  const plugin::OptionText& options)
+                                  const plugin::OptionText& options, const model::HeadParameters& head)
 {
   if (path.empty())
   {
-    return {model::defaultDocument(), {}, {}};
+    return {model::defaultDocument(head), {}, {}};
   }
   std::error_code ec;
   if (!std::filesystem::exists(path, ec))

@@ -4,6 +4,7 @@
 // chooses the reader. Shared by the command line and the workstation.
 
 #include "model/formats/ProjectFile.h"
+#include "model/generator/HeadGenerator.h"
 #include "plugin/Plugin.h"
 
 #include <filesystem>
@@ -14,9 +15,10 @@ namespace mien::app
 // The program's plugin registry: built-ins, then MIEN_PLUGIN_PATH, then the install's folder.
 plugin::Registry& registry();
 
-// An empty path means the default face; `importer` forces an importer by name; `options` are the
-// importer's options as the user typed them (checked against its declaration).
+// An empty path means the default face (generated with `head`); `importer` forces an importer by
+// name; `options` are the importer's options as the user typed them (checked against its
+// declaration).
 model::LoadedProject loadDocument(const std::filesystem::path& path, const std::string& importer = {},
-                                  const plugin::OptionText& options = {});
+                                  const plugin::OptionText& options = {}, const model::HeadParameters& head = {});
 
 } // namespace mien::app

@@ -11,6 +11,7 @@ add_library(mien_gui STATIC
   ExpressionComposer.cpp
   ExpressionLibraryPanel.cpp
   FaceViewport.cpp
+  HeadDialog.cpp
   LogPanel.cpp
   MainWindow.cpp
   MainWindowFiles.cpp

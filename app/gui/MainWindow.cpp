@@ -336,6 +336,7 @@ void MainWindow::createMenus()
       newDocument();
     }
   });
+  file->addAction(tr("New &head…"), this, &MainWindow::newHeadDialog);
   file->addAction(tr("&Open…"), QKeySequence::Open, this, &MainWindow::openDialog);
   recentMenu_ = file->addMenu(tr("Open &Recent"));
   file->addSeparator();

@@ -7,6 +7,7 @@
 
 #include "gui/Modes.h"
 #include "gui/Session.h"
+#include "model/generator/HeadGenerator.h"
 #include "render/DisplaySettings.h"
 
 #include <QMainWindow>
@@ -71,7 +72,10 @@ public:
   // undo step, with the figures in the log. False, with a message naming the missing or bad
   // landmark (and nothing changed), when neither set is usable.
   bool rigImportedMesh();
-  void newDocument();
+  // A new document on the default head generated with `head` (File ▸ New, File ▸ New head…).
+  void newDocument(const model::HeadParameters& head = {});
+  // File ▸ New head…: the head's parameters in a dialog, then newDocument.
+  void newHeadDialog();
 
   // The modes, forwarded to the ModeController (see there).
   Mode mode() const { return modes_->mode(); }
@@ -126,6 +130,7 @@ private:
   void message(const QString& text, bool warning = false);
 
   Session session_;
+  model::HeadParameters head_; // the last new head's parameters: File ▸ New head… starts from them
   FaceViewport* viewport_ = nullptr;
   ExpressionComposer* composer_ = nullptr;
   ExpressionLibraryPanel* library_ = nullptr;

@@ -2,6 +2,8 @@
 // drop, and autosave with recovery after a crash.
 
 #include "gui/MainWindow.h"
+
+#include "gui/HeadDialog.h"
 #include "model/base/Version.h"
 
 #include "common/ClipImport.h"
@@ -103,10 +105,22 @@ bool MainWindow::openFile(const std::filesystem::path& path, const std::string& 
   }
 }
 
-void MainWindow::newDocument()
+void MainWindow::newDocument(const model::HeadParameters& head)
 {
-  session_.replaceDocument(model::defaultDocument(), {});
-  message(tr("New document on the default face"));
+  session_.replaceDocument(model::defaultDocument(head), {});
+  head_ = head;
+  const std::string described = model::describeHeadParameters(head);
+  message(described.empty() ? tr("New document on the default face")
+                            : tr("New document on a head with %1").arg(QString::fromStdString(described)));
+}
+
+void MainWindow::newHeadDialog()
+{
+  HeadDialog dialog(head_, this);
+  if (dialog.exec() == QDialog::Accepted && maybeSave())
+  {
+    newDocument(dialog.parameters());
+  }
 }
 
 bool MainWindow::saveTo(const std::filesystem::path& path)

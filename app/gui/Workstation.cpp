@@ -55,6 +55,8 @@ struct StartOptions
   std::string show;
   std::string composer = "primitives";
   std::string muscle;
+  std::vector<std::string> head; // NAME=VALUE: the default head's parameters
+  model::HeadParameters headParameters;
   int width = 1600;
   int height = 1000;
 };
@@ -82,6 +84,8 @@ std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options
   cli.add_option("--composer", options.composer, "The composer's view: primitives, facs or arkit")
     ->check(CLI::IsMember({"primitives", "facs", "arkit"}));
   cli.add_option("--muscle", options.muscle, "Select this muscle in the muscle editor");
+  cli.add_option("--head", options.head,
+                 "NAME=VALUE[,...]: start on a head with these parameters (`mien render --help` lists them)");
   try
   {
     cli.parse(argc, argv);
@@ -94,6 +98,20 @@ std::optional<int> parseCommandLine(int argc, char** argv, StartOptions& options
       options.height < 240 || options.width > 8192 || options.height > 8192)
   {
     std::cerr << "mien: --size: expected WIDTHxHEIGHT between 320x240 and 8192x8192, got \"" << options.size << "\"\n";
+    return 2;
+  }
+  if (!options.head.empty() && !options.file.empty())
+  {
+    std::cerr << "mien: --head shapes the built-in face; it does not go with FILE (" << options.file << ")\n";
+    return 2;
+  }
+  try
+  {
+    options.headParameters = model::parseHeadParameters(options.head);
+  }
+  catch (const std::invalid_argument& e)
+  {
+    std::cerr << "mien: " << e.what() << '\n';
     return 2;
   }
   return std::nullopt;
@@ -202,6 +220,10 @@ int runWorkstation(int argc, char** argv)
   {
     window.setInteractive(false);
     window.resize(options.width, options.height);
+  }
+  if (!options.head.empty())
+  {
+    window.newDocument(options.headParameters);
   }
   if (!options.file.empty() && !window.openFile(options.file, options.importer))
   {

@@ -75,6 +75,7 @@ add_library(mien_model STATIC
   generator/HeadGenerator.cpp
   generator/HeadGrid.cpp
   generator/HeadLandmarks.cpp
+  generator/HeadParameters.cpp
   generator/HeadRig.cpp
   generator/HeadShape.cpp
   generator/MouthParts.cpp

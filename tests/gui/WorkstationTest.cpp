@@ -8,6 +8,7 @@
 #include "gui/ExpressionComposer.h"
 #include "gui/ExpressionLibraryPanel.h"
 #include "gui/FaceViewport.h"
+#include "gui/HeadDialog.h"
 #include "gui/LogPanel.h"
 #include "gui/MainWindow.h"
 #include "gui/MergeId.h"
@@ -75,6 +76,35 @@ TEST_F(Workstation, OpensOnTheDefaultFaceAndDrawsIt)
   }
   EXPECT_GT(skin, total / 2) << skin << " of " << total << " pixels are skin";
   EXPECT_FALSE(window->isWindowModified());
+}
+
+// File ▸ New head…: the dialog's fields hold the table's parameters, within their ranges; the
+// new document is the head the generator makes of them, and the next dialog starts from them.
+TEST_F(Workstation, ANewHeadIsGeneratedFromTheDialogsParameters)
+{
+  mien::gui::HeadDialog dialog(mien::model::HeadParameters{}, window.get());
+  QDoubleSpinBox* age = dialog.field("age");
+  QDoubleSpinBox* build = dialog.field("build");
+  ASSERT_TRUE(age && build && dialog.field("nose_width"));
+  EXPECT_EQ(age->minimum(), -1.0);
+  EXPECT_EQ(age->maximum(), 1.0);
+  age->setValue(3.0); // clamped to the range, as typing it would be
+  build->setValue(-0.5);
+  dialog.show();
+  mien::testing::settle(50);
+  dialog.grab().save(MIEN_TEST_OUTPUT_DIR "/head-dialog.png"); // left to look at
+  dialog.hide();
+  const mien::model::HeadParameters p = dialog.parameters();
+  EXPECT_FLOAT_EQ(p.age, 1.0f);
+  EXPECT_FLOAT_EQ(p.build, -0.5f);
+  window->newDocument(p);
+  const mien::model::Face expected = mien::model::generateHead(p);
+  ASSERT_EQ(session().face().mesh.vertexCount(), expected.mesh.vertexCount());
+  EXPECT_EQ(session().face().mesh.restPositions(), expected.mesh.restPositions());
+  EXPECT_EQ(session().face().rig.muscles.size(), 38u);
+  EXPECT_FALSE(window->isWindowModified());
+  EXPECT_TRUE(window->log()->toPlainText().contains("New document on a head with age=1, build=-0.5"))
+    << window->log()->toPlainText().toStdString();
 }
 
 TEST_F(Workstation, ASliderMovesTheFaceAndUndoRestoresItExactly)

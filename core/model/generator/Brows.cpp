@@ -20,7 +20,7 @@ BrowSpan browSpan(const HeadBuilder& h, float t)
 
 PartGeometry brows(const HeadBuilder& h, int triangles)
 {
-  const Eigen::Vector3f colour(0.2f, 0.14f, 0.1f);
+  const Eigen::Vector3f colour = greyedWithAge(Eigen::Vector3f(0.2f, 0.14f, 0.1f), 0.8f * h.p_.age);
   const Eigen::Vector3f skin(0.80f, 0.64f, 0.55f);
   PartGeometry g{"brows", colour, {}, {}, {}, {}};
   g.muscles = true;

@@ -36,7 +36,7 @@ PartGeometry ears(const HeadBuilder& h, int triangles)
   const int rings = triangles >= 20000 ? 22 : 14;
   const int around = triangles >= 20000 ? 48 : 28;
   // FACE.md: from about the brow's height to the nose base's, ~60 long, behind the jaw's hinge.
-  const float halfLength = 30.0f;
+  const float halfLength = 30.0f * h.earLength_; // ears go on growing with age
   const float halfWidth = 18.5f;
   const float halfThickness = 3.2f;
   const Eigen::Vector3f centre(0.0f, -18.0f, -24.0f);

@@ -43,7 +43,7 @@ float hairThickness(float s, float edge)
 
 PartGeometry hair(const HeadBuilder& h, int triangles)
 {
-  const Eigen::Vector3f colour(0.21f, 0.15f, 0.11f);
+  const Eigen::Vector3f colour = greyedWithAge(Eigen::Vector3f(0.21f, 0.15f, 0.11f), h.p_.age);
   const Eigen::Vector3f skin(0.80f, 0.64f, 0.55f);
   PartGeometry g{"hair", colour, {}, {}, {}, {}};
   const int around = triangles >= 100000 ? 256 : (triangles >= 20000 ? 128 : 64);

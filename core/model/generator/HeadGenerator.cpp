@@ -120,8 +120,9 @@ TriangleMesh compactMesh(const std::vector<Eigen::Vector3f>& points, float size,
 
 } // namespace
 
-Face generateHead(const HeadParameters& parameters)
+Face generateHead(const HeadParameters& given)
 {
+  const HeadParameters parameters = resolvedHeadParameters(given);
   const HeadBuilder h(parameters);
   std::vector<Eigen::Vector3f> points;
   const HeadGrid grid = headGrid(h, parameters.triangles, points);

@@ -109,11 +109,14 @@ void colourSkin(const HeadBuilder& h, Face& face)
   const float k = h.p_.size;
   const Eigen::Vector3f skin(0.85f, 0.69f, 0.60f);
   const Eigen::Vector3f flush(0.84f, 0.55f, 0.49f);
-  const Eigen::Vector3f lips(0.70f, 0.40f, 0.39f);
+  // Older lips are paler, nearer the skin's colour.
+  const Eigen::Vector3f lips =
+    Eigen::Vector3f(0.70f, 0.40f, 0.39f) +
+    (Eigen::Vector3f(0.76f, 0.52f, 0.48f) - Eigen::Vector3f(0.70f, 0.40f, 0.39f)) * (0.6f * std::max(0.0f, h.p_.age));
   const Eigen::Vector3f jaw(0.74f, 0.62f, 0.56f);
   const Eigen::Vector3f neck(0.87f, 0.71f, 0.60f);
-  const Eigen::Vector3f brows(0.30f, 0.21f, 0.16f);
-  const Eigen::Vector3f hair(0.22f, 0.16f, 0.12f);
+  const Eigen::Vector3f brows = greyedWithAge(Eigen::Vector3f(0.30f, 0.21f, 0.16f), 0.8f * h.p_.age);
+  const Eigen::Vector3f hair = greyedWithAge(Eigen::Vector3f(0.22f, 0.16f, 0.12f), h.p_.age);
   const float tipY = -38.0f * h.p_.noseLength;
   const float baseY = -50.0f * h.p_.noseLength;
   face.skinColours.resize(3, rest.cols());
@@ -145,7 +148,8 @@ void colourSkin(const HeadBuilder& h, Face& face)
       const float belowMouth = smoothstep(h.mouthY_ - 8.0f, h.mouthY_ - 24.0f, u.y());
       const float jawLine = smoothstep(25.0f, 50.0f, ax) * smoothstep(h.mouthY_ + 15.0f, h.mouthY_ - 15.0f, u.y());
       const float aboveNeck = smoothstep(h.chinY_ - 25.0f, h.chinY_ - 5.0f, u.y());
-      c = mix(c, jaw, 0.55f * std::max(belowMouth * (1.0f - chin), jawLine) * aboveNeck);
+      c =
+        mix(c, jaw, 0.55f * beardShadow(h.p_.masculinity) * std::max(belowMouth * (1.0f - chin), jawLine) * aboveNeck);
       // Lips: the red part, with a border that is soft but there, fading at the corners.
       const float lipFade = smoothstep(h.mouthHalfWidth_ + 3.0f, h.mouthHalfWidth_ - 6.0f, ax);
       // The upper lip's red ends at the vermilion border, so its colour follows the cupid's bow
@@ -261,7 +265,14 @@ void placeEyes(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes
       // at 41.5 degrees, the library's Blink (the opening and the eyeball's wrap scale together,
       // so that angle is the same for every parameter set).
       const float closing = std::clamp(closingAngle(h, eyes, dx) / closingAngle(h, eyes, 0.0f), 0.0f, 1.0f);
-      return smoothstep(2.2f, 1.25f, radius) * closing;
+      // In the last tenth towards each corner the lid stops a little short of the lower rim
+      // (19% of its turn at 0.98 of the half-width, 7% at 0.9): there the lower rim rises
+      // steeply into the corner, and an upper rim vertex closed right onto it swept its
+      // triangles through the lower lid's (Blink crossed itself at the corners on narrower faces
+      // and smaller eyes, HeadAtAnExtreme).
+      const float t = std::min(1.0f, std::fabs(dx) / h.eyeHalfWidth_);
+      const float shortOfCorner = 1.0f - 0.25f * std::pow(t, 12.0f);
+      return smoothstep(2.2f, 1.25f, radius) * closing * shortOfCorner;
     }));
     TagRotation lid{centre, Eigen::Vector3f::UnitX(), tagName};
     (side > 0 ? face.rig.leftEyelid : face.rig.rightEyelid) = lid;

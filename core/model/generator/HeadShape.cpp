@@ -52,6 +52,21 @@ HeadBuilder::HeadBuilder(const HeadParameters& p)
   mouthY_ = -70.0f;
   mouthHalfWidth_ = 25.0f * std::sqrt(p.jawWidth);
   chinY_ = -70.0f - 44.0f * p.chinLength;
+  const float a = p.age;
+  const float b = p.build;
+  const float m = p.masculinity;
+  const auto positive = [](float v) { return std::max(0.0f, v); };
+  browRidge_ = 5.0f * (1.0f + 0.45f * m) * (1.0f + 0.1f * a);
+  glabella_ = 2.0f * (1.0f + 0.6f * m);
+  socketDepth_ = 11.0f * p.eyeSize * (1.0f + 0.12f * a);
+  cheekbone_ = 6.0f * (1.0f - 0.2f * b);
+  cheekFat_ = 3.0f * (1.0f + 0.6f * b - 0.25f * a);
+  jowl_ = 2.5f * positive(a) + 1.5f * positive(b);
+  underChin_ = 6.0f * positive(b) + 3.0f * positive(a);
+  neckWidth_ = 1.0f + 0.06f * m + 0.08f * b;
+  adamsApple_ = 2.2f * (1.0f + 0.9f * m);
+  earLength_ = 1.0f + 0.07f * a;
+  nasolabial_ = 1.4f * positive(a);
 }
 
 Eigen::Vector3f HeadBuilder::base(float y, float theta) const
@@ -70,14 +85,21 @@ Eigen::Vector3f HeadBuilder::base(float y, float theta) const
     y < -20 ? (1.0f + (p_.jawWidth - 1.0f) * smoothstep(-20, -90, y)) * p_.faceWidth : p_.faceWidth;
   // Above y = 40 the face's width fades out over the crown's dome (continuous at y = 40).
   const float crownWidth = 1.0f + (p_.faceWidth - 1.0f) * (1.0f - smoothstep(0.0f, 1.0f, (y - 40.0f) / 74.0f));
-  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : crownWidth);
+  // The neck and shoulders, wider or narrower with the build and the masculinity, from below the jaw.
+  const float neckFactor = 1.0f + (neckWidth_ - 1.0f) * smoothstep(-95.0f, -125.0f, y);
+  const float hw = s.halfWidth * scale * (y < 40 ? widthFactor : crownWidth) * neckFactor;
   const float c = std::cos(theta);
   const float sn = std::sin(theta);
   // Superellipse: the front a little flatter than an ellipse.
   const float e = c > 0 ? 0.86f : 0.92f;
   const float x = hw * signedPow(sn, e);
-  const float z = (c > 0 ? s.front : s.back) * scale * signedPow(c, e);
-  const float neck = neckOffset(y, theta);
+  float z = (c > 0 ? s.front : s.back) * scale * signedPow(c, e) * neckFactor;
+  if (c > 0 && underChin_ > 0.0f)
+  {
+    // The fat under the chin (a heavier or older face): it fills the angle between chin and throat.
+    z += underChin_ * c * c * gauss(0.0f, 1.0f, y + 124.0f, 8.0f);
+  }
+  const float neck = neckOffset(y, theta, adamsApple_);
   if (neck > 0.0f)
   {
     const float r = std::max(1e-3f, std::hypot(x, z));
@@ -96,13 +118,30 @@ float HeadBuilder::feature(float x, float y, float z) const
   const float front = smoothstep(10.0f, 45.0f, z);
   float d = 0;
   // Brow ridge and forehead.
-  d += 5.0f * gauss(ax - 28.0f, 22.0f, y - 16.0f, 7.0f);
-  d += 2.0f * gauss(x, 14.0f, y - 14.0f, 8.0f); // glabella
+  d += browRidge_ * gauss(ax - 28.0f, 22.0f, y - 16.0f, 7.0f);
+  d += glabella_ * gauss(x, 14.0f, y - 14.0f, 8.0f);
   // Eye sockets.
-  d -= 11.0f * p_.eyeSize * gauss(ax - eyeX_, 17.0f, y - 0.5f, 11.0f);
-  // Cheekbones and cheeks.
-  d += 6.0f * gauss(ax - 47.0f * p_.faceWidth, 15.0f, y + 20.0f, 12.0f);
-  d += 3.0f * gauss(ax - 35.0f, 14.0f, y + 42.0f, 14.0f);
+  d -= socketDepth_ * gauss(ax - eyeX_, 17.0f, y - 0.5f, 11.0f);
+  // Cheekbones and cheeks; the jowls (an older or heavier face) beside the chin, over the jaw's line.
+  d += cheekbone_ * gauss(ax - 47.0f * p_.faceWidth, 15.0f, y + 20.0f, 12.0f);
+  d += cheekFat_ * gauss(ax - 35.0f, 14.0f, y + 42.0f, 14.0f);
+  d += jowl_ * gauss(ax - 38.0f, 9.0f, y + 84.0f, 8.0f);
+  if (nasolabial_ > 0.0f)
+  {
+    // The nasolabial fold of an older face: a groove from above the nose's wing down and out to
+    // beside the mouth's corner, with the cheek a little full over it.
+    const Eigen::Vector2f from(19.0f * p_.noseWidth, -50.0f * p_.noseLength + 9.0f);
+    const Eigen::Vector2f to(mouthHalfWidth_ + 10.0f, mouthY_ - 10.0f);
+    const Eigen::Vector2f q(ax, y);
+    const Eigen::Vector2f line = to - from;
+    const float along = std::clamp((q - from).dot(line) / line.squaredNorm(), 0.0f, 1.0f);
+    // Signed distance across the line, positive on the cheek's side (out and up).
+    const Eigen::Vector2f cheekSide = Eigen::Vector2f(-line.y(), line.x()).normalized();
+    const float across = (q - from - along * line).dot(cheekSide);
+    const float fade = std::sin(pi * along);
+    d -= nasolabial_ * fade * gauss(across, 3.0f, 0.0f, 1.0f);
+    d += 0.6f * nasolabial_ * fade * gauss(across - 5.0f, 3.5f, 0.0f, 1.0f);
+  }
   // Nose: a ridge growing from the bridge to the tip, then the base.
   const float L = p_.noseLength;
   const float tipY = -38.0f * L;

@@ -29,6 +29,20 @@ inline float gauss(float dx, float sx, float dy, float sy)
   return std::exp(-(dx * dx) / (sx * sx) - (dy * dy) / (sy * sy));
 }
 
+// Hair and brows grey with age (HeadParameters::age above about 0: from none to four fifths grey).
+inline Eigen::Vector3f greyedWithAge(const Eigen::Vector3f& colour, float age)
+{
+  const Eigen::Vector3f grey(0.60f, 0.58f, 0.57f);
+  return colour + (grey - colour) * (0.8f * smoothstep(0.1f, 1.0f, age));
+}
+
+// How much beard shadow the skin has: the default head's, more on a masculine-typical face,
+// almost none on a feminine-typical one.
+inline float beardShadow(float masculinity)
+{
+  return masculinity >= 0 ? 1.0f + 0.4f * masculinity : 1.0f + 0.9f * masculinity;
+}
+
 // The head's cross-section at a height: half-width, front and back extent (before features).
 struct Section
 {
@@ -62,7 +76,7 @@ inline constexpr std::array<Section, 15> sections{{
 // sternocleidomastoid, a ridge from behind the ear (the mastoid) down and forwards to the top of
 // the sternum, either side of the suprasternal notch; and the thyroid cartilage (the Adam's
 // apple), subtle, on the midline of the throat.
-inline float neckOffset(float y, float theta)
+inline float neckOffset(float y, float theta, float adamsApple = 2.2f)
 {
   if (y > -50.0f || y < -180.0f)
   {
@@ -74,7 +88,7 @@ inline float neckOffset(float y, float theta)
   const float envelope = smoothstep(-52.0f, -80.0f, y) * smoothstep(-175.0f, -158.0f, y);
   const float width = 0.2f + 0.06f * t;
   float d = 3.2f * envelope * std::exp(-(a - line) * (a - line) / (width * width));
-  d += 2.2f * std::exp(-(theta * theta) / (0.15f * 0.15f) - (y + 134.0f) * (y + 134.0f) / (8.0f * 8.0f));
+  d += adamsApple * std::exp(-(theta * theta) / (0.15f * 0.15f) - (y + 134.0f) * (y + 134.0f) / (8.0f * 8.0f));
   return d;
 }
 
@@ -127,6 +141,14 @@ public:
 
   const HeadParameters& p_;
   float eyeX_, eyeRadius_, eyeHalfWidth_, eyeUp_, eyeDown_, mouthY_, mouthHalfWidth_, chinY_;
+  // What the character (age, build, masculinity) shapes beyond the proportions: the heights of
+  // the brow ridge and the glabella, the eye sockets' depth, the cheekbones, the cheeks' fat, the
+  // jowls and the fat under the chin (mm), the neck's width (a factor), the Adam's apple (mm) and
+  // the ears' length (a factor). At the default head: 5, 2, 11, 6, 3, 0, 0, 1, 2.2, 1.
+  float browRidge_, glabella_, socketDepth_, cheekbone_, cheekFat_, jowl_, underChin_, neckWidth_, adamsApple_,
+    earLength_;
+  // The nasolabial fold's depth (mm): none on the default head, deepening with age.
+  float nasolabial_;
 };
 
 } // namespace mien::model::detail

@@ -50,7 +50,7 @@ Eigen::Vector3f toneSkin(const HeadBuilder& h, const Eigen::Vector3f& u, const E
     smoothstep(h.mouthY_ - 10.0f, h.mouthY_ - 26.0f, y) * smoothstep(h.chinY_ - 22.0f, h.chinY_ - 2.0f, y);
   const float sides = smoothstep(h.mouthHalfWidth_ - 2.0f, h.mouthHalfWidth_ + 10.0f, ax) *
                       smoothstep(h.mouthY_ + 14.0f, h.mouthY_ + 2.0f, y) * smoothstep(52.0f, 40.0f, ax);
-  tint(Eigen::Vector3f(0.97f, 0.97f, 1.02f), std::max(chin, sides) * front);
+  tint(Eigen::Vector3f(0.97f, 0.97f, 1.02f), beardShadow(p.masculinity) * std::max(chin, sides) * front);
   return out.cwiseMax(0.0f).cwiseMin(1.0f);
 }
 
