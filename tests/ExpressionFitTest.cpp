@@ -337,6 +337,7 @@ TEST(RigidDerivatives, MatchCentralDifferencesOfThePose)
   values[static_cast<size_t>(layout.of(PrimitiveKind::HeadY))] = -12.0f;
   values[static_cast<size_t>(layout.of(PrimitiveKind::LeftEyeX))] = -10.0f; // the lids follow the gaze
   ASSERT_NE(face.rig.lidsFollowGaze, 0.0f);
+  ASSERT_TRUE(face.rig.neckFade); // the head's turn fades down the neck: some points below are in it
   // Points on every hinge's tag and elsewhere.
   std::vector<int> points;
   for (const TagRotation* hinge : {&face.rig.jaw, &face.rig.leftEyelid, &face.rig.rightEyelid})
@@ -352,6 +353,11 @@ TEST(RigidDerivatives, MatchCentralDifferencesOfThePose)
   {
     points.push_back(v);
   }
+  const auto inTheNeck = std::count_if(points.begin(), points.end(), [&](int v) {
+    const float w = headTurnWeight(face.rig.neckFade, face.mesh.restPositions().col(v));
+    return w > 0.05f && w < 0.95f;
+  });
+  EXPECT_GT(inTheNeck, 5);
   PosedFace pose;
   PoseEvaluator::evaluateReference(face, musclesOnly(face, values), pose);
   Eigen::Matrix3Xd replayed;

@@ -7,11 +7,14 @@
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
 #include <tbb/global_control.h>
 
 #include <algorithm>
 #include <cstdlib>
 #include <cstring>
+#include <numbers>
 #include <numeric>
 #include <random>
 #include <string>
@@ -460,6 +463,70 @@ TEST(PoseEvaluator, TheDefaultFaceDoesNotDependOnThePreviousPoseEither)
     evaluator.evaluate(stepped, posed);
     evaluator.evaluate(anger, posed);
     ASSERT_TRUE(bitwiseEqual(posed.positions, fresh.positions)) << "after a step of " << set[i].name;
+  }
+}
+
+// The default head's turn fades down its neck (Rig::neckFade): the shoulders stay where they are,
+// the top of the head turns as a rigid turn would take it, the neck between by part of it; the
+// fast path and the reference loop agree bit for bit, and a face without a fade turns rigidly.
+TEST(PoseEvaluator, TheHeadsTurnFadesDownTheNeckAndTheShouldersStayStill)
+{
+  const Document document = defaultDocument({.triangles = 6000});
+  const Face& face = document.face;
+  ASSERT_TRUE(face.rig.neckFade);
+  const PrimitiveSet set(face.rig);
+  const PrimitiveLayout layout(face.rig);
+  PrimitiveValues values = set.defaults();
+  values[static_cast<size_t>(layout.of(PrimitiveKind::HeadX))] = -10.0f;
+  values[static_cast<size_t>(layout.of(PrimitiveKind::HeadY))] = 25.0f;
+  PoseEvaluator evaluator(face);
+  expectSameAsReference(face, evaluator, values);
+  PosedFace posed;
+  evaluator.evaluate(values, posed);
+  const Eigen::Matrix3f r = (Eigen::AngleAxisf(25.0f * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitY()) *
+                             Eigen::AngleAxisf(-10.0f * std::numbers::pi_v<float> / 180.0f, Eigen::Vector3f::UnitX()))
+                              .toRotationMatrix();
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  const Eigen::Vector3f& n = face.rig.neckPivot;
+  int shoulders = 0, top = 0, band = 0;
+  for (Eigen::Index v = 0; v < rest.cols(); ++v)
+  {
+    const float y = rest(1, v);
+    const Eigen::Vector3f rigid = n + r * (rest.col(v) - n);
+    const float moved = (posed.positions.col(v) - rest.col(v)).norm();
+    if (y < face.rig.neckFade->bottom)
+    {
+      ++shoulders;
+      ASSERT_LT(moved, 1e-3f) << "vertex " << v << " at y " << y;
+    }
+    else if (y > face.rig.neckFade->top)
+    {
+      ++top;
+      ASSERT_LT((posed.positions.col(v) - rigid).norm(), 1e-3f) << "vertex " << v << " at y " << y;
+    }
+    else if (y < 0.5f * (face.rig.neckFade->top + face.rig.neckFade->bottom) && (rigid - rest.col(v)).norm() > 1.0f)
+    {
+      ++band; // the lower half of the band: some of the turn, not all of it
+      EXPECT_LT(moved, 0.7f * (rigid - rest.col(v)).norm()) << "vertex " << v;
+    }
+    ASSERT_NEAR(posed.normals.col(v).norm(), 1.0f, 1e-4f);
+  }
+  EXPECT_GT(shoulders, 100);
+  EXPECT_GT(top, 1000);
+  EXPECT_GT(band, 20);
+  // The eyes turn with the head, in full.
+  const Eigen::Vector3f eye = n + r * (face.leftEye.restPositions().col(0) - n);
+  EXPECT_LT((posed.leftEyePositions.col(0) - eye).norm(), 1e-3f);
+
+  // Without the fade the whole mesh turns rigidly.
+  Face rigidFace = face;
+  rigidFace.rig.neckFade.reset();
+  PoseEvaluator rigidEvaluator(rigidFace);
+  expectSameAsReference(rigidFace, rigidEvaluator, values);
+  rigidEvaluator.evaluate(values, posed);
+  for (Eigen::Index v = 0; v < rest.cols(); v += 13)
+  {
+    ASSERT_LT((posed.positions.col(v) - (n + r * (rest.col(v) - n))).norm(), 1e-3f);
   }
 }
 

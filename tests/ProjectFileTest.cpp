@@ -192,6 +192,16 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
     {"future version", [](Json& j) { j["version"] = 2; },
      "bad.mien: /version: this program reads version 1 project files, not version 2"},
     {"no rig", [](Json& j) { j.erase("rig"); }, "bad.mien: /rig: missing"},
+    {"neck fade upside down",
+     [](Json& j) {
+       j["rig"]["neck_fade"] = Json{{"top", -170.0}, {"bottom", -120.0}};
+     },
+     "bad.mien: /rig/neck_fade: expected top above bottom"},
+    {"neck fade without a bottom",
+     [](Json& j) {
+       j["rig"]["neck_fade"] = Json{{"top", -120.0}};
+     },
+     "bad.mien: /rig/neck_fade/bottom: missing"},
     {"short vertex",
      [](Json& j) {
        j["mesh"]["vertices"][1] = Json::array({1, 2});

@@ -103,14 +103,23 @@ std::vector<Eigen::Matrix3Xd> rigidDerivatives(const Face& face, const Primitive
   const Eigen::Vector3d neck = face.rig.neckPivot.cast<double>();
   for (Eigen::Index i = 0; i < count; ++i)
   {
+    // Down the neck (Rig::neckFade) a vertex turns by w of each angle: R_w = R_y(w b) R_x(w a),
+    // so d p/da = w R_w (e_x × q) and d p/db = w e_y × (p − n).
+    const int vertex = points[static_cast<size_t>(i)];
+    const double w = headTurnWeight(face.rig.neckFade, face.mesh.restPositions().col(vertex));
+    const Eigen::Matrix3d rw =
+      w == 1.0
+        ? r
+        : (Eigen::AngleAxisd(w * b, Eigen::Vector3d::UnitY()) * Eigen::AngleAxisd(w * a, Eigen::Vector3d::UnitX()))
+            .toRotationMatrix();
     const Eigen::Vector3d q = p.col(i) - neck;
     for (size_t k = 0; k < 3; ++k)
     {
-      d[k].col(i) = r * d[k].col(i);
+      d[k].col(i) = rw * d[k].col(i);
     }
-    p.col(i) = neck + r * q;
-    d[3].col(i) = degree * (r * Eigen::Vector3d::UnitX().cross(q));
-    d[4].col(i) = degree * Eigen::Vector3d::UnitY().cross(p.col(i) - neck);
+    p.col(i) = neck + rw * q;
+    d[3].col(i) = w * degree * (rw * Eigen::Vector3d::UnitX().cross(q));
+    d[4].col(i) = w * degree * Eigen::Vector3d::UnitY().cross(p.col(i) - neck);
   }
   if (posed != nullptr)
   {

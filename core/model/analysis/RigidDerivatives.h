@@ -10,8 +10,9 @@
 //
 // For a turn by φ about the unit axis u through c: d p/dφ = u × (p − c), and a later turn R
 // carries a derivative d to R d. The head's R = R_y(b) R_x(a): d p/da = R (e_x × (q − n)),
-// d p/db = e_y × (p − n), for q the point before the turn and n the neck pivot. Values are in
-// degrees, so each column has a factor π/180.
+// d p/db = e_y × (p − n), for q the point before the turn and n the neck pivot; down the neck,
+// where a vertex takes w of the turn (Rig::neckFade), R_w = R_y(w b) R_x(w a) and both carry a
+// factor w. Values are in degrees, so each column has a factor π/180.
 
 #include "model/rig/Face.h"
 #include "model/rig/Primitive.h"

@@ -547,7 +547,7 @@ private:
 
   void readRig(const Json& value, Document& doc)
   {
-    json_.object(value, "/rig", {"muscles", "jaw", "eyelids", "neck_pivot"});
+    json_.object(value, "/rig", {"muscles", "jaw", "eyelids", "neck_pivot", "neck_fade"});
     Rig& rig = doc.face.rig;
     const Json& muscles = json_.array(json_.member(value, "/rig", "muscles"), "/rig/muscles", limits::maxMuscles);
     for (size_t i = 0; i < muscles.size(); ++i)
@@ -578,6 +578,18 @@ private:
     rig.leftEyelid = readTagRotation(json_.member(eyelids, "/rig/eyelids", "left"), "/rig/eyelids/left", doc);
     rig.rightEyelid = readTagRotation(json_.member(eyelids, "/rig/eyelids", "right"), "/rig/eyelids/right", doc);
     rig.neckPivot = json_.vector3(json_.member(value, "/rig", "neck_pivot"), "/rig/neck_pivot");
+    if (const Json* fade = json_.optionalMember(value, "neck_fade"))
+    {
+      json_.object(*fade, "/rig/neck_fade", {"top", "bottom"});
+      NeckFade f;
+      f.top = json_.floatNumber(json_.member(*fade, "/rig/neck_fade", "top"), "/rig/neck_fade/top");
+      f.bottom = json_.floatNumber(json_.member(*fade, "/rig/neck_fade", "bottom"), "/rig/neck_fade/bottom");
+      if (!(f.top > f.bottom))
+      {
+        json_.fail("/rig/neck_fade", "expected top above bottom (the head's turn fades from top down to bottom)");
+      }
+      rig.neckFade = f;
+    }
   }
 
   void readExpressions(const Json& value, const PrimitiveSet& primitives, LoadedProject& result)

@@ -214,10 +214,15 @@ Json rigJson(const Rig& rig)
   {
     eyelids["gaze_follow"] = rig.lidsFollowGaze;
   }
-  return Json{{"muscles", std::move(muscles)},
-              {"jaw", tagRotationJson(rig.jaw)},
-              {"eyelids", std::move(eyelids)},
-              {"neck_pivot", vec3(rig.neckPivot)}};
+  Json out{{"muscles", std::move(muscles)},
+           {"jaw", tagRotationJson(rig.jaw)},
+           {"eyelids", std::move(eyelids)},
+           {"neck_pivot", vec3(rig.neckPivot)}};
+  if (rig.neckFade)
+  {
+    out["neck_fade"] = Json{{"top", rig.neckFade->top}, {"bottom", rig.neckFade->bottom}};
+  }
+  return out;
 }
 
 // The working pose, defaults left out; empty when the face is at rest.

@@ -462,6 +462,9 @@ void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
   tagJaw(h, p, lowerLipVertices, face);
   placeEyes(h, p, eyes, face);
   face.rig.neckPivot = Eigen::Vector3f(0, -150.0f, -10.0f) * k;
+  // The head turns in full down to below the jaw, the neck twisting below it, the shoulders not
+  // at all (they start at y = -168, HeadShape's sections).
+  face.rig.neckFade = NeckFade{-118.0f * k, -172.0f * k};
   colourSkin(h, face);
   shadeFolds(h, face); // SkinTone.h
   placeMuscles(h, p, face);

@@ -24,6 +24,7 @@ namespace mien::model
 
 using detail::activeKernels;
 using detail::chooseBlockOrder;
+using detail::fadeHeadTurn;
 using detail::Fixed;
 using detail::fixedValues;
 using detail::headRotation;
@@ -197,6 +198,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   {
     evaluateBlocks(kernels, turns);
     writeOutput(head, out);
+    fadeHeadTurn(face, fixed, out);
     poseEyes(face, fixed, out);
     return;
   }
@@ -227,6 +229,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   // 3. Every vertex's position and normal, turned with the head, the normals new where something
   // near moved (the rest normals are exact elsewhere).
   writeOutput(head, out);
+  fadeHeadTurn(face, fixed, out); // the neck's band, when the face's turn fades down it
 
   // 4. The eyes about their centres, then with the head about the neck.
   poseEyes(face, fixed, out);
@@ -376,6 +379,7 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
   rotateTag<false>(face, face.rig.rightEyelid, fixed.rightEyelid, out.positions);
   mesh.computeVertexNormals(out.positions, out.normals);
   poseEyesAndHead(face, fixed, out, false, false);
+  fadeHeadTurn(face, fixed, out);
 }
 
 } // namespace mien::model

@@ -377,4 +377,29 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
                     [&](const tbb::blocked_range<int>& range) { rotateSkin(range.begin(), range.end()); });
 }
 
+void fadeHeadTurn(const Face& face, const Fixed& f, PosedFace& out)
+{
+  const std::optional<Eigen::Matrix3f> r = headRotation(f);
+  if (!r || !face.rig.neckFade)
+  {
+    return;
+  }
+  const Eigen::Matrix3f back = r->transpose();
+  const Eigen::Vector3f& pivot = face.rig.neckPivot;
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  for (Eigen::Index v = 0; v < rest.cols(); ++v)
+  {
+    const float w = headTurnWeight(face.rig.neckFade, rest.col(v));
+    if (w >= 1.0f)
+    {
+      continue;
+    }
+    const Eigen::Matrix3f m = rotationXY(w * f.headX, w * f.headY) * back;
+    const Eigen::Vector3f p = out.positions.col(v) - pivot;
+    out.positions.col(v) = pivot + m * p;
+    const Eigen::Vector3f n = out.normals.col(v);
+    out.normals.col(v) = m * n;
+  }
+}
+
 } // namespace mien::model::detail

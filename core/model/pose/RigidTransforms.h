@@ -51,4 +51,10 @@ void poseEyesAndHead(const Face& face, const Fixed& f, PosedFace& out, bool para
 // The eyes' part of it alone (the fast path turns the skin as it writes it).
 void poseEyes(const Face& face, const Fixed& f, PosedFace& out);
 
+// The head's turn faded down the neck (Rig::neckFade), after the whole skin was turned rigidly:
+// each vertex whose share w of the turn is below 1 is turned back and turned again by w of each
+// angle, its normal with it (a turn per vertex: the neck's shear is left out of the normals). One
+// function for the fast path and the reference loop, so that they stay equal bit for bit.
+void fadeHeadTurn(const Face& face, const Fixed& f, PosedFace& out);
+
 } // namespace mien::model::detail

@@ -1,7 +1,19 @@
 #include "model/rig/Rig.h"
 
+#include <algorithm>
+
 namespace mien::model
 {
+
+float headTurnWeight(const std::optional<NeckFade>& fade, const Eigen::Vector3f& rest)
+{
+  if (!fade)
+  {
+    return 1.0f;
+  }
+  const float t = std::clamp((rest.y() - fade->bottom) / (fade->top - fade->bottom), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
 
 int Rig::findMuscle(const std::string& name) const
 {

@@ -8,6 +8,7 @@
 #include <Eigen/Core>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,19 @@ constexpr bool isPoint(Pivot pivot)
   return pivot != Pivot::JawAxis;
 }
 
+// How the head's turn fades down the neck: a vertex at rest at or above `top` (its height, y)
+// turns with the head in full, one at or below `bottom` not at all, and between them by a
+// smoothstep of its height, so the neck twists and bends and the shoulders stay where they are.
+struct NeckFade
+{
+  float top = 0.0f;
+  float bottom = 0.0f;
+  bool operator==(const NeckFade&) const = default;
+};
+
+// The share of the head's turn a vertex resting at `rest` takes (1 without a fade).
+float headTurnWeight(const std::optional<NeckFade>& fade, const Eigen::Vector3f& rest);
+
 struct Rig
 {
   std::vector<Muscle> muscles;
@@ -65,6 +79,9 @@ struct Rig
   // turn about x on top of its own value (real lids rise as the eyes look up and fall as they look
   // down). 0 (the default, and for a face that does not say): the lids keep still.
   float lidsFollowGaze = 0.0f;
+  // None (a face that does not say, Waters' mask, an imported head): the whole mesh turns with
+  // the head, rigidly.
+  std::optional<NeckFade> neckFade;
 
   int findMuscle(const std::string& name) const; // -1 when absent
   const Eigen::Vector3f& pivot(Pivot which) const;

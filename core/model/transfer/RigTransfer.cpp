@@ -422,6 +422,15 @@ std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Fac
       rig.pivot(p) = warp(source.rig.pivot(p));
     }
   }
+  // The neck's fade: its two heights, warped where they cross the neck (below the pivot's
+  // column). On a mesh without a neck they fall below it, and the whole mesh turns rigidly.
+  if (source.rig.neckFade)
+  {
+    const Eigen::Vector3f& n = source.rig.neckPivot;
+    const float top = warp(Eigen::Vector3f(n.x(), source.rig.neckFade->top, n.z())).y();
+    const float bottom = warp(Eigen::Vector3f(n.x(), source.rig.neckFade->bottom, n.z())).y();
+    rig.neckFade = top > bottom ? std::optional<NeckFade>(NeckFade{top, bottom}) : std::nullopt;
+  }
 
   // Eyeballs: the source's, carried rigidly (turned and scaled as the warp is about the eye's centre).
   const auto carryEye = [&](const TriangleMesh& eye, const Eigen::Vector3f& centre) {
