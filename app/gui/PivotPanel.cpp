@@ -5,6 +5,7 @@
 #include "gui/CoordinateFields.h"
 #include "gui/Session.h"
 
+#include <QCheckBox>
 #include <QDoubleSpinBox>
 #include <QFormLayout>
 
@@ -29,6 +30,20 @@ PivotPanel::PivotPanel(Session& session, std::function<bool()> symmetric, QWidge
       connect(box, &QDoubleSpinBox::valueChanged, this, [this] { pivotEdited(); });
     }
   }
+  fade_ = new QCheckBox(tr("Fade the head's turn down the neck"));
+  fade_->setObjectName("neckFade");
+  fade_->setToolTip(tr("Above the top height the skin turns with the head in full, below the bottom not at all, "
+                       "so the neck twists and the shoulders stay still. Off: the whole mesh turns."));
+  fadeTop_ = coordinateField(0.5);
+  fadeTop_->setObjectName("neckFadeTop");
+  fadeBottom_ = coordinateField(0.5);
+  fadeBottom_->setObjectName("neckFadeBottom");
+  form->addRow(fade_);
+  form->addRow(tr("Fade top (y)"), fadeTop_);
+  form->addRow(tr("Fade bottom (y)"), fadeBottom_);
+  connect(fade_, &QCheckBox::toggled, this, [this] { fadeEdited(); });
+  connect(fadeTop_, &QDoubleSpinBox::valueChanged, this, [this] { fadeEdited(); });
+  connect(fadeBottom_, &QDoubleSpinBox::valueChanged, this, [this] { fadeEdited(); });
 }
 
 void PivotPanel::showPivots()
@@ -39,7 +54,51 @@ void PivotPanel::showPivots()
   {
     showVector(pivots_[static_cast<size_t>(pivot)], rig.pivot(pivot));
   }
+  fade_->setChecked(rig.neckFade.has_value());
+  fadeTop_->setEnabled(rig.neckFade.has_value());
+  fadeBottom_->setEnabled(rig.neckFade.has_value());
+  if (rig.neckFade)
+  {
+    fadeTop_->setValue(rig.neckFade->top);
+    fadeBottom_->setValue(rig.neckFade->bottom);
+  }
   updating_ = false;
+}
+
+void PivotPanel::fadeEdited()
+{
+  if (updating_)
+  {
+    return;
+  }
+  model::Rig rig = session_.face().rig;
+  if (!fade_->isChecked())
+  {
+    rig.neckFade.reset();
+  }
+  else
+  {
+    model::NeckFade fade{static_cast<float>(fadeTop_->value()), static_cast<float>(fadeBottom_->value())};
+    if (!rig.neckFade && !(fade.top > fade.bottom))
+    {
+      // Turned on with no heights yet: from a little above the neck's pivot to a little below,
+      // an eighth of the mesh's height each way.
+      const Eigen::Matrix3Xf& rest = session_.face().mesh.restPositions();
+      const float height = rest.cols() > 0 ? rest.row(1).maxCoeff() - rest.row(1).minCoeff() : 1.0f;
+      fade = {rig.neckPivot.y() + height / 8, rig.neckPivot.y() - height / 8};
+    }
+    if (!(fade.top > fade.bottom))
+    {
+      showPivots(); // the top must stay above the bottom: the fields go back to the rig's
+      return;
+    }
+    rig.neckFade = fade;
+  }
+  if (rig != session_.face().rig)
+  {
+    session_.setRig(std::move(rig), tr("Change neck fade"));
+  }
+  showPivots();
 }
 
 void PivotPanel::pivotEdited()

@@ -1,7 +1,8 @@
 #pragma once
 // The muscle editor's pivot page: the jaw hinge and axis, the eyelids, the eye centres and the
-// neck as fields, and the viewport's drags of a pivot. Symmetric editing keeps a left pivot and
-// its right partner mirrored across x = 0.
+// neck as fields, the neck's fade (where the head's turn fades out down the neck: on or off, its
+// top and bottom heights), and the viewport's drags of a pivot. Symmetric editing keeps a left
+// pivot and its right partner mirrored across x = 0.
 
 #include "model/rig/Rig.h"
 
@@ -11,6 +12,7 @@
 #include <array>
 #include <functional>
 
+class QCheckBox;
 class QDoubleSpinBox;
 
 namespace mien::gui
@@ -32,11 +34,15 @@ public:
 
 private:
   void pivotEdited(); // the fields into the rig
+  void fadeEdited();  // the neck fade's fields into the rig (top kept above bottom)
 
   Session& session_;
   std::function<bool()> symmetric_;
   // The pivots' fields, in model::allPivots' order.
   std::array<std::array<QDoubleSpinBox*, 3>, model::allPivots.size()> pivots_{};
+  QCheckBox* fade_ = nullptr;
+  QDoubleSpinBox* fadeTop_ = nullptr;
+  QDoubleSpinBox* fadeBottom_ = nullptr;
   bool updating_ = false;
 };
 

@@ -20,6 +20,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -105,6 +106,32 @@ TEST_F(Workstation, ANewHeadIsGeneratedFromTheDialogsParameters)
   EXPECT_FALSE(window->isWindowModified());
   EXPECT_TRUE(window->log()->toPlainText().contains("New document on a head with age=1, build=-0.5"))
     << window->log()->toPlainText().toStdString();
+}
+
+// The Pivots page's neck fade: off makes the whole head turn rigidly, one undo step; a top below
+// the bottom is refused (the fields go back); new heights are one step each.
+TEST_F(Workstation, TheNeckFadeIsEditedOnThePivotsPage)
+{
+  auto* fade = window->findChild<QCheckBox*>("neckFade");
+  auto* top = window->findChild<QDoubleSpinBox*>("neckFadeTop");
+  auto* bottom = window->findChild<QDoubleSpinBox*>("neckFadeBottom");
+  ASSERT_TRUE(fade && top && bottom);
+  const mien::model::NeckFade original = *session().face().rig.neckFade;
+  EXPECT_TRUE(fade->isChecked());
+  EXPECT_FLOAT_EQ(static_cast<float>(top->value()), original.top);
+  fade->setChecked(false);
+  EXPECT_FALSE(session().face().rig.neckFade);
+  EXPECT_EQ(session().undoStack()->count(), 1);
+  session().undoStack()->undo();
+  ASSERT_TRUE(session().face().rig.neckFade);
+  EXPECT_EQ(*session().face().rig.neckFade, original);
+  EXPECT_TRUE(fade->isChecked());
+  top->setValue(original.bottom - 10.0); // below the bottom: refused
+  EXPECT_EQ(*session().face().rig.neckFade, original);
+  EXPECT_FLOAT_EQ(static_cast<float>(top->value()), original.top);
+  top->setValue(original.top + 5.0);
+  EXPECT_FLOAT_EQ(session().face().rig.neckFade->top, original.top + 5.0f);
+  fade->parentWidget()->grab().save(MIEN_TEST_OUTPUT_DIR "/pivots-page.png"); // left to look at
 }
 
 TEST_F(Workstation, ASliderMovesTheFaceAndUndoRestoresItExactly)
