@@ -42,7 +42,7 @@ int runConform(const ConformCommandOptions& options)
   }
   const model::Landmarks landmarks =
     model::loadLandmarksFile(options.landmarks, scan ? scan->document.face.mesh.vertexCount() : -1).landmarks;
-  model::Document head = model::defaultDocument(headParameters(options.head));
+  model::Document head = model::defaultDocument(model::parseHeadParameters(options.head));
   model::ConformOptions conform;
   conform.rounds = options.rounds;
   conform.samples = options.samples;

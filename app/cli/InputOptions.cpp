@@ -26,7 +26,8 @@ model::LoadedProject InputOptions::load() const
   {
     throw std::invalid_argument("--head shapes the built-in face; it does not go with FILE (" + file + ")");
   }
-  model::LoadedProject loaded = app::loadDocument(file, importer, optionText(importerOptions), headParameters(head));
+  model::LoadedProject loaded =
+    app::loadDocument(file, importer, optionText(importerOptions), model::parseHeadParameters(head));
   for (const std::string& warning : loaded.warnings)
   {
     std::cerr << "warning: " << warning << '\n';
@@ -58,11 +59,6 @@ void addHeadOption(CLI::App& command, std::vector<std::string>& head)
   help += "\n  triangles (" + std::to_string(model::minHeadTriangles) + ".." + std::to_string(model::maxHeadTriangles) +
           "): about this many skin triangles";
   command.add_option("--head", head, help);
-}
-
-model::HeadParameters headParameters(const std::vector<std::string>& head)
-{
-  return model::parseHeadParameters(head);
 }
 
 } // namespace mien::cli

@@ -29,9 +29,8 @@ struct InputOptions
 // "NAME=VALUE" items as the plugin interface takes them; throws std::invalid_argument.
 std::map<std::string, std::string> optionText(const std::vector<std::string>& assignments);
 
-// Adds --head NAME=VALUE (repeatable) to `command`, its help listing the parameters and ranges.
+// Adds --head NAME=VALUE (repeatable) to `command`, its help listing the parameters and ranges;
+// model::parseHeadParameters reads what it collects.
 void addHeadOption(CLI::App& command, std::vector<std::string>& head);
-// The built-in face's parameters from --head; throws std::invalid_argument naming a bad item.
-model::HeadParameters headParameters(const std::vector<std::string>& head);
 
 } // namespace mien::cli

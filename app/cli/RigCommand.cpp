@@ -92,7 +92,7 @@ int runRig(const RigOptions& options)
   }
   if (options.from.empty())
   {
-    source = model::defaultDocument(headParameters(options.head));
+    source = model::defaultDocument(model::parseHeadParameters(options.head));
   }
   else
   {

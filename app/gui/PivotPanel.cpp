@@ -96,9 +96,10 @@ void PivotPanel::fadeEdited()
   }
   if (rig != session_.face().rig)
   {
-    session_.setRig(std::move(rig), tr("Change neck fade"));
+    session_.setRig(std::move(rig), tr("Change neck fade")); // rigChanged shows the fields again
+    return;
   }
-  showPivots();
+  showPivots(); // nothing changed: the fields' enabled state follows the check box all the same
 }
 
 void PivotPanel::pivotEdited()

@@ -4,6 +4,7 @@
 // (brow, eye sockets, nose, cheeks, lips, chin), with the landmarks the other steps place things
 // by (eyes, mouth, chin).
 
+#include "model/base/Smoothstep.h"
 #include "model/generator/HeadGenerator.h"
 
 #include <Eigen/Core>
@@ -17,12 +18,6 @@ namespace mien::model::detail
 {
 
 inline constexpr float pi = std::numbers::pi_v<float>;
-
-inline float smoothstep(float edge0, float edge1, float x)
-{
-  const float t = std::clamp((x - edge0) / (edge1 - edge0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
 
 inline float gauss(float dx, float sx, float dy, float sy)
 {

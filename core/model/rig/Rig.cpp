@@ -1,6 +1,6 @@
 #include "model/rig/Rig.h"
 
-#include <algorithm>
+#include "model/base/Smoothstep.h"
 
 namespace mien::model
 {
@@ -11,8 +11,7 @@ float headTurnWeight(const std::optional<NeckFade>& fade, const Eigen::Vector3f&
   {
     return 1.0f;
   }
-  const float t = std::clamp((rest.y() - fade->bottom) / (fade->top - fade->bottom), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
+  return smoothstep(fade->bottom, fade->top, rest.y());
 }
 
 int Rig::findMuscle(const std::string& name) const

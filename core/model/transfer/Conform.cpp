@@ -1,5 +1,7 @@
 #include "model/transfer/Conform.h"
 
+#include "model/base/Smoothstep.h"
+
 #include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/transfer/RigTransfer.h"
@@ -15,12 +17,6 @@ namespace mien::model
 
 namespace
 {
-
-float smoothstep(float t)
-{
-  t = std::clamp(t, 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
 
 float extentOf(const Eigen::Matrix3Xf& x)
 {
@@ -70,8 +66,9 @@ std::vector<float> faceRegionWeights(const Face& head)
   {
     if (outer[static_cast<size_t>(v)])
     {
-      w[static_cast<size_t>(v)] = smoothstep((x(2, v) - zCut) / band) * smoothstep((x(1, v) - yLow) / band) *
-                                  smoothstep((yHigh - x(1, v)) / band);
+      w[static_cast<size_t>(v)] = smoothstep(0.0f, 1.0f, (x(2, v) - zCut) / band) *
+                                  smoothstep(0.0f, 1.0f, (x(1, v) - yLow) / band) *
+                                  smoothstep(0.0f, 1.0f, (yHigh - x(1, v)) / band);
     }
   }
   return w;
@@ -246,7 +243,7 @@ Face conformHead(const Face& head, const Landmarks& landmarks, const Face* scan,
       {
         move[static_cast<size_t>(v)] = q.point - fitted.col(v);
         confidence[static_cast<size_t>(v)] =
-          w * (1.0f - smoothstep((q.distance - 0.5f * snapReach) / (0.5f * snapReach)));
+          w * (1.0f - smoothstep(0.0f, 1.0f, (q.distance - 0.5f * snapReach) / (0.5f * snapReach)));
       }
     });
     for (const Landmark& l : head.landmarks.list())
