@@ -151,13 +151,17 @@ TEST(HeadGenerator, IsACleanSurfaceWithOnlyTheEyeAndMouthOpenings)
     // hair at the hairline, each brow round its rim, the eyes' lining at each eye.
     for (const auto& [name, loops] :
          {std::pair{"teeth", 0}, std::pair{"gums", 0}, std::pair{"tongue", 0}, std::pair{"mouth", 1},
-          std::pair{"ears", 0}, std::pair{"hair", 1}, std::pair{"brows", 2}, std::pair{"conjunctiva", 2}})
+          std::pair{"ears", 0}, std::pair{"hair", 1}, std::pair{"brows", 2}, std::pair{"conjunctiva", 2},
+          std::pair{"lashes", -1}}) // the lashes: one open ribbon each, however many
     {
       SCOPED_TRACE(name);
       const Edges part = edgeReport(partMesh(face, name));
       EXPECT_EQ(part.nonManifoldEdges, 0);
       EXPECT_EQ(part.inconsistentEdges, 0);
-      EXPECT_EQ(part.boundaryLoops, loops);
+      if (loops >= 0)
+      {
+        EXPECT_EQ(part.boundaryLoops, loops);
+      }
     }
   }
 }
@@ -341,14 +345,16 @@ TEST(HeadGenerator, TheMouthHoldsTeethGumsATongueAndALiningThatOnlyTheJawMoves)
 {
   const Document doc = defaultDocument({.triangles = 8000});
   const Face& face = doc.face;
-  ASSERT_EQ(face.parts.size(), 9u);
-  const std::array<std::string, 9> names{"skin", "teeth", "gums",  "tongue",     "mouth",
-                                         "ears", "hair",  "brows", "conjunctiva"};
+  ASSERT_EQ(face.parts.size(), 10u);
+  const std::array<std::string, 10> names{"skin", "teeth", "gums",  "tongue",      "mouth",
+                                          "ears", "hair",  "brows", "conjunctiva", "lashes"};
   for (size_t i = 0; i < names.size(); ++i)
   {
     EXPECT_EQ(face.parts[i].name, names[i]);
-    // The brows and the eyes' lining (Lids.cpp) go with the skin; the mouth's parts only with the jaw.
-    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == "brows" || names[i] == "conjunctiva") << names[i];
+    // The brows, the eyes' lining and the lashes (Lids.cpp) go with the skin; the mouth's parts only
+    // with the jaw.
+    EXPECT_EQ(face.parts[i].muscles, i == 0 || names[i] == "brows" || names[i] == "conjunctiva" || names[i] == "lashes")
+      << names[i];
     EXPECT_EQ(face.parts[i].colour.has_value(), i > 0) << names[i]; // the skin has its vertex colours
   }
   const PrimitiveSet set = doc.buildPrimitives();

@@ -1,6 +1,6 @@
 // The default head's lids (core/model/generator/Lids.cpp): an upper margin with a thickness,
 // a crease above the upper lid, a dark lash line, a lining that closes the eyes' corners, and
-// upper lids that follow the gaze's pitch in the pose.
+// upper lids that follow the gaze's pitch in the pose, and lashes that close with them.
 
 #include "model/generator/Lids.h"
 #include "model/formats/ProjectFile.h"
@@ -12,6 +12,7 @@
 #include <algorithm>
 #include <cmath>
 #include <string>
+#include <vector>
 
 namespace mien::model
 {
@@ -48,6 +49,25 @@ int upperLidMiddle(const Face& face)
     }
   }
   return best;
+}
+
+// The vertices of a part's triangles, ascending.
+std::vector<int> partVertices(const Face& face, const std::string& name)
+{
+  std::vector<int> vertices;
+  if (const MeshPart* part = findPart(face, name))
+  {
+    for (int t : part->triangles)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        vertices.push_back(face.mesh.triangles()(c, t));
+      }
+    }
+  }
+  std::sort(vertices.begin(), vertices.end());
+  vertices.erase(std::unique(vertices.begin(), vertices.end()), vertices.end());
+  return vertices;
 }
 
 PosedFace pose(const Document& doc, std::initializer_list<std::pair<const char*, float>> values)
@@ -125,7 +145,7 @@ TEST(Lids, HaveAMarginACreaseAndALashLine)
   EXPECT_GT(rimDistance, ball + 1.0f);
   EXPECT_LT(rimDistance, ball + 2.5f);
   float skinAbove = 0;
-  for (int v = 0; v < face.mesh.vertexCount(); ++v)
+  for (int v : partVertices(face, "skin"))
   {
     const Eigen::Vector3f p = face.mesh.restPositions().col(v);
     if (std::fabs(p.x() - centre.x()) < 2.0f && p.z() > centre.z())
@@ -221,6 +241,49 @@ TEST(Lids, ALiningClosesTheCornersBehindTheMarginsAndInsideTheBall)
   // It reaches both corners, past the ball's sides.
   EXPECT_GT(outerMost, ball + 2.0f);
   EXPECT_LT(innerMost, -ball - 2.0f);
+}
+
+// The lashes: their own part, rooted on the upper margins, each vertex in its side's eyelid tag
+// with the rim's weight, so they turn with the lid: up and out at rest, down with it at Blink.
+TEST(Lids, LashesRideOnTheUpperMarginsAndCloseWithTheLids)
+{
+  const Document doc = defaultDocument({.triangles = 30000});
+  const Face& face = doc.face;
+  const MeshPart* part = findPart(face, "lashes");
+  ASSERT_NE(part, nullptr);
+  EXPECT_TRUE(part->muscles) << "they stay on the lid's skin as the muscles move it";
+  const std::vector<int> lashes = partVertices(face, "lashes");
+  ASSERT_GT(lashes.size(), 200u);
+  const Tag* left = face.tags.find(tagnames::leftEyelid);
+  const Tag* right = face.tags.find(tagnames::rightEyelid);
+  const auto weightIn = [](const Tag* tag, int v) {
+    const auto it = std::find(tag->vertices.begin(), tag->vertices.end(), v);
+    return it == tag->vertices.end() ? 0.0f : tag->weights[static_cast<size_t>(it - tag->vertices.begin())];
+  };
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  int middle = 0;
+  for (int v : lashes)
+  {
+    const Eigen::Vector3f p = rest.col(v);
+    const bool onLeft = p.x() > 0;
+    const Eigen::Vector3f centre = onLeft ? face.rig.leftEyeCentre : face.rig.rightEyeCentre;
+    EXPECT_GT(weightIn(onLeft ? left : right, v), 0.3f) << "lash vertex " << v;
+    EXPECT_EQ(weightIn(onLeft ? right : left, v), 0.0f) << "lash vertex " << v;
+    EXPECT_GT(p.z(), centre.z()) << "in front of the eye";
+    EXPECT_GT(p.y(), centre.y() + 1.0f) << "on the upper lid";
+    middle += std::fabs(p.x() - centre.x()) < 3.0f ? 1 : 0;
+  }
+  EXPECT_GT(middle, 20) << "lashes along the middle of the lid";
+  // At Blink the lashes go down with the lid, most in the middle of the eye.
+  const PrimitiveSet set = doc.buildPrimitives();
+  PosedFace blink;
+  PoseEvaluator(face).evaluate(toValues(*doc.library.find("Blink"), set), blink);
+  float drop = 0.0f;
+  for (int v : lashes)
+  {
+    drop += rest(1, v) - blink.positions(1, v);
+  }
+  EXPECT_GT(drop / static_cast<float>(lashes.size()), 4.0f);
 }
 
 } // namespace

@@ -52,8 +52,8 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   auto* parts = window.findChild<QListWidget*>("displayParts");
   ASSERT_NE(parts, nullptr);
   // The default face's parts: its skin, what is inside its mouth, its ears, its hair, its brows and
-  // the eyes' lining.
-  ASSERT_EQ(parts->count(), 9);
+  // the eyes' lining and the lashes.
+  ASSERT_EQ(parts->count(), 10);
   EXPECT_EQ(parts->item(1)->text(), "teeth");
   EXPECT_TRUE(parts->isVisibleTo(&window));
 
@@ -93,7 +93,7 @@ TEST(ImportedParts, TheDisplayDockListsPartsAndHidesThemAndTheTexture)
   parts->item(1)->setCheckState(Qt::Unchecked);
   window.newDocument();
   EXPECT_TRUE(window.viewport()->display().hiddenParts.empty());
-  EXPECT_EQ(parts->count(), 9);
+  EXPECT_EQ(parts->count(), 10);
   window.close();
 }
 

@@ -37,9 +37,23 @@ float hairThickness(float s, float edge)
 {
   // Fullest on top, closer over the sides and the nape; from 0.5 at the hairline to all of it
   // some 25 in.
-  const float full = 2.5f + 6.0f * smoothstep(20.0f, 100.0f, heightAtArc(s));
+  const float full = 2.5f + 7.5f * smoothstep(20.0f, 100.0f, heightAtArc(s));
   return 0.5f + (full - 0.5f) * std::pow(smoothstep(edge, edge - 40.0f, s), 1.4f);
 }
+
+namespace
+{
+
+// Locks: the sheet's surface rises and falls by a millimetre or so in strands along the hair's
+// fall (more on top, where the hair is longer), so its outline and its highlights are not those
+// of a smooth cap.
+float lockRelief(float s, float theta, float thickness)
+{
+  const float locks = 0.65f * noise2(theta * 26.0f, s / 30.0f) + 0.35f * noise2(theta * 61.0f, s / 14.0f);
+  return 0.16f * thickness * locks;
+}
+
+} // namespace
 
 PartGeometry hair(const HeadBuilder& h, int triangles)
 {
@@ -75,11 +89,12 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
         n = -n;
       }
       n.normalize();
-      g.points.push_back(p + hairThickness(s, edge) * n);
+      const float thickness = hairThickness(s, edge);
+      g.points.push_back(p + (thickness + lockRelief(s, theta, thickness)) * n);
       // Streaks along the hair's fall, and the last few millimetres thinning to show the skin.
       const float streak = noise2(theta * 40.0f, s / 25.0f) * 0.6f + noise2(theta * 110.0f, s / 9.0f) * 0.4f;
-      Eigen::Vector3f c = colour * (1.0f + 0.22f * streak);
-      c = c + (skin * 0.8f - c) * (0.75f * std::pow(smoothstep(edge - 14.0f, edge, s), 1.3f));
+      Eigen::Vector3f c = colour * (1.0f + 0.3f * streak + 0.5f * lockRelief(s, theta, 1.0f));
+      c = c + (skin * 0.8f - c) * (0.7f * std::pow(smoothstep(edge - 6.0f, edge, s), 1.3f));
       g.colours.push_back(c.cwiseMax(0.0f).cwiseMin(1.0f));
     }
   }

@@ -144,6 +144,7 @@ Face generateHead(const HeadParameters& given)
   parts.push_back(hair(h, parameters.triangles));
   parts.push_back(brows(h, parameters.triangles));
   parts.push_back(eyeLining(h, eyes, parameters.triangles));
+  parts.push_back(lashes(h, eyes, parameters.triangles));
   face.mesh = compactMesh(points, parameters.size, tris, remap, parts);
   int skinVertices = face.mesh.vertexCount();
   for (const PartGeometry& part : parts)

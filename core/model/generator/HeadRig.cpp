@@ -153,10 +153,11 @@ void colourSkin(const HeadBuilder& h, Face& face)
       // Lips: the red part, with a border that is soft but there, fading at the corners.
       const float lipFade = smoothstep(h.mouthHalfWidth_ + 3.0f, h.mouthHalfWidth_ - 6.0f, ax);
       // The upper lip's red ends at the vermilion border, so its colour follows the cupid's bow
-      // the geometry has (HeadBuilder::vermilionBorder), a sharp edge softened by half a millimetre.
+      // the geometry has (HeadBuilder::vermilionBorder), a sharp edge softened over four millimetres (the grid is not finer: less
+      // and the border steps from row to row).
       const float border = h.vermilionBorder(u.x());
       const float upper =
-        smoothstep(border + 0.5f, border - 0.9f, u.y()) * smoothstep(h.mouthY_ - 2.0f, h.mouthY_, u.y());
+        smoothstep(border + 1.6f, border - 2.4f, u.y()) * smoothstep(h.mouthY_ - 2.0f, h.mouthY_, u.y());
       const float lip = lipFade * std::max(upper, gauss(ax, 60.0f, u.y() - (h.mouthY_ - 5.0f), 4.2f));
       c = mix(c, lips, smoothstep(0.08f, 0.7f, lip) * (0.95f + 0.1f * fine));
       c = toneSkin(h, u, c); // round the eyes, nostrils, beard shadow (SkinTone.h)
@@ -170,7 +171,7 @@ void colourSkin(const HeadBuilder& h, Face& face)
     // The scalp under the hair (its own part, Hair.cpp): dark from just above the hairline, hidden
     // under the hair's sheet, so no skin shows through where the sheet thins at the hairline.
     const float hairline = hairlineY(std::atan2(u.x(), u.z()));
-    c = mix(c, hair * (1.0f + 0.08f * fine), smoothstep(hairline + 14.0f, hairline + 24.0f, u.y()));
+    c = mix(c, hair * (1.0f + 0.08f * fine), smoothstep(hairline + 2.0f, hairline + 9.0f, u.y()));
     face.skinColours.col(v) = c.cwiseMax(0.0f).cwiseMin(1.0f);
   }
 }
@@ -240,6 +241,24 @@ void tagJaw(const HeadBuilder& h, const HeadParameters& p, const std::vector<int
   face.rig.jaw = {Eigen::Vector3f(0, jawHingeY, jawHingeZ) * k, Eigen::Vector3f::UnitX(), tagnames::jaw};
 }
 
+} // namespace
+
+float upperRimLidWeight(const HeadBuilder& h, const EyeFit& eyes, float dx)
+{
+  const float closing = std::clamp(closingAngle(h, eyes, dx) / closingAngle(h, eyes, 0.0f), 0.0f, 1.0f);
+  // In the last tenth towards each corner the lid stops a little short of the lower rim
+  // (19% of its turn at 0.98 of the half-width, 7% at 0.9): there the lower rim rises
+  // steeply into the corner, and an upper rim vertex closed right onto it swept its
+  // triangles through the lower lid's (Blink crossed itself at the corners on narrower faces
+  // and smaller eyes, HeadAtAnExtreme).
+  const float t = std::min(1.0f, std::fabs(dx) / h.eyeHalfWidth_);
+  const float shortOfCorner = 1.0f - 0.25f * std::pow(t, 12.0f);
+  return closing * shortOfCorner;
+}
+
+namespace
+{
+
 // Upper lids: the skin just above each opening, fading into the brow and towards the corners;
 // and the eyeballs under them.
 void placeEyes(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes, Face& face)
@@ -264,15 +283,7 @@ void placeEyes(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes
       // Weight 1 in the middle, so the eyelid primitive is the middle's rotation: the lid closes
       // at 41.5 degrees, the library's Blink (the opening and the eyeball's wrap scale together,
       // so that angle is the same for every parameter set).
-      const float closing = std::clamp(closingAngle(h, eyes, dx) / closingAngle(h, eyes, 0.0f), 0.0f, 1.0f);
-      // In the last tenth towards each corner the lid stops a little short of the lower rim
-      // (19% of its turn at 0.98 of the half-width, 7% at 0.9): there the lower rim rises
-      // steeply into the corner, and an upper rim vertex closed right onto it swept its
-      // triangles through the lower lid's (Blink crossed itself at the corners on narrower faces
-      // and smaller eyes, HeadAtAnExtreme).
-      const float t = std::min(1.0f, std::fabs(dx) / h.eyeHalfWidth_);
-      const float shortOfCorner = 1.0f - 0.25f * std::pow(t, 12.0f);
-      return smoothstep(2.2f, 1.25f, radius) * closing * shortOfCorner;
+      return smoothstep(2.2f, 1.25f, radius) * upperRimLidWeight(h, eyes, dx);
     }));
     TagRotation lid{centre, Eigen::Vector3f::UnitX(), tagName};
     (side > 0 ? face.rig.leftEyelid : face.rig.rightEyelid) = lid;

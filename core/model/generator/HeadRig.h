@@ -16,4 +16,9 @@ namespace mien::model::detail
 void rigHead(const HeadBuilder& h, const HeadParameters& p, const EyeFit& eyes,
              const std::vector<int>& lowerLipVertices, Face& face);
 
+// The upper lid's weight in its eyelid tag at dx along the eye (eye-local, mm at size 1) on the
+// rim itself: the share of the eyelid primitive's turn the rim takes there (1 in the middle). The
+// parts that ride on the rim (the lashes) take the same.
+float upperRimLidWeight(const HeadBuilder& h, const EyeFit& eyes, float dx);
+
 } // namespace mien::model::detail

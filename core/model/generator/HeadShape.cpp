@@ -184,7 +184,7 @@ float HeadBuilder::feature(float x, float y, float z) const
   const float upperHalf = std::max(1.5f, 0.5f * (border - mouthY_));
   d += 6.5f * F * lipFade * gauss(x, 30.0f, y - upperMiddle, upperHalf);
   d += 1.4f * F * gauss(x, 4.5f, y - (mouthY_ + 2.2f), 2.2f); // the tubercle
-  d += 0.7f * lipFade * gauss(x, 60.0f, y - border, 0.9f);    // the white roll
+  d += 0.6f * lipFade * gauss(x, 60.0f, y - border, 1.5f);    // the white roll (no narrower than the grid)
   d += 8.0f * F * lipFade * gauss(x, 26.0f, y - (mouthY_ - 5.5f), 4.8f);
   d += 0.8f * F * lipFade * gauss(ax - 7.0f, 5.0f, y - (mouthY_ - 5.0f), 3.0f); // its lobes
   d -= 2.5f * gauss(x, 60.0f, y - mouthY_, 1.2f) * lipFade;                     // the line between the lips

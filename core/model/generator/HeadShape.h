@@ -93,18 +93,24 @@ inline constexpr float jawHingeY = -62.0f;
 inline constexpr float jawHingeZ = 5.0f;
 
 // The hairline's height (mm at size 1) at an angle round the head (0 faces +z): high over the
-// forehead, a little receding at the temples, above the ears (their tops are near y = 12), then
-// down behind them to the nape. Catmull-Rom through a value every 15 degrees.
+// forehead, receding at the temples (a shallow M), above the ear (its top is near y = 12, its
+// front edge near 94 degrees), down just behind it and on to the nape: Catmull-Rom through a value
+// every 7.5 degrees. A sideburn comes down in front of the ear, a band from 81 to 95 degrees with
+// its front edge straight down from the temple, to about the middle of the ear's height.
 inline float hairlineY(float theta)
 {
-  static constexpr std::array<float, 13> keys{64, 63, 60, 54, 42, 27, 16, 22, 20, -20, -50, -62, -65};
-  const float a = std::min(std::fabs(theta), pi) / (pi / 12.0f);
-  const int i = std::min(11, static_cast<int>(a));
+  static constexpr std::array<float, 25> keys{63, 63, 62, 59, 55, 51,  48,  45,  40,  33,  26,  21, 17,
+                                              16, 16, 16, 11, -8, -30, -45, -54, -59, -62, -64, -65};
+  const float a = std::min(std::fabs(theta), pi) / (pi / 24.0f);
+  const int i = std::min(23, static_cast<int>(a));
   const float t = a - static_cast<float>(i);
-  const auto key = [&](int k) { return keys[static_cast<size_t>(k < 0 ? -k : (k > 12 ? 24 - k : k))]; };
+  const auto key = [&](int k) { return keys[static_cast<size_t>(k < 0 ? -k : (k > 24 ? 48 - k : k))]; };
   const float p0 = key(i - 1), p1 = key(i), p2 = key(i + 1), p3 = key(i + 2);
-  return 0.5f *
-         (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t + (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
+  const float line = 0.5f * (2 * p1 + (-p0 + p2) * t + (2 * p0 - 5 * p1 + 4 * p2 - p3) * t * t +
+                             (-p0 + 3 * p1 - 3 * p2 + p3) * t * t * t);
+  const float degrees = std::fabs(theta) * 180.0f / pi;
+  const float sideburn = smoothstep(80.0f, 83.5f, degrees) * smoothstep(96.0f, 92.5f, degrees);
+  return line + (-8.0f - line) * sideburn;
 }
 
 // The height of the head's arc parameter s (mm along it from the crown's top, as the grid's

@@ -1,6 +1,8 @@
 // The lids' detail: margin, crease, lash line and the eyes' corners (see Lids.h).
 #include "model/generator/Lids.h"
 
+#include "model/generator/HeadRig.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -130,6 +132,72 @@ PartGeometry eyeLining(const HeadBuilder& h, const EyeFit& fit, int triangles)
     // Facing out of the eye (towards the viewer): x then up is +z on the left side.
     addSheetTriangles(g, first, nx, na, side <= 0);
   }
+  return g;
+}
+
+PartGeometry lashes(const HeadBuilder& h, const EyeFit& fit, int triangles)
+{
+  const Eigen::Vector3f dark = greyedWithAge(Eigen::Vector3f(0.07f, 0.05f, 0.045f), 0.5f * h.p_.age);
+  PartGeometry g{"lashes", dark, {}, {}, {}, {}};
+  g.muscles = true; // they stay on the lid's margin as the muscles move its skin
+  const int clumps = triangles >= 20000 ? 40 : 22;
+  constexpr int segments = 3;
+  const float e = h.p_.eyeSize;
+  const float w = h.eyeHalfWidth_;
+  const auto jitter = [](int i, unsigned salt) {
+    unsigned v = static_cast<unsigned>(i) * 2654435761u ^ salt;
+    v = (v ^ (v >> 15)) * 2246822519u;
+    return static_cast<float>((v ^ (v >> 13)) & 0xffffu) / 32767.5f - 1.0f; // in [-1, 1]
+  };
+  for (const float side : {1.0f, -1.0f})
+  {
+    for (int c = 0; c < clumps; ++c)
+    {
+      // From near the inner corner (dx < 0, towards the nose) to near the outer one.
+      const float f = (static_cast<float>(c) + 0.5f + 0.15f * jitter(c, 17u)) / static_cast<float>(clumps);
+      const float dx = w * (-0.7f + 1.58f * f);
+      // The rim's point, then the margin's front edge just above and in front of it.
+      const float dy = h.eyeUp_ * std::sqrt(alongEye(h, dx));
+      const float b = wrapRadius(fit, dy);
+      const float dz = b * std::sqrt(std::max(0.0f, 1.0f - (dx / fit.wrapX) * (dx / fit.wrapX) - (dy / b) * (dy / b)));
+      const float margin = marginThickness(h, dx, true);
+      const Eigen::Vector3f root(side * (h.eyeX_ + dx), dy + 0.1f * e, fit.centreZ + dz + 0.3f * e + 0.6f * margin);
+      // Longest a little past the middle towards the outer corner, short at the inner one.
+      const float ends = dx < 0 ? smoothstep(0.75f * w, 0.35f * w, -dx) : smoothstep(0.92f * w, 0.6f * w, dx);
+      const float length = (3.6f + 2.0f * smoothstep(-0.6f * w, 0.4f * w, dx)) * e * (0.35f + 0.65f * ends) *
+                           (1.0f + 0.12f * jitter(c, 91u));
+      const float width = (0.3f + 0.1f * ends) * e;
+      // Out of the lid (along the rim's angle about the eye's axis), curling up along
+      // their length; towards the outer corner they fan outwards.
+      const float start = std::atan2(dy, dz) - 0.15f;
+      const float fan = side * 0.35f * (dx / w);
+      const int first = static_cast<int>(g.points.size());
+      Eigen::Vector3f p = root;
+      for (int k = 0; k <= segments; ++k)
+      {
+        const float t = static_cast<float>(k) / static_cast<float>(segments);
+        const float half = 0.5f * width * (1.0f - 0.85f * t);
+        g.points.push_back(p - Eigen::Vector3f(half, 0.0f, 0.0f));
+        g.points.push_back(p + Eigen::Vector3f(half, 0.0f, 0.0f));
+        const float angle = start + 0.4f * t * t + 0.15f * t;
+        const Eigen::Vector3f direction = Eigen::Vector3f(fan, std::sin(angle), std::cos(angle)).normalized();
+        p += direction * (length / static_cast<float>(segments));
+      }
+      for (int k = 0; k < segments; ++k)
+      {
+        const int a = first + 2 * k;
+        g.triangles.insert(g.triangles.end(), {a, a + 1, a + 3});
+        g.triangles.insert(g.triangles.end(), {a, a + 3, a + 2});
+      }
+      const float weight = upperRimLidWeight(h, fit, dx);
+      for (int k = first; k < static_cast<int>(g.points.size()); ++k)
+      {
+        g.colours.push_back(dark * (0.9f + 0.2f * jitter(c, 5u)));
+        g.lid.push_back(weight);
+      }
+    }
+  }
+  g.jaw.assign(g.points.size(), 0.0f);
   return g;
 }
 

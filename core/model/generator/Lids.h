@@ -28,6 +28,11 @@ void shapeLid(const HeadBuilder& h, const EyeFit& fit, float side, float dx, flo
 // corner. About `triangles` is the skin's budget.
 PartGeometry eyeLining(const HeadBuilder& h, const EyeFit& fit, int triangles);
 
+// The "lashes" part: per upper lid a row of tapered, curling clumps rooted along the margin's
+// front edge, longest past the middle towards the outer corner, none in the last corners; each
+// clump's vertices take the rim's weight in the eyelid tag, so the lashes close with the lid.
+PartGeometry lashes(const HeadBuilder& h, const EyeFit& fit, int triangles);
+
 // After the parts are finished: the lash line's colour on the skin's first `skinVertices`, the
 // lining moved by the muscles as the lids' skin is (so it stays behind it), and the lids made to
 // follow the gaze (Rig::lidsFollowGaze).

@@ -358,7 +358,7 @@ std::vector<PartGeometry> mouthParts(const HeadBuilder& h, int triangles)
 
 void finishMouthParts(const std::vector<PartGeometry>& parts, int skinVertices, int skinTriangles, Face& face)
 {
-  // Only the jaw's tag holds the parts' vertices, with the parts' weights.
+  // Only the jaw's and the eyelids' tags hold the parts' vertices, with the parts' weights.
   for (Tag& tag : face.tags.tags())
   {
     size_t kept = 0;
@@ -375,6 +375,8 @@ void finishMouthParts(const std::vector<PartGeometry>& parts, int skinVertices, 
     tag.weights.resize(kept);
   }
   Tag* jaw = face.tags.find(tagnames::jaw);
+  Tag* leftLid = face.tags.find(tagnames::leftEyelid);
+  Tag* rightLid = face.tags.find(tagnames::rightEyelid);
   MeshPart skin{"skin", {}, std::nullopt};
   skin.triangles.resize(static_cast<size_t>(skinTriangles));
   for (int t = 0; t < skinTriangles; ++t)
@@ -394,6 +396,12 @@ void finishMouthParts(const std::vector<PartGeometry>& parts, int skinVertices, 
       {
         jaw->vertices.push_back(vertex);
         jaw->weights.push_back(std::min(1.0f, g.jaw[i]));
+      }
+      Tag* lid = g.points[i].x() > 0 ? leftLid : rightLid; // the left eye is on +x
+      if (lid != nullptr && !g.lid.empty() && g.lid[i] > 1e-3f)
+      {
+        lid->vertices.push_back(vertex);
+        lid->weights.push_back(std::min(1.0f, g.lid[i]));
       }
     }
     for (size_t t = 0; t < g.triangles.size() / 3; ++t)

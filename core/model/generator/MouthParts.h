@@ -27,6 +27,7 @@ struct PartGeometry
   std::vector<float> jaw;               // per vertex: its weight in the jaw's tag
   std::vector<int> triangles;           // corners, three by three, into `points`
   bool muscles = false;                 // whether the muscles move it (MeshPart::muscles)
+  std::vector<float> lid = {};          // per vertex (or empty): its weight in its side's eyelid tag
 };
 
 // The triangles of an open sheet whose (rows + 1) x (columns + 1) points were added from `first`

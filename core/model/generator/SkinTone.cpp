@@ -43,7 +43,7 @@ Eigen::Vector3f toneSkin(const HeadBuilder& h, const Eigen::Vector3f& u, const E
   // so the upper lip stays clean.
   const float nostril = std::hypot((ax - 6.5f * W) / (2.6f * W), (y - (baseY + 3.0f)) / 2.0f);
   const float inside = smoothstep(1.15f, 0.55f, nostril) * smoothstep(baseY - 0.5f, baseY + 1.5f, y);
-  out = out + (Eigen::Vector3f(0.20f, 0.08f, 0.07f) - out) * (0.85f * inside);
+  out = out + (Eigen::Vector3f(0.30f, 0.13f, 0.11f) - out) * (0.7f * inside);
   // Beard shadow: the jaw's and chin's colour a little bluer still, and the shaved skin beside
   // the mouth corners, never the upper lip's middle.
   const float chin =
