@@ -9,6 +9,7 @@
 #include "model/generator/HeadGenerator.h"
 #include "model/generator/KnownTopologies.h"
 #include "model/mesh/Landmarks.h"
+#include "model/mesh/MeshChecks.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/pose/PoseEvaluator.h"
 #include "model/transfer/SpaceWarp.h"
@@ -388,6 +389,85 @@ TEST(RigTransfer, AMovedAndScaledHeadGetsTheRigMovedAndScaledAndItsLidsClose)
                  std::to_string(face.mesh.restPositions()(2, worstVertex)));
     EXPECT_LT(off / size, 2e-4f) << name;
   }
+}
+
+// A face mask has nothing behind its lips. Asked to (`carryMouth`), the transfer carries the
+// source's teeth, gums, tongue and mouth lining in through the warp, after the target's own
+// vertices; the jaw takes the lower teeth and the tongue, the upper teeth stay. Not asked, the
+// mesh is the target's and a note says how.
+TEST(RigTransfer, AFaceWithNoMouthPartsGetsTheSourcesWhenAsked)
+{
+  const Face& face = defaultHead();
+  const MeshPart& skinPart = face.parts.front();
+  ASSERT_EQ(skinPart.name, "skin");
+  Eigen::Matrix3Xi skinTriangles(3, static_cast<Eigen::Index>(skinPart.triangles.size()));
+  for (size_t i = 0; i < skinPart.triangles.size(); ++i)
+  {
+    skinTriangles.col(static_cast<Eigen::Index>(i)) = face.mesh.triangles().col(skinPart.triangles[i]);
+  }
+  const int skinVertices = skinTriangles.maxCoeff() + 1; // the generator puts the parts' vertices after
+  const Eigen::Matrix3f r = Eigen::AngleAxisf(0.2f, Eigen::Vector3f::UnitY()).toRotationMatrix();
+  const auto move = [&](const Eigen::Vector3f& p) { return Eigen::Vector3f(0.1f * (r * p)); };
+  Eigen::Matrix3Xf moved(3, skinVertices);
+  for (int v = 0; v < skinVertices; ++v)
+  {
+    moved.col(v) = move(face.mesh.restPositions().col(v));
+  }
+  const Face target = meshOnlyFace(TriangleMesh(moved, skinTriangles));
+
+  RigTransferReport plainReport;
+  const Face plain = transferRig(face, target, face.landmarks, {}, &plainReport);
+  EXPECT_EQ(plain.mesh.vertexCount(), skinVertices);
+  EXPECT_TRUE(std::any_of(plainReport.notes.begin(), plainReport.notes.end(),
+                          [](const std::string& note) { return note.find("--mouth") != std::string::npos; }));
+
+  RigTransferOptions options;
+  options.carryMouth = true;
+  const Face rigged = transferRig(face, target, face.landmarks, options);
+  ASSERT_GT(rigged.mesh.vertexCount(), skinVertices);
+  EXPECT_EQ(rigged.mesh.restPositions().leftCols(skinVertices), moved) << "the target's own vertices are as given";
+  std::vector<std::string> names;
+  for (const MeshPart& part : rigged.parts)
+  {
+    names.push_back(part.name);
+    EXPECT_EQ(part.muscles, part.name == "skin") << part.name;
+  }
+  EXPECT_EQ(names, (std::vector<std::string>{"skin", "teeth", "gums", "tongue", "mouth"}));
+  EXPECT_EQ(rigged.parts.front().triangles.size(), skinPart.triangles.size());
+  // Where the warp (nearly this similarity) puts them: the source's parts, moved.
+  const float size = sizeOf(moved);
+  const Eigen::Matrix3Xf& x = rigged.mesh.restPositions();
+  const auto vertexOf = [&](const std::string& part, bool lowest) {
+    int best = -1;
+    for (const MeshPart& p : rigged.parts)
+    {
+      for (int t : p.name == part ? p.triangles : std::vector<int>{})
+      {
+        for (int c = 0; c < 3; ++c)
+        {
+          const int v = rigged.mesh.triangles()(c, t);
+          if (best < 0 || (lowest ? x(1, v) < x(1, best) : x(1, v) > x(1, best)))
+          {
+            best = v;
+          }
+        }
+      }
+    }
+    return best;
+  };
+  const int chin = vertexOf("teeth", true), crown = vertexOf("teeth", false);
+  ASSERT_GE(chin, skinVertices);
+  EXPECT_GT(x(1, crown) - x(1, chin), 0.02f * size) << "upper and lower teeth";
+  // Inside the head at rest: no carried triangle crosses the skin.
+  EXPECT_TRUE(selfIntersections(x, rigged.mesh.triangles()).empty());
+  // The jaw opens the mouth: the lowest tooth goes down, the highest stays.
+  const PrimitiveSet set(rigged.rig);
+  PrimitiveValues open = set.defaults();
+  open[static_cast<size_t>(*set.find("jaw"))] = 15.0f;
+  PosedFace posed;
+  PoseEvaluator(rigged).evaluate(open, posed);
+  EXPECT_LT(posed.positions(1, chin), x(1, chin) - 0.01f * size);
+  EXPECT_EQ(posed.positions.col(crown), x.col(crown));
 }
 
 TEST(RigTransfer, RefusesUnusableLandmarksNamingThem)

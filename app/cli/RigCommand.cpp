@@ -33,6 +33,7 @@ struct RigOptions
   std::vector<std::string> head; // the default face's parameters, when it is the source
   std::string landmarks;
   bool guess = false;
+  bool mouth = false;
   std::string saveLandmarks;
   std::string output;
   int rounds = model::RigTransferOptions{}.refinementRounds;
@@ -110,6 +111,7 @@ int runRig(const RigOptions& options)
   model::RigTransferOptions transfer;
   transfer.refinementRounds = options.rounds;
   transfer.samples = options.samples;
+  transfer.carryMouth = options.mouth;
   transfer = model::transferOptionsFor(landmarks, transfer);
   model::RigTransferReport report;
   model::Document out;
@@ -171,6 +173,9 @@ Runner addRigCommand(CLI::App& app)
   command->add_option("--save-landmarks", options->saveLandmarks,
                       "Also write the landmarks used to this file (JSON), to check or correct them");
   command->add_option("-o,--output", options->output, "The project to write (.mien), atomically")->required();
+  command->add_flag("--mouth", options->mouth,
+                    "Where TARGET has no mouth parts (a face mask), carry the source's teeth, gums, tongue and mouth "
+                    "lining in behind its lips (their vertices after TARGET's own)");
   command->add_option("--rounds", options->rounds, "Closest-point rounds after the landmark warp")
     ->check(CLI::Range(0, 6))
     ->capture_default_str();

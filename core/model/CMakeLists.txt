@@ -52,6 +52,7 @@ add_library(mien_model STATIC
   transfer/Conform.cpp
   transfer/LandmarkGuess.cpp
   transfer/LidSweep.cpp
+  transfer/MouthInterior.cpp
   transfer/MouthSides.cpp
   transfer/RigTransfer.cpp
   transfer/SpaceWarp.cpp

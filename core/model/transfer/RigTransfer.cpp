@@ -1,6 +1,7 @@
 #include "model/transfer/RigTransfer.h"
 
 #include "model/transfer/LidSweep.h"
+#include "model/transfer/MouthInterior.h"
 
 #include "model/base/Strings.h"
 #include "model/mesh/MeshGraph.h"
@@ -561,6 +562,20 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
                              " raised or added: the skin ahead of the lid pushed along where the lid, closing, "
                              "would pass through it");
     }
+  }
+  // A face mask's opened mouth shows the background through it: asked to, the source's mouth goes
+  // in behind the lips where the target has none (MouthInterior.h), after the tags, which it adds to.
+  if (options.carryMouth)
+  {
+    for (std::string& note : carryMouthInterior(source, warp, out))
+    {
+      report.notes.push_back(std::move(note));
+    }
+  }
+  else if (!hasMouthInterior(out) && hasMouthInterior(source))
+  {
+    report.notes.push_back("mouth: the target has no mouth parts, so an open mouth shows what is behind it "
+                           "(`mien rig --mouth` carries the source's teeth, gums, tongue and lining in)");
   }
   report.warp = warps.surface;
   if (reportOut)

@@ -32,6 +32,10 @@ struct RigTransferOptions
   // Loops along which the target's mouth and eyes open (a known topology's file gives them); a
   // closed one is cut open first (cutOpenings).
   std::vector<Opening> openings;
+  // Carry the source's teeth, gums, tongue and mouth lining in behind the target's lips where it
+  // has no mouth parts (a face mask: MouthInterior.h). Off by default: the parts' vertices come
+  // after the target's own, so the rigged mesh no longer has the target's vertex count.
+  bool carryMouth = false;
 };
 
 // The options a landmarks file brings beside its landmarks: its part ranges and its openings (a
