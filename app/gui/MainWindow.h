@@ -95,6 +95,9 @@ public:
   // Without a person in front of it (tests, --screenshot) the window asks nothing: no question
   // about unsaved changes, errors go to the log only.
   void setInteractive(bool interactive) { interactive_ = interactive; }
+  // Rig imported mesh… on a mesh with no mouth parts asks whether to carry the default face's
+  // mouth in (`mien rig --mouth`); without a person in front of it, this answers.
+  void setRigCarriesMouth(bool carry) { rigCarriesMouth_ = carry; }
 
 protected:
   void closeEvent(QCloseEvent* event) override;
@@ -172,6 +175,7 @@ private:
 
   QTimer autosaveTimer_;
   bool interactive_ = true;
+  bool rigCarriesMouth_ = false;
 };
 
 } // namespace mien::gui

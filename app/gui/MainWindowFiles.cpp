@@ -16,6 +16,7 @@
 #include "model/formats/ProjectFile.h"
 #include "model/generator/DefaultFace.h"
 #include "model/generator/KnownTopologies.h"
+#include "model/transfer/MouthInterior.h"
 #include "model/transfer/RigTransfer.h"
 
 #include <QApplication>
@@ -313,8 +314,22 @@ bool MainWindow::rigImportedMesh()
     return refuse(QString::fromStdString(*fault) +
                   (why.empty() ? QString() : tr(" (not a known topology: %1)").arg(QString::fromStdString(why))));
   }
-  QApplication::setOverrideCursor(Qt::WaitCursor);
   const model::Document source = model::defaultDocument();
+  if (!model::hasMouthInterior(target) && model::hasMouthInterior(source.face))
+  {
+    transfer.carryMouth = rigCarriesMouth_;
+    if (interactive_)
+    {
+      transfer.carryMouth =
+        QMessageBox::question(this, tr("Rig imported mesh"),
+                              tr("The mesh has no mouth parts: if it is a face mask, an open mouth will show what "
+                                 "is behind it. Carry the default face's teeth, gums, tongue and mouth lining in "
+                                 "behind its lips? Their vertices come after the mesh's own, so the rigged mesh no "
+                                 "longer has the imported mesh's vertex count."),
+                              QMessageBox::Yes | QMessageBox::No, QMessageBox::No) == QMessageBox::Yes;
+    }
+  }
+  QApplication::setOverrideCursor(Qt::WaitCursor);
   model::RigTransferReport report;
   model::Document out;
   // The transfer (a second or so on a 27k-vertex head) runs on a worker thread on copies, while

@@ -13,6 +13,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <QFile>
 #include <QListWidget>
 #include <QTemporaryDir>
@@ -165,6 +167,18 @@ TEST_F(LandmarksTool, RigImportedMeshRigsAMeshOnlyDocumentInOneUndoStep)
   EXPECT_EQ(session().document().library.size(), defaults.library.size());
   EXPECT_EQ(session().undoStack()->count(), steps + 1);
   EXPECT_TRUE(window->log()->toPlainText().contains("38 muscles"));
+  // Asked to, the rig carries the default face's mouth in too (the mesh has no mouth parts), in
+  // the same one step.
+  session().undoStack()->undo();
+  window->setRigCarriesMouth(true);
+  ASSERT_TRUE(window->rigImportedMesh());
+  EXPECT_GT(session().face().mesh.vertexCount(), defaults.face.mesh.vertexCount());
+  EXPECT_TRUE(std::any_of(session().face().parts.begin(), session().face().parts.end(),
+                          [](const mien::model::MeshPart& part) { return part.name == "tongue"; }));
+  EXPECT_EQ(session().undoStack()->count(), steps + 1);
+  window->setRigCarriesMouth(false);
+  session().undoStack()->undo();
+  ASSERT_TRUE(window->rigImportedMesh());
   mien::testing::settle(50);
   // The warped default face is drawn over the rigged mesh, for checking the fit, until undone.
   ASSERT_NE(window->viewport()->scene(), nullptr);
