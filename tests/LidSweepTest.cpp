@@ -1,8 +1,8 @@
 // The rig transfer's lids at the eyes' corners (transfer/LidSweep): the skin ahead of a closing
 // lid is pushed along so that the lid, at the turn that closes the source's eyes, does not pass
 // through it. The rule on a few vertices worked out by hand; the default head's closing turn is
-// its Blink's; and MediaPipe's face, rigged, closes its eyes with two fifths of the crossings it
-// had, and makes every other library expression without crossing itself (skipped where
+// its Blink's; and MediaPipe's face, rigged, closes its eyes and makes every other library
+// expression without crossing itself (skipped where
 // ../shared/data is absent).
 
 #include "model/transfer/LidSweep.h"
@@ -38,8 +38,9 @@ Eigen::Vector3f onCircle(float along, float radius, float degrees)
 TEST(LidSweep, TheSkinAheadOfAClosingLidIsPushedAlongByWhatTheGapLacks)
 {
   // v (weight 1) turns towards u, 10° ahead of it on its circle, and w, 30° ahead; far lies on
-  // another circle. At a largest turn of 40°, u must turn at least 1 − 10/40 = 0.75, and then w at
-  // least 0.75 − 20/40 = 0.25; far is not in the way and stays out of the tag.
+  // another circle. At a largest turn of 40°, u must turn at least 1 − 10/40 = 0.75, and is pushed
+  // to stay ahead at 5% past it, 42°: 1 − 10/42 = 16/21; then w is in the way (16/21 − 20/40 > 0)
+  // and turns 16/21 − 20/42 = 2/7; far is not in the way and stays out of the tag.
   Eigen::Matrix3Xf x(3, 4);
   x.col(0) = onCircle(0, 10, 0);
   x.col(1) = onCircle(0, 10, 10);
@@ -58,9 +59,9 @@ TEST(LidSweep, TheSkinAheadOfAClosingLidIsPushedAlongByWhatTheGapLacks)
   ASSERT_EQ(tag->vertices.size(), 3u);
   EXPECT_EQ(tag->weights[0], 1.0f);
   EXPECT_EQ(tag->vertices[1], 1);
-  EXPECT_NEAR(tag->weights[1], 0.75f, 1e-4f);
+  EXPECT_NEAR(tag->weights[1], 16.0f / 21.0f, 1e-4f);
   EXPECT_EQ(tag->vertices[2], 2);
-  EXPECT_NEAR(tag->weights[2], 0.25f, 1e-4f);
+  EXPECT_NEAR(tag->weights[2], 2.0f / 7.0f, 1e-4f);
   // Nothing in the way: nothing changes.
   Face clear = face;
   clear.tags.set(Tag{"lid", {0}, {1.0f}});
@@ -78,7 +79,7 @@ TEST(LidSweep, TheDefaultHeadsClosingTurnIsItsBlinks)
   EXPECT_NEAR(closing, doc.library.find("Blink")->values.at("left_eyelid"), 0.5f);
 }
 
-TEST(LidSweep, MediaPipesRiggedFaceClosesItsEyesWithFewerCrossings)
+TEST(LidSweep, MediaPipesRiggedFaceClosesItsEyesWithoutCrossings)
 {
   const fs::path file = fs::path(MIEN_SHARED_DATA) / "mediapipe" / "canonical_face_model.obj";
   if (!fs::exists(file))
@@ -94,11 +95,12 @@ TEST(LidSweep, MediaPipesRiggedFaceClosesItsEyesWithFewerCrossings)
   rigged.library = source.library;
   const IntersectionCheck check = checkIntersections(rigged);
   // Blink and Wink add 47 and 24 crossing pairs without the skin ahead pushed along (on the
-  // default head with its lids' thickness and lining), 19 and 10 with it; no other expression any.
+  // default head with its lids' thickness and lining), 18 and 9 with it guarding the closing turn
+  // itself, none guarding 5% past it (the pushed skin then stays ahead of the lid rather than
+  // landing on it); no other expression any.
   for (const PoseIntersections& pose : check.expressions)
   {
-    const size_t most = pose.pose == "Blink" ? 19u : pose.pose == "Wink (left)" ? 10u : 0u;
-    EXPECT_LE(pose.fresh(), most) << pose.pose;
+    EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
   }
 }
 

@@ -119,34 +119,50 @@ int pushSkinAheadOfLid(Face& face, const TagRotation& hinge, float largestDegree
     }
   }
   // The skin ahead of a turning vertex is pushed along by it (it turns too, enough to stay ahead
-  // at the largest turn), as the lids bunch where they meet, until nothing changes; the lid keeps
+  // at the turn `turn`), as the lids bunch where they meet, until nothing changes; the lid keeps
   // its reach, so it still covers the eye.
   std::unordered_map<int, char> raised;
-  for (int round = 0; round < 100; ++round)
-  {
-    bool any = false;
-    for (size_t i = 0; i < skin.size(); ++i)
+  const auto pushAlong = [&](float turn) {
+    for (int round = 0; round < 100; ++round)
     {
-      const float w = weightOf(skin[i].vertex);
-      if (w <= 0.0f)
+      bool any = false;
+      for (size_t i = 0; i < skin.size(); ++i)
       {
-        continue;
-      }
-      for (const Ahead& a : ahead[i])
-      {
-        const float need = w - a.angle / largest;
-        if (need > weightOf(a.vertex) + tolerance)
+        const float w = weightOf(skin[i].vertex);
+        if (w <= 0.0f)
         {
-          weight[a.vertex] = std::min(1.0f, need);
-          raised[a.vertex] = 1;
-          any = true;
+          continue;
+        }
+        for (const Ahead& a : ahead[i])
+        {
+          const float need = w - a.angle / turn;
+          if (need > weightOf(a.vertex) + tolerance)
+          {
+            weight[a.vertex] = std::min(1.0f, need);
+            raised[a.vertex] = 1;
+            any = true;
+          }
         }
       }
+      if (!any)
+      {
+        break;
+      }
     }
-    if (!any)
-    {
-      break;
-    }
+  };
+  const std::unordered_map<int, float> carried = weight;
+  pushAlong(largest);
+  // Lids found in the way at B are swept again from the carried weights for a turn 5% past it.
+  // Pushed just to B's need, a vertex ends where the vertex pushing it lands
+  // ((w_v − w_u) · B = Δ): the lids touch along their seam and the check counts each touching
+  // pair as a crossing (ICT's Blink: 237 pairs so, 5 with the 5%, 11 with 2%; MediaPipe's
+  // 18 → 0). Lids that are nowhere in the way, as a face's own carried onto itself, are left as
+  // they were.
+  if (!raised.empty())
+  {
+    weight = carried;
+    raised.clear();
+    pushAlong(1.05f * largest);
   }
   // What was pushed spreads to the skin round it, falling off over an eighth of the eye's size (over a quarter: half the crossings at ICT's
   // Blink, but the lower lid, pushed that widely, uncovered two eyeball vertices at each corner),

@@ -11,12 +11,14 @@
 //
 //     (w_v − w_u) · B ≤ Δ,   so   w_u ≥ w_v − Δ / B
 //
-// raised until nothing changes (u pushes the skin ahead of it in turn); what was raised then
-// spreads to the skin round it, falling off over an eighth of the eye's size, so that a pushed vertex
-// does not shear from its neighbours beyond the lid's circles. Weights are only raised,
-// so the lid still reaches as far and covers the eye; holding the lid back instead leaves the
-// eyeball showing at the corners. Raises within 0.01 are left out: carried onto itself, a face's
-// own lids come back as they were (the default head's pass by at most 0.006).
+// raised until nothing changes (u pushes the skin ahead of it in turn). Where anything was in the
+// way, the lid is swept again from its carried weights for 1.05 B, so that at B a pushed u stays a
+// little ahead of v rather than landing on it. What was raised then spreads to the skin round it,
+// falling off over an eighth of the eye's size, so that a pushed vertex does not shear from its
+// neighbours beyond the lid's circles. Weights are only raised, so the lid still reaches as far
+// and covers the eye; holding the lid back instead leaves the eyeball showing at the corners.
+// Raises within 0.01 are left out: carried onto itself, a face's own lids come back as they were
+// (the default head's pass by at most 0.006).
 
 #include "model/rig/Face.h"
 
