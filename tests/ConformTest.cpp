@@ -1,14 +1,19 @@
 // Conform (model/transfer/Conform.h): the default head made a person's, from heads we make
-// ourselves (other HeadParameters, moved by a known similarity, with noise) as the scans.
+// ourselves (other HeadParameters, moved by a known similarity, with noise) as the scans, and
+// ICT-FaceKit's head as a scan (skipped where ../shared/data is absent).
 
 #include "model/transfer/Conform.h"
+#include "model/formats/ObjFile.h"
 #include "model/generator/HeadGenerator.h"
+#include "model/generator/KnownTopologies.h"
+#include "model/mesh/MeshChecks.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/transfer/RigTransfer.h"
 
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <random>
 
 namespace mien::model
@@ -111,6 +116,34 @@ TEST(Conform, AnotherPersonsScanIsRecoveredWithTheLandmarksHeld)
   conformHead(head, scan.landmarks, &scan, {.snap = false}, &loose);
   EXPECT_LT(loose.surfaceRms, 0.015f * size) << loose.surfaceRms / size;
   EXPECT_LE(report.surfaceRms, loose.surfaceRms);
+}
+
+TEST(Conform, ICTFaceKitsHeadAsTheScanIsFittedWithoutTheSkinCrossingItself)
+{
+  const std::filesystem::path file =
+    std::filesystem::path(MIEN_SHARED_DATA) / "ict-facekit" / "generic_neutral_mesh.obj";
+  if (!std::filesystem::exists(file))
+  {
+    GTEST_SKIP() << "ICT-FaceKit's head is not beside the checkout (" << file << ")";
+  }
+  const Face scan = meshOnlyFace(readObj(file));
+  const auto known = recogniseTopology(scan.mesh);
+  ASSERT_TRUE(known.has_value());
+  const Face head = generateHead({});
+  ConformReport report;
+  const Face out = conformHead(head, known->landmarks, &scan, {}, &report);
+  ConformReport looseReport;
+  const Face loose = conformHead(head, known->landmarks, &scan, {.snap = false}, &looseReport);
+  // Pressed onto ICT's narrower lids and its nose's wings, the last step made the skin pass
+  // through itself (273 pairs at rest, lashes through the lids among them); near the eyes it now
+  // keeps to the warp, and elsewhere it is loosened where it folds: no more pairs than the warp alone.
+  const auto crossings = [](const Face& f) {
+    return selfIntersections(f.mesh.restPositions(), f.mesh.triangles(), 100000).size();
+  };
+  EXPECT_LE(crossings(out), crossings(loose));
+  // ICT is in centimetres: the face region within half a millimetre (RMS), closer than the warp alone.
+  EXPECT_LT(report.surfaceRms, 0.05f);
+  EXPECT_LT(report.surfaceRms, looseReport.surfaceRms);
 }
 
 TEST(Conform, BadLandmarksAreRefusedByName)

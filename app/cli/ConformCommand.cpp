@@ -67,9 +67,12 @@ int runConform(const ConformCommandOptions& options)
   if (scan)
   {
     std::cout << "fit to " << options.scan.file << ": " << report.faceVertices << " face-region vertices, "
-              << report.surfacePairs << " surface pairs in the last round, " << report.snapped
-              << " placed on the scan; distance to the scan RMS " << report.surfaceRms << ", 95th percentile "
-              << report.surfaceP95 << '\n';
+              << report.surfacePairs << " surface pairs in the last round, " << report.snapped << " placed on the scan"
+              << (report.snapBackoffs > 0 ? " (loosened " + std::to_string(report.snapBackoffs) +
+                                              " times where it made the skin cross itself)"
+                                          : std::string())
+              << "; distance to the scan RMS " << report.surfaceRms << ", 95th percentile " << report.surfaceP95
+              << '\n';
   }
   for (const model::LandmarkResidual& l : report.landmarks)
   {

@@ -2,6 +2,7 @@
 
 #include "model/base/Smoothstep.h"
 
+#include "model/mesh/MeshChecks.h"
 #include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/transfer/RigTransfer.h"
@@ -10,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <set>
 #include <stdexcept>
 
 namespace mien::model
@@ -38,6 +40,154 @@ TriangleMesh throughPoints(const Landmarks& landmarks)
     t.col(i) = Eigen::Vector3i(0, static_cast<int>(i) + 1, static_cast<int>(i) + 2);
   }
   return TriangleMesh(std::move(x), std::move(t));
+}
+
+// The eyes' surroundings, which the last step leaves as the warp shapes them: 1 from twice the
+// eyeball's radius out, falling to 0 at 1.4 radii. The default head's lids have a thickness, a
+// lining behind them and lashes on their margins; pressed onto a scan's lids, whose opening is
+// another (ICT's eyes are narrower), their fronts left the linings and lashes behind: 169 pairs of
+// lashes through the skin and the lids through themselves at rest, 45 more crossing at Blink.
+float awayFromTheEyes(const Face& head, float eyeRadius, const Eigen::Vector3f& p)
+{
+  if (eyeRadius <= 0.0f)
+  {
+    return 1.0f;
+  }
+  const float d = std::min((p - head.rig.leftEyeCentre).norm(), (p - head.rig.rightEyeCentre).norm()) / eyeRadius;
+  return smoothstep(1.4f, 2.0f, d);
+}
+
+// The last step: each face-region vertex close to the scan (within `reach`) and facing its way
+// goes onto it, in full within half the reach and less to nothing at the reach, times its face
+// weight (and less near the eyes); the landmarks stay. Then the moves are blended into the warp:
+// each vertex not fully placed takes, in proportion to how little it is, the mean move of its
+// neighbours (Jacobi passes), so the moves fade smoothly to none outside the region. Where the
+// snapped skin passes through itself and the warped skin did not (closest points folding a crease
+// such as the nose's wings), the vertices of those triangles and of the triangles round them are
+// placed half as firmly, and the step is blended again, up to eight times.
+Eigen::Matrix3Xf snapOntoScan(const Face& head, const std::vector<float>& region, const SurfaceLocator& scanSurface,
+                              float facing, float reach, Eigen::Matrix3Xf fitted, ConformReport& report)
+{
+  const TriangleMesh warped(fitted, head.mesh.triangles());
+  const int n = static_cast<int>(fitted.cols());
+  std::vector<Eigen::Vector3f> move(static_cast<size_t>(n), Eigen::Vector3f::Zero());
+  std::vector<float> confidence(static_cast<size_t>(n), 0.0f);
+  float eyeRadius = 0.0f;
+  for (Eigen::Index i = 0; i < head.leftEye.restPositions().cols(); ++i)
+  {
+    eyeRadius = std::max(eyeRadius, (head.leftEye.restPositions().col(i) - head.rig.leftEyeCentre).norm());
+  }
+  tbb::parallel_for(0, n, [&](int v) {
+    const float w = region[static_cast<size_t>(v)] * awayFromTheEyes(head, eyeRadius, head.mesh.restPositions().col(v));
+    if (w <= 0.0f)
+    {
+      return;
+    }
+    const SurfacePoint q = scanSurface.closestFacing(fitted.col(v), facing * warped.restNormals().col(v), 0.7f, reach);
+    if (q.triangle >= 0)
+    {
+      move[static_cast<size_t>(v)] = q.point - fitted.col(v);
+      confidence[static_cast<size_t>(v)] =
+        w * (1.0f - smoothstep(0.0f, 1.0f, (q.distance - 0.5f * reach) / (0.5f * reach)));
+    }
+  });
+  std::vector<char> landmark(static_cast<size_t>(n), 0);
+  for (const Landmark& l : head.landmarks.list())
+  {
+    if (l.vertex >= 0)
+    {
+      move[static_cast<size_t>(l.vertex)] = Eigen::Vector3f::Zero();
+      confidence[static_cast<size_t>(l.vertex)] = 1.0f;
+      landmark[static_cast<size_t>(l.vertex)] = 1;
+    }
+  }
+  const std::vector<std::vector<int>> around = vertexNeighbours(head.mesh);
+  // How much of its own move and of its neighbours' a vertex takes: halved where the step folds.
+  std::vector<float> firmness(static_cast<size_t>(n), 1.0f);
+  const auto blend = [&] {
+    std::vector<Eigen::Vector3f> blended(static_cast<size_t>(n), Eigen::Vector3f::Zero());
+    for (int v = 0; v < n; ++v)
+    {
+      blended[static_cast<size_t>(v)] = confidence[static_cast<size_t>(v)] * move[static_cast<size_t>(v)];
+    }
+    for (int pass = 0; pass < 12; ++pass)
+    {
+      std::vector<Eigen::Vector3f> next = blended;
+      tbb::parallel_for(0, n, [&](int v) {
+        const float c = confidence[static_cast<size_t>(v)];
+        const auto& list = around[static_cast<size_t>(v)];
+        if (c >= 1.0f || list.empty())
+        {
+          return;
+        }
+        Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+        for (const int u : list)
+        {
+          mean += blended[static_cast<size_t>(u)];
+        }
+        mean /= static_cast<float>(list.size());
+        // Outside the region the moves fade: a vertex of face weight 0 keeps none of them.
+        const float reachOut = std::max(region[static_cast<size_t>(v)], 0.0f) * firmness[static_cast<size_t>(v)];
+        next[static_cast<size_t>(v)] = c * move[static_cast<size_t>(v)] + (1.0f - c) * reachOut * mean;
+      });
+      blended = std::move(next);
+    }
+    Eigen::Matrix3Xf out = fitted;
+    for (int v = 0; v < n; ++v)
+    {
+      out.col(v) += blended[static_cast<size_t>(v)];
+    }
+    return out;
+  };
+  const Eigen::Matrix3Xi& t = head.mesh.triangles();
+  constexpr size_t everyPair = 1000000;
+  const auto crossing = selfIntersections(fitted, t, everyPair);
+  const std::set<std::pair<int, int>> before(crossing.begin(), crossing.end());
+  Eigen::Matrix3Xf snapped = blend();
+  for (int attempt = 0; attempt < 8; ++attempt)
+  {
+    std::vector<char> loosen(static_cast<size_t>(n), 0);
+    bool any = false;
+    for (const std::pair<int, int>& pair : selfIntersections(snapped, t, everyPair))
+    {
+      if (before.count(pair) != 0)
+      {
+        continue;
+      }
+      any = true;
+      for (const int tri : {pair.first, pair.second})
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          const int v = t(k, tri);
+          loosen[static_cast<size_t>(v)] = 1;
+          for (const int u : around[static_cast<size_t>(v)])
+          {
+            loosen[static_cast<size_t>(u)] = 1;
+          }
+        }
+      }
+    }
+    if (!any)
+    {
+      break;
+    }
+    for (int v = 0; v < n; ++v)
+    {
+      if (loosen[static_cast<size_t>(v)] != 0 && landmark[static_cast<size_t>(v)] == 0)
+      {
+        confidence[static_cast<size_t>(v)] *= 0.5f;
+        firmness[static_cast<size_t>(v)] *= 0.5f;
+      }
+    }
+    ++report.snapBackoffs;
+    snapped = blend();
+  }
+  for (int v = 0; v < n; ++v)
+  {
+    report.snapped += confidence[static_cast<size_t>(v)] > 0.5f ? 1 : 0;
+  }
+  return snapped;
 }
 
 } // namespace
@@ -221,72 +371,7 @@ Face conformHead(const Face& head, const Landmarks& landmarks, const Face* scan,
   Eigen::Matrix3Xf fitted = warp.apply(x);
   if (scan && options.snap)
   {
-    // The last step: each face-region vertex close to the scan (within 2% of the size) and facing
-    // its way goes onto it, in full within 1% and less to nothing at 2%, times its face weight;
-    // the landmarks stay. Then the moves are blended into the warp: each vertex not fully placed
-    // takes, in proportion to how little it is, the mean move of its neighbours (Jacobi passes),
-    // so the moves fade smoothly to none outside the region.
-    const TriangleMesh warped(fitted, head.mesh.triangles());
-    const float snapReach = 0.02f * size;
-    const int n = static_cast<int>(x.cols());
-    std::vector<Eigen::Vector3f> move(static_cast<size_t>(n), Eigen::Vector3f::Zero());
-    std::vector<float> confidence(static_cast<size_t>(n), 0.0f);
-    tbb::parallel_for(0, n, [&](int v) {
-      const float w = region[static_cast<size_t>(v)];
-      if (w <= 0.0f)
-      {
-        return;
-      }
-      const SurfacePoint q =
-        scanSurface.closestFacing(fitted.col(v), facing * warped.restNormals().col(v), 0.7f, snapReach);
-      if (q.triangle >= 0)
-      {
-        move[static_cast<size_t>(v)] = q.point - fitted.col(v);
-        confidence[static_cast<size_t>(v)] =
-          w * (1.0f - smoothstep(0.0f, 1.0f, (q.distance - 0.5f * snapReach) / (0.5f * snapReach)));
-      }
-    });
-    for (const Landmark& l : head.landmarks.list())
-    {
-      if (l.vertex >= 0)
-      {
-        move[static_cast<size_t>(l.vertex)] = Eigen::Vector3f::Zero();
-        confidence[static_cast<size_t>(l.vertex)] = 1.0f;
-      }
-    }
-    const std::vector<std::vector<int>> around = vertexNeighbours(head.mesh);
-    std::vector<Eigen::Vector3f> blended(static_cast<size_t>(n), Eigen::Vector3f::Zero());
-    for (int v = 0; v < n; ++v)
-    {
-      blended[static_cast<size_t>(v)] = confidence[static_cast<size_t>(v)] * move[static_cast<size_t>(v)];
-    }
-    for (int pass = 0; pass < 12; ++pass)
-    {
-      std::vector<Eigen::Vector3f> next = blended;
-      tbb::parallel_for(0, n, [&](int v) {
-        const float c = confidence[static_cast<size_t>(v)];
-        const auto& list = around[static_cast<size_t>(v)];
-        if (c >= 1.0f || list.empty())
-        {
-          return;
-        }
-        Eigen::Vector3f mean = Eigen::Vector3f::Zero();
-        for (const int u : list)
-        {
-          mean += blended[static_cast<size_t>(u)];
-        }
-        mean /= static_cast<float>(list.size());
-        // Outside the region the moves fade: a vertex of face weight 0 keeps none of them.
-        const float reachOut = std::max(region[static_cast<size_t>(v)], 0.0f);
-        next[static_cast<size_t>(v)] = c * move[static_cast<size_t>(v)] + (1.0f - c) * reachOut * mean;
-      });
-      blended = std::move(next);
-    }
-    for (int v = 0; v < n; ++v)
-    {
-      fitted.col(v) += blended[static_cast<size_t>(v)];
-      report.snapped += confidence[static_cast<size_t>(v)] > 0.5f ? 1 : 0;
-    }
+    fitted = snapOntoScan(head, region, scanSurface, facing, 0.02f * size, std::move(fitted), report);
   }
 
   Face out = head;

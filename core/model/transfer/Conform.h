@@ -42,6 +42,7 @@ struct ConformReport
   int faceVertices = 0;    // the head's face-region skin vertices
   int surfacePairs = 0;    // samples paired with the scan in the last round
   int snapped = 0;         // face-region vertices the last step put onto the scan
+  int snapBackoffs = 0;    // times the last step was loosened where it made the skin cross itself
   float surfaceRms = 0.0f; // the face region's distance from the scan (0 without one)
   float surfaceP95 = 0.0f;
   std::vector<std::string> notes;
