@@ -381,6 +381,21 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
   }
   ASSERT_GT(count, 4);
   EXPECT_GT(sum / count, 0.75) << count << " vertices";
+  // And so does the lower lip's roll into the mouth, along its middle: behind the lower lip's inner
+  // edge and below the upper one, in front of the socket. Its weights dipped to 0.05 there, and
+  // Jaw open stretched it into a pale sheet across the mouth.
+  const Eigen::Vector3f upperInner = at("upper_lip_inner");
+  int roll = 0;
+  for (int v = 0; v < target.mesh.vertexCount(); ++v)
+  {
+    if (std::fabs(x(0, v)) < 0.05f && x(1, v) < upperInner.y() && x(1, v) > inner.y() - 0.6f &&
+        x(2, v) < inner.z() - 0.1f && x(2, v) > inner.z() - 0.6f && w[static_cast<size_t>(v)] > 0.0f)
+    {
+      EXPECT_GT(w[static_cast<size_t>(v)], 0.9f) << "vertex " << v;
+      ++roll;
+    }
+  }
+  EXPECT_GE(roll, 4);
   // Open, the eyes show; at Blink the lids close over them: no eyeball vertex in front of the skin.
   {
     const PrimitiveSet set(rigged.rig);

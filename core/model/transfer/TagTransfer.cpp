@@ -1,5 +1,6 @@
 #include "model/transfer/TagTransfer.h"
 
+#include "model/base/Smoothstep.h"
 #include "model/base/Strings.h"
 #include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
@@ -176,6 +177,51 @@ void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const
   }
 }
 
+// The lower lip off the source, held to the jaw. Where a lower-lip vertex lands off the source
+// (ICT's lip roll reaches further into the mouth than the default head's), it reads what the
+// source has nearby, fading with the distance, and the jaw left the roll behind: opened, it
+// stretched into a pale sheet across the mouth (its middle's weights dipped to 0.05 between 1 at
+// the lip's edge and 1 on the socket). There the weight is kept up to the lower lip's at its inner
+// landmark, in proportion to how far off the source the vertex is (`offSource`, 0 to 1), fully
+// along the middle and not at all at the corners, where the lips meet: by how much nearer over
+// the skin the vertex is to the lower lip's inner landmark (distance b) than to the upper lip's
+// (a), smoothstep over (a − b) / (a + b) from 0 to 0.4. Returns how many weights were raised.
+int holdLowerLipToJaw(const Face& target, const Landmarks& landmarks, const std::vector<char>& outerVertex,
+                      const std::vector<std::vector<int>>& around, const std::vector<float>& offSource,
+                      std::vector<float>& w)
+{
+  const Landmark* upper = landmarks.find("upper_lip_inner");
+  const Landmark* lower = landmarks.find("lower_lip_inner");
+  const Landmark* left = landmarks.find("left_mouth_corner");
+  const Landmark* right = landmarks.find("right_mouth_corner");
+  if (!upper || !lower || !left || !right || upper->vertex < 0 || lower->vertex < 0)
+  {
+    return 0;
+  }
+  const Eigen::Matrix3Xf& x = target.mesh.restPositions();
+  const float width = (landmarkPosition(*left, x) - landmarkPosition(*right, x)).norm();
+  // The upper lip is reached round the corners, so from further.
+  const std::vector<float> a = edgeDistances(target.mesh, around, {upper->vertex}, outerVertex, 2.0f * width);
+  const std::vector<float> b = edgeDistances(target.mesh, around, {lower->vertex}, outerVertex, 0.6f * width);
+  const float lip = w[static_cast<size_t>(lower->vertex)];
+  int raised = 0;
+  for (size_t v = 0; v < w.size(); ++v)
+  {
+    if (!(b[v] < a[v]) || offSource[v] <= 0.0f)
+    {
+      continue;
+    }
+    const float apart = std::isfinite(a[v]) ? (a[v] - b[v]) / (a[v] + b[v]) : 1.0f;
+    const float floor = offSource[v] * lip * smoothstep(0.0f, 0.4f, apart);
+    if (w[v] < floor)
+    {
+      w[v] = floor;
+      ++raised;
+    }
+  }
+  return raised;
+}
+
 } // namespace
 
 TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const Face& target,
@@ -252,6 +298,15 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
   // The mouth line and the up direction on the target, for the parts inside the mouth.
   const auto at = [&](const char* name) { return landmarkPosition(*targetLandmarks.find(name), tx); };
   const Eigen::Vector3f mouthCentre = 0.5f * (at("upper_lip_inner") + at("lower_lip_inner"));
+  // Where the target goes on past the source (a bust below the default head's neck), the source
+  // says nothing: the weight fades out with the distance, from 2% to 5% of the size.
+  std::vector<float> trust(static_cast<size_t>(n), 0.0f);
+  for (int v = 0; v < n; ++v)
+  {
+    const SurfacePoint& q = landing[static_cast<size_t>(v)];
+    const float near = 0.02f * frame.targetSize, far = 0.05f * frame.targetSize;
+    trust[static_cast<size_t>(v)] = q.triangle >= 0 ? std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f) : 0.0f;
+  }
   TagSet tags;
   for (const Tag& tag : source.tags.tags())
   {
@@ -263,13 +318,10 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
       if (q.triangle >= 0)
       {
         const auto tri = source.mesh.triangles().col(q.triangle);
-        // Where the target goes on past the source (a bust below the default head's neck), the
-        // source says nothing: the weight fades out with the distance, from 2% to 5% of the size.
-        const float near = 0.02f * frame.targetSize, far = 0.05f * frame.targetSize;
-        const float trust = std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f);
-        w[static_cast<size_t>(v)] = trust * (q.barycentric.x() * src[static_cast<size_t>(tri[0])] +
-                                             q.barycentric.y() * src[static_cast<size_t>(tri[1])] +
-                                             q.barycentric.z() * src[static_cast<size_t>(tri[2])]);
+        w[static_cast<size_t>(v)] =
+          trust[static_cast<size_t>(v)] *
+          (q.barycentric.x() * src[static_cast<size_t>(tri[0])] + q.barycentric.y() * src[static_cast<size_t>(tri[1])] +
+           q.barycentric.z() * src[static_cast<size_t>(tri[2])]);
       }
     }
     // Smoothed where the target lands off the source: two passes of blending towards the neighbours.
@@ -303,6 +355,24 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
     }
     if (tag.name == frame.jawTag)
     {
+      // How far off the source a vertex lands: from 0 within 0.05% of the size (a face carried onto
+      // itself, which keeps its own weights) to 1 beyond 0.5%.
+      std::vector<float> offSource(static_cast<size_t>(n), 1.0f);
+      for (int v = 0; v < n; ++v)
+      {
+        const SurfacePoint& q = landing[static_cast<size_t>(v)];
+        if (q.triangle >= 0)
+        {
+          offSource[static_cast<size_t>(v)] =
+            smoothstep(0.0005f * frame.targetSize, 0.005f * frame.targetSize, q.distance);
+        }
+      }
+      if (const int held = holdLowerLipToJaw(target, targetLandmarks, targetOuterVertex, around, offSource, w);
+          held > 0)
+      {
+        notes.push_back("jaw tag: " + std::to_string(held) +
+                        " weights of the lower lip off the source kept up to the lip's, so that it goes with the jaw");
+      }
       jawInnerParts(target, mouthCentre, frame.up, w, notes);
     }
     Tag carried;

@@ -2,7 +2,8 @@
 // The tags of a rigged face read across onto another mesh, for the rig transfer: each vertex of
 // the target's outer skin takes the weight of the warped source skin where it lands (on a triangle
 // facing its way; near the mouth on its own lip, MouthSides.h), fading out where the target goes
-// on past the source and smoothed where it lands far from it. Inside the mouth the jaw's tag takes
+// on past the source and smoothed where it lands far from it; the lower lip off the source (its
+// roll into the mouth) keeps the lip's jaw weight. Inside the mouth the jaw's tag takes
 // the lower row of teeth, the tongue and the lower gums, and nothing above; no other tag takes an
 // inner part.
 
