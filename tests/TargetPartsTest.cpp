@@ -220,6 +220,28 @@ TEST(TargetParts, ARangeInsideAnOuterPartBecomesItsOwnPart)
   EXPECT_EQ(face.parts[1].triangles.size(), 4u);
 }
 
+TEST(TargetParts, TheLidsReachOneRingIntoTheEyeSocketsAtHalfWeight)
+{
+  // Four squares: the skin's two (vertices 0..5), the socket's two (4..9), joined along 4-5, the
+  // lid's margin. The lid takes 2 and 3 fully and the margin at 0.8; the socket's next ring (6, 7)
+  // gets half of that, and the ring beyond it (8, 9) nothing.
+  Face face;
+  face.mesh = strip(5);
+  face.parts = {{"Face", {0, 1, 2, 3}, std::nullopt, true, false},
+                {"left_eye_socket", {4, 5, 6, 7}, std::nullopt, true, false}};
+  face.tags.set(Tag{face.rig.leftEyelid.tag, {2, 3, 4, 5}, {1.0f, 1.0f, 0.8f, 0.8f}});
+  Face withoutSockets = face;
+  withoutSockets.parts = {{"Face", {0, 1, 2, 3, 4, 5, 6, 7}, std::nullopt, true, false}};
+  EXPECT_EQ(carryLidsIntoEyeSockets(withoutSockets), 0);
+  EXPECT_EQ(withoutSockets.tags, face.tags);
+  EXPECT_EQ(carryLidsIntoEyeSockets(face), 2);
+  const Tag* lid = face.tags.find(face.rig.leftEyelid.tag);
+  ASSERT_NE(lid, nullptr);
+  EXPECT_EQ(lid->vertices, (std::vector<int>{2, 3, 4, 5, 6, 7}));
+  EXPECT_FLOAT_EQ(lid->weights[4], 0.4f);
+  EXPECT_FLOAT_EQ(lid->weights[5], 0.4f);
+}
+
 TEST(TargetParts, AClosedOpeningIsCutOpenAndAnOpenOneIsLeft)
 {
   Face face;
@@ -423,6 +445,12 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
     if (pose.pose == "Jaw open")
     {
       EXPECT_LT(pose.pairs.size(), 20u);
+    }
+    // The lids close without crossing what was clear at rest (the corners made 247 pairs before
+    // the sweep's margin, the socket's rim 5 before the lids reached into it).
+    if (pose.pose == "Blink" || pose.pose == "Wink (left)")
+    {
+      EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
     }
   }
 }

@@ -563,6 +563,11 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
                              "would pass through it");
     }
   }
+  if (const int gained = carryLidsIntoEyeSockets(out); gained > 0)
+  {
+    report.notes.push_back("tags: the lids reach " + std::to_string(gained) +
+                           " vertices into the eye sockets, so that the sockets' rims turn with them");
+  }
   // A face mask's opened mouth shows the background through it: asked to, the source's mouth goes
   // in behind the lips where the target has none (MouthInterior.h), after the tags, which it adds to.
   if (options.carryMouth)

@@ -164,6 +164,69 @@ std::vector<std::string> cutOpenings(Face& face, const std::vector<Opening>& ope
   return notes;
 }
 
+int carryLidsIntoEyeSockets(Face& face)
+{
+  const Eigen::Matrix3Xi& t = face.mesh.triangles();
+  std::vector<char> socket(static_cast<size_t>(face.mesh.vertexCount()), 0);
+  bool any = false;
+  for (const MeshPart& part : face.parts)
+  {
+    const std::string name = toLower(part.name);
+    if (containsAny(name, {"socket"}) && containsAny(name, {"eye"}))
+    {
+      for (const int tri : part.triangles)
+      {
+        for (int k = 0; k < 3; ++k)
+        {
+          socket[static_cast<size_t>(t(k, tri))] = 1;
+          any = true;
+        }
+      }
+    }
+  }
+  if (!any)
+  {
+    return 0;
+  }
+  const std::vector<std::vector<int>> around = vertexNeighbours(face.mesh);
+  int gained = 0;
+  for (const TagRotation* hinge : {&face.rig.leftEyelid, &face.rig.rightEyelid})
+  {
+    Tag* tag = face.tags.find(hinge->tag);
+    if (tag == nullptr)
+    {
+      continue;
+    }
+    std::unordered_map<int, float> weight;
+    for (size_t i = 0; i < tag->vertices.size(); ++i)
+    {
+      weight[tag->vertices[i]] = tag->weights[i];
+    }
+    // One ring: what the lid's vertices hand on, read from the weights as they were.
+    std::map<int, float> reached;
+    for (const auto& [v, w] : weight)
+    {
+      for (const int u : around[static_cast<size_t>(v)])
+      {
+        if (socket[static_cast<size_t>(u)] != 0 && weight.find(u) == weight.end())
+        {
+          reached[u] = std::max(reached[u], 0.5f * w);
+        }
+      }
+    }
+    for (const auto& [u, w] : reached)
+    {
+      if (w > 1e-4f)
+      {
+        tag->vertices.push_back(u);
+        tag->weights.push_back(w);
+        ++gained;
+      }
+    }
+  }
+  return gained;
+}
+
 std::pair<Eigen::Vector3f, float> fitSphere(const std::vector<Eigen::Vector3f>& points)
 {
   // |x|² = 2 c·x + (r² - |c|²): linear in (c, d = r² - |c|²).

@@ -41,6 +41,13 @@ std::vector<std::string> cutOpenings(Face& face, const std::vector<Opening>& ope
 // side with no piece keeps its carried eyeball. Returns the notes for the user.
 std::vector<std::string> adoptEyeballParts(Face& out, float reach);
 
+// The eyelids' tags reach one ring of vertices into the target's eye sockets (parts named for
+// an eye and a socket: the lining behind the lids that ICT's head has), at half the weight of the
+// lid vertex beside it, so that the socket's rim turns part of the way with the lid margin it
+// hangs from rather than folding against it (ICT's Blink and Wink: 5 crossing pairs within its
+// left socket). Returns how many vertices the tags gained.
+int carryLidsIntoEyeSockets(Face& face);
+
 // The centre and radius of the sphere nearest to the points in the least-squares sense of
 // |x - c|² - r² (an algebraic fit: exact for points on a sphere); radius 0 for fewer than four
 // points or points in one plane.
