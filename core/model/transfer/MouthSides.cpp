@@ -31,34 +31,46 @@ int landmarkVertex(const Landmark& landmark, const TriangleMesh& mesh, const std
 
 } // namespace
 
-std::vector<MouthSide> mouthSides(const TriangleMesh& mesh, const std::vector<char>& outerVertex,
-                                  const std::vector<std::vector<int>>& neighbours, const Landmarks& landmarks,
-                                  float reach)
+LipDistances lipDistances(const TriangleMesh& mesh, const std::vector<char>& outerVertex,
+                          const std::vector<std::vector<int>>& neighbours, const Landmarks& landmarks, float upperReach,
+                          float lowerReach)
 {
-  std::vector<MouthSide> sides(static_cast<size_t>(mesh.vertexCount()), MouthSide::Neither);
   const Landmark* upper = landmarks.find("upper_lip_inner");
   const Landmark* lower = landmarks.find("lower_lip_inner");
   const Landmark* left = landmarks.find("left_mouth_corner");
   const Landmark* right = landmarks.find("right_mouth_corner");
   if (!upper || !lower || !left || !right)
   {
-    return sides;
+    return {};
   }
   const float width =
     (landmarkPosition(*left, mesh.restPositions()) - landmarkPosition(*right, mesh.restPositions())).norm();
-  const float limit = reach * width;
-  const std::vector<float> fromUpper =
-    edgeDistances(mesh, neighbours, {landmarkVertex(*upper, mesh, outerVertex)}, outerVertex, limit);
-  const std::vector<float> fromLower =
-    edgeDistances(mesh, neighbours, {landmarkVertex(*lower, mesh, outerVertex)}, outerVertex, limit);
+  LipDistances d;
+  d.upperVertex = landmarkVertex(*upper, mesh, outerVertex);
+  d.lowerVertex = landmarkVertex(*lower, mesh, outerVertex);
+  d.fromUpper = edgeDistances(mesh, neighbours, {d.upperVertex}, outerVertex, upperReach * width);
+  d.fromLower = edgeDistances(mesh, neighbours, {d.lowerVertex}, outerVertex, lowerReach * width);
+  return d;
+}
+
+std::vector<MouthSide> mouthSides(const TriangleMesh& mesh, const std::vector<char>& outerVertex,
+                                  const std::vector<std::vector<int>>& neighbours, const Landmarks& landmarks,
+                                  float reach)
+{
+  std::vector<MouthSide> sides(static_cast<size_t>(mesh.vertexCount()), MouthSide::Neither);
+  const LipDistances d = lipDistances(mesh, outerVertex, neighbours, landmarks, reach, reach);
+  if (d.fromUpper.empty())
+  {
+    return sides;
+  }
   for (size_t v = 0; v < sides.size(); ++v)
   {
     // Unreached (infinite) on both: Neither; reached from one only: that one's side.
-    if (fromUpper[v] < fromLower[v])
+    if (d.fromUpper[v] < d.fromLower[v])
     {
       sides[v] = MouthSide::Upper;
     }
-    else if (fromLower[v] < fromUpper[v])
+    else if (d.fromLower[v] < d.fromUpper[v])
     {
       sides[v] = MouthSide::Lower;
     }

@@ -22,6 +22,20 @@ enum class MouthSide : signed char
   Lower,
 };
 
+// Each vertex's distance along the edges of the outer skin (`outerVertex` marks its vertices) from
+// the "upper_lip_inner" and "lower_lip_inner" landmarks (their vertices, or the outer vertices
+// nearest their points), reached within `upperReach` and `lowerReach` times the mouth's width
+// (left_mouth_corner to right_mouth_corner) and infinite beyond; with the two vertices. Empty
+// distances and vertices -1 when a landmark is missing.
+struct LipDistances
+{
+  std::vector<float> fromUpper, fromLower;
+  int upperVertex = -1, lowerVertex = -1;
+};
+LipDistances lipDistances(const TriangleMesh& mesh, const std::vector<char>& outerVertex,
+                          const std::vector<std::vector<int>>& neighbours, const Landmarks& landmarks, float upperReach,
+                          float lowerReach);
+
 // Each vertex's side, by its distance along the edges of the outer skin (`outerVertex` marks its
 // vertices) from the "upper_lip_inner" and "lower_lip_inner" landmarks, within `reach` times the
 // mouth's width (left_mouth_corner to right_mouth_corner). All Neither when a landmark is missing.

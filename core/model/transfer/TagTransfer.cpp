@@ -186,24 +186,15 @@ void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const
 // along the middle and not at all at the corners, where the lips meet: by how much nearer over
 // the skin the vertex is to the lower lip's inner landmark (distance b) than to the upper lip's
 // (a), smoothstep over (a − b) / (a + b) from 0 to 0.4. Returns how many weights were raised.
-int holdLowerLipToJaw(const Face& target, const Landmarks& landmarks, const std::vector<char>& outerVertex,
-                      const std::vector<std::vector<int>>& around, const std::vector<float>& offSource,
-                      std::vector<float>& w)
+int holdLowerLipToJaw(const LipDistances& lips, const std::vector<float>& offSource, std::vector<float>& w)
 {
-  const Landmark* upper = landmarks.find("upper_lip_inner");
-  const Landmark* lower = landmarks.find("lower_lip_inner");
-  const Landmark* left = landmarks.find("left_mouth_corner");
-  const Landmark* right = landmarks.find("right_mouth_corner");
-  if (!upper || !lower || !left || !right || upper->vertex < 0 || lower->vertex < 0)
+  if (lips.lowerVertex < 0 || lips.fromUpper.empty())
   {
     return 0;
   }
-  const Eigen::Matrix3Xf& x = target.mesh.restPositions();
-  const float width = (landmarkPosition(*left, x) - landmarkPosition(*right, x)).norm();
-  // The upper lip is reached round the corners, so from further.
-  const std::vector<float> a = edgeDistances(target.mesh, around, {upper->vertex}, outerVertex, 2.0f * width);
-  const std::vector<float> b = edgeDistances(target.mesh, around, {lower->vertex}, outerVertex, 0.6f * width);
-  const float lip = w[static_cast<size_t>(lower->vertex)];
+  const std::vector<float>& a = lips.fromUpper;
+  const std::vector<float>& b = lips.fromLower;
+  const float lip = w[static_cast<size_t>(lips.lowerVertex)];
   int raised = 0;
   for (size_t v = 0; v < w.size(); ++v)
   {
@@ -300,12 +291,20 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
   const Eigen::Vector3f mouthCentre = 0.5f * (at("upper_lip_inner") + at("lower_lip_inner"));
   // Where the target goes on past the source (a bust below the default head's neck), the source
   // says nothing: the weight fades out with the distance, from 2% to 5% of the size.
+  // And how far off the source a vertex lands, for the lower lip's roll (holdLowerLipToJaw): from
+  // 0 within 0.05% of the size (a face carried onto itself, which keeps its own weights) to 1
+  // beyond 0.5%.
   std::vector<float> trust(static_cast<size_t>(n), 0.0f);
+  std::vector<float> offSource(static_cast<size_t>(n), 1.0f);
   for (int v = 0; v < n; ++v)
   {
     const SurfacePoint& q = landing[static_cast<size_t>(v)];
-    const float near = 0.02f * frame.targetSize, far = 0.05f * frame.targetSize;
-    trust[static_cast<size_t>(v)] = q.triangle >= 0 ? std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f) : 0.0f;
+    if (q.triangle >= 0)
+    {
+      const float near = 0.02f * frame.targetSize, far = 0.05f * frame.targetSize;
+      trust[static_cast<size_t>(v)] = std::clamp((far - q.distance) / (far - near), 0.0f, 1.0f);
+      offSource[static_cast<size_t>(v)] = smoothstep(0.0005f * frame.targetSize, 0.005f * frame.targetSize, q.distance);
+    }
   }
   TagSet tags;
   for (const Tag& tag : source.tags.tags())
@@ -355,20 +354,9 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
     }
     if (tag.name == frame.jawTag)
     {
-      // How far off the source a vertex lands: from 0 within 0.05% of the size (a face carried onto
-      // itself, which keeps its own weights) to 1 beyond 0.5%.
-      std::vector<float> offSource(static_cast<size_t>(n), 1.0f);
-      for (int v = 0; v < n; ++v)
-      {
-        const SurfacePoint& q = landing[static_cast<size_t>(v)];
-        if (q.triangle >= 0)
-        {
-          offSource[static_cast<size_t>(v)] =
-            smoothstep(0.0005f * frame.targetSize, 0.005f * frame.targetSize, q.distance);
-        }
-      }
-      if (const int held = holdLowerLipToJaw(target, targetLandmarks, targetOuterVertex, around, offSource, w);
-          held > 0)
+      // The upper lip is reached round the mouth's corners, so from further than the lower.
+      const LipDistances lips = lipDistances(target.mesh, targetOuterVertex, around, targetLandmarks, 2.0f, 0.6f);
+      if (const int held = holdLowerLipToJaw(lips, offSource, w); held > 0)
       {
         notes.push_back("jaw tag: " + std::to_string(held) +
                         " weights of the lower lip off the source kept up to the lip's, so that it goes with the jaw");
