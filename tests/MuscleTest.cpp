@@ -90,6 +90,67 @@ TEST(Muscle, ContractionPullsTowardsTheTailAndNegativePushesAway)
   EXPECT_GT(displaced(zMuscle(), -1.0f, {0, 0, 3}).z(), 3.0f);
 }
 
+// The soft edge (Muscle::edgeSoftness) on a cone of 60°: cos Ω = 0.5, so the angular term
+// a = 1 - cos α / cos Ω runs from -1 on the axis to 0 at the edge, and softness 0.5 eases it
+// over a in (-0.5, 0]: a² (a + 1) (-4). Points at d = 2 (radial factor 1), k = 1, so the vertex
+// ends at (1 + a') b: its distance from the tail is 2 (1 + a').
+LinearMuscle softMuscle(float softness)
+{
+  LinearMuscle m = zMuscle();
+  m.zoneDegrees = 60;
+  m.falloffStart = 5;
+  m.falloffEnd = 10;
+  m.edgeSoftness = softness;
+  return m;
+}
+
+Eigen::Vector3f atCosine(float cosAlpha)
+{
+  return 2.0f * Eigen::Vector3f(std::sqrt(1.0f - cosAlpha * cosAlpha), 0, cosAlpha);
+}
+
+TEST(Muscle, ASoftEdgeEasesThePullInFromTheZonesEdge)
+{
+  // cos α = 0.625: a = 1 - 1.25 = -0.25; eased: 0.0625 × 0.75 × (-4) = -0.1875 -> d = 1.625
+  // (Waters' hard edge: -0.25 -> d = 1.5).
+  const Eigen::Vector3f p = atCosine(0.625f);
+  EXPECT_NEAR(displaced(softMuscle(0.5f), 1.0f, p).norm(), 1.625f, 1e-5f);
+  EXPECT_NEAR(displaced(softMuscle(0.0f), 1.0f, p).norm(), 1.5f, 1e-5f);
+  // The direction stays the pull towards the tail.
+  EXPECT_NEAR(displaced(softMuscle(0.5f), 1.0f, p).normalized().dot(p.normalized()), 1.0f, 1e-6f);
+  // cos α = 0.55: a = -0.1, eased 0.01 × 0.9 × (-4) = -0.036 -> d = 1.928 (a tenth of the way in,
+  // a third of Waters' pull: the slope at the edge is 0).
+  EXPECT_NEAR(displaced(softMuscle(0.5f), 1.0f, atCosine(0.55f)).norm(), 1.928f, 1e-5f);
+  // Past the band (cos α = 0.9, a = -0.8) and on the axis (a = -1) the pull is Waters'.
+  for (const float c : {0.9f, 1.0f})
+  {
+    EXPECT_EQ(displaced(softMuscle(0.5f), 1.0f, atCosine(c)), displaced(softMuscle(0.0f), 1.0f, atCosine(c))) << c;
+  }
+  // At the band's inner end the two meet (a = -0.5: 0.25 × 0.5 × (-4) = -0.5) -> d = 1.
+  EXPECT_NEAR(displaced(softMuscle(0.5f), 1.0f, atCosine(0.75f)).norm(), 1.0f, 1e-5f);
+  EXPECT_NEAR(displaced(softMuscle(0.5f), 1.0f, atCosine(0.7501f)).norm(),
+              displaced(softMuscle(0.0f), 1.0f, atCosine(0.7501f)).norm(), 1e-3f);
+}
+
+TEST(Muscle, AWhollySoftZoneKeepsTheAxisPullAndOutsideTheZoneNothingMoves)
+{
+  // Softness 1: the band is the whole zone, a² (a + 2) (-1): -1 on the axis as Waters'; at
+  // cos α = 0.625 (a = -0.25): 0.0625 × 1.75 × (-1) = -0.109375 -> d = 1.78125.
+  EXPECT_NEAR(displaced(softMuscle(1.0f), 1.0f, atCosine(1.0f)).norm(), 0.0f, 1e-6f);
+  EXPECT_NEAR(displaced(softMuscle(1.0f), 1.0f, atCosine(0.625f)).norm(), 1.78125f, 1e-5f);
+  // Negative contraction pushes as much the other way.
+  EXPECT_NEAR(displaced(softMuscle(1.0f), -1.0f, atCosine(0.625f)).norm(), 2.21875f, 1e-5f);
+  // Outside the cone, and at its very edge, nothing moves; zero contraction moves nothing.
+  for (const float c : {0.45f, 0.5f})
+  {
+    EXPECT_EQ(displaced(softMuscle(1.0f), 1.0f, atCosine(c)), atCosine(c)) << c;
+  }
+  EXPECT_EQ(displaced(softMuscle(1.0f), 0.0f, atCosine(0.625f)), atCosine(0.625f));
+  // A softness out of [0, 1] (only a reader could refuse it) is held to it, never a NaN.
+  EXPECT_EQ(displaced(softMuscle(7.0f), 1.0f, atCosine(0.625f)), displaced(softMuscle(1.0f), 1.0f, atCosine(0.625f)));
+  EXPECT_EQ(displaced(softMuscle(-1.0f), 1.0f, atCosine(0.625f)), displaced(softMuscle(0.0f), 1.0f, atCosine(0.625f)));
+}
+
 // Two muscles reaching the same vertex: the second acts on where the first left it.
 Face twoMuscleFace(bool swapped)
 {

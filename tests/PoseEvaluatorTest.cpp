@@ -182,7 +182,7 @@ TEST(PoseEvaluator, MuscleFreePartsStayPutAndMatchTheReference)
 // Muscles of unusual shape take the vectorised kernel's side roads: no fall-off band (start at
 // or past the end), a tail on a vertex of the skin (d = 0 there), a muscle of no length, and
 // contractions far outside the usual range. Each must still match the plain loop bit for bit.
-TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
+TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo) // soft edges among them
 {
   Face face = testing::makeSyntheticFace({.targetVertices = 6000});
   ASSERT_GE(face.rig.muscles.size(), 4u);
@@ -190,6 +190,9 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo)
   face.rig.muscles[1].falloffStart = 2.0f * face.rig.muscles[1].falloffEnd;              // start past the end
   face.rig.muscles[2].tail = face.mesh.restPositions().col(face.mesh.vertexCount() / 2); // on a vertex
   face.rig.muscles[3].head = face.rig.muscles[3].tail;                                   // no length: moves nothing
+  face.rig.muscles[4].edgeSoftness = 0.5f;                                               // soft edges
+  face.rig.muscles[5].edgeSoftness = 1.0f;
+  face.rig.muscles[6].edgeSoftness = 0.02f;
   const PrimitiveSet set(face.rig);
   PoseEvaluator evaluator(face);
   std::mt19937 rng(5);
@@ -266,6 +269,14 @@ TEST(PoseEvaluator, EveryVectorWidthMatchesTheReference)
   Face unusual = mixedFace(12000);
   unusual.rig.muscles[0].falloffStart = unusual.rig.muscles[0].falloffEnd;                        // no band
   unusual.rig.muscles[2].tail = unusual.mesh.restPositions().col(unusual.mesh.vertexCount() / 3); // on a vertex
+  const float softnesses[] = {0.5f, 1.0f, 0.05f};
+  for (size_t m = 3, soft = 0; m < unusual.rig.muscles.size(); m += 2) // soft edges on linear ones
+  {
+    if (unusual.rig.muscles[m].kind == MuscleKind::Linear)
+    {
+      unusual.rig.muscles[m].edgeSoftness = softnesses[soft++ % 3];
+    }
+  }
   const Face faces[] = {mixedFace(20000), shuffled(mixedFace(20000), 11), unusual};
   std::vector<SimdLevel> levels{SimdLevel::Sse};
   if (avx2Supported())

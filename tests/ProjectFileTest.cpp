@@ -218,6 +218,10 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
      "bad.mien: /mesh/triangles/3: a triangle needs 3 different vertices"},
     {"zone too wide", [](Json& j) { j["rig"]["muscles"][0]["zone_degrees"] = 120; },
      "bad.mien: /rig/muscles/0/zone_degrees: expected an angle in (0, 90) degrees, got 120"},
+    {"edge softness past one", [](Json& j) { j["rig"]["muscles"][0]["edge_softness"] = 1.5; },
+     "bad.mien: /rig/muscles/0/edge_softness: expected a number in [0, 1], got 1.5"},
+    {"edge softness not a number", [](Json& j) { j["rig"]["muscles"][2]["edge_softness"] = "soft"; },
+     "bad.mien: /rig/muscles/2/edge_softness: expected a number"},
     {"fall-off end before start", [](Json& j) { j["rig"]["muscles"][2]["falloff_end"] = 0.01; },
      "bad.mien: /rig/muscles/2/falloff_end: expected a number > 0 and >= falloff_start, got 0.01"},
     {"duplicate muscle", [](Json& j) { j["rig"]["muscles"][1]["name"] = j["rig"]["muscles"][0]["name"]; },
@@ -417,6 +421,15 @@ TEST(ProjectFile, DefaultFaceRoundTrips)
   EXPECT_TRUE(loaded.warnings.empty());
   EXPECT_EQ(loaded.document, doc);
   EXPECT_EQ(projectToText(loaded.document), text);
+  // Its zygomatic major has a soft edge, written as such; a muscle at Waters' hard edge is
+  // written without the field (so older projects are written as they were) and read back as 0.
+  const auto& muscles = doc.face.rig.muscles;
+  ASSERT_EQ(muscles.front().name, "Left_Zygomatic_Major");
+  EXPECT_EQ(muscles.front().edgeSoftness, 0.5f);
+  const Json json = Json::parse(text);
+  EXPECT_EQ(json["rig"]["muscles"][0]["edge_softness"], 0.5);
+  EXPECT_FALSE(json["rig"]["muscles"][2].contains("edge_softness"));
+  EXPECT_EQ(muscles[2].edgeSoftness, 0.0f);
 }
 
 } // namespace

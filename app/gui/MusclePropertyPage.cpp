@@ -111,17 +111,25 @@ QWidget* MusclePropertyPage::linearPage()
   zone->setRange(0.1, 89.9);
   zone->setDecimals(1);
   zone->setSuffix(QStringLiteral("°"));
+  QDoubleSpinBox* edge = number([](model::Muscle& m, double v) { m.edgeSoftness = static_cast<float>(v); }, 0.05);
+  edge->setRange(0.0, 1.0);
+  edge->setDecimals(2);
+  edge->setToolTip(tr("How far in from the zone's edge the pull eases in smoothly (0: Waters' hard edge, "
+                      "which can draw a crease in the skin along it; 1: across the whole zone)"));
   QDoubleSpinBox* start = number([](model::Muscle& m, double v) { m.falloffStart = static_cast<float>(v); });
   QDoubleSpinBox* end = number([](model::Muscle& m, double v) { m.falloffEnd = static_cast<float>(v); });
   showers_.push_back([=](const model::Muscle& m) {
     zone->setValue(m.zoneDegrees);
+    edge->setValue(m.edgeSoftness);
     start->setValue(m.falloffStart);
     end->setValue(m.falloffEnd);
   });
   zone->setObjectName("linearZone");
+  edge->setObjectName("linearEdgeSoftness");
   start->setObjectName("linearFalloffStart");
   end->setObjectName("linearFalloffEnd");
   form->addRow(tr("Zone"), zone);
+  form->addRow(tr("Soft edge"), edge);
   form->addRow(tr("Fall-off start"), start);
   form->addRow(tr("Fall-off end"), end);
   return page;

@@ -6,6 +6,7 @@
 #include "gui/FaceViewport.h"
 #include "gui/MainWindow.h"
 #include "gui/MuscleEditor.h"
+#include "model/rig/LinearMuscle.h"
 #include "model/rig/MuscleShapes.h"
 
 #include <gtest/gtest.h>
@@ -180,3 +181,38 @@ TEST_F(MuscleKindsEditing, DraggingASheetsFarCornerSetsItsWidthAndLength)
 }
 
 } // namespace
+
+// A linear muscle's soft edge is one of its fields: set in the editor, mirrored to its partner,
+// one undo step, undone exactly, and it changes what the muscle does to the skin.
+TEST_F(MuscleKindsEditing, ALinearMusclesSoftEdgeIsEditedMirroredAndUndone)
+{
+  const int smile = rig().findMuscle("Left_Zygomatic_Major");
+  const int partner = rig().findMuscle("Right_Zygomatic_Major");
+  ASSERT_GE(smile, 0);
+  ASSERT_GE(partner, 0);
+  window->muscleEditor()->selectMuscle(smile);
+  const Rig before = rig();
+  const int steps = session().undoStack()->count();
+  QDoubleSpinBox* edge = field<QDoubleSpinBox>("linearEdgeSoftness");
+  ASSERT_NE(edge, nullptr);
+  EXPECT_DOUBLE_EQ(edge->value(), before.muscles[static_cast<size_t>(smile)].edgeSoftness);
+  edge->setValue(0.25);
+  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(smile)].edgeSoftness, 0.25f);
+  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].edgeSoftness, 0.25f) << "symmetric editing";
+  EXPECT_EQ(session().undoStack()->count(), steps + 1);
+  // A softer edge pulls less near the zone's edge: the same contraction moves the skin otherwise.
+  const auto displacement = [&](const Rig& r) {
+    const Muscle& m = r.muscles[static_cast<size_t>(smile)];
+    const Eigen::Vector3f axis = (m.head - m.tail).normalized();
+    const Eigen::Vector3f side = axis.cross(Eigen::Vector3f::UnitZ()).normalized();
+    const float angle = (m.zoneDegrees - 4.0f) * 3.14159265f / 180.0f; // near the edge, inside
+    Eigen::Vector3f p = m.tail + 0.3f * m.falloffEnd * (std::cos(angle) * axis + std::sin(angle) * side);
+    const Eigen::Vector3f start = p;
+    MuscleKernel(m, 1.0f).displace(p.data());
+    return (p - start).norm();
+  };
+  EXPECT_GT(std::abs(displacement(rig()) - displacement(before)), 1e-3f);
+  session().undoStack()->undo();
+  EXPECT_EQ(rig().muscles, before.muscles);
+  EXPECT_DOUBLE_EQ(edge->value(), before.muscles[static_cast<size_t>(smile)].edgeSoftness);
+}

@@ -30,12 +30,34 @@ inline RunResult runCommand(const std::string& commandLine)
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, output};
 }
 
+// Under the sanitizer preset, LeakSanitizer's exit-time tracer itself crashes now and then beside
+// Mesa's and the runtime's threads ("Tracer caught signal 11", then "LeakSanitizer has encountered
+// a fatal error"): a failure of the tool, not a finding (docs/reliability.md). A leak it finds is
+// reported otherwise ("detected memory leaks") and is never run again.
+inline bool leakTracerCrashed(const RunResult& result)
+{
+  return result.output.find("Tracer caught signal") != std::string::npos &&
+         result.output.find("LeakSanitizer has encountered a fatal error") != std::string::npos;
+}
+
 #ifdef MIEN_EXECUTABLE
 // `mien ARGUMENTS` as a user types it (the test target defines MIEN_EXECUTABLE), with
-// `environment` ("NAME=VALUE ...") before it when given.
+// `environment` ("NAME=VALUE ...") before it when given. Where the leak check's tracer crashed,
+// the command runs once more with the leak check off (AddressSanitizer still checks every
+// access), and the test's log says so. Every command the tests run may run twice: a rerun of a
+// `mien` command over its own output is what a user does after a crash too.
 inline RunResult runMien(const std::string& arguments, const std::string& environment = "")
 {
-  return runCommand((environment.empty() ? "" : environment + " ") + std::string(MIEN_EXECUTABLE) + " " + arguments);
+  const std::string command = std::string(MIEN_EXECUTABLE) + " " + arguments;
+  const std::string prefix = environment.empty() ? "" : environment + " ";
+  RunResult result = runCommand(prefix + command);
+  if (leakTracerCrashed(result))
+  {
+    std::fprintf(stderr, "LeakSanitizer's tracer crashed (not a finding); running again without the leak check: %s\n",
+                 arguments.c_str());
+    result = runCommand(prefix + "ASAN_OPTIONS=\"${ASAN_OPTIONS}:detect_leaks=0\" " + command);
+  }
+  return result;
 }
 #endif
 

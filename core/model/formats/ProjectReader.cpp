@@ -441,9 +441,9 @@ private:
     switch (muscle.kind)
     {
       case MuscleKind::Linear:
-        json_.object(
-          m, path,
-          {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees", "scale", "kind"});
+        json_.object(m, path,
+                     {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees",
+                      "edge_softness", "scale", "kind"});
         break;
       case MuscleKind::Sphincter:
         json_.object(m, path,
@@ -507,6 +507,10 @@ private:
     if (!(muscle.zoneDegrees > 0.0f && muscle.zoneDegrees < 90.0f))
     {
       json_.expected(childPath(path, "zone_degrees"), "an angle in (0, 90) degrees", zone);
+    }
+    if (const Json* softness = json_.optionalMember(m, "edge_softness")) // absent: Waters' hard edge
+    {
+      muscle.edgeSoftness = json_.numberInRange(*softness, childPath(path, "edge_softness"), 0.0f, 1.0f);
     }
   }
 

@@ -59,6 +59,10 @@ Json muscleJson(const Muscle& m)
       j["falloff_start"] = jsonFloat(m.falloffStart);
       j["falloff_end"] = jsonFloat(m.falloffEnd);
       j["zone_degrees"] = jsonFloat(m.zoneDegrees);
+      if (m.edgeSoftness != 0.0f) // left out at Waters' hard edge: such projects are written as before
+      {
+        j["edge_softness"] = jsonFloat(m.edgeSoftness);
+      }
       break;
     case MuscleKind::Sphincter:
       j["centre"] = vec3(m.sphincter.centre);

@@ -182,12 +182,18 @@ struct MuscleSpot
   float headX, headY, tailX, tailY, tailDepth, zone, startFraction;
   float scale = 1.0f;
   float reachBelowHead = 0; // mm past the head the fall-off ends; 0: a quarter of the length
+  float edgeSoftness = 0;   // Muscle::edgeSoftness
 };
 
 // Waters' nine muscles of one side, placed on this head's landmarks (mm at size 1, x towards
 // the face's own side). Heads sit in the skin, tails `tailDepth` under it.
 constexpr std::array<MuscleSpot, 9> muscleSpots{{
-  {"Zygomatic_Major", 24, -70, 55, -22, 10, 45, 0.03f},
+  // The smile draws a crease across the cheek below the cheekbone, towards the ear, where the
+  // cone's near edge meets the skin close to the tail and the pulled cheek folds against skin
+  // that does not move. The pull eases in over the outer half of the zone, which makes the crease
+  // a little fainter; a softer edge (0.7 and up) folds that skin in the open smile instead (the
+  // ease's slope peaks at 4/3 of Waters' inside the band; docs/default-face.md).
+  {"Zygomatic_Major", 24, -70, 55, -22, 10, 45, 0.03f, 1.0f, 0.0f, 0.5f},
   {"Angular_Depressor", 24, -72, 34, -104, 22, 55, 0.08f},
   // The frontalis rises from the scalp (the galea), above the hairline: a tail on the forehead
   // gathered the skin around it into ridges. Its fall-off ends as far below the brow as when the
@@ -313,6 +319,7 @@ void placeMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
       m.falloffEnd = spot.reachBelowHead > 0 ? length + spot.reachBelowHead * k : 1.25f * length;
       m.falloffStart = spot.startFraction * length;
       m.zoneDegrees = spot.zone;
+      m.edgeSoftness = spot.edgeSoftness;
       m.scale = spot.scale;
       face.rig.muscles.push_back(std::move(m));
     }

@@ -83,6 +83,9 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
   const __m256 fallStart = _mm256_set1_ps(k.start);
   const __m256 bandWidth = _mm256_set1_ps(k.end - k.start);
   const __m256 halfPi = _mm256_set1_ps(std::numbers::pi_v<float> / 2.0f);
+  const __m256 negEdge = _mm256_set1_ps(-k.edge);
+  const __m256 edgeTwice = _mm256_set1_ps(k.edgeTwice);
+  const __m256 edgeScale = _mm256_set1_ps(k.edgeScale);
   // The box of the moved lanes' new coordinates (min(new, bound): a NaN leaves the bound, as
   // Eigen's extend does).
   const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
@@ -115,7 +118,14 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
     {
       continue;
     }
-    const __m256 angular = _mm256_mul_ps(contraction, _mm256_sub_ps(one, _mm256_div_ps(cosAlpha, cosZone)));
+    __m256 term = _mm256_sub_ps(one, _mm256_div_ps(cosAlpha, cosZone));
+    if (k.soft) // MuscleKernel::angularTerm's soft edge
+    {
+      const __m256 eased =
+        _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(term, term), _mm256_add_ps(term, edgeTwice)), edgeScale);
+      term = _mm256_blendv_ps(term, eased, _mm256_cmp_ps(term, negEdge, _CMP_GT_OQ));
+    }
+    const __m256 angular = _mm256_mul_ps(contraction, term);
     // The radial fall-off: 1 before its start (and where there is no band), else cosine8 of
     // π/2 (d - start) / (end - start), displace()'s operations; lanes out of reach take 0.
     __m256 radial = one;
@@ -422,6 +432,9 @@ bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsign
     const __m128 cosZone = _mm_set1_ps(k.cosZone);
     const __m128 one = _mm_set1_ps(1.0f);
     const __m128 contraction = _mm_set1_ps(k.k);
+    const __m128 negEdge = _mm_set1_ps(-k.edge);
+    const __m128 edgeTwice = _mm_set1_ps(k.edgeTwice);
+    const __m128 edgeScale = _mm_set1_ps(k.edgeScale);
     for (; i + 4 <= count; i += 4)
     {
       const __m128 vx = _mm_load_ps(c.x + i);
@@ -446,7 +459,14 @@ bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsign
       {
         continue;
       }
-      const __m128 angular = _mm_mul_ps(contraction, _mm_sub_ps(one, _mm_div_ps(cosAlpha, cosZone)));
+      __m128 term = _mm_sub_ps(one, _mm_div_ps(cosAlpha, cosZone));
+      if (k.soft) // MuscleKernel::angularTerm's soft edge
+      {
+        const __m128 eased = _mm_mul_ps(_mm_mul_ps(_mm_mul_ps(term, term), _mm_add_ps(term, edgeTwice)), edgeScale);
+        const __m128 inEdge = _mm_cmpgt_ps(term, negEdge);
+        term = _mm_or_ps(_mm_and_ps(inEdge, eased), _mm_andnot_ps(inEdge, term));
+      }
+      const __m128 angular = _mm_mul_ps(contraction, term);
       alignas(16) float dist[4];
       alignas(16) float radial[4];
       _mm_store_ps(dist, d);

@@ -10,6 +10,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <string>
@@ -33,6 +34,14 @@ struct MuscleKernel
   float start;
   float end;
   float reachSquared; // end² with a little slack: a cheap, conservative first test
+  // The soft edge (Muscle::edgeSoftness): the angular term a = 1 - cos α / cos Ω runs from
+  // 1 - 1 / cos Ω on the axis to 0 at the edge; where it is within `edge` of 0 it becomes
+  // a² (a + 2 edge) (-1 / edge²), which is 0 with slope 0 at the edge and meets a with its slope
+  // at a = -edge. Off (soft false) the kernel is Waters' bit for bit.
+  bool soft;
+  float edge;      // edgeSoftness (1 / cos Ω - 1), > 0 where soft
+  float edgeTwice; // 2 edge
+  float edgeScale; // -1 / edge²
 
   MuscleKernel(const Muscle& m, float contraction)
     : tail(m.tail)
@@ -44,7 +53,23 @@ struct MuscleKernel
     , start(m.falloffStart)
     , end(m.falloffEnd)
     , reachSquared(m.falloffEnd * m.falloffEnd * 1.0001f)
+    , edge(std::clamp(m.edgeSoftness, 0.0f, 1.0f) * (1.0f / cosZone - 1.0f))
+    , edgeTwice(2.0f * edge)
+    , edgeScale(edge > 0.0f ? -1.0f / (edge * edge) : 0.0f)
   {
+    soft = edge > 0.0f && std::isfinite(edgeScale);
+  }
+
+  // The angular term 1 - cos α / cos Ω, eased in over the soft edge (the lanes repeat these
+  // operations in this order).
+  float angularTerm(float cosAlpha) const
+  {
+    const float a = 1.0f - cosAlpha / cosZone;
+    if (soft && a > -edge)
+    {
+      return a * a * (a + edgeTwice) * edgeScale;
+    }
+    return a;
   }
 
   // Moves the vertex at p = {x, y, z} as Waters' model says, or returns false when p is out of
@@ -70,7 +95,7 @@ struct MuscleKernel
     {
       return false;
     }
-    const float angular = k * (1.0f - cosAlpha / cosZone);
+    const float angular = k * angularTerm(cosAlpha);
     const float radial =
       (d < start || end <= start) ? 1.0f : cosine(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
     const float f = angular * radial;

@@ -84,6 +84,11 @@ struct Muscle
   MuscleKind kind = MuscleKind::Linear;
   SphincterShape sphincter; // read only when kind is Sphincter
   SheetShape sheet;         // read only when kind is Sheet
+  // The linear kind's (last, so that the positional initialisers written before it still hold):
+  // the fraction of the cone's angular fall-off, from its edge inwards, over which the pull eases
+  // in smoothly (a cubic meeting Waters' line with its slope) instead of starting with a kink at
+  // the edge, which can draw a crease in the skin along it. In [0, 1]; 0 is Waters' own.
+  float edgeSoftness = 0.0f;
 
   bool operator==(const Muscle&) const = default;
 };
