@@ -68,6 +68,9 @@ void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radi
 // The eight-lane twin of the SSE loop in displaceLanes below, line for line (the same IEEE
 // operations in the same order; the comparisons' predicates are the SSE ones': "not greater",
 // "not equal" and "not less" are true for NaN). Returns the first vertex it did not do.
+// `Soft` is k.soft, a template argument so that a muscle at Waters' hard edge (every one of
+// Waters' 18) runs a loop with no trace of the soft edge in it.
+template <bool Soft>
 MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
                                     Eigen::AlignedBox3f& box, bool& any)
 {
@@ -119,7 +122,7 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
       continue;
     }
     __m256 term = _mm256_sub_ps(one, _mm256_div_ps(cosAlpha, cosZone));
-    if (k.soft) // MuscleKernel::angularTerm's soft edge
+    if constexpr (Soft) // MuscleKernel::angularTerm's soft edge
     {
       const __m256 eased =
         _mm256_mul_ps(_mm256_mul_ps(_mm256_mul_ps(term, term), _mm256_add_ps(term, edgeTwice)), edgeScale);
@@ -418,7 +421,8 @@ bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsign
 #if MIEN_HAVE_AVX2
   if (k.axisLength != 0.0f && simdLevel() == SimdLevel::Avx2)
   {
-    i = displaceLanes8(k, c, count, moved, box, any);
+    i =
+      k.soft ? displaceLanes8<true>(k, c, count, moved, box, any) : displaceLanes8<false>(k, c, count, moved, box, any);
   }
 #endif
 #if defined(__SSE2__)
