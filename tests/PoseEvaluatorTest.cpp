@@ -179,6 +179,74 @@ TEST(PoseEvaluator, MuscleFreePartsStayPutAndMatchTheReference)
   }
 }
 
+// The muscle-hold tag: a vertex of weight w keeps 1 − w of what the muscles move it (1: none), the
+// rest of the skin moves as without the tag, the fast path matches the plain loop bit for bit in
+// both block orders, and a tag painted between two poses is read by the same evaluator.
+TEST(PoseEvaluator, TheMuscleHoldTagScalesWhatTheMusclesMoveAndMatchesTheReference)
+{
+  const Face plain = testing::makeSyntheticFace({.targetVertices = 6000});
+  for (const bool shuffle : {false, true})
+  {
+    SCOPED_TRACE(shuffle);
+    const Face free = shuffle ? shuffled(plain, 5) : plain;
+    Face face = free;
+    Tag hold{tagnames::muscleHold, {}, {}};
+    for (int v = 0; v < face.mesh.vertexCount(); v += 2)
+    {
+      hold.vertices.push_back(v);
+      hold.weights.push_back(v % 6 == 0 ? 1.0f : v % 6 == 2 ? 0.5f : 0.25f);
+    }
+    face.tags.set(hold);
+    const PrimitiveSet set(face.rig);
+    PoseEvaluator evaluator(face);
+    PoseEvaluator unheld(free);
+    std::mt19937 rng(41);
+    int halfMoved = 0;
+    for (int i = 0; i < 6; ++i)
+    {
+      SCOPED_TRACE(i);
+      PrimitiveValues values = set.defaults(); // the muscles alone: the tags turn nothing
+      for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
+      {
+        values[static_cast<size_t>(m)] = std::uniform_real_distribution<float>(0.2f, 1.0f)(rng);
+      }
+      expectSameAsReference(face, evaluator, values);
+      PosedFace posed;
+      PosedFace moved;
+      evaluator.evaluate(values, posed);
+      unheld.evaluate(values, moved);
+      for (int v = 0; v < face.mesh.vertexCount(); ++v)
+      {
+        const Eigen::Vector3f rest = face.mesh.restPositions().col(v);
+        const Eigen::Vector3f full = moved.positions.col(v) - rest;
+        const Eigen::Vector3f kept = posed.positions.col(v) - rest;
+        const float share = v % 2 != 0 ? 1.0f : v % 6 == 0 ? 0.0f : v % 6 == 2 ? 0.5f : 0.75f;
+        ASSERT_LE((kept - share * full).norm(), 1e-5f * (1.0f + full.norm())) << v;
+        halfMoved += share == 0.5f && full.norm() > 1e-3f ? 1 : 0;
+      }
+    }
+    EXPECT_GT(halfMoved, 50) << "the muscles reach the half-held vertices";
+
+    // Painted again: the same evaluator reads the new weights.
+    face.tags.find(tagnames::muscleHold)->weights.assign(hold.vertices.size(), 1.0f);
+    PrimitiveValues values = set.defaults();
+    std::fill(values.begin(), values.begin() + static_cast<std::ptrdiff_t>(face.rig.muscles.size()), 0.9f);
+    expectSameAsReference(face, evaluator, values);
+    PosedFace posed;
+    evaluator.evaluate(values, posed);
+    for (const int v : hold.vertices)
+    {
+      ASSERT_EQ(posed.positions.col(v), face.mesh.restPositions().col(v)) << v;
+    }
+    face.tags.remove(tagnames::muscleHold);
+    PosedFace without;
+    PosedFace reference;
+    evaluator.evaluate(values, without);
+    unheld.evaluate(values, reference);
+    EXPECT_EQ(without.positions, reference.positions) << "the tag taken away, the muscles move everything";
+  }
+}
+
 // Muscles of unusual shape take the vectorised kernel's side roads: no fall-off band (start at
 // or past the end), a tail on a vertex of the skin (d = 0 there), a muscle of no length, and
 // contractions far outside the usual range. Each must still match the plain loop bit for bit.

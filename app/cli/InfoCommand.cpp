@@ -62,7 +62,8 @@ void printSelfIntersections(const model::Document& doc)
     {
       std::cout << ": " << pose.fresh() << " crossing what was clear at rest (" << pose.inHiddenParts
                 << " with a hidden part, not drawn; " << pose.inFileCrossings
-                << " where triangles that cross in the file itself move)";
+                << " where what crosses in the file itself moves: triangles that cross at rest, or pieces that pass "
+                   "through each other at rest)";
     }
     else if (atRest && pose.inHiddenParts > 0)
     {

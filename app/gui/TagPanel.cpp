@@ -101,7 +101,8 @@ void TagPanel::refreshTagList()
   {
     names << QString::fromStdString(t.name);
   }
-  for (const char* known : {model::tagnames::jaw, model::tagnames::leftEyelid, model::tagnames::rightEyelid})
+  for (const char* known :
+       {model::tagnames::jaw, model::tagnames::leftEyelid, model::tagnames::rightEyelid, model::tagnames::muscleHold})
   {
     if (!names.contains(known))
     {

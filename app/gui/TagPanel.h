@@ -1,7 +1,8 @@
 #pragma once
 // The muscle editor's tag page: which tag the brush paints (typing a new name makes a new tag
 // when painted), the brush's radius and strength, smoothing and clearing a tag, and the strokes
-// the viewport's brush sends. The jaw's and eyelids' tags are always offered.
+// the viewport's brush sends. The jaw's and eyelids' tags and the muscle hold (where the muscles'
+// pull is resisted: the mouth's inside, a rigid part) are always offered.
 
 #include <QWidget>
 

@@ -1,10 +1,12 @@
 #include "model/document/IntersectionCheck.h"
 
 #include "model/mesh/MeshChecks.h"
+#include "model/mesh/MeshGraph.h"
 #include "model/pose/PoseEvaluator.h"
 
 #include <algorithm>
 #include <map>
+#include <numeric>
 #include <set>
 
 namespace mien::model
@@ -72,6 +74,29 @@ size_t countHidden(const std::vector<std::pair<int, int>>& pairs, const std::vec
   }));
 }
 
+// Each triangle's connected piece of the mesh (its triangles joined where they share a vertex):
+// ICT's gums, each of its teeth, its face with the mouth socket.
+std::vector<int> trianglePieces(const TriangleMesh& mesh)
+{
+  std::vector<int> all(static_cast<size_t>(mesh.triangleCount()));
+  std::iota(all.begin(), all.end(), 0);
+  std::vector<int> pieceOfVertex(static_cast<size_t>(mesh.vertexCount()), -1);
+  const std::vector<std::vector<int>> pieces = connectedPieces(mesh, all);
+  for (size_t p = 0; p < pieces.size(); ++p)
+  {
+    for (const int v : pieces[p])
+    {
+      pieceOfVertex[static_cast<size_t>(v)] = static_cast<int>(p);
+    }
+  }
+  std::vector<int> pieceOf(all.size());
+  for (int t = 0; t < mesh.triangleCount(); ++t)
+  {
+    pieceOf[static_cast<size_t>(t)] = pieceOfVertex[static_cast<size_t>(mesh.triangles()(0, t))];
+  }
+  return pieceOf;
+}
+
 } // namespace
 
 IntersectionCheck checkIntersections(const Document& doc, size_t limit)
@@ -98,11 +123,29 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
   check.rest.firstCentres = firstCentres(check.rest.pairs, mesh, mesh.restPositions());
   const std::set<std::pair<int, int>> atRest(check.rest.pairs.begin(), check.rest.pairs.end());
   std::vector<char> crossesAtRest(static_cast<size_t>(mesh.triangleCount()), 0);
+  const std::vector<int> pieceOf = trianglePieces(mesh);
+  const auto piecePair = [&](int a, int b) {
+    return std::minmax(pieceOf[static_cast<size_t>(a)], pieceOf[static_cast<size_t>(b)]);
+  };
+  const Eigen::Matrix3Xf& rest = mesh.restPositions();
+  const auto centre = [&](const Eigen::Matrix3Xf& x, int t) {
+    const auto c = mesh.triangles().col(t);
+    return Eigen::Vector3f((x.col(c[0]) + x.col(c[1]) + x.col(c[2])) / 3.0f);
+  };
+  // Where two different pieces pass through each other at rest: the centres of their crossing
+  // triangles, by the pair of pieces.
+  std::map<std::pair<int, int>, std::vector<Eigen::Vector3f>> piecesCrossingAtRest;
   for (const auto& [a, b] : check.rest.pairs) // between drawn parts: a lid through a hidden tear film does not count
   {
     if (!hidden[static_cast<size_t>(a)] && !hidden[static_cast<size_t>(b)])
     {
       crossesAtRest[static_cast<size_t>(a)] = crossesAtRest[static_cast<size_t>(b)] = 1;
+      if (pieceOf[static_cast<size_t>(a)] != pieceOf[static_cast<size_t>(b)])
+      {
+        auto& centres = piecesCrossingAtRest[piecePair(a, b)];
+        centres.push_back(centre(rest, a));
+        centres.push_back(centre(rest, b));
+      }
     }
   }
 
@@ -122,10 +165,41 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
     pose.inHiddenParts = countHidden(pose.pairs, hidden);
     // The fresh pairs first, so that the centres point at what the pose made.
     std::vector<std::pair<int, int>> fresh, others;
+    // Two pieces that pass through each other at rest, crossing again no farther from where they
+    // did than the pose moved them there (the triangles' corners' travel and their size): that
+    // crossing moved, not a new one. Farther (lips through teeth that cross the mouth's lining
+    // at the back) it is the pose's.
+    const auto nearARestCrossing = [&](int a, int b) {
+      if (pieceOf[static_cast<size_t>(a)] == pieceOf[static_cast<size_t>(b)])
+      {
+        return false;
+      }
+      const auto found = piecesCrossingAtRest.find(piecePair(a, b));
+      if (found == piecesCrossingAtRest.end())
+      {
+        return false;
+      }
+      float reach = 0.0f;
+      for (const int t : {a, b})
+      {
+        const auto c = mesh.triangles().col(t);
+        for (int k = 0; k < 3; ++k)
+        {
+          reach = std::max({reach, (posed.positions.col(c[k]) - rest.col(c[k])).norm(),
+                            (rest.col(c[k]) - rest.col(c[(k + 1) % 3])).norm()});
+        }
+      }
+      const float reach2 = 4.0f * reach * reach; // the travel and the size of both triangles
+      const Eigen::Vector3f ca = centre(rest, a), cb = centre(rest, b);
+      return std::any_of(found->second.begin(), found->second.end(), [&](const Eigen::Vector3f& c) {
+        return (c - ca).squaredNorm() <= reach2 || (c - cb).squaredNorm() <= reach2;
+      });
+    };
     for (const auto& p : pose.pairs)
     {
       const auto x = static_cast<size_t>(p.first), y = static_cast<size_t>(p.second);
-      const bool file = !hidden[x] && !hidden[y] && (crossesAtRest[x] || crossesAtRest[y]);
+      const bool file =
+        !hidden[x] && !hidden[y] && (crossesAtRest[x] || crossesAtRest[y] || nearARestCrossing(p.first, p.second));
       pose.inFileCrossings += file ? 1 : 0;
       (hidden[x] || hidden[y] || file ? others : fresh).push_back(p);
     }

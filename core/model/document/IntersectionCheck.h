@@ -33,10 +33,13 @@ struct PoseIntersections
   // Where the first few pairs are in the pose (each pair's first triangle's centre), so a report
   // can point at them without posing the face again.
   std::vector<Eigen::Vector3f> firstCentres;
-  // Of the pairs between drawn parts, those with a triangle that already crosses another at rest:
-  // the file's own interpenetration (ICT's gums through its teeth), moved by the pose. A pose
-  // shifts such parts against each other, and the pairs of triangles that cross change, though
-  // nothing crosses that did not cross before. None at rest, where every pair is the file's.
+  // Of the pairs between drawn parts, the file's own interpenetration moved by the pose: those with
+  // a triangle that already crosses another at rest, and those between two connected pieces of the
+  // mesh that already pass through each other at rest (ICT's gums through its mouth socket, its
+  // upper teeth through the lower). A pose shifts such pieces against each other, and the pairs of
+  // triangles that cross change, though no piece passes through one it was clear of. A piece
+  // through itself is never the file's unless one of the two triangles crossed at rest. None at
+  // rest, where every pair is the file's.
   size_t inFileCrossings = 0;
   std::vector<PartPairCount> freshByParts; // the pairs that are neither hidden nor the file's, by parts
   // The pairs between parts that are drawn (a hidden part's, such as a lash card's, are not seen).

@@ -107,15 +107,26 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
       },
       anyKernel);
   }
-  if (musclesMoved) // the lanes ran over the muscle-free vertices too
+  if (musclesMoved) // the lanes ran over the held vertices too
   {
-    for (int f = freeOffsets_[static_cast<size_t>(b)]; f < freeOffsets_[static_cast<size_t>(b) + 1]; ++f)
+    for (int h = heldOffsets_[static_cast<size_t>(b)]; h < heldOffsets_[static_cast<size_t>(b) + 1]; ++h)
     {
-      const int i = freeInBlock_[static_cast<size_t>(f)];
-      moved[static_cast<size_t>(i)] = 0;
-      c.x[i] = rest(0, first + i);
-      c.y[i] = rest(1, first + i);
-      c.z[i] = rest(2, first + i);
+      const int i = heldInBlock_[static_cast<size_t>(h)];
+      const float share = heldShare_[static_cast<size_t>(h)];
+      const float rx = rest(0, first + i), ry = rest(1, first + i), rz = rest(2, first + i);
+      if (share == 0.0f)
+      {
+        moved[static_cast<size_t>(i)] = 0;
+        c.x[i] = rx;
+        c.y[i] = ry;
+        c.z[i] = rz;
+      }
+      else if (c.x[i] != rx || c.y[i] != ry || c.z[i] != rz)
+      {
+        c.x[i] = heldBack(rx, c.x[i], share);
+        c.y[i] = heldBack(ry, c.y[i], share);
+        c.z[i] = heldBack(rz, c.z[i], share);
+      }
     }
   }
   for (size_t t = 0; t < turns.size(); ++t)
@@ -219,9 +230,23 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
   {
     return;
   }
-  for (int f = freeOffsets_[static_cast<size_t>(b)]; f < freeOffsets_[static_cast<size_t>(b) + 1]; ++f)
+  const Eigen::Matrix3Xf& rest = face_.mesh.restPositions();
+  for (int h = heldOffsets_[static_cast<size_t>(b)]; h < heldOffsets_[static_cast<size_t>(b) + 1]; ++h)
   {
-    moved[freeInBlock_[static_cast<size_t>(f)]] = 0;
+    const int i = heldInBlock_[static_cast<size_t>(h)];
+    const float share = heldShare_[static_cast<size_t>(h)];
+    const int v = identityOrder_ ? first + i : vertices[i];
+    const float rx = rest(0, v), ry = rest(1, v), rz = rest(2, v);
+    if (share == 0.0f)
+    {
+      moved[static_cast<size_t>(i)] = 0; // posed_ keeps its rest position
+    }
+    else if (c.x[i] != rx || c.y[i] != ry || c.z[i] != rz)
+    {
+      c.x[i] = heldBack(rx, c.x[i], share);
+      c.y[i] = heldBack(ry, c.y[i], share);
+      c.z[i] = heldBack(rz, c.z[i], share);
+    }
   }
   for (int i = 0; i < count; ++i)
   {

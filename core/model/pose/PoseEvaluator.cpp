@@ -66,28 +66,44 @@ PoseEvaluator::PoseEvaluator(const Face& face)
     patchOf_[static_cast<size_t>(v)] = i / patchSize;
     restBoxes_[static_cast<size_t>(i / blockSize)].extend(mesh.restPositions().col(v));
   }
-  std::vector<char> free(static_cast<size_t>(n), 0);
-  for (int v : muscleFreeVertices(face))
-  {
-    free[static_cast<size_t>(v)] = 1;
-  }
-  freeOffsets_.assign(1, 0);
-  for (int b = 0; b < blockCount_; ++b)
-  {
-    for (int i = blockBegin(b); i < blockEnd(b); ++i)
-    {
-      if (free[static_cast<size_t>(order_[static_cast<size_t>(i)])] != 0)
-      {
-        freeInBlock_.push_back(static_cast<std::uint16_t>(i - blockBegin(b)));
-      }
-    }
-    freeOffsets_.push_back(static_cast<int>(freeInBlock_.size()));
-  }
+  updateMuscleShares();
   buildNormalDependencies();
   buildPatchTriangles();
   // One column more than the mesh: triangleCrosses reads a float past a corner's xyz.
   posed_.setZero(3, n + 1);
   posed_.leftCols(n) = mesh.restPositions();
+}
+
+void PoseEvaluator::updateMuscleShares()
+{
+  const Tag* hold = face_.tags.find(tagnames::muscleHold);
+  if (!heldOffsets_.empty() && (hold == nullptr ? !holdSeen_ : holdSeen_ && *holdSeen_ == *hold))
+  {
+    return;
+  }
+  holdSeen_ = hold == nullptr ? std::nullopt : std::optional<Tag>(*hold);
+  const int n = face_.mesh.vertexCount();
+  std::vector<float> share(static_cast<size_t>(n), 1.0f);
+  for (const MuscleShare& s : muscleShares(face_, hold))
+  {
+    share[static_cast<size_t>(s.vertex)] = s.share;
+  }
+  heldOffsets_.assign(1, 0);
+  heldInBlock_.clear();
+  heldShare_.clear();
+  for (int b = 0; b < blockCount_; ++b)
+  {
+    for (int i = blockBegin(b); i < blockEnd(b); ++i)
+    {
+      const float s = share[static_cast<size_t>(order_[static_cast<size_t>(i)])];
+      if (s < 1.0f)
+      {
+        heldInBlock_.push_back(static_cast<std::uint16_t>(i - blockBegin(b)));
+        heldShare_.push_back(s);
+      }
+    }
+    heldOffsets_.push_back(static_cast<int>(heldInBlock_.size()));
+  }
 }
 
 void PoseEvaluator::buildNormalDependencies()
@@ -176,6 +192,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   const TriangleMesh& mesh = face.mesh;
   const int n = mesh.vertexCount();
   const std::vector<AnyMuscleKernel> kernels = activeKernels(face.rig, values);
+  updateMuscleShares();
   out.positions.resize(3, n);
   out.normals.resize(3, n);
   const std::optional<Eigen::Matrix3f> head = headRotation(fixed);
@@ -354,10 +371,11 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
   const Fixed fixed = fixedValues(face, values);
   const TriangleMesh& mesh = face.mesh;
   out.positions = mesh.restPositions();
+  const std::vector<MuscleShare> shares = muscleShares(face);
   std::vector<char> moves(static_cast<size_t>(mesh.vertexCount()), 1);
-  for (int v : muscleFreeVertices(face))
+  for (const MuscleShare& s : shares)
   {
-    moves[static_cast<size_t>(v)] = 0;
+    moves[static_cast<size_t>(s.vertex)] = s.share > 0.0f ? 1 : 0;
   }
   for (const AnyMuscleKernel& anyKernel : activeKernels(face.rig, values))
   {
@@ -373,6 +391,18 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
         }
       },
       anyKernel);
+  }
+  for (const MuscleShare& s : shares) // the held vertices drawn back towards rest, before the tags
+  {
+    float* p = out.positions.col(s.vertex).data();
+    const float* r = mesh.restPositions().col(s.vertex).data();
+    if (s.share > 0.0f && (p[0] != r[0] || p[1] != r[1] || p[2] != r[2]))
+    {
+      for (int a = 0; a < 3; ++a)
+      {
+        p[a] = heldBack(r[a], p[a], s.share);
+      }
+    }
   }
   rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions);
   rotateTag<false>(face, face.rig.leftEyelid, fixed.leftEyelid, out.positions);

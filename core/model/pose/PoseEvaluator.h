@@ -41,7 +41,8 @@ public:
   // Precomputes the blocks of `face.mesh` and which of its vertices the muscles leave alone (the
   // parts whose `muscles` is false); `face` must outlive the evaluator and its mesh and parts must
   // not change (build a new evaluator for a new mesh). Rig, tags and eyes are read afresh on
-  // every evaluation, so they may be edited between poses.
+  // every evaluation, so they may be edited between poses (the muscle-hold tag's shares are
+  // worked out again when it has changed).
   explicit PoseEvaluator(const Face& face);
 
   // `values` are indexed as PrimitiveSet(face.rig): muscles first, then the fixed primitives.
@@ -76,6 +77,11 @@ private:
   void restoreBlock(int b);
   void displaceBlock(int b, const std::vector<AnyMuscleKernel>& kernels);
   bool nearMoved(int b) const;
+  // The muscle shares (muscleShares) by block, again where the muscle-hold tag is not the one seen.
+  void updateMuscleShares();
+  // Where a vertex that keeps `share` of the muscles' displacement goes: the one formula of the
+  // fast path and the plain loop, so that their bits agree.
+  static float heldBack(float rest, float moved, float share) { return rest + share * (moved - rest); }
   void writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
 
   const Face& face_;
@@ -85,11 +91,14 @@ private:
   int patchCount_ = 0;
   std::vector<int> patchOf_; // per vertex, its patch
   std::vector<Eigen::AlignedBox3f> restBoxes_;
-  // The muscle-free vertices of block b, by their place in it: freeInBlock_[freeOffsets_[b]..[b+1]).
-  // The muscles' lanes run over them with the rest (a vertex's result depends on it alone) and
-  // their results are dropped, so they stay where the muscles found them.
-  std::vector<int> freeOffsets_;
-  std::vector<std::uint16_t> freeInBlock_;
+  // The vertices of block b that keep less than all of the muscles' displacement, by their place in
+  // it, and their shares: heldInBlock_[heldOffsets_[b]..[b+1]). The muscles' lanes run over them
+  // with the rest (a vertex's result depends on it alone); then those of share 0 are put back
+  // where the muscles found them and the others drawn back towards it (heldBack).
+  std::vector<int> heldOffsets_;
+  std::vector<std::uint16_t> heldInBlock_;
+  std::vector<float> heldShare_;
+  std::optional<Tag> holdSeen_; // the muscle-hold tag the shares were worked from (none: no tag)
   // Patches whose vertices share a triangle with patch p: normalDeps_[depOffsets_[p]..[p+1]).
   // If none of them moved, patch p keeps its rest normals.
   std::vector<int> depOffsets_;

@@ -1,5 +1,6 @@
 #include "model/rig/Face.h"
 
+#include <algorithm>
 #include <vector>
 
 namespace mien::model
@@ -66,6 +67,46 @@ Face meshOnlyFace(TriangleMesh mesh)
   face.rig.leftEyelid.tag.clear();
   face.rig.rightEyelid.tag.clear();
   return face;
+}
+
+std::vector<MuscleShare> muscleShares(const Face& face, const Tag* hold)
+{
+  const size_t n = static_cast<size_t>(face.mesh.vertexCount());
+  std::vector<float> share;
+  const auto lower = [&](size_t v, float s) {
+    share.resize(n, 1.0f);
+    share[v] = std::min(share[v], s);
+  };
+  for (const int v : muscleFreeVertices(face))
+  {
+    lower(static_cast<size_t>(v), 0.0f);
+  }
+  if (hold != nullptr)
+  {
+    for (size_t i = 0; i < hold->vertices.size() && i < hold->weights.size(); ++i)
+    {
+      const int v = hold->vertices[i];
+      const float w = hold->weights[i];
+      if (v >= 0 && static_cast<size_t>(v) < n && w > 0.0f)
+      {
+        lower(static_cast<size_t>(v), w >= 1.0f ? 0.0f : 1.0f - w);
+      }
+    }
+  }
+  std::vector<MuscleShare> shares;
+  for (size_t v = 0; v < share.size(); ++v)
+  {
+    if (share[v] < 1.0f)
+    {
+      shares.push_back({static_cast<int>(v), share[v]});
+    }
+  }
+  return shares;
+}
+
+std::vector<MuscleShare> muscleShares(const Face& face)
+{
+  return muscleShares(face, face.tags.find(tagnames::muscleHold));
 }
 
 } // namespace mien::model

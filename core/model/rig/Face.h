@@ -85,6 +85,24 @@ struct Face
 // false, ascending (empty for most faces).
 std::vector<int> muscleFreeVertices(const Face& face);
 
+// A vertex that keeps only a share of what the muscles move it: after every muscle has acted it is
+// put at rest + share · (moved − rest), before the jaw and lids turn it. Tissue below the skin
+// (the lining of the mouth behind the lips) follows the muscles less the deeper it lies; teeth do
+// not follow them at all.
+struct MuscleShare
+{
+  int vertex = 0;
+  float share = 0.0f; // in [0, 1)
+
+  bool operator==(const MuscleShare&) const = default;
+};
+
+// The vertices that keep less than all of the muscles' displacement, ascending: 0 for those of the
+// parts whose `muscles` is false, 1 − w for a vertex of weight w in the muscle-hold tag
+// (tagnames::muscleHold), the smaller where both say. Every other vertex keeps it all.
+std::vector<MuscleShare> muscleShares(const Face& face, const Tag* hold);
+std::vector<MuscleShare> muscleShares(const Face& face);
+
 // A face of the mesh alone, as the mesh importers bring it: no muscles, no eyes, and no tags for
 // the jaw and eyelids (a default Rig names them; an imported mesh has none).
 Face meshOnlyFace(TriangleMesh mesh);

@@ -25,6 +25,8 @@ namespace tagnames
 inline constexpr const char* jaw = "jaw";
 inline constexpr const char* leftEyelid = "left_eyelid";
 inline constexpr const char* rightEyelid = "right_eyelid";
+// How far each vertex resists the muscles (1: they do not move it; see muscleShares in Face.h).
+inline constexpr const char* muscleHold = "muscle_hold";
 } // namespace tagnames
 
 class TagSet

@@ -2,6 +2,7 @@
 #include "model/transfer/MouthInterior.h"
 
 #include "model/base/Strings.h"
+#include "model/transfer/RigTransfer.h"
 
 #include <algorithm>
 #include <map>
@@ -9,16 +10,6 @@
 
 namespace mien::model
 {
-namespace
-{
-
-bool isMouthPartName(const std::string& name)
-{
-  return containsAny(toLower(name), {"teeth", "tooth", "gum", "tongue", "mouth"});
-}
-
-} // namespace
-
 bool hasMouthInterior(const Face& face)
 {
   return std::any_of(face.parts.begin(), face.parts.end(),

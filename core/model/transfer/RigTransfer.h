@@ -59,6 +59,9 @@ struct RigTransferReport
 // lashes, the mouth and eye sockets, tear film, hair and brows: the default head's hair stands off
 // its scalp): such parts are not the surface a warp fits to.
 bool isInnerPartName(const std::string& name);
+// Whether a part's name says it is inside the mouth: teeth, gums, a tongue or the mouth's lining
+// (not an eye's socket).
+bool isMouthPartName(const std::string& name);
 
 // `target` is the mesh to rig (as an importer brought it: its parts, colours and UVs are kept),
 // `targetLandmarks` its landmarks; the source's are `source.landmarks`. Throws

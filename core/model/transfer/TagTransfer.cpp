@@ -50,9 +50,7 @@ float meanHeight(const std::vector<int>& piece, const Eigen::Matrix3Xf& x, const
 
 bool isMouthPart(const MeshPart& part)
 {
-  const std::string name = toLower(part.name);
-  return isInnerPartName(part.name) && containsAny(name, {"teeth", "tooth", "gum", "tongue", "mouth", "socket"}) &&
-         !containsAny(name, {"eye"});
+  return isMouthPartName(part.name);
 }
 
 bool isTeethPart(const MeshPart& part)
