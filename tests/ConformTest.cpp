@@ -3,7 +3,9 @@
 // ICT-FaceKit's head as a scan (skipped where ../shared/data is absent).
 
 #include "model/transfer/Conform.h"
+#include "model/document/IntersectionCheck.h"
 #include "model/formats/ObjFile.h"
+#include "model/generator/DefaultFace.h"
 #include "model/generator/HeadGenerator.h"
 #include "model/generator/KnownTopologies.h"
 #include "model/mesh/MeshChecks.h"
@@ -111,6 +113,19 @@ TEST(Conform, AnotherPersonsScanIsRecoveredWithTheLandmarksHeld)
   EXPECT_LT((out.rig.leftEyeCentre - between).norm(), 0.05f * size);
   const float eyeRadius = 0.5f * sizeOf(out.leftEye.restPositions());
   EXPECT_NEAR(eyeRadius, 0.5f * report.scale * sizeOf(head.leftEye.restPositions()), 0.1f * eyeRadius);
+  // A carried muscle's fall-off reaches no farther past it, for its length, than on the source.
+  int linear = 0;
+  for (size_t i = 0; i < head.rig.muscles.size(); ++i)
+  {
+    const Muscle& m = head.rig.muscles[i];
+    const Muscle& n = out.rig.muscles[i];
+    if (m.kind == MuscleKind::Linear)
+    {
+      EXPECT_LE(n.falloffEnd / (n.head - n.tail).norm(), 1.0001f * m.falloffEnd / (m.head - m.tail).norm()) << m.name;
+      ++linear;
+    }
+  }
+  EXPECT_GT(linear, 10);
   // Without the last step the spline alone still comes within 1.5%.
   ConformReport loose;
   conformHead(head, scan.landmarks, &scan, {.snap = false}, &loose);
@@ -144,6 +159,19 @@ TEST(Conform, ICTFaceKitsHeadAsTheScanIsFittedWithoutTheSkinCrossingItself)
   // ICT is in centimetres: the face region within half a millimetre (RMS), closer than the warp alone.
   EXPECT_LT(report.surfaceRms, 0.05f);
   EXPECT_LT(report.surfaceRms, looseReport.surfaceRms);
+  // Surprise raises the brows without drawing the upper lids up into peaks through the skin (155
+  // pairs when the frontalis' fall-off was carried by the local size alone, reaching farther past
+  // the shortened muscle than on the source).
+  Document doc;
+  doc.face = out;
+  doc.library = defaultDocument().library;
+  for (const PoseIntersections& pose : checkIntersections(doc).expressions)
+  {
+    if (pose.pose == "Surprise" || pose.pose == "Fear" || pose.pose == "Disgust")
+    {
+      EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
+    }
+  }
 }
 
 TEST(Conform, BadLandmarksAreRefusedByName)

@@ -6,7 +6,6 @@
 #include <vtkImageData.h>
 #include <vtkImageReader2.h>
 #include <vtkImageReader2Factory.h>
-#include <vtkJPEGReader.h>
 #include <vtkPointData.h>
 #include <vtkTexture.h>
 #include <vtkUnsignedCharArray.h>
@@ -18,7 +17,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <csetjmp>
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
+
+#include <jpeglib.h> // after <cstdio>: it needs FILE
 
 namespace mien::render
 {
@@ -111,6 +115,106 @@ vtkSmartPointer<vtkTexture> decodePng(const std::string& bytes, const std::strin
   return textureOf(image);
 }
 
+// JPEG through libjpeg with its own memory source rather than vtkJPEGReader: VTK 9.1's memory
+// source reads past the end of a cut-short buffer (valgrind: invalid reads in jpeg_read_header;
+// now and then a crash), where jpeg_mem_src ends the data with a fake end-of-image marker. The
+// decoding keeps to trivially destructible locals, since an error leaves it by longjmp.
+struct JpegError
+{
+  jpeg_error_mgr manager;
+  std::jmp_buf jump;
+  char message[JMSG_LENGTH_MAX];
+};
+
+struct DecodedJpeg
+{
+  unsigned width = 0, height = 0;
+  int components = 0;              // 1 (grey) or 3 (RGB)
+  unsigned char* pixels = nullptr; // rows top first, std::malloc'ed; the caller frees them
+};
+
+void dropWarning(j_common_ptr)
+{
+} // libjpeg would print its warnings (a cut-short file) on stderr
+
+void leaveOnError(j_common_ptr info)
+{
+  auto* error = reinterpret_cast<JpegError*>(info->err);
+  (*info->err->format_message)(info, error->message);
+  std::longjmp(error->jump, 1);
+}
+
+bool readJpeg(const unsigned char* bytes, size_t size, unsigned maxSide, DecodedJpeg& out, JpegError& error)
+{
+  jpeg_decompress_struct info;
+  info.err = jpeg_std_error(&error.manager);
+  error.manager.error_exit = leaveOnError;
+  error.manager.output_message = dropWarning;
+  error.message[0] = '\0';
+  if (setjmp(error.jump) != 0)
+  {
+    jpeg_destroy_decompress(&info);
+    std::free(out.pixels);
+    out.pixels = nullptr;
+    return false;
+  }
+  jpeg_create_decompress(&info);
+  jpeg_mem_src(&info, bytes, static_cast<unsigned long>(size));
+  jpeg_read_header(&info, TRUE);
+  info.out_color_space = info.num_components == 1 ? JCS_GRAYSCALE : JCS_RGB;
+  if (info.image_width > maxSide || info.image_height > maxSide)
+  {
+    std::snprintf(error.message, sizeof error.message, "%u x %u pixels, more than %u on a side", info.image_width,
+                  info.image_height, maxSide);
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
+  jpeg_start_decompress(&info);
+  out.width = info.output_width;
+  out.height = info.output_height;
+  out.components = info.output_components;
+  const size_t stride = static_cast<size_t>(out.width) * static_cast<size_t>(out.components);
+  out.pixels = static_cast<unsigned char*>(std::malloc(stride * out.height));
+  if (out.pixels == nullptr)
+  {
+    std::snprintf(error.message, sizeof error.message, "out of memory");
+    jpeg_destroy_decompress(&info);
+    return false;
+  }
+  while (info.output_scanline < info.output_height)
+  {
+    JSAMPROW row = out.pixels + stride * info.output_scanline;
+    jpeg_read_scanlines(&info, &row, 1);
+  }
+  jpeg_finish_decompress(&info);
+  jpeg_destroy_decompress(&info);
+  return true;
+}
+
+// RGB (or grey) as vtkJPEGReader gives; rows bottom first, as VTK lays images out.
+vtkSmartPointer<vtkTexture> decodeJpeg(const std::string& bytes, const std::string& source, std::string& error)
+{
+  constexpr unsigned maxSide = 8192; // as decodePng's
+  DecodedJpeg jpeg;
+  JpegError failure{};
+  if (!readJpeg(reinterpret_cast<const unsigned char*>(bytes.data()), bytes.size(), maxSide, jpeg, failure))
+  {
+    error = source + ": not a readable JPEG image (" + failure.message + ")";
+    return nullptr;
+  }
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(static_cast<int>(jpeg.width), static_cast<int>(jpeg.height), 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, jpeg.components);
+  const size_t stride = static_cast<size_t>(jpeg.width) * static_cast<size_t>(jpeg.components);
+  auto* pixels = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (unsigned y = 0; y < jpeg.height; ++y)
+  {
+    std::memcpy(pixels + stride * (jpeg.height - 1 - y), jpeg.pixels + stride * y, stride);
+  }
+  std::free(jpeg.pixels);
+  return textureOf(image);
+}
+
 } // namespace
 
 vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::string& error)
@@ -128,18 +232,20 @@ vtkSmartPointer<vtkTexture> loadTexture(const std::filesystem::path& file, std::
     error = file.string() + ": not an image VTK can read (PNG, JPEG, BMP, TIFF, ...)";
     return nullptr;
   }
-  // A PNG file goes the safe way too (see decodePng).
+  // A PNG or JPEG file goes the safe way too (see decodePng, decodeJpeg).
   std::string head(8, '\0');
   if (std::FILE* in = std::fopen(file.c_str(), "rb"))
   {
     head.resize(std::fread(head.data(), 1, head.size(), in));
     std::fclose(in);
   }
-  if (model::imageFormatOf(head) == model::ImageFormat::png)
+  if (const model::ImageFormat format = model::imageFormatOf(head); format != model::ImageFormat::none)
   {
     try
     {
-      return decodePng(model::readFile(file, model::limits::maxFileBytes), file.string(), error);
+      const std::string bytes = model::readFile(file, model::limits::maxFileBytes);
+      return format == model::ImageFormat::png ? decodePng(bytes, file.string(), error)
+                                               : decodeJpeg(bytes, file.string(), error);
     }
     catch (const std::exception& e)
     {
@@ -158,13 +264,11 @@ vtkSmartPointer<vtkTexture> loadTexture(const model::EmbeddedImage& image, const
   switch (model::imageFormatOf(image.bytes))
   {
     case model::ImageFormat::png: return decodePng(image.bytes, source, error);
-    case model::ImageFormat::jpeg: break;
-    case model::ImageFormat::none: error = source + ": the embedded texture is neither PNG nor JPEG"; return nullptr;
+    case model::ImageFormat::jpeg: return decodeJpeg(image.bytes, source, error);
+    case model::ImageFormat::none: break;
   }
-  auto reader = vtkSmartPointer<vtkJPEGReader>::New();
-  reader->SetMemoryBuffer(image.bytes.data());
-  reader->SetMemoryBufferLength(static_cast<vtkIdType>(image.bytes.size()));
-  return textureFrom(*reader, source, error);
+  error = source + ": the embedded texture is neither PNG nor JPEG";
+  return nullptr;
 }
 
 vtkSmartPointer<vtkTexture> loadTexture(const model::Face& face, std::string& error)

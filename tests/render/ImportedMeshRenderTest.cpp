@@ -337,7 +337,8 @@ TEST(ImportedMeshRender, AnEmbeddedImageThatDoesNotDecodeIsAWarning)
   {
     FaceScene scene(face);
     ASSERT_EQ(scene.warnings().size(), 1u);
-    EXPECT_EQ(scene.warnings().front(), "the embedded base-colour image: the image could not be read");
+    EXPECT_EQ(scene.warnings().front().rfind("the embedded base-colour image: not a readable JPEG image (", 0), 0u)
+      << scene.warnings().front();
   }
 }
 

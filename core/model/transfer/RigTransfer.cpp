@@ -372,10 +372,18 @@ std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Fac
         const Eigen::Vector3f footOnTarget = warp(foot.point);
         head = targetSurface.closest(footOnTarget).point + (head - footOnTarget);
       }
+      // The fall-off scales with the local size, but never reaches farther past the muscle than
+      // on the source: where the warp shortens the muscle more than it shrinks the space round it
+      // (the default head's frontalis on ICT's lower forehead), Waters' radial term, which falls
+      // with d / length, would otherwise pull the upper lid up with the brow (ICT conformed,
+      // Surprise: the lid drawn up into a peak, 155 pairs of its lining through the skin).
+      const float sourceLength = (m.head - m.tail).norm();
       m.tail = warp(m.tail);
       m.head = head;
-      m.falloffStart *= s;
-      m.falloffEnd *= s;
+      const float length = (m.head - m.tail).norm();
+      const float falloffScale = sourceLength > 0.0f && length > 0.0f ? std::min(s, length / sourceLength) : s;
+      m.falloffStart *= falloffScale;
+      m.falloffEnd *= falloffScale;
     }
     else if (m.kind == MuscleKind::Sphincter)
     {
