@@ -159,18 +159,19 @@ TEST(Conform, ICTFaceKitsHeadAsTheScanIsFittedWithoutTheSkinCrossingItself)
   // ICT is in centimetres: the face region within half a millimetre (RMS), closer than the warp alone.
   EXPECT_LT(report.surfaceRms, 0.05f);
   EXPECT_LT(report.surfaceRms, looseReport.surfaceRms);
-  // Surprise raises the brows without drawing the upper lids up into peaks through the skin (155
-  // pairs when the frontalis' fall-off was carried by the local size alone, reaching farther past
-  // the shortened muscle than on the source).
+  // None at rest or in any expression. At rest and at the chin (Happiness 32, Jaw open 4) while
+  // the default head's menton lay at the turn into the throat; in Surprise 155, the upper lids
+  // drawn up into peaks through the skin, while the frontalis' fall-off was carried by the local
+  // size alone, reaching farther past the shortened muscle than on the source.
+  EXPECT_EQ(crossings(out), 0u);
   Document doc;
   doc.face = out;
   doc.library = defaultDocument().library;
-  for (const PoseIntersections& pose : checkIntersections(doc).expressions)
+  const IntersectionCheck check = checkIntersections(doc);
+  EXPECT_EQ(check.expressions.size(), doc.library.expressions().size());
+  for (const PoseIntersections& pose : check.expressions)
   {
-    if (pose.pose == "Surprise" || pose.pose == "Fear" || pose.pose == "Disgust")
-    {
-      EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
-    }
+    EXPECT_EQ(pose.pairs.size(), 0u) << pose.pose;
   }
 }
 

@@ -442,99 +442,19 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
     {
       EXPECT_EQ(pose.pairs.size(), 0u) << pose.pose;
     }
-    if (pose.pose == "Jaw open")
-    {
-      EXPECT_LT(pose.pairs.size(), 20u);
-    }
-    // The lids close without crossing what was clear at rest (the corners made 247 pairs before
-    // the sweep's margin, the socket's rim 5 before the lids reached into it). Sadness, Anger and
-    // Fear neither: the depressors dragged the upper molars through the lower (16 and 8 pairs)
-    // before the back teeth held still, and the gums' crossings of the mouth socket, which they
-    // pass through in the file, shift with the pose (8 in Fear, counted before as new).
-    if (pose.pose == "Blink" || pose.pose == "Wink (left)" || pose.pose == "Sadness" || pose.pose == "Anger" ||
-        pose.pose == "Fear")
-    {
-      EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
-    }
-    // The lower incisors' edges fold where the smile's muscles pull them apart: a few pairs.
-    if (pose.pose == "Happiness" || pose.pose == "Smile with open mouth")
-    {
-      EXPECT_LE(pose.fresh(), 4u) << pose.pose;
-    }
+    // No expression crosses what was clear at rest but Sadness and Anger, each at one mouth
+    // corner (2 pairs of the lips' fold). Before: Jaw open 8 under the chin, where the default
+    // head's menton (then at the turn into the throat) carried the jaw's fade onto ICT's chin;
+    // Sadness 22 and Anger 8, the upper molars through the lower and the gums through the socket
+    // (the file's own crossing moved, now told apart); Blink and Wink 247 and 109 at the lids'
+    // corners before the sweep's margin.
+    const size_t allowed = pose.pose == "Sadness" || pose.pose == "Anger" ? 2u : 0u;
+    EXPECT_LE(pose.fresh(), allowed) << pose.pose;
   }
-  // Only the back teeth are held: the muscles' share of every tooth vertex in the hold tag falls
-  // with the depth behind the lips, and the front teeth are not in it.
-  const Tag* hold = rigged.tags.find(tagnames::muscleHold);
-  ASSERT_NE(hold, nullptr);
-  EXPECT_GT(hold->vertices.size(), 500u);
-  const Eigen::Vector3f mouth = 0.5f * (at("upper_lip_inner") + at("lower_lip_inner"));
-  for (size_t i = 0; i < hold->vertices.size(); ++i)
-  {
-    ASSERT_LT(x(2, hold->vertices[i]), mouth.z() - 2.0f) << "a front tooth held: vertex " << hold->vertices[i];
-  }
-}
-
-// The hold works from the lips inwards: on the default head with its teeth given to the muscles,
-// the teeth at the back are held wholly, those just behind the lips not at all, every held vertex
-// is a tooth's, and in Happiness the back teeth keep still while the front ones move.
-TEST(TargetParts, TheBackTeethAreHeldFromTheMusclesByTheirDepthBehindTheLips)
-{
-  Document doc = defaultDocument();
-  Face& face = doc.face;
-  std::vector<char> tooth(static_cast<size_t>(face.mesh.vertexCount()), 0);
-  for (MeshPart& part : face.parts)
-  {
-    if (part.name == "teeth")
-    {
-      part.muscles = true;
-      for (const int t : part.triangles)
-      {
-        for (int k = 0; k < 3; ++k)
-        {
-          tooth[static_cast<size_t>(face.mesh.triangles()(k, t))] = 1;
-        }
-      }
-    }
-  }
-  const Eigen::Matrix3Xf& x = face.mesh.restPositions();
-  const auto at = [&](const char* name) { return landmarkPosition(*face.landmarks.find(name), x); };
-  const float width = (at("left_mouth_corner") - at("right_mouth_corner")).norm();
-  const std::vector<std::string> notes = holdMouthInterior(
-    face, {at("left_mouth_corner"), at("right_mouth_corner"), at("upper_lip_inner"), at("lower_lip_inner")},
-    0.3f * width, 0.6f * width);
-  ASSERT_EQ(notes.size(), 1u);
-  const Tag* hold = face.tags.find(tagnames::muscleHold);
-  ASSERT_NE(hold, nullptr);
-  int front = -1, back = -1; // the teeth's vertices nearest the lips and deepest behind them
-  for (int v = 0; v < face.mesh.vertexCount(); ++v)
-  {
-    if (tooth[static_cast<size_t>(v)] != 0)
-    {
-      front = front < 0 || x(2, v) > x(2, front) ? v : front;
-      back = back < 0 || x(2, v) < x(2, back) ? v : back;
-    }
-  }
-  float backWeight = 0.0f;
-  for (size_t i = 0; i < hold->vertices.size(); ++i)
-  {
-    ASSERT_EQ(tooth[static_cast<size_t>(hold->vertices[i])], 1) << "vertex " << hold->vertices[i];
-    ASSERT_GT(hold->weights[i], 0.0f);
-    ASSERT_LE(hold->weights[i], 1.0f);
-    EXPECT_NE(hold->vertices[i], front);
-    backWeight = hold->vertices[i] == back ? hold->weights[i] : backWeight;
-  }
-  EXPECT_EQ(backWeight, 1.0f);
-  const PrimitiveSet set(face.rig);
-  PrimitiveValues values = toValues(*doc.library.find("Happiness"), set);
-  values[static_cast<size_t>(set.indexOf(PrimitiveKind::Jaw))] = 0.0f; // the muscles alone
-  PosedFace posed;
-  PoseEvaluator(face).evaluate(values, posed);
-  EXPECT_EQ(posed.positions.col(back), x.col(back));
-  EXPECT_GT((posed.positions.col(front) - x.col(front)).norm(), 0.1f) << "the front teeth follow the lips";
 }
 
 // The crossings a pose makes between two pieces that pass through each other in the file are set
-// aside only near where they do: with ICT's teeth held wholly still (not only the back ones),
+// aside only near where they do: with ICT's teeth held still (as a user might paint them),
 // Pucker draws the lips through the front teeth, which cross the mouth socket at the back in the
 // file, and the check counts those as the pose's.
 TEST(RigTransfer, LipsThroughTeethThatCrossTheSocketElsewhereAreStillCounted)

@@ -116,10 +116,15 @@ void placeLandmarks(const HeadBuilder& h, const HeadParameters& p, const std::ve
   set("lower_lip_outer", best(onMidline(mouth - 12.0f, mouth - 1.0f), forward));
   set("subnasale", best(onMidline(y("upper_lip_outer") + 2.0f, y("nose_tip") - 2.0f), backward));
   set("chin", best(onMidline(h.chinY_, mouth - 20.0f), forward));
-  // The lowest point of the chin: where the profile below the chin turns back towards the neck
-  // (the midline vertex lowest among those still in front of the throat's line).
+  // The lowest point of the chin's curve: the first midline vertex below the pogonion whose normal
+  // points more down than forward, as ICT-FaceKit's and MediaPipe's files place it. (The midline
+  // vertex lowest and most forward, as it was, lay at the turn into the throat, 43 mm behind the
+  // chin: carried to ICT's true menton, the jaw's tag faded over its chin, which folded at Jaw open.)
+  const Eigen::Matrix3Xf& normals = face.mesh.restNormals();
+  const auto midlineBelowChin = onMidline(h.chinY_ - 25.0f, y("chin") - 0.5f);
   set("menton",
-      best(onMidline(h.chinY_ - 25.0f, y("chin")), [&](const Eigen::Vector3f& q) { return -q.y() + 0.6f * q.z(); }));
+      best([&](const Eigen::Vector3f& q, int v) { return midlineBelowChin(q, v) && -normals(1, v) > normals(2, v); },
+           [](const Eigen::Vector3f& q) { return q.y(); }));
   set("neck", best(onMidline(h.chinY_ - 60.0f, h.chinY_ - 35.0f),
                    [&](const Eigen::Vector3f& q) { return -std::fabs(q.y() - (h.chinY_ - 45.0f)); }));
 

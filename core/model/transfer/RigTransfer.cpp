@@ -582,29 +582,6 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
     report.notes.push_back("tags: the lids reach " + std::to_string(gained) +
                            " vertices into the eye sockets, so that the sockets' rims turn with them");
   }
-  // The target's own back teeth keep still (after the tags, which carryTags makes anew), from
-  // 0.7 to 1.2 of the mouth's width behind the lips: ICT's molars, not its front teeth.
-  {
-    std::vector<Eigen::Vector3f> lips;
-    for (const char* name : {"left_mouth_corner", "right_mouth_corner", "upper_lip_inner", "lower_lip_inner"})
-    {
-      if (const Landmark* l = targetLandmarks.find(name))
-      {
-        lips.push_back(landmarkPosition(*l, out.mesh.restPositions()));
-      }
-    }
-    const Landmark* left = targetLandmarks.find("left_mouth_corner");
-    const Landmark* right = targetLandmarks.find("right_mouth_corner");
-    const float mouthWidth =
-      left != nullptr && right != nullptr
-        ? (landmarkPosition(*left, out.mesh.restPositions()) - landmarkPosition(*right, out.mesh.restPositions()))
-            .norm()
-        : 0.2f * targetSize;
-    for (std::string& note : holdMouthInterior(out, lips, 0.7f * mouthWidth, 1.2f * mouthWidth))
-    {
-      report.notes.push_back(std::move(note));
-    }
-  }
   // A face mask's opened mouth shows the background through it: asked to, the source's mouth goes
   // in behind the lips where the target has none (MouthInterior.h), after the tags, which it adds to.
   if (options.carryMouth)

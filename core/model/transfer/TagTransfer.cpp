@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <optional>
 
 namespace mien::model
@@ -58,62 +59,110 @@ bool isTeethPart(const MeshPart& part)
   return containsAny(toLower(part.name), {"teeth", "tooth"});
 }
 
-// Where the jaw's rows part: teeth come in two rows, split at the widest gap between their
-// pieces' heights (the lips' meeting line need not lie between the rows); the mouth line (0)
-// without teeth.
-float rowSplit(const Face& target, const MouthFrame& height)
+// The target's teeth, each connected piece with its centre, and whether it is in the lower row: a
+// tooth's opposite is the piece nearest it across the bite (close sideways and far in height,
+// where a neighbour in its own row is close in height and a tooth's width away), and the lower of
+// the two is in the lower row. (A split at the widest gap between the pieces' heights flipped
+// with a 2° turn of `up`: the occlusal plane curves, and ICT's back upper teeth sit as low as its
+// front lower ones.)
+struct TeethPieces
 {
+  std::vector<std::vector<int>> pieces;
   std::vector<float> heights;
+  std::vector<char> lower;
+};
+
+TeethPieces teethPieces(const Face& target, const MouthFrame& height)
+{
+  TeethPieces teeth;
+  const Eigen::Matrix3Xf& x = target.mesh.restPositions();
+  std::vector<Eigen::Vector3f> centres;
   for (const MeshPart& part : target.parts)
   {
     if (isMouthPart(part) && isTeethPart(part))
     {
-      for (const auto& piece : connectedPieces(target.mesh, part.triangles))
+      for (auto& piece : connectedPieces(target.mesh, part.triangles))
       {
-        heights.push_back(meanHeight(piece, target.mesh.restPositions(), height));
+        Eigen::Vector3f c = Eigen::Vector3f::Zero();
+        for (const int v : piece)
+        {
+          c += x.col(v);
+        }
+        centres.push_back(c / static_cast<float>(piece.size()));
+        teeth.heights.push_back(meanHeight(piece, x, height));
+        teeth.pieces.push_back(std::move(piece));
       }
     }
   }
-  if (heights.size() < 2)
+  const size_t n = teeth.pieces.size();
+  teeth.lower.assign(n, 0);
+  for (size_t i = 0; i < n; ++i)
   {
-    return 0.0f;
+    float best = std::numeric_limits<float>::max();
+    size_t opposite = i;
+    for (size_t j = 0; j < n; ++j)
+    {
+      if (j == i)
+      {
+        continue;
+      }
+      const Eigen::Vector3f d = centres[j] - centres[i];
+      const float across = std::fabs(d.dot(height.up));
+      const float sideways = (d - d.dot(height.up) * height.up).norm();
+      if (sideways - across < best)
+      {
+        best = sideways - across;
+        opposite = j;
+      }
+    }
+    teeth.lower[i] = opposite != i && teeth.heights[i] < teeth.heights[opposite];
   }
-  std::sort(heights.begin(), heights.end());
-  size_t widest = 0;
-  for (size_t i = 1; i + 1 < heights.size(); ++i)
-  {
-    widest = heights[i + 1] - heights[i] > heights[widest + 1] - heights[widest] ? i : widest;
-  }
-  return 0.5f * (heights[widest] + heights[widest + 1]);
+  return teeth;
 }
 
-// The rows of teeth, as closest-point searches over their triangles: the pieces below the split
-// and those above (empty searches where the target has no teeth).
+// Where the jaw's rows part, for the parts beside the teeth (gums, a socket): halfway between the
+// rows' mean heights; the mouth line (0) without teeth in both rows.
+float rowSplit(const TeethPieces& teeth)
+{
+  float sum[2] = {0.0f, 0.0f};
+  int count[2] = {0, 0};
+  for (size_t i = 0; i < teeth.pieces.size(); ++i)
+  {
+    sum[teeth.lower[i]] += teeth.heights[i];
+    ++count[teeth.lower[i]];
+  }
+  return count[0] > 0 && count[1] > 0
+           ? 0.5f * (sum[0] / static_cast<float>(count[0]) + sum[1] / static_cast<float>(count[1]))
+           : 0.0f;
+}
+
+// The rows of teeth, as closest-point searches over their triangles: the lower row's pieces and the
+// upper's (empty searches where the target has no teeth in one of them).
 struct TeethRows
 {
   std::vector<int> lowerIds, upperIds;
   std::optional<SurfaceLocator> lower, upper; // both or neither
+  std::vector<char> inLowerRow;               // per vertex: a lower tooth's
 };
 
-TeethRows teethRows(const Face& target, const MouthFrame& height, float split)
+TeethRows teethRows(const Face& target, const TeethPieces& teeth)
 {
   TeethRows rows;
   const Eigen::Matrix3Xf& x = target.mesh.restPositions();
+  std::vector<char>& below = rows.inLowerRow;
+  below.assign(static_cast<size_t>(target.mesh.vertexCount()), 0);
+  for (size_t i = 0; i < teeth.pieces.size(); ++i)
+  {
+    for (const int v : teeth.pieces[i])
+    {
+      below[static_cast<size_t>(v)] = teeth.lower[i];
+    }
+  }
   for (const MeshPart& part : target.parts)
   {
     if (!isMouthPart(part) || !isTeethPart(part))
     {
       continue;
-    }
-    const std::vector<std::vector<int>> pieces = connectedPieces(target.mesh, part.triangles);
-    std::vector<char> below(static_cast<size_t>(target.mesh.vertexCount()), 0);
-    for (const auto& piece : pieces)
-    {
-      const bool low = meanHeight(piece, x, height) < split;
-      for (const int v : piece)
-      {
-        below[static_cast<size_t>(v)] = low;
-      }
     }
     for (const int t : part.triangles)
     {
@@ -138,8 +187,9 @@ void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const
 {
   const Eigen::Matrix3Xf& x = target.mesh.restPositions();
   const MouthFrame height{mouthCentre, up};
-  const float split = rowSplit(target, height);
-  const TeethRows rows = teethRows(target, height, split);
+  const TeethPieces teeth = teethPieces(target, height);
+  const float split = rowSplit(teeth);
+  const TeethRows rows = teethRows(target, teeth);
   const bool byTeeth = rows.lower.has_value();
   for (const MeshPart& part : target.parts)
   {
@@ -157,7 +207,8 @@ void jawInnerParts(const Face& target, const Eigen::Vector3f& mouthCentre, const
         hi = std::max(hi, height(x.col(v)) - split);
       }
       const bool straddles = !isTeethPart(part) && lo < -0.25f * (hi - lo) && hi > 0.25f * (hi - lo);
-      const bool below = meanHeight(piece, x, height) < split;
+      const bool below = isTeethPart(part) ? rows.inLowerRow[static_cast<size_t>(piece.front())] != 0
+                                           : meanHeight(piece, x, height) < split;
       const float band = 0.05f * (hi - lo);
       for (const int v : piece)
       {

@@ -1,9 +1,7 @@
 #include "model/transfer/TargetParts.h"
 
-#include "model/base/Smoothstep.h"
 #include "model/base/Strings.h"
 #include "model/mesh/MeshGraph.h"
-#include "model/rig/Tag.h"
 #include "model/transfer/RigTransfer.h"
 
 #include <Eigen/QR>
@@ -13,7 +11,6 @@
 #include <cctype>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <map>
 #include <unordered_map>
 
@@ -228,81 +225,6 @@ int carryLidsIntoEyeSockets(Face& face)
     }
   }
   return gained;
-}
-
-std::vector<std::string> holdMouthInterior(Face& face, const std::vector<Eigen::Vector3f>& lips, float from, float to)
-{
-  const int n = face.mesh.vertexCount();
-  const Eigen::Matrix3Xi& t = face.mesh.triangles();
-  const Eigen::Matrix3Xf& x = face.mesh.restPositions();
-  std::vector<char> teeth(static_cast<size_t>(n), 0);
-  std::vector<char> lining(static_cast<size_t>(n), 0);
-  std::vector<char> skin(static_cast<size_t>(n), 0);
-  for (const MeshPart& part : face.parts)
-  {
-    const bool mouth = isMouthPartName(part.name);
-    if (!mouth && isInnerPartName(part.name))
-    {
-      continue; // an eye's socket, lashes: neither the mouth nor the skin
-    }
-    const bool tooth = mouth && containsAny(toLower(part.name), {"teeth", "tooth"});
-    if (tooth && !part.muscles)
-    {
-      continue; // still already (the default head's teeth)
-    }
-    std::vector<char>& mark = !mouth ? skin : tooth ? teeth : lining;
-    for (const int tri : part.triangles)
-    {
-      for (int k = 0; k < 3; ++k)
-      {
-        mark[static_cast<size_t>(t(k, tri))] = 1;
-      }
-    }
-  }
-  // The depth is counted from where the mouth's lining meets the lips' skin, or from the lips'
-  // landmarks where the mouth has no lining of its own.
-  std::vector<Eigen::Vector3f> seam;
-  for (int v = 0; v < n; ++v)
-  {
-    if (lining[static_cast<size_t>(v)] != 0 && skin[static_cast<size_t>(v)] != 0)
-    {
-      seam.push_back(x.col(v));
-    }
-  }
-  if (seam.empty())
-  {
-    seam = lips;
-  }
-  if (seam.empty() || !(to > from))
-  {
-    return {};
-  }
-  Tag hold{tagnames::muscleHold, {}, {}};
-  for (int v = 0; v < n; ++v)
-  {
-    if (teeth[static_cast<size_t>(v)] == 0 || skin[static_cast<size_t>(v)] != 0)
-    {
-      continue;
-    }
-    float nearest = std::numeric_limits<float>::max();
-    for (const Eigen::Vector3f& s : seam)
-    {
-      nearest = std::min(nearest, (x.col(v) - s).squaredNorm());
-    }
-    if (const float w = smoothstep(from, to, std::sqrt(nearest)); w > 0.0f)
-    {
-      hold.vertices.push_back(v);
-      hold.weights.push_back(w);
-    }
-  }
-  if (hold.vertices.empty())
-  {
-    return {};
-  }
-  const std::string note = "tags: the back teeth keep still while the muscles move the lips (" +
-                           std::to_string(hold.vertices.size()) + " vertices in " + tagnames::muscleHold + ")";
-  face.tags.set(std::move(hold));
-  return {note};
 }
 
 std::pair<Eigen::Vector3f, float> fitSphere(const std::vector<Eigen::Vector3f>& points)

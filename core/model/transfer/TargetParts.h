@@ -48,16 +48,6 @@ std::vector<std::string> adoptEyeballParts(Face& out, float reach);
 // left socket). Returns how many vertices the tags gained.
 int carryLidsIntoEyeSockets(Face& face);
 
-// The target's own back teeth keep still while the muscles move the lips: through the muscle-hold
-// tag (tagnames::muscleHold), the teeth (of parts the muscles move) resist the muscles from nothing at `from` behind the lips
-// (where the mouth's lining meets their skin, or the `lips` landmarks where it has no lining) to
-// wholly at `to`, by the straight-line distance. Real teeth never follow the muscles; the front
-// ones do here so that the lips, which the muscles pull back against them, do not pass through
-// them (the pose has no collisions). A muscle whose bone end lies deep behind the mouth corner
-// (the depressor anguli oris) otherwise drags ICT's upper molars through the lower (Sadness: 16
-// pairs, Anger 8). Returns the note for the user (none when nothing was held).
-std::vector<std::string> holdMouthInterior(Face& face, const std::vector<Eigen::Vector3f>& lips, float from, float to);
-
 // The centre and radius of the sphere nearest to the points in the least-squares sense of
 // |x - c|² - r² (an algebraic fit: exact for points on a sphere); radius 0 for fewer than four
 // points or points in one plane.
