@@ -359,6 +359,50 @@ TEST_F(Workstation, RenamingAMuscleRenamesItsReferencesInOneStep)
   EXPECT_GT(session().document().library.find("Happiness")->values.at("Left_Zygomatic_Major"), 0.0f);
 }
 
+// The muscle hold is offered in the tag brush; painted where the smile pulls the cheek, the view
+// shows the cheek held back at once (the same pose, the same evaluator), and undo lets it go.
+TEST_F(Workstation, PaintingTheMuscleHoldHoldsTheSkinThereAgainstTheMuscles)
+{
+  window->applyExpression("Happiness");
+  mien::gui::FaceViewport* viewport = window->viewport();
+  viewport->setTool(mien::gui::FaceViewport::Tool::TagBrush);
+  QComboBox* tag = window->findChild<QComboBox*>("activeTag");
+  ASSERT_NE(tag, nullptr);
+  ASSERT_GE(tag->findText(mien::model::tagnames::muscleHold), 0) << "offered with the jaw's and lids' tags";
+  tag->setCurrentText(mien::model::tagnames::muscleHold);
+  // The skin vertex the smile moves most, and where it is on the screen.
+  const Eigen::Matrix3Xf& rest = session().face().mesh.restPositions();
+  const Eigen::Matrix3Xf smiling = viewport->posed().positions;
+  int most = 0;
+  for (int v = 0; v < rest.cols(); ++v)
+  {
+    most = (smiling.col(v) - rest.col(v)).norm() > (smiling.col(most) - rest.col(most)).norm() ? v : most;
+  }
+  const float moved = (smiling.col(most) - rest.col(most)).norm();
+  ASSERT_GT(moved, 1.0f);
+  const QPointF at = viewport->project(smiling.col(most));
+  ASSERT_TRUE(viewport->rect().contains(at.toPoint()));
+  for (int stroke = 0; stroke < 4; ++stroke) // strokes build the weight up towards 1
+  {
+    sendMouse(viewport, QEvent::MouseButtonPress, at, Qt::LeftButton, Qt::LeftButton);
+    sendMouse(viewport, QEvent::MouseMove, at + QPointF(1, 0), Qt::NoButton, Qt::LeftButton);
+    sendMouse(viewport, QEvent::MouseButtonRelease, at + QPointF(1, 0), Qt::LeftButton, Qt::NoButton);
+  }
+  const mien::model::Tag* hold = session().face().tags.find(mien::model::tagnames::muscleHold);
+  ASSERT_NE(hold, nullptr);
+  const auto entry = std::find(hold->vertices.begin(), hold->vertices.end(), most);
+  ASSERT_NE(entry, hold->vertices.end()) << "the brush reached the vertex it was put on";
+  const float w = hold->weights[static_cast<size_t>(entry - hold->vertices.begin())];
+  ASSERT_GT(w, 0.2f);
+  const float held = (viewport->posed().positions.col(most) - rest.col(most)).norm();
+  EXPECT_NEAR(held, (1.0f - w) * moved, 0.05f * moved) << "weight " << w;
+  while (session().undoStack()->canUndo() && session().face().tags.find(mien::model::tagnames::muscleHold) != nullptr)
+  {
+    session().undoStack()->undo();
+  }
+  EXPECT_NEAR((viewport->posed().positions.col(most) - rest.col(most)).norm(), moved, 1e-4f * moved);
+}
+
 TEST_F(Workstation, PaintingATagChangesItsWeights)
 {
   mien::gui::FaceViewport* viewport = window->viewport();
