@@ -59,6 +59,17 @@ PrimitiveValues randomPose(const PrimitiveSet& set, std::mt19937& rng)
 }
 
 // The same face with its vertices in a random order: forces the Morton-order blocks.
+// The muscles contracted at random (0.2 to 1), everything else at its default: the tags turn nothing.
+PrimitiveValues randomContractions(const Face& face, const PrimitiveSet& set, std::mt19937& rng)
+{
+  PrimitiveValues values = set.defaults();
+  for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
+  {
+    values[static_cast<size_t>(m)] = std::uniform_real_distribution<float>(0.2f, 1.0f)(rng);
+  }
+  return values;
+}
+
 Face shuffled(const Face& face, unsigned seed)
 {
   const int n = face.mesh.vertexCount();
@@ -146,11 +157,7 @@ TEST(PoseEvaluator, MuscleFreePartsStayPutAndMatchTheReference)
     for (int i = 0; i < 8; ++i)
     {
       SCOPED_TRACE(i);
-      PrimitiveValues values = set.defaults();
-      for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
-      {
-        values[static_cast<size_t>(m)] = std::uniform_real_distribution<float>(0.2f, 1.0f)(rng);
-      }
+      const PrimitiveValues values = randomContractions(face, set, rng);
       expectSameAsReference(face, evaluator, values);
       PosedFace posed;
       PosedFace moved;
@@ -205,11 +212,7 @@ TEST(PoseEvaluator, TheMuscleHoldTagScalesWhatTheMusclesMoveAndMatchesTheReferen
     for (int i = 0; i < 6; ++i)
     {
       SCOPED_TRACE(i);
-      PrimitiveValues values = set.defaults(); // the muscles alone: the tags turn nothing
-      for (int m = 0; m < static_cast<int>(face.rig.muscles.size()); ++m)
-      {
-        values[static_cast<size_t>(m)] = std::uniform_real_distribution<float>(0.2f, 1.0f)(rng);
-      }
+      const PrimitiveValues values = randomContractions(face, set, rng); // the tags turn nothing
       expectSameAsReference(face, evaluator, values);
       PosedFace posed;
       PosedFace moved;

@@ -54,6 +54,12 @@ std::vector<PartPairCount> countByParts(const std::vector<std::pair<int, int>>& 
   return result;
 }
 
+Eigen::Vector3f triangleCentre(const TriangleMesh& mesh, const Eigen::Matrix3Xf& positions, int t)
+{
+  const auto tri = mesh.triangles().col(t);
+  return (positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f;
+}
+
 // The centres of the first `count` pairs' first triangles in `positions`.
 std::vector<Eigen::Vector3f> firstCentres(const std::vector<std::pair<int, int>>& pairs, const TriangleMesh& mesh,
                                           const Eigen::Matrix3Xf& positions, size_t count = 3)
@@ -61,8 +67,7 @@ std::vector<Eigen::Vector3f> firstCentres(const std::vector<std::pair<int, int>>
   std::vector<Eigen::Vector3f> centres;
   for (size_t i = 0; i < pairs.size() && i < count; ++i)
   {
-    const auto tri = mesh.triangles().col(pairs[i].first);
-    centres.emplace_back((positions.col(tri[0]) + positions.col(tri[1]) + positions.col(tri[2])) / 3.0f);
+    centres.push_back(triangleCentre(mesh, positions, pairs[i].first));
   }
   return centres;
 }
@@ -128,10 +133,6 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
     return std::minmax(pieceOf[static_cast<size_t>(a)], pieceOf[static_cast<size_t>(b)]);
   };
   const Eigen::Matrix3Xf& rest = mesh.restPositions();
-  const auto centre = [&](const Eigen::Matrix3Xf& x, int t) {
-    const auto c = mesh.triangles().col(t);
-    return Eigen::Vector3f((x.col(c[0]) + x.col(c[1]) + x.col(c[2])) / 3.0f);
-  };
   // Where two different pieces pass through each other at rest: the centres of their crossing
   // triangles, by the pair of pieces.
   std::map<std::pair<int, int>, std::vector<Eigen::Vector3f>> piecesCrossingAtRest;
@@ -143,8 +144,8 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
       if (pieceOf[static_cast<size_t>(a)] != pieceOf[static_cast<size_t>(b)])
       {
         auto& centres = piecesCrossingAtRest[piecePair(a, b)];
-        centres.push_back(centre(rest, a));
-        centres.push_back(centre(rest, b));
+        centres.push_back(triangleCentre(mesh, rest, a));
+        centres.push_back(triangleCentre(mesh, rest, b));
       }
     }
   }
@@ -174,8 +175,8 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
       {
         return false;
       }
-      const auto found = piecesCrossingAtRest.find(piecePair(a, b));
-      if (found == piecesCrossingAtRest.end())
+      const auto crossing = piecesCrossingAtRest.find(piecePair(a, b));
+      if (crossing == piecesCrossingAtRest.end())
       {
         return false;
       }
@@ -190,8 +191,8 @@ IntersectionCheck checkIntersections(const Document& doc, size_t limit)
         }
       }
       const float reach2 = 4.0f * reach * reach; // the travel and the size of both triangles
-      const Eigen::Vector3f ca = centre(rest, a), cb = centre(rest, b);
-      return std::any_of(found->second.begin(), found->second.end(), [&](const Eigen::Vector3f& c) {
+      const Eigen::Vector3f ca = triangleCentre(mesh, rest, a), cb = triangleCentre(mesh, rest, b);
+      return std::any_of(crossing->second.begin(), crossing->second.end(), [&](const Eigen::Vector3f& c) {
         return (c - ca).squaredNorm() <= reach2 || (c - cb).squaredNorm() <= reach2;
       });
     };

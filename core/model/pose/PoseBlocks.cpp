@@ -113,19 +113,17 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
     {
       const int i = heldInBlock_[static_cast<size_t>(h)];
       const float share = heldShare_[static_cast<size_t>(h)];
-      const float rx = rest(0, first + i), ry = rest(1, first + i), rz = rest(2, first + i);
+      const float* r = rest.col(first + i).data();
       if (share == 0.0f)
       {
         moved[static_cast<size_t>(i)] = 0;
-        c.x[i] = rx;
-        c.y[i] = ry;
-        c.z[i] = rz;
+        c.x[i] = r[0];
+        c.y[i] = r[1];
+        c.z[i] = r[2];
       }
-      else if (c.x[i] != rx || c.y[i] != ry || c.z[i] != rz)
+      else
       {
-        c.x[i] = heldBack(rx, c.x[i], share);
-        c.y[i] = heldBack(ry, c.y[i], share);
-        c.z[i] = heldBack(rz, c.z[i], share);
+        drawBack(r, share, c.x[i], c.y[i], c.z[i]);
       }
     }
   }
@@ -235,17 +233,13 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
   {
     const int i = heldInBlock_[static_cast<size_t>(h)];
     const float share = heldShare_[static_cast<size_t>(h)];
-    const int v = identityOrder_ ? first + i : vertices[i];
-    const float rx = rest(0, v), ry = rest(1, v), rz = rest(2, v);
     if (share == 0.0f)
     {
       moved[static_cast<size_t>(i)] = 0; // posed_ keeps its rest position
     }
-    else if (c.x[i] != rx || c.y[i] != ry || c.z[i] != rz)
+    else
     {
-      c.x[i] = heldBack(rx, c.x[i], share);
-      c.y[i] = heldBack(ry, c.y[i], share);
-      c.z[i] = heldBack(rz, c.z[i], share);
+      drawBack(rest.col(identityOrder_ ? first + i : vertices[i]).data(), share, c.x[i], c.y[i], c.z[i]);
     }
   }
   for (int i = 0; i < count; ++i)

@@ -394,14 +394,10 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
   }
   for (const MuscleShare& s : shares) // the held vertices drawn back towards rest, before the tags
   {
-    float* p = out.positions.col(s.vertex).data();
-    const float* r = mesh.restPositions().col(s.vertex).data();
-    if (s.share > 0.0f && (p[0] != r[0] || p[1] != r[1] || p[2] != r[2]))
+    if (s.share > 0.0f)
     {
-      for (int a = 0; a < 3; ++a)
-      {
-        p[a] = heldBack(r[a], p[a], s.share);
-      }
+      float* p = out.positions.col(s.vertex).data();
+      drawBack(mesh.restPositions().col(s.vertex).data(), s.share, p[0], p[1], p[2]);
     }
   }
   rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions);

@@ -82,6 +82,17 @@ private:
   // Where a vertex that keeps `share` of the muscles' displacement goes: the one formula of the
   // fast path and the plain loop, so that their bits agree.
   static float heldBack(float rest, float moved, float share) { return rest + share * (moved - rest); }
+  // A vertex of share > 0 drawn back towards rest, where the muscles moved it (x, y, z unchanged
+  // where they did not: heldBack of an unmoved coordinate could turn a -0 into a 0).
+  static void drawBack(const float* rest, float share, float& x, float& y, float& z)
+  {
+    if (x != rest[0] || y != rest[1] || z != rest[2])
+    {
+      x = heldBack(rest[0], x, share);
+      y = heldBack(rest[1], y, share);
+      z = heldBack(rest[2], z, share);
+    }
+  }
   void writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
 
   const Face& face_;

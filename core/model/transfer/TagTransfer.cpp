@@ -89,7 +89,7 @@ TeethPieces teethPieces(const Face& target, const MouthFrame& height)
           c += x.col(v);
         }
         centres.push_back(c / static_cast<float>(piece.size()));
-        teeth.heights.push_back(meanHeight(piece, x, height));
+        teeth.heights.push_back(height(centres.back())); // the mean height: `height` is affine
         teeth.pieces.push_back(std::move(piece));
       }
     }
@@ -128,8 +128,9 @@ float rowSplit(const TeethPieces& teeth)
   int count[2] = {0, 0};
   for (size_t i = 0; i < teeth.pieces.size(); ++i)
   {
-    sum[teeth.lower[i]] += teeth.heights[i];
-    ++count[teeth.lower[i]];
+    const size_t row = teeth.lower[i] != 0 ? 1 : 0;
+    sum[row] += teeth.heights[i];
+    ++count[row];
   }
   return count[0] > 0 && count[1] > 0
            ? 0.5f * (sum[0] / static_cast<float>(count[0]) + sum[1] / static_cast<float>(count[1]))
