@@ -61,7 +61,8 @@ TEST_F(Cli, InfoPrintsTheCounts)
   EXPECT_TRUE(has("tags         3 (jaw "));
 }
 
-// --muscles lists every muscle in the rig's order with its kind, side, partner and primitive.
+// --muscles lists every muscle in the rig's order with its kind, side, partner, a linear one's
+// soft edge and end, and its primitive.
 TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
 {
   model::Muscle mouth;
@@ -72,6 +73,9 @@ TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
   brow.kind = model::MuscleKind::Sheet;
   document_.face.rig.muscles.push_back(mouth);
   document_.face.rig.muscles.push_back(brow);
+  document_.face.rig.muscles[1].edgeSoftness = 0.5f;
+  document_.face.rig.muscles[1].endSoftness = 0.2f;
+  document_.face.rig.muscles[0].edgeSoftness = document_.face.rig.muscles[0].endSoftness = 0.0f;
   const fs::path project = dir_ / "kinds.mien";
   model::saveProject(document_, project);
   const RunResult r = testing::runMien("info " + project.string() + " --muscles");
@@ -79,14 +83,18 @@ TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
   const auto has = [&](const std::string& line) { return r.output.find(line) != std::string::npos; };
   const model::Muscle& first = document_.face.rig.muscles[0];
   char expected[256];
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s 0 %s\n", first.name.c_str(), "linear",
-                model::sideName(first.side), first.mirror.c_str(), first.name.c_str());
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 0 %s\n", first.name.c_str(), "linear",
+                model::sideName(first.side), first.mirror.c_str(), "-", first.name.c_str());
   EXPECT_TRUE(has(expected)) << r.output;
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s 18 %s\n", "Orbicularis_Oris", "sphincter",
-                "centre", "-", "Orbicularis_Oris");
+  const model::Muscle& second = document_.face.rig.muscles[1];
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 1 %s\n", second.name.c_str(), "linear",
+                model::sideName(second.side), second.mirror.c_str(), "edge 0.5  end 0.2 ", second.name.c_str());
   EXPECT_TRUE(has(expected)) << r.output;
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s 19 %s\n", "Frontalis", "sheet", "centre", "-",
-                "Frontalis");
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 18 %s\n", "Orbicularis_Oris", "sphincter",
+                "centre", "-", "-", "Orbicularis_Oris");
+  EXPECT_TRUE(has(expected)) << r.output;
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 19 %s\n", "Frontalis", "sheet", "centre",
+                "-", "-", "Frontalis");
   EXPECT_TRUE(has(expected)) << r.output;
   EXPECT_TRUE(has("muscles      20\n"));
   EXPECT_FALSE(testing::runMien("info " + project.string()).output.find("sphincter") != std::string::npos)

@@ -151,6 +151,55 @@ TEST(Muscle, AWhollySoftZoneKeepsTheAxisPullAndOutsideTheZoneNothingMoves)
   EXPECT_EQ(displaced(softMuscle(-1.0f), 1.0f, atCosine(0.625f)), displaced(softMuscle(0.0f), 1.0f, atCosine(0.625f)));
 }
 
+// The soft end (Muscle::endSoftness) on zMuscle's axis, k = 1: the angular term is
+// A = 1 - 1 / cos 30° = -0.1547005 and the radial one r = cos(π/2 (d - 2) / 4); a vertex at d
+// ends at d (1 + A R), R the eased r: r² (2ρ - r) / ρ² where r < ρ, else r.
+LinearMuscle softEnded(float softness)
+{
+  LinearMuscle m = zMuscle();
+  m.endSoftness = softness;
+  return m;
+}
+
+float movedTo(float softness, float contraction, float d)
+{
+  return displaced(softEnded(softness), contraction, {0, 0, d}).z();
+}
+
+TEST(Muscle, ASoftEndEasesTheFalloffToItsEndWithNoKink)
+{
+  // d = 2 + 4 × 5/6: r = cos(5π/12) = 0.2588190 < ρ = 0.5, R = 0.0669873 × 0.7411810 × 4 =
+  // 0.1985988 -> d (1 - 0.0307234) = 5.1694755 (Waters': R = r -> 5.1197896).
+  const float d = 2.0f + 4.0f * 5.0f / 6.0f;
+  EXPECT_NEAR(movedTo(0.5f, 1.0f, d), 5.1694752f, 2e-5f);
+  EXPECT_NEAR(movedTo(0.0f, 1.0f, d), 5.1197896f, 2e-5f);
+  // Softness 1 eases the whole band: d = 2 + 4 × 2/3, r = 0.5, R = 0.25 × 1.5 = 0.375 ->
+  // d (1 - 0.0580127) = 4.3959408 (Waters': 4.3056989).
+  EXPECT_NEAR(movedTo(1.0f, 1.0f, 2.0f + 4.0f * 2.0f / 3.0f), 4.3959408f, 2e-5f);
+  EXPECT_NEAR(movedTo(0.0f, 1.0f, 2.0f + 4.0f * 2.0f / 3.0f), 4.3056989f, 2e-5f);
+  // Where r is at least ρ, and before the fall-off starts (r = 1), the pull is Waters' bit for bit.
+  for (const float at : {1.0f, 2.5f, 4.0f, 2.0f + 4.0f * 2.0f / 3.0f})
+  {
+    EXPECT_EQ(movedTo(0.5f, 1.0f, at), movedTo(0.0f, 1.0f, at)) << at;
+  }
+  EXPECT_EQ(movedTo(1.0f, 1.0f, 1.0f), movedTo(0.0f, 1.0f, 1.0f));
+  // Near the end the eased pull falls with slope 0: at r = 0.01 it is r (2ρ - r) / ρ² = 3.96% of
+  // Waters', which falls to the end with its steepest slope.
+  const float nearEnd = 2.0f + 4.0f * (1.0f - 2.0f / std::numbers::pi_v<float> * std::asin(0.01f));
+  const float waters = nearEnd - movedTo(0.0f, 1.0f, nearEnd);
+  const float eased = nearEnd - movedTo(0.5f, 1.0f, nearEnd);
+  EXPECT_NEAR(eased / waters, 0.0396f, 1e-3f);
+  // At the end and past it nothing moves; a push (negative contraction) eases the same.
+  for (const float at : {6.0f, 6.5f})
+  {
+    EXPECT_EQ(movedTo(0.5f, 1.0f, at), at) << at;
+  }
+  EXPECT_NEAR(movedTo(0.5f, -1.0f, d), d + (d - 5.1694752f), 2e-5f);
+  // A softness out of [0, 1] (only a reader could refuse it) is held to it, never a NaN.
+  EXPECT_EQ(movedTo(3.0f, 1.0f, d), movedTo(1.0f, 1.0f, d));
+  EXPECT_EQ(movedTo(-1.0f, 1.0f, d), movedTo(0.0f, 1.0f, d));
+}
+
 // Two muscles reaching the same vertex: the second acts on where the first left it.
 Face twoMuscleFace(bool swapped)
 {

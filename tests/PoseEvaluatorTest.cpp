@@ -264,6 +264,9 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo) // soft edges among them
   face.rig.muscles[4].edgeSoftness = 0.5f;                                               // soft edges
   face.rig.muscles[5].edgeSoftness = 1.0f;
   face.rig.muscles[6].edgeSoftness = 0.02f;
+  face.rig.muscles[5].endSoftness = 0.2f; // soft ends, with and without a soft edge
+  face.rig.muscles[7].endSoftness = 1.0f;
+  face.rig.muscles[0].endSoftness = 0.5f; // no band: the radial term is 1
   const PrimitiveSet set(face.rig);
   PoseEvaluator evaluator(face);
   std::mt19937 rng(5);
@@ -346,6 +349,11 @@ TEST(PoseEvaluator, EveryVectorWidthMatchesTheReference)
     if (unusual.rig.muscles[m].kind == MuscleKind::Linear)
     {
       unusual.rig.muscles[m].edgeSoftness = softnesses[soft++ % 3];
+    }
+    Muscle& ended = unusual.rig.muscles[m - 1 + (m / 2) % 2]; // soft ends, some with soft edges
+    if (ended.kind == MuscleKind::Linear)
+    {
+      ended.endSoftness = softnesses[(m / 2) % 3];
     }
   }
   const Face faces[] = {mixedFace(20000), shuffled(mixedFace(20000), 11), unusual};

@@ -222,6 +222,8 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
      "bad.mien: /rig/muscles/0/edge_softness: expected a number in [0, 1], got 1.5"},
     {"edge softness not a number", [](Json& j) { j["rig"]["muscles"][2]["edge_softness"] = "soft"; },
      "bad.mien: /rig/muscles/2/edge_softness: expected a number"},
+    {"end softness below zero", [](Json& j) { j["rig"]["muscles"][1]["end_softness"] = -0.1; },
+     "bad.mien: /rig/muscles/1/end_softness: expected a number in [0, 1], got -0.1"},
     {"fall-off end before start", [](Json& j) { j["rig"]["muscles"][2]["falloff_end"] = 0.01; },
      "bad.mien: /rig/muscles/2/falloff_end: expected a number > 0 and >= falloff_start, got 0.01"},
     {"duplicate muscle", [](Json& j) { j["rig"]["muscles"][1]["name"] = j["rig"]["muscles"][0]["name"]; },
@@ -430,6 +432,13 @@ TEST(ProjectFile, DefaultFaceRoundTrips)
   EXPECT_EQ(json["rig"]["muscles"][0]["edge_softness"], 0.5);
   EXPECT_FALSE(json["rig"]["muscles"][2].contains("edge_softness"));
   EXPECT_EQ(muscles[2].edgeSoftness, 0.0f);
+  // Every linear muscle of the default head has a soft end; Waters' own data has none, and a
+  // project without the field (written before it) reads as Waters' end.
+  EXPECT_EQ(muscles[2].endSoftness, 0.2f);
+  EXPECT_EQ(json["rig"]["muscles"][2]["end_softness"], 0.2);
+  Json old = json;
+  old["rig"]["muscles"][2].erase("end_softness");
+  EXPECT_EQ(parseProject(old.dump(), "old.mien", ".").document.face.rig.muscles[2].endSoftness, 0.0f);
 }
 
 } // namespace

@@ -442,14 +442,14 @@ TEST(TargetParts, ICTFaceKitsHeadKeepsItsOwnEyesAndItsLowerLipGoesWithTheJaw)
     {
       EXPECT_EQ(pose.pairs.size(), 0u) << pose.pose;
     }
-    // No expression crosses what was clear at rest but Sadness and Anger, each at one mouth
-    // corner (2 pairs of the lips' fold). Before: Jaw open 8 under the chin, where the default
-    // head's menton (then at the turn into the throat) carried the jaw's fade onto ICT's chin;
-    // Sadness 22 and Anger 8, the upper molars through the lower and the gums through the socket
-    // (the file's own crossing moved, now told apart); Blink and Wink 247 and 109 at the lids'
-    // corners before the sweep's margin.
-    const size_t allowed = pose.pose == "Sadness" || pose.pose == "Anger" ? 2u : 0u;
-    EXPECT_LE(pose.fresh(), allowed) << pose.pose;
+    // No expression crosses what was clear at rest. Before: Sadness and Anger 2 pairs at the left
+    // mouth corner, where the lips meet 10 µm apart and the angular depressor's fall-off ended
+    // with Waters' kink (now eased, Muscle::endSoftness); Jaw open 8 under the chin, where the
+    // default head's menton (then at the turn into the throat) carried the jaw's fade onto ICT's
+    // chin; Sadness 22 and Anger 8, the upper molars through the lower and the gums through the
+    // socket (the file's own crossing moved, now told apart); Blink and Wink 247 and 109 at the
+    // lids' corners before the sweep's margin.
+    EXPECT_EQ(pose.fresh(), 0u) << pose.pose;
   }
 }
 

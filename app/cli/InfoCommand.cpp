@@ -32,18 +32,33 @@ void printPrimitives(const model::PrimitiveSet& set)
   }
 }
 
-// Each muscle in the rig's order (the order they act in) with its kind, side, partner and the
-// primitive that contracts it (its index in the primitive values, and its name).
+// A linear muscle's eases of Waters' kinks (Muscle::edgeSoftness, endSoftness), "-" for none.
+std::string easesOf(const model::Muscle& m)
+{
+  char text[48] = "-";
+  if (m.kind == model::MuscleKind::Linear && (m.edgeSoftness != 0.0f || m.endSoftness != 0.0f))
+  {
+    std::snprintf(text, sizeof text, "edge %-4g end %-4g", static_cast<double>(m.edgeSoftness),
+                  static_cast<double>(m.endSoftness));
+  }
+  return text;
+}
+
+// Each muscle in the rig's order (the order they act in) with its kind, side, partner, the eases
+// of a linear one's edge and end, and the primitive that contracts it (its index in the primitive
+// values, and its name).
 void printMuscles(const model::Rig& rig, const model::PrimitiveSet& set)
 {
-  std::cout << "\n"
-            << "muscle                           kind       side    mirror                           primitive\n";
+  std::cout
+    << "\n"
+    << "muscle                           kind       side    mirror                           soft               "
+       "primitive\n";
   for (size_t i = 0; i < rig.muscles.size(); ++i)
   {
     const model::Muscle& m = rig.muscles[i];
     const int primitive = set.layout().ofMuscle(static_cast<int>(i));
-    std::printf("  %-30s %-10s %-7s %-32s %d %s\n", m.name.c_str(), model::muscleKindName(m.kind),
-                model::sideName(m.side), m.mirror.empty() ? "-" : m.mirror.c_str(), primitive,
+    std::printf("  %-30s %-10s %-7s %-32s %-18s %d %s\n", m.name.c_str(), model::muscleKindName(m.kind),
+                model::sideName(m.side), m.mirror.empty() ? "-" : m.mirror.c_str(), easesOf(m).c_str(), primitive,
                 set[primitive].name.c_str());
   }
 }

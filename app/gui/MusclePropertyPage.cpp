@@ -116,22 +116,30 @@ QWidget* MusclePropertyPage::linearPage()
   edge->setDecimals(2);
   edge->setToolTip(tr("How far in from the zone's edge the pull eases in smoothly (0: Waters' hard edge, "
                       "which can draw a crease in the skin along it; 1: across the whole zone)"));
+  QDoubleSpinBox* endEase = number([](model::Muscle& m, double v) { m.endSoftness = static_cast<float>(v); }, 0.05);
+  endEase->setRange(0.0, 1.0);
+  endEase->setDecimals(2);
+  endEase->setToolTip(tr("Below what share of its full pull the radial fall-off eases to its end with no kink "
+                         "(0: Waters' cosine, which ends steeply and can part skin that touches there)"));
   QDoubleSpinBox* start = number([](model::Muscle& m, double v) { m.falloffStart = static_cast<float>(v); });
   QDoubleSpinBox* end = number([](model::Muscle& m, double v) { m.falloffEnd = static_cast<float>(v); });
   showers_.push_back([=](const model::Muscle& m) {
     zone->setValue(m.zoneDegrees);
     edge->setValue(m.edgeSoftness);
+    endEase->setValue(m.endSoftness);
     start->setValue(m.falloffStart);
     end->setValue(m.falloffEnd);
   });
   zone->setObjectName("linearZone");
   edge->setObjectName("linearEdgeSoftness");
+  endEase->setObjectName("linearEndSoftness");
   start->setObjectName("linearFalloffStart");
   end->setObjectName("linearFalloffEnd");
   form->addRow(tr("Zone"), zone);
   form->addRow(tr("Soft edge"), edge);
   form->addRow(tr("Fall-off start"), start);
   form->addRow(tr("Fall-off end"), end);
+  form->addRow(tr("Soft end"), endEase);
   return page;
 }
 

@@ -216,3 +216,37 @@ TEST_F(MuscleKindsEditing, ALinearMusclesSoftEdgeIsEditedMirroredAndUndone)
   EXPECT_EQ(rig().muscles, before.muscles);
   EXPECT_DOUBLE_EQ(edge->value(), before.muscles[static_cast<size_t>(smile)].edgeSoftness);
 }
+
+// Its soft end likewise: set in the editor, mirrored, one undo step, undone exactly, and it
+// changes what the muscle does near the fall-off's end.
+TEST_F(MuscleKindsEditing, ALinearMusclesSoftEndIsEditedMirroredAndUndone)
+{
+  const int frown = rig().findMuscle("Left_Angular_Depressor");
+  const int partner = rig().findMuscle("Right_Angular_Depressor");
+  ASSERT_GE(frown, 0);
+  ASSERT_GE(partner, 0);
+  window->muscleEditor()->selectMuscle(frown);
+  const Rig before = rig();
+  const int steps = session().undoStack()->count();
+  QDoubleSpinBox* end = field<QDoubleSpinBox>("linearEndSoftness");
+  ASSERT_NE(end, nullptr);
+  EXPECT_NEAR(end->value(), static_cast<double>(before.muscles[static_cast<size_t>(frown)].endSoftness), 1e-6);
+  end->setValue(0.6);
+  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(frown)].endSoftness, 0.6f);
+  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].endSoftness, 0.6f) << "symmetric editing";
+  EXPECT_EQ(session().undoStack()->count(), steps + 1);
+  // On the axis, nine tenths of the way through the fall-off band (where Waters' r is 0.156),
+  // the softer end pulls less.
+  const auto displacement = [&](const Rig& r) {
+    const Muscle& m = r.muscles[static_cast<size_t>(frown)];
+    const Eigen::Vector3f axis = (m.head - m.tail).normalized();
+    Eigen::Vector3f p = m.tail + (m.falloffStart + 0.9f * (m.falloffEnd - m.falloffStart)) * axis;
+    const Eigen::Vector3f start = p;
+    MuscleKernel(m, 1.0f).displace(p.data());
+    return (p - start).norm();
+  };
+  EXPECT_LT(displacement(rig()), 0.8f * displacement(before));
+  session().undoStack()->undo();
+  EXPECT_EQ(rig().muscles, before.muscles);
+  EXPECT_NEAR(end->value(), static_cast<double>(before.muscles[static_cast<size_t>(frown)].endSoftness), 1e-6);
+}

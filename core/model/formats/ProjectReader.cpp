@@ -443,7 +443,7 @@ private:
       case MuscleKind::Linear:
         json_.object(m, path,
                      {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees",
-                      "edge_softness", "scale", "kind"});
+                      "edge_softness", "end_softness", "scale", "kind"});
         break;
       case MuscleKind::Sphincter:
         json_.object(m, path,
@@ -511,6 +511,10 @@ private:
     if (const Json* softness = json_.optionalMember(m, "edge_softness")) // absent: Waters' hard edge
     {
       muscle.edgeSoftness = json_.numberInRange(*softness, childPath(path, "edge_softness"), 0.0f, 1.0f);
+    }
+    if (const Json* softness = json_.optionalMember(m, "end_softness")) // absent: Waters' cosine to the end
+    {
+      muscle.endSoftness = json_.numberInRange(*softness, childPath(path, "end_softness"), 0.0f, 1.0f);
     }
   }
 

@@ -63,6 +63,10 @@ Json muscleJson(const Muscle& m)
       {
         j["edge_softness"] = jsonFloat(m.edgeSoftness);
       }
+      if (m.endSoftness != 0.0f) // likewise at Waters' end
+      {
+        j["end_softness"] = jsonFloat(m.endSoftness);
+      }
       break;
     case MuscleKind::Sphincter:
       j["centre"] = vec3(m.sphincter.centre);

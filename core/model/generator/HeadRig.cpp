@@ -176,6 +176,13 @@ void colourSkin(const HeadBuilder& h, Face& face)
   }
 }
 
+// Every linear muscle of the default head ends its radial fall-off with no kink
+// (Muscle::endSoftness): where the pull is below a fifth of full it eases to 0. Waters' steep end
+// parted the lips where they meet at the mouth's corners on ICT-FaceKit's head, rigged from this
+// one (triangles 10 µm apart at rest crossing in Sadness and Anger); the end lies past the
+// muscles' heads on this head, where the pull is small already.
+constexpr float endSoftness = 0.2f;
+
 struct MuscleSpot
 {
   const char* name;
@@ -320,6 +327,7 @@ void placeMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
       m.falloffStart = spot.startFraction * length;
       m.zoneDegrees = spot.zone;
       m.edgeSoftness = spot.edgeSoftness;
+      m.endSoftness = endSoftness;
       m.scale = spot.scale;
       face.rig.muscles.push_back(std::move(m));
     }
@@ -407,6 +415,7 @@ void placeFacsMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
     m.falloffEnd = 1.25f * length;
     m.falloffStart = spot.startFraction * length;
     m.zoneDegrees = spot.zone;
+    m.endSoftness = endSoftness;
     m.scale = spot.scale;
     pushPair(std::move(m), spot.name, face);
   }

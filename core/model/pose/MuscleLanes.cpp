@@ -59,7 +59,7 @@ void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radi
   {
     if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
     {
-      radial[j] = cosine(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
+      radial[j] = k.radialEnd(cosine(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start)));
     }
   }
 }
@@ -68,9 +68,9 @@ void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radi
 // The eight-lane twin of the SSE loop in displaceLanes below, line for line (the same IEEE
 // operations in the same order; the comparisons' predicates are the SSE ones': "not greater",
 // "not equal" and "not less" are true for NaN). Returns the first vertex it did not do.
-// `Soft` is k.soft, a template argument so that a muscle at Waters' hard edge (every one of
-// Waters' 18) runs a loop with no trace of the soft edge in it.
-template <bool Soft>
+// `Soft` and `SoftEnd` are k.soft and k.endSoft, template arguments so that a muscle at Waters'
+// hard edge and end (every one of Waters' 18) runs a loop with no trace of either in it.
+template <bool Soft, bool SoftEnd>
 MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, int count, unsigned char* moved,
                                     Eigen::AlignedBox3f& box, bool& any)
 {
@@ -89,6 +89,9 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
   const __m256 negEdge = _mm256_set1_ps(-k.edge);
   const __m256 edgeTwice = _mm256_set1_ps(k.edgeTwice);
   const __m256 edgeScale = _mm256_set1_ps(k.edgeScale);
+  const __m256 endEase = _mm256_set1_ps(k.endEase);
+  const __m256 endEaseTwice = _mm256_set1_ps(k.endEaseTwice);
+  const __m256 endEaseScale = _mm256_set1_ps(k.endEaseScale);
   // The box of the moved lanes' new coordinates (min(new, bound): a NaN leaves the bound, as
   // Eigen's extend does).
   const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
@@ -137,6 +140,12 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
       const __m256 inBand = _mm256_and_ps(live, _mm256_cmp_ps(d, fallStart, _CMP_NLT_UQ));
       const __m256 arg = _mm256_div_ps(_mm256_mul_ps(halfPi, _mm256_sub_ps(d, fallStart)), bandWidth);
       radial = _mm256_blendv_ps(one, cosine8(_mm256_and_ps(arg, inBand)), inBand);
+      if constexpr (SoftEnd) // MuscleKernel::radialEnd
+      {
+        const __m256 eased = _mm256_mul_ps(
+          _mm256_mul_ps(_mm256_mul_ps(radial, radial), _mm256_sub_ps(endEaseTwice, radial)), endEaseScale);
+        radial = _mm256_blendv_ps(radial, eased, _mm256_cmp_ps(radial, endEase, _CMP_LT_OQ));
+      }
     }
     const __m256 f = _mm256_mul_ps(angular, radial);
     // The lanes out of reach keep their coordinates, bit for bit.
@@ -421,8 +430,9 @@ bool displaceLanes(const MuscleKernel& k, BlockCoordinates& c, int count, unsign
 #if MIEN_HAVE_AVX2
   if (k.axisLength != 0.0f && simdLevel() == SimdLevel::Avx2)
   {
-    i =
-      k.soft ? displaceLanes8<true>(k, c, count, moved, box, any) : displaceLanes8<false>(k, c, count, moved, box, any);
+    const auto lanes8 = k.soft ? (k.endSoft ? displaceLanes8<true, true> : displaceLanes8<true, false>)
+                               : (k.endSoft ? displaceLanes8<false, true> : displaceLanes8<false, false>);
+    i = lanes8(k, c, count, moved, box, any);
   }
 #endif
 #if defined(__SSE2__)

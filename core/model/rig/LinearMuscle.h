@@ -42,6 +42,13 @@ struct MuscleKernel
   float edge;      // edgeSoftness (1 / cos Ω - 1), > 0 where soft
   float edgeTwice; // 2 edge
   float edgeScale; // -1 / edge²
+  // The soft end (Muscle::endSoftness): where the radial term r is below `endEase` it becomes
+  // r² (2 endEase - r) / endEase², 0 with slope 0 at the fall-off end, meeting r with its value
+  // and slope at r = endEase. Off, the kernel is Waters' bit for bit.
+  bool endSoft;
+  float endEase;
+  float endEaseTwice;
+  float endEaseScale; // 1 / endEase²
 
   MuscleKernel(const Muscle& m, float contraction)
     : tail(m.tail)
@@ -56,8 +63,12 @@ struct MuscleKernel
     , edge(std::clamp(m.edgeSoftness, 0.0f, 1.0f) * (1.0f / cosZone - 1.0f))
     , edgeTwice(2.0f * edge)
     , edgeScale(edge > 0.0f ? -1.0f / (edge * edge) : 0.0f)
+    , endEase(std::clamp(m.endSoftness, 0.0f, 1.0f))
+    , endEaseTwice(2.0f * endEase)
+    , endEaseScale(endEase > 0.0f ? 1.0f / (endEase * endEase) : 0.0f)
   {
     soft = edge > 0.0f && std::isfinite(edgeScale);
+    endSoft = endEase > 0.0f && std::isfinite(endEaseScale);
   }
 
   // The angular term 1 - cos α / cos Ω, eased in over the soft edge (the lanes repeat these
@@ -70,6 +81,16 @@ struct MuscleKernel
       return a * a * (a + edgeTwice) * edgeScale;
     }
     return a;
+  }
+
+  // The radial term r, eased to its end over the soft end (the lanes repeat these operations).
+  float radialEnd(float r) const
+  {
+    if (endSoft && r < endEase)
+    {
+      return r * r * (endEaseTwice - r) * endEaseScale;
+    }
+    return r;
   }
 
   // Moves the vertex at p = {x, y, z} as Waters' model says, or returns false when p is out of
@@ -96,8 +117,8 @@ struct MuscleKernel
       return false;
     }
     const float angular = k * angularTerm(cosAlpha);
-    const float radial =
-      (d < start || end <= start) ? 1.0f : cosine(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start));
+    const float radial = radialEnd(
+      (d < start || end <= start) ? 1.0f : cosine(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start)));
     const float f = angular * radial;
     p[0] += f * bx;
     p[1] += f * by;

@@ -89,6 +89,13 @@ struct Muscle
   // in smoothly (a cubic meeting Waters' line with its slope) instead of starting with a kink at
   // the edge, which can draw a crease in the skin along it. In [0, 1]; 0 is Waters' own.
   float edgeSoftness = 0.0f;
+  // The linear kind's: the radial fall-off ends with zero slope. Waters' cosine reaches 0 at the
+  // fall-off end with its steepest slope, a kink in what the muscle moves; on a mesh whose
+  // surfaces touch there (a target's lips meeting at the mouth's corner), triangles across the
+  // kink move apart from their neighbours by more than the gap, and pass through them. Where
+  // the radial term r falls below this value it eases to 0 (the soft edge's cubic, in r). In
+  // [0, 1]; 0 is Waters' own.
+  float endSoftness = 0.0f;
 
   bool operator==(const Muscle&) const = default;
 };
