@@ -15,7 +15,10 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <filesystem>
+#include <map>
 #include <random>
 
 namespace mien::model
@@ -156,6 +159,39 @@ TEST(Conform, ICTFaceKitsHeadAsTheScanIsFittedWithoutTheSkinCrossingItself)
     return selfIntersections(f.mesh.restPositions(), f.mesh.triangles(), 100000).size();
   };
   EXPECT_LE(crossings(out), crossings(loose));
+  // The lips meet as on the head: its coincident vertices (the lips' edges) end together. Snapped
+  // alone, the lower lip's edge found ICT's lower lip a millimetre below, and the teeth showed.
+  std::map<std::array<float, 3>, std::vector<int>> places;
+  const Eigen::Matrix3Xf& rest = head.mesh.restPositions();
+  for (Eigen::Index v = 0; v < rest.cols(); ++v)
+  {
+    places[{rest(0, v), rest(1, v), rest(2, v)}].push_back(static_cast<int>(v));
+  }
+  int pairs = 0;
+  for (const auto& [place, vertices] : places)
+  {
+    for (size_t i = 1; i < vertices.size(); ++i, ++pairs)
+    {
+      EXPECT_EQ(out.mesh.restPositions().col(vertices[i]), out.mesh.restPositions().col(vertices[0]));
+    }
+  }
+  EXPECT_GT(pairs, 10) << "the default head's lips meet along coincident vertices";
+  // No edge is stretched or shrunk by the last step to more than one and a half times the warp's
+  // (it was 9 times, 319 edges past 1.5, where the nose's wings were sent into ICT's nostrils).
+  float worst = 1.0f;
+  const Eigen::Matrix3Xi& t = head.mesh.triangles();
+  for (Eigen::Index f = 0; f < t.cols(); ++f)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      const float was =
+        (loose.mesh.restPositions().col(t(k, f)) - loose.mesh.restPositions().col(t((k + 1) % 3, f))).norm();
+      const float now =
+        (out.mesh.restPositions().col(t(k, f)) - out.mesh.restPositions().col(t((k + 1) % 3, f))).norm();
+      worst = std::max({worst, now / was, was / now});
+    }
+  }
+  EXPECT_LE(worst, 1.5f);
   // ICT is in centimetres: the face region within half a millimetre (RMS), closer than the warp alone.
   EXPECT_LT(report.surfaceRms, 0.05f);
   EXPECT_LT(report.surfaceRms, looseReport.surfaceRms);

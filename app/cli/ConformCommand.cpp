@@ -69,7 +69,7 @@ int runConform(const ConformCommandOptions& options)
     std::cout << "fit to " << options.scan.file << ": " << report.faceVertices << " face-region vertices, "
               << report.surfacePairs << " surface pairs in the last round, " << report.snapped << " placed on the scan"
               << (report.snapBackoffs > 0 ? " (loosened " + std::to_string(report.snapBackoffs) +
-                                              " times where it made the skin cross itself)"
+                                              " times where it made the skin cross itself or stretched it by half)"
                                           : std::string())
               << "; distance to the scan RMS " << report.surfaceRms << ", 95th percentile " << report.surfaceP95
               << '\n';

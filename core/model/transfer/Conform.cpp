@@ -10,7 +10,9 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -57,14 +59,34 @@ float awayFromTheEyes(const Face& head, float eyeRadius, const Eigen::Vector3f& 
   return smoothstep(1.4f, 2.0f, d);
 }
 
+// Groups of two or more vertices at exactly one place.
+std::vector<std::vector<int>> coincidentVertices(const Eigen::Matrix3Xf& x)
+{
+  std::map<std::array<float, 3>, std::vector<int>> at;
+  for (Eigen::Index v = 0; v < x.cols(); ++v)
+  {
+    at[{x(0, v), x(1, v), x(2, v)}].push_back(static_cast<int>(v));
+  }
+  std::vector<std::vector<int>> groups;
+  for (auto& [place, vertices] : at)
+  {
+    if (vertices.size() > 1)
+    {
+      groups.push_back(std::move(vertices));
+    }
+  }
+  return groups;
+}
+
 // The last step: each face-region vertex close to the scan (within `reach`) and facing its way
 // goes onto it, in full within half the reach and less to nothing at the reach, times its face
 // weight (and less near the eyes); the landmarks stay. Then the moves are blended into the warp:
 // each vertex not fully placed takes, in proportion to how little it is, the mean move of its
 // neighbours (Jacobi passes), so the moves fade smoothly to none outside the region. Where the
-// snapped skin passes through itself and the warped skin did not (closest points folding a crease
-// such as the nose's wings), the vertices of those triangles and of the triangles round them are
-// placed half as firmly, and the step is blended again, up to eight times.
+// snapped skin passes through itself and the warped skin did not, or an edge is stretched or
+// shrunk by half or more (closest points folding a crease such as the nose's wings), the vertices
+// of those triangles and of the triangles round them are placed half as firmly, and the step is
+// blended again, up to eight times. Vertices at one place on the head end at one place.
 Eigen::Matrix3Xf snapOntoScan(const Face& head, const std::vector<float>& region, const SurfaceLocator& scanSurface,
                               float facing, float reach, Eigen::Matrix3Xf fitted, ConformReport& report)
 {
@@ -102,6 +124,11 @@ Eigen::Matrix3Xf snapOntoScan(const Face& head, const std::vector<float>& region
     }
   }
   const std::vector<std::vector<int>> around = vertexNeighbours(head.mesh);
+  // Vertices at one place on the head (the default head's lips meet along such pairs) stay
+  // together: each snapped alone, a lower lip's edge found the scan's lower lip a millimetre
+  // below its upper lip's partner (ICT's mouth line curves down more), and the mouth opened on
+  // the teeth at rest.
+  const std::vector<std::vector<int>> coincident = coincidentVertices(head.mesh.restPositions());
   // How much of its own move and of its neighbours' a vertex takes: halved where the step folds.
   std::vector<float> firmness(static_cast<size_t>(n), 1.0f);
   const auto blend = [&] {
@@ -137,6 +164,19 @@ Eigen::Matrix3Xf snapOntoScan(const Face& head, const std::vector<float>& region
     {
       out.col(v) += blended[static_cast<size_t>(v)];
     }
+    for (const std::vector<int>& group : coincident)
+    {
+      Eigen::Vector3f mean = Eigen::Vector3f::Zero();
+      for (const int v : group)
+      {
+        mean += out.col(v);
+      }
+      mean /= static_cast<float>(group.size());
+      for (const int v : group)
+      {
+        out.col(v) = mean;
+      }
+    }
     return out;
   };
   const Eigen::Matrix3Xi& t = head.mesh.triangles();
@@ -148,23 +188,41 @@ Eigen::Matrix3Xf snapOntoScan(const Face& head, const std::vector<float>& region
   {
     std::vector<char> loosen(static_cast<size_t>(n), 0);
     bool any = false;
+    const auto loosenTriangle = [&](int tri) {
+      any = true;
+      for (int k = 0; k < 3; ++k)
+      {
+        const int v = t(k, tri);
+        loosen[static_cast<size_t>(v)] = 1;
+        for (const int u : around[static_cast<size_t>(v)])
+        {
+          loosen[static_cast<size_t>(u)] = 1;
+        }
+      }
+    };
     for (const std::pair<int, int>& pair : selfIntersections(snapped, t, everyPair))
     {
       if (before.count(pair) != 0)
       {
         continue;
       }
-      any = true;
-      for (const int tri : {pair.first, pair.second})
+      loosenTriangle(pair.first);
+      loosenTriangle(pair.second);
+    }
+    // Where the step stretches or shrinks an edge of the warped skin by half or more, it has
+    // paired neighbours with different parts of the scan: a fold of the nose's wings sent into the
+    // scan's nostril and out (crumpled wings, ICT-FaceKit's head as the scan).
+    constexpr float stretch = 1.5f;
+    for (int tri = 0; tri < t.cols(); ++tri)
+    {
+      for (int k = 0; k < 3; ++k)
       {
-        for (int k = 0; k < 3; ++k)
+        const float was = (fitted.col(t(k, tri)) - fitted.col(t((k + 1) % 3, tri))).norm();
+        const float now = (snapped.col(t(k, tri)) - snapped.col(t((k + 1) % 3, tri))).norm();
+        if (now > stretch * was || now * stretch < was)
         {
-          const int v = t(k, tri);
-          loosen[static_cast<size_t>(v)] = 1;
-          for (const int u : around[static_cast<size_t>(v)])
-          {
-            loosen[static_cast<size_t>(u)] = 1;
-          }
+          loosenTriangle(tri);
+          break;
         }
       }
     }

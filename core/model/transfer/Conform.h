@@ -39,10 +39,11 @@ struct ConformReport
   float landmarkRms = 0.0f;
   float landmarkMax = 0.0f;
   std::string worstLandmark;
-  int faceVertices = 0;    // the head's face-region skin vertices
-  int surfacePairs = 0;    // samples paired with the scan in the last round
-  int snapped = 0;         // face-region vertices the last step put onto the scan
-  int snapBackoffs = 0;    // times the last step was loosened where it made the skin cross itself
+  int faceVertices = 0; // the head's face-region skin vertices
+  int surfacePairs = 0; // samples paired with the scan in the last round
+  int snapped = 0;      // face-region vertices the last step put onto the scan
+  int snapBackoffs =
+    0; // times the last step was loosened where it made the skin cross itself or stretched an edge by half
   float surfaceRms = 0.0f; // the face region's distance from the scan (0 without one)
   float surfaceP95 = 0.0f;
   std::vector<std::string> notes;
