@@ -83,17 +83,18 @@ TEST_F(Cli, InfoListsTheMusclesWithTheirKindSideAndPrimitive)
   const auto has = [&](const std::string& line) { return r.output.find(line) != std::string::npos; };
   const model::Muscle& first = document_.face.rig.muscles[0];
   char expected[256];
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 0 %s\n", first.name.c_str(), "linear",
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-27s 0 %s\n", first.name.c_str(), "linear",
                 model::sideName(first.side), first.mirror.c_str(), "-", first.name.c_str());
   EXPECT_TRUE(has(expected)) << r.output;
   const model::Muscle& second = document_.face.rig.muscles[1];
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 1 %s\n", second.name.c_str(), "linear",
-                model::sideName(second.side), second.mirror.c_str(), "edge 0.5  end 0.2 ", second.name.c_str());
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-27s 1 %s\n", second.name.c_str(), "linear",
+                model::sideName(second.side), second.mirror.c_str(), "edge 0.5  end 0.2  tail 0   ",
+                second.name.c_str());
   EXPECT_TRUE(has(expected)) << r.output;
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 18 %s\n", "Orbicularis_Oris", "sphincter",
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-27s 18 %s\n", "Orbicularis_Oris", "sphincter",
                 "centre", "-", "-", "Orbicularis_Oris");
   EXPECT_TRUE(has(expected)) << r.output;
-  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-18s 19 %s\n", "Frontalis", "sheet", "centre",
+  std::snprintf(expected, sizeof expected, "  %-30s %-10s %-7s %-32s %-27s 19 %s\n", "Frontalis", "sheet", "centre",
                 "-", "-", "Frontalis");
   EXPECT_TRUE(has(expected)) << r.output;
   EXPECT_TRUE(has("muscles      20\n"));

@@ -200,6 +200,35 @@ TEST(Muscle, ASoftEndEasesTheFalloffToItsEndWithNoKink)
   EXPECT_EQ(movedTo(-1.0f, 1.0f, d), movedTo(0.0f, 1.0f, d));
 }
 
+// The soft tail (Muscle::tailSoftness) on zMuscle's axis, k = 1, softness 0.5 of its length 10:
+// closer to the tail than 5 the radial term is multiplied by q² (3 - 2q), q = d / 5.
+float tailEased(float softness, float d)
+{
+  LinearMuscle m = zMuscle();
+  m.tailSoftness = softness;
+  return displaced(m, 1.0f, {0, 0, d}).z();
+}
+
+TEST(Muscle, ASoftTailEasesThePullInFromTheTail)
+{
+  // d = 1 (before the fall-off starts, R = 1): q = 0.2, ease 0.04 × 2.6 = 0.104 -> 1 - 0.1547005 ×
+  // 0.104 = 0.9839111 (Waters': 0.8452995).
+  EXPECT_NEAR(tailEased(0.5f, 1.0f), 0.9839111f, 1e-6f);
+  EXPECT_NEAR(tailEased(0.0f, 1.0f), 0.8452995f, 1e-6f);
+  // d = 2.5: R = cos(π/16) = 0.9807853, q = 0.5, ease 0.5 -> 2.5 (1 - 0.1547005 × 0.4903926) =
+  // 2.3103400 (Waters': 2.1206800).
+  EXPECT_NEAR(tailEased(0.5f, 2.5f), 2.3103400f, 1e-5f);
+  EXPECT_NEAR(tailEased(0.0f, 2.5f), 2.1206800f, 1e-5f);
+  // From half the length on, and at the tail itself, the pull is Waters' bit for bit.
+  for (const float d : {0.0f, 5.0f, 5.5f})
+  {
+    EXPECT_EQ(tailEased(0.5f, d), tailEased(0.0f, d)) << d;
+  }
+  // A softness out of [0, 1] is held to it, never a NaN.
+  EXPECT_EQ(tailEased(4.0f, 2.5f), tailEased(1.0f, 2.5f));
+  EXPECT_EQ(tailEased(-2.0f, 2.5f), tailEased(0.0f, 2.5f));
+}
+
 // Two muscles reaching the same vertex: the second acts on where the first left it.
 Face twoMuscleFace(bool swapped)
 {

@@ -256,7 +256,7 @@ TEST(PoseEvaluator, TheMuscleHoldTagScalesWhatTheMusclesMoveAndMatchesTheReferen
 TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo) // soft edges among them
 {
   Face face = testing::makeSyntheticFace({.targetVertices = 6000});
-  ASSERT_GE(face.rig.muscles.size(), 4u);
+  ASSERT_GE(face.rig.muscles.size(), 9u);
   face.rig.muscles[0].falloffStart = face.rig.muscles[0].falloffEnd;                     // no band
   face.rig.muscles[1].falloffStart = 2.0f * face.rig.muscles[1].falloffEnd;              // start past the end
   face.rig.muscles[2].tail = face.mesh.restPositions().col(face.mesh.vertexCount() / 2); // on a vertex
@@ -266,7 +266,11 @@ TEST(PoseEvaluator, UnusualMusclesMatchTheReferenceToo) // soft edges among them
   face.rig.muscles[6].edgeSoftness = 0.02f;
   face.rig.muscles[5].endSoftness = 0.2f; // soft ends, with and without a soft edge
   face.rig.muscles[7].endSoftness = 1.0f;
-  face.rig.muscles[0].endSoftness = 0.5f; // no band: the radial term is 1
+  face.rig.muscles[0].endSoftness = 0.5f;  // no band: the radial term is 1
+  face.rig.muscles[0].tailSoftness = 0.3f; // soft tails, with and without a band or soft ends
+  face.rig.muscles[5].tailSoftness = 1.0f;
+  face.rig.muscles[8].tailSoftness = 0.6f;
+  face.rig.muscles[2].tailSoftness = 0.5f; // its tail on a vertex: d = 0 there
   const PrimitiveSet set(face.rig);
   PoseEvaluator evaluator(face);
   std::mt19937 rng(5);
@@ -354,6 +358,7 @@ TEST(PoseEvaluator, EveryVectorWidthMatchesTheReference)
     if (ended.kind == MuscleKind::Linear)
     {
       ended.endSoftness = softnesses[(m / 2) % 3];
+      ended.tailSoftness = softnesses[(m / 3) % 3];
     }
   }
   const Face faces[] = {mixedFace(20000), shuffled(mixedFace(20000), 11), unusual};

@@ -224,6 +224,8 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
      "bad.mien: /rig/muscles/2/edge_softness: expected a number"},
     {"end softness below zero", [](Json& j) { j["rig"]["muscles"][1]["end_softness"] = -0.1; },
      "bad.mien: /rig/muscles/1/end_softness: expected a number in [0, 1], got -0.1"},
+    {"tail softness past one", [](Json& j) { j["rig"]["muscles"][3]["tail_softness"] = 2; },
+     "bad.mien: /rig/muscles/3/tail_softness: expected a number in [0, 1], got 2"},
     {"fall-off end before start", [](Json& j) { j["rig"]["muscles"][2]["falloff_end"] = 0.01; },
      "bad.mien: /rig/muscles/2/falloff_end: expected a number > 0 and >= falloff_start, got 0.01"},
     {"duplicate muscle", [](Json& j) { j["rig"]["muscles"][1]["name"] = j["rig"]["muscles"][0]["name"]; },
@@ -428,6 +430,8 @@ TEST(ProjectFile, DefaultFaceRoundTrips)
   const auto& muscles = doc.face.rig.muscles;
   ASSERT_EQ(muscles.front().name, "Left_Zygomatic_Major");
   EXPECT_EQ(muscles.front().edgeSoftness, 0.5f);
+  EXPECT_EQ(muscles.front().tailSoftness, 0.7f);
+  EXPECT_EQ(muscles[2].tailSoftness, 0.0f);
   const Json json = Json::parse(text);
   EXPECT_EQ(json["rig"]["muscles"][0]["edge_softness"], 0.5);
   EXPECT_FALSE(json["rig"]["muscles"][2].contains("edge_softness"));

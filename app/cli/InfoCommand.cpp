@@ -32,14 +32,15 @@ void printPrimitives(const model::PrimitiveSet& set)
   }
 }
 
-// A linear muscle's eases of Waters' kinks (Muscle::edgeSoftness, endSoftness), "-" for none.
+// A linear muscle's eases of Waters' kinks (Muscle::edgeSoftness, endSoftness, tailSoftness), "-" for none.
 std::string easesOf(const model::Muscle& m)
 {
-  char text[48] = "-";
-  if (m.kind == model::MuscleKind::Linear && (m.edgeSoftness != 0.0f || m.endSoftness != 0.0f))
+  char text[64] = "-";
+  if (m.kind == model::MuscleKind::Linear &&
+      (m.edgeSoftness != 0.0f || m.endSoftness != 0.0f || m.tailSoftness != 0.0f))
   {
-    std::snprintf(text, sizeof text, "edge %-4g end %-4g", static_cast<double>(m.edgeSoftness),
-                  static_cast<double>(m.endSoftness));
+    std::snprintf(text, sizeof text, "edge %-4g end %-4g tail %-4g", static_cast<double>(m.edgeSoftness),
+                  static_cast<double>(m.endSoftness), static_cast<double>(m.tailSoftness));
   }
   return text;
 }
@@ -51,13 +52,13 @@ void printMuscles(const model::Rig& rig, const model::PrimitiveSet& set)
 {
   std::cout
     << "\n"
-    << "muscle                           kind       side    mirror                           soft               "
+    << "muscle                           kind       side    mirror                           soft edge, end, tail        "
        "primitive\n";
   for (size_t i = 0; i < rig.muscles.size(); ++i)
   {
     const model::Muscle& m = rig.muscles[i];
     const int primitive = set.layout().ofMuscle(static_cast<int>(i));
-    std::printf("  %-30s %-10s %-7s %-32s %-18s %d %s\n", m.name.c_str(), model::muscleKindName(m.kind),
+    std::printf("  %-30s %-10s %-7s %-32s %-27s %d %s\n", m.name.c_str(), model::muscleKindName(m.kind),
                 model::sideName(m.side), m.mirror.empty() ? "-" : m.mirror.c_str(), easesOf(m).c_str(), primitive,
                 set[primitive].name.c_str());
   }

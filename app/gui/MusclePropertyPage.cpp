@@ -121,18 +121,25 @@ QWidget* MusclePropertyPage::linearPage()
   endEase->setDecimals(2);
   endEase->setToolTip(tr("Below what share of its full pull the radial fall-off eases to its end with no kink "
                          "(0: Waters' cosine, which ends steeply and can part skin that touches there)"));
+  QDoubleSpinBox* tail = number([](model::Muscle& m, double v) { m.tailSoftness = static_cast<float>(v); }, 0.05);
+  tail->setRange(0.0, 1.0);
+  tail->setDecimals(2);
+  tail->setToolTip(tr("Over what share of the muscle's length, from its tail, the pull eases in from nothing "
+                      "(0: Waters' full pull up to the tail, which can crease the skin over the muscle's origin)"));
   QDoubleSpinBox* start = number([](model::Muscle& m, double v) { m.falloffStart = static_cast<float>(v); });
   QDoubleSpinBox* end = number([](model::Muscle& m, double v) { m.falloffEnd = static_cast<float>(v); });
   showers_.push_back([=](const model::Muscle& m) {
     zone->setValue(m.zoneDegrees);
     edge->setValue(m.edgeSoftness);
     endEase->setValue(m.endSoftness);
+    tail->setValue(m.tailSoftness);
     start->setValue(m.falloffStart);
     end->setValue(m.falloffEnd);
   });
   zone->setObjectName("linearZone");
   edge->setObjectName("linearEdgeSoftness");
   endEase->setObjectName("linearEndSoftness");
+  tail->setObjectName("linearTailSoftness");
   start->setObjectName("linearFalloffStart");
   end->setObjectName("linearFalloffEnd");
   form->addRow(tr("Zone"), zone);
@@ -140,6 +147,7 @@ QWidget* MusclePropertyPage::linearPage()
   form->addRow(tr("Fall-off start"), start);
   form->addRow(tr("Fall-off end"), end);
   form->addRow(tr("Soft end"), endEase);
+  form->addRow(tr("Soft tail"), tail);
   return page;
 }
 

@@ -250,3 +250,36 @@ TEST_F(MuscleKindsEditing, ALinearMusclesSoftEndIsEditedMirroredAndUndone)
   EXPECT_EQ(rig().muscles, before.muscles);
   EXPECT_NEAR(end->value(), static_cast<double>(before.muscles[static_cast<size_t>(frown)].endSoftness), 1e-6);
 }
+
+// Its soft tail likewise: the default smile's (0.7) is shown, set, mirrored, one undo step, and it
+// changes the pull near the tail.
+TEST_F(MuscleKindsEditing, ALinearMusclesSoftTailIsEditedMirroredAndUndone)
+{
+  const int smile = rig().findMuscle("Left_Zygomatic_Major");
+  const int partner = rig().findMuscle("Right_Zygomatic_Major");
+  ASSERT_GE(smile, 0);
+  ASSERT_GE(partner, 0);
+  window->muscleEditor()->selectMuscle(smile);
+  const Rig before = rig();
+  const int steps = session().undoStack()->count();
+  QDoubleSpinBox* tail = field<QDoubleSpinBox>("linearTailSoftness");
+  ASSERT_NE(tail, nullptr);
+  EXPECT_NEAR(tail->value(), 0.7, 1e-6);
+  tail->setValue(0.2);
+  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(smile)].tailSoftness, 0.2f);
+  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].tailSoftness, 0.2f) << "symmetric editing";
+  EXPECT_EQ(session().undoStack()->count(), steps + 1);
+  // A third of the way from the tail, on the axis: eased over 0.2 of the length the pull there is
+  // whole; over 0.7 it was q² (3 - 2q) of it, q = 0.48.
+  const auto displacement = [&](const Rig& r) {
+    const Muscle& m = r.muscles[static_cast<size_t>(smile)];
+    Eigen::Vector3f p = m.tail + (m.head - m.tail) / 3.0f;
+    const Eigen::Vector3f start = p;
+    MuscleKernel(m, 1.0f).displace(p.data());
+    return (p - start).norm();
+  };
+  EXPECT_GT(displacement(rig()), 2.0f * displacement(before));
+  session().undoStack()->undo();
+  EXPECT_EQ(rig().muscles, before.muscles);
+  EXPECT_NEAR(tail->value(), 0.7, 1e-6);
+}

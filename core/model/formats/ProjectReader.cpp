@@ -443,7 +443,7 @@ private:
       case MuscleKind::Linear:
         json_.object(m, path,
                      {"name", "side", "mirror", "head", "tail", "falloff_start", "falloff_end", "zone_degrees",
-                      "edge_softness", "end_softness", "scale", "kind"});
+                      "edge_softness", "end_softness", "tail_softness", "scale", "kind"});
         break;
       case MuscleKind::Sphincter:
         json_.object(m, path,
@@ -515,6 +515,10 @@ private:
     if (const Json* softness = json_.optionalMember(m, "end_softness")) // absent: Waters' cosine to the end
     {
       muscle.endSoftness = json_.numberInRange(*softness, childPath(path, "end_softness"), 0.0f, 1.0f);
+    }
+    if (const Json* softness = json_.optionalMember(m, "tail_softness")) // absent: Waters' full pull to the tail
+    {
+      muscle.tailSoftness = json_.numberInRange(*softness, childPath(path, "tail_softness"), 0.0f, 1.0f);
     }
   }
 

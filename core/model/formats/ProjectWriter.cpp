@@ -67,6 +67,10 @@ Json muscleJson(const Muscle& m)
       {
         j["end_softness"] = jsonFloat(m.endSoftness);
       }
+      if (m.tailSoftness != 0.0f)
+      {
+        j["tail_softness"] = jsonFloat(m.tailSoftness);
+      }
       break;
     case MuscleKind::Sphincter:
       j["centre"] = vec3(m.sphincter.centre);

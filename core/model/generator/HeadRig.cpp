@@ -190,17 +190,19 @@ struct MuscleSpot
   float scale = 1.0f;
   float reachBelowHead = 0; // mm past the head the fall-off ends; 0: a quarter of the length
   float edgeSoftness = 0;   // Muscle::edgeSoftness
+  float tailSoftness = 0;   // Muscle::tailSoftness
 };
 
 // Waters' nine muscles of one side, placed on this head's landmarks (mm at size 1, x towards
 // the face's own side). Heads sit in the skin, tails `tailDepth` under it.
 constexpr std::array<MuscleSpot, 9> muscleSpots{{
-  // The smile draws a crease across the cheek below the cheekbone, towards the ear, where the
-  // cone's near edge meets the skin close to the tail and the pulled cheek folds against skin
-  // that does not move. The pull eases in over the outer half of the zone, which makes the crease
-  // a little fainter; a softer edge (0.7 and up) folds that skin in the open smile instead (the
-  // ease's slope peaks at 4/3 of Waters' inside the band; docs/default-face.md).
-  {"Zygomatic_Major", 24, -70, 55, -22, 10, 45, 0.03f, 1.0f, 0.0f, 0.5f},
+  // The smile drew a crease across the cheek below the cheekbone, towards the ear: near the tail
+  // Waters' pull squeezes the wedge of skin inside the cone towards it by the muscle's whole
+  // contraction (40% at full smile), beside skin the cone leaves alone. The pull eases in from
+  // the tail over 0.7 of the length (the insertion's pull is whole), and over the outer half of
+  // the zone; a softer edge (0.7 and up) folds that skin in the open smile (the ease's slope
+  // peaks at 4/3 of Waters' inside the band; docs/default-face.md).
+  {"Zygomatic_Major", 24, -70, 55, -22, 10, 45, 0.03f, 1.0f, 0.0f, 0.5f, 0.7f},
   {"Angular_Depressor", 24, -72, 34, -104, 22, 55, 0.08f},
   // The frontalis rises from the scalp (the galea), above the hairline: a tail on the forehead
   // gathered the skin around it into ridges. Its fall-off ends as far below the brow as when the
@@ -328,6 +330,7 @@ void placeMuscles(const HeadBuilder& h, const HeadParameters& p, Face& face)
       m.zoneDegrees = spot.zone;
       m.edgeSoftness = spot.edgeSoftness;
       m.endSoftness = endSoftness;
+      m.tailSoftness = spot.tailSoftness;
       m.scale = spot.scale;
       face.rig.muscles.push_back(std::move(m));
     }

@@ -43,23 +43,23 @@ void flagLanes(int mask, int i, unsigned char* moved)
   std::memcpy(moved + i, &flags, sizeof flags);
 }
 
-// The radial fall-off of the lanes in `mask` at distances `dist`, 1 in the others (and
-// everywhere when there is no band): cosine() lane by lane, as displace() computes it.
+// The radial fall-off of the lanes in `mask` at distances `dist`, 1 in the others (and before
+// the band, or where there is none), eased at its end and from the tail: as displace() computes it.
 void radialLanes(const MuscleKernel& k, int mask, const float* dist, float* radial, int lanes)
 {
   for (int j = 0; j < lanes; ++j)
   {
     radial[j] = 1.0f;
   }
-  if (k.end <= k.start)
-  {
-    return;
-  }
   for (int j = 0; j < lanes; ++j)
   {
-    if ((mask >> j & 1) != 0 && !(dist[j] < k.start))
+    if ((mask >> j & 1) != 0)
     {
-      radial[j] = k.radialEnd(cosine(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start)));
+      if (!(k.end <= k.start) && !(dist[j] < k.start))
+      {
+        radial[j] = cosine(std::numbers::pi_v<float> / 2.0f * (dist[j] - k.start) / (k.end - k.start));
+      }
+      radial[j] = k.fromTail(k.radialEnd(radial[j]), dist[j]);
     }
   }
 }
@@ -92,6 +92,9 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
   const __m256 endEase = _mm256_set1_ps(k.endEase);
   const __m256 endEaseTwice = _mm256_set1_ps(k.endEaseTwice);
   const __m256 endEaseScale = _mm256_set1_ps(k.endEaseScale);
+  const bool softTail = k.tailReach > 0.0f;
+  const __m256 tailReach = _mm256_set1_ps(k.tailReach);
+  const __m256 two = _mm256_set1_ps(2.0f), three = _mm256_set1_ps(3.0f);
   // The box of the moved lanes' new coordinates (min(new, bound): a NaN leaves the bound, as
   // Eigen's extend does).
   const __m256 inf = _mm256_set1_ps(std::numeric_limits<float>::infinity());
@@ -146,6 +149,12 @@ MIEN_TARGET_AVX2 int displaceLanes8(const MuscleKernel& k, BlockCoordinates& c, 
           _mm256_mul_ps(_mm256_mul_ps(radial, radial), _mm256_sub_ps(endEaseTwice, radial)), endEaseScale);
         radial = _mm256_blendv_ps(radial, eased, _mm256_cmp_ps(radial, endEase, _CMP_LT_OQ));
       }
+    }
+    if (softTail) // MuscleKernel::fromTail
+    {
+      const __m256 q = _mm256_div_ps(d, tailReach);
+      const __m256 ease = _mm256_mul_ps(_mm256_mul_ps(q, q), _mm256_sub_ps(three, _mm256_mul_ps(two, q)));
+      radial = _mm256_blendv_ps(radial, _mm256_mul_ps(radial, ease), _mm256_cmp_ps(d, tailReach, _CMP_LT_OQ));
     }
     const __m256 f = _mm256_mul_ps(angular, radial);
     // The lanes out of reach keep their coordinates, bit for bit.

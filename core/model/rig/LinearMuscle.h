@@ -49,6 +49,9 @@ struct MuscleKernel
   float endEase;
   float endEaseTwice;
   float endEaseScale; // 1 / endEase²
+  // The soft tail (Muscle::tailSoftness): closer to the tail than `tailReach` the radial term is
+  // multiplied by q² (3 - 2q), q = d / tailReach. Off (tailReach 0), Waters' bit for bit.
+  float tailReach;
 
   MuscleKernel(const Muscle& m, float contraction)
     : tail(m.tail)
@@ -66,6 +69,7 @@ struct MuscleKernel
     , endEase(std::clamp(m.endSoftness, 0.0f, 1.0f))
     , endEaseTwice(2.0f * endEase)
     , endEaseScale(endEase > 0.0f ? 1.0f / (endEase * endEase) : 0.0f)
+    , tailReach(std::clamp(m.tailSoftness, 0.0f, 1.0f) * axisLength)
   {
     soft = edge > 0.0f && std::isfinite(edgeScale);
     endSoft = endEase > 0.0f && std::isfinite(endEaseScale);
@@ -93,6 +97,17 @@ struct MuscleKernel
     return r;
   }
 
+  // The radial term eased in from the tail over the soft tail (the lanes repeat these operations).
+  float fromTail(float radial, float d) const
+  {
+    if (d < tailReach)
+    {
+      const float q = d / tailReach;
+      return radial * (q * q * (3.0f - 2.0f * q));
+    }
+    return radial;
+  }
+
   // Moves the vertex at p = {x, y, z} as Waters' model says, or returns false when p is out of
   // reach. The one formula both the reference loop and the fast evaluator call, so they agree
   // exactly (the fall-off's cosine is model/base/Trig.h's, which the evaluator's lanes repeat).
@@ -117,8 +132,10 @@ struct MuscleKernel
       return false;
     }
     const float angular = k * angularTerm(cosAlpha);
-    const float radial = radialEnd(
-      (d < start || end <= start) ? 1.0f : cosine(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start)));
+    const float radial = fromTail(radialEnd((d < start || end <= start)
+                                              ? 1.0f
+                                              : cosine(std::numbers::pi_v<float> / 2.0f * (d - start) / (end - start))),
+                                  d);
     const float f = angular * radial;
     p[0] += f * bx;
     p[1] += f * by;

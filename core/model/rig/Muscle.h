@@ -96,6 +96,12 @@ struct Muscle
   // the radial term r falls below this value it eases to 0 (the soft edge's cubic, in r). In
   // [0, 1]; 0 is Waters' own.
   float endSoftness = 0.0f;
+  // The linear kind's: the fraction of the muscle's length, from its tail, over which the pull
+  // eases in from nothing (smoothstep of d / (this × length)). Waters' pull is full up to the tail:
+  // the skin over a muscle's bony origin is drawn into it, a wedge squeezed by the muscle's whole
+  // contraction beside skin the cone leaves alone, and the zygomatic major drew a crease across the
+  // cheek towards the ear. In [0, 1]; 0 is Waters' own.
+  float tailSoftness = 0.0f;
 
   bool operator==(const Muscle&) const = default;
 };
