@@ -9,6 +9,7 @@
 #include "model/generator/HeadGenerator.h"
 #include "model/generator/KnownTopologies.h"
 #include "model/mesh/MeshChecks.h"
+#include "model/mesh/MeshGraph.h"
 #include "model/mesh/SurfaceLocator.h"
 #include "model/transfer/RigTransfer.h"
 
@@ -16,9 +17,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <array>
 #include <filesystem>
-#include <map>
 #include <random>
 
 namespace mien::model
@@ -161,14 +160,8 @@ TEST(Conform, ICTFaceKitsHeadAsTheScanIsFittedWithoutTheSkinCrossingItself)
   EXPECT_LE(crossings(out), crossings(loose));
   // The lips meet as on the head: its coincident vertices (the lips' edges) end together. Snapped
   // alone, the lower lip's edge found ICT's lower lip a millimetre below, and the teeth showed.
-  std::map<std::array<float, 3>, std::vector<int>> places;
-  const Eigen::Matrix3Xf& rest = head.mesh.restPositions();
-  for (Eigen::Index v = 0; v < rest.cols(); ++v)
-  {
-    places[{rest(0, v), rest(1, v), rest(2, v)}].push_back(static_cast<int>(v));
-  }
   int pairs = 0;
-  for (const auto& [place, vertices] : places)
+  for (const std::vector<int>& vertices : coincidentVertices(head.mesh.restPositions()))
   {
     for (size_t i = 1; i < vertices.size(); ++i, ++pairs)
     {

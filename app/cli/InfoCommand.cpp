@@ -46,7 +46,7 @@ std::string easesOf(const model::Muscle& m)
 }
 
 // Each muscle in the rig's order (the order they act in) with its kind, side, partner, the eases
-// of a linear one's edge and end, and the primitive that contracts it (its index in the primitive
+// of a linear one's edge, end and tail, and the primitive that contracts it (its index in the primitive
 // values, and its name).
 void printMuscles(const model::Rig& rig, const model::PrimitiveSet& set)
 {

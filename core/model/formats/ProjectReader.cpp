@@ -508,17 +508,12 @@ private:
     {
       json_.expected(childPath(path, "zone_degrees"), "an angle in (0, 90) degrees", zone);
     }
-    if (const Json* softness = json_.optionalMember(m, "edge_softness")) // absent: Waters' hard edge
+    for (const MuscleEase& ease : linearMuscleEases) // absent: Waters' own kink
     {
-      muscle.edgeSoftness = json_.numberInRange(*softness, childPath(path, "edge_softness"), 0.0f, 1.0f);
-    }
-    if (const Json* softness = json_.optionalMember(m, "end_softness")) // absent: Waters' cosine to the end
-    {
-      muscle.endSoftness = json_.numberInRange(*softness, childPath(path, "end_softness"), 0.0f, 1.0f);
-    }
-    if (const Json* softness = json_.optionalMember(m, "tail_softness")) // absent: Waters' full pull to the tail
-    {
-      muscle.tailSoftness = json_.numberInRange(*softness, childPath(path, "tail_softness"), 0.0f, 1.0f);
+      if (const Json* softness = json_.optionalMember(m, ease.field))
+      {
+        muscle.*ease.value = json_.numberInRange(*softness, childPath(path, ease.field), 0.0f, 1.0f);
+      }
     }
   }
 

@@ -59,17 +59,12 @@ Json muscleJson(const Muscle& m)
       j["falloff_start"] = jsonFloat(m.falloffStart);
       j["falloff_end"] = jsonFloat(m.falloffEnd);
       j["zone_degrees"] = jsonFloat(m.zoneDegrees);
-      if (m.edgeSoftness != 0.0f) // left out at Waters' hard edge: such projects are written as before
+      for (const MuscleEase& ease : linearMuscleEases)
       {
-        j["edge_softness"] = jsonFloat(m.edgeSoftness);
-      }
-      if (m.endSoftness != 0.0f) // likewise at Waters' end
-      {
-        j["end_softness"] = jsonFloat(m.endSoftness);
-      }
-      if (m.tailSoftness != 0.0f)
-      {
-        j["tail_softness"] = jsonFloat(m.tailSoftness);
+        if (m.*ease.value != 0.0f) // left out at Waters' own kink: such projects are written as before
+        {
+          j[ease.field] = jsonFloat(m.*ease.value);
+        }
       }
       break;
     case MuscleKind::Sphincter:

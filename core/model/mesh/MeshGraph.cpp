@@ -1,7 +1,9 @@
 #include "model/mesh/MeshGraph.h"
 
 #include <algorithm>
+#include <array>
 #include <limits>
+#include <map>
 #include <numeric>
 #include <queue>
 #include <unordered_map>
@@ -108,6 +110,24 @@ std::vector<float> edgeDistances(const TriangleMesh& mesh, const std::vector<std
     }
   }
   return distance;
+}
+
+std::vector<std::vector<int>> coincidentVertices(const Eigen::Matrix3Xf& positions)
+{
+  std::map<std::array<float, 3>, std::vector<int>> at;
+  for (Eigen::Index v = 0; v < positions.cols(); ++v)
+  {
+    at[{positions(0, v), positions(1, v), positions(2, v)}].push_back(static_cast<int>(v));
+  }
+  std::vector<std::vector<int>> groups;
+  for (auto& [place, vertices] : at)
+  {
+    if (vertices.size() > 1)
+    {
+      groups.push_back(std::move(vertices));
+    }
+  }
+  return groups;
 }
 
 } // namespace mien::model

@@ -17,6 +17,10 @@ std::vector<std::vector<int>> vertexNeighbours(const TriangleMesh& mesh);
 // its vertices in ascending order; the pieces ordered by their lists.
 std::vector<std::vector<int>> connectedPieces(const TriangleMesh& mesh, const std::vector<int>& triangles);
 
+// Groups of two or more vertices at exactly one place (the default head's lips meet along such
+// pairs: a seam the triangles do not join), each ascending, the groups in order of place.
+std::vector<std::vector<int>> coincidentVertices(const Eigen::Matrix3Xf& positions);
+
 // The length of the shortest path along the edges from the nearest of `sources` to each vertex,
 // through the vertices `allowed` marks (every vertex when it is empty); +infinity where no such
 // path is shorter than `limit`. `neighbours` is vertexNeighbours(mesh).

@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 
+#include <array>
 #include <optional>
 #include <string>
 
@@ -105,6 +106,17 @@ struct Muscle
 
   bool operator==(const Muscle&) const = default;
 };
+
+// The linear kind's eases of Waters' kinks, by the names the project file gives them: each in
+// [0, 1], 0 (and absent from a file) Waters' own. The reader and the writer go through these.
+struct MuscleEase
+{
+  const char* field;
+  float Muscle::*value;
+};
+inline constexpr std::array<MuscleEase, 3> linearMuscleEases{{{"edge_softness", &Muscle::edgeSoftness},
+                                                              {"end_softness", &Muscle::endSoftness},
+                                                              {"tail_softness", &Muscle::tailSoftness}}};
 
 // What is wrong with a muscle's shape: the field (as the project file names it, so a reader can
 // point at it) and what it should have been.

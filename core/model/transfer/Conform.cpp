@@ -10,9 +10,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
-#include <array>
 #include <cmath>
-#include <map>
 #include <set>
 #include <stdexcept>
 
@@ -57,25 +55,6 @@ float awayFromTheEyes(const Face& head, float eyeRadius, const Eigen::Vector3f& 
   }
   const float d = std::min((p - head.rig.leftEyeCentre).norm(), (p - head.rig.rightEyeCentre).norm()) / eyeRadius;
   return smoothstep(1.4f, 2.0f, d);
-}
-
-// Groups of two or more vertices at exactly one place.
-std::vector<std::vector<int>> coincidentVertices(const Eigen::Matrix3Xf& x)
-{
-  std::map<std::array<float, 3>, std::vector<int>> at;
-  for (Eigen::Index v = 0; v < x.cols(); ++v)
-  {
-    at[{x(0, v), x(1, v), x(2, v)}].push_back(static_cast<int>(v));
-  }
-  std::vector<std::vector<int>> groups;
-  for (auto& [place, vertices] : at)
-  {
-    if (vertices.size() > 1)
-    {
-      groups.push_back(std::move(vertices));
-    }
-  }
-  return groups;
 }
 
 // The last step: each face-region vertex close to the scan (within `reach`) and facing its way
