@@ -3,6 +3,7 @@
 
 #include "model/pose/PoseEvaluator.h"
 #include "model/generator/DefaultFace.h"
+#include "model/pose/CostSplit.h"
 #include "model/pose/Simd.h"
 #include "support/SyntheticFace.h"
 
@@ -10,6 +11,7 @@
 
 #include <Eigen/Geometry>
 #include <tbb/global_control.h>
+#include <tbb/task_arena.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -330,6 +332,65 @@ TEST(PoseEvaluator, AMixedRigMatchesTheReferenceAtEveryThreadCount)
         }
         expectSameAsReference(face, evaluator, values);
       }
+    }
+  }
+}
+
+// The runs the threads take (CostSplit.h): about equal cost each, every item in exactly one.
+TEST(CostSplit, RunsOfAboutEqualCostCoverEveryItemOnce)
+{
+  std::vector<int> bounds;
+  detail::splitByCost(std::vector<float>(10, 1.0f), 2, bounds);
+  EXPECT_EQ(bounds, (std::vector<int>{0, 5, 10}));
+  detail::splitByCost({9, 1, 1, 1, 1, 1, 1, 1, 1, 1}, 2, bounds); // the heavy first item alone
+  EXPECT_EQ(bounds, (std::vector<int>{0, 1, 10}));
+  detail::splitByCost({1, 1, 1, 1, 1, 1, 1, 1, 1, 9}, 2, bounds);
+  EXPECT_EQ(bounds, (std::vector<int>{0, 9, 10}));
+  detail::splitByCost({0, 0, 0}, 2, bounds); // nothing cost anything: still every item once
+  EXPECT_EQ(bounds.front(), 0);
+  EXPECT_EQ(bounds.back(), 3);
+  EXPECT_TRUE(std::is_sorted(bounds.begin(), bounds.end()));
+  detail::splitByCost({1, 1}, 4, bounds); // more runs than items: some are empty
+  EXPECT_EQ(bounds.size(), 5u);
+  EXPECT_EQ(bounds.front(), 0);
+  EXPECT_EQ(bounds.back(), 2);
+  EXPECT_TRUE(std::is_sorted(bounds.begin(), bounds.end()));
+
+  for (const int slots : {1, 2, 3, 4})
+  {
+    tbb::task_arena arena(slots);
+    std::vector<int> seen(37, 0);
+    std::vector<float> costs(37);
+    std::iota(costs.begin(), costs.end(), 0.0f);
+    arena.execute([&] {
+      detail::forEachRunByCost(costs, bounds, [&](const tbb::blocked_range<int>& r) {
+        for (int i = r.begin(); i != r.end(); ++i)
+        {
+          ++seen[static_cast<size_t>(i)];
+        }
+      });
+    });
+    EXPECT_EQ(std::count(seen.begin(), seen.end(), 1), 37) << slots << " slots";
+  }
+}
+
+// Evaluated in arenas of 1 to 4 threads (each thread one run, the runs from the last pose's
+// costs), pose after pose, the fast path still gives the plain loop's bits.
+TEST(PoseEvaluator, RunsSplitByTheLastPosesCostMatchTheReferenceInArenasOfAnySize)
+{
+  const Face face = mixedFace(20000);
+  const PrimitiveSet set(face.rig);
+  for (const int slots : {1, 3, 4})
+  {
+    SCOPED_TRACE(::testing::Message() << slots << " slots");
+    tbb::task_arena arena(slots);
+    PoseEvaluator evaluator(face);
+    std::mt19937 rng(7 + static_cast<unsigned>(slots));
+    for (int i = 0; i < 6; ++i)
+    {
+      SCOPED_TRACE(i);
+      const PrimitiveValues values = i % 2 == 0 ? randomPose(set, rng) : set.defaults();
+      arena.execute([&] { expectSameAsReference(face, evaluator, values); });
     }
   }
 }

@@ -2,11 +2,11 @@
 // jaw and lids where the blocks are runs of the arrays and the tags list their vertices in order;
 // or else the muscles alone, the tags following in passes of their own (RigidTransforms.cpp).
 #include "model/pose/BlockPass.h"
+#include "model/pose/CostSplit.h"
 #include "model/pose/MuscleLanes.h"
 #include "model/pose/PoseEvaluator.h"
 
 #include <tbb/blocked_range.h>
-#include <tbb/parallel_for.h>
 
 #include <algorithm>
 #include <array>
@@ -37,38 +37,35 @@ bool PoseEvaluator::inBlockOrder(const std::vector<int>& vertices) const
 
 void PoseEvaluator::evaluateBlocks(const std::vector<AnyMuscleKernel>& kernels, const HingeTurns& turns)
 {
-  tbb::parallel_for(
-    tbb::blocked_range<int>(0, blockCount_, 4),
-    [&](const tbb::blocked_range<int>& range) {
-      // Each tag's entries of block b: from where the previous block's ended (the first block of
-      // the range searches for it) to the first vertex past the block (at most a block further).
-      std::array<TagEntries, 3> entries{};
+  detail::forEachRunByCost(blockCost_, blockBounds_, [&](const tbb::blocked_range<int>& range) {
+    // Each tag's entries of block b: from where the previous block's ended (the first block of
+    // the range searches for it) to the first vertex past the block (at most a block further).
+    std::array<TagEntries, 3> entries{};
+    for (size_t t = 0; t < turns.size(); ++t)
+    {
+      if (turns[t] != nullptr)
+      {
+        const std::vector<int>& v = turns[t]->tag->vertices;
+        entries[t].end =
+          static_cast<size_t>(std::lower_bound(v.begin(), v.end(), blockBegin(range.begin())) - v.begin());
+      }
+    }
+    for (int b = range.begin(); b != range.end(); ++b)
+    {
       for (size_t t = 0; t < turns.size(); ++t)
       {
         if (turns[t] != nullptr)
         {
           const std::vector<int>& v = turns[t]->tag->vertices;
-          entries[t].end =
-            static_cast<size_t>(std::lower_bound(v.begin(), v.end(), blockBegin(range.begin())) - v.begin());
+          const auto from = v.begin() + static_cast<std::ptrdiff_t>(entries[t].end);
+          const auto to = v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), entries[t].end + blockSize));
+          entries[t].begin = entries[t].end;
+          entries[t].end = static_cast<size_t>(std::lower_bound(from, to, blockEnd(b)) - v.begin());
         }
       }
-      for (int b = range.begin(); b != range.end(); ++b)
-      {
-        for (size_t t = 0; t < turns.size(); ++t)
-        {
-          if (turns[t] != nullptr)
-          {
-            const std::vector<int>& v = turns[t]->tag->vertices;
-            const auto from = v.begin() + static_cast<std::ptrdiff_t>(entries[t].end);
-            const auto to = v.begin() + static_cast<std::ptrdiff_t>(std::min(v.size(), entries[t].end + blockSize));
-            entries[t].begin = entries[t].end;
-            entries[t].end = static_cast<size_t>(std::lower_bound(from, to, blockEnd(b)) - v.begin());
-          }
-        }
-        evaluateBlock(b, kernels, turns, entries);
-      }
-    },
-    tbb::simple_partitioner()); // small tasks (see evaluate())
+      evaluateBlock(b, kernels, turns, entries);
+    }
+  });
 }
 
 // Block b in one pass: when a muscle may reach it or a tag lists its vertices, its rest positions
@@ -95,6 +92,7 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
   std::array<unsigned char, blockSize> moved{};
   Eigen::AlignedBox3f box = restBoxes_[static_cast<size_t>(b)];
   bool musclesMoved = false;
+  float cost = 1.0f; // in vertices through a step: what the run split weighs next time (CostSplit.h)
   for (const AnyMuscleKernel& anyKernel : kernels)
   {
     std::visit(
@@ -102,6 +100,7 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
         if (kernel.mayReach(box))
         {
           load();
+          cost += static_cast<float>(2 * count); // a muscle's lanes: about twice a plain pass
           musclesMoved |= detail::displaceLanes(kernel, c, count, moved.data(), box);
         }
       },
@@ -132,6 +131,7 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
     if (turns[t] != nullptr && entries[t].begin != entries[t].end)
     {
       load();
+      cost += static_cast<float>(entries[t].end - entries[t].begin);
       detail::turnBlockEntries(*turns[t], entries[t].begin, entries[t].end, first, c, moved.data());
     }
   }
@@ -148,7 +148,8 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
   }
   if (anyMoved || movedBefore)
   {
-    if (loaded) // c holds the rest positions where nothing moved
+    cost += static_cast<float>(loaded ? 2 * count : count); // loaded and stored, or copied
+    if (loaded)                                             // c holds the rest positions where nothing moved
     {
       detail::storeBlock(c, count, posed_.col(first).data());
     }
@@ -157,6 +158,7 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
       posed_.middleCols(first, count) = rest.middleCols(first, count);
     }
   }
+  blockCost_[static_cast<size_t>(b)] = cost;
 }
 
 // Puts the vertices that the previous evaluation moved in block b's patches back to rest.

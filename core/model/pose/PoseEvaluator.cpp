@@ -5,6 +5,7 @@
 #include "model/pose/PoseEvaluator.h"
 
 #include "model/pose/BlockOrder.h"
+#include "model/pose/CostSplit.h"
 #include "model/pose/HingeTurn.h"
 #include "model/pose/MuscleLanes.h"
 #include "model/pose/NormalBatch.h"
@@ -66,6 +67,8 @@ PoseEvaluator::PoseEvaluator(const Face& face)
     patchOf_[static_cast<size_t>(v)] = i / patchSize;
     restBoxes_[static_cast<size_t>(i / blockSize)].extend(mesh.restPositions().col(v));
   }
+  blockCost_.assign(static_cast<size_t>(blockCount_), 1.0f); // the first evaluation: runs of equal length
+  patchCost_.assign(static_cast<size_t>(patchCount_), 1.0f);
   updateMuscleShares();
   buildNormalDependencies();
   buildPatchTriangles();
@@ -271,99 +274,101 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
 {
   const TriangleMesh& mesh = face_.mesh;
   const Eigen::Vector3f& pivot = face_.rig.neckPivot;
-  tbb::parallel_for(
-    tbb::blocked_range<int>(0, patchCount_, 16),
-    [&](const tbb::blocked_range<int>& range) {
-      NormalBatch batch;
-      thread_local std::vector<float, Eigen::aligned_allocator<float>> crosses; // no allocation per task
-      if (crosses.size() < 4 * static_cast<size_t>(maxPatchTriangles_))
-      {
-        crosses.resize(4 * static_cast<size_t>(maxPatchTriangles_));
-      }
-      alignas(32) float from[3 * patchSize];
-      alignas(32) float to[3 * patchSize];
-      for (int b = range.begin(); b != range.end(); ++b)
-      {
-        const int first = patchBegin(b);
-        const int count = patchEnd(b) - first;
-        const int* vertices = order_.data() + first;
-        // Turns (or copies) `count` columns of src into dst, through buffers when the patch is not a run.
-        const auto write = [&](const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const Eigen::Vector3f& centre) {
-          if (identityOrder_)
-          {
-            if (head)
-            {
-              rotateColumnsWide(*head, centre, src.col(first).data(), dst.col(first).data(), count);
-            }
-            else
-            {
-              dst.middleCols(first, count) = src.middleCols(first, count);
-            }
-            return;
-          }
-          for (int i = 0; i < count; ++i)
-          {
-            std::copy_n(src.col(vertices[i]).data(), 3, from + 3 * i);
-          }
+  detail::forEachRunByCost(patchCost_, patchBounds_, [&](const tbb::blocked_range<int>& range) {
+    NormalBatch batch;
+    thread_local std::vector<float, Eigen::aligned_allocator<float>> crosses; // no allocation per task
+    if (crosses.size() < 4 * static_cast<size_t>(maxPatchTriangles_))
+    {
+      crosses.resize(4 * static_cast<size_t>(maxPatchTriangles_));
+    }
+    alignas(32) float from[3 * patchSize];
+    alignas(32) float to[3 * patchSize];
+    for (int b = range.begin(); b != range.end(); ++b)
+    {
+      const int first = patchBegin(b);
+      const int count = patchEnd(b) - first;
+      const int* vertices = order_.data() + first;
+      // Turns (or copies) `count` columns of src into dst, through buffers when the patch is not a run.
+      const auto write = [&](const Eigen::Matrix3Xf& src, Eigen::Matrix3Xf& dst, const Eigen::Vector3f& centre) {
+        if (identityOrder_)
+        {
           if (head)
           {
-            rotateColumnsWide(*head, centre, from, to, count);
+            rotateColumnsWide(*head, centre, src.col(first).data(), dst.col(first).data(), count);
           }
           else
           {
-            std::copy_n(from, 3 * count, to);
+            dst.middleCols(first, count) = src.middleCols(first, count);
           }
-          for (int i = 0; i < count; ++i)
-          {
-            std::copy_n(to + 3 * i, 3, dst.col(vertices[i]).data());
-          }
-        };
-        write(posed_, out.positions, pivot);
-        if (!nearMoved(b))
+          return;
+        }
+        for (int i = 0; i < count; ++i)
         {
-          write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
+          std::copy_n(src.col(vertices[i]).data(), 3, from + 3 * i);
+        }
+        if (head)
+        {
+          rotateColumnsWide(*head, centre, from, to, count);
+        }
+        else
+        {
+          std::copy_n(from, 3 * count, to);
+        }
+        for (int i = 0; i < count; ++i)
+        {
+          std::copy_n(to + 3 * i, 3, dst.col(vertices[i]).data());
+        }
+      };
+      write(posed_, out.positions, pivot);
+      if (!nearMoved(b))
+      {
+        write(mesh.restNormals(), out.normals, Eigen::Vector3f::Zero());
+        patchCost_[static_cast<size_t>(b)] = static_cast<float>(count);
+        continue;
+      }
+      const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
+      // The cross products, the sums and the normalising: about three steps a vertex and one a
+      // triangle, measured (the positions' turn is one more a vertex).
+      patchCost_[static_cast<size_t>(b)] =
+        static_cast<float>(4 * count + patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle);
+      triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
+                      patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle, crosses.data());
+      sumCrosses(crosses.data(), vertexSlots_.data() + vertexSlotOffsets_[static_cast<size_t>(b)],
+                 slotCounts_.data() + first, vertices, count, batch);
+      batch.normalise(head);
+      if (identityOrder_)
+      {
+        batch.storeRun(out.normals.col(first).data()); // the lanes of no length are put right below
+        if (batch.allHaveLength())                     // the usual case: nothing to put right, no loop over the lanes
+        {
           continue;
         }
-        const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
-        triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
-                        patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle, crosses.data());
-        sumCrosses(crosses.data(), vertexSlots_.data() + vertexSlotOffsets_[static_cast<size_t>(b)],
-                   slotCounts_.data() + first, vertices, count, batch);
-        batch.normalise(head);
-        if (identityOrder_)
+      }
+      for (int i = 0; i < batch.count; ++i)
+      {
+        const int v = batch.vertex[static_cast<size_t>(i)];
+        float* normal = out.normals.col(v).data();
+        if (batch.length[static_cast<size_t>(i)] > 0.0f)
         {
-          batch.storeRun(out.normals.col(first).data()); // the lanes of no length are put right below
-          if (batch.allHaveLength())                     // the usual case: nothing to put right, no loop over the lanes
+          if (identityOrder_)
           {
             continue;
           }
+          normal[0] = batch.x[static_cast<size_t>(i)];
+          normal[1] = batch.y[static_cast<size_t>(i)];
+          normal[2] = batch.z[static_cast<size_t>(i)];
         }
-        for (int i = 0; i < batch.count; ++i)
+        else if (head) // no area round it: the rest normal, turned (normalFromSum's fallback)
         {
-          const int v = batch.vertex[static_cast<size_t>(i)];
-          float* normal = out.normals.col(v).data();
-          if (batch.length[static_cast<size_t>(i)] > 0.0f)
-          {
-            if (identityOrder_)
-            {
-              continue;
-            }
-            normal[0] = batch.x[static_cast<size_t>(i)];
-            normal[1] = batch.y[static_cast<size_t>(i)];
-            normal[2] = batch.z[static_cast<size_t>(i)];
-          }
-          else if (head) // no area round it: the rest normal, turned (normalFromSum's fallback)
-          {
-            rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), normal, 1);
-          }
-          else
-          {
-            std::copy_n(mesh.restNormals().col(v).data(), 3, normal);
-          }
+          rotateColumns(*head, Eigen::Vector3f::Zero(), mesh.restNormals().col(v).data(), normal, 1);
+        }
+        else
+        {
+          std::copy_n(mesh.restNormals().col(v).data(), 3, normal);
         }
       }
-    },
-    tbb::simple_partitioner());
+    }
+  });
 }
 
 void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& values, PosedFace& out)

@@ -4,7 +4,8 @@
 //
 // Waters' muscles act in sequence, each on the positions the previous one left, but every step
 // reads and writes one vertex only. So the fast path runs all muscles over one block of nearby
-// vertices before the next block (blocks in parallel), and skips a muscle for a block whose
+// vertices before the next block (blocks in parallel, in a few runs a thread cut by the last
+// evaluation's costs: CostSplit.h), and skips a muscle for a block whose
 // bounding box lies beyond the muscle's reach. Blocks are runs of 256 vertices in Morton
 // (Z-curve) order of the rest shape, so they are compact whatever order the file's vertices
 // come in; the vertex order itself is never changed. Normals are recomputed only in
@@ -121,6 +122,12 @@ private:
   // What moved in this evaluation, per patch: to skip whole patches, and to know what to put
   // back next time.
   std::vector<unsigned char> patchMoved_;
+  // What each block and patch cost in the last evaluation (in vertices through a step), and the
+  // runs the threads took by them (CostSplit.h): each thread keeps to one part of the mesh.
+  std::vector<float> blockCost_;
+  std::vector<float> patchCost_;
+  std::vector<int> blockBounds_;
+  std::vector<int> patchBounds_;
   // The triangles round each patch's vertices: patch p's are the slots
   // [patchTriangleOffsets_[p], patchTriangleOffsets_[p + 1]), their corners patchCorners_[3 slot ..].
   // vertexSlots_ holds, for the vertices in block order, the slots of their triangles (the mesh's
