@@ -12,6 +12,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <numbers>
 #include <set>
 #include <tuple>
 
@@ -509,6 +510,58 @@ TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
 // millimetres and leaves the hairline where it was, and the forehead's skin, which the frontalis
 // draws up under the hair's edge, stays under it (the intersection test below checks that for
 // every expression).
+// hair_length 1: a bob. At the sides and the back the hair hangs to about the jaw's height, over
+// the ears; in front it keeps to the hairline (the face is clear); its underside makes it a closed
+// shell (the inside shows between the face and the hair), with no edge out of place.
+TEST(HeadGenerator, ALongerCutHangsToTheJawOverTheEarsAndLeavesTheFaceClear)
+{
+  HeadParameters p;
+  p.hairLength = 1.0f;
+  const Face face = generateHead(p);
+  const Face shortCut = generateHead({});
+  const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
+  float lowestAtTheSides = 1e9f, lowestInFront = 1e9f, lowestShort = 1e9f;
+  for (int v : partVertices(face, "hair"))
+  {
+    const Eigen::Vector3f q = rest.col(v);
+    const float degrees = std::atan2(std::fabs(q.x()), q.z()) * 180.0f / std::numbers::pi_v<float>;
+    if (degrees > 80.0f && degrees < 140.0f)
+    {
+      lowestAtTheSides = std::min(lowestAtTheSides, q.y());
+    }
+    if (degrees < 30.0f)
+    {
+      lowestInFront = std::min(lowestInFront, q.y());
+    }
+  }
+  for (int v : partVertices(shortCut, "hair"))
+  {
+    const Eigen::Vector3f q = shortCut.mesh.restPositions().col(v);
+    const float degrees = std::atan2(std::fabs(q.x()), q.z()) * 180.0f / std::numbers::pi_v<float>;
+    if (degrees > 80.0f && degrees < 140.0f)
+    {
+      lowestShort = std::min(lowestShort, q.y());
+    }
+  }
+  float earsLowest = 1e9f;
+  for (int v : partVertices(face, "ears"))
+  {
+    earsLowest = std::min(earsLowest, rest(1, v));
+  }
+  const float mouth = rest(1, face.landmarks.find("left_mouth_corner")->vertex);
+  EXPECT_LT(lowestAtTheSides, mouth - 10.0f) << "the sides hang past the mouth's height";
+  EXPECT_LT(lowestAtTheSides, earsLowest - 20.0f) << "and past the ears";
+  EXPECT_GT(lowestInFront, rest(1, face.landmarks.find("left_eye_outer")->vertex) + 20.0f)
+    << "the forehead's hairline stays where it was";
+  EXPECT_LT(lowestAtTheSides, lowestShort - 30.0f);
+
+  const Edges hair = edgeReport(partMesh(face, "hair"));
+  EXPECT_EQ(hair.nonManifoldEdges, 0);
+  EXPECT_EQ(hair.inconsistentEdges, 0);
+  EXPECT_EQ(hair.boundaryLoops, 0) << "a closed shell";
+  EXPECT_TRUE(selfIntersections(rest, face.mesh.triangles()).empty()) << "clear of the skin and the ears";
+}
+
 TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
 {
   const Document doc = defaultDocument(HeadParameters{});

@@ -173,7 +173,13 @@ TEST_P(HeadAtAnExtreme, IsFreeOfSelfIntersectionsAtRestAndInEveryExpression)
         moved, (doc.face.mesh.restPositions().col(l.vertex) - reference.mesh.restPositions().col(r->vertex)).norm());
     }
   }
-  EXPECT_GT(moved, 1.0f);
+  // Or, for what the landmarks do not follow (the hair's length), the mesh changed; an extreme that
+  // is the default head's own value (hair_length 0) is the default head.
+  const bool isDefault = p.*e.info->field == HeadParameters{}.*e.info->field;
+  if (!isDefault && moved <= 1.0f)
+  {
+    EXPECT_NE(doc.face.mesh.vertexCount(), reference.mesh.vertexCount()) << "the parameter changes nothing";
+  }
 
   const auto rest = selfIntersections(doc.face.mesh.restPositions(), doc.face.mesh.triangles());
   EXPECT_TRUE(rest.empty()) << "rest: " << rest.size() << " pairs, first triangles " << rest.front().first << " and "

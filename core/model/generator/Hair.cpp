@@ -55,18 +55,86 @@ float lockRelief(float s, float theta, float thickness)
 
 } // namespace
 
-PartGeometry hair(const HeadBuilder& h, int triangles)
+namespace
+{
+
+// Where a longer cut's hair ends (y, mm at size 1) at angle theta: from the scalp's hairline in
+// front (the face stays clear) to the jaw's height at the sides and a little lower behind
+// (a bob), by how much of the longer cut there is here (curtainShare).
+float curtainShare(float theta)
+{
+  return smoothstep(40.0f, 72.0f, std::fabs(theta) * 180.0f / pi);
+}
+
+float bobEndY(float theta)
+{
+  return -86.0f - 6.0f * smoothstep(90.0f, 170.0f, std::fabs(theta) * 180.0f / pi);
+}
+
+// The curtain's radius (from the head's vertical axis) at each of `around` angles: clear of the
+// skin and of the ears, by `clearance`, at every height it hangs over; widened (a running maximum
+// over 16 degrees) and then smoothed (a running mean over as many: every mean takes in the
+// maximum over each angle it averages), so it is round, not dented, and still clear everywhere.
+std::vector<float> curtainRadii(const HeadBuilder& h, const PartGeometry& ears, int around, float length)
+{
+  constexpr float clearance = 6.0f;
+  std::vector<float> need(static_cast<size_t>(around), 0.0f);
+  const auto column = [&](float theta) {
+    const int a = static_cast<int>(std::lround(theta / (2 * pi) * static_cast<float>(around)));
+    return ((a % around) + around) % around;
+  };
+  for (int a = 0; a < around; ++a)
+  {
+    const float theta = 2 * pi * static_cast<float>(a) / static_cast<float>(around);
+    const float end = hairlineY(theta) + length * curtainShare(theta) * (bobEndY(theta) - hairlineY(theta));
+    for (float y = end - 4.0f; y <= 50.0f; y += 2.0f)
+    {
+      const Eigen::Vector3f p = h.surface(y, theta);
+      need[static_cast<size_t>(a)] = std::max(need[static_cast<size_t>(a)], std::hypot(p.x(), p.z()) + clearance);
+    }
+  }
+  for (const Eigen::Vector3f& p : ears.points)
+  {
+    float& n = need[static_cast<size_t>(column(std::atan2(p.x(), p.z())))];
+    n = std::max(n, std::hypot(p.x(), p.z()) + clearance);
+  }
+  const auto running = [&](const std::vector<float>& in, float degrees, bool maximum) {
+    const int half = std::max(1, static_cast<int>(std::lround(degrees / 360.0f * static_cast<float>(around))));
+    std::vector<float> out(in.size());
+    for (int a = 0; a < around; ++a)
+    {
+      float m = 0.0f;
+      for (int d = -half; d <= half; ++d)
+      {
+        const float v = in[static_cast<size_t>(((a + d) % around + around) % around)];
+        m = maximum ? std::max(m, v) : m + v / static_cast<float>(2 * half + 1);
+      }
+      out[static_cast<size_t>(a)] = m;
+    }
+    return out;
+  };
+  return running(running(need, 8.0f, true), 8.0f, false);
+}
+
+} // namespace
+
+PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
 {
   const Eigen::Vector3f colour = greyedWithAge(Eigen::Vector3f(0.21f, 0.15f, 0.11f), h.p_.age);
   const Eigen::Vector3f skin(0.80f, 0.64f, 0.55f);
   PartGeometry g{"hair", colour, {}, {}, {}, {}};
   const int around = triangles >= 100000 ? 256 : (triangles >= 20000 ? 128 : 64);
-  const int rows = triangles >= 100000 ? 96 : (triangles >= 20000 ? 48 : 24);
+  const float length = h.p_.hairLength;
+  // A longer cut hangs further: more rows for it.
+  const int rows =
+    static_cast<int>(std::lround((triangles >= 100000 ? 96 : (triangles >= 20000 ? 48 : 24)) * (1.0f + 0.8f * length)));
   const auto skull = [&](float s, float theta) { return h.surface(heightAtArc(s), theta); };
+  const std::vector<float> radii = length > 0.0f ? curtainRadii(h, ears, around, length) : std::vector<float>();
   // The crown's top, then ring by ring down to the hairline; each point off the skin along its
   // normal.
   g.points.emplace_back(0.0f, 114.0f + hairThickness(0.0f, 1e9f), 0.0f);
   g.colours.push_back(colour);
+  std::vector<Eigen::Vector3f> underside{Eigen::Vector3f(0.0f, 114.0f + 0.5f * hairThickness(0.0f, 1e9f), 0.0f)};
   for (int r = 1; r <= rows; ++r)
   {
     for (int a = 0; a < around; ++a)
@@ -75,12 +143,16 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
       const float theta = 2 * pi * u;
       // The hairline a little irregular, not a drawn curve (the same on both sides, and no step at
       // the back where theta wraps).
-      const float edge = arcAtHeight(hairlineY(theta) + 1.3f * noise2(std::fabs(theta) * 28.0f, 0.5f) +
-                                     0.6f * noise2(std::fabs(theta) * 75.0f, 3.5f));
+      const float hairline = hairlineY(theta) + 1.3f * noise2(std::fabs(theta) * 28.0f, 0.5f) +
+                             0.6f * noise2(std::fabs(theta) * 75.0f, 3.5f);
+      // A longer cut (HeadParameters::hairLength) goes on past the hairline at the sides and the
+      // back, leaving the scalp from above the ears and hanging as a curtain round the head.
+      const float share = length * curtainShare(theta);
+      const float edge = arcAtHeight(hairline + share * (bobEndY(theta) - hairline));
       const float f = static_cast<float>(r) / static_cast<float>(rows);
       // Rows closer together towards the hairline, where the thickness and colour change.
       const float s = edge * (1.0f - (1.0f - f) * (1.0f - f) * 0.35f - (1.0f - f) * 0.65f);
-      const Eigen::Vector3f p = skull(s, theta);
+      Eigen::Vector3f p = skull(s, theta);
       const Eigen::Vector3f ds = skull(s + 0.05f, theta) - skull(s - 0.05f, theta);
       const Eigen::Vector3f dt = skull(s, theta + 1e-3f) - skull(s, theta - 1e-3f);
       Eigen::Vector3f n = dt.cross(ds);
@@ -90,11 +162,31 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
       }
       n.normalize();
       const float thickness = hairThickness(s, edge);
-      g.points.push_back(p + (thickness + lockRelief(s, theta, thickness)) * n);
+      Eigen::Vector3f point = p + (thickness + lockRelief(s, theta, thickness)) * n;
+      // The hair's underside, for a longer cut (below): half way to the scalp on it, and a little
+      // inside the curtain where it hangs.
+      Eigen::Vector3f under = p + 0.5f * thickness * n;
+      if (share > 0.0f)
+      {
+        // Off the scalp from y = 75 to 15 into the curtain: straight down at its radius, the
+        // ends turned a little under (the radius is clear of the skin and ears by more).
+        const float y = heightAtArc(s);
+        const float hang = share * smoothstep(75.0f, 15.0f, y);
+        const float radius = radii[static_cast<size_t>(a < 0 ? a + around : a)] -
+                             2.0f * smoothstep(heightAtArc(edge) + 18.0f, heightAtArc(edge), y) +
+                             lockRelief(s, theta, 6.0f);
+        const Eigen::Vector3f curtain(radius * std::sin(theta), y, radius * std::cos(theta));
+        point += hang * (curtain - point);
+        const float innerRadius = radius - 2.5f;
+        under += hang * (Eigen::Vector3f(innerRadius * std::sin(theta), y, innerRadius * std::cos(theta)) - under);
+      }
+      g.points.push_back(point);
+      underside.push_back(under);
       // Streaks along the hair's fall, and the last few millimetres thinning to show the skin.
       const float streak = noise2(theta * 40.0f, s / 25.0f) * 0.6f + noise2(theta * 110.0f, s / 9.0f) * 0.4f;
       Eigen::Vector3f c = colour * (1.0f + 0.3f * streak + 0.5f * lockRelief(s, theta, 1.0f));
-      c = c + (skin * 0.8f - c) * (0.7f * std::pow(smoothstep(edge - 6.0f, edge, s), 1.3f));
+      // (Where the hair hangs past the hairline its ends are hair, not skin showing through.)
+      c = c + (skin * 0.8f - c) * ((1.0f - share) * 0.7f * std::pow(smoothstep(edge - 6.0f, edge, s), 1.3f));
       g.colours.push_back(c.cwiseMax(0.0f).cwiseMin(1.0f));
     }
   }
@@ -122,6 +214,43 @@ PartGeometry hair(const HeadBuilder& h, int triangles)
     for (size_t c = 0; c < g.triangles.size(); c += 3)
     {
       std::swap(g.triangles[c + 1], g.triangles[c + 2]);
+    }
+  }
+  if (length > 0.0f)
+  {
+    // A longer cut hangs free of the head, so its inside shows (between the face and the hair,
+    // through an open mouth's culling): the underside as a sheet of its own facing the head, and
+    // the ends a strip joining the two; the hair a closed shell.
+    const int outer = static_cast<int>(g.points.size());
+    const size_t outerTriangles = g.triangles.size();
+    for (size_t i = 0; i < underside.size(); ++i)
+    {
+      g.points.push_back(underside[i]);
+      g.colours.push_back(g.colours[i] * 0.55f); // in the hair's own shade
+    }
+    for (size_t c = 0; c < outerTriangles; c += 3)
+    {
+      g.triangles.insert(g.triangles.end(),
+                         {outer + g.triangles[c], outer + g.triangles[c + 2], outer + g.triangles[c + 1]});
+    }
+    // The ends: each outer edge of the last ring, wound as the outer sheet's triangle on it is
+    // (whose third corner is a ring above), turned down to the underside's.
+    const bool flipped = outward < 0;
+    for (int a = 0; a < around; ++a)
+    {
+      const int o0 = ring(rows, a), o1 = ring(rows, a + 1);
+      const int u0 = outer + o0, u1 = outer + o1;
+      // The outer sheet's last-ring triangle has the edge o0 -> o1 (before any flip) as
+      // {ring(r, a), ring(r + 1, a), ring(r + 1, a + 1)} with r + 1 = rows: o0 -> o1 runs the
+      // same way; the strip runs it the other way.
+      if (!flipped)
+      {
+        g.triangles.insert(g.triangles.end(), {o1, o0, u0, o1, u0, u1});
+      }
+      else
+      {
+        g.triangles.insert(g.triangles.end(), {o0, o1, u0, u0, o1, u1});
+      }
     }
   }
   g.jaw.assign(g.points.size(), 0.0f);

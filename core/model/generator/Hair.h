@@ -11,7 +11,8 @@
 namespace mien::model::detail
 {
 
-PartGeometry hair(const HeadBuilder& h, int triangles);
+// `ears`: the ears' part, which a longer cut (HeadParameters::hairLength) hangs clear of.
+PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears);
 
 // The hair's thickness off the scalp (mm at size 1) at arc length `s` from the crown, where the
 // hairline is at arc length `edge`.

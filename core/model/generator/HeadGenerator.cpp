@@ -141,7 +141,7 @@ Face generateHead(const HeadParameters& given)
   const int skinTriangles = static_cast<int>(tris.size() / 3);
   std::vector<PartGeometry> parts = mouthParts(h, parameters.triangles);
   parts.push_back(ears(h, parameters.triangles));
-  parts.push_back(hair(h, parameters.triangles));
+  parts.push_back(hair(h, parameters.triangles, parts.back())); // the ears, which longer hair clears
   parts.push_back(brows(h, parameters.triangles));
   parts.push_back(eyeLining(h, eyes, parameters.triangles));
   parts.push_back(lashes(h, eyes, parameters.triangles));

@@ -30,6 +30,7 @@ struct HeadParameters
   float lipFullness = 1.0f; // lip volume
   float eyeSpacing = 1.0f;  // distance between the eyes
   float eyeSize = 1.0f;     // eyeball and eye opening
+  float hairLength = 0.0f;  // 0 the default's short cut, 1 a bob to the jaw (the ears covered)
   // The character, each from -1 to 1 (0: the default head). They move the proportions above
   // together, as faces differ (resolvedHeadParameters), and shape what those cannot: the brow
   // ridge, the cheeks' fat, the jowls, the neck.

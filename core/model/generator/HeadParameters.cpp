@@ -19,7 +19,7 @@ namespace
 // The ranges are those the generator is tested at (HeadGenerator.EveryParameterAtEachExtreme...):
 // beyond them the generator is not held to that (at a face width of 0.9 the closing upper lid's
 // outer corner crosses the eye's lining in Blink).
-constexpr std::array<HeadParameterInfo, 12> table{{
+constexpr std::array<HeadParameterInfo, 13> table{{
   {"age", &HeadParameters::age, -1.0f, 1.0f,
    "-1 about twenty, 1 about seventy-five: the nose longer and wider, the lips thinner, the cheeks' fat lower "
    "(jowls), the eyes deeper set"},
@@ -36,6 +36,8 @@ constexpr std::array<HeadParameterInfo, 12> table{{
   {"lip_fullness", &HeadParameters::lipFullness, 0.7f, 1.4f, "the lips' volume"},
   {"eye_spacing", &HeadParameters::eyeSpacing, 0.94f, 1.06f, "distance between the eyes"},
   {"eye_size", &HeadParameters::eyeSize, 0.9f, 1.1f, "the eyeballs and the eye openings"},
+  {"hair_length", &HeadParameters::hairLength, 0.0f, 1.0f,
+   "0 the short cut, 1 a bob to the jaw: the hair hangs past the hairline at the sides and back, over the ears"},
 }};
 
 std::string names()

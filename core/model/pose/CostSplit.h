@@ -56,7 +56,8 @@ inline constexpr int runsPerThread = 4;
 template <typename Body>
 void forEachRunByCost(const std::vector<float>& costs, std::vector<int>& bounds, const Body& body)
 {
-  const int parts = std::max(1, std::min(runsPerThread * tbb::this_task_arena::max_concurrency(), static_cast<int>(costs.size())));
+  const int parts =
+    std::max(1, std::min(runsPerThread * tbb::this_task_arena::max_concurrency(), static_cast<int>(costs.size())));
   if (parts == 1)
   {
     body(tbb::blocked_range<int>(0, static_cast<int>(costs.size())));
