@@ -18,6 +18,8 @@
 #include <QSignalSpy>
 #include <QTableWidget>
 
+#include <functional>
+
 namespace
 {
 
@@ -61,7 +63,43 @@ protected:
     EXPECT_NE(w, nullptr) << name;
     return w;
   }
+
+  // One of the linear kind's eases (`ease`, shown in the editor's field `fieldName`) of the pair
+  // `left` and `right`, as a user edits it: the field shows the rig's value, setting it to `value`
+  // sets both sides in one undo step, `check(before, muscle)` then tests what it changed in the
+  // muscle's pull, and undo puts the rig and the field back exactly.
+  void editEaseMirroredAndUndo(const char* left, const char* right, const char* fieldName, float Muscle::*ease,
+                               float value, const std::function<void(const Rig& before, int muscle)>& check)
+  {
+    const int muscle = rig().findMuscle(left);
+    const int partner = rig().findMuscle(right);
+    ASSERT_GE(muscle, 0);
+    ASSERT_GE(partner, 0);
+    window->muscleEditor()->selectMuscle(muscle);
+    const Rig before = rig();
+    const int steps = session().undoStack()->count();
+    QDoubleSpinBox* box = field<QDoubleSpinBox>(fieldName);
+    ASSERT_NE(box, nullptr);
+    const double shown = before.muscles[static_cast<size_t>(muscle)].*ease;
+    EXPECT_NEAR(box->value(), shown, 1e-6);
+    box->setValue(value);
+    EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(muscle)].*ease, value);
+    EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].*ease, value) << "symmetric editing";
+    EXPECT_EQ(session().undoStack()->count(), steps + 1);
+    check(before, muscle);
+    session().undoStack()->undo();
+    EXPECT_EQ(rig().muscles, before.muscles);
+    EXPECT_NEAR(box->value(), shown, 1e-6);
+  }
 };
+
+// How far the muscle (at full contraction) moves a point.
+float displacementOf(const Muscle& m, Eigen::Vector3f p)
+{
+  const Eigen::Vector3f start = p;
+  MuscleKernel(m, 1.0f).displace(p.data());
+  return (p - start).norm();
+}
 
 TEST_F(MuscleKindsEditing, DraggingASphinctersAxisInTheViewWidensItAndItsPartner)
 {
@@ -182,104 +220,50 @@ TEST_F(MuscleKindsEditing, DraggingASheetsFarCornerSetsItsWidthAndLength)
 
 } // namespace
 
-// A linear muscle's soft edge is one of its fields: set in the editor, mirrored to its partner,
-// one undo step, undone exactly, and it changes what the muscle does to the skin.
+// A linear muscle's eases are fields of the editor (editEaseMirroredAndUndo). A softer edge pulls less near the zone's edge: the same contraction moves the skin otherwise.
 TEST_F(MuscleKindsEditing, ALinearMusclesSoftEdgeIsEditedMirroredAndUndone)
 {
-  const int smile = rig().findMuscle("Left_Zygomatic_Major");
-  const int partner = rig().findMuscle("Right_Zygomatic_Major");
-  ASSERT_GE(smile, 0);
-  ASSERT_GE(partner, 0);
-  window->muscleEditor()->selectMuscle(smile);
-  const Rig before = rig();
-  const int steps = session().undoStack()->count();
-  QDoubleSpinBox* edge = field<QDoubleSpinBox>("linearEdgeSoftness");
-  ASSERT_NE(edge, nullptr);
-  EXPECT_DOUBLE_EQ(edge->value(), before.muscles[static_cast<size_t>(smile)].edgeSoftness);
-  edge->setValue(0.25);
-  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(smile)].edgeSoftness, 0.25f);
-  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].edgeSoftness, 0.25f) << "symmetric editing";
-  EXPECT_EQ(session().undoStack()->count(), steps + 1);
-  // A softer edge pulls less near the zone's edge: the same contraction moves the skin otherwise.
-  const auto displacement = [&](const Rig& r) {
-    const Muscle& m = r.muscles[static_cast<size_t>(smile)];
-    const Eigen::Vector3f axis = (m.head - m.tail).normalized();
-    const Eigen::Vector3f side = axis.cross(Eigen::Vector3f::UnitZ()).normalized();
-    const float angle = (m.zoneDegrees - 4.0f) * 3.14159265f / 180.0f; // near the edge, inside
-    Eigen::Vector3f p = m.tail + 0.3f * m.falloffEnd * (std::cos(angle) * axis + std::sin(angle) * side);
-    const Eigen::Vector3f start = p;
-    MuscleKernel(m, 1.0f).displace(p.data());
-    return (p - start).norm();
-  };
-  EXPECT_GT(std::abs(displacement(rig()) - displacement(before)), 1e-3f);
-  session().undoStack()->undo();
-  EXPECT_EQ(rig().muscles, before.muscles);
-  EXPECT_DOUBLE_EQ(edge->value(), before.muscles[static_cast<size_t>(smile)].edgeSoftness);
+  editEaseMirroredAndUndo("Left_Zygomatic_Major", "Right_Zygomatic_Major", "linearEdgeSoftness", &Muscle::edgeSoftness,
+                          0.25f, [&](const Rig& before, int smile) {
+                            const auto displacement = [&](const Rig& r) {
+                              const Muscle& m = r.muscles[static_cast<size_t>(smile)];
+                              const Eigen::Vector3f axis = (m.head - m.tail).normalized();
+                              const Eigen::Vector3f side = axis.cross(Eigen::Vector3f::UnitZ()).normalized();
+                              const float angle = (m.zoneDegrees - 4.0f) * 3.14159265f / 180.0f; // inside the edge
+                              return displacementOf(m, m.tail + 0.3f * m.falloffEnd *
+                                                                  (std::cos(angle) * axis + std::sin(angle) * side));
+                            };
+                            EXPECT_GT(std::abs(displacement(rig()) - displacement(before)), 1e-3f);
+                          });
 }
 
-// Its soft end likewise: set in the editor, mirrored, one undo step, undone exactly, and it
-// changes what the muscle does near the fall-off's end.
+// Its soft end: on the axis, nine tenths of the way through the fall-off band (where Waters' r is
+// 0.156), the softer end pulls less.
 TEST_F(MuscleKindsEditing, ALinearMusclesSoftEndIsEditedMirroredAndUndone)
 {
-  const int frown = rig().findMuscle("Left_Angular_Depressor");
-  const int partner = rig().findMuscle("Right_Angular_Depressor");
-  ASSERT_GE(frown, 0);
-  ASSERT_GE(partner, 0);
-  window->muscleEditor()->selectMuscle(frown);
-  const Rig before = rig();
-  const int steps = session().undoStack()->count();
-  QDoubleSpinBox* end = field<QDoubleSpinBox>("linearEndSoftness");
-  ASSERT_NE(end, nullptr);
-  EXPECT_NEAR(end->value(), static_cast<double>(before.muscles[static_cast<size_t>(frown)].endSoftness), 1e-6);
-  end->setValue(0.6);
-  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(frown)].endSoftness, 0.6f);
-  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].endSoftness, 0.6f) << "symmetric editing";
-  EXPECT_EQ(session().undoStack()->count(), steps + 1);
-  // On the axis, nine tenths of the way through the fall-off band (where Waters' r is 0.156),
-  // the softer end pulls less.
-  const auto displacement = [&](const Rig& r) {
-    const Muscle& m = r.muscles[static_cast<size_t>(frown)];
-    const Eigen::Vector3f axis = (m.head - m.tail).normalized();
-    Eigen::Vector3f p = m.tail + (m.falloffStart + 0.9f * (m.falloffEnd - m.falloffStart)) * axis;
-    const Eigen::Vector3f start = p;
-    MuscleKernel(m, 1.0f).displace(p.data());
-    return (p - start).norm();
-  };
-  EXPECT_LT(displacement(rig()), 0.8f * displacement(before));
-  session().undoStack()->undo();
-  EXPECT_EQ(rig().muscles, before.muscles);
-  EXPECT_NEAR(end->value(), static_cast<double>(before.muscles[static_cast<size_t>(frown)].endSoftness), 1e-6);
+  editEaseMirroredAndUndo("Left_Angular_Depressor", "Right_Angular_Depressor", "linearEndSoftness",
+                          &Muscle::endSoftness, 0.6f, [&](const Rig& before, int frown) {
+                            const auto displacement = [&](const Rig& r) {
+                              const Muscle& m = r.muscles[static_cast<size_t>(frown)];
+                              const Eigen::Vector3f axis = (m.head - m.tail).normalized();
+                              return displacementOf(
+                                m, m.tail + (m.falloffStart + 0.9f * (m.falloffEnd - m.falloffStart)) * axis);
+                            };
+                            EXPECT_LT(displacement(rig()), 0.8f * displacement(before));
+                          });
 }
 
-// Its soft tail likewise: the default smile's (0.7) is shown, set, mirrored, one undo step, and it
-// changes the pull near the tail.
+// Its soft tail: the default smile's is 0.7; a third of the way from the tail, on the axis, eased
+// over 0.2 of the length the pull there is whole; over 0.7 it was q² (3 - 2q) of it, q = 0.48.
 TEST_F(MuscleKindsEditing, ALinearMusclesSoftTailIsEditedMirroredAndUndone)
 {
-  const int smile = rig().findMuscle("Left_Zygomatic_Major");
-  const int partner = rig().findMuscle("Right_Zygomatic_Major");
-  ASSERT_GE(smile, 0);
-  ASSERT_GE(partner, 0);
-  window->muscleEditor()->selectMuscle(smile);
-  const Rig before = rig();
-  const int steps = session().undoStack()->count();
-  QDoubleSpinBox* tail = field<QDoubleSpinBox>("linearTailSoftness");
-  ASSERT_NE(tail, nullptr);
-  EXPECT_NEAR(tail->value(), 0.7, 1e-6);
-  tail->setValue(0.2);
-  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(smile)].tailSoftness, 0.2f);
-  EXPECT_FLOAT_EQ(rig().muscles[static_cast<size_t>(partner)].tailSoftness, 0.2f) << "symmetric editing";
-  EXPECT_EQ(session().undoStack()->count(), steps + 1);
-  // A third of the way from the tail, on the axis: eased over 0.2 of the length the pull there is
-  // whole; over 0.7 it was q² (3 - 2q) of it, q = 0.48.
-  const auto displacement = [&](const Rig& r) {
-    const Muscle& m = r.muscles[static_cast<size_t>(smile)];
-    Eigen::Vector3f p = m.tail + (m.head - m.tail) / 3.0f;
-    const Eigen::Vector3f start = p;
-    MuscleKernel(m, 1.0f).displace(p.data());
-    return (p - start).norm();
-  };
-  EXPECT_GT(displacement(rig()), 2.0f * displacement(before));
-  session().undoStack()->undo();
-  EXPECT_EQ(rig().muscles, before.muscles);
-  EXPECT_NEAR(tail->value(), 0.7, 1e-6);
+  ASSERT_FLOAT_EQ(rig().muscles[static_cast<size_t>(rig().findMuscle("Left_Zygomatic_Major"))].tailSoftness, 0.7f);
+  editEaseMirroredAndUndo("Left_Zygomatic_Major", "Right_Zygomatic_Major", "linearTailSoftness", &Muscle::tailSoftness,
+                          0.2f, [&](const Rig& before, int smile) {
+                            const auto displacement = [&](const Rig& r) {
+                              const Muscle& m = r.muscles[static_cast<size_t>(smile)];
+                              return displacementOf(m, m.tail + (m.head - m.tail) / 3.0f);
+                            };
+                            EXPECT_GT(displacement(rig()), 2.0f * displacement(before));
+                          });
 }
