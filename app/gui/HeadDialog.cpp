@@ -18,7 +18,7 @@ HeadDialog::HeadDialog(const model::HeadParameters& start, QWidget* parent)
   auto* layout = new QVBoxLayout(this);
   auto* intro = new QLabel(tr("A new document on the default head, generated with these proportions. The character "
                               "(age, build, masculinity) runs from -1 to 1, the proportions are factors; 0 and 1 are "
-                              "the default head."));
+                              "the default head. Hair length: 0 the default's short cut, 1 a bob to the jaw."));
   intro->setWordWrap(true);
   layout->addWidget(intro);
   auto* form = new QFormLayout;
