@@ -506,10 +506,6 @@ TEST(MeshChecks, FindsTrianglesThatPassThroughEachOtherAndNotNeighbours)
   EXPECT_EQ(found[0], std::make_pair(0, 1));
 }
 
-// The hair is its own part, carried by the skull: Surprise raises the brows (the frontalis) by
-// millimetres and leaves the hairline where it was, and the forehead's skin, which the frontalis
-// draws up under the hair's edge, stays under it (the intersection test below checks that for
-// every expression).
 // hair_length 1: a bob. At the sides and the back the hair hangs to about the jaw's height, over
 // the ears; in front it keeps to the hairline (the face is clear); its underside makes it a closed
 // shell (the inside shows between the face and the hair), with no edge out of place.
@@ -520,29 +516,23 @@ TEST(HeadGenerator, ALongerCutHangsToTheJawOverTheEarsAndLeavesTheFaceClear)
   const Face face = generateHead(p);
   const Face shortCut = generateHead({});
   const Eigen::Matrix3Xf& rest = face.mesh.restPositions();
-  float lowestAtTheSides = 1e9f, lowestInFront = 1e9f, lowestShort = 1e9f;
-  for (int v : partVertices(face, "hair"))
-  {
-    const Eigen::Vector3f q = rest.col(v);
-    const float degrees = std::atan2(std::fabs(q.x()), q.z()) * 180.0f / std::numbers::pi_v<float>;
-    if (degrees > 80.0f && degrees < 140.0f)
+  // The hair's lowest point between two angles from the front (degrees, either side).
+  const auto lowestHair = [](const Face& f, float from, float to) {
+    float lowest = 1e9f;
+    for (int v : partVertices(f, "hair"))
     {
-      lowestAtTheSides = std::min(lowestAtTheSides, q.y());
+      const Eigen::Vector3f q = f.mesh.restPositions().col(v);
+      const float degrees = std::atan2(std::fabs(q.x()), q.z()) * 180.0f / std::numbers::pi_v<float>;
+      if (degrees >= from && degrees < to)
+      {
+        lowest = std::min(lowest, q.y());
+      }
     }
-    if (degrees < 30.0f)
-    {
-      lowestInFront = std::min(lowestInFront, q.y());
-    }
-  }
-  for (int v : partVertices(shortCut, "hair"))
-  {
-    const Eigen::Vector3f q = shortCut.mesh.restPositions().col(v);
-    const float degrees = std::atan2(std::fabs(q.x()), q.z()) * 180.0f / std::numbers::pi_v<float>;
-    if (degrees > 80.0f && degrees < 140.0f)
-    {
-      lowestShort = std::min(lowestShort, q.y());
-    }
-  }
+    return lowest;
+  };
+  const float lowestAtTheSides = lowestHair(face, 80.0f, 140.0f);
+  const float lowestInFront = lowestHair(face, 0.0f, 30.0f);
+  const float lowestShort = lowestHair(shortCut, 80.0f, 140.0f);
   float earsLowest = 1e9f;
   for (int v : partVertices(face, "ears"))
   {
@@ -562,6 +552,10 @@ TEST(HeadGenerator, ALongerCutHangsToTheJawOverTheEarsAndLeavesTheFaceClear)
   EXPECT_TRUE(selfIntersections(rest, face.mesh.triangles()).empty()) << "clear of the skin and the ears";
 }
 
+// The hair is its own part, carried by the skull: Surprise raises the brows (the frontalis) by
+// millimetres and leaves the hairline where it was, and the forehead's skin, which the frontalis
+// draws up under the hair's edge, stays under it (the intersection test below checks that for
+// every expression).
 TEST(HeadGenerator, SurpriseRaisesTheBrowsButNotTheHairline)
 {
   const Document doc = defaultDocument(HeadParameters{});

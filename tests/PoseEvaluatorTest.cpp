@@ -374,8 +374,8 @@ TEST(CostSplit, RunsOfAboutEqualCostCoverEveryItemOnce)
   }
 }
 
-// Evaluated in arenas of 1 to 4 threads (each thread one run, the runs from the last pose's
-// costs), pose after pose, the fast path still gives the plain loop's bits.
+// Evaluated in arenas of 1, 3 and 4 threads (a few runs a thread, cut by the last pose's costs),
+// pose after pose, the fast path still gives the plain loop's bits.
 TEST(PoseEvaluator, RunsSplitByTheLastPosesCostMatchTheReferenceInArenasOfAnySize)
 {
   const Face face = mixedFace(20000);

@@ -71,6 +71,23 @@ float bobEndY(float theta)
   return -86.0f - 6.0f * smoothstep(90.0f, 170.0f, std::fabs(theta) * 180.0f / pi);
 }
 
+// The height where the hair ends at angle theta (in [-pi, pi)) whose scalp hairline is at
+// `hairline`: there for the short cut, lower by the longer cut's share.
+float hairEndY(float theta, float hairline, float length)
+{
+  return hairline + length * curtainShare(theta) * (bobEndY(theta) - hairline);
+}
+
+// Column a of `around` (wrapped), and its angle in [-pi, pi): 0 faces +z.
+int wrapped(int a, int around)
+{
+  return ((a % around) + around) % around;
+}
+float columnAngle(int a, int around)
+{
+  return 2 * pi * (static_cast<float>(a) / static_cast<float>(around) - (a * 2 >= around ? 1.0f : 0.0f));
+}
+
 // The curtain's radius (from the head's vertical axis) at each of `around` angles: clear of the
 // skin and of the ears, by `clearance`, at every height it hangs over; widened (a running maximum
 // over 16 degrees) and then smoothed (a running mean over as many: every mean takes in the
@@ -80,13 +97,12 @@ std::vector<float> curtainRadii(const HeadBuilder& h, const PartGeometry& ears, 
   constexpr float clearance = 6.0f;
   std::vector<float> need(static_cast<size_t>(around), 0.0f);
   const auto column = [&](float theta) {
-    const int a = static_cast<int>(std::lround(theta / (2 * pi) * static_cast<float>(around)));
-    return ((a % around) + around) % around;
+    return wrapped(static_cast<int>(std::lround(theta / (2 * pi) * static_cast<float>(around))), around);
   };
   for (int a = 0; a < around; ++a)
   {
-    const float theta = 2 * pi * static_cast<float>(a) / static_cast<float>(around);
-    const float end = hairlineY(theta) + length * curtainShare(theta) * (bobEndY(theta) - hairlineY(theta));
+    const float theta = columnAngle(a, around);
+    const float end = hairEndY(theta, hairlineY(theta), length);
     for (float y = end - 4.0f; y <= 50.0f; y += 2.0f)
     {
       const Eigen::Vector3f p = h.surface(y, theta);
@@ -106,7 +122,7 @@ std::vector<float> curtainRadii(const HeadBuilder& h, const PartGeometry& ears, 
       float m = 0.0f;
       for (int d = -half; d <= half; ++d)
       {
-        const float v = in[static_cast<size_t>(((a + d) % around + around) % around)];
+        const float v = in[static_cast<size_t>(wrapped(a + d, around))];
         m = maximum ? std::max(m, v) : m + v / static_cast<float>(2 * half + 1);
       }
       out[static_cast<size_t>(a)] = m;
@@ -139,8 +155,7 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
   {
     for (int a = 0; a < around; ++a)
     {
-      const float u = static_cast<float>(a) / static_cast<float>(around) - (a * 2 >= around ? 1.0f : 0.0f);
-      const float theta = 2 * pi * u;
+      const float theta = columnAngle(a, around);
       // The hairline a little irregular, not a drawn curve (the same on both sides, and no step at
       // the back where theta wraps).
       const float hairline = hairlineY(theta) + 1.3f * noise2(std::fabs(theta) * 28.0f, 0.5f) +
@@ -148,7 +163,7 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
       // A longer cut (HeadParameters::hairLength) goes on past the hairline at the sides and the
       // back, leaving the scalp from above the ears and hanging as a curtain round the head.
       const float share = length * curtainShare(theta);
-      const float edge = arcAtHeight(hairline + share * (bobEndY(theta) - hairline));
+      const float edge = arcAtHeight(hairEndY(theta, hairline, length));
       const float f = static_cast<float>(r) / static_cast<float>(rows);
       // Rows closer together towards the hairline, where the thickness and colour change.
       const float s = edge * (1.0f - (1.0f - f) * (1.0f - f) * 0.35f - (1.0f - f) * 0.65f);
@@ -172,13 +187,12 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
         // ends turned a little under (the radius is clear of the skin and ears by more).
         const float y = heightAtArc(s);
         const float hang = share * smoothstep(75.0f, 15.0f, y);
-        const float radius = radii[static_cast<size_t>(a < 0 ? a + around : a)] -
+        const float radius = radii[static_cast<size_t>(a)] -
                              2.0f * smoothstep(heightAtArc(edge) + 18.0f, heightAtArc(edge), y) +
                              lockRelief(s, theta, 6.0f);
-        const Eigen::Vector3f curtain(radius * std::sin(theta), y, radius * std::cos(theta));
-        point += hang * (curtain - point);
-        const float innerRadius = radius - 2.5f;
-        under += hang * (Eigen::Vector3f(innerRadius * std::sin(theta), y, innerRadius * std::cos(theta)) - under);
+        const auto curtainAt = [&](float at) { return Eigen::Vector3f(at * std::sin(theta), y, at * std::cos(theta)); };
+        point += hang * (curtainAt(radius) - point);
+        under += hang * (curtainAt(radius - 2.5f) - under);
       }
       g.points.push_back(point);
       underside.push_back(under);
@@ -190,7 +204,7 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
       g.colours.push_back(c.cwiseMax(0.0f).cwiseMin(1.0f));
     }
   }
-  const auto ring = [&](int r, int a) { return 1 + (r - 1) * around + ((a % around) + around) % around; };
+  const auto ring = [&](int r, int a) { return 1 + (r - 1) * around + wrapped(a, around); };
   for (int a = 0; a < around; ++a)
   {
     g.triangles.insert(g.triangles.end(), {0, ring(1, a), ring(1, a + 1)});

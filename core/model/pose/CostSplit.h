@@ -17,6 +17,7 @@
 #include <tbb/task_arena.h>
 
 #include <algorithm>
+#include <cassert>
 #include <cstddef>
 #include <vector>
 
@@ -27,6 +28,7 @@ namespace mien::model::detail
 // (bounds has parts + 1 entries, bounds[0] = 0 and bounds[parts] = the item count).
 inline void splitByCost(const std::vector<float>& costs, int parts, std::vector<int>& bounds)
 {
+  assert(parts >= 1);
   double total = 0;
   for (const float c : costs)
   {
@@ -49,8 +51,9 @@ inline void splitByCost(const std::vector<float>& costs, int parts, std::vector<
 // Runs body(range) over [0, costs.size()) in runsPerThread runs per thread, split by cost
 // (splitByCost); `bounds` is the caller's, to keep allocation out of the loop.
 // A few runs a thread rather than one: a thread that is late (woken late, or descheduled on a
-// loaded machine) leaves whole runs the others can take; on an idle machine each thread still
-// takes the same runs every time (TBB's split of the range goes the same way).
+// loaded machine) leaves whole runs the others can take. Which thread takes which run is TBB's
+// choice; on an idle machine its split of the range goes the same way every time, and one run a
+// thread with a static partition measured the same (docs/performance.md).
 inline constexpr int runsPerThread = 4;
 
 template <typename Body>

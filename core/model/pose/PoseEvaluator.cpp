@@ -327,8 +327,9 @@ void PoseEvaluator::writeOutput(const std::optional<Eigen::Matrix3f>& head, Pose
         continue;
       }
       const int firstTriangle = patchTriangleOffsets_[static_cast<size_t>(b)];
-      // The cross products, the sums and the normalising: about three steps a vertex and one a
-      // triangle, measured (the positions' turn is one more a vertex).
+      // What the split weighs (CostSplit.h), in the blocks' units (PoseBlocks.cpp): a patch far
+      // from what moved one a vertex (its positions and rest normals turned); near, the sums and
+      // normalising three a vertex and the positions' turn one, and one a triangle's cross.
       patchCost_[static_cast<size_t>(b)] =
         static_cast<float>(4 * count + patchTriangleOffsets_[static_cast<size_t>(b) + 1] - firstTriangle);
       triangleCrosses(posed_.data(), patchCorners_.data() + 3 * static_cast<size_t>(firstTriangle),
