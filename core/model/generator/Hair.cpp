@@ -53,19 +53,15 @@ float lockRelief(float s, float theta, float thickness)
   return 0.16f * thickness * locks;
 }
 
-} // namespace
-
-namespace
-{
-
-// Where a longer cut's hair ends (y, mm at size 1) at angle theta: from the scalp's hairline in
-// front (the face stays clear) to the jaw's height at the sides and a little lower behind
-// (a bob), by how much of the longer cut there is here (curtainShare).
+// How much of a longer cut there is at angle theta: none in front (the face stays clear), all of
+// it from the temples back.
 float curtainShare(float theta)
 {
   return smoothstep(40.0f, 72.0f, std::fabs(theta) * 180.0f / pi);
 }
 
+// Where all of a longer cut ends (y, mm at size 1): the jaw's height at the sides, a little
+// lower behind (a bob).
 float bobEndY(float theta)
 {
   return -86.0f - 6.0f * smoothstep(90.0f, 170.0f, std::fabs(theta) * 180.0f / pi);
@@ -167,7 +163,7 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
       const float f = static_cast<float>(r) / static_cast<float>(rows);
       // Rows closer together towards the hairline, where the thickness and colour change.
       const float s = edge * (1.0f - (1.0f - f) * (1.0f - f) * 0.35f - (1.0f - f) * 0.65f);
-      Eigen::Vector3f p = skull(s, theta);
+      const Eigen::Vector3f p = skull(s, theta);
       const Eigen::Vector3f ds = skull(s + 0.05f, theta) - skull(s - 0.05f, theta);
       const Eigen::Vector3f dt = skull(s, theta + 1e-3f) - skull(s, theta - 1e-3f);
       Eigen::Vector3f n = dt.cross(ds);
@@ -214,9 +210,37 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
       g.triangles.insert(g.triangles.end(), {ring(r, a), ring(r + 1, a + 1), ring(r, a + 1)});
     }
   }
-  // Outwards: the triangles' normals point away from the head's middle.
+  const size_t outerTriangles = g.triangles.size();
+  if (length > 0.0f)
+  {
+    // A longer cut hangs free of the head, so its inside shows (between the face and the hair,
+    // through an open mouth's culling): the underside as a sheet of its own facing the head, and
+    // the ends a strip joining the two; the hair a closed shell. Wound as the outer sheet is (the
+    // turn outwards below turns them all).
+    const int outer = static_cast<int>(g.points.size());
+    for (size_t i = 0; i < underside.size(); ++i)
+    {
+      g.points.push_back(underside[i]);
+      g.colours.push_back(g.colours[i] * 0.55f); // in the hair's own shade
+    }
+    for (size_t c = 0; c < outerTriangles; c += 3)
+    {
+      g.triangles.insert(g.triangles.end(),
+                         {outer + g.triangles[c], outer + g.triangles[c + 2], outer + g.triangles[c + 1]});
+    }
+    // The ends: the outer sheet's last-ring triangle {ring(r, a), ring(r + 1, a), ring(r + 1, a + 1)}
+    // (r + 1 = rows) runs its edge o0 -> o1; the strip runs it the other way, down to the underside.
+    for (int a = 0; a < around; ++a)
+    {
+      const int o0 = ring(rows, a), o1 = ring(rows, a + 1);
+      const int u0 = outer + o0, u1 = outer + o1;
+      g.triangles.insert(g.triangles.end(), {o1, o0, u0, o1, u0, u1});
+    }
+  }
+  // Outwards: the outer sheet's normals point away from the head's middle (the underside's then
+  // towards it).
   double outward = 0;
-  for (size_t c = 0; c < g.triangles.size(); c += 3)
+  for (size_t c = 0; c < outerTriangles; c += 3)
   {
     const Eigen::Vector3f& p0 = g.points[static_cast<size_t>(g.triangles[c])];
     const Eigen::Vector3f& p1 = g.points[static_cast<size_t>(g.triangles[c + 1])];
@@ -228,43 +252,6 @@ PartGeometry hair(const HeadBuilder& h, int triangles, const PartGeometry& ears)
     for (size_t c = 0; c < g.triangles.size(); c += 3)
     {
       std::swap(g.triangles[c + 1], g.triangles[c + 2]);
-    }
-  }
-  if (length > 0.0f)
-  {
-    // A longer cut hangs free of the head, so its inside shows (between the face and the hair,
-    // through an open mouth's culling): the underside as a sheet of its own facing the head, and
-    // the ends a strip joining the two; the hair a closed shell.
-    const int outer = static_cast<int>(g.points.size());
-    const size_t outerTriangles = g.triangles.size();
-    for (size_t i = 0; i < underside.size(); ++i)
-    {
-      g.points.push_back(underside[i]);
-      g.colours.push_back(g.colours[i] * 0.55f); // in the hair's own shade
-    }
-    for (size_t c = 0; c < outerTriangles; c += 3)
-    {
-      g.triangles.insert(g.triangles.end(),
-                         {outer + g.triangles[c], outer + g.triangles[c + 2], outer + g.triangles[c + 1]});
-    }
-    // The ends: each outer edge of the last ring, wound as the outer sheet's triangle on it is
-    // (whose third corner is a ring above), turned down to the underside's.
-    const bool flipped = outward < 0;
-    for (int a = 0; a < around; ++a)
-    {
-      const int o0 = ring(rows, a), o1 = ring(rows, a + 1);
-      const int u0 = outer + o0, u1 = outer + o1;
-      // The outer sheet's last-ring triangle has the edge o0 -> o1 (before any flip) as
-      // {ring(r, a), ring(r + 1, a), ring(r + 1, a + 1)} with r + 1 = rows: o0 -> o1 runs the
-      // same way; the strip runs it the other way.
-      if (!flipped)
-      {
-        g.triangles.insert(g.triangles.end(), {o1, o0, u0, o1, u0, u1});
-      }
-      else
-      {
-        g.triangles.insert(g.triangles.end(), {o0, o1, u0, u0, o1, u1});
-      }
     }
   }
   g.jaw.assign(g.points.size(), 0.0f);
