@@ -117,12 +117,15 @@ TEST(WatersShapeSet, TheDefaultRigOnWatersMeshFindsHisExpressionsInPart)
     EXPECT_LE(fraction, 1.0) << name;
   }
   // The smile is in the zygomatic majors, at about Waters' own 1.1 (left) and 1.0 (right): 1.07
-  // and 1.45, the right corner's pull shared with the levator anguli oris (0.9) and the risorius.
+  // and 1.45, the right corner's pull shared with the levator anguli oris (0.9) and the risorius;
+  // 1.10 and 1.61 (the levator 1.68) since the default head's forehead has rows as dense as its
+  // face's (the rig's landing on Waters' mesh moved a little with them): the right corner's share
+  // between the three is ill-conditioned, the smile in the zygomatic majors either way.
   const model::Document doc = model::loadProject(fitted).document;
   const model::Expression* happy = doc.library.find("Happiness");
   ASSERT_NE(happy, nullptr);
   EXPECT_NEAR(happy->values.at("Left_Zygomatic_Major"), 1.1, 0.4);
-  EXPECT_NEAR(happy->values.at("Right_Zygomatic_Major"), 1.0, 0.6);
+  EXPECT_NEAR(happy->values.at("Right_Zygomatic_Major"), 1.0, 0.7);
 
   // Waters' own rig explains its own shapes (a round trip: the check that the set is read right),
   // once Sadness's inner frontalis (3.1, 3.9) and Disgust's corrugators (2.3, 2.4) are let past

@@ -77,7 +77,8 @@ const BadInput badInputs[] = {
   {"duplicate-key-time.mien",
    "/clips/0/curves/jaw/keys/2/t: duplicate time 1.0, keys 1 and 2 are less than 1e-9 apart"},
   {"missing-neck.mien", "/rig/neck_pivot: missing"},
-  {"unknown-field.mien", "/rig/spine: unknown field (expected one of: muscles, jaw, eyelids, neck_pivot, neck_fade)"},
+  {"unknown-field.mien",
+   "/rig/spine: unknown field (expected one of: muscles, wrinkles, jaw, eyelids, neck_pivot, neck_fade)"},
   // The mesh a project refers to.
   {"missing-obj.mien", "/mesh/path: cannot read the mesh: @/no-such-face.obj: cannot open: No such file or directory"},
   {"broken-obj.mien",

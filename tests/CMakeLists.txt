@@ -31,6 +31,8 @@ add_executable(mien_model_tests
   SphincterMuscleTest.cpp
   ObjFileTest.cpp
   PoseEvaluatorTest.cpp
+  WrinklesTest.cpp
+  WrinkleLinesTest.cpp
   ProjectFileTest.cpp
   RigEditsTest.cpp
   RigTest.cpp

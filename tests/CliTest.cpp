@@ -58,6 +58,7 @@ TEST_F(Cli, InfoPrintsTheCounts)
   EXPECT_TRUE(has("expressions  3\n"));
   EXPECT_TRUE(has("clips        1\n"));
   EXPECT_TRUE(has("morph targets 0\n"));
+  EXPECT_FALSE(has("wrinkles")) << "a face without wrinkles does not list them";
   EXPECT_TRUE(has("tags         3 (jaw "));
 }
 
@@ -293,6 +294,13 @@ TEST_F(Cli, InfoReadsPlyAndCountsMorphTargets)
   r = testing::runMien("info " + project.string());
   EXPECT_EQ(r.exitCode, 0) << r.output;
   EXPECT_NE(r.output.find("morph targets 2\n"), std::string::npos) << r.output;
+}
+
+TEST_F(Cli, InfoCountsTheDefaultFacesWrinkles)
+{
+  const RunResult r = testing::runMien("info");
+  ASSERT_EQ(r.exitCode, 0) << r.output;
+  EXPECT_NE(r.output.find("  wrinkles     16\n"), std::string::npos) << r.output;
 }
 
 } // namespace

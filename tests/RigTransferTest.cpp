@@ -17,6 +17,7 @@
 #include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <random>
 #include <set>
@@ -346,6 +347,19 @@ TEST(RigTransfer, AMovedAndScaledHeadGetsTheRigMovedAndScaledAndItsLidsClose)
   EXPECT_LT(worst / size, 1e-4f);
   EXPECT_LT((rigged.rig.jaw.axis - r * face.rig.jaw.axis).norm(), 1e-4f);
   EXPECT_LT((rigged.rig.leftEyeCentre - move(face.rig.leftEyeCentre)).norm() / size, 1e-4f);
+  // The wrinkles read across onto the same skin, their depths in centimetres (the poses below
+  // match only if they are).
+  ASSERT_EQ(rigged.rig.wrinkles.size(), face.rig.wrinkles.size());
+  ASSERT_FALSE(face.rig.wrinkles.empty());
+  for (size_t i = 0; i < face.rig.wrinkles.size(); ++i)
+  {
+    const Wrinkle& from = face.rig.wrinkles[i];
+    const Wrinkle& to = rigged.rig.wrinkles[i];
+    EXPECT_EQ(to.muscle, from.muscle);
+    EXPECT_NEAR(*std::min_element(to.depths.begin(), to.depths.end()),
+                0.1f * *std::min_element(from.depths.begin(), from.depths.end()), 1e-3f)
+      << from.name;
+  }
   // The posed rigged head is the posed source, moved: Happiness and Blink act the same.
   const Document source = defaultDocument({.triangles = 8000});
   const PrimitiveSet primitives(rigged.rig);

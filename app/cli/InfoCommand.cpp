@@ -124,6 +124,10 @@ int runInfo(const InfoOptions& options)
   std::cout << "  eyes         left " << face.leftEye.vertexCount() << " vertices, right "
             << face.rightEye.vertexCount() << " vertices\n";
   std::cout << "  muscles      " << face.rig.muscles.size() << '\n';
+  if (!face.rig.wrinkles.empty()) // a face without says nothing, as before there were wrinkles
+  {
+    std::cout << "  wrinkles     " << face.rig.wrinkles.size() << '\n';
+  }
   std::cout << "  tags         " << face.tags.tags().size();
   for (const model::Tag& tag : face.tags.tags())
   {

@@ -352,14 +352,7 @@ void MuscleListPanel::deleteMuscle()
   }
   model::Rig rig = session_.face().rig;
   const std::string name = rig.muscles[static_cast<size_t>(m)].name;
-  rig.muscles.erase(rig.muscles.begin() + m);
-  for (model::Muscle& other : rig.muscles)
-  {
-    if (other.mirror == name)
-    {
-      other.mirror.clear();
-    }
-  }
+  model::removeMuscle(rig, m); // with the wrinkles it drove
   // The library and clips keep values for it (reported as unknown on load): deleting a muscle
   // by mistake and undoing it loses nothing either way.
   session_.setRig(std::move(rig), tr("Delete muscle %1").arg(QString::fromStdString(name)));
@@ -420,14 +413,7 @@ void MuscleListPanel::renameMuscle(const QString& newName)
     showProperties();
     return;
   }
-  rig.muscles[static_cast<size_t>(m)].name = to;
-  for (model::Muscle& other : rig.muscles)
-  {
-    if (other.mirror == from)
-    {
-      other.mirror = to;
-    }
-  }
+  model::renameMuscle(rig, m, to); // its partner's link and its wrinkles too
   parts.rig = std::move(rig);
   // One step: the muscle and every expression, curve and pose value that names it.
   session_.edit(tr("Rename muscle %1 to %2").arg(QString::fromStdString(from), QString::fromStdString(to)),

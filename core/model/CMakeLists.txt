@@ -47,6 +47,7 @@ add_library(mien_model STATIC
   pose/NormalBatch.cpp
   pose/PoseBlocks.cpp
   pose/PoseEvaluator.cpp
+  pose/Wrinkles.cpp
   pose/RigidTransforms.cpp
   pose/Simd.cpp
   transfer/Conform.cpp
@@ -78,6 +79,7 @@ add_library(mien_model STATIC
   generator/HeadLandmarks.cpp
   generator/HeadParameters.cpp
   generator/HeadRig.cpp
+  generator/WrinkleLines.cpp
   generator/HeadShape.cpp
   generator/MouthParts.cpp
   generator/MouthSeam.cpp

@@ -11,6 +11,7 @@ inline constexpr std::size_t maxVertices = 10'000'000;
 inline constexpr std::size_t maxTriangles = 20'000'000;
 inline constexpr std::size_t maxMuscles = 4096;
 inline constexpr std::size_t maxTags = 256;
+inline constexpr std::size_t maxWrinkles = 4096;
 inline constexpr std::size_t maxExpressions = 100'000;
 inline constexpr std::size_t maxClips = 10'000;
 inline constexpr std::size_t maxMorphTargets = 4096;

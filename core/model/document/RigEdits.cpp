@@ -68,6 +68,41 @@ int mirrorMuscle(Rig& rig, int index)
   return at;
 }
 
+void renameMuscle(Rig& rig, int index, const std::string& to)
+{
+  Muscle& muscle = rig.muscles.at(static_cast<size_t>(index));
+  const std::string from = muscle.name;
+  muscle.name = to;
+  for (Muscle& other : rig.muscles)
+  {
+    if (other.mirror == from)
+    {
+      other.mirror = to;
+    }
+  }
+  for (Wrinkle& w : rig.wrinkles)
+  {
+    if (w.muscle == from)
+    {
+      w.muscle = to;
+    }
+  }
+}
+
+void removeMuscle(Rig& rig, int index)
+{
+  const std::string name = rig.muscles.at(static_cast<size_t>(index)).name;
+  rig.muscles.erase(rig.muscles.begin() + index);
+  for (Muscle& other : rig.muscles)
+  {
+    if (other.mirror == name)
+    {
+      other.mirror.clear();
+    }
+  }
+  std::erase_if(rig.wrinkles, [&](const Wrinkle& w) { return w.muscle == name; });
+}
+
 void followPartner(Rig& rig, int index)
 {
   const Muscle& source = rig.muscles.at(static_cast<size_t>(index));

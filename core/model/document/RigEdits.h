@@ -29,6 +29,13 @@ int mirrorMuscle(Rig& rig, int index);
 // After muscle `index` moved, moves its partner (if it has one) to the mirrored place.
 void followPartner(Rig& rig, int index);
 
+// Renames muscle `index` to `to` in the rig: the muscle, its partner's link to it and the
+// wrinkles it drives (the expressions, curves and pose that name it: renameReferences).
+void renameMuscle(Rig& rig, int index, const std::string& to);
+
+// Removes muscle `index` from the rig, with its partner's link to it and the wrinkles it drove.
+void removeMuscle(Rig& rig, int index);
+
 // Renames a primitive in everything that refers to it by name: expressions, clip curves and
 // a pose. Throws std::invalid_argument when `to` is empty or already used in one of them.
 void renameReferences(const std::string& from, const std::string& to, ExpressionLibrary& library,

@@ -403,6 +403,55 @@ private:
     }
   }
 
+  // After the muscles: each wrinkle names one of them.
+  void readWrinkles(const Json& value, Document& doc)
+  {
+    Rig& rig = doc.face.rig;
+    const Json& list = json_.array(value, "/rig/wrinkles", limits::maxWrinkles);
+    const long long last = doc.face.mesh.vertexCount() - 1;
+    for (size_t i = 0; i < list.size(); ++i)
+    {
+      const std::string path = childPath("/rig/wrinkles", i);
+      const Json& w = list[i];
+      json_.object(w, path, {"name", "muscle", "vertices", "depths"});
+      Wrinkle wrinkle;
+      wrinkle.name = json_.name(json_.member(w, path, "name"), childPath(path, "name"));
+      for (const Wrinkle& other : rig.wrinkles)
+      {
+        if (other.name == wrinkle.name)
+        {
+          json_.fail(childPath(path, "name"), "a second wrinkle named \"" + wrinkle.name + "\"");
+        }
+      }
+      wrinkle.muscle = json_.name(json_.member(w, path, "muscle"), childPath(path, "muscle"));
+      if (rig.findMuscle(wrinkle.muscle) < 0)
+      {
+        json_.fail(childPath(path, "muscle"), "no muscle named \"" + wrinkle.muscle + "\"");
+      }
+      const std::string vPath = childPath(path, "vertices");
+      const Json& vertices = json_.array(json_.member(w, path, "vertices"), vPath, limits::maxVertices);
+      const std::string dPath = childPath(path, "depths");
+      const Json& depths = json_.array(json_.member(w, path, "depths"), dPath, limits::maxVertices);
+      if (depths.size() != vertices.size())
+      {
+        json_.fail(dPath, "expected one depth per vertex (" + std::to_string(vertices.size()) + "), got " +
+                            std::to_string(depths.size()));
+      }
+      std::set<int> seen;
+      for (size_t k = 0; k < vertices.size(); ++k)
+      {
+        const int v = static_cast<int>(json_.integer(vertices[k], childPath(vPath, k), 0, last));
+        if (!seen.insert(v).second)
+        {
+          json_.fail(childPath(vPath, k), "vertex " + std::to_string(v) + " is listed twice");
+        }
+        wrinkle.vertices.push_back(v);
+        wrinkle.depths.push_back(json_.floatNumber(depths[k], childPath(dPath, k)));
+      }
+      rig.wrinkles.push_back(std::move(wrinkle));
+    }
+  }
+
   TagRotation readTagRotation(const Json& value, const std::string& path, const Document& doc)
   {
     json_.object(value, path, {"pivot", "axis", "tag"});
@@ -554,7 +603,7 @@ private:
 
   void readRig(const Json& value, Document& doc)
   {
-    json_.object(value, "/rig", {"muscles", "jaw", "eyelids", "neck_pivot", "neck_fade"});
+    json_.object(value, "/rig", {"muscles", "wrinkles", "jaw", "eyelids", "neck_pivot", "neck_fade"});
     Rig& rig = doc.face.rig;
     const Json& muscles = json_.array(json_.member(value, "/rig", "muscles"), "/rig/muscles", limits::maxMuscles);
     for (size_t i = 0; i < muscles.size(); ++i)
@@ -574,6 +623,10 @@ private:
       {
         json_.fail(childPath(childPath("/rig/muscles", i), "mirror"), "no muscle named \"" + m.mirror + "\"");
       }
+    }
+    if (const Json* wrinkles = json_.optionalMember(value, "wrinkles"))
+    {
+      readWrinkles(*wrinkles, doc);
     }
     rig.jaw = readTagRotation(json_.member(value, "/rig", "jaw"), "/rig/jaw", doc);
     const Json& eyelids = json_.member(value, "/rig", "eyelids");

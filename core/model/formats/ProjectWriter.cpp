@@ -225,6 +225,21 @@ Json rigJson(const Rig& rig)
            {"jaw", tagRotationJson(rig.jaw)},
            {"eyelids", std::move(eyelids)},
            {"neck_pivot", vec3(rig.neckPivot)}};
+  if (!rig.wrinkles.empty())
+  {
+    Json wrinkles = Json::array();
+    for (const Wrinkle& w : rig.wrinkles)
+    {
+      Json depths = Json::array();
+      for (float d : w.depths)
+      {
+        depths.push_back(jsonFloat(d));
+      }
+      wrinkles.push_back(
+        Json{{"name", w.name}, {"muscle", w.muscle}, {"vertices", w.vertices}, {"depths", std::move(depths)}});
+    }
+    out["wrinkles"] = std::move(wrinkles);
+  }
   if (rig.neckFade)
   {
     out["neck_fade"] = Json{{"top", rig.neckFade->top}, {"bottom", rig.neckFade->bottom}};

@@ -15,6 +15,7 @@
 #include "model/generator/Lids.h"
 #include "model/generator/MouthParts.h"
 #include "model/generator/MouthSeam.h"
+#include "model/generator/WrinkleLines.h"
 
 #include <utility>
 #include <vector>
@@ -154,6 +155,7 @@ Face generateHead(const HeadParameters& given)
   // The lower lip's copies, by their new index.
   const std::vector<int> lowerLip = seam.lowerLipVertices(remap);
   rigHead(h, parameters, eyes, lowerLip, face);
+  drawWrinkleLines(h, skinVertices, face);
   finishMouthParts(parts, skinVertices, skinTriangles, face);
   finishLids(h, eyes, skinVertices, face);
   placeLandmarks(h, parameters, lowerLip, skinVertices, face);

@@ -29,17 +29,31 @@ std::vector<float> rowHeights(const HeadBuilder& h, int rows, int& mouthRow)
     return 1.0f + 1.6f * smoothstep(45.0f, 25.0f, y) * smoothstep(-135.0f, -115.0f, y) +
            (bust ? 1.4f * smoothstep(-160.0f, -175.0f, y) : 0.0f);
   };
-  std::vector<float> cumulative{0.0f};
+  // And over the forehead up to near the hairline, as dense as over the face, for the lines it
+  // folds into (Rig::wrinkles): rows 6 apart drew a groove 2 wide as a broad dent. The extra rows
+  // there number a whole count, so every row below lies where it did without them.
+  const auto forehead = [&](float s) {
+    const float y = heightAtArc(s);
+    return 1.6f * smoothstep(62.0f, 50.0f, y) * (1.0f - smoothstep(45.0f, 25.0f, y));
+  };
   constexpr int samples = 4000;
   const float ds = (crownArc + lower) / samples;
   float head = 0.0f; // the old layout's total, to y = -200 without the bust's density
+  float extra = 0.0f;
   for (int i = 0; i < samples; ++i)
   {
     const float s = (static_cast<float>(i) + 0.5f) * ds;
-    cumulative.push_back(cumulative.back() + density(s, true) * ds);
     head += heightAtArc(s) >= -200.0f ? density(s, false) * ds : 0.0f;
+    extra += forehead(s) * ds;
   }
   const float spacing = head / static_cast<float>(rows + 1);
+  const float wholeRows = std::max(1.0f, std::round(extra / spacing)) * spacing / extra;
+  std::vector<float> cumulative{0.0f};
+  for (int i = 0; i < samples; ++i)
+  {
+    const float s = (static_cast<float>(i) + 0.5f) * ds;
+    cumulative.push_back(cumulative.back() + (density(s, true) + wholeRows * forehead(s)) * ds);
+  }
   for (int r = 1; static_cast<float>(r) * spacing < cumulative.back() - 0.5f * spacing; ++r)
   {
     const float target = spacing * static_cast<float>(r);

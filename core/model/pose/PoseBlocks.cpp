@@ -5,6 +5,7 @@
 #include "model/pose/CostSplit.h"
 #include "model/pose/MuscleLanes.h"
 #include "model/pose/PoseEvaluator.h"
+#include "model/pose/Wrinkles.h"
 
 #include <tbb/blocked_range.h>
 
@@ -126,6 +127,12 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
       }
     }
   }
+  if (wrinkled(b))
+  {
+    load();
+    cost += static_cast<float>(wrinkleOffsets_[static_cast<size_t>(b) + 1] - wrinkleOffsets_[static_cast<size_t>(b)]);
+    wrinkleBlock(b, first, c, moved.data());
+  }
   for (size_t t = 0; t < turns.size(); ++t)
   {
     if (turns[t] != nullptr && entries[t].begin != entries[t].end)
@@ -159,6 +166,35 @@ void PoseEvaluator::evaluateBlock(int b, const std::vector<AnyMuscleKernel>& ker
     }
   }
   blockCost_[static_cast<size_t>(b)] = cost;
+}
+
+bool PoseEvaluator::wrinkled(int b) const
+{
+  for (int e = wrinkleOffsets_[static_cast<size_t>(b)]; e < wrinkleOffsets_[static_cast<size_t>(b) + 1]; ++e)
+  {
+    if (wrinkleContraction_[static_cast<size_t>(wrinkleEntries_[static_cast<size_t>(e)].wrinkle)] != 0.0f)
+    {
+      return true;
+    }
+  }
+  return false;
+}
+
+void PoseEvaluator::wrinkleBlock(int b, int first, detail::BlockCoordinates& c, unsigned char* moved) const
+{
+  const Eigen::Matrix3Xf& normals = face_.mesh.restNormals();
+  for (int e = wrinkleOffsets_[static_cast<size_t>(b)]; e < wrinkleOffsets_[static_cast<size_t>(b) + 1]; ++e)
+  {
+    const WrinkleEntry& entry = wrinkleEntries_[static_cast<size_t>(e)];
+    const float contraction = wrinkleContraction_[static_cast<size_t>(entry.wrinkle)];
+    if (contraction != 0.0f)
+    {
+      const int i = entry.inBlock;
+      const int v = identityOrder_ ? first + i : order_[static_cast<size_t>(first + i)];
+      detail::wrinkleVertex(contraction, entry.depth, normals.col(v).data(), c.x[i], c.y[i], c.z[i]);
+      moved[i] = 1;
+    }
+  }
 }
 
 // Puts the vertices that the previous evaluation moved in block b's patches back to rest.
@@ -203,6 +239,19 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
   bool loaded = false;
   bool blockMoved = false;
   float* positions = posed_.data();
+  const auto load = [&] {
+    if (!loaded)
+    {
+      for (int i = 0; i < count; ++i)
+      {
+        const float* p = positions + 3 * static_cast<size_t>(identityOrder_ ? first + i : vertices[i]);
+        c.x[i] = p[0];
+        c.y[i] = p[1];
+        c.z[i] = p[2];
+      }
+      loaded = true;
+    }
+  };
   for (const AnyMuscleKernel& anyKernel : kernels)
   {
     blockMoved |= std::visit(
@@ -211,38 +260,37 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
         {
           return false;
         }
-        if (!loaded)
-        {
-          for (int i = 0; i < count; ++i)
-          {
-            const float* p = positions + 3 * static_cast<size_t>(identityOrder_ ? first + i : vertices[i]);
-            c.x[i] = p[0];
-            c.y[i] = p[1];
-            c.z[i] = p[2];
-          }
-          loaded = true;
-        }
+        load();
         return detail::displaceLanes(kernel, c, count, moved.data(), box);
       },
       anyKernel);
   }
-  if (!blockMoved)
+  const bool wrinkles = wrinkled(b);
+  if (!blockMoved && !wrinkles)
   {
     return;
   }
   const Eigen::Matrix3Xf& rest = face_.mesh.restPositions();
-  for (int h = heldOffsets_[static_cast<size_t>(b)]; h < heldOffsets_[static_cast<size_t>(b) + 1]; ++h)
+  for (int h = heldOffsets_[static_cast<size_t>(b)]; h < heldOffsets_[static_cast<size_t>(b) + 1] && blockMoved; ++h)
   {
     const int i = heldInBlock_[static_cast<size_t>(h)];
     const float share = heldShare_[static_cast<size_t>(h)];
     if (share == 0.0f)
     {
-      moved[static_cast<size_t>(i)] = 0; // posed_ keeps its rest position
+      moved[static_cast<size_t>(i)] = 0;                              // posed_ keeps its rest position
+      c.x[i] = rest.col(identityOrder_ ? first + i : vertices[i])[0]; // where a wrinkle of it adds on
+      c.y[i] = rest.col(identityOrder_ ? first + i : vertices[i])[1];
+      c.z[i] = rest.col(identityOrder_ ? first + i : vertices[i])[2];
     }
     else
     {
       drawBack(rest.col(identityOrder_ ? first + i : vertices[i]).data(), share, c.x[i], c.y[i], c.z[i]);
     }
+  }
+  if (wrinkles)
+  {
+    load();
+    wrinkleBlock(b, first, c, moved.data());
   }
   for (int i = 0; i < count; ++i)
   {

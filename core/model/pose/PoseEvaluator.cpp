@@ -10,6 +10,7 @@
 #include "model/pose/MuscleLanes.h"
 #include "model/pose/NormalBatch.h"
 #include "model/pose/RigidTransforms.h"
+#include "model/pose/Wrinkles.h"
 
 #include <tbb/blocked_range.h>
 #include <tbb/parallel_for.h>
@@ -109,6 +110,41 @@ void PoseEvaluator::updateMuscleShares()
   }
 }
 
+void PoseEvaluator::updateWrinkles(const PrimitiveValues& values)
+{
+  wrinkleContraction_ = detail::wrinkleContractions(face_.rig, values, face_.mesh.vertexCount());
+  if (!wrinkleOffsets_.empty() && wrinklesSeen_ == face_.rig.wrinkles)
+  {
+    return;
+  }
+  wrinklesSeen_ = face_.rig.wrinkles;
+  std::vector<int> placeOf(order_.size()); // each vertex's place in the block order
+  for (size_t i = 0; i < order_.size(); ++i)
+  {
+    placeOf[static_cast<size_t>(order_[i])] = static_cast<int>(i);
+  }
+  // Bucketed by block in the rig's order of wrinkles, each wrinkle's in its own order: a vertex's
+  // offsets add up in the plain loop's order.
+  std::vector<std::vector<WrinkleEntry>> byBlock(static_cast<size_t>(blockCount_));
+  for (size_t w = 0; w < wrinklesSeen_.size(); ++w)
+  {
+    const Wrinkle& wrinkle = wrinklesSeen_[w];
+    for (size_t k = 0; k < wrinkle.vertices.size(); ++k)
+    {
+      const int place = placeOf[static_cast<size_t>(wrinkle.vertices[k])];
+      byBlock[static_cast<size_t>(place / blockSize)].push_back(
+        {static_cast<std::uint16_t>(place % blockSize), static_cast<int>(w), wrinkle.depths[k]});
+    }
+  }
+  wrinkleOffsets_.assign(1, 0);
+  wrinkleEntries_.clear();
+  for (const std::vector<WrinkleEntry>& entries : byBlock)
+  {
+    wrinkleEntries_.insert(wrinkleEntries_.end(), entries.begin(), entries.end());
+    wrinkleOffsets_.push_back(static_cast<int>(wrinkleEntries_.size()));
+  }
+}
+
 void PoseEvaluator::buildNormalDependencies()
 {
   const TriangleMesh& mesh = face_.mesh;
@@ -196,6 +232,7 @@ void PoseEvaluator::evaluate(const PrimitiveValues& values, PosedFace& out)
   const int n = mesh.vertexCount();
   const std::vector<AnyMuscleKernel> kernels = activeKernels(face.rig, values);
   updateMuscleShares();
+  updateWrinkles(values);
   out.positions.resize(3, n);
   out.normals.resize(3, n);
   const std::optional<Eigen::Matrix3f> head = headRotation(fixed);
@@ -404,6 +441,17 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
     {
       float* p = out.positions.col(s.vertex).data();
       drawBack(mesh.restPositions().col(s.vertex).data(), s.share, p[0], p[1], p[2]);
+    }
+  }
+  const std::vector<float> contractions = detail::wrinkleContractions(face.rig, values, mesh.vertexCount());
+  for (size_t w = 0; w < contractions.size(); ++w) // the wrinkles, in order, where the muscles left the skin
+  {
+    const Wrinkle& wrinkle = face.rig.wrinkles[w];
+    for (size_t k = 0; k < wrinkle.vertices.size() && contractions[w] != 0.0f; ++k)
+    {
+      const int v = wrinkle.vertices[k];
+      float* p = out.positions.col(v).data();
+      detail::wrinkleVertex(contractions[w], wrinkle.depths[k], mesh.restNormals().col(v).data(), p[0], p[1], p[2]);
     }
   }
   rotateTag<false>(face, face.rig.jaw, fixed.jaw, out.positions);

@@ -1,5 +1,5 @@
 #pragma once
-// Pose evaluation: primitives -> muscles in order -> jaw -> eyelids -> eyes -> head -> normals,
+// Pose evaluation: primitives -> muscles in order -> wrinkles -> jaw -> eyelids -> eyes -> head -> normals,
 // always from the rest positions (so reset is free and the result is deterministic).
 //
 // Waters' muscles act in sequence, each on the positions the previous one left, but every step
@@ -30,8 +30,9 @@ namespace mien::model
 
 namespace detail
 {
-struct HingeTurn; // HingeTurn.h
-}
+struct HingeTurn;        // HingeTurn.h
+struct BlockCoordinates; // MuscleLanes.h
+} // namespace detail
 
 class PoseEvaluator
 {
@@ -95,6 +96,13 @@ private:
     }
   }
   void writeOutput(const std::optional<Eigen::Matrix3f>& head, PosedFace& out);
+  // The wrinkles' contractions in this pose, and their entries by block again where the rig's
+  // wrinkles are not the ones seen.
+  void updateWrinkles(const PrimitiveValues& values);
+  // Whether a wrinkle of block b is driven in this pose; then block b's driven wrinkles on its
+  // (loaded) coordinates, after its muscles, their vertices flagged as moved.
+  bool wrinkled(int b) const;
+  void wrinkleBlock(int b, int first, detail::BlockCoordinates& c, unsigned char* moved) const;
 
   const Face& face_;
   int blockCount_ = 0;
@@ -111,6 +119,19 @@ private:
   std::vector<std::uint16_t> heldInBlock_;
   std::vector<float> heldShare_;
   std::optional<Tag> holdSeen_; // the muscle-hold tag the shares were worked from (none: no tag)
+  // The rig's wrinkles by block: wrinkleEntries_[wrinkleOffsets_[b]..[b+1]) are block b's, in the
+  // rig's order of wrinkles and each wrinkle's own order within it, so that a vertex's offsets add
+  // up as in the plain loop; worked out again when the rig's wrinkles are not those seen.
+  struct WrinkleEntry
+  {
+    std::uint16_t inBlock; // the vertex's place in its block
+    int wrinkle;
+    float depth;
+  };
+  std::vector<int> wrinkleOffsets_;
+  std::vector<WrinkleEntry> wrinkleEntries_;
+  std::vector<Wrinkle> wrinklesSeen_;
+  std::vector<float> wrinkleContraction_; // per wrinkle, in this pose
   // Patches whose vertices share a triangle with patch p: normalDeps_[depOffsets_[p]..[p+1]).
   // If none of them moved, patch p keeps its rest normals.
   std::vector<int> depOffsets_;

@@ -66,9 +66,28 @@ struct NeckFade
 // The share of the head's turn a vertex resting at `rest` takes (1 without a fade).
 float headTurnWeight(const std::optional<NeckFade>& fade, const Eigen::Vector3f& rest);
 
+// A wrinkle the skin forms as a muscle contracts: the forehead's lines over the frontalis, the
+// nasolabial fold beside the zygomaticus, the lines between the brows over the corrugator. Waters'
+// muscles slide the skin over the face and never buckle it, so the folds a real face makes are
+// drawn in where they form: each listed vertex moves along its rest normal by the muscle's
+// contraction (none when it is not contracted) times its depth (mm a unit of contraction;
+// negative into the face, a groove, positive out of it, the bulge beside one). They act after
+// every muscle, on the skin where the muscles left it (the wrinkle rides with the skin that
+// slides), and before the jaw and lids turn.
+struct Wrinkle
+{
+  std::string name;
+  std::string muscle;        // the muscle whose contraction drives it, by name
+  std::vector<int> vertices; // distinct vertex indices
+  std::vector<float> depths; // one per vertex, finite
+
+  bool operator==(const Wrinkle&) const = default;
+};
+
 struct Rig
 {
   std::vector<Muscle> muscles;
+  std::vector<Wrinkle> wrinkles; // in order: their offsets add up on a vertex in this order
   TagRotation jaw{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "jaw"};
   TagRotation leftEyelid{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "left_eyelid"};
   TagRotation rightEyelid{Eigen::Vector3f::Zero(), Eigen::Vector3f::UnitX(), "right_eyelid"};

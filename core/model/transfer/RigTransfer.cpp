@@ -345,6 +345,16 @@ std::vector<std::string> carryRig(const Face& source, const SpaceWarp& warp, Fac
   std::vector<std::string> notes;
   out.rig = source.rig;
   Rig& rig = out.rig;
+  // The wrinkles keep their vertices (the conform keeps the topology; the rig transfer reads them
+  // onto the target's skin afterwards) and their depths grow with the head (ICT's is in cm).
+  const float scale = static_cast<float>(warp.similarityScale());
+  for (Wrinkle& w : rig.wrinkles)
+  {
+    for (float& d : w.depths)
+    {
+      d *= scale;
+    }
+  }
   const std::vector<int> sourceOuter = outerTriangles(source);
   const SurfaceLocator sourceSurface = locatorOf(source.mesh.restPositions(), source.mesh.triangles(), sourceOuter);
   const SurfaceLocator targetSurface = locatorOf(out.mesh.restPositions(), out.mesh.triangles(), outerTriangles(out));
@@ -539,6 +549,7 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
   {
     report.notes.push_back(std::move(note));
   }
+  out.rig.wrinkles.clear(); // drawn on the source's vertices: read onto the target's with the tags, below
   // The target's own eyeballs, where it has them, turn with the gaze instead of Mien's.
   const float eyeReach = 0.5f * (out.rig.leftEyeCentre - out.rig.rightEyeCentre).norm();
   for (std::string& note : adoptEyeballParts(out, eyeReach))
@@ -554,8 +565,10 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
                      ? landmarkPosition(*source.landmarks.find("nose_tip"), source.mesh.restPositions())
                      : Eigen::Vector3f::Zero(),
                    Eigen::Vector3f::UnitY());
-  out.tags = carryTags(source, warps.surface.apply(source.mesh.restPositions()), target, targetLandmarks,
-                       {up, targetSize, rig.jaw.tag}, report.notes);
+  CarriedSkin carried = carryTags(source, warps.surface.apply(source.mesh.restPositions()), target, targetLandmarks,
+                                  {up, targetSize, rig.jaw.tag, report.scale}, report.notes);
+  out.tags = std::move(carried.tags);
+  out.rig.wrinkles = std::move(carried.wrinkles);
   // The skin ahead of the lids pushed along where they would turn into it (the eyes' corners),
   // for the turn that closes the source's eyes (LidSweep.h).
   const std::vector<char> skin = verticesOf(out.mesh, outerTriangles(out));

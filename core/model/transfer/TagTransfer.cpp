@@ -265,8 +265,8 @@ int holdLowerLipToJaw(const LipDistances& lips, const std::vector<float>& offSou
 
 } // namespace
 
-TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const Face& target,
-                 const Landmarks& targetLandmarks, const TagCarryFrame& frame, std::vector<std::string>& notes)
+CarriedSkin carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const Face& target,
+                      const Landmarks& targetLandmarks, const TagCarryFrame& frame, std::vector<std::string>& notes)
 {
   const std::vector<int> sourceOuter = outerTriangles(source);
   const std::vector<int> targetOuter = outerTriangles(target);
@@ -356,10 +356,10 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
       offSource[static_cast<size_t>(v)] = smoothstep(0.0005f * frame.targetSize, 0.005f * frame.targetSize, q.distance);
     }
   }
-  TagSet tags;
-  for (const Tag& tag : source.tags.tags())
-  {
-    const std::vector<float> src = denseWeights(tag, source.mesh.vertexCount());
+  // A per-vertex field of the source read on the target: each outer vertex takes the field where
+  // it lands (trusted less as it lands further off), smoothed where it lands off the source: two
+  // passes of blending towards the neighbours.
+  const auto read = [&](const std::vector<float>& src) {
     std::vector<float> w(static_cast<size_t>(n), 0.0f);
     for (int v = 0; v < n; ++v)
     {
@@ -373,7 +373,6 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
            q.barycentric.z() * src[static_cast<size_t>(tri[2])]);
       }
     }
-    // Smoothed where the target lands off the source: two passes of blending towards the neighbours.
     for (int pass = 0; pass < 2; ++pass)
     {
       std::vector<float> next = w;
@@ -402,6 +401,60 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
       }
       w = std::move(next);
     }
+    return w;
+  };
+  CarriedSkin carried;
+  // A wrinkle is a groove a few of the source's edges wide: on a coarser skin it would be a dent
+  // as wide as the target's edges, moving what its muscle moves (Waters' mesh, edges 3 to 4 times
+  // the default head's). It goes across only where the target's edges under it are at most
+  // 1.5 times the source's (scaled).
+  const std::vector<std::vector<int>> sourceAround =
+    source.rig.wrinkles.empty() ? std::vector<std::vector<int>>{} : vertexNeighbours(source.mesh);
+  const auto meanEdge = [](const Eigen::Matrix3Xf& x, const std::vector<std::vector<int>>& nearby,
+                           const std::vector<int>& vertices) {
+    double sum = 0.0;
+    size_t count = 0;
+    for (const int v : vertices)
+    {
+      for (const int u : nearby[static_cast<size_t>(v)])
+      {
+        sum += (x.col(u) - x.col(v)).norm();
+        ++count;
+      }
+    }
+    return count > 0 ? static_cast<float>(sum / static_cast<double>(count)) : 0.0f;
+  };
+  int coarse = 0;
+  for (const Wrinkle& wrinkle : source.rig.wrinkles)
+  {
+    std::vector<float> src(static_cast<size_t>(source.mesh.vertexCount()), 0.0f);
+    float deepest = 0.0f;
+    for (size_t k = 0; k < wrinkle.vertices.size(); ++k)
+    {
+      src[static_cast<size_t>(wrinkle.vertices[k])] = wrinkle.depths[k];
+      deepest = std::max(deepest, std::fabs(wrinkle.depths[k]));
+    }
+    const std::vector<float> depth = read(src);
+    Wrinkle on{wrinkle.name, wrinkle.muscle, {}, {}};
+    for (int v = 0; v < n; ++v)
+    {
+      if (std::fabs(depth[static_cast<size_t>(v)]) > 1e-3f * deepest)
+      {
+        on.vertices.push_back(v);
+        on.depths.push_back(frame.scale * depth[static_cast<size_t>(v)]);
+      }
+    }
+    const float sourceEdge = frame.scale * meanEdge(source.mesh.restPositions(), sourceAround, wrinkle.vertices);
+    if (on.vertices.empty() || meanEdge(tx, around, on.vertices) > 1.5f * sourceEdge)
+    {
+      coarse += on.vertices.empty() ? 0 : 1;
+      continue;
+    }
+    carried.wrinkles.push_back(std::move(on));
+  }
+  for (const Tag& tag : source.tags.tags())
+  {
+    std::vector<float> w = read(denseWeights(tag, source.mesh.vertexCount()));
     if (tag.name == frame.jawTag)
     {
       // The upper lip is reached round the mouth's corners, so from further than the lower.
@@ -413,20 +466,29 @@ TagSet carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, const
       }
       jawInnerParts(target, mouthCentre, frame.up, w, notes);
     }
-    Tag carried;
-    carried.name = tag.name;
+    Tag onTarget;
+    onTarget.name = tag.name;
     for (int v = 0; v < n; ++v)
     {
       if (w[static_cast<size_t>(v)] > 1e-4f)
       {
-        carried.vertices.push_back(v);
-        carried.weights.push_back(std::min(1.0f, w[static_cast<size_t>(v)]));
+        onTarget.vertices.push_back(v);
+        onTarget.weights.push_back(std::min(1.0f, w[static_cast<size_t>(v)]));
       }
     }
-    tags.set(std::move(carried));
+    carried.tags.set(std::move(onTarget));
   }
   notes.push_back("tags: " + std::to_string(sided) + " vertices near the mouth read their own lip on the source");
-  return tags;
+  if (!source.rig.wrinkles.empty())
+  {
+    notes.push_back("wrinkles: " + std::to_string(carried.wrinkles.size()) + " of the source's " +
+                    std::to_string(source.rig.wrinkles.size()) + " read onto the skin as the tags are" +
+                    (coarse > 0
+                       ? "; " + std::to_string(coarse) +
+                           " left out where the skin's edges are too long to draw them (over 1.5 times the source's)"
+                       : std::string()));
+  }
+  return carried;
 }
 
 } // namespace mien::model

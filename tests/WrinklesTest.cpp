@@ -1,0 +1,299 @@
+// The rig's wrinkles (Rig.h): each moves its vertices along their rest normals by its muscle's
+// contraction times their depths, after the muscles and before the tags; the fast evaluator
+// matches the plain loop bit for bit with them (in the mesh's order and Morton order, in the
+// block pass and the tag passes, when they change between poses); the project file keeps them
+// and refuses bad ones by name; renaming or deleting their muscle takes them along.
+
+#include "model/base/FileFormatError.h"
+#include "model/document/RigEdits.h"
+#include "model/formats/ProjectFile.h"
+#include "model/pose/PoseEvaluator.h"
+#include "support/SyntheticFace.h"
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cstring>
+#include <numeric>
+#include <random>
+#include <stdexcept>
+
+namespace mien::model
+{
+namespace
+{
+
+using Json = nlohmann::ordered_json;
+
+bool bitwiseEqual(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b)
+{
+  return a.cols() == b.cols() &&
+         std::memcmp(a.data(), b.data(), sizeof(float) * 3 * static_cast<size_t>(a.cols())) == 0;
+}
+
+// A wrinkle on `count` random vertices of the face (a few shared with other wrinkles), grooves
+// and bulges, driven by muscle `muscle`.
+Wrinkle randomWrinkle(const Face& face, int muscle, int count, std::mt19937& rng)
+{
+  std::vector<int> all(static_cast<size_t>(face.mesh.vertexCount()));
+  std::iota(all.begin(), all.end(), 0);
+  std::shuffle(all.begin(), all.end(), rng);
+  Wrinkle w;
+  w.name = "wrinkle_" + std::to_string(muscle) + "_" + std::to_string(rng() % 1000);
+  w.muscle = face.rig.muscles[static_cast<size_t>(muscle)].name;
+  w.vertices.assign(all.begin(), all.begin() + count); // in no order
+  std::uniform_real_distribution<float> depth(-0.8f, 0.4f);
+  for (int i = 0; i < count; ++i)
+  {
+    w.depths.push_back(depth(rng));
+  }
+  return w;
+}
+
+Face wrinkledFace(int vertices, bool mixed, unsigned seed)
+{
+  Face face = testing::makeSyntheticFace({.targetVertices = vertices, .mixedKinds = mixed});
+  std::mt19937 rng(seed);
+  const int muscles = static_cast<int>(face.rig.muscles.size());
+  for (int i = 0; i < 6; ++i)
+  {
+    face.rig.wrinkles.push_back(randomWrinkle(face, static_cast<int>(rng() % muscles), vertices / 8, rng));
+  }
+  return face;
+}
+
+PrimitiveValues randomPose(const PrimitiveSet& set, std::mt19937& rng)
+{
+  PrimitiveValues values = set.defaults();
+  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
+  for (int i = 0; i < set.size(); ++i)
+  {
+    if (unit(rng) < 0.3f)
+    {
+      continue;
+    }
+    const PrimitiveInfo& p = set[i];
+    values[static_cast<size_t>(i)] = p.usualMin + (p.usualMax - p.usualMin) * unit(rng);
+  }
+  return values;
+}
+
+void expectSameAsReference(const Face& face, PoseEvaluator& evaluator, const PrimitiveValues& values)
+{
+  PosedFace fast;
+  PosedFace reference;
+  evaluator.evaluate(values, fast);
+  PoseEvaluator::evaluateReference(face, values, reference);
+  EXPECT_TRUE(bitwiseEqual(fast.positions, reference.positions));
+  EXPECT_TRUE(bitwiseEqual(fast.normals, reference.normals));
+}
+
+TEST(Wrinkles, MoveTheirVerticesAlongTheRestNormalByTheContractionTimesTheDepth)
+{
+  Face plain = testing::makeSyntheticFace({.targetVertices = 2000});
+  Face face = plain;
+  const int muscle = 2;
+  Wrinkle w;
+  w.name = "groove";
+  w.muscle = face.rig.muscles[muscle].name;
+  w.vertices = {10, 500, 1200};
+  w.depths = {-0.5f, 0.25f, -1.0f};
+  face.rig.wrinkles.push_back(w);
+  const PrimitiveSet set(face.rig);
+  for (const float contraction : {0.0f, -0.7f, 0.6f, 1.5f})
+  {
+    SCOPED_TRACE(contraction);
+    PrimitiveValues values = set.defaults();
+    values[muscle] = contraction;
+    values[0] = 0.8f; // another muscle, moving the skin too
+    PosedFace with;
+    PosedFace without;
+    PoseEvaluator(face).evaluate(values, with);
+    PoseEvaluator(plain).evaluate(values, without);
+    const float driven = std::max(contraction, 0.0f);
+    for (int v = 0; v < face.mesh.vertexCount(); ++v)
+    {
+      const auto it = std::find(w.vertices.begin(), w.vertices.end(), v);
+      const Eigen::Vector3f expected =
+        it == w.vertices.end()
+          ? Eigen::Vector3f(without.positions.col(v))
+          : Eigen::Vector3f(without.positions.col(v) + driven * w.depths[static_cast<size_t>(it - w.vertices.begin())] *
+                                                         face.mesh.restNormals().col(v));
+      ASSERT_LT((with.positions.col(v) - expected).norm(), 1e-5f) << "vertex " << v;
+    }
+    if (driven == 0.0f)
+    {
+      EXPECT_TRUE(bitwiseEqual(with.positions, without.positions)) << "an undriven wrinkle moves nothing";
+    }
+    else
+    {
+      EXPECT_FALSE(bitwiseEqual(with.normals, without.normals)) << "the normals follow the groove";
+    }
+  }
+}
+
+// Wrinkles sharing vertices, in the mesh's order and shuffled into Morton order, and with an eyelid
+// tag listed backwards (the tag passes instead of the block pass): the plain loop's bits, pose after
+// pose, and the rest state again at the end.
+TEST(Wrinkles, TheFastPathMatchesTheReferenceInEveryOrderAndPass)
+{
+  for (const bool mixed : {false, true})
+  {
+    for (const bool reversedLid : {false, true})
+    {
+      SCOPED_TRACE(std::string(mixed ? "mixed" : "linear") + (reversedLid ? ", tag passes" : ", block pass"));
+      Face face = wrinkledFace(20000, mixed, 11);
+      if (reversedLid)
+      {
+        Tag* lid = face.tags.find(face.rig.leftEyelid.tag);
+        ASSERT_NE(lid, nullptr);
+        std::reverse(lid->vertices.begin(), lid->vertices.end());
+        std::reverse(lid->weights.begin(), lid->weights.end());
+      }
+      const PrimitiveSet set(face.rig);
+      PoseEvaluator evaluator(face);
+      std::mt19937 rng(3);
+      for (int i = 0; i < 12; ++i)
+      {
+        SCOPED_TRACE(i);
+        expectSameAsReference(face, evaluator, randomPose(set, rng));
+      }
+      PosedFace posed;
+      evaluator.evaluate(set.defaults(), posed);
+      EXPECT_TRUE(bitwiseEqual(posed.positions, face.mesh.restPositions()));
+    }
+  }
+}
+
+// The evaluator reads the rig afresh: wrinkles added, changed and removed between two poses give
+// the plain loop's result for the rig as it is now.
+TEST(Wrinkles, EditedBetweenPosesTheyStillMatchTheReference)
+{
+  Face face = testing::makeSyntheticFace({.targetVertices = 5000});
+  const PrimitiveSet set(face.rig);
+  PoseEvaluator evaluator(face);
+  std::mt19937 rng(8);
+  for (int i = 0; i < 8; ++i)
+  {
+    SCOPED_TRACE(i);
+    if (i % 3 == 2)
+    {
+      face.rig.wrinkles.clear();
+    }
+    else
+    {
+      face.rig.wrinkles.push_back(randomWrinkle(face, static_cast<int>(rng() % 18), 300, rng));
+    }
+    PrimitiveValues values = randomPose(set, rng);
+    for (int m = 0; m < 18; ++m)
+    {
+      values[static_cast<size_t>(m)] = 0.7f; // every wrinkle driven
+    }
+    expectSameAsReference(face, evaluator, values);
+  }
+}
+
+TEST(Wrinkles, AWrinkleTheMeshOrRigCannotHaveIsRefusedByBothPaths)
+{
+  Face face = testing::makeSyntheticFace({.targetVertices = 600});
+  const PrimitiveSet set(face.rig);
+  const int n = face.mesh.vertexCount();
+  const auto message = [&](Wrinkle w) {
+    Face bad = face;
+    bad.rig.wrinkles = {std::move(w)};
+    PosedFace out;
+    std::string fast;
+    std::string reference;
+    try
+    {
+      PoseEvaluator(bad).evaluate(set.defaults(), out);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      fast = e.what();
+    }
+    try
+    {
+      PoseEvaluator::evaluateReference(bad, set.defaults(), out);
+    }
+    catch (const std::invalid_argument& e)
+    {
+      reference = e.what();
+    }
+    EXPECT_EQ(fast, reference);
+    return fast;
+  };
+  EXPECT_EQ(message({"w", "Nobody", {1}, {0.5f}}), "wrinkle \"w\": the rig has no muscle \"Nobody\"");
+  EXPECT_EQ(message({"w", face.rig.muscles[0].name, {1, 2}, {0.5f}}), "wrinkle \"w\": 1 depths for 2 vertices");
+  EXPECT_EQ(message({"w", face.rig.muscles[0].name, {n}, {0.5f}}),
+            "wrinkle \"w\" lists vertex " + std::to_string(n) + ", the mesh has " + std::to_string(n));
+}
+
+std::string errorFor(const std::string& text)
+{
+  try
+  {
+    parseProject(text, "bad.mien", ".");
+  }
+  catch (const FileFormatError& e)
+  {
+    return e.what();
+  }
+  return "no error";
+}
+
+TEST(Wrinkles, TheProjectFileKeepsThemAndRefusesBadOnesByName)
+{
+  Document doc = testing::makeSyntheticDocument({.targetVertices = 300});
+  const std::string plainText = projectToText(doc);
+  EXPECT_EQ(Json::parse(plainText)["rig"].count("wrinkles"), 0u) << "a rig without wrinkles is written as before";
+  doc.face.rig.wrinkles = {{"forehead", doc.face.rig.muscles[1].name, {3, 7, 11}, {-0.5f, 0.1f, -0.25f}},
+                           {"cheek", doc.face.rig.muscles[4].name, {7}, {0.3f}}};
+  const std::string text = projectToText(doc);
+  const LoadedProject loaded = parseProject(text, "wrinkled.mien", ".");
+  EXPECT_EQ(loaded.document.face.rig.wrinkles, doc.face.rig.wrinkles);
+  EXPECT_EQ(projectToText(loaded.document), text);
+
+  const Json good = Json::parse(text);
+  const auto withWrinkle = [&](const char* field, Json value) {
+    Json j = good;
+    j["rig"]["wrinkles"][0][field] = std::move(value);
+    return errorFor(j.dump());
+  };
+  const int n = doc.face.mesh.vertexCount();
+  EXPECT_EQ(withWrinkle("muscle", "Nobody"), "bad.mien: /rig/wrinkles/0/muscle: no muscle named \"Nobody\"");
+  EXPECT_EQ(withWrinkle("vertices", Json::array({3, 7, n})).rfind("bad.mien: /rig/wrinkles/0/vertices/2: expected", 0),
+            0u);
+  EXPECT_EQ(withWrinkle("vertices", Json::array({3, 7, 3})),
+            "bad.mien: /rig/wrinkles/0/vertices/2: vertex 3 is listed twice");
+  EXPECT_EQ(withWrinkle("depths", Json::array({1, 2})),
+            "bad.mien: /rig/wrinkles/0/depths: expected one depth per vertex (3), got 2");
+  EXPECT_EQ(withWrinkle("depths", Json::array({1, "deep", 2})).rfind("bad.mien: /rig/wrinkles/0/depths/1: expected", 0),
+            0u);
+  EXPECT_EQ(withWrinkle("name", "cheek"), // the second of the two named alike is the one refused
+            "bad.mien: /rig/wrinkles/1/name: a second wrinkle named \"cheek\"");
+  Json extra = good;
+  extra["rig"]["wrinkles"][1]["strength"] = 2;
+  EXPECT_NE(errorFor(extra.dump()).find("/rig/wrinkles/1"), std::string::npos);
+}
+
+TEST(Wrinkles, RenamingOrDeletingTheirMuscleTakesThemAlong)
+{
+  Rig rig = testing::makeSyntheticFace({.targetVertices = 300}).rig;
+  const std::string first = rig.muscles[0].name;
+  const std::string second = rig.muscles[1].name;
+  rig.wrinkles = {{"a", first, {1}, {0.5f}}, {"b", second, {2}, {0.5f}}, {"c", first, {3}, {0.5f}}};
+  renameMuscle(rig, 0, "Renamed");
+  EXPECT_EQ(rig.muscles[0].name, "Renamed");
+  EXPECT_EQ(rig.wrinkles[0].muscle, "Renamed");
+  EXPECT_EQ(rig.wrinkles[1].muscle, second);
+  EXPECT_EQ(rig.wrinkles[2].muscle, "Renamed");
+  removeMuscle(rig, 0);
+  ASSERT_EQ(rig.wrinkles.size(), 1u);
+  EXPECT_EQ(rig.wrinkles[0].name, "b");
+  EXPECT_EQ(rig.findMuscle("Renamed"), -1);
+}
+
+} // namespace
+} // namespace mien::model
