@@ -18,6 +18,7 @@
 
 #include <chrono>
 #include <map>
+#include <utility>
 #include <memory>
 #include <tuple>
 
@@ -186,23 +187,28 @@ void sizes(benchmark::internal::Benchmark* b)
 } // namespace
 
 // The default face itself at about 20k, 200k and 1M vertices, with its 18 muscles.
+// The default head with every muscle contracted (all its wrinkles driven), with its wrinkles (wrinkles:1) and without
+// (0): what the wrinkles cost, as a ratio of one run.
 void BM_DefaultFaceEvaluate(benchmark::State& state)
 {
-  static std::map<int, std::unique_ptr<Face>> cache;
-  auto& slot = cache[static_cast<int>(state.range(0))];
+  static std::map<std::pair<int, bool>, std::unique_ptr<Face>> cache;
+  const bool wrinkles = state.range(1) != 0;
+  auto& slot = cache[{static_cast<int>(state.range(0)), wrinkles}];
   if (!slot)
   {
     slot = std::make_unique<Face>(generateHead({.triangles = 2 * static_cast<int>(state.range(0))}));
+    if (!wrinkles)
+    {
+      slot->rig.wrinkles.clear();
+    }
   }
   measureEvaluation(state, *slot);
 }
 
 BENCHMARK(BM_PoseEvaluate)->Apply(sizes);
 BENCHMARK(BM_DefaultFaceEvaluate)
-  ->ArgName("vertices")
-  ->Arg(20000)
-  ->Arg(200000)
-  ->Arg(1000000)
+  ->ArgNames({"vertices", "wrinkles"})
+  ->ArgsProduct({{20000, 200000, 1000000}, {0, 1}})
   ->Unit(benchmark::kMicrosecond)
   ->UseRealTime();
 BENCHMARK(BM_PoseReference)->Apply(sizes);
