@@ -18,9 +18,9 @@
 
 #include <chrono>
 #include <map>
-#include <utility>
 #include <memory>
 #include <tuple>
+#include <utility>
 
 namespace
 {
@@ -186,9 +186,9 @@ void sizes(benchmark::internal::Benchmark* b)
 
 } // namespace
 
-// The default face itself at about 20k, 200k and 1M vertices, with its 18 muscles.
-// The default head with every muscle contracted (all its wrinkles driven), with its wrinkles (wrinkles:1) and without
-// (0): what the wrinkles cost, as a ratio of one run.
+// The default head at about 20k, 200k and 1M skin triangles' worth of vertices, its 38 muscles
+// all contracted (so all its wrinkles are driven), with its wrinkles (wrinkles:1) and without (0):
+// what the wrinkles cost, as a ratio of one run.
 void BM_DefaultFaceEvaluate(benchmark::State& state)
 {
   static std::map<std::pair<int, bool>, std::unique_ptr<Face>> cache;

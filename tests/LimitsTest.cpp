@@ -61,6 +61,9 @@ TEST(Limits, ProjectCounts)
   j["rig"]["muscles"] = zeros(limits::maxMuscles + 1);
   EXPECT_EQ(projectError(j), tooMany("/rig/muscles", limits::maxMuscles));
   j = sampleProject();
+  j["rig"]["wrinkles"] = zeros(limits::maxWrinkles + 1);
+  EXPECT_EQ(projectError(j), tooMany("/rig/wrinkles", limits::maxWrinkles));
+  j = sampleProject();
   j["tags"] = zeros(limits::maxTags + 1);
   EXPECT_EQ(projectError(j), tooMany("/tags", limits::maxTags));
   j = sampleProject();

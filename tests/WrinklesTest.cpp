@@ -7,7 +7,9 @@
 #include "model/base/FileFormatError.h"
 #include "model/document/RigEdits.h"
 #include "model/formats/ProjectFile.h"
+#include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
+#include "model/transfer/RigTransfer.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -133,35 +135,102 @@ TEST(Wrinkles, MoveTheirVerticesAlongTheRestNormalByTheContractionTimesTheDepth)
   }
 }
 
-// Wrinkles sharing vertices, in the mesh's order and shuffled into Morton order, and with an eyelid
-// tag listed backwards (the tag passes instead of the block pass): the plain loop's bits, pose after
-// pose, and the rest state again at the end.
+// The same face with its vertices in a random order (the evaluator's blocks then follow Morton
+// order, not the arrays'): tags and wrinkles renumbered with them.
+Face shuffled(const Face& face, unsigned seed)
+{
+  const int n = face.mesh.vertexCount();
+  std::vector<int> newIndex(static_cast<size_t>(n));
+  std::iota(newIndex.begin(), newIndex.end(), 0);
+  std::shuffle(newIndex.begin(), newIndex.end(), std::mt19937(seed));
+  Eigen::Matrix3Xf p(3, n);
+  for (int v = 0; v < n; ++v)
+  {
+    p.col(newIndex[static_cast<size_t>(v)]) = face.mesh.restPositions().col(v);
+  }
+  Eigen::Matrix3Xi t = face.mesh.triangles();
+  for (Eigen::Index i = 0; i < t.size(); ++i)
+  {
+    t.data()[i] = newIndex[static_cast<size_t>(t.data()[i])];
+  }
+  Face result = face;
+  result.mesh = TriangleMesh(std::move(p), std::move(t));
+  for (Tag& tag : result.tags.tags())
+  {
+    for (int& v : tag.vertices)
+    {
+      v = newIndex[static_cast<size_t>(v)];
+    }
+  }
+  for (Wrinkle& w : result.rig.wrinkles)
+  {
+    for (int& v : w.vertices)
+    {
+      v = newIndex[static_cast<size_t>(v)];
+    }
+  }
+  return result;
+}
+
+// Wrinkles sharing vertices, on vertices the muscle-hold tag holds back (shares 0, 0.5 and 0.75)
+// and on a part the muscles leave alone; in the mesh's order and shuffled (Morton-order blocks),
+// in the block pass and, with an eyelid tag listed backwards, the tag passes: the plain loop's
+// bits, pose after pose, after the depths are edited in place, and the rest state at the end.
 TEST(Wrinkles, TheFastPathMatchesTheReferenceInEveryOrderAndPass)
 {
   for (const bool mixed : {false, true})
   {
-    for (const bool reversedLid : {false, true})
+    for (const bool shuffle : {false, true})
     {
-      SCOPED_TRACE(std::string(mixed ? "mixed" : "linear") + (reversedLid ? ", tag passes" : ", block pass"));
-      Face face = wrinkledFace(20000, mixed, 11);
-      if (reversedLid)
+      for (const bool reversedLid : {false, true})
       {
-        Tag* lid = face.tags.find(face.rig.leftEyelid.tag);
-        ASSERT_NE(lid, nullptr);
-        std::reverse(lid->vertices.begin(), lid->vertices.end());
-        std::reverse(lid->weights.begin(), lid->weights.end());
-      }
-      const PrimitiveSet set(face.rig);
-      PoseEvaluator evaluator(face);
-      std::mt19937 rng(3);
-      for (int i = 0; i < 12; ++i)
-      {
-        SCOPED_TRACE(i);
+        SCOPED_TRACE(std::string(mixed ? "mixed" : "linear") + (shuffle ? ", Morton order" : ", the arrays' order") +
+                     (reversedLid ? ", tag passes" : ", block pass"));
+        Face face = wrinkledFace(20000, mixed, 11);
+        Tag hold{tagnames::muscleHold, {}, {}};
+        for (int v = 0; v < face.mesh.vertexCount(); v += 2)
+        {
+          hold.vertices.push_back(v);
+          hold.weights.push_back(v % 6 == 0 ? 1.0f : (v % 6 == 2 ? 0.5f : 0.25f));
+        }
+        face.tags.set(hold);
+        MeshPart still{"still", {}, std::nullopt, false};
+        for (int t = 0; t < face.mesh.triangleCount(); t += 7)
+        {
+          still.triangles.push_back(t);
+        }
+        face.parts.push_back(still);
+        if (shuffle)
+        {
+          face = shuffled(face, 9);
+        }
+        if (reversedLid)
+        {
+          Tag* lid = face.tags.find(face.rig.leftEyelid.tag);
+          ASSERT_NE(lid, nullptr);
+          std::reverse(lid->vertices.begin(), lid->vertices.end());
+          std::reverse(lid->weights.begin(), lid->weights.end());
+        }
+        const PrimitiveSet set(face.rig);
+        PoseEvaluator evaluator(face);
+        std::mt19937 rng(3);
+        for (int i = 0; i < 8; ++i)
+        {
+          SCOPED_TRACE(i);
+          expectSameAsReference(face, evaluator, randomPose(set, rng));
+        }
+        for (Wrinkle& w : face.rig.wrinkles) // the same vertices, new depths
+        {
+          for (float& d : w.depths)
+          {
+            d *= -1.5f;
+          }
+        }
         expectSameAsReference(face, evaluator, randomPose(set, rng));
+        PosedFace posed;
+        evaluator.evaluate(set.defaults(), posed);
+        EXPECT_TRUE(bitwiseEqual(posed.positions, face.mesh.restPositions()));
       }
-      PosedFace posed;
-      evaluator.evaluate(set.defaults(), posed);
-      EXPECT_TRUE(bitwiseEqual(posed.positions, face.mesh.restPositions()));
     }
   }
 }
@@ -228,6 +297,8 @@ TEST(Wrinkles, AWrinkleTheMeshOrRigCannotHaveIsRefusedByBothPaths)
   EXPECT_EQ(message({"w", face.rig.muscles[0].name, {1, 2}, {0.5f}}), "wrinkle \"w\": 1 depths for 2 vertices");
   EXPECT_EQ(message({"w", face.rig.muscles[0].name, {n}, {0.5f}}),
             "wrinkle \"w\" lists vertex " + std::to_string(n) + ", the mesh has " + std::to_string(n));
+  EXPECT_EQ(message({"w", face.rig.muscles[0].name, {4, 2, 4}, {0.5f, 0.5f, 0.5f}}),
+            "wrinkle \"w\" lists vertex 4 twice");
 }
 
 std::string errorFor(const std::string& text)
@@ -293,6 +364,41 @@ TEST(Wrinkles, RenamingOrDeletingTheirMuscleTakesThemAlong)
   ASSERT_EQ(rig.wrinkles.size(), 1u);
   EXPECT_EQ(rig.wrinkles[0].name, "b");
   EXPECT_EQ(rig.findMuscle("Renamed"), -1);
+}
+
+// The rig transfer reads the wrinkles across where the target's skin can draw them: onto the
+// default head's own skin at its default resolution all of them (RigTransfer's moved-and-scaled
+// test checks their depths), onto a coarser one (8,000 triangles: edges about 3 times as long)
+// none, with a note; a source whose wrinkles do not fit its own mesh is refused by name.
+TEST(Wrinkles, TheRigTransferLeavesThemOutOnACoarserSkinAndRefusesBadOnes)
+{
+  const Face source = defaultDocument().face;
+  ASSERT_EQ(source.rig.wrinkles.size(), 16u);
+  const Face coarse = defaultDocument({.triangles = 8000}).face;
+  Face target = meshOnlyFace(coarse.mesh);
+  target.parts = coarse.parts;
+  RigTransferReport report;
+  const Face rigged = transferRig(source, target, coarse.landmarks, {}, &report);
+  EXPECT_TRUE(rigged.rig.wrinkles.empty());
+  const bool noted = std::any_of(report.notes.begin(), report.notes.end(), [](const std::string& note) {
+    return note.find("wrinkles: 0 of the source's 16") != std::string::npos &&
+           note.find("16 left out where the skin's edges are too long") != std::string::npos;
+  });
+  EXPECT_TRUE(noted) << ::testing::PrintToString(report.notes);
+
+  Face bad = source;
+  bad.rig.wrinkles[3].vertices[0] = bad.mesh.vertexCount();
+  try
+  {
+    transferRig(bad, target, coarse.landmarks);
+    ADD_FAILURE() << "a wrinkle off the source's mesh was taken";
+  }
+  catch (const std::invalid_argument& e)
+  {
+    EXPECT_NE(std::string(e.what()).find("the source face's wrinkle \"" + bad.rig.wrinkles[3].name + "\" lists vertex"),
+              std::string::npos)
+      << e.what();
+  }
 }
 
 } // namespace

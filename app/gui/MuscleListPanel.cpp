@@ -234,6 +234,7 @@ void MuscleListPanel::setMuscle(int index, const model::Muscle& muscle, const QS
   {
     return;
   }
+  model::renameMuscle(rig, index, muscle.name); // a new name: its partner's link and wrinkles follow
   rig.muscles[static_cast<size_t>(index)] = muscle;
   if (symmetric_())
   {

@@ -1,5 +1,6 @@
 #include "gui/Session.h"
 
+#include "model/document/RigEdits.h"
 #include "model/formats/ProjectFile.h"
 #include "model/vocabulary/DefaultVocabularies.h"
 
@@ -296,6 +297,7 @@ void Session::setMuscle(int index, const model::Muscle& muscle, const QString& a
   {
     throw std::out_of_range("no muscle " + std::to_string(index));
   }
+  model::renameMuscle(rig, index, muscle.name); // a new name: its partner's link and wrinkles follow
   rig.muscles[static_cast<size_t>(index)] = muscle;
   edit(action, DocumentParts::ofRig(std::move(rig)), mergeId);
 }

@@ -47,10 +47,11 @@ std::vector<WrinkleSpot> wrinkleSpots(const HeadBuilder& h)
   const float outer = h.eyeX_ + h.eyeHalfWidth_; // the eye's outer corner, at y = 0
   const float corner = h.mouthHalfWidth_;
   const float mouth = h.mouthY_;
-  // The forehead's lines: four across it (where the frontalis's lift leaves them bunched towards
-  // the hairline), arching over each brow and a little wavy, the second longest. Each frontalis belly folds the part it lifts: the partition of unity of three
-  // bumps at the bellies' places, so that a brow raise with all three draws whole lines and the
-  // inner bellies alone (sadness, fear) the middle of the lines.
+  // The forehead's lines: four across it, arching over each brow and a little wavy, the second
+  // longest (the frontalis's lift carries them up, the upper ones least). Each frontalis belly
+  // folds the part it lifts: the partition of unity of three bumps at the bellies' places, so that
+  // a brow raise with all three draws whole lines and the inner bellies alone (sadness, fear) the
+  // middle of the lines.
   const auto foreheadLines = [](float ax, float y) {
     float lines = 0.0f;
     constexpr std::array<float, 4> heights{24.0f, 31.0f, 38.5f, 46.0f};
@@ -83,12 +84,14 @@ std::vector<WrinkleSpot> wrinkleSpots(const HeadBuilder& h)
      }},
     // Across the nose's root, where the procerus draws the glabella down.
     {"Nasal_Root_Line", "Procerus",
-     [eye](float ax, float y) { return -0.6f * alongSegment({ax, y}, {-0.3f * eye, 4.5f}, {0.3f * eye, 4.5f}, 1.5f); }},
+     [eye](float ax, float y) {
+       return -0.6f * alongSegment({ax, y}, {-0.3f * eye, 4.5f}, {0.3f * eye, 4.5f}, 1.5f);
+     }},
     // The nose wrinkled (AU9): two oblique lines down the side of the bridge.
     {"Nose_Lines", "Inner_Labii_Nasi",
      [](float ax, float y) {
        return -0.8f * (alongSegment({ax, y}, {3.0f, -4.0f}, {11.0f, -11.0f}, 1.3f) +
-                        alongSegment({ax, y}, {4.0f, -10.0f}, {12.0f, -17.0f}, 1.3f));
+                       alongSegment({ax, y}, {4.0f, -10.0f}, {12.0f, -17.0f}, 1.3f));
      }},
     // The crow's feet: four lines fanning out from beyond the eye's outer corner.
     {"Crows_Feet", "Orbicularis_Oculi",
@@ -120,8 +123,8 @@ std::vector<WrinkleSpot> wrinkleSpots(const HeadBuilder& h)
        const Eigen::Vector2f cheekSide = Eigen::Vector2f(-line.y(), line.x()).normalized(); // out and up
        const float across = (q - from - along * line).dot(cheekSide);
        const float fade = std::sin(3.14159265f * along);
-       return fade * (-1.6f * std::exp(-across * across / 6.0f) +
-                      1.1f * std::exp(-(across - 5.5f) * (across - 5.5f) / 12.0f));
+       return fade *
+              (-1.6f * std::exp(-across * across / 6.0f) + 1.1f * std::exp(-(across - 5.5f) * (across - 5.5f) / 12.0f));
      }},
   };
 }
@@ -153,7 +156,8 @@ void drawWrinkleLines(const HeadBuilder& h, int skinVertices, Face& face)
           continue;
         }
         // Across the midline the two sides' wrinkles share the one field, smoothly (the shares
-        // add up to 1), so a line over it is whole whichever side's muscles draw it.
+        // add up to 1), so a line over it is whole when both sides contract alike; one side alone
+        // draws its own half, fading out across the midline.
         const float depth = spot.depth(std::fabs(u.x()), u.y()) * k;
         const float share = smoothstep(-6.0f, 6.0f, side * u.x());
         if (std::fabs(depth * share) >= 0.005f * k)

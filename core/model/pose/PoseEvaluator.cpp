@@ -112,12 +112,18 @@ void PoseEvaluator::updateMuscleShares()
 
 void PoseEvaluator::updateWrinkles(const PrimitiveValues& values)
 {
-  wrinkleContraction_ = detail::wrinkleContractions(face_.rig, values, face_.mesh.vertexCount());
-  if (!wrinkleOffsets_.empty() && wrinklesSeen_ == face_.rig.wrinkles)
+  if (wrinkleOffsets_.empty() || wrinklesSeen_ != face_.rig.wrinkles)
   {
-    return;
+    detail::checkWrinkles(face_.rig, face_.mesh.vertexCount()); // before anything is indexed by them
+    wrinklesSeen_ = face_.rig.wrinkles;
+    placeWrinkles();
   }
-  wrinklesSeen_ = face_.rig.wrinkles;
+  // The muscles named may have moved in the rig's order since (a reorder is not a new wrinkle).
+  wrinkleContraction_ = detail::wrinkleContractions(face_.rig, values);
+}
+
+void PoseEvaluator::placeWrinkles()
+{
   std::vector<int> placeOf(order_.size()); // each vertex's place in the block order
   for (size_t i = 0; i < order_.size(); ++i)
   {
@@ -443,7 +449,8 @@ void PoseEvaluator::evaluateReference(const Face& face, const PrimitiveValues& v
       drawBack(mesh.restPositions().col(s.vertex).data(), s.share, p[0], p[1], p[2]);
     }
   }
-  const std::vector<float> contractions = detail::wrinkleContractions(face.rig, values, mesh.vertexCount());
+  detail::checkWrinkles(face.rig, mesh.vertexCount());
+  const std::vector<float> contractions = detail::wrinkleContractions(face.rig, values);
   for (size_t w = 0; w < contractions.size(); ++w) // the wrinkles, in order, where the muscles left the skin
   {
     const Wrinkle& wrinkle = face.rig.wrinkles[w];

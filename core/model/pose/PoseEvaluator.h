@@ -99,6 +99,7 @@ private:
   // The wrinkles' contractions in this pose, and their entries by block again where the rig's
   // wrinkles are not the ones seen.
   void updateWrinkles(const PrimitiveValues& values);
+  void placeWrinkles(); // wrinklesSeen_ by block
   // Whether a wrinkle of block b is driven in this pose; then block b's driven wrinkles on its
   // (loaded) coordinates, after its muscles, their vertices flagged as moved.
   bool wrinkled(int b) const;

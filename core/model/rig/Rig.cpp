@@ -2,6 +2,8 @@
 
 #include "model/base/Smoothstep.h"
 
+#include <algorithm>
+
 namespace mien::model
 {
 
@@ -71,6 +73,38 @@ Pivot mirroredPivot(Pivot pivot)
     case Pivot::RightEyeCentre: return Pivot::LeftEyeCentre;
     default: return pivot;
   }
+}
+
+std::optional<std::string> wrinkleFault(const Rig& rig, int vertexCount)
+{
+  std::vector<char> listed(static_cast<size_t>(std::max(0, vertexCount)), 0);
+  for (const Wrinkle& w : rig.wrinkles)
+  {
+    const std::string which = "wrinkle \"" + w.name + "\"";
+    if (rig.findMuscle(w.muscle) < 0)
+    {
+      return which + ": the rig has no muscle \"" + w.muscle + "\"";
+    }
+    if (w.depths.size() != w.vertices.size())
+    {
+      return which + ": " + std::to_string(w.depths.size()) + " depths for " + std::to_string(w.vertices.size()) +
+             " vertices";
+    }
+    std::fill(listed.begin(), listed.end(), 0);
+    for (const int v : w.vertices)
+    {
+      if (v < 0 || v >= vertexCount)
+      {
+        return which + " lists vertex " + std::to_string(v) + ", the mesh has " + std::to_string(vertexCount);
+      }
+      if (listed[static_cast<size_t>(v)] != 0)
+      {
+        return which + " lists vertex " + std::to_string(v) + " twice";
+      }
+      listed[static_cast<size_t>(v)] = 1;
+    }
+  }
+  return std::nullopt;
 }
 
 } // namespace mien::model

@@ -108,4 +108,10 @@ struct Rig
   bool operator==(const Rig&) const = default;
 };
 
+// What is wrong with the rig's wrinkles on a mesh of `vertexCount` vertices, naming the wrinkle: a
+// muscle the rig lacks, a depth count other than the vertex count, a vertex the mesh lacks or
+// listed twice; none when nothing is. The pose evaluation and the rig transfer refuse such a rig
+// (a reader refuses such a file before it is one).
+std::optional<std::string> wrinkleFault(const Rig& rig, int vertexCount);
+
 } // namespace mien::model

@@ -494,6 +494,10 @@ Face transferRig(const Face& source, const Face& targetAsGiven, const Landmarks&
   {
     partNotes.push_back(std::move(note));
   }
+  if (const auto fault = wrinkleFault(source.rig, source.mesh.vertexCount()))
+  {
+    throw std::invalid_argument("the source face's " + *fault);
+  }
   if (const auto fault = landmarkFault(source.landmarks, source.mesh, "the source face's landmarks"))
   {
     throw std::invalid_argument(*fault);

@@ -424,7 +424,8 @@ CarriedSkin carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, 
     }
     return count > 0 ? static_cast<float>(sum / static_cast<double>(count)) : 0.0f;
   };
-  int coarse = 0;
+  int coarse = 0; // left out where the target's skin is too coarse
+  int missed = 0; // none of whose skin the target has
   for (const Wrinkle& wrinkle : source.rig.wrinkles)
   {
     std::vector<float> src(static_cast<size_t>(source.mesh.vertexCount()), 0.0f);
@@ -444,10 +445,15 @@ CarriedSkin carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, 
         on.depths.push_back(frame.scale * depth[static_cast<size_t>(v)]);
       }
     }
-    const float sourceEdge = frame.scale * meanEdge(source.mesh.restPositions(), sourceAround, wrinkle.vertices);
-    if (on.vertices.empty() || meanEdge(tx, around, on.vertices) > 1.5f * sourceEdge)
+    if (on.vertices.empty())
     {
-      coarse += on.vertices.empty() ? 0 : 1;
+      ++missed;
+      continue;
+    }
+    const float sourceEdge = frame.scale * meanEdge(source.mesh.restPositions(), sourceAround, wrinkle.vertices);
+    if (meanEdge(tx, around, on.vertices) > 1.5f * sourceEdge)
+    {
+      ++coarse;
       continue;
     }
     carried.wrinkles.push_back(std::move(on));
@@ -481,12 +487,13 @@ CarriedSkin carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, 
   notes.push_back("tags: " + std::to_string(sided) + " vertices near the mouth read their own lip on the source");
   if (!source.rig.wrinkles.empty())
   {
-    notes.push_back("wrinkles: " + std::to_string(carried.wrinkles.size()) + " of the source's " +
-                    std::to_string(source.rig.wrinkles.size()) + " read onto the skin as the tags are" +
-                    (coarse > 0
-                       ? "; " + std::to_string(coarse) +
-                           " left out where the skin's edges are too long to draw them (over 1.5 times the source's)"
-                       : std::string()));
+    notes.push_back(
+      "wrinkles: " + std::to_string(carried.wrinkles.size()) + " of the source's " +
+      std::to_string(source.rig.wrinkles.size()) + " read onto the skin as the tags are" +
+      (coarse > 0 ? "; " + std::to_string(coarse) +
+                      " left out where the skin's edges are too long to draw them (over 1.5 times the source's)"
+                  : std::string()) +
+      (missed > 0 ? "; " + std::to_string(missed) + " where the target has none of the source's skin" : std::string()));
   }
   return carried;
 }
