@@ -364,6 +364,34 @@ private:
     readEye("right", doc.face.rightEye, doc.face.rig.rightEyeCentre);
   }
 
+  // A tag's or a wrinkle's vertices (distinct, in the mesh, up to `last`) and, in `field`, one
+  // number for each (`what`: "weight", "depth"), each read by `number`.
+  template <typename ReadNumber>
+  void readVertexValues(const Json& object, const std::string& path, const char* field, const char* what,
+                        long long last, std::vector<int>& vertices, std::vector<float>& values, ReadNumber number) const
+  {
+    const std::string vPath = childPath(path, "vertices");
+    const Json& listed = json_.array(json_.member(object, path, "vertices"), vPath, limits::maxVertices);
+    const std::string nPath = childPath(path, field);
+    const Json& numbers = json_.array(json_.member(object, path, field), nPath, limits::maxVertices);
+    if (numbers.size() != listed.size())
+    {
+      json_.fail(nPath, std::string("expected one ") + what + " per vertex (" + std::to_string(listed.size()) +
+                          "), got " + std::to_string(numbers.size()));
+    }
+    std::set<int> seen;
+    for (size_t k = 0; k < listed.size(); ++k)
+    {
+      const int v = static_cast<int>(json_.integer(listed[k], childPath(vPath, k), 0, last));
+      if (!seen.insert(v).second)
+      {
+        json_.fail(childPath(vPath, k), "vertex " + std::to_string(v) + " is listed twice");
+      }
+      vertices.push_back(v);
+      values.push_back(number(numbers[k], childPath(nPath, k)));
+    }
+  }
+
   void readTags(const Json& value, Document& doc)
   {
     const Json& tags = json_.array(value, "/tags", limits::maxTags);
@@ -379,26 +407,8 @@ private:
       {
         json_.fail(childPath(path, "name"), "a second tag named \"" + tag.name + "\"");
       }
-      const std::string vPath = childPath(path, "vertices");
-      const Json& vertices = json_.array(json_.member(t, path, "vertices"), vPath, limits::maxVertices);
-      const std::string wPath = childPath(path, "weights");
-      const Json& weights = json_.array(json_.member(t, path, "weights"), wPath, limits::maxVertices);
-      if (weights.size() != vertices.size())
-      {
-        json_.fail(wPath, "expected one weight per vertex (" + std::to_string(vertices.size()) + "), got " +
-                            std::to_string(weights.size()));
-      }
-      std::set<int> seen;
-      for (size_t k = 0; k < vertices.size(); ++k)
-      {
-        const int v = static_cast<int>(json_.integer(vertices[k], childPath(vPath, k), 0, last));
-        if (!seen.insert(v).second)
-        {
-          json_.fail(childPath(vPath, k), "vertex " + std::to_string(v) + " is listed twice");
-        }
-        tag.vertices.push_back(v);
-        tag.weights.push_back(json_.numberInRange(weights[k], childPath(wPath, k), 0.0f, 1.0f));
-      }
+      readVertexValues(t, path, "weights", "weight", last, tag.vertices, tag.weights,
+                       [&](const Json& w, const std::string& at) { return json_.numberInRange(w, at, 0.0f, 1.0f); });
       doc.face.tags.set(std::move(tag));
     }
   }
@@ -428,26 +438,8 @@ private:
       {
         json_.fail(childPath(path, "muscle"), "no muscle named \"" + wrinkle.muscle + "\"");
       }
-      const std::string vPath = childPath(path, "vertices");
-      const Json& vertices = json_.array(json_.member(w, path, "vertices"), vPath, limits::maxVertices);
-      const std::string dPath = childPath(path, "depths");
-      const Json& depths = json_.array(json_.member(w, path, "depths"), dPath, limits::maxVertices);
-      if (depths.size() != vertices.size())
-      {
-        json_.fail(dPath, "expected one depth per vertex (" + std::to_string(vertices.size()) + "), got " +
-                            std::to_string(depths.size()));
-      }
-      std::set<int> seen;
-      for (size_t k = 0; k < vertices.size(); ++k)
-      {
-        const int v = static_cast<int>(json_.integer(vertices[k], childPath(vPath, k), 0, last));
-        if (!seen.insert(v).second)
-        {
-          json_.fail(childPath(vPath, k), "vertex " + std::to_string(v) + " is listed twice");
-        }
-        wrinkle.vertices.push_back(v);
-        wrinkle.depths.push_back(json_.floatNumber(depths[k], childPath(dPath, k)));
-      }
+      readVertexValues(w, path, "depths", "depth", last, wrinkle.vertices, wrinkle.depths,
+                       [&](const Json& d, const std::string& at) { return json_.floatNumber(d, at); });
       rig.wrinkles.push_back(std::move(wrinkle));
     }
   }
