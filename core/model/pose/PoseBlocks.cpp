@@ -271,20 +271,21 @@ void PoseEvaluator::displaceBlock(int b, const std::vector<AnyMuscleKernel>& ker
     return;
   }
   const Eigen::Matrix3Xf& rest = face_.mesh.restPositions();
-  for (int h = heldOffsets_[static_cast<size_t>(b)]; h < heldOffsets_[static_cast<size_t>(b) + 1] && blockMoved; ++h)
+  for (int h = heldOffsets_[static_cast<size_t>(b)]; blockMoved && h < heldOffsets_[static_cast<size_t>(b) + 1]; ++h)
   {
     const int i = heldInBlock_[static_cast<size_t>(h)];
     const float share = heldShare_[static_cast<size_t>(h)];
+    const float* r = rest.col(identityOrder_ ? first + i : vertices[i]).data();
     if (share == 0.0f)
     {
-      moved[static_cast<size_t>(i)] = 0;                              // posed_ keeps its rest position
-      c.x[i] = rest.col(identityOrder_ ? first + i : vertices[i])[0]; // where a wrinkle of it adds on
-      c.y[i] = rest.col(identityOrder_ ? first + i : vertices[i])[1];
-      c.z[i] = rest.col(identityOrder_ ? first + i : vertices[i])[2];
+      moved[static_cast<size_t>(i)] = 0; // posed_ keeps its rest position, where a wrinkle of it adds on
+      c.x[i] = r[0];
+      c.y[i] = r[1];
+      c.z[i] = r[2];
     }
     else
     {
-      drawBack(rest.col(identityOrder_ ? first + i : vertices[i]).data(), share, c.x[i], c.y[i], c.z[i]);
+      drawBack(r, share, c.x[i], c.y[i], c.z[i]);
     }
   }
   if (wrinkles)

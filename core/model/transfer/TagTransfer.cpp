@@ -276,8 +276,9 @@ CarriedSkin carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, 
   const std::vector<std::vector<int>> around = vertexNeighbours(target.mesh);
   // Near the mouth each lip reads only its own lip on the source (MouthSides.h says why).
   const std::vector<MouthSide> targetSides = mouthSides(target.mesh, targetOuterVertex, around, targetLandmarks);
+  const std::vector<std::vector<int>> sourceAround = vertexNeighbours(source.mesh); // also the wrinkles' edges
   const std::vector<MouthSide> sourceSides =
-    mouthSides(source.mesh, verticesOf(source.mesh, sourceOuter), vertexNeighbours(source.mesh), source.landmarks);
+    mouthSides(source.mesh, verticesOf(source.mesh, sourceOuter), sourceAround, source.landmarks);
   std::vector<int> upperIds, lowerIds;
   for (const int t : sourceOuter)
   {
@@ -408,8 +409,6 @@ CarriedSkin carryTags(const Face& source, const Eigen::Matrix3Xf& warpedSource, 
   // as wide as the target's edges, moving what its muscle moves (Waters' mesh, edges 3 to 4 times
   // the default head's). It goes across only where the target's edges under it are at most
   // 1.5 times the source's (scaled).
-  const std::vector<std::vector<int>> sourceAround =
-    source.rig.wrinkles.empty() ? std::vector<std::vector<int>>{} : vertexNeighbours(source.mesh);
   const auto meanEdge = [](const Eigen::Matrix3Xf& x, const std::vector<std::vector<int>>& nearby,
                            const std::vector<int>& vertices) {
     double sum = 0.0;
