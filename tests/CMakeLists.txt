@@ -3,7 +3,7 @@ include(GoogleTest)
 
 # A stand-in face shared by the tests and the benchmark.
 add_library(mien_testsupport STATIC support/SyntheticFace.cpp support/TestMeshes.h support/RunCommand.h
-  support/MuscleChecks.h)
+  support/MuscleChecks.h support/PoseChecks.h support/ProjectErrors.h)
 add_library(mien::testsupport ALIAS mien_testsupport)
 target_include_directories(mien_testsupport PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(mien_testsupport PUBLIC mien::model)

@@ -2,9 +2,9 @@
 // written before there were kinds) load as linear and save byte for byte as they were, and bad
 // shapes are refused by name with the JSON pointer.
 
-#include "model/base/FileFormatError.h"
 #include "model/document/RigEdits.h"
 #include "model/formats/ProjectFile.h"
+#include "support/ProjectErrors.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -18,6 +18,7 @@ namespace
 {
 
 using Json = nlohmann::ordered_json;
+using testing::projectErrorFor;
 
 // The synthetic document with, after its 18 linear muscles, a mouth sphincter (index 18), a
 // mirrored pair of eye sphincters (19, 20) and a forehead sheet (21).
@@ -42,19 +43,6 @@ Document mixedDocument()
   brow.sheet = {{0, 7.7f, 5.8f}, {0, -1, 0.4f}, {0, 0.6f, 1}, 6, 4, 2.5f, 1.5f, 2};
   doc.face.rig.muscles.insert(doc.face.rig.muscles.end(), {mouth, leftEye, rightEye, brow});
   return doc;
-}
-
-std::string errorFor(const std::string& text)
-{
-  try
-  {
-    parseProject(text, "bad.mien", ".");
-  }
-  catch (const FileFormatError& e)
-  {
-    return e.what();
-  }
-  return "no error";
 }
 
 TEST(MuscleKindsFile, EachKindRoundTripsExactly)
@@ -142,12 +130,12 @@ TEST(MuscleKindsFile, BadKindsAndShapesAreRefusedByName)
      "bad.mien: /rig/muscles/21/semi_axis_x: unknown field (expected one of: name, kind, side, mirror, origin, "},
   };
   const std::string valid = projectToText(mixedDocument());
-  ASSERT_EQ(errorFor(valid), "no error");
+  ASSERT_EQ(projectErrorFor(valid), "no error");
   for (const Malformation& c : cases)
   {
     Json j = Json::parse(valid);
     c.mutate(j);
-    const std::string error = errorFor(j.dump());
+    const std::string error = projectErrorFor(j.dump());
     EXPECT_EQ(error.rfind(c.message, 0), 0u) << c.name << ":\n  got      " << error << "\n  expected " << c.message;
   }
 }

@@ -5,6 +5,7 @@
 #include "model/generator/DefaultFace.h"
 #include "model/pose/CostSplit.h"
 #include "model/pose/Simd.h"
+#include "support/PoseChecks.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -26,41 +27,11 @@ namespace mien::model
 namespace
 {
 
-bool bitwiseEqual(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b)
-{
-  return a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * 3 * static_cast<size_t>(a.cols())) == 0;
-}
+using testing::bitwiseEqual;
+using testing::expectSameAsReference;
+using testing::randomPose;
+using testing::shuffled;
 
-void expectSameAsReference(const Face& face, PoseEvaluator& evaluator, const PrimitiveValues& values)
-{
-  PosedFace fast;
-  PosedFace reference;
-  evaluator.evaluate(values, fast);
-  PoseEvaluator::evaluateReference(face, values, reference);
-  EXPECT_TRUE(bitwiseEqual(fast.positions, reference.positions));
-  EXPECT_TRUE(bitwiseEqual(fast.normals, reference.normals));
-  EXPECT_TRUE(bitwiseEqual(fast.leftEyePositions, reference.leftEyePositions));
-  EXPECT_TRUE(bitwiseEqual(fast.rightEyeNormals, reference.rightEyeNormals));
-}
-
-PrimitiveValues randomPose(const PrimitiveSet& set, std::mt19937& rng)
-{
-  PrimitiveValues values = set.defaults();
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  for (int i = 0; i < set.size(); ++i)
-  {
-    if (unit(rng) < 0.3f)
-    {
-      continue; // leave some at rest, so blocks switch between moved and unmoved
-    }
-    const PrimitiveInfo& p = set[i];
-    values[static_cast<size_t>(i)] = p.usualMin + (p.usualMax - p.usualMin) * unit(rng);
-  }
-  return values;
-}
-
-// The same face with its vertices in a random order: forces the Morton-order blocks.
 // The muscles contracted at random (0.2 to 1), everything else at its default: the tags turn nothing.
 PrimitiveValues randomContractions(const Face& face, const PrimitiveSet& set, std::mt19937& rng)
 {
@@ -70,34 +41,6 @@ PrimitiveValues randomContractions(const Face& face, const PrimitiveSet& set, st
     values[static_cast<size_t>(m)] = std::uniform_real_distribution<float>(0.2f, 1.0f)(rng);
   }
   return values;
-}
-
-Face shuffled(const Face& face, unsigned seed)
-{
-  const int n = face.mesh.vertexCount();
-  std::vector<int> newIndex(static_cast<size_t>(n));
-  std::iota(newIndex.begin(), newIndex.end(), 0);
-  std::shuffle(newIndex.begin(), newIndex.end(), std::mt19937(seed));
-  Eigen::Matrix3Xf p(3, n);
-  for (int v = 0; v < n; ++v)
-  {
-    p.col(newIndex[static_cast<size_t>(v)]) = face.mesh.restPositions().col(v);
-  }
-  Eigen::Matrix3Xi t = face.mesh.triangles();
-  for (Eigen::Index i = 0; i < t.size(); ++i)
-  {
-    t.data()[i] = newIndex[static_cast<size_t>(t.data()[i])];
-  }
-  Face result = face;
-  result.mesh = TriangleMesh(std::move(p), std::move(t));
-  for (Tag& tag : result.tags.tags())
-  {
-    for (int& v : tag.vertices)
-    {
-      v = newIndex[static_cast<size_t>(v)];
-    }
-  }
-  return result;
 }
 
 class PoseEvaluatorMatchesReference : public ::testing::TestWithParam<std::tuple<int, bool>>

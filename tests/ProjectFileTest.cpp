@@ -4,6 +4,7 @@
 #include "model/base/AtomicFile.h"
 #include "model/base/JsonReader.h"
 #include "model/generator/DefaultFace.h"
+#include "support/ProjectErrors.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -19,6 +20,7 @@ namespace
 
 namespace fs = std::filesystem;
 using Json = nlohmann::ordered_json;
+using testing::projectErrorFor;
 
 class TempDir
 {
@@ -49,8 +51,6 @@ TEST(ProjectFile, SaveLoadSaveIsByteIdenticalAndLosesNothing)
   EXPECT_EQ(loaded.document, doc);
   EXPECT_EQ(projectToText(loaded.document), first);
 }
-
-std::string errorFor(const std::string& text);
 
 // The working pose is kept (by name, defaults left out) and survives save -> load -> save
 // byte for byte; a file without one (every file written before it was kept) loads at rest and
@@ -85,9 +85,10 @@ TEST(ProjectFile, ABadPoseIsRefusedByNameAndAnUnknownPrimitiveKeptWithAWarning)
 {
   Json j = Json::parse(projectToText(sampleDocument()));
   j["pose"] = Json{{"jaw", "open"}};
-  EXPECT_EQ(errorFor(j.dump()), "bad.mien: /pose/jaw: expected a number, got \"open\"");
+  EXPECT_EQ(projectErrorFor(j.dump()), "bad.mien: /pose/jaw: expected a number, got \"open\"");
   j["pose"] = Json::array({1, 2});
-  EXPECT_EQ(errorFor(j.dump()), "bad.mien: /pose: expected an object of primitive name -> value, got an array of 2");
+  EXPECT_EQ(projectErrorFor(j.dump()),
+            "bad.mien: /pose: expected an object of primitive name -> value, got an array of 2");
   j["pose"] = Json{{"Old_Muscle", 0.5}};
   const LoadedProject loaded = parseProject(j.dump(), "face.mien", ".");
   ASSERT_EQ(loaded.warnings.size(), 1u);
@@ -171,19 +172,6 @@ struct Malformation
   std::function<void(Json&)> mutate;
   const char* message;
 };
-
-std::string errorFor(const std::string& text)
-{
-  try
-  {
-    parseProject(text, "bad.mien", ".");
-  }
-  catch (const FileFormatError& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
 
 TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
 {
@@ -269,19 +257,19 @@ TEST(ProjectFile, MalformedFilesGetErrorsNamingTheFieldAndWhatWasExpected)
   {
     Json j = Json::parse(valid);
     c.mutate(j);
-    const std::string error = errorFor(j.dump());
+    const std::string error = projectErrorFor(j.dump());
     EXPECT_EQ(error.rfind(c.message, 0), 0u) << c.name << ":\n  got      " << error << "\n  expected " << c.message;
   }
 }
 
 TEST(ProjectFile, TextThatIsNotJsonNamesTheLineAndColumn)
 {
-  EXPECT_EQ(errorFor("{\n  \"format\": \"mien\",\n  \"version\": 1,,\n}"),
+  EXPECT_EQ(projectErrorFor("{\n  \"format\": \"mien\",\n  \"version\": 1,,\n}"),
             "bad.mien: not valid JSON: parse error at line 3, column 16: syntax error while parsing "
             "object key - unexpected ','; expected string literal");
-  EXPECT_EQ(errorFor("").rfind("bad.mien: not valid JSON: parse error at line 1, column 1", 0), 0u);
-  EXPECT_EQ(errorFor("{\"format\": \"mi\xff\xfe\"}").rfind("bad.mien: not valid JSON: ", 0), 0u);
-  EXPECT_EQ(errorFor("[1, 2]"), "bad.mien: /: expected an object, got an array of 2");
+  EXPECT_EQ(projectErrorFor("").rfind("bad.mien: not valid JSON: parse error at line 1, column 1", 0), 0u);
+  EXPECT_EQ(projectErrorFor("{\"format\": \"mi\xff\xfe\"}").rfind("bad.mien: not valid JSON: ", 0), 0u);
+  EXPECT_EQ(projectErrorFor("[1, 2]"), "bad.mien: /: expected an object, got an array of 2");
 }
 
 TEST(ProjectFile, FilesThatCannotBeReadSaySo)
@@ -357,9 +345,9 @@ TEST(ProjectFile, SkinColoursRoundTripAndAreValidated)
 
   nlohmann::ordered_json j = nlohmann::ordered_json::parse(text);
   j["mesh"]["colours"][2][1] = 1.5;
-  EXPECT_EQ(errorFor(j.dump()), "bad.mien: /mesh/colours/2/1: expected a number in [0, 1], got 1.5");
+  EXPECT_EQ(projectErrorFor(j.dump()), "bad.mien: /mesh/colours/2/1: expected a number in [0, 1], got 1.5");
   j["mesh"]["colours"].erase(0);
-  EXPECT_EQ(errorFor(j.dump()).rfind("bad.mien: /mesh/colours: expected one colour per vertex", 0), 0u);
+  EXPECT_EQ(projectErrorFor(j.dump()).rfind("bad.mien: /mesh/colours: expected one colour per vertex", 0), 0u);
 }
 
 TEST(ProjectFile, UvsTextureAndPartsRoundTripAndAreValidated)
@@ -389,7 +377,7 @@ TEST(ProjectFile, UvsTextureAndPartsRoundTripAndAreValidated)
   const auto broken = [&](const std::function<void(nlohmann::ordered_json&)>& edit) {
     nlohmann::ordered_json b = nlohmann::ordered_json::parse(text);
     edit(b);
-    return errorFor(b.dump());
+    return projectErrorFor(b.dump());
   };
   EXPECT_EQ(broken([](auto& b) { b["mesh"]["uvs"][1] = {0.5}; }),
             "bad.mien: /mesh/uvs/1: expected an array of 2 numbers [u, v], got an array of 1");

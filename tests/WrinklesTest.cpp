@@ -4,12 +4,13 @@
 // block pass and the tag passes, when they change between poses); the project file keeps them
 // and refuses bad ones by name; renaming or deleting their muscle takes them along.
 
-#include "model/base/FileFormatError.h"
 #include "model/document/RigEdits.h"
 #include "model/formats/ProjectFile.h"
 #include "model/generator/DefaultFace.h"
 #include "model/pose/PoseEvaluator.h"
 #include "model/transfer/RigTransfer.h"
+#include "support/PoseChecks.h"
+#include "support/ProjectErrors.h"
 #include "support/SyntheticFace.h"
 
 #include <gtest/gtest.h>
@@ -27,12 +28,11 @@ namespace
 {
 
 using Json = nlohmann::ordered_json;
-
-bool bitwiseEqual(const Eigen::Matrix3Xf& a, const Eigen::Matrix3Xf& b)
-{
-  return a.cols() == b.cols() &&
-         std::memcmp(a.data(), b.data(), sizeof(float) * 3 * static_cast<size_t>(a.cols())) == 0;
-}
+using testing::bitwiseEqual;
+using testing::expectSameAsReference;
+using testing::projectErrorFor;
+using testing::randomPose;
+using testing::shuffled;
 
 // A wrinkle on `count` random vertices of the face (a few shared with other wrinkles), grooves
 // and bulges, driven by muscle `muscle`.
@@ -63,32 +63,6 @@ Face wrinkledFace(int vertices, bool mixed, unsigned seed)
     face.rig.wrinkles.push_back(randomWrinkle(face, static_cast<int>(rng() % muscles), vertices / 8, rng));
   }
   return face;
-}
-
-PrimitiveValues randomPose(const PrimitiveSet& set, std::mt19937& rng)
-{
-  PrimitiveValues values = set.defaults();
-  std::uniform_real_distribution<float> unit(0.0f, 1.0f);
-  for (int i = 0; i < set.size(); ++i)
-  {
-    if (unit(rng) < 0.3f)
-    {
-      continue;
-    }
-    const PrimitiveInfo& p = set[i];
-    values[static_cast<size_t>(i)] = p.usualMin + (p.usualMax - p.usualMin) * unit(rng);
-  }
-  return values;
-}
-
-void expectSameAsReference(const Face& face, PoseEvaluator& evaluator, const PrimitiveValues& values)
-{
-  PosedFace fast;
-  PosedFace reference;
-  evaluator.evaluate(values, fast);
-  PoseEvaluator::evaluateReference(face, values, reference);
-  EXPECT_TRUE(bitwiseEqual(fast.positions, reference.positions));
-  EXPECT_TRUE(bitwiseEqual(fast.normals, reference.normals));
 }
 
 TEST(Wrinkles, MoveTheirVerticesAlongTheRestNormalByTheContractionTimesTheDepth)
@@ -133,43 +107,6 @@ TEST(Wrinkles, MoveTheirVerticesAlongTheRestNormalByTheContractionTimesTheDepth)
       EXPECT_FALSE(bitwiseEqual(with.normals, without.normals)) << "the normals follow the groove";
     }
   }
-}
-
-// The same face with its vertices in a random order (the evaluator's blocks then follow Morton
-// order, not the arrays'): tags and wrinkles renumbered with them.
-Face shuffled(const Face& face, unsigned seed)
-{
-  const int n = face.mesh.vertexCount();
-  std::vector<int> newIndex(static_cast<size_t>(n));
-  std::iota(newIndex.begin(), newIndex.end(), 0);
-  std::shuffle(newIndex.begin(), newIndex.end(), std::mt19937(seed));
-  Eigen::Matrix3Xf p(3, n);
-  for (int v = 0; v < n; ++v)
-  {
-    p.col(newIndex[static_cast<size_t>(v)]) = face.mesh.restPositions().col(v);
-  }
-  Eigen::Matrix3Xi t = face.mesh.triangles();
-  for (Eigen::Index i = 0; i < t.size(); ++i)
-  {
-    t.data()[i] = newIndex[static_cast<size_t>(t.data()[i])];
-  }
-  Face result = face;
-  result.mesh = TriangleMesh(std::move(p), std::move(t));
-  for (Tag& tag : result.tags.tags())
-  {
-    for (int& v : tag.vertices)
-    {
-      v = newIndex[static_cast<size_t>(v)];
-    }
-  }
-  for (Wrinkle& w : result.rig.wrinkles)
-  {
-    for (int& v : w.vertices)
-    {
-      v = newIndex[static_cast<size_t>(v)];
-    }
-  }
-  return result;
 }
 
 // Wrinkles sharing vertices, on vertices the muscle-hold tag holds back (shares 0, 0.5 and 0.75)
@@ -301,19 +238,6 @@ TEST(Wrinkles, AWrinkleTheMeshOrRigCannotHaveIsRefusedByBothPaths)
             "wrinkle \"w\" lists vertex 4 twice");
 }
 
-std::string errorFor(const std::string& text)
-{
-  try
-  {
-    parseProject(text, "bad.mien", ".");
-  }
-  catch (const FileFormatError& e)
-  {
-    return e.what();
-  }
-  return "no error";
-}
-
 TEST(Wrinkles, TheProjectFileKeepsThemAndRefusesBadOnesByName)
 {
   Document doc = testing::makeSyntheticDocument({.targetVertices = 300});
@@ -330,7 +254,7 @@ TEST(Wrinkles, TheProjectFileKeepsThemAndRefusesBadOnesByName)
   const auto withWrinkle = [&](const char* field, Json value) {
     Json j = good;
     j["rig"]["wrinkles"][0][field] = std::move(value);
-    return errorFor(j.dump());
+    return projectErrorFor(j.dump());
   };
   const int n = doc.face.mesh.vertexCount();
   EXPECT_EQ(withWrinkle("muscle", "Nobody"), "bad.mien: /rig/wrinkles/0/muscle: no muscle named \"Nobody\"");
@@ -346,7 +270,7 @@ TEST(Wrinkles, TheProjectFileKeepsThemAndRefusesBadOnesByName)
             "bad.mien: /rig/wrinkles/1/name: a second wrinkle named \"cheek\"");
   Json extra = good;
   extra["rig"]["wrinkles"][1]["strength"] = 2;
-  EXPECT_NE(errorFor(extra.dump()).find("/rig/wrinkles/1"), std::string::npos);
+  EXPECT_NE(projectErrorFor(extra.dump()).find("/rig/wrinkles/1"), std::string::npos);
 }
 
 TEST(Wrinkles, RenamingOrDeletingTheirMuscleTakesThemAlong)
